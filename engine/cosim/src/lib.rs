@@ -1,0 +1,1 @@
+//! mimic co-simulation core.
