@@ -1,0 +1,26 @@
+//! # mimic-lte: Laplacian trajectory editing
+//!
+//! Implements Sec. 2.4-2.8 of the thesis: a trajectory `P in R^{n x m}` is deformed so that
+//! its local path properties `L P = Delta` (2.2) are kept while constraints `P_bar P = C_bar`
+//! hold, solving `P_s = [L; Omega P_bar]^+ [Delta; Omega C_bar]` (2.4).
+//!
+//! Layout conventions: every point buffer is row-major `(n, m)` `&[f64]`; every target is
+//! `(m,)`. Start with [`Trajectory`], [`OperatorSpec`], [`LteProblem`], then pick a solver:
+//! [`LteProblem::weighted`] (banded Givens QR, weight-aware) or [`LteProblem::eliminated`]
+//! (exact limit `Omega -> infinity`). Both implement [`LteSolver`] and reuse their
+//! factorization when targets change (replanning).
+
+mod constraint;
+mod error;
+mod operator;
+mod problem;
+mod rows;
+pub mod solve;
+mod trajectory;
+
+pub use constraint::Constraint;
+pub use error::{LteError, Result};
+pub use operator::{Operator, OperatorSpec, Umbrella};
+pub use problem::{ConstraintId, LteProblem};
+pub use solve::{EliminatedSolver, LteSolver, WeightedSolver};
+pub use trajectory::Trajectory;

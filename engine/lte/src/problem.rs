@@ -1,0 +1,86 @@
+//! An LTE problem: a reference trajectory, its local path properties and constraints.
+
+use crate::constraint::{Constraint, check_conflicts};
+use crate::error::{Result, check_weight};
+use crate::operator::OperatorSpec;
+use crate::rows::RowSystem;
+use crate::solve::{EliminatedSolver, WeightedSolver};
+use crate::trajectory::Trajectory;
+
+/// Handle of a constraint inside a problem and the solvers built from it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct ConstraintId(pub usize);
+
+/// `min ||L P_s - Delta||` subject to `P_bar P_s = C_bar` (2.3), with `Delta = L P_ref`.
+#[derive(Debug, Clone)]
+pub struct LteProblem {
+    reference: Trajectory,
+    operator: OperatorSpec,
+    constraints: Vec<Constraint>,
+}
+
+impl LteProblem {
+    /// Validates the operator against the reference (weights > 0, enough points).
+    pub fn new(reference: Trajectory, operator: OperatorSpec) -> Result<Self> {
+        operator.validate(reference.len())?;
+        Ok(Self {
+            reference,
+            operator,
+            constraints: Vec::new(),
+        })
+    }
+
+    /// Adds a constraint; rejects out-of-range indices, wrong target length, NaN/inf, duplicates
+    /// and contradictions with a typed error.
+    pub fn add(&mut self, c: Constraint) -> Result<ConstraintId> {
+        c.coefficients(self.constraints.len(), &self.reference)?;
+        check_conflicts(&self.constraints, &c)?;
+        self.constraints.push(c);
+        Ok(ConstraintId(self.constraints.len() - 1))
+    }
+
+    /// Convenience: positional constraint `p_index = target` (2.5).
+    pub fn pin(&mut self, index: usize, target: &[f64]) -> Result<ConstraintId> {
+        self.add(Constraint::Position {
+            index,
+            target: target.to_vec(),
+        })
+    }
+
+    /// The reference trajectory.
+    pub fn reference(&self) -> &Trajectory {
+        &self.reference
+    }
+
+    /// The operator stack.
+    pub fn operator(&self) -> &OperatorSpec {
+        &self.operator
+    }
+
+    /// The constraints in handle order.
+    pub fn constraints(&self) -> &[Constraint] {
+        &self.constraints
+    }
+
+    /// Factorizes the weighted form (2.4) with `Omega = omega I` by banded Givens QR.
+    pub fn weighted(&self, omega: f64) -> Result<WeightedSolver> {
+        check_weight("omega", omega)?;
+        WeightedSolver::new(self, omega)
+    }
+
+    /// Factorizes the exact limit `Omega -> infinity`: positional constraints are eliminated,
+    /// other constraints are met exactly through a Schur complement, and the free part is
+    /// solved by banded Cholesky.
+    pub fn eliminated(&self) -> Result<EliminatedSolver> {
+        EliminatedSolver::new(self)
+    }
+
+    /// Operator rows over all points with `Delta = L P_ref` as right-hand side.
+    pub(crate) fn operator_rows(&self) -> Result<(RowSystem, Vec<usize>)> {
+        let mut sys = RowSystem::new(self.reference.len(), self.reference.dim());
+        let mut centers = Vec::new();
+        self.operator
+            .append_rows(&self.reference, &|i| i, &mut sys, &mut centers)?;
+        Ok((sys, centers))
+    }
+}

@@ -1,0 +1,73 @@
+//! Sparse linear rows with an `m`-wide right-hand side: the common currency of all LTE systems.
+
+/// A list of sparse rows `a_r^T x = b_r` where `x` has `ncols` unknowns per dimension and each
+/// right-hand side `b_r` has `m` entries (one per spatial dimension; LTE solves the dimensions
+/// independently with one shared matrix, thesis Sec. 2.4).
+#[derive(Debug, Clone, Default)]
+pub struct RowSystem {
+    pub(crate) ncols: usize,
+    pub(crate) m: usize,
+    pub(crate) row_ptr: Vec<usize>,
+    pub(crate) cols: Vec<usize>,
+    pub(crate) vals: Vec<f64>,
+    /// Row-major `(rows, m)`.
+    pub(crate) rhs: Vec<f64>,
+}
+
+impl RowSystem {
+    pub(crate) fn new(ncols: usize, m: usize) -> Self {
+        Self {
+            ncols,
+            m,
+            row_ptr: vec![0],
+            cols: Vec::new(),
+            vals: Vec::new(),
+            rhs: Vec::new(),
+        }
+    }
+
+    /// Appends a row; entries must have ascending, distinct columns.
+    pub(crate) fn push(&mut self, entries: impl IntoIterator<Item = (usize, f64)>, rhs: &[f64]) {
+        debug_assert_eq!(rhs.len(), self.m);
+        for (c, v) in entries {
+            debug_assert!(c < self.ncols);
+            self.cols.push(c);
+            self.vals.push(v);
+        }
+        self.row_ptr.push(self.cols.len());
+        self.rhs.extend_from_slice(rhs);
+    }
+
+    /// Number of rows.
+    pub(crate) fn nrows(&self) -> usize {
+        self.row_ptr.len() - 1
+    }
+
+    /// Columns and values of row `r`.
+    pub(crate) fn row(&self, r: usize) -> (&[usize], &[f64]) {
+        let (a, b) = (self.row_ptr[r], self.row_ptr[r + 1]);
+        (&self.cols[a..b], &self.vals[a..b])
+    }
+
+    /// Right-hand side of row `r` (length `m`).
+    pub(crate) fn rhs_row(&self, r: usize) -> &[f64] {
+        &self.rhs[r * self.m..(r + 1) * self.m]
+    }
+
+    /// Residual `sum_r ||a_r^T X - b_r||^2` for `X` row-major `(ncols, m)`.
+    pub(crate) fn residual_sq(&self, x: &[f64]) -> f64 {
+        let m = self.m;
+        let mut e = 0.0;
+        for r in 0..self.nrows() {
+            let (c, v) = self.row(r);
+            for d in 0..m {
+                let mut s = -self.rhs[r * m + d];
+                for (&cc, &vv) in c.iter().zip(v) {
+                    s += vv * x[cc * m + d];
+                }
+                e += s * s;
+            }
+        }
+        e
+    }
+}

@@ -1,0 +1,174 @@
+//! Row-wise Givens QR of a sparse matrix with small bandwidth (George & Heath ordering).
+//!
+//! This is the weight-aware accurate scheme for the weighted LTE solve (2.4): orthogonal
+//! transformations never form `A^T A`, so a weight `omega = 1e6` enters `R` as `omega`, not as
+//! `omega^2`, and the accuracy is that of a QR factorization (`cond(A)`, not `cond(A)^2`).
+//! Every row `a_r` with support `[c, c + w)` is rotated into the upper-triangular band `R`
+//! (upper bandwidth `bw = max_r (w_r - 1)`); the Givens rotations are recorded so a new
+//! right-hand side is transformed by replaying them (`Q^T b`) followed by back substitution,
+//! which is the replanning path: no factorization and no allocation.
+//! Cost: factorization `O(rows * bw^2)`, solve `O(rows * bw * m)`.
+
+use crate::error::{LteError, Result};
+use crate::rows::RowSystem;
+
+#[derive(Debug, Clone, Copy)]
+enum Op {
+    /// The row becomes row `j` of `R` (its rhs becomes `d_j`).
+    Place(u32),
+    /// Rotate (`d_j`, row rhs) by `[c s; -s c]`.
+    Rot(u32, f64, f64),
+}
+
+/// A factorization `A = Q R` kept as `R` (band) plus the replayable rotations `Q^T`.
+#[derive(Debug, Clone)]
+pub struct BandedQr {
+    n: usize,
+    bw: usize,
+    m: usize,
+    /// `R(j, j + k)` at `r[j * (bw + 1) + k]`.
+    r: Vec<f64>,
+    /// Rows in processing order, with their ops in `ops[op_ptr[k]..op_ptr[k + 1]]`.
+    order: Vec<u32>,
+    ops: Vec<Op>,
+    op_ptr: Vec<u32>,
+    /// Scratch: transformed rhs `(n, m)` and one row rhs `(m,)`.
+    d: Vec<f64>,
+    b: Vec<f64>,
+}
+
+impl BandedQr {
+    /// Factorizes the rows of `sys`. `point_of(column)` names the sampling point of an unknown
+    /// for error messages. Fails with `Underdetermined` if a column is not determined.
+    pub fn factor(sys: &RowSystem, point_of: &dyn Fn(usize) -> usize) -> Result<Self> {
+        let n = sys.ncols;
+        let nrows = sys.nrows();
+        let mut bw = 0;
+        for r in 0..nrows {
+            let (c, _) = sys.row(r);
+            if let (Some(a), Some(b)) = (c.first(), c.last()) {
+                bw = bw.max(b - a);
+            }
+        }
+        let w1 = bw + 1;
+        let mut order: Vec<u32> = (0..nrows as u32)
+            .filter(|&r| !sys.row(r as usize).0.is_empty())
+            .collect();
+        order.sort_by_key(|&r| sys.row(r as usize).0[0]);
+        let mut r = vec![0.0; n * w1];
+        let mut used = vec![false; n];
+        let mut ops = Vec::with_capacity(nrows * 2);
+        let mut op_ptr = Vec::with_capacity(order.len() + 1);
+        op_ptr.push(0u32);
+        let mut w = vec![0.0; w1];
+        for &row in &order {
+            let (cols, vals) = sys.row(row as usize);
+            let mut j = cols[0];
+            w.iter_mut().for_each(|x| *x = 0.0);
+            for (&c, &v) in cols.iter().zip(vals) {
+                w[c - j] = v;
+            }
+            while j < n {
+                if w[0] == 0.0 {
+                    if w.iter().all(|&x| x == 0.0) {
+                        break;
+                    }
+                    w.rotate_left(1);
+                    w[bw] = 0.0;
+                    j += 1;
+                    continue;
+                }
+                let rj = &mut r[j * w1..(j + 1) * w1];
+                if !used[j] {
+                    rj.copy_from_slice(&w);
+                    used[j] = true;
+                    ops.push(Op::Place(j as u32));
+                    break;
+                }
+                let h = rj[0].hypot(w[0]);
+                let (c, s) = (rj[0] / h, w[0] / h);
+                for k in 0..w1 {
+                    let (a, b) = (rj[k], w[k]);
+                    rj[k] = c * a + s * b;
+                    w[k] = -s * a + c * b;
+                }
+                ops.push(Op::Rot(j as u32, c, s));
+                w.rotate_left(1);
+                w[bw] = 0.0;
+                j += 1;
+            }
+            op_ptr.push(ops.len() as u32);
+        }
+        let max_diag = (0..n).map(|j| r[j * w1].abs()).fold(0.0, f64::max);
+        for j in 0..n {
+            if !used[j] || r[j * w1].abs() <= 1e-13 * max_diag {
+                return Err(LteError::Underdetermined {
+                    column: j,
+                    point: point_of(j),
+                });
+            }
+        }
+        let m = sys.m;
+        Ok(Self {
+            n,
+            bw,
+            m,
+            r,
+            order,
+            ops,
+            op_ptr,
+            d: vec![0.0; n * m],
+            b: vec![0.0; m],
+        })
+    }
+
+    /// Number of unknowns per dimension.
+    pub fn ncols(&self) -> usize {
+        self.n
+    }
+
+    /// Upper bandwidth of `R`.
+    pub fn bandwidth(&self) -> usize {
+        self.bw
+    }
+
+    /// Least-squares solution `x = argmin ||A x - rhs||` per dimension. `rhs` is row-major
+    /// `(rows, m)` in the row order of the factorized system, `x` row-major `(n, m)`.
+    /// Allocation free.
+    pub fn solve(&mut self, rhs: &[f64], x: &mut [f64]) {
+        let (m, w1) = (self.m, self.bw + 1);
+        debug_assert_eq!(x.len(), self.n * m);
+        self.d.iter_mut().for_each(|v| *v = 0.0);
+        for (k, &row) in self.order.iter().enumerate() {
+            let row = row as usize;
+            self.b.copy_from_slice(&rhs[row * m..(row + 1) * m]);
+            for op in &self.ops[self.op_ptr[k] as usize..self.op_ptr[k + 1] as usize] {
+                match *op {
+                    Op::Place(j) => {
+                        let j = j as usize;
+                        self.d[j * m..(j + 1) * m].copy_from_slice(&self.b);
+                    }
+                    Op::Rot(j, c, s) => {
+                        let dj = &mut self.d[j as usize * m..(j as usize + 1) * m];
+                        for (a, b) in dj.iter_mut().zip(self.b.iter_mut()) {
+                            let (x0, y0) = (*a, *b);
+                            *a = c * x0 + s * y0;
+                            *b = -s * x0 + c * y0;
+                        }
+                    }
+                }
+            }
+        }
+        for j in (0..self.n).rev() {
+            let rj = &self.r[j * w1..(j + 1) * w1];
+            let kmax = self.bw.min(self.n - 1 - j);
+            for dd in 0..m {
+                let mut s = self.d[j * m + dd];
+                for k in 1..=kmax {
+                    s -= rj[k] * x[(j + k) * m + dd];
+                }
+                x[j * m + dd] = s / rj[0];
+            }
+        }
+    }
+}

@@ -1,0 +1,298 @@
+//! The exact `Omega -> infinity` limit of (2.4) (Sec. 2.6.1): pinned points are eliminated,
+//! `P_L = C`, and the free points solve `(L^T L)_F P_F = L_F^T (Delta - L_L C)`, i.e. the
+//! least-squares problem `min ||L_F P_F - (Delta - L_L C)||` (thesis: `P_F = -(L^T L)_F^{-1}
+//! ((L^T L)_LF^T C - L_F^T Delta_F)`). Non-positional constraints `C_F P_F = D - C_L C` are met
+//! exactly with Lagrange multipliers through the Schur complement
+//! `S = C_F (L^T L)_F^{-1} C_F^T` (small: one row per such constraint).
+//!
+//! The free normal matrix only contains the operator weights, never `omega`, so it does not
+//! suffer the conditioning disaster of weighted normal equations; its bandwidth equals the
+//! operator span (2 for `L2` and the graph Laplacian), factorized by banded Cholesky.
+
+use super::{BandCholesky, LteSolver, SymBand, check_out, check_target};
+use crate::constraint::Constraint;
+use crate::error::{LteError, Result};
+use crate::problem::{ConstraintId, LteProblem};
+use crate::rows::RowSystem;
+use crate::trajectory::Trajectory;
+
+#[derive(Debug, Clone, Copy)]
+enum Slot {
+    Pin(usize),
+    Hard(usize),
+}
+
+/// Factorized eliminated problem.
+#[derive(Debug, Clone)]
+pub struct EliminatedSolver {
+    reference: Trajectory,
+    op: RowSystem,
+    delta: Vec<f64>,
+    centers: Vec<usize>,
+    /// Per point: `u32::MAX` if pinned, else its free index.
+    free_of: Vec<u32>,
+    /// Per point: pin slot or `u32::MAX`.
+    pin_of: Vec<u32>,
+    /// Pin targets `(pins, m)`.
+    pin_targets: Vec<f64>,
+    slots: Vec<Slot>,
+    hard: RowSystem,
+    chol: BandCholesky,
+    /// `Z = (L^T L)_F^{-1} C_F^T`, row-major `(n_free, k)`.
+    z: Vec<f64>,
+    schur: Option<BandCholesky>,
+    g: Vec<f64>,
+    e: Vec<f64>,
+    t: Vec<f64>,
+}
+
+const NONE: u32 = u32::MAX;
+
+impl EliminatedSolver {
+    pub(crate) fn new(problem: &LteProblem) -> Result<Self> {
+        let reference = problem.reference().clone();
+        let (n, m) = (reference.len(), reference.dim());
+        let (op, centers) = problem.operator_rows()?;
+        let mut pin_of = vec![NONE; n];
+        let mut pin_targets = Vec::new();
+        let mut slots = Vec::new();
+        let mut hard = RowSystem::new(n, m);
+        let mut hard_ids = Vec::new();
+        for (id, c) in problem.constraints().iter().enumerate() {
+            let coeffs = c.coefficients(id, &reference)?;
+            match c {
+                Constraint::Position { index, target } => {
+                    pin_of[*index] = (pin_targets.len() / m) as u32;
+                    slots.push(Slot::Pin(pin_targets.len() / m));
+                    pin_targets.extend_from_slice(target);
+                }
+                _ => {
+                    slots.push(Slot::Hard(hard.nrows()));
+                    hard_ids.push(id);
+                    hard.push(coeffs, c.target());
+                }
+            }
+        }
+        let mut free_of = vec![NONE; n];
+        let mut point_of_free = Vec::new();
+        for i in 0..n {
+            if pin_of[i] == NONE {
+                free_of[i] = point_of_free.len() as u32;
+                point_of_free.push(i);
+            }
+        }
+        let nf = point_of_free.len();
+        let mut bw = 0;
+        for r in 0..op.nrows() {
+            let (c, _) = op.row(r);
+            let f: Vec<u32> = c
+                .iter()
+                .map(|&p| free_of[p])
+                .filter(|&f| f != NONE)
+                .collect();
+            if let (Some(a), Some(b)) = (f.first(), f.last()) {
+                bw = bw.max((b - a) as usize);
+            }
+        }
+        let mut nmat = SymBand::zeros(nf, bw);
+        for r in 0..op.nrows() {
+            let (c, v) = op.row(r);
+            for (a, (&pa, &va)) in c.iter().zip(v).enumerate() {
+                let fa = free_of[pa];
+                if fa == NONE {
+                    continue;
+                }
+                for (&pb, &vb) in c[..=a].iter().zip(&v[..=a]) {
+                    let fb = free_of[pb];
+                    if fb != NONE {
+                        nmat.add(fa as usize, fb as usize, va * vb);
+                    }
+                }
+            }
+        }
+        let chol = BandCholesky::factor(nmat).map_err(|f| LteError::Underdetermined {
+            column: f,
+            point: point_of_free[f],
+        })?;
+        let k = hard.nrows();
+        let mut z = vec![0.0; nf * k];
+        for h in 0..k {
+            let (c, v) = hard.row(h);
+            for (&p, &val) in c.iter().zip(v) {
+                if free_of[p] != NONE {
+                    z[free_of[p] as usize * k + h] += val;
+                }
+            }
+        }
+        chol.solve_in_place(&mut z, k);
+        let schur = if k > 0 {
+            let mut s = SymBand::zeros(k, k - 1);
+            for h1 in 0..k {
+                let (c, v) = hard.row(h1);
+                for h2 in 0..=h1 {
+                    let mut acc = 0.0;
+                    for (&p, &val) in c.iter().zip(v) {
+                        if free_of[p] != NONE {
+                            acc += val * z[free_of[p] as usize * k + h2];
+                        }
+                    }
+                    s.add(h1, h2, acc);
+                }
+            }
+            Some(
+                BandCholesky::factor(s)
+                    .map_err(|h| LteError::DependentConstraints { id: hard_ids[h] })?,
+            )
+        } else {
+            None
+        };
+        let delta = op.rhs.clone();
+        Ok(Self {
+            reference,
+            op,
+            delta,
+            centers,
+            free_of,
+            pin_of,
+            pin_targets,
+            slots,
+            hard,
+            chol,
+            z,
+            schur,
+            g: vec![0.0; nf * m],
+            e: vec![0.0; k * m],
+            t: vec![0.0; m],
+        })
+    }
+
+    /// Number of free (not pinned) sampling points.
+    pub fn num_free(&self) -> usize {
+        self.g.len() / self.reference.dim()
+    }
+
+    /// `t = b - sum_{pinned p in row} v_p c_p` for one row of `sys`.
+    fn reduced_rhs(
+        t: &mut [f64],
+        sys: &RowSystem,
+        b: &[f64],
+        r: usize,
+        pin_of: &[u32],
+        pins: &[f64],
+    ) {
+        let m = t.len();
+        t.copy_from_slice(&b[r * m..(r + 1) * m]);
+        let (c, v) = sys.row(r);
+        for (&p, &val) in c.iter().zip(v) {
+            let s = pin_of[p];
+            if s != NONE {
+                for d in 0..m {
+                    t[d] -= val * pins[s as usize * m + d];
+                }
+            }
+        }
+    }
+}
+
+impl LteSolver for EliminatedSolver {
+    fn reference(&self) -> &Trajectory {
+        &self.reference
+    }
+
+    fn set_target(&mut self, id: ConstraintId, target: &[f64]) -> Result<()> {
+        let m = self.reference.dim();
+        let slot = *self.slots.get(id.0).ok_or(LteError::UnknownConstraint {
+            id: id.0,
+            count: self.slots.len(),
+        })?;
+        check_target(target, m)?;
+        match slot {
+            Slot::Pin(s) => self.pin_targets[s * m..(s + 1) * m].copy_from_slice(target),
+            Slot::Hard(h) => self.hard.rhs[h * m..(h + 1) * m].copy_from_slice(target),
+        }
+        Ok(())
+    }
+
+    fn delta(&self) -> &[f64] {
+        &self.delta
+    }
+
+    fn delta_mut(&mut self) -> &mut [f64] {
+        &mut self.delta
+    }
+
+    fn row_centers(&self) -> &[usize] {
+        &self.centers
+    }
+
+    fn solve_into(&mut self, out: &mut [f64]) -> Result<()> {
+        let m = self.reference.dim();
+        check_out(out, self.reference.points().len())?;
+        self.g.iter_mut().for_each(|v| *v = 0.0);
+        for r in 0..self.op.nrows() {
+            Self::reduced_rhs(
+                &mut self.t,
+                &self.op,
+                &self.delta,
+                r,
+                &self.pin_of,
+                &self.pin_targets,
+            );
+            let (c, v) = self.op.row(r);
+            for (&p, &val) in c.iter().zip(v) {
+                let f = self.free_of[p];
+                if f != NONE {
+                    for d in 0..m {
+                        self.g[f as usize * m + d] += val * self.t[d];
+                    }
+                }
+            }
+        }
+        self.chol.solve_in_place(&mut self.g, m);
+        if let Some(schur) = &self.schur {
+            let k = self.hard.nrows();
+            for h in 0..k {
+                Self::reduced_rhs(
+                    &mut self.t,
+                    &self.hard,
+                    &self.hard.rhs,
+                    h,
+                    &self.pin_of,
+                    &self.pin_targets,
+                );
+                let (c, v) = self.hard.row(h);
+                for d in 0..m {
+                    let mut acc = -self.t[d];
+                    for (&p, &val) in c.iter().zip(v) {
+                        let f = self.free_of[p];
+                        if f != NONE {
+                            acc += val * self.g[f as usize * m + d];
+                        }
+                    }
+                    self.e[h * m + d] = acc;
+                }
+            }
+            schur.solve_in_place(&mut self.e, m);
+            let nf = self.g.len() / m;
+            for f in 0..nf {
+                for h in 0..k {
+                    let zf = self.z[f * k + h];
+                    for d in 0..m {
+                        self.g[f * m + d] -= zf * self.e[h * m + d];
+                    }
+                }
+            }
+        }
+        for i in 0..self.free_of.len() {
+            let dst = &mut out[i * m..(i + 1) * m];
+            if self.free_of[i] != NONE {
+                let f = self.free_of[i] as usize;
+                dst.copy_from_slice(&self.g[f * m..(f + 1) * m]);
+            } else {
+                let s = self.pin_of[i] as usize;
+                dst.copy_from_slice(&self.pin_targets[s * m..(s + 1) * m]);
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,68 @@
+//! Solvers of the LTE least-squares problem and the common interface they share.
+
+mod band_cholesky;
+mod banded_qr;
+mod eliminated;
+mod weighted;
+
+pub use band_cholesky::{BandCholesky, SymBand};
+pub use banded_qr::BandedQr;
+pub use eliminated::EliminatedSolver;
+pub use weighted::WeightedSolver;
+
+use crate::error::{LteError, Result};
+use crate::problem::ConstraintId;
+use crate::trajectory::Trajectory;
+
+/// A factorized LTE problem. Targets and the operator right-hand side `Delta` may change;
+/// every solve reuses the factorization (the replanning case) and does not allocate.
+pub trait LteSolver {
+    /// The reference trajectory the solver was built from.
+    fn reference(&self) -> &Trajectory;
+
+    /// Replaces the target of constraint `id` (length `m`).
+    fn set_target(&mut self, id: ConstraintId, target: &[f64]) -> Result<()>;
+
+    /// Current weighted operator right-hand side `Delta`, row-major `(rows, m)`.
+    fn delta(&self) -> &[f64];
+
+    /// Mutable `Delta` (ARAP rotates its rows).
+    fn delta_mut(&mut self) -> &mut [f64];
+
+    /// For every operator row, the sampling point at its centre.
+    fn row_centers(&self) -> &[usize];
+
+    /// Solves into `out`, row-major `(n, m)`. Allocation free.
+    fn solve_into(&mut self, out: &mut [f64]) -> Result<()>;
+
+    /// Solves and returns a new trajectory with the reference timestamps.
+    fn solve(&mut self) -> Result<Trajectory> {
+        let mut out = vec![0.0; self.reference().points().len()];
+        self.solve_into(&mut out)?;
+        Ok(self.reference().with_points(out))
+    }
+}
+
+/// Checks a target's length and values.
+pub(crate) fn check_target(target: &[f64], m: usize) -> Result<()> {
+    if target.len() != m {
+        return Err(LteError::ShapeMismatch {
+            what: "constraint target",
+            expected: m,
+            got: target.len(),
+        });
+    }
+    crate::error::check_finite("constraint target", target, m)
+}
+
+/// Checks an output buffer's length.
+pub(crate) fn check_out(out: &[f64], expected: usize) -> Result<()> {
+    if out.len() != expected {
+        return Err(LteError::ShapeMismatch {
+            what: "output buffer (n x m, row-major)",
+            expected,
+            got: out.len(),
+        });
+    }
+    Ok(())
+}

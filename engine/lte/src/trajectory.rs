@@ -1,0 +1,120 @@
+//! The trajectory type: `n` sampling points in `m` dimensions with timestamps.
+
+use crate::error::{LteError, Result, check_finite};
+
+/// A discretized trajectory `P = [p_1, .., p_n]^T in R^{n x m}` with timestamps `t_i`
+/// (thesis Sec. 2.4). Points are stored row-major: point `i`, dimension `d` at `points[i * m + d]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Trajectory {
+    points: Vec<f64>,
+    times: Vec<f64>,
+    m: usize,
+}
+
+impl Trajectory {
+    /// Builds a trajectory from row-major points `(n, m)` and timestamps `(n,)`.
+    ///
+    /// Errors: `InvalidDimension` for `m == 0`, `ShapeMismatch` when the lengths disagree,
+    /// `NonFinite` for NaN/inf, `NonIncreasingTime` when timestamps do not increase strictly.
+    pub fn new(points_nxm: Vec<f64>, times_n: Vec<f64>, m: usize) -> Result<Self> {
+        if m == 0 {
+            return Err(LteError::InvalidDimension { m });
+        }
+        if points_nxm.len() != times_n.len() * m {
+            return Err(LteError::ShapeMismatch {
+                what: "points (n x m, row-major)",
+                expected: times_n.len() * m,
+                got: points_nxm.len(),
+            });
+        }
+        check_finite("points", &points_nxm, m)?;
+        check_finite("timestamps", &times_n, 1)?;
+        for i in 1..times_n.len() {
+            if times_n[i] <= times_n[i - 1] {
+                return Err(LteError::NonIncreasingTime {
+                    index: i,
+                    previous: times_n[i - 1],
+                    current: times_n[i],
+                });
+            }
+        }
+        Ok(Self {
+            points: points_nxm,
+            times: times_n,
+            m,
+        })
+    }
+
+    /// Builds a trajectory with equitemporal timestamps `t_i = i * dt`.
+    pub fn equitemporal(points_nxm: Vec<f64>, m: usize, dt: f64) -> Result<Self> {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(LteError::InvalidParameter {
+                what: "dt",
+                value: dt,
+                expected: "a finite time step > 0",
+            });
+        }
+        let n = if m == 0 { 0 } else { points_nxm.len() / m };
+        let times = (0..n).map(|i| i as f64 * dt).collect();
+        Self::new(points_nxm, times, m)
+    }
+
+    /// Number of sampling points `n`.
+    pub fn len(&self) -> usize {
+        self.times.len()
+    }
+
+    /// True when the trajectory has no sampling point.
+    pub fn is_empty(&self) -> bool {
+        self.times.is_empty()
+    }
+
+    /// Dimension `m`.
+    pub fn dim(&self) -> usize {
+        self.m
+    }
+
+    /// Row-major points `(n, m)`.
+    pub fn points(&self) -> &[f64] {
+        &self.points
+    }
+
+    /// Timestamps `(n,)`.
+    pub fn times(&self) -> &[f64] {
+        &self.times
+    }
+
+    /// Point `i` as a slice of length `m`. Panics if `i >= n` (internal use with checked indices).
+    pub fn point(&self, i: usize) -> &[f64] {
+        &self.points[i * self.m..(i + 1) * self.m]
+    }
+
+    /// Consumes the trajectory and returns `(points_nxm, times_n)`.
+    pub fn into_parts(self) -> (Vec<f64>, Vec<f64>) {
+        (self.points, self.times)
+    }
+
+    /// A copy with the same timestamps and new row-major points (unchecked shape: internal).
+    pub(crate) fn with_points(&self, points_nxm: Vec<f64>) -> Self {
+        debug_assert_eq!(points_nxm.len(), self.points.len());
+        Self {
+            points: points_nxm,
+            times: self.times.clone(),
+            m: self.m,
+        }
+    }
+
+    /// Euclidean distance between points `i` and `j`.
+    pub fn distance(&self, i: usize, j: usize) -> f64 {
+        dist(self.point(i), self.point(j))
+    }
+}
+
+/// Euclidean distance of two equally long slices.
+pub(crate) fn dist(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y) * (x - y))
+        .sum::<f64>()
+        .sqrt()
+}
