@@ -1,0 +1,328 @@
+//! The master: owns the units and the exchange buffers and advances the system.
+//!
+//! Build one with [`crate::system::load`] (from a system file) and call [`Master::run`],
+//! or drive it yourself with [`Master::initialize`], [`Master::step`] and
+//! [`Master::terminate`].
+
+mod error;
+mod fixed;
+pub mod lanes;
+mod variable;
+
+pub use error::RunError;
+
+use crate::description::Capabilities;
+use crate::observe::progress::Progress;
+use crate::observe::recorder::{Column, CsvRecorder};
+use crate::observe::summary::Summary;
+use crate::time::{Duration, Time};
+use crate::unit::{InitConfig, Unit, UnitError};
+use crate::value::{Value, VarType};
+use lanes::{Elem, Lanes, LanesSnapshot};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// The co-simulation algorithm.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Algorithm {
+    /// All units step from the same outputs (units may have their own step: multi-rate).
+    Jacobi,
+    /// Units step in `order`, each using the newest outputs of those before it.
+    GaussSeidel,
+    /// Step-doubling error control on the coupling signals, with rollback.
+    Variable { rtol: f64, atol: f64, min_step: Duration, max_step: Duration },
+}
+
+impl Algorithm {
+    pub fn name(&self) -> &'static str {
+        match self {
+            Algorithm::Jacobi => "jacobi",
+            Algorithm::GaussSeidel => "gauss-seidel",
+            Algorithm::Variable { .. } => "variable",
+        }
+    }
+}
+
+/// One unit in the master.
+pub struct Slot {
+    pub name: String,
+    pub unit: Box<dyn Unit>,
+    /// Communication step of this unit (a multiple of the base step).
+    pub step: Duration,
+    pub caps: Capabilities,
+}
+
+/// A timed event: at the first communication point at or after `time`, write `value`
+/// into an input.
+#[derive(Clone, Debug)]
+pub struct Event {
+    pub time: Time,
+    pub target: String,
+    pub ty: VarType,
+    /// Offset in the lane's `inputs` buffer.
+    pub offset: usize,
+    pub value: Value,
+}
+
+/// A recorder as planned from the system file; the file is opened when the run starts.
+#[derive(Clone, Debug)]
+pub struct RecorderPlan {
+    pub file: PathBuf,
+    pub columns: Vec<Column>,
+    pub every: u64,
+}
+
+/// A system ready to run.
+pub struct Master {
+    pub(crate) name: String,
+    pub(crate) units: Vec<Slot>,
+    pub(crate) lanes: Lanes,
+    /// Sweep order: the Gauss-Seidel order, or declaration order for Jacobi.
+    pub(crate) order: Vec<usize>,
+    pub(crate) algorithm: Algorithm,
+    pub(crate) start: Time,
+    pub(crate) stop: Time,
+    pub(crate) base_step: Duration,
+    pub(crate) real_time_factor: f64,
+    pub(crate) early_return: bool,
+    pub(crate) tolerance: Option<f64>,
+    pub(crate) events: Vec<Event>,
+    pub(crate) recorder_plans: Vec<RecorderPlan>,
+    /// Offsets in the f64 signals of every connected output element (the coupling signals
+    /// the variable-step algorithm estimates its error on).
+    pub(crate) coupling_f64: Vec<usize>,
+    /// Label of every f64 signal element, for error messages.
+    pub(crate) f64_labels: Vec<String>,
+    // run state
+    pub(crate) now: Time,
+    pub(crate) next_event: usize,
+    pub(crate) summary: Summary,
+    pub(crate) scratch: Scratch,
+    pub(crate) recorders: Vec<CsvRecorder>,
+}
+
+/// Buffers sized once, reused by rollback and error estimation.
+#[derive(Default)]
+pub(crate) struct Scratch {
+    pub lanes: LanesSnapshot,
+    pub y_full: Vec<f64>,
+    pub reached: Vec<Time>,
+    /// Whether a sweep must save states so that an early return can be honoured.
+    pub save_for_early_return: bool,
+    pub variable_step: u64,
+}
+
+impl Master {
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+    pub fn time(&self) -> Time {
+        self.now
+    }
+    pub fn start_time(&self) -> Time {
+        self.start
+    }
+    pub fn stop_time(&self) -> Time {
+        self.stop
+    }
+    pub fn algorithm(&self) -> Algorithm {
+        self.algorithm
+    }
+    pub fn unit_names(&self) -> Vec<&str> {
+        self.units.iter().map(|s| s.name.as_str()).collect()
+    }
+    /// The sweep order, as unit names.
+    pub fn order(&self) -> Vec<&str> {
+        self.order.iter().map(|&u| self.units[u].name.as_str()).collect()
+    }
+    pub fn summary(&self) -> &Summary {
+        &self.summary
+    }
+    /// The current value of a recorded or connected f64 signal, by label (`unit.var` or
+    /// `unit.var[i]`).
+    pub fn signal_f64(&self, label: &str) -> Option<f64> {
+        self.f64_labels.iter().position(|l| l == label).map(|i| self.lanes.f64.signals[i])
+    }
+
+    pub(crate) fn unit_error(&self, u: usize, call: &'static str, at: Time, error: UnitError) -> RunError {
+        RunError::Unit { unit: self.units[u].name.clone(), call, at, last_completed: self.now, error }
+    }
+
+    /// Enters and exits initialization: parameters are already in the units; outputs are
+    /// propagated once in sweep order so that initial inputs are consistent.
+    pub fn initialize(&mut self) -> Result<(), RunError> {
+        let config = InitConfig {
+            start: self.start,
+            stop: Some(self.stop),
+            tolerance: self.tolerance,
+            early_return_allowed: self.early_return,
+        };
+        self.now = self.start;
+        for u in 0..self.units.len() {
+            self.units[u].unit.enter_initialization(&config).map_err(|e| self.unit_error(u, "enter_initialization", self.start, e))?;
+        }
+        self.apply_events()?;
+        for k in 0..self.order.len() {
+            let u = self.order[k];
+            let unit = self.units[u].unit.as_mut();
+            if let Err(e) = self.lanes.write(u, unit) {
+                return Err(self.unit_error(u, "set (initialization)", self.start, e));
+            }
+            let unit = self.units[u].unit.as_mut();
+            if let Err(e) = self.lanes.read(u, unit) {
+                return Err(self.unit_error(u, "get (initialization)", self.start, e));
+            }
+            self.check_finite(u, self.start)?;
+        }
+        for u in 0..self.units.len() {
+            self.units[u].unit.exit_initialization().map_err(|e| self.unit_error(u, "exit_initialization", self.start, e))?;
+        }
+        self.scratch.reached = vec![self.start; self.units.len()];
+        self.scratch.y_full = vec![0.0; self.lanes.f64.signals.len()];
+        self.scratch.save_for_early_return =
+            self.early_return && self.units.len() > 1 && self.units.iter().any(|s| s.caps.can_return_early);
+        self.scratch.variable_step = self.base_step.0;
+        Ok(())
+    }
+
+    /// Writes due events into the input buffers.
+    pub(crate) fn apply_events(&mut self) -> Result<(), RunError> {
+        while let Some(ev) = self.events.get(self.next_event) {
+            if ev.time > self.now {
+                break;
+            }
+            match ev.ty {
+                VarType::F64 => put(&mut self.lanes.f64.inputs, ev.offset, &ev.value),
+                VarType::I64 => put(&mut self.lanes.i64.inputs, ev.offset, &ev.value),
+                VarType::Bool => put(&mut self.lanes.bool.inputs, ev.offset, &ev.value),
+                VarType::Str => put(&mut self.lanes.str.inputs, ev.offset, &ev.value),
+                VarType::Bytes => put(&mut self.lanes.bytes.inputs, ev.offset, &ev.value),
+            }
+            tracing::debug!(target: "mimic::master", "event at {}: {} set", self.now, ev.target);
+            self.next_event += 1;
+        }
+        Ok(())
+    }
+
+    /// The time of the next pending event, if any.
+    pub(crate) fn next_event_time(&self) -> Option<Time> {
+        self.events.get(self.next_event).map(|e| e.time)
+    }
+
+    /// Refuses NaN or infinite f64 outputs of unit `u`, naming the variable.
+    pub(crate) fn check_finite(&self, u: usize, at: Time) -> Result<(), RunError> {
+        let range = self.lanes.f64.units[u].read.clone();
+        if let Some(i) = range.clone().find(|&i| !self.lanes.f64.signals[i].is_finite()) {
+            let label = &self.f64_labels[i];
+            let variable = label.split_once('.').map(|(_, v)| v).unwrap_or(label).to_string();
+            return Err(RunError::NotFinite {
+                unit: self.units[u].name.clone(),
+                variable,
+                value: self.lanes.f64.signals[i],
+                at,
+                last_completed: self.now,
+            });
+        }
+        Ok(())
+    }
+
+    /// Advances one communication step; returns the new time.
+    pub fn step(&mut self) -> Result<Time, RunError> {
+        match self.algorithm {
+            Algorithm::Variable { .. } => self.variable_step(),
+            Algorithm::Jacobi | Algorithm::GaussSeidel => self.fixed_step(),
+        }
+    }
+
+    /// Calls `terminate` on every unit (errors are collected, the first is returned).
+    pub fn terminate(&mut self) -> Result<(), RunError> {
+        let mut first = None;
+        for u in 0..self.units.len() {
+            if let Err(e) = self.units[u].unit.terminate() {
+                let err = self.unit_error(u, "terminate", self.now, e);
+                first.get_or_insert(err);
+            }
+        }
+        first.map_or(Ok(()), Err)
+    }
+
+    fn open_recorders(&mut self, out_dir: &Path) -> Result<(), RunError> {
+        self.recorders.clear();
+        for plan in &self.recorder_plans {
+            let path = out_dir.join(&plan.file);
+            let rec = CsvRecorder::create(&path, plan.columns.clone(), plan.every)
+                .map_err(|source| RunError::Recorder { file: path.display().to_string(), source })?;
+            self.recorders.push(rec);
+        }
+        Ok(())
+    }
+
+    pub(crate) fn record(&mut self, force: bool) -> Result<(), RunError> {
+        for rec in &mut self.recorders {
+            rec.record(self.now, &self.lanes, force)
+                .map_err(|source| RunError::Recorder { file: rec.path().display().to_string(), source })?;
+        }
+        Ok(())
+    }
+
+    fn finish_recorders(&mut self) -> Result<(), RunError> {
+        let mut first = None;
+        self.summary.recorded_rows.clear();
+        for rec in &mut self.recorders {
+            if let Err(source) = rec.flush() {
+                first.get_or_insert(RunError::Recorder { file: rec.path().display().to_string(), source });
+            }
+            self.summary.recorded_rows.push((rec.path().display().to_string(), rec.rows()));
+        }
+        first.map_or(Ok(()), Err)
+    }
+
+    /// Runs from start to stop: initialize, step, record, terminate. Recorders write under
+    /// `out_dir`. On failure every completed row is on disk and the summary so far is
+    /// available through [`Master::summary`].
+    pub fn run(&mut self, out_dir: &Path, show_progress: bool) -> Result<Summary, RunError> {
+        let wall = Instant::now();
+        self.summary = Summary { system: self.name.clone(), ..Summary::default() };
+        self.open_recorders(out_dir)?;
+        let result = self.run_inner(wall, show_progress);
+        self.summary.end_time = self.now;
+        self.summary.wall_seconds = wall.elapsed().as_secs_f64();
+        let simulated = self.now.since(self.start).unwrap_or_default().as_secs_f64();
+        self.summary.real_time_factor = simulated / self.summary.wall_seconds.max(1e-9);
+        let flushed = self.finish_recorders();
+        let terminated = if result.is_ok() { self.terminate() } else { self.terminate().or(Ok(())) };
+        result?;
+        flushed?;
+        terminated?;
+        Ok(self.summary.clone())
+    }
+
+    fn run_inner(&mut self, wall: Instant, show_progress: bool) -> Result<(), RunError> {
+        let mut progress = Progress::new(self.start, self.stop, show_progress);
+        self.initialize()?;
+        self.record(false)?;
+        while self.now < self.stop {
+            self.step()?;
+            self.record(self.now >= self.stop)?;
+            progress.update(self.now);
+            if self.real_time_factor > 0.0 {
+                let sim = self.now.since(self.start).unwrap_or_default().as_secs_f64();
+                let target = sim / self.real_time_factor;
+                let ahead = target - wall.elapsed().as_secs_f64();
+                if ahead > 0.0 {
+                    std::thread::sleep(std::time::Duration::from_secs_f64(ahead));
+                }
+            }
+        }
+        progress.finish();
+        Ok(())
+    }
+}
+
+fn put<T: Elem>(buf: &mut [T], offset: usize, value: &Value) {
+    if let Some(items) = T::from_value(value) {
+        for (k, x) in items.into_iter().enumerate() {
+            buf[offset + k] = x;
+        }
+    }
+}

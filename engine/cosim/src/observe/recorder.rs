@@ -1,0 +1,108 @@
+//! CSV recorder: one row per recorded communication point.
+//!
+//! The header names each column `unit.var [unit]` (arrays as `unit.q[0]`, ...); time is
+//! written in exact decimal seconds from integer nanoseconds. Rows go through a buffer that
+//! is flushed at least every 100 ms of wall time, when the run ends, and when it fails, so
+//! a run that stops mid-way keeps every completed row.
+
+use crate::master::lanes::Lanes;
+use crate::time::{Time, format_secs};
+use crate::value::VarType;
+use std::fs::File;
+use std::io::{self, BufWriter, Write};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// One recorded scalar: where it sits in the lanes' signal buffers.
+#[derive(Clone, Debug)]
+pub struct Column {
+    pub header: String,
+    pub ty: VarType,
+    pub offset: usize,
+}
+
+/// A CSV file being written.
+pub struct CsvRecorder {
+    path: PathBuf,
+    out: BufWriter<File>,
+    columns: Vec<Column>,
+    every: u64,
+    seen: u64,
+    rows: u64,
+    last_flush: Instant,
+    line: String,
+}
+
+impl CsvRecorder {
+    pub fn create(path: &Path, columns: Vec<Column>, every: u64) -> io::Result<Self> {
+        if let Some(dir) = path.parent() {
+            std::fs::create_dir_all(dir)?;
+        }
+        let mut out = BufWriter::new(File::create(path)?);
+        let header: Vec<String> = std::iter::once("time [s]".to_string())
+            .chain(columns.iter().map(|c| csv_field(&c.header)))
+            .collect();
+        writeln!(out, "{}", header.join(","))?;
+        out.flush()?;
+        Ok(CsvRecorder {
+            path: path.to_path_buf(),
+            out,
+            columns,
+            every: every.max(1),
+            seen: 0,
+            rows: 0,
+            last_flush: Instant::now(),
+            line: String::with_capacity(256),
+        })
+    }
+
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+    pub fn rows(&self) -> u64 {
+        self.rows
+    }
+
+    /// Writes a row if this communication point is one to record (`force` for the last).
+    pub fn record(&mut self, t: Time, lanes: &Lanes, force: bool) -> io::Result<()> {
+        let due = self.seen % self.every == 0 || force;
+        self.seen += 1;
+        if !due {
+            return Ok(());
+        }
+        use std::fmt::Write as _;
+        self.line.clear();
+        self.line.push_str(&format_secs(t.0));
+        for c in &self.columns {
+            self.line.push(',');
+            let _ = match c.ty {
+                VarType::F64 => write!(self.line, "{}", lanes.f64.signals[c.offset]),
+                VarType::I64 => write!(self.line, "{}", lanes.i64.signals[c.offset]),
+                VarType::Bool => write!(self.line, "{}", lanes.bool.signals[c.offset] as u8),
+                VarType::Str => write!(self.line, "{}", csv_field(&lanes.str.signals[c.offset])),
+                VarType::Bytes => {
+                    for b in &lanes.bytes.signals[c.offset] {
+                        let _ = write!(self.line, "{b:02x}");
+                    }
+                    Ok(())
+                }
+            };
+        }
+        self.line.push('\n');
+        self.out.write_all(self.line.as_bytes())?;
+        self.rows += 1;
+        if self.last_flush.elapsed().as_millis() >= 100 {
+            self.flush()?;
+        }
+        Ok(())
+    }
+
+    pub fn flush(&mut self) -> io::Result<()> {
+        self.last_flush = Instant::now();
+        self.out.flush()
+    }
+}
+
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n']) { format!("\"{}\"", s.replace('"', "\"\"")) } else { s.to_string() }
+}

@@ -1,0 +1,335 @@
+//! Typed storage for a unit's variables, with the FMI accessors and state slots.
+//!
+//! Units written in Rust keep their variables here and forward the [`crate::Unit`]
+//! accessors to it; the store checks value references, lengths, causality and finiteness,
+//! so each unit does not have to.
+
+use crate::description::ModelDescription;
+use crate::unit::{UnitError, UnitResult};
+use crate::value::{Value, ValueRef, VarType};
+use crate::variable::Causality;
+
+#[derive(Clone, Copy, Debug)]
+struct Slot {
+    ty: VarType,
+    offset: usize,
+    len: usize,
+    causality: Causality,
+}
+
+/// The lifecycle phase, which decides what may be set.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Phase {
+    Instantiated,
+    Initialization,
+    Stepping,
+    Terminated,
+}
+
+impl Phase {
+    fn name(self) -> &'static str {
+        match self {
+            Phase::Instantiated => "instantiated",
+            Phase::Initialization => "in initialization mode",
+            Phase::Stepping => "stepping",
+            Phase::Terminated => "terminated",
+        }
+    }
+}
+
+#[derive(Clone, Debug, Default, PartialEq)]
+struct Snapshot {
+    f64s: Vec<f64>,
+    i64s: Vec<i64>,
+    bools: Vec<bool>,
+    strs: Vec<String>,
+    bytes: Vec<Vec<u8>>,
+}
+
+/// All variable values of one unit instance.
+#[derive(Clone, Debug)]
+pub struct VarStore {
+    slots: Vec<Slot>,
+    names: Vec<String>,
+    now: Snapshot,
+    saved: Vec<Option<Snapshot>>,
+    pub phase: Phase,
+}
+
+macro_rules! accessors {
+    ($get:ident, $set:ident, $field:ident, $t:ty, $ty:expr) => {
+        pub fn $get(&self, vrs: &[ValueRef], values: &mut [$t]) -> UnitResult<()> {
+            let mut k = 0;
+            for &vr in vrs {
+                let s = self.slot($ty, vr)?;
+                let got = values.len();
+                let dst = values.get_mut(k..k + s.len).ok_or_else(|| UnitError::WrongLength {
+                    what: concat!(stringify!($get), " values"),
+                    expected: self.total_len($ty, vrs),
+                    got,
+                })?;
+                dst.clone_from_slice(&self.now.$field[s.offset..s.offset + s.len]);
+                k += s.len;
+            }
+            self.check_exact(k, values.len(), concat!(stringify!($get), " values"))
+        }
+        pub fn $set(&mut self, vrs: &[ValueRef], values: &[$t]) -> UnitResult<()> {
+            let expected = self.total_len($ty, vrs);
+            if expected != values.len() {
+                return Err(UnitError::WrongLength {
+                    what: concat!(stringify!($set), " values"),
+                    expected,
+                    got: values.len(),
+                });
+            }
+            let mut k = 0;
+            for &vr in vrs {
+                let s = self.settable($ty, vr)?;
+                self.check_values(vr, &values[k..k + s.len])?;
+                self.now.$field[s.offset..s.offset + s.len].clone_from_slice(&values[k..k + s.len]);
+                k += s.len;
+            }
+            Ok(())
+        }
+    };
+}
+
+trait FiniteCheck {
+    fn bad(&self) -> Option<f64>;
+}
+impl FiniteCheck for f64 {
+    fn bad(&self) -> Option<f64> {
+        (!self.is_finite()).then_some(*self)
+    }
+}
+macro_rules! no_check {
+    ($($t:ty),*) => { $(impl FiniteCheck for $t { fn bad(&self) -> Option<f64> { None } })* };
+}
+no_check!(i64, bool, String, Vec<u8>);
+
+impl VarStore {
+    /// Allocates storage for every variable, filled with its start value (or zero).
+    pub fn new(desc: &ModelDescription) -> Self {
+        let mut now = Snapshot::default();
+        let mut slots = Vec::with_capacity(desc.variables.len());
+        for v in &desc.variables {
+            let len = v.len();
+            let offset = match v.ty {
+                VarType::F64 => now.f64s.len(),
+                VarType::I64 => now.i64s.len(),
+                VarType::Bool => now.bools.len(),
+                VarType::Str => now.strs.len(),
+                VarType::Bytes => now.bytes.len(),
+            };
+            match (&v.start, v.ty) {
+                (Some(Value::F64(x)), _) if x.len() == len => now.f64s.extend(x),
+                (Some(Value::F64(x)), _) if x.len() == 1 => now.f64s.extend(std::iter::repeat_n(x[0], len)),
+                (Some(Value::I64(x)), _) if x.len() == len => now.i64s.extend(x),
+                (Some(Value::Bool(x)), _) if x.len() == len => now.bools.extend(x),
+                (Some(Value::Str(x)), _) if x.len() == len => now.strs.extend(x.iter().cloned()),
+                (Some(Value::Bytes(x)), _) if x.len() == len => now.bytes.extend(x.iter().cloned()),
+                (_, VarType::F64) => now.f64s.extend(std::iter::repeat_n(0.0, len)),
+                (_, VarType::I64) => now.i64s.extend(std::iter::repeat_n(0, len)),
+                (_, VarType::Bool) => now.bools.extend(std::iter::repeat_n(false, len)),
+                (_, VarType::Str) => now.strs.extend(std::iter::repeat_n(String::new(), len)),
+                (_, VarType::Bytes) => now.bytes.extend(std::iter::repeat_n(Vec::new(), len)),
+            }
+            slots.push(Slot { ty: v.ty, offset, len, causality: v.causality });
+        }
+        VarStore {
+            slots,
+            names: desc.variables.iter().map(|v| v.name.clone()).collect(),
+            now,
+            saved: Vec::new(),
+            phase: Phase::Instantiated,
+        }
+    }
+
+    fn slot(&self, ty: VarType, vr: ValueRef) -> UnitResult<Slot> {
+        match self.slots.get(vr.0 as usize) {
+            Some(s) if s.ty == ty => Ok(*s),
+            _ => Err(UnitError::UnknownValueReference { vr, ty }),
+        }
+    }
+
+    fn settable(&self, ty: VarType, vr: ValueRef) -> UnitResult<Slot> {
+        let s = self.slot(ty, vr)?;
+        let ok = match s.causality {
+            Causality::Input => self.phase != Phase::Terminated,
+            Causality::Parameter => matches!(self.phase, Phase::Instantiated | Phase::Initialization),
+            _ => false,
+        };
+        if ok {
+            Ok(s)
+        } else {
+            Err(UnitError::NotSettable {
+                name: self.names[vr.0 as usize].clone(),
+                causality: s.causality.fmi_name(),
+                phase: self.phase.name(),
+            })
+        }
+    }
+
+    fn check_values<T: FiniteCheck>(&self, vr: ValueRef, values: &[T]) -> UnitResult<()> {
+        match values.iter().find_map(FiniteCheck::bad) {
+            Some(value) => Err(UnitError::NotFinite { name: self.names[vr.0 as usize].clone(), value }),
+            None => Ok(()),
+        }
+    }
+
+    fn total_len(&self, ty: VarType, vrs: &[ValueRef]) -> usize {
+        vrs.iter().filter_map(|&vr| self.slot(ty, vr).ok()).map(|s| s.len).sum()
+    }
+
+    fn check_exact(&self, used: usize, given: usize, what: &'static str) -> UnitResult<()> {
+        if used == given { Ok(()) } else { Err(UnitError::WrongLength { what, expected: used, got: given }) }
+    }
+
+    accessors!(get_f64, set_f64, f64s, f64, VarType::F64);
+    accessors!(get_i64, set_i64, i64s, i64, VarType::I64);
+    accessors!(get_bool, set_bool, bools, bool, VarType::Bool);
+    accessors!(get_str, set_str, strs, String, VarType::Str);
+    accessors!(get_bytes, set_bytes, bytes, Vec<u8>, VarType::Bytes);
+
+    /// The elements of an f64 variable, for the unit's own equations (panics on a wrong
+    /// vr, which is a bug in the unit, not bad input).
+    pub fn f64s(&self, vr: ValueRef) -> &[f64] {
+        let s = self.slots[vr.0 as usize];
+        &self.now.f64s[s.offset..s.offset + s.len]
+    }
+    pub fn f64s_mut(&mut self, vr: ValueRef) -> &mut [f64] {
+        let s = self.slots[vr.0 as usize];
+        &mut self.now.f64s[s.offset..s.offset + s.len]
+    }
+    pub fn f64(&self, vr: ValueRef) -> f64 {
+        self.f64s(vr)[0]
+    }
+    pub fn put_f64(&mut self, vr: ValueRef, x: f64) {
+        self.f64s_mut(vr)[0] = x;
+    }
+    pub fn i64(&self, vr: ValueRef) -> i64 {
+        self.now.i64s[self.slots[vr.0 as usize].offset]
+    }
+    pub fn put_i64(&mut self, vr: ValueRef, x: i64) {
+        let o = self.slots[vr.0 as usize].offset;
+        self.now.i64s[o] = x;
+    }
+    pub fn bool(&self, vr: ValueRef) -> bool {
+        self.now.bools[self.slots[vr.0 as usize].offset]
+    }
+    pub fn put_bool(&mut self, vr: ValueRef, x: bool) {
+        let o = self.slots[vr.0 as usize].offset;
+        self.now.bools[o] = x;
+    }
+
+    /// Copies all values into `slot`, reusing its buffers.
+    pub fn save(&mut self, slot: usize) {
+        if self.saved.len() <= slot {
+            self.saved.resize(slot + 1, None);
+        }
+        match &mut self.saved[slot] {
+            Some(s) => s.clone_from(&self.now),
+            none => *none = Some(self.now.clone()),
+        }
+    }
+
+    /// Restores the values saved in `slot`.
+    pub fn restore(&mut self, slot: usize) -> UnitResult<()> {
+        match self.saved.get(slot) {
+            Some(Some(s)) => {
+                self.now.clone_from(s);
+                Ok(())
+            }
+            _ => Err(UnitError::InvalidState(format!("no state saved in slot {slot}"))),
+        }
+    }
+
+    /// The values in `slot` as bytes: per type, a little-endian u64 count then the items.
+    pub fn serialize(&self, slot: usize) -> UnitResult<Vec<u8>> {
+        let s = match self.saved.get(slot) {
+            Some(Some(s)) => s,
+            _ => return Err(UnitError::InvalidState(format!("no state saved in slot {slot}"))),
+        };
+        let mut out = Vec::new();
+        let put_len = |out: &mut Vec<u8>, n: usize| out.extend((n as u64).to_le_bytes());
+        put_len(&mut out, s.f64s.len());
+        s.f64s.iter().for_each(|x| out.extend(x.to_le_bytes()));
+        put_len(&mut out, s.i64s.len());
+        s.i64s.iter().for_each(|x| out.extend(x.to_le_bytes()));
+        put_len(&mut out, s.bools.len());
+        s.bools.iter().for_each(|&x| out.push(x as u8));
+        put_len(&mut out, s.strs.len());
+        for x in &s.strs {
+            put_len(&mut out, x.len());
+            out.extend(x.as_bytes());
+        }
+        put_len(&mut out, s.bytes.len());
+        for x in &s.bytes {
+            put_len(&mut out, x.len());
+            out.extend(x);
+        }
+        Ok(out)
+    }
+
+    /// Inverse of [`VarStore::serialize`]; refuses bytes that do not fit this unit.
+    pub fn deserialize(&mut self, slot: usize, bytes: &[u8]) -> UnitResult<()> {
+        let mut r = ByteReader(bytes);
+        let mut snap = self.now.clone();
+        r.count(snap.f64s.len())?;
+        for x in snap.f64s.iter_mut() {
+            *x = f64::from_le_bytes(r.array()?);
+        }
+        r.count(snap.i64s.len())?;
+        for x in snap.i64s.iter_mut() {
+            *x = i64::from_le_bytes(r.array()?);
+        }
+        r.count(snap.bools.len())?;
+        for x in snap.bools.iter_mut() {
+            *x = r.take(1)?[0] != 0;
+        }
+        r.count(snap.strs.len())?;
+        for x in snap.strs.iter_mut() {
+            let n = r.len()?;
+            *x = String::from_utf8(r.take(n)?.to_vec()).map_err(|_| state_mismatch())?;
+        }
+        r.count(snap.bytes.len())?;
+        for x in snap.bytes.iter_mut() {
+            let n = r.len()?;
+            *x = r.take(n)?.to_vec();
+        }
+        if !r.0.is_empty() {
+            return Err(state_mismatch());
+        }
+        if self.saved.len() <= slot {
+            self.saved.resize(slot + 1, None);
+        }
+        self.saved[slot] = Some(snap);
+        Ok(())
+    }
+}
+
+fn state_mismatch() -> UnitError {
+    UnitError::Failed("serialized state does not match this unit's variables".into())
+}
+
+struct ByteReader<'a>(&'a [u8]);
+
+impl<'a> ByteReader<'a> {
+    fn take(&mut self, n: usize) -> UnitResult<&'a [u8]> {
+        if self.0.len() < n {
+            return Err(state_mismatch());
+        }
+        let (a, b) = self.0.split_at(n);
+        self.0 = b;
+        Ok(a)
+    }
+    fn array(&mut self) -> UnitResult<[u8; 8]> {
+        Ok(self.take(8)?.try_into().expect("took 8 bytes"))
+    }
+    fn len(&mut self) -> UnitResult<usize> {
+        Ok(u64::from_le_bytes(self.array()?) as usize)
+    }
+    fn count(&mut self, expected: usize) -> UnitResult<()> {
+        if self.len()? == expected { Ok(()) } else { Err(state_mismatch()) }
+    }
+}

@@ -1,0 +1,12 @@
+//! System files: parsing, validation, and building a [`crate::Master`].
+
+mod build;
+pub mod error;
+pub mod file;
+mod graph;
+mod layout;
+pub mod reference;
+mod resolve;
+
+pub use build::{load, load_str};
+pub use error::{LoadError, Problem, ValidationError};
