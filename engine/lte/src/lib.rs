@@ -10,15 +10,21 @@
 //! (exact limit `Omega -> infinity`). Both implement [`LteSolver`] and reuse their
 //! factorization when targets change (replanning).
 
+pub mod arap;
 mod constraint;
+pub mod coop;
 mod error;
 mod operator;
 mod problem;
+pub mod rotation;
 mod rows;
+pub mod similarity;
 pub mod solve;
 mod trajectory;
 
+pub use arap::{ArapOptions, ArapResult, arap, arap_problem};
 pub use constraint::Constraint;
+pub use coop::{CoopProblem, CoopSolver};
 pub use error::{LteError, Result};
 pub use operator::{Operator, OperatorSpec, Umbrella};
 pub use problem::{ConstraintId, LteProblem};

@@ -83,11 +83,6 @@ impl OperatorSpec {
         &self.terms
     }
 
-    /// Largest row support minus one over all terms.
-    pub(crate) fn max_span(&self) -> usize {
-        self.terms.iter().map(|(o, _)| o.span()).max().unwrap_or(0)
-    }
-
     /// Validates the spec against a trajectory of `n` points.
     pub(crate) fn validate(&self, n: usize) -> Result<()> {
         if self.terms.is_empty() {
@@ -115,13 +110,13 @@ impl OperatorSpec {
 
     /// Appends the weighted operator rows of `reference` to `sys` with right-hand side
     /// `Delta = W L P_ref`. Point `i` maps to unknown `col_of(i)` (monotone). For every row the
-    /// index of its centre point (where an ARAP rotation acts) is pushed to `centers`.
+    /// point span `(first, last)` is pushed to `spans` (where ARAP rotations act).
     pub(crate) fn append_rows(
         &self,
         reference: &Trajectory,
         col_of: &dyn Fn(usize) -> usize,
         sys: &mut RowSystem,
-        centers: &mut Vec<usize>,
+        spans: &mut Vec<(usize, usize)>,
     ) -> Result<()> {
         let n = reference.len();
         self.validate(n)?;
@@ -135,7 +130,7 @@ impl OperatorSpec {
             };
             for r in 0..nrows {
                 entries.clear();
-                let center = row_coefficients(op, reference, r, &mut entries)?;
+                row_coefficients(op, reference, r, &mut entries)?;
                 delta.iter_mut().for_each(|d| *d = 0.0);
                 for &(i, v) in &entries {
                     for (d, dd) in delta.iter_mut().enumerate() {
@@ -143,7 +138,7 @@ impl OperatorSpec {
                     }
                 }
                 sys.push(entries.iter().map(|&(i, v)| (col_of(i), w * v)), &delta);
-                centers.push(center);
+                spans.push((entries[0].0, entries[entries.len() - 1].0));
             }
         }
         Ok(())
@@ -159,14 +154,13 @@ pub(crate) fn binom(k: usize, j: usize) -> f64 {
     b
 }
 
-/// Coefficients `(point, value)` of row `r` of `op` in ascending point order; returns the row's
-/// centre point.
+/// Coefficients `(point, value)` of row `r` of `op` in ascending point order.
 fn row_coefficients(
     op: Operator,
     reference: &Trajectory,
     r: usize,
     out: &mut Vec<(usize, f64)>,
-) -> Result<usize> {
+) -> Result<()> {
     let n = reference.len();
     match op {
         Operator::FiniteDifference { order } => {
@@ -174,7 +168,7 @@ fn row_coefficients(
                 let sign = if (order - j) % 2 == 0 { 1.0 } else { -1.0 };
                 out.push((r + j, sign * binom(order, j)));
             }
-            Ok(r + order / 2)
+            Ok(())
         }
         Operator::GraphLaplacian(umbrella) => {
             let nb: [Option<usize>; 2] = [r.checked_sub(1), (r + 1 < n).then_some(r + 1)];
@@ -205,7 +199,7 @@ fn row_coefficients(
             if let Some(j) = nb[1] {
                 out.push((j, -ws[1] / total));
             }
-            Ok(r)
+            Ok(())
         }
     }
 }

@@ -76,11 +76,11 @@ impl LteProblem {
     }
 
     /// Operator rows over all points with `Delta = L P_ref` as right-hand side.
-    pub(crate) fn operator_rows(&self) -> Result<(RowSystem, Vec<usize>)> {
+    pub(crate) fn operator_rows(&self) -> Result<(RowSystem, Vec<(usize, usize)>)> {
         let mut sys = RowSystem::new(self.reference.len(), self.reference.dim());
-        let mut centers = Vec::new();
+        let mut spans = Vec::new();
         self.operator
-            .append_rows(&self.reference, &|i| i, &mut sys, &mut centers)?;
-        Ok((sys, centers))
+            .append_rows(&self.reference, &|i| i, &mut sys, &mut spans)?;
+        Ok((sys, spans))
     }
 }

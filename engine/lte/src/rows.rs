@@ -49,11 +49,6 @@ impl RowSystem {
         (&self.cols[a..b], &self.vals[a..b])
     }
 
-    /// Right-hand side of row `r` (length `m`).
-    pub(crate) fn rhs_row(&self, r: usize) -> &[f64] {
-        &self.rhs[r * self.m..(r + 1) * self.m]
-    }
-
     /// Residual `sum_r ||a_r^T X - b_r||^2` for `X` row-major `(ncols, m)`.
     pub(crate) fn residual_sq(&self, x: &[f64]) -> f64 {
         let m = self.m;

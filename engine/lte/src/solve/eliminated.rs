@@ -28,7 +28,7 @@ pub struct EliminatedSolver {
     reference: Trajectory,
     op: RowSystem,
     delta: Vec<f64>,
-    centers: Vec<usize>,
+    spans: Vec<(usize, usize)>,
     /// Per point: `u32::MAX` if pinned, else its free index.
     free_of: Vec<u32>,
     /// Per point: pin slot or `u32::MAX`.
@@ -52,7 +52,7 @@ impl EliminatedSolver {
     pub(crate) fn new(problem: &LteProblem) -> Result<Self> {
         let reference = problem.reference().clone();
         let (n, m) = (reference.len(), reference.dim());
-        let (op, centers) = problem.operator_rows()?;
+        let (op, spans) = problem.operator_rows()?;
         let mut pin_of = vec![NONE; n];
         let mut pin_targets = Vec::new();
         let mut slots = Vec::new();
@@ -151,7 +151,7 @@ impl EliminatedSolver {
             reference,
             op,
             delta,
-            centers,
+            spans,
             free_of,
             pin_of,
             pin_targets,
@@ -221,8 +221,8 @@ impl LteSolver for EliminatedSolver {
         &mut self.delta
     }
 
-    fn row_centers(&self) -> &[usize] {
-        &self.centers
+    fn row_spans(&self) -> &[(usize, usize)] {
+        &self.spans
     }
 
     fn solve_into(&mut self, out: &mut [f64]) -> Result<()> {

@@ -29,8 +29,8 @@ pub trait LteSolver {
     /// Mutable `Delta` (ARAP rotates its rows).
     fn delta_mut(&mut self) -> &mut [f64];
 
-    /// For every operator row, the sampling point at its centre.
-    fn row_centers(&self) -> &[usize];
+    /// For every operator row, the first and last sampling point it touches.
+    fn row_spans(&self) -> &[(usize, usize)];
 
     /// Solves into `out`, row-major `(n, m)`. Allocation free.
     fn solve_into(&mut self, out: &mut [f64]) -> Result<()>;

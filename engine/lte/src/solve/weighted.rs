@@ -13,14 +13,14 @@ pub struct WeightedSolver {
     qr: BandedQr,
     /// Full right-hand side `(rows, m)`: `[Delta; omega C_bar]`.
     rhs: Vec<f64>,
-    centers: Vec<usize>,
+    spans: Vec<(usize, usize)>,
     n_op_rows: usize,
     omega: f64,
 }
 
 impl WeightedSolver {
     pub(crate) fn new(problem: &LteProblem, omega: f64) -> Result<Self> {
-        let (mut sys, centers) = problem.operator_rows()?;
+        let (mut sys, spans) = problem.operator_rows()?;
         let n_op_rows = sys.nrows();
         for (id, c) in problem.constraints().iter().enumerate() {
             let coeffs = c.coefficients(id, problem.reference())?;
@@ -32,7 +32,7 @@ impl WeightedSolver {
             reference: problem.reference().clone(),
             qr,
             rhs: sys.rhs,
-            centers,
+            spans,
             n_op_rows,
             omega,
         })
@@ -72,8 +72,8 @@ impl LteSolver for WeightedSolver {
         &mut self.rhs[..k]
     }
 
-    fn row_centers(&self) -> &[usize] {
-        &self.centers
+    fn row_spans(&self) -> &[(usize, usize)] {
+        &self.spans
     }
 
     fn solve_into(&mut self, out: &mut [f64]) -> Result<()> {
