@@ -8,7 +8,8 @@
 //! Cells are allowed where `|j - i (m-1)/(n-1)| <= w` with `n <= m` (the paths are swapped
 //! otherwise; DTW is symmetric), so paths sampled at different rates keep a band around
 //! their diagonal. `w = window * m`, raised to at least the slope `(m-1)/(n-1)` so that a
-//! warping path through the band always exists. The division by `n + m` (the longest
+//! warping path through the band always exists (for `n = 1` the slope is taken as `m - 1`,
+//! so the single row is allowed whole). The division by `n + m` (the longest
 //! possible warping path) keeps long and short candidates comparable.
 
 use super::{Scratch, check_pair, euclidean};
@@ -28,17 +29,21 @@ pub fn dtw(a: PathView<'_>, b: PathView<'_>, window: f64, scratch: &mut Scratch)
     }
     let (a, b) = if a.n_points() <= b.n_points() { (a, b) } else { (b, a) };
     let (n, m) = (a.n_points(), b.n_points());
-    let slope = if n > 1 { (m - 1) as f64 / (n - 1) as f64 } else { 0.0 };
+    let slope = if n > 1 { (m - 1) as f64 / (n - 1) as f64 } else { (m - 1) as f64 };
     let w = (window * m as f64).max(slope).max(1.0);
     scratch.reset(m, f64::INFINITY);
     for i in 0..n {
         let centre = i as f64 * slope;
-        let lo = (centre - w).ceil().max(0.0) as usize;
-        let hi = ((centre + w).floor() as usize).min(m - 1);
+        // superset of the band, then the exact predicate `|j - centre| <= w` per cell
+        let lo = (centre - w).floor().max(0.0) as usize;
+        let hi = ((centre + w).ceil() as usize).min(m - 1);
         let Scratch { prev, curr } = scratch;
         curr.iter_mut().for_each(|c| *c = f64::INFINITY);
         let ai = a.point(i);
         for j in lo..=hi {
+            if (j as f64 - centre).abs() > w {
+                continue;
+            }
             let cost = euclidean(ai, b.point(j));
             let best = if i == 0 && j == 0 {
                 0.0

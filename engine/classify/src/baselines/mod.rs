@@ -79,6 +79,9 @@ pub fn center_and_scale(path: PathView<'_>) -> Result<Path> {
             needed: 1,
         });
     }
+    if (1..n).all(|k| path.point(k) == path.point(0)) {
+        return Err(ClassifyError::ZeroExtent { n_points: n });
+    }
     let mut mean = vec![0.0; d];
     for k in 0..n {
         mean.iter_mut().zip(path.point(k)).for_each(|(m, x)| *m += x / n as f64);
@@ -88,9 +91,6 @@ pub fn center_and_scale(path: PathView<'_>) -> Result<Path> {
         .sum::<f64>()
         / n as f64)
         .sqrt();
-    if rms == 0.0 {
-        return Err(ClassifyError::ZeroExtent { n_points: n });
-    }
     let data = (0..n)
         .flat_map(|k| path.point(k).iter().zip(&mean).map(|(x, m)| (x - m) / rms).collect::<Vec<_>>())
         .collect();
