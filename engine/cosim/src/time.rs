@@ -155,6 +155,6 @@ mod tests {
         assert!(matches!(nanos_from_text("5 parsecs"), Err(TimeParseError::BadText(_))));
         assert!(matches!(nanos_from_secs(-1.0), Err(TimeParseError::NotFiniteNonNegative(_))));
         assert!(matches!(nanos_from_secs(f64::NAN), Err(TimeParseError::NotFiniteNonNegative(_))));
-        assert!(matches!(nanos_from_secs(1e-12), Err(TimeParseError::NotWholeNanos(_))));
+        assert!(matches!(nanos_from_secs(1e-10), Err(TimeParseError::NotWholeNanos(_))));
     }
 }

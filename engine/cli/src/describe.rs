@@ -1,0 +1,27 @@
+//! `mimic describe KIND`: instantiate with the given parameters and print the XML.
+
+use anyhow::{Context, Result, anyhow, bail};
+use mimic_cosim::{ParamValue, Params, Registry, UnitContext, xml};
+use std::collections::BTreeMap;
+
+pub fn describe(registry: &Registry, kind: &str, pairs: &[String]) -> Result<String> {
+    let Some(k) = registry.get(kind) else {
+        bail!("unknown unit kind '{kind}'; known kinds: {}", registry.names().join(", "));
+    };
+    let mut map = BTreeMap::new();
+    for pair in pairs {
+        let (key, value) = pair.split_once('=').ok_or_else(|| anyhow!("--param '{pair}': expected KEY=VALUE"))?;
+        let parsed: ParamValue = toml::from_str::<BTreeMap<String, ParamValue>>(&format!("v = {value}"))
+            .ok()
+            .and_then(|mut m| m.remove("v"))
+            .unwrap_or_else(|| ParamValue::Str(value.to_string()));
+        map.insert(key.trim().to_string(), parsed);
+    }
+    let params = Params::new(map, ".".into());
+    let ctx = UnitContext { system: "describe".into(), name: kind.into() };
+    let unit = (k.factory)(&ctx, &params).map_err(|e| anyhow!(e)).with_context(|| format!("cannot instantiate '{kind}'"))?;
+    if let Some(key) = params.unread().first() {
+        bail!("unknown parameter '{key}' for '{kind}'; accepted: {}", params.asked().join(", "));
+    }
+    Ok(xml::model_description_xml(unit.description()))
+}

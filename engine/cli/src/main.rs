@@ -1,0 +1,130 @@
+//! `mimic`: run, validate and describe co-simulation systems.
+//!
+//! Exit codes (stable, for scripts):
+//! - 0: success
+//! - 1: the run failed (a unit error, a NaN output, a recorder that cannot write)
+//! - 2: bad command line (unknown flag, missing argument)
+//! - 3: the system file cannot be read, parsed or validated; unknown unit kind
+
+mod describe;
+mod registry;
+
+use clap::{Parser, Subcommand};
+use mimic_cosim::system;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+const EXIT_RUN_FAILED: u8 = 1;
+const EXIT_INVALID: u8 = 3;
+
+#[derive(Parser)]
+#[command(name = "mimic", version, about = "Co-simulation engine for robot motion imitation, adaptation and reasoning")]
+#[command(after_help = "Exit codes: 0 ok, 1 run failed, 2 bad command line, 3 invalid system file or unit kind.")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run a system file to its stop time, writing recorders under --out.
+    Run {
+        /// The TOML system file.
+        system: PathBuf,
+        /// Output directory for recorder files [default: out/<system name>].
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// No progress bar.
+        #[arg(long, short)]
+        quiet: bool,
+        /// Print the end-of-run summary as JSON on stdout.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Load and validate a system file without running it.
+    Validate {
+        system: PathBuf,
+    },
+    /// Print a unit kind's FMI 3.0 modelDescription.xml.
+    Describe {
+        /// The unit kind (see `mimic list`).
+        kind: String,
+        /// Parameters for the instance, as key=value (TOML values: 3, 1.5, true, "text", [1, 2]).
+        #[arg(long = "param", short = 'p', value_name = "KEY=VALUE")]
+        params: Vec<String>,
+    },
+    /// List the unit kinds this build knows.
+    List,
+}
+
+fn main() -> ExitCode {
+    tracing_subscriber::fmt()
+        .with_env_filter(tracing_subscriber::EnvFilter::try_from_env("MIMIC_LOG").unwrap_or_else(|_| "warn".into()))
+        .with_writer(std::io::stderr)
+        .init();
+    let cli = Cli::parse();
+    let registry = registry::registry();
+    match cli.command {
+        Command::Run { system, out, quiet, json } => {
+            let mut master = match system::load(&system, &registry) {
+                Ok(m) => m,
+                Err(e) => {
+                    eprintln!("error: {e}");
+                    return ExitCode::from(EXIT_INVALID);
+                }
+            };
+            let out = out.unwrap_or_else(|| PathBuf::from("out").join(master.name()));
+            match master.run(&out, !quiet) {
+                Ok(summary) => {
+                    if json {
+                        println!("{}", serde_json::to_string_pretty(&summary).expect("summary serializes"));
+                    } else {
+                        eprintln!("{summary}");
+                    }
+                    ExitCode::SUCCESS
+                }
+                Err(e) => {
+                    eprintln!("error: {e}");
+                    eprintln!("{}", master.summary());
+                    ExitCode::from(EXIT_RUN_FAILED)
+                }
+            }
+        }
+        Command::Validate { system } => match system::load(&system, &registry) {
+            Ok(m) => {
+                println!(
+                    "{}: ok: system '{}', {} units ({}), algorithm {}, {} to {}",
+                    system.display(),
+                    m.name(),
+                    m.unit_names().len(),
+                    m.order().join(", "),
+                    m.algorithm().name(),
+                    m.start_time(),
+                    m.stop_time()
+                );
+                ExitCode::SUCCESS
+            }
+            Err(e) => {
+                eprintln!("error: {e}");
+                ExitCode::from(EXIT_INVALID)
+            }
+        },
+        Command::Describe { kind, params } => match describe::describe(&registry, &kind, &params) {
+            Ok(xml) => {
+                print!("{xml}");
+                ExitCode::SUCCESS
+            }
+            Err(e) => {
+                eprintln!("error: {e}");
+                ExitCode::from(EXIT_INVALID)
+            }
+        },
+        Command::List => {
+            let width = registry.kinds().map(|k| k.name.len()).max().unwrap_or(0);
+            for k in registry.kinds() {
+                println!("{:width$}  {}", k.name, k.summary);
+            }
+            ExitCode::SUCCESS
+        }
+    }
+}
