@@ -11,6 +11,7 @@
 //! factorization when targets change (replanning).
 
 pub mod arap;
+pub mod bounds;
 mod constraint;
 pub mod coop;
 mod error;
@@ -28,5 +29,5 @@ pub use coop::{CoopProblem, CoopSolver};
 pub use error::{LteError, Result};
 pub use operator::{Operator, OperatorSpec, Umbrella};
 pub use problem::{ConstraintId, LteProblem};
-pub use solve::{EliminatedSolver, LteSolver, WeightedSolver};
+pub use solve::{EliminatedSolver, FreeFactor, LteSolver, WeightedSolver};
 pub use trajectory::Trajectory;

@@ -4,7 +4,7 @@ use crate::constraint::{Constraint, check_conflicts};
 use crate::error::{Result, check_weight};
 use crate::operator::OperatorSpec;
 use crate::rows::RowSystem;
-use crate::solve::{EliminatedSolver, WeightedSolver};
+use crate::solve::{EliminatedSolver, FreeFactor, WeightedSolver};
 use crate::trajectory::Trajectory;
 
 /// Handle of a constraint inside a problem and the solvers built from it.
@@ -70,9 +70,14 @@ impl LteProblem {
 
     /// Factorizes the exact limit `Omega -> infinity`: positional constraints are eliminated,
     /// other constraints are met exactly through a Schur complement, and the free part is
-    /// solved by banded Cholesky.
+    /// solved by banded Givens QR ([`FreeFactor::Qr`]).
     pub fn eliminated(&self) -> Result<EliminatedSolver> {
-        EliminatedSolver::new(self)
+        EliminatedSolver::new(self, FreeFactor::Qr)
+    }
+
+    /// As [`LteProblem::eliminated`] with a chosen factorization of the free part.
+    pub fn eliminated_with(&self, how: FreeFactor) -> Result<EliminatedSolver> {
+        EliminatedSolver::new(self, how)
     }
 
     /// Operator rows over all points with `Delta = L P_ref` as right-hand side.

@@ -5,7 +5,8 @@ mod common;
 
 use common::{helix, max_abs, max_diff, smooth_curve};
 use mimic_lte::{
-    Constraint, LteError, LteProblem, LteSolver, Operator, OperatorSpec, Trajectory, Umbrella,
+    Constraint, FreeFactor, LteError, LteProblem, LteSolver, Operator, OperatorSpec, Trajectory,
+    Umbrella,
 };
 use nalgebra::DMatrix;
 
@@ -297,4 +298,38 @@ fn l2_with_one_pin_is_underdetermined() {
         pb.eliminated(),
         Err(LteError::Underdetermined { .. })
     ));
+}
+
+#[test]
+fn eliminated_qr_and_cholesky_agree_and_qr_is_more_accurate_for_l2() {
+    let traj = smooth_curve(3000, 3, 2);
+    let mut pb = LteProblem::new(
+        traj.clone(),
+        OperatorSpec::single(Operator::FiniteDifference { order: 2 }),
+    )
+    .unwrap();
+    pb.pin(300, &[0.0, 1.0, 0.0]).unwrap();
+    pb.pin(2700, &[1.0, 0.0, 2.0]).unwrap();
+    pb.add(Constraint::Velocity {
+        index: 1500,
+        target: vec![1.0, 1.0, 1.0],
+    })
+    .unwrap();
+    let q = pb.eliminated_with(FreeFactor::Qr).unwrap().solve().unwrap();
+    let c = pb
+        .eliminated_with(FreeFactor::Cholesky)
+        .unwrap()
+        .solve()
+        .unwrap();
+    let w = pb.weighted(1e6).unwrap().solve().unwrap();
+    let (dq, dc) = (
+        max_diff(q.points(), w.points()),
+        max_diff(c.points(), w.points()),
+    );
+    eprintln!(
+        "L2 n=3000: eliminated QR vs weighted QR {dq:.2e}, eliminated Cholesky vs weighted QR {dc:.2e}"
+    );
+    assert!(dq < 1e-6);
+    assert!(dc < 1e-1);
+    assert!(dq <= dc);
 }

@@ -171,4 +171,31 @@ impl BandedQr {
             }
         }
     }
+
+    /// Solves the normal equations `(A^T A) X = B = R^T R X` in place for `B` row-major
+    /// `(n, k)`: forward with `R^T`, back with `R`. Allocation free.
+    pub fn solve_normal_in_place(&self, b: &mut [f64], k: usize) {
+        let (n, bw, w1) = (self.n, self.bw, self.bw + 1);
+        debug_assert_eq!(b.len(), n * k);
+        for j in 0..n {
+            let i0 = j.saturating_sub(bw);
+            for d in 0..k {
+                let mut s = b[j * k + d];
+                for i in i0..j {
+                    s -= self.r[i * w1 + (j - i)] * b[i * k + d];
+                }
+                b[j * k + d] = s / self.r[j * w1];
+            }
+        }
+        for j in (0..n).rev() {
+            let kmax = bw.min(n - 1 - j);
+            for d in 0..k {
+                let mut s = b[j * k + d];
+                for q in 1..=kmax {
+                    s -= self.r[j * w1 + q] * b[(j + q) * k + d];
+                }
+                b[j * k + d] = s / self.r[j * w1];
+            }
+        }
+    }
 }

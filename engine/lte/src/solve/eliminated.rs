@@ -5,16 +5,49 @@
 //! exactly with Lagrange multipliers through the Schur complement
 //! `S = C_F (L^T L)_F^{-1} C_F^T` (small: one row per such constraint).
 //!
-//! The free normal matrix only contains the operator weights, never `omega`, so it does not
-//! suffer the conditioning disaster of weighted normal equations; its bandwidth equals the
-//! operator span (2 for `L2` and the graph Laplacian), factorized by banded Cholesky.
+//! The free problem only contains the operator weights, never `omega`, so it does not suffer
+//! the conditioning disaster of weighted normal equations. It is still poorly conditioned with
+//! few pins (`cond(L_F) ~ n^k` for `L_k`), so two factorizations are offered ([`FreeFactor`]):
+//! banded Givens QR of `L_F` (default, accuracy `cond(L_F) eps`) and banded Cholesky of the
+//! normal matrix `(L^T L)_F` (faster, accuracy `cond(L_F)^2 eps`; fine for `L1`/graph Laplacian
+//! at moderate `n`, measurably worse for `L2`/`L3` at `n >~ 1e3`).
 
-use super::{BandCholesky, LteSolver, SymBand, check_out, check_target};
+use super::{BandCholesky, BandedQr, LteSolver, SymBand, check_out, check_target};
 use crate::constraint::Constraint;
 use crate::error::{LteError, Result};
 use crate::problem::{ConstraintId, LteProblem};
 use crate::rows::RowSystem;
 use crate::trajectory::Trajectory;
+
+/// How the free part of the eliminated problem is factorized.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum FreeFactor {
+    /// Banded Givens QR of `L_F`: no squaring of the condition number.
+    #[default]
+    Qr,
+    /// Banded Cholesky of `(L^T L)_F`.
+    Cholesky,
+}
+
+#[derive(Debug, Clone)]
+enum Factor {
+    Chol(BandCholesky),
+    /// QR of the reduced rows; `rows[k]` is the operator row of reduced row `k`; `rhs` scratch.
+    Qr {
+        qr: BandedQr,
+        rows: Vec<u32>,
+        rhs: Vec<f64>,
+    },
+}
+
+impl Factor {
+    fn solve_normal_in_place(&self, b: &mut [f64], k: usize) {
+        match self {
+            Factor::Chol(c) => c.solve_in_place(b, k),
+            Factor::Qr { qr, .. } => qr.solve_normal_in_place(b, k),
+        }
+    }
+}
 
 #[derive(Debug, Clone, Copy)]
 enum Slot {
@@ -37,7 +70,7 @@ pub struct EliminatedSolver {
     pin_targets: Vec<f64>,
     slots: Vec<Slot>,
     hard: RowSystem,
-    chol: BandCholesky,
+    factor: Factor,
     /// `Z = (L^T L)_F^{-1} C_F^T`, row-major `(n_free, k)`.
     z: Vec<f64>,
     schur: Option<BandCholesky>,
@@ -49,7 +82,7 @@ pub struct EliminatedSolver {
 const NONE: u32 = u32::MAX;
 
 impl EliminatedSolver {
-    pub(crate) fn new(problem: &LteProblem) -> Result<Self> {
+    pub(crate) fn new(problem: &LteProblem, how: FreeFactor) -> Result<Self> {
         let reference = problem.reference().clone();
         let (n, m) = (reference.len(), reference.dim());
         let (op, spans) = problem.operator_rows()?;
@@ -94,26 +127,57 @@ impl EliminatedSolver {
                 bw = bw.max((b - a) as usize);
             }
         }
-        let mut nmat = SymBand::zeros(nf, bw);
-        for r in 0..op.nrows() {
-            let (c, v) = op.row(r);
-            for (a, (&pa, &va)) in c.iter().zip(v).enumerate() {
-                let fa = free_of[pa];
-                if fa == NONE {
-                    continue;
-                }
-                for (&pb, &vb) in c[..=a].iter().zip(&v[..=a]) {
-                    let fb = free_of[pb];
-                    if fb != NONE {
-                        nmat.add(fa as usize, fb as usize, va * vb);
-                    }
-                }
-            }
-        }
-        let chol = BandCholesky::factor(nmat).map_err(|f| LteError::Underdetermined {
+        let underdetermined = |f: usize| LteError::Underdetermined {
             column: f,
             point: point_of_free[f],
-        })?;
+        };
+        let factor = match how {
+            FreeFactor::Cholesky => {
+                let mut nmat = SymBand::zeros(nf, bw);
+                for r in 0..op.nrows() {
+                    let (c, v) = op.row(r);
+                    for (a, (&pa, &va)) in c.iter().zip(v).enumerate() {
+                        let fa = free_of[pa];
+                        if fa == NONE {
+                            continue;
+                        }
+                        for (&pb, &vb) in c[..=a].iter().zip(&v[..=a]) {
+                            let fb = free_of[pb];
+                            if fb != NONE {
+                                nmat.add(fa as usize, fb as usize, va * vb);
+                            }
+                        }
+                    }
+                }
+                Factor::Chol(BandCholesky::factor(nmat).map_err(underdetermined)?)
+            }
+            FreeFactor::Qr => {
+                let mut reduced = RowSystem::new(nf, m);
+                let mut rows = Vec::new();
+                let zero = vec![0.0; m];
+                for r in 0..op.nrows() {
+                    let (c, v) = op.row(r);
+                    let entries: Vec<(usize, f64)> = c
+                        .iter()
+                        .zip(v)
+                        .filter(|(p, _)| free_of[**p] != NONE)
+                        .map(|(&p, &val)| (free_of[p] as usize, val))
+                        .collect();
+                    if !entries.is_empty() {
+                        reduced.push(entries, &zero);
+                        rows.push(r as u32);
+                    }
+                }
+                let qr = if nf > 0 {
+                    BandedQr::factor(&reduced, &|f| point_of_free[f])?
+                } else {
+                    BandedQr::factor(&RowSystem::new(0, m), &|f| f)?
+                };
+                let rhs = vec![0.0; rows.len() * m];
+                Factor::Qr { qr, rows, rhs }
+            }
+        };
+        let _ = bw;
         let k = hard.nrows();
         let mut z = vec![0.0; nf * k];
         for h in 0..k {
@@ -124,7 +188,7 @@ impl EliminatedSolver {
                 }
             }
         }
-        chol.solve_in_place(&mut z, k);
+        factor.solve_normal_in_place(&mut z, k);
         let schur = if k > 0 {
             let mut s = SymBand::zeros(k, k - 1);
             for h1 in 0..k {
@@ -157,7 +221,7 @@ impl EliminatedSolver {
             pin_targets,
             slots,
             hard,
-            chol,
+            factor,
             z,
             schur,
             g: vec![0.0; nf * m],
@@ -228,27 +292,46 @@ impl LteSolver for EliminatedSolver {
     fn solve_into(&mut self, out: &mut [f64]) -> Result<()> {
         let m = self.reference.dim();
         check_out(out, self.reference.points().len())?;
-        self.g.iter_mut().for_each(|v| *v = 0.0);
-        for r in 0..self.op.nrows() {
-            Self::reduced_rhs(
-                &mut self.t,
-                &self.op,
-                &self.delta,
-                r,
-                &self.pin_of,
-                &self.pin_targets,
-            );
-            let (c, v) = self.op.row(r);
-            for (&p, &val) in c.iter().zip(v) {
-                let f = self.free_of[p];
-                if f != NONE {
-                    for d in 0..m {
-                        self.g[f as usize * m + d] += val * self.t[d];
+        match &mut self.factor {
+            Factor::Chol(chol) => {
+                self.g.iter_mut().for_each(|v| *v = 0.0);
+                for r in 0..self.op.nrows() {
+                    Self::reduced_rhs(
+                        &mut self.t,
+                        &self.op,
+                        &self.delta,
+                        r,
+                        &self.pin_of,
+                        &self.pin_targets,
+                    );
+                    let (c, v) = self.op.row(r);
+                    for (&p, &val) in c.iter().zip(v) {
+                        let f = self.free_of[p];
+                        if f != NONE {
+                            for d in 0..m {
+                                self.g[f as usize * m + d] += val * self.t[d];
+                            }
+                        }
                     }
+                }
+                chol.solve_in_place(&mut self.g, m);
+            }
+            Factor::Qr { qr, rows, rhs } => {
+                for (k, &r) in rows.iter().enumerate() {
+                    Self::reduced_rhs(
+                        &mut rhs[k * m..(k + 1) * m],
+                        &self.op,
+                        &self.delta,
+                        r as usize,
+                        &self.pin_of,
+                        &self.pin_targets,
+                    );
+                }
+                if !self.g.is_empty() {
+                    qr.solve(rhs, &mut self.g);
                 }
             }
         }
-        self.chol.solve_in_place(&mut self.g, m);
         if let Some(schur) = &self.schur {
             let k = self.hard.nrows();
             for h in 0..k {

@@ -7,7 +7,7 @@ mod weighted;
 
 pub use band_cholesky::{BandCholesky, SymBand};
 pub use banded_qr::BandedQr;
-pub use eliminated::EliminatedSolver;
+pub use eliminated::{EliminatedSolver, FreeFactor};
 pub use weighted::WeightedSolver;
 
 use crate::error::{LteError, Result};
