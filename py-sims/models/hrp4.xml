@@ -229,40 +229,40 @@
   </contact>
 
   <actuator>
-    <position name="l_hip_yaw_act" joint="l_hip_yaw" kp="600" kv="12" forcerange="-60 60"/>
-    <position name="l_hip_roll_act" joint="l_hip_roll" kp="1500" kv="30" forcerange="-120 120"/>
-    <position name="l_hip_pitch_act" joint="l_hip_pitch" kp="1500" kv="30" forcerange="-150 150"/>
-    <position name="l_knee_act" joint="l_knee" kp="1500" kv="30" forcerange="-150 150"/>
-    <position name="l_ankle_pitch_act" joint="l_ankle_pitch" kp="1200" kv="25" forcerange="-120 120"/>
-    <position name="l_ankle_roll_act" joint="l_ankle_roll" kp="1000" kv="20" forcerange="-80 80"/>
-    <position name="r_hip_yaw_act" joint="r_hip_yaw" kp="600" kv="12" forcerange="-60 60"/>
-    <position name="r_hip_roll_act" joint="r_hip_roll" kp="1500" kv="30" forcerange="-120 120"/>
-    <position name="r_hip_pitch_act" joint="r_hip_pitch" kp="1500" kv="30" forcerange="-150 150"/>
-    <position name="r_knee_act" joint="r_knee" kp="1500" kv="30" forcerange="-150 150"/>
-    <position name="r_ankle_pitch_act" joint="r_ankle_pitch" kp="1200" kv="25" forcerange="-120 120"/>
-    <position name="r_ankle_roll_act" joint="r_ankle_roll" kp="1000" kv="20" forcerange="-80 80"/>
-    <position name="chest_pitch_act" joint="chest_pitch" kp="1000" kv="25" forcerange="-100 100"/>
-    <position name="chest_yaw_act" joint="chest_yaw" kp="500" kv="12" forcerange="-60 60"/>
-    <position name="neck_yaw_act" joint="neck_yaw" kp="50" kv="1" forcerange="-8 8"/>
-    <position name="neck_pitch_act" joint="neck_pitch" kp="50" kv="1" forcerange="-8 8"/>
-    <position name="l_shoulder_pitch_act" joint="l_shoulder_pitch" kp="300" kv="6" forcerange="-50 50"/>
-    <position name="l_shoulder_roll_act" joint="l_shoulder_roll" kp="300" kv="6" forcerange="-50 50"/>
-    <position name="l_shoulder_yaw_act" joint="l_shoulder_yaw" kp="150" kv="3" forcerange="-30 30"/>
-    <position name="l_elbow_act" joint="l_elbow" kp="200" kv="4" forcerange="-30 30"/>
-    <position name="l_wrist_yaw_act" joint="l_wrist_yaw" kp="30" kv="0.5" forcerange="-10 10"/>
-    <position name="l_wrist_pitch_act" joint="l_wrist_pitch" kp="30" kv="0.5" forcerange="-10 10"/>
-    <position name="l_wrist_roll_act" joint="l_wrist_roll" kp="30" kv="0.5" forcerange="-10 10"/>
-    <position name="l_thumb_act" joint="l_thumb" kp="5" kv="0.1" forcerange="-3 3"/>
-    <position name="l_fingers_act" joint="l_fingers" kp="5" kv="0.1" forcerange="-3 3"/>
-    <position name="r_shoulder_pitch_act" joint="r_shoulder_pitch" kp="300" kv="6" forcerange="-50 50"/>
-    <position name="r_shoulder_roll_act" joint="r_shoulder_roll" kp="300" kv="6" forcerange="-50 50"/>
-    <position name="r_shoulder_yaw_act" joint="r_shoulder_yaw" kp="150" kv="3" forcerange="-30 30"/>
-    <position name="r_elbow_act" joint="r_elbow" kp="200" kv="4" forcerange="-30 30"/>
-    <position name="r_wrist_yaw_act" joint="r_wrist_yaw" kp="30" kv="0.5" forcerange="-10 10"/>
-    <position name="r_wrist_pitch_act" joint="r_wrist_pitch" kp="30" kv="0.5" forcerange="-10 10"/>
-    <position name="r_wrist_roll_act" joint="r_wrist_roll" kp="30" kv="0.5" forcerange="-10 10"/>
-    <position name="r_thumb_act" joint="r_thumb" kp="5" kv="0.1" forcerange="-3 3"/>
-    <position name="r_fingers_act" joint="r_fingers" kp="5" kv="0.1" forcerange="-3 3"/>
+    <position class="hrp4" name="l_hip_yaw_act" joint="l_hip_yaw" kp="600" kv="12" forcerange="-60 60"/>
+    <position class="hrp4" name="l_hip_roll_act" joint="l_hip_roll" kp="1500" kv="30" forcerange="-120 120"/>
+    <position class="hrp4" name="l_hip_pitch_act" joint="l_hip_pitch" kp="1500" kv="30" forcerange="-150 150"/>
+    <position class="hrp4" name="l_knee_act" joint="l_knee" kp="1500" kv="30" forcerange="-150 150"/>
+    <position class="hrp4" name="l_ankle_pitch_act" joint="l_ankle_pitch" kp="1200" kv="25" forcerange="-120 120"/>
+    <position class="hrp4" name="l_ankle_roll_act" joint="l_ankle_roll" kp="1000" kv="20" forcerange="-80 80"/>
+    <position class="hrp4" name="r_hip_yaw_act" joint="r_hip_yaw" kp="600" kv="12" forcerange="-60 60"/>
+    <position class="hrp4" name="r_hip_roll_act" joint="r_hip_roll" kp="1500" kv="30" forcerange="-120 120"/>
+    <position class="hrp4" name="r_hip_pitch_act" joint="r_hip_pitch" kp="1500" kv="30" forcerange="-150 150"/>
+    <position class="hrp4" name="r_knee_act" joint="r_knee" kp="1500" kv="30" forcerange="-150 150"/>
+    <position class="hrp4" name="r_ankle_pitch_act" joint="r_ankle_pitch" kp="1200" kv="25" forcerange="-120 120"/>
+    <position class="hrp4" name="r_ankle_roll_act" joint="r_ankle_roll" kp="1000" kv="20" forcerange="-80 80"/>
+    <position class="hrp4" name="chest_pitch_act" joint="chest_pitch" kp="1000" kv="25" forcerange="-100 100"/>
+    <position class="hrp4" name="chest_yaw_act" joint="chest_yaw" kp="500" kv="12" forcerange="-60 60"/>
+    <position class="hrp4" name="neck_yaw_act" joint="neck_yaw" kp="50" kv="1" forcerange="-8 8"/>
+    <position class="hrp4" name="neck_pitch_act" joint="neck_pitch" kp="50" kv="1" forcerange="-8 8"/>
+    <position class="hrp4" name="l_shoulder_pitch_act" joint="l_shoulder_pitch" kp="300" kv="6" forcerange="-50 50"/>
+    <position class="hrp4" name="l_shoulder_roll_act" joint="l_shoulder_roll" kp="300" kv="6" forcerange="-50 50"/>
+    <position class="hrp4" name="l_shoulder_yaw_act" joint="l_shoulder_yaw" kp="150" kv="3" forcerange="-30 30"/>
+    <position class="hrp4" name="l_elbow_act" joint="l_elbow" kp="200" kv="4" forcerange="-30 30"/>
+    <position class="hrp4" name="l_wrist_yaw_act" joint="l_wrist_yaw" kp="30" kv="0.5" forcerange="-10 10"/>
+    <position class="hrp4" name="l_wrist_pitch_act" joint="l_wrist_pitch" kp="30" kv="0.5" forcerange="-10 10"/>
+    <position class="hrp4" name="l_wrist_roll_act" joint="l_wrist_roll" kp="30" kv="0.5" forcerange="-10 10"/>
+    <position class="hrp4" name="l_thumb_act" joint="l_thumb" kp="5" kv="0.1" forcerange="-3 3"/>
+    <position class="hrp4" name="l_fingers_act" joint="l_fingers" kp="5" kv="0.1" forcerange="-3 3"/>
+    <position class="hrp4" name="r_shoulder_pitch_act" joint="r_shoulder_pitch" kp="300" kv="6" forcerange="-50 50"/>
+    <position class="hrp4" name="r_shoulder_roll_act" joint="r_shoulder_roll" kp="300" kv="6" forcerange="-50 50"/>
+    <position class="hrp4" name="r_shoulder_yaw_act" joint="r_shoulder_yaw" kp="150" kv="3" forcerange="-30 30"/>
+    <position class="hrp4" name="r_elbow_act" joint="r_elbow" kp="200" kv="4" forcerange="-30 30"/>
+    <position class="hrp4" name="r_wrist_yaw_act" joint="r_wrist_yaw" kp="30" kv="0.5" forcerange="-10 10"/>
+    <position class="hrp4" name="r_wrist_pitch_act" joint="r_wrist_pitch" kp="30" kv="0.5" forcerange="-10 10"/>
+    <position class="hrp4" name="r_wrist_roll_act" joint="r_wrist_roll" kp="30" kv="0.5" forcerange="-10 10"/>
+    <position class="hrp4" name="r_thumb_act" joint="r_thumb" kp="5" kv="0.1" forcerange="-3 3"/>
+    <position class="hrp4" name="r_fingers_act" joint="r_fingers" kp="5" kv="0.1" forcerange="-3 3"/>
   </actuator>
 
   <sensor>

@@ -27,15 +27,15 @@
       <inertial pos="0 0 0.03" mass="4.0" diaginertia="0.012 0.012 0.018"/>
       <geom name="p3_base_geom" type="cylinder" size="0.09 0.03" pos="0 0 0.03" rgba="0.2 0.2 0.2 1"/>
       <body name="p3_link1" pos="0 0 0.08">
-        <joint name="p3_j1" range="-2.618 2.618"/>
+        <joint name="p3_j1" range="-2.6179939 2.6179939"/>
         <inertial pos="0.175 0 0" mass="1.5" diaginertia="0.0009 0.0160 0.0160"/>
         <geom name="p3_link1_geom" type="capsule" fromto="0 0 0 0.35 0 0" size="0.03"/>
         <body name="p3_link2" pos="0.35 0 0">
-          <joint name="p3_j2" range="-2.618 2.618"/>
+          <joint name="p3_j2" range="-2.6179939 2.6179939"/>
           <inertial pos="0.15 0 0" mass="1.0" diaginertia="0.0005 0.0078 0.0078"/>
           <geom name="p3_link2_geom" type="capsule" fromto="0 0 0 0.30 0 0" size="0.025"/>
           <body name="p3_link3" pos="0.30 0 0">
-            <joint name="p3_j3" range="-2.094 2.094"/>
+            <joint name="p3_j3" range="-2.0943951 2.0943951"/>
             <inertial pos="0.08 0 -0.03" mass="0.5" diaginertia="0.0012 0.0010 0.0012"/>
             <geom name="p3_link3_geom" type="capsule" fromto="0 0 0 0.09 0 0" size="0.02"/>
             <!-- the flat plate: 0.16 m wide (local y), 0.02 m thick (local x), reaching down
