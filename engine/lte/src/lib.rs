@@ -15,6 +15,7 @@ pub mod bounds;
 mod constraint;
 pub mod coop;
 mod error;
+pub mod multires;
 mod operator;
 mod problem;
 pub mod rotation;
