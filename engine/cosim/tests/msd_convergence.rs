@@ -3,7 +3,7 @@
 
 mod common;
 
-use nalgebra::{Matrix4, Vector4};
+use nalgebra::Vector4;
 
 const M1: f64 = 1.0;
 const K1: f64 = 10.0;
@@ -14,31 +14,8 @@ const C2: f64 = 0.2;
 const KC: f64 = 100.0;
 const CC: f64 = 1.0;
 
-/// z' = A z for z = (x1, v1, x2, v2), the monolithic coupled system.
-fn system_matrix() -> Matrix4<f64> {
-    Matrix4::new(
-        0.0, 1.0, 0.0, 0.0,
-        (-K1 - KC) / M1, (-C1 - CC) / M1, KC / M1, CC / M1,
-        0.0, 0.0, 0.0, 1.0,
-        KC / M2, CC / M2, (-K2 - KC) / M2, (-C2 - CC) / M2,
-    )
-}
-
-/// exp(A t) by scaling and squaring of a 20-term Taylor series: an independent reference.
-fn expm(a: Matrix4<f64>) -> Matrix4<f64> {
-    let norm = a.abs().row_sum().max();
-    let s = (norm.log2().ceil().max(0.0) as i32) + 4;
-    let scaled = a / 2f64.powi(s);
-    let mut term = Matrix4::identity();
-    let mut sum = Matrix4::identity();
-    for k in 1..=20 {
-        term = term * scaled / k as f64;
-        sum += term;
-    }
-    for _ in 0..s {
-        sum = sum * sum;
-    }
-    sum
+fn model() -> common::Msd {
+    common::Msd { m1: M1, k1: K1, c1: C1, m2: M2, k2: K2, c2: C2, kc: KC, cc: CC }
 }
 
 fn system_text(algorithm: &str, step: f64) -> String {
@@ -76,12 +53,11 @@ to = "mass.F"
 /// Max |x1 - x1_exact| and |x2 - x2_exact| over all communication points.
 fn max_error(algorithm: &str, step: f64) -> f64 {
     let mut m = common::master(&system_text(algorithm, step));
-    let a = system_matrix();
     let z0 = Vector4::new(1.0, 0.0, 0.0, 0.0);
     let mut worst: f64 = 0.0;
     common::step_through(&mut m, |m| {
         let t = m.time().as_secs_f64();
-        let z = expm(a * t) * z0;
+        let z = model().exact(t, z0);
         let e1 = (m.signal_f64("mass.x").unwrap() - z[0]).abs();
         worst = worst.max(e1);
     });
@@ -120,9 +96,9 @@ fn gauss_seidel_is_ordered_from_the_graph_and_beats_jacobi() {
 #[test]
 fn reference_expm_matches_its_own_derivative() {
     // d/dt exp(A t) = A exp(A t), checked by central differences.
-    let a = system_matrix();
+    let a = model().matrix();
     let t = 0.7;
     let h = 1e-5;
-    let d = (expm(a * (t + h)) - expm(a * (t - h))) / (2.0 * h);
-    assert!((d - a * expm(a * t)).abs().max() < 1e-5);
+    let d = (common::expm(a * (t + h)) - common::expm(a * (t - h))) / (2.0 * h);
+    assert!((d - a * common::expm(a * t)).abs().max() < 1e-5);
 }

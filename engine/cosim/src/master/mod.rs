@@ -110,6 +110,8 @@ pub(crate) struct Scratch {
     /// Whether a sweep must save states so that an early return can be honoured.
     pub save_for_early_return: bool,
     pub variable_step: u64,
+    /// Error scale of each coupling signal (variable step).
+    pub magnitude: Vec<f64>,
 }
 
 impl Master {

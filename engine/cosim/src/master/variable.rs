@@ -1,16 +1,29 @@
 //! Variable step with rollback: step doubling on the coupling signals.
 //!
 //! From a saved state at `t`, the system takes one Jacobi step of `h` (result `y_h`), is
-//! rolled back, and takes two steps of `h/2` (result `y_h/2`). For zero-order-hold coupling
-//! the local error is O(h^2), so `y_h/2 - y_h` estimates the error of the half-step result
-//! (Richardson). With `r = max_i |y_h/2,i - y_h,i| / (atol + rtol max(|y_h/2,i|, |y_h,i|))`
-//! over every connected output element, the step is accepted when `r <= 1` (keeping the
-//! more accurate half-step state) and rejected otherwise (rollback, retry smaller). The next
-//! step is `h * clamp(0.9 / sqrt(r), 0.2, 2)`, bounded by `min_step` and `max_step`.
+//! rolled back, and takes two steps of `h/2` (result `y_h/2`). The estimate is taken on the
+//! connected outputs *without* direct feedthrough (state outputs; all connected outputs if
+//! there are none): their local coupling error under zero-order hold is O(h^2), and
+//! `e = y_h/2 - y_h` estimates the error of the half-step result. A direct-feedthrough
+//! output differs by O(h) between the two only because it samples its inputs at other
+//! times, which is no error of the state.
+//!
+//! The tolerance is per unit of simulated time (error per unit step), so that the local
+//! errors of all steps add up to about the tolerance at the end of the run: with
+//! `T = stop - start` and `s_i` the largest magnitude signal `i` has had so far,
+//! `r = max_i |e_i| / (SAFETY * (atol + rtol * s_i) * h / T)`. The step is accepted when `r <= 1`
+//! (keeping the more accurate half-step state) and rejected otherwise (rollback, retry
+//! smaller). Since `r` is O(h), the next step is `h * clamp(0.9 / r, 0.2, 2)`, bounded by
+//! `min_step` and `max_step`.
 
 use super::fixed::SweepEnd;
 use super::{Algorithm, Master, RunError};
 use crate::time::{Duration, Time};
+
+/// Fraction of the per-time tolerance one step may use: local errors of an oscillating
+/// system add up without damping, and measured end errors with this factor stay below
+/// `rtol` times the signal scale (`tests/run_behaviour.rs`).
+const SAFETY: f64 = 0.125;
 
 impl Master {
     pub(crate) fn variable_step(&mut self) -> Result<Time, RunError> {
@@ -25,6 +38,7 @@ impl Master {
                 limit = limit.min(te.0.saturating_sub(t.0).max(1));
             }
             h = h.min(limit).max(2);
+            self.refresh_feedthrough(t)?;
             self.save_all(t)?;
             // One step of h.
             match self.sweep(t, h, false)? {
@@ -65,9 +79,11 @@ impl Master {
                     continue;
                 }
             }
-            let ratio = self.coupling_error_ratio(rtol, atol);
+            let per_time = h as f64 / (self.stop.0 - self.start.0).max(1) as f64;
+            let ratio = self.coupling_error_ratio(rtol, atol) / (SAFETY * per_time);
             if ratio <= 1.0 {
-                let grow = if ratio == 0.0 { 2.0 } else { (0.9 / ratio.sqrt()).clamp(0.2, 2.0) };
+                let grow = if ratio == 0.0 { 2.0 } else { (0.9 / ratio).clamp(0.2, 2.0) };
+                self.update_magnitudes();
                 self.scratch.variable_step = ((h as f64 * grow) as u64).clamp(min_step.0, max_step.0);
                 self.now = Time(t.0 + h);
                 self.summary.steps += 1;
@@ -78,6 +94,27 @@ impl Master {
         }
     }
 
+    /// Brings direct-feedthrough outputs up to date with the inputs at `t` (in graph
+    /// order), so that the step-doubling estimate is local: otherwise an output computed
+    /// from the inputs of the previous step carries that step's size into the estimate.
+    fn refresh_feedthrough(&mut self, t: Time) -> Result<(), RunError> {
+        for k in 0..self.order.len() {
+            let u = self.order[k];
+            if !self.units[u].unit.description().variables.iter().any(|v| !v.depends_on.is_empty()) {
+                continue;
+            }
+            let unit = self.units[u].unit.as_mut();
+            if let Err(e) = self.lanes.write(u, unit) {
+                return Err(self.unit_error(u, "set inputs", t, e));
+            }
+            let unit = self.units[u].unit.as_mut();
+            if let Err(e) = self.lanes.read(u, unit) {
+                return Err(self.unit_error(u, "get outputs", t, e));
+            }
+        }
+        Ok(())
+    }
+
     /// Rolls back and shrinks `h` after a rejected step.
     fn reject(&mut self, t: Time, h: &mut u64, ratio: f64, min_step: Duration) -> Result<(), RunError> {
         self.summary.rejected_steps += 1;
@@ -85,17 +122,30 @@ impl Master {
         if *h <= min_step.0 {
             return Err(RunError::StepTooSmall { at: t, min: min_step, ratio });
         }
-        let shrink = (0.9 / ratio.sqrt()).clamp(0.2, 0.5);
+        let shrink = (0.9 / ratio).clamp(0.2, 0.5);
         *h = ((*h as f64 * shrink) as u64).max(min_step.0);
         Ok(())
     }
 
-    fn coupling_error_ratio(&self, rtol: f64, atol: f64) -> f64 {
+    fn coupling_error_ratio(&mut self, rtol: f64, atol: f64) -> f64 {
         let now = &self.lanes.f64.signals;
         let full = &self.scratch.y_full;
+        let mags = &mut self.scratch.magnitude;
+        if mags.len() != self.coupling_f64.len() {
+            *mags = self.coupling_f64.iter().map(|&i| now[i].abs()).collect();
+        }
         self.coupling_f64
             .iter()
-            .map(|&i| (now[i] - full[i]).abs() / (atol + rtol * now[i].abs().max(full[i].abs())))
+            .zip(mags.iter())
+            .map(|(&i, &s)| (now[i] - full[i]).abs() / (atol + rtol * s.max(now[i].abs()).max(full[i].abs())))
             .fold(0.0, f64::max)
+    }
+
+    /// Largest magnitude seen so far of each coupling signal (the error scale).
+    fn update_magnitudes(&mut self) {
+        let now = &self.lanes.f64.signals;
+        for (s, &i) in self.scratch.magnitude.iter_mut().zip(&self.coupling_f64) {
+            *s = s.max(now[i].abs());
+        }
     }
 }

@@ -361,7 +361,7 @@ impl Builder<'_> {
                     }
                 }
                 let base = base.unwrap_or(1);
-                let min_step = vs.min_step.and_then(|s| self.time("[system.variable] min_step", &s)).unwrap_or((base / 1000).max(2));
+                let min_step = vs.min_step.and_then(|s| self.time("[system.variable] min_step", &s)).unwrap_or((base / 100_000).max(2));
                 let max_step = vs.max_step.and_then(|s| self.time("[system.variable] max_step", &s)).unwrap_or(base.saturating_mul(100));
                 for u in units {
                     let Some(d) = &u.desc else { continue };
@@ -420,7 +420,7 @@ impl Builder<'_> {
             }
             return order;
         }
-        if name != AlgorithmName::GaussSeidel {
+        if name == AlgorithmName::Jacobi {
             return (0..n).collect();
         }
         let edges: Vec<Edge> = links.iter().map(|l| Edge { src_unit: l.from.unit, src_var: l.from.var, dst_unit: l.to.unit, dst_var: l.to.var }).collect();

@@ -85,9 +85,12 @@ pub fn build(
             }
         }
     }
+    // The variable-step error estimate watches state outputs (no direct feedthrough).
+    let state_source = |l: &&LinkPlan| descs[l.from.unit].variables[l.from.var].depends_on.is_empty();
+    let any_state = links.iter().any(|l| l.ty == VarType::F64 && state_source(&l));
     let mut coupling_f64: Vec<usize> = links
         .iter()
-        .filter(|l| l.ty == VarType::F64)
+        .filter(|l| l.ty == VarType::F64 && (!any_state || state_source(l)))
         .flat_map(|l| {
             let base = offsets.signal[&(l.from.unit, l.from.var)] + l.from.elem.unwrap_or(0);
             base..base + l.len
