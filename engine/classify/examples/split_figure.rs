@@ -15,7 +15,9 @@ const CLASS: usize = 6; // heart
 const N: usize = 180;
 
 fn main() -> Result<()> {
-    let dir = std::env::args().nth(1).unwrap_or_else(|| "/tmp/split".to_string());
+    let dir = std::env::args()
+        .nth(1)
+        .unwrap_or_else(|| "/tmp/split".to_string());
     std::fs::create_dir_all(&dir).expect("output directory can be created");
     // a hand that starts slowly (phi(t) = t^1.6): samples are dense on the first lobe, so
     // the split trades the even index split against the arc-length split of (3.37)
@@ -32,10 +34,20 @@ fn main() -> Result<()> {
     }
     let mut nodes = String::from("depth,start,split,end,r_mid\n");
     for n in tree.nodes() {
-        writeln!(nodes, "{},{},{},{},{}", n.depth, n.start, n.split, n.end, n.r[1]).expect("write to string");
+        writeln!(
+            nodes,
+            "{},{},{},{},{}",
+            n.depth, n.start, n.split, n.end, n.r[1]
+        )
+        .expect("write to string");
     }
     std::fs::write(format!("{dir}/points.csv"), points).expect("points.csv is writable");
     std::fs::write(format!("{dir}/nodes.csv"), nodes).expect("nodes.csv is writable");
-    println!("{} ({} points, {} nodes) written to {dir}", BASE_SHAPE_NAMES[CLASS], N, tree.nodes().len());
+    println!(
+        "{} ({} points, {} nodes) written to {dir}",
+        BASE_SHAPE_NAMES[CLASS],
+        N,
+        tree.nodes().len()
+    );
     Ok(())
 }

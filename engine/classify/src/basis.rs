@@ -50,7 +50,12 @@ pub(crate) fn extra_points(
     let nodes = tree.nodes();
     let node = nodes[idx];
     let offer = |k: usize, out: &mut Vec<usize>| -> bool {
-        if out.len() < needed && k != node.start && k != node.split && k != node.end && !out.contains(&k) {
+        if out.len() < needed
+            && k != node.start
+            && k != node.split
+            && k != node.end
+            && !out.contains(&k)
+        {
             out.push(k);
         }
         out.len() == needed

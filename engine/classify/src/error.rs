@@ -10,7 +10,9 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum ClassifyError {
     /// The flat row-major buffer does not hold a whole number of points.
-    #[error("path buffer of {len} values is not a whole number of {dim}-dimensional points (expected a multiple of {dim})")]
+    #[error(
+        "path buffer of {len} values is not a whole number of {dim}-dimensional points (expected a multiple of {dim})"
+    )]
     ShapeMismatch { len: usize, dim: usize },
 
     /// The point dimension is too small for the measure.
@@ -23,18 +25,26 @@ pub enum ClassifyError {
 
     /// A coordinate is NaN or infinite.
     #[error("coordinate {coord} of point {point} is {value}: expected a finite number")]
-    NonFinite { point: usize, coord: usize, value: f64 },
+    NonFinite {
+        point: usize,
+        coord: usize,
+        value: f64,
+    },
 
     /// All points coincide, so no shape (and no scale to normalize by) exists.
     #[error("all {n_points} points coincide: expected a path with non-zero spatial extent")]
     ZeroExtent { n_points: usize },
 
     /// Two paths or trees of different dimension were compared.
-    #[error("cannot compare a {left}-dimensional path with a {right}-dimensional one: expected equal dimensions")]
+    #[error(
+        "cannot compare a {left}-dimensional path with a {right}-dimensional one: expected equal dimensions"
+    )]
     DimensionMismatch { left: usize, right: usize },
 
     /// Two curvature trees built with different basis methods were compared.
-    #[error("cannot compare a tree built with the {left:?} method with one built with the {right:?} method: expected the same method")]
+    #[error(
+        "cannot compare a tree built with the {left:?} method with one built with the {right:?} method: expected the same method"
+    )]
     MethodMismatch {
         left: crate::BasisMethod,
         right: crate::BasisMethod,

@@ -20,10 +20,10 @@
 //!
 //! ```
 //! use mimic_classify::{BasisMethod, CurvatureTree, PathView, TreeConfig, similarity};
-//! // a quarter circle and the same arc rotated, shifted and scaled
+//! // an arc of a widening helix and the same arc rotated, shifted and scaled
 //! let a: Vec<f64> = (0..40).flat_map(|k| {
-//!     let t = k as f64 / 39.0 * std::f64::consts::FRAC_PI_2;
-//!     [t.cos(), t.sin(), 0.1 * t]
+//!     let t = k as f64 / 39.0 * std::f64::consts::PI;
+//!     [(1.0 + t) * t.cos(), (1.0 + t) * t.sin(), 0.1 * t]
 //! }).collect();
 //! let b: Vec<f64> = a.chunks(3).flat_map(|p| [3.0 * p[1] + 1.0, -3.0 * p[0], 3.0 * p[2] - 2.0]).collect();
 //! let config = TreeConfig::new(3, BasisMethod::Parent);
@@ -54,4 +54,5 @@ pub use measure::{CurvatureTreeMeasure, DtwMeasure, FrechetMeasure, LcssMeasure,
 pub use path::{Path, PathView};
 pub use shape_tree::{ShapeNode, ShapeTree};
 pub use similarity::{similarity, similarity_symmetric};
+pub use split::TIE_TOL;
 pub use subspace::{RANK_TOL, feature_len};

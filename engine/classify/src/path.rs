@@ -24,7 +24,7 @@ impl<'a> PathView<'a> {
         if dim == 0 {
             return Err(ClassifyError::DimensionTooSmall { dim, min: 1 });
         }
-        if data.len() % dim != 0 {
+        if !data.len().is_multiple_of(dim) {
             return Err(ClassifyError::ShapeMismatch {
                 len: data.len(),
                 dim,

@@ -12,7 +12,11 @@
 //! ```
 //!
 //! and the same for `L_ib`, `S_ib` with `m_ib = b - i + 1`. The splitting point is
-//! (3.38) `s = argmin_{a < i < b} (L_ai + S_ai + L_ib + S_ib)`, the first index on ties.
+//! (3.38) `s = argmin_{a < i < b} (L_ai + S_ai + L_ib + S_ib)`. Ties: the first index whose
+//! energy is within a relative [`TIE_TOL`] of the minimum. A path with an exact symmetry
+//! that maps it onto its own reverse (a uniformly sampled arc of a circle or helix) has
+//! exactly tied candidates `i` and `a + b - i`; without the tolerance, rounding, which a
+//! rotation changes, would pick between them and break Theorem 5 in such cases.
 //! A chord of zero length (a closed loop, or a pause) is a line through one point: the
 //! projection is that point and `S` is the sum of squared distances to it.
 //!
@@ -21,6 +25,9 @@
 //! chords, so every chord passes through the local origin and no large offsets cancel.
 
 use crate::path::PathView;
+
+/// Relative tolerance under which two splitting energies count as tied.
+pub const TIE_TOL: f64 = 1e-12;
 
 /// Reusable buffers for [`best_split`]; grows to the largest segment seen.
 #[derive(Debug, Default, Clone)]
@@ -33,6 +40,8 @@ pub(crate) struct SplitScratch {
     arc: Vec<f64>,
     /// One chord vector, `d` values.
     chord: Vec<f64>,
+    /// Energy of every candidate, `m` values.
+    energy: Vec<f64>,
 }
 
 /// `sum ||x||^2 - (u . x)^2` over a set of vectors given by `outer = sum x x^T`, where `u`
@@ -56,7 +65,12 @@ fn perpendicular_energy(outer: &[f64], chord: &[f64]) -> f64 {
 }
 
 /// The splitting point of the segment `[a, b]` of `path` by (3.38). Requires `b >= a + 2`.
-pub(crate) fn best_split(path: PathView<'_>, a: usize, b: usize, scratch: &mut SplitScratch) -> usize {
+pub(crate) fn best_split(
+    path: PathView<'_>,
+    a: usize,
+    b: usize,
+    scratch: &mut SplitScratch,
+) -> usize {
     debug_assert!(b >= a + 2);
     let d = path.dim();
     let m = b - a + 1;
@@ -104,7 +118,9 @@ pub(crate) fn best_split(path: PathView<'_>, a: usize, b: usize, scratch: &mut S
     let mut chord = std::mem::take(&mut scratch.chord);
     chord.clear();
     chord.resize(d, 0.0);
-    let mut best = (f64::INFINITY, a + 1);
+    let mut energies = std::mem::take(&mut scratch.energy);
+    energies.clear();
+    energies.push(f64::INFINITY); // i = 0 is not a candidate
     for i in 1..m - 1 {
         let pi = path.point(a + i);
         // left chord through p_a and p_i, points j = 0..=i
@@ -121,11 +137,14 @@ pub(crate) fn best_split(path: PathView<'_>, a: usize, b: usize, scratch: &mut S
         let s_right = perpendicular_energy(&scratch.right_outer[i * dd..(i + 1) * dd], &chord);
         let right_len = total_arc - left_len;
         let l_right = (m - i) as f64 * right_len * right_len;
-        let energy = l_left + s_left + l_right + s_right;
-        if energy < best.0 {
-            best = (energy, a + i);
-        }
+        energies.push(l_left + s_left + l_right + s_right);
     }
+    let min = energies.iter().copied().fold(f64::INFINITY, f64::min);
+    let first = energies
+        .iter()
+        .position(|&e| e <= min + TIE_TOL * min.abs())
+        .unwrap_or(1);
     scratch.chord = chord;
-    best.1
+    scratch.energy = energies;
+    a + first
 }

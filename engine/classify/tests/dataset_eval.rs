@@ -25,7 +25,11 @@ fn sets_have_the_thesis_sizes() {
     assert_eq!((six.len(), six.paths[0].dim()), (160, 6));
     for set in [&base, &paused, &six] {
         for (i, p) in set.paths.iter().enumerate() {
-            assert!((62..=564).contains(&p.n_points()), "path {i}: {} points", p.n_points());
+            assert!(
+                (62..=564).contains(&p.n_points()),
+                "path {i}: {} points",
+                p.n_points()
+            );
             assert_eq!(set.labels[i], i / 5);
         }
     }
@@ -35,8 +39,15 @@ fn sets_have_the_thesis_sizes() {
 #[test]
 fn same_seed_same_set_other_seed_other_set() {
     let cfg = DatasetConfig::default();
-    assert_eq!(Dataset::base_3d(cfg).unwrap(), Dataset::base_3d(cfg).unwrap());
-    let other = Dataset::base_3d(DatasetConfig { seed: cfg.seed + 1, ..cfg }).unwrap();
+    assert_eq!(
+        Dataset::base_3d(cfg).unwrap(),
+        Dataset::base_3d(cfg).unwrap()
+    );
+    let other = Dataset::base_3d(DatasetConfig {
+        seed: cfg.seed + 1,
+        ..cfg
+    })
+    .unwrap();
     assert_ne!(Dataset::base_3d(cfg).unwrap().paths[0], other.paths[0]);
 }
 
@@ -48,7 +59,11 @@ fn paused_classes_repeat_a_point_and_base_classes_do_not() {
         let mut best = 0;
         let mut run = 0;
         for i in 1..p.n_points() {
-            run = if p.point(i) == p.point(i - 1) { run + 1 } else { 0 };
+            run = if p.point(i) == p.point(i - 1) {
+                run + 1
+            } else {
+                0
+            };
             best = best.max(run);
         }
         best
@@ -58,7 +73,10 @@ fn paused_classes_repeat_a_point_and_base_classes_do_not() {
     }
     for k in 160..200 {
         let share = longest_run(k) as f64 / set.paths[k].n_points() as f64;
-        assert!((0.2..0.45).contains(&share), "paused path {k}: pause share {share}");
+        assert!(
+            (0.2..0.45).contains(&share),
+            "paused path {k}: pause share {share}"
+        );
     }
 }
 
@@ -67,13 +85,25 @@ fn noise_has_the_requested_deviation() {
     let cfg = DatasetConfig::default();
     let clean = Dataset::base_3d(cfg).unwrap();
     let noisy = Dataset::noisy(cfg, 0.01).unwrap();
-    let diffs: Vec<f64> = clean.paths.iter().zip(&noisy.paths)
-        .flat_map(|(a, b)| a.as_slice().iter().zip(b.as_slice()).map(|(x, y)| y - x).collect::<Vec<_>>())
+    let diffs: Vec<f64> = clean
+        .paths
+        .iter()
+        .zip(&noisy.paths)
+        .flat_map(|(a, b)| {
+            a.as_slice()
+                .iter()
+                .zip(b.as_slice())
+                .map(|(x, y)| y - x)
+                .collect::<Vec<_>>()
+        })
         .collect();
     let n = diffs.len() as f64;
     let mean = diffs.iter().sum::<f64>() / n;
     let sd = (diffs.iter().map(|d| (d - mean).powi(2)).sum::<f64>() / n).sqrt();
-    assert!(mean.abs() < 3e-4 && (sd - 0.01).abs() < 3e-4, "mean {mean}, sd {sd}");
+    assert!(
+        mean.abs() < 3e-4 && (sd - 0.01).abs() < 3e-4,
+        "mean {mean}, sd {sd}"
+    );
     assert!(Dataset::noisy(cfg, -1.0).is_err());
 }
 
@@ -93,7 +123,10 @@ fn dendrogram_top_split_separates_well_separated_classes() {
     let pos: [f64; _] = [0.0, 0.2, 0.1, 10.0, 10.3, 9.9];
     let labels = [0, 0, 0, 1, 1, 1];
     let m = matrix(6, |i, j| (pos[i] - pos[j]).abs());
-    assert_eq!(top_split(&m, &[0, 1, 2, 3, 4, 5]), (vec![0, 1, 2], vec![3, 4, 5]));
+    assert_eq!(
+        top_split(&m, &[0, 1, 2, 3, 4, 5]),
+        (vec![0, 1, 2], vec![3, 4, 5])
+    );
     assert_eq!(dendrogram_accuracy(&m, &labels, 2), 1.0);
     // an outlier of class 1 at 30 becomes its own top cluster: the pair fails
     let pos: [f64; _] = [0.0, 0.2, 0.1, 10.0, 10.3, 30.0];

@@ -4,14 +4,22 @@
 use mimic_classify::baselines::{Scratch, discrete_frechet, dtw, lcss_distance};
 use mimic_classify::{BasisMethod, CurvatureTree, PathView, TreeConfig, similarity};
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
 
+/// Counts allocations of the current thread only (the test harness allocates on others).
 struct Counting;
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+thread_local! {
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn allocations() -> usize {
+    ALLOCATIONS.with(Cell::get)
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
@@ -24,17 +32,36 @@ static GLOBAL: Counting = Counting;
 
 #[test]
 fn comparisons_do_not_allocate() {
-    let a: Vec<f64> = (0..300).flat_map(|k| [(k as f64 * 0.03).sin(), (k as f64 * 0.05).cos(), k as f64 * 0.01]).collect();
-    let b: Vec<f64> = (0..200).flat_map(|k| [(k as f64 * 0.04).cos(), (k as f64 * 0.02).sin(), k as f64 * 0.02]).collect();
+    let a: Vec<f64> = (0..300)
+        .flat_map(|k| {
+            [
+                (k as f64 * 0.03).sin(),
+                (k as f64 * 0.05).cos(),
+                k as f64 * 0.01,
+            ]
+        })
+        .collect();
+    let b: Vec<f64> = (0..200)
+        .flat_map(|k| {
+            [
+                (k as f64 * 0.04).cos(),
+                (k as f64 * 0.02).sin(),
+                k as f64 * 0.02,
+            ]
+        })
+        .collect();
     let (pa, pb) = (PathView::new(&a, 3).unwrap(), PathView::new(&b, 3).unwrap());
     let config = TreeConfig::new(5, BasisMethod::Parent);
-    let (ta, tb) = (CurvatureTree::build(pa, config).unwrap(), CurvatureTree::build(pb, config).unwrap());
+    let (ta, tb) = (
+        CurvatureTree::build(pa, config).unwrap(),
+        CurvatureTree::build(pb, config).unwrap(),
+    );
     let mut scratch = Scratch::with_capacity(300);
     // grow the scratch once
     dtw(pa, pb, 0.1, &mut scratch).unwrap();
     lcss_distance(pa, pb, 0.1, 0.1, &mut scratch).unwrap();
 
-    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    let before = allocations();
     let mut sink = 0.0;
     for depth in 1..=5 {
         sink += similarity(&ta, &tb, depth).unwrap();
@@ -43,7 +70,12 @@ fn comparisons_do_not_allocate() {
     sink += dtw(pb, pa, 1.0, &mut scratch).unwrap();
     sink += lcss_distance(pa, pb, 0.1, 0.1, &mut scratch).unwrap();
     sink += discrete_frechet(pa, pb, &mut scratch).unwrap();
-    let after = ALLOCATIONS.load(Ordering::SeqCst);
+    let after = allocations();
     assert!(sink.is_finite());
-    assert_eq!(after - before, 0, "the hot path allocated {} times", after - before);
+    assert_eq!(
+        after - before,
+        0,
+        "the hot path allocated {} times",
+        after - before
+    );
 }

@@ -51,3 +51,27 @@ proptest! {
         }
     }
 }
+
+/// Regression: a uniformly sampled helix arc is symmetric under a half-turn that reverses
+/// it, so its split candidates `i` and `n - 1 - i` tie exactly; before `TIE_TOL`, rounding
+/// picked one or the other depending on the pose and `l_f(a, T a)` was not zero.
+#[test]
+fn symmetric_arc_ties_resolve_the_same_way_in_every_pose() {
+    let a: Vec<f64> = (0..40)
+        .flat_map(|k| {
+            let t = k as f64 / 39.0 * std::f64::consts::FRAC_PI_2;
+            [t.cos(), t.sin(), 0.1 * t]
+        })
+        .collect();
+    let b: Vec<f64> = a
+        .chunks(3)
+        .flat_map(|p| [3.0 * p[1] + 1.0, -3.0 * p[0], 3.0 * p[2] - 2.0])
+        .collect();
+    for method in BasisMethod::ALL {
+        let (ta, tb) = (tree(&a, 3, method), tree(&b, 3, method));
+        for depth in 1..=5 {
+            let l = similarity(&ta, &tb, depth).unwrap();
+            assert!(l < 1e-9, "{method:?} depth {depth}: l_f = {l}");
+        }
+    }
+}

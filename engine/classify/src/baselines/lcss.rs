@@ -45,7 +45,11 @@ pub fn lcss_length(
     check_pair(a, b)?;
     check_params(epsilon, time_window)?;
     let (n, m) = (a.n_points(), b.n_points());
-    let slope = if n > 1 { (m - 1) as f64 / (n - 1) as f64 } else { 0.0 };
+    let slope = if n > 1 {
+        (m - 1) as f64 / (n - 1) as f64
+    } else {
+        0.0
+    };
     let delta = time_window * n.max(m) as f64;
     // Row buffers hold LCSS(i, j - 1) at index j (index 0 is the empty prefix).
     scratch.reset(m + 1, 0.0);
@@ -56,8 +60,16 @@ pub fn lcss_length(
         let centre = i as f64 * slope;
         for j in 0..m {
             let close_in_time = (j as f64 - centre).abs() <= delta;
-            let matched = close_in_time && ai.iter().zip(b.point(j)).all(|(x, y)| (x - y).abs() < epsilon);
-            curr[j + 1] = if matched { prev[j] + 1.0 } else { prev[j + 1].max(curr[j]) };
+            let matched = close_in_time
+                && ai
+                    .iter()
+                    .zip(b.point(j))
+                    .all(|(x, y)| (x - y).abs() < epsilon);
+            curr[j + 1] = if matched {
+                prev[j] + 1.0
+            } else {
+                prev[j + 1].max(curr[j])
+            };
         }
         std::mem::swap(prev, curr);
     }

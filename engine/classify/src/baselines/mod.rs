@@ -64,7 +64,11 @@ pub(crate) fn check_pair(a: PathView<'_>, b: PathView<'_>) -> Result<()> {
 
 #[inline]
 pub(crate) fn euclidean(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum::<f64>().sqrt()
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y) * (x - y))
+        .sum::<f64>()
+        .sqrt()
 }
 
 /// Translates `path` to its centroid and divides by the RMS distance to it:
@@ -84,15 +88,29 @@ pub fn center_and_scale(path: PathView<'_>) -> Result<Path> {
     }
     let mut mean = vec![0.0; d];
     for k in 0..n {
-        mean.iter_mut().zip(path.point(k)).for_each(|(m, x)| *m += x / n as f64);
+        mean.iter_mut()
+            .zip(path.point(k))
+            .for_each(|(m, x)| *m += x / n as f64);
     }
     let rms = ((0..n)
-        .map(|k| path.point(k).iter().zip(&mean).map(|(x, m)| (x - m).powi(2)).sum::<f64>())
+        .map(|k| {
+            path.point(k)
+                .iter()
+                .zip(&mean)
+                .map(|(x, m)| (x - m).powi(2))
+                .sum::<f64>()
+        })
         .sum::<f64>()
         / n as f64)
         .sqrt();
     let data = (0..n)
-        .flat_map(|k| path.point(k).iter().zip(&mean).map(|(x, m)| (x - m) / rms).collect::<Vec<_>>())
+        .flat_map(|k| {
+            path.point(k)
+                .iter()
+                .zip(&mean)
+                .map(|(x, m)| (x - m) / rms)
+                .collect::<Vec<_>>()
+        })
         .collect();
     Path::new(data, d)
 }

@@ -11,7 +11,10 @@ pub fn top_split(matrix: &DistanceMatrix, items: &[usize]) -> (Vec<usize>, Vec<u
     let dist = |a: usize, b: usize| 0.5 * (matrix.get(a, b) + matrix.get(b, a));
     let mut clusters: Vec<Vec<usize>> = items.iter().map(|&i| vec![i]).collect();
     let linkage = |x: &[usize], y: &[usize]| -> f64 {
-        x.iter().flat_map(|&a| y.iter().map(move |&b| dist(a, b))).sum::<f64>() / (x.len() * y.len()) as f64
+        x.iter()
+            .flat_map(|&a| y.iter().map(move |&b| dist(a, b)))
+            .sum::<f64>()
+            / (x.len() * y.len()) as f64
     };
     while clusters.len() > 2 {
         let mut best = (f64::INFINITY, 0, 1);
@@ -40,14 +43,21 @@ pub fn dendrogram_accuracy(matrix: &DistanceMatrix, labels: &[usize], n_classes:
     let mut correct = 0usize;
     for c1 in 0..n_classes {
         for c2 in c1 + 1..n_classes {
-            let items: Vec<usize> = (0..labels.len()).filter(|&i| labels[i] == c1 || labels[i] == c2).collect();
+            let items: Vec<usize> = (0..labels.len())
+                .filter(|&i| labels[i] == c1 || labels[i] == c2)
+                .collect();
             if items.len() < 2 {
                 continue;
             }
             pairs += 1;
             let (a, b) = top_split(matrix, &items);
             let pure = |s: &[usize]| s.iter().all(|&i| labels[i] == labels[s[0]]);
-            if !a.is_empty() && !b.is_empty() && pure(&a) && pure(&b) && labels[a[0]] != labels[b[0]] {
+            if !a.is_empty()
+                && !b.is_empty()
+                && pure(&a)
+                && pure(&b)
+                && labels[a[0]] != labels[b[0]]
+            {
                 correct += 1;
             }
         }

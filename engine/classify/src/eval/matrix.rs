@@ -24,7 +24,10 @@ impl DistanceMatrix {
     /// `(32 x 5)^2` combinations), timing the two phases separately.
     pub fn compute<M: Measure>(measure: &M, paths: &[Path]) -> Result<Self> {
         let t0 = Instant::now();
-        let prepared = paths.iter().map(|p| measure.prepare(p.view())).collect::<Result<Vec<_>>>()?;
+        let prepared = paths
+            .iter()
+            .map(|p| measure.prepare(p.view()))
+            .collect::<Result<Vec<_>>>()?;
         let prepare_time = t0.elapsed();
         let n = paths.len();
         let max_len = paths.iter().map(Path::n_points).max().unwrap_or(0);
@@ -37,7 +40,12 @@ impl DistanceMatrix {
             }
         }
         let compare_time = t1.elapsed();
-        Ok(Self { n, values, prepare_time, compare_time })
+        Ok(Self {
+            n,
+            values,
+            prepare_time,
+            compare_time,
+        })
     }
 
     /// `distance(i, j)`.
