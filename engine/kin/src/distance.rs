@@ -37,10 +37,6 @@ impl std::fmt::Debug for CollisionShape {
 /// The parry shape of a geom (planes and ellipsoids have none: `NoDistanceShape`).
 pub fn collision_shape(model: &Model, g: GeomId) -> Result<CollisionShape> {
     let geom = &model.geoms[g.0];
-    let none = || KinError::NoDistanceShape {
-        name: geom.name.clone().unwrap_or_else(|| format!("#{}", g.0)),
-        shape: geom.shape.name(),
-    };
     let identity = UnitQuaternion::identity();
     Ok(match geom.shape {
         Shape::Sphere { radius } => CollisionShape {
@@ -68,8 +64,16 @@ pub fn collision_shape(model: &Model, g: GeomId) -> Result<CollisionShape> {
             shape: SharedShape::new(Cuboid::new(DVec3::new(h.x, h.y, h.z))),
             quat_shape_to_geom: identity,
         },
-        Shape::Ellipsoid { .. } | Shape::Plane => return Err(none()),
+        Shape::Ellipsoid { .. } | Shape::Plane => return Err(no_shape(model, g)),
     })
+}
+
+fn no_shape(model: &Model, g: GeomId) -> KinError {
+    let geom = &model.geoms[g.0];
+    KinError::NoDistanceShape {
+        name: geom.name.clone().unwrap_or_else(|| format!("#{}", g.0)),
+        shape: geom.shape.name(),
+    }
 }
 
 fn to_pose(iso: &Isometry3<f64>) -> Pose {
@@ -121,10 +125,7 @@ impl GeomShapes {
     }
 
     fn get(&self, model: &Model, g: GeomId) -> Result<&CollisionShape> {
-        match &self.shapes[g.0] {
-            Some(s) => Ok(s),
-            None => collision_shape(model, g).map(|_| unreachable!("shape was built before")),
-        }
+        self.shapes[g.0].as_ref().ok_or_else(|| no_shape(model, g))
     }
 }
 

@@ -86,10 +86,10 @@ impl Compiler {
                 _ => return Err(unsupported("inertiafromgeom", v, "auto, true, false")),
             };
         }
-        if let Some(v) = a.get("coordinate") {
-            if v != "local" {
-                return Err(unsupported("coordinate", v, "local"));
-            }
+        if let Some(v) = a.get("coordinate")
+            && v != "local"
+        {
+            return Err(unsupported("coordinate", v, "local"));
         }
         Ok(())
     }
