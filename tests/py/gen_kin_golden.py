@@ -8,6 +8,9 @@ body positions (xpos, for some models), site positions and rotations (site_xpos,
 of a robot root body (subtree_com) with their Jacobians (mj_jacSubtreeCom), and distances
 between selected geom pairs (mj_geomDistance).
 
+It also writes `models_summary.json`: every file in py-sims/models at qpos0 (sizes, masses,
+body and site positions), so the Rust loader is checked on the scene files too.
+
     python tests/py/gen_kin_golden.py                   # committed files (sizes below)
     python tests/py/gen_kin_golden.py --out DIR --count 1000   # 1000 configs of every model
 
@@ -138,6 +141,28 @@ def golden(name: str, count: int, seed: int) -> dict:
     }
 
 
+def models_summary() -> dict:
+    """Every MJCF file in py-sims/models at qpos0: sizes, masses, body and site positions."""
+    out = {}
+    for path in sorted((REPO / "py-sims" / "models").glob("*.xml")):
+        m = mujoco.MjModel.from_xml_path(str(path))
+        d = mujoco.MjData(m)
+        mujoco.mj_kinematics(m, d)
+        mujoco.mj_comPos(m, d)
+        out[path.name] = {
+            "model": str(path.relative_to(REPO)),
+            "nq": int(m.nq), "nv": int(m.nv), "nbody": int(m.nbody), "njnt": int(m.njnt),
+            "nsite": int(m.nsite), "ngeom": int(m.ngeom),
+            "total_mass": float(m.body_subtreemass[0]),
+            "body_mass": r12(m.body_mass),
+            "qpos0": r12(m.qpos0),
+            "body_pos": r12(d.xpos),
+            "site_pos": r12(d.site_xpos),
+            "com": r12(d.subtree_com[0]),
+        }
+    return out
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", type=pathlib.Path, default=DEFAULT_OUT)
@@ -150,6 +175,9 @@ def main() -> None:
         target = args.out / f"golden_{name}.json"
         target.write_text(json.dumps(data, separators=(",", ":")))
         print(f"{target}: {data['count']} configs, {target.stat().st_size / 1e6:.2f} MB")
+    target = args.out / "models_summary.json"
+    target.write_text(json.dumps(models_summary(), indent=1))
+    print(f"{target}: every file in py-sims/models at qpos0")
 
 
 if __name__ == "__main__":

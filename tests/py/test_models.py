@@ -270,3 +270,25 @@ def test_cup_scene():
     cup, _ = sim.body_pose("cup")
     assert cup[2] == pytest.approx(0.25, abs=0.01)  # resting on the table
     assert not any("iiwa" in a and "iiwa" in b for a, b, _ in sim.contacts())
+
+
+# ----- servo tracking ----------------------------------------------------------------------
+@pytest.mark.parametrize("name, key, joints, step, seconds, tol", [
+    ("planar3", "home", ["p3_j1", "p3_j2", "p3_j3"], 0.2, 0.5, 0.01),
+    ("iiwa7", "home", [f"iiwa_j{i}" for i in range(1, 8)], 0.1, 0.5, 0.02),
+    ("hrp4", "stand", ["l_shoulder_pitch", "r_shoulder_pitch", "l_elbow", "r_elbow",
+                       "chest_yaw", "neck_yaw", "l_wrist_roll"], -0.2, 0.5, 0.02),
+])
+def test_position_servos_track_a_step(name, key, joints, step, seconds, tol):
+    """A 0.1-0.2 rad step in the targets is reached within `tol` after `seconds`."""
+    sim = MujocoSim.from_name(name, keyframe=key, substeps=5)
+    sim.hold()
+    run(sim, 0.5)
+    start = sim.joint_positions(joints)
+    target = start + step
+    sim.set_actuator_targets([f"{j}_act" if name == "hrp4" else j.replace("_j", "_a") for j in joints],
+                             target)
+    run(sim, seconds)
+    assert np.abs(sim.joint_positions(joints) - target).max() < tol
+    if name == "hrp4":
+        assert sim.body_pose("pelvis")[0][2] > 0.74  # still standing
