@@ -60,6 +60,15 @@ pub fn model_description_xml(d: &ModelDescription) -> String {
     }
 
     x.push_str("  <ModelVariables>\n");
+    // FMI 3.0 requires exactly one independent variable; it is the `t` of `do_step`, not a
+    // stored variable, so its value reference follows the unit's own.
+    x.push_str("    <Float64");
+    attr(&mut x, "name", "time");
+    attr(&mut x, "valueReference", &d.variables.len().to_string());
+    attr(&mut x, "causality", "independent");
+    attr(&mut x, "variability", "continuous");
+    attr(&mut x, "description", "simulation time");
+    x.push_str("/>\n");
     for v in &d.variables {
         let _ = write!(x, "    <{}", v.ty.fmi_element());
         attr(&mut x, "name", &v.name);

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Sets up everything mimic needs, idempotently: the Rust build (release profile, one target
+# directory) and a Python virtual environment with the pinned requirements. A second run
+# only rebuilds what changed and skips pip when requirements.txt is unchanged.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+command -v cargo >/dev/null || { echo "setup: cargo not found; install Rust (https://rustup.rs)" >&2; exit 1; }
+PYTHON=${PYTHON:-python3.11}
+command -v "$PYTHON" >/dev/null || PYTHON=python3
+"$PYTHON" -c 'import sys; assert sys.version_info >= (3, 10), sys.version' \
+  || { echo "setup: Python >= 3.10 is required ($PYTHON)" >&2; exit 1; }
+
+echo "setup: building the mimic binary (release)" >&2
+cargo build --release --quiet -p mimic-cli
+
+if [ ! -x .venv/bin/python ]; then
+  echo "setup: creating .venv with $PYTHON" >&2
+  "$PYTHON" -m venv .venv
+fi
+want=$(cat requirements.txt py-sims/pyproject.toml | sha256sum | cut -d' ' -f1)
+have=$(cat .venv/.requirements.sha256 2>/dev/null || true)
+if [ "$want" != "$have" ]; then
+  echo "setup: installing pinned Python packages" >&2
+  .venv/bin/python -m pip install --quiet --disable-pip-version-check -r requirements.txt
+  echo "$want" > .venv/.requirements.sha256
+fi
+echo "setup: ready (binary: target/release/mimic, Python: .venv)" >&2

@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Sets up and runs every test: the Rust workspace (release profile, shared with the CLI
+# build) and the Python suite under tests/py.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh
+echo "test: cargo test --release --workspace" >&2
+cargo test --release --workspace --quiet
+echo "test: pytest tests/py" >&2
+PATH="$PWD/target/release:$PATH" .venv/bin/python -m pytest -q tests/py
