@@ -123,6 +123,17 @@ impl OperatorSpec {
         let m = reference.dim();
         let mut entries: Vec<(usize, f64)> = Vec::with_capacity(8);
         let mut delta = vec![0.0; m];
+        let (mut rows, mut nnz) = (0, 0);
+        for &(op, _) in &self.terms {
+            let (r, w) = match op {
+                Operator::FiniteDifference { order } => (n - order, order + 1),
+                Operator::GraphLaplacian(_) => (n, 3),
+            };
+            rows += r;
+            nnz += r * w;
+        }
+        sys.reserve(rows, nnz);
+        spans.reserve(rows);
         for &(op, w) in &self.terms {
             let nrows = match op {
                 Operator::FiniteDifference { order } => n - order,
@@ -132,9 +143,10 @@ impl OperatorSpec {
                 entries.clear();
                 row_coefficients(op, reference, r, &mut entries)?;
                 delta.iter_mut().for_each(|d| *d = 0.0);
+                let pts = reference.points();
                 for &(i, v) in &entries {
-                    for (d, dd) in delta.iter_mut().enumerate() {
-                        *dd += w * v * reference.point(i)[d];
+                    for (dd, &p) in delta.iter_mut().zip(&pts[i * m..(i + 1) * m]) {
+                        *dd += w * v * p;
                     }
                 }
                 sys.push(entries.iter().map(|&(i, v)| (col_of(i), w * v)), &delta);

@@ -26,6 +26,14 @@ impl RowSystem {
         }
     }
 
+    /// Reserves room for `rows` more rows with `nnz` more entries in total.
+    pub(crate) fn reserve(&mut self, rows: usize, nnz: usize) {
+        self.row_ptr.reserve(rows);
+        self.cols.reserve(nnz);
+        self.vals.reserve(nnz);
+        self.rhs.reserve(rows * self.m);
+    }
+
     /// Appends a row; entries must have ascending, distinct columns.
     pub(crate) fn push(&mut self, entries: impl IntoIterator<Item = (usize, f64)>, rhs: &[f64]) {
         debug_assert_eq!(rhs.len(), self.m);

@@ -12,13 +12,17 @@
 use crate::error::{LteError, Result};
 use crate::rows::RowSystem;
 
+/// One recorded step of `Q^T`: rotate (`d_j`, row rhs) by `[c s; -s c]`, or, when `c` is the
+/// marker [`PLACE`], the row becomes row `j` of `R` (its rhs becomes `d_j`).
 #[derive(Debug, Clone, Copy)]
-enum Op {
-    /// The row becomes row `j` of `R` (its rhs becomes `d_j`).
-    Place(u32),
-    /// Rotate (`d_j`, row rhs) by `[c s; -s c]`.
-    Rot(u32, f64, f64),
+struct Op {
+    j: u32,
+    c: f64,
+    s: f64,
 }
+
+/// `c` of a placement step (rotations have `|c| <= 1`).
+const PLACE: f64 = 2.0;
 
 /// A factorization `A = Q R` kept as `R` (band) plus the replayable rotations `Q^T`.
 #[derive(Debug, Clone)]
@@ -51,13 +55,26 @@ impl BandedQr {
             }
         }
         let w1 = bw + 1;
-        let mut order: Vec<u32> = (0..nrows as u32)
-            .filter(|&r| !sys.row(r as usize).0.is_empty())
-            .collect();
-        order.sort_by_key(|&r| sys.row(r as usize).0[0]);
+        // Stable counting sort of the rows by their first column.
+        let mut count = vec![0u32; n + 1];
+        for r in 0..nrows {
+            if let Some(&c) = sys.row(r).0.first() {
+                count[c + 1] += 1;
+            }
+        }
+        for c in 0..n {
+            count[c + 1] += count[c];
+        }
+        let mut order = vec![0u32; count[n] as usize];
+        for r in 0..nrows {
+            if let Some(&c) = sys.row(r).0.first() {
+                order[count[c] as usize] = r as u32;
+                count[c] += 1;
+            }
+        }
         let mut r = vec![0.0; n * w1];
         let mut used = vec![false; n];
-        let mut ops = Vec::with_capacity(nrows * 2);
+        let mut ops = Vec::with_capacity(nrows * 3);
         let mut op_ptr = Vec::with_capacity(order.len() + 1);
         op_ptr.push(0u32);
         let mut w = vec![0.0; w1];
@@ -82,17 +99,22 @@ impl BandedQr {
                 if !used[j] {
                     rj.copy_from_slice(&w);
                     used[j] = true;
-                    ops.push(Op::Place(j as u32));
+                    ops.push(Op {
+                        j: j as u32,
+                        c: PLACE,
+                        s: 0.0,
+                    });
                     break;
                 }
-                let h = rj[0].hypot(w[0]);
+                // No overflow risk at LTE magnitudes; avoids the slow libm hypot.
+                let h = (rj[0] * rj[0] + w[0] * w[0]).sqrt();
                 let (c, s) = (rj[0] / h, w[0] / h);
                 for k in 0..w1 {
                     let (a, b) = (rj[k], w[k]);
                     rj[k] = c * a + s * b;
                     w[k] = -s * a + c * b;
                 }
-                ops.push(Op::Rot(j as u32, c, s));
+                ops.push(Op { j: j as u32, c, s });
                 w.rotate_left(1);
                 w[bw] = 0.0;
                 j += 1;
@@ -136,25 +158,76 @@ impl BandedQr {
     /// `(rows, m)` in the row order of the factorized system, `x` row-major `(n, m)`.
     /// Allocation free.
     pub fn solve(&mut self, rhs: &[f64], x: &mut [f64]) {
+        debug_assert_eq!(x.len(), self.n * self.m);
+        match self.m {
+            1 => self.solve_fixed::<1>(rhs, x),
+            2 => self.solve_fixed::<2>(rhs, x),
+            3 => self.solve_fixed::<3>(rhs, x),
+            _ => self.solve_dyn(rhs, x),
+        }
+    }
+
+    /// `solve` for a compile-time dimension `M` (the 1D/2D/3D fast paths).
+    fn solve_fixed<const M: usize>(&mut self, rhs: &[f64], x: &mut [f64]) {
+        let w1 = self.bw + 1;
+        let (d, _) = self.d.as_chunks_mut::<M>();
+        let (rhs, _) = rhs.as_chunks::<M>();
+        d.iter_mut().for_each(|v| *v = [0.0; M]);
+        let mut begin = 0usize;
+        for (&row, &end) in self.order.iter().zip(&self.op_ptr[1..]) {
+            let mut b = rhs[row as usize];
+            for op in &self.ops[begin..end as usize] {
+                let dj = &mut d[op.j as usize];
+                if op.c == PLACE {
+                    *dj = b;
+                } else {
+                    for k in 0..M {
+                        let (x0, y0) = (dj[k], b[k]);
+                        dj[k] = op.c * x0 + op.s * y0;
+                        b[k] = -op.s * x0 + op.c * y0;
+                    }
+                }
+            }
+            begin = end as usize;
+        }
+        let (xs, _) = x.as_chunks_mut::<M>();
+        for j in (0..self.n).rev() {
+            let rj = &self.r[j * w1..(j + 1) * w1];
+            let mut acc = d[j];
+            for (k, &rjk) in rj
+                .iter()
+                .enumerate()
+                .take(self.bw.min(self.n - 1 - j) + 1)
+                .skip(1)
+            {
+                let xk = xs[j + k];
+                for dd in 0..M {
+                    acc[dd] -= rjk * xk[dd];
+                }
+            }
+            for dd in 0..M {
+                acc[dd] /= rj[0];
+            }
+            xs[j] = acc;
+        }
+    }
+
+    /// `solve` for any dimension.
+    fn solve_dyn(&mut self, rhs: &[f64], x: &mut [f64]) {
         let (m, w1) = (self.m, self.bw + 1);
-        debug_assert_eq!(x.len(), self.n * m);
         self.d.iter_mut().for_each(|v| *v = 0.0);
         for (k, &row) in self.order.iter().enumerate() {
             let row = row as usize;
             self.b.copy_from_slice(&rhs[row * m..(row + 1) * m]);
             for op in &self.ops[self.op_ptr[k] as usize..self.op_ptr[k + 1] as usize] {
-                match *op {
-                    Op::Place(j) => {
-                        let j = j as usize;
-                        self.d[j * m..(j + 1) * m].copy_from_slice(&self.b);
-                    }
-                    Op::Rot(j, c, s) => {
-                        let dj = &mut self.d[j as usize * m..(j as usize + 1) * m];
-                        for (a, b) in dj.iter_mut().zip(self.b.iter_mut()) {
-                            let (x0, y0) = (*a, *b);
-                            *a = c * x0 + s * y0;
-                            *b = -s * x0 + c * y0;
-                        }
+                let dj = &mut self.d[op.j as usize * m..(op.j as usize + 1) * m];
+                if op.c == PLACE {
+                    dj.copy_from_slice(&self.b);
+                } else {
+                    for (a, b) in dj.iter_mut().zip(self.b.iter_mut()) {
+                        let (x0, y0) = (*a, *b);
+                        *a = op.c * x0 + op.s * y0;
+                        *b = -op.s * x0 + op.c * y0;
                     }
                 }
             }

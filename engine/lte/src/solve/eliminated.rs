@@ -32,11 +32,15 @@ pub enum FreeFactor {
 #[derive(Debug, Clone)]
 enum Factor {
     Chol(BandCholesky),
-    /// QR of the reduced rows; `rows[k]` is the operator row of reduced row `k`; `rhs` scratch.
+    /// QR of the reduced rows; `rows[k]` is the operator row of reduced row `k`; `rhs` holds
+    /// the reduced right-hand side `Delta - L_L C`, kept up to date row by row when a pin
+    /// moves (`pin_rows[slot]` lists the reduced rows touching that pin), so a replan only
+    /// touches those rows before the QR solve.
     Qr {
         qr: BandedQr,
         rows: Vec<u32>,
         rhs: Vec<f64>,
+        pin_rows: Vec<Vec<u32>>,
     },
 }
 
@@ -77,6 +81,8 @@ pub struct EliminatedSolver {
     g: Vec<f64>,
     e: Vec<f64>,
     t: Vec<f64>,
+    /// `Delta` changed since the reduced right-hand side was last built.
+    dirty: bool,
 }
 
 const NONE: u32 = u32::MAX;
@@ -154,6 +160,7 @@ impl EliminatedSolver {
             FreeFactor::Qr => {
                 let mut reduced = RowSystem::new(nf, m);
                 let mut rows = Vec::new();
+                let mut pin_rows = vec![Vec::new(); pin_targets.len() / m];
                 let zero = vec![0.0; m];
                 for r in 0..op.nrows() {
                     let (c, v) = op.row(r);
@@ -164,6 +171,11 @@ impl EliminatedSolver {
                         .map(|(&p, &val)| (free_of[p] as usize, val))
                         .collect();
                     if !entries.is_empty() {
+                        for &p in c {
+                            if pin_of[p] != NONE {
+                                pin_rows[pin_of[p] as usize].push(rows.len() as u32);
+                            }
+                        }
                         reduced.push(entries, &zero);
                         rows.push(r as u32);
                     }
@@ -174,7 +186,12 @@ impl EliminatedSolver {
                     BandedQr::factor(&RowSystem::new(0, m), &|f| f)?
                 };
                 let rhs = vec![0.0; rows.len() * m];
-                Factor::Qr { qr, rows, rhs }
+                Factor::Qr {
+                    qr,
+                    rows,
+                    rhs,
+                    pin_rows,
+                }
             }
         };
         let _ = bw;
@@ -227,6 +244,7 @@ impl EliminatedSolver {
             g: vec![0.0; nf * m],
             e: vec![0.0; k * m],
             t: vec![0.0; m],
+            dirty: true,
         })
     }
 
@@ -271,7 +289,31 @@ impl LteSolver for EliminatedSolver {
         })?;
         check_target(target, m)?;
         match slot {
-            Slot::Pin(s) => self.pin_targets[s * m..(s + 1) * m].copy_from_slice(target),
+            Slot::Pin(s) => {
+                self.pin_targets[s * m..(s + 1) * m].copy_from_slice(target);
+                if let (
+                    false,
+                    Factor::Qr {
+                        rows,
+                        rhs,
+                        pin_rows,
+                        ..
+                    },
+                ) = (self.dirty, &mut self.factor)
+                {
+                    for &k in &pin_rows[s] {
+                        let k = k as usize;
+                        Self::reduced_rhs(
+                            &mut rhs[k * m..(k + 1) * m],
+                            &self.op,
+                            &self.delta,
+                            rows[k] as usize,
+                            &self.pin_of,
+                            &self.pin_targets,
+                        );
+                    }
+                }
+            }
             Slot::Hard(h) => self.hard.rhs[h * m..(h + 1) * m].copy_from_slice(target),
         }
         Ok(())
@@ -282,6 +324,7 @@ impl LteSolver for EliminatedSolver {
     }
 
     fn delta_mut(&mut self) -> &mut [f64] {
+        self.dirty = true;
         &mut self.delta
     }
 
@@ -316,16 +359,19 @@ impl LteSolver for EliminatedSolver {
                 }
                 chol.solve_in_place(&mut self.g, m);
             }
-            Factor::Qr { qr, rows, rhs } => {
-                for (k, &r) in rows.iter().enumerate() {
-                    Self::reduced_rhs(
-                        &mut rhs[k * m..(k + 1) * m],
-                        &self.op,
-                        &self.delta,
-                        r as usize,
-                        &self.pin_of,
-                        &self.pin_targets,
-                    );
+            Factor::Qr { qr, rows, rhs, .. } => {
+                if self.dirty {
+                    for (k, &r) in rows.iter().enumerate() {
+                        Self::reduced_rhs(
+                            &mut rhs[k * m..(k + 1) * m],
+                            &self.op,
+                            &self.delta,
+                            r as usize,
+                            &self.pin_of,
+                            &self.pin_targets,
+                        );
+                    }
+                    self.dirty = false;
                 }
                 if !self.g.is_empty() {
                     qr.solve(rhs, &mut self.g);
