@@ -19,6 +19,7 @@ Numbers are written with 12 significant digits (abs. error < 1e-11 for values be
 from __future__ import annotations
 
 import argparse
+import copy
 import json
 import pathlib
 
@@ -159,8 +160,31 @@ def models_summary() -> dict:
             "body_pos": r12(d.xpos),
             "site_pos": r12(d.site_xpos),
             "com": r12(d.subtree_com[0]),
+            "geom_names": [m.geom(i).name for i in range(m.ngeom)],
+            "collision_pairs": collision_pairs(m),
         }
     return out
+
+
+def collision_pairs(m: mujoco.MjModel) -> list[list[int]]:
+    """The geom pairs MuJoCo's collision filter lets through, observed rather than re-derived:
+    with a 100 m margin on every geom, each such pair yields contacts at qpos0. The mid-phase
+    is switched off: its bounding boxes ignore margins and would prune far pairs between
+    multi-geom bodies (the world and everything welded to it). Every non-plane geom is turned
+    into a small sphere, since some narrow-phase functions (box-box) honour only small margins;
+    the filter itself does not look at shapes."""
+    m = copy.deepcopy(m)
+    m.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_MIDPHASE
+    plane = m.geom_type == mujoco.mjtGeom.mjGEOM_PLANE
+    m.geom_type[~plane] = mujoco.mjtGeom.mjGEOM_SPHERE
+    m.geom_size[~plane, 0] = 0.01
+    m.geom_rbound[~plane] = 0.01
+    m.geom_margin[:] = 100.0
+    m.geom_gap[:] = 0.0
+    d = mujoco.MjData(m)
+    mujoco.mj_forward(m, d)
+    pairs = {tuple(sorted((int(c.geom1), int(c.geom2)))) for c in d.contact[: d.ncon]}
+    return [list(p) for p in sorted(pairs)]
 
 
 def main() -> None:

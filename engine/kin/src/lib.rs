@@ -19,6 +19,7 @@
 //! Velocities follow MuJoCo: a free joint's 6 dofs are (linear velocity in world, angular
 //! velocity in the body frame), a ball joint's 3 dofs the angular velocity in the body frame.
 
+mod collision_pairs;
 mod distance;
 mod error;
 mod jacobian;

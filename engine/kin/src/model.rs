@@ -164,6 +164,8 @@ pub struct Model {
     /// One past the last body of each body's subtree (bodies are in depth-first order, so a
     /// subtree is the contiguous range `b..subtree_end[b]`).
     pub subtree_end: Vec<usize>,
+    /// The geom pairs MuJoCo's collision filter tests (see [`Model::collision_pairs`]).
+    pub(crate) collision_pairs: Vec<(GeomId, GeomId)>,
 }
 
 fn find<T>(items: &[T], name: &str, get: impl Fn(&T) -> Option<&str>) -> Option<usize> {
@@ -222,6 +224,13 @@ impl Model {
                 (JointKind::Hinge | JointKind::Slide, Some((lo, hi))) => Some((JointId(i), lo, hi)),
                 _ => None,
             })
+    }
+
+    /// The geom pairs MuJoCo's collision filter would test (contype/conaffinity, weld bodies,
+    /// parent-child filter, `<exclude>`, `<pair>`), sorted: the candidates for self-collision
+    /// and obstacle distances with [`crate::GeomShapes::distance`].
+    pub fn collision_pairs(&self) -> &[(GeomId, GeomId)] {
+        &self.collision_pairs
     }
 
     /// Total mass of the model in kg.

@@ -1,6 +1,7 @@
 //! Every MJCF file in `py-sims/models` (robots and the scenes that include them) loads and
 //! agrees with MuJoCo at qpos0: sizes, body masses (explicit and geom-inferred), body and site
-//! positions, centre of mass (`tests/data/models_summary.json`, from `gen_kin_golden.py`).
+//! positions, centre of mass, geom order and the geom pairs MuJoCo's collision filter tests
+//! (`tests/data/models_summary.json`, from `gen_kin_golden.py`).
 
 use std::path::PathBuf;
 
@@ -88,6 +89,49 @@ fn every_shipped_model_matches_mujoco_at_qpos0() {
         assert!(
             max_diff(ws.subtree_com(BodyId(0)).as_slice(), &floats(&g["com"])) < 1e-9,
             "{file} com"
+        );
+        let names: Vec<&str> = g["geom_names"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_str().unwrap())
+            .collect();
+        for (i, geom) in model.geoms.iter().enumerate() {
+            assert_eq!(
+                geom.name.as_deref().unwrap_or(""),
+                names[i],
+                "{file} geom order"
+            );
+        }
+        let mine: Vec<(usize, usize)> = model
+            .collision_pairs()
+            .iter()
+            .map(|&(a, b)| (a.0, b.0))
+            .collect();
+        let theirs: Vec<(usize, usize)> = g["collision_pairs"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| {
+                (
+                    p[0].as_u64().unwrap() as usize,
+                    p[1].as_u64().unwrap() as usize,
+                )
+            })
+            .collect();
+        let only_mine: Vec<_> = mine
+            .iter()
+            .filter(|p| !theirs.contains(p))
+            .map(|&(a, b)| (names[a], names[b]))
+            .collect();
+        let only_theirs: Vec<_> = theirs
+            .iter()
+            .filter(|p| !mine.contains(p))
+            .map(|&(a, b)| (names[a], names[b]))
+            .collect();
+        assert!(
+            only_mine.is_empty() && only_theirs.is_empty(),
+            "{file} collision pairs: only mimic-kin {only_mine:?}, only MuJoCo {only_theirs:?}"
         );
     }
 }

@@ -64,10 +64,18 @@ pub(crate) fn build(root: &Element) -> Result<Model> {
             subtree_mass: Vec::new(),
             body_dofs: Vec::new(),
             subtree_end: Vec::new(),
+            collision_pairs: Vec::new(),
         },
     };
-    for wb in root.children.iter().filter(|c| c.tag == "worldbody") {
-        b.children(wb, BodyId(0), None)?;
+    // MuJoCo merges all <worldbody> sections (the main file's and included ones) into one
+    // world body: its own geoms and sites come before every other body's.
+    let mut sections = root.children.iter().filter(|c| c.tag == "worldbody");
+    if let Some(first) = sections.next() {
+        let mut world = first.clone();
+        for more in sections {
+            world.children.extend(more.children.iter().cloned());
+        }
+        b.children(&world, BodyId(0), None)?;
     }
     let mut model = b.model;
     model.subtree_mass = subtree_mass(&model);

@@ -4,8 +4,9 @@
 //! (nested, `class`, `childclass`), `<include>`, and in `<worldbody>`: `body` (`pos`, the five
 //! orientation forms, `mocap`, `childclass`), `joint` (hinge, slide, ball, free; `pos`, `axis`,
 //! `range`, `limited`, `ref`), `freejoint`, `inertial` (`mass`, `pos`), `site`, `geom`
-//! (sphere, capsule, cylinder, box, ellipsoid, plane; `fromto`, `mass`, `density`). Sections
-//! without kinematic content (`option`, `asset`, `actuator`, `sensor`, `contact`, `keyframe`,
+//! (sphere, capsule, cylinder, box, ellipsoid, plane; `fromto`, `mass`, `density`,
+//! `contype`, `conaffinity`); `<contact>` `exclude` and `pair` feed [`Model::collision_pairs`].
+//! Sections without kinematic content (`option`, `asset`, `actuator`, `sensor`, `keyframe`,
 //! ...) are skipped. Anything that would change the kinematics and is not implemented
 //! (`frame`, `replicate`, `composite`, `attach`, mesh geoms, ...) is an error naming the
 //! element and its file:line:column.
@@ -13,11 +14,14 @@
 mod attrs;
 mod builder;
 mod compiler;
+mod contact;
 mod defaults;
 mod geom;
 mod orientation;
 
 use std::path::Path;
+
+pub(crate) use contact::ContactRules;
 
 use crate::error::Result;
 use crate::model::Model;
@@ -27,12 +31,19 @@ impl Model {
     /// Loads an MJCF file, resolving `<include>`s relative to its folder.
     pub fn from_file(path: impl AsRef<Path>) -> Result<Model> {
         let root = xml::load_mjcf(path.as_ref())?;
-        builder::build(&root)
+        finish(&root)
     }
 
     /// Loads MJCF text; `path` names it in errors and anchors `<include>`s.
     pub fn from_str_at(text: &str, path: impl AsRef<Path>) -> Result<Model> {
         let root = xml::parse_mjcf_str(text, path.as_ref())?;
-        builder::build(&root)
+        finish(&root)
     }
+}
+
+fn finish(root: &xml::Element) -> Result<Model> {
+    let mut model = builder::build(root)?;
+    let rules = contact::contact_rules(root, &model)?;
+    model.collision_pairs = crate::collision_pairs::collision_pairs(&model, &rules);
+    Ok(model)
 }
