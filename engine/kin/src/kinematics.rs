@@ -157,11 +157,9 @@ impl Model {
                             pos = anchor - quat * joint.pos;
                         }
                         JointKind::Free => {
-                            // A free joint among other joints: MuJoCo rejects such models.
-                            let quat_q =
-                                unit(Quaternion::new(q[a + 3], q[a + 4], q[a + 5], q[a + 6]));
-                            pos = Vector3::new(q[a], q[a + 1], q[a + 2]);
-                            quat = quat_q;
+                            unreachable!(
+                                "the loader allows a free joint only as a body's only joint"
+                            )
                         }
                     }
                     ws.anchor_joint_in_world[j] = anchor;

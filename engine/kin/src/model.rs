@@ -158,12 +158,12 @@ pub struct Model {
     /// The reference configuration (hinge/slide `ref`, free joint body pose, unit quaternions).
     pub qpos0: Vec<f64>,
     /// Total mass of each body's subtree (`subtree_mass[0]` is the whole model).
-    pub subtree_mass: Vec<f64>,
+    pub(crate) subtree_mass: Vec<f64>,
     /// The velocity-space columns each body's joints own.
-    pub body_dofs: Vec<Range<usize>>,
+    pub(crate) body_dofs: Vec<Range<usize>>,
     /// One past the last body of each body's subtree (bodies are in depth-first order, so a
     /// subtree is the contiguous range `b..subtree_end[b]`).
-    pub subtree_end: Vec<usize>,
+    pub(crate) subtree_end: Vec<usize>,
     /// The geom pairs MuJoCo's collision filter tests (see [`Model::collision_pairs`]).
     pub(crate) collision_pairs: Vec<(GeomId, GeomId)>,
 }
@@ -236,6 +236,21 @@ impl Model {
     /// Total mass of the model in kg.
     pub fn total_mass(&self) -> f64 {
         self.subtree_mass[0]
+    }
+
+    /// Mass in kg of body `b` and all its descendants.
+    pub fn subtree_mass(&self, b: BodyId) -> f64 {
+        self.subtree_mass[b.0]
+    }
+
+    /// The columns of the velocity space (Jacobians) that body `b`'s own joints drive.
+    pub fn body_dofs(&self, b: BodyId) -> Range<usize> {
+        self.body_dofs[b.0].clone()
+    }
+
+    /// The bodies of the subtree rooted at `b` (`b` first; depth-first order).
+    pub fn subtree(&self, b: BodyId) -> impl Iterator<Item = BodyId> {
+        (b.0..self.subtree_end[b.0]).map(BodyId)
     }
 
     /// True when `ancestor` is `body` or lies on its path to the world.

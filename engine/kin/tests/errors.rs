@@ -221,3 +221,18 @@ fn plane_has_no_distance_shape() {
         "{err}"
     );
 }
+
+#[test]
+fn free_joint_below_the_top_level_is_rejected_like_mujoco() {
+    let err = load(
+        "<mujoco><worldbody><body><geom size=\".1\"/>\n<body><freejoint/><geom size=\".1\"/></body></body></worldbody></mujoco>",
+    )
+    .unwrap_err();
+    assert!(
+        matches!(&err, KinError::UnsupportedElement { at, element, .. } if element == "body" && at.line == 2),
+        "{err}"
+    );
+    let err = load("<mujoco><worldbody><body><freejoint/><joint/><geom size=\".1\"/></body></worldbody></mujoco>")
+        .unwrap_err();
+    assert!(err.to_string().contains("only joint"), "{err}");
+}

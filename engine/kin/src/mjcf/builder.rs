@@ -140,6 +140,7 @@ impl Builder<'_> {
         }
         if id.0 != 0 {
             self.model.bodies[id.0].joints = first_joint..self.model.joints.len();
+            self.check_free_joint(el, id)?;
             let (mass, com) = self.body_mass(inertial, &geoms);
             self.model.bodies[id.0].mass = mass;
             self.model.bodies[id.0].com_in_body = com;
@@ -147,6 +148,27 @@ impl Builder<'_> {
         self.model.geoms.extend(geoms.into_iter().map(|g| g.geom));
         for c in el.children.iter().filter(|c| c.tag == "body") {
             self.body(c, id, childclass)?;
+        }
+        Ok(())
+    }
+
+    /// As MuJoCo: a free joint only in a child of the world, and as its body's only joint.
+    fn check_free_joint(&self, el: &Element, id: BodyId) -> Result<()> {
+        let body = &self.model.bodies[id.0];
+        let joints = &self.model.joints[body.joints.clone()];
+        if joints.iter().any(|j| j.kind == JointKind::Free) {
+            let hint = if body.parent.0 != 0 {
+                "a free joint can only be used in a child of the world body"
+            } else if joints.len() > 1 {
+                "a free joint must be its body's only joint"
+            } else {
+                return Ok(());
+            };
+            return Err(KinError::UnsupportedElement {
+                at: el.at(),
+                element: "body".into(),
+                hint,
+            });
         }
         Ok(())
     }
