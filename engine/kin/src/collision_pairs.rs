@@ -7,8 +7,9 @@
 //!    parent; the world and everything welded to it is body 0);
 //! 3. neither weld body is the other's weld parent, unless one of them is the world
 //!    (MuJoCo's default `filterparent`);
-//! 4. the body pair is not in a `<contact><exclude>`;
-//! plus every explicit `<contact><pair>`.
+//! 4. the body pair is not in a `<contact><exclude>`.
+//!
+//! Every explicit `<contact><pair>` is added.
 
 use crate::mjcf::ContactRules;
 use crate::model::{GeomId, Model};
