@@ -3,7 +3,7 @@
 //! roxmltree borrows the text it parses, so each file is parsed, copied into [`Element`]s and
 //! dropped. `<include file="..."/>` is replaced by the children of the included file's
 //! `<mujoco>` root, recursively. As in MuJoCo, the file name is taken relative to the directory
-//! of the main model file (for files in one folder, the folder of the including file).
+//! of the main model file, also inside included files (MuJoCo 4.0.1 does so; `tests/include.rs`).
 
 use std::path::{Path, PathBuf};
 use std::rc::Rc;
