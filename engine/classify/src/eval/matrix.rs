@@ -15,7 +15,8 @@ pub struct DistanceMatrix {
     pub values: Vec<f64>,
     /// Time of the per-trajectory preparation (tree construction, normalization).
     pub prepare_time: Duration,
-    /// Time of all `n^2` comparisons together (as in the thesis' "time [s]").
+    /// Time of all `n^2` comparisons together (as in the thesis' "time [s]"); the fastest
+    /// of the repeats when computed with [`DistanceMatrix::compute_best_of`].
     pub compare_time: Duration,
 }
 
@@ -23,6 +24,17 @@ impl DistanceMatrix {
     /// Prepares every path once, then compares all `n^2` ordered pairs (the thesis counts
     /// `(32 x 5)^2` combinations), timing the two phases separately.
     pub fn compute<M: Measure>(measure: &M, paths: &[Path]) -> Result<Self> {
+        Self::compute_best_of(measure, paths, 1)
+    }
+
+    /// As [`Self::compute`], but runs the all-pairs loop `repeats` times (at least once)
+    /// and keeps the fastest time: on a shared machine a sub-millisecond loop is easily
+    /// inflated by one preemption.
+    pub fn compute_best_of<M: Measure>(
+        measure: &M,
+        paths: &[Path],
+        repeats: usize,
+    ) -> Result<Self> {
         let t0 = Instant::now();
         let prepared = paths
             .iter()
@@ -33,13 +45,17 @@ impl DistanceMatrix {
         let max_len = paths.iter().map(Path::n_points).max().unwrap_or(0);
         let mut scratch = Scratch::with_capacity(max_len);
         let mut values = vec![0.0; n * n];
-        let t1 = Instant::now();
-        for i in 0..n {
-            for j in 0..n {
-                values[i * n + j] = measure.distance(&prepared[i], &prepared[j], &mut scratch)?;
+        let mut compare_time = Duration::MAX;
+        for _ in 0..repeats.max(1) {
+            let t1 = Instant::now();
+            for i in 0..n {
+                for j in 0..n {
+                    values[i * n + j] =
+                        measure.distance(&prepared[i], &prepared[j], &mut scratch)?;
+                }
             }
+            compare_time = compare_time.min(t1.elapsed());
         }
-        let compare_time = t1.elapsed();
         Ok(Self {
             n,
             values,
