@@ -64,3 +64,17 @@ def test_capabilities_are_declared(run_mimic):
     assert cs.get("canReturnEarlyAfterIntermediateUpdate") == "true"
     assert cs.get("canGetAndSetFMUState") == "true"
     assert cs.get("canHandleVariableCommunicationStepSize") == "true"
+
+
+def test_spec_examples_are_current(run_mimic):
+    """fmu-spec/examples/ holds what the units emit today (regenerate with `mimic describe`)."""
+    from conftest import REPO
+
+    cases = {
+        "msd_coupled.xml": ("msd_coupled",),
+        "bouncing_ball.xml": ("bouncing_ball",),
+        "feedthrough_size3.xml": ("feedthrough", "--param", "size=3"),
+    }
+    for name, args in cases.items():
+        expected = (REPO / "fmu-spec" / "examples" / name).read_text()
+        assert run_mimic("describe", *args).stdout == expected, f"fmu-spec/examples/{name} is stale"
