@@ -236,3 +236,43 @@ fn free_joint_below_the_top_level_is_rejected_like_mujoco() {
         .unwrap_err();
     assert!(err.to_string().contains("only joint"), "{err}");
 }
+
+#[test]
+fn two_orientation_forms_on_one_element_are_rejected() {
+    let err = load(
+        "<mujoco><worldbody>\n<body quat=\"1 0 0 0\" euler=\"0 0 1\"><geom size=\".1\"/></body></worldbody></mujoco>",
+    )
+    .unwrap_err();
+    match &err {
+        KinError::BadAttribute { at, value, .. } => {
+            assert_eq!(at.line, 2);
+            assert_eq!(value, "quat + euler");
+        }
+        _ => panic!("expected BadAttribute, got {err}"),
+    }
+}
+
+#[test]
+fn unknown_childclass_is_reported_at_the_body() {
+    let err = load(
+        "<mujoco><worldbody>\n\n<body childclass=\"ghost\"><geom size=\".1\"/></body></worldbody></mujoco>",
+    )
+    .unwrap_err();
+    assert!(
+        matches!(&err, KinError::UnknownClass { at, class, .. } if class == "ghost" && at.line == 3),
+        "{err}"
+    );
+}
+
+#[test]
+fn unknown_body_in_contact_exclude_is_reported() {
+    let err = load(
+        "<mujoco><worldbody><body name=\"a\"><geom size=\".1\"/></body></worldbody>\
+         <contact><exclude body1=\"a\" body2=\"b\"/></contact></mujoco>",
+    )
+    .unwrap_err();
+    assert!(
+        matches!(&err, KinError::UnknownBody { name, .. } if name == "b"),
+        "{err}"
+    );
+}
