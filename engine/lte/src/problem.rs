@@ -81,8 +81,10 @@ impl LteProblem {
     }
 
     /// Operator rows over all points with `Delta = L P_ref` as right-hand side.
+    /// Room for the constraint rows is reserved up front so appending them does not copy.
     pub(crate) fn operator_rows(&self) -> Result<(RowSystem, Vec<(usize, usize)>)> {
         let mut sys = RowSystem::new(self.reference.len(), self.reference.dim());
+        sys.reserve(self.constraints.len(), 3 * self.constraints.len());
         let mut spans = Vec::new();
         self.operator
             .append_rows(&self.reference, &|i| i, &mut sys, &mut spans)?;

@@ -26,12 +26,17 @@ impl RowSystem {
         }
     }
 
-    /// Reserves room for `rows` more rows with `nnz` more entries in total.
+    /// Reserves room for `rows` more rows with `nnz` more entries, on top of room reserved
+    /// earlier (calls accumulate), so callers can announce their rows in any order.
     pub(crate) fn reserve(&mut self, rows: usize, nnz: usize) {
-        self.row_ptr.reserve(rows);
-        self.cols.reserve(nnz);
-        self.vals.reserve(nnz);
-        self.rhs.reserve(rows * self.m);
+        fn grow<T>(v: &mut Vec<T>, more: usize) {
+            let spare = v.capacity() - v.len();
+            v.reserve(spare + more);
+        }
+        grow(&mut self.row_ptr, rows);
+        grow(&mut self.cols, nnz);
+        grow(&mut self.vals, nnz);
+        grow(&mut self.rhs, rows * self.m);
     }
 
     /// Appends a row; entries must have ascending, distinct columns.
@@ -43,7 +48,10 @@ impl RowSystem {
             self.vals.push(v);
         }
         self.row_ptr.push(self.cols.len());
-        self.rhs.extend_from_slice(rhs);
+        // Element-wise: `extend_from_slice` calls out-of-line memmove for these tiny slices.
+        for &v in rhs {
+            self.rhs.push(v);
+        }
     }
 
     /// Number of rows.

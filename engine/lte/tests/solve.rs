@@ -118,6 +118,16 @@ fn omega_1e6_meets_constraints_and_eliminated_is_exact_at_n2000() {
     let w = pb.weighted(1e6).unwrap().solve().unwrap();
     let e = pb.eliminated().unwrap().solve().unwrap();
     let scale = 5.0;
+    let mut max_rel: f64 = 0.0;
+    for (i, c) in &targets {
+        for d in 0..3 {
+            max_rel = max_rel.max((w.point(*i)[d] - c[d]).abs() / scale);
+        }
+    }
+    eprintln!(
+        "n=2000 omega=1e6: max relative constraint error {max_rel:.2e}; weighted vs eliminated {:.2e}",
+        max_diff(w.points(), e.points())
+    );
     for (i, c) in &targets {
         for d in 0..3 {
             let rel = (w.point(*i)[d] - c[d]).abs() / scale;

@@ -12,11 +12,12 @@
 use crate::error::{LteError, Result};
 use crate::rows::RowSystem;
 
-/// One recorded step of `Q^T`: rotate (`d_j`, row rhs) by `[c s; -s c]`, or, when `c` is the
-/// marker [`PLACE`], the row becomes row `j` of `R` (its rhs becomes `d_j`).
+/// One recorded step of `Q^T` at the current pivot `j`: rotate (`d_j`, row rhs) by
+/// `[c s; -s c]`, or, when `c` is the marker [`PLACE`], the row becomes row `j` of `R` (its rhs
+/// becomes `d_j`). Every step advances `j` by one (a skipped zero pivot is an identity
+/// rotation), so `j` is implicit: a row's steps start at `row_j0[k]`.
 #[derive(Debug, Clone, Copy)]
 struct Op {
-    j: u32,
     c: f64,
     s: f64,
 }
@@ -36,6 +37,7 @@ pub struct BandedQr {
     order: Vec<u32>,
     ops: Vec<Op>,
     op_ptr: Vec<u32>,
+    row_j0: Vec<u32>,
     /// Scratch: transformed rhs `(n, m)` and one row rhs `(m,)`.
     d: Vec<f64>,
     b: Vec<f64>,
@@ -77,10 +79,12 @@ impl BandedQr {
         let mut ops = Vec::with_capacity(nrows * 3);
         let mut op_ptr = Vec::with_capacity(order.len() + 1);
         op_ptr.push(0u32);
+        let mut row_j0 = Vec::with_capacity(order.len());
         let mut w = vec![0.0; w1];
         for &row in &order {
             let (cols, vals) = sys.row(row as usize);
             let mut j = cols[0];
+            row_j0.push(j as u32);
             w.iter_mut().for_each(|x| *x = 0.0);
             for (&c, &v) in cols.iter().zip(vals) {
                 w[c - j] = v;
@@ -92,18 +96,17 @@ impl BandedQr {
                     }
                     w.rotate_left(1);
                     w[bw] = 0.0;
+                    ops.push(Op { c: 1.0, s: 0.0 });
                     j += 1;
                     continue;
                 }
                 let rj = &mut r[j * w1..(j + 1) * w1];
                 if !used[j] {
-                    rj.copy_from_slice(&w);
+                    for (a, &b) in rj.iter_mut().zip(&w) {
+                        *a = b;
+                    }
                     used[j] = true;
-                    ops.push(Op {
-                        j: j as u32,
-                        c: PLACE,
-                        s: 0.0,
-                    });
+                    ops.push(Op { c: PLACE, s: 0.0 });
                     break;
                 }
                 // No overflow risk at LTE magnitudes; avoids the slow libm hypot.
@@ -114,7 +117,7 @@ impl BandedQr {
                     rj[k] = c * a + s * b;
                     w[k] = -s * a + c * b;
                 }
-                ops.push(Op { j: j as u32, c, s });
+                ops.push(Op { c, s });
                 w.rotate_left(1);
                 w[bw] = 0.0;
                 j += 1;
@@ -139,6 +142,7 @@ impl BandedQr {
             order,
             ops,
             op_ptr,
+            row_j0,
             d: vec![0.0; n * m],
             b: vec![0.0; m],
         })
@@ -174,10 +178,10 @@ impl BandedQr {
         let (rhs, _) = rhs.as_chunks::<M>();
         d.iter_mut().for_each(|v| *v = [0.0; M]);
         let mut begin = 0usize;
-        for (&row, &end) in self.order.iter().zip(&self.op_ptr[1..]) {
+        for ((&row, &end), &j0) in self.order.iter().zip(&self.op_ptr[1..]).zip(&self.row_j0) {
             let mut b = rhs[row as usize];
-            for op in &self.ops[begin..end as usize] {
-                let dj = &mut d[op.j as usize];
+            for (j, op) in (j0 as usize..).zip(&self.ops[begin..end as usize]) {
+                let dj = &mut d[j];
                 if op.c == PLACE {
                     *dj = b;
                 } else {
@@ -219,8 +223,9 @@ impl BandedQr {
         for (k, &row) in self.order.iter().enumerate() {
             let row = row as usize;
             self.b.copy_from_slice(&rhs[row * m..(row + 1) * m]);
-            for op in &self.ops[self.op_ptr[k] as usize..self.op_ptr[k + 1] as usize] {
-                let dj = &mut self.d[op.j as usize * m..(op.j as usize + 1) * m];
+            let ops = &self.ops[self.op_ptr[k] as usize..self.op_ptr[k + 1] as usize];
+            for (j, op) in (self.row_j0[k] as usize..).zip(ops) {
+                let dj = &mut self.d[j * m..(j + 1) * m];
                 if op.c == PLACE {
                     dj.copy_from_slice(&self.b);
                 } else {

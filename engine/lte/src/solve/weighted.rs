@@ -22,7 +22,6 @@ impl WeightedSolver {
     pub(crate) fn new(problem: &LteProblem, omega: f64) -> Result<Self> {
         let (mut sys, spans) = problem.operator_rows()?;
         let n_op_rows = sys.nrows();
-        sys.reserve(problem.constraints().len(), 3 * problem.constraints().len());
         for (id, c) in problem.constraints().iter().enumerate() {
             let coeffs = c.coefficients(id, problem.reference())?;
             let t: Vec<f64> = c.target().iter().map(|v| omega * v).collect();
