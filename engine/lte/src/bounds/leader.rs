@@ -26,7 +26,7 @@ pub struct LeaderFollowerBound {
 /// Computes the bound for a problem whose constraints are all positional.
 pub fn leader_follower_bound(problem: &LteProblem) -> Result<LeaderFollowerBound> {
     let reference = problem.reference();
-    let (n, m) = (reference.len(), reference.dim());
+    let n = reference.len();
     let mut leader = vec![usize::MAX; n];
     let mut dc2 = 0.0;
     let mut nl = 0;
@@ -103,7 +103,6 @@ pub fn leader_follower_bound(problem: &LteProblem) -> Result<LeaderFollowerBound
         }
         lam_inv = est;
     }
-    let _ = m;
     let gtg = g.transpose() * &g;
     let coupling_norm = gtg
         .symmetric_eigenvalues()

@@ -121,24 +121,20 @@ impl EliminatedSolver {
             }
         }
         let nf = point_of_free.len();
-        let mut bw = 0;
-        for r in 0..op.nrows() {
-            let (c, _) = op.row(r);
-            let f: Vec<u32> = c
-                .iter()
-                .map(|&p| free_of[p])
-                .filter(|&f| f != NONE)
-                .collect();
-            if let (Some(a), Some(b)) = (f.first(), f.last()) {
-                bw = bw.max((b - a) as usize);
-            }
-        }
         let underdetermined = |f: usize| LteError::Underdetermined {
             column: f,
             point: point_of_free[f],
         };
         let factor = match how {
             FreeFactor::Cholesky => {
+                let mut bw = 0;
+                for r in 0..op.nrows() {
+                    let (c, _) = op.row(r);
+                    let mut free = c.iter().map(|&p| free_of[p]).filter(|&f| f != NONE);
+                    if let Some(a) = free.next() {
+                        bw = bw.max((free.last().unwrap_or(a) - a) as usize);
+                    }
+                }
                 let mut nmat = SymBand::zeros(nf, bw);
                 for r in 0..op.nrows() {
                     let (c, v) = op.row(r);
@@ -159,32 +155,29 @@ impl EliminatedSolver {
             }
             FreeFactor::Qr => {
                 let mut reduced = RowSystem::new(nf, m);
+                reduced.reserve(op.nrows(), op.cols.len());
                 let mut rows = Vec::new();
                 let mut pin_rows = vec![Vec::new(); pin_targets.len() / m];
                 let zero = vec![0.0; m];
                 for r in 0..op.nrows() {
                     let (c, v) = op.row(r);
-                    let entries: Vec<(usize, f64)> = c
+                    if c.iter().all(|&p| free_of[p] == NONE) {
+                        continue;
+                    }
+                    for &p in c {
+                        if pin_of[p] != NONE {
+                            pin_rows[pin_of[p] as usize].push(rows.len() as u32);
+                        }
+                    }
+                    let entries = c
                         .iter()
                         .zip(v)
                         .filter(|(p, _)| free_of[**p] != NONE)
-                        .map(|(&p, &val)| (free_of[p] as usize, val))
-                        .collect();
-                    if !entries.is_empty() {
-                        for &p in c {
-                            if pin_of[p] != NONE {
-                                pin_rows[pin_of[p] as usize].push(rows.len() as u32);
-                            }
-                        }
-                        reduced.push(entries, &zero);
-                        rows.push(r as u32);
-                    }
+                        .map(|(&p, &val)| (free_of[p] as usize, val));
+                    reduced.push(entries, &zero);
+                    rows.push(r as u32);
                 }
-                let qr = if nf > 0 {
-                    BandedQr::factor(&reduced, &|f| point_of_free[f])?
-                } else {
-                    BandedQr::factor(&RowSystem::new(0, m), &|f| f)?
-                };
+                let qr = BandedQr::factor(&reduced, &|f| point_of_free[f])?;
                 let rhs = vec![0.0; rows.len() * m];
                 Factor::Qr {
                     qr,
@@ -194,7 +187,6 @@ impl EliminatedSolver {
                 }
             }
         };
-        let _ = bw;
         let k = hard.nrows();
         let mut z = vec![0.0; nf * k];
         for h in 0..k {
