@@ -121,18 +121,7 @@ fn v3(s: &[f64]) -> V3 {
 /// Rotation by `theta` about unit axis `u` (Rodrigues), row-major.
 pub(crate) fn axis_angle(u: V3, theta: f64) -> [f64; 9] {
     let (s, c) = theta.sin_cos();
-    let t = 1.0 - c;
-    [
-        c + u[0] * u[0] * t,
-        u[0] * u[1] * t - u[2] * s,
-        u[0] * u[2] * t + u[1] * s,
-        u[1] * u[0] * t + u[2] * s,
-        c + u[1] * u[1] * t,
-        u[1] * u[2] * t - u[0] * s,
-        u[2] * u[0] * t - u[1] * s,
-        u[2] * u[1] * t + u[0] * s,
-        c + u[2] * u[2] * t,
-    ]
+    axis_cos_sin(u, c, s)
 }
 
 fn mat_vec(r: &[f64; 9], a: V3) -> V3 {
@@ -176,12 +165,21 @@ fn align(u: V3, v: V3) -> [f64; 9] {
 }
 
 /// 3D, one or two vector pairs. The optimal rotation maps the plane of the `a_i` onto the plane
-/// of the `b_i`, so it takes the normal `n_a` to `+n_b` or `-n_b`; for each sign, align the
-/// normals and add the best in-plane turn about `n_b`; keep the cheaper. Collinear inputs
-/// reduce to the minimal rotation between the (sign-matched) directions.
+/// of the `b_i`, so it takes the unit normal `n_a` to `+n_b` or `-n_b`. For each sign, the
+/// frame rotation `R0 = F E^T` (frames `E = [e1, n_a x e1, n_a]` of the `a` pair and
+/// `F = [f1, +-(n_b x f1), +-n_b]` of the `b` pair, `e1`, `f1` the first unit vectors) aligns the
+/// planes; the best in-plane turn about the target normal has `cos, sin ~ (sum R0 a . b,
+/// sum n . (R0 a x b))`. The cheaper candidate wins. Collinear inputs reduce to the minimal
+/// rotation between the (sign-matched) directions. No trigonometric functions, no allocation.
 fn rotation_3d_two(a: &[f64], b: &[f64], out: &mut [f64]) {
-    let av: Vec<V3> = a.chunks_exact(3).map(v3).collect();
-    let bv: Vec<V3> = b.chunks_exact(3).map(v3).collect();
+    let k = a.len() / 3;
+    let mut av = [[0.0; 3]; 2];
+    let mut bv = [[0.0; 3]; 2];
+    for i in 0..k {
+        av[i] = v3(&a[i * 3..]);
+        bv[i] = v3(&b[i * 3..]);
+    }
+    let (av, bv) = (&av[..k], &bv[..k]);
     let scale_a: f64 = av.iter().map(|x| norm(*x)).sum();
     let scale_b: f64 = bv.iter().map(|x| norm(*x)).sum();
     let ident = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
@@ -189,12 +187,12 @@ fn rotation_3d_two(a: &[f64], b: &[f64], out: &mut [f64]) {
         out.copy_from_slice(&ident);
         return;
     }
-    let na = if av.len() == 2 {
+    let na = if k == 2 {
         cross(av[0], av[1])
     } else {
         [0.0; 3]
     };
-    let nb = if bv.len() == 2 {
+    let nb = if k == 2 {
         cross(bv[0], bv[1])
     } else {
         [0.0; 3]
@@ -202,47 +200,58 @@ fn rotation_3d_two(a: &[f64], b: &[f64], out: &mut [f64]) {
     let tol = 1e-12;
     if norm(na) <= tol * scale_a * scale_a || norm(nb) <= tol * scale_b * scale_b {
         // Rank-one case: dominant direction of a, matched direction of b.
-        let i0 = if av.len() == 2 && norm(av[1]) > norm(av[0]) {
+        let i0 = if k == 2 && norm(av[1]) > norm(av[0]) {
             1
         } else {
             0
         };
-        let ua = av[i0];
-        let nu = norm(ua);
-        let ua = [ua[0] / nu, ua[1] / nu, ua[2] / nu];
+        let ua = unit(av[i0]);
         let mut v = [0.0; 3];
-        for (x, y) in av.iter().zip(&bv) {
+        for (x, y) in av.iter().zip(bv) {
             let p = dot(*x, ua);
             for d in 0..3 {
                 v[d] += p * y[d];
             }
         }
-        let nv = norm(v);
-        let r = if nv == 0.0 {
+        let r = if norm(v) == 0.0 {
             ident
         } else {
-            align(ua, [v[0] / nv, v[1] / nv, v[2] / nv])
+            align(ua, unit(v))
         };
         out.copy_from_slice(&r);
         return;
     }
-    let (nna, nnb) = (norm(na), norm(nb));
-    let na = [na[0] / nna, na[1] / nna, na[2] / nna];
-    let nb = [nb[0] / nnb, nb[1] / nnb, nb[2] / nnb];
+    let (na, nb) = (unit(na), unit(nb));
+    let e1 = unit(av[0]);
+    let e2 = cross(na, e1);
+    let f1 = unit(bv[0]);
     let mut best = (f64::INFINITY, ident);
     for sign in [1.0, -1.0] {
-        let target = [sign * nb[0], sign * nb[1], sign * nb[2]];
-        let r1 = align(na, target);
-        let (mut sc, mut ss) = (0.0, 0.0);
-        for (x, y) in av.iter().zip(&bv) {
-            let xr = mat_vec(&r1, *x);
-            sc += dot(xr, *y);
-            ss += dot(target, cross(xr, *y));
+        let n = [sign * nb[0], sign * nb[1], sign * nb[2]];
+        let f2 = cross(n, f1);
+        // R0 = f1 e1^T + f2 e2^T + n na^T.
+        let mut r0 = [0.0; 9];
+        for i in 0..3 {
+            for j in 0..3 {
+                r0[i * 3 + j] = f1[i] * e1[j] + f2[i] * e2[j] + n[i] * na[j];
+            }
         }
-        let r = mat_mul(&axis_angle(target, ss.atan2(sc)), &r1);
+        let (mut sc, mut ss) = (0.0, 0.0);
+        for (x, y) in av.iter().zip(bv) {
+            let xr = mat_vec(&r0, *x);
+            sc += dot(xr, *y);
+            ss += dot(n, cross(xr, *y));
+        }
+        let h = (sc * sc + ss * ss).sqrt();
+        let (c, s) = if h > 0.0 {
+            (sc / h, ss / h)
+        } else {
+            (1.0, 0.0)
+        };
+        let r = mat_mul(&axis_cos_sin(n, c, s), &r0);
         let cost: f64 = av
             .iter()
-            .zip(&bv)
+            .zip(bv)
             .map(|(x, y)| {
                 let z = mat_vec(&r, *x);
                 (0..3).map(|d| (y[d] - z[d]).powi(2)).sum::<f64>()
@@ -253,6 +262,27 @@ fn rotation_3d_two(a: &[f64], b: &[f64], out: &mut [f64]) {
         }
     }
     out.copy_from_slice(&best.1);
+}
+
+fn unit(a: V3) -> V3 {
+    let n = norm(a);
+    [a[0] / n, a[1] / n, a[2] / n]
+}
+
+/// Rotation about unit axis `u` with given `cos` and `sin` of the angle (Rodrigues).
+fn axis_cos_sin(u: V3, c: f64, s: f64) -> [f64; 9] {
+    let t = 1.0 - c;
+    [
+        c + u[0] * u[0] * t,
+        u[0] * u[1] * t - u[2] * s,
+        u[0] * u[2] * t + u[1] * s,
+        u[1] * u[0] * t + u[2] * s,
+        c + u[1] * u[1] * t,
+        u[1] * u[2] * t - u[0] * s,
+        u[2] * u[0] * t - u[1] * s,
+        u[2] * u[1] * t + u[0] * s,
+        c + u[2] * u[2] * t,
+    ]
 }
 
 /// General `m`: Kabsch on `H = sum a_i b_i^T = U S V^T`, `R = V diag(1, .., det) U^T`.

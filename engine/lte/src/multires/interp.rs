@@ -81,53 +81,121 @@ pub fn interpolate_rotation(
     how: RotationInterp,
     out: &mut [f64],
 ) {
-    match m {
-        1 => out[0] = 1.0,
-        2 => {
-            let ta = a[2].atan2(a[0]);
-            let mut tb = b[2].atan2(b[0]);
-            let two_pi = 2.0 * std::f64::consts::PI;
-            while tb - ta > std::f64::consts::PI {
-                tb -= two_pi;
+    RotationPath::new(a, b, m, how).at(s, out);
+}
+
+/// The interpolation between two rotations, set up once per segment (quaternions, angles)
+/// and evaluated per point.
+#[derive(Debug, Clone)]
+pub struct RotationPath {
+    kind: PathKind,
+}
+
+#[derive(Debug, Clone)]
+enum PathKind {
+    Scalar,
+    Angle {
+        ta: f64,
+        tb: f64,
+    },
+    Quat {
+        qa: [f64; 4],
+        qb: [f64; 4],
+        theta: f64,
+        slerp: bool,
+    },
+    Blend {
+        a: Vec<f64>,
+        b: Vec<f64>,
+        m: usize,
+    },
+}
+
+impl RotationPath {
+    /// Prepares the path from `a` (at `s = 0`) to `b` (at `s = 1`).
+    pub fn new(a: &[f64], b: &[f64], m: usize, how: RotationInterp) -> Self {
+        let kind = match m {
+            1 => PathKind::Scalar,
+            2 => {
+                let ta = a[2].atan2(a[0]);
+                let mut tb = b[2].atan2(b[0]);
+                let two_pi = 2.0 * std::f64::consts::PI;
+                while tb - ta > std::f64::consts::PI {
+                    tb -= two_pi;
+                }
+                while tb - ta < -std::f64::consts::PI {
+                    tb += two_pi;
+                }
+                PathKind::Angle { ta, tb }
             }
-            while tb - ta < -std::f64::consts::PI {
-                tb += two_pi;
+            3 => {
+                let qa = quat_from_matrix(a);
+                let mut qb = quat_from_matrix(b);
+                let mut dot: f64 = qa.iter().zip(&qb).map(|(x, y)| x * y).sum();
+                if dot < 0.0 {
+                    qb.iter_mut().for_each(|v| *v = -*v);
+                    dot = -dot;
+                }
+                let slerp = how == RotationInterp::Slerp && dot < 0.9995;
+                PathKind::Quat {
+                    qa,
+                    qb,
+                    theta: dot.min(1.0).acos(),
+                    slerp,
+                }
             }
-            let (sn, cs) = ((1.0 - s) * ta + s * tb).sin_cos();
-            out.copy_from_slice(&[cs, -sn, sn, cs]);
-        }
-        3 => {
-            let qa = quat_from_matrix(a);
-            let mut qb = quat_from_matrix(b);
-            let mut dot: f64 = qa.iter().zip(&qb).map(|(x, y)| x * y).sum();
-            if dot < 0.0 {
-                qb.iter_mut().for_each(|v| *v = -*v);
-                dot = -dot;
+            _ => PathKind::Blend {
+                a: a.to_vec(),
+                b: b.to_vec(),
+                m,
+            },
+        };
+        Self { kind }
+    }
+
+    /// The rotation at `s in [0, 1]`, row-major `(m, m)` into `out`.
+    pub fn at(&self, s: f64, out: &mut [f64]) {
+        match &self.kind {
+            PathKind::Scalar => out[0] = 1.0,
+            PathKind::Angle { ta, tb } => {
+                let (sn, cs) = ((1.0 - s) * ta + s * tb).sin_cos();
+                out.copy_from_slice(&[cs, -sn, sn, cs]);
             }
-            let (wa, wb) = if how == RotationInterp::Slerp && dot < 0.9995 {
-                let th = dot.min(1.0).acos();
-                (((1.0 - s) * th).sin() / th.sin(), (s * th).sin() / th.sin())
-            } else {
-                (1.0 - s, s)
-            };
-            let mut q = [0.0; 4];
-            for k in 0..4 {
-                q[k] = wa * qa[k] + wb * qb[k];
+            PathKind::Quat {
+                qa,
+                qb,
+                theta,
+                slerp,
+            } => {
+                let (wa, wb) = if *slerp {
+                    (
+                        ((1.0 - s) * theta).sin() / theta.sin(),
+                        (s * theta).sin() / theta.sin(),
+                    )
+                } else {
+                    (1.0 - s, s)
+                };
+                let mut q = [0.0; 4];
+                for k in 0..4 {
+                    q[k] = wa * qa[k] + wb * qb[k];
+                }
+                let n = q.iter().map(|v| v * v).sum::<f64>().sqrt();
+                q.iter_mut().for_each(|v| *v /= n);
+                matrix_from_quat(q, out);
             }
-            let n = q.iter().map(|v| v * v).sum::<f64>().sqrt();
-            q.iter_mut().for_each(|v| *v /= n);
-            matrix_from_quat(q, out);
-        }
-        _ => {
-            let blend = DMatrix::from_fn(m, m, |i, j| (1.0 - s) * a[i * m + j] + s * b[i * m + j]);
-            let svd = blend.svd(true, true);
-            let (u, vt) = (svd.u.unwrap(), svd.v_t.unwrap());
-            let d = (u.determinant() * vt.determinant()).signum();
-            for i in 0..m {
-                for j in 0..m {
-                    out[i * m + j] = (0..m)
-                        .map(|k| u[(i, k)] * if k == m - 1 { d } else { 1.0 } * vt[(k, j)])
-                        .sum();
+            PathKind::Blend { a, b, m } => {
+                let m = *m;
+                let blend =
+                    DMatrix::from_fn(m, m, |i, j| (1.0 - s) * a[i * m + j] + s * b[i * m + j]);
+                let svd = blend.svd(true, true);
+                let (u, vt) = (svd.u.unwrap(), svd.v_t.unwrap());
+                let d = (u.determinant() * vt.determinant()).signum();
+                for i in 0..m {
+                    for j in 0..m {
+                        out[i * m + j] = (0..m)
+                            .map(|k| u[(i, k)] * if k == m - 1 { d } else { 1.0 } * vt[(k, j)])
+                            .sum();
+                    }
                 }
             }
         }

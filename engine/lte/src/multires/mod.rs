@@ -8,7 +8,7 @@ mod reconstruct;
 mod smooth;
 
 pub use downsample::choose_support;
-pub use interp::{RotationInterp, interpolate_rotation};
+pub use interp::{RotationInterp, RotationPath, interpolate_rotation};
 pub use reconstruct::affine_condition;
 pub use smooth::{Smoothing, smooth};
 

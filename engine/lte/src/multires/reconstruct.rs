@@ -2,7 +2,7 @@
 //! either by LTE with the segment's rotated Laplacian coordinates (any `m`), or, in 3D, by the
 //! affine map fitted to the segment's boundary points (2.31).
 
-use super::interp::{RotationInterp, interpolate_rotation};
+use super::interp::{RotationInterp, RotationPath};
 use crate::rotation::apply;
 use nalgebra::{Matrix4, Matrix4x3};
 
@@ -32,16 +32,16 @@ pub fn laplacian_segment(
         return;
     }
     scratch.ensure(k, m);
-    let mut delta = vec![0.0; m];
+    let path = RotationPath::new(ri, rj, m, how);
     for (idx, o) in (i + 1..j).enumerate() {
         for d in 0..m {
-            delta[d] = 2.0 * p[o * m + d] - p[(o - 1) * m + d] - p[(o + 1) * m + d];
+            scratch.delta[d] = 2.0 * p[o * m + d] - p[(o - 1) * m + d] - p[(o + 1) * m + d];
         }
         let s = (o - i) as f64 / (j - i) as f64;
-        interpolate_rotation(ri, rj, s, m, how, &mut scratch.rot);
+        path.at(s, &mut scratch.rot);
         apply(
             &scratch.rot,
-            &delta,
+            &scratch.delta,
             &mut scratch.rhs[idx * m..(idx + 1) * m],
         );
     }
@@ -76,6 +76,7 @@ pub struct Scratch {
     rhs: Vec<f64>,
     c: Vec<f64>,
     rot: Vec<f64>,
+    delta: Vec<f64>,
 }
 
 impl Scratch {
@@ -85,6 +86,7 @@ impl Scratch {
             self.c.resize(k, 0.0);
         }
         self.rot.resize(m * m, 0.0);
+        self.delta.resize(m, 0.0);
     }
 }
 
