@@ -59,9 +59,10 @@ impl ShapeTree {
             });
         }
         if max_depth == 0 {
-            return Err(ClassifyError::InvalidDepth {
-                depth: 0,
-                max: usize::MAX,
+            return Err(ClassifyError::InvalidParameter {
+                name: "max_depth",
+                value: 0.0,
+                expected: "at least 1",
             });
         }
         let mut scratch = SplitScratch::default();

@@ -2,6 +2,7 @@
 
 mod common;
 
+use approx::assert_abs_diff_eq;
 use common::walk;
 use mimic_classify::{
     BasisMethod, CurvatureTree, PathView, TreeConfig, similarity, similarity_symmetric,
@@ -93,7 +94,7 @@ fn right_angle_corner_values_by_hand() {
     assert_eq!(t.segment(0), [0, 10, 20]);
     let f = t.node_features(0);
     // l_perp_2 = distance of (1,0,0) from the chord to (1,1,0) = 1/sqrt(2); l_s = 2
-    assert!((f[0] - 0.5f64.sqrt()).abs() < 1e-12, "l'_2 = {}", f[0]);
+    assert_abs_diff_eq!(f[0], 0.5f64.sqrt(), epsilon = 1e-12);
     // the extra point (a child's split) lies in z = 0: no offset from the plane
     assert!(f[1] < 1e-12);
     // kappa'_2 of a single vector is 1
@@ -113,11 +114,7 @@ fn right_angle_corner_values_by_hand() {
         .sum::<f64>()
         / n;
     let expected = (cxx - cxy.abs()) / (cxx + cxy.abs());
-    assert!(
-        (f[5] - expected).abs() < 1e-12,
-        "lambda'_2 = {} vs {expected}",
-        f[5]
-    );
+    assert_abs_diff_eq!(f[5], expected, epsilon = 1e-12);
     assert!(f[6] < 1e-15);
 }
 
