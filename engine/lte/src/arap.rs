@@ -14,7 +14,7 @@
 use crate::error::{LteError, Result};
 use crate::operator::{Operator, OperatorSpec};
 use crate::problem::LteProblem;
-use crate::rotation::{apply, best_rotation};
+use crate::rotation::{apply, best_rotation_into};
 use crate::solve::LteSolver;
 use crate::trajectory::Trajectory;
 
@@ -50,7 +50,7 @@ pub struct ArapResult {
 
 /// Per point `i` the best rotation (written row-major `(m, m)` at `out[i*m*m..]`) taking the
 /// edges of `from` at `i` onto the edges of `to` at `i`.
-pub fn point_rotations(from: &[f64], to: &[f64], m: usize, out: &mut [f64]) {
+pub(crate) fn point_rotations(from: &[f64], to: &[f64], m: usize, out: &mut [f64]) {
     let n = from.len() / m;
     let mut a = vec![0.0; 2 * m];
     let mut b = vec![0.0; 2 * m];
@@ -65,7 +65,7 @@ pub fn point_rotations(from: &[f64], to: &[f64], m: usize, out: &mut [f64]) {
                 k += 1;
             }
         }
-        best_rotation(
+        best_rotation_into(
             &a[..k * m],
             &b[..k * m],
             m,

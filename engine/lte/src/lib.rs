@@ -9,6 +9,29 @@
 //! [`LteProblem::weighted`] (banded Givens QR, weight-aware) or [`LteProblem::eliminated`]
 //! (exact limit `Omega -> infinity`). Both implement [`LteSolver`] and reuse their
 //! factorization when targets change (replanning).
+//!
+//! ```
+//! use mimic_lte::{LteProblem, LteSolver, OperatorSpec, Trajectory};
+//!
+//! // A straight line of 50 points in 2D, 10 ms apart.
+//! let points: Vec<f64> = (0..50).flat_map(|i| [i as f64 * 0.1, 0.0]).collect();
+//! let reference = Trajectory::equitemporal(points, 2, 0.01)?;
+//! let mut problem = LteProblem::new(reference, OperatorSpec::laplacian())?;
+//! problem.pin(0, &[0.0, 0.0])?;
+//! let lift = problem.pin(25, &[2.5, 1.0])?;
+//! problem.pin(49, &[4.9, 0.0])?;
+//!
+//! let mut solver = problem.eliminated()?; // exact limit Omega -> infinity
+//! let deformed = solver.solve()?;
+//! assert_eq!(deformed.point(25), &[2.5, 1.0]);
+//!
+//! // Replanning: only the target moves, the factorization is reused, nothing is allocated.
+//! let mut out = vec![0.0; 50 * 2];
+//! solver.set_target(lift, &[2.5, -1.0])?;
+//! solver.solve_into(&mut out)?;
+//! assert_eq!(&out[50..52], &[2.5, -1.0]);
+//! # Ok::<(), mimic_lte::LteError>(())
+//! ```
 
 pub mod arap;
 pub mod bounds;

@@ -3,6 +3,7 @@
 //! rotation R_i is calculated in 2D and 3D using basic geometry, making the use of a SVD
 //! obsolete"), with an SVD for general `m`.
 
+use crate::error::{LteError, Result, check_finite};
 use nalgebra::DMatrix;
 
 /// A similarity transform `x -> scale * R x + t`; `rotation` is row-major `(m, m)`.
@@ -16,7 +17,11 @@ pub struct Similarity {
 /// Full Arun / Umeyama solution of (2.17) for `k` point pairs, `pr`, `pd` row-major `(k, m)`:
 /// `Q = 1/k sum (p_r - pbar_r)(p_d - pbar_d)^T = U S V^T`, `R = V S' U^T`,
 /// `c = tr(S S') / sigma_s^2`, `t = pbar_d - c R pbar_r` with `S'` preventing reflections.
-pub fn arun(pr: &[f64], pd: &[f64], m: usize) -> Similarity {
+///
+/// Errors: `InvalidDimension` for `m = 0`, `ShapeMismatch` unless both sets hold the same
+/// number `k >= 1` of points, `NonFinite` for NaN/inf.
+pub fn arun(pr: &[f64], pd: &[f64], m: usize) -> Result<Similarity> {
+    check_pairs(pr, pd, m)?;
     let k = pr.len() / m;
     let mut cr = vec![0.0; m];
     let mut cd = vec![0.0; m];
@@ -62,18 +67,57 @@ pub fn arun(pr: &[f64], pd: &[f64], m: usize) -> Similarity {
             translation[a] -= scale * rot[a * m + b] * cr[b];
         }
     }
-    Similarity {
+    Ok(Similarity {
         scale,
         rotation: rot,
         translation,
+    })
+}
+
+/// Validates two row-major `(k, m)` point/vector sets.
+fn check_pairs(a: &[f64], b: &[f64], m: usize) -> Result<()> {
+    if m == 0 {
+        return Err(LteError::InvalidDimension { m });
     }
+    if a.is_empty() || a.len() % m != 0 {
+        return Err(LteError::ShapeMismatch {
+            what: "first point set (k x m, k >= 1)",
+            expected: m * (a.len() / m).max(1),
+            got: a.len(),
+        });
+    }
+    if b.len() != a.len() {
+        return Err(LteError::ShapeMismatch {
+            what: "second point set (k x m)",
+            expected: a.len(),
+            got: b.len(),
+        });
+    }
+    check_finite("first point set", a, m)?;
+    check_finite("second point set", b, m)
 }
 
 /// Best rotation `R` (row-major `(m, m)`, written to `out`) minimizing
 /// `sum_i ||b_i - R a_i||^2` for vectors `a`, `b` row-major `(k, m)` (no centring: the inputs
 /// are edge vectors, as in ARAP). Closed form for `m = 1, 2` and for `m = 3` with `k <= 2`
 /// (the path case, two edges per point); SVD otherwise. Allocation free for `m <= 3, k <= 2`.
-pub fn best_rotation(a: &[f64], b: &[f64], m: usize, out: &mut [f64]) {
+///
+/// Errors: as [`arun`], plus `ShapeMismatch` when `out` is not `m * m` long.
+pub fn best_rotation(a: &[f64], b: &[f64], m: usize, out: &mut [f64]) -> Result<()> {
+    check_pairs(a, b, m)?;
+    if out.len() != m * m {
+        return Err(LteError::ShapeMismatch {
+            what: "rotation output (m x m)",
+            expected: m * m,
+            got: out.len(),
+        });
+    }
+    best_rotation_into(a, b, m, out);
+    Ok(())
+}
+
+/// [`best_rotation`] without checks (internal hot path; shapes are guaranteed by the caller).
+pub(crate) fn best_rotation_into(a: &[f64], b: &[f64], m: usize, out: &mut [f64]) {
     let k = a.len() / m;
     match m {
         1 => out[0] = 1.0,

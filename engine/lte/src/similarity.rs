@@ -2,7 +2,7 @@
 
 use crate::error::{LteError, Result};
 use crate::operator::{OperatorSpec, Umbrella};
-use crate::rotation::{apply, best_rotation};
+use crate::rotation::{apply, best_rotation_into};
 use crate::rows::RowSystem;
 use crate::trajectory::Trajectory;
 
@@ -82,7 +82,7 @@ fn edge_energy(
             }
             k += 1;
         }
-        best_rotation(&a[..k * m], &b[..k * m], m, &mut r);
+        best_rotation_into(&a[..k * m], &b[..k * m], m, &mut r);
         let mut c = 1.0;
         if scaled {
             let (mut num, mut den) = (0.0, 0.0);

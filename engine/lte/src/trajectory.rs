@@ -84,9 +84,25 @@ impl Trajectory {
         &self.times
     }
 
-    /// Point `i` as a slice of length `m`. Panics if `i >= n` (internal use with checked indices).
+    /// Point `i` as a slice of length `m`.
+    ///
+    /// # Panics
+    /// If `i >= n`, like slice indexing; use [`Trajectory::get`] for a checked access.
     pub fn point(&self, i: usize) -> &[f64] {
         &self.points[i * self.m..(i + 1) * self.m]
+    }
+
+    /// Point `i`, or `IndexOutOfRange`.
+    pub fn get(&self, i: usize) -> Result<&[f64]> {
+        if i < self.len() {
+            Ok(self.point(i))
+        } else {
+            Err(LteError::IndexOutOfRange {
+                what: "sampling point",
+                index: i,
+                len: self.len(),
+            })
+        }
     }
 
     /// Consumes the trajectory and returns `(points_nxm, times_n)`.
@@ -104,7 +120,7 @@ impl Trajectory {
         }
     }
 
-    /// Euclidean distance between points `i` and `j`.
+    /// Euclidean distance between points `i` and `j` (panics like [`Trajectory::point`]).
     pub fn distance(&self, i: usize, j: usize) -> f64 {
         dist(self.point(i), self.point(j))
     }

@@ -43,7 +43,7 @@ fn closed_form_3d_rotation_is_as_good_as_svd() {
         let a: Vec<f64> = (0..6).map(|_| rng.random_range(-1.0..1.0)).collect();
         let b: Vec<f64> = (0..6).map(|_| rng.random_range(-1.0..1.0)).collect();
         let mut r = vec![0.0; 9];
-        best_rotation(&a, &b, 3, &mut r);
+        best_rotation(&a, &b, 3, &mut r).unwrap();
         let reference = svd_rotation(&a, &b);
         let (c1, c2) = (cost(&a, &b, &r, 3), cost(&a, &b, &reference, 3));
         assert!(c1 <= c2 + 1e-10, "closed form {c1} vs svd {c2}");
@@ -61,7 +61,7 @@ fn closed_form_2d_and_general_svd_agree_with_arun() {
         // Known similarity: random rotation from Arun on random data, scale 1.7, shift.
         let pr: Vec<f64> = (0..10 * m).map(|_| rng.random_range(-1.0..1.0)).collect();
         let q: Vec<f64> = (0..10 * m).map(|_| rng.random_range(-1.0..1.0)).collect();
-        let rot = arun(&pr, &q, m).rotation;
+        let rot = arun(&pr, &q, m).unwrap().rotation;
         let t: Vec<f64> = (0..m).map(|d| d as f64 - 1.0).collect();
         let mut pd = vec![0.0; pr.len()];
         for (x, y) in pr.chunks(m).zip(pd.chunks_mut(m)) {
@@ -69,13 +69,13 @@ fn closed_form_2d_and_general_svd_agree_with_arun() {
                 y[i] = 1.7 * (0..m).map(|j| rot[i * m + j] * x[j]).sum::<f64>() + t[i];
             }
         }
-        let s = arun(&pr, &pd, m);
+        let s = arun(&pr, &pd, m).unwrap();
         assert!((s.scale - 1.7).abs() < 1e-10, "m {m}: scale {}", s.scale);
         assert!(max_diff(&s.rotation, &rot) < 1e-10);
         assert!(max_diff(&s.translation, &t) < 1e-10);
         let mut r = vec![0.0; m * m];
-        best_rotation(&pr, &pd, m, &mut r);
-        let centred = arun(&pr, &pd, m);
+        best_rotation(&pr, &pd, m, &mut r).unwrap();
+        let centred = arun(&pr, &pd, m).unwrap();
         // best_rotation does not centre; compare costs against the SVD of the uncentred data.
         assert!(cost(&pr, &pd, &r, m) <= cost(&pr, &pd, &centred.rotation, m) + 1e-9);
     }
@@ -160,6 +160,7 @@ fn similarity_measures_vanish_on_identity_and_see_rigid_motion_correctly() {
         &[0.0, 1.0, 0.0, -1.0, 0.0, 0.0],
         3,
     )
+    .unwrap()
     .rotation;
     let moved: Vec<f64> = traj
         .points()
@@ -182,6 +183,27 @@ fn similarity_measures_vanish_on_identity_and_see_rigid_motion_correctly() {
     .unwrap();
     assert!(e2(&traj, &scaled, Umbrella::Uniform).unwrap() > 1e-4);
     assert!(e3(&traj, &scaled, Umbrella::Uniform).unwrap() < 1e-18);
+}
+
+#[test]
+fn rotation_helpers_reject_bad_shapes() {
+    let mut out = [0.0; 9];
+    assert!(matches!(
+        best_rotation(&[1.0, 0.0, 0.0], &[1.0, 0.0], 3, &mut out),
+        Err(mimic_lte::LteError::ShapeMismatch { .. })
+    ));
+    assert!(matches!(
+        best_rotation(&[1.0, 0.0, 0.0], &[1.0, 0.0, 0.0], 3, &mut out[..4]),
+        Err(mimic_lte::LteError::ShapeMismatch { .. })
+    ));
+    assert!(matches!(
+        arun(&[], &[], 0),
+        Err(mimic_lte::LteError::InvalidDimension { m: 0 })
+    ));
+    assert!(matches!(
+        arun(&[f64::NAN, 0.0], &[0.0, 0.0], 2),
+        Err(mimic_lte::LteError::NonFinite { .. })
+    ));
 }
 
 #[test]

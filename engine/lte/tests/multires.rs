@@ -104,7 +104,7 @@ fn affine_reconstruction_and_condition_term() {
     .unwrap();
     let max_kappa = |s: &[usize]| {
         s.windows(2)
-            .map(|w| affine_condition(traj.points(), w[0], w[1]))
+            .map(|w| affine_condition(traj.points(), w[0], w[1]).unwrap())
             .fold(0.0, f64::max)
     };
     let (k0, k1) = (max_kappa(&plain.support), max_kappa(&cond.support));
@@ -148,7 +148,7 @@ fn smoothing_filters_noise_and_keeps_lines() {
         Smoothing::MovingAverage { half_window: 3 },
         Smoothing::Fourier { keep: 0.1 },
     ] {
-        let s = smooth(&line, 2, how);
+        let s = smooth(&line, 2, how).unwrap();
         let err = max_diff(&s, &line);
         assert!(err < 2e-2, "{how:?}: a line stays (nearly) a line: {err}");
         let noisy: Vec<f64> = line
@@ -156,7 +156,7 @@ fn smoothing_filters_noise_and_keeps_lines() {
             .enumerate()
             .map(|(k, v)| v + 0.05 * if (k / 2) % 2 == 0 { 1.0 } else { -1.0 })
             .collect();
-        let s = smooth(&noisy, 2, how);
+        let s = smooth(&noisy, 2, how).unwrap();
         let rough = |x: &[f64]| {
             x.chunks(2)
                 .collect::<Vec<_>>()
@@ -193,18 +193,18 @@ fn rotation_interpolation_endpoints_and_midpoint() {
     let b = r([0.0, 0.0, 1.0], 1.4);
     let mut out = vec![0.0; 9];
     for how in [RotationInterp::Slerp, RotationInterp::Nlerp] {
-        interpolate_rotation(&a, &b, 0.0, 3, how, &mut out);
+        interpolate_rotation(&a, &b, 0.0, 3, how, &mut out).unwrap();
         assert!(max_diff(&out, &a) < 1e-12);
-        interpolate_rotation(&a, &b, 1.0, 3, how, &mut out);
+        interpolate_rotation(&a, &b, 1.0, 3, how, &mut out).unwrap();
         assert!(max_diff(&out, &b) < 1e-12);
-        interpolate_rotation(&a, &b, 0.5, 3, how, &mut out);
+        interpolate_rotation(&a, &b, 0.5, 3, how, &mut out).unwrap();
         assert!(
             max_diff(&out, &r([0.0, 0.0, 1.0], 0.8)) < 1e-12,
             "{how:?}: same-axis midpoint"
         );
     }
     // SLERP is uniform in angle, NLERP is not.
-    interpolate_rotation(&a, &b, 0.25, 3, RotationInterp::Slerp, &mut out);
+    interpolate_rotation(&a, &b, 0.25, 3, RotationInterp::Slerp, &mut out).unwrap();
     assert!(max_diff(&out, &r([0.0, 0.0, 1.0], 0.5)) < 1e-12);
     // 2D: angle interpolation across the +-pi seam.
     let a2 = [
@@ -220,7 +220,7 @@ fn rotation_interpolation_endpoints_and_midpoint() {
         (-3.0f64).cos(),
     ];
     let mut o2 = [0.0; 4];
-    interpolate_rotation(&a2, &b2, 0.5, 2, RotationInterp::Slerp, &mut o2);
+    interpolate_rotation(&a2, &b2, 0.5, 2, RotationInterp::Slerp, &mut o2).unwrap();
     assert!(
         (o2[0] + 1.0).abs() < 1e-12,
         "midpoint of 3 and -3 rad is pi: {o2:?}"
@@ -230,8 +230,8 @@ fn rotation_interpolation_endpoints_and_midpoint() {
         .map(|k| ((k * 37 % 11) as f64 - 5.0) * 0.1)
         .collect();
     let q2: Vec<f64> = (0..40).map(|k| ((k * 13 % 7) as f64 - 3.0) * 0.2).collect();
-    let a4 = arun(&q, &q2, 4).rotation;
+    let a4 = arun(&q, &q2, 4).unwrap().rotation;
     let mut o4 = vec![0.0; 16];
-    interpolate_rotation(&a4, &a4, 0.3, 4, RotationInterp::Slerp, &mut o4);
+    interpolate_rotation(&a4, &a4, 0.3, 4, RotationInterp::Slerp, &mut o4).unwrap();
     assert!(max_diff(&o4, &a4) < 1e-12);
 }

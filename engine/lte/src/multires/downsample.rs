@@ -4,13 +4,13 @@
 //! For affine reconstruction in 3D the objective gains the condition-number term
 //! `f2 sum_k kappa(V_k)` of the segments' boundary systems (2.31).
 
-use super::reconstruct::affine_condition;
+use super::reconstruct::affine_condition_unchecked;
 use crate::trajectory::dist;
 
 /// Chooses support indices (ascending, first `0`, last `n-1`, all `forced` included).
 /// `smoothed` is row-major `(n, m)`; `count` is the wanted number of support points;
 /// `condition` is `Some((f1, f2, original_points))` to add the affine condition-number term.
-pub fn choose_support(
+pub(crate) fn choose_support(
     smoothed: &[f64],
     m: usize,
     count: usize,
@@ -57,7 +57,7 @@ pub fn choose_support(
         }
         if f2 > 0.0 {
             for seg in k.saturating_sub(1)..=k.min(s.len() - 2) {
-                c += f2 * affine_condition(orig, s[seg], s[seg + 1]);
+                c += f2 * affine_condition_unchecked(orig, s[seg], s[seg + 1]);
             }
         }
         c

@@ -2,6 +2,7 @@
 //! NLERP of quaternions in 3D, angle interpolation in 2D, and for other `m` a linear blend
 //! projected back onto the rotations (polar decomposition).
 
+use crate::error::{LteError, Result, check_finite};
 use nalgebra::DMatrix;
 
 /// Quaternion interpolation flavour for 3D.
@@ -73,6 +74,9 @@ pub(crate) fn matrix_from_quat(q: [f64; 4], out: &mut [f64]) {
 }
 
 /// Interpolates between rotations `a` and `b` (row-major `(m, m)`) at `s in [0, 1]`.
+///
+/// Errors: `InvalidDimension` for `m = 0`, `ShapeMismatch` unless `a`, `b`, `out` have `m * m`
+/// entries, `InvalidParameter` for `s` outside `[0, 1]`, `NonFinite` for NaN/inf in `a`, `b`.
 pub fn interpolate_rotation(
     a: &[f64],
     b: &[f64],
@@ -80,14 +84,40 @@ pub fn interpolate_rotation(
     m: usize,
     how: RotationInterp,
     out: &mut [f64],
-) {
+) -> Result<()> {
+    if m == 0 {
+        return Err(LteError::InvalidDimension { m });
+    }
+    for (what, len) in [
+        ("rotation a (m x m)", a.len()),
+        ("rotation b (m x m)", b.len()),
+        ("rotation output (m x m)", out.len()),
+    ] {
+        if len != m * m {
+            return Err(LteError::ShapeMismatch {
+                what,
+                expected: m * m,
+                got: len,
+            });
+        }
+    }
+    check_finite("rotation a", a, m)?;
+    check_finite("rotation b", b, m)?;
+    if !(0.0..=1.0).contains(&s) {
+        return Err(LteError::InvalidParameter {
+            what: "interpolation parameter s",
+            value: s,
+            expected: "0 <= s <= 1",
+        });
+    }
     RotationPath::new(a, b, m, how).at(s, out);
+    Ok(())
 }
 
 /// The interpolation between two rotations, set up once per segment (quaternions, angles)
 /// and evaluated per point.
 #[derive(Debug, Clone)]
-pub struct RotationPath {
+pub(crate) struct RotationPath {
     kind: PathKind,
 }
 
@@ -113,7 +143,7 @@ enum PathKind {
 
 impl RotationPath {
     /// Prepares the path from `a` (at `s = 0`) to `b` (at `s = 1`).
-    pub fn new(a: &[f64], b: &[f64], m: usize, how: RotationInterp) -> Self {
+    pub(crate) fn new(a: &[f64], b: &[f64], m: usize, how: RotationInterp) -> Self {
         let kind = match m {
             1 => PathKind::Scalar,
             2 => {
@@ -154,7 +184,7 @@ impl RotationPath {
     }
 
     /// The rotation at `s in [0, 1]`, row-major `(m, m)` into `out`.
-    pub fn at(&self, s: f64, out: &mut [f64]) {
+    pub(crate) fn at(&self, s: f64, out: &mut [f64]) {
         match &self.kind {
             PathKind::Scalar => out[0] = 1.0,
             PathKind::Angle { ta, tb } => {

@@ -7,8 +7,8 @@ mod interp;
 mod reconstruct;
 mod smooth;
 
-pub use downsample::choose_support;
-pub use interp::{RotationInterp, RotationPath, interpolate_rotation};
+use downsample::choose_support;
+pub use interp::{RotationInterp, interpolate_rotation};
 pub use reconstruct::affine_condition;
 pub use smooth::{Smoothing, smooth};
 
@@ -117,7 +117,7 @@ pub fn multires(
         forced.push(*i);
     }
     let p = reference.points();
-    let smoothed = smooth(p, m, options.smoothing);
+    let smoothed = smooth(p, m, options.smoothing)?;
     let condition = match (options.reconstruction, options.condition_weights) {
         (Reconstruction::Affine, Some((f1, f2))) => Some((f1, f2, p)),
         _ => None,

@@ -96,10 +96,12 @@ fn boundary(p: &[f64], i: usize, j: usize) -> Matrix4<f64> {
     Matrix4::from_fn(|r, c| if c == 3 { 1.0 } else { p[idx[r] * 3 + c] })
 }
 
+/// Unchecked `kappa(V_k)` (see [`affine_condition`]).
+///
 /// `kappa(V_k)` of (2.31) for segment `(i, j)` of the 3D path `p`: `V = A (x) I_3` with `A` the
 /// 4x4 boundary matrix, so `kappa(V) = kappa(A)`. Infinite when the four points do not span 3D
 /// or the segment has fewer than four points.
-pub fn affine_condition(p: &[f64], i: usize, j: usize) -> f64 {
+pub(crate) fn affine_condition_unchecked(p: &[f64], i: usize, j: usize) -> f64 {
     if j < i + 3 || p.is_empty() {
         return f64::INFINITY;
     }
@@ -127,4 +129,34 @@ pub fn affine_segment(p: &[f64], i: usize, j: usize, bnd: &[f64], out: &mut [f64
         }
     }
     true
+}
+
+/// `kappa(V_k)` of (2.31) for segment `(i, j)` of the 3D path `points_nx3` (row-major).
+///
+/// Errors: `ShapeMismatch` when the length is not a multiple of 3, `IndexOutOfRange` unless
+/// `i < j < n`.
+pub fn affine_condition(points_nx3: &[f64], i: usize, j: usize) -> crate::Result<f64> {
+    if points_nx3.len() % 3 != 0 {
+        return Err(crate::LteError::ShapeMismatch {
+            what: "points (n x 3)",
+            expected: points_nx3.len() / 3 * 3,
+            got: points_nx3.len(),
+        });
+    }
+    let n = points_nx3.len() / 3;
+    if j >= n {
+        return Err(crate::LteError::IndexOutOfRange {
+            what: "segment end",
+            index: j,
+            len: n,
+        });
+    }
+    if i >= j {
+        return Err(crate::LteError::IndexOutOfRange {
+            what: "segment start (needs start < end)",
+            index: i,
+            len: j,
+        });
+    }
+    Ok(affine_condition_unchecked(points_nx3, i, j))
 }

@@ -2,6 +2,7 @@
 //! u^2 F(u)`), so support points are chosen on a smoothed copy, either by a spatial moving
 //! average (SMA) or by an FFT low-pass.
 
+use crate::error::{LteError, Result};
 use std::f64::consts::PI;
 
 /// Which smoothing to apply to the path used for choosing support points.
@@ -18,8 +19,38 @@ pub enum Smoothing {
 }
 
 /// Returns the smoothed copy of row-major `(n, m)` points.
-pub fn smooth(points: &[f64], m: usize, how: Smoothing) -> Vec<f64> {
+///
+/// Errors: `InvalidDimension` for `m = 0`, `ShapeMismatch` when the length is not a multiple
+/// of `m`, `InvalidParameter` for `keep` outside `(0, 1]`.
+pub fn smooth(points: &[f64], m: usize, how: Smoothing) -> Result<Vec<f64>> {
+    if m == 0 {
+        return Err(LteError::InvalidDimension { m });
+    }
+    if points.len() % m != 0 {
+        return Err(LteError::ShapeMismatch {
+            what: "points (n x m, row-major)",
+            expected: points.len() / m * m,
+            got: points.len(),
+        });
+    }
+    if let Smoothing::Fourier { keep } = how
+        && !(keep > 0.0 && keep <= 1.0)
+    {
+        return Err(LteError::InvalidParameter {
+            what: "Fourier keep fraction",
+            value: keep,
+            expected: "a fraction in (0, 1]",
+        });
+    }
+    Ok(smooth_unchecked(points, m, how))
+}
+
+/// [`smooth`] for validated input.
+fn smooth_unchecked(points: &[f64], m: usize, how: Smoothing) -> Vec<f64> {
     let n = points.len() / m;
+    if n == 0 {
+        return Vec::new();
+    }
     match how {
         Smoothing::None => points.to_vec(),
         Smoothing::MovingAverage { half_window } => {
