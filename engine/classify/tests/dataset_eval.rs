@@ -134,3 +134,49 @@ fn dendrogram_top_split_separates_well_separated_classes() {
     assert_eq!(top_split(&m, &[0, 1, 2, 3, 4, 5]).1, vec![5]);
     assert_eq!(dendrogram_accuracy(&m, &labels, 2), 0.0);
 }
+
+#[test]
+fn curvature_tree_classifies_the_generated_set_far_above_chance() {
+    use mimic_classify::{BasisMethod, CurvatureTreeMeasure, TreeConfig};
+    let set = Dataset::base_3d(DatasetConfig::default()).unwrap();
+    let measure = CurvatureTreeMeasure {
+        config: TreeConfig::new(5, BasisMethod::Neighbor),
+        depth: 5,
+    };
+    let m = DistanceMatrix::compute(&measure, &set.paths).unwrap();
+    let acc = one_nn_accuracy(&m, &set.labels);
+    // chance is 1/32; docs/classify.md reports 93.1% for this set
+    assert!(acc > 0.85, "1-NN accuracy {acc}");
+}
+
+#[test]
+fn arbitrary_orientation_changes_no_curvature_tree_distance() {
+    // Theorem 5 on the data set: the generator draws the same stream and only scales the
+    // rotation angle, so the two sets differ by one rigid motion per path.
+    use mimic_classify::{BasisMethod, CurvatureTreeMeasure, TreeConfig};
+    let cfg = DatasetConfig {
+        samples_per_class: 2,
+        ..DatasetConfig::default()
+    };
+    let small = Dataset::base_3d(cfg).unwrap();
+    let any_pose = Dataset::base_3d(DatasetConfig {
+        max_rotation_deg: 180.0,
+        ..cfg
+    })
+    .unwrap();
+    for method in BasisMethod::ALL {
+        let measure = CurvatureTreeMeasure {
+            config: TreeConfig::new(5, method),
+            depth: 5,
+        };
+        let a = DistanceMatrix::compute(&measure, &small.paths).unwrap();
+        let b = DistanceMatrix::compute(&measure, &any_pose.paths).unwrap();
+        let worst = a
+            .values
+            .iter()
+            .zip(&b.values)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max);
+        assert!(worst < 1e-9, "{method:?}: largest change {worst}");
+    }
+}
