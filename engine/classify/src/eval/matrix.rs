@@ -15,7 +15,7 @@ pub struct DistanceMatrix {
     pub values: Vec<f64>,
     /// Time of the per-trajectory preparation (tree construction, normalization).
     pub prepare_time: Duration,
-    /// Time of all `n^2` comparisons together (as in the thesis' "time [s]"); the fastest
+    /// Time of all `n^2` comparisons together (the thesis' "time in s" column); the fastest
     /// of the repeats when computed with [`DistanceMatrix::compute_best_of`].
     pub compare_time: Duration,
 }
