@@ -38,8 +38,8 @@ fn evaluate<M: Measure>(measure: &M, set: &Dataset, repeats: usize) -> Result<Ro
     let m = DistanceMatrix::compute_best_of(measure, &set.paths, repeats)?;
     Ok(Row {
         label: measure.label(),
-        nn: one_nn_accuracy(&m, &set.labels),
-        dendro: dendrogram_accuracy(&m, &set.labels, set.n_classes),
+        nn: one_nn_accuracy(&m, &set.labels)?,
+        dendro: dendrogram_accuracy(&m, &set.labels, set.n_classes)?,
         total: m.compare_time,
         per_pair: m.time_per_comparison(),
         prepare: m.prepare_time,

@@ -34,16 +34,23 @@ impl TreeConfig {
 /// Levels are stored breadth first; level `d` holds nodes `level_offsets[d-1] ..
 /// level_offsets[d]`, sorted by `r_m`. Node `i` owns
 /// `features[i * stride .. (i + 1) * stride]` with `stride = 3 dim - 2`.
+///
+/// Deserialization checks that the stored arrays are consistent (see
+/// [`ClassifyError::CorruptTree`]), so a damaged file cannot make a comparison panic.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(
+    try_from = "crate::tree_data::TreeData",
+    into = "crate::tree_data::TreeData"
+)]
 pub struct CurvatureTree {
-    dim: usize,
-    n_points: usize,
-    config: TreeConfig,
-    level_offsets: Vec<usize>,
-    r_mid: Vec<f64>,
-    features: Vec<f64>,
+    pub(crate) dim: usize,
+    pub(crate) n_points: usize,
+    pub(crate) config: TreeConfig,
+    pub(crate) level_offsets: Vec<usize>,
+    pub(crate) r_mid: Vec<f64>,
+    pub(crate) features: Vec<f64>,
     /// `(start, split, end)` point indices of every node, for inspection and plots.
-    segments: Vec<[usize; 3]>,
+    pub(crate) segments: Vec<[usize; 3]>,
 }
 
 impl CurvatureTree {

@@ -54,6 +54,28 @@ pub enum ClassifyError {
     #[error("depth {depth} is out of range: expected 1..={max}")]
     InvalidDepth { depth: usize, max: usize },
 
+    /// A deserialized curvature tree is internally inconsistent.
+    #[error(
+        "stored curvature tree is corrupt: {reason}: expected a tree written by CurvatureTree::build"
+    )]
+    CorruptTree { reason: &'static str },
+
+    /// Two inputs that must have matching lengths do not.
+    #[error("{what} has length {len}: expected {expected}")]
+    LengthMismatch {
+        what: &'static str,
+        len: usize,
+        expected: usize,
+    },
+
+    /// An index is out of range.
+    #[error("{what} index {index} is out of range: expected < {len}")]
+    IndexOutOfRange {
+        what: &'static str,
+        index: usize,
+        len: usize,
+    },
+
     /// A scalar parameter is outside its valid range.
     #[error("parameter `{name}` = {value} is out of range: expected {expected}")]
     InvalidParameter {

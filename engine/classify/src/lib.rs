@@ -42,6 +42,7 @@ mod shape_tree;
 mod similarity;
 mod split;
 mod subspace;
+mod tree_data;
 
 pub mod baselines;
 pub mod dataset;

@@ -191,3 +191,36 @@ fn deeper_comparison_adds_exactly_the_next_level() {
         prev = l;
     }
 }
+
+#[test]
+fn corrupt_serialized_trees_are_rejected_not_compared() {
+    let a: Vec<f64> = (0..60)
+        .flat_map(|k| {
+            [
+                (k as f64 * 0.1).sin(),
+                (k as f64 * 0.2).cos(),
+                k as f64 * 0.01,
+            ]
+        })
+        .collect();
+    let t = build(&a, 3, 4, BasisMethod::Parent);
+    let good: serde_json::Value = serde_json::to_value(&t).unwrap();
+    let cases: [(&str, serde_json::Value); 5] = [
+        ("level_offsets", serde_json::json!([0, 1, 3, 99])),
+        ("features", serde_json::json!([0.5])),
+        ("r_mid", serde_json::json!([0.5, 0.75, 0.25])),
+        ("dim", serde_json::json!(1)),
+        ("segments", serde_json::json!([[0, 0, 0]])),
+    ];
+    for (field, value) in cases {
+        let mut bad = good.clone();
+        bad[field] = value;
+        let err = serde_json::from_value::<CurvatureTree>(bad).unwrap_err();
+        assert!(err.to_string().contains("corrupt"), "{field}: {err}");
+    }
+    // a normalized value outside [0, 1]
+    let mut bad = good.clone();
+    bad["features"][0] = serde_json::json!(2.0);
+    assert!(serde_json::from_value::<CurvatureTree>(bad).is_err());
+    assert_eq!(serde_json::from_value::<CurvatureTree>(good).unwrap(), t);
+}

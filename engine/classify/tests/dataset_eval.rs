@@ -114,7 +114,7 @@ fn one_nn_counts_leave_one_out_hits() {
     let m = matrix(5, |i, j| (pos[i] - pos[j]).abs());
     let labels = [0, 0, 1, 1, 1];
     // 0 -> 4 (wrong), 1 -> 4 (wrong), 2 -> 3, 3 -> 2, 4 -> 0 (wrong)
-    assert!((one_nn_accuracy(&m, &labels) - 0.4).abs() < 1e-12);
+    assert!((one_nn_accuracy(&m, &labels).unwrap() - 0.4).abs() < 1e-12);
     assert_eq!(m.time_per_comparison(), Duration::from_micros(1));
 }
 
@@ -124,15 +124,15 @@ fn dendrogram_top_split_separates_well_separated_classes() {
     let labels = [0, 0, 0, 1, 1, 1];
     let m = matrix(6, |i, j| (pos[i] - pos[j]).abs());
     assert_eq!(
-        top_split(&m, &[0, 1, 2, 3, 4, 5]),
+        top_split(&m, &[0, 1, 2, 3, 4, 5]).unwrap(),
         (vec![0, 1, 2], vec![3, 4, 5])
     );
-    assert_eq!(dendrogram_accuracy(&m, &labels, 2), 1.0);
+    assert_eq!(dendrogram_accuracy(&m, &labels, 2).unwrap(), 1.0);
     // an outlier of class 1 at 30 becomes its own top cluster: the pair fails
     let pos: [f64; _] = [0.0, 0.2, 0.1, 10.0, 10.3, 30.0];
     let m = matrix(6, |i, j| (pos[i] - pos[j]).abs());
-    assert_eq!(top_split(&m, &[0, 1, 2, 3, 4, 5]).1, vec![5]);
-    assert_eq!(dendrogram_accuracy(&m, &labels, 2), 0.0);
+    assert_eq!(top_split(&m, &[0, 1, 2, 3, 4, 5]).unwrap().1, vec![5]);
+    assert_eq!(dendrogram_accuracy(&m, &labels, 2).unwrap(), 0.0);
 }
 
 #[test]
@@ -144,7 +144,7 @@ fn curvature_tree_classifies_the_generated_set_far_above_chance() {
         depth: 5,
     };
     let m = DistanceMatrix::compute(&measure, &set.paths).unwrap();
-    let acc = one_nn_accuracy(&m, &set.labels);
+    let acc = one_nn_accuracy(&m, &set.labels).unwrap();
     // chance is 1/32; docs/classify.md reports 93.1% for this set
     assert!(acc > 0.85, "1-NN accuracy {acc}");
 }
@@ -179,4 +179,30 @@ fn arbitrary_orientation_changes_no_curvature_tree_distance() {
             .fold(0.0, f64::max);
         assert!(worst < 1e-9, "{method:?}: largest change {worst}");
     }
+}
+
+#[test]
+fn harness_rejects_mismatched_labels_and_items() {
+    use mimic_classify::ClassifyError;
+    let m = matrix(3, |i, j| (i as f64 - j as f64).abs());
+    let err = one_nn_accuracy(&m, &[0, 1]).unwrap_err();
+    assert_eq!(
+        err,
+        ClassifyError::LengthMismatch {
+            what: "labels",
+            len: 2,
+            expected: 3
+        }
+    );
+    assert!(dendrogram_accuracy(&m, &[0; 4], 1).is_err());
+    let err = top_split(&m, &[0, 7]).unwrap_err();
+    assert_eq!(
+        err,
+        ClassifyError::IndexOutOfRange {
+            what: "item",
+            index: 7,
+            len: 3
+        }
+    );
+    assert!(err.to_string().contains("expected < 3"));
 }

@@ -3,11 +3,20 @@
 //! correctly classified when the top level of the dendrogram separates the two classes
 //! exactly. Distances are symmetrized as `(D_ij + D_ji) / 2`, since `l_f` is not symmetric.
 
-use super::matrix::DistanceMatrix;
+use super::matrix::{DistanceMatrix, check_labels};
+use crate::error::{ClassifyError, Result};
 
 /// The two clusters joined by the last merge of group-average agglomerative clustering of
-/// `items` (indices into `matrix`), each sorted. `items.len() >= 2`.
-pub fn top_split(matrix: &DistanceMatrix, items: &[usize]) -> (Vec<usize>, Vec<usize>) {
+/// `items` (indices into `matrix`), each sorted. With fewer than 2 items the second is
+/// empty. Fails with [`ClassifyError::IndexOutOfRange`] for an item `>= matrix.n`.
+pub fn top_split(matrix: &DistanceMatrix, items: &[usize]) -> Result<(Vec<usize>, Vec<usize>)> {
+    if let Some(&index) = items.iter().find(|&&i| i >= matrix.n) {
+        return Err(ClassifyError::IndexOutOfRange {
+            what: "item",
+            index,
+            len: matrix.n,
+        });
+    }
     let dist = |a: usize, b: usize| 0.5 * (matrix.get(a, b) + matrix.get(b, a));
     let mut clusters: Vec<Vec<usize>> = items.iter().map(|&i| vec![i]).collect();
     let linkage = |x: &[usize], y: &[usize]| -> f64 {
@@ -33,12 +42,17 @@ pub fn top_split(matrix: &DistanceMatrix, items: &[usize]) -> (Vec<usize>, Vec<u
     let mut first = clusters.pop().unwrap_or_default();
     first.sort_unstable();
     second.sort_unstable();
-    (first, second)
+    Ok((first, second))
 }
 
 /// Share of class pairs `(c1, c2)`, `c1 < c2 < n_classes`, whose top dendrogram split
-/// equals the class partition.
-pub fn dendrogram_accuracy(matrix: &DistanceMatrix, labels: &[usize], n_classes: usize) -> f64 {
+/// equals the class partition. Fails unless there is one label per item.
+pub fn dendrogram_accuracy(
+    matrix: &DistanceMatrix,
+    labels: &[usize],
+    n_classes: usize,
+) -> Result<f64> {
+    check_labels(matrix, labels)?;
     let mut pairs = 0usize;
     let mut correct = 0usize;
     for c1 in 0..n_classes {
@@ -50,7 +64,7 @@ pub fn dendrogram_accuracy(matrix: &DistanceMatrix, labels: &[usize], n_classes:
                 continue;
             }
             pairs += 1;
-            let (a, b) = top_split(matrix, &items);
+            let (a, b) = top_split(matrix, &items)?;
             let pure = |s: &[usize]| s.iter().all(|&i| labels[i] == labels[s[0]]);
             if !a.is_empty()
                 && !b.is_empty()
@@ -62,5 +76,5 @@ pub fn dendrogram_accuracy(matrix: &DistanceMatrix, labels: &[usize], n_classes:
             }
         }
     }
-    correct as f64 / pairs.max(1) as f64
+    Ok(correct as f64 / pairs.max(1) as f64)
 }

@@ -1,7 +1,7 @@
 //! All-pairs distance matrices and 1-NN leave-one-out accuracy.
 
 use crate::baselines::Scratch;
-use crate::error::Result;
+use crate::error::{ClassifyError, Result};
 use crate::measure::Measure;
 use crate::path::Path;
 use std::time::{Duration, Instant};
@@ -77,7 +77,10 @@ impl DistanceMatrix {
 
 /// Share of items whose nearest other item (smallest `distance(i, j)`, `j != i`, first on
 /// ties) carries the same label: 1-NN leave-one-out accuracy in `[0, 1]`.
-pub fn one_nn_accuracy(matrix: &DistanceMatrix, labels: &[usize]) -> f64 {
+///
+/// Fails with [`ClassifyError::LengthMismatch`] unless there is one label per item.
+pub fn one_nn_accuracy(matrix: &DistanceMatrix, labels: &[usize]) -> Result<f64> {
+    check_labels(matrix, labels)?;
     let n = matrix.n;
     let correct = (0..n)
         .filter(|&i| {
@@ -87,5 +90,23 @@ pub fn one_nn_accuracy(matrix: &DistanceMatrix, labels: &[usize]) -> f64 {
             nearest.is_some_and(|j| labels[j] == labels[i])
         })
         .count();
-    correct as f64 / n.max(1) as f64
+    Ok(correct as f64 / n.max(1) as f64)
+}
+
+pub(crate) fn check_labels(matrix: &DistanceMatrix, labels: &[usize]) -> Result<()> {
+    if matrix.values.len() != matrix.n * matrix.n {
+        return Err(ClassifyError::LengthMismatch {
+            what: "distance matrix",
+            len: matrix.values.len(),
+            expected: matrix.n * matrix.n,
+        });
+    }
+    if labels.len() != matrix.n {
+        return Err(ClassifyError::LengthMismatch {
+            what: "labels",
+            len: labels.len(),
+            expected: matrix.n,
+        });
+    }
+    Ok(())
 }
