@@ -121,6 +121,8 @@ fn depth_out_of_range_is_rejected() {
         let err = build(&data, 3, TreeConfig::new(depth, BasisMethod::Parent)).unwrap_err();
         assert_eq!(err, ClassifyError::InvalidDepth { depth, max: 20 });
     }
+    let err = mimic_classify::ShapeTree::build(PathView::new(&data, 3).unwrap(), 0).unwrap_err();
+    assert!(err.to_string().contains("max_depth") && err.to_string().contains("at least 1"));
     let t = build(&data, 3, TreeConfig::new(3, BasisMethod::Parent)).unwrap();
     assert_eq!(
         similarity(&t, &t, 4).unwrap_err(),
