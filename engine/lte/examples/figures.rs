@@ -228,7 +228,7 @@ fn fig27(dir: &Path) -> Result<()> {
             0.01,
         )
     };
-    let agents = vec![line(0.0, 0.0)?, line(0.6, 0.0)?, line(0.3, 0.5)?];
+    let agents = [line(0.0, 0.0)?, line(0.6, 0.0)?, line(0.3, 0.5)?];
     let mut csv = String::from("series,i,x,y,z\n");
     let mut dist = String::from("pair,i,reference,deformed\n");
     for l in [2usize, 3] {

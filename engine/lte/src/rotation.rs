@@ -79,7 +79,7 @@ fn check_pairs(a: &[f64], b: &[f64], m: usize) -> Result<()> {
     if m == 0 {
         return Err(LteError::InvalidDimension { m });
     }
-    if a.is_empty() || a.len() % m != 0 {
+    if a.is_empty() || !a.len().is_multiple_of(m) {
         return Err(LteError::ShapeMismatch {
             what: "first point set (k x m, k >= 1)",
             expected: m * (a.len() / m).max(1),

@@ -54,7 +54,7 @@ impl Trajectory {
                 expected: "a finite time step > 0",
             });
         }
-        let n = if m == 0 { 0 } else { points_nxm.len() / m };
+        let n = points_nxm.len().checked_div(m).unwrap_or(0);
         let times = (0..n).map(|i| i as f64 * dt).collect();
         Self::new(points_nxm, times, m)
     }

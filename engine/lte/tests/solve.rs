@@ -1,5 +1,7 @@
 //! The weighted solve (2.4) and its exact limit against a dense reference and the invariants
 //! the thesis states.
+// Indexing by dimension `d` mirrors the formulas being checked.
+#![allow(clippy::needless_range_loop)]
 
 mod common;
 

@@ -1,5 +1,7 @@
 //! Theorem 1 (spline LTE = batch LTE for L2 / L3, positional constraints, equitemporal points),
 //! the hull bounds (2.28) and the leader-follower bound (2.6.1).
+// Indexing by dimension `d` mirrors the formulas being checked.
+#![allow(clippy::needless_range_loop)]
 
 mod common;
 

@@ -58,12 +58,12 @@ impl SplineSegment {
             0.0
         };
         let deg = self.monomial.len() / m - 1;
-        for d in 0..m {
+        for (d, o) in out.iter_mut().enumerate().take(m) {
             let mut acc = 0.0;
             for q in (0..=deg).rev() {
                 acc = acc * u + self.monomial[q * m + d];
             }
-            out[d] = acc;
+            *o = acc;
         }
     }
 }

@@ -72,10 +72,9 @@ pub(crate) fn choose_support(
             let mut best = (cost_at(&support, k), support[k]);
             let cur = support[k];
             let radius = ((hi - lo) / 2).clamp(1, 8);
-            for cand in cur.saturating_sub(radius).max(lo)..=(cur + radius).min(hi) {
-                if fixed[cand] {
-                    continue;
-                }
+            let (from, to) = (cur.saturating_sub(radius).max(lo), (cur + radius).min(hi));
+            let candidates = (from..=to).filter(|&c| !fixed[c]).collect::<Vec<_>>();
+            for cand in candidates {
                 support[k] = cand;
                 let c = cost_at(&support, k);
                 if c < best.0 - 1e-15 {

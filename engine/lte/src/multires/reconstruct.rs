@@ -136,7 +136,7 @@ pub fn affine_segment(p: &[f64], i: usize, j: usize, bnd: &[f64], out: &mut [f64
 /// Errors: `ShapeMismatch` when the length is not a multiple of 3, `IndexOutOfRange` unless
 /// `i < j < n`.
 pub fn affine_condition(points_nx3: &[f64], i: usize, j: usize) -> crate::Result<f64> {
-    if points_nx3.len() % 3 != 0 {
+    if !points_nx3.len().is_multiple_of(3) {
         return Err(crate::LteError::ShapeMismatch {
             what: "points (n x 3)",
             expected: points_nx3.len() / 3 * 3,

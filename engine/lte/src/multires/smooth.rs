@@ -26,7 +26,7 @@ pub fn smooth(points: &[f64], m: usize, how: Smoothing) -> Result<Vec<f64>> {
     if m == 0 {
         return Err(LteError::InvalidDimension { m });
     }
-    if points.len() % m != 0 {
+    if !points.len().is_multiple_of(m) {
         return Err(LteError::ShapeMismatch {
             what: "points (n x m, row-major)",
             expected: points.len() / m * m,

@@ -64,7 +64,7 @@ impl BandCholesky {
                 if j == i {
                     // Relative pivot test against the original diagonal entry A(i, i).
                     let orig = l[i * w1 + bw];
-                    if !(s > 1e-14 * orig) {
+                    if s.is_nan() || s <= 1e-14 * orig {
                         return Err(i);
                     }
                     l[i * w1 + bw] = s.sqrt();

@@ -209,8 +209,8 @@ impl BandedQr {
                     acc[dd] -= rjk * xk[dd];
                 }
             }
-            for dd in 0..M {
-                acc[dd] /= rj[0];
+            for v in acc.iter_mut() {
+                *v /= rj[0];
             }
             xs[j] = acc;
         }

@@ -37,7 +37,7 @@ enum Factor {
     /// moves (`pin_rows[slot]` lists the reduced rows touching that pin), so a replan only
     /// touches those rows before the QR solve.
     Qr {
-        qr: BandedQr,
+        qr: Box<BandedQr>,
         rows: Vec<u32>,
         rhs: Vec<f64>,
         pin_rows: Vec<Vec<u32>>,
@@ -132,7 +132,7 @@ impl EliminatedSolver {
                     let (c, _) = op.row(r);
                     let mut free = c.iter().map(|&p| free_of[p]).filter(|&f| f != NONE);
                     if let Some(a) = free.next() {
-                        bw = bw.max((free.last().unwrap_or(a) - a) as usize);
+                        bw = bw.max((free.next_back().unwrap_or(a) - a) as usize);
                     }
                 }
                 let mut nmat = SymBand::zeros(nf, bw);
@@ -177,7 +177,7 @@ impl EliminatedSolver {
                     reduced.push(entries, &zero);
                     rows.push(r as u32);
                 }
-                let qr = BandedQr::factor(&reduced, &|f| point_of_free[f])?;
+                let qr = Box::new(BandedQr::factor(&reduced, &|f| point_of_free[f])?);
                 let rhs = vec![0.0; rows.len() * m];
                 Factor::Qr {
                     qr,

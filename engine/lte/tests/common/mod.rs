@@ -15,7 +15,7 @@ pub fn smooth_curve(n: usize, m: usize, seed: u64) -> Trajectory {
             c.push((
                 rng.random_range(-1.0..1.0),
                 rng.random_range(0.5..3.0),
-                rng.random_range(0.0..6.28),
+                rng.random_range(0.0..std::f64::consts::TAU),
             ));
         }
         coef.push(c);
@@ -26,7 +26,7 @@ pub fn smooth_curve(n: usize, m: usize, seed: u64) -> Trajectory {
         for c in coef.iter() {
             let v: f64 = c
                 .iter()
-                .map(|(a, f, ph)| a * (f * 6.28 * s + ph).sin())
+                .map(|(a, f, ph)| a * (f * std::f64::consts::TAU * s + ph).sin())
                 .sum();
             pts.push(v + s);
         }
