@@ -6,5 +6,5 @@ cd "$(dirname "$0")/.."
 scripts/setup.sh
 echo "test: cargo test --release --workspace" >&2
 cargo test --release --workspace --quiet
-echo "test: pytest tests/py" >&2
-PATH="$PWD/target/release:$PATH" .venv/bin/python -m pytest -q tests/py
+echo "test: pytest tests/py py-sims/tests" >&2
+PATH="$PWD/target/release:$PATH" .venv/bin/python -m pytest -q tests/py py-sims/tests
