@@ -5,7 +5,8 @@ use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use mimic_lte::bounds::{SplineKind, SplineLte};
 use mimic_lte::multires::{MultiresOptions, multires};
 use mimic_lte::{
-    ArapOptions, FreeFactor, LteProblem, LteSolver, Operator, OperatorSpec, Trajectory, arap,
+    ArapOptions, FreeFactor, LteProblem, LteSolver, Operator, OperatorSpec, QrBackend, Trajectory,
+    arap,
 };
 use std::hint::black_box;
 use std::time::Duration;
@@ -47,6 +48,16 @@ fn bench_solvers(c: &mut Criterion) {
         let pb = problem(n, OperatorSpec::laplacian());
         g.bench_with_input(BenchmarkId::new("batch_weighted_qr", n), &n, |b, _| {
             b.iter(|| black_box(pb.weighted(1e6).unwrap().solve().unwrap()))
+        });
+        g.bench_with_input(BenchmarkId::new("batch_sparse_qr_faer", n), &n, |b, _| {
+            b.iter(|| {
+                black_box(
+                    pb.weighted_with(1e6, QrBackend::Sparse)
+                        .unwrap()
+                        .solve()
+                        .unwrap(),
+                )
+            })
         });
         g.bench_with_input(BenchmarkId::new("eliminated_qr", n), &n, |b, _| {
             b.iter(|| black_box(pb.eliminated().unwrap().solve().unwrap()))

@@ -14,7 +14,7 @@ use crate::error::{LteError, Result, check_weight};
 use crate::operator::OperatorSpec;
 use crate::problem::ConstraintId;
 use crate::rows::RowSystem;
-use crate::solve::{BandedQr, check_out, check_target};
+use crate::solve::{LsqFactor, QrBackend, check_out, check_target};
 use crate::trajectory::Trajectory;
 
 /// A coupling between agents `a` and `b` keeping their reference offset at every point.
@@ -173,7 +173,7 @@ impl CoopProblem {
             let t: Vec<f64> = c.target().iter().map(|v| omega * v).collect();
             sys.push(coeffs.into_iter().map(|(i, v)| (i * l + a, omega * v)), &t);
         }
-        let qr = BandedQr::factor(&sys, &|c| c / l)?;
+        let qr = LsqFactor::factor(&sys, QrBackend::Auto, &|c| c / l)?;
         Ok(CoopSolver {
             agents: self.agents.clone(),
             qr,
@@ -186,10 +186,10 @@ impl CoopProblem {
 }
 
 /// Factorized coupled system; replanning reuses the factorization.
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub struct CoopSolver {
     agents: Vec<Trajectory>,
-    qr: BandedQr,
+    qr: LsqFactor,
     rhs: Vec<f64>,
     first_constraint_row: usize,
     omega: f64,
@@ -217,7 +217,7 @@ impl CoopSolver {
         let l = self.agents.len();
         let (n, m) = (self.agents[0].len(), self.agents[0].dim());
         check_out(out, l * n * m)?;
-        self.qr.solve(&self.rhs, &mut self.x);
+        self.qr.solve(&self.rhs, &mut self.x)?;
         for i in 0..n {
             for a in 0..l {
                 let src = &self.x[(i * l + a) * m..(i * l + a + 1) * m];

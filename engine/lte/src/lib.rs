@@ -53,5 +53,5 @@ pub use coop::{CoopProblem, CoopSolver};
 pub use error::{LteError, Result};
 pub use operator::{Operator, OperatorSpec, Umbrella};
 pub use problem::{ConstraintId, LteProblem};
-pub use solve::{EliminatedSolver, FreeFactor, LteSolver, WeightedSolver};
+pub use solve::{EliminatedSolver, FreeFactor, LteSolver, QrBackend, WeightedSolver};
 pub use trajectory::Trajectory;

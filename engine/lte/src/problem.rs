@@ -4,7 +4,7 @@ use crate::constraint::{Constraint, check_conflicts};
 use crate::error::{Result, check_weight};
 use crate::operator::OperatorSpec;
 use crate::rows::RowSystem;
-use crate::solve::{EliminatedSolver, FreeFactor, WeightedSolver};
+use crate::solve::{EliminatedSolver, FreeFactor, QrBackend, WeightedSolver};
 use crate::trajectory::Trajectory;
 
 /// Handle of a constraint inside a problem and the solvers built from it.
@@ -62,10 +62,16 @@ impl LteProblem {
         &self.constraints
     }
 
-    /// Factorizes the weighted form (2.4) with `Omega = omega I` by banded Givens QR.
+    /// Factorizes the weighted form (2.4) with `Omega = omega I` by QR: banded Givens QR for
+    /// banded row sets, faer sparse QR otherwise ([`QrBackend::Auto`]).
     pub fn weighted(&self, omega: f64) -> Result<WeightedSolver> {
+        self.weighted_with(omega, QrBackend::Auto)
+    }
+
+    /// As [`LteProblem::weighted`] with a chosen QR kernel.
+    pub fn weighted_with(&self, omega: f64, backend: QrBackend) -> Result<WeightedSolver> {
         check_weight("omega", omega)?;
-        WeightedSolver::new(self, omega)
+        WeightedSolver::new(self, omega, backend)
     }
 
     /// Factorizes the exact limit `Omega -> infinity`: positional constraints are eliminated,

@@ -259,6 +259,9 @@ proptest! {
             let _ = match k % 3 { 0 => pb.pin(i, &target), 1 => pb.add(Constraint::Velocity { index: i, target }), _ => pb.add(Constraint::Acceleration { index: i, target }) };
         }
         if let Ok(mut s) = pb.weighted(omega) { let _ = s.solve(); let _ = arap(&mut s, ArapOptions { max_iterations: 3, tolerance: 0.0 }); }
+        if let Ok(mut s) = pb.weighted_with(omega, mimic_lte::QrBackend::Sparse) {
+            let _ = s.solve();
+        }
         if let Ok(mut s) = pb.eliminated() { let _ = s.solve(); }
         let pins: Vec<(usize, Vec<f64>)> = idx.iter().map(|&i| (i, vals[i..i + m].to_vec())).collect();
         let _ = SplineLte::new(&t, SplineKind::MinAcceleration, &pins);

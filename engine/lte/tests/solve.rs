@@ -7,8 +7,8 @@ mod common;
 
 use common::{helix, max_abs, max_diff, smooth_curve};
 use mimic_lte::{
-    Constraint, FreeFactor, LteError, LteProblem, LteSolver, Operator, OperatorSpec, Trajectory,
-    Umbrella,
+    Constraint, FreeFactor, LteError, LteProblem, LteSolver, Operator, OperatorSpec, QrBackend,
+    Trajectory, Umbrella,
 };
 use nalgebra::DMatrix;
 
@@ -344,4 +344,63 @@ fn eliminated_qr_and_cholesky_agree_and_qr_is_more_accurate_for_l2() {
     assert!(dq < 1e-6);
     assert!(dc < 1e-1);
     assert!(dq <= dc);
+}
+
+#[test]
+fn sparse_qr_backend_matches_banded_and_handles_loop_closure() {
+    let traj = smooth_curve(300, 3, 13);
+    let mut pb = LteProblem::new(traj.clone(), OperatorSpec::laplacian()).unwrap();
+    pb.pin(0, &[0.0, 0.0, 0.0]).unwrap();
+    pb.pin(150, &[1.0, 2.0, 0.5]).unwrap();
+    pb.add(Constraint::Velocity {
+        index: 200,
+        target: vec![1.0, 0.0, -1.0],
+    })
+    .unwrap();
+    let mut banded = pb.weighted_with(1e6, QrBackend::Banded).unwrap();
+    let mut sparse = pb.weighted_with(1e6, QrBackend::Sparse).unwrap();
+    assert_eq!(pb.weighted(1e6).unwrap().backend(), QrBackend::Banded);
+    let (b, s) = (banded.solve().unwrap(), sparse.solve().unwrap());
+    let gap = max_diff(b.points(), s.points());
+    let mild = max_diff(
+        pb.weighted_with(1e3, QrBackend::Sparse)
+            .unwrap()
+            .solve()
+            .unwrap()
+            .points(),
+        pb.weighted_with(1e3, QrBackend::Banded)
+            .unwrap()
+            .solve()
+            .unwrap()
+            .points(),
+    );
+    eprintln!(
+        "sparse (faer, supernodal) vs banded Givens QR: omega 1e3 {mild:.2e}, omega 1e6 {gap:.2e}"
+    );
+    assert!(mild < 1e-7, "both backward stable; cond(A) ~ 1e10 here");
+    // Householder without row pivoting loses digits on the 1e8-weighted velocity row.
+    assert!(gap < 1e-5);
+    // Loop closure: p_0 - p_{n-1} = 0 spans the whole band; Auto switches to sparse QR.
+    pb.add(Constraint::Linear {
+        entries: vec![(0, 1.0), (299, -1.0)],
+        target: vec![0.0, 0.0, 0.0],
+    })
+    .unwrap();
+    let mut auto = pb.weighted(1e6).unwrap();
+    assert_eq!(auto.backend(), QrBackend::Sparse);
+    let closed = auto.solve().unwrap();
+    assert!(max_diff(closed.point(0), closed.point(299)) < 1e-8);
+    let forced = pb
+        .weighted_with(1e6, QrBackend::Banded)
+        .unwrap()
+        .solve()
+        .unwrap();
+    let exact = pb.eliminated().unwrap().solve().unwrap();
+    eprintln!(
+        "loop closure: sparse vs banded {:.2e}, sparse vs exact limit {:.2e}",
+        max_diff(closed.points(), forced.points()),
+        max_diff(closed.points(), exact.points())
+    );
+    assert!(max_diff(closed.points(), forced.points()) < 1e-5);
+    assert!(max_diff(closed.points(), exact.points()) < 1e-5);
 }

@@ -1,16 +1,16 @@
 //! The weighted LTE solve (2.4): `P_s = [L; Omega P_bar]^+ [Delta; Omega C_bar]` by banded
 //! Givens QR (no normal equations, so large `omega` does not square the condition number).
 
-use super::{BandedQr, LteSolver, check_out, check_target};
+use super::{LsqFactor, LteSolver, QrBackend, check_out, check_target};
 use crate::error::{LteError, Result};
 use crate::problem::{ConstraintId, LteProblem};
 use crate::trajectory::Trajectory;
 
 /// Factorized weighted problem. Rows: operator rows first, then one row per constraint.
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub struct WeightedSolver {
     reference: Trajectory,
-    qr: BandedQr,
+    qr: LsqFactor,
     /// Full right-hand side `(rows, m)`: `[Delta; omega C_bar]`.
     rhs: Vec<f64>,
     spans: Vec<(usize, usize)>,
@@ -19,7 +19,7 @@ pub struct WeightedSolver {
 }
 
 impl WeightedSolver {
-    pub(crate) fn new(problem: &LteProblem, omega: f64) -> Result<Self> {
+    pub(crate) fn new(problem: &LteProblem, omega: f64, backend: QrBackend) -> Result<Self> {
         let (mut sys, spans) = problem.operator_rows()?;
         let n_op_rows = sys.nrows();
         for (id, c) in problem.constraints().iter().enumerate() {
@@ -27,7 +27,7 @@ impl WeightedSolver {
             let t: Vec<f64> = c.target().iter().map(|v| omega * v).collect();
             sys.push(coeffs.into_iter().map(|(i, v)| (i, omega * v)), &t);
         }
-        let qr = BandedQr::factor(&sys, &|c| c)?;
+        let qr = LsqFactor::factor(&sys, backend, &|c| c)?;
         Ok(Self {
             reference: problem.reference().clone(),
             qr,
@@ -36,6 +36,11 @@ impl WeightedSolver {
             n_op_rows,
             omega,
         })
+    }
+
+    /// The QR kernel chosen (`Banded` or `Sparse`).
+    pub fn backend(&self) -> QrBackend {
+        self.qr.backend()
     }
 
     /// The constraint weight `omega`.
@@ -78,7 +83,6 @@ impl LteSolver for WeightedSolver {
 
     fn solve_into(&mut self, out: &mut [f64]) -> Result<()> {
         check_out(out, self.reference.points().len())?;
-        self.qr.solve(&self.rhs, out);
-        Ok(())
+        self.qr.solve(&self.rhs, out)
     }
 }
