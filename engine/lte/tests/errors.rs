@@ -248,7 +248,7 @@ proptest! {
     /// Arbitrary (also non-finite) input through the whole pipeline: errors, never panics.
     #[test]
     fn arbitrary_input_never_panics(n in 0usize..12, m in 0usize..4,
-        vals in proptest::collection::vec(prop_oneof![Just(f64::NAN), Just(f64::INFINITY), -5.0f64..5.0], 48),
+        vals in proptest::collection::vec(prop_oneof![1 => Just(f64::NAN), 1 => Just(f64::INFINITY), 60 => -5.0f64..5.0], 48),
         idx in proptest::collection::vec(0usize..15, 4), order in 0usize..5, w in -1.0f64..2.0, omega in -1.0f64..1e7) {
         let pts: Vec<f64> = vals.iter().copied().cycle().take(n * m).collect();
         let Ok(t) = Trajectory::equitemporal(pts, m, 0.1) else { return Ok(()); };

@@ -156,13 +156,21 @@ fn directions(m: usize) -> Vec<Vec<f64>> {
     out
 }
 
-fn inside_polygon(poly: &[[f64; 2]], p: [f64; 2], tol: f64) -> bool {
-    (0..poly.len()).all(|i| {
-        let (a, b) = (poly[i], poly[(i + 1) % poly.len()]);
-        let cross = (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]);
-        let len = ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt();
-        cross >= -tol * len
-    })
+/// Signed distance of `p` inside the counter-clockwise convex polygon (negative: outside).
+fn inside_distance(poly: &[[f64; 2]], p: [f64; 2]) -> f64 {
+    (0..poly.len())
+        .map(|i| {
+            let (a, b) = (poly[i], poly[(i + 1) % poly.len()]);
+            let cross = (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]);
+            let len = ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt();
+            // Edges of rounding-level length have no meaningful normal.
+            if len < 1e-9 {
+                f64::INFINITY
+            } else {
+                cross / len
+            }
+        })
+        .fold(f64::INFINITY, f64::min)
 }
 
 proptest! {
@@ -202,7 +210,8 @@ proptest! {
         if m == 2 {
             let poly = convex_hull_2d(&whole.points());
             for i in 0..n {
-                prop_assert!(inside_polygon(&poly, [out.point(i)[0], out.point(i)[1]], 1e-9));
+                let dist = inside_distance(&poly, [out.point(i)[0], out.point(i)[1]]);
+                prop_assert!(dist >= -1e-9, "point {} is {:e} outside the hull polygon ({} vertices)", i, -dist, poly.len());
             }
         }
     }

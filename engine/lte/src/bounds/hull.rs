@@ -73,12 +73,19 @@ impl MinkowskiBound {
     }
 }
 
-/// Exact 2D convex hull (Andrew's monotone chain) of row-major `(k, 2)` points, returned
-/// counter-clockwise without repetition.
+/// 2D convex hull (Andrew's monotone chain) of row-major `(k, 2)` points, returned
+/// counter-clockwise without repetition; points closer than `1e-12` times the coordinate scale
+/// to their sorted neighbour are merged.
 pub fn convex_hull_2d(points: &[f64]) -> Vec<[f64; 2]> {
     let mut p: Vec<[f64; 2]> = points.chunks_exact(2).map(|x| [x[0], x[1]]).collect();
     p.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
-    p.dedup();
+    // Merge points that coincide up to rounding: a near-zero edge has a meaningless normal.
+    let scale = p
+        .iter()
+        .fold(0.0f64, |s, q| s.max(q[0].abs()).max(q[1].abs()))
+        .max(1.0);
+    let tol = 1e-12 * scale;
+    p.dedup_by(|b, a| (a[0] - b[0]).abs() <= tol && (a[1] - b[1]).abs() <= tol);
     if p.len() < 3 {
         return p;
     }

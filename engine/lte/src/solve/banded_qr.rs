@@ -94,8 +94,7 @@ impl BandedQr {
                     if w.iter().all(|&x| x == 0.0) {
                         break;
                     }
-                    w.rotate_left(1);
-                    w[bw] = 0.0;
+                    shift_left(&mut w);
                     ops.push(Op { c: 1.0, s: 0.0 });
                     j += 1;
                     continue;
@@ -118,8 +117,7 @@ impl BandedQr {
                     w[k] = -s * a + c * b;
                 }
                 ops.push(Op { c, s });
-                w.rotate_left(1);
-                w[bw] = 0.0;
+                shift_left(&mut w);
                 j += 1;
             }
             op_ptr.push(ops.len() as u32);
@@ -276,4 +274,14 @@ impl BandedQr {
             }
         }
     }
+}
+
+/// `w <- [w_1, .., w_bw, 0]` (cheaper than `rotate_left` for these short windows).
+#[inline]
+fn shift_left(w: &mut [f64]) {
+    let last = w.len() - 1;
+    for k in 0..last {
+        w[k] = w[k + 1];
+    }
+    w[last] = 0.0;
 }
