@@ -131,3 +131,29 @@ def test_decoded_request_reads_as_the_spec_says():
     assert step["t_ns"] == 1_000_000 and step["dt_ns"] == 1_000_000
     assert step["inputs"]["refs"]["f64"] == [0] and step["inputs"]["values"]["f64"] == [2.5]
     assert step["outputs"]["bool"] == [3]
+
+
+CORPUS = json.loads((SPEC / "corpus.json").read_text())
+CLASSES = {wd.Malformed: "malformed", wd.VersionMismatch: "version_mismatch", wd.Trailing: "trailing",
+           wd.TooLarge: "too_large"}
+
+
+def test_fuzz_corpus_is_classified_as_the_rust_decoder_does():
+    """Differential check: every input the fuzzer kept, accepted or refused alike by both
+    decoders, with the same value where JSON can hold it."""
+    assert len(CORPUS) > 100
+    compared = 0
+    for entry in CORPUS:
+        data = bytes.fromhex(entry["hex"])
+        for kind in ("request", "reply"):
+            expected = entry[kind]
+            try:
+                value = wd.decode(data, kind)
+            except wd.WireError as e:
+                assert CLASSES[type(e)] == expected["class"], f"{kind} {entry['hex']}: {e}"
+                continue
+            assert expected["class"] == "ok", f"{kind} {entry['hex']}: decoded, Rust says {expected['class']}"
+            if "value" in expected:
+                same(value, expected["value"])
+                compared += 1
+    assert compared > 20

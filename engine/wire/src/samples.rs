@@ -10,6 +10,7 @@ use mimic_cosim::{
 use crate::{Assign, Envelope, Outcome, Reply, Request, TypedRefs, TypedValues};
 
 /// One sample: a request or a reply, ready to encode.
+#[allow(clippy::large_enum_variant)] // a few dozen values, built once
 #[derive(Clone, Debug, PartialEq)]
 pub enum Sample {
     Request(Envelope<Request>),

@@ -243,9 +243,22 @@ proptest! {
         if version_ok && bytes.len() >= 4 {
             bytes[0..4].copy_from_slice(&mimic_wire::PROTOCOL_VERSION.to_le_bytes());
         }
-        for result in [decode::<Request>(&bytes).map(|m| encode(&m)), decode::<Reply>(&bytes).map(|m| encode(&m))] {
-            // Whatever decodes re-encodes to exactly the input: the encoding is canonical.
-            if let Ok(again) = result {
+        let decoded = [decode::<Request>(&bytes).map(|m| encode(&m)), decode::<Reply>(&bytes).map(|m| encode(&m))];
+        // Whatever decodes re-encodes to exactly the input: the encoding is canonical.
+        for again in decoded.into_iter().flatten() {
+            prop_assert_eq!(again.unwrap(), bytes.clone());
+        }
+    }
+
+    #[test]
+    fn mutated_messages_never_panic(req in request(), rep in reply(), at in any::<prop::sample::Index>(), byte in any::<u8>()) {
+        // Random bytes rarely get past the envelope; one changed byte in a real message
+        // reaches every decoder path. Whatever still decodes must re-encode exactly.
+        for mut bytes in [encode(&Envelope::new(1, req)).unwrap(), encode(&Envelope::new(2, rep)).unwrap()] {
+            let i = at.index(bytes.len());
+            bytes[i] = byte;
+            let decoded = [decode::<Request>(&bytes).map(|m| encode(&m)), decode::<Reply>(&bytes).map(|m| encode(&m))];
+            for again in decoded.into_iter().flatten() {
                 prop_assert_eq!(again.unwrap(), bytes.clone());
             }
         }

@@ -120,3 +120,56 @@ fn every_invalid_vector_is_rejected_with_its_class() {
         );
     }
 }
+
+/// The class name of a decode error, as in `corpus.json`.
+fn class(e: &mimic_wire::WireError) -> &'static str {
+    use mimic_wire::WireError as W;
+    match e {
+        W::Malformed { .. } => "malformed",
+        W::VersionMismatch { .. } => "version_mismatch",
+        W::Trailing { .. } => "trailing",
+        W::TooLarge { .. } => "too_large",
+        W::Encode(_) => "encode",
+    }
+}
+
+fn verdict<B>(bytes: &[u8], expected: &Value, what: &str)
+where
+    B: serde::Serialize + serde::de::DeserializeOwned + mimic_wire::codec::BodyKind,
+{
+    match decode::<B>(bytes) {
+        Err(e) => assert_eq!(class(&e), expected["class"], "{what}: {e}"),
+        Ok(msg) => {
+            assert_eq!(expected["class"], "ok", "{what}: decoded");
+            if let Some(value) = expected.get("value") {
+                assert_eq!(&serde_json::to_value(&msg).unwrap(), value, "{what}");
+            }
+            assert_eq!(
+                encode(&msg).unwrap(),
+                bytes,
+                "{what}: not re-encoded exactly"
+            );
+        }
+    }
+}
+
+#[test]
+fn fuzz_corpus_is_classified_as_recorded() {
+    let corpus = spec_file("corpus.json");
+    assert!(
+        corpus.len() > 100,
+        "corpus.json holds {} inputs",
+        corpus.len()
+    );
+    let accepted = corpus
+        .iter()
+        .filter(|e| e["request"]["class"] == "ok" || e["reply"]["class"] == "ok")
+        .count();
+    assert!(accepted > 20, "only {accepted} accepted inputs");
+    for e in &corpus {
+        let hex = field(e, "hex");
+        let bytes = unhex(hex);
+        verdict::<Request>(&bytes, &e["request"], &format!("request {hex}"));
+        verdict::<Reply>(&bytes, &e["reply"], &format!("reply {hex}"));
+    }
+}
