@@ -245,3 +245,45 @@ fn spline_needs_enough_pins() {
         .is_err()
     );
 }
+
+/// Regression (proptest counterexample seed = 5115, n = 46, 3 pins, quintic): two Minkowski
+/// vertices equal up to rounding produced a zero-length hull edge whose normal put a deformed
+/// point 0.05 "outside".
+#[test]
+fn regression_hull_with_rounding_level_duplicate_vertices() {
+    let (m, n) = (2usize, 46usize);
+    let targets = [
+        0.24262968132876309,
+        2.0859929254536302,
+        0.2735740194235271,
+        1.3388069403721943,
+        2.109083124533185,
+        -0.0930355895669118,
+    ];
+    let traj = smooth_curve(n, m, 5115);
+    let pins: Vec<(usize, Vec<f64>)> = (0..3)
+        .map(|j| {
+            (
+                ((j as f64 + 0.5) / 3.0 * (n - 1) as f64) as usize,
+                targets[2 * j..2 * j + 2].to_vec(),
+            )
+        })
+        .collect();
+    let s = SplineLte::new(&traj, SplineKind::MinJerk, &pins).unwrap();
+    let out = s.trajectory();
+    let poly = convex_hull_2d(&s.hull_bound().points());
+    let shortest = (0..poly.len())
+        .map(|k| {
+            let (a, b) = (poly[k], poly[(k + 1) % poly.len()]);
+            ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt()
+        })
+        .fold(f64::INFINITY, f64::min);
+    assert!(
+        shortest > 1e-9,
+        "hull keeps a rounding-level edge of length {shortest:e}"
+    );
+    for i in 0..n {
+        let d = inside_distance(&poly, [out.point(i)[0], out.point(i)[1]]);
+        assert!(d >= -1e-9, "point {i}: {d:e}");
+    }
+}
