@@ -111,13 +111,15 @@ impl BandedQr {
                 // No overflow risk at LTE magnitudes; avoids the slow libm hypot.
                 let h = (rj[0] * rj[0] + w[0] * w[0]).sqrt();
                 let (c, s) = (rj[0] / h, w[0] / h);
-                for k in 0..w1 {
+                // Rotate and shift the window left in one pass (entry 0 of w becomes 0).
+                rj[0] = c * rj[0] + s * w[0];
+                for k in 1..w1 {
                     let (a, b) = (rj[k], w[k]);
                     rj[k] = c * a + s * b;
-                    w[k] = -s * a + c * b;
+                    w[k - 1] = -s * a + c * b;
                 }
+                w[bw] = 0.0;
                 ops.push(Op { c, s });
-                shift_left(&mut w);
                 j += 1;
             }
             op_ptr.push(ops.len() as u32);
