@@ -25,4 +25,13 @@ if [ "$want" != "$have" ]; then
   .venv/bin/python -m pip install --quiet --disable-pip-version-check -r requirements.txt
   echo "$want" > .venv/.requirements.sha256
 fi
-echo "setup: ready (binary: target/release/mimic, Python: .venv)" >&2
+# The PyO3 module `mimic` (engine/py): cargo rebuilds only what changed; maturin then
+# reinstalls the wheel into .venv.
+stamp=.venv/.mimic-module.stamp
+if [ ! -f "$stamp" ] || [ -n "$(find engine/py engine/cosim Cargo.lock -newer "$stamp" -type f -print -quit)" ]; then
+  echo "setup: building the mimic Python module" >&2
+  VIRTUAL_ENV="$PWD/.venv" .venv/bin/maturin develop --release --quiet -m engine/py/Cargo.toml >/dev/null 2>&1 \
+    || VIRTUAL_ENV="$PWD/.venv" .venv/bin/maturin develop --release -m engine/py/Cargo.toml
+  touch "$stamp"
+fi
+echo "setup: ready (binary: target/release/mimic, Python: .venv with the mimic module)" >&2

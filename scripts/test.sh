@@ -5,6 +5,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 echo "test: cargo test --release --workspace" >&2
-cargo test --release --workspace --quiet
+# engine/py is an extension module (no libpython to link a test binary against): its
+# behaviour is tested from Python below.
+cargo test --release --workspace --exclude mimic-py --quiet
 echo "test: pytest tests/py py-sims/tests" >&2
 PATH="$PWD/target/release:$PATH" .venv/bin/python -m pytest -q tests/py py-sims/tests

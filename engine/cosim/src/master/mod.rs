@@ -137,6 +137,10 @@ impl Master {
     pub fn order(&self) -> Vec<&str> {
         self.order.iter().map(|&u| self.units[u].name.as_str()).collect()
     }
+    /// Recorder files, relative to the output directory of a run.
+    pub fn recorder_files(&self) -> Vec<&Path> {
+        self.recorder_plans.iter().map(|p| p.file.as_path()).collect()
+    }
     pub fn summary(&self) -> &Summary {
         &self.summary
     }

@@ -1,0 +1,28 @@
+"""mimic: co-simulation engine for robot motion imitation, adaptation and reasoning.
+
+    import mimic
+    result = mimic.System.load("scenarios/msd_split.toml").run()
+    x = result["recordings"]["msd.csv"]["mass.x"]        # numpy array
+
+Units written in Python subclass :class:`mimic.Unit` and appear in system files as
+``kind = "python"``, ``module = "package.module:Class"``.
+"""
+
+from ._native import MimicError, RunError, System, SystemFileError, __version__, describe, kinds
+from .unit import Unit, Variable, input, local, output, parameter
+
+__all__ = [
+    "MimicError",
+    "RunError",
+    "System",
+    "SystemFileError",
+    "Unit",
+    "Variable",
+    "__version__",
+    "describe",
+    "input",
+    "kinds",
+    "local",
+    "output",
+    "parameter",
+]

@@ -1,0 +1,50 @@
+//! The `mimic._native` extension module. The public Python API is `python/mimic/`.
+
+mod convert;
+mod py_unit;
+mod results;
+mod system;
+
+use pyo3::prelude::*;
+
+pyo3::create_exception!(_native, MimicError, pyo3::exceptions::PyException, "Root of every mimic error.");
+pyo3::create_exception!(_native, SystemFileError, MimicError, "A system file that cannot be read, parsed or validated.");
+pyo3::create_exception!(_native, RunError, MimicError, "A run that stopped before its stop time (a unit failed).");
+
+/// The registry the Python module uses: the built-in units plus `kind = "python"`.
+pub(crate) fn registry() -> mimic_cosim::Registry {
+    let mut r = mimic_cosim::Registry::with_reference_units();
+    py_unit::register(&mut r);
+    r
+}
+
+/// FMI 3.0 modelDescription.xml of a unit kind (default parameters).
+#[pyfunction]
+fn describe(kind: &str) -> PyResult<String> {
+    let registry = registry();
+    let k = registry
+        .get(kind)
+        .ok_or_else(|| SystemFileError::new_err(format!("unknown unit kind '{kind}'; known kinds: {}", registry.names().join(", "))))?;
+    let params = mimic_cosim::Params::default();
+    let ctx = mimic_cosim::UnitContext { system: "describe".into(), name: kind.into() };
+    let unit = (k.factory)(&ctx, &params).map_err(|e| SystemFileError::new_err(e.to_string()))?;
+    Ok(mimic_cosim::xml::model_description_xml(unit.description()))
+}
+
+/// The unit kinds known to this build, with one-line summaries.
+#[pyfunction]
+fn kinds() -> Vec<(String, String)> {
+    registry().kinds().map(|k| (k.name.clone(), k.summary.clone())).collect()
+}
+
+#[pymodule]
+fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<system::System>()?;
+    m.add_function(wrap_pyfunction!(describe, m)?)?;
+    m.add_function(wrap_pyfunction!(kinds, m)?)?;
+    m.add("MimicError", m.py().get_type::<MimicError>())?;
+    m.add("SystemFileError", m.py().get_type::<SystemFileError>())?;
+    m.add("RunError", m.py().get_type::<RunError>())?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}
