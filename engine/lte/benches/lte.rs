@@ -49,6 +49,19 @@ fn bench_solvers(c: &mut Criterion) {
         g.bench_with_input(BenchmarkId::new("batch_weighted_qr", n), &n, |b, _| {
             b.iter(|| black_box(pb.weighted(1e6).unwrap().solve().unwrap()))
         });
+        let mut warm = pb.weighted(1e6).unwrap();
+        let mut out = vec![0.0; n * 3];
+        g.bench_with_input(
+            BenchmarkId::new("batch_weighted_qr_refactor", n),
+            &n,
+            |b, _| {
+                b.iter(|| {
+                    warm.refactor(&pb, 1e6).unwrap();
+                    warm.solve_into(&mut out).unwrap();
+                    black_box(out[0])
+                })
+            },
+        );
         g.bench_with_input(BenchmarkId::new("batch_sparse_qr_faer", n), &n, |b, _| {
             b.iter(|| {
                 black_box(

@@ -91,6 +91,11 @@ pub enum LteError {
         got_shape: (usize, usize),
         expected: (usize, usize),
     },
+    /// The last refactorization failed, so there is nothing to solve with.
+    #[error(
+        "the solver has no valid factorization (its last refactor failed); refactor successfully before solving"
+    )]
+    NotFactorized,
     /// A constraint handle does not belong to this solver.
     #[error("constraint handle {id} is unknown; the solver has {count} constraints")]
     UnknownConstraint { id: usize, count: usize },

@@ -90,10 +90,42 @@ impl LteProblem {
     /// Room for the constraint rows is reserved up front so appending them does not copy.
     pub(crate) fn operator_rows(&self) -> Result<(RowSystem, Vec<(usize, usize)>)> {
         let mut sys = RowSystem::new(self.reference.len(), self.reference.dim());
-        sys.reserve(self.constraints.len(), 3 * self.constraints.len());
         let mut spans = Vec::new();
-        self.operator
-            .append_rows(&self.reference, &|i| i, &mut sys, &mut spans)?;
+        self.operator_rows_into(&mut sys, &mut spans)?;
         Ok((sys, spans))
+    }
+
+    /// The weighted system `[L; omega P_bar]`, `[Delta; omega C_bar]` (2.4) into `sys` (storage
+    /// reused); returns the number of operator rows (they come first).
+    pub(crate) fn weighted_rows_into(
+        &self,
+        omega: f64,
+        sys: &mut RowSystem,
+        spans: &mut Vec<(usize, usize)>,
+    ) -> Result<usize> {
+        self.operator_rows_into(sys, spans)?;
+        let n_op_rows = sys.nrows();
+        let mut t = vec![0.0; self.reference.dim()];
+        for (id, c) in self.constraints.iter().enumerate() {
+            let coeffs = c.coefficients(id, &self.reference)?;
+            for (dst, v) in t.iter_mut().zip(c.target()) {
+                *dst = omega * v;
+            }
+            sys.push(coeffs.into_iter().map(|(i, v)| (i, omega * v)), &t);
+        }
+        Ok(n_op_rows)
+    }
+
+    /// Operator rows into `sys` and `spans` (both cleared first, storage reused).
+    pub(crate) fn operator_rows_into(
+        &self,
+        sys: &mut RowSystem,
+        spans: &mut Vec<(usize, usize)>,
+    ) -> Result<()> {
+        sys.clear(self.reference.len(), self.reference.dim());
+        spans.clear();
+        sys.reserve(self.constraints.len(), 3 * self.constraints.len());
+        self.operator
+            .append_rows(&self.reference, &|i| i, sys, spans)
     }
 }

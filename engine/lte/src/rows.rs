@@ -26,6 +26,17 @@ impl RowSystem {
         }
     }
 
+    /// Empties the system for `ncols` unknowns and `m` dimensions, keeping the storage.
+    pub(crate) fn clear(&mut self, ncols: usize, m: usize) {
+        self.ncols = ncols;
+        self.m = m;
+        self.row_ptr.clear();
+        self.row_ptr.push(0);
+        self.cols.clear();
+        self.vals.clear();
+        self.rhs.clear();
+    }
+
     /// Reserves room for `rows` more rows with `nnz` more entries, on top of room reserved
     /// earlier (calls accumulate), so callers can announce their rows in any order.
     pub(crate) fn reserve(&mut self, rows: usize, nnz: usize) {

@@ -110,6 +110,13 @@ impl Trajectory {
         (self.points, self.times)
     }
 
+    /// Makes `self` a copy of `other`, reusing `self`'s storage.
+    pub(crate) fn assign_from(&mut self, other: &Trajectory) {
+        self.points.clone_from(&other.points);
+        self.times.clone_from(&other.times);
+        self.m = other.m;
+    }
+
     /// A copy with the same timestamps and new row-major points (unchecked shape: internal).
     pub(crate) fn with_points(&self, points_nxm: Vec<f64>) -> Self {
         debug_assert_eq!(points_nxm.len(), self.points.len());

@@ -404,3 +404,47 @@ fn sparse_qr_backend_matches_banded_and_handles_loop_closure() {
     assert!(max_diff(closed.points(), forced.points()) < 1e-5);
     assert!(max_diff(closed.points(), exact.points()) < 1e-5);
 }
+
+#[test]
+fn refactor_reuses_storage_and_matches_a_fresh_factorization() {
+    let traj = helix(800);
+    let mut a = LteProblem::new(traj.clone(), OperatorSpec::laplacian()).unwrap();
+    a.pin(0, traj.point(0)).unwrap();
+    a.pin(799, &[1.0, 1.0, 1.0]).unwrap();
+    let mut solver = a.weighted(1e6).unwrap();
+    // A different constraint set (more pins, a velocity row) and another size.
+    let other = smooth_curve(600, 3, 4);
+    let mut b = LteProblem::new(other.clone(), OperatorSpec::laplacian()).unwrap();
+    b.pin(10, &[0.0, 0.0, 0.0]).unwrap();
+    b.pin(300, &[1.0, -1.0, 2.0]).unwrap();
+    b.add(Constraint::Velocity {
+        index: 500,
+        target: vec![1.0, 0.0, 0.0],
+    })
+    .unwrap();
+    b.pin(599, &[3.0, 0.0, 0.0]).unwrap();
+    solver.refactor(&b, 1e5).unwrap();
+    let got = solver.solve().unwrap();
+    let want = b.weighted(1e5).unwrap().solve().unwrap();
+    assert_eq!(got.len(), 600);
+    assert!(max_diff(got.points(), want.points()) < 1e-12);
+    // A failing refactor leaves no factorization behind, and a good one restores it.
+    let mut bad = LteProblem::new(
+        other,
+        OperatorSpec::single(Operator::FiniteDifference { order: 2 }),
+    )
+    .unwrap();
+    bad.pin(3, &[0.0, 0.0, 0.0]).unwrap();
+    assert!(matches!(
+        solver.refactor(&bad, 1e5),
+        Err(LteError::Underdetermined { .. })
+    ));
+    assert_eq!(solver.solve().unwrap_err(), LteError::NotFactorized);
+    solver.refactor(&a, 1e6).unwrap();
+    assert!(
+        max_diff(
+            solver.solve().unwrap().points(),
+            a.weighted(1e6).unwrap().solve().unwrap().points()
+        ) < 1e-12
+    );
+}

@@ -35,15 +35,6 @@ impl SymBand {
         debug_assert!(i >= j && i - j <= self.bw);
         self.a[i * (self.bw + 1) + self.bw - (i - j)] += v;
     }
-
-    /// Entry `(i, j)` with `i >= j`.
-    pub fn get(&self, i: usize, j: usize) -> f64 {
-        if i - j > self.bw {
-            0.0
-        } else {
-            self.a[i * (self.bw + 1) + self.bw - (i - j)]
-        }
-    }
 }
 
 impl BandCholesky {
@@ -74,11 +65,6 @@ impl BandCholesky {
             }
         }
         Ok(Self { n, bw, l })
-    }
-
-    /// Dimension `n`.
-    pub fn n(&self) -> usize {
-        self.n
     }
 
     /// Solves `N X = B` in place for `B` row-major `(n, m)`.

@@ -41,12 +41,38 @@ pub struct BandedQr {
     /// Scratch: transformed rhs `(n, m)` and one row rhs `(m,)`.
     d: Vec<f64>,
     b: Vec<f64>,
+    /// Factorization scratch kept for `refactor`: row counts, used pivots, the row window.
+    count: Vec<u32>,
+    used: Vec<bool>,
+    w: Vec<f64>,
 }
 
 impl BandedQr {
     /// Factorizes the rows of `sys`. `point_of(column)` names the sampling point of an unknown
     /// for error messages. Fails with `Underdetermined` if a column is not determined.
     pub fn factor(sys: &RowSystem, point_of: &dyn Fn(usize) -> usize) -> Result<Self> {
+        let mut qr = Self {
+            n: 0,
+            bw: 0,
+            m: 0,
+            r: Vec::new(),
+            order: Vec::new(),
+            ops: Vec::new(),
+            op_ptr: Vec::new(),
+            row_j0: Vec::new(),
+            d: Vec::new(),
+            b: Vec::new(),
+            count: Vec::new(),
+            used: Vec::new(),
+            w: Vec::new(),
+        };
+        qr.refactor(sys, point_of)?;
+        Ok(qr)
+    }
+
+    /// Factorizes a new row system in place, reusing this factorization's storage (no fresh
+    /// pages when the sizes stay alike). On error the previous factorization is lost.
+    pub fn refactor(&mut self, sys: &RowSystem, point_of: &dyn Fn(usize) -> usize) -> Result<()> {
         let n = sys.ncols;
         let nrows = sys.nrows();
         let mut bw = 0;
@@ -58,7 +84,8 @@ impl BandedQr {
         }
         let w1 = bw + 1;
         // Stable counting sort of the rows by their first column.
-        let mut count = vec![0u32; n + 1];
+        reset(&mut self.count, n + 1, 0u32);
+        let count = &mut self.count;
         for r in 0..nrows {
             if let Some(&c) = sys.row(r).0.first() {
                 count[c + 1] += 1;
@@ -67,24 +94,27 @@ impl BandedQr {
         for c in 0..n {
             count[c + 1] += count[c];
         }
-        let mut order = vec![0u32; count[n] as usize];
+        reset(&mut self.order, count[n] as usize, 0u32);
         for r in 0..nrows {
             if let Some(&c) = sys.row(r).0.first() {
-                order[count[c] as usize] = r as u32;
+                self.order[count[c] as usize] = r as u32;
                 count[c] += 1;
             }
         }
-        let mut r = vec![0.0; n * w1];
-        let mut used = vec![false; n];
-        let mut ops = Vec::with_capacity(nrows * 3);
-        let mut op_ptr = Vec::with_capacity(order.len() + 1);
-        op_ptr.push(0u32);
-        let mut row_j0 = Vec::with_capacity(order.len());
-        let mut w = vec![0.0; w1];
-        for &row in &order {
+        reset(&mut self.r, n * w1, 0.0);
+        reset(&mut self.used, n, false);
+        reset(&mut self.w, w1, 0.0);
+        let (r, used, w) = (&mut self.r, &mut self.used, &mut self.w);
+        let ops = &mut self.ops;
+        ops.clear();
+        ops.reserve(nrows * 3);
+        self.op_ptr.clear();
+        self.op_ptr.push(0u32);
+        self.row_j0.clear();
+        for &row in &self.order {
             let (cols, vals) = sys.row(row as usize);
             let mut j = cols[0];
-            row_j0.push(j as u32);
+            self.row_j0.push(j as u32);
             w.iter_mut().for_each(|x| *x = 0.0);
             for (&c, &v) in cols.iter().zip(vals) {
                 w[c - j] = v;
@@ -94,14 +124,14 @@ impl BandedQr {
                     if w.iter().all(|&x| x == 0.0) {
                         break;
                     }
-                    shift_left(&mut w);
+                    shift_left(w);
                     ops.push(Op { c: 1.0, s: 0.0 });
                     j += 1;
                     continue;
                 }
                 let rj = &mut r[j * w1..(j + 1) * w1];
                 if !used[j] {
-                    for (a, &b) in rj.iter_mut().zip(&w) {
+                    for (a, &b) in rj.iter_mut().zip(w.iter()) {
                         *a = b;
                     }
                     used[j] = true;
@@ -122,40 +152,28 @@ impl BandedQr {
                 ops.push(Op { c, s });
                 j += 1;
             }
-            op_ptr.push(ops.len() as u32);
+            self.op_ptr.push(ops.len() as u32);
         }
         let max_diag = (0..n).map(|j| r[j * w1].abs()).fold(0.0, f64::max);
         for j in 0..n {
             if !used[j] || r[j * w1].abs() <= 1e-13 * max_diag {
+                // Leave an empty factorization behind: `solve` then does nothing.
+                self.n = 0;
+                self.order.clear();
+                self.op_ptr.truncate(1);
+                self.row_j0.clear();
                 return Err(LteError::Underdetermined {
                     column: j,
                     point: point_of(j),
                 });
             }
         }
-        let m = sys.m;
-        Ok(Self {
-            n,
-            bw,
-            m,
-            r,
-            order,
-            ops,
-            op_ptr,
-            row_j0,
-            d: vec![0.0; n * m],
-            b: vec![0.0; m],
-        })
-    }
-
-    /// Number of unknowns per dimension.
-    pub fn ncols(&self) -> usize {
-        self.n
-    }
-
-    /// Upper bandwidth of `R`.
-    pub fn bandwidth(&self) -> usize {
-        self.bw
+        self.n = n;
+        self.bw = bw;
+        self.m = sys.m;
+        reset(&mut self.d, n * sys.m, 0.0);
+        reset(&mut self.b, sys.m, 0.0);
+        Ok(())
     }
 
     /// Least-squares solution `x = argmin ||A x - rhs||` per dimension. `rhs` is row-major
@@ -286,4 +304,10 @@ fn shift_left(w: &mut [f64]) {
         w[k] = w[k + 1];
     }
     w[last] = 0.0;
+}
+
+/// `v <- [value; len]` reusing the allocation.
+fn reset<T: Clone>(v: &mut Vec<T>, len: usize, value: T) {
+    v.clear();
+    v.resize(len, value);
 }

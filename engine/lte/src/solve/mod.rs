@@ -7,12 +7,12 @@ mod lsq;
 mod sparse_qr;
 mod weighted;
 
-pub use band_cholesky::{BandCholesky, SymBand};
-pub use banded_qr::BandedQr;
+pub(crate) use band_cholesky::{BandCholesky, SymBand};
+pub(crate) use banded_qr::BandedQr;
 pub use eliminated::{EliminatedSolver, FreeFactor};
 pub(crate) use lsq::LsqFactor;
 pub use lsq::{BAND_LIMIT, QrBackend};
-pub use sparse_qr::SparseQr;
+pub(crate) use sparse_qr::SparseQr;
 pub use weighted::WeightedSolver;
 
 use crate::error::{LteError, Result};
