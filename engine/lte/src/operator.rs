@@ -83,6 +83,20 @@ impl OperatorSpec {
         &self.terms
     }
 
+    /// Number of rows and of nonzero entries the stack produces for `n >= min_points` points.
+    pub(crate) fn row_counts(&self, n: usize) -> (usize, usize) {
+        let (mut rows, mut nnz) = (0, 0);
+        for &(op, _) in &self.terms {
+            let (r, w) = match op {
+                Operator::FiniteDifference { order } => (n.saturating_sub(order), order + 1),
+                Operator::GraphLaplacian(_) => (n, 3),
+            };
+            rows += r;
+            nnz += r * w;
+        }
+        (rows, nnz)
+    }
+
     /// Validates the spec against a trajectory of `n` points.
     pub(crate) fn validate(&self, n: usize) -> Result<()> {
         if self.terms.is_empty() {
@@ -123,17 +137,7 @@ impl OperatorSpec {
         let m = reference.dim();
         let mut entries: Vec<(usize, f64)> = Vec::with_capacity(8);
         let mut delta = vec![0.0; m];
-        let (mut rows, mut nnz) = (0, 0);
-        for &(op, _) in &self.terms {
-            let (r, w) = match op {
-                Operator::FiniteDifference { order } => (n - order, order + 1),
-                Operator::GraphLaplacian(_) => (n, 3),
-            };
-            rows += r;
-            nnz += r * w;
-        }
-        sys.reserve(rows, nnz);
-        spans.reserve(rows);
+        spans.reserve(self.row_counts(n).0);
         for &(op, w) in &self.terms {
             let nrows = match op {
                 Operator::FiniteDifference { order } => n - order,

@@ -124,7 +124,10 @@ impl LteProblem {
     ) -> Result<()> {
         sys.clear(self.reference.len(), self.reference.dim());
         spans.clear();
-        sys.reserve(self.constraints.len(), 3 * self.constraints.len());
+        // One reservation for operator and constraint rows, so appending does not copy.
+        let (rows, nnz) = self.operator.row_counts(self.reference.len());
+        let k = self.constraints.len();
+        sys.reserve(rows + k, nnz + 3 * k);
         self.operator
             .append_rows(&self.reference, &|i| i, sys, spans)
     }

@@ -37,17 +37,12 @@ impl RowSystem {
         self.rhs.clear();
     }
 
-    /// Reserves room for `rows` more rows with `nnz` more entries, on top of room reserved
-    /// earlier (calls accumulate), so callers can announce their rows in any order.
+    /// Reserves room for `rows` more rows with `nnz` more entries (`Vec::reserve` semantics).
     pub(crate) fn reserve(&mut self, rows: usize, nnz: usize) {
-        fn grow<T>(v: &mut Vec<T>, more: usize) {
-            let spare = v.capacity() - v.len();
-            v.reserve(spare + more);
-        }
-        grow(&mut self.row_ptr, rows);
-        grow(&mut self.cols, nnz);
-        grow(&mut self.vals, nnz);
-        grow(&mut self.rhs, rows * self.m);
+        self.row_ptr.reserve(rows);
+        self.cols.reserve(nnz);
+        self.vals.reserve(nnz);
+        self.rhs.reserve(rows * self.m);
     }
 
     /// Appends a row; entries must have ascending, distinct columns.

@@ -440,7 +440,10 @@ fn refactor_reuses_storage_and_matches_a_fresh_factorization() {
         Err(LteError::Underdetermined { .. })
     ));
     assert_eq!(solver.solve().unwrap_err(), LteError::NotFactorized);
-    solver.refactor(&a, 1e6).unwrap();
+    // Storage stays bounded over many cycles (regression: capacities once doubled per refactor).
+    for _ in 0..40 {
+        solver.refactor(&a, 1e6).unwrap();
+    }
     assert!(
         max_diff(
             solver.solve().unwrap().points(),
