@@ -128,7 +128,7 @@ impl OperatorSpec {
     pub(crate) fn append_rows(
         &self,
         reference: &Trajectory,
-        col_of: &dyn Fn(usize) -> usize,
+        col_of: impl Fn(usize) -> usize,
         sys: &mut RowSystem,
         spans: &mut Vec<(usize, usize)>,
     ) -> Result<()> {
