@@ -6,9 +6,15 @@
 //!
 //! Layout conventions: every point buffer is row-major `(n, m)` `&[f64]`; every target is
 //! `(m,)`. Start with [`Trajectory`], [`OperatorSpec`], [`LteProblem`], then pick a solver:
-//! [`LteProblem::weighted`] (banded Givens QR, weight-aware) or [`LteProblem::eliminated`]
-//! (exact limit `Omega -> infinity`). Both implement [`LteSolver`] and reuse their
-//! factorization when targets change (replanning).
+//! [`LteProblem::weighted`] (banded Givens QR, weight-aware; faer's supernodal sparse QR for
+//! row sets that are not banded) or [`LteProblem::eliminated`] (exact limit
+//! `Omega -> infinity`). Both implement [`LteSolver`] and reuse their factorization when targets
+//! change (replanning).
+//!
+//! Beyond the linear solve: [`arap`] (nonlinear deformation, Sec. 2.5), [`similarity`] (E1-E4),
+//! [`bounds`] (leader-follower bound, spline LTE of Theorem 1, Bernstein hulls), [`multires`]
+//! (Sec. 2.7) and [`coop`] (several agents, Sec. 2.8). Design notes and measurements:
+//! `docs/lte.md`.
 //!
 //! ```
 //! use mimic_lte::{LteProblem, LteSolver, OperatorSpec, Trajectory};
