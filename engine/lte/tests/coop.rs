@@ -108,3 +108,73 @@ fn coupling_errors_are_typed() {
         Err(LteError::IndexOutOfRange { .. })
     ));
 }
+
+/// The coupled system of Sec. 2.8 assembled densely from the thesis' block matrix
+/// `[L 0; 0 L; w_c P_- w_c P_+; w P_bar 0]` and solved by nalgebra's SVD least squares.
+#[test]
+fn coupled_solve_matches_a_dense_block_reference() {
+    let n = 30;
+    let a = helix(n);
+    let b = shifted(&a, [0.2, -0.1, 0.4]);
+    let (wc, w) = (1e3, 1e3);
+    let mut pb = CoopProblem::new(vec![a.clone(), b.clone()], OperatorSpec::laplacian()).unwrap();
+    pb.couple(0, 1, wc).unwrap();
+    pb.pin(0, 0, &[0.0, 0.0, 0.0]).unwrap();
+    pb.pin(0, 29, &[1.0, 2.0, 3.0]).unwrap();
+    pb.pin(1, 15, &[0.5, 0.5, 0.5]).unwrap();
+    let got = pb.weighted(w).unwrap().solve().unwrap();
+    // Dense reference, agent-major unknowns.
+    let lap = |i: usize, j: usize| -> f64 {
+        if i == j {
+            1.0
+        } else if (i as i64 - j as i64).abs() == 1 {
+            -1.0 / if i == 0 || i == n - 1 { 1.0 } else { 2.0 }
+        } else {
+            0.0
+        }
+    };
+    let rows = 2 * n + n + 3;
+    let mut m = nalgebra::DMatrix::<f64>::zeros(rows, 2 * n);
+    let mut rhs = nalgebra::DMatrix::<f64>::zeros(rows, 3);
+    for (k, t) in [&a, &b].iter().enumerate() {
+        for i in 0..n {
+            for j in 0..n {
+                m[(k * n + i, k * n + j)] = lap(i, j);
+                for d in 0..3 {
+                    rhs[(k * n + i, d)] += lap(i, j) * t.point(j)[d];
+                }
+            }
+        }
+    }
+    for i in 0..n {
+        m[(2 * n + i, i)] = wc;
+        m[(2 * n + i, n + i)] = -wc;
+        for d in 0..3 {
+            rhs[(2 * n + i, d)] = wc * (a.point(i)[d] - b.point(i)[d]);
+        }
+    }
+    for (r, (agent, i, c)) in [
+        (0usize, 0usize, [0.0, 0.0, 0.0]),
+        (0, 29, [1.0, 2.0, 3.0]),
+        (1, 15, [0.5, 0.5, 0.5]),
+    ]
+    .iter()
+    .enumerate()
+    {
+        m[(3 * n + r, agent * n + i)] = w;
+        for d in 0..3 {
+            rhs[(3 * n + r, d)] = w * c[d];
+        }
+    }
+    let x = m.svd(true, true).solve(&rhs, 1e-14).unwrap();
+    let mut err: f64 = 0.0;
+    for (k, t) in got.iter().enumerate() {
+        for i in 0..n {
+            for d in 0..3 {
+                err = err.max((t.point(i)[d] - x[(k * n + i, d)]).abs());
+            }
+        }
+    }
+    eprintln!("coupled banded QR vs dense SVD reference: {err:.2e}");
+    assert!(err < 1e-8, "{err}");
+}
