@@ -145,7 +145,7 @@ impl CoopProblem {
         let mut spans = Vec::new();
         for (a, traj) in self.agents.iter().enumerate() {
             self.operator
-                .append_rows(traj, &|i| i * l + a, &mut sys, &mut spans)?;
+                .append_rows(traj, |i| i * l + a, &mut sys, &mut spans)?;
         }
         let mut d = vec![0.0; m];
         for c in &self.couplings {

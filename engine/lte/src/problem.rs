@@ -129,6 +129,6 @@ impl LteProblem {
         let k = self.constraints.len();
         sys.reserve(rows + k, nnz + 3 * k);
         self.operator
-            .append_rows(&self.reference, &|i| i, sys, spans)
+            .append_rows(&self.reference, |i| i, sys, spans)
     }
 }

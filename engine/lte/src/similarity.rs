@@ -22,7 +22,7 @@ pub fn e1(reference: &Trajectory, deformed: &Trajectory, spec: &OperatorSpec) ->
     same_shape(reference, deformed)?;
     let mut sys = RowSystem::new(reference.len(), reference.dim());
     let mut spans = Vec::new();
-    spec.append_rows(reference, &|i| i, &mut sys, &mut spans)?;
+    spec.append_rows(reference, |i| i, &mut sys, &mut spans)?;
     Ok(sys.residual_sq(deformed.points()))
 }
 

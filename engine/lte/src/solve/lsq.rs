@@ -31,8 +31,9 @@ pub(crate) fn bandwidth(sys: &RowSystem) -> usize {
         .unwrap_or(0)
 }
 
-/// A factorized weighted system.
+/// A factorized weighted system. The banded variant is the common one, so it is stored inline.
 #[derive(Debug)]
+#[allow(clippy::large_enum_variant)]
 pub(crate) enum LsqFactor {
     Banded(BandedQr),
     Sparse(Box<SparseQr>),
