@@ -146,12 +146,11 @@ impl OperatorSpec {
             for r in 0..nrows {
                 entries.clear();
                 row_coefficients(op, reference, r, &mut entries)?;
-                delta.iter_mut().for_each(|d| *d = 0.0);
+                // Per dimension with a register accumulator (no store-to-load chain).
                 let pts = reference.points();
-                for &(i, v) in &entries {
-                    for (dd, &p) in delta.iter_mut().zip(&pts[i * m..(i + 1) * m]) {
-                        *dd += w * v * p;
-                    }
+                for (d, dd) in delta.iter_mut().enumerate() {
+                    let acc: f64 = entries.iter().map(|&(i, v)| v * pts[i * m + d]).sum();
+                    *dd = w * acc;
                 }
                 sys.push(entries.iter().map(|&(i, v)| (col_of(i), w * v)), &delta);
                 spans.push((entries[0].0, entries[entries.len() - 1].0));
