@@ -73,15 +73,19 @@ impl BandedQr {
     /// Factorizes a new row system in place, reusing this factorization's storage (no fresh
     /// pages when the sizes stay alike). On error the previous factorization is lost.
     pub fn refactor(&mut self, sys: &RowSystem, point_of: &dyn Fn(usize) -> usize) -> Result<()> {
+        self.refactor_with_bandwidth(sys, super::lsq::bandwidth(sys), point_of)
+    }
+
+    /// [`BandedQr::refactor`] with the system's bandwidth already known (must be exact or
+    /// larger).
+    pub(crate) fn refactor_with_bandwidth(
+        &mut self,
+        sys: &RowSystem,
+        bw: usize,
+        point_of: &dyn Fn(usize) -> usize,
+    ) -> Result<()> {
         let n = sys.ncols;
         let nrows = sys.nrows();
-        let mut bw = 0;
-        for r in 0..nrows {
-            let (c, _) = sys.row(r);
-            if let (Some(a), Some(b)) = (c.first(), c.last()) {
-                bw = bw.max(b - a);
-            }
-        }
         let w1 = bw + 1;
         // Stable counting sort of the rows by their first column.
         reset(&mut self.count, n + 1, 0u32);
@@ -101,7 +105,9 @@ impl BandedQr {
                 count[c] += 1;
             }
         }
-        reset(&mut self.r, n * w1, 0.0);
+        // No zero fill: every row of `R` is written by a placement before it is read (`used`),
+        // and an unplaced row fails the factorization below.
+        self.r.resize(n * w1, 0.0);
         reset(&mut self.used, n, false);
         reset(&mut self.w, w1, 0.0);
         let (r, used, w) = (&mut self.r, &mut self.used, &mut self.w);
@@ -154,7 +160,10 @@ impl BandedQr {
             }
             self.op_ptr.push(ops.len() as u32);
         }
-        let max_diag = (0..n).map(|j| r[j * w1].abs()).fold(0.0, f64::max);
+        let max_diag = (0..n)
+            .filter(|&j| used[j])
+            .map(|j| r[j * w1].abs())
+            .fold(0.0, f64::max);
         for j in 0..n {
             if !used[j] || r[j * w1].abs() <= 1e-13 * max_diag {
                 // Leave an empty factorization behind: `solve` then does nothing.
@@ -171,7 +180,7 @@ impl BandedQr {
         self.n = n;
         self.bw = bw;
         self.m = sys.m;
-        reset(&mut self.d, n * sys.m, 0.0);
+        self.d.resize(n * sys.m, 0.0); // zeroed by every solve
         reset(&mut self.b, sys.m, 0.0);
         Ok(())
     }

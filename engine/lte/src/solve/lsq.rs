@@ -57,6 +57,29 @@ impl LsqFactor {
         })
     }
 
+    /// Refactorizes in place when the kernel stays the banded one (storage reused), otherwise
+    /// builds a new factorization.
+    pub(crate) fn refactor(
+        &mut self,
+        sys: &RowSystem,
+        backend: QrBackend,
+        point_of: &dyn Fn(usize) -> usize,
+    ) -> Result<()> {
+        let bw = bandwidth(sys);
+        let banded = match backend {
+            QrBackend::Auto => bw <= BAND_LIMIT,
+            QrBackend::Banded => true,
+            QrBackend::Sparse => false,
+        };
+        match self {
+            Self::Banded(qr) if banded => qr.refactor_with_bandwidth(sys, bw, point_of),
+            _ => {
+                *self = Self::factor(sys, backend, point_of)?;
+                Ok(())
+            }
+        }
+    }
+
     pub(crate) fn solve(&mut self, rhs: &[f64], x: &mut [f64]) -> Result<()> {
         match self {
             Self::Banded(qr) => {

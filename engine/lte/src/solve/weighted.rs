@@ -49,16 +49,7 @@ impl WeightedSolver {
         check_weight("omega", omega)?;
         self.valid = false;
         self.n_op_rows = problem.weighted_rows_into(omega, &mut self.sys, &mut self.spans)?;
-        match &mut self.qr {
-            LsqFactor::Banded(qr)
-                if self.backend != QrBackend::Sparse
-                    && (self.backend == QrBackend::Banded
-                        || super::lsq::bandwidth(&self.sys) <= super::BAND_LIMIT) =>
-            {
-                qr.refactor(&self.sys, &|c| c)?
-            }
-            _ => self.qr = LsqFactor::factor(&self.sys, self.backend, &|c| c)?,
-        }
+        self.qr.refactor(&self.sys, self.backend, &|c| c)?;
         self.reference.assign_from(problem.reference());
         self.omega = omega;
         self.valid = true;
