@@ -5,12 +5,15 @@
 //! - 1: the run failed (a unit error, a NaN output, a recorder that cannot write)
 //! - 2: bad command line (unknown flag, missing argument)
 //! - 3: the system file cannot be read, parsed or validated; unknown unit kind
+//! - 4: `mimic serve`: the transport failed (Zenoh session, key expressions)
 
 mod describe;
 mod registry;
+mod serve;
 
 use clap::{Parser, Subcommand};
 use mimic_cosim::system;
+use mimic_transport::Role;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -55,17 +58,31 @@ enum Command {
     },
     /// List the unit kinds this build knows.
     List,
+    /// Serve one unit of a system file over Zenoh, for a master that runs the same file
+    /// with `remote = true` on that unit.
+    Serve {
+        system: PathBuf,
+        /// The unit (its [[units]] name) to serve.
+        #[arg(long)]
+        unit: String,
+    },
 }
 
 fn main() -> ExitCode {
     tracing_subscriber::fmt()
-        .with_env_filter(tracing_subscriber::EnvFilter::try_from_env("MIMIC_LOG").unwrap_or_else(|_| "warn".into()))
+        .with_env_filter(tracing_subscriber::EnvFilter::try_from_env("MIMIC_LOG").unwrap_or_else(|_| "warn,zenoh=error".into()))
         .with_writer(std::io::stderr)
         .init();
     let cli = Cli::parse();
-    let registry = registry::registry();
     match cli.command {
         Command::Run { system, out, quiet, json } => {
+            let registry = match registry::zenoh_settings(&system) {
+                Ok(s) => registry::registry(s, Role::Master),
+                Err(e) => {
+                    eprintln!("error: {e}");
+                    return ExitCode::from(EXIT_INVALID);
+                }
+            };
             let mut master = match system::load(&system, &registry) {
                 Ok(m) => m,
                 Err(e) => {
@@ -90,7 +107,8 @@ fn main() -> ExitCode {
                 }
             }
         }
-        Command::Validate { system } => match system::load(&system, &registry) {
+        Command::Serve { system, unit } => serve::serve(&system, &unit),
+        Command::Validate { system } => match system::load(&system, &registry::registry(Default::default(), Role::Master)) {
             Ok(m) => {
                 println!(
                     "{}: ok: system '{}', {} units ({}), algorithm {}, {} to {}",
@@ -109,7 +127,7 @@ fn main() -> ExitCode {
                 ExitCode::from(EXIT_INVALID)
             }
         },
-        Command::Describe { kind, params } => match describe::describe(&registry, &kind, &params) {
+        Command::Describe { kind, params } => match describe::describe(&registry::registry(Default::default(), Role::Master), &kind, &params) {
             Ok(xml) => {
                 print!("{xml}");
                 ExitCode::SUCCESS
@@ -120,6 +138,7 @@ fn main() -> ExitCode {
             }
         },
         Command::List => {
+            let registry = registry::registry(Default::default(), Role::Master);
             let width = registry.kinds().map(|k| k.name.len()).max().unwrap_or(0);
             for k in registry.kinds() {
                 println!("{:width$}  {}", k.name, k.summary);

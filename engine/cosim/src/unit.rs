@@ -131,6 +131,18 @@ pub trait Unit: Send {
     /// constant (zero-order hold).
     fn do_step(&mut self, current_time: Time, step: Duration) -> UnitResult<StepOutcome>;
 
+    /// Split-phase `do_step` for units that run elsewhere: sends the step and returns at
+    /// once (`Ok(None)`), so that the master can start every unit of a Jacobi step before
+    /// waiting for any; [`Unit::finish_step`] then waits for the outcome. The default steps
+    /// at once and returns the outcome (`Ok(Some(..))`).
+    fn start_step(&mut self, current_time: Time, step: Duration) -> UnitResult<Option<StepOutcome>> {
+        self.do_step(current_time, step).map(Some)
+    }
+    /// Waits for the step begun by [`Unit::start_step`] when it returned `Ok(None)`.
+    fn finish_step(&mut self) -> UnitResult<StepOutcome> {
+        Err(UnitError::InvalidState("finish_step without a step in flight".into()))
+    }
+
     /// Saves the complete state into `slot` (FMI `fmi3GetFMUState`); slots are reused, so
     /// saving into a used slot allocates nothing. Requires `can_get_and_set_state`.
     fn save_state(&mut self, _slot: usize) -> UnitResult<()> {

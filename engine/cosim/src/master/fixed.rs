@@ -35,41 +35,52 @@ impl Master {
     pub(crate) fn sweep(&mut self, t: Time, h: u64, gauss_seidel: bool) -> Result<SweepEnd, RunError> {
         let target = Time(t.0 + h);
         let multirate = self.units.iter().any(|s| s.step != self.base_step);
+        // Jacobi starts every due unit before waiting for any (remote units then step
+        // concurrently); Gauss-Seidel steps them one after the other.
         for k in 0..self.order.len() {
             let u = self.order[k];
             if !self.due(u, t) {
                 continue;
             }
-            let dt = if multirate && self.units[u].step != self.base_step {
-                Duration(self.units[u].step.0.min(self.stop.0 - t.0))
-            } else {
-                Duration(h)
-            };
+            let dt = self.unit_dt(u, t, h, multirate);
             let unit = self.units[u].unit.as_mut();
             if let Err(e) = self.lanes.write(u, unit) {
                 return Err(self.unit_error(u, "set inputs", t, e));
             }
-            let outcome = self.units[u].unit.do_step(t, dt).map_err(|e| self.unit_error(u, "do_step", t, e))?;
-            self.scratch.reached[u] = match outcome {
-                StepOutcome::Complete => t + dt,
-                StepOutcome::EarlyReturn { last_successful_time } => {
-                    if last_successful_time <= t || last_successful_time > t + dt {
-                        return Err(self.unit_error(
-                            u,
-                            "do_step",
-                            t,
-                            crate::unit::UnitError::InvalidState(format!(
-                                "early return at {last_successful_time} lies outside the step ({t}, {}]",
-                                t + dt
-                            )),
-                        ));
-                    }
-                    last_successful_time
-                }
-                StepOutcome::Discard { .. } => return Ok(SweepEnd::Discarded { unit: u }),
+            let started = if gauss_seidel {
+                self.units[u].unit.do_step(t, dt).map(Some)
+            } else {
+                self.units[u].unit.start_step(t, dt)
             };
-            if gauss_seidel && self.completes(u, target) {
-                self.read_unit(u, target)?;
+            self.scratch.outcomes[u] = started.map_err(|e| self.unit_error(u, "do_step", t, e))?;
+            if gauss_seidel {
+                if let Some(end) = self.take_outcome(u, t, dt)? {
+                    return Ok(end);
+                }
+                if self.completes(u, target) {
+                    self.read_unit(u, target)?;
+                }
+            }
+        }
+        if !gauss_seidel {
+            for k in 0..self.order.len() {
+                let u = self.order[k];
+                if !self.due(u, t) {
+                    continue;
+                }
+                if self.scratch.outcomes[u].is_none() {
+                    let done = self.units[u].unit.finish_step().map_err(|e| self.unit_error(u, "do_step", t, e))?;
+                    self.scratch.outcomes[u] = Some(done);
+                }
+            }
+            for k in 0..self.order.len() {
+                let u = self.order[k];
+                if self.due(u, t) {
+                    let dt = self.unit_dt(u, t, h, multirate);
+                    if let Some(end) = self.take_outcome(u, t, dt)? {
+                        return Ok(end);
+                    }
+                }
             }
         }
         let reached = self.order.iter().filter(|&&u| self.due(u, t)).map(|&u| self.scratch.reached[u]).min().unwrap_or(target);
@@ -83,6 +94,38 @@ impl Master {
             }
         }
         Ok(SweepEnd::Reached(reached))
+    }
+
+    fn unit_dt(&self, u: usize, t: Time, h: u64, multirate: bool) -> Duration {
+        if multirate && self.units[u].step != self.base_step {
+            Duration(self.units[u].step.0.min(self.stop.0 - t.0))
+        } else {
+            Duration(h)
+        }
+    }
+
+    /// Records how unit `u`'s step ended in `reached`; `Some` ends the sweep (discard).
+    fn take_outcome(&mut self, u: usize, t: Time, dt: Duration) -> Result<Option<SweepEnd>, RunError> {
+        let outcome = self.scratch.outcomes[u].take().expect("every due unit has an outcome");
+        self.scratch.reached[u] = match outcome {
+            StepOutcome::Complete => t + dt,
+            StepOutcome::EarlyReturn { last_successful_time } => {
+                if last_successful_time <= t || last_successful_time > t + dt {
+                    return Err(self.unit_error(
+                        u,
+                        "do_step",
+                        t,
+                        crate::unit::UnitError::InvalidState(format!(
+                            "early return at {last_successful_time} lies outside the step ({t}, {}]",
+                            t + dt
+                        )),
+                    ));
+                }
+                last_successful_time
+            }
+            StepOutcome::Discard { .. } => return Ok(Some(SweepEnd::Discarded { unit: u })),
+        };
+        Ok(None)
     }
 
     fn read_unit(&mut self, u: usize, at: Time) -> Result<(), RunError> {

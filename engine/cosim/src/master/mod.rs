@@ -107,6 +107,8 @@ pub(crate) struct Scratch {
     pub lanes: LanesSnapshot,
     pub y_full: Vec<f64>,
     pub reached: Vec<Time>,
+    /// Outcome of each unit's step in the current sweep.
+    pub outcomes: Vec<Option<crate::unit::StepOutcome>>,
     /// Whether a sweep must save states so that an early return can be honoured.
     pub save_for_early_return: bool,
     pub variable_step: u64,
@@ -184,6 +186,7 @@ impl Master {
             self.units[u].unit.exit_initialization().map_err(|e| self.unit_error(u, "exit_initialization", self.start, e))?;
         }
         self.scratch.reached = vec![self.start; self.units.len()];
+        self.scratch.outcomes = vec![None; self.units.len()];
         self.scratch.y_full = vec![0.0; self.lanes.f64.signals.len()];
         self.scratch.save_for_early_return =
             self.early_return && self.units.len() > 1 && self.units.iter().any(|s| s.caps.can_return_early);

@@ -1,6 +1,7 @@
 //! Test double for failure handling: passes `u` to `y` (one-step delay) until the step that
 //! would pass `fail_at`, then fails the way `mode` says:
-//! `error` (FMI Error), `fatal` (FMI Fatal), `nan` (outputs NaN), `discard` (rejects the step).
+//! `error` (FMI Error), `fatal` (FMI Fatal), `nan` (outputs NaN), `discard` (rejects the step),
+//! `hang` (sleeps for `hang_s` seconds inside the step: a unit that exceeds its timeout).
 
 use crate::description::{Capabilities, DescriptionBuilder, ModelDescription, VarSpec};
 use crate::params::{ParamError, Params};
@@ -10,7 +11,7 @@ use crate::unit::{InitConfig, StepOutcome, Unit, UnitError, UnitResult};
 use crate::value::{ValueRef, VarType};
 use crate::{forward_to_store, store_lifecycle};
 
-pub const SUMMARY: &str = "test double: fails at time fail_at (mode: error, fatal, nan, discard)";
+pub const SUMMARY: &str = "test double: fails at time fail_at (mode: error, fatal, nan, discard, hang)";
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Mode {
@@ -18,6 +19,7 @@ enum Mode {
     Fatal,
     Nan,
     Discard,
+    Hang,
 }
 
 pub struct Fault {
@@ -25,6 +27,7 @@ pub struct Fault {
     store: VarStore,
     fail_at: Time,
     mode: Mode,
+    hang: std::time::Duration,
     u: ValueRef,
     y: ValueRef,
 }
@@ -36,12 +39,14 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
         value: fail_at_s.to_string(),
         reason: e.to_string(),
     })?;
-    let mode = match p.choice_or("mode", "error", &["error", "fatal", "nan", "discard"])?.as_str() {
+    let mode = match p.choice_or("mode", "error", &["error", "fatal", "nan", "discard", "hang"])?.as_str() {
         "fatal" => Mode::Fatal,
         "nan" => Mode::Nan,
         "discard" => Mode::Discard,
+        "hang" => Mode::Hang,
         _ => Mode::Error,
     };
+    let hang = std::time::Duration::from_secs_f64(p.positive_or("hang_s", 3600.0)?);
     let mut b = DescriptionBuilder::new("fault", SUMMARY).capabilities(Capabilities {
         can_get_and_set_state: true,
         can_serialize_state: false,
@@ -53,7 +58,7 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     let y = b.var(VarSpec::output("y", VarType::F64).start_f64(0.0));
     let desc = b.build();
     let store = VarStore::new(&desc);
-    Ok(Box::new(Fault { desc, store, fail_at: Time(fail_at), mode, u, y }))
+    Ok(Box::new(Fault { desc, store, fail_at: Time(fail_at), mode, hang, u, y }))
 }
 
 impl Fault {
@@ -81,6 +86,10 @@ impl Unit for Fault {
                 Ok(StepOutcome::Complete)
             }
             Mode::Discard => Ok(StepOutcome::Discard { last_successful_time: t }),
+            Mode::Hang => {
+                std::thread::sleep(self.hang);
+                Err(UnitError::Failed(format!("woke up after hanging for {:?}", self.hang)))
+            }
         }
     }
 }

@@ -163,15 +163,20 @@ impl Builder<'_> {
                     }
                 }
             }
-            let kind_name = us.kind.get_ref();
+            let remote = matches!(us.extra.get("remote"), Some(ParamValue::Bool(true)));
+            let kind_name = if remote { &REMOTE_KIND.to_string() } else { us.kind.get_ref() };
             let Some(kind) = registry.get(kind_name) else {
+                if remote {
+                    self.problem(span.clone(), V::Setup { unit: name.clone(), message: "the unit is remote, but this build has no transport".into() });
+                    out.push(inst);
+                    continue;
+                }
                 let known = registry.names().join(", ");
                 self.problem(Some(us.kind.span()), V::UnknownKind { unit: name.clone(), kind: kind_name.clone(), known });
                 out.push(inst);
                 continue;
             };
-            let mut map: BTreeMap<String, ParamValue> = us.parameters.clone();
-            map.extend(us.extra.clone());
+            let map = if remote { remote_params(us) } else { unit_params(us) };
             let params = Params::new(map, base_dir.to_path_buf());
             let ctx = UnitContext { system: system.to_string(), name: name.clone() };
             match (kind.factory)(&ctx, &params) {
@@ -427,6 +432,46 @@ impl Builder<'_> {
         graph::gauss_seidel_order(n, &edges, |u, input| {
             units.descs[u].is_some_and(|d| d.variables.iter().any(|v| v.depends_on.iter().any(|r| r.0 as usize == input)))
         })
+    }
+}
+
+/// The kind a `remote = true` unit becomes on the master's side.
+pub const REMOTE_KIND: &str = "remote";
+
+/// Keys of a unit section that configure its remote proxy rather than the unit itself.
+const REMOTE_KEYS: [&str; 3] = ["remote", "timeout_ms", "wait_ms"];
+
+/// The parameters of the unit itself (what `mimic serve` instantiates).
+fn unit_params(us: &file::UnitSection) -> BTreeMap<String, ParamValue> {
+    let mut map = us.parameters.clone();
+    map.extend(us.extra.iter().filter(|(k, _)| !REMOTE_KEYS.contains(&k.as_str())).map(|(k, v)| (k.clone(), v.clone())));
+    map
+}
+
+/// The parameters of the proxy of a remote unit.
+fn remote_params(us: &file::UnitSection) -> BTreeMap<String, ParamValue> {
+    us.extra.iter().filter(|(k, _)| REMOTE_KEYS[1..].contains(&k.as_str())).map(|(k, v)| (k.clone(), v.clone())).collect()
+}
+
+/// Instantiates the one unit `unit` of the system file at `path` with its own kind and
+/// parameters (whether or not it is marked `remote`), for `mimic serve`. Returns the
+/// system's name and the unit.
+pub fn instantiate_unit(path: &Path, registry: &Registry, unit: &str) -> Result<(String, Box<dyn Unit>), LoadError> {
+    let text = std::fs::read_to_string(path).map_err(|source| LoadError::Io { path: path.to_path_buf(), source })?;
+    let mut file = file::parse(&text).map_err(|e| LoadError::Parse { path: path.to_path_buf(), message: e.to_string() })?;
+    let names: Vec<String> = file.units.iter().map(|u| u.name.get_ref().clone()).collect();
+    file.units.retain(|u| u.name.get_ref() == unit);
+    let invalid = |error| LoadError::Invalid { path: path.to_path_buf(), problems: vec![Problem { line: None, error }] };
+    let Some(section) = file.units.first_mut() else {
+        return Err(invalid(V::UnknownUnit { reference: unit.into(), unit: unit.into(), known: names.join(", ") }));
+    };
+    section.extra.remove("remote");
+    let base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+    let mut b = Builder { text: &text, problems: Vec::new() };
+    let mut units = b.instantiate(&file, registry, &base_dir, &file.system.name, None);
+    match units.pop().and_then(|i| i.unit) {
+        Some(u) if b.problems.is_empty() => Ok((file.system.name.clone(), u)),
+        _ => Err(LoadError::Invalid { path: path.to_path_buf(), problems: b.problems }),
     }
 }
 

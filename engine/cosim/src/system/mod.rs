@@ -8,5 +8,5 @@ mod layout;
 pub mod reference;
 mod resolve;
 
-pub use build::{load, load_str};
+pub use build::{REMOTE_KIND, instantiate_unit, load, load_str};
 pub use error::{LoadError, Problem, ValidationError};

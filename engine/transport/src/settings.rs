@@ -1,0 +1,109 @@
+//! Zenoh settings from the `[zenoh]` table of a system file.
+//!
+//! ```toml
+//! [zenoh]
+//! mode = "peer"                        # peer (default) | client
+//! endpoint = "tcp/127.0.0.1:7447"      # peer mode: the master listens here, unit servers connect here
+//! connect = ["tcp/10.0.0.1:7447"]      # extra endpoints both sides connect to (a router)
+//! listen = ["tcp/0.0.0.0:7448"]        # extra endpoints both sides listen on
+//! config = "zenoh.json5"               # a standard Zenoh configuration file; overrides the rest
+//! ```
+//!
+//! The default is the embedded one: peer mode on loopback, multicast scouting off, no router.
+
+use crate::error::TransportError;
+use std::path::{Path, PathBuf};
+
+/// Where a session stands in the system.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Role {
+    /// `mimic run`: listens on the endpoint.
+    Master,
+    /// `mimic serve`: connects to the endpoint.
+    Server,
+}
+
+pub const DEFAULT_ENDPOINT: &str = "tcp/127.0.0.1:7447";
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct ZenohSettings {
+    pub mode: String,
+    pub endpoint: String,
+    pub connect: Vec<String>,
+    pub listen: Vec<String>,
+    pub config_file: Option<PathBuf>,
+}
+
+impl Default for ZenohSettings {
+    fn default() -> Self {
+        ZenohSettings { mode: "peer".into(), endpoint: DEFAULT_ENDPOINT.into(), connect: vec![], listen: vec![], config_file: None }
+    }
+}
+
+fn strings(t: &toml::Table, key: &str) -> Result<Vec<String>, TransportError> {
+    match t.get(key) {
+        None => Ok(vec![]),
+        Some(toml::Value::Array(a)) => a
+            .iter()
+            .map(|v| v.as_str().map(String::from).ok_or_else(|| TransportError::Settings(format!("[zenoh] {key}: expected strings"))))
+            .collect(),
+        Some(_) => Err(TransportError::Settings(format!("[zenoh] {key}: expected an array of endpoint strings"))),
+    }
+}
+
+impl ZenohSettings {
+    /// Reads the `[zenoh]` table; `base_dir` anchors a relative `config` path.
+    pub fn from_table(table: Option<&toml::Table>, base_dir: &Path) -> Result<Self, TransportError> {
+        let mut s = ZenohSettings::default();
+        let Some(t) = table else { return Ok(s) };
+        for key in t.keys() {
+            if !["mode", "endpoint", "connect", "listen", "config"].contains(&key.as_str()) {
+                return Err(TransportError::Settings(format!(
+                    "[zenoh] unknown key '{key}'; keys: mode, endpoint, connect, listen, config"
+                )));
+            }
+        }
+        if let Some(m) = t.get("mode") {
+            let m = m.as_str().ok_or_else(|| TransportError::Settings("[zenoh] mode: expected a string".into()))?;
+            if !["peer", "client"].contains(&m) {
+                return Err(TransportError::Settings(format!("[zenoh] mode = \"{m}\": expected \"peer\" or \"client\"")));
+            }
+            s.mode = m.into();
+        }
+        if let Some(e) = t.get("endpoint") {
+            s.endpoint = e.as_str().ok_or_else(|| TransportError::Settings("[zenoh] endpoint: expected a string".into()))?.into();
+        }
+        s.connect = strings(t, "connect")?;
+        s.listen = strings(t, "listen")?;
+        if let Some(c) = t.get("config") {
+            let c = c.as_str().ok_or_else(|| TransportError::Settings("[zenoh] config: expected a file path".into()))?;
+            s.config_file = Some(base_dir.join(c));
+        }
+        Ok(s)
+    }
+
+    /// The Zenoh configuration for a session in `role`.
+    pub fn config(&self, role: Role) -> Result<zenoh::Config, TransportError> {
+        if let Some(path) = &self.config_file {
+            return zenoh::Config::from_file(path)
+                .map_err(|e| TransportError::Settings(format!("zenoh config {}: {e}", path.display())));
+        }
+        let mut c = zenoh::Config::default();
+        let set = |c: &mut zenoh::Config, key: &str, json: String| {
+            c.insert_json5(key, &json).map_err(|e| TransportError::Settings(format!("zenoh {key} = {json}: {e}")))
+        };
+        set(&mut c, "mode", format!("\"{}\"", self.mode))?;
+        set(&mut c, "scouting/multicast/enabled", "false".into())?;
+        let mut listen = self.listen.clone();
+        let mut connect = self.connect.clone();
+        if self.mode == "peer" {
+            match role {
+                Role::Master => listen.push(self.endpoint.clone()),
+                Role::Server => connect.push(self.endpoint.clone()),
+            }
+        }
+        set(&mut c, "listen/endpoints", serde_json::to_string(&listen).expect("strings"))?;
+        set(&mut c, "connect/endpoints", serde_json::to_string(&connect).expect("strings"))?;
+        Ok(c)
+    }
+}
