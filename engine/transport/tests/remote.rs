@@ -1,0 +1,140 @@
+//! Remote units over real Zenoh sessions (loopback TCP): same results as in-process, and
+//! every failure named.
+
+use mimic_cosim::{Registry, system};
+use mimic_transport::{LazySession, Role, ZenohSettings};
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+fn temp_dir(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("mimic-transport-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn settings(port: u16) -> ZenohSettings {
+    ZenohSettings { endpoint: format!("tcp/127.0.0.1:{port}"), ..Default::default() }
+}
+
+fn registry(port: u16, role: Role) -> Registry {
+    let mut r = Registry::with_reference_units();
+    mimic_transport::register(&mut r, LazySession::new(settings(port), role));
+    r
+}
+
+/// The split oscillator; `remote` marks the mass as served elsewhere.
+fn msd(port: u16, remote: bool, algorithm: &str) -> String {
+    let remote = if remote { "remote = true\ntimeout_ms = 2000\n" } else { "" };
+    format!(
+        r#"
+[system]
+name = "msd"
+stop = 1.0
+step = 0.001
+algorithm = "{algorithm}"
+[zenoh]
+endpoint = "tcp/127.0.0.1:{port}"
+[[units]]
+name = "mass"
+kind = "msd_mass"
+{remote}parameters = {{ m = 1.0, k = 10.0, c = 0.1, x0 = 1.0 }}
+[[units]]
+name = "coupled"
+kind = "msd_coupled"
+parameters = {{ m = 1.5, k = 20.0, kc = 100.0, cc = 1.0 }}
+[[connections]]
+from = "mass.x"
+to = "coupled.x_in"
+[[connections]]
+from = "mass.v"
+to = "coupled.v_in"
+[[connections]]
+from = "coupled.F"
+to = "mass.F"
+[[recorders]]
+file = "msd.csv"
+variables = ["mass.x", "mass.v", "coupled.F"]
+"#
+    )
+}
+
+/// Serves unit `unit` of the system file at `path` on its own session, in a thread.
+fn serve_in_thread(path: &Path, unit: &str, port: u16) -> std::thread::JoinHandle<()> {
+    let path = path.to_path_buf();
+    let unit = unit.to_string();
+    std::thread::spawn(move || {
+        let reg = registry(port, Role::Server);
+        let (system, instance) = system::instantiate_unit(&path, &reg, &unit).expect("unit");
+        let keys = mimic_wire::keys::UnitKeys::new(&system, &unit).unwrap();
+        let session = mimic_transport::open(&settings(port), Role::Server).expect("server session");
+        mimic_transport::serve(&session, &keys, instance).expect("serve");
+    })
+}
+
+fn run(text: &str, dir: &Path, port: u16) -> Result<String, String> {
+    let path = dir.join("system.toml");
+    std::fs::write(&path, text).unwrap();
+    let mut m = system::load(&path, &registry(port, Role::Master)).map_err(|e| e.to_string())?;
+    m.run(&dir.join("out"), false).map_err(|e| e.to_string())?;
+    Ok(std::fs::read_to_string(dir.join("out/msd.csv")).unwrap())
+}
+
+#[test]
+fn a_remote_rust_plant_gives_the_local_results_to_the_last_bit() {
+    for (k, algorithm) in ["jacobi", "gauss-seidel"].into_iter().enumerate() {
+        let port = 17461 + k as u16;
+        let local = run(&msd(port, false, algorithm), &temp_dir(&format!("local-{algorithm}")), port).unwrap();
+        let dir = temp_dir(&format!("remote-{algorithm}"));
+        let path = dir.join("system.toml");
+        std::fs::write(&path, msd(port, true, algorithm)).unwrap();
+        let server = serve_in_thread(&path, "mass", port);
+        let remote = run(&msd(port, true, algorithm), &dir, port).unwrap();
+        server.join().unwrap();
+        assert_eq!(local.lines().count(), 1002);
+        assert!(local == remote, "{algorithm}: remote results differ from local");
+    }
+}
+
+#[test]
+fn a_missing_unit_is_reported_after_the_wait() {
+    let port = 17463;
+    let text = msd(port, true, "jacobi").replace("timeout_ms = 2000", "wait_ms = 300");
+    let err = run(&text, &temp_dir("missing"), port).unwrap_err();
+    assert!(err.contains("unit 'mass'") && err.contains("no unit answers on 'mimic/msd/mass/rpc' after 300 ms"), "{err}");
+}
+
+#[test]
+fn a_unit_exceeding_its_timeout_is_named() {
+    let port = 17464;
+    let text = format!(
+        r#"
+[system]
+name = "slow"
+stop = 1.0
+step = 0.1
+[zenoh]
+endpoint = "tcp/127.0.0.1:{port}"
+[[units]]
+name = "sleepy"
+kind = "fault"
+remote = true
+timeout_ms = 300
+parameters = {{ fail_at = 0.3, mode = "hang", hang_s = 1.5 }}
+[[recorders]]
+file = "msd.csv"
+variables = ["sleepy.y"]
+"#
+    );
+    let dir = temp_dir("timeout");
+    let path = dir.join("system.toml");
+    std::fs::write(&path, &text).unwrap();
+    let server = serve_in_thread(&path, "sleepy", port);
+    let err = run(&text, &dir, port).unwrap_err();
+    assert!(err.contains("unit 'sleepy' failed in do_step at t = 0.3 s"), "{err}");
+    assert!(err.contains("no reply within 300 ms to 'do_step'"), "{err}");
+    let rows = std::fs::read_to_string(dir.join("out/msd.csv")).unwrap();
+    assert_eq!(rows.lines().count(), 1 + 4, "rows at 0, 0.1, 0.2, 0.3 are kept:\n{rows}");
+    std::thread::sleep(Duration::from_millis(1600));
+    drop(server); // the server thread ends when its session does, with the test process
+}
