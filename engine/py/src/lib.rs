@@ -1,5 +1,6 @@
 //! The `mimic._native` extension module. The public Python API is `python/mimic/`.
 
+mod classify;
 mod convert;
 mod py_unit;
 mod results;
@@ -46,5 +47,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("SystemFileError", m.py().get_type::<SystemFileError>())?;
     m.add("RunError", m.py().get_type::<RunError>())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    classify::register(m)?;
     Ok(())
 }

@@ -10,8 +10,11 @@ Units written in Python subclass :class:`mimic.Unit` and appear in system files 
 
 from ._native import MimicError, RunError, System, SystemFileError, __version__, describe, kinds
 from .unit import Unit, Variable, input, local, output, parameter
+from . import classify
+from .classify import ClassifyError
 
 __all__ = [
+    "ClassifyError",
     "MimicError",
     "RunError",
     "System",
@@ -19,6 +22,7 @@ __all__ = [
     "Unit",
     "Variable",
     "__version__",
+    "classify",
     "describe",
     "input",
     "kinds",
