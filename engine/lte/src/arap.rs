@@ -1,4 +1,4 @@
-//! As-rigid-as-possible LTE (Sec. 2.5, after Sorkine & Alexa [280]): alternate the linear
+//! As-rigid-as-possible LTE (Sec. 2.5, after Sorkine & Alexa, thesis ref. \[280\]): alternate the linear
 //! solve (2.4) with per-point rotations `R_i` (Arun's best rotation between the edges
 //! `[p_i - p_{i-1}, p_i - p_{i+1}]` of the reference and of the current deformed path).
 //!

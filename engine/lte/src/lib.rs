@@ -11,7 +11,7 @@
 //! `Omega -> infinity`). Both implement [`LteSolver`] and reuse their factorization when targets
 //! change (replanning).
 //!
-//! Beyond the linear solve: [`arap`] (nonlinear deformation, Sec. 2.5), [`similarity`] (E1-E4),
+//! Beyond the linear solve: [`arap()`] (nonlinear deformation, Sec. 2.5), [`similarity`] (E1-E4),
 //! [`bounds`] (leader-follower bound, spline LTE of Theorem 1, Bernstein hulls), [`multires`]
 //! (Sec. 2.7) and [`coop`] (several agents, Sec. 2.8). Design notes and measurements:
 //! `docs/lte.md`.

@@ -10,7 +10,7 @@ use nalgebra::DMatrix;
 pub enum RotationInterp {
     /// Spherical linear interpolation, `q(s) = (q_k sin((1-s) Theta) + q_{k+1} sin(s Theta)) /
     /// sin Theta` (the thesis' formula has `sin((j-o)/(j-i))`; we read it with the missing
-    /// `Theta`, as in Shoemake [272]).
+    /// `Theta`, as in Shoemake, thesis ref. \[272\]).
     #[default]
     Slerp,
     /// Normalised linear interpolation.
