@@ -18,7 +18,7 @@ if [ ! -x .venv/bin/python ]; then
   echo "setup: creating .venv with $PYTHON" >&2
   "$PYTHON" -m venv .venv
 fi
-want=$(cat requirements.txt py-sims/pyproject.toml | sha256sum | cut -d' ' -f1)
+want=$(cat requirements.txt py-sims/pyproject.toml adapters/pyproject.toml | sha256sum | cut -d' ' -f1)
 have=$(cat .venv/.requirements.sha256 2>/dev/null || true)
 if [ "$want" != "$have" ]; then
   echo "setup: installing pinned Python packages" >&2

@@ -150,3 +150,69 @@ def test_array_outputs_come_through_numpy(tmp_path):
 def test_describe_and_kinds():
     assert "python" in [k for k, _ in mimic.kinds()]
     assert 'modelName="msd_mass"' in mimic.describe("msd_mass")
+
+
+def three_way_system(tmp_path, port, where):
+    """The split oscillator with the Python plant `where` = in-process | zenoh | process."""
+    import shutil
+
+    shutil.copy(REPO / "tests" / "py" / "msd_units.py", tmp_path / "msd_units.py")
+    remote = "remote = true\n" if where == "zenoh" else ""
+    text = HEAD.replace("ALGO", "jacobi") + PY_MASS.replace('module = "msd_units:Mass"', f'module = "msd_units:Mass"\n{remote}') + REST
+    text += f'\n[zenoh]\nendpoint = "tcp/127.0.0.1:{port}"\n'
+    path = tmp_path / f"{where}.toml"
+    path.write_text(text)
+    return path
+
+
+def test_python_plant_is_bitwise_equal_in_process_over_zenoh_and_across_processes(tmp_path, mimic_bin):
+    import subprocess
+    import threading
+
+    inproc = mimic.System.load(str(three_way_system(tmp_path, 17491, "in-process"))).run(out=str(tmp_path / "a"))
+
+    # Over Zenoh in one process: the plant is served from a thread of this interpreter.
+    path = three_way_system(tmp_path, 17492, "zenoh")
+    server = threading.Thread(target=mimic._native.serve_system_unit, args=(str(path), "mass"), daemon=True)
+    server.start()
+    zen = mimic.System.load(str(path)).run(out=str(tmp_path / "b"))
+    server.join(timeout=10)
+    assert not server.is_alive(), "the served unit ends when the master terminates it"
+
+    # Across processes: `mimic run` starts `python -m mimic_adapters serve` for the plant.
+    path = three_way_system(tmp_path, 17493, "process")
+    run = subprocess.run([mimic_bin, "run", str(path), "--out", str(tmp_path / "c"), "-q"], capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, run.stderr
+    a = (tmp_path / "a" / "msd.csv").read_bytes()
+    assert a == (tmp_path / "b" / "msd.csv").read_bytes(), "in one process over Zenoh"
+    assert a == (tmp_path / "c" / "msd.csv").read_bytes(), "across processes"
+    assert inproc["summary"]["steps"] == zen["summary"]["steps"] == 2000
+
+
+def test_a_failing_master_leaves_no_python_child_behind(tmp_path, mimic_bin):
+    """The launched Python unit dies with the master, even when the master fails."""
+    import shutil
+    import subprocess
+    import time
+
+    shutil.copy(REPO / "tests" / "py" / "msd_units.py", tmp_path / "msd_units.py")
+    text = textwrap.dedent("""
+        [system]
+        name = "orphans"
+        stop = 1.0
+        step = 0.01
+        [zenoh]
+        endpoint = "tcp/127.0.0.1:17494"
+        [[units]]
+        name = "boom"
+        kind = "python"
+        module = "msd_units:Exploding"
+        parameters = { after = 0.2 }
+    """)
+    path = tmp_path / "orphans.toml"
+    path.write_text(text)
+    run = subprocess.run([mimic_bin, "run", str(path), "--out", str(tmp_path / "o"), "-q"], capture_output=True, text=True, timeout=120)
+    assert run.returncode == 1 and "ZeroDivisionError" in run.stderr, run.stderr
+    time.sleep(0.5)
+    ps = subprocess.run(["ps", "-eo", "args"], capture_output=True, text=True).stdout
+    assert str(path) not in ps, "a mimic_adapters child outlived its master"

@@ -18,7 +18,7 @@ pub fn describe(registry: &Registry, kind: &str, pairs: &[String]) -> Result<Str
         map.insert(key.trim().to_string(), parsed);
     }
     let params = Params::new(map, ".".into());
-    let ctx = UnitContext { system: "describe".into(), name: kind.into() };
+    let ctx = UnitContext { system: "describe".into(), name: kind.into(), system_file: None };
     let unit = (k.factory)(&ctx, &params).map_err(|e| anyhow!(e)).with_context(|| format!("cannot instantiate '{kind}'"))?;
     if let Some(key) = params.unread().first() {
         bail!("unknown parameter '{key}' for '{kind}'; accepted: {}", params.asked().join(", "));

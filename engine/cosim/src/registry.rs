@@ -12,6 +12,9 @@ pub struct UnitContext {
     pub system: String,
     /// The unit instance name.
     pub name: String,
+    /// The system file the unit comes from, when there is one (a launcher hands it to
+    /// the child process that serves the unit).
+    pub system_file: Option<std::path::PathBuf>,
 }
 
 /// Builds a unit from its parameters.

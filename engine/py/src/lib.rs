@@ -4,6 +4,7 @@ mod classify;
 mod convert;
 mod py_unit;
 mod results;
+mod serve;
 mod system;
 
 use pyo3::prelude::*;
@@ -12,11 +13,17 @@ pyo3::create_exception!(_native, MimicError, pyo3::exceptions::PyException, "Roo
 pyo3::create_exception!(_native, SystemFileError, MimicError, "A system file that cannot be read, parsed or validated.");
 pyo3::create_exception!(_native, RunError, MimicError, "A run that stopped before its stop time (a unit failed).");
 
-/// The registry the Python module uses: the built-in units plus `kind = "python"`.
-pub(crate) fn registry() -> mimic_cosim::Registry {
+/// The registry the Python module uses: the built-in units, `kind = "python"` (in-process)
+/// and remote units over a Zenoh session opened on first use.
+pub(crate) fn registry_with(settings: mimic_transport::ZenohSettings, role: mimic_transport::Role) -> mimic_cosim::Registry {
     let mut r = mimic_cosim::Registry::with_reference_units();
     py_unit::register(&mut r);
+    mimic_transport::register(&mut r, mimic_transport::LazySession::new(settings, role));
     r
+}
+
+pub(crate) fn registry() -> mimic_cosim::Registry {
+    registry_with(Default::default(), mimic_transport::Role::Master)
 }
 
 /// FMI 3.0 modelDescription.xml of a unit kind (default parameters).
@@ -27,7 +34,7 @@ fn describe(kind: &str) -> PyResult<String> {
         .get(kind)
         .ok_or_else(|| SystemFileError::new_err(format!("unknown unit kind '{kind}'; known kinds: {}", registry.names().join(", "))))?;
     let params = mimic_cosim::Params::default();
-    let ctx = mimic_cosim::UnitContext { system: "describe".into(), name: kind.into() };
+    let ctx = mimic_cosim::UnitContext { system: "describe".into(), name: kind.into(), system_file: None };
     let unit = (k.factory)(&ctx, &params).map_err(|e| SystemFileError::new_err(e.to_string()))?;
     Ok(mimic_cosim::xml::model_description_xml(unit.description()))
 }
@@ -43,6 +50,8 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<system::System>()?;
     m.add_function(wrap_pyfunction!(describe, m)?)?;
     m.add_function(wrap_pyfunction!(kinds, m)?)?;
+    m.add_function(wrap_pyfunction!(serve::serve, m)?)?;
+    m.add_function(wrap_pyfunction!(serve::serve_system_unit, m)?)?;
     m.add("MimicError", m.py().get_type::<MimicError>())?;
     m.add("SystemFileError", m.py().get_type::<SystemFileError>())?;
     m.add("RunError", m.py().get_type::<RunError>())?;

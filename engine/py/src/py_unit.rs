@@ -53,10 +53,16 @@ impl PyUnit {
         let cls = m.getattr(class).map_err(|_| format!("module '{module}' has no attribute '{class}'"))?;
         let kwargs = params_to_kwargs(py, all, &["module"]).map_err(|e| e.to_string())?;
         let obj = cls.call((), Some(&kwargs)).map_err(|e| format!("{target}(**parameters) raised {e}"))?;
-        let desc = describe(&obj, class).map_err(|e| format!("{target}.describe(): {e}"))?;
-        let names = desc.variables.iter().map(|v| PyString::intern(py, &v.name).unbind()).collect();
         let _ = name;
-        Ok(Box::new(PyUnit { obj: obj.unbind(), desc, names, states: Vec::new() }))
+        Ok(Box::new(Self::wrap(obj, class).map_err(|e| format!("{target}.{e}"))?))
+    }
+
+    /// Wraps a Python object following `mimic.Unit`; `class` names it in the description.
+    pub fn wrap(obj: Bound<'_, PyAny>, class: &str) -> Result<PyUnit, String> {
+        let py = obj.py();
+        let desc = describe(&obj, class).map_err(|e| format!("describe(): {e}"))?;
+        let names = desc.variables.iter().map(|v| PyString::intern(py, &v.name).unbind()).collect();
+        Ok(PyUnit { obj: obj.unbind(), desc, names, states: Vec::new() })
     }
 
     fn get_value<'py>(&self, py: Python<'py>, vr: ValueRef, ty: VarType) -> UnitResult<(Bound<'py, PyAny>, usize)> {

@@ -1,6 +1,6 @@
 //! `mimic.System`: load a system file, run it, get the recordings as numpy arrays.
 
-use crate::{RunError, SystemFileError, registry, results};
+use crate::{RunError, SystemFileError, registry_with, results};
 use mimic_cosim::{Master, system};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -21,7 +21,8 @@ pub struct System {
 }
 
 fn load_master(path: &PathBuf) -> PyResult<Master> {
-    system::load(path, &registry()).map_err(|e| SystemFileError::new_err(e.to_string()))
+    let settings = mimic_transport::ZenohSettings::from_system_file(path).map_err(|e| SystemFileError::new_err(e.to_string()))?;
+    system::load(path, &registry_with(settings, mimic_transport::Role::Master)).map_err(|e| SystemFileError::new_err(e.to_string()))
 }
 
 #[pymethods]

@@ -6,11 +6,13 @@
 //! `mimic/<system>/<unit>/rpc` (queryable) and `mimic/<system>/<unit>/alive` (liveliness).
 
 mod error;
+mod launch;
 mod remote;
 mod server;
 mod settings;
 
 pub use error::TransportError;
+pub use launch::{LaunchedUnit, python_for, register_python_launcher};
 pub use remote::{RemoteOptions, RemoteUnit};
 pub use server::{ServeEnd, serve};
 pub use settings::{DEFAULT_ENDPOINT, Role, ZenohSettings};

@@ -82,6 +82,17 @@ impl ZenohSettings {
         Ok(s)
     }
 
+    /// The settings of a system file (its `[zenoh]` table); the embedded default when the
+    /// file has no such table or cannot be read (loading the system reports that).
+    pub fn from_system_file(system: &Path) -> Result<Self, TransportError> {
+        let table = std::fs::read_to_string(system)
+            .ok()
+            .and_then(|text| text.parse::<toml::Table>().ok())
+            .and_then(|t| t.get("zenoh").and_then(|z| z.as_table()).cloned());
+        let base = system.parent().unwrap_or(Path::new("."));
+        Self::from_table(table.as_ref(), base).map_err(|e| TransportError::Settings(format!("{}: {e}", system.display())))
+    }
+
     /// The Zenoh configuration for a session in `role`.
     pub fn config(&self, role: Role) -> Result<zenoh::Config, TransportError> {
         if let Some(path) = &self.config_file {

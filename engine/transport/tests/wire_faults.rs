@@ -29,7 +29,7 @@ fn garbled_and_newer_version_requests_are_refused_with_their_reason() {
     std::thread::spawn(move || {
         let registry = Registry::with_reference_units();
         let kind = registry.get("delay").unwrap();
-        let ctx = mimic_cosim::UnitContext { system: "faults".into(), name: "d".into() };
+        let ctx = mimic_cosim::UnitContext { system: "faults".into(), name: "d".into(), system_file: None };
         let unit = (kind.factory)(&ctx, &mimic_cosim::Params::default()).unwrap();
         let session = mimic_transport::open(&settings(port), Role::Server).unwrap();
         let _ = mimic_transport::serve(&session, &server_keys, unit);

@@ -26,7 +26,7 @@ pub fn load(path: &Path, registry: &Registry) -> Result<Master, LoadError> {
 pub fn load_str(text: &str, path: &Path, registry: &Registry) -> Result<Master, LoadError> {
     let file = file::parse(text).map_err(|e| LoadError::Parse { path: path.to_path_buf(), message: e.to_string() })?;
     let base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
-    let mut b = Builder { text, problems: Vec::new() };
+    let mut b = Builder { text, path, problems: Vec::new() };
     let master = b.build(&file, registry, &base_dir);
     match master {
         Some(m) if b.problems.is_empty() => Ok(m),
@@ -36,6 +36,7 @@ pub fn load_str(text: &str, path: &Path, registry: &Registry) -> Result<Master, 
 
 struct Builder<'t> {
     text: &'t str,
+    path: &'t Path,
     problems: Vec<Problem>,
 }
 
@@ -178,7 +179,7 @@ impl Builder<'_> {
             };
             let map = if remote { remote_params(us) } else { unit_params(us) };
             let params = Params::new(map, base_dir.to_path_buf());
-            let ctx = UnitContext { system: system.to_string(), name: name.clone() };
+            let ctx = UnitContext { system: system.to_string(), name: name.clone(), system_file: Some(self.path.to_path_buf()) };
             match (kind.factory)(&ctx, &params) {
                 Ok(unit) => {
                     let unread = params.unread();
@@ -467,7 +468,7 @@ pub fn instantiate_unit(path: &Path, registry: &Registry, unit: &str) -> Result<
     };
     section.extra.remove("remote");
     let base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
-    let mut b = Builder { text: &text, problems: Vec::new() };
+    let mut b = Builder { text: &text, path, problems: Vec::new() };
     let mut units = b.instantiate(&file, registry, &base_dir, &file.system.name, None);
     match units.pop().and_then(|i| i.unit) {
         Some(u) if b.problems.is_empty() => Ok((file.system.name.clone(), u)),

@@ -8,7 +8,7 @@ Units written in Python subclass :class:`mimic.Unit` and appear in system files 
 ``kind = "python"``, ``module = "package.module:Class"``.
 """
 
-from ._native import MimicError, RunError, System, SystemFileError, __version__, describe, kinds
+from ._native import MimicError, RunError, System, SystemFileError, __version__, describe, kinds, serve
 from .unit import Unit, Variable, input, local, output, parameter
 from . import classify
 from .classify import ClassifyError
@@ -29,4 +29,5 @@ __all__ = [
     "local",
     "output",
     "parameter",
+    "serve",
 ]

@@ -87,3 +87,9 @@ class classify:  # submodule mimic._native.classify
     def dataset(
         name: str, seed: int = 2012, *, samples_per_class: int = 5, sigma_m: float = 0.002
     ) -> tuple[list[_npt.NDArray[_np.float64]], list[int]]: ...
+
+def serve(unit: Any, system: str, name: str, endpoint: str | None = None) -> None:
+    """Serve a mimic.Unit object over Zenoh until the master terminates it."""
+
+def serve_system_unit(path: str, unit: str) -> None:
+    """Serve unit `unit` of a system file over Zenoh (used by `python -m mimic_adapters`)."""
