@@ -1,0 +1,138 @@
+//! Round trip of a remote unit-step next to a bare Zenoh query/reply ping-pong, measured in
+//! one run, between separate processes on loopback; and a Jacobi step over N remote units.
+//!
+//! `cargo run --release -p mimic-transport --example rtt`
+
+use mimic_cosim::{Params, Registry, Unit, UnitContext, ValueRef};
+use mimic_transport::{RemoteOptions, RemoteUnit, Role, ZenohSettings};
+use mimic_wire::keys::UnitKeys;
+use std::process::{Child, Command};
+use std::time::{Duration, Instant};
+use zenoh::Wait;
+
+const PORT: u16 = 17501;
+const ECHO: &str = "mimic/bench/echo";
+
+fn settings() -> ZenohSettings {
+    ZenohSettings { endpoint: format!("tcp/127.0.0.1:{PORT}"), ..Default::default() }
+}
+
+fn child(args: &[&str]) -> Child {
+    Command::new(std::env::current_exe().unwrap()).args(args).spawn().unwrap()
+}
+
+fn stats(mut us: Vec<f64>) -> (f64, f64) {
+    us.sort_by(f64::total_cmp);
+    (us[us.len() / 2], us[us.len() * 99 / 100])
+}
+
+fn echo_server() {
+    let s = mimic_transport::open(&settings(), Role::Server).unwrap();
+    let q = s.declare_queryable(ECHO).complete(true).wait().unwrap();
+    let _t = s.liveliness().declare_token("mimic/bench/echo-alive").wait().unwrap();
+    while let Ok(query) = q.recv() {
+        let p = query.payload().map(|p| p.to_bytes().into_owned()).unwrap_or_default();
+        query.reply(ECHO, p).wait().unwrap();
+    }
+}
+
+fn unit_server(name: &str) {
+    let registry = Registry::with_reference_units();
+    let ctx = UnitContext { system: "bench".into(), name: name.into(), system_file: None };
+    let unit = (registry.get("delay").unwrap().factory)(&ctx, &Params::default()).unwrap();
+    let s = mimic_transport::open(&settings(), Role::Server).unwrap();
+    let _ = mimic_transport::serve(&s, &UnitKeys::new("bench", name).unwrap(), unit);
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    match args.get(1).map(String::as_str) {
+        Some("echo") => return echo_server(),
+        Some("unit") => return unit_server(&args[2]),
+        _ => {}
+    }
+    let master = mimic_transport::open(&settings(), Role::Master).unwrap();
+    let mut children = vec![child(&["echo"])];
+    // Bare ping-pong: 66-byte payload, as in shared/STACK.md.
+    let started = Instant::now();
+    loop {
+        let r = master.liveliness().get("mimic/bench/echo-alive").timeout(Duration::from_millis(200)).wait().unwrap();
+        if r.recv().is_ok() || started.elapsed() > Duration::from_secs(10) {
+            break;
+        }
+    }
+    let payload = vec![7u8; 66];
+    let mut bare = Vec::new();
+    for i in 0..3200 {
+        let t = Instant::now();
+        let rx = master.get(ECHO).payload(payload.clone()).timeout(Duration::from_secs(2)).wait().unwrap();
+        rx.recv().unwrap().into_result().unwrap();
+        if i >= 200 {
+            bare.push(t.elapsed().as_secs_f64() * 1e6);
+        }
+    }
+    // One remote unit: set input, step, get output — the master's pattern.
+    children.push(child(&["unit", "u0"]));
+    let mut u = RemoteUnit::connect(&master, UnitKeys::new("bench", "u0").unwrap(), RemoteOptions::default()).unwrap();
+    u.enter_initialization(&mimic_cosim::InitConfig { start: mimic_cosim::Time(0), stop: None, tolerance: None, early_return_allowed: false }).unwrap();
+    u.exit_initialization().unwrap();
+    let (uin, yout) = (ValueRef(1), ValueRef(2));
+    let mut y = [0.0];
+    let mut step = Vec::new();
+    for k in 0..3200u64 {
+        let t = Instant::now();
+        u.set_f64(&[uin], &[k as f64]).unwrap();
+        u.do_step(mimic_cosim::Time(k * 1_000_000), mimic_cosim::Duration(1_000_000)).unwrap();
+        u.get_f64(&[yout], &mut y).unwrap();
+        if k >= 200 {
+            step.push(t.elapsed().as_secs_f64() * 1e6);
+        }
+        assert_eq!(y[0], k as f64, "the delay unit returns its input");
+    }
+    u.terminate().unwrap();
+    let (bm, bp) = stats(bare);
+    let (sm, sp) = stats(step);
+    println!("bare zenoh query/reply ping-pong, 66 B:   median {bm:.0} us, p99 {bp:.0} us");
+    println!("remote unit-step (set + do_step + get):  median {sm:.0} us, p99 {sp:.0} us");
+    println!("ratio remote unit-step / bare ping-pong: {:.2} (median)", sm / bm);
+
+    // Jacobi over N remote units in N processes: steps are sent concurrently.
+    for n in [1usize, 2, 4] {
+        let names: Vec<String> = (0..n).map(|i| format!("j{n}_{i}")).collect();
+        for name in &names {
+            children.push(child(&["unit", name]));
+        }
+        let mut units: Vec<RemoteUnit> = names
+            .iter()
+            .map(|name| RemoteUnit::connect(&master, UnitKeys::new("bench", name).unwrap(), RemoteOptions::default()).unwrap())
+            .collect();
+        for u in &mut units {
+            u.enter_initialization(&mimic_cosim::InitConfig { start: mimic_cosim::Time(0), stop: None, tolerance: None, early_return_allowed: false }).unwrap();
+            u.exit_initialization().unwrap();
+        }
+        let mut per = Vec::new();
+        for k in 0..1200u64 {
+            let t = Instant::now();
+            for u in &mut units {
+                u.set_f64(&[uin], &[k as f64]).unwrap();
+                assert!(u.start_step(mimic_cosim::Time(k * 1_000_000), mimic_cosim::Duration(1_000_000)).unwrap().is_none());
+            }
+            for u in &mut units {
+                u.finish_step().unwrap();
+                u.get_f64(&[yout], &mut y).unwrap();
+            }
+            if k >= 200 {
+                per.push(t.elapsed().as_secs_f64() * 1e6);
+            }
+        }
+        for u in &mut units {
+            u.terminate().unwrap();
+        }
+        let (m, p) = stats(per);
+        println!("Jacobi step over {n} remote unit(s) in {n} process(es): median {m:.0} us, p99 {p:.0} us");
+    }
+    for mut c in children {
+        let _ = c.kill();
+        let _ = c.wait();
+    }
+}
