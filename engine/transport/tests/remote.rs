@@ -138,3 +138,51 @@ variables = ["sleepy.y"]
     std::thread::sleep(Duration::from_millis(1600));
     drop(server); // the server thread ends when its session does, with the test process
 }
+
+#[test]
+fn rollback_over_the_wire_matches_local_variable_step() {
+    let port = 17465;
+    let text = |remote| {
+        msd(port, remote, "variable")
+            .replace("stop = 1.0", "stop = 0.1")
+            .replace("[zenoh]", "[system.variable]\nrtol = 1e-2\n[zenoh]")
+    };
+    let local = run(&text(false), &temp_dir("var-local"), port).unwrap();
+    let dir = temp_dir("var-remote");
+    let path = dir.join("system.toml");
+    std::fs::write(&path, text(true)).unwrap();
+    let server = serve_in_thread(&path, "mass", port);
+    let remote = run(&text(true), &dir, port).unwrap();
+    server.join().unwrap();
+    assert!(local.lines().count() > 10);
+    assert!(local == remote, "variable step with a remote unit differs from local");
+}
+
+#[test]
+fn a_standard_zenoh_config_file_is_honoured() {
+    let port = 17466;
+    let dir = temp_dir("config-file");
+    std::fs::write(
+        dir.join("zenoh.json5"),
+        format!(r#"{{ mode: "peer", listen: {{ endpoints: ["tcp/127.0.0.1:{port}"] }}, scouting: {{ multicast: {{ enabled: false }} }} }}"#),
+    )
+    .unwrap();
+    let text = msd(port, true, "jacobi").replace(&format!("endpoint = \"tcp/127.0.0.1:{port}\""), "config = \"zenoh.json5\"");
+    let path = dir.join("system.toml");
+    std::fs::write(&path, &text).unwrap();
+    let settings = ZenohSettings::from_system_file(&path).unwrap();
+    assert_eq!(settings.config_file.as_deref(), Some(dir.join("zenoh.json5").as_path()));
+    // The server connects with the default settings pointed at the master's listener.
+    let server_path = dir.join("server.toml");
+    std::fs::write(&server_path, msd(port, true, "jacobi")).unwrap();
+    let server = serve_in_thread(&server_path, "mass", port);
+    let mut m = system::load(&path, &{
+        let mut r = Registry::with_reference_units();
+        mimic_transport::register(&mut r, LazySession::new(settings, Role::Master));
+        r
+    })
+    .unwrap();
+    m.run(&dir.join("out"), false).unwrap();
+    server.join().unwrap();
+    assert_eq!(std::fs::read_to_string(dir.join("out/msd.csv")).unwrap().lines().count(), 1002);
+}
