@@ -2,6 +2,7 @@
 
 mod classify;
 mod convert;
+mod lte;
 mod py_unit;
 mod results;
 mod serve;
@@ -57,5 +58,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("RunError", m.py().get_type::<RunError>())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     classify::register(m)?;
+    lte::register(m)?;
     Ok(())
 }

@@ -12,9 +12,12 @@ from ._native import MimicError, RunError, System, SystemFileError, __version__,
 from .unit import Unit, Variable, input, local, output, parameter
 from . import classify
 from .classify import ClassifyError
+from . import lte
+from .lte import LteError
 
 __all__ = [
     "ClassifyError",
+    "LteError",
     "MimicError",
     "RunError",
     "System",
@@ -27,6 +30,7 @@ __all__ = [
     "input",
     "kinds",
     "local",
+    "lte",
     "output",
     "parameter",
     "serve",

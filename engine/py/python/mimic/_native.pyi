@@ -93,3 +93,88 @@ def serve(unit: Any, system: str, name: str, endpoint: str | None = None) -> Non
 
 def serve_system_unit(path: str, unit: str) -> None:
     """Serve unit `unit` of a system file over Zenoh (used by `python -m mimic_adapters`)."""
+
+# --- mimic._native.lte (engine/py/src/lte.rs) -------------------------------------------
+
+class LteError(MimicError): ...
+
+class lte:  # submodule mimic._native.lte
+    LteError: type[LteError]
+
+    class Solver:
+        def __init__(
+            self,
+            points: _npt.NDArray[_np.float64],
+            constraints: dict[int, Any] | None = None,
+            *,
+            omega: float | None = 1e6,
+            operator: str | list[tuple[str, float]] | None = None,
+            umbrella: str = "uniform",
+            times: _npt.NDArray[_np.float64] | None = None,
+            dt: float = 1.0,
+        ) -> None: ...
+        def set_target(self, index: int, row: Any) -> None: ...
+        def solve(self) -> _npt.NDArray[_np.float64]: ...
+        def arap(self, max_iterations: int = 50, tolerance: float = 1e-9) -> _npt.NDArray[_np.float64]: ...
+        @property
+        def indices(self) -> list[int]: ...
+
+    @staticmethod
+    def deform(
+        points: _npt.NDArray[_np.float64],
+        constraints: dict[int, Any] | None = None,
+        *,
+        omega: float | None = 1e6,
+        operator: str | list[tuple[str, float]] | None = None,
+        umbrella: str = "uniform",
+        times: _npt.NDArray[_np.float64] | None = None,
+        dt: float = 1.0,
+    ) -> _npt.NDArray[_np.float64]: ...
+    @staticmethod
+    def arap(
+        points: _npt.NDArray[_np.float64],
+        constraints: dict[int, Any],
+        *,
+        max_iterations: int = 50,
+        tolerance: float = 1e-9,
+        times: _npt.NDArray[_np.float64] | None = None,
+        dt: float = 1.0,
+    ) -> _npt.NDArray[_np.float64]: ...
+    @staticmethod
+    def multires(
+        points: _npt.NDArray[_np.float64],
+        constraints: dict[int, Any],
+        *,
+        support_points: int = 50,
+        smoothing: str | None = "sma",
+        half_window: int = 2,
+        keep: float = 0.1,
+        reconstruction: str = "slerp",
+        max_iterations: int = 200,
+        tolerance: float = 1e-10,
+        times: _npt.NDArray[_np.float64] | None = None,
+        dt: float = 1.0,
+    ) -> tuple[_npt.NDArray[_np.float64], list[int]]: ...
+    @staticmethod
+    def spline(
+        points: _npt.NDArray[_np.float64],
+        constraints: dict[int, Any],
+        *,
+        kind: str = "acceleration",
+        times: _npt.NDArray[_np.float64] | None = None,
+        dt: float = 1.0,
+    ) -> _npt.NDArray[_np.float64]: ...
+    @staticmethod
+    def e1(
+        reference: _npt.NDArray[_np.float64],
+        deformed: _npt.NDArray[_np.float64],
+        *,
+        operator: str | list[tuple[str, float]] | None = None,
+        umbrella: str = "uniform",
+    ) -> float: ...
+    @staticmethod
+    def e2(reference: _npt.NDArray[_np.float64], deformed: _npt.NDArray[_np.float64], *, umbrella: str = "uniform") -> float: ...
+    @staticmethod
+    def e3(reference: _npt.NDArray[_np.float64], deformed: _npt.NDArray[_np.float64], *, umbrella: str = "uniform") -> float: ...
+    @staticmethod
+    def e4(reference: _npt.NDArray[_np.float64], deformed: _npt.NDArray[_np.float64]) -> float: ...

@@ -1,0 +1,541 @@
+//! `mimic._native.lte`: Laplacian trajectory editing (`mimic-lte`, thesis Sec. 2.4-2.8) from
+//! Python.
+//!
+//! Trajectories are numpy float64 arrays of shape `(n, m)` (copied once into the crate's
+//! row-major buffer); constraints are a dict `{index: target_row}` of positional constraints
+//! (2.5). `omega` is the weight of (2.4); `None` (or `0`) selects the exact limit
+//! `Omega -> infinity` (constraints eliminated). A non-float64 dtype, a wrong shape, NaN / inf
+//! or an unknown option name raise `ValueError`; what the crate rejects beyond that (too few
+//! points, an index out of range, an underdetermined system, ...) raises `mimic.LteError`
+//! with the crate's message. Solves run with the GIL released.
+
+use mimic_lte::bounds::{SplineKind, SplineLte};
+use mimic_lte::multires::{MultiresOptions, Reconstruction, RotationInterp, Smoothing};
+use mimic_lte::{
+    ArapOptions, ConstraintId, EliminatedSolver, LteError as Error, LteProblem, LteSolver,
+    Operator, OperatorSpec, Trajectory, Umbrella, WeightedSolver, similarity,
+};
+use numpy::{
+    PyArray1, PyArray2, PyArrayDescrMethods, PyArrayMethods, PyUntypedArray, PyUntypedArrayMethods,
+};
+use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use std::collections::BTreeMap;
+
+pyo3::create_exception!(
+    mimic,
+    LteError,
+    crate::MimicError,
+    "An input that mimic-lte rejects: too few points, an index out of range, an underdetermined or contradictory constraint set, a parameter out of range."
+);
+
+/// A crate error as a Python exception: shape and finiteness problems are `ValueError`.
+fn to_py(e: Error) -> PyErr {
+    match e {
+        Error::NonFinite { .. } | Error::ShapeMismatch { .. } | Error::InvalidDimension { .. } => {
+            PyValueError::new_err(e.to_string())
+        }
+        _ => LteError::new_err(e.to_string()),
+    }
+}
+
+/// A float64 numpy array of exactly `ndim` dimensions, as a row-major copy and its shape.
+fn array_arg(obj: &Bound<'_, PyAny>, name: &str, ndim: usize) -> PyResult<(Vec<f64>, Vec<usize>)> {
+    let py = obj.py();
+    let Ok(arr) = obj.cast::<PyUntypedArray>() else {
+        let ty = obj
+            .get_type()
+            .name()
+            .map(|n| n.to_string())
+            .unwrap_or_else(|_| "?".into());
+        return Err(PyTypeError::new_err(format!(
+            "{name}: expected a numpy.ndarray of dtype float64, got {ty}"
+        )));
+    };
+    if arr.ndim() != ndim {
+        return Err(PyValueError::new_err(format!(
+            "{name}: expected a {ndim}-D array, got a {}-D array of shape {:?}",
+            arr.ndim(),
+            arr.shape()
+        )));
+    }
+    let dtype = arr.dtype();
+    if !dtype.is_equiv_to(&numpy::dtype::<f64>(py)) {
+        return Err(PyValueError::new_err(format!(
+            "{name}: expected dtype float64, got {}; convert with numpy.asarray({name}, dtype=numpy.float64)",
+            dtype.str()?
+        )));
+    }
+    let shape = arr.shape().to_vec();
+    let data: Vec<f64> = match ndim {
+        1 => arr
+            .cast::<PyArray1<f64>>()?
+            .try_readonly()
+            .map_err(|e| PyValueError::new_err(e.to_string()))?
+            .as_array()
+            .iter()
+            .copied()
+            .collect(),
+        _ => arr
+            .cast::<PyArray2<f64>>()?
+            .try_readonly()
+            .map_err(|e| PyValueError::new_err(e.to_string()))?
+            .as_array()
+            .iter()
+            .copied()
+            .collect(),
+    };
+    Ok((data, shape))
+}
+
+/// The reference trajectory: `points` `(n, m)` with `times` `(n,)` or equitemporal `dt`.
+fn trajectory_arg(
+    points: &Bound<'_, PyAny>,
+    name: &str,
+    times: Option<&Bound<'_, PyAny>>,
+    dt: f64,
+) -> PyResult<Trajectory> {
+    let (data, shape) = array_arg(points, name, 2)?;
+    let m = shape[1];
+    match times {
+        Some(t) => {
+            let (t, _) = array_arg(t, "times", 1)?;
+            Trajectory::new(data, t, m)
+        }
+        None => Trajectory::equitemporal(data, m, dt),
+    }
+    .map_err(to_py)
+}
+
+fn umbrella_arg(name: &str) -> PyResult<Umbrella> {
+    match name.to_ascii_lowercase().as_str() {
+        "uniform" => Ok(Umbrella::Uniform),
+        "scale" | "scale_dependent" => Ok(Umbrella::ScaleDependent),
+        _ => Err(PyValueError::new_err(format!(
+            "umbrella '{name}' is unknown: expected 'uniform' or 'scale'"
+        ))),
+    }
+}
+
+/// `"laplacian"` is the graph Laplacian `L_g` (Sec. 2.5); `"l0"`..`"l9"` the finite differences
+/// of that order (2.6)-(2.10).
+fn operator_arg(name: &str, umbrella: Umbrella) -> PyResult<Operator> {
+    let lower = name.to_ascii_lowercase();
+    if lower == "laplacian" || lower == "lg" {
+        return Ok(Operator::GraphLaplacian(umbrella));
+    }
+    match lower
+        .strip_prefix('l')
+        .and_then(|k| k.parse::<usize>().ok())
+    {
+        Some(order) if order <= 9 => Ok(Operator::FiniteDifference { order }),
+        _ => Err(PyValueError::new_err(format!(
+            "operator '{name}' is unknown: expected 'laplacian' or 'l0'..'l9' (finite differences)"
+        ))),
+    }
+}
+
+/// `operator` is a name or a list of `(name, weight)` pairs, stacked as in (2.11).
+fn spec_arg(operator: &Bound<'_, PyAny>, umbrella: &str) -> PyResult<OperatorSpec> {
+    let u = umbrella_arg(umbrella)?;
+    if let Ok(name) = operator.extract::<String>() {
+        return Ok(OperatorSpec::single(operator_arg(&name, u)?));
+    }
+    let terms: Vec<(String, f64)> = operator.extract().map_err(|_| {
+        PyValueError::new_err("operator: expected a name such as 'laplacian' or 'l2', or a list of (name, weight) pairs")
+    })?;
+    let terms = terms
+        .iter()
+        .map(|(n, w)| Ok((operator_arg(n, u)?, *w)))
+        .collect::<PyResult<Vec<_>>>()?;
+    Ok(OperatorSpec::stacked(terms))
+}
+
+/// `{index: target_row}` as sorted pins.
+fn pins_arg(constraints: Option<&Bound<'_, PyDict>>) -> PyResult<Vec<(usize, Vec<f64>)>> {
+    let Some(c) = constraints else {
+        return Ok(Vec::new());
+    };
+    let mut pins = Vec::with_capacity(c.len());
+    for (k, v) in c.iter() {
+        let index: usize = k.extract().map_err(|_| {
+            PyValueError::new_err(format!(
+                "constraints: key {k} is not a non-negative sample index"
+            ))
+        })?;
+        let target: Vec<f64> = v.extract().map_err(|_| {
+            PyValueError::new_err(format!(
+                "constraints[{index}]: expected a sequence of floats"
+            ))
+        })?;
+        pins.push((index, target));
+    }
+    pins.sort_by_key(|p| p.0);
+    Ok(pins)
+}
+
+fn to_numpy<'py>(py: Python<'py>, traj: &Trajectory) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    PyArray1::from_slice(py, traj.points()).reshape([traj.len(), traj.dim()])
+}
+
+/// Either solver of (2.4).
+enum Inner {
+    Weighted(WeightedSolver),
+    Eliminated(EliminatedSolver),
+}
+
+impl Inner {
+    fn solver(&mut self) -> &mut dyn LteSolver {
+        match self {
+            Inner::Weighted(s) => s,
+            Inner::Eliminated(s) => s,
+        }
+    }
+}
+
+/// Builds and factorizes the problem; `omega = None` or `0` gives the eliminated solver.
+fn build(
+    reference: Trajectory,
+    spec: OperatorSpec,
+    pins: &[(usize, Vec<f64>)],
+    omega: Option<f64>,
+) -> Result<(Inner, BTreeMap<usize, ConstraintId>), Error> {
+    let mut problem = LteProblem::new(reference, spec)?;
+    let mut ids = BTreeMap::new();
+    for (i, c) in pins {
+        ids.insert(*i, problem.pin(*i, c)?);
+    }
+    let inner = match omega {
+        Some(w) if w != 0.0 => Inner::Weighted(problem.weighted(w)?),
+        _ => Inner::Eliminated(problem.eliminated()?),
+    };
+    Ok((inner, ids))
+}
+
+/// A factorized LTE problem for replanning: `set_target` moves a constraint, `solve` reuses
+/// the factorization (thesis Sec. 2.4).
+///
+/// `Solver(points, constraints, *, omega=1e6, operator="laplacian", umbrella="uniform",
+/// times=None, dt=1.0)`.
+#[pyclass(name = "Solver", module = "mimic.lte")]
+pub struct PySolver {
+    inner: Inner,
+    ids: BTreeMap<usize, ConstraintId>,
+    out: Vec<f64>,
+    n: usize,
+    m: usize,
+}
+
+#[pymethods]
+impl PySolver {
+    #[new]
+    #[pyo3(signature = (points, constraints = None, *, omega = Some(1e6), operator = None, umbrella = "uniform", times = None, dt = 1.0))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        py: Python<'_>,
+        points: &Bound<'_, PyAny>,
+        constraints: Option<&Bound<'_, PyDict>>,
+        omega: Option<f64>,
+        operator: Option<&Bound<'_, PyAny>>,
+        umbrella: &str,
+        times: Option<&Bound<'_, PyAny>>,
+        dt: f64,
+    ) -> PyResult<Self> {
+        let reference = trajectory_arg(points, "points", times, dt)?;
+        let spec = match operator {
+            Some(o) => spec_arg(o, umbrella)?,
+            None => OperatorSpec::single(Operator::GraphLaplacian(umbrella_arg(umbrella)?)),
+        };
+        let pins = pins_arg(constraints)?;
+        let (n, m) = (reference.len(), reference.dim());
+        let (inner, ids) = py
+            .detach(|| build(reference, spec, &pins, omega))
+            .map_err(to_py)?;
+        Ok(Self {
+            inner,
+            ids,
+            out: vec![0.0; n * m],
+            n,
+            m,
+        })
+    }
+
+    /// Moves the target of the constraint at sample `index` (it must have been given).
+    fn set_target(&mut self, index: usize, row: Vec<f64>) -> PyResult<()> {
+        let id = *self.ids.get(&index).ok_or_else(|| {
+            LteError::new_err(format!(
+                "no constraint at sample {index}; constrained samples: {:?}",
+                self.ids.keys().collect::<Vec<_>>()
+            ))
+        })?;
+        self.inner.solver().set_target(id, &row).map_err(to_py)
+    }
+
+    /// Solves with the current targets; returns a new `(n, m)` array.
+    fn solve<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let (inner, out) = (&mut self.inner, &mut self.out);
+        py.detach(|| inner.solver().solve_into(out))
+            .map_err(to_py)?;
+        PyArray1::from_slice(py, &self.out).reshape([self.n, self.m])
+    }
+
+    /// ARAP (Sec. 2.5) on this factorization: rotate the Laplacian coordinates, re-solve.
+    #[pyo3(signature = (max_iterations = 50, tolerance = 1e-9))]
+    fn arap<'py>(
+        &mut self,
+        py: Python<'py>,
+        max_iterations: usize,
+        tolerance: f64,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let inner = &mut self.inner;
+        let r = py
+            .detach(|| {
+                mimic_lte::arap(
+                    inner.solver(),
+                    ArapOptions {
+                        max_iterations,
+                        tolerance,
+                    },
+                )
+            })
+            .map_err(to_py)?;
+        to_numpy(py, &r.trajectory)
+    }
+
+    /// The constrained sample indices, ascending.
+    #[getter]
+    fn indices(&self) -> Vec<usize> {
+        self.ids.keys().copied().collect()
+    }
+
+    fn __repr__(&self) -> String {
+        let kind = match self.inner {
+            Inner::Weighted(_) => "weighted",
+            Inner::Eliminated(_) => "eliminated",
+        };
+        format!(
+            "Solver(n={}, m={}, {kind}, constraints={})",
+            self.n,
+            self.m,
+            self.ids.len()
+        )
+    }
+}
+
+/// Deforms `points` `(n, m)` so that `constraints` `{index: target}` hold while the local path
+/// properties are kept: `P_s = [L; Omega P_bar]^+ [Delta; Omega C_bar]` (2.4).
+#[pyfunction]
+#[pyo3(signature = (points, constraints = None, *, omega = Some(1e6), operator = None, umbrella = "uniform", times = None, dt = 1.0))]
+#[allow(clippy::too_many_arguments)]
+fn deform<'py>(
+    py: Python<'py>,
+    points: &Bound<'py, PyAny>,
+    constraints: Option<&Bound<'py, PyDict>>,
+    omega: Option<f64>,
+    operator: Option<&Bound<'py, PyAny>>,
+    umbrella: &str,
+    times: Option<&Bound<'py, PyAny>>,
+    dt: f64,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let mut s = PySolver::new(
+        py,
+        points,
+        constraints,
+        omega,
+        operator,
+        umbrella,
+        times,
+        dt,
+    )?;
+    s.solve(py)
+}
+
+/// The full ARAP optimisation (Sec. 2.5, minimises E2): operator L1, constraints exact.
+#[pyfunction]
+#[pyo3(signature = (points, constraints, *, max_iterations = 50, tolerance = 1e-9, times = None, dt = 1.0))]
+fn arap<'py>(
+    py: Python<'py>,
+    points: &Bound<'py, PyAny>,
+    constraints: &Bound<'py, PyDict>,
+    max_iterations: usize,
+    tolerance: f64,
+    times: Option<&Bound<'py, PyAny>>,
+    dt: f64,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let reference = trajectory_arg(points, "points", times, dt)?;
+    let pins = pins_arg(Some(constraints))?;
+    let r = py
+        .detach(|| {
+            let mut p = LteProblem::new(reference, OperatorSpec::laplacian())?;
+            for (i, c) in &pins {
+                p.pin(*i, c)?;
+            }
+            mimic_lte::arap_problem(
+                &p,
+                ArapOptions {
+                    max_iterations,
+                    tolerance,
+                },
+            )
+        })
+        .map_err(to_py)?;
+    to_numpy(py, &r.trajectory)
+}
+
+/// Multiresolution LTE (Sec. 2.7): ARAP on `support_points` support points, reconstruction of
+/// the rest. `smoothing`: None, "sma" (moving average, `half_window`) or "fourier" (`keep`);
+/// `reconstruction`: "slerp", "nlerp" or "affine" (3D). Returns `(trajectory, support)`.
+#[pyfunction]
+#[pyo3(signature = (points, constraints, *, support_points = 50, smoothing = Some("sma"), half_window = 2, keep = 0.1, reconstruction = "slerp", max_iterations = 200, tolerance = 1e-10, times = None, dt = 1.0))]
+#[allow(clippy::too_many_arguments)]
+fn multires<'py>(
+    py: Python<'py>,
+    points: &Bound<'py, PyAny>,
+    constraints: &Bound<'py, PyDict>,
+    support_points: usize,
+    smoothing: Option<&str>,
+    half_window: usize,
+    keep: f64,
+    reconstruction: &str,
+    max_iterations: usize,
+    tolerance: f64,
+    times: Option<&Bound<'py, PyAny>>,
+    dt: f64,
+) -> PyResult<(Bound<'py, PyArray2<f64>>, Vec<usize>)> {
+    let reference = trajectory_arg(points, "points", times, dt)?;
+    let pins = pins_arg(Some(constraints))?;
+    let smoothing = match smoothing.map(str::to_ascii_lowercase).as_deref() {
+        None | Some("none") => Smoothing::None,
+        Some("sma") | Some("moving_average") => Smoothing::MovingAverage { half_window },
+        Some("fourier") | Some("fft") => Smoothing::Fourier { keep },
+        Some(o) => {
+            return Err(PyValueError::new_err(format!(
+                "smoothing '{o}' is unknown: expected None, 'sma' or 'fourier'"
+            )));
+        }
+    };
+    let reconstruction = match reconstruction.to_ascii_lowercase().as_str() {
+        "slerp" => Reconstruction::Laplacian(RotationInterp::Slerp),
+        "nlerp" => Reconstruction::Laplacian(RotationInterp::Nlerp),
+        "affine" => Reconstruction::Affine,
+        o => {
+            return Err(PyValueError::new_err(format!(
+                "reconstruction '{o}' is unknown: expected 'slerp', 'nlerp' or 'affine'"
+            )));
+        }
+    };
+    let opts = MultiresOptions {
+        support_points,
+        smoothing,
+        reconstruction,
+        arap: ArapOptions {
+            max_iterations,
+            tolerance,
+        },
+        condition_weights: None,
+    };
+    let r = py
+        .detach(|| mimic_lte::multires::multires(&reference, &pins, &opts))
+        .map_err(to_py)?;
+    Ok((to_numpy(py, &r.trajectory)?, r.support))
+}
+
+/// Spline LTE (Theorem 1): the minimum-acceleration (`kind="acceleration"`, cubic, L2) or
+/// minimum-jerk (`"jerk"`, quintic, L3) deformation through `constraints`, sampled at the
+/// reference times.
+#[pyfunction]
+#[pyo3(signature = (points, constraints, *, kind = "acceleration", times = None, dt = 1.0))]
+fn spline<'py>(
+    py: Python<'py>,
+    points: &Bound<'py, PyAny>,
+    constraints: &Bound<'py, PyDict>,
+    kind: &str,
+    times: Option<&Bound<'py, PyAny>>,
+    dt: f64,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let reference = trajectory_arg(points, "points", times, dt)?;
+    let pins = pins_arg(Some(constraints))?;
+    let kind = match kind.to_ascii_lowercase().as_str() {
+        "acceleration" | "cubic" => SplineKind::MinAcceleration,
+        "jerk" | "quintic" => SplineKind::MinJerk,
+        o => {
+            return Err(PyValueError::new_err(format!(
+                "kind '{o}' is unknown: expected 'acceleration' or 'jerk'"
+            )));
+        }
+    };
+    let t = py
+        .detach(|| SplineLte::new(&reference, kind, &pins).map(|s| s.trajectory()))
+        .map_err(to_py)?;
+    to_numpy(py, &t)
+}
+
+/// The two trajectories of a similarity measure (same shape).
+fn pair(a: &Bound<'_, PyAny>, b: &Bound<'_, PyAny>) -> PyResult<(Trajectory, Trajectory)> {
+    Ok((
+        trajectory_arg(a, "reference", None, 1.0)?,
+        trajectory_arg(b, "deformed", None, 1.0)?,
+    ))
+}
+
+/// E1 = `||L P_s - Delta||_F^2` (2.18), the change of the Laplacian coordinates (what LTE minimises).
+#[pyfunction]
+#[pyo3(signature = (reference, deformed, *, operator = None, umbrella = "uniform"))]
+fn e1(
+    reference: &Bound<'_, PyAny>,
+    deformed: &Bound<'_, PyAny>,
+    operator: Option<&Bound<'_, PyAny>>,
+    umbrella: &str,
+) -> PyResult<f64> {
+    let spec = match operator {
+        Some(o) => spec_arg(o, umbrella)?,
+        None => OperatorSpec::single(Operator::GraphLaplacian(umbrella_arg(umbrella)?)),
+    };
+    let (r, d) = pair(reference, deformed)?;
+    similarity::e1(&r, &d, &spec).map_err(to_py)
+}
+
+/// E2: the ARAP energy, edges against their best-rotated reference edges (Sec. 2.5).
+#[pyfunction]
+#[pyo3(signature = (reference, deformed, *, umbrella = "uniform"))]
+fn e2(reference: &Bound<'_, PyAny>, deformed: &Bound<'_, PyAny>, umbrella: &str) -> PyResult<f64> {
+    let u = umbrella_arg(umbrella)?;
+    let (r, d) = pair(reference, deformed)?;
+    similarity::e2(&r, &d, u).map_err(to_py)
+}
+
+/// E3: E2 with the best per-point scale as in (2.17).
+#[pyfunction]
+#[pyo3(signature = (reference, deformed, *, umbrella = "uniform"))]
+fn e3(reference: &Bound<'_, PyAny>, deformed: &Bound<'_, PyAny>, umbrella: &str) -> PyResult<f64> {
+    let u = umbrella_arg(umbrella)?;
+    let (r, d) = pair(reference, deformed)?;
+    similarity::e3(&r, &d, u).map_err(to_py)
+}
+
+/// E4 = `sum_i ||p_(i,s) - p_i||^2` (2.19).
+#[pyfunction]
+fn e4(reference: &Bound<'_, PyAny>, deformed: &Bound<'_, PyAny>) -> PyResult<f64> {
+    let (r, d) = pair(reference, deformed)?;
+    similarity::e4(&r, &d).map_err(to_py)
+}
+
+/// Adds the `lte` submodule to `_native` (and `LteError` to `_native` itself).
+pub fn register(parent: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = parent.py();
+    let m = PyModule::new(py, "lte")?;
+    m.add_class::<PySolver>()?;
+    m.add_function(wrap_pyfunction!(deform, &m)?)?;
+    m.add_function(wrap_pyfunction!(arap, &m)?)?;
+    m.add_function(wrap_pyfunction!(multires, &m)?)?;
+    m.add_function(wrap_pyfunction!(spline, &m)?)?;
+    m.add_function(wrap_pyfunction!(e1, &m)?)?;
+    m.add_function(wrap_pyfunction!(e2, &m)?)?;
+    m.add_function(wrap_pyfunction!(e3, &m)?)?;
+    m.add_function(wrap_pyfunction!(e4, &m)?)?;
+    m.add("LteError", py.get_type::<LteError>())?;
+    parent.add("LteError", py.get_type::<LteError>())?;
+    parent.add_submodule(&m)?;
+    Ok(())
+}
