@@ -1,0 +1,135 @@
+//! The `lte_planner` unit through the unit interface: replans only on input changes, counts
+//! them, allocates nothing in `do_step` when targets move, and saves/restores its state.
+
+mod common;
+
+use common::{dir_with_reference, reference};
+use mimic_cosim::{Duration, InitConfig, ParamValue, Params, Time, Unit, UnitContext};
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::collections::BTreeMap;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+struct Counting;
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn planner(tag: &str, method: &str) -> (Box<dyn Unit>, common::Rows) {
+    let rows = reference(201, 2.0);
+    let dir = dir_with_reference(tag, &rows);
+    let text = format!("reference = \"ref.csv\"\n{method}\nwindow = 4\n");
+    let map: BTreeMap<String, ParamValue> = toml::from_str(&text).expect("parameters");
+    let params = Params::new(map, dir);
+    let ctx = UnitContext {
+        system: "t".into(),
+        name: "planner".into(),
+        system_file: None,
+    };
+    let kind = common::registry();
+    let unit = (kind.get("lte_planner").unwrap().factory)(&ctx, &params).expect("builds");
+    (unit, rows)
+}
+
+fn vr(u: &dyn Unit, name: &str) -> mimic_cosim::ValueRef {
+    u.description().by_name(name).unwrap().vr
+}
+
+fn start(u: &mut dyn Unit) {
+    let cfg = InitConfig {
+        start: Time(0),
+        stop: Some(Time(2_000_000_000)),
+        tolerance: None,
+        early_return_allowed: false,
+    };
+    u.enter_initialization(&cfg).unwrap();
+    u.exit_initialization().unwrap();
+}
+
+#[test]
+fn replans_only_on_change_and_without_allocation() {
+    for method in ["omega = 1e6", "method = \"eliminated\""] {
+        let (mut u, rows) = planner("noalloc", method);
+        let u = u.as_mut();
+        start(u);
+        let (goal, q, window, replans) =
+            (vr(u, "goal"), vr(u, "q"), vr(u, "window"), vr(u, "replans"));
+        let dt = Duration(10_000_000);
+        let mut t = Time(0);
+        let mut qv = [0.0; 2];
+        let mut count = [0i64];
+        let mut w = [0.0; 8];
+        for k in 0..100 {
+            if k == 50 || k == 70 {
+                let g = [2.0 + k as f64 * 0.01, -0.5];
+                let n = {
+                    let before = ALLOCATIONS.load(Ordering::SeqCst);
+                    u.set_f64(&[goal], &g).unwrap();
+                    u.do_step(t, dt).unwrap();
+                    ALLOCATIONS.load(Ordering::SeqCst) - before
+                };
+                assert_eq!(
+                    n, 0,
+                    "{method}: do_step allocated {n} times while replanning"
+                );
+            } else {
+                u.do_step(t, dt).unwrap();
+            }
+            t += dt;
+        }
+        u.get_i64(&[replans], &mut count).unwrap();
+        assert_eq!(count[0], 2, "{method}");
+        u.get_f64(&[q], &mut qv).unwrap();
+        // t = 1.0 s: half way, between the reference and the goal's pull, the start untouched.
+        assert!(qv[0].is_finite() && (qv[0] - rows[100].1).abs() > 1e-3);
+        u.get_f64(&[window], &mut w).unwrap();
+        assert_eq!(w.len(), 4 * 2);
+        assert!(
+            w[0] > qv[0] && w[6] > w[0],
+            "window looks ahead: {w:?} after {qv:?}"
+        );
+    }
+}
+
+#[test]
+fn state_restore_replays_the_same_plan() {
+    let (mut u, _) = planner("state", "omega = 1e6");
+    let u = u.as_mut();
+    start(u);
+    let (goal, q) = (vr(u, "goal"), vr(u, "q"));
+    let dt = Duration(10_000_000);
+    u.do_step(Time(0), dt).unwrap();
+    u.save_state(0).unwrap();
+    u.set_f64(&[goal], &[3.0, 1.0]).unwrap();
+    u.do_step(Time(0) + dt, dt).unwrap();
+    let mut a = [0.0; 2];
+    u.get_f64(&[q], &mut a).unwrap();
+    u.restore_state(0).unwrap();
+    let mut b = [0.0; 2];
+    u.do_step(Time(0) + dt, dt).unwrap(); // goal restored to the reference end: plan back on it
+    u.get_f64(&[q], &mut b).unwrap();
+    assert!(
+        (a[0] - b[0]).abs() > 1e-6,
+        "the restored goal must give the reference plan"
+    );
+    u.set_f64(&[goal], &[3.0, 1.0]).unwrap();
+    u.restore_state(0).unwrap();
+    u.set_f64(&[goal], &[3.0, 1.0]).unwrap();
+    u.do_step(Time(0) + dt, dt).unwrap();
+    u.get_f64(&[q], &mut b).unwrap();
+    assert_eq!(a, b, "same inputs after restore, same output");
+}
