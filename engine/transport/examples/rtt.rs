@@ -17,6 +17,51 @@ fn settings() -> ZenohSettings {
     ZenohSettings { endpoint: format!("tcp/127.0.0.1:{PORT}"), ..Default::default() }
 }
 
+/// Large arrays: a feedthrough of `ELEMS` f64 (1 MiB each way), shared memory on or off.
+const ELEMS: usize = 131_072;
+
+fn large_settings(shm: bool) -> ZenohSettings {
+    ZenohSettings { endpoint: format!("tcp/127.0.0.1:{}", PORT + 1 + shm as u16), shared_memory: shm, ..Default::default() }
+}
+
+fn large_server(name: &str, shm: bool) {
+    let registry = Registry::with_reference_units();
+    let ctx = UnitContext { system: "bench".into(), name: name.into(), system_file: None };
+    let params = Params::from_pairs(&[("size", mimic_cosim::ParamValue::Int(ELEMS as i64))]);
+    let unit = (registry.get("feedthrough").unwrap().factory)(&ctx, &params).unwrap();
+    let s = mimic_transport::open(&large_settings(shm), Role::Server).unwrap();
+    let _ = mimic_transport::serve(&s, &UnitKeys::new("bench", name).unwrap(), unit);
+}
+
+fn large_arrays() {
+    for shm in [false, true] {
+        let master = mimic_transport::open(&large_settings(shm), Role::Master).unwrap();
+        let name = if shm { "big_shm" } else { "big_tcp" };
+        let mut c = child(&["large", name, if shm { "1" } else { "0" }]);
+        let mut u = RemoteUnit::connect(&master, UnitKeys::new("bench", name).unwrap(), RemoteOptions::default()).unwrap();
+        u.enter_initialization(&mimic_cosim::InitConfig { start: mimic_cosim::Time(0), stop: None, tolerance: None, early_return_allowed: false }).unwrap();
+        u.exit_initialization().unwrap();
+        let (uin, yout) = (ValueRef(3), ValueRef(4));
+        let input: Vec<f64> = (0..ELEMS).map(|i| i as f64).collect();
+        let mut y = vec![0.0; ELEMS];
+        let mut per = Vec::new();
+        for k in 0..120u64 {
+            let t = Instant::now();
+            u.set_f64(&[uin], &input).unwrap();
+            u.do_step(mimic_cosim::Time(k * 1_000_000), mimic_cosim::Duration(1_000_000)).unwrap();
+            u.get_f64(&[yout], &mut y).unwrap();
+            if k >= 20 {
+                per.push(t.elapsed().as_secs_f64() * 1e6);
+            }
+        }
+        assert_eq!(y[ELEMS - 1], (ELEMS - 1) as f64);
+        u.terminate().unwrap();
+        let _ = c.wait();
+        let (m, p) = stats(per);
+        println!("remote step with 1 MiB in + 1 MiB out, shared memory {}: median {m:.0} us, p99 {p:.0} us", if shm { "on " } else { "off" });
+    }
+}
+
 fn child(args: &[&str]) -> Child {
     Command::new(std::env::current_exe().unwrap()).args(args).spawn().unwrap()
 }
@@ -49,6 +94,7 @@ fn main() {
     match args.get(1).map(String::as_str) {
         Some("echo") => return echo_server(),
         Some("unit") => return unit_server(&args[2]),
+        Some("large") => return large_server(&args[2], args[3] == "1"),
         _ => {}
     }
     let master = mimic_transport::open(&settings(), Role::Master).unwrap();
@@ -131,6 +177,7 @@ fn main() {
         let (m, p) = stats(per);
         println!("Jacobi step over {n} remote unit(s) in {n} process(es): median {m:.0} us, p99 {p:.0} us");
     }
+    large_arrays();
     for mut c in children {
         let _ = c.kill();
         let _ = c.wait();

@@ -6,6 +6,7 @@
 //! endpoint = "tcp/127.0.0.1:7447"      # peer mode: the master listens here, unit servers connect here
 //! connect = ["tcp/10.0.0.1:7447"]      # extra endpoints both sides connect to (a router)
 //! listen = ["tcp/0.0.0.0:7448"]        # extra endpoints both sides listen on
+//! shared_memory = true                 # large payloads (>= 3 KiB) through shared memory between processes of one host
 //! config = "zenoh.json5"               # a standard Zenoh configuration file; overrides the rest
 //! ```
 //!
@@ -32,11 +33,13 @@ pub struct ZenohSettings {
     pub connect: Vec<String>,
     pub listen: Vec<String>,
     pub config_file: Option<PathBuf>,
+    /// Zenoh's implicit shared-memory transport for large messages (default on).
+    pub shared_memory: bool,
 }
 
 impl Default for ZenohSettings {
     fn default() -> Self {
-        ZenohSettings { mode: "peer".into(), endpoint: DEFAULT_ENDPOINT.into(), connect: vec![], listen: vec![], config_file: None }
+        ZenohSettings { mode: "peer".into(), endpoint: DEFAULT_ENDPOINT.into(), connect: vec![], listen: vec![], config_file: None, shared_memory: true }
     }
 }
 
@@ -57,9 +60,9 @@ impl ZenohSettings {
         let mut s = ZenohSettings::default();
         let Some(t) = table else { return Ok(s) };
         for key in t.keys() {
-            if !["mode", "endpoint", "connect", "listen", "config"].contains(&key.as_str()) {
+            if !["mode", "endpoint", "connect", "listen", "config", "shared_memory"].contains(&key.as_str()) {
                 return Err(TransportError::Settings(format!(
-                    "[zenoh] unknown key '{key}'; keys: mode, endpoint, connect, listen, config"
+                    "[zenoh] unknown key '{key}'; keys: mode, endpoint, connect, listen, config, shared_memory"
                 )));
             }
         }
@@ -72,6 +75,9 @@ impl ZenohSettings {
         }
         if let Some(e) = t.get("endpoint") {
             s.endpoint = e.as_str().ok_or_else(|| TransportError::Settings("[zenoh] endpoint: expected a string".into()))?.into();
+        }
+        if let Some(v) = t.get("shared_memory") {
+            s.shared_memory = v.as_bool().ok_or_else(|| TransportError::Settings("[zenoh] shared_memory: expected true or false".into()))?;
         }
         s.connect = strings(t, "connect")?;
         s.listen = strings(t, "listen")?;
@@ -105,6 +111,7 @@ impl ZenohSettings {
         };
         set(&mut c, "mode", format!("\"{}\"", self.mode))?;
         set(&mut c, "scouting/multicast/enabled", "false".into())?;
+        set(&mut c, "transport/shared_memory/enabled", self.shared_memory.to_string())?;
         let mut listen = self.listen.clone();
         let mut connect = self.connect.clone();
         if self.mode == "peer" {
