@@ -189,3 +189,19 @@ def test_non_contiguous_input_and_gil_released():
         th.join()
     for r in results:
         np.testing.assert_array_equal(r, expect)
+
+
+def test_lte_planner_scenario_through_the_python_registry():
+    import pathlib
+
+    root = pathlib.Path(__file__).resolve().parents[2]
+    assert "lte_planner" in [k for k, _ in mimic.kinds()]
+    rec = mimic.System.load(str(root / "scenarios" / "lte_replan.toml")).run()["recordings"]["planner.csv"]
+    ref = np.loadtxt(root / "scenarios" / "data" / "lte_reach.csv", delimiter=",", comments="#", skiprows=2)
+    t, q = rec["time"], np.column_stack([rec["planner.q[0]"], rec["planner.q[1]"]])
+    before = t < 0.6 - 1e-9  # no input change yet: the plan is the reference
+    expect = np.column_stack([np.interp(t[before], ref[:, 0], ref[:, k]) for k in (1, 2)])
+    np.testing.assert_allclose(q[before], expect, atol=1e-6)
+    np.testing.assert_allclose(q[np.argmin(np.abs(t - 1.2))], [0.45, 0.45], atol=1e-5)  # via point
+    np.testing.assert_allclose(q[-1], [0.8, -0.2], atol=1e-5)  # moved goal
+    assert rec["planner.replans"][-1] == 2

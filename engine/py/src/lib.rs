@@ -19,6 +19,7 @@ pyo3::create_exception!(_native, RunError, MimicError, "A run that stopped befor
 pub(crate) fn registry_with(settings: mimic_transport::ZenohSettings, role: mimic_transport::Role) -> mimic_cosim::Registry {
     let mut r = mimic_cosim::Registry::with_reference_units();
     py_unit::register(&mut r);
+    mimic_units::register(&mut r);
     mimic_transport::register(&mut r, mimic_transport::LazySession::new(settings, role));
     r
 }
