@@ -186,3 +186,40 @@ fn a_standard_zenoh_config_file_is_honoured() {
     server.join().unwrap();
     assert_eq!(std::fs::read_to_string(dir.join("out/msd.csv")).unwrap().lines().count(), 1002);
 }
+
+#[test]
+fn client_mode_through_a_router() {
+    use zenoh::Wait;
+    let port = 17467;
+    // A Zenoh router, as `zenohd` would run it.
+    let mut cfg = zenoh::Config::default();
+    cfg.insert_json5("mode", "\"router\"").unwrap();
+    cfg.insert_json5("listen/endpoints", &format!("[\"tcp/127.0.0.1:{port}\"]")).unwrap();
+    cfg.insert_json5("scouting/multicast/enabled", "false").unwrap();
+    let _router = zenoh::open(cfg).wait().unwrap();
+
+    let text = msd(port, true, "jacobi")
+        .replace(&format!("endpoint = \"tcp/127.0.0.1:{port}\""), &format!("mode = \"client\"\nconnect = [\"tcp/127.0.0.1:{port}\"]"));
+    let dir = temp_dir("router");
+    let path = dir.join("system.toml");
+    std::fs::write(&path, &text).unwrap();
+    let settings = ZenohSettings::from_system_file(&path).unwrap();
+    assert_eq!(settings.mode, "client");
+    let server_settings = settings.clone();
+    let server_path = path.clone();
+    let server = std::thread::spawn(move || {
+        let mut reg = Registry::with_reference_units();
+        mimic_transport::register(&mut reg, LazySession::new(server_settings.clone(), Role::Server));
+        let (system, instance) = system::instantiate_unit(&server_path, &reg, "mass").unwrap();
+        let keys = mimic_wire::keys::UnitKeys::new(&system, "mass").unwrap();
+        let session = mimic_transport::open(&server_settings, Role::Server).unwrap();
+        mimic_transport::serve(&session, &keys, instance).unwrap();
+    });
+    let mut reg = Registry::with_reference_units();
+    mimic_transport::register(&mut reg, LazySession::new(settings, Role::Master));
+    let mut m = system::load(&path, &reg).unwrap();
+    m.run(&dir.join("out"), false).unwrap();
+    server.join().unwrap();
+    let local = run(&msd(port, false, "jacobi"), &temp_dir("router-local"), port).unwrap();
+    assert!(std::fs::read_to_string(dir.join("out/msd.csv")).unwrap() == local, "results through the router differ");
+}
