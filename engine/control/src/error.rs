@@ -1,0 +1,42 @@
+//! The crate's one error type.
+
+/// Everything that can go wrong in `mimic-control`.
+#[derive(Debug, thiserror::Error)]
+pub enum ControlError {
+    /// Kinematics failed (wrong `q` length, unknown site, ...).
+    #[error(transparent)]
+    Kin(#[from] mimic_kin::KinError),
+    /// A vector or matrix has the wrong size.
+    #[error("{what} has size {got}, expected {expected}")]
+    Dimension {
+        what: &'static str,
+        expected: String,
+        got: String,
+    },
+    /// A NaN or infinite value where a finite one is required.
+    #[error("{0} is not finite")]
+    NonFinite(&'static str),
+    /// A matrix that must be positive definite is not (e.g. `R` singular, no damping).
+    #[error("{0} is not positive definite")]
+    NotPositiveDefinite(&'static str),
+    /// A parameter outside its domain.
+    #[error("invalid parameter: {0}")]
+    Parameter(String),
+    /// An iteration did not converge.
+    #[error("{what} did not converge in {iterations} iterations")]
+    NoConvergence {
+        what: &'static str,
+        iterations: usize,
+    },
+}
+
+/// `Result` with [`ControlError`].
+pub type Result<T> = std::result::Result<T, ControlError>;
+
+pub(crate) fn dim(what: &'static str, expected: impl ToString, got: impl ToString) -> ControlError {
+    ControlError::Dimension {
+        what,
+        expected: expected.to_string(),
+        got: got.to_string(),
+    }
+}

@@ -1,0 +1,20 @@
+//! `mimic-control`: the control layer of thesis chapter 3 on top of `mimic-kin`.
+//!
+//! - [`linalg`]: in-place Cholesky solves and the weighted damped least-squares inverse
+//!   (3.3)-(3.4) with the manipulability (3.5) and its adaptive damping (3.6), allocation free.
+//! - [`ik`]: tasks (site position / orientation, centre of mass) on priority levels, solved by
+//!   WDLS with strict null-space prioritization and joint-limit clamping; no allocation per step.
+//! - [`lqr`]: finite-horizon discrete LQR by backward induction (3.7)-(3.11) and the
+//!   infinite-horizon gain by Hewer's (Newton-Kleinman) iteration as an independent reference.
+//! - [`lqr_ik`]: LQR inverse kinematics (3.12) with the singularity weighting (3.13)-(3.14).
+
+// Dense kernels index rows and columns explicitly; iterators would obscure the algebra.
+#![allow(clippy::needless_range_loop)]
+
+pub mod error;
+pub mod ik;
+pub mod linalg;
+pub mod lqr;
+pub mod lqr_ik;
+
+pub use error::{ControlError, Result};

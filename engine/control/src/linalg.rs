@@ -1,0 +1,187 @@
+//! Allocation-free dense helpers: in-place Cholesky, the weighted damped least-squares
+//! inverse (3.4) and the manipulability measure (3.5).
+
+use nalgebra::DMatrix;
+
+/// Relative floor added to every damping so that the normal equations stay positive
+/// definite even with `Wq = 0` (the Moore-Penrose case of (3.4)); 1e-12 of the mean diagonal.
+pub const EPS_REL: f64 = 1e-12;
+
+/// Overwrites the lower triangle of the square `a` with its Cholesky factor `L` (`a = L L^T`).
+/// Returns `false` when `a` is not (numerically) positive definite. No allocation.
+pub fn cholesky_in_place(a: &mut DMatrix<f64>) -> bool {
+    let n = a.nrows();
+    for j in 0..n {
+        let mut d = a[(j, j)];
+        for k in 0..j {
+            d -= a[(j, k)] * a[(j, k)];
+        }
+        if d.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
+            return false;
+        }
+        let d = d.sqrt();
+        a[(j, j)] = d;
+        for i in j + 1..n {
+            let mut s = a[(i, j)];
+            for k in 0..j {
+                s -= a[(i, k)] * a[(j, k)];
+            }
+            a[(i, j)] = s / d;
+        }
+    }
+    true
+}
+
+/// Solves `L L^T X = B` in place (`b` becomes `X`), `l` from [`cholesky_in_place`].
+pub fn cholesky_solve_in_place(l: &DMatrix<f64>, b: &mut DMatrix<f64>) {
+    let n = l.nrows();
+    for c in 0..b.ncols() {
+        for i in 0..n {
+            let mut s = b[(i, c)];
+            for k in 0..i {
+                s -= l[(i, k)] * b[(k, c)];
+            }
+            b[(i, c)] = s / l[(i, i)];
+        }
+        for i in (0..n).rev() {
+            let mut s = b[(i, c)];
+            for k in i + 1..n {
+                s -= l[(k, i)] * b[(k, c)];
+            }
+            b[(i, c)] = s / l[(i, i)];
+        }
+    }
+}
+
+/// `out = A A^T` without allocating.
+pub fn aat_to(a: &DMatrix<f64>, out: &mut DMatrix<f64>) {
+    let (m, n) = a.shape();
+    for r in 0..m {
+        for c in 0..=r {
+            let s: f64 = (0..n).map(|k| a[(r, k)] * a[(c, k)]).sum();
+            out[(r, c)] = s;
+            out[(c, r)] = s;
+        }
+    }
+}
+
+/// Manipulability `w = sqrt(det(J J^T))` (3.5), computed through the Cholesky factor of
+/// `J J^T` in `scratch` (m x m); 0 when `J J^T` is singular. No allocation.
+pub fn manipulability(j: &DMatrix<f64>, scratch: &mut DMatrix<f64>) -> f64 {
+    aat_to(j, scratch);
+    if !cholesky_in_place(scratch) {
+        return 0.0;
+    }
+    (0..scratch.nrows())
+        .map(|i| scratch[(i, i)])
+        .product::<f64>()
+}
+
+/// Adaptive damping (3.6): `0` for `w >= w0`, `w1 (1 - w / w0)` below.
+pub fn adaptive_damping(w: f64, w0: f64, w1: f64) -> f64 {
+    if w >= w0 { 0.0 } else { w1 * (1.0 - w / w0) }
+}
+
+/// Buffers for the weighted damped least-squares solve of one task (m rows, n joints).
+#[derive(Debug, Clone)]
+pub struct Wdls {
+    /// `J^T Wx J + Wq` and then its Cholesky factor (n x n).
+    normal: DMatrix<f64>,
+    /// `J^T Wx` (n x m).
+    jt_wx: DMatrix<f64>,
+    /// Right-hand side / solution (n x 1).
+    rhs: DMatrix<f64>,
+}
+
+impl Wdls {
+    /// Buffers for an `m x n` Jacobian.
+    pub fn new(m: usize, n: usize) -> Wdls {
+        Wdls {
+            normal: DMatrix::zeros(n, n),
+            jt_wx: DMatrix::zeros(n, m),
+            rhs: DMatrix::zeros(n, 1),
+        }
+    }
+
+    /// WDLS / singular-robust inverse (3.4) applied to `xdot`:
+    /// `dq = (J^T Wx J + Wq)^-1 J^T Wx xdot` with diagonal `Wx = diag(wx)`,
+    /// `Wq = diag(wq)`, written into `out`. `Wx = I, Wq = pi_d I` is DLS (3.3),
+    /// `Wq = 0` the pseudoinverse (3.2) (up to the [`EPS_REL`] floor). No allocation.
+    /// Returns `false` if the normal matrix is not positive definite (non-finite input).
+    pub fn solve(
+        &mut self,
+        j: &DMatrix<f64>,
+        wx: &[f64],
+        wq: &[f64],
+        xdot: &[f64],
+        out: &mut [f64],
+    ) -> bool {
+        let (m, n) = j.shape();
+        for r in 0..n {
+            for c in 0..m {
+                self.jt_wx[(r, c)] = j[(c, r)] * wx[c];
+            }
+        }
+        self.jt_wx.mul_to(j, &mut self.normal);
+        let mean = (0..n).map(|i| self.normal[(i, i)]).sum::<f64>() / n.max(1) as f64;
+        let floor = EPS_REL * mean.max(1e-300);
+        for i in 0..n {
+            self.normal[(i, i)] += wq[i] + floor;
+        }
+        if !cholesky_in_place(&mut self.normal) {
+            return false;
+        }
+        for r in 0..n {
+            let mut s = 0.0;
+            for c in 0..m {
+                s += self.jt_wx[(r, c)] * xdot[c];
+            }
+            self.rhs[(r, 0)] = s;
+        }
+        cholesky_solve_in_place(&self.normal, &mut self.rhs);
+        for r in 0..n {
+            out[r] = self.rhs[(r, 0)];
+        }
+        true
+    }
+}
+
+/// Buffers for the null-space projector update `N <- N - B^+ B`, `B = J N` (m x n), with the
+/// pseudoinverse `B^+ = B^T (B B^T + eps I)^-1` (eps = [`EPS_REL`] of the mean diagonal, so
+/// rank-deficient `B` is handled: directions with zero singular value contribute nothing).
+#[derive(Debug, Clone)]
+pub struct Projector {
+    bbt: DMatrix<f64>,
+    t: DMatrix<f64>,
+    x: DMatrix<f64>,
+}
+
+impl Projector {
+    /// Buffers for `m` task rows and `n` joints.
+    pub fn new(m: usize, n: usize) -> Projector {
+        Projector {
+            bbt: DMatrix::zeros(m, m),
+            t: DMatrix::zeros(m, n),
+            x: DMatrix::zeros(n, n),
+        }
+    }
+
+    /// `n_mat <- n_mat - B^+ B` for `B = b` (already `J N`). Returns `false` on non-finite input.
+    pub fn update(&mut self, b: &DMatrix<f64>, n_mat: &mut DMatrix<f64>) -> bool {
+        let m = b.nrows();
+        aat_to(b, &mut self.bbt);
+        let mean = (0..m).map(|i| self.bbt[(i, i)]).sum::<f64>() / m.max(1) as f64;
+        let eps = EPS_REL * mean.max(1e-300);
+        for i in 0..m {
+            self.bbt[(i, i)] += eps;
+        }
+        if !cholesky_in_place(&mut self.bbt) {
+            return false;
+        }
+        self.t.copy_from(b);
+        cholesky_solve_in_place(&self.bbt, &mut self.t);
+        b.tr_mul_to(&self.t, &mut self.x);
+        *n_mat -= &self.x;
+        true
+    }
+}
