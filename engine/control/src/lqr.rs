@@ -124,6 +124,13 @@ pub fn dare_hewer(
             .solve(&vec_rhs)
             .ok_or(ControlError::Parameter("K0 not stabilizing".into()))?;
         let vn = DMatrix::from_column_slice(nx, nx, sol.as_slice());
+        // A stabilizing gain gives V >= 0; otherwise the Lyapunov solution is indefinite.
+        let shift = DMatrix::identity(nx, nx) * (1e-12 * vn.amax().max(1e-300));
+        if (&vn + shift).cholesky().is_none() || vn.iter().any(|x| !x.is_finite()) {
+            return Err(ControlError::Parameter(
+                "Hewer iteration: K0 is not stabilizing".into(),
+            ));
+        }
         let btv = b.transpose() * &vn;
         let s = &btv * b + r;
         let chol = s
