@@ -9,17 +9,27 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 struct Counting;
 static ALLOCS: AtomicUsize = AtomicUsize::new(0);
+thread_local! {
+    // Count only this thread's allocations (the test harness allocates on its own threads).
+    static COUNT: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+fn count() {
+    if COUNT.with(|c| c.get()) {
+        ALLOCS.fetch_add(1, Ordering::SeqCst);
+    }
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        ALLOCS.fetch_add(1, Ordering::SeqCst);
+        count();
         unsafe { System.alloc(l) }
     }
     unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
         unsafe { System.dealloc(p, l) }
     }
     unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
-        ALLOCS.fetch_add(1, Ordering::SeqCst);
+        count();
         unsafe { System.realloc(p, l, n) }
     }
 }
@@ -49,6 +59,7 @@ fn ik_step_and_lqr_ik_do_not_allocate() {
     let mut dq2 = [0.0; 7];
     ik.step(&m, &q, &mut dq).unwrap(); // warm-up
     let before = ALLOCS.load(Ordering::SeqCst);
+    COUNT.with(|c| c.set(true));
     for _ in 0..50 {
         ik.step(&m, &q, &mut dq).unwrap();
         for (a, d) in q.iter_mut().zip(&dq) {
@@ -57,6 +68,7 @@ fn ik_step_and_lqr_ik_do_not_allocate() {
         lqr.control(&j, &[0.01, 0.02, -0.01], &[0.0; 7], &mut dq2)
             .unwrap();
     }
+    COUNT.with(|c| c.set(false));
     let n = ALLOCS.load(Ordering::SeqCst) - before;
     assert_eq!(n, 0, "{n} allocations in 50 steps");
 }
