@@ -7,6 +7,7 @@
 //! - [`lqr`]: finite-horizon discrete LQR by backward induction (3.7)-(3.11) and the
 //!   infinite-horizon gain by Hewer's (Newton-Kleinman) iteration as an independent reference.
 //! - [`lqr_ik`]: LQR inverse kinematics (3.12) with the singularity weighting (3.13)-(3.14).
+//! - [`torque_bound`]: Theorem 3, torque bound of a Bernstein deformation (3.20)-(3.24).
 
 // Dense kernels index rows and columns explicitly; iterators would obscure the algebra.
 #![allow(clippy::needless_range_loop)]
@@ -16,5 +17,6 @@ pub mod ik;
 pub mod linalg;
 pub mod lqr;
 pub mod lqr_ik;
+pub mod torque_bound;
 
 pub use error::{ControlError, Result};
