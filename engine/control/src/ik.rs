@@ -82,6 +82,17 @@ impl Task {
     }
 }
 
+/// The two prioritization variants of Sec. 3.4.1, cascaded over levels.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Prioritization {
+    /// `dq += N J_i^# xdot_i`: the first variant, `J1^+ x1 + (I - J1^+ J1) J2^+ x2`.
+    Projected,
+    /// `dq += N (J_i N)^# (xdot_i - J_i dq)`: the second variant (Nakamura), the lower task
+    /// compensates what the higher ones already do and uses only the remaining directions.
+    #[default]
+    Compensated,
+}
+
 /// Solver parameters.
 #[derive(Debug, Clone, PartialEq)]
 pub struct IkParams {
@@ -95,6 +106,8 @@ pub struct IkParams {
     pub w1: f64,
     /// Respect the joint ranges of limited hinge/slide joints.
     pub joint_limits: bool,
+    /// Which prioritization variant.
+    pub prioritization: Prioritization,
 }
 
 impl Default for IkParams {
@@ -105,6 +118,7 @@ impl Default for IkParams {
             w0: 0.0,
             w1: 0.0,
             joint_limits: true,
+            prioritization: Prioritization::Compensated,
         }
     }
 }
@@ -326,11 +340,17 @@ impl Ik {
                 self.wq[i] = self.params.damping * jw + extra;
             }
             lv.j.mul_to(&self.n_mat, &mut lv.b);
+            let compensated = self.params.prioritization == Prioritization::Compensated;
             for r in 0..lv.xdot.len() {
-                let v: f64 = (0..nv).map(|c| lv.j[(r, c)] * dq[c]).sum();
+                let v: f64 = if compensated {
+                    (0..nv).map(|c| lv.j[(r, c)] * dq[c]).sum()
+                } else {
+                    0.0
+                };
                 lv.rhs[r] = lv.xdot[r] - v;
             }
-            if !lv.wdls.solve(&lv.b, &lv.wx, &self.wq, &lv.rhs, &mut self.y) {
+            let jac = if compensated { &lv.b } else { &lv.j };
+            if !lv.wdls.solve(jac, &lv.wx, &self.wq, &lv.rhs, &mut self.y) {
                 return Err(ControlError::NotPositiveDefinite("J^T Wx J + Wq"));
             }
             for r in 0..nv {

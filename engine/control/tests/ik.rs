@@ -1,7 +1,7 @@
 mod common;
 use common::{jdq, model, norm};
 use mimic_control::ControlError;
-use mimic_control::ik::{Ik, IkParams, Task, orientation_error};
+use mimic_control::ik::{Ik, IkParams, Prioritization, Task, orientation_error};
 use mimic_kin::{BodyId, Model};
 use nalgebra::{Matrix3, Vector3};
 
@@ -97,6 +97,11 @@ fn planar_lower_priority_does_not_disturb_higher() {
             joint_limits: false,
             ..IkParams::default()
         },
+        IkParams {
+            joint_limits: false,
+            prioritization: Prioritization::Projected,
+            ..IkParams::default()
+        },
     ] {
         let (diff, res, moved) = priority_check(&m, &[0.3, 0.9, -0.4], levels.clone(), params);
         println!(
@@ -128,6 +133,13 @@ fn iiwa_three_levels_strict_priority() {
     };
     let (diff, res, moved) = priority_check(&m, &q, levels.clone(), p.clone());
     println!("iiwa priority level 1: {diff:.1e} {res:.1e} dq change {moved:.3}");
+    assert!(diff < 1e-9 && res < 1e-9 && moved > 1e-3);
+    let pp = IkParams {
+        prioritization: Prioritization::Projected,
+        ..p.clone()
+    };
+    let (diff, res, moved) = priority_check(&m, &q, levels.clone(), pp);
+    println!("iiwa priority level 1, projected variant: {diff:.1e} {res:.1e} dq change {moved:.3}");
     assert!(diff < 1e-9 && res < 1e-9 && moved > 1e-3);
     // Level 2 is unaffected by level 3: compare the first two levels against all three.
     let (mut a, mut b) = (vec![0.0; 7], vec![0.0; 7]);
@@ -337,4 +349,58 @@ fn bad_input_is_an_error() {
         ik.step(&m, &[0.0; 3], &mut dq),
         Err(ControlError::NonFinite(_))
     ));
+}
+
+#[test]
+fn humanoid_feet_com_hands_strict_priority() {
+    let m = model("hrp4.xml");
+    let site = |n: &str| m.site_id(n).unwrap();
+    let mut q = m.qpos0.clone();
+    for (i, x) in q.iter_mut().enumerate().skip(7) {
+        *x += 0.1 * ((i as f64) * 1.3).sin();
+    }
+    let mut ws = m.workspace();
+    m.forward(&q, &mut ws).unwrap();
+    let (lp, lr) = (
+        *ws.site_position(site("l_sole")),
+        ws.site_rotation(site("l_sole")),
+    );
+    let (rp, rr) = (
+        *ws.site_position(site("r_sole")),
+        ws.site_rotation(site("r_sole")),
+    );
+    let levels = vec![
+        vec![
+            Task::position(site("l_sole"), lp),
+            Task::orientation(site("l_sole"), lr),
+            Task::position(site("r_sole"), rp),
+            Task::orientation(site("r_sole"), rr),
+        ],
+        vec![Task::com(Vector3::new(0.03, 0.0, 0.0)).axes(XY)],
+        vec![
+            Task::position(site("l_hand"), Vector3::new(0.4, 0.3, 1.0)),
+            Task::position(site("r_hand"), Vector3::new(0.4, -0.3, 1.0)),
+        ],
+    ];
+    let p = IkParams {
+        joint_limits: false,
+        damping: 1e-4,
+        ..IkParams::default()
+    };
+    let (diff, res, moved) = priority_check(&m, &q, levels.clone(), p.clone());
+    println!("hrp4 feet vs COM + hands: {diff:.1e} {res:.1e} dq change {moved:.3}");
+    assert!(diff < 1e-9 && res < 1e-9 && moved > 1e-3);
+    let (mut a, mut b) = (vec![0.0; m.nv], vec![0.0; m.nv]);
+    let mut two = Ik::new(&m, levels[..2].to_vec(), p.clone()).unwrap();
+    let mut three = Ik::new(&m, levels, p).unwrap();
+    two.step(&m, &q, &mut a).unwrap();
+    three.step(&m, &q, &mut b).unwrap();
+    let j2 = three.level_system(1).0;
+    let d = jdq(j2, &a)
+        .iter()
+        .zip(jdq(j2, &b))
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max);
+    println!("hrp4 COM vs hands: {d:.1e}");
+    assert!(d < 1e-9);
 }
