@@ -1,0 +1,251 @@
+//! Collision avoidance through low-weighted positional constraints (Sec. 2.9.2).
+//!
+//! Every interior sampling point `i` gets a repulsive row (2.32)
+//! `beta_w p_i = beta_w (p_i + alpha_w d_i / ||d_i||^gamma_w)` and an attractive row
+//! `phi_w p_i = phi_w p_{i,o}` (unmodified) or, bounded (2.33),
+//! `phi_w p_i = phi_w (p_i + eps_w (p_{i,o} - p_i) / (1 + ||p_{i,o} - p_i||^2))`; start and goal
+//! are pinned with `omega` (Fig. 2.9: `1e6`). The LTE problem (2.4) is factorized once: all rows
+//! keep their weights, only their targets (and, for `zeta_w > 0`, `Delta` by (2.34)) change
+//! each iteration, so an iteration is one `set_target` + `solve_into` (no refactorization).
+//!
+//! Readings (see `docs/plan.md`): the two rows of one point are merged into the single
+//! equivalent least-squares row of weight `w = sqrt(beta^2 + phi^2)` and target
+//! `(beta^2 C1 + phi^2 C2) / w^2` (same minimiser); `d_i` is the signed distance times its
+//! gradient, measured from the obstacle inflated by `margin`, and acts only within
+//! `influence` of the inflated surface; the repulsive shift is clipped to `max_step`.
+//! With `segment_distance` (modified approach) `d_i` is replaced by `d_hat_i`, the distance to
+//! the segment `p_i + alpha_l (p_{i+1} - p_i)`.
+
+use crate::error::{PlanError, Result};
+use crate::obstacle::Obstacle;
+use mimic_lte::{Constraint, ConstraintId, LteProblem, LteSolver, OperatorSpec, Trajectory};
+
+/// Tuning of the force field (defaults follow Fig. 2.9 where it gives a value).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FieldParams {
+    /// `alpha_w`: strength of the repulsion.
+    pub alpha: f64,
+    /// `beta_w`: weight of the repulsive row.
+    pub beta: f64,
+    /// `gamma_w`: the shift decays as `||d||^(1 - gamma_w)`.
+    pub gamma: f64,
+    /// `phi_w`: weight of the attractive row.
+    pub phi: f64,
+    /// `eps_w` of (2.33); `None` = unmodified attraction to `p_{i,o}`.
+    pub epsilon: Option<f64>,
+    /// `zeta_w` of (2.34), blending of the Laplacian coordinates, in `[0, 1]`.
+    pub zeta: f64,
+    /// Weight of the start/goal pins.
+    pub omega: f64,
+    /// Clearance kept from every obstacle surface.
+    pub margin: f64,
+    /// Repulsion acts where the distance to the inflated obstacle is below this.
+    pub influence: f64,
+    /// Largest repulsive shift per point and iteration.
+    pub max_step: f64,
+    /// Iteration cap.
+    pub iterations: usize,
+    /// Stop when no point moves more than this in one iteration.
+    pub tolerance: f64,
+    /// Modified approach: distances to segments `d_hat_i` instead of points.
+    pub segment_distance: bool,
+}
+
+impl Default for FieldParams {
+    fn default() -> Self {
+        Self {
+            alpha: 0.05,
+            beta: 0.05,
+            gamma: 2.0,
+            phi: 0.002,
+            epsilon: None,
+            zeta: 0.0,
+            omega: 1e6,
+            margin: 0.0,
+            influence: f64::INFINITY,
+            max_step: 0.05,
+            iterations: 2000,
+            tolerance: 1e-9,
+            segment_distance: false,
+        }
+    }
+}
+
+/// What [`avoid`] returns.
+#[derive(Debug, Clone)]
+pub struct FieldResult {
+    /// The deformed trajectory.
+    pub trajectory: Trajectory,
+    /// Iterations run.
+    pub iterations: usize,
+    /// Largest point motion in the last iteration.
+    pub last_motion: f64,
+}
+
+fn check(name: &'static str, value: f64, ok: bool) -> Result<()> {
+    if ok && !value.is_nan() {
+        Ok(())
+    } else {
+        Err(PlanError::InvalidParameter {
+            name,
+            value,
+            reason: "out of range",
+        })
+    }
+}
+
+/// Deforms `reference` away from `obstacles` by iterating the force-field LTE (2.32)-(2.34)
+/// with the graph Laplacian (uniform umbrella). Start and goal stay pinned.
+pub fn avoid(
+    reference: &Trajectory,
+    obstacles: &[Obstacle],
+    p: &FieldParams,
+) -> Result<FieldResult> {
+    let (n, m) = (reference.len(), reference.dim());
+    check("alpha", p.alpha, p.alpha >= 0.0 && p.alpha.is_finite())?;
+    check("beta", p.beta, p.beta > 0.0 && p.beta.is_finite())?;
+    check("gamma", p.gamma, p.gamma.is_finite())?;
+    check("phi", p.phi, p.phi >= 0.0 && p.phi.is_finite())?;
+    check("zeta", p.zeta, (0.0..=1.0).contains(&p.zeta))?;
+    check("omega", p.omega, p.omega > 0.0 && p.omega.is_finite())?;
+    check("margin", p.margin, p.margin >= 0.0 && p.margin.is_finite())?;
+    check("influence", p.influence, p.influence > 0.0)?;
+    check(
+        "max_step",
+        p.max_step,
+        p.max_step > 0.0 && p.max_step.is_finite(),
+    )?;
+    check("tolerance", p.tolerance, p.tolerance >= 0.0)?;
+    if let Some(e) = p.epsilon {
+        check("epsilon", e, e >= 0.0 && e.is_finite())?;
+    }
+    for o in obstacles {
+        if o.dim() != m {
+            return Err(PlanError::DimensionMismatch {
+                expected: m,
+                got: o.dim(),
+            });
+        }
+    }
+    for (which, i) in [("start", 0), ("goal", n - 1)] {
+        let d = crate::obstacle::min_distance(obstacles, reference.point(i));
+        if d <= 0.0 {
+            return Err(PlanError::EndpointInCollision { which, distance: d });
+        }
+    }
+    let spec = OperatorSpec::laplacian();
+    let mut problem = LteProblem::new(reference.clone(), spec)?;
+    let pin = |i: usize| Constraint::Linear {
+        entries: vec![(i, p.omega)],
+        target: reference.point(i).iter().map(|x| x * p.omega).collect(),
+    };
+    problem.add(pin(0))?;
+    problem.add(pin(n - 1))?;
+    let w2 = p.beta * p.beta + p.phi * p.phi;
+    let w = w2.sqrt();
+    let mut ids: Vec<ConstraintId> = Vec::with_capacity(n);
+    for i in 1..n - 1 {
+        ids.push(problem.add(Constraint::Linear {
+            entries: vec![(i, w)],
+            target: reference.point(i).iter().map(|x| x * w).collect(),
+        })?);
+    }
+    let mut solver = problem.weighted(1.0)?;
+    let delta_o = solver.delta().to_vec();
+    let orig = reference.points().to_vec();
+    let mut cur = orig.clone();
+    let mut next = orig.clone();
+    let (mut c1, mut c2, mut tgt, mut g, mut x) = (
+        vec![0.0; m],
+        vec![0.0; m],
+        vec![0.0; m],
+        vec![0.0; m],
+        vec![0.0; m],
+    );
+    let mut last_motion = f64::INFINITY;
+    let mut it = 0;
+    while it < p.iterations {
+        it += 1;
+        for (k, &id) in ids.iter().enumerate() {
+            let i = k + 1;
+            let pi = &cur[i * m..(i + 1) * m];
+            // repulsion (2.32): C1 = p_i + alpha d / ||d||^gamma, summed over obstacles
+            c1.copy_from_slice(pi);
+            let mut shift = vec![0.0; m];
+            for o in obstacles {
+                let s = if p.segment_distance && i + 1 < n {
+                    let q = &cur[(i + 1) * m..(i + 2) * m];
+                    let (_, t) = o.segment_distance(pi, q);
+                    for d in 0..m {
+                        x[d] = pi[d] + t * (q[d] - pi[d]);
+                    }
+                    o.distance_gradient(&x, &mut g)
+                } else {
+                    o.distance_gradient(pi, &mut g)
+                } - p.margin;
+                if s >= p.influence {
+                    continue;
+                }
+                let mag = p.alpha * s.max(1e-9).powf(1.0 - p.gamma);
+                for d in 0..m {
+                    shift[d] += mag * g[d];
+                }
+            }
+            let sn = shift.iter().map(|v| v * v).sum::<f64>().sqrt();
+            let scale = if sn > p.max_step {
+                p.max_step / sn
+            } else {
+                1.0
+            };
+            for d in 0..m {
+                c1[d] += scale * shift[d];
+            }
+            // attraction: p_{i,o} or the bounded form (2.33)
+            let po = &orig[i * m..(i + 1) * m];
+            match p.epsilon {
+                None => c2.copy_from_slice(po),
+                Some(eps) => {
+                    let e2: f64 = (0..m).map(|d| (po[d] - pi[d]).powi(2)).sum();
+                    for d in 0..m {
+                        c2[d] = pi[d] + eps * (po[d] - pi[d]) / (1.0 + e2);
+                    }
+                }
+            }
+            for d in 0..m {
+                tgt[d] = w * (p.beta * p.beta * c1[d] + p.phi * p.phi * c2[d]) / w2;
+            }
+            solver.set_target(id, &tgt)?;
+        }
+        if p.zeta > 0.0 {
+            // (2.34): Delta = (1 - zeta) Delta_o + zeta Delta_d, Delta_d of the current path
+            // uniform umbrella rows (n of them): p_r - mean of its neighbours
+            let delta = solver.delta_mut();
+            for r in 0..n {
+                for d in 0..m {
+                    let nb = match (r.checked_sub(1), (r + 1 < n).then_some(r + 1)) {
+                        (Some(a), Some(b)) => 0.5 * (cur[a * m + d] + cur[b * m + d]),
+                        (Some(a), None) | (None, Some(a)) => cur[a * m + d],
+                        (None, None) => cur[r * m + d],
+                    };
+                    let dd = cur[r * m + d] - nb;
+                    delta[r * m + d] = (1.0 - p.zeta) * delta_o[r * m + d] + p.zeta * dd;
+                }
+            }
+        }
+        solver.solve_into(&mut next)?;
+        last_motion = cur
+            .iter()
+            .zip(&next)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        std::mem::swap(&mut cur, &mut next);
+        if last_motion <= p.tolerance {
+            break;
+        }
+    }
+    Ok(FieldResult {
+        trajectory: Trajectory::new(cur, reference.times().to_vec(), m)?,
+        iterations: it,
+        last_motion,
+    })
+}

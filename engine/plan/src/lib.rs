@@ -1,0 +1,16 @@
+//! Collision avoidance for LTE trajectories (thesis Sec. 2.9).
+//!
+//! * [`obstacle`]: sphere / axis-aligned box / capsule in 2D and 3D with closed-form signed
+//!   distance, gradient and support function.
+//! * [`field`]: low-weighted positional constraints as force fields (2.32)-(2.34), Sec. 2.9.2.
+//! * [`certify`]: high-weighted constraints with convex hulls (Sec. 2.9.1): the Bernstein hull
+//!   of `mimic_lte::bounds::SplineLte` certifies the continuous path against convex obstacles,
+//!   and the segment-shifting loop with neighbour coupling `eta > 1`.
+
+pub mod certify;
+mod error;
+pub mod field;
+pub mod obstacle;
+
+pub use error::{PlanError, Result};
+pub use obstacle::Obstacle;

@@ -1,0 +1,266 @@
+//! Convex obstacle primitives in 2D and 3D with closed-form signed distance `s(p)`, its
+//! gradient `grad s(p)` (unit length wherever it exists) and the support function
+//! `h(u) = max_{y in O} u . y` used by the hull certificate (Sec. 2.9.1).
+//!
+//! * Sphere `||p - c|| - r`.
+//! * Axis-aligned box with half extents `h`: `q = |p - c| - h`,
+//!   `s = ||max(q, 0)|| + min(max_k q_k, 0)`.
+//! * Capsule (segment `a b`, radius `r`): `||p - proj_ab(p)|| - r`.
+
+use crate::error::{PlanError, Result};
+
+/// A convex obstacle in `m = 2` or `m = 3` dimensions.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Obstacle {
+    /// Ball with centre `c` and radius `r > 0`.
+    Sphere { c: Vec<f64>, r: f64 },
+    /// Axis-aligned box with centre `c` and half extents `h > 0`.
+    Box { c: Vec<f64>, h: Vec<f64> },
+    /// Capsule: all points within `r > 0` of the segment `a b`.
+    Capsule { a: Vec<f64>, b: Vec<f64>, r: f64 },
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+fn norm(a: &[f64]) -> f64 {
+    dot(a, a).sqrt()
+}
+
+fn finite(v: &[f64]) -> bool {
+    v.iter().all(|x| x.is_finite())
+}
+
+/// Closest point parameter of `p` on segment `a b`, in `[0, 1]`.
+fn seg_param(p: &[f64], a: &[f64], b: &[f64]) -> f64 {
+    let mut ab2 = 0.0;
+    let mut ap_ab = 0.0;
+    for k in 0..p.len() {
+        let e = b[k] - a[k];
+        ab2 += e * e;
+        ap_ab += (p[k] - a[k]) * e;
+    }
+    if ab2 > 0.0 {
+        (ap_ab / ab2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    }
+}
+
+impl Obstacle {
+    /// Sphere, validated.
+    pub fn sphere(c: &[f64], r: f64) -> Result<Self> {
+        Self::Sphere { c: c.to_vec(), r }.validated()
+    }
+    /// Axis-aligned box, validated.
+    pub fn cuboid(c: &[f64], h: &[f64]) -> Result<Self> {
+        Self::Box {
+            c: c.to_vec(),
+            h: h.to_vec(),
+        }
+        .validated()
+    }
+    /// Capsule, validated.
+    pub fn capsule(a: &[f64], b: &[f64], r: f64) -> Result<Self> {
+        Self::Capsule {
+            a: a.to_vec(),
+            b: b.to_vec(),
+            r,
+        }
+        .validated()
+    }
+
+    fn validated(self) -> Result<Self> {
+        let m = self.dim();
+        if m != 2 && m != 3 {
+            return Err(PlanError::DimensionMismatch {
+                expected: 3,
+                got: m,
+            });
+        }
+        let bad = |reason| Err(PlanError::InvalidObstacle { reason });
+        match &self {
+            Obstacle::Sphere { c, r } => {
+                if !finite(c) || !r.is_finite() || *r <= 0.0 {
+                    return bad("sphere needs a finite centre and radius > 0");
+                }
+            }
+            Obstacle::Box { c, h } => {
+                if h.len() != m || !finite(c) || !finite(h) || h.iter().any(|&x| x <= 0.0) {
+                    return bad("box needs a finite centre and half extents > 0 of its dimension");
+                }
+            }
+            Obstacle::Capsule { a, b, r } => {
+                if b.len() != m || !finite(a) || !finite(b) || !r.is_finite() || *r <= 0.0 {
+                    return bad("capsule needs finite end points of one dimension and radius > 0");
+                }
+            }
+        }
+        Ok(self)
+    }
+
+    /// The dimension `m`.
+    pub fn dim(&self) -> usize {
+        match self {
+            Obstacle::Sphere { c, .. } | Obstacle::Box { c, .. } => c.len(),
+            Obstacle::Capsule { a, .. } => a.len(),
+        }
+    }
+
+    /// Signed distance `s(p)`: negative inside, zero on the surface.
+    pub fn distance(&self, p: &[f64]) -> f64 {
+        match self {
+            Obstacle::Sphere { c, r } => {
+                let d: f64 = p.iter().zip(c).map(|(x, y)| (x - y) * (x - y)).sum();
+                d.sqrt() - r
+            }
+            Obstacle::Box { c, h } => {
+                let mut out = 0.0;
+                let mut inner = f64::NEG_INFINITY;
+                for k in 0..p.len() {
+                    let q = (p[k] - c[k]).abs() - h[k];
+                    out += q.max(0.0).powi(2);
+                    inner = inner.max(q);
+                }
+                out.sqrt() + inner.min(0.0)
+            }
+            Obstacle::Capsule { a, b, r } => {
+                let t = seg_param(p, a, b);
+                let d: f64 = (0..p.len())
+                    .map(|k| (p[k] - a[k] - t * (b[k] - a[k])).powi(2))
+                    .sum();
+                d.sqrt() - r
+            }
+        }
+    }
+
+    /// Signed distance and its gradient (unit vector pointing away from the obstacle) into
+    /// `grad`. Where the gradient is undefined (centre of a sphere, medial axis of a box) one
+    /// valid subgradient direction is returned (the first axis / the axis of largest `q_k`).
+    pub fn distance_gradient(&self, p: &[f64], grad: &mut [f64]) -> f64 {
+        let m = p.len();
+        let radial = |centre: &dyn Fn(usize) -> f64, r: f64, grad: &mut [f64]| {
+            let mut d2 = 0.0;
+            for k in 0..m {
+                grad[k] = p[k] - centre(k);
+                d2 += grad[k] * grad[k];
+            }
+            let d = d2.sqrt();
+            if d > 0.0 {
+                grad.iter_mut().for_each(|g| *g /= d);
+            } else {
+                grad.iter_mut().for_each(|g| *g = 0.0);
+                grad[0] = 1.0;
+            }
+            d - r
+        };
+        match self {
+            Obstacle::Sphere { c, r } => radial(&|k| c[k], *r, grad),
+            Obstacle::Capsule { a, b, r } => {
+                let t = seg_param(p, a, b);
+                radial(&|k| a[k] + t * (b[k] - a[k]), *r, grad)
+            }
+            Obstacle::Box { c, h } => {
+                let mut out2 = 0.0;
+                let (mut best, mut kbest) = (f64::NEG_INFINITY, 0);
+                for k in 0..m {
+                    let e = p[k] - c[k];
+                    let q = e.abs() - h[k];
+                    let sign = if e >= 0.0 { 1.0 } else { -1.0 };
+                    grad[k] = sign * q.max(0.0);
+                    out2 += q.max(0.0).powi(2);
+                    if q > best {
+                        best = q;
+                        kbest = k;
+                    }
+                }
+                if out2 > 0.0 {
+                    let d = out2.sqrt();
+                    grad.iter_mut().for_each(|g| *g /= d);
+                    d
+                } else {
+                    grad.iter_mut().for_each(|g| *g = 0.0);
+                    grad[kbest] = if p[kbest] >= c[kbest] { 1.0 } else { -1.0 };
+                    best
+                }
+            }
+        }
+    }
+
+    /// Support function `h(u) = max_{y in O} u . y`.
+    pub fn support(&self, u: &[f64]) -> f64 {
+        match self {
+            Obstacle::Sphere { c, r } => dot(u, c) + r * norm(u),
+            Obstacle::Box { c, h } => {
+                dot(u, c) + u.iter().zip(h).map(|(x, y)| x.abs() * y).sum::<f64>()
+            }
+            Obstacle::Capsule { a, b, r } => dot(u, a).max(dot(u, b)) + r * norm(u),
+        }
+    }
+
+    /// Minimum signed distance over the segment `p q` and the parameter `t` where it occurs.
+    /// The signed distance of a convex set is convex, so it is convex along the segment and a
+    /// golden-section search finds the minimum (to `1e-12` in `t`, 60 steps).
+    pub fn segment_distance(&self, p: &[f64], q: &[f64]) -> (f64, f64) {
+        let m = p.len();
+        let mut x = vec![0.0; m];
+        let mut f = |t: f64| {
+            for k in 0..m {
+                x[k] = p[k] + t * (q[k] - p[k]);
+            }
+            self.distance(&x)
+        };
+        let g = 0.5 * (5f64.sqrt() - 1.0);
+        let (mut lo, mut hi) = (0.0, 1.0);
+        let mut a = hi - g * (hi - lo);
+        let mut b = lo + g * (hi - lo);
+        let (mut fa, mut fb) = (f(a), f(b));
+        for _ in 0..60 {
+            if fa <= fb {
+                hi = b;
+                b = a;
+                fb = fa;
+                a = hi - g * (hi - lo);
+                fa = f(a);
+            } else {
+                lo = a;
+                a = b;
+                fa = fb;
+                b = lo + g * (hi - lo);
+                fb = f(b);
+            }
+        }
+        let mut best = (0.5 * (lo + hi), f(0.5 * (lo + hi)));
+        for t in [0.0, 1.0] {
+            let v = f(t);
+            if v < best.1 {
+                best = (t, v);
+            }
+        }
+        (best.1, best.0)
+    }
+}
+
+/// Minimum signed distance of point `p` to a set of obstacles (`+inf` if empty).
+pub fn min_distance(obstacles: &[Obstacle], p: &[f64]) -> f64 {
+    obstacles
+        .iter()
+        .map(|o| o.distance(p))
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Minimum signed distance of the polyline `points (n, m)` (segments included) to the obstacles.
+pub fn polyline_clearance(obstacles: &[Obstacle], points: &[f64], m: usize) -> f64 {
+    let pts: Vec<&[f64]> = points.chunks_exact(m).collect();
+    let mut best = f64::INFINITY;
+    for o in obstacles {
+        for w in pts.windows(2) {
+            best = best.min(o.segment_distance(w[0], w[1]).0);
+        }
+        if pts.len() == 1 {
+            best = best.min(o.distance(pts[0]));
+        }
+    }
+    best
+}

@@ -1,0 +1,102 @@
+//! Force-field LTE (2.32)-(2.34): a straight reference through a sphere.
+
+use mimic_lte::{Trajectory, Umbrella, similarity::e2};
+use mimic_plan::field::{FieldParams, avoid};
+use mimic_plan::obstacle::polyline_clearance;
+use mimic_plan::{Obstacle, PlanError};
+
+fn line(n: usize) -> Trajectory {
+    let pts: Vec<f64> = (0..n)
+        .flat_map(|i| [-1.0 + 2.0 * i as f64 / (n - 1) as f64, 0.0])
+        .collect();
+    Trajectory::equitemporal(pts, 2, 0.01).unwrap()
+}
+
+fn params(phi: f64) -> FieldParams {
+    FieldParams {
+        alpha: 0.002,
+        beta: 1.0,
+        gamma: 2.0,
+        phi,
+        margin: 0.05,
+        influence: 0.1,
+        max_step: 0.02,
+        iterations: 5000,
+        tolerance: 1e-10,
+        segment_distance: true,
+        ..FieldParams::default()
+    }
+}
+
+#[test]
+fn straight_line_goes_around_a_sphere_locally_with_exact_ends() {
+    let n = 201;
+    let r = line(n);
+    // centre slightly off the line, so the side is decided (exactly on it the gradient picks +x)
+    let obs = [Obstacle::sphere(&[0.0, -0.03], 0.25).unwrap()];
+    let mut e2s = Vec::new();
+    for phi in [0.05, 0.1] {
+        let p = params(phi);
+        let out = avoid(&r, &obs, &p).unwrap();
+        let pts = out.trajectory.points();
+        let clear = polyline_clearance(&obs, pts, 2);
+        let start = (pts[0] - -1.0f64).abs().max(pts[1].abs());
+        let goal = (pts[2 * (n - 1)] - 1.0)
+            .abs()
+            .max(pts[2 * (n - 1) + 1].abs());
+        // points farther than 0.55 from the obstacle centre (0.25 + margin + influence + 0.15)
+        let mut far = 0.0f64;
+        for i in 0..n {
+            let x = r.point(i)[0];
+            if x.abs() > 0.55 {
+                far = far.max(pts[2 * i + 1].abs()).max((pts[2 * i] - x).abs());
+            }
+        }
+        let e = e2(&r, &out.trajectory, Umbrella::Uniform).unwrap();
+        println!(
+            "phi = {phi}: iterations {}, clearance {clear:.4} (margin 0.05), max |y| {:.3}, start/goal error {start:.1e}/{goal:.1e}, far motion {far:.2e}, E2 {e:.3e}",
+            out.iterations,
+            pts.chunks(2).map(|p| p[1].abs()).fold(0.0, f64::max),
+        );
+        assert!(clear >= 0.05 - 1e-9, "clearance {clear}");
+        assert!(start < 1e-5 && goal < 1e-5);
+        assert!(far < 2e-2, "far motion {far}");
+        e2s.push(e);
+    }
+    // a stronger attraction pulls the detour tighter around the obstacle: sharper bends, so
+    // the shape (E2) departs more from the straight reference
+    assert!(e2s[0] < e2s[1], "{e2s:?}");
+}
+
+#[test]
+fn bad_input_gives_errors() {
+    let r = line(21);
+    let inside = [Obstacle::sphere(&[-1.0, 0.0], 0.1).unwrap()];
+    assert!(matches!(
+        avoid(&r, &inside, &FieldParams::default()),
+        Err(PlanError::EndpointInCollision { which: "start", .. })
+    ));
+    let obs = [Obstacle::sphere(&[0.0, 0.0, 0.0], 0.1).unwrap()];
+    assert!(matches!(
+        avoid(&r, &obs, &FieldParams::default()),
+        Err(PlanError::DimensionMismatch { .. })
+    ));
+    let p = FieldParams {
+        beta: f64::NAN,
+        ..FieldParams::default()
+    };
+    assert!(matches!(
+        avoid(&r, &[], &p),
+        Err(PlanError::InvalidParameter { name: "beta", .. })
+    ));
+    // no obstacles: reference returned
+    let out = avoid(&r, &[], &FieldParams::default()).unwrap();
+    let dev = out
+        .trajectory
+        .points()
+        .iter()
+        .zip(r.points())
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(dev < 1e-9, "{dev}");
+}
