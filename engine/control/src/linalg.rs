@@ -85,29 +85,31 @@ pub fn adaptive_damping(w: f64, w0: f64, w1: f64) -> f64 {
 /// Buffers for the weighted damped least-squares solve of one task (m rows, n joints).
 #[derive(Debug, Clone)]
 pub struct Wdls {
-    /// `J^T Wx J + Wq` and then its Cholesky factor (n x n).
-    normal: DMatrix<f64>,
-    /// `J^T Wx` (n x m).
-    jt_wx: DMatrix<f64>,
-    /// Right-hand side / solution (n x 1).
-    rhs: DMatrix<f64>,
+    /// `J Wq^-1 J^T + Wx^-1` and then its Cholesky factor (m x m).
+    g: DMatrix<f64>,
+    /// `Wq^-1 J^T` (n x m).
+    jd: DMatrix<f64>,
+    /// Right-hand side / solution (m x 1).
+    z: DMatrix<f64>,
 }
 
 impl Wdls {
     /// Buffers for an `m x n` Jacobian.
     pub fn new(m: usize, n: usize) -> Wdls {
         Wdls {
-            normal: DMatrix::zeros(n, n),
-            jt_wx: DMatrix::zeros(n, m),
-            rhs: DMatrix::zeros(n, 1),
+            g: DMatrix::zeros(m, m),
+            jd: DMatrix::zeros(n, m),
+            z: DMatrix::zeros(m, 1),
         }
     }
 
     /// WDLS / singular-robust inverse (3.4) applied to `xdot`:
     /// `dq = (J^T Wx J + Wq)^-1 J^T Wx xdot` with diagonal `Wx = diag(wx)`,
     /// `Wq = diag(wq)`, written into `out`. `Wx = I, Wq = pi_d I` is DLS (3.3),
-    /// `Wq = 0` the pseudoinverse (3.2) (up to the [`EPS_REL`] floor). No allocation.
-    /// Returns `false` if the normal matrix is not positive definite (non-finite input).
+    /// `Wq = 0` the pseudoinverse (3.2) (up to the [`EPS_REL`] floor). Computed in task
+    /// space through the identity `(J^T Wx J + Wq)^-1 J^T Wx = Wq^-1 J^T (J Wq^-1 J^T + Wx^-1)^-1`
+    /// (an m x m instead of an n x n factorization). No allocation.
+    /// Returns `false` if the system is not positive definite (non-finite input).
     pub fn solve(
         &mut self,
         j: &DMatrix<f64>,
@@ -117,32 +119,33 @@ impl Wdls {
         out: &mut [f64],
     ) -> bool {
         let (m, n) = j.shape();
-        for r in 0..n {
-            for c in 0..m {
-                self.jt_wx[(r, c)] = j[(c, r)] * wx[c];
+        // floor: EPS_REL of the mean diagonal of J^T Wx J
+        let mut tr = 0.0;
+        for c in 0..n {
+            for r in 0..m {
+                tr += wx[r] * j[(r, c)] * j[(r, c)];
             }
         }
-        self.jt_wx.mul_to(j, &mut self.normal);
-        let mean = (0..n).map(|i| self.normal[(i, i)]).sum::<f64>() / n.max(1) as f64;
-        let floor = EPS_REL * mean.max(1e-300);
-        for i in 0..n {
-            self.normal[(i, i)] += wq[i] + floor;
+        let floor = EPS_REL * (tr / n.max(1) as f64).max(1e-300);
+        for r in 0..n {
+            let inv = 1.0 / (wq[r] + floor);
+            for c in 0..m {
+                self.jd[(r, c)] = j[(c, r)] * inv;
+            }
         }
-        if !cholesky_in_place(&mut self.normal) {
+        j.mul_to(&self.jd, &mut self.g);
+        for i in 0..m {
+            self.g[(i, i)] += 1.0 / wx[i];
+            self.z[(i, 0)] = xdot[i];
+        }
+        if !cholesky_in_place(&mut self.g) {
             return false;
         }
+        cholesky_solve_in_place(&self.g, &mut self.z);
         for r in 0..n {
-            let mut s = 0.0;
-            for c in 0..m {
-                s += self.jt_wx[(r, c)] * xdot[c];
-            }
-            self.rhs[(r, 0)] = s;
+            out[r] = (0..m).map(|c| self.jd[(r, c)] * self.z[(c, 0)]).sum();
         }
-        cholesky_solve_in_place(&self.normal, &mut self.rhs);
-        for r in 0..n {
-            out[r] = self.rhs[(r, 0)];
-        }
-        true
+        out[..n].iter().all(|x| x.is_finite())
     }
 }
 

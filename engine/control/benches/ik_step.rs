@@ -1,0 +1,61 @@
+//! One prioritized IK step on the humanoid (feet pose / COM x-y / both hands) and one
+//! LQR-IK control step (horizon 10, 3 x 3), both allocation free.
+use criterion::{Criterion, criterion_group, criterion_main};
+use mimic_control::ik::{Ik, IkParams, Task};
+use mimic_control::lqr_ik::{LqrIk, LqrIkParams};
+use mimic_kin::Model;
+use nalgebra::{DMatrix, Vector3};
+use std::hint::black_box;
+
+fn bench(c: &mut Criterion) {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../py-sims/models/hrp4.xml");
+    let m = Model::from_file(path).unwrap();
+    let site = |n: &str| m.site_id(n).unwrap();
+    let q = m.qpos0.clone();
+    let mut ws = m.workspace();
+    m.forward(&q, &mut ws).unwrap();
+    let pose = |n: &str| (*ws.site_position(site(n)), ws.site_rotation(site(n)));
+    let ((lp, lr), (rp, rr)) = (pose("l_sole"), pose("r_sole"));
+    let levels = vec![
+        vec![
+            Task::position(site("l_sole"), lp),
+            Task::orientation(site("l_sole"), lr),
+            Task::position(site("r_sole"), rp),
+            Task::orientation(site("r_sole"), rr),
+        ],
+        vec![Task::com(Vector3::new(0.03, 0.0, 0.0)).axes([true, true, false])],
+        vec![
+            Task::position(site("l_hand"), Vector3::new(0.4, 0.3, 1.0)),
+            Task::position(site("r_hand"), Vector3::new(0.4, -0.3, 1.0)),
+        ],
+    ];
+    let mut ik = Ik::new(
+        &m,
+        levels,
+        IkParams {
+            damping: 1e-4,
+            ..IkParams::default()
+        },
+    )
+    .unwrap();
+    let mut dq = vec![0.0; m.nv];
+    c.bench_function("hrp4 prioritized IK step (feet / COM / hands)", |b| {
+        b.iter(|| ik.step(&m, black_box(&q), &mut dq).unwrap())
+    });
+    let mut lqr = LqrIk::new(3, 3, LqrIkParams::default()).unwrap();
+    let j = DMatrix::from_row_slice(3, 3, &[-0.3, -0.2, -0.1, 0.6, 0.3, 0.1, 1.0, 1.0, 1.0]);
+    let mut dq3 = [0.0; 3];
+    c.bench_function("LQR-IK control step (3 x 3, horizon 10)", |b| {
+        b.iter(|| {
+            lqr.control(black_box(&j), &[0.01, 0.0, 0.0], &[0.0; 3], &mut dq3)
+                .unwrap()
+        })
+    });
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().measurement_time(std::time::Duration::from_secs(2)).warm_up_time(std::time::Duration::from_millis(500));
+    targets = bench
+}
+criterion_main!(benches);
