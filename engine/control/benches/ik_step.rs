@@ -29,18 +29,23 @@ fn bench(c: &mut Criterion) {
             Task::position(site("r_hand"), Vector3::new(0.4, -0.3, 1.0)),
         ],
     ];
-    let mut ik = Ik::new(
-        &m,
-        levels,
-        IkParams {
-            damping: 1e-4,
-            ..IkParams::default()
-        },
-    )
-    .unwrap();
+    let limited = IkParams {
+        damping: 1e-4,
+        ..IkParams::default()
+    };
+    let mut ik = Ik::new(&m, levels.clone(), limited).unwrap();
+    let p = IkParams {
+        damping: 1e-4,
+        joint_limits: false,
+        ..IkParams::default()
+    };
+    let mut free = Ik::new(&m, levels, p).unwrap();
     let mut dq = vec![0.0; m.nv];
     c.bench_function("hrp4 prioritized IK step (feet / COM / hands)", |b| {
         b.iter(|| ik.step(&m, black_box(&q), &mut dq).unwrap())
+    });
+    c.bench_function("hrp4 prioritized IK step, no joint limits", |b| {
+        b.iter(|| free.step(&m, black_box(&q), &mut dq).unwrap())
     });
     let mut lqr = LqrIk::new(3, 3, LqrIkParams::default()).unwrap();
     let j = DMatrix::from_row_slice(3, 3, &[-0.3, -0.2, -0.1, 0.6, 0.3, 0.1, 1.0, 1.0, 1.0]);

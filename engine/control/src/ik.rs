@@ -327,7 +327,8 @@ impl Ik {
             self.n_mat[(i, i)] = 1.0;
             dq[i] = 0.0;
         }
-        for lv in &mut self.levels {
+        let last = self.levels.len() - 1;
+        for (li, lv) in self.levels.iter_mut().enumerate() {
             let w = manipulability(&lv.j, &mut lv.jjt);
             lv.report.manipulability = w;
             let extra = if self.params.w0 > 0.0 {
@@ -356,7 +357,8 @@ impl Ik {
             for r in 0..nv {
                 dq[r] += (0..nv).map(|c| self.n_mat[(r, c)] * self.y[c]).sum::<f64>();
             }
-            if !lv.proj.update(&lv.b, &mut self.n_mat) {
+            // the last level's projector is never used
+            if li < last && !lv.proj.update(&lv.b, &mut self.n_mat) {
                 return Err(ControlError::NonFinite("task Jacobian"));
             }
         }
