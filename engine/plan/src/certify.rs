@@ -147,9 +147,9 @@ pub fn path_point(reference: &Trajectory, spline: &SplineLte, t: f64, out: &mut 
     let (t0, t1) = (times[k - 1], times[k]);
     let a = ((t - t0) / (t1 - t0)).clamp(0.0, 1.0);
     spline.eval(t, out);
-    for d in 0..m {
-        let p = (1.0 - a) * reference.point(k - 1)[d] + a * reference.point(k)[d];
-        out[d] += p + spline.translation()[d];
+    let (p0, p1) = (reference.point(k - 1), reference.point(k));
+    for (d, o) in out.iter_mut().enumerate().take(m) {
+        *o += (1.0 - a) * p0[d] + a * p1[d] + spline.translation()[d];
     }
 }
 
@@ -240,8 +240,8 @@ pub fn avoid_hull(
         for j in 1..p.segments {
             let (l, r) = (&dv[j - 1], &dv[j]);
             let s = if nrm(l) >= nrm(r) { l } else { r };
-            for d in 0..m {
-                pins[j].1[d] += p.eta * s[d];
+            for (c, sd) in pins[j].1.iter_mut().zip(s) {
+                *c += p.eta * sd;
             }
         }
     }

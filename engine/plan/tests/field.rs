@@ -100,3 +100,81 @@ fn bad_input_gives_errors() {
         .fold(0.0, f64::max);
     assert!(dev < 1e-9, "{dev}");
 }
+
+#[test]
+fn segment_distances_stop_the_path_slipping_through_a_small_obstacle() {
+    // samples 0.1 apart, a sphere of radius 0.03 between two of them
+    let r = line(21);
+    let obs = [Obstacle::sphere(&[0.05, -0.005], 0.03).unwrap()];
+    let base = FieldParams {
+        alpha: 0.0005,
+        beta: 1.0,
+        phi: 0.05,
+        margin: 0.0,
+        influence: 0.005,
+        max_step: 0.005,
+        iterations: 3000,
+        ..FieldParams::default()
+    };
+    let point = avoid(
+        &r,
+        &obs,
+        &FieldParams {
+            segment_distance: false,
+            ..base.clone()
+        },
+    )
+    .unwrap();
+    let seg = avoid(
+        &r,
+        &obs,
+        &FieldParams {
+            segment_distance: true,
+            ..base
+        },
+    )
+    .unwrap();
+    let cp = polyline_clearance(&obs, point.trajectory.points(), 2);
+    let cs = polyline_clearance(&obs, seg.trajectory.points(), 2);
+    println!("slip-through: polyline clearance unmodified {cp:.4}, modified (d_hat) {cs:.4}");
+    assert!(
+        cp < 0.0,
+        "the unmodified scheme sees no sample near the obstacle"
+    );
+    assert!(cs >= 0.0, "{cs}");
+}
+
+#[test]
+fn laplacian_blending_and_bounded_attraction_keep_clearance_in_3d() {
+    let n = 101;
+    let pts: Vec<f64> = (0..n)
+        .flat_map(|i| [-1.0 + 2.0 * i as f64 / (n - 1) as f64, 0.0, 0.0])
+        .collect();
+    let r = Trajectory::equitemporal(pts, 3, 0.01).unwrap();
+    let obs = [
+        Obstacle::sphere(&[0.0, -0.02, 0.01], 0.2).unwrap(),
+        Obstacle::capsule(&[0.5, -0.3, 0.3], &[0.5, 0.05, -0.3], 0.05).unwrap(),
+    ];
+    for (zeta, eps) in [(0.0, None), (0.3, Some(0.02))] {
+        let p = FieldParams {
+            zeta,
+            epsilon: eps,
+            ..params(0.05)
+        };
+        let out = avoid(&r, &obs, &p).unwrap();
+        let pts = out.trajectory.points();
+        let clear = polyline_clearance(&obs, pts, 3);
+        let ends = pts[..3]
+            .iter()
+            .zip(r.point(0))
+            .chain(pts[3 * (n - 1)..].iter().zip(r.point(n - 1)))
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        println!(
+            "3D zeta = {zeta}, eps = {eps:?}: clearance {clear:.4}, end error {ends:.1e}, iterations {}",
+            out.iterations
+        );
+        assert!(clear >= 0.05 - 1e-9, "{clear}");
+        assert!(ends < 1e-5);
+    }
+}
