@@ -162,6 +162,7 @@ pub fn avoid(
         vec![0.0; m],
         vec![0.0; m],
     );
+    let mut shift = vec![0.0; m];
     let mut last_motion = f64::INFINITY;
     let mut it = 0;
     while it < p.iterations {
@@ -171,7 +172,7 @@ pub fn avoid(
             let pi = &cur[i * m..(i + 1) * m];
             // repulsion (2.32): C1 = p_i + alpha d / ||d||^gamma, summed over obstacles
             c1.copy_from_slice(pi);
-            let mut shift = vec![0.0; m];
+            shift.iter_mut().for_each(|v| *v = 0.0);
             for o in obstacles {
                 let s = if p.segment_distance && i + 1 < n {
                     let q = &cur[(i + 1) * m..(i + 2) * m];

@@ -202,8 +202,16 @@ impl Obstacle {
     /// Minimum signed distance over the segment `p q` and the parameter `t` where it occurs.
     /// The signed distance of a convex set is convex, so it is convex along the segment and a
     /// golden-section search finds the minimum (to `1e-12` in `t`, 60 steps).
+    /// Spheres use the closed form `||c - proj_pq(c)|| - r`.
     pub fn segment_distance(&self, p: &[f64], q: &[f64]) -> (f64, f64) {
         let m = p.len();
+        if let Obstacle::Sphere { c, r } = self {
+            let t = seg_param(c, p, q);
+            let d2: f64 = (0..m)
+                .map(|k| (p[k] + t * (q[k] - p[k]) - c[k]).powi(2))
+                .sum();
+            return (d2.sqrt() - r, t);
+        }
         let mut x = vec![0.0; m];
         let mut f = |t: f64| {
             for k in 0..m {
