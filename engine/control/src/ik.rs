@@ -340,7 +340,17 @@ impl Ik {
                 let jw = self.params.joint_weights.get(i).copied().unwrap_or(1.0);
                 self.wq[i] = self.params.damping * jw + extra;
             }
-            lv.j.mul_to(&self.n_mat, &mut lv.b);
+            if li == 0 {
+                // N = diag(free joints): J N is J with the fixed columns zeroed
+                lv.b.copy_from(&lv.j);
+                for c in 0..nv {
+                    if self.fixed[c] {
+                        lv.b.column_mut(c).fill(0.0);
+                    }
+                }
+            } else {
+                lv.j.mul_to(&self.n_mat, &mut lv.b);
+            }
             let compensated = self.params.prioritization == Prioritization::Compensated;
             for r in 0..lv.xdot.len() {
                 let v: f64 = if compensated {
