@@ -8,6 +8,7 @@
 //!   and the segment-shifting loop with neighbour coupling `eta > 1`.
 
 pub mod certify;
+pub mod elastic;
 mod error;
 pub mod field;
 pub mod obstacle;

@@ -203,3 +203,60 @@ fn iteration_time_n500_10_obstacles() {
         );
     }
 }
+
+/// Fig. 2.9 (right), qualitatively: on a sinusoidal reference Elastic Strips flatten the shape,
+/// the LTE force field keeps it.
+#[test]
+fn sinusoid_lte_keeps_the_shape_elastic_strips_flatten_it() {
+    use mimic_plan::elastic::{ElasticParams, elastic_strips};
+    let n = 201;
+    let pts: Vec<f64> = (0..n)
+        .flat_map(|i| {
+            let x = -1.0 + 2.0 * i as f64 / (n - 1) as f64;
+            [x, 0.2 * (2.0 * std::f64::consts::PI * x).sin()]
+        })
+        .collect();
+    let r = Trajectory::equitemporal(pts, 2, 0.01).unwrap();
+    let obs = [Obstacle::sphere(&[0.25, 0.05], 0.1).unwrap()];
+    let lte = avoid(&r, &obs, &params(0.05)).unwrap().trajectory;
+    let es = elastic_strips(
+        &r,
+        &obs,
+        &ElasticParams {
+            kc: 0.05,
+            kr: 0.02,
+            d0: 0.15,
+            iterations: 20000,
+        },
+    )
+    .unwrap();
+    let amp = |t: &Trajectory| t.points().chunks(2).map(|p| p[1].abs()).fold(0.0, f64::max);
+    let far_amp = |t: &Trajectory| {
+        t.points()
+            .chunks(2)
+            .filter(|p| p[0] < -0.2)
+            .map(|p| p[1].abs())
+            .fold(0.0, f64::max)
+    };
+    let (e_lte, e_es) = (
+        e2(&r, &lte, Umbrella::Uniform).unwrap(),
+        e2(&r, &es, Umbrella::Uniform).unwrap(),
+    );
+    let (c_lte, c_es) = (
+        polyline_clearance(&obs, lte.points(), 2),
+        polyline_clearance(&obs, es.points(), 2),
+    );
+    println!(
+        "sinusoid (amplitude 0.2): LTE amplitude {:.3} (x < -0.2: {:.3}), E2 {e_lte:.3e}, clearance {c_lte:.3}; Elastic Strips amplitude {:.3} (x < -0.2: {:.3}), E2 {e_es:.3e}, clearance {c_es:.3}",
+        amp(&lte),
+        far_amp(&lte),
+        amp(&es),
+        far_amp(&es)
+    );
+    assert!(
+        far_amp(&lte) > 0.19,
+        "LTE keeps the waves away from the obstacle"
+    );
+    assert!(far_amp(&es) < 0.1, "Elastic Strips flatten them");
+    assert!(e_lte < e_es);
+}
