@@ -17,8 +17,8 @@
 
 use crate::error::{ControlError, Result, dim};
 use crate::linalg::{Projector, Wdls, adaptive_damping, manipulability};
-use mimic_kin::{BodyId, Model, SiteId, Workspace};
-use nalgebra::{DMatrix, Matrix3, Matrix3xX, Rotation3, Vector3};
+use mimic_kin::{BodyId, JointKind, Model, SiteId, Workspace};
+use nalgebra::{DMatrix, Matrix3, Matrix3xX, Quaternion, Rotation3, UnitQuaternion, Vector3};
 
 /// What a task controls.
 #[derive(Debug, Clone, PartialEq)]
@@ -415,8 +415,9 @@ impl Ik {
         Ok(())
     }
 
-    /// Iterates [`Ik::step`] and `q += dq` until every level's error is below `tol` or
-    /// `max_iter` steps; returns the steps taken. Needs `nq == nv` (no ball/free joints).
+    /// Iterates [`Ik::step`] and `q <- integrate(q, dq)` until every level's error is below
+    /// `tol` or `max_iter` steps; returns the steps taken. An unreachable target is not an
+    /// error: the iteration saturates at the best reachable configuration and returns `max_iter`.
     pub fn solve(
         &mut self,
         model: &Model,
@@ -425,22 +426,57 @@ impl Ik {
         max_iter: usize,
         tol: f64,
     ) -> Result<usize> {
-        if model.nq != model.nv {
-            return Err(ControlError::Parameter(
-                "Ik::solve integrates q += dq: needs nq == nv".into(),
-            ));
-        }
         for it in 0..max_iter {
             self.step(model, q, dq)?;
             if self.levels.iter().all(|l| l.report.error < tol) {
                 return Ok(it);
             }
-            for (qi, d) in q.iter_mut().zip(dq.iter()) {
-                *qi += d;
-            }
+            integrate(model, q, dq, 1.0)?;
         }
         Ok(max_iter)
     }
+}
+
+/// `q <- q (+) scale * dq` on the configuration manifold: hinge and slide joints add; ball
+/// joints and the rotation of free joints right-multiply `exp(omega)` (angular velocity in the
+/// body frame, as MuJoCo's `mj_integratePos`); a free joint's position adds the world-frame
+/// linear velocity. Quaternions (w, x, y, z) are renormalized.
+pub fn integrate(model: &Model, q: &mut [f64], dq: &[f64], scale: f64) -> Result<()> {
+    if q.len() != model.nq {
+        return Err(dim("q", model.nq, q.len()));
+    }
+    if dq.len() != model.nv {
+        return Err(dim("dq", model.nv, dq.len()));
+    }
+    for jt in &model.joints {
+        let (a, d) = (jt.qpos_adr, jt.dof_adr);
+        let rotate = |q: &mut [f64], w: Vector3<f64>| {
+            let cur = UnitQuaternion::from_quaternion(Quaternion::new(q[0], q[1], q[2], q[3]));
+            let next = cur * UnitQuaternion::from_scaled_axis(w);
+            let c = next.quaternion().coords; // (x, y, z, w)
+            q[0] = c[3];
+            q[1] = c[0];
+            q[2] = c[1];
+            q[3] = c[2];
+        };
+        match jt.kind {
+            JointKind::Hinge | JointKind::Slide => q[a] += scale * dq[d],
+            JointKind::Ball => rotate(
+                &mut q[a..a + 4],
+                scale * Vector3::new(dq[d], dq[d + 1], dq[d + 2]),
+            ),
+            JointKind::Free => {
+                for k in 0..3 {
+                    q[a + k] += scale * dq[d + k];
+                }
+                rotate(
+                    &mut q[a + 3..a + 7],
+                    scale * Vector3::new(dq[d + 3], dq[d + 4], dq[d + 5]),
+                );
+            }
+        }
+    }
+    Ok(())
 }
 
 /// Orientation error `log(R_target R^T)` as a world-frame rotation vector: rotating the

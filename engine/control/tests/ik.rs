@@ -404,3 +404,71 @@ fn humanoid_feet_com_hands_strict_priority() {
     println!("hrp4 COM vs hands: {d:.1e}");
     assert!(d < 1e-9);
 }
+
+#[test]
+fn integrate_matches_the_jacobians_on_the_free_floating_humanoid() {
+    let m = model("hrp4.xml");
+    let hand = m.site_id("l_hand").unwrap();
+    let q0 = m.qpos0.clone();
+    let dq: Vec<f64> = (0..m.nv).map(|i| ((i * 7 + 3) as f64).sin()).collect();
+    let mut ws = m.workspace();
+    let (mut jp, mut jr) = (m.jacobian_buffer(), m.jacobian_buffer());
+    m.forward(&q0, &mut ws).unwrap();
+    m.site_jacobian(&ws, hand, &mut jp, &mut jr).unwrap();
+    let v = &jp * nalgebra::DVector::from_vec(dq.clone());
+    let w = &jr * nalgebra::DVector::from_vec(dq.clone());
+    let h = 1e-6;
+    let (mut qp, mut qm) = (q0.clone(), q0.clone());
+    mimic_control::ik::integrate(&m, &mut qp, &dq, h).unwrap();
+    mimic_control::ik::integrate(&m, &mut qm, &dq, -h).unwrap();
+    m.forward(&qp, &mut ws).unwrap();
+    let (pp, rp) = (*ws.site_position(hand), ws.site_rotation(hand));
+    m.forward(&qm, &mut ws).unwrap();
+    let (pm, rm) = (*ws.site_position(hand), ws.site_rotation(hand));
+    let dv = ((pp - pm) / (2.0 * h) - v).amax();
+    let dw = (orientation_error(&rp, &rm) / (2.0 * h) - w).amax();
+    println!(
+        "integrate vs J on hrp4 (free base): linear {dv:.1e}, angular {dw:.1e}, |v| {:.2}",
+        v.norm()
+    );
+    assert!(dv < 1e-7 && dw < 1e-7);
+}
+
+#[test]
+fn humanoid_reaches_with_feet_fixed() {
+    let m = model("hrp4.xml");
+    let site = |n: &str| m.site_id(n).unwrap();
+    let mut q = m.qpos0.clone();
+    let (lp, lr) = fk_site(&m, &q, "l_sole");
+    let (rp, rr) = fk_site(&m, &q, "r_sole");
+    let (hand0, _) = fk_site(&m, &q, "l_hand");
+    let target = hand0 + Vector3::new(0.15, 0.05, 0.2);
+    let levels = vec![
+        vec![
+            Task::position(site("l_sole"), lp),
+            Task::orientation(site("l_sole"), lr),
+            Task::position(site("r_sole"), rp),
+            Task::orientation(site("r_sole"), rr),
+        ],
+        vec![Task::position(site("l_hand"), target)],
+    ];
+    let mut ik = Ik::new(
+        &m,
+        levels,
+        IkParams {
+            damping: 1e-6,
+            ..IkParams::default()
+        },
+    )
+    .unwrap();
+    let mut dq = vec![0.0; m.nv];
+    let it = ik.solve(&m, &mut q, &mut dq, 200, 1e-9).unwrap();
+    let (lp2, _) = fk_site(&m, &q, "l_sole");
+    let (h2, _) = fk_site(&m, &q, "l_hand");
+    println!(
+        "hrp4 reach: {it} iterations, hand {:.1e} m, left foot moved {:.1e} m",
+        (h2 - target).norm(),
+        (lp2 - lp).norm()
+    );
+    assert!(it < 200 && (h2 - target).norm() < 1e-8 && (lp2 - lp).norm() < 1e-8);
+}
