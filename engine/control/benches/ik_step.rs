@@ -2,6 +2,7 @@
 //! LQR-IK control step (horizon 10, 3 x 3), both allocation free.
 use criterion::{Criterion, criterion_group, criterion_main};
 use mimic_control::ik::{Ik, IkParams, Task};
+use mimic_control::lqr::finite_horizon;
 use mimic_control::lqr_ik::{LqrIk, LqrIkParams};
 use mimic_kin::Model;
 use nalgebra::{DMatrix, Vector3};
@@ -55,6 +56,12 @@ fn bench(c: &mut Criterion) {
             lqr.control(black_box(&j), &[0.01, 0.0, 0.0], &[0.0; 3], &mut dq3)
                 .unwrap()
         })
+    });
+    let a = DMatrix::from_row_slice(2, 2, &[1.0, 0.1, 0.0, 1.0]);
+    let bm = DMatrix::from_row_slice(2, 1, &[0.005, 0.1]);
+    let (qm, rm) = (DMatrix::identity(2, 2), DMatrix::from_element(1, 1, 0.1));
+    c.bench_function("finite-horizon LQR, double integrator, horizon 100", |b| {
+        b.iter(|| finite_horizon(black_box(&a), &bm, &qm, &rm, &qm, 100).unwrap())
     });
 }
 

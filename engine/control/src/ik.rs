@@ -108,6 +108,9 @@ pub struct IkParams {
     pub joint_limits: bool,
     /// Which prioritization variant.
     pub prioritization: Prioritization,
+    /// Largest joint step `max |dq_i|` (rad or m); a larger step is scaled down as a whole
+    /// (direction and priorities kept). Infinite by default.
+    pub max_step: f64,
 }
 
 impl Default for IkParams {
@@ -119,6 +122,7 @@ impl Default for IkParams {
             w1: 0.0,
             joint_limits: true,
             prioritization: Prioritization::Compensated,
+            max_step: f64::INFINITY,
         }
     }
 }
@@ -172,7 +176,7 @@ impl Ik {
         if !params.joint_weights.is_empty() && params.joint_weights.len() != nv {
             return Err(dim("joint_weights", nv, params.joint_weights.len()));
         }
-        if !(params.damping >= 0.0 && params.w0 >= 0.0 && params.w1 >= 0.0)
+        if !(params.damping >= 0.0 && params.w0 >= 0.0 && params.w1 >= 0.0 && params.max_step > 0.0)
             || params
                 .joint_weights
                 .iter()
@@ -278,6 +282,11 @@ impl Ik {
         self.fixed.fill(false);
         for _pass in 0..=self.nv {
             self.cascade(dq)?;
+            let big = dq.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            if big > self.params.max_step {
+                let k = self.params.max_step / big;
+                dq.iter_mut().for_each(|x| *x *= k);
+            }
             if !self.params.joint_limits || !self.clamp(q, dq) {
                 break;
             }
@@ -302,15 +311,10 @@ impl Ik {
             }
             let next = q[a] + dq[d];
             if next > hi || next < lo {
+                // fixed at the bound it would cross (a joint already outside moves back to it)
                 self.fixed[d] = true;
+                dq[d] = if next > hi { hi } else { lo } - q[a];
                 changed = true;
-            }
-        }
-        if changed {
-            for &(d, a, lo, hi) in &self.limits {
-                if self.fixed[d] {
-                    dq[d] = q[a].clamp(lo, hi) - q[a];
-                }
             }
         }
         changed

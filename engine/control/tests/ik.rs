@@ -472,3 +472,35 @@ fn humanoid_reaches_with_feet_fixed() {
     );
     assert!(it < 200 && (h2 - target).norm() < 1e-8 && (lp2 - lp).norm() < 1e-8);
 }
+
+#[test]
+fn unreachable_target_saturates_without_error() {
+    let m = model("planar3.xml");
+    let ee = m.site_id("p3_ee").unwrap();
+    let levels = vec![vec![
+        Task::position(ee, Vector3::new(3.0, 1.0, 0.0)).axes(XY),
+    ]];
+    let p = IkParams {
+        damping: 0.1,
+        max_step: 0.1,
+        ..IkParams::default()
+    };
+    let mut ik = Ik::new(&m, levels, p).unwrap();
+    let (mut q, mut dq) = (vec![0.3, 0.4, 0.2], vec![0.0; 3]);
+    let it = ik.solve(&m, &mut q, &mut dq, 300, 1e-9).unwrap();
+    let (p_end, _) = fk_site(&m, &q, "p3_ee");
+    let reach = p_end.xy().norm();
+    println!(
+        "unreachable: {it} iterations, distance left {:.4} m, reach {reach:.4} m, q = {q:?}",
+        ik.report(0).error
+    );
+    assert_eq!(it, 300);
+    assert!(
+        q.iter().all(|x| x.is_finite()) && reach > 0.75,
+        "stretched towards the target"
+    );
+    assert!(
+        (q[0] - 1.0f64.atan2(3.0)).abs() < 0.05,
+        "pointing at the target"
+    );
+}
