@@ -7,21 +7,33 @@ use common::{dir_with_reference, reference};
 use mimic_cosim::{Duration, InitConfig, ParamValue, Params, Time, Unit, UnitContext};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::collections::BTreeMap;
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
 
+/// Counts allocations of the calling thread only: the other test of this binary runs in
+/// parallel and allocates (a global counter made this test flaky on a clean clone).
 struct Counting;
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+thread_local! {
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn count() {
+    let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+}
+
+fn allocations() -> usize {
+    ALLOCATIONS.with(Cell::get)
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        count();
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
         unsafe { System.dealloc(ptr, layout) }
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        count();
         unsafe { System.realloc(ptr, layout, new_size) }
     }
 }
@@ -77,10 +89,10 @@ fn replans_only_on_change_and_without_allocation() {
             if k == 50 || k == 70 {
                 let g = [2.0 + k as f64 * 0.01, -0.5];
                 let n = {
-                    let before = ALLOCATIONS.load(Ordering::SeqCst);
+                    let before = allocations();
                     u.set_f64(&[goal], &g).unwrap();
                     u.do_step(t, dt).unwrap();
-                    ALLOCATIONS.load(Ordering::SeqCst) - before
+                    allocations() - before
                 };
                 assert_eq!(
                     n, 0,
