@@ -34,7 +34,7 @@ impl Master {
     /// `self.scratch.reached`.
     pub(crate) fn sweep(&mut self, t: Time, h: u64, gauss_seidel: bool) -> Result<SweepEnd, RunError> {
         let target = Time(t.0 + h);
-        let multirate = self.units.iter().any(|s| s.step != self.base_step);
+        let multirate = self.scratch.multirate;
         // Jacobi starts every due unit before waiting for any (remote units then step
         // concurrently); Gauss-Seidel steps them one after the other.
         for k in 0..self.order.len() {

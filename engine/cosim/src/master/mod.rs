@@ -112,6 +112,8 @@ pub(crate) struct Scratch {
     /// Whether a sweep must save states so that an early return can be honoured.
     pub save_for_early_return: bool,
     pub variable_step: u64,
+    /// Whether any unit has its own step (fixed for the run).
+    pub multirate: bool,
     /// Error scale of each coupling signal (variable step).
     pub magnitude: Vec<f64>,
 }
@@ -191,6 +193,7 @@ impl Master {
         self.scratch.save_for_early_return =
             self.early_return && self.units.len() > 1 && self.units.iter().any(|s| s.caps.can_return_early);
         self.scratch.variable_step = self.base_step.0;
+        self.scratch.multirate = self.units.iter().any(|s| s.step != self.base_step);
         Ok(())
     }
 

@@ -5,21 +5,21 @@
 /// by delegating to `self.$store` (a `VarStore`) and `self.$desc` (a `ModelDescription`).
 #[macro_export]
 ///
-/// `forward_to_store!(store, desc, custom_f64)` leaves `get_f64`/`set_f64` to the unit
-/// (for units whose direct-feedthrough outputs react to a set).
+/// `forward_to_store!(store, desc, custom_set_f64)` leaves `set_f64` to the unit (for
+/// units whose direct-feedthrough outputs react to a set).
 macro_rules! forward_to_store {
     ($store:ident, $desc:ident) => {
-        fn get_f64(&mut self, vrs: &[$crate::ValueRef], v: &mut [f64]) -> $crate::UnitResult<()> {
-            self.$store.get_f64(vrs, v)
-        }
         fn set_f64(&mut self, vrs: &[$crate::ValueRef], v: &[f64]) -> $crate::UnitResult<()> {
             self.$store.set_f64(vrs, v)
         }
-        $crate::forward_to_store!($store, $desc, custom_f64);
+        $crate::forward_to_store!($store, $desc, custom_set_f64);
     };
-    ($store:ident, $desc:ident, custom_f64) => {
+    ($store:ident, $desc:ident, custom_set_f64) => {
         fn description(&self) -> &$crate::ModelDescription {
             &self.$desc
+        }
+        fn get_f64(&mut self, vrs: &[$crate::ValueRef], v: &mut [f64]) -> $crate::UnitResult<()> {
+            self.$store.get_f64(vrs, v)
         }
         fn get_i64(&mut self, vrs: &[$crate::ValueRef], v: &mut [i64]) -> $crate::UnitResult<()> {
             self.$store.get_i64(vrs, v)

@@ -151,12 +151,8 @@ impl MsdCoupled {
 }
 
 impl Unit for MsdCoupled {
-    forward_to_store!(store, desc, custom_f64);
+    forward_to_store!(store, desc, custom_set_f64);
     store_lifecycle!(store);
-
-    fn get_f64(&mut self, vrs: &[ValueRef], v: &mut [f64]) -> UnitResult<()> {
-        self.store.get_f64(vrs, v)
-    }
 
     fn set_f64(&mut self, vrs: &[ValueRef], v: &[f64]) -> UnitResult<()> {
         self.store.set_f64(vrs, v)?;
