@@ -24,6 +24,12 @@ pub enum PoolError {
     /// The cue ball is pocketed (it must be placed before a stroke).
     #[error("the cue ball is not on the table")]
     CueBallPocketed,
+    /// A stroke parameter is finite but outside the range the model covers.
+    #[error("stroke parameter `{name}` = {value} is outside [{min}, {max}]")]
+    StrokeOutOfRange { name: &'static str, value: f64, min: f64, max: f64 },
+    /// A physics coefficient is NaN, infinite or outside its physical range.
+    #[error("physics parameter `{name}` has the invalid value {value}")]
+    InvalidParameter { name: &'static str, value: f64 },
     /// The simulation did not come to rest within its event budget.
     #[error("shot did not settle within {0} events")]
     EventBudget(usize),

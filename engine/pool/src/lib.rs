@@ -2,13 +2,28 @@
 //!
 //! * [`table`]: geometry of a 9-ft table, ball and table states, the stroke, shot events and
 //!   the [`ShotSimulator`] trait every table simulator implements (the Rust physics here, and
-//!   the strategist's view of any simulator).
+//!   the strategist's view of any simulator), the standard rack.
+//! * [`ThesisPhysics`]: the thesis' physics (stroke, sliding, rolling, spin decay (C.1),
+//!   ball-ball and ball-cushion collisions, pockets) with the calibrated coefficients
+//!   ([`ThesisParams`]), simulated event by event in closed form.
+//! * [`validate_state`] / [`validate_stroke`]: the input checks every simulator shares.
 
 mod error;
+mod motion;
+mod params;
+mod rails;
+mod resolve;
+mod search;
 pub mod table;
+mod thesis;
+mod validate;
 
 pub use error::{PoolError, Result};
+pub use params::{PiecewiseFriction, RegressionPlane, ThesisParams};
+pub use resolve::ball_energy;
 pub use table::{
-    Ball, BallId, BallMotion, Pocket, ShotEvent, ShotOutcome, ShotSimulator, Stroke, TableGeometry,
-    TableState,
+    Ball, BallId, BallMotion, N_BALLS, Pocket, RACK_GAP, ShotEvent, ShotOutcome, ShotSimulator,
+    Stroke, TableGeometry, TableState,
 };
+pub use thesis::{DEFAULT_MAX_EVENTS, ThesisPhysics};
+pub use validate::{POSITION_TOL, validate_state, validate_stroke};

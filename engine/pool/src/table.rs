@@ -225,3 +225,59 @@ pub trait ShotSimulator: Sync {
     /// Simulates one stroke of the cue ball from `state` until every ball rests.
     fn simulate(&self, state: &TableState, stroke: &Stroke) -> crate::Result<ShotOutcome>;
 }
+
+/// Gap left between neighbouring balls of the rack, m (a real rack is never perfectly tight;
+/// with exactly touching balls every contact of the break would start at zero distance).
+pub const RACK_GAP: f64 = 1e-4;
+
+impl TableGeometry {
+    /// Head string x (a quarter of the length from the head rail), m.
+    pub fn head_string(&self) -> f64 {
+        0.25 * self.length
+    }
+
+    /// Foot spot (apex of the rack), m.
+    pub fn foot_spot(&self) -> [f64; 2] {
+        [0.75 * self.length, 0.5 * self.width]
+    }
+}
+
+impl TableState {
+    /// A table with only the cue ball, at `cue`, every other ball pocketed.
+    pub fn cue_only(cue: [f64; 2]) -> Self {
+        let mut balls = [Ball::pocketed([0.0, 0.0], Pocket::BottomLeft); N_BALLS];
+        balls[0] = Ball::at_rest(cue);
+        Self { balls }
+    }
+
+    /// The standard 8-ball rack on `g`: apex ball 1 on the foot spot, the triangle opening
+    /// towards the foot rail, the 8 in the middle of the third row, a solid and a stripe in
+    /// the two back corners, [`RACK_GAP`] between neighbours; the cue ball behind the head
+    /// string at (0.2 length, width / 2).
+    ///
+    /// Rows from the apex: 1 | 9 2 | 10 8 3 | 11 4 12 5 | 6 13 14 7 15.
+    pub fn rack(g: &TableGeometry) -> Self {
+        Self::rack_with_cue(g, [0.2 * g.length, 0.5 * g.width])
+    }
+
+    /// [`TableState::rack`] with the cue ball at `cue`.
+    pub fn rack_with_cue(g: &TableGeometry, cue: [f64; 2]) -> Self {
+        const ROWS: [&[BallId]; 5] = [&[1], &[9, 2], &[10, 8, 3], &[11, 4, 12, 5], &[6, 13, 14, 7, 15]];
+        let d = 2.0 * g.ball_radius + RACK_GAP;
+        let dx = d * 3f64.sqrt() / 2.0;
+        let [x0, y0] = g.foot_spot();
+        let mut s = Self::cue_only(cue);
+        for (row, ids) in ROWS.iter().enumerate() {
+            for (k, &id) in ids.iter().enumerate() {
+                let y = y0 + (k as f64 - 0.5 * row as f64) * d;
+                s.balls[id as usize] = Ball::at_rest([x0 + row as f64 * dx, y]);
+            }
+        }
+        s
+    }
+
+    /// Balls still on the table.
+    pub fn on_table(&self) -> impl Iterator<Item = (BallId, &Ball)> + '_ {
+        self.balls.iter().enumerate().filter(|(_, b)| b.on_table()).map(|(i, b)| (i as BallId, b))
+    }
+}
