@@ -1,0 +1,38 @@
+//! # mimic-strategy: rules and reasoning at pool (thesis chapter 4)
+//!
+//! * [`rules`]: 8-ball (open table, groups, fouls, ball in hand, the 8) as a state machine.
+//! * [`geometry`], [`candidates`]: direct shots (ghost ball, cut angle, d1, d2, blocked paths).
+//! * [`difficulty`]: AAD (4.3) with the simulator, expert measure (4.4), kappa (Table 4.2),
+//!   objective difficulty P_o, pocket probability (4.5).
+//! * [`search`]: the MAXPROB MDP strategist, rewards (4.6)-(4.7), value (4.8), expectiminimax
+//!   with per-node optimisation of (mu_p, mu_theta), depth 0-2, parallel with rayon.
+//! * [`human`]: the human model of Sec. 4.6 and the MLE of gamma_h.
+//! * [`constraints`]: the robot's bounding-box reach model (Fig. 4.3) and its three variants.
+//! * [`game`], [`study`], [`stats`]: full games with execution noise, the Sec. 4.7 study and
+//!   its two-sample tests.
+//! * [`testing`]: a straight-line test double of a table simulator (not the thesis physics).
+//!
+//! Everything works on any [`mimic_pool::ShotSimulator`].
+
+pub mod candidates;
+pub mod constraints;
+pub mod difficulty;
+mod error;
+pub mod game;
+pub mod geometry;
+pub mod human;
+pub mod normal;
+pub mod rules;
+pub mod search;
+pub mod skill;
+pub mod stats;
+pub mod study;
+pub mod testing;
+
+pub use constraints::{ConstraintMode, ReachMap, RobotModel};
+pub use error::{Result, StrategyError};
+pub use game::{GameRecord, Match, PlayerSpec};
+pub use human::HumanPlayer;
+pub use rules::{Foul, Game, Group, Verdict};
+pub use search::{OpponentModel, Plan, PlanKind, Planner, SearchConfig};
+pub use skill::Skill;
