@@ -21,6 +21,12 @@
 //! Tube (3.36): `d_{m,s} ~ d_{m,1} prod exp(-kappa_i |p_{m,i+1} - p_{m,i}| / |v_i|)`, the
 //! product over the transitions `h_i -> h_{i+1}` passed before `h_s` (our reading of the
 //! product's upper index); valid for `gamma_i ~ 0` and `|v_{i+1}| ~ |v_i|`.
+//!
+//! Between `h_i` and `h_{i+1}` the blend acts with a strength between `kappa_i` and
+//! `kappa_{i+1}` and a speed between `|v_i|` and `|v_{i+1}|`, so (3.36) is exact only for
+//! constant strength and speed (measured: ratio 1.000001); [`PlField::tube_radius_conservative`]
+//! uses `min(kappa_i, kappa_{i+1})` and `max(|v_i|, |v_{i+1}|)` instead, an upper bound for
+//! collinear segments with any strengths and speeds (ours, not the thesis').
 
 use super::PlField;
 use super::error::{PlError, Result};
@@ -101,6 +107,20 @@ impl PlField {
         for i in 0..self.segments() - 1 {
             let dt = self.mid_distance(i) / self.parallel_speed(i);
             out.push(out[i] * (-self.kappa()[i] * dt).exp());
+        }
+        Ok(out)
+    }
+
+    /// The conservative variant of (3.36) (see the module doc): per transition
+    /// `exp(-min(kappa_i, kappa_{i+1}) |p_{m,i+1} - p_{m,i}| / max(|v_i|, |v_{i+1}|))`.
+    pub fn tube_radius_conservative(&self, d1: f64) -> Result<Vec<f64>> {
+        Self::check_offset(d1)?;
+        let mut out = Vec::with_capacity(self.segments());
+        out.push(d1);
+        for i in 0..self.segments() - 1 {
+            let k = self.kappa()[i].min(self.kappa()[i + 1]);
+            let v = self.parallel_speed(i).max(self.parallel_speed(i + 1));
+            out.push(out[i] * (-k * self.mid_distance(i) / v).exp());
         }
         Ok(out)
     }
