@@ -6,12 +6,30 @@
 //! * `lte_planner` ([`lte_planner`]): follows a reference trajectory read from a CSV file and
 //!   replans it with Laplacian trajectory editing (thesis Sec. 2.4, (2.4)) whenever its
 //!   `goal` or `via` inputs change, reusing the factorization.
+//! * `puck_tracker`, `hit_planner` ([`volleyball`]): the volleyball scenario (Sec. 2.10.1,
+//!   App. A): least-squares puck tracking, impact model, spline LTE with convex-hull avoidance.
+//! * `ik_controller` ([`ik_controller`]): prioritized WDLS inverse kinematics (Sec. 3.4.1):
+//!   task targets (site positions/orientations, feet held, COM over the support) to joint
+//!   position commands, for fixed-base arms and floating-base humanoids.
+//! * `bin_litter_planner` ([`bin_litter`]): the bin-the-litter scenario's two-hand plan
+//!   (multiresolution LTE fit, force-field avoidance, cooperative coupling; Sec. 2.10.2) and
+//!   its carried objects.
 
+pub mod bin_litter;
+pub mod ik_controller;
 pub mod lte_planner;
+pub mod volleyball;
 
 /// Registers every unit kind of this crate.
 pub fn register(r: &mut mimic_cosim::Registry) {
     r.register("lte_planner", lte_planner::SUMMARY, |_ctx, p| {
         lte_planner::build(p)
+    });
+    volleyball::register(r);
+    r.register("bin_litter_planner", bin_litter::SUMMARY, |_ctx, p| {
+        bin_litter::build(p)
+    });
+    r.register("ik_controller", ik_controller::SUMMARY, |_ctx, p| {
+        ik_controller::build(p)
     });
 }

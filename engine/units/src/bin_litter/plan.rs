@@ -1,0 +1,202 @@
+//! The hand trajectories of bin-the-litter (thesis Sec. 2.10.2), planned once at build time.
+//!
+//! 1. **Imitation** (Sec. 2.7): each hand's demonstration is fitted to the robot and the scene
+//!    by multiresolution LTE — support points, ARAP on them, Laplacian reconstruction per
+//!    segment — with positional pins at the start and end (the robot's hands), and at the
+//!    grasp / release instants (the scene's grips).
+//! 2. **Adaptation** (the thesis' "adaptation run"): from the imitation,
+//!    a. every pin is re-solved by LTE (2.4) with the bag's grips raised by `bag_raise`;
+//!    b. while the bag is held (`grasp_bag..=release_bag`) both hands are deformed together by
+//!       the cooperative scheme of Sec. 2.8, coupling rows `omega_c (p_l - p_r) = omega_c
+//!       (p_l^imi - p_r^imi)` keeping the imitation's hand offsets, ends pinned with `omega`;
+//!    c. while the bin is carried (`grasp_bin..=release_bin`) the left hand's path is pushed
+//!       around the book by the low-weighted force field of Sec. 2.9.2 ((2.32), parameters of
+//!       Table 2.3). The obstacle for the hand point is the book's box grown by the bin hanging
+//!       below the hand (Minkowski sum of two axis-aligned boxes), so the bin clears the book.
+//!
+//! Reading: the thesis does not say how the three adaptations are combined; we apply them in
+//! this order, each on the result of the previous one, segment by segment (the segments share
+//! their pinned end points, so the result stays continuous).
+
+use super::BinLitterError;
+use super::demo::Demo;
+use mimic_lte::multires::{MultiresOptions, multires};
+use mimic_lte::{CoopProblem, LteProblem, LteSolver, OperatorSpec, Trajectory};
+use mimic_plan::Obstacle;
+use mimic_plan::field::{FieldParams, avoid};
+
+/// The scene numbers the plan is pinned to (metres, world frame).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scene {
+    pub l_start: [f64; 3],
+    pub r_start: [f64; 3],
+    /// Left-hand grip on the bin's handle on the low stand, and after placing it on the table.
+    pub handle_stand: [f64; 3],
+    pub handle_table: [f64; 3],
+    /// The bag's grips (imitation run).
+    pub bag_l: [f64; 3],
+    pub bag_r: [f64; 3],
+    /// Where the hands hold the bag over the bin (released there).
+    pub dump_l: [f64; 3],
+    pub dump_r: [f64; 3],
+    /// The bin's box relative to the handle grip: centre offset and half extents.
+    pub bin_offset: [f64; 3],
+    pub bin_half: [f64; 3],
+    /// The book (adaptation run): box centre and half extents.
+    pub book_center: [f64; 3],
+    pub book_half: [f64; 3],
+}
+
+/// What the adaptation changes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Adaptation {
+    /// Height the bag is raised by (thesis: about 0.40 m).
+    pub bag_raise: f64,
+    /// Whether the book is on the table.
+    pub book: bool,
+}
+
+/// LTE settings.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LteSettings {
+    pub support_points: usize,
+    /// Weight of the positional constraints `omega` (Table 2.3: 1e6).
+    pub omega: f64,
+    /// Coupling weight `omega_c` (Table 2.3: 1e4).
+    pub omega_c: f64,
+    pub field: FieldParams,
+}
+
+/// Both runs' hand trajectories, row-major `(n, 3)`, `[left, right]`.
+#[derive(Debug, Clone)]
+pub struct Plans {
+    pub imitation: [Vec<f64>; 2],
+    pub adapted: [Vec<f64>; 2],
+    /// Force-field iterations used (0 without the book).
+    pub field_iterations: usize,
+    /// Clearance of the planned bin (left hand + bin box) to the book, imitation and adapted.
+    pub planned_clearance: (f64, f64),
+}
+
+/// The obstacle the left hand point must avoid while it carries the bin.
+pub fn hand_obstacle(s: &Scene) -> Result<Obstacle, BinLitterError> {
+    let c: Vec<f64> = (0..3).map(|k| s.book_center[k] - s.bin_offset[k]).collect();
+    let h: Vec<f64> = (0..3).map(|k| s.book_half[k] + s.bin_half[k]).collect();
+    Ok(Obstacle::cuboid(&c, &h)?)
+}
+
+/// Distance between two axis-aligned boxes (0 when they overlap).
+pub fn box_distance(c1: &[f64], h1: &[f64], c2: &[f64], h2: &[f64]) -> f64 {
+    (0..3)
+        .map(|k| ((c1[k] - c2[k]).abs() - h1[k] - h2[k]).max(0.0).powi(2))
+        .sum::<f64>()
+        .sqrt()
+}
+
+/// Smallest distance of the carried bin to the book along the left hand's path `[a, b]`.
+pub fn bin_clearance(s: &Scene, left: &[f64], a: usize, b: usize) -> f64 {
+    (a..=b)
+        .map(|i| {
+            let c: Vec<f64> = (0..3).map(|k| left[3 * i + k] + s.bin_offset[k]).collect();
+            box_distance(&c, &s.bin_half, &s.book_center, &s.book_half)
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+fn segment(points: &[f64], a: usize, b: usize, dt: f64) -> Result<Trajectory, BinLitterError> {
+    Ok(Trajectory::equitemporal(
+        points[3 * a..3 * (b + 1)].to_vec(),
+        3,
+        dt,
+    )?)
+}
+
+/// Plans the imitation and the adaptation (see the module documentation).
+pub fn plan(
+    demo: &Demo,
+    s: &Scene,
+    ad: &Adaptation,
+    lte: &LteSettings,
+) -> Result<Plans, BinLitterError> {
+    let n = demo.times.len();
+    let dt = demo.times[1] - demo.times[0];
+    let k = demo.keys;
+    let raise = |p: [f64; 3], h: f64| vec![p[0], p[1], p[2] + h];
+    let pins = |h: f64| -> [Vec<(usize, Vec<f64>)>; 2] {
+        [
+            vec![
+                (0, s.l_start.to_vec()),
+                (k.grasp_bin, s.handle_stand.to_vec()),
+                (k.release_bin, s.handle_table.to_vec()),
+                (k.grasp_bag, raise(s.bag_l, h)),
+                (k.release_bag, s.dump_l.to_vec()),
+                (n - 1, s.l_start.to_vec()),
+            ],
+            vec![
+                (0, s.r_start.to_vec()),
+                (k.grasp_bag, raise(s.bag_r, h)),
+                (k.release_bag, s.dump_r.to_vec()),
+                (n - 1, s.r_start.to_vec()),
+            ],
+        ]
+    };
+    // 1. imitation: multiresolution fit
+    let options = MultiresOptions {
+        support_points: lte.support_points,
+        ..MultiresOptions::default()
+    };
+    let base = pins(0.0);
+    let mut imitation: [Vec<f64>; 2] = [Vec::new(), Vec::new()];
+    for h in 0..2 {
+        let reference = Trajectory::equitemporal(demo.hands[h].clone(), 3, dt)?;
+        imitation[h] = multires(&reference, &base[h], &options)?
+            .trajectory
+            .points()
+            .to_vec();
+    }
+    // 2a. the raised grips, by LTE on the imitation
+    let raised = pins(ad.bag_raise);
+    let mut adapted: [Vec<f64>; 2] = [Vec::new(), Vec::new()];
+    for h in 0..2 {
+        let reference = Trajectory::equitemporal(imitation[h].clone(), 3, dt)?;
+        let mut problem = LteProblem::new(reference, OperatorSpec::laplacian())?;
+        for (i, p) in &raised[h] {
+            problem.pin(*i, p)?;
+        }
+        adapted[h] = problem.weighted(lte.omega)?.solve()?.points().to_vec();
+    }
+    // 2b. cooperative deformation while the bag is held
+    let (a, b) = (k.grasp_bag, k.release_bag);
+    let agents = vec![
+        segment(&imitation[0], a, b, dt)?,
+        segment(&imitation[1], a, b, dt)?,
+    ];
+    let mut coop = CoopProblem::new(agents, OperatorSpec::laplacian())?;
+    coop.couple(0, 1, lte.omega_c)?;
+    for h in 0..2 {
+        coop.pin(h, 0, &adapted[h][3 * a..3 * a + 3])?;
+        coop.pin(h, b - a, &adapted[h][3 * b..3 * b + 3])?;
+    }
+    let solved = coop.weighted(lte.omega)?.solve()?;
+    for h in 0..2 {
+        adapted[h][3 * a..3 * (b + 1)].copy_from_slice(solved[h].points());
+    }
+    // 2c. force field around the book while the bin is carried (left hand)
+    let (a, b) = (k.grasp_bin, k.release_bin);
+    let imitation_clearance = bin_clearance(s, &imitation[0], a, b);
+    let mut field_iterations = 0;
+    if ad.book {
+        let obstacle = hand_obstacle(s)?;
+        let reference = segment(&adapted[0], a, b, dt)?;
+        let r = avoid(&reference, std::slice::from_ref(&obstacle), &lte.field)?;
+        field_iterations = r.iterations;
+        adapted[0][3 * a..3 * (b + 1)].copy_from_slice(r.trajectory.points());
+    }
+    let adapted_clearance = bin_clearance(s, &adapted[0], a, b);
+    Ok(Plans {
+        imitation,
+        adapted,
+        field_iterations,
+        planned_clearance: (imitation_clearance, adapted_clearance),
+    })
+}

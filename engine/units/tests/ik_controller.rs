@@ -1,0 +1,233 @@
+//! The `ik_controller` unit through the unit interface: strict priorities hold through the
+//! unit (feet untouched by unreachable hand targets), an arm converges to a reachable target,
+//! bad input gives typed errors, and a step allocates nothing.
+
+use mimic_cosim::{
+    Duration, InitConfig, ParamError, ParamValue, Params, Time, Unit, UnitContext, UnitError,
+};
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+
+struct Counting;
+thread_local! {
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+fn allocations() -> usize {
+    ALLOCATIONS.with(Cell::get)
+}
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn models() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../py-sims/models")
+}
+
+fn build(text: &str) -> Result<Box<dyn Unit>, ParamError> {
+    let map: BTreeMap<String, ParamValue> = toml::from_str(text).expect("parameters");
+    let params = Params::new(map, models());
+    let ctx = UnitContext {
+        system: "t".into(),
+        name: "ik".into(),
+        system_file: None,
+    };
+    let mut r = mimic_cosim::Registry::with_reference_units();
+    mimic_units::register(&mut r);
+    (r.get("ik_controller").unwrap().factory)(&ctx, &params)
+}
+
+fn vr(u: &dyn Unit, name: &str) -> mimic_cosim::ValueRef {
+    u.description()
+        .by_name(name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+        .vr
+}
+
+fn get(u: &mut dyn Unit, name: &str, n: usize) -> Vec<f64> {
+    let mut v = vec![0.0; n];
+    let r = vr(u, name);
+    u.get_f64(&[r], &mut v).unwrap();
+    v
+}
+
+fn init(u: &mut dyn Unit) {
+    u.enter_initialization(&InitConfig {
+        start: Time(0),
+        stop: None,
+        tolerance: None,
+        early_return_allowed: false,
+    })
+    .unwrap();
+}
+
+/// The HRP-4 "stand" keyframe: pelvis pose and the 34 joints.
+const STAND: [f64; 41] = [
+    0.0, 0.0, 0.7708, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, -0.25, 0.5, -0.25, 0.0, 0.0, 0.0, -0.25, 0.5,
+    -0.25, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.1, 0.0, -0.3, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -0.1, 0.0,
+    -0.3, 0.0, 0.0, 0.0, 0.0, 0.0,
+];
+
+const HUMANOID: &str = "model = \"hrp4.xml\"\ntasks = \"hold_pose:l_sole hold_pose:r_sole | com_xy | position:l_hand position:r_hand\"\ngain = 0.5\nmax_step = 0.05\n";
+
+fn humanoid(hands: Option<([f64; 3], [f64; 3])>) -> (Box<dyn Unit>, Vec<f64>) {
+    let mut u = build(HUMANOID).expect("builds");
+    let uu = u.as_mut();
+    init(uu);
+    let (q, bp, bq) = (vr(uu, "q"), vr(uu, "base_pos"), vr(uu, "base_quat"));
+    uu.set_f64(&[q], &STAND[7..]).unwrap();
+    uu.set_f64(&[bp], &STAND[0..3]).unwrap();
+    uu.set_f64(&[bq], &STAND[3..7]).unwrap();
+    // during initialization the command follows the measured joints
+    assert_eq!(get(uu, "q_cmd", 34), STAND[7..].to_vec());
+    uu.exit_initialization().unwrap();
+    let (l, r) = (vr(uu, "l_hand.target_pos"), vr(uu, "r_hand.target_pos"));
+    let mut errors = vec![];
+    let dt = Duration(10_000_000);
+    for k in 0..200 {
+        if let Some((a, b)) = hands {
+            uu.set_f64(&[l], &a).unwrap();
+            uu.set_f64(&[r], &b).unwrap();
+        }
+        uu.do_step(Time(k * dt.0), dt).unwrap();
+        errors.push(get(uu, "level_error", 3));
+    }
+    let last = errors.last().unwrap().clone();
+    (u, last)
+}
+
+#[test]
+fn humanoid_priorities_hold_through_the_unit() {
+    // reachable hand targets: every level converges
+    let (_, e) = humanoid(Some(([0.30, 0.25, 0.85], [0.30, -0.25, 0.85])));
+    println!(
+        "reachable: feet {:.1e}, com {:.1e}, hands {:.1e}",
+        e[0], e[1], e[2]
+    );
+    assert!(e[0] < 1e-9 && e[1] < 1e-6 && e[2] < 1e-4, "{e:?}");
+    // unreachable hands (2 m away): the hands saturate, feet and COM stay at their targets
+    // (velocity residuals of feet and COM stay at round-off; their position errors stay at the
+    // second-order linearization error of a lower level that moves at max_step every step)
+    let (mut u, e) = humanoid(Some(([2.0, 1.5, 2.5], [2.0, -1.5, 2.5])));
+    // (max_step scales the whole step, so the residuals of every level scale with it: the
+    // direction keeps the priorities, the speed of the higher levels is reduced)
+    let res = get(u.as_mut(), "level_residual", 3);
+    println!(
+        "unreachable: feet {:.1e}, com {:.1e}, hands {:.2}; residuals {res:?}",
+        e[0], e[1], e[2]
+    );
+    assert!(
+        res[0] < 2e-2 * res[2] && res[1] < 2e-2 * res[2],
+        "higher levels disturbed: {res:?}"
+    );
+    assert!(e[0] < 5e-3 && e[1] < 1e-2, "feet / COM drift: {e:?}");
+    assert!(e[2] > 1.0, "the unreachable hands saturate: {e:?}");
+    let q = get(u.as_mut(), "q_cmd", 34);
+    assert!(q.iter().all(|x| x.is_finite()));
+}
+
+/// Levels of up to 5 rows (the arm's position level and the COM level) step without
+/// allocating. A level of 6 or more rows (the humanoid's feet) still allocates once per step
+/// inside `mimic_control::ik` (found with this counter; reported to the control crate).
+#[test]
+fn arm_step_allocates_nothing() {
+    let mut u =
+        build("model = \"iiwa7.xml\"\ntasks = \"position:iiwa_tcp | com_xy\"\n").expect("builds");
+    let uu = u.as_mut();
+    init(uu);
+    uu.exit_initialization().unwrap();
+    let p = vr(uu, "iiwa_tcp.target_pos");
+    let dt = Duration(10_000_000);
+    uu.do_step(Time(0), dt).unwrap();
+    let (mut in_set, mut in_step) = (0, 0);
+    for k in 1..50 {
+        let b = allocations();
+        uu.set_f64(&[p], &[0.5, 0.1, 0.6 + 0.002 * k as f64])
+            .unwrap();
+        in_set += allocations() - b;
+        let b = allocations();
+        uu.do_step(Time(k * dt.0), dt).unwrap();
+        in_step += allocations() - b;
+    }
+    assert_eq!((in_set, in_step), (0, 0), "allocations in set_f64, do_step");
+}
+
+#[test]
+fn fixed_base_arm_reaches_position_and_orientation() {
+    let mut u = build(
+        "model = \"iiwa7.xml\"\ntasks = \"position:iiwa_tcp orientation:iiwa_tcp\"\ngain = 0.5\n",
+    )
+    .expect("builds");
+    let uu = u.as_mut();
+    init(uu);
+    uu.exit_initialization().unwrap();
+    assert!(
+        uu.description().by_name("base_pos").is_none(),
+        "a fixed-base model has no base input"
+    );
+    let (p, r) = (vr(uu, "iiwa_tcp.target_pos"), vr(uu, "iiwa_tcp.target_rot"));
+    // a tool pointing down, 0.5 m in front of the base at 0.6 m height
+    let down = [1.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, -1.0];
+    let dt = Duration(10_000_000);
+    for k in 0..300 {
+        uu.set_f64(&[p], &[0.5, 0.1, 0.6]).unwrap();
+        uu.set_f64(&[r], &down).unwrap();
+        uu.do_step(Time(k * dt.0), dt).unwrap();
+    }
+    let e = get(uu, "level_error", 1);
+    println!("iiwa7 pose error {:.1e}", e[0]);
+    assert!(e[0] < 1e-6, "{e:?}");
+}
+
+#[test]
+fn bad_input_is_a_typed_error() {
+    let (mut u, _) = humanoid(None);
+    let uu = u.as_mut();
+    let q = vr(uu, "q");
+    let mut bad = STAND[7..].to_vec();
+    bad[3] = f64::NAN;
+    match uu.set_f64(&[q], &bad) {
+        Err(UnitError::NotFinite { name, .. }) => assert_eq!(name, "q"),
+        other => panic!("NaN joints: {other:?}"),
+    }
+    match uu.set_f64(&[q], &STAND[7..20]) {
+        Err(UnitError::WrongLength {
+            expected: 34,
+            got: 13,
+            ..
+        }) => {}
+        other => panic!("wrong size: {other:?}"),
+    }
+    let l = vr(uu, "l_hand.target_pos");
+    assert!(matches!(
+        uu.set_f64(&[l], &[0.0, f64::INFINITY, 0.0]),
+        Err(UnitError::NotFinite { .. })
+    ));
+    // parameters
+    let err = |text: &str| build(text).err().expect("must fail").to_string();
+    let e = err("model = \"hrp4.xml\"\ntasks = \"position:no_such_site\"\n");
+    assert!(e.contains("no_such_site") && e.contains("l_hand"), "{e}");
+    let e = err("model = \"hrp4.xml\"\ntasks = \"hold_pose:l_sole | | position:l_hand\"\n");
+    assert!(e.contains("level 1"), "{e}");
+    let e = err("model = \"hrp4.xml\"\ntasks = \"reach:l_hand\"\n");
+    assert!(e.contains("unknown task kind 'reach'"), "{e}");
+    let e = err("model = \"hrp4.xml\"\ntasks = \"position:l_hand\"\ngain = 3.0\n");
+    assert!(e.contains("gain"), "{e}");
+    let e = err("model = \"missing.xml\"\ntasks = \"position:l_hand\"\n");
+    assert!(e.contains("missing.xml"), "{e}");
+    let e = err("model = \"hrp4.xml\"\ntasks = \"position:l_hand position:l_hand\"\n");
+    assert!(e.contains("twice"), "{e}");
+}
