@@ -19,5 +19,5 @@ fn main() {
     for s in &rec.shots {
         println!("p{} {:?} placed={} repos={} foul={:?} own={} opp={} cont={} win={:?}", s.player, s.kind, s.placed, s.repositioned, s.verdict.foul, s.verdict.own_pocketed, s.verdict.opp_pocketed, s.verdict.continues, s.verdict.winner);
     }
-    println!("winner {:?} after {} shots, {} planning simulations, {:.2} s", rec.winner, rec.shots.len(), rec.planning_shots, t0.elapsed().as_secs_f64());
+    println!("winner {:?} after {} shots, {} planning simulations, {:.2} s, aborted {:?}", rec.winner, rec.shots.len(), rec.planning_shots, t0.elapsed().as_secs_f64(), rec.aborted);
 }

@@ -26,12 +26,16 @@ pub enum ConstraintMode {
     /// The planner knows the constraints; when the robot cannot reach its stroke the cue
     /// ball is moved slightly (up to `reposition_radius`) to where it can.
     WithRepositioning,
-    /// The planner ignores the constraints ("fake" model); an unreachable stroke is a foul.
+    /// "Fake" model: planning ahead ignores the constraints (as if the robot could always
+    /// reposition); the stroke played now is chosen among reachable ones, and an unreachable
+    /// stroke is a foul. Reading chosen because the thesis' fake-model robot still wins
+    /// 226-250 of 2400 games: a planner that ignored reach for the current stroke too would
+    /// foul on almost every stroke under any restrictive reach model.
     FakeRepositioning,
 }
 
 impl ConstraintMode {
-    /// Whether the planner restricts strokes to reachable ones.
+    /// Whether the planner restricts the strokes it plans ahead to reachable ones.
     pub fn planner_knows(self) -> bool {
         matches!(self, ConstraintMode::WithoutRepositioning | ConstraintMode::WithRepositioning)
     }

@@ -101,12 +101,21 @@ impl<'a, S: ShotSimulator + ?Sized> Match<'a, S> {
         let g: TableGeometry = *self.sim.geometry();
         let player = game.to_move;
         if game.is_break {
-            let cue = [0.25 * g.length, 0.5 * g.width + 0.05 * (standard_sample(rng)).clamp(-2.0, 2.0)];
-            game.table.balls[0] = mimic_pool::Ball::at_rest(cue);
-            let apex = game.table.balls[1].pos;
-            let theta = (apex[1] - cue[1]).atan2(apex[0] - cue[0]) + 0.01 * standard_sample(rng);
-            let stroke = Stroke::centre(self.break_impulse, theta);
-            let out = self.sim.simulate(&game.table, &stroke)?;
+            // The break: from near the head spot at the apex ball, with noise; a break the
+            // simulator refuses (event budget) is re-tried with new noise, up to 5 times.
+            let mut tries = 0;
+            let (stroke, out) = loop {
+                let cue = [0.25 * g.length, 0.5 * g.width + 0.05 * (standard_sample(rng)).clamp(-2.0, 2.0)];
+                game.table.balls[0] = mimic_pool::Ball::at_rest(cue);
+                let apex = game.table.balls[1].pos;
+                let theta = (apex[1] - cue[1]).atan2(apex[0] - cue[0]) + 0.01 * standard_sample(rng);
+                let stroke = Stroke::centre(self.break_impulse, theta);
+                match self.sim.simulate(&game.table, &stroke) {
+                    Ok(out) => break (stroke, out),
+                    Err(e) if tries >= 4 => return Err(e.into()),
+                    Err(_) => tries += 1,
+                }
+            };
             let verdict = game.apply(&g, &out)?;
             rec.shots.push(ShotRecord { player, planned: Some(stroke), executed: Some(stroke), kind: None, placed: false, repositioned: false, verdict });
             return Ok(());

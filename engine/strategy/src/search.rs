@@ -166,8 +166,15 @@ impl<'a, S: ShotSimulator + ?Sized> Planner<'a, S> {
         self.sim.geometry()
     }
 
-    /// The reach map the planner plans with (none under `FakeRepositioning`).
+    /// The reach map for the stroke about to be played: the robot at the table knows what it
+    /// can reach now, in every constrained mode.
     fn planning_reach(&self) -> Option<&ReachMap> {
+        if self.cfg.constraints.enforced() { self.reach } else { None }
+    }
+
+    /// The reach map for planning ahead: none under `FakeRepositioning` (the "fake" model
+    /// ignores the constraints for the follow-up strokes).
+    fn lookahead_reach(&self) -> Option<&ReachMap> {
         if self.cfg.constraints.planner_knows() { self.reach } else { None }
     }
 
@@ -390,7 +397,7 @@ impl<'a, S: ShotSimulator + ?Sized> Planner<'a, S> {
     /// The shooter's value of a follow-up state: a sampled node at depth >= 1, else the
     /// leaf "stroke with the highest success rate".
     fn own_value(&self, game: &Game, depth: u8) -> Result<f64> {
-        let reach = self.planning_reach();
+        let reach = self.lookahead_reach();
         if depth >= 1 && !game.ball_in_hand {
             let cue = game.table.balls[0].pos;
             let inner = Planner { sim: self.sim, cfg: SearchConfig { parallel: false, ..self.cfg.clone() }, reach: self.reach };

@@ -86,6 +86,9 @@ pub struct SettingResult {
     pub robot_wins: usize,
     pub human_wins: usize,
     pub unfinished: usize,
+    /// Games abandoned because the simulator refused an executed stroke.
+    pub aborted: usize,
+    pub abort_reasons: Vec<String>,
     /// Robot wins when the robot broke / when the human broke.
     pub robot_wins_robot_first: usize,
     pub robot_wins_human_first: usize,
@@ -144,6 +147,8 @@ pub fn run_setting<S: ShotSimulator + ?Sized>(sim: &S, reach: &ReachMap, cfg: &S
         robot_wins: 0,
         human_wins: 0,
         unfinished: 0,
+        aborted: 0,
+        abort_reasons: Vec::new(),
         robot_wins_robot_first: 0,
         robot_wins_human_first: 0,
         robot_strokes: 0,
@@ -158,6 +163,10 @@ pub fn run_setting<S: ShotSimulator + ?Sized>(sim: &S, reach: &ReachMap, cfg: &S
     };
     for r in recs {
         let r = r?;
+        if let Some(e) = &r.aborted {
+            res.aborted += 1;
+            res.abort_reasons.push(e.to_string());
+        }
         match r.winner {
             Some(0) => {
                 res.robot_wins += 1;

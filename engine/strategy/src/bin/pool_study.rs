@@ -69,16 +69,17 @@ fn main() {
 
     std::fs::create_dir_all(&out).unwrap_or_else(|e| usage(&format!("cannot create {}: {e}", out.display())));
     let mut csv = String::from("setting,constraints,human_model,depth,games,robot_wins,human_wins,unfinished,robot_wins_robot_first,robot_wins_human_first,robot_strokes,robot_successful,robot_fouls,human_strokes,human_successful,thesis_wins,wall_s\n");
-    println!("{:<40} {:>10} {:>8} {:>12} {:>10}", "setting", "robot wins", "of", "thesis /2400", "pot rate");
+    println!("{:<40} {:>10} {:>8} {:>12} {:>10} {:>8}", "setting", "robot wins", "of", "thesis /2400", "pot rate", "aborted");
     for r in &results {
         let scale = r.games as f64 / 2400.0;
         println!(
-            "{:<40} {:>10} {:>8} {:>12} {:>9.1}%",
+            "{:<40} {:>10} {:>8} {:>12} {:>9.1}% {:>8}",
             r.name,
             r.robot_wins,
             r.games,
             r.thesis_wins.map_or("-".into(), |t| format!("{t} (~{:.0})", t as f64 * scale)),
-            100.0 * r.robot_successful as f64 / r.robot_strokes.max(1) as f64
+            100.0 * r.robot_successful as f64 / r.robot_strokes.max(1) as f64,
+            r.aborted
         );
         csv.push_str(&format!(
             "{},{:?},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{:.2}\n",

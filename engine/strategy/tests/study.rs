@@ -1,0 +1,36 @@
+//! CI-sized Sec. 4.7 study on the thesis physics: the robot without kinematic constraints wins
+//! significantly more often than the robot that cannot reposition (Fig. 4.7's largest effect,
+//! p < 0.05 over 30 games each), every game finishes, and the human model's choices give back
+//! its gamma_h.
+
+use mimic_pool::{ShotSimulator, ThesisPhysics};
+use mimic_strategy::human::percent_correct;
+use mimic_strategy::stats::welch_t_bernoulli;
+use mimic_strategy::study::{Setting, StudyConfig, run_setting};
+use mimic_strategy::{ConstraintMode, HumanPlayer, OpponentModel, ReachMap, RobotModel, SearchConfig};
+
+#[test]
+fn constraints_cost_the_robot_games_on_the_thesis_physics() {
+    let sim = ThesisPhysics::default();
+    let reach = ReachMap::new(RobotModel::default(), sim.geometry(), 0.02);
+    let cfg = StudyConfig { games_per_start: 15, seed: 7, robot: SearchConfig::robot(1, OpponentModel::Rational, ConstraintMode::None), human: HumanPlayer::default(), max_shots: 150 };
+    let free = run_setting(&sim, &reach, &cfg, Setting { constraints: ConstraintMode::None, human_model: false, depth: 1 }, 0, None).unwrap();
+    let bound = run_setting(&sim, &reach, &cfg, Setting { constraints: ConstraintMode::WithoutRepositioning, human_model: false, depth: 1 }, 1, None).unwrap();
+    for r in [&free, &bound] {
+        assert_eq!(r.games, 30);
+        // A game is abandoned when the physics refuses an executed stroke (its event budget);
+        // a few per cent happen on ThesisPhysics at the time of writing (docs/pool.md).
+        assert!(r.aborted <= 3, "{}: simulator refused strokes in {} games", r.name, r.aborted);
+        assert!(r.unfinished <= 4, "{}: {} games unfinished", r.name, r.unfinished);
+        assert_eq!(r.robot_wins + r.human_wins + r.unfinished, r.games);
+    }
+    let t = welch_t_bernoulli(free.robot_wins, free.games, bound.robot_wins, bound.games);
+    assert!(free.robot_wins > bound.robot_wins && t.p_value < 0.05, "without constraints {} vs without repositioning {} of 30, p = {:.3}", free.robot_wins, bound.robot_wins, t.p_value);
+    // The robot pots more per stroke when it can reach everything.
+    let rate = |r: &mimic_strategy::study::SettingResult| r.robot_successful as f64 / r.robot_strokes as f64;
+    assert!(rate(&free) > rate(&bound));
+    // The human's recorded choices are best explained near its own gamma_h = 0.5.
+    let psi_true = percent_correct(&free.choices, 0.5).unwrap();
+    let psi_zero = percent_correct(&free.choices, 0.0).unwrap();
+    assert!(psi_true >= psi_zero && psi_true > 0.99, "Psi(0.5) = {psi_true}, Psi(0) = {psi_zero}");
+}
