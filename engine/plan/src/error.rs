@@ -21,6 +21,9 @@ pub enum PlanError {
     /// A fixed start or goal point lies inside an obstacle (no collision-free path exists).
     #[error("the fixed {which} point lies inside an obstacle (signed distance {distance})")]
     EndpointInCollision { which: &'static str, distance: f64 },
+    /// The planner found no path to the goal within its iteration budget.
+    #[error("no solution within {iterations} iterations ({nodes} tree nodes)")]
+    NoSolution { iterations: usize, nodes: usize },
     /// The LTE layer rejected the problem.
     #[error("LTE: {0}")]
     Lte(#[from] mimic_lte::LteError),

@@ -6,12 +6,16 @@
 //! * [`certify`]: high-weighted constraints with convex hulls (Sec. 2.9.1): the Bernstein hull
 //!   of `mimic_lte::bounds::SplineLte` certifies the continuous path against convex obstacles,
 //!   and the segment-shifting loop with neighbour coupling `eta > 1`.
+//! * [`collide`]: exact segment-wise checks with parry3d-f64 (the independent reference).
+//! * [`rrt`]: RRT* (Alg. 1-3) and Laplacian-RRT* (Alg. 4-6), Sec. 2.9.3.
 
 pub mod certify;
+pub mod collide;
 pub mod elastic;
 mod error;
 pub mod field;
 pub mod obstacle;
+pub mod rrt;
 
 pub use error::{PlanError, Result};
 pub use obstacle::Obstacle;

@@ -6,8 +6,32 @@
 //! * Axis-aligned box with half extents `h`: `q = |p - c| - h`,
 //!   `s = ||max(q, 0)|| + min(max_k q_k, 0)`.
 //! * Capsule (segment `a b`, radius `r`): `||p - proj_ab(p)|| - r`.
+//! * Convex mesh (3D only): the convex hull of a point set as a parry3d-f64
+//!   `ConvexPolyhedron`; `s(p) = +-||p - proj(p)||` with parry's boundary projection (negative
+//!   inside), gradient `(p - proj) / s`, support `max_v u . v` over the hull vertices.
+
+use std::sync::Arc;
+
+use parry3d_f64::glamx::DVec3;
+use parry3d_f64::query::PointQuery;
+use parry3d_f64::shape::ConvexPolyhedron;
 
 use crate::error::{PlanError, Result};
+
+/// The convex hull of a 3D point set (parry3d-f64 `ConvexPolyhedron`).
+#[derive(Debug, Clone)]
+pub struct ConvexMesh {
+    /// Hull vertices `(k, 3)`.
+    pub vertices: Vec<f64>,
+    /// The parry shape (shared: obstacles are cloned freely).
+    pub shape: Arc<ConvexPolyhedron>,
+}
+
+impl PartialEq for ConvexMesh {
+    fn eq(&self, other: &Self) -> bool {
+        self.vertices == other.vertices
+    }
+}
 
 /// A convex obstacle in `m = 2` or `m = 3` dimensions.
 #[derive(Debug, Clone, PartialEq)]
@@ -18,6 +42,8 @@ pub enum Obstacle {
     Box { c: Vec<f64>, h: Vec<f64> },
     /// Capsule: all points within `r > 0` of the segment `a b`.
     Capsule { a: Vec<f64>, b: Vec<f64>, r: f64 },
+    /// Convex hull of a point set (3D).
+    ConvexMesh(ConvexMesh),
 }
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
@@ -71,6 +97,46 @@ impl Obstacle {
         .validated()
     }
 
+    /// Convex hull of `points (k, 3)`, validated: finite, at least 4 points not all in one
+    /// plane (parry's hull of a degenerate set is rejected as `InvalidObstacle`).
+    pub fn convex_mesh(points: &[f64]) -> Result<Self> {
+        if points.len() % 3 != 0 || points.len() < 12 {
+            return Err(PlanError::InvalidObstacle {
+                reason: "convex mesh needs (k, 3) points with k >= 4",
+            });
+        }
+        if !finite(points) {
+            return Err(PlanError::InvalidObstacle {
+                reason: "convex mesh points must be finite",
+            });
+        }
+        let pts: Vec<DVec3> = points
+            .chunks_exact(3)
+            .map(|c| DVec3::new(c[0], c[1], c[2]))
+            .collect();
+        let hull = ConvexPolyhedron::from_convex_hull(&pts).ok_or(PlanError::InvalidObstacle {
+            reason: "degenerate convex mesh (points coplanar, collinear or coincident)",
+        })?;
+        // A flat hull has no interior: reject it like a zero-size box.
+        let (lo, hi) = pts.iter().fold(
+            (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY)),
+            |(a, b), p| (a.min(*p), b.max(*p)),
+        );
+        let scale = (hi - lo).length().max(1e-300);
+        let c = pts.iter().fold(DVec3::ZERO, |a, p| a + *p) / pts.len() as f64;
+        let depth = -hull.project_local_point(c, false).point.distance(c);
+        if hull.points().len() < 4 || -depth < 1e-9 * scale {
+            return Err(PlanError::InvalidObstacle {
+                reason: "degenerate convex mesh (points coplanar, collinear or coincident)",
+            });
+        }
+        let vertices = hull.points().iter().flat_map(|v| [v.x, v.y, v.z]).collect();
+        Ok(Self::ConvexMesh(ConvexMesh {
+            vertices,
+            shape: Arc::new(hull),
+        }))
+    }
+
     fn validated(self) -> Result<Self> {
         let m = self.dim();
         if m != 2 && m != 3 {
@@ -91,6 +157,7 @@ impl Obstacle {
                     return bad("box needs a finite centre and half extents > 0 of its dimension");
                 }
             }
+            Obstacle::ConvexMesh(_) => {}
             Obstacle::Capsule { a, b, r } => {
                 if b.len() != m || !finite(a) || !finite(b) || !r.is_finite() || *r <= 0.0 {
                     return bad("capsule needs finite end points of one dimension and radius > 0");
@@ -105,6 +172,7 @@ impl Obstacle {
         match self {
             Obstacle::Sphere { c, .. } | Obstacle::Box { c, .. } => c.len(),
             Obstacle::Capsule { a, .. } => a.len(),
+            Obstacle::ConvexMesh(_) => 3,
         }
     }
 
@@ -131,6 +199,12 @@ impl Obstacle {
                     .map(|k| (p[k] - a[k] - t * (b[k] - a[k])).powi(2))
                     .sum();
                 d.sqrt() - r
+            }
+            Obstacle::ConvexMesh(mesh) => {
+                let q = DVec3::new(p[0], p[1], p[2]);
+                let proj = mesh.shape.project_local_point(q, false);
+                let d = proj.point.distance(q);
+                if proj.is_inside { -d } else { d }
             }
         }
     }
@@ -160,6 +234,18 @@ impl Obstacle {
             Obstacle::Capsule { a, b, r } => {
                 let t = seg_param(p, a, b);
                 radial(&|k| a[k] + t * (b[k] - a[k]), *r, grad)
+            }
+            Obstacle::ConvexMesh(mesh) => {
+                let q = DVec3::new(p[0], p[1], p[2]);
+                let proj = mesh.shape.project_local_point(q, false);
+                let v = if proj.is_inside { proj.point - q } else { q - proj.point };
+                let d = v.length();
+                if d > 0.0 {
+                    grad.copy_from_slice(&[v.x / d, v.y / d, v.z / d]);
+                } else {
+                    grad.copy_from_slice(&[1.0, 0.0, 0.0]);
+                }
+                if proj.is_inside { -d } else { d }
             }
             Obstacle::Box { c, h } => {
                 let mut out2 = 0.0;
@@ -196,6 +282,11 @@ impl Obstacle {
                 dot(u, c) + u.iter().zip(h).map(|(x, y)| x.abs() * y).sum::<f64>()
             }
             Obstacle::Capsule { a, b, r } => dot(u, a).max(dot(u, b)) + r * norm(u),
+            Obstacle::ConvexMesh(mesh) => mesh
+                .vertices
+                .chunks_exact(3)
+                .map(|v| dot(u, v))
+                .fold(f64::NEG_INFINITY, f64::max),
         }
     }
 
