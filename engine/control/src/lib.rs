@@ -24,6 +24,7 @@ pub mod lqr_ik;
 pub mod lqr_lte;
 pub mod particle;
 pub mod rls;
+pub mod studies;
 pub mod task_map;
 pub mod pl_field;
 pub mod torque_bound;
