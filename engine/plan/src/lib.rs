@@ -7,6 +7,7 @@
 //!   of `mimic_lte::bounds::SplineLte` certifies the continuous path against convex obstacles,
 //!   and the segment-shifting loop with neighbour coupling `eta > 1`.
 //! * [`collide`]: exact segment-wise checks with parry3d-f64 (the independent reference).
+//! * [`potential`]: the potential-field baseline `V = 1/2 k_r (d_0 - d)^2` (Sec. 2.10.3).
 //! * [`rrt`]: RRT* (Alg. 1-3) and Laplacian-RRT* (Alg. 4-6), Sec. 2.9.3.
 
 pub mod certify;
@@ -15,6 +16,7 @@ pub mod elastic;
 mod error;
 pub mod field;
 pub mod obstacle;
+pub mod potential;
 pub mod rrt;
 
 pub use error::{PlanError, Result};

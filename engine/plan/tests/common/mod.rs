@@ -37,3 +37,36 @@ pub fn straight_scene() -> (Trajectory, Scene) {
     let scene = Scene::new(obstacles, &[-0.1, -0.5], &[1.1, 0.5], 0.005).unwrap();
     (reference, scene)
 }
+
+/// Lift-the-cup scene (Sec. 2.10.3, Fig. 2.27), metres, robot at the origin facing +x: the
+/// right hand brings a cup from under the table top (z in [0.70, 0.74], front edge x = 0.40)
+/// back, up and onto the table; a stack of books stands at the front edge on the
+/// demonstrated path. `n = 80` samples of a cubic Bezier demonstration.
+pub fn cup_scene() -> (Trajectory, Scene) {
+    let n = 80;
+    let c = [
+        [0.50, -0.20, 0.55],
+        [0.22, -0.20, 0.58],
+        [0.26, -0.20, 0.95],
+        [0.58, -0.20, 0.80],
+    ];
+    let pts: Vec<f64> = (0..n)
+        .flat_map(|i| {
+            let t = i as f64 / (n - 1) as f64;
+            let w = [
+                (1.0 - t).powi(3),
+                3.0 * t * (1.0 - t).powi(2),
+                3.0 * t * t * (1.0 - t),
+                t.powi(3),
+            ];
+            (0..3).map(move |k| (0..4).map(|j| w[j] * c[j][k]).sum::<f64>())
+        })
+        .collect();
+    let reference = Trajectory::equitemporal(pts, 3, 4.0 / (n - 1) as f64).unwrap();
+    let obstacles = vec![
+        Obstacle::cuboid(&[0.55, -0.20, 0.72], &[0.15, 0.40, 0.02]).unwrap(),
+        Obstacle::cuboid(&[0.45, -0.11, 0.84], &[0.04, 0.10, 0.10]).unwrap(),
+    ];
+    let scene = Scene::new(obstacles, &[0.1, -0.6, 0.4], &[0.8, 0.2, 1.2], 0.01).unwrap();
+    (reference, scene)
+}
