@@ -8,8 +8,6 @@
 //!   `goal` or `via` inputs change, reusing the factorization.
 //! * `puck_tracker`, `hit_planner` ([`volleyball`]): the volleyball scenario (Sec. 2.10.1,
 //!   App. A): least-squares puck tracking, impact model, spline LTE with convex-hull avoidance.
-//! * `puck_tracker`, `hit_planner` ([`volleyball`]): the volleyball scenario (Sec. 2.10.1,
-//!   App. A): least-squares puck tracking, impact model, spline LTE with convex-hull avoidance.
 //! * `ik_controller` ([`ik_controller`]): prioritized WDLS inverse kinematics (Sec. 3.4.1):
 //!   task targets (site positions/orientations, feet held, COM over the support) to joint
 //!   position commands, for fixed-base arms and floating-base humanoids.
@@ -21,14 +19,12 @@ pub mod bin_litter;
 pub mod ik_controller;
 pub mod lte_planner;
 pub mod volleyball;
-pub mod volleyball;
 
 /// Registers every unit kind of this crate.
 pub fn register(r: &mut mimic_cosim::Registry) {
     r.register("lte_planner", lte_planner::SUMMARY, |_ctx, p| {
         lte_planner::build(p)
     });
-    volleyball::register(r);
     volleyball::register(r);
     r.register("bin_litter_planner", bin_litter::SUMMARY, |_ctx, p| {
         bin_litter::build(p)
