@@ -8,7 +8,9 @@
 //! - 4: `mimic serve`: the transport failed (Zenoh session, key expressions)
 
 mod describe;
+mod overrides;
 mod registry;
+mod report;
 mod serve;
 
 use clap::{Parser, Subcommand};
@@ -43,10 +45,19 @@ enum Command {
         /// Print the end-of-run summary as JSON on stdout.
         #[arg(long)]
         json: bool,
+        /// Override a setting: system.KEY=VALUE or UNIT.PARAM=VALUE (TOML values; repeatable).
+        #[arg(long = "set", short = 's', value_name = "KEY=VALUE")]
+        set: Vec<String>,
+        /// Do not run the system file's [report] script after the run.
+        #[arg(long)]
+        no_report: bool,
     },
     /// Load and validate a system file without running it.
     Validate {
         system: PathBuf,
+        /// Override a setting, as for `run`.
+        #[arg(long = "set", short = 's', value_name = "KEY=VALUE")]
+        set: Vec<String>,
     },
     /// Print a unit kind's FMI 3.0 modelDescription.xml.
     Describe {
@@ -75,7 +86,15 @@ fn main() -> ExitCode {
         .init();
     let cli = Cli::parse();
     match cli.command {
-        Command::Run { system, out, quiet, json } => {
+        Command::Run { system: original, out, quiet, json, set, no_report } => {
+            let effective = match overrides::apply(&original, &set) {
+                Ok(f) => f,
+                Err(e) => {
+                    eprintln!("error: {e}");
+                    return ExitCode::from(EXIT_INVALID);
+                }
+            };
+            let system = effective.path().to_path_buf();
             let registry = match registry::zenoh_settings(&system) {
                 Ok(s) => registry::registry(s, Role::Master),
                 Err(e) => {
@@ -98,7 +117,17 @@ fn main() -> ExitCode {
                     } else {
                         eprintln!("{summary}");
                     }
-                    ExitCode::SUCCESS
+                    drop(master);
+                    match report::section(&system) {
+                        Some(section) if !no_report => match report::run(&original, &system, &section, &out, json) {
+                            Ok(()) => ExitCode::SUCCESS,
+                            Err(e) => {
+                                eprintln!("error: {e} (the recordings in {} are complete)", out.display());
+                                ExitCode::from(EXIT_RUN_FAILED)
+                            }
+                        },
+                        _ => ExitCode::SUCCESS,
+                    }
                 }
                 Err(e) => {
                     eprintln!("error: {e}");
@@ -108,7 +137,10 @@ fn main() -> ExitCode {
             }
         }
         Command::Serve { system, unit } => serve::serve(&system, &unit),
-        Command::Validate { system } => match system::load(&system, &registry::registry(Default::default(), Role::Master)) {
+        Command::Validate { system, set } => match overrides::apply(&system, &set)
+            .map_err(|e| e.to_string())
+            .and_then(|f| system::load(f.path(), &registry::registry(Default::default(), Role::Master)).map_err(|e| e.to_string()))
+        {
             Ok(m) => {
                 println!(
                     "{}: ok: system '{}', {} units ({}), algorithm {}, {} to {}",

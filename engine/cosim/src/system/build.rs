@@ -72,6 +72,11 @@ impl Builder<'_> {
             self.problem(None, V::ZeroTime { field: "[system] step".into() });
         }
         let algorithm_name = sys.algorithm.unwrap_or(AlgorithmName::Jacobi);
+        if let Some(report) = &file.report {
+            if !base_dir.join(report.script.get_ref()).is_file() {
+                self.problem(Some(report.script.span()), V::MissingReportScript { script: report.script.get_ref().clone() });
+            }
+        }
         if let (Some(a), Some(b), Some(h)) = (start, stop, step) {
             if b < a {
                 self.problem(None, V::StopBeforeStart { start: format_secs(a), stop: format_secs(b) });

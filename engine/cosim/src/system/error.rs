@@ -70,6 +70,8 @@ pub enum ValidationError {
     BadRecorder { file: String, reason: String },
     #[error("unit '{unit}' failed during setup: {message}")]
     Setup { unit: String, message: String },
+    #[error("[report] script '{script}' does not exist (paths are relative to the system file)")]
+    MissingReportScript { script: String },
 }
 
 /// A problem with the line of the system file it comes from, where known.

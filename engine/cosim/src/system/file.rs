@@ -74,6 +74,20 @@ pub struct SystemFile {
     /// Transport settings (`mode`, `listen`, `connect`, `config` file); read by the transport.
     #[serde(default)]
     pub zenoh: Option<toml::Table>,
+    /// The report script run after a successful run (read by the command line).
+    #[serde(default)]
+    pub report: Option<ReportSection>,
+}
+
+/// `[report]`: a script that turns a run's recordings into `report.md` + `metrics.json`.
+#[derive(Clone, Debug, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ReportSection {
+    /// Python script, relative to the system file.
+    pub script: Spanned<String>,
+    /// Extra arguments passed after `--out DIR --system FILE`.
+    #[serde(default)]
+    pub args: Vec<String>,
 }
 
 #[derive(Clone, Debug, serde::Deserialize)]

@@ -1,0 +1,137 @@
+//! `--set KEY=VALUE`: change a system file's settings from the command line.
+//!
+//! `system.KEY` sets a key of `[system]`; `UNIT.KEY` sets parameter `KEY` of the unit named
+//! `UNIT` (inside its `parameters` table, or a top-level key of its section such as `step`
+//! when that key is already there). Values are TOML (`3`, `1.5`, `true`, `"text"`, `[1, 2]`);
+//! anything that does not parse as TOML is taken as a string.
+//!
+//! The effective file is written next to the original (hidden, removed when the run ends) so
+//! that relative paths and launched Python units see exactly what the master runs.
+
+use std::path::{Path, PathBuf};
+
+/// Why an override cannot be applied.
+#[derive(Debug, thiserror::Error)]
+pub enum OverrideError {
+    #[error("--set '{0}': expected SECTION.KEY=VALUE (e.g. system.stop=2.0 or arm.substeps=5)")]
+    Syntax(String),
+    #[error("--set '{key}': no unit named '{unit}' in the system file")]
+    NoSuchUnit { key: String, unit: String },
+    #[error("{path}: cannot read or write the system file: {source}")]
+    Io { path: PathBuf, source: std::io::Error },
+    #[error("{path}: {message}")]
+    Parse { path: PathBuf, message: String },
+}
+
+/// A system file with overrides applied, deleted when dropped.
+pub struct EffectiveFile {
+    path: PathBuf,
+    temporary: bool,
+}
+
+impl EffectiveFile {
+    /// The file to load.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+}
+
+impl Drop for EffectiveFile {
+    fn drop(&mut self) {
+        if self.temporary {
+            let _ = std::fs::remove_file(&self.path);
+        }
+    }
+}
+
+/// Applies `sets` to the file at `system`; without overrides the original is used as is.
+pub fn apply(system: &Path, sets: &[String]) -> Result<EffectiveFile, OverrideError> {
+    if sets.is_empty() {
+        return Ok(EffectiveFile { path: system.to_path_buf(), temporary: false });
+    }
+    let io = |source| OverrideError::Io { path: system.to_path_buf(), source };
+    let text = std::fs::read_to_string(system).map_err(io)?;
+    let mut doc: toml::Table =
+        toml::from_str(&text).map_err(|e| OverrideError::Parse { path: system.to_path_buf(), message: e.to_string() })?;
+    for set in sets {
+        apply_one(&mut doc, set)?;
+    }
+    let stem = system.file_stem().and_then(|s| s.to_str()).unwrap_or("system");
+    let path = system.with_file_name(format!(".{stem}.set-{}.toml", std::process::id()));
+    let out = toml::to_string(&doc).expect("a parsed TOML table serializes");
+    std::fs::write(&path, out).map_err(|source| OverrideError::Io { path: path.clone(), source })?;
+    Ok(EffectiveFile { path, temporary: true })
+}
+
+fn apply_one(doc: &mut toml::Table, set: &str) -> Result<(), OverrideError> {
+    let (key, value) = set.split_once('=').ok_or_else(|| OverrideError::Syntax(set.into()))?;
+    let (section, field) = key.trim().split_once('.').ok_or_else(|| OverrideError::Syntax(set.into()))?;
+    if section.is_empty() || field.is_empty() {
+        return Err(OverrideError::Syntax(set.into()));
+    }
+    let value = parse_value(value.trim());
+    if section == "system" {
+        let sys = doc.entry("system").or_insert_with(|| toml::Value::Table(Default::default()));
+        if let toml::Value::Table(t) = sys {
+            t.insert(field.into(), value);
+        }
+        return Ok(());
+    }
+    let units = doc.get_mut("units").and_then(|u| u.as_array_mut());
+    let unit = units
+        .into_iter()
+        .flatten()
+        .filter_map(|u| u.as_table_mut())
+        .find(|u| u.get("name").and_then(|n| n.as_str()) == Some(section))
+        .ok_or_else(|| OverrideError::NoSuchUnit { key: key.into(), unit: section.into() })?;
+    if unit.contains_key(field) && field != "parameters" {
+        unit.insert(field.into(), value);
+    } else {
+        let params = unit.entry("parameters").or_insert_with(|| toml::Value::Table(Default::default()));
+        if let toml::Value::Table(t) = params {
+            t.insert(field.into(), value);
+        }
+    }
+    Ok(())
+}
+
+fn parse_value(text: &str) -> toml::Value {
+    toml::from_str::<toml::Table>(&format!("v = {text}"))
+        .ok()
+        .and_then(|mut t| t.remove("v"))
+        .unwrap_or_else(|| toml::Value::String(text.into()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn doc() -> toml::Table {
+        toml::from_str(
+            "[system]\nstop = 1.0\nstep = 0.1\n[[units]]\nname = \"a\"\nkind = \"signal\"\nstep = 0.1\nparameters = { shape = \"sine\" }\n",
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn sets_system_unit_parameters_and_top_level_keys() {
+        let mut d = doc();
+        apply_one(&mut d, "system.stop=2.5").unwrap();
+        apply_one(&mut d, "a.amplitude=3").unwrap();
+        apply_one(&mut d, "a.shape=step").unwrap();
+        apply_one(&mut d, "a.step=0.05").unwrap();
+        assert_eq!(d["system"]["stop"].as_float(), Some(2.5));
+        let u = &d["units"].as_array().unwrap()[0];
+        assert_eq!(u["parameters"]["amplitude"].as_integer(), Some(3));
+        assert_eq!(u["parameters"]["shape"].as_str(), Some("step"));
+        assert_eq!(u["step"].as_float(), Some(0.05));
+    }
+
+    #[test]
+    fn names_the_culprit() {
+        let mut d = doc();
+        assert!(matches!(apply_one(&mut d, "nobody.x=1"), Err(OverrideError::NoSuchUnit { .. })));
+        assert!(matches!(apply_one(&mut d, "stop=1"), Err(OverrideError::Syntax(_))));
+        assert!(matches!(apply_one(&mut d, "system.stop"), Err(OverrideError::Syntax(_))));
+    }
+}
