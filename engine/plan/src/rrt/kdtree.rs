@@ -120,6 +120,42 @@ impl KdForest {
         best
     }
 
+    /// The at most `k` accepted entries nearest to `q` within `radius`, into `out` as
+    /// `(squared distance, entry)` sorted by distance (`out` is cleared first).
+    pub fn k_nearest(
+        &self,
+        q: &[f64; K],
+        k: usize,
+        radius: f64,
+        accept: impl Fn(&Entry) -> bool,
+        out: &mut Vec<(f64, Entry)>,
+    ) {
+        out.clear();
+        if k == 0 {
+            return;
+        }
+        let r2 = radius * radius;
+        let mut offer = |e: &Entry, out: &mut Vec<(f64, Entry)>| {
+            let d = dist2(&e.key, q);
+            if d > r2 || (out.len() == k && d >= out[k - 1].0) || !accept(e) {
+                return;
+            }
+            let at = out.partition_point(|(x, _)| *x <= d);
+            if out.len() == k {
+                out.pop();
+            }
+            out.insert(at, (d, *e));
+        };
+        for e in &self.buffer {
+            offer(e, out);
+        }
+        for level in &self.levels {
+            if !level.entries.is_empty() {
+                knn_in(level, 0, level.entries.len(), q, k, r2, &mut offer, out);
+            }
+        }
+    }
+
     /// Appends every accepted entry within `radius` of `q` to `out`.
     pub fn within(
         &self,
@@ -197,6 +233,40 @@ fn nearest_in(
     }
 }
 
+#[allow(clippy::too_many_arguments)]
+fn knn_in(
+    level: &Level,
+    lo: usize,
+    hi: usize,
+    q: &[f64; K],
+    k: usize,
+    r2: f64,
+    offer: &mut impl FnMut(&Entry, &mut Vec<(f64, Entry)>),
+    out: &mut Vec<(f64, Entry)>,
+) {
+    if hi - lo <= LEAF {
+        for e in &level.entries[lo..hi] {
+            offer(e, out);
+        }
+        return;
+    }
+    let mid = (lo + hi) / 2;
+    let axis = level.axes[mid] as usize;
+    let e = &level.entries[mid];
+    offer(e, out);
+    let diff = q[axis] - e.key[axis];
+    let (first, second) = if diff < 0.0 {
+        ((lo, mid), (mid + 1, hi))
+    } else {
+        ((mid + 1, hi), (lo, mid))
+    };
+    knn_in(level, first.0, first.1, q, k, r2, offer, out);
+    let bound = if out.len() == k { out[k - 1].0.min(r2) } else { r2 };
+    if diff * diff <= bound {
+        knn_in(level, second.0, second.1, q, k, r2, offer, out);
+    }
+}
+
 fn within_in(
     level: &Level,
     lo: usize,
@@ -268,6 +338,18 @@ mod tests {
                 f.within(&q, 0.2, |_| true, &mut out);
                 let count = all.iter().filter(|k| dist2(k, &q) <= 0.04).count();
                 assert_eq!(out.len(), count);
+                let mut knn = Vec::new();
+                f.k_nearest(&q, 5, 0.3, odd, &mut knn);
+                let mut brute: Vec<f64> = all
+                    .iter()
+                    .enumerate()
+                    .filter(|(i, k)| i % 2 == 1 && dist2(k, &q) <= 0.09)
+                    .map(|(_, k)| dist2(k, &q))
+                    .collect();
+                brute.sort_by(f64::total_cmp);
+                brute.truncate(5);
+                let got: Vec<f64> = knn.iter().map(|(d, _)| *d).collect();
+                assert_eq!(got, brute);
             }
         }
     }

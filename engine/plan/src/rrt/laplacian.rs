@@ -72,6 +72,11 @@ pub struct LaplacianParams {
     pub step: f64,
     /// Radius of the Near sets (position, or `p_hat` when biased).
     pub near_radius: f64,
+    /// Near sets hold at most `k_near(N) = ceil(2 e ln N)` nodes (the k-nearest RRT* of
+    /// Karaman and Frazzoli [142]) when true; all nodes within `near_radius` when false.
+    /// The biased tree concentrates around the optimum, so a fixed radius alone makes the Near
+    /// sets grow with the tree (measured: time per 1000 iterations rising linearly).
+    pub k_nearest: bool,
     /// Rewiring variant.
     pub rewiring: Rewiring,
     /// Seed of the sampler.
@@ -91,6 +96,7 @@ impl LaplacianParams {
             sigma_r: 3,
             step: near_radius,
             near_radius,
+            k_nearest: true,
             rewiring: Rewiring::Reduced,
             seed,
         }
@@ -109,6 +115,7 @@ impl LaplacianParams {
             sigma_r: 1,
             step,
             near_radius,
+            k_nearest: false,
             rewiring: Rewiring::Full,
             seed,
         }
@@ -200,6 +207,7 @@ struct Planner<'a> {
     biased: bool,
     rewiring: Rewiring,
     near_radius: f64,
+    k_nearest: bool,
     validity: &'a mut dyn Validity,
     rng: ChaCha8Rng,
     tree: Tree,
@@ -212,6 +220,7 @@ struct Planner<'a> {
     stats: PlanStats,
     // scratch
     near: Vec<Entry>,
+    knn: Vec<(f64, Entry)>,
     stack: Vec<u32>,
     hat: Vec<f64>,
     p_new: Vec<f64>,
@@ -233,6 +242,7 @@ impl<'a> Planner<'a> {
             biased: params.biased,
             rewiring: params.rewiring,
             near_radius: params.near_radius,
+            k_nearest: params.k_nearest,
             validity,
             rng: ChaCha8Rng::seed_from_u64(params.seed),
             tree: Tree::new(start),
@@ -242,6 +252,7 @@ impl<'a> Planner<'a> {
             goal_node: None,
             stats: PlanStats::default(),
             near: Vec::new(),
+            knn: Vec::new(),
             stack: Vec::new(),
             hat: vec![0.0; m],
             p_new: vec![0.0; m],
@@ -445,6 +456,28 @@ impl<'a> Planner<'a> {
     fn collect_near(&mut self, centre: &[f64], index: usize, by_hat: bool) {
         self.near.clear();
         let tree = &self.tree;
+        if self.k_nearest {
+            let k = (2.0 * std::f64::consts::E * (tree.len() as f64).ln()).ceil() as usize;
+            let k = k.max(1);
+            let forest = if by_hat { &self.by_hat } else { &self.by_pos };
+            let q = if by_hat {
+                self.key(centre, 0)
+            } else {
+                self.key(centre, index)
+            };
+            forest.k_nearest(
+                &q,
+                k,
+                self.near_radius,
+                |e| {
+                    let node = tree.node(e.item);
+                    node.index == index && (!by_hat || e.stamp == node.stamp)
+                },
+                &mut self.knn,
+            );
+            self.near.extend(self.knn.iter().map(|(_, e)| *e));
+            return;
+        }
         if by_hat {
             let q = self.key(centre, 0);
             self.by_hat.within(
