@@ -125,6 +125,9 @@ impl OperatorSpec {
     /// Appends the weighted operator rows of `reference` to `sys` with right-hand side
     /// `Delta = W L P_ref`. Point `i` maps to unknown `col_of(i)` (monotone). For every row the
     /// point span `(first, last)` is pushed to `spans` (where ARAP rotations act).
+    ///
+    /// Finite differences and the uniform Laplacian have one stencil for every interior row,
+    /// computed once; only the scale-dependent Laplacian computes weights per row.
     pub(crate) fn append_rows(
         &self,
         reference: &Trajectory,
@@ -134,30 +137,71 @@ impl OperatorSpec {
     ) -> Result<()> {
         let n = reference.len();
         self.validate(n)?;
-        let m = reference.dim();
-        let mut entries: Vec<(usize, f64)> = Vec::with_capacity(8);
-        let mut delta = vec![0.0; m];
         spans.reserve(self.row_counts(n).0);
+        let mut stencil = Vec::with_capacity(16);
         for &(op, w) in &self.terms {
-            let nrows = match op {
-                Operator::FiniteDifference { order } => n - order,
-                Operator::GraphLaplacian(_) => n,
-            };
-            for r in 0..nrows {
-                entries.clear();
-                row_coefficients(op, reference, r, &mut entries)?;
-                // Per dimension with a register accumulator (no store-to-load chain).
-                let pts = reference.points();
-                for (d, dd) in delta.iter_mut().enumerate() {
-                    let acc: f64 = entries.iter().map(|&(i, v)| v * pts[i * m + d]).sum();
-                    *dd = w * acc;
+            match op {
+                Operator::FiniteDifference { order } => {
+                    stencil.clear();
+                    stencil.extend((0..=order).map(|j| {
+                        let sign = if (order - j) % 2 == 0 { 1.0 } else { -1.0 };
+                        w * sign * binom(order, j)
+                    }));
+                    for r in 0..n - order {
+                        push_stencil(reference, &col_of, sys, r, &stencil);
+                        spans.push((r, r + order));
+                    }
                 }
-                sys.push(entries.iter().map(|&(i, v)| (col_of(i), w * v)), &delta);
-                spans.push((entries[0].0, entries[entries.len() - 1].0));
+                Operator::GraphLaplacian(umbrella) => {
+                    for r in 0..n {
+                        let first = r.saturating_sub(1);
+                        let last = (r + 1).min(n - 1);
+                        stencil.clear();
+                        laplacian_row(umbrella, reference, r, &mut stencil)?;
+                        stencil.iter_mut().for_each(|v| *v *= w);
+                        push_stencil(reference, &col_of, sys, first, &stencil);
+                        spans.push((first, last));
+                    }
+                }
             }
         }
         Ok(())
     }
+}
+
+/// Pushes the row with coefficients `stencil` on points `first..first + stencil.len()` and
+/// its right-hand side `sum_j stencil_j p_ref(first + j)`.
+#[inline]
+fn push_stencil(
+    reference: &Trajectory,
+    col_of: &impl Fn(usize) -> usize,
+    sys: &mut RowSystem,
+    first: usize,
+    stencil: &[f64],
+) {
+    let m = reference.dim();
+    let pts = &reference.points()[first * m..(first + stencil.len()) * m];
+    sys.push_mapped(first, stencil, col_of, |d| {
+        let mut acc = 0.0;
+        for (j, &v) in stencil.iter().enumerate() {
+            acc += v * pts[j * m + d];
+        }
+        acc
+    });
+}
+
+/// Coefficients of row `r` of the graph Laplacian on points `r - 1 ..= r + 1` (clipped at the
+/// ends), in ascending point order.
+fn laplacian_row(
+    umbrella: Umbrella,
+    reference: &Trajectory,
+    r: usize,
+    out: &mut Vec<f64>,
+) -> Result<()> {
+    let mut row = [0.0; 3];
+    let len = laplacian_row_into(umbrella, reference, r, &mut row)?;
+    out.extend_from_slice(&row[..len]);
+    Ok(())
 }
 
 /// Binomial coefficient as f64.
@@ -169,52 +213,129 @@ pub(crate) fn binom(k: usize, j: usize) -> f64 {
     b
 }
 
-/// Coefficients `(point, value)` of row `r` of `op` in ascending point order.
-fn row_coefficients(
+/// The rows of one weighted operator term, generated one by one in order of their first
+/// point (the George-Heath order the banded QR wants), without materializing a matrix.
+pub(crate) struct TermRows<'a> {
+    reference: &'a Trajectory,
     op: Operator,
+    weight: f64,
+    /// Weighted finite-difference stencil (empty for the Laplacian).
+    stencil: Vec<f64>,
+    next: usize,
+    nrows: usize,
+}
+
+impl<'a> TermRows<'a> {
+    /// The rows of every term of `spec` (validated against `reference`).
+    pub(crate) fn of(spec: &OperatorSpec, reference: &'a Trajectory) -> Result<Vec<Self>> {
+        let n = reference.len();
+        spec.validate(n)?;
+        Ok(spec
+            .terms
+            .iter()
+            .map(|&(op, weight)| {
+                let (stencil, nrows) = match op {
+                    Operator::FiniteDifference { order } => (
+                        (0..=order)
+                            .map(|j| {
+                                let sign = if (order - j) % 2 == 0 { 1.0 } else { -1.0 };
+                                weight * sign * binom(order, j)
+                            })
+                            .collect(),
+                        n - order,
+                    ),
+                    Operator::GraphLaplacian(_) => (Vec::new(), n),
+                };
+                Self {
+                    reference,
+                    op,
+                    weight,
+                    stencil,
+                    next: 0,
+                    nrows,
+                }
+            })
+            .collect())
+    }
+
+    /// First point of the next row, `None` when all rows were emitted.
+    pub(crate) fn first(&self) -> Option<usize> {
+        (self.next < self.nrows).then(|| match self.op {
+            Operator::FiniteDifference { .. } => self.next,
+            Operator::GraphLaplacian(_) => self.next.saturating_sub(1),
+        })
+    }
+
+    /// Writes the next row's coefficients (on consecutive points from [`TermRows::first`]) to
+    /// `coeffs` and its right-hand side `W L p_ref` to `rhs` (`m` entries); returns the number
+    /// of coefficients and advances. Call only while `first()` is `Some`.
+    pub(crate) fn emit(&mut self, coeffs: &mut [f64], rhs: &mut [f64]) -> Result<usize> {
+        let first = self.first().unwrap_or(0);
+        let len = match self.op {
+            Operator::FiniteDifference { .. } => {
+                coeffs[..self.stencil.len()].copy_from_slice(&self.stencil);
+                self.stencil.len()
+            }
+            Operator::GraphLaplacian(umbrella) => {
+                let mut row = [0.0; 3];
+                let len = laplacian_row_into(umbrella, self.reference, self.next, &mut row)?;
+                for (c, r) in coeffs.iter_mut().zip(&row[..len]) {
+                    *c = self.weight * r;
+                }
+                len
+            }
+        };
+        let m = self.reference.dim();
+        let pts = &self.reference.points()[first * m..(first + len) * m];
+        for (d, out) in rhs.iter_mut().enumerate().take(m) {
+            let mut acc = 0.0;
+            for (j, &v) in coeffs[..len].iter().enumerate() {
+                acc += v * pts[j * m + d];
+            }
+            *out = acc;
+        }
+        self.next += 1;
+        Ok(len)
+    }
+}
+
+/// [`laplacian_row`] into a fixed array; returns the number of coefficients (2 or 3).
+fn laplacian_row_into(
+    umbrella: Umbrella,
     reference: &Trajectory,
     r: usize,
-    out: &mut Vec<(usize, f64)>,
-) -> Result<()> {
+    out: &mut [f64; 3],
+) -> Result<usize> {
     let n = reference.len();
-    match op {
-        Operator::FiniteDifference { order } => {
-            for j in 0..=order {
-                let sign = if (order - j) % 2 == 0 { 1.0 } else { -1.0 };
-                out.push((r + j, sign * binom(order, j)));
-            }
-            Ok(())
-        }
-        Operator::GraphLaplacian(umbrella) => {
-            let nb: [Option<usize>; 2] = [r.checked_sub(1), (r + 1 < n).then_some(r + 1)];
-            let mut ws = [0.0; 2];
-            for (k, j) in nb.iter().enumerate() {
-                if let Some(j) = *j {
-                    ws[k] = match umbrella {
-                        Umbrella::Uniform => 1.0,
-                        Umbrella::ScaleDependent => {
-                            let l = reference.distance(r, j);
-                            if l <= 0.0 {
-                                return Err(LteError::InvalidParameter {
-                                    what: "edge length for scale-dependent umbrella weights",
-                                    value: l,
-                                    expected: "distinct consecutive sampling points (l_ij > 0)",
-                                });
-                            }
-                            1.0 / l
-                        }
-                    };
+    let w = |j: usize| -> Result<f64> {
+        match umbrella {
+            Umbrella::Uniform => Ok(1.0),
+            Umbrella::ScaleDependent => {
+                let l = reference.distance(r, j);
+                if l <= 0.0 {
+                    return Err(LteError::InvalidParameter {
+                        what: "edge length for scale-dependent umbrella weights",
+                        value: l,
+                        expected: "distinct consecutive sampling points (l_ij > 0)",
+                    });
                 }
+                Ok(1.0 / l)
             }
-            let total = ws[0] + ws[1];
-            if let Some(j) = nb[0] {
-                out.push((j, -ws[0] / total));
-            }
-            out.push((r, 1.0));
-            if let Some(j) = nb[1] {
-                out.push((j, -ws[1] / total));
-            }
-            Ok(())
         }
+    };
+    let left = if r > 0 { w(r - 1)? } else { 0.0 };
+    let right = if r + 1 < n { w(r + 1)? } else { 0.0 };
+    let total = left + right;
+    let mut k = 0;
+    if r > 0 {
+        out[k] = -left / total;
+        k += 1;
     }
+    out[k] = 1.0;
+    k += 1;
+    if r + 1 < n {
+        out[k] = -right / total;
+        k += 1;
+    }
+    Ok(k)
 }

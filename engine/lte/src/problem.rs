@@ -4,7 +4,7 @@ use crate::constraint::{Constraint, check_conflicts};
 use crate::error::{Result, check_weight};
 use crate::operator::OperatorSpec;
 use crate::rows::RowSystem;
-use crate::solve::{EliminatedSolver, FreeFactor, QrBackend, WeightedSolver};
+use crate::solve::{EliminatedSolver, FreeFactor, LteSolver, QrBackend, WeightedSolver};
 use crate::trajectory::Trajectory;
 
 /// Handle of a constraint inside a problem and the solvers built from it.
@@ -66,6 +66,28 @@ impl LteProblem {
     /// banded row sets, faer sparse QR otherwise ([`QrBackend::Auto`]).
     pub fn weighted(&self, omega: f64) -> Result<WeightedSolver> {
         self.weighted_with(omega, QrBackend::Auto)
+    }
+
+    /// One-shot batch solve of the weighted form (2.4): the same result as
+    /// `self.weighted(omega)?.solve()` (same banded square-root-free Givens QR), without
+    /// keeping a factorization: operator rows are generated as they are consumed and the
+    /// right-hand side is rotated with them, so only the band `R` and the output are stored.
+    /// Use [`LteProblem::weighted`] when the targets will change (replanning).
+    pub fn solve_weighted(&self, omega: f64) -> Result<Trajectory> {
+        let mut out = vec![0.0; self.reference.points().len()];
+        self.solve_weighted_into(omega, &mut out)?;
+        Ok(self.reference.with_points(out))
+    }
+
+    /// [`LteProblem::solve_weighted`] into `out` (`(n, m)` row-major). Rows wider than the
+    /// streamed kernel handles (bandwidth above 4, `m > 8`) go through [`LteProblem::weighted`].
+    pub fn solve_weighted_into(&self, omega: f64, out: &mut [f64]) -> Result<()> {
+        check_weight("omega", omega)?;
+        crate::solve::check_out(out, self.reference.points().len())?;
+        if !crate::solve::solve_weighted_into(self, omega, out)? {
+            self.weighted(omega)?.solve_into(out)?;
+        }
+        Ok(())
     }
 
     /// As [`LteProblem::weighted`] with a chosen QR kernel.

@@ -12,6 +12,8 @@ pub struct RowSystem {
     pub(crate) vals: Vec<f64>,
     /// Row-major `(rows, m)`.
     pub(crate) rhs: Vec<f64>,
+    /// Largest `last column - first column` over the rows.
+    max_span: usize,
 }
 
 impl RowSystem {
@@ -23,6 +25,7 @@ impl RowSystem {
             cols: Vec::new(),
             vals: Vec::new(),
             rhs: Vec::new(),
+            max_span: 0,
         }
     }
 
@@ -35,6 +38,7 @@ impl RowSystem {
         self.cols.clear();
         self.vals.clear();
         self.rhs.clear();
+        self.max_span = 0;
     }
 
     /// Reserves room for `rows` more rows with `nnz` more entries (`Vec::reserve` semantics).
@@ -48,16 +52,57 @@ impl RowSystem {
     /// Appends a row; entries must have ascending, distinct columns.
     pub(crate) fn push(&mut self, entries: impl IntoIterator<Item = (usize, f64)>, rhs: &[f64]) {
         debug_assert_eq!(rhs.len(), self.m);
+        self.push_with_rhs(entries, |d| rhs[d]);
+    }
+
+    /// Appends a row whose right-hand side entry `d` is `rhs_of(d)`; entries must have
+    /// ascending, distinct columns.
+    #[inline]
+    pub(crate) fn push_with_rhs(
+        &mut self,
+        entries: impl IntoIterator<Item = (usize, f64)>,
+        rhs_of: impl Fn(usize) -> f64,
+    ) {
+        let start = self.cols.len();
         for (c, v) in entries {
             debug_assert!(c < self.ncols);
             self.cols.push(c);
             self.vals.push(v);
         }
-        self.row_ptr.push(self.cols.len());
-        // Element-wise: `extend_from_slice` calls out-of-line memmove for these tiny slices.
-        for &v in rhs {
-            self.rhs.push(v);
+        if let (Some(&first), Some(&last)) = (self.cols.get(start), self.cols.last()) {
+            self.max_span = self.max_span.max(last - first);
         }
+        self.row_ptr.push(self.cols.len());
+        for d in 0..self.m {
+            self.rhs.push(rhs_of(d));
+        }
+    }
+
+    /// Appends the row with values `vals` on the unknowns `col_of(first + j)` (`col_of`
+    /// increasing) and right-hand side entries `rhs_of(d)`: the operator-row fast path.
+    #[inline]
+    pub(crate) fn push_mapped(
+        &mut self,
+        first: usize,
+        vals: &[f64],
+        col_of: impl Fn(usize) -> usize,
+        rhs_of: impl Fn(usize) -> f64,
+    ) {
+        let Some(last) = (first + vals.len()).checked_sub(1) else {
+            return;
+        };
+        self.max_span = self.max_span.max(col_of(last) - col_of(first));
+        self.cols.extend((first..=last).map(col_of));
+        self.vals.extend(vals.iter().copied());
+        self.row_ptr.push(self.cols.len());
+        for d in 0..self.m {
+            self.rhs.push(rhs_of(d));
+        }
+    }
+
+    /// Upper bandwidth: the widest row support minus one (0 for no rows).
+    pub(crate) fn bandwidth(&self) -> usize {
+        self.max_span
     }
 
     /// Number of rows.

@@ -1,13 +1,17 @@
 //! The trajectory type: `n` sampling points in `m` dimensions with timestamps.
 
 use crate::error::{LteError, Result, check_finite};
+use std::sync::Arc;
 
 /// A discretized trajectory `P = [p_1, .., p_n]^T in R^{n x m}` with timestamps `t_i`
 /// (thesis Sec. 2.4). Points are stored row-major: point `i`, dimension `d` at `points[i * m + d]`.
+///
+/// The buffers are immutable and shared: cloning a trajectory (every solver keeps its
+/// reference) and deriving a solution with the same timestamps copy no samples.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Trajectory {
-    points: Vec<f64>,
-    times: Vec<f64>,
+    points: Arc<Vec<f64>>,
+    times: Arc<Vec<f64>>,
     m: usize,
 }
 
@@ -39,8 +43,8 @@ impl Trajectory {
             }
         }
         Ok(Self {
-            points: points_nxm,
-            times: times_n,
+            points: Arc::new(points_nxm),
+            times: Arc::new(times_n),
             m,
         })
     }
@@ -105,24 +109,24 @@ impl Trajectory {
         }
     }
 
-    /// Consumes the trajectory and returns `(points_nxm, times_n)`.
+    /// Consumes the trajectory and returns `(points_nxm, times_n)` (copied only if another
+    /// clone still shares them).
     pub fn into_parts(self) -> (Vec<f64>, Vec<f64>) {
-        (self.points, self.times)
+        let own = |v: Arc<Vec<f64>>| Arc::try_unwrap(v).unwrap_or_else(|shared| (*shared).clone());
+        (own(self.points), own(self.times))
     }
 
-    /// Makes `self` a copy of `other`, reusing `self`'s storage.
+    /// Makes `self` a copy of `other` (shares its buffers).
     pub(crate) fn assign_from(&mut self, other: &Trajectory) {
-        self.points.clone_from(&other.points);
-        self.times.clone_from(&other.times);
-        self.m = other.m;
+        self.clone_from(other);
     }
 
     /// A copy with the same timestamps and new row-major points (unchecked shape: internal).
     pub(crate) fn with_points(&self, points_nxm: Vec<f64>) -> Self {
         debug_assert_eq!(points_nxm.len(), self.points.len());
         Self {
-            points: points_nxm,
-            times: self.times.clone(),
+            points: Arc::new(points_nxm),
+            times: Arc::clone(&self.times),
             m: self.m,
         }
     }

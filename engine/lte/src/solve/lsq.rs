@@ -22,13 +22,7 @@ pub const BAND_LIMIT: usize = 64;
 
 /// Upper bandwidth of a row system: the widest row support minus one.
 pub(crate) fn bandwidth(sys: &RowSystem) -> usize {
-    (0..sys.nrows())
-        .filter_map(|r| {
-            let c = sys.row(r).0;
-            Some(c.last()? - c.first()?)
-        })
-        .max()
-        .unwrap_or(0)
+    sys.bandwidth()
 }
 
 /// A factorized weighted system. The banded variant is the common one, so it is stored inline.

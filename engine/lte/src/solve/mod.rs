@@ -5,6 +5,7 @@ mod banded_qr;
 mod eliminated;
 mod lsq;
 mod sparse_qr;
+mod streamed;
 mod weighted;
 
 pub(crate) use band_cholesky::{BandCholesky, SymBand};
@@ -13,6 +14,7 @@ pub use eliminated::{EliminatedSolver, FreeFactor};
 pub(crate) use lsq::LsqFactor;
 pub use lsq::{BAND_LIMIT, QrBackend};
 pub(crate) use sparse_qr::SparseQr;
+pub(crate) use streamed::solve_weighted_into;
 pub use weighted::WeightedSolver;
 
 use crate::error::{LteError, Result};
