@@ -8,7 +8,7 @@
 //! keep their weights, only their targets (and, for `zeta_w > 0`, `Delta` by (2.34)) change
 //! each iteration, so an iteration is one `set_target` + `solve_into` (no refactorization).
 //!
-//! Readings (see `docs/plan.md`): the two rows of one point are merged into the single
+//! Readings (see `docs/planning.md`): the two rows of one point are merged into the single
 //! equivalent least-squares row of weight `w = sqrt(beta^2 + phi^2)` and target
 //! `(beta^2 C1 + phi^2 C2) / w^2` (same minimiser); `d_i` is the signed distance times its
 //! gradient, measured from the obstacle inflated by `margin`, and acts only within
