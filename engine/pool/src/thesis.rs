@@ -108,19 +108,35 @@ impl ThesisPhysics {
         stroke: &Stroke,
         observer: &mut dyn FnMut(f64, &[Ball; N_BALLS]),
     ) -> Result<ShotOutcome> {
-        self.run(state, stroke, Some(observer))
+        self.run(state, stroke, Some(observer), None)
+    }
+
+    /// Like [`ShotSimulator::simulate`], calling `observer(t, balls)` at `t = 0, dt, 2 dt, ...`
+    /// until every ball rests (a trajectory for plots and comparisons; `dt > 0` and finite).
+    pub fn simulate_sampled(
+        &self,
+        state: &TableState,
+        stroke: &Stroke,
+        dt: f64,
+        observer: &mut dyn FnMut(f64, &[Ball; N_BALLS]),
+    ) -> Result<ShotOutcome> {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(PoolError::InvalidParameter { name: "dt", value: dt });
+        }
+        self.run(state, stroke, None, Some((dt, observer)))
     }
 
     fn run(
         &self,
         state: &TableState,
         stroke: &Stroke,
-        observer: Option<&mut dyn FnMut(f64, &[Ball; N_BALLS])>,
+        events: Option<&mut dyn FnMut(f64, &[Ball; N_BALLS])>,
+        samples: Option<(f64, &mut dyn FnMut(f64, &[Ball; N_BALLS]))>,
     ) -> Result<ShotOutcome> {
         validate_state(&self.geometry, state)?;
         validate_stroke(&self.geometry, stroke, self.params.max_cue_speed)?;
         let mut shot = Shot::new(self, state, stroke);
-        shot.run(observer)?;
+        shot.run(events, samples)?;
         Ok(shot.outcome())
     }
 }
@@ -132,7 +148,7 @@ impl ShotSimulator for ThesisPhysics {
 
     /// Input velocities and spins are ignored: the table is taken at rest.
     fn simulate(&self, state: &TableState, stroke: &Stroke) -> Result<ShotOutcome> {
-        self.run(state, stroke, None)
+        self.run(state, stroke, None, None)
     }
 }
 
@@ -319,14 +335,37 @@ impl<'a> Shot<'a> {
         self.segs[k] = Segment::start(self.t, &b, &self.sim.params, self.r);
     }
 
-    fn run(&mut self, mut observer: Option<&mut dyn FnMut(f64, &[Ball; N_BALLS])>) -> Result<()> {
+    fn run(
+        &mut self,
+        mut observer: Option<&mut dyn FnMut(f64, &[Ball; N_BALLS])>,
+        mut samples: Option<(f64, &mut dyn FnMut(f64, &[Ball; N_BALLS]))>,
+    ) -> Result<()> {
         let (m, r) = (self.sim.geometry.ball_mass, self.r);
         let p = self.sim.params;
         if let Some(obs) = observer.as_deref_mut() {
-            obs(0.0, &self.snapshot());
+            obs(0.0, &self.snapshot(0.0));
         }
         let mut count = 0usize;
-        while let Some((t, next)) = self.next_event() {
+        let mut n_sample = 0u64;
+        loop {
+            let next = self.next_event();
+            if let Some((dt, obs)) = samples.as_mut() {
+                // Every sample time before the next event (all of them once at rest).
+                let until = next.as_ref().map_or(self.last_motion.max(self.t), |(t, _)| *t);
+                loop {
+                    let ts = n_sample as f64 * *dt;
+                    if ts >= until && !(next.is_none() && n_sample == 0) {
+                        break;
+                    }
+                    obs(ts, &self.snapshot(ts));
+                    n_sample += 1;
+                }
+                if next.is_none() {
+                    let ts = n_sample as f64 * *dt;
+                    obs(ts, &self.snapshot(ts));
+                }
+            }
+            let Some((t, next)) = next else { break };
             count += 1;
             if count > self.sim.max_events {
                 return Err(PoolError::EventBudget(self.sim.max_events));
@@ -385,15 +424,15 @@ impl<'a> Shot<'a> {
                 }
             }
             if let Some(obs) = observer.as_deref_mut() {
-                obs(t, &self.snapshot());
+                obs(t, &self.snapshot(t));
             }
         }
         Ok(())
     }
 
-    /// Every ball's state at the current time.
-    fn snapshot(&self) -> [Ball; N_BALLS] {
-        std::array::from_fn(|k| if self.on[k] { self.segs[k].state(self.t, self.r) } else { self.balls[k] })
+    /// Every ball's state at time `t` (not before the current segments' starts).
+    fn snapshot(&self, t: f64) -> [Ball; N_BALLS] {
+        std::array::from_fn(|k| if self.on[k] { self.segs[k].state(t, self.r) } else { self.balls[k] })
     }
 
     fn outcome(self) -> ShotOutcome {
