@@ -14,10 +14,14 @@
 //! * `bin_litter_planner` ([`bin_litter`]): the bin-the-litter scenario's two-hand plan
 //!   (multiresolution LTE fit, force-field avoidance, cooperative coupling; Sec. 2.10.2) and
 //!   its carried objects.
+//! * `pl_field_controller` ([`pl_field_controller`]): end-effector velocity from the
+//!   piecewise-linear vector field (Sec. 3.7) around a DTW/GMR prototype of demonstrations,
+//!   adapted by LTE to a moved obstacle and goal (Sec. 3.9.2).
 
 pub mod bin_litter;
 pub mod ik_controller;
 pub mod lte_planner;
+pub mod pl_field_controller;
 pub mod volleyball;
 
 /// Registers every unit kind of this crate.
@@ -32,4 +36,5 @@ pub fn register(r: &mut mimic_cosim::Registry) {
     r.register("ik_controller", ik_controller::SUMMARY, |_ctx, p| {
         ik_controller::build(p)
     });
+    r.register("pl_field_controller", pl_field_controller::SUMMARY, |_ctx, p| pl_field_controller::build(p));
 }
