@@ -17,12 +17,22 @@
 //! * `pl_field_controller` ([`pl_field_controller`]): end-effector velocity from the
 //!   piecewise-linear vector field (Sec. 3.7) around a DTW/GMR prototype of demonstrations,
 //!   adapted by LTE to a moved obstacle and goal (Sec. 3.9.2).
+//! * `lqr_lte_tracker`, `particle_friction`, `lqr_ik_controller`, `joint_integrator`
+//!   ([`lqr_lte_tracker`]): the LQR/LTE cost-augmentation tracker and the WDLS/LQR/ILQR
+//!   singularity study (Sec. 3.4.2-3.4.3) with their plants.
+//! * `pool_table` ([`pool_table`]): the thesis' pool table (App. C physics, event-based):
+//!   plays a stroke when `shoot` changes, outputs ball positions, pocketed flags and events.
+//! * `pool_referee`, `pool_strategist` ([`strategist`]): the 8-ball game (rules, turns, ball in
+//!   hand) and its players: the MAXPROB strategist and the modelled human (thesis ch. 4).
 
 pub mod bin_litter;
 pub mod ik_controller;
+pub mod lqr_lte_tracker;
 pub mod lte_planner;
 pub mod pl_field_controller;
+pub mod pool_table;
 pub mod volleyball;
+pub mod strategist;
 
 /// Registers every unit kind of this crate.
 pub fn register(r: &mut mimic_cosim::Registry) {
@@ -36,5 +46,8 @@ pub fn register(r: &mut mimic_cosim::Registry) {
     r.register("ik_controller", ik_controller::SUMMARY, |_ctx, p| {
         ik_controller::build(p)
     });
+    lqr_lte_tracker::register(r);
+    strategist::register(r);
+    r.register("pool_table", pool_table::SUMMARY, |_ctx, p| pool_table::build(p));
     r.register("pl_field_controller", pl_field_controller::SUMMARY, |_ctx, p| pl_field_controller::build(p));
 }
