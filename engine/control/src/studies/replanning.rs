@@ -50,8 +50,8 @@ impl Default for Config {
             goal: [0.55, -0.30],
             phi: 0.0,
             obstacle: Some(([0.47, 0.0], 0.05)),
-            margin: 0.01,
-            avoid_gain: 0.5,
+            margin: 0.03,
+            avoid_gain: 0.2,
             replan: true,
             replan_tol: 1e-6,
         }
