@@ -151,7 +151,7 @@ def main() -> None:
     axs[1].legend(fontsize=7, loc="upper right")
     rep.figure(fig, "paths.png", "Demonstrations (orange) and their GMR prototype (dashed) in the original layout "
                "(dashed boxes); the tunnel and button moved (solid boxes); the adapted prototype with the (3.36) tube "
-               "(marker size) coloured by kappa; the hand's paths from the two starts.")
+               "(shaded circles, start offset 5 cm) coloured by kappa; the hand's paths from the two starts.")
 
     fig, axs = plt.subplots(1, 3, figsize=(13, 3.6))
     s_len = np.r_[0, np.cumsum(np.linalg.norm(np.diff(proto, axis=0), axis=1))]
