@@ -213,7 +213,12 @@ struct Planner<'a> {
     tree: Tree,
     /// Position keys `[p, scale * index]`.
     by_pos: KdForest,
-    /// Continuation keys `[p_hat, 0]` (biased only), stamped with the node's stamp.
+    /// Continuation keys `[p_hat, 0]` (biased Nearest, any index), stamped with the node's
+    /// stamp.
+    by_hat_any: KdForest,
+    /// Continuation keys `[p_hat, scale * index]` (biased Near sets of one index: filtering
+    /// `by_hat_any` by index afterwards would visit every node of the neighbouring indices,
+    /// which made each iteration linear in the tree size).
     by_hat: KdForest,
     scale: f64,
     goal_node: Option<u32>,
@@ -247,6 +252,7 @@ impl<'a> Planner<'a> {
             rng: ChaCha8Rng::seed_from_u64(params.seed),
             tree: Tree::new(start),
             by_pos: KdForest::new(),
+            by_hat_any: KdForest::new(),
             by_hat: KdForest::new(),
             scale: index_scale(scene),
             goal_node: None,
@@ -291,6 +297,8 @@ impl<'a> Planner<'a> {
             let mut hat = std::mem::take(&mut self.hat);
             self.continuation(i, &mut hat);
             let key = self.key(&hat, 0);
+            self.by_hat_any.insert(key, i, node.stamp);
+            let key = self.key(&hat, node.index);
             self.by_hat.insert(key, i, node.stamp);
             self.hat = hat;
         }
@@ -318,7 +326,7 @@ impl<'a> Planner<'a> {
             let nearest = if self.biased {
                 let tree = &self.tree;
                 let q = self.key(&self.p_rand, 0);
-                self.by_hat
+                self.by_hat_any
                     .nearest(&q, |e| e.stamp == tree.node(e.item).stamp)
                     .map(|(e, _)| e.item)
             } else {
@@ -460,11 +468,7 @@ impl<'a> Planner<'a> {
             let k = (2.0 * std::f64::consts::E * (tree.len() as f64).ln()).ceil() as usize;
             let k = k.max(1);
             let forest = if by_hat { &self.by_hat } else { &self.by_pos };
-            let q = if by_hat {
-                self.key(centre, 0)
-            } else {
-                self.key(centre, index)
-            };
+            let q = self.key(centre, index);
             forest.k_nearest(
                 &q,
                 k,
@@ -479,7 +483,7 @@ impl<'a> Planner<'a> {
             return;
         }
         if by_hat {
-            let q = self.key(centre, 0);
+            let q = self.key(centre, index);
             self.by_hat.within(
                 &q,
                 self.near_radius,
