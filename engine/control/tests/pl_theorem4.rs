@@ -61,7 +61,16 @@ proptest! {
 fn condition_3_30_is_sharp_on_the_inner_side() {
     for (gamma_deg, kappa, speed) in [(20.0f64, 2.0, 0.3), (45.0, 5.0, 0.5), (70.0, 1.0, 0.2)] {
         let g = gamma_deg.to_radians();
-        let p = [0.0, 0.0, 0.2, 0.0, 0.2 + 0.2 * g.cos(), 0.2 * g.sin(), 0.2 + 0.4 * g.cos(), 0.4 * g.sin()];
+        let p = [
+            0.0,
+            0.0,
+            0.2,
+            0.0,
+            0.2 + 0.2 * g.cos(),
+            0.2 * g.sin(),
+            0.2 + 0.4 * g.cos(),
+            0.4 * g.sin(),
+        ];
         let t = [0.0, 0.2 / speed, 0.4 / speed, 0.6 / speed];
         let f = PlField::new(&p, &t, &[kappa, kappa, kappa], 2).unwrap();
         let d_adm = f.admissible_offset(0);
@@ -74,7 +83,11 @@ fn condition_3_30_is_sharp_on_the_inner_side() {
             let e = f.velocity(&x, &mut v).unwrap();
             let forward = v[0] * a1[0] + v[1] * a1[1];
             assert!((e.weight - 1.0).abs() < 1e-9 || e.weight < 1e-9);
-            assert_eq!(forward > 0.0, inside, "gamma {gamma_deg}: xdot . a_1 = {forward} at {scale} d_adm");
+            assert_eq!(
+                forward > 0.0,
+                inside,
+                "gamma {gamma_deg}: xdot . a_1 = {forward} at {scale} d_adm"
+            );
             assert_eq!(f.in_convergence_region(&x).unwrap(), inside);
         }
     }

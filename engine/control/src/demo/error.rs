@@ -57,7 +57,11 @@ pub(crate) fn rows(what: &'static str, v: &[f64], m: usize) -> Result<usize> {
         return Err(DemoError::ZeroDimension);
     }
     if v.len() % m != 0 {
-        return Err(DemoError::Length { what, expected: (v.len() / m) * m, got: v.len() });
+        return Err(DemoError::Length {
+            what,
+            expected: (v.len() / m) * m,
+            got: v.len(),
+        });
     }
     Ok(v.len() / m)
 }

@@ -47,7 +47,11 @@ pub(crate) fn check_len(what: &'static str, got: usize, expected: usize) -> Resu
     if got == expected {
         Ok(())
     } else {
-        Err(PlError::Length { what, expected, got })
+        Err(PlError::Length {
+            what,
+            expected,
+            got,
+        })
     }
 }
 

@@ -36,12 +36,11 @@ use mimic_control::pl_field::{PlField, kappa_from_covariances};
 use mimic_cosim::description::{Capabilities, DescriptionBuilder, ModelDescription, VarSpec};
 use mimic_cosim::store::{Phase, VarStore};
 use mimic_cosim::{
-    InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitError, UnitResult, Value, ValueRef, VarType,
-    forward_to_store,
+    InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitError, UnitResult, Value,
+    ValueRef, VarType, forward_to_store,
 };
 
-pub const SUMMARY: &str =
-    "PL vector-field controller (Sec. 3.7): DTW/GMR prototype of demonstrations, kappa from variance, LTE adaptation to a moved obstacle and goal";
+pub const SUMMARY: &str = "PL vector-field controller (Sec. 3.7): DTW/GMR prototype of demonstrations, kappa from variance, LTE adaptation to a moved obstacle and goal";
 
 struct Vars {
     x: ValueRef,
@@ -78,28 +77,45 @@ pub struct PlFieldController {
 }
 
 fn invalid(key: &str, value: impl ToString, reason: impl ToString) -> ParamError {
-    ParamError::Invalid { key: key.into(), value: value.to_string(), reason: reason.to_string() }
+    ParamError::Invalid {
+        key: key.into(),
+        value: value.to_string(),
+        reason: reason.to_string(),
+    }
 }
 
 fn vec_param(p: &Params, key: &str, m: usize) -> Result<Vec<f64>, ParamError> {
     if !p.contains(key) {
-        return Err(ParamError::Missing { key: key.into(), what: "an array of m numbers" });
+        return Err(ParamError::Missing {
+            key: key.into(),
+            what: "an array of m numbers",
+        });
     }
     let v = p.f64_vec_or(key, &[])?;
     if v.len() != m || v.iter().any(|x| !x.is_finite()) {
-        return Err(invalid(key, format!("{v:?}"), format!("expected {m} finite numbers (the demonstrations' dimension)")));
+        return Err(invalid(
+            key,
+            format!("{v:?}"),
+            format!("expected {m} finite numbers (the demonstrations' dimension)"),
+        ));
     }
     Ok(v)
 }
 
 pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
-    let path = p
-        .path("demonstrations")?
-        .ok_or(ParamError::Missing { key: "demonstrations".into(), what: "CSV file with columns demo, t, x1..xm" })?;
+    let path = p.path("demonstrations")?.ok_or(ParamError::Missing {
+        key: "demonstrations".into(),
+        what: "CSV file with columns demo, t, x1..xm",
+    })?;
     let shown = format!("\"{}\"", path.display());
-    let (demos, m) = demos::read_demonstrations(&path).map_err(|e| invalid("demonstrations", &shown, e))?;
+    let (demos, m) =
+        demos::read_demonstrations(&path).map_err(|e| invalid("demonstrations", &shown, e))?;
     let samples = p.usize_or("samples", 40)?;
-    let em = EmOptions { components: p.usize_or("components", 8)?, reg: p.f64_or("reg", 1e-6)?, ..EmOptions::default() };
+    let em = EmOptions {
+        components: p.usize_or("components", 8)?,
+        reg: p.f64_or("reg", 1e-6)?,
+        ..EmOptions::default()
+    };
     let kappa_min = p.positive_or("kappa_min", 0.5)?;
     let kappa_max = p.positive_or("kappa_max", 10.0)?;
     let max_speed = p.positive_or("max_speed", 0.5)?;
@@ -108,44 +124,148 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     let obstacle_demo = vec_param(p, "obstacle_demo", m)?;
     let half_extent = vec_param(p, "obstacle_half_extent", m)?;
     let goal_demo = vec_param(p, "goal_demo", m)?;
-    let proto = prototype(&demos, m, &PrototypeOptions { samples, em }).map_err(|e| invalid("demonstrations", &shown, e))?;
-    let kappa = kappa_from_covariances(&proto.covs, m, kappa_min, kappa_max).map_err(|e| invalid("kappa_max", kappa_max, e))?;
-    let field = PlField::new(&proto.points, &proto.times, &kappa, m)
-        .map_err(|e| invalid("demonstrations", &shown, format!("the prototype gives no PL field: {e}")))?;
-    let adapt = Adaptation::new(&proto.points, &proto.times, m, &obstacle_demo, &half_extent, goal_radius)
-        .map_err(|e| invalid("obstacle_half_extent", format!("{half_extent:?}"), e))?;
+    let proto = prototype(&demos, m, &PrototypeOptions { samples, em })
+        .map_err(|e| invalid("demonstrations", &shown, e))?;
+    let kappa = kappa_from_covariances(&proto.covs, m, kappa_min, kappa_max)
+        .map_err(|e| invalid("kappa_max", kappa_max, e))?;
+    let field = PlField::new(&proto.points, &proto.times, &kappa, m).map_err(|e| {
+        invalid(
+            "demonstrations",
+            &shown,
+            format!("the prototype gives no PL field: {e}"),
+        )
+    })?;
+    let adapt = Adaptation::new(
+        &proto.points,
+        &proto.times,
+        m,
+        &obstacle_demo,
+        &half_extent,
+        goal_radius,
+    )
+    .map_err(|e| invalid("obstacle_half_extent", format!("{half_extent:?}"), e))?;
     let n = proto.times.len();
     let sigma: Vec<f64> = (0..n)
         .map(|i| {
             let c = &proto.covs[i * m * m..(i + 1) * m * m];
-            nalgebra::DMatrix::from_row_slice(m, m, c).determinant().max(0.0).powf(0.5 / m as f64)
+            nalgebra::DMatrix::from_row_slice(m, m, c)
+                .determinant()
+                .max(0.0)
+                .powf(0.5 / m as f64)
         })
         .collect();
 
-    let mut b = DescriptionBuilder::new("pl_field_controller", SUMMARY).capabilities(Capabilities {
-        can_get_and_set_state: true,
-        can_serialize_state: true,
-        can_handle_variable_step_size: true,
-        can_return_early: false,
-    });
-    b.var(VarSpec::parameter("kappa_max", VarType::F64).start_f64(kappa_max).unit("1/s").describe("largest strength"));
-    b.var(VarSpec::parameter("max_speed", VarType::F64).start_f64(max_speed).unit("m/s"));
-    let x = b.var(VarSpec::input("x", VarType::F64).dims(&[m]).start(Value::F64(proto.points[..m].to_vec())).unit("m").describe("end-effector position"));
-    let obstacle = b.var(VarSpec::input("obstacle", VarType::F64).dims(&[m]).start(Value::F64(obstacle_demo.clone())).unit("m").describe("obstacle position"));
-    let goal = b.var(VarSpec::input("goal", VarType::F64).dims(&[m]).start(Value::F64(goal_demo.clone())).unit("m").describe("goal position"));
-    let v = b.var(VarSpec::output("v", VarType::F64).dims(&[m]).unit("m/s").describe("commanded velocity").depends_on(&[x, obstacle, goal]));
-    let segment = b.var(VarSpec::output("segment", VarType::I64).describe("first segment of the blended pair").depends_on(&[x, obstacle, goal]));
-    let offset = b.var(VarSpec::output("offset", VarType::F64).unit("m").describe("distance to the segment's line").depends_on(&[x, obstacle, goal]));
-    let kappa_vr = b.var(VarSpec::output("kappa", VarType::F64).unit("1/s").describe("blended strength at x").depends_on(&[x, obstacle, goal]));
-    let in_region = b.var(VarSpec::output("in_region", VarType::I64).describe("1 inside the convergence region (3.30)").depends_on(&[x, obstacle, goal]));
-    let replans = b.var(VarSpec::output("replans", VarType::I64).describe("LTE adaptations so far"));
-    let path_vr = b.var(VarSpec::output("path", VarType::F64).dims(&[n * m]).start(Value::F64(proto.points.clone())).unit("m").describe("current prototype, row-major"));
-    b.var(VarSpec::output("path_kappa", VarType::F64).dims(&[n - 1]).start(Value::F64(kappa.clone())).unit("1/s"));
-    let path_tube = b.var(VarSpec::output("path_tube", VarType::F64).dims(&[n - 1]).unit("m").describe("(3.36) tube radius on each mid plane"));
-    b.var(VarSpec::output("path_sigma", VarType::F64).dims(&[n]).start(Value::F64(sigma)).unit("m").describe("det(Sigma)^(1/2m) per prototype point"));
+    let mut b =
+        DescriptionBuilder::new("pl_field_controller", SUMMARY).capabilities(Capabilities {
+            can_get_and_set_state: true,
+            can_serialize_state: true,
+            can_handle_variable_step_size: true,
+            can_return_early: false,
+        });
+    b.var(
+        VarSpec::parameter("kappa_max", VarType::F64)
+            .start_f64(kappa_max)
+            .unit("1/s")
+            .describe("largest strength"),
+    );
+    b.var(
+        VarSpec::parameter("max_speed", VarType::F64)
+            .start_f64(max_speed)
+            .unit("m/s"),
+    );
+    let x = b.var(
+        VarSpec::input("x", VarType::F64)
+            .dims(&[m])
+            .start(Value::F64(proto.points[..m].to_vec()))
+            .unit("m")
+            .describe("end-effector position"),
+    );
+    let obstacle = b.var(
+        VarSpec::input("obstacle", VarType::F64)
+            .dims(&[m])
+            .start(Value::F64(obstacle_demo.clone()))
+            .unit("m")
+            .describe("obstacle position"),
+    );
+    let goal = b.var(
+        VarSpec::input("goal", VarType::F64)
+            .dims(&[m])
+            .start(Value::F64(goal_demo.clone()))
+            .unit("m")
+            .describe("goal position"),
+    );
+    let v = b.var(
+        VarSpec::output("v", VarType::F64)
+            .dims(&[m])
+            .unit("m/s")
+            .describe("commanded velocity")
+            .depends_on(&[x, obstacle, goal]),
+    );
+    let segment = b.var(
+        VarSpec::output("segment", VarType::I64)
+            .describe("first segment of the blended pair")
+            .depends_on(&[x, obstacle, goal]),
+    );
+    let offset = b.var(
+        VarSpec::output("offset", VarType::F64)
+            .unit("m")
+            .describe("distance to the segment's line")
+            .depends_on(&[x, obstacle, goal]),
+    );
+    let kappa_vr = b.var(
+        VarSpec::output("kappa", VarType::F64)
+            .unit("1/s")
+            .describe("blended strength at x")
+            .depends_on(&[x, obstacle, goal]),
+    );
+    let in_region = b.var(
+        VarSpec::output("in_region", VarType::I64)
+            .describe("1 inside the convergence region (3.30)")
+            .depends_on(&[x, obstacle, goal]),
+    );
+    let replans =
+        b.var(VarSpec::output("replans", VarType::I64).describe("LTE adaptations so far"));
+    let path_vr = b.var(
+        VarSpec::output("path", VarType::F64)
+            .dims(&[n * m])
+            .start(Value::F64(proto.points.clone()))
+            .unit("m")
+            .describe("current prototype, row-major"),
+    );
+    b.var(
+        VarSpec::output("path_kappa", VarType::F64)
+            .dims(&[n - 1])
+            .start(Value::F64(kappa.clone()))
+            .unit("1/s"),
+    );
+    let path_tube = b.var(
+        VarSpec::output("path_tube", VarType::F64)
+            .dims(&[n - 1])
+            .unit("m")
+            .describe("(3.36) tube radius on each mid plane"),
+    );
+    b.var(
+        VarSpec::output("path_sigma", VarType::F64)
+            .dims(&[n])
+            .start(Value::F64(sigma))
+            .unit("m")
+            .describe("det(Sigma)^(1/2m) per prototype point"),
+    );
     let desc = b.build();
     let store = VarStore::new(&desc);
-    let vars = Vars { x, obstacle, goal, v, segment, offset, kappa: kappa_vr, in_region, replans, path: path_vr, path_tube };
+    let vars = Vars {
+        x,
+        obstacle,
+        goal,
+        v,
+        segment,
+        offset,
+        kappa: kappa_vr,
+        in_region,
+        replans,
+        path: path_vr,
+        path_tube,
+    };
     let mut applied = obstacle_demo.clone();
     applied.extend_from_slice(&goal_demo);
     let mut unit = PlFieldController {
@@ -176,16 +296,28 @@ impl PlFieldController {
         out[0] = self.tube_start;
         for i in 0..n1 - 1 {
             let (a, c) = (self.field.point(i), self.field.point(i + 2));
-            let mid = 0.5 * a.iter().zip(c).map(|(a, c)| (c - a).powi(2)).sum::<f64>().sqrt();
-            out[i + 1] = out[i] * (-self.field.kappa()[i] * mid / self.field.parallel_speed(i)).exp();
+            let mid = 0.5
+                * a.iter()
+                    .zip(c)
+                    .map(|(a, c)| (c - a).powi(2))
+                    .sum::<f64>()
+                    .sqrt();
+            out[i + 1] =
+                out[i] * (-self.field.kappa()[i] * mid / self.field.parallel_speed(i)).exp();
         }
     }
 
     /// Re-adapts the prototype when the obstacle or goal moved by more than 0.1 mm.
     fn refresh(&mut self) -> UnitResult<()> {
         let m = self.m;
-        let (obstacle, goal) = (self.store.f64s(self.vars.obstacle), self.store.f64s(self.vars.goal));
-        let moved = (0..m).any(|d| (obstacle[d] - self.applied[d]).abs() > 1e-4 || (goal[d] - self.applied[m + d]).abs() > 1e-4);
+        let (obstacle, goal) = (
+            self.store.f64s(self.vars.obstacle),
+            self.store.f64s(self.vars.goal),
+        );
+        let moved = (0..m).any(|d| {
+            (obstacle[d] - self.applied[d]).abs() > 1e-4
+                || (goal[d] - self.applied[m + d]).abs() > 1e-4
+        });
         if !moved {
             return Ok(());
         }
@@ -201,7 +333,9 @@ impl PlFieldController {
             .map_err(|e| UnitError::Failed(format!("LTE adaptation failed: {e}")))?;
         self.field
             .set_trajectory(&self.points, &self.times)
-            .map_err(|e| UnitError::Failed(format!("the adapted prototype gives no PL field: {e}")))?;
+            .map_err(|e| {
+                UnitError::Failed(format!("the adapted prototype gives no PL field: {e}"))
+            })?;
         let count = self.store.i64(self.vars.replans) + 1;
         self.store.put_i64(self.vars.replans, count);
         Ok(())
@@ -216,7 +350,11 @@ impl PlFieldController {
         }
         let mut xs = [0.0; 8];
         let mut vs = [0.0; 8];
-        let (xs, vs) = if m <= 8 { (&mut xs[..m], &mut vs[..m]) } else { return Err(UnitError::Failed("dimension above 8".into())) };
+        let (xs, vs) = if m <= 8 {
+            (&mut xs[..m], &mut vs[..m])
+        } else {
+            return Err(UnitError::Failed("dimension above 8".into()));
+        };
         xs.copy_from_slice(x);
         let e = self.field.velocity_unchecked(xs, vs);
         let speed = vs.iter().map(|v| v * v).sum::<f64>().sqrt();
@@ -236,7 +374,9 @@ impl PlFieldController {
         self.store.put_f64(self.vars.kappa, kappa);
         self.store.put_i64(self.vars.in_region, inside as i64);
         // the field as outputs (also after a state restore, which restores outputs only)
-        self.store.f64s_mut(self.vars.path).copy_from_slice(self.field.points());
+        self.store
+            .f64s_mut(self.vars.path)
+            .copy_from_slice(self.field.points());
         self.publish_tube();
         Ok(())
     }
