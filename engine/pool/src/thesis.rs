@@ -210,7 +210,9 @@ impl<'a> Shot<'a> {
             return NONE_PAIR;
         }
         let t0 = self.t;
-        let span = si.end.min(sj.end) - t0;
+        // Until either ball's next phase change or rail contact: both restart the pair.
+        let until = si.end.min(sj.end).min(self.rail[i].t).min(self.rail[j].t);
+        let span = until - t0;
         if span <= 0.0 {
             return NONE_PAIR;
         }
@@ -245,40 +247,42 @@ impl<'a> Shot<'a> {
             return NONE_RAIL;
         }
         let t0 = self.t;
-        let span = s.end - t0;
+        let mut span = s.end - t0;
         if span <= 0.0 {
             return NONE_RAIL;
         }
         let rails = &self.sim.rails;
         let r = self.r;
         let (p0, _) = s.pos_vel(t0);
-        let reach = s.vmax * span + 1e-12;
         let dir = s.dir();
         let mut best = NONE_RAIL;
-        let mut consider = |hit: Hit, kind: RailHit, accept: &dyn Fn(f64) -> bool| match hit {
+        let consider = |best: &mut Pending<RailHit>, hit: Hit, kind: RailHit, accept: &dyn Fn(f64) -> bool| match hit {
             Hit::At(tau) if t0 + tau < best.t && accept(t0 + tau) => {
-                best = Pending { t: t0 + tau, kind };
+                *best = Pending { t: t0 + tau, kind };
             }
             Hit::Recheck(tau) if t0 + tau < best.t => {
-                best = Pending { t: t0 + tau, kind: RailHit::Recheck };
+                *best = Pending { t: t0 + tau, kind: RailHit::Recheck };
             }
             _ => {}
         };
-        let line = |n: [f64; 2], c: f64| {
+        let line = |span: f64, n: [f64; 2], c: f64| {
             let m = (n[0] * dir[0] + n[1] * dir[1]).abs() * s.amax;
             first_contact(span, m, |tau| {
                 let (p, v) = s.pos_vel(t0 + tau);
                 (n[0] * p[0] + n[1] * p[1] - c, n[0] * v[0] + n[1] * v[1])
             })
         };
+        // Cushions first: the earliest contact found bounds the search for the others.
         for (ci, cu) in rails.cushions.iter().enumerate() {
             let gap = cu.n[0] * p0[0] + cu.n[1] * p0[1] - cu.c - r;
-            if gap > reach {
+            if gap > s.vmax * span + 1e-12 {
                 continue;
             }
             let covers = |t: f64| cu.covers(s.pos_vel(t).0[cu.along]);
-            consider(line(cu.n, cu.c + r), RailHit::Cushion(ci), &covers);
+            consider(&mut best, line(span, cu.n, cu.c + r), RailHit::Cushion(ci), &covers);
         }
+        span = span.min(best.t - t0);
+        let reach = s.vmax * span + 1e-12;
         for (mi, mo) in rails.mouths.iter().enumerate() {
             let gap = mo.n[0] * p0[0] + mo.n[1] * p0[1] - mo.c;
             if gap > reach {
@@ -291,7 +295,7 @@ impl<'a> Shot<'a> {
                     x >= lo && x <= hi
                 }
             };
-            consider(line(mo.n, mo.c), RailHit::Mouth(mi), &in_gap);
+            consider(&mut best, line(span, mo.n, mo.c), RailHit::Mouth(mi), &in_gap);
         }
         for (ji, q) in rails.jaws.iter().enumerate() {
             let d0 = (p0[0] - q[0]).hypot(p0[1] - q[1]);
@@ -304,7 +308,7 @@ impl<'a> Shot<'a> {
                 let d = [p[0] - q[0], p[1] - q[1]];
                 (d[0] * d[0] + d[1] * d[1] - r * r, 2.0 * (d[0] * v[0] + d[1] * v[1]))
             });
-            consider(hit, RailHit::Jaw(ji), &|_| true);
+            consider(&mut best, hit, RailHit::Jaw(ji), &|_| true);
         }
         best
     }
