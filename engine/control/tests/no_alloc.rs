@@ -72,3 +72,47 @@ fn ik_step_and_lqr_ik_do_not_allocate() {
     let n = ALLOCS.load(Ordering::SeqCst) - before;
     assert_eq!(n, 0, "{n} allocations in 50 steps");
 }
+
+#[test]
+fn ilqr_cost_augmentation_tracker_and_rls_do_not_allocate() {
+    use mimic_control::ilqr::{Ilqr, IlqrParams};
+    use mimic_control::lqr_lte::tracker::lte_rls;
+    use mimic_control::lqr_lte::{Tracker, TrackerParams};
+    use mimic_control::studies::singularity::q_ref;
+    use mimic_control::task_map::{PlanarPose, TaskMap};
+    let mut task = PlanarPose::new(model("planar3.xml"), "p3_ee").unwrap();
+    let h = 10;
+    let (mut p, mut j) = ([0.0; 3], DMatrix::zeros(3, 3));
+    let mut p_ref = vec![0.0; 3 * (h + 1)];
+    for i in 0..=h {
+        task.eval(&q_ref(0.01, 50 + i), &mut p, &mut j).unwrap();
+        p_ref[3 * i..3 * i + 3].copy_from_slice(&[p[0] + 0.04, p[1] + 0.03, p[2]]);
+    }
+    let dq_ref = vec![-0.003; 3 * h];
+    let mut ilqr = Ilqr::new(3, 3, IlqrParams::default()).unwrap();
+    let mut q = q_ref(0.01, 50);
+    let mut dq = [0.0; 3];
+    let xr: Vec<f64> = (0..301).map(|i| (i as f64 * 0.01).sin()).collect();
+    let mut tr = Tracker::new(&xr, TrackerParams { horizon: 30, ..TrackerParams::default() }).unwrap();
+    tr.add_upper_bound(100, 200, 0.5).unwrap();
+    let mut rls = lte_rls(&xr, 1e3).unwrap();
+    // warm-up
+    ilqr.control(&mut task, &q, &p_ref, &dq_ref, &mut dq).unwrap();
+    let mut s = [0.0, 1.0];
+    let pt = mimic_control::particle::Particle::default();
+    s = pt.step(s, tr.step(s).unwrap());
+    let before = ALLOCS.load(Ordering::SeqCst);
+    COUNT.with(|c| c.set(true));
+    for k in 0..50 {
+        ilqr.control(&mut task, &q, &p_ref, &dq_ref, &mut dq).unwrap();
+        for i in 0..3 {
+            q[i] += dq[i];
+        }
+        let u = tr.step(s).unwrap();
+        s = pt.step(s, u);
+        rls.update_unit(k, 1e3, 0.1).unwrap();
+    }
+    COUNT.with(|c| c.set(false));
+    let n = ALLOCS.load(Ordering::SeqCst) - before;
+    assert_eq!(n, 0, "{n} allocations in 50 steps");
+}
