@@ -83,11 +83,17 @@ fn goal_moves_mid_run(method: &str, tol: f64) {
         (w_end[0] - 2.5).abs() < tol && (w_end[1] - 0.5).abs() < tol,
         "end window = {w_end:?}"
     );
-    // Just after the change the plan already heads for the new goal: its look-ahead differs.
-    let (_, q_after, _) = out.iter().find(|o| o.0 > 1.0 + 1e-9).unwrap();
+    // Just after the change the commanded sample is held (continuity: samples 50 and 51 around
+    // t = 1.0 are pinned) while the look-ahead (sample 55) already heads for the new goal.
+    let (_, q_after, w_after) = out.iter().find(|o| o.0 > 1.0 + 1e-9).unwrap();
     let r = interp(&rows, 1.01);
     assert!(
-        (q_after[0] - r[0]).abs() > 1e-3,
+        (q_after[0] - r[0]).abs() < tol && (q_after[1] - r[1]).abs() < tol,
+        "q jumped at the goal event: {q_after:?} vs {r:?}"
+    );
+    let r55 = interp(&rows, rows[55].0);
+    assert!(
+        (w_after[0] - r55[0]).abs() > 1e-3,
         "the plan did not change at the goal event"
     );
     // The start of the run is the reference start whatever the goal.
@@ -107,6 +113,67 @@ fn eliminated_planner_follows_reference_then_reaches_new_goal() {
 #[test]
 fn omega_zero_is_the_eliminated_form() {
     goal_moves_mid_run("omega = 0.0", 1e-9);
+}
+
+/// Largest second difference `|q_{i+1} - 2 q_i + q_{i-1}|` over the trace (a jump in position
+/// or velocity of the commanded reference shows up here).
+fn max_second_difference(out: &Trace) -> f64 {
+    out.windows(3)
+        .map(|w| {
+            (0..2)
+                .map(|d| (w[2].1[d] - 2.0 * w[1].1[d] + w[0].1[d]).abs())
+                .fold(0.0, f64::max)
+        })
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn continuity_keeps_position_and_velocity_at_a_goal_change() {
+    for method in ["omega = 1e6", "method = \"eliminated\""] {
+        let with = trace(
+            &system(&format!("{method}, continuity = true"), GOAL_EVENT),
+            "cont-on",
+        );
+        let without = trace(
+            &system(&format!("{method}, continuity = false"), GOAL_EVENT),
+            "cont-off",
+        );
+        let (rows, on, off) = (with.0, with.1, without.1);
+        let jump = |out: &Trace| {
+            let (_, q, _) = out.iter().find(|o| o.0 > 1.0 + 1e-9).unwrap();
+            let r = interp(&rows, 1.01);
+            (q[0] - r[0]).abs().max((q[1] - r[1]).abs())
+        };
+        let (j_on, j_off) = (jump(&on), jump(&off));
+        let (a_on, a_off) = (max_second_difference(&on), max_second_difference(&off));
+        // The reference itself: second differences of its samples at the 10 ms step.
+        let a_ref = max_second_difference(
+            &on.iter()
+                .map(|o| (o.0, interp(&rows, o.0), [0.0; 2]))
+                .collect(),
+        );
+        eprintln!(
+            "{method}: jump of q at the change {j_on:.2e} (continuity) vs {j_off:.2e} (none); \
+             max |second difference| {a_on:.2e} vs {a_off:.2e} (reference {a_ref:.2e})"
+        );
+        assert!(
+            j_on < 1e-5,
+            "{method}: q jumped by {j_on:.2e} with continuity"
+        );
+        assert!(
+            j_off > 1e-2,
+            "{method}: without continuity the re-solve moves q ({j_off:.2e})"
+        );
+        assert!(
+            a_on < 0.25 * a_off,
+            "{method}: continuity must smooth the change: {a_on:.2e} vs {a_off:.2e}"
+        );
+        let (_, q_end, _) = on.last().unwrap();
+        assert!(
+            (q_end[0] - 2.5).abs() < 1e-5 && (q_end[1] - 0.5).abs() < 1e-5,
+            "goal reached"
+        );
+    }
 }
 
 #[test]

@@ -1,13 +1,14 @@
 //! The `lte_planner` unit through the unit interface: replans only on input changes, counts
-//! them, allocates nothing in `do_step` when targets move, and saves/restores its state.
+//! them, allocates nothing in `do_step` when targets move without a hold (`continuity =
+//! false`) or when nothing changes, and saves/restores its state (plan included).
 
 mod common;
 
 use common::{dir_with_reference, reference};
 use mimic_cosim::{Duration, InitConfig, ParamValue, Params, Time, Unit, UnitContext};
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::collections::BTreeMap;
 use std::cell::Cell;
+use std::collections::BTreeMap;
 
 /// Counts allocations of the calling thread only: the other test of this binary runs in
 /// parallel and allocates (a global counter made this test flaky on a clean clone).
@@ -74,7 +75,10 @@ fn start(u: &mut dyn Unit) {
 
 #[test]
 fn replans_only_on_change_and_without_allocation() {
-    for method in ["omega = 1e6", "method = \"eliminated\""] {
+    for method in [
+        "omega = 1e6\ncontinuity = false",
+        "method = \"eliminated\"\ncontinuity = false",
+    ] {
         let (mut u, rows) = planner("noalloc", method);
         let u = u.as_mut();
         start(u);
@@ -118,30 +122,72 @@ fn replans_only_on_change_and_without_allocation() {
 }
 
 #[test]
+fn continuity_replans_allocate_only_at_the_change() {
+    let (mut u, _) = planner("cont-alloc", "omega = 1e6");
+    let u = u.as_mut();
+    start(u);
+    let goal = vr(u, "goal");
+    let dt = Duration(10_000_000);
+    let mut t = Time(0);
+    let mut quiet = 0;
+    let mut at_change = 0;
+    for k in 0..100 {
+        let before = allocations();
+        if k == 50 {
+            u.set_f64(&[goal], &[2.5, -0.5]).unwrap();
+        }
+        u.do_step(t, dt).unwrap();
+        let n = allocations() - before;
+        if k == 50 {
+            at_change = n;
+        } else {
+            quiet += n;
+        }
+        t += dt;
+    }
+    eprintln!(
+        "continuity: {at_change} allocations in the replanning step, {quiet} in the other 99"
+    );
+    assert_eq!(quiet, 0, "steps without an input change must not allocate");
+    assert!(
+        at_change > 0,
+        "a hold is a new constraint set (refactorization)"
+    );
+}
+
+#[test]
 fn state_restore_replays_the_same_plan() {
+    // With continuity the plan depends on when the goal moved, so the plan itself (a local
+    // variable) must come back with a restored state. The look-ahead `window` shows it: the
+    // held samples keep `q` itself on the old plan right after the change.
     let (mut u, _) = planner("state", "omega = 1e6");
     let u = u.as_mut();
     start(u);
-    let (goal, q) = (vr(u, "goal"), vr(u, "q"));
+    let (goal, window, plan) = (vr(u, "goal"), vr(u, "window"), vr(u, "plan"));
     let dt = Duration(10_000_000);
+    let mut reference_plan = vec![0.0; 201 * 2];
+    u.get_f64(&[plan], &mut reference_plan).unwrap();
     u.do_step(Time(0), dt).unwrap();
     u.save_state(0).unwrap();
     u.set_f64(&[goal], &[3.0, 1.0]).unwrap();
     u.do_step(Time(0) + dt, dt).unwrap();
-    let mut a = [0.0; 2];
-    u.get_f64(&[q], &mut a).unwrap();
+    let mut a = [0.0; 8];
+    u.get_f64(&[window], &mut a).unwrap();
     u.restore_state(0).unwrap();
-    let mut b = [0.0; 2];
+    let mut restored = vec![0.0; 201 * 2];
+    u.get_f64(&[plan], &mut restored).unwrap();
+    assert_eq!(restored, reference_plan, "the saved plan comes back");
+    let mut b = [0.0; 8];
     u.do_step(Time(0) + dt, dt).unwrap(); // goal restored to the reference end: plan back on it
-    u.get_f64(&[q], &mut b).unwrap();
+    u.get_f64(&[window], &mut b).unwrap();
     assert!(
-        (a[0] - b[0]).abs() > 1e-6,
+        (a[6] - b[6]).abs() > 1e-6,
         "the restored goal must give the reference plan"
     );
     u.set_f64(&[goal], &[3.0, 1.0]).unwrap();
     u.restore_state(0).unwrap();
     u.set_f64(&[goal], &[3.0, 1.0]).unwrap();
     u.do_step(Time(0) + dt, dt).unwrap();
-    u.get_f64(&[q], &mut b).unwrap();
+    u.get_f64(&[window], &mut b).unwrap();
     assert_eq!(a, b, "same inputs after restore, same output");
 }

@@ -4,7 +4,11 @@
 //!
 //! Parameters: `reference` (CSV file, header then rows `t, x1..xm`, resolved against the system
 //! file's directory; `t` is simulation time), `omega` (default 1e6; `0` selects the exact
-//! limit, as does `method = "eliminated"`), `window` (look-ahead samples, default 10).
+//! limit, as does `method = "eliminated"`), `window` (look-ahead samples, default 10),
+//! `continuity` (default true: a replan while running keeps the commanded position and
+//! velocity, see [`plan`]), `operator` (`"laplacian"`, default: the uniform graph Laplacian;
+//! `"l1"`, `"l2"`, `"l3"`: finite differences (2.6)-(2.10); `"l2"` gives the minimum
+//! acceleration deformation, smooth at a held replan).
 //!
 //! Inputs: `goal` (f64\[m\], start: the reference's last point), `via` (f64\[m\]) and
 //! `via_index` (i64, start -1 = no via point; else a sample in `1..n-1`). The start stays
@@ -12,15 +16,27 @@
 //!
 //! Outputs after a step to `t + dt`: `q` (f64\[m\], the plan at `t + dt`, interpolated),
 //! `window` (f64\[window*m\], the next `window` plan samples after `t + dt`) and `replans`
-//! (i64, how many times an input change replanned). A change of `goal` or `via` moves the
-//! targets of the kept factorization (`set_target` + `solve_into`, no allocation in
-//! `do_step`); a new `via_index` is a new constraint set and refactorizes. The whole plan is
-//! retargeted, so `q` may jump at a change (as in the thesis' online adaptation).
+//! (i64, how many times an input change replanned). Locals: `plan` (f64\[n*m\], the current
+//! plan, row-major) and the targets it was solved for (`applied_goal`, `applied_via`,
+//! `applied_index`), so a saved state restores the plan exactly (with continuity the plan
+//! depends on when the inputs changed, not only on their values).
+//!
+//! Replanning: with `continuity = true` (default) a change of `goal` or `via` at time `t`
+//! pins the plan samples around `t` (`t_k <= t < t_{k+1}`, samples `k` and `k + 1`) to their
+//! current values, so `q` keeps its value and its slope at the change and the new targets
+//! act from the following samples on; the samples before are kept. That is a new constraint
+//! set per replan (weighted: refactorized in place; a few small allocations per replan, none
+//! in steps without an input change). With `continuity = false` the whole plan is retargeted
+//! (`set_target` + `solve_into` on the kept factorization, no allocation) and `q` may jump, as
+//! in a plain re-solve of (2.4). Inputs set before the run (initialization) replan without
+//! continuity: nothing has been commanded yet.
 
 mod plan;
 mod reference;
 
 pub use plan::{Method, Plan};
+
+use mimic_lte::{Operator, OperatorSpec};
 pub use reference::{ReferenceError, read_csv};
 
 use mimic_cosim::description::{Capabilities, DescriptionBuilder, ModelDescription, VarSpec};
@@ -40,6 +56,10 @@ struct Vars {
     q: ValueRef,
     window: ValueRef,
     replans: ValueRef,
+    plan: ValueRef,
+    applied_goal: ValueRef,
+    applied_via: ValueRef,
+    applied_index: ValueRef,
 }
 
 pub struct LtePlanner {
@@ -47,10 +67,11 @@ pub struct LtePlanner {
     store: VarStore,
     vars: Vars,
     plan: Plan,
-    /// The targets the plan was last solved for: goal `(m)`, via `(m)`, via index.
-    applied_goal: Vec<f64>,
-    applied_via: Vec<f64>,
-    applied_index: i64,
+    continuity: bool,
+    /// Scratch: the plan samples `(n, m)` during a replan, `q` `(m)` and `window`.
+    points: Vec<f64>,
+    q: Vec<f64>,
+    window: Vec<f64>,
     /// Start time of the run (outputs at initialization are for it).
     start: f64,
 }
@@ -71,6 +92,16 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     let omega = p.f64_or("omega", 1e6)?;
     let method_name = p.choice_or("method", "weighted", &["weighted", "eliminated"])?;
     let window = p.usize_or("window", 10)?;
+    let continuity = p.bool_or("continuity", true)?;
+    let operator = match p
+        .choice_or("operator", "laplacian", &["laplacian", "l1", "l2", "l3"])?
+        .as_str()
+    {
+        "laplacian" => OperatorSpec::laplacian(),
+        "l1" => OperatorSpec::single(Operator::FiniteDifference { order: 1 }),
+        "l2" => OperatorSpec::single(Operator::FiniteDifference { order: 2 }),
+        _ => OperatorSpec::single(Operator::FiniteDifference { order: 3 }),
+    };
     let method = match (method_name.as_str(), omega) {
         ("eliminated", _) | (_, 0.0) => Method::Eliminated,
         (_, w) if w > 0.0 => Method::Weighted { omega: w },
@@ -93,7 +124,8 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     }
     let (n, m) = (reference.len(), reference.dim());
     let end = reference.point(n - 1).to_vec();
-    let plan = Plan::new(reference, method)
+    let mut points = vec![0.0; n * m];
+    let plan = Plan::new(reference, operator, method, &mut points)
         .map_err(|e| invalid("reference", format!("\"{}\"", path.display()), e))?;
 
     let mut b = DescriptionBuilder::new("lte_planner", SUMMARY).capabilities(Capabilities {
@@ -135,6 +167,29 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
             .describe("next plan samples, row-major"),
     );
     let replans = b.var(VarSpec::output("replans", VarType::I64).describe("replans so far"));
+    let plan_vr = b.var(
+        VarSpec::local("plan", VarType::F64)
+            .dims(&[n * m])
+            .start(Value::F64(points.clone()))
+            .describe("current plan, row-major (n, m)"),
+    );
+    let applied_goal = b.var(
+        VarSpec::local("applied_goal", VarType::F64)
+            .dims(&[m])
+            .start(Value::F64(end.clone()))
+            .describe("goal the plan was solved for"),
+    );
+    let applied_via = b.var(
+        VarSpec::local("applied_via", VarType::F64)
+            .dims(&[m])
+            .start(Value::F64(vec![0.0; m]))
+            .describe("via target the plan was solved for"),
+    );
+    let applied_index = b.var(
+        VarSpec::local("applied_index", VarType::I64)
+            .start(Value::I64(vec![-1]))
+            .describe("via index the plan was solved for"),
+    );
     let desc = b.build();
     let store = VarStore::new(&desc);
     let vars = Vars {
@@ -144,31 +199,38 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
         q,
         window: window_vr,
         replans,
+        plan: plan_vr,
+        applied_goal,
+        applied_via,
+        applied_index,
     };
     Ok(Box::new(LtePlanner {
         desc,
         store,
         vars,
         plan,
-        applied_goal: end,
-        applied_via: vec![0.0; m],
-        applied_index: -1,
+        continuity,
+        points,
+        q: vec![0.0; m],
+        window: vec![0.0; window * m],
         start: 0.0,
     }))
 }
 
 impl LtePlanner {
-    /// Replans when an input differs from the targets last solved for. Allocation free unless
-    /// `via_index` changed.
-    fn refresh(&mut self) -> UnitResult<()> {
+    /// Replans when an input differs from the targets last solved for; `t` is the current
+    /// time, `hold` asks for continuity at it. Allocation free unless the constraint set
+    /// changes (a hold or a new `via_index`).
+    fn refresh(&mut self, t: f64, hold: bool) -> UnitResult<()> {
+        let v = &self.vars;
         let (goal, via, index) = (
-            self.store.f64s(self.vars.goal),
-            self.store.f64s(self.vars.via),
-            self.store.i64(self.vars.via_index),
+            self.store.f64s(v.goal),
+            self.store.f64s(v.via),
+            self.store.i64(v.via_index),
         );
-        if goal == self.applied_goal.as_slice()
-            && index == self.applied_index
-            && (index < 0 || via == self.applied_via.as_slice())
+        if goal == self.store.f64s(v.applied_goal)
+            && index == self.store.i64(v.applied_index)
+            && (index < 0 || via == self.store.f64s(v.applied_via))
         {
             return Ok(());
         }
@@ -180,12 +242,21 @@ impl LtePlanner {
             )));
         }
         let via_pin = (index > 0).then_some((index as usize, via));
+        let hold = (hold && self.continuity).then(|| self.plan.sample_index(t));
+        self.points.copy_from_slice(self.store.f64s(v.plan));
         self.plan
-            .retarget(goal, via_pin)
+            .retarget(goal, via_pin, hold, &mut self.points)
             .map_err(|e| UnitError::Failed(format!("replanning failed: {e}")))?;
-        self.applied_goal.copy_from_slice(goal);
-        self.applied_via.copy_from_slice(via);
-        self.applied_index = index;
+        let (goal_vr, via_vr) = (v.goal, v.via);
+        let (plan_vr, ag, av, ai) = (v.plan, v.applied_goal, v.applied_via, v.applied_index);
+        self.store.f64s_mut(plan_vr).copy_from_slice(&self.points);
+        // `q` is scratch here (rewritten by `publish`): the store lends one slice at a time.
+        let m = self.q.len();
+        self.q.copy_from_slice(&self.store.f64s(goal_vr)[..m]);
+        self.store.f64s_mut(ag).copy_from_slice(&self.q);
+        self.q.copy_from_slice(&self.store.f64s(via_vr)[..m]);
+        self.store.f64s_mut(av).copy_from_slice(&self.q);
+        self.store.put_i64(ai, index);
         let count = self.store.i64(self.vars.replans) + 1;
         self.store.put_i64(self.vars.replans, count);
         Ok(())
@@ -193,9 +264,13 @@ impl LtePlanner {
 
     /// Writes `q` and `window` for time `t`.
     fn publish(&mut self, t: f64) {
-        let (plan, store) = (&self.plan, &mut self.store);
-        plan.sample(t, store.f64s_mut(self.vars.q));
-        plan.window(t, store.f64s_mut(self.vars.window));
+        let points = self.store.f64s(self.vars.plan);
+        self.plan.sample(points, t, &mut self.q);
+        self.plan.window(points, t, &mut self.window);
+        self.store.f64s_mut(self.vars.q).copy_from_slice(&self.q);
+        self.store
+            .f64s_mut(self.vars.window)
+            .copy_from_slice(&self.window);
     }
 
     fn init(&mut self, c: &InitConfig) -> UnitResult<()> {
@@ -216,13 +291,13 @@ impl Unit for LtePlanner {
     /// Inputs set during initialization take effect here.
     fn exit_initialization(&mut self) -> UnitResult<()> {
         self.store.phase = mimic_cosim::store::Phase::Stepping;
-        self.refresh()?;
+        self.refresh(self.start, false)?;
         self.publish(self.start);
         Ok(())
     }
 
     fn do_step(&mut self, t: Time, step: mimic_cosim::Duration) -> UnitResult<StepOutcome> {
-        self.refresh()?;
+        self.refresh(t.as_secs_f64(), true)?;
         self.publish((t + step).as_secs_f64());
         Ok(StepOutcome::Complete)
     }

@@ -1,5 +1,23 @@
 //! The replanned trajectory: LTE (thesis (2.4)) with the start pinned to the reference start,
-//! the end pinned to the goal and an optional via point; targets move without refactorizing.
+//! the end pinned to the goal and an optional via point.
+//!
+//! Continuity on a replan: when the goal or via point changes at time `t` while the plan is
+//! being followed, the samples `k` and `k + 1` around `t` (`t_k <= t < t_{k+1}`) are pinned
+//! to the current plan ("hold" pins). The commanded reference, linearly interpolated between
+//! samples, then keeps its value and its slope on `[t_k, t_{k+1}]`: position and velocity are
+//! continuous and the new targets act from `t_{k+2}` on, where LTE bends the remaining
+//! reference towards them. The samples before `k` are the past and stay as they were.
+//! How smooth the junction at `t_{k+1}` is depends on the operator: the displacement
+//! `P_s - P_ref` is piecewise linear between pins for the graph Laplacian and `L1` (so the
+//! velocity changes at `t_{k+1}` by the displacement still to go per remaining sample), and
+//! smooth (`C1`) for `L2` and higher, which keep the velocity continuous there too. With
+//! fewer than one free sample left before the goal (`k + 2 >= n`) no hold is possible; the
+//! plan is then retargeted as a whole.
+//!
+//! Targets that move with an unchanged constraint set (no hold, same via index) reuse the
+//! factorization (`set_target` + `solve_into`, no allocation); a hold or a new via index is a
+//! new constraint set (weighted: refactorized in place, reusing the factor storage;
+//! eliminated: factorized anew).
 
 use mimic_lte::{
     ConstraintId, EliminatedSolver, LteProblem, LteSolver, OperatorSpec, Result, Trajectory,
@@ -29,50 +47,88 @@ impl Solver {
     }
 }
 
-/// A factorized plan and its current solution.
-pub struct Plan {
-    reference: Trajectory,
-    method: Method,
-    solver: Solver,
+/// The constraint set a factorization was built for.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Pins {
     goal: ConstraintId,
     via: Option<(usize, ConstraintId)>,
-    points: Vec<f64>,
+    /// Hold pins at samples `k` and `k + 1`.
+    hold: Option<usize>,
 }
 
-/// A constraint set: the problem, the goal pin and the via pin.
-type Pinned = (LteProblem, ConstraintId, Option<(usize, ConstraintId)>);
+/// A factorized plan. The plan's samples live in a caller-owned buffer (the unit keeps them in
+/// its variable store, so saved states include them).
+pub struct Plan {
+    reference: Trajectory,
+    operator: OperatorSpec,
+    method: Method,
+    solver: Solver,
+    pins: Pins,
+    /// Solve target, `(n, m)`: the past is copied back from the current plan after a hold.
+    scratch: Vec<f64>,
+}
 
-/// The problem with pins `0 -> reference start`, `n-1 -> goal` and optionally `(i, via)`.
-fn problem(reference: &Trajectory, goal: &[f64], via: Option<(usize, &[f64])>) -> Result<Pinned> {
-    let mut p = LteProblem::new(reference.clone(), OperatorSpec::laplacian())?;
-    p.pin(0, reference.point(0))?;
-    let g = p.pin(reference.len() - 1, goal)?;
-    let v = match via {
-        Some((i, c)) => Some((i, p.pin(i, c)?)),
-        None => None,
+/// The problem with pins `0 -> reference start` (or the hold pins), `n-1 -> goal` and
+/// optionally `(i, via)`; a via point at or before the held samples is in the past and left
+/// out.
+fn problem(
+    reference: &Trajectory,
+    operator: &OperatorSpec,
+    goal: &[f64],
+    via: Option<(usize, &[f64])>,
+    hold: Option<(usize, &[f64])>,
+) -> Result<(LteProblem, Pins)> {
+    let mut p = LteProblem::new(reference.clone(), operator.clone())?;
+    let m = reference.dim();
+    match hold {
+        Some((k, plan)) => {
+            p.pin(k, &plan[k * m..(k + 1) * m])?;
+            p.pin(k + 1, &plan[(k + 1) * m..(k + 2) * m])?;
+        }
+        None => {
+            p.pin(0, reference.point(0))?;
+        }
+    }
+    let goal = p.pin(reference.len() - 1, goal)?;
+    let via = match via {
+        Some((i, c)) if hold.is_none_or(|(k, _)| i > k + 1) => Some((i, p.pin(i, c)?)),
+        _ => None,
     };
-    Ok((p, g, v))
+    Ok((
+        p,
+        Pins {
+            goal,
+            via,
+            hold: hold.map(|h| h.0),
+        },
+    ))
 }
 
 impl Plan {
-    /// Factorizes and solves with the reference's own end as goal (the plan is the reference).
-    pub fn new(reference: Trajectory, method: Method) -> Result<Self> {
+    /// Factorizes with the reference's own end as goal and writes the plan (the reference) to
+    /// `points` (`(n, m)`).
+    pub fn new(
+        reference: Trajectory,
+        operator: OperatorSpec,
+        method: Method,
+        points: &mut [f64],
+    ) -> Result<Self> {
         let end = reference.point(reference.len() - 1).to_vec();
-        let (p, goal, via) = problem(&reference, &end, None)?;
+        let (p, pins) = problem(&reference, &operator, &end, None, None)?;
         let solver = match method {
             Method::Weighted { omega } => Solver::Weighted(p.weighted(omega)?),
             Method::Eliminated => Solver::Eliminated(p.eliminated()?),
         };
-        let points = vec![0.0; reference.points().len()];
+        let scratch = vec![0.0; reference.points().len()];
         let mut plan = Plan {
             reference,
+            operator,
             method,
             solver,
-            goal,
-            via,
-            points,
+            pins,
+            scratch,
         };
-        plan.solver.get().solve_into(&mut plan.points)?;
+        plan.solver.get().solve_into(points)?;
         Ok(plan)
     }
 
@@ -80,58 +136,72 @@ impl Plan {
         &self.reference
     }
 
-    /// The current plan, row-major `(n, m)`.
-    pub fn points(&self) -> &[f64] {
-        &self.points
+    /// The sample `k` with `t_k <= t < t_{k+1}` (0 before the start, `n - 1` at the end).
+    pub fn sample_index(&self, t: f64) -> usize {
+        self.reference
+            .times()
+            .partition_point(|&tk| tk <= t)
+            .saturating_sub(1)
     }
 
-    /// Replans for `goal` and `via = (index, target)`. When the via index is unchanged only
-    /// the targets move (`set_target` + `solve_into`: no allocation); a new via index is a new
-    /// constraint set (weighted: refactorized in place; eliminated: factorized anew).
-    pub fn retarget(&mut self, goal: &[f64], via: Option<(usize, &[f64])>) -> Result<()> {
-        if via.map(|v| v.0) != self.via.map(|v| v.0) {
-            let (p, g, v) = problem(&self.reference, goal, via)?;
-            match (&mut self.solver, self.method) {
-                (Solver::Weighted(s), Method::Weighted { omega }) => s.refactor(&p, omega)?,
-                _ => self.solver = Solver::Eliminated(p.eliminated()?),
-            }
-            (self.goal, self.via) = (g, v);
-        } else {
+    /// Replans `points` (`(n, m)`, the current plan on entry) for `goal` and
+    /// `via = (index, target)`. `hold = Some(k)` keeps samples `k` and `k + 1` and everything
+    /// before them (continuity at the current time, see the module doc).
+    pub fn retarget(
+        &mut self,
+        goal: &[f64],
+        via: Option<(usize, &[f64])>,
+        hold: Option<usize>,
+        points: &mut [f64],
+    ) -> Result<()> {
+        let hold = hold.filter(|&k| k + 2 < self.reference.len());
+        let same_set = hold.is_none()
+            && self.pins.hold.is_none()
+            && via.map(|v| v.0) == self.pins.via.map(|v| v.0);
+        if same_set {
             let s = self.solver.get();
-            s.set_target(self.goal, goal)?;
-            if let (Some((_, id)), Some((_, c))) = (self.via, via) {
+            s.set_target(self.pins.goal, goal)?;
+            if let (Some((_, id)), Some((_, c))) = (self.pins.via, via) {
                 s.set_target(id, c)?;
             }
+            return self.solver.get().solve_into(points);
         }
-        self.solver.get().solve_into(&mut self.points)
+        let hold_pins = hold.map(|k| (k, &*points));
+        let (p, pins) = problem(&self.reference, &self.operator, goal, via, hold_pins)?;
+        match (&mut self.solver, self.method) {
+            (Solver::Weighted(s), Method::Weighted { omega }) => s.refactor(&p, omega)?,
+            _ => self.solver = Solver::Eliminated(p.eliminated()?),
+        }
+        self.pins = pins;
+        self.solver.get().solve_into(&mut self.scratch)?;
+        let keep = hold.map_or(0, |k| k * self.reference.dim());
+        points[keep..].copy_from_slice(&self.scratch[keep..]);
+        Ok(())
     }
 
-    /// The plan at time `t`, linearly interpolated between samples, held at the ends.
-    pub fn sample(&self, t: f64, out: &mut [f64]) {
+    /// The plan `points` at time `t`, linearly interpolated between samples, held at the ends.
+    pub fn sample(&self, points: &[f64], t: f64, out: &mut [f64]) {
         let (times, m) = (self.reference.times(), self.reference.dim());
         let k = times.partition_point(|&tk| tk <= t);
         if k == 0 || k == times.len() {
             let i = if k == 0 { 0 } else { times.len() - 1 };
-            out.copy_from_slice(&self.points[i * m..(i + 1) * m]);
+            out.copy_from_slice(&points[i * m..(i + 1) * m]);
             return;
         }
         let s = (t - times[k - 1]) / (times[k] - times[k - 1]);
-        let (a, b) = (
-            &self.points[(k - 1) * m..k * m],
-            &self.points[k * m..(k + 1) * m],
-        );
+        let (a, b) = (&points[(k - 1) * m..k * m], &points[k * m..(k + 1) * m]);
         for d in 0..m {
             out[d] = a[d] + s * (b[d] - a[d]);
         }
     }
 
-    /// The `out.len() / m` plan samples after time `t` (the last sample repeated past the end).
-    pub fn window(&self, t: f64, out: &mut [f64]) {
+    /// The `out.len() / m` samples of `points` after time `t` (the last repeated past the end).
+    pub fn window(&self, points: &[f64], t: f64, out: &mut [f64]) {
         let (times, m) = (self.reference.times(), self.reference.dim());
         let first = times.partition_point(|&tk| tk <= t);
         for (j, row) in out.chunks_exact_mut(m).enumerate() {
             let i = (first + j).min(times.len() - 1);
-            row.copy_from_slice(&self.points[i * m..(i + 1) * m]);
+            row.copy_from_slice(&points[i * m..(i + 1) * m]);
         }
     }
 }
