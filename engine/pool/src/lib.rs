@@ -25,5 +25,5 @@ pub use table::{
     Ball, BallId, BallMotion, N_BALLS, Pocket, RACK_GAP, ShotEvent, ShotOutcome, ShotSimulator,
     Stroke, TableGeometry, TableState,
 };
-pub use thesis::{DEFAULT_MAX_EVENTS, ThesisPhysics};
+pub use thesis::{DEFAULT_MAX_EVENTS, Observer, ThesisPhysics};
 pub use validate::{POSITION_TOL, validate_state, validate_stroke};

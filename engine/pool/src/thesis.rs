@@ -21,6 +21,9 @@ use crate::table::{
 use crate::validate::{validate_state, validate_stroke};
 use crate::{PoolError, Result};
 
+/// Callback with a time (s) and every ball's state.
+pub type Observer<'a> = dyn FnMut(f64, &[Ball; N_BALLS]) + 'a;
+
 /// Default event budget of one shot (a break takes a few hundred).
 pub const DEFAULT_MAX_EVENTS: usize = 20_000;
 
@@ -106,7 +109,7 @@ impl ThesisPhysics {
         &self,
         state: &TableState,
         stroke: &Stroke,
-        observer: &mut dyn FnMut(f64, &[Ball; N_BALLS]),
+        observer: &mut Observer<'_>,
     ) -> Result<ShotOutcome> {
         self.run(state, stroke, Some(observer), None)
     }
@@ -118,7 +121,7 @@ impl ThesisPhysics {
         state: &TableState,
         stroke: &Stroke,
         dt: f64,
-        observer: &mut dyn FnMut(f64, &[Ball; N_BALLS]),
+        observer: &mut Observer<'_>,
     ) -> Result<ShotOutcome> {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(PoolError::InvalidParameter { name: "dt", value: dt });
@@ -130,8 +133,8 @@ impl ThesisPhysics {
         &self,
         state: &TableState,
         stroke: &Stroke,
-        events: Option<&mut dyn FnMut(f64, &[Ball; N_BALLS])>,
-        samples: Option<(f64, &mut dyn FnMut(f64, &[Ball; N_BALLS]))>,
+        events: Option<&mut Observer<'_>>,
+        samples: Option<(f64, &mut Observer<'_>)>,
     ) -> Result<ShotOutcome> {
         validate_state(&self.geometry, state)?;
         validate_stroke(&self.geometry, stroke, self.params.max_cue_speed)?;
@@ -341,8 +344,8 @@ impl<'a> Shot<'a> {
 
     fn run(
         &mut self,
-        mut observer: Option<&mut dyn FnMut(f64, &[Ball; N_BALLS])>,
-        mut samples: Option<(f64, &mut dyn FnMut(f64, &[Ball; N_BALLS]))>,
+        mut observer: Option<&mut Observer<'_>>,
+        mut samples: Option<(f64, &mut Observer<'_>)>,
     ) -> Result<()> {
         let (m, r) = (self.sim.geometry.ball_mass, self.r);
         let p = self.sim.params;
