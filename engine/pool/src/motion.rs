@@ -104,6 +104,8 @@ pub(crate) struct Segment {
     law: SpeedLaw,
     /// d omega_z / dt over the segment.
     wz_rate: f64,
+    /// v_C at `end` (the velocity moves on the straight segment v0 -> v_end).
+    v_end: [f64; 2],
     /// Bounds over the segment: largest |v_C| and |a_C|.
     pub vmax: f64,
     pub amax: f64,
@@ -151,6 +153,7 @@ impl Segment {
             v0: b.vel,
             w0: w,
             dir: [0.0; 2],
+            v_end: [0.0; 2],
             s0: 0.0,
             law: SpeedLaw { a: 0.0, b: 0.0 },
             wz_rate: 0.0,
@@ -182,6 +185,7 @@ impl Segment {
             move_end = seg.law.time_to(us, target);
             let dv = 2.0 / 7.0 * (target - us);
             let v_end = [b.vel[0] + dv * seg.dir[0], b.vel[1] + dv * seg.dir[1]];
+            seg.v_end = v_end;
             seg.vmax = vs.max(norm(v_end));
             seg.amax = 2.0 / 7.0 * seg.law.rate(us).max(seg.law.rate(target));
         } else if vs > V_EPS {
@@ -198,6 +202,7 @@ impl Segment {
             };
             seg.ends = ends;
             move_end = seg.law.time_to(vs, target);
+            seg.v_end = [seg.dir[0] * target, seg.dir[1] * target];
             seg.vmax = vs;
             seg.amax = seg.law.rate(vs).max(seg.law.rate(target));
         } else {
@@ -219,6 +224,18 @@ impl Segment {
     /// Whether the centre moves in this segment.
     pub fn moving(&self) -> bool {
         matches!(self.phase, Phase::Rolling | Phase::Sliding)
+    }
+
+    /// Whether the centre can move against `n` (n . v_C < 0) during the segment: the velocity
+    /// runs on the straight segment v0 -> v_end, so checking both ends suffices.
+    pub fn approaches(&self, n: [f64; 2]) -> bool {
+        match self.phase {
+            Phase::Rolling => n[0] * self.dir[0] + n[1] * self.dir[1] < 0.0,
+            Phase::Sliding => {
+                n[0] * self.v0[0] + n[1] * self.v0[1] < 0.0 || n[0] * self.v_end[0] + n[1] * self.v_end[1] < 0.0
+            }
+            Phase::Stationary | Phase::Spinning => false,
+        }
     }
 
     /// Unit direction of the acceleration's opposite (v_C or slip direction); zero at rest.

@@ -278,7 +278,7 @@ impl<'a> Shot<'a> {
         // Cushions first: the earliest contact found bounds the search for the others.
         for (ci, cu) in rails.cushions.iter().enumerate() {
             let gap = cu.n[0] * p0[0] + cu.n[1] * p0[1] - cu.c - r;
-            if gap > s.vmax * span + 1e-12 {
+            if !s.approaches(cu.n) || gap > s.vmax * span + 1e-12 {
                 continue;
             }
             let covers = |t: f64| cu.covers(s.pos_vel(t).0[cu.along]);
@@ -288,7 +288,7 @@ impl<'a> Shot<'a> {
         let reach = s.vmax * span + 1e-12;
         for (mi, mo) in rails.mouths.iter().enumerate() {
             let gap = mo.n[0] * p0[0] + mo.n[1] * p0[1] - mo.c;
-            if gap > reach {
+            if !s.approaches(mo.n) || gap > reach {
                 continue;
             }
             let in_gap = |t: f64| match mo.gap {
