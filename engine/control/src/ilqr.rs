@@ -159,7 +159,13 @@ impl Ilqr {
             return Err(dim(
                 "q / dq / p_ref / dq_ref",
                 format!("{n} / {n} / {} / {}", (h + 1) * m, h * n),
-                format!("{} / {} / {} / {}", q.len(), dq.len(), p_ref.len(), dq_ref.len()),
+                format!(
+                    "{} / {} / {} / {}",
+                    q.len(),
+                    dq.len(),
+                    p_ref.len(),
+                    dq_ref.len()
+                ),
             ));
         }
         if q.iter().chain(p_ref).chain(dq_ref).any(|x| !x.is_finite()) {
@@ -258,8 +264,7 @@ impl Ilqr {
             }
             let jk = &self.jac[k];
             for i in 0..m {
-                let mut c = self.p_nom[(k + 1) * m + i] - p_ref[(k + 1) * m + i]
-                    + p_ref[k * m + i]
+                let mut c = self.p_nom[(k + 1) * m + i] - p_ref[(k + 1) * m + i] + p_ref[k * m + i]
                     - self.p_nom[k * m + i];
                 for j in 0..n {
                     c += jk[(i, j)] * (dq_ref[k * n + j] - self.dq_nom[k * n + j]);
@@ -370,7 +375,11 @@ fn rollout_open<T: TaskMap>(
     (m, n, h): (usize, usize, usize),
 ) -> Result<f64> {
     for k in 0..=h {
-        task.eval(&q[k * n..(k + 1) * n], &mut p[k * m..(k + 1) * m], &mut jac[k])?;
+        task.eval(
+            &q[k * n..(k + 1) * n],
+            &mut p[k * m..(k + 1) * m],
+            &mut jac[k],
+        )?;
         if k < h {
             for j in 0..n {
                 q[(k + 1) * n + j] = q[k * n + j] + dq[k * n + j];

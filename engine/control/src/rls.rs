@@ -58,9 +58,9 @@ impl Rls {
             return Err(ControlError::NonFinite("H or y"));
         }
         let hth = h.transpose() * h;
-        let chol = hth
-            .cholesky()
-            .ok_or(ControlError::NotPositiveDefinite("H^T H (initial RLS system)"))?;
+        let chol = hth.cholesky().ok_or(ControlError::NotPositiveDefinite(
+            "H^T H (initial RLS system)",
+        ))?;
         let e = chol.inverse();
         let z = &e * (h.transpose() * DMatrix::from_column_slice(y.len(), 1, y));
         Rls::new(z.as_slice().to_vec(), e)

@@ -93,18 +93,27 @@ fn ilqr_cost_augmentation_tracker_and_rls_do_not_allocate() {
     let mut q = q_ref(0.01, 50);
     let mut dq = [0.0; 3];
     let xr: Vec<f64> = (0..301).map(|i| (i as f64 * 0.01).sin()).collect();
-    let mut tr = Tracker::new(&xr, TrackerParams { horizon: 30, ..TrackerParams::default() }).unwrap();
+    let mut tr = Tracker::new(
+        &xr,
+        TrackerParams {
+            horizon: 30,
+            ..TrackerParams::default()
+        },
+    )
+    .unwrap();
     tr.add_upper_bound(100, 200, 0.5).unwrap();
     let mut rls = lte_rls(&xr, 1e3).unwrap();
     // warm-up
-    ilqr.control(&mut task, &q, &p_ref, &dq_ref, &mut dq).unwrap();
+    ilqr.control(&mut task, &q, &p_ref, &dq_ref, &mut dq)
+        .unwrap();
     let mut s = [0.0, 1.0];
     let pt = mimic_control::particle::Particle::default();
     s = pt.step(s, tr.step(s).unwrap());
     let before = ALLOCS.load(Ordering::SeqCst);
     COUNT.with(|c| c.set(true));
     for k in 0..50 {
-        ilqr.control(&mut task, &q, &p_ref, &dq_ref, &mut dq).unwrap();
+        ilqr.control(&mut task, &q, &p_ref, &dq_ref, &mut dq)
+            .unwrap();
         for i in 0..3 {
             q[i] += dq[i];
         }

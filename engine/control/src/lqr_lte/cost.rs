@@ -79,18 +79,18 @@ pub struct CostAugmentedLqr {
     l: DMatrix<f64>,
     m: DMatrix<f64>,
     // scratch, nz = 2 nx
-    h: DMatrix<f64>,     // nz x nz
-    hn: DMatrix<f64>,    // nz x nz
-    ha: DMatrix<f64>,    // nz x nz (H A_)
-    hb: DMatrix<f64>,    // nz x nu (H B_)
-    quz: DMatrix<f64>,   // nu x nz
-    kz: DMatrix<f64>,    // nu x nz (solution of G K = -Quz)
-    quu: DMatrix<f64>,   // nu x nu
-    g: DMatrix<f64>,     // nz x 1
-    e: DMatrix<f64>,     // nz x 1
-    heg: DMatrix<f64>,   // nz x 1 (H e + g)
-    qu: DMatrix<f64>,    // nu x 1
-    kff: DMatrix<f64>,   // nu x 1
+    h: DMatrix<f64>,   // nz x nz
+    hn: DMatrix<f64>,  // nz x nz
+    ha: DMatrix<f64>,  // nz x nz (H A_)
+    hb: DMatrix<f64>,  // nz x nu (H B_)
+    quz: DMatrix<f64>, // nu x nz
+    kz: DMatrix<f64>,  // nu x nz (solution of G K = -Quz)
+    quu: DMatrix<f64>, // nu x nu
+    g: DMatrix<f64>,   // nz x 1
+    e: DMatrix<f64>,   // nz x 1
+    heg: DMatrix<f64>, // nz x 1 (H e + g)
+    qu: DMatrix<f64>,  // nu x 1
+    kff: DMatrix<f64>, // nu x 1
     c: f64,
 }
 
@@ -183,7 +183,7 @@ impl CostAugmentedLqr {
         if u.len() != nu {
             return Err(dim("input u", nu, u.len()));
         }
-        if hz.u_hat.is_empty() || hz.u_hat.len() % nu != 0 {
+        if hz.u_hat.is_empty() || !hz.u_hat.len().is_multiple_of(nu) {
             return Err(dim(
                 "u_hat (horizon N >= 1)",
                 format!("N * {nu}, N >= 1"),
@@ -213,7 +213,9 @@ impl CostAugmentedLqr {
             return Err(ControlError::NonFinite("state or reference"));
         }
         if hz.ref_scale.iter().any(|s| !(*s >= 0.0 && s.is_finite())) {
-            return Err(ControlError::Parameter("ref_scale must be finite and >= 0".into()));
+            return Err(ControlError::Parameter(
+                "ref_scale must be finite and >= 0".into(),
+            ));
         }
         Ok(n)
     }
@@ -434,9 +436,9 @@ impl CostAugmentedLqr {
     /// inspection and tests): `u = C1 u^_0 + C2 u˘_0 + C3 dp^_0 + C4 dp˘_0 + c5`.
     pub fn input_terms(&mut self, hz: &Horizon) -> Result<InputTerms> {
         let (nx, nu) = (self.nx(), self.nu());
-        let mut dummy_u = vec![0.0; nu];
+        let dummy_u = vec![0.0; nu];
         let p = hz.p_hat.get(..nx).unwrap_or(&[]).to_vec();
-        let n = self.check(&p, hz, &mut dummy_u)?;
+        let n = self.check(&p, hz, &dummy_u)?;
         // S_1: recurse down to stage 1, then form stage 0 by hand
         self.h.fill(0.0);
         self.g.fill(0.0);
@@ -456,9 +458,9 @@ impl CostAugmentedLqr {
         let (a, b) = (&self.a, &self.b);
         let bt = b.transpose();
         let g = &self.r * s + &self.m + &bt * (&x + &y1 + &y2 + &z) * b;
-        let gi = g
-            .cholesky()
-            .ok_or(ControlError::NotPositiveDefinite("R + M + B^T (X + Y1 + Y2 + Z) B"))?;
+        let gi = g.cholesky().ok_or(ControlError::NotPositiveDefinite(
+            "R + M + B^T (X + Y1 + Y2 + Z) B",
+        ))?;
         let c1 = gi.solve(&(&self.r * s + &bt * (&x + &y2) * b));
         let c2 = gi.solve(&(&self.m + &bt * (&y1 + &z) * b));
         let c3 = -gi.solve(&(&bt * (&x + &y2) * a));

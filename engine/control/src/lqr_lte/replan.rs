@@ -37,7 +37,7 @@ const ROW: [f64; 3] = [-0.5, 1.0, -0.5];
 impl LteReplanner {
     /// From the reference (`n x dim`, row-major, n >= 3, finite).
     pub fn new(reference: &[f64], dim_: usize) -> Result<LteReplanner> {
-        if dim_ == 0 || reference.len() % dim_ != 0 || reference.len() / dim_ < 3 {
+        if dim_ == 0 || !reference.len().is_multiple_of(dim_) || reference.len() / dim_ < 3 {
             return Err(dim(
                 "reference",
                 format!("n * {dim_} values with n >= 3"),
@@ -264,7 +264,7 @@ impl LteReplanner {
                     s -= self.band[3 * i + d].powi(2);
                 }
             }
-            if !(s > 1e-14) {
+            if s.is_nan() || s <= 1e-14 {
                 return Err(ControlError::NotPositiveDefinite(
                     "LTE replanning normal matrix (too few pins around a free stretch)",
                 ));

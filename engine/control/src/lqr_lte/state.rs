@@ -21,6 +21,9 @@ use crate::error::{ControlError, Result, dim};
 use crate::lqr::finite_horizon;
 use nalgebra::DMatrix;
 
+/// `(A', B', Q', R')`.
+pub type AugmentedSystem = (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>, DMatrix<f64>);
+
 /// The augmented system `(A', B', Q', R')` of (3.15)-(3.16) for coefficients `e`
 /// (`m + 1` values, `E_j = e_j I`) and path-property weight `F` (nx x nx).
 pub fn augment(
@@ -30,13 +33,16 @@ pub fn augment(
     r: &DMatrix<f64>,
     f: &DMatrix<f64>,
     e: &[f64],
-) -> Result<(DMatrix<f64>, DMatrix<f64>, DMatrix<f64>, DMatrix<f64>)> {
+) -> Result<AugmentedSystem> {
     let (nx, nu) = (a.nrows(), b.ncols());
     if e.len() < 2 {
-        return Err(dim("finite-difference coefficients e", "m + 1 >= 2", e.len()));
+        return Err(dim(
+            "finite-difference coefficients e",
+            "m + 1 >= 2",
+            e.len(),
+        ));
     }
-    if a.shape() != (nx, nx) || b.nrows() != nx || q.shape() != (nx, nx) || f.shape() != (nx, nx)
-    {
+    if a.shape() != (nx, nx) || b.nrows() != nx || q.shape() != (nx, nx) || f.shape() != (nx, nx) {
         return Err(dim(
             "A / B / Q / F",
             format!("{nx}x{nx} / {nx}x{nu} / {nx}x{nx} / {nx}x{nx}"),
@@ -143,14 +149,23 @@ impl StateAugmentedLqr {
             return Err(dim(
                 "s / s_ref / u_ref / u",
                 format!("{ns} / {ns} / {nu} / {nu}"),
-                format!("{} / {} / {} / {}", s.len(), s_ref.len(), u_ref.len(), u.len()),
+                format!(
+                    "{} / {} / {} / {}",
+                    s.len(),
+                    s_ref.len(),
+                    u_ref.len(),
+                    u.len()
+                ),
             ));
         }
         if s.iter().chain(s_ref).chain(u_ref).any(|x| !x.is_finite()) {
             return Err(ControlError::NonFinite("augmented state or reference"));
         }
         for i in 0..nu {
-            u[i] = u_ref[i] + (0..ns).map(|c| self.k0[(i, c)] * (s[c] - s_ref[c])).sum::<f64>();
+            u[i] = u_ref[i]
+                + (0..ns)
+                    .map(|c| self.k0[(i, c)] * (s[c] - s_ref[c]))
+                    .sum::<f64>();
         }
         Ok(())
     }

@@ -262,9 +262,11 @@ impl Tracker {
                 self.plan.copy_from_slice(rls.solution());
             }
         }
-        self.params
-            .particle
-            .reference_from_positions(&self.plan, &mut self.p_breve, &mut self.u_breve)
+        self.params.particle.reference_from_positions(
+            &self.plan,
+            &mut self.p_breve,
+            &mut self.u_breve,
+        )
     }
 }
 

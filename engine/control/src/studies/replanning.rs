@@ -230,10 +230,8 @@ pub fn run(cfg: &Config, model: Model, snapshot_every: usize) -> Result<Trace> {
             }
         }
         if snapshot_every > 0 && k % snapshot_every == 0 {
-            tr.plans.push((
-                k,
-                plan.chunks(3).map(|s| [s[0], s[1], s[2]]).collect(),
-            ));
+            tr.plans
+                .push((k, plan.chunks(3).map(|s| [s[0], s[1], s[2]]).collect()));
         }
         q = qi;
         task.eval(&q, &mut p, &mut j2)?;

@@ -29,7 +29,12 @@ pub enum Method {
 }
 
 impl Method {
-    pub const ALL: [Method; 4] = [Method::Wdls, Method::Lqr, Method::LqrUnweighted, Method::Ilqr];
+    pub const ALL: [Method; 4] = [
+        Method::Wdls,
+        Method::Lqr,
+        Method::LqrUnweighted,
+        Method::Ilqr,
+    ];
 
     /// A short name (CSV columns, reports).
     pub fn name(self) -> &'static str {
@@ -140,8 +145,7 @@ impl Trace {
             s.mean_offset += off / n as f64;
             s.final_offset = off;
         }
-        s.mean_compute_us =
-            self.compute_ns.iter().sum::<u64>() as f64 / 1e3 / n.max(1) as f64;
+        s.mean_compute_us = self.compute_ns.iter().sum::<u64>() as f64 / 1e3 / n.max(1) as f64;
         s
     }
 }
@@ -241,8 +245,7 @@ impl Controller {
                         self.dq_ref[3 * i..3 * i + 3].copy_from_slice(&d);
                     }
                 }
-                self.ilqr
-                    .control(task, q, &self.p_ref, &self.dq_ref, dq)?;
+                self.ilqr.control(task, q, &self.p_ref, &self.dq_ref, dq)?;
             }
         }
         Ok(w)

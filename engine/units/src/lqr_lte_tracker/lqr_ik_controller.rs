@@ -22,7 +22,8 @@ use mimic_cosim::{
 use nalgebra::DMatrix;
 use std::time::Instant;
 
-pub const SUMMARY: &str = "WDLS / LQR-IK / ILQR through a singularity (thesis Fig. 3.2, (3.12)-(3.14)) on a planar arm";
+pub const SUMMARY: &str =
+    "WDLS / LQR-IK / ILQR through a singularity (thesis Fig. 3.2, (3.12)-(3.14)) on a planar arm";
 
 pub struct LqrIkController {
     desc: ModelDescription,
@@ -53,20 +54,57 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     let model = mimic_kin::Model::from_file(&path)
         .map_err(|e| invalid("model", format!("\"{}\"", path.display()), e))?;
     if model.nv != 3 {
-        return Err(invalid("model", format!("\"{}\"", path.display()), format!("needs 3 joints, has {}", model.nv)));
+        return Err(invalid(
+            "model",
+            format!("\"{}\"", path.display()),
+            format!("needs 3 joints, has {}", model.nv),
+        ));
     }
     let task = PlanarPose::new(model.clone(), &site).map_err(|e| invalid("site", &site, e))?;
     let ref_task = task.clone();
-    let ctrl = Controller::new(method, horizon, iterations).map_err(|e| invalid("horizon", horizon, e))?;
+    let ctrl =
+        Controller::new(method, horizon, iterations).map_err(|e| invalid("horizon", horizon, e))?;
     let mut b = DescriptionBuilder::new("lqr_ik_controller", SUMMARY).capabilities(NO_STATE);
     let v3 = || Value::F64(vec![0.0; 3]);
-    let q = b.var(VarSpec::input("q", VarType::F64).dims(&[3]).start(Value::F64(q_ref(dt, 0).to_vec())).unit("rad"));
-    let qdot = b.var(VarSpec::output("qdot", VarType::F64).dims(&[3]).start(v3()).unit("rad/s"));
-    let pv = b.var(VarSpec::output("p", VarType::F64).dims(&[3]).start(v3()).describe("task (x, y, phi)"));
-    let pr = b.var(VarSpec::output("p_ref", VarType::F64).dims(&[3]).start(v3()).describe("shifted reference (x, y, phi)"));
-    let off = b.var(VarSpec::output("offset", VarType::F64).start_f64(0.0).unit("m"));
-    let w = b.var(VarSpec::output("w", VarType::F64).start_f64(0.0).describe("manipulability (3.5)"));
-    let cu = b.var(VarSpec::output("compute_us", VarType::F64).start_f64(0.0).unit("us"));
+    let q = b.var(
+        VarSpec::input("q", VarType::F64)
+            .dims(&[3])
+            .start(Value::F64(q_ref(dt, 0).to_vec()))
+            .unit("rad"),
+    );
+    let qdot = b.var(
+        VarSpec::output("qdot", VarType::F64)
+            .dims(&[3])
+            .start(v3())
+            .unit("rad/s"),
+    );
+    let pv = b.var(
+        VarSpec::output("p", VarType::F64)
+            .dims(&[3])
+            .start(v3())
+            .describe("task (x, y, phi)"),
+    );
+    let pr = b.var(
+        VarSpec::output("p_ref", VarType::F64)
+            .dims(&[3])
+            .start(v3())
+            .describe("shifted reference (x, y, phi)"),
+    );
+    let off = b.var(
+        VarSpec::output("offset", VarType::F64)
+            .start_f64(0.0)
+            .unit("m"),
+    );
+    let w = b.var(
+        VarSpec::output("w", VarType::F64)
+            .start_f64(0.0)
+            .describe("manipulability (3.5)"),
+    );
+    let cu = b.var(
+        VarSpec::output("compute_us", VarType::F64)
+            .start_f64(0.0)
+            .unit("us"),
+    );
     let desc = b.build();
     Ok(Box::new(LqrIkController {
         store: VarStore::new(&desc),
@@ -117,7 +155,10 @@ impl Unit for LqrIkController {
             if let Err(e) = ref_task.eval(&a, &mut r, jr) {
                 bad = Some(e);
             }
-            ([r[0] + shift[0], r[1] + shift[1], r[2]], [b[0] - a[0], b[1] - a[1], b[2] - a[2]])
+            (
+                [r[0] + shift[0], r[1] + shift[1], r[2]],
+                [b[0] - a[0], b[1] - a[1], b[2] - a[2]],
+            )
         };
         let r0 = refs(0).0;
         let t0 = Instant::now();
@@ -135,8 +176,10 @@ impl Unit for LqrIkController {
         }
         self.store.f64s_mut(pv).copy_from_slice(&p);
         self.store.f64s_mut(prv).copy_from_slice(&r0);
-        self.store
-            .put_f64(off, ((p[0] - r0[0]).powi(2) + (p[1] - r0[1]).powi(2)).sqrt());
+        self.store.put_f64(
+            off,
+            ((p[0] - r0[0]).powi(2) + (p[1] - r0[1]).powi(2)).sqrt(),
+        );
         self.store.put_f64(wv, w);
         self.store.put_f64(cu, us);
         self.k += 1;

@@ -70,7 +70,10 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     let dt = p.positive_or("dt", 0.01)?;
     let particle = Particle::new(dt, p.positive_or("mass", 20.0)?, p.f64_or("damping", 5.0)?)
         .map_err(|e| invalid("mass/damping", "", e))?;
-    let replanning = match p.choice_or("replanning", "batch", &["batch", "rls"])?.as_str() {
+    let replanning = match p
+        .choice_or("replanning", "batch", &["batch", "rls"])?
+        .as_str()
+    {
         "rls" => Replanning::Rls {
             omega: p.positive_or("omega", 1e3)?,
         },
@@ -95,19 +98,53 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     let x_ref = reference(&cfg);
     let tracker = Tracker::new(&x_ref, tp).map_err(|e| invalid("tracker", "", e))?;
     let mut b = DescriptionBuilder::new("lqr_lte_tracker", SUMMARY).capabilities(NO_STATE);
-    b.var(VarSpec::parameter("dt", VarType::F64).start_f64(dt).unit("s"));
-    let x = b.var(VarSpec::input("x", VarType::F64).start_f64(0.0).unit("m").describe("particle position"));
-    let v = b.var(VarSpec::input("v", VarType::F64).start_f64(0.0).unit("m/s").describe("particle velocity"));
+    b.var(
+        VarSpec::parameter("dt", VarType::F64)
+            .start_f64(dt)
+            .unit("s"),
+    );
+    let x = b.var(
+        VarSpec::input("x", VarType::F64)
+            .start_f64(0.0)
+            .unit("m")
+            .describe("particle position"),
+    );
+    let v = b.var(
+        VarSpec::input("v", VarType::F64)
+            .start_f64(0.0)
+            .unit("m/s")
+            .describe("particle velocity"),
+    );
     let obstacle = b.var(
         VarSpec::input("obstacle", VarType::F64)
             .dims(&[3])
             .start(Value::F64(vec![0.0; 3]))
             .describe("[t_from, t_to, x_max]: bound added to the LTE replanning"),
     );
-    let u = b.var(VarSpec::output("u", VarType::F64).start_f64(0.0).unit("N").describe("force on the particle"));
-    let xr = b.var(VarSpec::output("x_ref", VarType::F64).start_f64(x_ref[0]).unit("m").describe("fixed reference at the next sample"));
-    let xp = b.var(VarSpec::output("x_plan", VarType::F64).start_f64(x_ref[0]).unit("m").describe("LTE plan at the next sample"));
-    let cu = b.var(VarSpec::output("compute_us", VarType::F64).start_f64(0.0).unit("us").describe("wall-clock time of the control step"));
+    let u = b.var(
+        VarSpec::output("u", VarType::F64)
+            .start_f64(0.0)
+            .unit("N")
+            .describe("force on the particle"),
+    );
+    let xr = b.var(
+        VarSpec::output("x_ref", VarType::F64)
+            .start_f64(x_ref[0])
+            .unit("m")
+            .describe("fixed reference at the next sample"),
+    );
+    let xp = b.var(
+        VarSpec::output("x_plan", VarType::F64)
+            .start_f64(x_ref[0])
+            .unit("m")
+            .describe("LTE plan at the next sample"),
+    );
+    let cu = b.var(
+        VarSpec::output("compute_us", VarType::F64)
+            .start_f64(0.0)
+            .unit("us")
+            .describe("wall-clock time of the control step"),
+    );
     let desc = b.build();
     Ok(Box::new(LqrLteTracker {
         store: VarStore::new(&desc),
@@ -176,9 +213,11 @@ pub fn register(r: &mut mimic_cosim::Registry) {
     r.register("particle_friction", particle_plant::SUMMARY, |_ctx, p| {
         particle_plant::build(p)
     });
-    r.register("lqr_ik_controller", lqr_ik_controller::SUMMARY, |_ctx, p| {
-        lqr_ik_controller::build(p)
-    });
+    r.register(
+        "lqr_ik_controller",
+        lqr_ik_controller::SUMMARY,
+        |_ctx, p| lqr_ik_controller::build(p),
+    );
     r.register("joint_integrator", joint_integrator::SUMMARY, |_ctx, p| {
         joint_integrator::build(p)
     });

@@ -15,7 +15,8 @@ use mimic_cosim::{
     forward_to_store, store_lifecycle,
 };
 
-pub const SUMMARY: &str = "particle with viscous friction (thesis (3.19)): force input u, velocity-kick input push";
+pub const SUMMARY: &str =
+    "particle with viscous friction (thesis (3.19)): force input u, velocity-kick input push";
 
 pub struct ParticlePlant {
     desc: ModelDescription,
@@ -38,13 +39,38 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
         can_return_early: false,
     };
     let mut b = DescriptionBuilder::new("particle_friction", SUMMARY).capabilities(caps);
-    b.var(VarSpec::parameter("mass", VarType::F64).start_f64(mass).unit("kg"));
-    b.var(VarSpec::parameter("damping", VarType::F64).start_f64(damping).unit("N.s/m"));
+    b.var(
+        VarSpec::parameter("mass", VarType::F64)
+            .start_f64(mass)
+            .unit("kg"),
+    );
+    b.var(
+        VarSpec::parameter("damping", VarType::F64)
+            .start_f64(damping)
+            .unit("N.s/m"),
+    );
     let u = b.var(VarSpec::input("u", VarType::F64).start_f64(0.0).unit("N"));
-    let push = b.var(VarSpec::input("push", VarType::F64).start_f64(0.0).unit("m/s").describe("cumulative velocity kick"));
-    let x = b.var(VarSpec::output("x", VarType::F64).start_f64(p.f64_or("x0", 0.0)?).unit("m"));
-    let v = b.var(VarSpec::output("v", VarType::F64).start_f64(p.f64_or("v0", 1.0)?).unit("m/s"));
-    let applied = b.var(VarSpec::local("push_applied", VarType::F64).start_f64(0.0).unit("m/s"));
+    let push = b.var(
+        VarSpec::input("push", VarType::F64)
+            .start_f64(0.0)
+            .unit("m/s")
+            .describe("cumulative velocity kick"),
+    );
+    let x = b.var(
+        VarSpec::output("x", VarType::F64)
+            .start_f64(p.f64_or("x0", 0.0)?)
+            .unit("m"),
+    );
+    let v = b.var(
+        VarSpec::output("v", VarType::F64)
+            .start_f64(p.f64_or("v0", 1.0)?)
+            .unit("m/s"),
+    );
+    let applied = b.var(
+        VarSpec::local("push_applied", VarType::F64)
+            .start_f64(0.0)
+            .unit("m/s"),
+    );
     let desc = b.build();
     Ok(Box::new(ParticlePlant {
         store: VarStore::new(&desc),
