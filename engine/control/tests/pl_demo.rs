@@ -267,7 +267,7 @@ fn bad_demonstrations_give_typed_errors() {
         points: vec![0.0, 0.0, 1.0, 1.0],
     };
     assert!(matches!(
-        prototype(&[d.clone()], 0, &o),
+        prototype(std::slice::from_ref(&d), 0, &o),
         Err(DemoError::ZeroDimension)
     ));
     // too few samples for the GMM

@@ -56,7 +56,7 @@ pub(crate) fn rows(what: &'static str, v: &[f64], m: usize) -> Result<usize> {
     if m == 0 {
         return Err(DemoError::ZeroDimension);
     }
-    if v.len() % m != 0 {
+    if !v.len().is_multiple_of(m) {
         return Err(DemoError::Length {
             what,
             expected: (v.len() / m) * m,

@@ -122,7 +122,7 @@ pub fn fit(samples: &[f64], dim: usize, o: &EmOptions) -> Result<Gmm> {
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
             (a.min(v[0]), b.max(v[0]))
         });
-    if !(t1 > t0) {
+    if t1 <= t0 {
         return Err(DemoError::Parameter {
             what: "time span",
             value: t1 - t0,

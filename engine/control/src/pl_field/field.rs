@@ -78,7 +78,7 @@ impl PlField {
         if m == 0 {
             return Err(PlError::ZeroDimension);
         }
-        if points.len() % m != 0 {
+        if !points.len().is_multiple_of(m) {
             return Err(PlError::Length {
                 what: "points",
                 expected: (points.len() / m) * m,

@@ -24,7 +24,7 @@ pub fn kappa_from_covariances(
         return Err(PlError::ZeroDimension);
     }
     let block = m * m;
-    if covs.len() % block != 0 {
+    if !covs.len().is_multiple_of(block) {
         return Err(PlError::Length {
             what: "covariances",
             expected: (covs.len() / block) * block,
@@ -56,7 +56,7 @@ pub fn kappa_from_covariances(
             0.5 * (covs[i * block + r * m + c] + covs[(i + 1) * block + r * m + c])
         });
         let det = s.determinant();
-        if !(det > 0.0) {
+        if det.is_nan() || det <= 0.0 {
             return Err(PlError::Strength {
                 index: i,
                 value: det,
