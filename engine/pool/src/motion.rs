@@ -238,6 +238,30 @@ impl Segment {
         }
     }
 
+    /// Upper bound of the path length covered in the `span` seconds after `t`.
+    pub fn travel_bound(&self, t: f64, span: f64) -> f64 {
+        match self.phase {
+            Phase::Rolling => {
+                let tau = t - self.t0;
+                (self.law.distance(self.s0, tau + span) - self.law.distance(self.s0, tau)).max(0.0)
+            }
+            _ => self.vmax * span,
+        }
+    }
+
+    /// Whether the centre certainly stays farther than `radius` from the point `q` (rolling
+    /// segments are straight: the line's distance to `q` decides).
+    pub fn misses_point(&self, q: [f64; 2], radius: f64) -> bool {
+        match self.phase {
+            Phase::Rolling => {
+                let d = [q[0] - self.r0[0], q[1] - self.r0[1]];
+                (d[0] * self.dir[1] - d[1] * self.dir[0]).abs() > radius
+            }
+            Phase::Stationary | Phase::Spinning => true,
+            Phase::Sliding => false,
+        }
+    }
+
     /// Unit direction of the acceleration's opposite (v_C or slip direction); zero at rest.
     pub fn dir(&self) -> [f64; 2] {
         self.dir

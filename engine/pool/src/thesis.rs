@@ -225,7 +225,7 @@ impl<'a> Shot<'a> {
         let vrel = si.vmax + sj.vmax;
         let arel = si.amax + sj.amax;
         let two_r = 2.0 * self.r;
-        if d0 - two_r > vrel * span + 1e-12 {
+        if d0 - two_r > si.travel_bound(t0, span) + sj.travel_bound(t0, span) + 1e-12 {
             return NONE_PAIR;
         }
         let dmax = d0 + vrel * span;
@@ -278,14 +278,14 @@ impl<'a> Shot<'a> {
         // Cushions first: the earliest contact found bounds the search for the others.
         for (ci, cu) in rails.cushions.iter().enumerate() {
             let gap = cu.n[0] * p0[0] + cu.n[1] * p0[1] - cu.c - r;
-            if !s.approaches(cu.n) || gap > s.vmax * span + 1e-12 {
+            if !s.approaches(cu.n) || gap > s.travel_bound(t0, span) + 1e-12 {
                 continue;
             }
             let covers = |t: f64| cu.covers(s.pos_vel(t).0[cu.along]);
             consider(&mut best, line(span, cu.n, cu.c + r), RailHit::Cushion(ci), &covers);
         }
         span = span.min(best.t - t0);
-        let reach = s.vmax * span + 1e-12;
+        let reach = s.travel_bound(t0, span) + 1e-12;
         for (mi, mo) in rails.mouths.iter().enumerate() {
             let gap = mo.n[0] * p0[0] + mo.n[1] * p0[1] - mo.c;
             if !s.approaches(mo.n) || gap > reach {
@@ -302,7 +302,7 @@ impl<'a> Shot<'a> {
         }
         for (ji, q) in rails.jaws.iter().enumerate() {
             let d0 = (p0[0] - q[0]).hypot(p0[1] - q[1]);
-            if d0 - r > reach {
+            if d0 - r > reach || s.misses_point(*q, r) {
                 continue;
             }
             let m = 2.0 * (s.vmax * s.vmax + (d0 + reach) * s.amax);
