@@ -231,3 +231,24 @@ fn bad_input_gives_typed_errors() {
     assert!(g.set_trajectory(&zero, &t).is_err());
     assert_eq!(g.points(), f.points());
 }
+
+#[test]
+fn windowed_search_agrees_with_the_full_scan_along_integral_curves() {
+    let mut rng = Rng(17);
+    let (mut compared, mut v_full, mut v_near) = (0, [0.0; 3], [0.0; 3]);
+    for _ in 0..20 {
+        let f = random_field(&mut rng, 3, 30, 0.6, (0.5, 5.0));
+        let x0 = pl_common::on_hyperplane(&mut rng, &f, 0, 0.05);
+        let curve = f.integral_curve(&x0, 0.01, 1500).unwrap();
+        let mut hint = 0;
+        for x in curve.chunks(3) {
+            let a = f.velocity(x, &mut v_full).unwrap();
+            let b = f.velocity_near(x, hint, &mut v_near);
+            assert_eq!(a, b);
+            assert_eq!(v_full, v_near);
+            hint = b.segment;
+            compared += 1;
+        }
+    }
+    assert_eq!(compared, 20 * 1501);
+}

@@ -254,9 +254,14 @@ impl PlField {
 
     /// The segment nearest to `x` (distance to the closed segment).
     pub fn nearest_segment(&self, x: &[f64]) -> usize {
+        self.nearest_in(x, 0, self.segments())
+    }
+
+    /// The nearest segment among `lo..hi`.
+    fn nearest_in(&self, x: &[f64], lo: usize, hi: usize) -> usize {
         let m = self.m;
-        let (mut best, mut best_d2) = (0, f64::INFINITY);
-        for i in 0..self.segments() {
+        let (mut best, mut best_d2) = (lo, f64::INFINITY);
+        for i in lo..hi {
             let p = &self.points[i * m..(i + 1) * m];
             let a = &self.dir[i * m..(i + 1) * m];
             let s = dot_diff(x, p, a).clamp(0.0, self.len[i]);
@@ -270,6 +275,21 @@ impl PlField {
             }
         }
         best
+    }
+
+    /// The nearest segment, searched first in `hint - 3 ..= hint + 3`; if the best one there
+    /// lies on the window's edge (and the edge is not the trajectory's end), over all
+    /// segments. Equal to [`PlField::nearest_segment`] whenever the distance to the segments
+    /// has no second local minimum outside the window.
+    pub fn nearest_segment_near(&self, x: &[f64], hint: usize) -> usize {
+        const W: usize = 3;
+        let n = self.segments();
+        let (lo, hi) = (hint.min(n - 1).saturating_sub(W), (hint + W + 1).min(n));
+        let j = self.nearest_in(x, lo, hi);
+        if (j == lo && lo > 0) || (j + 1 == hi && hi < n) {
+            return self.nearest_segment(x);
+        }
+        j
     }
 
     /// Adds `w * (v_par,i + v_perp,i)(x)` to `out`; returns `d_{m,i}`.
@@ -288,8 +308,7 @@ impl PlField {
     }
 
     /// Which pair blends at `x` and with which weight (see the module doc).
-    fn pair(&self, x: &[f64]) -> (usize, f64, bool) {
-        let j = self.nearest_segment(x);
+    fn pair(&self, x: &[f64], j: usize) -> (usize, f64, bool) {
         let rj = self.relative_position(j, x);
         if rj < 0.5 && j == 0 {
             return (0, 1.0, false);
@@ -322,8 +341,19 @@ impl PlField {
 
     /// [`PlField::velocity`] without the input checks (`x`, `out` of length `m`, finite).
     pub fn velocity_unchecked(&self, x: &[f64], out: &mut [f64]) -> Eval {
+        self.blend(x, self.nearest_segment(x), out)
+    }
+
+    /// [`PlField::velocity_unchecked`] with the nearest-segment search started at `hint`
+    /// (the previous evaluation's segment, see [`PlField::nearest_segment_near`]): constant
+    /// work per evaluation in a control loop instead of a scan over all segments.
+    pub fn velocity_near(&self, x: &[f64], hint: usize, out: &mut [f64]) -> Eval {
+        self.blend(x, self.nearest_segment_near(x, hint), out)
+    }
+
+    fn blend(&self, x: &[f64], nearest: usize, out: &mut [f64]) -> Eval {
         out.fill(0.0);
-        let (i, w, toward_end) = self.pair(x);
+        let (i, w, toward_end) = self.pair(x, nearest);
         let offset = if w > 0.0 {
             self.add_segment(i, w, x, out)
         } else {
@@ -353,7 +383,7 @@ impl PlField {
     pub fn in_convergence_region(&self, x: &[f64]) -> Result<bool> {
         check_len("x", x.len(), self.m)?;
         check_finite("x", x)?;
-        let (i, _, toward_end) = self.pair(x);
+        let (i, _, toward_end) = self.pair(x, self.nearest_segment(x));
         if toward_end {
             return Ok(true);
         }

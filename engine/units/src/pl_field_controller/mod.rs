@@ -71,6 +71,8 @@ pub struct PlFieldController {
     applied: Vec<f64>,
     /// Prototype times `(n)`.
     times: Vec<f64>,
+    /// Segment of the last evaluation: start of the windowed nearest-segment search.
+    hint: usize,
     /// Scratch: shifts `(2m)` and the deformed points `(n, m)`.
     shift: Vec<f64>,
     points: Vec<f64>,
@@ -281,6 +283,7 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
         goal_demo,
         applied,
         times: proto.times.clone(),
+        hint: 0,
         shift: vec![0.0; 2 * m],
         points: vec![0.0; n * m],
     };
@@ -356,7 +359,8 @@ impl PlFieldController {
             return Err(UnitError::Failed("dimension above 8".into()));
         };
         xs.copy_from_slice(x);
-        let e = self.field.velocity_unchecked(xs, vs);
+        let e = self.field.velocity_near(xs, self.hint, vs);
+        self.hint = e.segment;
         let speed = vs.iter().map(|v| v * v).sum::<f64>().sqrt();
         if speed > self.max_speed {
             vs.iter_mut().for_each(|v| *v *= self.max_speed / speed);
