@@ -167,6 +167,9 @@ pub struct Ik {
     fixed: Vec<bool>,
     /// (dof, qpos address, lower, upper) of limited 1-dof joints.
     limits: Vec<(usize, usize, f64, f64)>,
+    /// The site whose Jacobians `jp`, `jr` hold (a position and an orientation task of the
+    /// same site share one evaluation); reset at every step.
+    cached_site: Option<SiteId>,
 }
 
 impl Ik {
@@ -238,6 +241,7 @@ impl Ik {
             wq: vec![0.0; nv],
             fixed: vec![false; nv],
             limits,
+            cached_site: None,
         })
     }
 
@@ -275,8 +279,14 @@ impl Ik {
             return Err(ControlError::NonFinite("q"));
         }
         model.forward(q, &mut self.ws)?;
+        self.cached_site = None;
         for l in 0..self.levels.len() {
             self.fill_level(model, l)?;
+        }
+        // the manipulability (3.5) of each level's Jacobian does not change between the
+        // joint-limit passes: once per step
+        for lv in &mut self.levels {
+            lv.report.manipulability = manipulability(&lv.j, &mut lv.jjt);
         }
         dq.fill(0.0);
         self.fixed.fill(false);
@@ -333,8 +343,7 @@ impl Ik {
         }
         let last = self.levels.len() - 1;
         for (li, lv) in self.levels.iter_mut().enumerate() {
-            let w = manipulability(&lv.j, &mut lv.jjt);
-            lv.report.manipulability = w;
+            let w = lv.report.manipulability;
             let extra = if self.params.w0 > 0.0 {
                 adaptive_damping(w, self.params.w0, self.params.w1)
             } else {
@@ -368,8 +377,16 @@ impl Ik {
             if !lv.wdls.solve(jac, &lv.wx, &self.wq, &lv.rhs, &mut self.y) {
                 return Err(ControlError::NotPositiveDefinite("J^T Wx J + Wq"));
             }
-            for r in 0..nv {
-                dq[r] += (0..nv).map(|c| self.n_mat[(r, c)] * self.y[c]).sum::<f64>();
+            // dq += N y (column-major, zero entries of y skipped)
+            let nm = self.n_mat.as_slice();
+            for c in 0..nv {
+                let yc = self.y[c];
+                if yc == 0.0 {
+                    continue;
+                }
+                for r in 0..nv {
+                    dq[r] += nm[r + c * nv] * yc;
+                }
             }
             // the last level's projector is never used
             if li < last && !lv.proj.update(&lv.b, &mut self.n_mat) {
@@ -381,20 +398,29 @@ impl Ik {
 
     fn fill_level(&mut self, model: &Model, l: usize) -> Result<()> {
         let lv = &mut self.levels[l];
+        let cached = &mut self.cached_site;
         let mut row = 0;
         let mut e2 = 0.0;
         for t in &lv.tasks {
             let (jac, err): (&Matrix3xX<f64>, Vector3<f64>) = match &t.kind {
                 TaskKind::Position { site, target } => {
-                    model.site_jacobian(&self.ws, *site, &mut self.jp, &mut self.jr)?;
+                    if *cached != Some(*site) {
+                        model.site_jacobian(&self.ws, *site, &mut self.jp, &mut self.jr)?;
+                        *cached = Some(*site);
+                    }
                     (&self.jp, target - self.ws.site_position(*site))
                 }
                 TaskKind::Orientation { site, target } => {
-                    model.site_jacobian(&self.ws, *site, &mut self.jp, &mut self.jr)?;
+                    if *cached != Some(*site) {
+                        model.site_jacobian(&self.ws, *site, &mut self.jp, &mut self.jr)?;
+                        *cached = Some(*site);
+                    }
                     let r = self.ws.site_rotation(*site);
                     (&self.jr, orientation_error(target, &r))
                 }
                 TaskKind::Com { target } => {
+                    // the COM Jacobian overwrites `jp`: the site cache is void
+                    *cached = None;
                     model.com_jacobian(&self.ws, BodyId(0), &mut self.jp)?;
                     (&self.jp, target - self.ws.subtree_com(BodyId(0)))
                 }

@@ -53,14 +53,30 @@ pub fn cholesky_solve_in_place(l: &DMatrix<f64>, b: &mut DMatrix<f64>) {
     }
 }
 
-/// `out = A A^T` without allocating.
+/// `out = A A^T` without allocating: a sum of outer products of `A`'s (contiguous,
+/// column-major) columns, zero columns skipped (task Jacobians are column-sparse).
 pub fn aat_to(a: &DMatrix<f64>, out: &mut DMatrix<f64>) {
     let (m, n) = a.shape();
-    for r in 0..m {
-        for c in 0..=r {
-            let s: f64 = (0..n).map(|k| a[(r, k)] * a[(c, k)]).sum();
-            out[(r, c)] = s;
-            out[(c, r)] = s;
+    out.fill(0.0);
+    let (av, ov) = (a.as_slice(), out.as_mut_slice());
+    for k in 0..n {
+        let col = &av[k * m..(k + 1) * m];
+        if col.iter().all(|x| *x == 0.0) {
+            continue;
+        }
+        for c in 0..m {
+            let ac = col[c];
+            if ac == 0.0 {
+                continue;
+            }
+            for r in c..m {
+                ov[r + c * m] += col[r] * ac;
+            }
+        }
+    }
+    for c in 0..m {
+        for r in c + 1..m {
+            ov[c + r * m] = ov[r + c * m];
         }
     }
 }
@@ -152,11 +168,15 @@ impl Wdls {
 /// Buffers for the null-space projector update `N <- N - B^+ B`, `B = J N` (m x n), with the
 /// pseudoinverse `B^+ = B^T (B B^T + eps I)^-1` (eps = [`EPS_REL`] of the mean diagonal, so
 /// rank-deficient `B` is handled: directions with zero singular value contribute nothing).
+///
+/// With `B B^T + eps I = L L^T`: `B^+ B = W^T W`, `W = L^-1 B` (one forward substitution per
+/// column), so the update is a symmetric rank-m downdate of `N` over the non-zero columns of
+/// `B` only (a level's Jacobian touches few joints).
 #[derive(Debug, Clone)]
 pub struct Projector {
     bbt: DMatrix<f64>,
     t: DMatrix<f64>,
-    x: DMatrix<f64>,
+    nz: Vec<usize>,
 }
 
 impl Projector {
@@ -165,13 +185,13 @@ impl Projector {
         Projector {
             bbt: DMatrix::zeros(m, m),
             t: DMatrix::zeros(m, n),
-            x: DMatrix::zeros(n, n),
+            nz: Vec::with_capacity(n),
         }
     }
 
     /// `n_mat <- n_mat - B^+ B` for `B = b` (already `J N`). Returns `false` on non-finite input.
     pub fn update(&mut self, b: &DMatrix<f64>, n_mat: &mut DMatrix<f64>) -> bool {
-        let m = b.nrows();
+        let (m, n) = b.shape();
         aat_to(b, &mut self.bbt);
         let mean = (0..m).map(|i| self.bbt[(i, i)]).sum::<f64>() / m.max(1) as f64;
         let eps = EPS_REL * mean.max(1e-300);
@@ -181,10 +201,41 @@ impl Projector {
         if !cholesky_in_place(&mut self.bbt) {
             return false;
         }
-        self.t.copy_from(b);
-        cholesky_solve_in_place(&self.bbt, &mut self.t);
-        b.tr_mul_to(&self.t, &mut self.x);
-        *n_mat -= &self.x;
-        true
+        // W = L^-1 B, column by column (column-major, contiguous), non-zero columns only
+        self.nz.clear();
+        let l = self.bbt.as_slice();
+        let (bv, t) = (b.as_slice(), self.t.as_mut_slice());
+        for c in 0..n {
+            let src = &bv[c * m..(c + 1) * m];
+            if src.iter().all(|x| *x == 0.0) {
+                continue;
+            }
+            self.nz.push(c);
+            let col = &mut t[c * m..(c + 1) * m];
+            for i in 0..m {
+                let mut s = src[i];
+                for k in 0..i {
+                    s -= l[i + k * m] * col[k];
+                }
+                col[i] = s / l[i + i * m];
+            }
+        }
+        // N -= W^T W over the non-zero columns
+        let nv = n_mat.as_mut_slice();
+        for (a, &c) in self.nz.iter().enumerate() {
+            let wc = &t[c * m..(c + 1) * m];
+            for &r in &self.nz[a..] {
+                let wr = &t[r * m..(r + 1) * m];
+                let mut d = 0.0;
+                for i in 0..m {
+                    d += wr[i] * wc[i];
+                }
+                nv[r + c * n] -= d;
+                if r != c {
+                    nv[c + r * n] -= d;
+                }
+            }
+        }
+        nv.iter().all(|x| x.is_finite())
     }
 }
