@@ -6,7 +6,8 @@ spin); the cue ball's velocity and spin right after the strike are converted int
 stroke (impulse = m |v|, psi, sin(beta) = omega_t r_B / (5/2 |v|)), so both simulators start
 from the same ball states. Both then run to rest on the same 9-ft table (2.54 x 1.27 m, WPA
 mouths). Reported: final-position differences per shot kind, pocket agreement, time per
-shot (median of repeats, after warm-up; same machine, same run) and the time ratio.
+shot (median of repeats, after warm-up; same machine, same run, the two simulators timed
+back to back shot by shot) and the time ratio.
 
 pooltool's frame has x along the short side; ours has x along the long side. The map
 (x, y)_ours = (y, x)_pooltool is a reflection, so angular velocities map as
@@ -105,17 +106,17 @@ def pooltool_system(pt, table, balls, v0, psi, b):
     return pt.System(cue=cue, table=table, balls=pb), ids
 
 
-def run_pooltool(shots, repeat):
+def run_pooltool(shots, repeat, warm=False):
     import pooltool as pt
     from pooltool.objects import PocketTableSpecs
 
     table = pt.Table.from_table_specs(
         PocketTableSpecs(l=L, w=W, corner_pocket_width=0.116, side_pocket_width=0.129)
     )
-    # Warm-up: numba compiles on first use.
-    for kind, balls, v0, psi, b in shots[:1] + shots[-1:]:
-        system, _ = pooltool_system(pt, table, balls, v0, psi, b)
-        pt.simulate(system, inplace=True)
+    if warm:  # numba compiles on first use: a break and a single-ball shot, untimed
+        for balls, v0 in ((rack([0.5, 0.6]), 5.0), ([[0.5, 0.6]] + [None] * 15, 1.0)):
+            system, _ = pooltool_system(pt, table, balls, v0, 0.0, 0.0)
+            pt.simulate(system, inplace=True)
     results = []
     for kind, balls, v0, psi, b in shots:
         times = []
@@ -210,8 +211,15 @@ def main():
     ap.add_argument("--repeat-thesis", type=int, default=21)
     args = ap.parse_args()
     shots = make_shots(np.random.default_rng(args.seed))
-    pt_res = run_pooltool(shots, args.repeat_pooltool)
-    th_res, payload = run_thesis(args.binary, shots, pt_res, args.repeat_thesis)
+    # Shot by shot, pooltool then the Rust binary, so both timings of a shot see the same
+    # machine load (the shared machine's load varies by minutes).
+    pt_res, th_res, payload = [], [], []
+    for shot in shots:
+        p = run_pooltool([shot], args.repeat_pooltool, warm=not pt_res)
+        t, pl = run_thesis(args.binary, [shot], p, args.repeat_thesis)
+        pt_res += p
+        th_res += t
+        payload += pl
     rows = compare(shots, pt_res, th_res)
     errors = [r for r in rows if "error" in r]
     ok = [r for r in rows if "error" not in r]
