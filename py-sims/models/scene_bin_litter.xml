@@ -12,17 +12,18 @@
 
   The bin, bag, book and bag_stand are mocap bodies without collision: the scenario's
   bin_litter_planner unit positions them (objects follow the measured hands while grasped).
-  The table and stand collide with the robot; so does the floor.
+  The table and stand collide with the robot; so does the floor. Every prop is massless
+  (density 0), so the model's centre of mass (the unit's `com` output) is the robot's.
 -->
 <mujoco model="scene_bin_litter">
   <include file="hrp4.xml"/>
 
   <default>
     <default class="prop">
-      <geom contype="1" conaffinity="1" friction="0.8 0.01 0.001"/>
+      <geom contype="1" conaffinity="1" friction="0.8 0.01 0.001" density="0"/>
     </default>
     <default class="ghost">
-      <geom contype="0" conaffinity="0"/>
+      <geom contype="0" conaffinity="0" density="0"/>
     </default>
   </default>
 
