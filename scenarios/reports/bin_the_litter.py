@@ -98,7 +98,8 @@ def main() -> None:
     ls, rs = vec(rec, "robot.l_sole.pos"), vec(rec, "robot.r_sole.pos")
     lq, rq = vec(rec, "robot.l_sole.quat", 4), vec(rec, "robot.r_sole.quat", 4)
     bin_pos, book_pos = vec(rec, "planner.bin_pos"), vec(rec, "planner.book_pos")
-    adapted = par.get("mode", "adaptation") == "adaptation"
+    # the run's mode from the data (the book is parked below the floor in the imitation run)
+    adapted = bool(book_pos[:, 2].max() > 0.0)
 
     # balance
     base_min = float(pelvis[:, 2].min())
@@ -156,7 +157,7 @@ def main() -> None:
     rep.metric("peak_velocity_left", float(vl_p.max()), "m/s", note="planned (imitation: %.3f)" % vl_i.max())
     rep.metric("peak_acceleration_left", float(al_p.max()), "m/s^2", note="planned (imitation: %.3f)" % al_i.max())
     rep.metric("peak_velocity_right", float(vr_p.max()), "m/s", note="planned")
-    rep.metric("duration", float(t[-1]), "s", note=f"time_scale {par.get('time_scale', 2.0)}")
+    rep.metric("duration", float(t[-1]), "s")
 
     import matplotlib.pyplot as plt
 
@@ -213,8 +214,9 @@ def main() -> None:
     axs[0].legend(fontsize=7)
     rep.figure(fig, "hand_paths.png", "Hand paths, side and front views (cf. thesis Fig. 2.24); the book in gold")
 
-    rep.section("Run", f"mode = {run}, time_scale = {par.get('time_scale', 2.0)}, bag raised by "
-                f"{par.get('bag_raise', 0.40) if adapted else 0.0} m, book {'on' if adapted else 'off'} the table.")
+    rep.section("Run", f"mode = {run}; bag raised by {par.get('bag_raise', 0.40) if adapted else 0.0} m, "
+                f"book {'on' if adapted else 'off'} the table. Object physics is simplified (mocap objects "
+                "follow the measured hands while grasped); the robot's motion and balance are simulated.")
     rep.write(headline=["fell", "min_base_height", "com_margin_min", "bin_book_clearance",
                         "hand_distance_dev_planned", "tracking_rms"])
 
