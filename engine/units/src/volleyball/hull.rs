@@ -8,12 +8,16 @@
 //! `h(u) = h_B(u) + max_j b_j.u` in `u = +-e_x, +-e_y` passes the bound: an exact test of the
 //! hull, no direction search. A crossing piece has the penetration vector `p_k` (per axis, the
 //! depth beyond the bound); each free knot between pieces `k-1` and `k` moves by
-//! `-eta * (p_{k-1} or p_k, whichever is longer)` (the thesis' `max(d_i, d_{i-1})`), the spline is
-//! re-solved and the test repeated.
+//! `-eta * (p_{k-1} or p_k, whichever is longer)` (the thesis' `max(d_i, d_{i-1})`) plus 1 mm
+//! along it ([`EXTRA`]: without it the hull approaches the bound geometrically, measured:
+//! 1 mm left after 20 rounds), the spline is re-solved and the test repeated.
 
 use crate::volleyball::reference::Reference;
 use crate::volleyball::spline::Deformation;
 use crate::volleyball::timemap::TimeMap;
+
+/// Extra shift (m) beyond `eta` times the penetration.
+pub const EXTRA: f64 = 0.001;
 
 /// The allowed region of the plate site.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -86,8 +90,12 @@ pub fn avoid(def: &mut Deformation, map: &TimeMap, reference: &Reference, ws: &W
             clearance = clearance.min(c);
             if iterations < max_iter && k > 0 && !def.is_clamped(k) {
                 let d = if norm(prev) >= norm(pen) { prev } else { pen };
-                if norm(d) > 0.0 {
-                    def.shift_xy(k, [-eta * d[0], -eta * d[1]]);
+                let len = norm(d);
+                if len > 0.0 {
+                    // eta times the penetration, plus EXTRA beyond it (else the hull approaches
+                    // the bound geometrically and never quite reaches it)
+                    let s = (eta * len + EXTRA) / len;
+                    def.shift_xy(k, [-s * d[0], -s * d[1]]);
                     moved = true;
                 }
             }

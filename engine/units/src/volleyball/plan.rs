@@ -211,17 +211,21 @@ impl HitPlanner {
         self.reference.sample(map.tau_hit, &mut rp, &mut rv, &mut ra);
         let rate = map.reach_rate();
         let mut dh = [0.0; DIM];
-        let mut vh = [0.0; DIM];
+        // the plate velocity at the hit is `tau' ref' + d'`: tau' is the reach rate before the
+        // hit and 1 after it, so d' differs on the two sides
+        let (mut vl, mut vr) = ([0.0; DIM], [0.0; DIM]);
         for d in 0..DIM {
             dh[d] = target.pose[d] - rp[d];
-            vh[d] = target.vel[d] - rv[d] * rate;
+            vl[d] = target.vel[d] - rv[d] * rate;
+            vr[d] = target.vel[d] - rv[d];
         }
+        let vh = (vl, vr);
         let t_end = map.t_end();
         // the minimum-acceleration deformation through the clamped states only...
         let tr = &mut self.trial;
         tr.clear();
         tr.push(t0, d0, Some(v0));
-        tr.push(map.t_hit, dh, Some(vh));
+        tr.push_split(map.t_hit, dh, Some(vh));
         tr.push(t_end, [0.0; DIM], Some([0.0; DIM]));
         tr.solve();
         // ...re-expressed with free knots (pins) at the segment boundaries after t0
@@ -233,14 +237,14 @@ impl HitPlanner {
             let tb = map.time_of(seg.tau0);
             if seg.tau0 > 0.0 && tb > t0 + 1e-6 && (tb - map.t_hit).abs() > 1e-6 {
                 if tb > map.t_hit && tr.knot_time(tr.len() - 1) < map.t_hit {
-                    tr.push(map.t_hit, dh, Some(vh));
+                    tr.push_split(map.t_hit, dh, Some(vh));
                 }
                 base.eval(tb, &mut p, &mut v, &mut a);
                 tr.push(tb, p, None);
             }
         }
         if tr.knot_time(tr.len() - 1) < map.t_hit {
-            tr.push(map.t_hit, dh, Some(vh));
+            tr.push_split(map.t_hit, dh, Some(vh));
         }
         tr.push(t_end, [0.0; DIM], Some([0.0; DIM]));
         tr.solve();

@@ -11,7 +11,8 @@
 //!
 //! Parameters (defaults in brackets): `reference` (CSV, required), `hit_time` [0.35],
 //! `segment` [0.05], `rc` [0.5], `base` [[0, 0]], `arc` [[40, 150]] deg, `waypoints`
-//! [[-0.40, 0.34, -0.80, 0.0]], `restitution` [0.1], `stick` [0.5], `puck_radius` [0.032],
+//! [[-0.40, 0.34, -0.80, 0.0]], `restitution` [0.083], `stick` [0.344] (both measured in MuJoCo by
+//! `scripts/volleyball/calibrate_impact.py`), `puck_radius` [0.032],
 //! `g` [2.539], `min_reach` [0.2], `max_reach` [0.45], `freeze` [0.04], `horizon` [1.5],
 //! `max_plate_speed` [3.0], `workspace` [[-0.33, 0.33, 0.0, 0.68]] (x_lo, x_hi, y_lo, y_hi of
 //! the plate site), `eta` [1.5], `max_iter` [20], `joint_margin` [0.02], `links`
@@ -98,7 +99,7 @@ pub fn config(p: &Params) -> Result<PlannerConfig, ParamError> {
     }
     Ok(PlannerConfig {
         arm,
-        impact: ImpactModel { restitution: in_range(p, "restitution", 0.1, 0.0, 1.0)?, stick: in_range(p, "stick", 0.5, 0.0, 1.0)? },
+        impact: ImpactModel { restitution: in_range(p, "restitution", 0.083, 0.0, 1.0)?, stick: in_range(p, "stick", 0.344, 0.0, 1.0)? },
         g: p.positive_or("g", G_PLANE)?,
         base: array::<2>(p, "base", [0.0, 0.0])?,
         rc: p.positive_or("rc", 0.5)?,

@@ -12,7 +12,9 @@
 //! D_k = (y_{k+1} - y_k) / h_k,   h_k = t_{k+1} - t_k,
 //! ```
 //!
-//! solved by the Thomas algorithm in fixed-size storage (no allocation). Each piece is a cubic
+//! solved by the Thomas algorithm in fixed-size storage (no allocation). A clamped knot may
+//! carry different slopes on its two sides (the hit: the time map's rate changes there, so the
+//! same plate velocity is a different deformation velocity before and after). Each piece is a cubic
 //! Bezier curve with control points `y_k, y_k + m_k h_k / 3, y_{k+1} - m_{k+1} h_k / 3, y_{k+1}`
 //! (2.26)-(2.27), whose convex hull contains it. The discrete LTE solution converges to this
 //! spline (checked against mimic-lte in `tests/volleyball_spline.rs`).
@@ -29,6 +31,8 @@ pub struct Deformation {
     t: [f64; MAX_KNOTS],
     y: [[f64; DIM]; MAX_KNOTS],
     m: [[f64; DIM]; MAX_KNOTS],
+    /// Slope on the right side of a clamped knot (equal to `m` for free knots).
+    mr: [[f64; DIM]; MAX_KNOTS],
     clamped: [bool; MAX_KNOTS],
     // Thomas scratch
     c: [f64; MAX_KNOTS],
@@ -42,6 +46,7 @@ impl Default for Deformation {
             t: [0.0; MAX_KNOTS],
             y: [[0.0; DIM]; MAX_KNOTS],
             m: [[0.0; DIM]; MAX_KNOTS],
+            mr: [[0.0; DIM]; MAX_KNOTS],
             clamped: [false; MAX_KNOTS],
             c: [0.0; MAX_KNOTS],
             r: [[0.0; DIM]; MAX_KNOTS],
@@ -58,14 +63,21 @@ impl Deformation {
     /// Appends a knot at `t` (strictly after the last one) with value `y`; `slope = Some(..)`
     /// clamps it. Returns false (and adds nothing) when full or not increasing in time.
     pub fn push(&mut self, t: f64, y: [f64; DIM], slope: Option<[f64; DIM]>) -> bool {
+        self.push_split(t, y, slope.map(|s| (s, s)))
+    }
+
+    /// Like [`Deformation::push`], with a clamped knot's slopes `(left, right)` of its two sides.
+    pub fn push_split(&mut self, t: f64, y: [f64; DIM], slopes: Option<([f64; DIM], [f64; DIM])>) -> bool {
         if self.n == MAX_KNOTS || (self.n > 0 && !(t > self.t[self.n - 1] + 1e-9)) {
             return false;
         }
         let k = self.n;
         self.t[k] = t;
         self.y[k] = y;
-        self.clamped[k] = slope.is_some();
-        self.m[k] = slope.unwrap_or([0.0; DIM]);
+        self.clamped[k] = slopes.is_some();
+        let (l, r) = slopes.unwrap_or(([0.0; DIM], [0.0; DIM]));
+        self.m[k] = l;
+        self.mr[k] = r;
         self.n += 1;
         true
     }
@@ -124,7 +136,7 @@ impl Deformation {
                 let dr = (self.y[k + 1][d] - self.y[k][d]) / hr;
                 *r = 3.0 * (dl / hl + dr / hr);
                 if k == a + 1 {
-                    *r -= lo * self.m[a][d];
+                    *r -= lo * self.mr[a][d];
                 }
                 if k == b - 1 {
                     *r -= up * self.m[b][d];
@@ -150,12 +162,16 @@ impl Deformation {
                 self.m[k][d] = self.r[k][d] - self.c[k] * self.m[k + 1][d];
             }
         }
+        for k in a + 1..b {
+            self.mr[k] = self.m[k];
+        }
     }
 
-    /// The piece containing `t` (clamped to the first/last piece).
+    /// The piece containing `t` (clamped to the first/last piece; at a knot, the piece on its
+    /// left, matching [`crate::volleyball::timemap::TimeMap::tau`] at the hit).
     pub fn piece(&self, t: f64) -> usize {
         let mut k = 0;
-        while k + 2 < self.n && t >= self.t[k + 1] {
+        while k + 2 < self.n && t > self.t[k + 1] {
             k += 1;
         }
         k
@@ -178,7 +194,7 @@ impl Deformation {
         let (e00, e10, e01, e11) = (12.0 * s - 6.0, 6.0 * s - 4.0, -12.0 * s + 6.0, 6.0 * s - 2.0);
         let inside = (self.t[0]..=self.t[self.n - 1]).contains(&t);
         for d in 0..DIM {
-            let (y0, y1, m0, m1) = (self.y[k][d], self.y[k + 1][d], self.m[k][d], self.m[k + 1][d]);
+            let (y0, y1, m0, m1) = (self.y[k][d], self.y[k + 1][d], self.mr[k][d], self.m[k + 1][d]);
             p[d] = h00 * y0 + h10 * hk * m0 + h01 * y1 + h11 * hk * m1;
             v[d] = if inside { (d00 * y0 + d10 * hk * m0 + d01 * y1 + d11 * hk * m1) / hk } else { 0.0 };
             a[d] = if inside { (e00 * y0 + e10 * hk * m0 + e01 * y1 + e11 * hk * m1) / (hk * hk) } else { 0.0 };
@@ -191,7 +207,7 @@ impl Deformation {
         let mut b = [[0.0; DIM]; 4];
         for d in 0..DIM {
             b[0][d] = self.y[k][d];
-            b[1][d] = self.y[k][d] + self.m[k][d] * h / 3.0;
+            b[1][d] = self.y[k][d] + self.mr[k][d] * h / 3.0;
             b[2][d] = self.y[k + 1][d] - self.m[k + 1][d] * h / 3.0;
             b[3][d] = self.y[k + 1][d];
         }

@@ -1,0 +1,231 @@
+"""Report of `volleyball` (thesis Sec. 2.10.1, App. A): return rate, replanning times, Fig. 2.21/2.22.
+
+Reads `table.csv` (MuJoCo side, every 2 ms) and `planner.csv` (planner and tracker, every
+1 ms). A throw is the interval from one launch to the next. It is *returned* when, after the
+plate first touched the puck, the puck crosses the net line x = -0.4 above the net (y > net
+top + puck radius) without touching the net, and then comes down to y = 0 (the landing line a
+puck radius above the lower rail) in the far field (x < -0.4 - puck radius). The replanning
+time is the planner's own measurement of each (re)plan (`planner.replan_us`, wall clock).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from _report import Report, load_csv, parse_args, system_toml, unit_parameters
+
+X_NET, NET_TOP, PUCK_R, Y_LAND = -0.4, 0.20, 0.032, 0.0
+REASONS = {1: "no crossing", 2: "too late", 3: "no approach", 4: "no outgoing parabola",
+           5: "plate too fast", 6: "kinematics", 7: "boundary"}
+
+
+def col(rec: dict, name: str, n: int) -> np.ndarray:
+    return np.column_stack([rec[f"{name}[{i}]"] for i in range(n)])
+
+
+def throws(table: dict) -> list[tuple[int, float, float, bool]]:
+    """(id, start, end, reachable) of each launch."""
+    t, tid = table["time"], table["table.throw[0]"]
+    starts = np.flatnonzero(np.diff(tid, prepend=0.0) > 0)
+    out = []
+    for j, i in enumerate(starts):
+        end = t[starts[j + 1]] if j + 1 < len(starts) else t[-1] + 1e-9
+        out.append((int(tid[i]), float(t[i]), float(end), bool(table["table.throw[5]"][i] > 0.5)))
+    return out
+
+
+def judge(table: dict, t0: float, t1: float) -> dict:
+    """Outcome of one throw from the puck's recorded flight."""
+    t = table["time"]
+    w = (t >= t0) & (t < t1)
+    tt, xy = t[w], col(table, "table.puck_xy", 2)[w]
+    plate, net = table["table.contacts[0]"][w] > 0.5, table["table.contacts[1]"][w] > 0.5
+    out = {"touched": bool(plate.any()), "returned": False, "t_contact": None, "net": False}
+    if not plate.any():
+        return out
+    k = int(np.argmax(plate))
+    out["t_contact"] = float(tt[k])
+    out["net"] = bool(net[k:].any())
+    cross = np.flatnonzero(xy[k:, 0] < X_NET)
+    if out["net"] or cross.size == 0:
+        return out
+    c = k + int(cross[0])
+    if xy[c, 1] <= NET_TOP + PUCK_R:
+        return out
+    land = np.flatnonzero(xy[c:, 1] <= Y_LAND)
+    if land.size:
+        out["returned"] = bool(xy[c + int(land[0]), 0] < X_NET - PUCK_R)
+    return out
+
+
+def main() -> None:
+    args = parse_args()
+    sysfile = system_toml(args.system)
+    table = load_csv(args.out / "table.csv")
+    plan = load_csv(args.out / "planner.csv")
+    pp = unit_parameters(sysfile, "planner")
+
+    pt = plan["time"]
+    plans, no_hits = plan["planner.plans"], plan["planner.no_hits"]
+    rows = []
+    for tid, t0, t1, reachable in throws(table):
+        w = (pt >= t0) & (pt < t1)
+        planned = bool(np.diff(plans[w]).sum() > 0) if w.sum() > 1 else False
+        refused = bool(np.diff(no_hits[w]).sum() > 0) if w.sum() > 1 else False
+        reason = int(plan["planner.no_hit_reason"][w][-1]) if refused else 0
+        rows.append({"id": tid, "t0": t0, "t1": t1, "reachable": reachable, "planned": planned,
+                     "refused": refused, "reason": reason, **judge(table, t0, t1)})
+    n = len(rows)
+    reach = [r for r in rows if r["reachable"]]
+    returned = sum(r["returned"] for r in rows)
+    ret_reach = sum(r["returned"] for r in reach)
+    refused = sum(r["refused"] for r in rows)
+    smash = [r for r in rows if not r["reachable"]]
+
+    # replanning times: one sample per (re)plan, read where the counter steps
+    step = np.flatnonzero(np.diff(plan["planner.replans"], prepend=0.0) > 0)
+    us = plan["planner.replan_us"][step]
+    q = (lambda p: float(np.percentile(us, p))) if us.size else (lambda p: float("nan"))
+
+    rep = Report(args.out, "volleyball: planar 3-DOF arm bats the puck over the net")
+    rep.metric("throws", n, note="launches recorded")
+    rep.metric("return_rate", returned / n if n else float("nan"), thesis="works reliably (no rate given)",
+               note="returned / all throws (smashes included)")
+    rep.metric("return_rate_reachable", ret_reach / len(reach) if reach else float("nan"),
+               note=f"returned / {len(reach)} reachable throws")
+    rep.metric("no_hits", refused, note="throws the planner refused (counted, no crash)")
+    rep.metric("smashes_refused", sum(r["refused"] for r in smash), note=f"of {len(smash)} deliberately unreachable throws")
+    rep.metric("replans", int(us.size), note="plans + refinements, each timed inside the unit")
+    rep.metric("replan_p50_us", q(50), "us")
+    rep.metric("replan_p99_us", q(99), "us", thesis="< 1000 (one 1 ms step)")
+    rep.metric("replan_max_us", float(us.max()) if us.size else float("nan"), "us")
+    rep.metric("replan_p99_under_1ms", bool(us.size and q(99) < 1000.0))
+    rep.metric("ik_failures", int(plan["planner.ik_failures"][-1]), note="plan samples without IK (held)")
+    rep.metric("avoidance_rounds_max", int(plan["planner.avoid_iters"].max()), note="hull shifts in one (re)plan")
+    reasons = {}
+    for r in rows:
+        if r["refused"]:
+            reasons[REASONS.get(r["reason"], str(r["reason"]))] = reasons.get(REASONS.get(r["reason"], str(r["reason"])), 0) + 1
+    missed = [r for r in reach if r["planned"] and not r["returned"]]
+    rep.section("Throws", "\n".join([
+        f"- {n} throws, {len(reach)} reachable, {len(smash)} smashes (too fast on purpose).",
+        f"- returned: {returned} ({ret_reach} of the reachable); planned: {sum(r['planned'] for r in rows)}; "
+        f"refused: {refused} ({', '.join(f'{k}: {v}' for k, v in sorted(reasons.items())) or 'none'}).",
+        f"- planned but not returned: {len(missed)} (touched: {sum(r['touched'] for r in missed)}, "
+        f"net: {sum(r['net'] for r in missed)}).",
+        f"- impact model: restitution {pp.get('restitution', 0.1)}, stick {pp.get('stick', 0.5)}; waypoints "
+        f"{pp.get('waypoints', [-0.4, 0.34, -0.8, 0.0])}.",
+    ]))
+
+    figures(rep, table, plan, rows, us, args)
+    rep.write(headline=["throws", "return_rate", "return_rate_reachable", "no_hits", "replan_p99_us", "replan_max_us"])
+
+
+def figures(rep: Report, table: dict, plan: dict, rows: list, us: np.ndarray, args) -> None:
+    import matplotlib.pyplot as plt
+    from matplotlib.collections import LineCollection
+
+    pt = plan["time"]
+    pose, vel = col(plan, "planner.pose", 3), col(plan, "planner.pose_vel", 3)
+    speed = np.hypot(vel[:, 0], vel[:, 1])
+    phase = plan["planner.phase"]
+    hit = col(plan, "planner.hit", 9)
+
+    # Fig. 2.21 (left): deformed motions coloured by the plate speed, hit points, rest pose
+    fig, ax = plt.subplots(figsize=(7.5, 4.6))
+    vmax = float(np.percentile(speed[phase >= 2], 99)) if (phase >= 2).any() else 1.0
+    for r in rows:
+        w = (pt >= r["t0"]) & (pt < r["t1"]) & (phase >= 2)
+        if w.sum() < 2:
+            continue
+        seg = np.stack([pose[w][:-1, :2], pose[w][1:, :2]], axis=1)
+        lc = LineCollection(seg, cmap="RdYlGn_r", norm=plt.Normalize(0, vmax), linewidths=1.2)
+        lc.set_array(speed[w][:-1])
+        ax.add_collection(lc)
+    try:
+        ref = np.loadtxt(args.system.parent / "data" / "volleyball_reference.csv", delimiter=",", skiprows=1)
+        ax.plot(ref[:, 1], ref[:, 2], "b-", lw=2, label="reference (undeformed)")
+        ax.plot(ref[0, 1], ref[0, 2], "o", color="red", ms=8, label="rest")
+    except OSError:
+        pass
+    hits = np.array([hit[np.flatnonzero((pt >= r["t0"]) & (pt < r["t1"]))[-1]] for r in rows if r["planned"]])
+    if hits.size:
+        ax.plot(hits[:, 2], hits[:, 3], "o", color="tab:blue", ms=4, label="hit points (puck)")
+    ws = unit_parameters(system_toml(args.system), "planner").get("workspace", [-0.33, 0.33, 0.0, 0.68])
+    ax.plot([ws[0], ws[1], ws[1], ws[0], ws[0]], [ws[2], ws[2], ws[3], ws[3], ws[2]], "r-", lw=1, label="workspace boundary")
+    ax.plot([-1.2, 0.4, 0.4, -1.2, -1.2], [-0.05, -0.05, 0.75, 0.75, -0.05], "k-", lw=0.8)
+    ax.plot([X_NET, X_NET], [-0.05, NET_TOP], "k-", lw=3, label="net")
+    sm = plt.cm.ScalarMappable(cmap="RdYlGn_r", norm=plt.Normalize(0, vmax))
+    fig.colorbar(sm, ax=ax, label="plate speed [m/s]")
+    ax.set_aspect("equal")
+    ax.set_xlim(-0.5, 0.45)
+    ax.set_ylim(-0.08, 0.78)
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m] (up the slope)")
+    ax.legend(fontsize=7, loc="lower left")
+    rep.figure(fig, "ee_paths.png", "Deformed hitting motions coloured by plate speed, with hit points and the reference (cf. Fig. 2.21 left)")
+
+    # Fig. 2.21 (speed): planned and measured plate speed over the motion
+    ee = col(table, "table.p3_ee.pos", 3)
+    tt = table["time"]
+    ee_v = np.hypot(*np.gradient(ee[:, :2], tt, axis=0).T)
+    fig, ax = plt.subplots(figsize=(7.5, 3.4))
+    for r in rows:
+        if not r["planned"]:
+            continue
+        w = (pt >= r["t0"]) & (pt < r["t1"]) & (phase >= 2)
+        if w.sum() < 2:
+            continue
+        t_s = pt[w][0]
+        ax.plot(pt[w] - t_s, speed[w], color="tab:green", lw=0.6, alpha=0.6)
+        wm = (tt >= t_s) & (tt <= pt[w][-1])
+        ax.plot(tt[wm] - t_s, ee_v[wm], color="tab:red", lw=0.6, alpha=0.4)
+    ax.plot([], [], color="tab:green", label="planned")
+    ax.plot([], [], color="tab:red", label="measured (MuJoCo)")
+    ax.set_xlabel("time since motion start [s]")
+    ax.set_ylabel("plate speed [m/s]")
+    ax.legend(fontsize=8)
+    rep.figure(fig, "ee_speed.png", "Plate speed along each hitting motion: plan vs MuJoCo (cf. Fig. 2.21)")
+
+    # Fig. 2.22: max acceleration and max torque over hit positions
+    force = col(table, "table.force", 3)
+    ang, acc, tau = [], [], []
+    for r in rows:
+        if not r["planned"]:
+            continue
+        w = np.flatnonzero((pt >= r["t0"]) & (pt < r["t1"]) & (phase >= 2))
+        if not w.size:
+            continue
+        h = hit[w[-1]]
+        wm = (tt >= pt[w[0]]) & (tt <= pt[w[-1]])
+        ang.append(h[7])
+        acc.append(h[8])
+        tau.append(np.abs(force[wm]).max(axis=0))
+    if ang:
+        ang, acc, tau = np.array(ang), np.array(acc), np.array(tau)
+        fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.4))
+        a1.plot(ang, acc, "o", ms=4)
+        a1.set_xlabel("hit position on the circle [deg]")
+        a1.set_ylabel("max planned acceleration [m/s^2]")
+        for j in range(3):
+            a2.plot(ang, tau[:, j], "o", ms=4, label=f"joint {j + 1}")
+        a2.set_xlabel("hit position on the circle [deg]")
+        a2.set_ylabel("max |actuator torque| [N m]")
+        a2.legend(fontsize=8)
+        fig.tight_layout()
+        rep.figure(fig, "acc_torque.png", "Max plate acceleration (plan) and joint torque (MuJoCo) over the hit position (cf. Fig. 2.22)")
+        rep.metric("max_acceleration", float(acc.max()), "m/s^2", note="largest planned plate acceleration")
+        rep.metric("max_torque_joint1", float(tau[:, 0].max()), "N m", note="MuJoCo actuator force, limit 30")
+
+    if us.size:
+        fig, ax = plt.subplots(figsize=(6, 3))
+        ax.hist(us, bins=50, color="tab:blue")
+        ax.axvline(np.percentile(us, 99), color="r", ls="--", label=f"p99 = {np.percentile(us, 99):.0f} us")
+        ax.set_xlabel("replanning time [us] (inside the unit)")
+        ax.set_ylabel("count")
+        ax.legend(fontsize=8)
+        rep.figure(fig, "replan_times.png", "Distribution of the replanning time per (re)plan")
+
+
+if __name__ == "__main__":
+    main()
