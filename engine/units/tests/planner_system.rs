@@ -174,6 +174,14 @@ fn continuity_keeps_position_and_velocity_at_a_goal_change() {
             "goal reached"
         );
     }
+    // The operator parameter: an L2 (minimum acceleration) plan also meets the moved goal.
+    let l2 = trace(
+        &system("method = \"eliminated\", operator = \"l2\"", GOAL_EVENT),
+        "cont-l2",
+    )
+    .1;
+    let (_, q_end, _) = l2.last().unwrap();
+    assert!((q_end[0] - 2.5).abs() < 1e-9 && (q_end[1] - 0.5).abs() < 1e-9);
 }
 
 #[test]

@@ -7,8 +7,8 @@
 //! limit, as does `method = "eliminated"`), `window` (look-ahead samples, default 10),
 //! `continuity` (default true: a replan while running keeps the commanded position and
 //! velocity, see [`plan`]), `operator` (`"laplacian"`, default: the uniform graph Laplacian;
-//! `"l1"`, `"l2"`, `"l3"`: finite differences (2.6)-(2.10); `"l2"` gives the minimum
-//! acceleration deformation, smooth at a held replan).
+//! `"l1"`, `"l2"`, `"l3"`: finite differences (2.6)-(2.10), e.g. `"l2"` for the minimum
+//! acceleration deformation).
 //!
 //! Inputs: `goal` (f64\[m\], start: the reference's last point), `via` (f64\[m\]) and
 //! `via_index` (i64, start -1 = no via point; else a sample in `1..n-1`). The start stays

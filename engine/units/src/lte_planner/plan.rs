@@ -7,10 +7,9 @@
 //! samples, then keeps its value and its slope on `[t_k, t_{k+1}]`: position and velocity are
 //! continuous and the new targets act from `t_{k+2}` on, where LTE bends the remaining
 //! reference towards them. The samples before `k` are the past and stay as they were.
-//! How smooth the junction at `t_{k+1}` is depends on the operator: the displacement
-//! `P_s - P_ref` is piecewise linear between pins for the graph Laplacian and `L1` (so the
-//! velocity changes at `t_{k+1}` by the displacement still to go per remaining sample), and
-//! smooth (`C1`) for `L2` and higher, which keep the velocity continuous there too. With
+//! For the graph Laplacian the displacement `P_s - P_ref` is linear between pins, so the slope
+//! changes at `t_{k+1}` by the displacement still to go divided by the remaining samples (small
+//! for a goal far ahead; measured in `tests/planner_system.rs`). With
 //! fewer than one free sample left before the goal (`k + 2 >= n`) no hold is possible; the
 //! plan is then retargeted as a whole.
 //!
