@@ -12,11 +12,9 @@ use mimic_classify::dataset::{BASE_SHAPE_NAMES, Dataset, DatasetConfig, PAUSED_B
 use mimic_classify::{
     BasisMethod, ClassifyError as Error, CurvatureTree as Tree, MAX_DEPTH, PathView, TreeConfig,
 };
-use numpy::{
-    PyArray1, PyArray2, PyArrayDescrMethods, PyArrayMethods, PyReadonlyArray2, PyUntypedArray,
-    PyUntypedArrayMethods,
-};
-use pyo3::exceptions::{PyTypeError, PyValueError};
+use crate::numpy_util::{F64Array, f64_array, slice_to_2d};
+use numpy::{PyArray1, PyArray2, PyArrayMethods};
+use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
@@ -39,23 +37,16 @@ fn to_py(e: Error, what: Option<&str>) -> PyErr {
     }
 }
 
-/// A path argument: the numpy array itself when C-contiguous, else a row-major copy.
-enum PathData<'py> {
-    Borrowed(PyReadonlyArray2<'py, f64>),
-    Owned(Vec<f64>),
-}
-
+/// A path argument: a float64 array of shape `(n_points, dim)` (read in place when
+/// C-contiguous).
 struct PathArg<'py> {
-    data: PathData<'py>,
+    data: F64Array<'py>,
     dim: usize,
 }
 
 impl PathArg<'_> {
     fn slice(&self) -> &[f64] {
-        match &self.data {
-            PathData::Borrowed(a) => a.as_slice().expect("checked C-contiguous"),
-            PathData::Owned(v) => v,
-        }
+        self.data.as_slice()
     }
 
     /// The validated view (finite coordinates); `name` prefixes the error message.
@@ -66,57 +57,9 @@ impl PathArg<'_> {
 
 /// Checks that `obj` is a float64 numpy array of shape `(n_points, dim)`.
 fn path_arg<'py>(obj: &Bound<'py, PyAny>, name: &str) -> PyResult<PathArg<'py>> {
-    let py = obj.py();
-    let Ok(arr) = obj.cast::<PyUntypedArray>() else {
-        let ty = obj
-            .get_type()
-            .name()
-            .map(|n| n.to_string())
-            .unwrap_or_else(|_| "?".into());
-        return Err(PyTypeError::new_err(format!(
-            "{name}: expected a numpy.ndarray of dtype float64 and shape (n_points, dim), got {ty}"
-        )));
-    };
-    if arr.ndim() != 2 {
-        return Err(PyValueError::new_err(format!(
-            "{name}: expected a 2-D array of shape (n_points, dim), got a {}-D array of shape {}",
-            arr.ndim(),
-            shape_str(arr.shape())
-        )));
-    }
-    let dtype = arr.dtype();
-    if !dtype.is_equiv_to(&numpy::dtype::<f64>(py)) {
-        return Err(PyValueError::new_err(format!(
-            "{name}: expected dtype float64, got {}; convert with numpy.asarray({name}, dtype=numpy.float64)",
-            dtype.str()?
-        )));
-    }
-    let dim = arr.shape()[1];
-    let ro = arr
-        .cast::<PyArray2<f64>>()?
-        .try_readonly()
-        .map_err(|e| PyValueError::new_err(format!("{name}: {e}")))?;
-    let data = if ro.is_c_contiguous() {
-        PathData::Borrowed(ro)
-    } else {
-        PathData::Owned(ro.as_array().iter().copied().collect())
-    };
+    let data = f64_array(obj, name, 2, "(n_points, dim)")?;
+    let dim = data.shape()[1];
     Ok(PathArg { data, dim })
-}
-
-/// A shape as Python prints it: `(5,)`, `(2, 3, 4)`.
-fn shape_str(shape: &[usize]) -> String {
-    match shape {
-        [n] => format!("({n},)"),
-        _ => format!(
-            "({})",
-            shape
-                .iter()
-                .map(|n| n.to_string())
-                .collect::<Vec<_>>()
-                .join(", ")
-        ),
-    }
 }
 
 fn parse_method(method: &str) -> PyResult<BasisMethod> {
@@ -141,7 +84,7 @@ fn path_to_numpy<'py>(
     data: &[f64],
     dim: usize,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    PyArray1::from_slice(py, data).reshape([data.len() / dim, dim])
+    slice_to_2d(py, data, dim)
 }
 
 /// The curvature tree of one path (thesis Sec. 3.8): built once, compared many times.

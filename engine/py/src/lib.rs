@@ -3,6 +3,7 @@
 mod classify;
 mod convert;
 mod lte;
+mod numpy_util;
 mod py_unit;
 mod results;
 mod serve;

@@ -15,10 +15,9 @@ use mimic_lte::{
     ArapOptions, ConstraintId, EliminatedSolver, LteError as Error, LteProblem, LteSolver,
     Operator, OperatorSpec, Trajectory, Umbrella, WeightedSolver, similarity,
 };
-use numpy::{
-    PyArray1, PyArray2, PyArrayDescrMethods, PyArrayMethods, PyUntypedArray, PyUntypedArrayMethods,
-};
-use pyo3::exceptions::{PyTypeError, PyValueError};
+use crate::numpy_util::{f64_array, slice_to_2d, vec_to_2d};
+use numpy::PyArray2;
+use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::collections::BTreeMap;
@@ -40,55 +39,6 @@ fn to_py(e: Error) -> PyErr {
     }
 }
 
-/// A float64 numpy array of exactly `ndim` dimensions, as a row-major copy and its shape.
-fn array_arg(obj: &Bound<'_, PyAny>, name: &str, ndim: usize) -> PyResult<(Vec<f64>, Vec<usize>)> {
-    let py = obj.py();
-    let Ok(arr) = obj.cast::<PyUntypedArray>() else {
-        let ty = obj
-            .get_type()
-            .name()
-            .map(|n| n.to_string())
-            .unwrap_or_else(|_| "?".into());
-        return Err(PyTypeError::new_err(format!(
-            "{name}: expected a numpy.ndarray of dtype float64, got {ty}"
-        )));
-    };
-    if arr.ndim() != ndim {
-        return Err(PyValueError::new_err(format!(
-            "{name}: expected a {ndim}-D array, got a {}-D array of shape {:?}",
-            arr.ndim(),
-            arr.shape()
-        )));
-    }
-    let dtype = arr.dtype();
-    if !dtype.is_equiv_to(&numpy::dtype::<f64>(py)) {
-        return Err(PyValueError::new_err(format!(
-            "{name}: expected dtype float64, got {}; convert with numpy.asarray({name}, dtype=numpy.float64)",
-            dtype.str()?
-        )));
-    }
-    let shape = arr.shape().to_vec();
-    let data: Vec<f64> = match ndim {
-        1 => arr
-            .cast::<PyArray1<f64>>()?
-            .try_readonly()
-            .map_err(|e| PyValueError::new_err(e.to_string()))?
-            .as_array()
-            .iter()
-            .copied()
-            .collect(),
-        _ => arr
-            .cast::<PyArray2<f64>>()?
-            .try_readonly()
-            .map_err(|e| PyValueError::new_err(e.to_string()))?
-            .as_array()
-            .iter()
-            .copied()
-            .collect(),
-    };
-    Ok((data, shape))
-}
-
 /// The reference trajectory: `points` `(n, m)` with `times` `(n,)` or equitemporal `dt`.
 fn trajectory_arg(
     points: &Bound<'_, PyAny>,
@@ -96,11 +46,12 @@ fn trajectory_arg(
     times: Option<&Bound<'_, PyAny>>,
     dt: f64,
 ) -> PyResult<Trajectory> {
-    let (data, shape) = array_arg(points, name, 2)?;
-    let m = shape[1];
+    let points = f64_array(points, name, 2, "(n, m)")?;
+    let m = points.shape()[1];
+    let data = points.into_vec();
     match times {
         Some(t) => {
-            let (t, _) = array_arg(t, "times", 1)?;
+            let t = f64_array(t, "times", 1, "(n,)")?.into_vec();
             Trajectory::new(data, t, m)
         }
         None => Trajectory::equitemporal(data, m, dt),
@@ -175,8 +126,10 @@ fn pins_arg(constraints: Option<&Bound<'_, PyDict>>) -> PyResult<Vec<(usize, Vec
     Ok(pins)
 }
 
-fn to_numpy<'py>(py: Python<'py>, traj: &Trajectory) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    PyArray1::from_slice(py, traj.points()).reshape([traj.len(), traj.dim()])
+/// A result trajectory as a new `(n, m)` array that takes over its buffer.
+fn to_numpy(py: Python<'_>, traj: Trajectory) -> PyResult<Bound<'_, PyArray2<f64>>> {
+    let m = traj.dim();
+    vec_to_2d(py, traj.into_parts().0, m)
 }
 
 /// Either solver of (2.4).
@@ -194,6 +147,28 @@ impl Inner {
     }
 }
 
+/// The problem with its positional constraints and their handles by sample index.
+fn problem_of(
+    reference: Trajectory,
+    spec: OperatorSpec,
+    pins: &[(usize, Vec<f64>)],
+) -> Result<(LteProblem, BTreeMap<usize, ConstraintId>), Error> {
+    let mut problem = LteProblem::new(reference, spec)?;
+    let mut ids = BTreeMap::new();
+    for (i, c) in pins {
+        ids.insert(*i, problem.pin(*i, c)?);
+    }
+    Ok((problem, ids))
+}
+
+/// `operator` (a name or `(name, weight)` pairs) or the graph Laplacian with `umbrella`.
+fn spec_or_laplacian(operator: Option<&Bound<'_, PyAny>>, umbrella: &str) -> PyResult<OperatorSpec> {
+    match operator {
+        Some(o) => spec_arg(o, umbrella),
+        None => Ok(OperatorSpec::single(Operator::GraphLaplacian(umbrella_arg(umbrella)?))),
+    }
+}
+
 /// Builds and factorizes the problem; `omega = None` or `0` gives the eliminated solver.
 fn build(
     reference: Trajectory,
@@ -201,11 +176,7 @@ fn build(
     pins: &[(usize, Vec<f64>)],
     omega: Option<f64>,
 ) -> Result<(Inner, BTreeMap<usize, ConstraintId>), Error> {
-    let mut problem = LteProblem::new(reference, spec)?;
-    let mut ids = BTreeMap::new();
-    for (i, c) in pins {
-        ids.insert(*i, problem.pin(*i, c)?);
-    }
+    let (problem, ids) = problem_of(reference, spec, pins)?;
     let inner = match omega {
         Some(w) if w != 0.0 => Inner::Weighted(problem.weighted(w)?),
         _ => Inner::Eliminated(problem.eliminated()?),
@@ -243,10 +214,7 @@ impl PySolver {
         dt: f64,
     ) -> PyResult<Self> {
         let reference = trajectory_arg(points, "points", times, dt)?;
-        let spec = match operator {
-            Some(o) => spec_arg(o, umbrella)?,
-            None => OperatorSpec::single(Operator::GraphLaplacian(umbrella_arg(umbrella)?)),
-        };
+        let spec = spec_or_laplacian(operator, umbrella)?;
         let pins = pins_arg(constraints)?;
         let (n, m) = (reference.len(), reference.dim());
         let (inner, ids) = py
@@ -277,7 +245,7 @@ impl PySolver {
         let (inner, out) = (&mut self.inner, &mut self.out);
         py.detach(|| inner.solver().solve_into(out))
             .map_err(to_py)?;
-        PyArray1::from_slice(py, &self.out).reshape([self.n, self.m])
+        slice_to_2d(py, &self.out, self.m)
     }
 
     /// ARAP (Sec. 2.5) on this factorization: rotate the Laplacian coordinates, re-solve.
@@ -300,7 +268,7 @@ impl PySolver {
                 )
             })
             .map_err(to_py)?;
-        to_numpy(py, &r.trajectory)
+        to_numpy(py, r.trajectory)
     }
 
     /// The constrained sample indices, ascending.
@@ -324,7 +292,9 @@ impl PySolver {
 }
 
 /// Deforms `points` `(n, m)` so that `constraints` `{index: target}` hold while the local path
-/// properties are kept: `P_s = [L; Omega P_bar]^+ [Delta; Omega C_bar]` (2.4).
+/// properties are kept: `P_s = [L; Omega P_bar]^+ [Delta; Omega C_bar]` (2.4). A one-shot batch
+/// solve (`LteProblem::solve_weighted`: nothing is factorized for later); use `Solver` to
+/// replan.
 #[pyfunction]
 #[pyo3(signature = (points, constraints = None, *, omega = Some(1e6), operator = None, umbrella = "uniform", times = None, dt = 1.0))]
 #[allow(clippy::too_many_arguments)]
@@ -338,17 +308,19 @@ fn deform<'py>(
     times: Option<&Bound<'py, PyAny>>,
     dt: f64,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let mut s = PySolver::new(
-        py,
-        points,
-        constraints,
-        omega,
-        operator,
-        umbrella,
-        times,
-        dt,
-    )?;
-    s.solve(py)
+    let reference = trajectory_arg(points, "points", times, dt)?;
+    let spec = spec_or_laplacian(operator, umbrella)?;
+    let pins = pins_arg(constraints)?;
+    let out = py
+        .detach(|| {
+            let (problem, _) = problem_of(reference, spec, &pins)?;
+            match omega {
+                Some(w) if w != 0.0 => problem.solve_weighted(w),
+                _ => problem.eliminated()?.solve(),
+            }
+        })
+        .map_err(to_py)?;
+    to_numpy(py, out)
 }
 
 /// The full ARAP optimisation (Sec. 2.5, minimises E2): operator L1, constraints exact.
@@ -380,7 +352,7 @@ fn arap<'py>(
             )
         })
         .map_err(to_py)?;
-    to_numpy(py, &r.trajectory)
+    to_numpy(py, r.trajectory)
 }
 
 /// Multiresolution LTE (Sec. 2.7): ARAP on `support_points` support points, reconstruction of
@@ -438,7 +410,7 @@ fn multires<'py>(
     let r = py
         .detach(|| mimic_lte::multires::multires(&reference, &pins, &opts))
         .map_err(to_py)?;
-    Ok((to_numpy(py, &r.trajectory)?, r.support))
+    Ok((to_numpy(py, r.trajectory)?, r.support))
 }
 
 /// Spline LTE (Theorem 1): the minimum-acceleration (`kind="acceleration"`, cubic, L2) or
@@ -468,7 +440,7 @@ fn spline<'py>(
     let t = py
         .detach(|| SplineLte::new(&reference, kind, &pins).map(|s| s.trajectory()))
         .map_err(to_py)?;
-    to_numpy(py, &t)
+    to_numpy(py, t)
 }
 
 /// The two trajectories of a similarity measure (same shape).
