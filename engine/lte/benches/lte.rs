@@ -49,6 +49,18 @@ fn bench_solvers(c: &mut Criterion) {
         g.bench_with_input(BenchmarkId::new("batch_weighted_qr", n), &n, |b, _| {
             b.iter(|| black_box(pb.weighted(1e6).unwrap().solve().unwrap()))
         });
+        g.bench_with_input(BenchmarkId::new("batch_weighted_oneshot", n), &n, |b, _| {
+            b.iter(|| black_box(pb.solve_weighted(1e6).unwrap()))
+        });
+        let pb2 = problem(
+            n,
+            OperatorSpec::single(Operator::FiniteDifference { order: 2 }),
+        );
+        g.bench_with_input(
+            BenchmarkId::new("batch_weighted_oneshot_l2", n),
+            &n,
+            |b, _| b.iter(|| black_box(pb2.solve_weighted(1e6).unwrap())),
+        );
         let mut warm = pb.weighted(1e6).unwrap();
         let mut out = vec![0.0; n * 3];
         g.bench_with_input(
