@@ -2,6 +2,7 @@
 //! scene's grips, the force field clears the book, the cooperative scheme keeps the hands'
 //! offset while the bag is held, and the adapted plan stays smooth.
 
+use mimic_lte::multires::{Reconstruction, RotationInterp};
 use mimic_plan::field::FieldParams;
 use mimic_units::bin_litter::demo;
 use mimic_units::bin_litter::plan::{Adaptation, LteSettings, Scene, bin_clearance, plan};
@@ -27,6 +28,7 @@ fn scene() -> Scene {
 fn settings() -> LteSettings {
     LteSettings {
         support_points: 50,
+        reconstruction: Reconstruction::Laplacian(RotationInterp::Slerp),
         omega: 1e6,
         omega_c: 1e4,
         field: FieldParams {

@@ -17,7 +17,7 @@
 //! Parameters: `demo` (CSV, see [`demo`]), `mode` ("adaptation" | "imitation"), `time_scale`
 //! (2.0), `delay` (1.0 s), the scene (arrays of 3: `l_start`, `r_start`, `handle_stand`,
 //! `handle_table`, `bag_l`, `bag_r`, `dump_l`, `dump_r`, `bin_offset`, `bin_half`,
-//! `book_center`, `book_half`; `table_z`), `bag_raise` (0.40), LTE: `support_points` (50),
+//! `book_center`, `book_half`; `table_z`), `bag_raise` (0.40), LTE: `support_points` (50), `reconstruction` ("laplacian" | "affine"),
 //! `omega` (1e6), `omega_c` (1e4), force field (Table 2.3): `alpha` (0.001), `beta` (0.001),
 //! `gamma` (3), `phi` (0.001), `zeta` (0), plus `margin` (0.03), `influence` (0.10),
 //! `field_max_step` (0.15; with `phi = beta` the equilibrium displacement of a point is at most this), `field_iterations` (3000).
@@ -37,6 +37,7 @@ use mimic_cosim::{
     InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitResult, Value, ValueRef, VarType,
     forward_to_store, store_lifecycle,
 };
+use mimic_lte::multires::{Reconstruction, RotationInterp};
 use mimic_plan::field::FieldParams;
 use objects::{ObjectVars, Objects};
 use plan::{Adaptation, LteSettings, Plans, Scene};
@@ -145,6 +146,13 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     };
     let lte = LteSettings {
         support_points: p.usize_or("support_points", 50)?,
+        reconstruction: match p
+            .choice_or("reconstruction", "laplacian", &["laplacian", "affine"])?
+            .as_str()
+        {
+            "affine" => Reconstruction::Affine,
+            _ => Reconstruction::Laplacian(RotationInterp::Slerp),
+        },
         omega: field.omega,
         omega_c: p.positive_or("omega_c", 1e4)?,
         field,

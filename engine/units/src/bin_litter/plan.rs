@@ -20,7 +20,7 @@
 
 use super::BinLitterError;
 use super::demo::Demo;
-use mimic_lte::multires::{MultiresOptions, multires};
+use mimic_lte::multires::{MultiresOptions, Reconstruction, multires};
 use mimic_lte::{CoopProblem, LteProblem, LteSolver, OperatorSpec, Trajectory};
 use mimic_plan::Obstacle;
 use mimic_plan::field::{FieldParams, avoid};
@@ -60,6 +60,8 @@ pub struct Adaptation {
 #[derive(Debug, Clone, PartialEq)]
 pub struct LteSettings {
     pub support_points: usize,
+    /// How the points between support points are rebuilt (Sec. 2.7).
+    pub reconstruction: Reconstruction,
     /// Weight of the positional constraints `omega` (Table 2.3: 1e6).
     pub omega: f64,
     /// Coupling weight `omega_c` (Table 2.3: 1e4).
@@ -143,6 +145,7 @@ pub fn plan(
     // 1. imitation: multiresolution fit
     let options = MultiresOptions {
         support_points: lte.support_points,
+        reconstruction: lte.reconstruction,
         ..MultiresOptions::default()
     };
     let base = pins(0.0);
