@@ -12,7 +12,9 @@
 
 Trajectories are float64 arrays of shape ``(n, m)``; constraints are ``{index: target_row}``.
 ``omega`` weights the constraints as in (2.4); ``omega=None`` solves the exact limit
-(constraints eliminated). Wrong dtype or shape, NaN / inf and unknown option names raise
+(constraints eliminated). ``deform`` is a one-shot batch solve (nothing is kept; the result
+array takes over the solver's buffer); ``Solver`` keeps the factorization for replanning.
+Input arrays are read in place when C-contiguous, copied once otherwise. Wrong dtype or shape, NaN / inf and unknown option names raise
 ``ValueError``; what the crate rejects beyond that raises :class:`LteError`, a
 :class:`mimic.MimicError`. Solves release the GIL.
 """
