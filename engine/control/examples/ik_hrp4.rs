@@ -4,8 +4,11 @@
 //! (FK + Jacobians + prioritized solve), and the final task errors.
 //!
 //! ```sh
-//! cargo run --release -p mimic-control --example ik_hrp4 -- [iterations]
+//! cargo run --release -p mimic-control --example ik_hrp4 -- [iterations] [collision]
 //! ```
+//!
+//! With `collision`, a collision level (forearm / forearm and upper arm / other forearm,
+//! activation 5 cm) sits between the feet and the COM.
 use mimic_control::ik::{Ik, IkParams, Task, integrate};
 use mimic_kin::Model;
 use nalgebra::Vector3;
@@ -46,7 +49,22 @@ fn main() {
         max_step: 0.1,
         ..IkParams::default()
     };
-    let mut ik = Ik::new(&m, levels, params).expect("IK");
+    let collision = std::env::args().nth(2).as_deref() == Some("collision");
+    let mut ik = if collision {
+        let g = |n: &str| m.geom_id(n).expect("geom");
+        let ca = mimic_control::collision::CollisionAvoidance {
+            pairs: vec![
+                (g("l_forearm_geom"), g("r_forearm_geom")),
+                (g("l_upper_arm_geom"), g("r_forearm_geom")),
+                (g("r_upper_arm_geom"), g("l_forearm_geom")),
+            ],
+            d_act: 0.05,
+            gain: 0.5,
+        };
+        Ik::with_collision(&m, levels, params, 1, ca).expect("IK")
+    } else {
+        Ik::new(&m, levels, params).expect("IK")
+    };
     let mut dq = vec![0.0; m.nv];
     let mut times = Vec::with_capacity(iterations);
     for _ in 0..iterations {
@@ -67,7 +85,7 @@ fn main() {
     let mut sorted = times.clone();
     sorted.sort_by(|a, b| a.partial_cmp(b).unwrap());
     println!(
-        "{{\"iterations\": {iterations}, \"mean_step_us\": {mean:.3}, \"median_step_us\": {:.3}, \"hand_error_m\": {hand_err:.3e}, \"foot_error_m\": {foot_err:.3e}, \"com_error_m\": {com_err:.3e}}}",
+        "{{\"iterations\": {iterations}, \"collision\": {collision}, \"mean_step_us\": {mean:.3}, \"median_step_us\": {:.3}, \"hand_error_m\": {hand_err:.3e}, \"foot_error_m\": {foot_err:.3e}, \"com_error_m\": {com_err:.3e}}}",
         sorted[sorted.len() / 2]
     );
 }

@@ -15,6 +15,7 @@
 //! velocity. Joint limits are an underlying clamping loop: a joint whose step would leave its
 //! range is fixed at the bound and removed from `N` for a re-solve (at most `nv` passes).
 
+use crate::collision::CollisionAvoidance;
 use crate::error::{ControlError, Result, dim};
 use crate::linalg::{Projector, Wdls, adaptive_damping, manipulability};
 use mimic_kin::{BodyId, JointKind, Model, SiteId, Workspace};
@@ -141,6 +142,8 @@ pub struct LevelReport {
 #[derive(Debug, Clone)]
 struct Level {
     tasks: Vec<Task>,
+    /// A collision-avoidance level (its rows come from the pairs, `tasks` is empty).
+    collision: Option<CollisionAvoidance>,
     j: DMatrix<f64>,
     xdot: Vec<f64>,
     wx: Vec<f64>,
@@ -161,6 +164,8 @@ pub struct Ik {
     ws: Workspace,
     jp: Matrix3xX<f64>,
     jr: Matrix3xX<f64>,
+    jp2: Matrix3xX<f64>,
+    row: Vec<f64>,
     n_mat: DMatrix<f64>,
     y: Vec<f64>,
     wq: Vec<f64>,
@@ -211,6 +216,7 @@ impl Ik {
             }
             out.push(Level {
                 tasks,
+                collision: None,
                 j: DMatrix::zeros(m, nv),
                 xdot: vec![0.0; m],
                 wx: vec![1.0; m],
@@ -236,6 +242,8 @@ impl Ik {
             ws: model.workspace(),
             jp: model.jacobian_buffer(),
             jr: model.jacobian_buffer(),
+            jp2: model.jacobian_buffer(),
+            row: vec![0.0; nv],
             n_mat: DMatrix::zeros(nv, nv),
             y: vec![0.0; nv],
             wq: vec![0.0; nv],
@@ -243,6 +251,44 @@ impl Ik {
             limits,
             cached_site: None,
         })
+    }
+
+    /// As [`Ik::new`], plus a collision-avoidance level ([`CollisionAvoidance`], one row per
+    /// pair) inserted at priority `at` (0 = highest; `levels.len()` = lowest).
+    pub fn with_collision(
+        model: &Model,
+        levels: Vec<Vec<Task>>,
+        params: IkParams,
+        at: usize,
+        collision: CollisionAvoidance,
+    ) -> Result<Ik> {
+        collision.validate(model)?;
+        if at > levels.len() {
+            return Err(dim(
+                "collision level index",
+                format!("<= {}", levels.len()),
+                at,
+            ));
+        }
+        let mut ik = Ik::new(model, levels, params)?;
+        let (m, nv) = (collision.pairs.len(), model.nv);
+        ik.levels.insert(
+            at,
+            Level {
+                tasks: Vec::new(),
+                collision: Some(collision),
+                j: DMatrix::zeros(m, nv),
+                xdot: vec![0.0; m],
+                wx: vec![1.0; m],
+                b: DMatrix::zeros(m, nv),
+                rhs: vec![0.0; m],
+                wdls: Wdls::new(m, nv),
+                proj: Projector::new(m, nv),
+                jjt: DMatrix::zeros(m, m),
+                report: LevelReport::default(),
+            },
+        );
+        Ok(ik)
     }
 
     /// Task `i` of level `level`, e.g. to move its target.
@@ -343,6 +389,11 @@ impl Ik {
         }
         let last = self.levels.len() - 1;
         for (li, lv) in self.levels.iter_mut().enumerate() {
+            // a collision level with every pair outside its activation distance is all zero
+            // rows: it neither moves dq nor restricts N
+            if lv.collision.is_some() && lv.j.iter().all(|x| *x == 0.0) {
+                continue;
+            }
             let w = lv.report.manipulability;
             let extra = if self.params.w0 > 0.0 {
                 adaptive_damping(w, self.params.w0, self.params.w1)
@@ -398,6 +449,30 @@ impl Ik {
 
     fn fill_level(&mut self, model: &Model, l: usize) -> Result<()> {
         let lv = &mut self.levels[l];
+        if let Some(ca) = &lv.collision {
+            // rows from the pairs; `jp` is overwritten, the site cache is void
+            self.cached_site = None;
+            let mut pen: f64 = 0.0;
+            for i in 0..ca.pairs.len() {
+                let (d, v) = ca.row(
+                    model,
+                    &self.ws,
+                    i,
+                    &mut self.jp,
+                    &mut self.jp2,
+                    &mut self.jr,
+                    &mut self.row,
+                )?;
+                for c in 0..self.nv {
+                    lv.j[(i, c)] = self.row[c];
+                }
+                lv.xdot[i] = v;
+                pen = pen.max(-d);
+            }
+            // an inequality: its "error" is the deepest penetration (0 when clear)
+            lv.report.error = pen.max(0.0);
+            return Ok(());
+        }
         let cached = &mut self.cached_site;
         let mut row = 0;
         let mut e2 = 0.0;

@@ -14,6 +14,7 @@
 // Dense kernels index rows and columns explicitly; iterators would obscure the algebra.
 #![allow(clippy::needless_range_loop)]
 
+pub mod collision;
 pub mod demo;
 pub mod error;
 pub mod ik;
