@@ -1,0 +1,183 @@
+//! `rrt_planner`: plans once with Laplacian-RRT* (thesis Sec. 2.9.3, Alg. 4-6, biased:
+//! task-space bias (2.39), growing exploration ratio, multiple sampling point expansion,
+//! reduced rewiring) when the unit is built, then plays the planned path.
+//!
+//! Parameters: `reference` (CSV `t, x1..xm`, m = 2 or 3, resolved against the system file),
+//! `lo`, `hi` (f64\[m\], the sampling box), `spheres` (flat `[c_1..c_m, r]*`), `boxes` (flat
+//! axis-aligned `[c_1..c_m, h_1..h_m]*`), `margin` (default 0.01), `iterations` (Table 2.4:
+//! 1000), `w1` (0.1), `w2` (1), `phi_r` (1e-4), `kappa_r` (0.6), `sigma_r` (10),
+//! `near_radius` (0.02), `seed` (0). A plan that does not reach the goal fails the build with
+//! the planner's message ("no solution within N iterations ...").
+//!
+//! Outputs after a step to `t + dt`: `q` (f64\[m\], the path at `t + dt`, linear between
+//! samples, held at the ends), `d_sum` (f64, (2.37) of the path) and `nodes` (i64, tree size).
+//! Stepping reads the stored path only: no allocation.
+
+use mimic_cosim::description::{Capabilities, DescriptionBuilder, ModelDescription, VarSpec};
+use mimic_cosim::store::VarStore;
+use mimic_cosim::{
+    InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitResult, Value, ValueRef, VarType,
+    forward_to_store,
+};
+use mimic_plan::Obstacle;
+use mimic_plan::rrt::{AlwaysValid, LaplacianParams, Scene, laplacian_rrt_star};
+
+use crate::lte_planner::read_csv;
+
+pub const SUMMARY: &str =
+    "Laplacian-RRT* planner: plans around sphere/box obstacles at build time, then plays the path";
+
+fn invalid(key: &str, value: impl ToString, reason: impl ToString) -> ParamError {
+    ParamError::Invalid {
+        key: key.into(),
+        value: value.to_string(),
+        reason: reason.to_string(),
+    }
+}
+
+pub struct RrtPlanner {
+    desc: ModelDescription,
+    store: VarStore,
+    q: ValueRef,
+    times: Vec<f64>,
+    path: Vec<f64>,
+    m: usize,
+    scratch: Vec<f64>,
+}
+
+/// Obstacles from a flat parameter list of `stride`-sized records.
+fn obstacles(
+    p: &Params,
+    key: &'static str,
+    m: usize,
+    out: &mut Vec<Obstacle>,
+) -> Result<(), ParamError> {
+    let flat = p.f64_vec_or(key, &[])?;
+    let stride = if key == "spheres" { m + 1 } else { 2 * m };
+    if flat.len() % stride != 0 {
+        return Err(invalid(
+            key,
+            format!("{} numbers", flat.len()),
+            format!("expected a multiple of {stride} ({key} in {m}D)"),
+        ));
+    }
+    for (k, rec) in flat.chunks_exact(stride).enumerate() {
+        let o = if key == "spheres" {
+            Obstacle::sphere(&rec[..m], rec[m])
+        } else {
+            Obstacle::cuboid(&rec[..m], &rec[m..])
+        };
+        out.push(o.map_err(|e| invalid(key, format!("record {k}"), e))?);
+    }
+    Ok(())
+}
+
+pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
+    let path = p.path("reference")?.ok_or(ParamError::Missing {
+        key: "reference".into(),
+        what: "CSV file with columns t, x1..xm",
+    })?;
+    let reference =
+        read_csv(&path).map_err(|e| invalid("reference", format!("\"{}\"", path.display()), e))?;
+    let m = reference.dim();
+    let lo = p.f64_vec_or("lo", &[])?;
+    let hi = p.f64_vec_or("hi", &[])?;
+    let mut obs = Vec::new();
+    obstacles(p, "spheres", m, &mut obs)?;
+    obstacles(p, "boxes", m, &mut obs)?;
+    let margin = p.f64_or("margin", 0.01)?;
+    let scene = Scene::new(obs, &lo, &hi, margin).map_err(|e| invalid("lo/hi/margin", "", e))?;
+    let mut params = LaplacianParams::biased(
+        p.usize_or("iterations", 1000)?,
+        p.f64_or("near_radius", 0.02)?,
+        p.usize_or("seed", 0)? as u64,
+    );
+    params.w1 = p.f64_or("w1", 0.1)?;
+    params.w2 = p.f64_or("w2", 1.0)?;
+    params.phi_r = p.f64_or("phi_r", 1e-4)?;
+    params.kappa_r = p.f64_or("kappa_r", 0.6)?;
+    params.sigma_r = p.usize_or("sigma_r", 10)?;
+    let result = laplacian_rrt_star(&reference, &scene, &params, &mut AlwaysValid)
+        .map_err(|e| invalid("reference", format!("\"{}\"", path.display()), e))?;
+
+    let mut b = DescriptionBuilder::new("rrt_planner", SUMMARY).capabilities(Capabilities {
+        can_get_and_set_state: true,
+        can_serialize_state: true,
+        can_handle_variable_step_size: true,
+        can_return_early: false,
+    });
+    let start = result.path.point(0).to_vec();
+    let q = b.var(
+        VarSpec::output("q", VarType::F64)
+            .dims(&[m])
+            .start(Value::F64(start))
+            .describe("planned path at the current time"),
+    );
+    b.var(
+        VarSpec::output("d_sum", VarType::F64)
+            .start_f64(result.d_sum)
+            .describe("d_sum (2.37) of the planned path"),
+    );
+    b.var(
+        VarSpec::output("nodes", VarType::I64)
+            .start(Value::I64(vec![result.stats.tree_nodes as i64]))
+            .describe("Laplacian-RRT* tree size"),
+    );
+    let desc = b.build();
+    let store = VarStore::new(&desc);
+    Ok(Box::new(RrtPlanner {
+        desc,
+        store,
+        q,
+        times: result.path.times().to_vec(),
+        path: result.path.points().to_vec(),
+        m,
+        scratch: vec![0.0; m],
+    }))
+}
+
+impl RrtPlanner {
+    fn publish(&mut self, t: f64) {
+        let (times, m) = (&self.times, self.m);
+        let k = times.partition_point(|&tk| tk <= t);
+        if k == 0 || k == times.len() {
+            let i = if k == 0 { 0 } else { times.len() - 1 };
+            self.scratch.copy_from_slice(&self.path[i * m..(i + 1) * m]);
+        } else {
+            let s = (t - times[k - 1]) / (times[k] - times[k - 1]);
+            for d in 0..m {
+                let (a, b) = (self.path[(k - 1) * m + d], self.path[k * m + d]);
+                self.scratch[d] = a + s * (b - a);
+            }
+        }
+        self.store.f64s_mut(self.q).copy_from_slice(&self.scratch);
+    }
+}
+
+impl Unit for RrtPlanner {
+    forward_to_store!(store, desc);
+
+    fn enter_initialization(&mut self, config: &InitConfig) -> UnitResult<()> {
+        self.store.phase = mimic_cosim::store::Phase::Initialization;
+        self.publish(config.start.as_secs_f64());
+        Ok(())
+    }
+
+    fn exit_initialization(&mut self) -> UnitResult<()> {
+        self.store.phase = mimic_cosim::store::Phase::Stepping;
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: Time, step: mimic_cosim::Duration) -> UnitResult<StepOutcome> {
+        self.publish((t + step).as_secs_f64());
+        Ok(StepOutcome::Complete)
+    }
+
+    fn terminate(&mut self) -> UnitResult<()> {
+        self.store.phase = mimic_cosim::store::Phase::Terminated;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests;

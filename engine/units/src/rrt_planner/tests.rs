@@ -1,0 +1,80 @@
+//! The planner unit plans around its obstacles, plays the path to the goal, and rejects bad
+//! parameters with the culprit named.
+
+use mimic_cosim::{Duration, InitConfig, ParamValue, Params, Time};
+
+use super::build;
+
+fn floats(v: &[f64]) -> ParamValue {
+    ParamValue::Array(v.iter().map(|&x| ParamValue::Float(x)).collect())
+}
+
+/// A straight 2D reference `(0, 0) -> (1, 0)`, 50 samples over 1 s, in a temp CSV.
+fn reference_csv() -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("mimic-rrt-planner-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("straight.csv");
+    let mut s = String::from("t,x,y\n");
+    for i in 0..50 {
+        let t = i as f64 / 49.0;
+        s.push_str(&format!("{t},{t},0\n"));
+    }
+    std::fs::write(&path, s).unwrap();
+    path
+}
+
+fn params(extra: &[(&str, ParamValue)]) -> Params {
+    let mut pairs = vec![
+        ("reference", ParamValue::Str(reference_csv().display().to_string())),
+        ("lo", floats(&[-0.1, -0.5])),
+        ("hi", floats(&[1.1, 0.5])),
+        ("spheres", floats(&[0.5, -0.03, 0.12])),
+        ("iterations", ParamValue::Int(3000)),
+        ("near_radius", ParamValue::Float(0.05)),
+        ("phi_r", ParamValue::Float(2e-4)),
+        ("kappa_r", ParamValue::Float(0.5)),
+        ("sigma_r", ParamValue::Int(3)),
+    ];
+    pairs.extend_from_slice(extra);
+    Params::from_pairs(&pairs)
+}
+
+#[test]
+fn plans_around_the_sphere_and_plays_to_the_goal() {
+    let mut unit = build(&params(&[])).unwrap();
+    let cfg = InitConfig { start: Time(0), stop: None, tolerance: None, early_return_allowed: false };
+    unit.enter_initialization(&cfg).unwrap();
+    unit.exit_initialization().unwrap();
+    let desc = unit.description().clone();
+    let vr = |name: &str| desc.by_name(name).unwrap().vr;
+    let (q, d) = (vr("q"), vr("d_sum"));
+    let mut out = [0.0; 2];
+    let mut dsum = [0.0];
+    let mut min_clear = f64::INFINITY;
+    let step = Duration(1_000_000); // 1 ms
+    let mut t = Time(0);
+    for _ in 0..1100 {
+        unit.do_step(t, step).unwrap();
+        t = t + step;
+        unit.get_f64(&[q], &mut out).unwrap();
+        let c = ((out[0] - 0.5).powi(2) + (out[1] + 0.03).powi(2)).sqrt() - 0.12;
+        min_clear = min_clear.min(c);
+    }
+    unit.get_f64(&[d], &mut dsum).unwrap();
+    println!("rrt_planner unit: min clearance {min_clear:.4}, d_sum {:.3e}, end {out:?}", dsum[0]);
+    assert!(min_clear >= 0.01 - 1e-9, "{min_clear}");
+    assert_eq!(out, [1.0, 0.0]);
+    assert!(dsum[0].is_finite() && dsum[0] > 0.0);
+}
+
+#[test]
+fn bad_parameters_name_the_culprit() {
+    let e = build(&params(&[("spheres", floats(&[0.5, 0.0]))])).err().unwrap();
+    assert!(e.to_string().contains("spheres"), "{e}");
+    let e = build(&params(&[("spheres", floats(&[0.0, 0.0, 0.1]))])).err().unwrap();
+    assert!(e.to_string().contains("start"), "{e}");
+    let e = build(&params(&[("boxes", floats(&[0.5, 0.0, 0.02, 1.0]))])).err().unwrap();
+    assert!(e.to_string().contains("no solution"), "{e}");
+    let e = build(&params(&[("hi", floats(&[1.1]))])).err().unwrap();
+    assert!(e.to_string().contains("lo/hi"), "{e}");
+}
