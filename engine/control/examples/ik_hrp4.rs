@@ -8,7 +8,8 @@
 //! ```
 //!
 //! With `collision`, a collision level (forearm / forearm and upper arm / other forearm,
-//! activation 5 cm) sits between the feet and the COM.
+//! activation 5 cm) sits between the feet and the COM; `crossing` adds it and crosses the
+//! hand targets over, so that the forearms meet and the level is active.
 use mimic_control::ik::{Ik, IkParams, Task, integrate};
 use mimic_kin::Model;
 use nalgebra::Vector3;
@@ -29,7 +30,16 @@ fn main() {
         (*ws.site_position(site(n)), ws.site_rotation(site(n)))
     };
     let ((lp, lr), (rp, rr)) = (pose(&ws, "l_sole"), pose(&ws, "r_sole"));
-    let hands = [Vector3::new(0.4, 0.3, 1.0), Vector3::new(0.4, -0.3, 1.0)];
+    let mode = std::env::args().nth(2).unwrap_or_default();
+    // `crossing`: the hands cross over (the forearms meet, the collision level is active)
+    let hands = if mode == "crossing" {
+        [
+            Vector3::new(0.30, -0.12, 1.0),
+            Vector3::new(0.30, 0.12, 1.0),
+        ]
+    } else {
+        [Vector3::new(0.4, 0.3, 1.0), Vector3::new(0.4, -0.3, 1.0)]
+    };
     let com = Vector3::new(0.03, 0.0, 0.0);
     let levels = vec![
         vec![
@@ -46,10 +56,10 @@ fn main() {
     ];
     let params = IkParams {
         damping: 1e-4,
-        max_step: 0.1,
+        max_step: if mode == "crossing" { 0.05 } else { 0.1 },
         ..IkParams::default()
     };
-    let collision = std::env::args().nth(2).as_deref() == Some("collision");
+    let collision = mode == "collision" || mode == "crossing";
     let mut ik = if collision {
         let g = |n: &str| m.geom_id(n).expect("geom");
         let ca = mimic_control::collision::CollisionAvoidance {
