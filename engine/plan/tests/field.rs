@@ -179,31 +179,6 @@ fn laplacian_blending_and_bounded_attraction_keep_clearance_in_3d() {
     }
 }
 
-/// Timing only (printed, not asserted: the VM is shared): one force-field iteration for
-/// n = 500 and 10 obstacles, point and segment distances.
-#[test]
-fn iteration_time_n500_10_obstacles() {
-    let r = line(500);
-    let obs: Vec<Obstacle> = (0..10)
-        .map(|k| Obstacle::sphere(&[-0.9 + 0.2 * k as f64, 0.3], 0.05).unwrap())
-        .collect();
-    for seg in [false, true] {
-        let p = FieldParams {
-            iterations: 200,
-            tolerance: 0.0,
-            segment_distance: seg,
-            ..params(0.05)
-        };
-        let t = std::time::Instant::now();
-        let out = avoid(&r, &obs, &p).unwrap();
-        let per = t.elapsed().as_secs_f64() / out.iterations as f64;
-        println!(
-            "n = 500, 10 spheres, segment distances {seg}: {:.1} us per iteration (incl. setup / 200)",
-            per * 1e6
-        );
-    }
-}
-
 /// Fig. 2.9 (right), qualitatively: on a sinusoidal reference Elastic Strips flatten the shape,
 /// the LTE force field keeps it.
 #[test]
