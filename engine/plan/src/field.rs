@@ -18,7 +18,9 @@
 
 use crate::error::{PlanError, Result};
 use crate::obstacle::Obstacle;
-use mimic_lte::{Constraint, ConstraintId, LteProblem, LteSolver, OperatorSpec, Trajectory};
+use mimic_lte::{
+    Constraint, ConstraintId, LteProblem, LteSolver, OperatorSpec, Trajectory, WeightedSolver,
+};
 
 /// Tuning of the force field (defaults follow Fig. 2.9 where it gives a value).
 #[derive(Debug, Clone, PartialEq)]
@@ -101,73 +103,156 @@ pub fn avoid(
     obstacles: &[Obstacle],
     p: &FieldParams,
 ) -> Result<FieldResult> {
-    let (n, m) = (reference.len(), reference.dim());
-    check("alpha", p.alpha, p.alpha >= 0.0 && p.alpha.is_finite())?;
-    check("beta", p.beta, p.beta > 0.0 && p.beta.is_finite())?;
-    check("gamma", p.gamma, p.gamma.is_finite())?;
-    check("phi", p.phi, p.phi >= 0.0 && p.phi.is_finite())?;
-    check("zeta", p.zeta, (0.0..=1.0).contains(&p.zeta))?;
-    check("omega", p.omega, p.omega > 0.0 && p.omega.is_finite())?;
-    check("margin", p.margin, p.margin >= 0.0 && p.margin.is_finite())?;
-    check("influence", p.influence, p.influence > 0.0)?;
-    check(
-        "max_step",
-        p.max_step,
-        p.max_step > 0.0 && p.max_step.is_finite(),
-    )?;
-    check("tolerance", p.tolerance, p.tolerance >= 0.0)?;
-    if let Some(e) = p.epsilon {
-        check("epsilon", e, e >= 0.0 && e.is_finite())?;
-    }
-    for o in obstacles {
-        if o.dim() != m {
-            return Err(PlanError::DimensionMismatch {
-                expected: m,
-                got: o.dim(),
-            });
-        }
-    }
-    for (which, i) in [("start", 0), ("goal", n - 1)] {
-        let d = crate::obstacle::min_distance(obstacles, reference.point(i));
-        if d <= 0.0 {
-            return Err(PlanError::EndpointInCollision { which, distance: d });
-        }
-    }
-    let spec = OperatorSpec::laplacian();
-    let mut problem = LteProblem::new(reference.clone(), spec)?;
-    let pin = |i: usize| Constraint::Linear {
-        entries: vec![(i, p.omega)],
-        target: reference.point(i).iter().map(|x| x * p.omega).collect(),
-    };
-    problem.add(pin(0))?;
-    problem.add(pin(n - 1))?;
-    let w2 = p.beta * p.beta + p.phi * p.phi;
-    let w = w2.sqrt();
-    let mut ids: Vec<ConstraintId> = Vec::with_capacity(n);
-    for i in 1..n - 1 {
-        ids.push(problem.add(Constraint::Linear {
-            entries: vec![(i, w)],
-            target: reference.point(i).iter().map(|x| x * w).collect(),
-        })?);
-    }
-    let mut solver = problem.weighted(1.0)?;
-    let delta_o = solver.delta().to_vec();
-    let orig = reference.points().to_vec();
-    let mut cur = orig.clone();
-    let mut next = orig.clone();
-    let (mut c1, mut c2, mut tgt, mut g, mut x) = (
-        vec![0.0; m],
-        vec![0.0; m],
-        vec![0.0; m],
-        vec![0.0; m],
-        vec![0.0; m],
-    );
-    let mut shift = vec![0.0; m];
+    let mut field = ForceField::new(reference, p)?;
+    field.check_obstacles(obstacles)?;
+    let m = reference.dim();
     let mut last_motion = f64::INFINITY;
     let mut it = 0;
     while it < p.iterations {
         it += 1;
-        for (k, &id) in ids.iter().enumerate() {
+        last_motion = field.iterate(obstacles)?;
+        if last_motion <= p.tolerance {
+            break;
+        }
+    }
+    Ok(FieldResult {
+        trajectory: Trajectory::new(field.path().to_vec(), reference.times().to_vec(), m)?,
+        iterations: it,
+        last_motion,
+    })
+}
+
+/// The force-field iteration with its LTE solver factorized once: the per-step core of a
+/// reactive avoider. [`ForceField::iterate`] runs one iteration of (2.32)-(2.34) against the
+/// obstacles given *now* (they may move between calls) and allocates nothing.
+#[derive(Debug)]
+pub struct ForceField {
+    p: FieldParams,
+    n: usize,
+    m: usize,
+    w: f64,
+    w2: f64,
+    solver: WeightedSolver,
+    ids: Vec<ConstraintId>,
+    delta_o: Vec<f64>,
+    orig: Vec<f64>,
+    cur: Vec<f64>,
+    next: Vec<f64>,
+    c1: Vec<f64>,
+    c2: Vec<f64>,
+    tgt: Vec<f64>,
+    g: Vec<f64>,
+    x: Vec<f64>,
+    shift: Vec<f64>,
+}
+
+impl ForceField {
+    /// Validates the parameters and factorizes the LTE system once.
+    pub fn new(reference: &Trajectory, p: &FieldParams) -> Result<Self> {
+        let (n, m) = (reference.len(), reference.dim());
+        check("alpha", p.alpha, p.alpha >= 0.0 && p.alpha.is_finite())?;
+        check("beta", p.beta, p.beta > 0.0 && p.beta.is_finite())?;
+        check("gamma", p.gamma, p.gamma.is_finite())?;
+        check("phi", p.phi, p.phi >= 0.0 && p.phi.is_finite())?;
+        check("zeta", p.zeta, (0.0..=1.0).contains(&p.zeta))?;
+        check("omega", p.omega, p.omega > 0.0 && p.omega.is_finite())?;
+        check("margin", p.margin, p.margin >= 0.0 && p.margin.is_finite())?;
+        check("influence", p.influence, p.influence > 0.0)?;
+        check(
+            "max_step",
+            p.max_step,
+            p.max_step > 0.0 && p.max_step.is_finite(),
+        )?;
+        check("tolerance", p.tolerance, p.tolerance >= 0.0)?;
+        if let Some(e) = p.epsilon {
+            check("epsilon", e, e >= 0.0 && e.is_finite())?;
+        }
+        let spec = OperatorSpec::laplacian();
+        let mut problem = LteProblem::new(reference.clone(), spec)?;
+        let pin = |i: usize| Constraint::Linear {
+            entries: vec![(i, p.omega)],
+            target: reference.point(i).iter().map(|x| x * p.omega).collect(),
+        };
+        problem.add(pin(0))?;
+        problem.add(pin(n - 1))?;
+        let w2 = p.beta * p.beta + p.phi * p.phi;
+        let w = w2.sqrt();
+        let mut ids: Vec<ConstraintId> = Vec::with_capacity(n);
+        for i in 1..n - 1 {
+            ids.push(problem.add(Constraint::Linear {
+                entries: vec![(i, w)],
+                target: reference.point(i).iter().map(|x| x * w).collect(),
+            })?);
+        }
+        let solver = problem.weighted(1.0)?;
+        let delta_o = solver.delta().to_vec();
+        let orig = reference.points().to_vec();
+        Ok(Self {
+            p: p.clone(),
+            n,
+            m,
+            w,
+            w2,
+            solver,
+            ids,
+            delta_o,
+            cur: orig.clone(),
+            next: orig.clone(),
+            orig,
+            c1: vec![0.0; m],
+            c2: vec![0.0; m],
+            tgt: vec![0.0; m],
+            g: vec![0.0; m],
+            x: vec![0.0; m],
+            shift: vec![0.0; m],
+        })
+    }
+
+    /// Checks obstacle dimensions and that start and goal lie outside every obstacle.
+    pub fn check_obstacles(&self, obstacles: &[Obstacle]) -> Result<()> {
+        for o in obstacles {
+            if o.dim() != self.m {
+                return Err(PlanError::DimensionMismatch {
+                    expected: self.m,
+                    got: o.dim(),
+                });
+            }
+        }
+        let m = self.m;
+        for (which, i) in [("start", 0), ("goal", self.n - 1)] {
+            let d = crate::obstacle::min_distance(obstacles, &self.orig[i * m..(i + 1) * m]);
+            if d <= 0.0 {
+                return Err(PlanError::EndpointInCollision { which, distance: d });
+            }
+        }
+        Ok(())
+    }
+
+    /// The current deformed path `(n, m)`.
+    pub fn path(&self) -> &[f64] {
+        &self.cur
+    }
+
+    /// Back to the reference.
+    pub fn reset(&mut self) {
+        self.cur.copy_from_slice(&self.orig);
+    }
+
+    /// One iteration against `obstacles` (dimensions as checked by
+    /// [`ForceField::check_obstacles`]); returns the largest point motion.
+    pub fn iterate(&mut self, obstacles: &[Obstacle]) -> Result<f64> {
+        let (n, m, w, w2) = (self.n, self.m, self.w, self.w2);
+        let p = &self.p;
+        let cur = &self.cur;
+        let (c1, c2, tgt, g, x, shift) = (
+            &mut self.c1,
+            &mut self.c2,
+            &mut self.tgt,
+            &mut self.g,
+            &mut self.x,
+            &mut self.shift,
+        );
+        for (k, &id) in self.ids.iter().enumerate() {
             let i = k + 1;
             let pi = &cur[i * m..(i + 1) * m];
             // repulsion (2.32): C1 = p_i + alpha d / ||d||^gamma, summed over obstacles
@@ -180,9 +265,9 @@ pub fn avoid(
                     for d in 0..m {
                         x[d] = pi[d] + t * (q[d] - pi[d]);
                     }
-                    o.distance_gradient(&x, &mut g)
+                    o.distance_gradient(x, g)
                 } else {
-                    o.distance_gradient(pi, &mut g)
+                    o.distance_gradient(pi, g)
                 } - p.margin;
                 if s >= p.influence {
                     continue;
@@ -202,7 +287,7 @@ pub fn avoid(
                 c1[d] += scale * shift[d];
             }
             // attraction: p_{i,o} or the bounded form (2.33)
-            let po = &orig[i * m..(i + 1) * m];
+            let po = &self.orig[i * m..(i + 1) * m];
             match p.epsilon {
                 None => c2.copy_from_slice(po),
                 Some(eps) => {
@@ -215,12 +300,12 @@ pub fn avoid(
             for d in 0..m {
                 tgt[d] = w * (p.beta * p.beta * c1[d] + p.phi * p.phi * c2[d]) / w2;
             }
-            solver.set_target(id, &tgt)?;
+            self.solver.set_target(id, tgt)?;
         }
         if p.zeta > 0.0 {
             // (2.34): Delta = (1 - zeta) Delta_o + zeta Delta_d, Delta_d of the current path
             // uniform umbrella rows (n of them): p_r - mean of its neighbours
-            let delta = solver.delta_mut();
+            let delta = self.solver.delta_mut();
             for r in 0..n {
                 for d in 0..m {
                     let nb = match (r.checked_sub(1), (r + 1 < n).then_some(r + 1)) {
@@ -229,24 +314,18 @@ pub fn avoid(
                         (None, None) => cur[r * m + d],
                     };
                     let dd = cur[r * m + d] - nb;
-                    delta[r * m + d] = (1.0 - p.zeta) * delta_o[r * m + d] + p.zeta * dd;
+                    delta[r * m + d] = (1.0 - p.zeta) * self.delta_o[r * m + d] + p.zeta * dd;
                 }
             }
         }
-        solver.solve_into(&mut next)?;
-        last_motion = cur
+        self.solver.solve_into(&mut self.next)?;
+        let motion = self
+            .cur
             .iter()
-            .zip(&next)
+            .zip(&self.next)
             .map(|(a, b)| (a - b).abs())
             .fold(0.0, f64::max);
-        std::mem::swap(&mut cur, &mut next);
-        if last_motion <= p.tolerance {
-            break;
-        }
+        std::mem::swap(&mut self.cur, &mut self.next);
+        Ok(motion)
     }
-    Ok(FieldResult {
-        trajectory: Trajectory::new(cur, reference.times().to_vec(), m)?,
-        iterations: it,
-        last_motion,
-    })
 }
