@@ -27,6 +27,9 @@
 //! `phase` (0 free, 1 bin carried, 2 bag held), `bin_pos`, `bag_pos`, `book_pos`,
 //! `stand_pos` (mocap positions), `planned_clearance` (2: imitation, adapted; bin to book).
 
+// NaN-aware checks read `!(x > 0.0)`; kernels index several arrays by one loop variable.
+#![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod demo;
 pub mod objects;
 pub mod plan;

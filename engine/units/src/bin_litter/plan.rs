@@ -4,15 +4,15 @@
 //!    by multiresolution LTE — support points, ARAP on them, Laplacian reconstruction per
 //!    segment — with positional pins at the start and end (the robot's hands), and at the
 //!    grasp / release instants (the scene's grips).
-//! 2. **Adaptation** (the thesis' "adaptation run"): from the imitation,
-//!    a. every pin is re-solved by LTE (2.4) with the bag's grips raised by `bag_raise`;
-//!    b. while the bag is held (`grasp_bag..=release_bag`) both hands are deformed together by
-//!       the cooperative scheme of Sec. 2.8, coupling rows `omega_c (p_l - p_r) = omega_c
-//!       (p_l^imi - p_r^imi)` keeping the imitation's hand offsets, ends pinned with `omega`;
-//!    c. while the bin is carried (`grasp_bin..=release_bin`) the left hand's path is pushed
-//!       around the book by the low-weighted force field of Sec. 2.9.2 ((2.32), parameters of
-//!       Table 2.3). The obstacle for the hand point is the book's box grown by the bin hanging
-//!       below the hand (Minkowski sum of two axis-aligned boxes), so the bin clears the book.
+//! 2. **Adaptation** (the thesis' "adaptation run"), from the imitation: (a) every pin is
+//!    re-solved by LTE (2.4) with the bag's grips raised by `bag_raise`; (b) while the bag is
+//!    held (`grasp_bag..=release_bag`) both hands are deformed together by the cooperative
+//!    scheme of Sec. 2.8, coupling rows `omega_c (p_l - p_r) = omega_c (p_l^imi - p_r^imi)`
+//!    keeping the imitation's hand offsets, ends pinned with `omega`; (c) while the bin is
+//!    carried (`grasp_bin..=release_bin`) the left hand's path is pushed around the book by
+//!    the low-weighted force field of Sec. 2.9.2 ((2.32), parameters of Table 2.3). The
+//!    obstacle for the hand point is the book's box grown by the bin hanging below the hand
+//!    (Minkowski sum of two axis-aligned boxes), so the bin clears the book.
 //!
 //! Reading: the thesis does not say how the three adaptations are combined; we apply them in
 //! this order, each on the result of the previous one, segment by segment (the segments share

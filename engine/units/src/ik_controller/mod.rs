@@ -37,6 +37,9 @@
 //! by `WrongLength`. No allocation per step with position and COM tasks (an orientation task
 //! currently costs one allocation per step inside `mimic_control::ik`).
 
+// NaN-aware checks read `!(x > 0.0)`; kernels index several arrays by one loop variable.
+#![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod spec;
 
 use mimic_control::ik::{Ik, IkParams, Prioritization, Task, integrate};
