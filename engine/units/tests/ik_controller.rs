@@ -193,6 +193,30 @@ fn fixed_base_arm_reaches_position_and_orientation() {
 }
 
 #[test]
+fn planar_arm_reaches_in_its_plane() {
+    // planar3 moves in the x-y plane (hinges about z): control x and y only
+    let mut u = build("model = \"planar3.xml\"\ntasks = \"position:p3_ee@xy\"\ngain = 0.5\n")
+        .expect("builds");
+    let uu = u.as_mut();
+    init(uu);
+    uu.exit_initialization().unwrap();
+    let p = vr(uu, "p3_ee.target_pos");
+    let dt = Duration(10_000_000);
+    for k in 0..200 {
+        uu.set_f64(&[p], &[0.4, 0.3, 123.0]).unwrap(); // z is not controlled
+        uu.do_step(Time(k * dt.0), dt).unwrap();
+    }
+    let e = get(uu, "level_error", 1);
+    println!("planar3 x-y error {:.1e}", e[0]);
+    assert!(e[0] < 1e-6, "{e:?}");
+    let err = build("model = \"planar3.xml\"\ntasks = \"position:p3_ee@xw\"\n")
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(err.contains("axes 'xw'"), "{err}");
+}
+
+#[test]
 fn bad_input_is_a_typed_error() {
     let (mut u, _) = humanoid(None);
     let uu = u.as_mut();

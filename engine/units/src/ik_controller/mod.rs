@@ -249,9 +249,9 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
                 TaskSpec::HoldPoint(id, axes) => {
                     (Task::position(id, *ws.site_position(id)).axes(axes), None)
                 }
-                TaskSpec::Position(id) | TaskSpec::HoldPosition(id) => {
+                TaskSpec::Position(id, _) | TaskSpec::HoldPosition(id) => {
                     let p0 = *ws.site_position(id);
-                    let input = matches!(s, TaskSpec::Position(_)).then(|| {
+                    let input = matches!(s, TaskSpec::Position(..)).then(|| {
                         b.var(
                             VarSpec::input(&format!("{site}.target_pos"), VarType::F64)
                                 .dims(&[3])
@@ -260,7 +260,11 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
                                 .describe("target position of the site"),
                         )
                     });
-                    (Task::position(id, p0), input)
+                    let axes = match *s {
+                        TaskSpec::Position(_, axes) => axes,
+                        _ => [true; 3],
+                    };
+                    (Task::position(id, p0).axes(axes), input)
                 }
                 TaskSpec::Orientation(id) | TaskSpec::HoldOrientation(id) => {
                     let r0 = ws.site_rotation(id);
@@ -468,7 +472,7 @@ impl IkController {
         self.bindings
             .iter()
             .filter_map(|b| match b.spec {
-                TaskSpec::Position(id) => Some(id),
+                TaskSpec::Position(id, _) => Some(id),
                 _ => None,
             })
             .collect()

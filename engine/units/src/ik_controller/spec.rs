@@ -3,7 +3,8 @@
 //! Grammar: levels separated by `|`, highest priority first; inside a level, tasks separated
 //! by whitespace, each `kind[:site]`:
 //!
-//! * `position:SITE` — world position of `SITE` follows the input `SITE.target_pos` (3).
+//! * `position:SITE` — world position of `SITE` follows the input `SITE.target_pos` (3);
+//!   `position:SITE@xy` (any of x, y, z) controls only those world axes (a planar arm).
 //! * `orientation:SITE` — orientation of `SITE` follows the input `SITE.target_rot` (9,
 //!   row-major rotation site to world).
 //! * `hold_position:SITE`, `hold_orientation:SITE` — held at the value of the first step.
@@ -25,8 +26,8 @@ use nalgebra::Vector3;
 /// What one parsed task does.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum TaskSpec {
-    /// Site position from an input.
-    Position(SiteId),
+    /// Site position from an input, on the selected world axes.
+    Position(SiteId, [bool; 3]),
     /// Site orientation from an input.
     Orientation(SiteId),
     /// Site position held at its first-step value.
@@ -60,6 +61,8 @@ pub enum SpecError {
         site: String,
         valid: String,
     },
+    #[error("task '{task}': axes '{axes}' must be a non-empty subset of x, y, z")]
+    BadAxes { task: String, axes: String },
     #[error("task '{task}' appears twice")]
     Duplicate { task: String },
 }
@@ -112,8 +115,21 @@ pub fn parse(
             };
             match kind {
                 "position" => {
+                    let (site, axes) = match site.and_then(|s| s.split_once('@')) {
+                        Some((s, a)) => {
+                            let sel = [a.contains('x'), a.contains('y'), a.contains('z')];
+                            if a.is_empty() || a.chars().any(|c| !"xyz".contains(c)) {
+                                return Err(SpecError::BadAxes {
+                                    task: token.into(),
+                                    axes: a.into(),
+                                });
+                            }
+                            (Some(s), sel)
+                        }
+                        None => (site, [true; 3]),
+                    };
                     let (id, s) = site_id(site)?;
-                    push(TaskSpec::Position(id), s, &mut tasks)?;
+                    push(TaskSpec::Position(id, axes), s, &mut tasks)?;
                 }
                 "orientation" => {
                     let (id, s) = site_id(site)?;
