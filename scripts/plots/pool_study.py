@@ -88,6 +88,17 @@ def main():
         fig.tight_layout()
         fig.savefig(out / "gamma_h_psi.png", dpi=130)
     print(f"wrote {out}/study_fig47.png, study_fig48.png, reach_map.png, gamma_h_psi.png")
+    # Markdown tables for docs/pool.md.
+    print("\n| setting | robot wins | games | ours scaled to 2400 | thesis (of 2400) | robot pot rate | robot fouls per game | aborted |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|")
+    for r in res:
+        t = r["thesis_wins"]
+        print(f"| {r['name']} | {r['robot_wins']} | {r['games']} | {2400 * r['robot_wins'] / r['games']:.0f} | {t if t is not None else '-'} | "
+              f"{100 * r['robot_successful'] / max(r['robot_strokes'], 1):.1f} % | {r['robot_fouls'] / r['games']:.1f} | {r['aborted']} |")
+    print("\n| comparison (a vs b) | wins a | wins b | p (Welch t) | thesis p |")
+    print("|---|---:|---:|---:|---:|")
+    for t in data["tests"]:
+        print(f"| {t['a']} vs {t['b']} | {t['wins_a']} | {t['wins_b']} | {t['p']:.3f} | {t['thesis_p']} |")
 
 
 if __name__ == "__main__":
