@@ -303,12 +303,13 @@ impl Obstacle {
                 .sum();
             return (d2.sqrt() - r, t);
         }
-        let mut x = vec![0.0; m];
+        // m <= 3 (validated): a stack buffer, no allocation per query.
+        let mut buf = [0.0; 3];
         let mut f = |t: f64| {
             for k in 0..m {
-                x[k] = p[k] + t * (q[k] - p[k]);
+                buf[k] = p[k] + t * (q[k] - p[k]);
             }
-            self.distance(&x)
+            self.distance(&buf[..m])
         };
         let g = 0.5 * (5f64.sqrt() - 1.0);
         let (mut lo, mut hi) = (0.0, 1.0);
@@ -351,14 +352,15 @@ pub fn min_distance(obstacles: &[Obstacle], p: &[f64]) -> f64 {
 
 /// Minimum signed distance of the polyline `points (n, m)` (segments included) to the obstacles.
 pub fn polyline_clearance(obstacles: &[Obstacle], points: &[f64], m: usize) -> f64 {
-    let pts: Vec<&[f64]> = points.chunks_exact(m).collect();
+    let k = points.len() / m;
+    let pt = |i: usize| &points[i * m..(i + 1) * m];
     let mut best = f64::INFINITY;
     for o in obstacles {
-        for w in pts.windows(2) {
-            best = best.min(o.segment_distance(w[0], w[1]).0);
+        for i in 0..k.saturating_sub(1) {
+            best = best.min(o.segment_distance(pt(i), pt(i + 1)).0);
         }
-        if pts.len() == 1 {
-            best = best.min(o.distance(pts[0]));
+        if k == 1 {
+            best = best.min(o.distance(pt(0)));
         }
     }
     best

@@ -104,6 +104,7 @@ proptest! {
             Obstacle::Sphere { c, r } => Obstacle::sphere(&c[..m], r).unwrap(),
             Obstacle::Box { c, h } => Obstacle::cuboid(&c[..m], &h[..m]).unwrap(),
             Obstacle::Capsule { a, b, r } => Obstacle::capsule(&a[..m], &b[..m], r).unwrap(),
+            mesh @ Obstacle::ConvexMesh(_) => mesh, // the strategy makes none
         }).collect();
         let r = line(81, m);
         let p = HullParams { segments, iterations: 25, ..HullParams::default() };

@@ -20,6 +20,8 @@
 //! * `lqr_lte_tracker`, `particle_friction`, `lqr_ik_controller`, `joint_integrator`
 //!   ([`lqr_lte_tracker`]): the LQR/LTE cost-augmentation tracker and the WDLS/LQR/ILQR
 //!   singularity study (Sec. 3.4.2-3.4.3) with their plants.
+//! * `reactive_avoider` ([`reactive_avoider`]): one force-field LTE iteration (Sec. 2.9.2) per
+//!   step around sphere obstacles given as (moving) inputs.
 //! * `rrt_planner` ([`rrt_planner`]): Laplacian-RRT* (Sec. 2.9.3) around sphere/box obstacles
 //!   at build time, then plays the planned path.
 //! * `pool_table` ([`pool_table`]): the thesis' pool table (App. C physics, event-based):
@@ -33,6 +35,7 @@ pub mod lqr_lte_tracker;
 pub mod lte_planner;
 pub mod pl_field_controller;
 pub mod pool_table;
+pub mod reactive_avoider;
 pub mod rrt_planner;
 pub mod volleyball;
 pub mod strategist;
@@ -53,5 +56,6 @@ pub fn register(r: &mut mimic_cosim::Registry) {
     strategist::register(r);
     r.register("pool_table", pool_table::SUMMARY, |_ctx, p| pool_table::build(p));
     r.register("rrt_planner", rrt_planner::SUMMARY, |_ctx, p| rrt_planner::build(p));
+    r.register("reactive_avoider", reactive_avoider::SUMMARY, |_ctx, p| reactive_avoider::build(p));
     r.register("pl_field_controller", pl_field_controller::SUMMARY, |_ctx, p| pl_field_controller::build(p));
 }

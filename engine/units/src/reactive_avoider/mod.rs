@@ -1,0 +1,210 @@
+//! `reactive_avoider`: low-weighted positional constraints as force fields (thesis Sec. 2.9.2,
+//! (2.32)-(2.34)), one force-field LTE iteration per step against sphere obstacles that
+//! arrive as inputs and may move; the LTE solver is factorized once at build time.
+//!
+//! Parameters: `reference` (CSV `t, x1..xm`), `spheres` (flat `[c_1..c_m, r]*`, the start
+//! values of the input and its size), `alpha` (0.002), `beta` (1), `gamma` (2), `phi` (0.05),
+//! `epsilon` (< 0 = unmodified attraction; default -1), `zeta` (0), `margin` (0.05),
+//! `influence` (0.1), `max_step` (0.02), `segment_distance` (true), `iterations_per_step` (1).
+//!
+//! Input: `spheres` (f64\[k (m + 1)\]). Outputs after a step to `t + dt`: `q` (f64\[m\], the
+//! deformed path at `t + dt`, linear between samples), `clearance` (f64, smallest distance of
+//! the deformed polyline to the spheres' surfaces) and `motion` (f64, largest point motion of
+//! the last iteration). A non-finite centre or a radius <= 0 fails the step, naming the sphere.
+//! Steps allocate nothing: the obstacles are updated in place.
+
+use mimic_cosim::description::{Capabilities, DescriptionBuilder, ModelDescription, VarSpec};
+use mimic_cosim::store::VarStore;
+use mimic_cosim::{
+    InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitError, UnitResult, Value,
+    ValueRef, VarType, forward_to_store,
+};
+use mimic_plan::Obstacle;
+use mimic_plan::field::{FieldParams, ForceField};
+use mimic_plan::obstacle::polyline_clearance;
+
+use crate::lte_planner::read_csv;
+
+pub const SUMMARY: &str = "Reactive avoider: one force-field LTE iteration (2.32)-(2.34) per step around moving sphere inputs";
+
+fn invalid(key: &str, value: impl ToString, reason: impl ToString) -> ParamError {
+    ParamError::Invalid {
+        key: key.into(),
+        value: value.to_string(),
+        reason: reason.to_string(),
+    }
+}
+
+pub struct ReactiveAvoider {
+    desc: ModelDescription,
+    store: VarStore,
+    spheres_in: ValueRef,
+    q: ValueRef,
+    clearance: ValueRef,
+    motion: ValueRef,
+    field: ForceField,
+    obstacles: Vec<Obstacle>,
+    times: Vec<f64>,
+    m: usize,
+    iterations: usize,
+    scratch: Vec<f64>,
+}
+
+pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
+    let path = p.path("reference")?.ok_or(ParamError::Missing {
+        key: "reference".into(),
+        what: "CSV file with columns t, x1..xm",
+    })?;
+    let reference =
+        read_csv(&path).map_err(|e| invalid("reference", format!("\"{}\"", path.display()), e))?;
+    let m = reference.dim();
+    let flat = p.f64_vec_or("spheres", &[])?;
+    if flat.len() % (m + 1) != 0 {
+        return Err(invalid(
+            "spheres",
+            format!("{} numbers", flat.len()),
+            format!("expected a multiple of {} ([c_1..c_{m}, r] per sphere)", m + 1),
+        ));
+    }
+    let mut obstacles = Vec::new();
+    for (k, rec) in flat.chunks_exact(m + 1).enumerate() {
+        obstacles.push(
+            Obstacle::sphere(&rec[..m], rec[m])
+                .map_err(|e| invalid("spheres", format!("sphere {k}"), e))?,
+        );
+    }
+    let epsilon = p.f64_or("epsilon", -1.0)?;
+    let fp = FieldParams {
+        alpha: p.f64_or("alpha", 0.002)?,
+        beta: p.f64_or("beta", 1.0)?,
+        gamma: p.f64_or("gamma", 2.0)?,
+        phi: p.f64_or("phi", 0.05)?,
+        epsilon: (epsilon >= 0.0).then_some(epsilon),
+        zeta: p.f64_or("zeta", 0.0)?,
+        margin: p.f64_or("margin", 0.05)?,
+        influence: p.f64_or("influence", 0.1)?,
+        max_step: p.f64_or("max_step", 0.02)?,
+        segment_distance: p.bool_or("segment_distance", true)?,
+        ..FieldParams::default()
+    };
+    let field = ForceField::new(&reference, &fp).map_err(|e| invalid("field parameters", "", e))?;
+    field
+        .check_obstacles(&obstacles)
+        .map_err(|e| invalid("spheres", "start values", e))?;
+    let iterations = p.usize_or("iterations_per_step", 1)?;
+    let mut b = DescriptionBuilder::new("reactive_avoider", SUMMARY).capabilities(Capabilities {
+        can_get_and_set_state: false,
+        can_serialize_state: false,
+        can_handle_variable_step_size: true,
+        can_return_early: false,
+    });
+    let spheres_in = b.var(
+        VarSpec::input("spheres", VarType::F64)
+            .dims(&[flat.len()])
+            .start(Value::F64(flat.clone()))
+            .describe("sphere obstacles [c.., r]*, may move"),
+    );
+    let q = b.var(
+        VarSpec::output("q", VarType::F64)
+            .dims(&[m])
+            .start(Value::F64(reference.point(0).to_vec()))
+            .describe("deformed path at the current time"),
+    );
+    let clearance = b.var(
+        VarSpec::output("clearance", VarType::F64).describe("distance of the path to the spheres"),
+    );
+    let motion = b.var(
+        VarSpec::output("motion", VarType::F64).describe("largest point motion of the last iteration"),
+    );
+    let desc = b.build();
+    let store = VarStore::new(&desc);
+    Ok(Box::new(ReactiveAvoider {
+        desc,
+        store,
+        spheres_in,
+        q,
+        clearance,
+        motion,
+        field,
+        obstacles,
+        times: reference.times().to_vec(),
+        m,
+        iterations,
+        scratch: vec![0.0; m],
+    }))
+}
+
+impl ReactiveAvoider {
+    /// Copies the `spheres` input into the obstacles in place.
+    fn read_obstacles(&mut self) -> UnitResult<()> {
+        let m = self.m;
+        let flat = self.store.f64s(self.spheres_in);
+        for (k, (rec, o)) in flat.chunks_exact(m + 1).zip(&mut self.obstacles).enumerate() {
+            if !(rec.iter().all(|v| v.is_finite()) && rec[m] > 0.0) {
+                return Err(UnitError::Failed(format!(
+                    "spheres input: sphere {k} has a non-finite centre or a radius <= 0 ({:?})",
+                    rec
+                )));
+            }
+            if let Obstacle::Sphere { c, r } = o {
+                c.copy_from_slice(&rec[..m]);
+                *r = rec[m];
+            }
+        }
+        Ok(())
+    }
+
+    fn publish(&mut self, t: f64) {
+        let (times, m, path) = (&self.times, self.m, self.field.path());
+        let k = times.partition_point(|&tk| tk <= t);
+        if k == 0 || k == times.len() {
+            let i = if k == 0 { 0 } else { times.len() - 1 };
+            self.scratch.copy_from_slice(&path[i * m..(i + 1) * m]);
+        } else {
+            let s = (t - times[k - 1]) / (times[k] - times[k - 1]);
+            for d in 0..m {
+                self.scratch[d] = path[(k - 1) * m + d] + s * (path[k * m + d] - path[(k - 1) * m + d]);
+            }
+        }
+        self.store.f64s_mut(self.q).copy_from_slice(&self.scratch);
+        let c = polyline_clearance(&self.obstacles, path, m);
+        self.store.put_f64(self.clearance, c);
+    }
+}
+
+impl Unit for ReactiveAvoider {
+    forward_to_store!(store, desc);
+
+    fn enter_initialization(&mut self, config: &InitConfig) -> UnitResult<()> {
+        self.store.phase = mimic_cosim::store::Phase::Initialization;
+        self.publish(config.start.as_secs_f64());
+        Ok(())
+    }
+
+    fn exit_initialization(&mut self) -> UnitResult<()> {
+        self.store.phase = mimic_cosim::store::Phase::Stepping;
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: Time, step: mimic_cosim::Duration) -> UnitResult<StepOutcome> {
+        self.read_obstacles()?;
+        let mut motion = 0.0;
+        for _ in 0..self.iterations {
+            motion = self
+                .field
+                .iterate(&self.obstacles)
+                .map_err(|e| UnitError::Failed(format!("force-field iteration: {e}")))?;
+        }
+        self.store.put_f64(self.motion, motion);
+        self.publish((t + step).as_secs_f64());
+        Ok(StepOutcome::Complete)
+    }
+
+    fn terminate(&mut self) -> UnitResult<()> {
+        self.store.phase = mimic_cosim::store::Phase::Terminated;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests;
