@@ -1,7 +1,7 @@
 //! The volleyball replan step (thesis Sec. 2.10.1: "replan a new trajectory within one sampling
 //! step" of 1 ms): a fresh plan for a new throw (impact model, time map, spline LTE, hull
 //! avoidance, IK check along the motion), a refinement of a running motion, and a plan whose
-//! hulls need avoidance rounds (tight workspace).
+//! hulls need an avoidance round.
 //!
 //! `CARGO_TARGET_DIR=/work/target-volley cargo bench -p mimic-units --bench volleyball`
 
@@ -55,9 +55,8 @@ fn bench(c: &mut Criterion) {
     p.plan(&f, 0.08, start).unwrap();
     let g = Parabola { v0: [f.v0[0] + 0.02, f.v0[1]], ..f };
     c.bench_function("volleyball/refine (running motion)", |b| b.iter(|| black_box(p.refine(black_box(&g), 0.2).unwrap())));
-    let mut cfg = config();
-    cfg.workspace.x[1] = 0.21;
-    let mut tight = HitPlanner::new(cfg, reference);
+    // a hit far right (70 deg): the unshifted hulls cross x = 0.33, one shift round clears them
+    let mut tight = HitPlanner::new(config(), reference);
     let h = throw(70.0, 0.8);
     let rounds = tight.plan(&h, 0.08, start).unwrap().avoidance.iterations;
     c.bench_function(&format!("volleyball/plan with hull avoidance ({rounds} rounds)"), |b| b.iter(|| black_box(tight.plan(black_box(&h), 0.08, start).unwrap())));
