@@ -100,7 +100,7 @@ impl Obstacle {
     /// Convex hull of `points (k, 3)`, validated: finite, at least 4 points not all in one
     /// plane (parry's hull of a degenerate set is rejected as `InvalidObstacle`).
     pub fn convex_mesh(points: &[f64]) -> Result<Self> {
-        if points.len() % 3 != 0 || points.len() < 12 {
+        if !points.len().is_multiple_of(3) || points.len() < 12 {
             return Err(PlanError::InvalidObstacle {
                 reason: "convex mesh needs (k, 3) points with k >= 4",
             });

@@ -2,6 +2,8 @@
 //! Table 2.2 with measured numbers, the metric against an independent LTE solve,
 //! reproducibility, the user validity check, and the parry3d certificate of every path.
 
+#![allow(clippy::needless_range_loop)] // coordinate loops over several buffers read best indexed
+
 mod common;
 
 use mimic_lte::{LteProblem, LteSolver, Operator, OperatorSpec};

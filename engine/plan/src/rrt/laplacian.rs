@@ -27,6 +27,8 @@
 //! Index `n - 1` is the goal, pinned (2.37): a node of index `n - 2` connects to the goal
 //! position when the segment is free, and the single goal node keeps the cheapest parent.
 
+#![allow(clippy::needless_range_loop)] // coordinate loops over several buffers read best indexed
+
 use std::time::Instant;
 
 use rand::{Rng, SeedableRng};

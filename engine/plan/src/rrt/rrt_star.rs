@@ -5,6 +5,8 @@
 //! to the subtree). The goal is reached when a node within `step` of it connects by a free
 //! segment; the single goal node keeps the cheapest parent.
 
+#![allow(clippy::needless_range_loop)] // coordinate loops over several buffers read best indexed
+
 use std::time::Instant;
 
 use rand::{Rng, SeedableRng};
