@@ -2,6 +2,7 @@
 //! reproduced exactly, the Bezier hull containing the curve, and the discrete LTE solution of
 //! mimic-lte (L2, high weights, the same position and velocity constraints) converging to it
 //! (Theorem 1).
+#![allow(clippy::needless_range_loop)]
 
 use mimic_lte::{Constraint, LteProblem, LteSolver, Operator, OperatorSpec, Trajectory};
 use mimic_units::volleyball::spline::{DIM, Deformation};

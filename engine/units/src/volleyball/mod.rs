@@ -10,6 +10,10 @@
 //! The algorithms are plain modules without co-simulation types: [`impact`], [`spline`],
 //! [`hull`], [`timemap`], [`reference`], [`arm`], [`tracker`], [`plan`].
 
+// `!(x > 0.0)` is deliberate: it also rejects NaN. Index loops over the fixed `DIM` arrays
+// mirror the component equations they implement.
+#![allow(clippy::neg_cmp_op_on_partial_ord, clippy::needless_range_loop)]
+
 pub mod arm;
 pub mod error;
 pub mod hull;
