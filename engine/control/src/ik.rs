@@ -413,7 +413,7 @@ impl Ik {
                     }
                 }
             } else {
-                lv.j.mul_to(&self.n_mat, &mut lv.b);
+                crate::linalg::gemm_into(&lv.j, &self.n_mat, &mut lv.b);
             }
             let compensated = self.params.prioritization == Prioritization::Compensated;
             for r in 0..lv.xdot.len() {

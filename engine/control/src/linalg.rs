@@ -81,6 +81,31 @@ pub fn aat_to(a: &DMatrix<f64>, out: &mut DMatrix<f64>) {
     }
 }
 
+/// `out = a b` without allocation (nalgebra's `mul_to` hands larger products to
+/// `matrixmultiply`, which allocates its packing buffers on every call). Column-major
+/// axpy form; zero entries of `b` are skipped, which pays for the sparse null-space
+/// projectors and task Jacobians of the IK. Panics on mismatched shapes (internal buffers).
+pub fn gemm_into(a: &DMatrix<f64>, b: &DMatrix<f64>, out: &mut DMatrix<f64>) {
+    let (m, k) = a.shape();
+    let p = b.ncols();
+    assert!(b.nrows() == k && out.shape() == (m, p), "gemm_into: shapes {m}x{k} * {}x{p} -> {:?}", b.nrows(), out.shape());
+    let (av, bv, ov) = (a.as_slice(), b.as_slice(), out.as_mut_slice());
+    for c in 0..p {
+        let oc = &mut ov[c * m..(c + 1) * m];
+        oc.fill(0.0);
+        for kk in 0..k {
+            let x = bv[kk + c * k];
+            if x == 0.0 {
+                continue;
+            }
+            let ac = &av[kk * m..(kk + 1) * m];
+            for r in 0..m {
+                oc[r] += ac[r] * x;
+            }
+        }
+    }
+}
+
 /// Manipulability `w = sqrt(det(J J^T))` (3.5), computed through the Cholesky factor of
 /// `J J^T` in `scratch` (m x m); 0 when `J J^T` is singular. No allocation.
 pub fn manipulability(j: &DMatrix<f64>, scratch: &mut DMatrix<f64>) -> f64 {
@@ -149,7 +174,7 @@ impl Wdls {
                 self.jd[(r, c)] = j[(c, r)] * inv;
             }
         }
-        j.mul_to(&self.jd, &mut self.g);
+        gemm_into(j, &self.jd, &mut self.g);
         for i in 0..m {
             self.g[(i, i)] += 1.0 / wx[i];
             self.z[(i, 0)] = xdot[i];

@@ -139,9 +139,7 @@ fn humanoid_priorities_hold_through_the_unit() {
     assert!(q.iter().all(|x| x.is_finite()));
 }
 
-/// Levels of up to 5 rows (the arm's position level and the COM level) step without
-/// allocating. A level of 6 or more rows (the humanoid's feet) still allocates once per step
-/// inside `mimic_control::ik` (found with this counter; reported to the control crate).
+/// The arm (a position level and the COM level) steps without allocating.
 #[test]
 fn arm_step_allocates_nothing() {
     let mut u =
@@ -163,6 +161,26 @@ fn arm_step_allocates_nothing() {
         in_step += allocations() - b;
     }
     assert_eq!((in_set, in_step), (0, 0), "allocations in set_f64, do_step");
+}
+
+/// The humanoid (feet: 18 rows, COM, two hands) steps without allocating: the products
+/// inside the IK are `linalg::gemm_into`, not nalgebra's `mul_to`, whose `matrixmultiply`
+/// path allocates packing buffers for levels of 6 rows or more.
+#[test]
+fn humanoid_step_allocates_nothing() {
+    let (mut u, _) = humanoid(Some(([0.3, 0.25, 0.95], [0.3, -0.25, 0.95])));
+    let uu = u.as_mut();
+    let (l, r) = (vr(uu, "l_hand.target_pos"), vr(uu, "r_hand.target_pos"));
+    let dt = Duration(10_000_000);
+    let mut in_step = 0;
+    for k in 200..260 {
+        uu.set_f64(&[l], &[0.3, 0.25, 0.95 + 0.001 * (k - 200) as f64]).unwrap();
+        uu.set_f64(&[r], &[0.3, -0.25, 0.95]).unwrap();
+        let b = allocations();
+        uu.do_step(Time(k * dt.0), dt).unwrap();
+        in_step += allocations() - b;
+    }
+    assert_eq!(in_step, 0, "allocations in 60 humanoid do_step calls");
 }
 
 #[test]
