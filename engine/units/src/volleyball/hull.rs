@@ -53,8 +53,8 @@ fn reference_box(reference: &Reference, tau0: f64, tau1: f64) -> [f64; 4] {
     b
 }
 
-/// Penetration vector of piece `k` and its clearance (min over the four bounds).
-pub fn piece_penetration(def: &Deformation, k: usize, map: &TimeMap, reference: &Reference, ws: &Workspace) -> ([f64; 2], f64) {
+/// Bounding box `[xmin, xmax, ymin, ymax]` of the 16-point Minkowski hull of piece `k` (2.28).
+pub fn piece_box(def: &Deformation, k: usize, map: &TimeMap, reference: &Reference) -> [f64; 4] {
     let (tau0, _) = map.tau(def.knot_time(k));
     let (tau1, _) = map.tau(def.knot_time(k + 1));
     let rb = reference_box(reference, tau0, tau1);
@@ -63,7 +63,12 @@ pub fn piece_penetration(def: &Deformation, k: usize, map: &TimeMap, reference: 
     for q in &b {
         (bx0, bx1, by0, by1) = (bx0.min(q[0]), bx1.max(q[0]), by0.min(q[1]), by1.max(q[1]));
     }
-    let (xmin, xmax, ymin, ymax) = (rb[0] + bx0, rb[1] + bx1, rb[2] + by0, rb[3] + by1);
+    [rb[0] + bx0, rb[1] + bx1, rb[2] + by0, rb[3] + by1]
+}
+
+/// Penetration vector of piece `k` and its clearance (min over the four bounds).
+pub fn piece_penetration(def: &Deformation, k: usize, map: &TimeMap, reference: &Reference, ws: &Workspace) -> ([f64; 2], f64) {
+    let [xmin, xmax, ymin, ymax] = piece_box(def, k, map, reference);
     let over = [xmax - ws.x[1], ws.x[0] - xmin, ymax - ws.y[1], ws.y[0] - ymin];
     let pen = [over[0].max(0.0) - over[1].max(0.0), over[2].max(0.0) - over[3].max(0.0)];
     let clearance = -over.iter().cloned().fold(f64::NEG_INFINITY, f64::max);

@@ -120,6 +120,17 @@ impl HitPlanner {
         &self.def
     }
 
+    /// The hull boxes of the planned motion's pieces ([`crate::volleyball::hull::piece_box`]),
+    /// written to `out`; returns how many (0 without a plan).
+    pub fn hull_boxes(&self, out: &mut [[f64; 4]]) -> usize {
+        let Some(map) = &self.map else { return 0 };
+        let n = (self.def.len() - 1).min(out.len());
+        for (k, o) in out.iter_mut().enumerate().take(n) {
+            *o = crate::volleyball::hull::piece_box(&self.def, k, map, &self.reference);
+        }
+        n
+    }
+
     /// Whether a motion is planned and not finished at `t`.
     pub fn active(&self, t: f64) -> bool {
         self.map.is_some_and(|m| t < m.t_end())

@@ -1,0 +1,70 @@
+//! Writes the data of the hull figure of docs/scenarios/volleyball.md (cf. Fig. 2.21 right):
+//! one planned hitting motion (hit at 70 deg on the circle, far right, where the unshifted
+//! hulls cross the workspace boundary), its path, the 16-point hull boxes of its pieces after
+//! the avoidance, and the hulls without avoidance for comparison, as CSV on stdout.
+//!
+//! `cargo run --release -p mimic-units --example volleyball_hulls > hulls.csv`
+//! (`scripts/plots/volleyball_hulls.py` runs it and draws the figure.)
+
+use mimic_units::volleyball::arm::Arm;
+use mimic_units::volleyball::hull::{Workspace, piece_box};
+use mimic_units::volleyball::impact::{ImpactModel, Parabola};
+use mimic_units::volleyball::reference::Reference;
+use mimic_units::volleyball::spline::DIM;
+use mimic_units::volleyball::{HitPlanner, PlannerConfig};
+use std::path::PathBuf;
+
+const G: f64 = 2.539;
+
+fn main() {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/data/volleyball_reference.csv");
+    let reference = Reference::read_csv(&path, 0.35, 0.05).expect("reference");
+    let cfg = PlannerConfig {
+        arm: Arm::default(),
+        impact: ImpactModel { restitution: 0.083, stick: 0.344 },
+        g: G,
+        base: [0.0, 0.0],
+        rc: 0.5,
+        arc_deg: [40.0, 150.0],
+        waypoints: [[-0.40, 0.34], [-0.80, 0.0]],
+        puck_radius: 0.032,
+        min_reach: 0.2,
+        max_reach: 0.45,
+        freeze: 0.04,
+        horizon: 1.5,
+        max_plate_speed: 3.0,
+        workspace: Workspace { x: [-0.33, 0.33], y: [0.0, 0.68] },
+        eta: 1.5,
+        max_iter: 20,
+        joint_margin: 0.02,
+        check_step: 0.005,
+    };
+    let (x0, y0, a, t) = (-0.85, 0.15, 70f64.to_radians(), 0.8);
+    let flight = Parabola { t0: 0.0, p0: [x0, y0], v0: [(0.5 * a.cos() - x0) / t, (0.5 * a.sin() - y0 + 0.5 * G * t * t) / t], g: G };
+    // without avoidance: the same plan with the workspace opened up (no shifts needed)
+    let mut open = cfg.clone();
+    open.workspace = Workspace { x: [-1.0, 1.0], y: [-1.0, 1.0] };
+    let mut before = HitPlanner::new(open, reference.clone());
+    before.plan(&flight, 0.08, reference.start()).expect("plan without avoidance");
+    let mut after = HitPlanner::new(cfg, reference.clone());
+    let rep = after.plan(&flight, 0.08, reference.start()).expect("plan with avoidance");
+    println!("kind,k,a,b,c,d");
+    for (name, p) in [("before", &before), ("after", &after)] {
+        let map = *p.time_map().unwrap();
+        let d = p.deformation();
+        for k in 0..d.len() - 1 {
+            let b = piece_box(d, k, &map, p.reference());
+            println!("hull_{name},{k},{},{},{},{}", b[0], b[1], b[2], b[3]);
+        }
+        let (mut x, mut v, mut acc) = ([0.0; DIM], [0.0; DIM], [0.0; DIM]);
+        let mut s = map.t_start;
+        let mut i = 0;
+        while s <= map.t_end() {
+            p.sample(s, &mut x, &mut v, &mut acc);
+            println!("path_{name},{i},{},{},{},{}", s, x[0], x[1], v[0].hypot(v[1]));
+            s += 0.002;
+            i += 1;
+        }
+    }
+    eprintln!("avoidance rounds {}, clearance {:.4} m", rep.avoidance.iterations, rep.avoidance.clearance);
+}
