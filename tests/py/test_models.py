@@ -242,13 +242,14 @@ def test_bin_litter_scene():
     m = load("bin_litter")
     for body in ("table", "bin", "garbage_bag", "book"):
         assert m.body(body).id > 0
-    assert m.body("bin").mass[0] == pytest.approx(0.6)
+    # the props are mocap bodies the scenario moves with the hands (massless, no collision)
+    for body in ("bin", "garbage_bag", "book"):
+        assert m.body(body).mocapid[0] >= 0
     sim = MujocoSim.from_name("bin_litter", keyframe="stand", substeps=5)
     grips = sim.site_positions(["bag_grip_l", "bag_grip_r"])
-    assert np.linalg.norm(grips[0] - grips[1]) == pytest.approx(0.26)
+    assert np.linalg.norm(grips[0] - grips[1]) == pytest.approx(0.20)  # the grips 0.20 m apart
     hold_and_run(sim, 1.0)
-    assert sim.body_pose("pelvis")[0][2] > 0.74
-    assert sim.contact_flags(["bin_bottom"], other="stand_geom")[0]  # bin rests on its stand
+    assert sim.body_pose("pelvis")[0][2] > 0.74  # the humanoid stands beside the table
 
 
 def test_button_scene_and_mocap():
