@@ -9,8 +9,18 @@
 //! `near_radius` (0.02), `seed` (0). A plan that does not reach the goal fails the build with
 //! the planner's message ("no solution within N iterations ...").
 //!
-//! Outputs after a step to `t + dt`: `q` (f64\[m\], the path at `t + dt`, linear between
-//! samples, held at the ends), `d_sum` (f64, (2.37) of the path) and `nodes` (i64, tree size).
+//! `method` = `"laplacian_rrt"` (default) or `"potential_field"`: the online baseline of
+//! Sec. 2.10.3, `V = 1/2 k_r (d_0 - d)^2` (see `mimic_plan::potential`), gains `kr` (1.0),
+//! `d0` (0.05), `ka` (0.2), `pf_step` (0.05). `reach` (optional f64\[m+1\], `[c_1..c_m, r]`):
+//! the IK-feasibility veto of Sec. 2.10.3 in its simplest honest form: a tree segment whose
+//! end lies farther than `r` from `c` (the arm's reach sphere around its shoulder) is
+//! rejected. It is a necessary condition of IK feasibility, not a full IK solve. `delay`
+//! (s, default 0) holds the start before the path is played.
+//!
+//! Outputs after a step to `t + dt`: `q` (f64\[m\], the path at `t + dt - delay`, linear
+//! between samples, held at the ends), `d_sum` (f64, (2.37) of the path, `w1`, `w2`, for either
+//! method), `end_error` (f64, distance of the path's end from the reference goal; 0 for the
+//! pinned Laplacian-RRT*) and `nodes` (i64, tree size; 0 for the potential field).
 //! Stepping reads the stored path only: no allocation.
 
 use mimic_cosim::description::{Capabilities, DescriptionBuilder, ModelDescription, VarSpec};
@@ -20,7 +30,8 @@ use mimic_cosim::{
     forward_to_store,
 };
 use mimic_plan::Obstacle;
-use mimic_plan::rrt::{AlwaysValid, LaplacianParams, Scene, laplacian_rrt_star};
+use mimic_plan::potential::{PotentialParams, potential_field};
+use mimic_plan::rrt::{LaplacianParams, LteMetric, Scene, laplacian_rrt_star};
 
 use crate::lte_planner::read_csv;
 
@@ -42,7 +53,17 @@ pub struct RrtPlanner {
     times: Vec<f64>,
     path: Vec<f64>,
     m: usize,
+    delay: f64,
     scratch: Vec<f64>,
+}
+
+/// The planned path with its figures, whichever method made it.
+struct Plan {
+    times: Vec<f64>,
+    points: Vec<f64>,
+    d_sum: f64,
+    end_error: f64,
+    nodes: usize,
 }
 
 /// Obstacles from a flat parameter list of `stride`-sized records.
@@ -87,18 +108,77 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     obstacles(p, "boxes", m, &mut obs)?;
     let margin = p.f64_or("margin", 0.01)?;
     let scene = Scene::new(obs, &lo, &hi, margin).map_err(|e| invalid("lo/hi/margin", "", e))?;
-    let mut params = LaplacianParams::biased(
-        p.usize_or("iterations", 1000)?,
-        p.f64_or("near_radius", 0.02)?,
-        p.usize_or("seed", 0)? as u64,
-    );
-    params.w1 = p.f64_or("w1", 0.1)?;
-    params.w2 = p.f64_or("w2", 1.0)?;
-    params.phi_r = p.f64_or("phi_r", 1e-4)?;
-    params.kappa_r = p.f64_or("kappa_r", 0.6)?;
-    params.sigma_r = p.usize_or("sigma_r", 10)?;
-    let result = laplacian_rrt_star(&reference, &scene, &params, &mut AlwaysValid)
-        .map_err(|e| invalid("reference", format!("\"{}\"", path.display()), e))?;
+    let w1 = p.f64_or("w1", 0.1)?;
+    let w2 = p.f64_or("w2", 1.0)?;
+    let delay = p.f64_or("delay", 0.0)?;
+    if !(delay.is_finite() && delay >= 0.0) {
+        return Err(invalid("delay", delay, "must be finite and >= 0"));
+    }
+    let err = |e: mimic_plan::PlanError| invalid("reference", format!("\"{}\"", path.display()), e);
+    let method = p.choice_or("method", "laplacian_rrt", &["laplacian_rrt", "potential_field"])?;
+    let plan = if method == "potential_field" {
+        let gains = PotentialParams {
+            kr: p.f64_or("kr", 1.0)?,
+            d0: p.f64_or("d0", 0.05)?,
+            ka: p.f64_or("ka", 0.2)?,
+            max_step: p.f64_or("pf_step", 0.05)?,
+        };
+        let r = potential_field(&reference, scene.obstacles(), &gains)
+            .map_err(|e| invalid("kr/d0/ka/pf_step", "", e))?;
+        let metric = LteMetric::new(&reference, w1, w2, 1).map_err(|e| invalid("w1/w2", "", e))?;
+        let d_sum = metric.d_sum(r.path.points()).map_err(err)?;
+        Plan {
+            times: r.path.times().to_vec(),
+            points: r.path.points().to_vec(),
+            d_sum,
+            end_error: r.end_error,
+            nodes: 0,
+        }
+    } else {
+        let mut params = LaplacianParams::biased(
+            p.usize_or("iterations", 1000)?,
+            p.f64_or("near_radius", 0.02)?,
+            p.usize_or("seed", 0)? as u64,
+        );
+        params.w1 = w1;
+        params.w2 = w2;
+        params.phi_r = p.f64_or("phi_r", 1e-4)?;
+        params.kappa_r = p.f64_or("kappa_r", 0.6)?;
+        params.sigma_r = p.usize_or("sigma_r", 10)?;
+        let reach = p.f64_vec_or("reach", &[])?;
+        if !reach.is_empty()
+            && (reach.len() != m + 1 || reach.iter().any(|x| !x.is_finite()) || reach[m] <= 0.0)
+        {
+            return Err(invalid(
+                "reach",
+                format!("{reach:?}"),
+                format!("expected [c_1..c_{m}, r], finite, r > 0"),
+            ));
+        }
+        // IK-feasibility veto (Sec. 2.10.3): the segment's end must be inside the reach sphere.
+        let mut veto = |_: &[f64], to: &[f64], _: usize| {
+            reach.is_empty()
+                || to.iter().zip(&reach[..m]).map(|(a, c)| (a - c).powi(2)).sum::<f64>().sqrt()
+                    <= reach[m]
+        };
+        let r = laplacian_rrt_star(&reference, &scene, &params, &mut veto).map_err(err)?;
+        let n = r.path.len();
+        let end_error = r
+            .path
+            .point(n - 1)
+            .iter()
+            .zip(reference.point(reference.len() - 1))
+            .map(|(a, b)| (a - b).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        Plan {
+            times: r.path.times().to_vec(),
+            points: r.path.points().to_vec(),
+            d_sum: r.d_sum,
+            end_error,
+            nodes: r.stats.tree_nodes,
+        }
+    };
 
     let mut b = DescriptionBuilder::new("rrt_planner", SUMMARY).capabilities(Capabilities {
         can_get_and_set_state: true,
@@ -106,7 +186,7 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
         can_handle_variable_step_size: true,
         can_return_early: false,
     });
-    let start = result.path.point(0).to_vec();
+    let start = plan.points[..m].to_vec();
     let q = b.var(
         VarSpec::output("q", VarType::F64)
             .dims(&[m])
@@ -115,12 +195,17 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     );
     b.var(
         VarSpec::output("d_sum", VarType::F64)
-            .start_f64(result.d_sum)
+            .start_f64(plan.d_sum)
             .describe("d_sum (2.37) of the planned path"),
     );
     b.var(
+        VarSpec::output("end_error", VarType::F64)
+            .start_f64(plan.end_error)
+            .describe("distance of the path's end from the reference goal"),
+    );
+    b.var(
         VarSpec::output("nodes", VarType::I64)
-            .start(Value::I64(vec![result.stats.tree_nodes as i64]))
+            .start(Value::I64(vec![plan.nodes as i64]))
             .describe("Laplacian-RRT* tree size"),
     );
     let desc = b.build();
@@ -129,15 +214,17 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
         desc,
         store,
         q,
-        times: result.path.times().to_vec(),
-        path: result.path.points().to_vec(),
+        times: plan.times,
+        path: plan.points,
         m,
+        delay,
         scratch: vec![0.0; m],
     }))
 }
 
 impl RrtPlanner {
     fn publish(&mut self, t: f64) {
+        let t = t - self.delay;
         let (times, m) = (&self.times, self.m);
         let k = times.partition_point(|&tk| tk <= t);
         if k == 0 || k == times.len() {

@@ -78,3 +78,55 @@ fn bad_parameters_name_the_culprit() {
     let e = build(&params(&[("hi", floats(&[1.1]))])).err().unwrap();
     assert!(e.to_string().contains("lo/hi"), "{e}");
 }
+
+/// Plays the unit to `t = 1.1 s` (1 ms steps) and returns the end point, the smallest
+/// clearance to the sphere and the `d_sum` / `end_error` outputs.
+fn play(extra: &[(&str, ParamValue)]) -> ([f64; 2], f64, f64, f64) {
+    let mut unit = build(&params(extra)).unwrap();
+    let cfg = InitConfig { start: Time(0), stop: None, tolerance: None, early_return_allowed: false };
+    unit.enter_initialization(&cfg).unwrap();
+    unit.exit_initialization().unwrap();
+    let desc = unit.description().clone();
+    let vr = |name: &str| desc.by_name(name).unwrap().vr;
+    let (q, d, e) = (vr("q"), vr("d_sum"), vr("end_error"));
+    let (mut out, mut fig) = ([0.0; 2], [0.0; 2]);
+    let mut min_clear = f64::INFINITY;
+    let step = Duration(1_000_000);
+    let mut t = Time(0);
+    for _ in 0..1100 {
+        unit.do_step(t, step).unwrap();
+        t = t + step;
+        unit.get_f64(&[q], &mut out).unwrap();
+        min_clear = min_clear.min(((out[0] - 0.5).powi(2) + (out[1] + 0.03).powi(2)).sqrt() - 0.12);
+    }
+    unit.get_f64(&[d, e], &mut fig).unwrap();
+    (out, min_clear, fig[0], fig[1])
+}
+
+#[test]
+fn potential_field_baseline_clears_the_sphere_but_costs_more_d_sum() {
+    let (_, clear_lap, d_lap, e_lap) = play(&[]);
+    let pf = [("method", ParamValue::Str("potential_field".into())), ("d0", ParamValue::Float(0.05))];
+    let (end, clear_pf, d_pf, e_pf) = play(&pf);
+    println!("rrt_planner unit: d_sum Laplacian {d_lap:.3e} (clear {clear_lap:.4}), potential field {d_pf:.3e} (clear {clear_pf:.4}, end {end:?}, off by {e_pf:.4})");
+    assert_eq!(e_lap, 0.0);
+    assert!(clear_pf > 0.0, "{clear_pf}");
+    assert!(d_pf > d_lap, "{d_pf} vs {d_lap}");
+    let e = build(&params(&[("method", ParamValue::Str("magic".into()))])).err().unwrap();
+    assert!(e.to_string().contains("method"), "{e}");
+}
+
+#[test]
+fn reach_veto_keeps_the_path_inside_the_sphere_or_names_itself() {
+    // A reach sphere holding the whole detour changes nothing ...
+    let (end, clear, _, _) = play(&[("reach", floats(&[0.5, 0.0, 0.8]))]);
+    assert_eq!(end, [1.0, 0.0]);
+    assert!(clear >= 0.01 - 1e-9, "{clear}");
+    // ... one that leaves the goal out of reach vetoes every segment ending there.
+    let e = build(&params(&[("reach", floats(&[0.0, 0.0, 0.9]))])).err().unwrap();
+    assert!(e.to_string().contains("no solution"), "{e}");
+    let e = build(&params(&[("reach", floats(&[0.5, 0.1]))])).err().unwrap();
+    assert!(e.to_string().contains("reach"), "{e}");
+    let e = build(&params(&[("delay", ParamValue::Float(f64::NAN))])).err().unwrap();
+    assert!(e.to_string().contains("delay"), "{e}");
+}
