@@ -5,8 +5,10 @@ use std::f64::consts::FRAC_PI_2;
 use crate::table::{Stroke, TableGeometry, TableState};
 use crate::{PoolError, Result};
 
-/// Overlap (m) and off-table distance tolerated as rounding.
-pub const POSITION_TOL: f64 = 1e-9;
+/// Overlap (m) and off-table distance tolerated as rounding. The event search stops balls at
+/// contact to within its root-finding tolerance, so rest states can overlap by a few nm
+/// (3.6e-9 m seen in the strategist's games); 1 um is far below any physical meaning.
+pub const POSITION_TOL: f64 = 1e-6;
 
 /// Checks that every ball on the table is finite, inside the cushions (centre at least
 /// `r_B` from every nose line) and clear of every other ball; and that the cue ball is on
