@@ -194,15 +194,6 @@ pub fn laplacian_rrt_star(
     planner.finish(reference, t0)
 }
 
-/// Key scale separating sampling indices in the position tree: far larger than the box.
-fn index_scale(scene: &Scene) -> f64 {
-    let d: f64 = (0..scene.dim())
-        .map(|k| (scene.hi()[k] - scene.lo()[k]).powi(2))
-        .sum::<f64>()
-        .sqrt();
-    1e3 * d.max(1.0)
-}
-
 struct Planner<'a> {
     metric: &'a LteMetric,
     scene: &'a Scene,
@@ -213,16 +204,19 @@ struct Planner<'a> {
     validity: &'a mut dyn Validity,
     rng: ChaCha8Rng,
     tree: Tree,
-    /// Position keys `[p, scale * index]`.
-    by_pos: KdForest,
+    /// Position keys `[p, 0]`, one forest per sampling index (`by_pos[i]` holds the nodes of
+    /// index `i`).
+    by_pos: Vec<KdForest>,
     /// Continuation keys `[p_hat, 0]` (biased Nearest, any index), stamped with the node's
     /// stamp.
     by_hat_any: KdForest,
-    /// Continuation keys `[p_hat, scale * index]` (biased Near sets of one index: filtering
-    /// `by_hat_any` by index afterwards would visit every node of the neighbouring indices,
-    /// which made each iteration linear in the tree size).
-    by_hat: KdForest,
-    scale: f64,
+    /// Continuation keys `[p_hat, 0]`, one forest per sampling index (biased Near sets of one
+    /// index). One forest per index, not one forest with `scale * index` as a fourth key:
+    /// there, a subtree holding many nodes of index `i` and a few of `i + 1` keeps splitting on
+    /// the index axis at a median of value `i`, every such split sends a query of index `i`
+    /// down both sides, and the k-nearest search visited a share of all nodes of the index
+    /// (measured: time per 1000 iterations grew about linearly with the tree, Fig. 2.19).
+    by_hat: Vec<KdForest>,
     goal_node: Option<u32>,
     stats: PlanStats,
     // scratch
@@ -253,10 +247,9 @@ impl<'a> Planner<'a> {
             validity,
             rng: ChaCha8Rng::seed_from_u64(params.seed),
             tree: Tree::new(start),
-            by_pos: KdForest::new(),
+            by_pos: vec![KdForest::new(); metric.len()],
             by_hat_any: KdForest::new(),
-            by_hat: KdForest::new(),
-            scale: index_scale(scene),
+            by_hat: vec![KdForest::new(); metric.len()],
             goal_node: None,
             stats: PlanStats::default(),
             near: Vec::new(),
@@ -270,10 +263,10 @@ impl<'a> Planner<'a> {
         p
     }
 
-    fn key(&self, p: &[f64], index: usize) -> [f64; K] {
+    /// The kd key of a position (`[p, 0..]`: the index selects the forest, not a coordinate).
+    fn key(p: &[f64]) -> [f64; K] {
         let mut k = [0.0; K];
         k[..p.len()].copy_from_slice(p);
-        k[3] = self.scale * index as f64;
         k
     }
 
@@ -288,8 +281,8 @@ impl<'a> Planner<'a> {
     /// Inserts node `i` into the position tree and (biased) its continuation key.
     fn index_node(&mut self, i: u32) {
         let node = *self.tree.node(i);
-        let key = self.key(self.tree.pos(i), node.index);
-        self.by_pos.insert(key, i, 0);
+        let key = Self::key(self.tree.pos(i));
+        self.by_pos[node.index].insert(key, i, 0);
         self.refresh_hat(i);
     }
 
@@ -298,10 +291,9 @@ impl<'a> Planner<'a> {
         if self.biased && node.index + 1 < self.metric.len() {
             let mut hat = std::mem::take(&mut self.hat);
             self.continuation(i, &mut hat);
-            let key = self.key(&hat, 0);
+            let key = Self::key(&hat);
             self.by_hat_any.insert(key, i, node.stamp);
-            let key = self.key(&hat, node.index);
-            self.by_hat.insert(key, i, node.stamp);
+            self.by_hat[node.index].insert(key, i, node.stamp);
             self.hat = hat;
         }
     }
@@ -327,15 +319,15 @@ impl<'a> Planner<'a> {
             }
             let nearest = if self.biased {
                 let tree = &self.tree;
-                let q = self.key(&self.p_rand, 0);
+                let q = Self::key(&self.p_rand);
                 self.by_hat_any
                     .nearest(&q, |e| e.stamp == tree.node(e.item).stamp)
                     .map(|(e, _)| e.item)
             } else {
                 let id_rand = self.rng.random_range(1..n);
                 let tree = &self.tree;
-                let q = self.key(&self.p_rand, id_rand - 1);
-                self.by_pos
+                let q = Self::key(&self.p_rand);
+                self.by_pos[id_rand - 1]
                     .nearest(&q, |e| tree.node(e.item).index == id_rand - 1)
                     .map(|(e, _)| e.item)
             };
@@ -469,8 +461,12 @@ impl<'a> Planner<'a> {
         if self.k_nearest {
             let k = (2.0 * std::f64::consts::E * (tree.len() as f64).ln()).ceil() as usize;
             let k = k.max(1);
-            let forest = if by_hat { &self.by_hat } else { &self.by_pos };
-            let q = self.key(centre, index);
+            let forest = if by_hat {
+                &self.by_hat[index]
+            } else {
+                &self.by_pos[index]
+            };
+            let q = Self::key(centre);
             forest.k_nearest(
                 &q,
                 k,
@@ -485,8 +481,8 @@ impl<'a> Planner<'a> {
             return;
         }
         if by_hat {
-            let q = self.key(centre, index);
-            self.by_hat.within(
+            let q = Self::key(centre);
+            self.by_hat[index].within(
                 &q,
                 self.near_radius,
                 |e| {
@@ -496,8 +492,8 @@ impl<'a> Planner<'a> {
                 &mut self.near,
             );
         } else {
-            let q = self.key(centre, index);
-            self.by_pos.within(
+            let q = Self::key(centre);
+            self.by_pos[index].within(
                 &q,
                 self.near_radius,
                 |e| tree.node(e.item).index == index,
