@@ -143,7 +143,8 @@ def fig2_19() -> None:
     ax.plot(nodes, per, "o-", ms=3)
     ax.set_xlabel("tree nodes")
     ax.set_ylabel("time per 1000 iterations [ms]")
-    ax.set_title("Biased Laplacian-RRT*, 2D scene of Fig. 2.14 (sigma_r = 3)")
+    ax.set_title("Biased Laplacian-RRT*, 2D scene of Fig. 2.14 (sigma_r = 3)\n"
+                 "example plan_scaling: fastest of 5 runs per 1000-iteration bucket", fontsize=9)
     ax.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(IMG / "fig2_19_scaling.png", dpi=130)
