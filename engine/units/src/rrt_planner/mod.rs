@@ -116,13 +116,34 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     }
     let err = |e: mimic_plan::PlanError| invalid("reference", format!("\"{}\"", path.display()), e);
     let method = p.choice_or("method", "laplacian_rrt", &["laplacian_rrt", "potential_field"])?;
+    // Both methods' parameters are read (a system file may carry both; `--set` picks one).
+    let gains = PotentialParams {
+        kr: p.f64_or("kr", 1.0)?,
+        d0: p.f64_or("d0", 0.05)?,
+        ka: p.f64_or("ka", 0.2)?,
+        max_step: p.f64_or("pf_step", 0.05)?,
+    };
+    let mut params = LaplacianParams::biased(
+        p.usize_or("iterations", 1000)?,
+        p.f64_or("near_radius", 0.02)?,
+        p.usize_or("seed", 0)? as u64,
+    );
+    params.w1 = w1;
+    params.w2 = w2;
+    params.phi_r = p.f64_or("phi_r", 1e-4)?;
+    params.kappa_r = p.f64_or("kappa_r", 0.6)?;
+    params.sigma_r = p.usize_or("sigma_r", 10)?;
+    let reach = p.f64_vec_or("reach", &[])?;
+    if !reach.is_empty()
+        && (reach.len() != m + 1 || reach.iter().any(|x| !x.is_finite()) || reach[m] <= 0.0)
+    {
+        return Err(invalid(
+            "reach",
+            format!("{reach:?}"),
+            format!("expected [c_1..c_{m}, r], finite, r > 0"),
+        ));
+    }
     let plan = if method == "potential_field" {
-        let gains = PotentialParams {
-            kr: p.f64_or("kr", 1.0)?,
-            d0: p.f64_or("d0", 0.05)?,
-            ka: p.f64_or("ka", 0.2)?,
-            max_step: p.f64_or("pf_step", 0.05)?,
-        };
         let r = potential_field(&reference, scene.obstacles(), &gains)
             .map_err(|e| invalid("kr/d0/ka/pf_step", "", e))?;
         let metric = LteMetric::new(&reference, w1, w2, 1).map_err(|e| invalid("w1/w2", "", e))?;
@@ -135,26 +156,6 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
             nodes: 0,
         }
     } else {
-        let mut params = LaplacianParams::biased(
-            p.usize_or("iterations", 1000)?,
-            p.f64_or("near_radius", 0.02)?,
-            p.usize_or("seed", 0)? as u64,
-        );
-        params.w1 = w1;
-        params.w2 = w2;
-        params.phi_r = p.f64_or("phi_r", 1e-4)?;
-        params.kappa_r = p.f64_or("kappa_r", 0.6)?;
-        params.sigma_r = p.usize_or("sigma_r", 10)?;
-        let reach = p.f64_vec_or("reach", &[])?;
-        if !reach.is_empty()
-            && (reach.len() != m + 1 || reach.iter().any(|x| !x.is_finite()) || reach[m] <= 0.0)
-        {
-            return Err(invalid(
-                "reach",
-                format!("{reach:?}"),
-                format!("expected [c_1..c_{m}, r], finite, r > 0"),
-            ));
-        }
         // IK-feasibility veto (Sec. 2.10.3): the segment's end must be inside the reach sphere.
         let mut veto = |_: &[f64], to: &[f64], _: usize| {
             reach.is_empty()
