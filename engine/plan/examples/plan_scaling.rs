@@ -7,7 +7,8 @@
 //! bucket keeps its fastest time (this machine is shared; the minimum filters other load);
 //! `seconds` is the cumulative sum of those minima.
 //!
-//! `cargo run --release -p mimic-plan --example plan_scaling [-- ITERATIONS [REPEATS]]`
+//! `cargo run --release -p mimic-plan --example plan_scaling [-- ITERATIONS [REPEATS [nearest]]]`
+//! (`nearest`: `Rewiring::NearestOnly` instead of the default `Reduced`).
 
 #[path = "../tests/common/mod.rs"]
 #[allow(dead_code)] // the other scenes serve the tests
@@ -24,7 +25,10 @@ fn main() {
     let iterations = arg(1, 40_000);
     let repeats = arg(2, 3).max(1);
     let (reference, scene) = common::sinusoid_scene();
-    let params = LaplacianParams::biased(iterations, 0.05, 0);
+    let mut params = LaplacianParams::biased(iterations, 0.05, 0);
+    if std::env::args().nth(3).as_deref() == Some("nearest") {
+        params.rewiring = mimic_plan::rrt::Rewiring::NearestOnly;
+    }
     let mut best: Vec<f64> = Vec::new();
     let mut nodes: Vec<usize> = Vec::new();
     for rep in 0..repeats {
@@ -41,9 +45,10 @@ fn main() {
             }
         }
         eprintln!(
-            "run {rep}: {iterations} iterations, {} nodes, {:.2} s, per new node: rewires {:.3}, parent changes {:.3}",
+            "run {rep}: {iterations} iterations, {} nodes, {:.2} s, d_sum {:.4e}, per new node: rewires {:.3}, parent changes {:.3}",
             r.stats.tree_nodes,
             r.stats.seconds,
+            r.d_sum,
             r.stats.rewires as f64 / r.stats.nodes_added as f64,
             r.stats.parent_rewires as f64 / r.stats.nodes_added as f64
         );

@@ -20,7 +20,8 @@ use std::path::Path;
 use mimic_plan::Obstacle;
 use mimic_plan::potential::{PotentialParams, potential_field};
 use mimic_plan::rrt::{
-    AlwaysValid, LaplacianParams, LteMetric, RrtStarParams, Tree, laplacian_rrt_star, rrt_star,
+    AlwaysValid, LaplacianParams, LteMetric, Rewiring, RrtStarParams, Tree, laplacian_rrt_star,
+    rrt_star,
 };
 
 fn write_points(dir: &Path, name: &str, pts: &[f64], m: usize) {
@@ -152,6 +153,19 @@ fn main() {
                     &reference,
                     &scene,
                     &LaplacianParams::biased(10_000, 0.05, seed),
+                    &mut AlwaysValid,
+                )
+                .map(|r| r.stats),
+            ),
+            (
+                "biased, nearest only",
+                laplacian_rrt_star(
+                    &reference,
+                    &scene,
+                    &LaplacianParams {
+                        rewiring: Rewiring::NearestOnly,
+                        ..LaplacianParams::biased(10_000, 0.05, seed)
+                    },
                     &mut AlwaysValid,
                 )
                 .map(|r| r.stats),

@@ -313,3 +313,38 @@ fn free_reference_is_followed_closely() {
     // Only the tiny exploration offsets (alpha_r <= phi_r 200^kappa_r = 2.8e-3) remain.
     assert!(r.d_sum < 1e-5 && dev < 1e-2, "{} {dev}", r.d_sum);
 }
+
+/// Fig. 2.18, second reading of "Reduced rewiring" (`Rewiring::NearestOnly`: one node of least
+/// offset instead of a Near set): the biased planner then never changes the parent Nearest
+/// gave and rewires far less than with Near sets, with a `d_sum` of the same order (seed 1:
+/// 2.34e-4 vs 1.82e-4; seed 0 in the scaling example: 2.26e-4 vs 2.41e-4; the biased-vs-unbiased
+/// gap of Table 2.2 is orders of magnitude).
+#[test]
+fn nearest_only_rewiring_barely_rewires() {
+    let (reference, scene) = common::sinusoid_scene();
+    let near = laplacian_rrt_star(
+        &reference,
+        &scene,
+        &LaplacianParams::biased(10_000, 0.05, 1),
+        &mut AlwaysValid,
+    )
+    .unwrap();
+    let one = laplacian_rrt_star(
+        &reference,
+        &scene,
+        &LaplacianParams {
+            rewiring: mimic_plan::rrt::Rewiring::NearestOnly,
+            ..LaplacianParams::biased(10_000, 0.05, 1)
+        },
+        &mut AlwaysValid,
+    )
+    .unwrap();
+    let per = |s: &mimic_plan::rrt::PlanStats, x: usize| x as f64 / s.nodes_added as f64;
+    let (pn, rn) = (per(&near.stats, near.stats.parent_rewires), per(&near.stats, near.stats.rewires));
+    let (po, ro) = (per(&one.stats, one.stats.parent_rewires), per(&one.stats, one.stats.rewires));
+    println!("Near sets: parent {pn:.3} rewire {rn:.3} d_sum {:.4e}", near.d_sum);
+    println!("nearest only: parent {po:.3} rewire {ro:.3} d_sum {:.4e}", one.d_sum);
+    assert!(po < 0.01, "parent changes per node {po}");
+    assert!(ro < 0.5 * rn, "rewires per node {ro} vs {rn}");
+    assert!(one.d_sum <= 2.0 * near.d_sum, "d_sum {} vs {}", one.d_sum, near.d_sum);
+}

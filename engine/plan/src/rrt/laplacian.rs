@@ -51,6 +51,14 @@ pub enum Rewiring {
     Reduced,
     /// No rewiring (the "optional simplification" after Fig. 2.18).
     None,
+    /// Index `id + 1` only, and the Near sets of both ParentId and RewireId cut to the single
+    /// node of least offset. The second reading of "Reduced rewiring" (Sec. 2.9.3): with
+    /// `p_q = p_hat_q + dp_q` the cost grows quadratically in the offset `dp_q`, "the problem
+    /// is reduced to find the node with minimal offset", i.e. one nearest neighbour over
+    /// `p_hat` (ParentId, biased) or of `p_hat(new)` (RewireId) instead of a Near set.
+    /// `Reduced` keeps the Near set (`k_nearest` / `near_radius`), this variant keeps one node
+    /// (with `k_nearest`; the radius Near sets of `k_nearest = false` are left whole).
+    NearestOnly,
 }
 
 /// Parameters (Table 2.2 / Table 2.4).
@@ -459,7 +467,11 @@ impl<'a> Planner<'a> {
         self.near.clear();
         let tree = &self.tree;
         if self.k_nearest {
-            let k = (2.0 * std::f64::consts::E * (tree.len() as f64).ln()).ceil() as usize;
+            let k = if self.rewiring == Rewiring::NearestOnly {
+                1
+            } else {
+                (2.0 * std::f64::consts::E * (tree.len() as f64).ln()).ceil() as usize
+            };
             let k = k.max(1);
             let forest = if by_hat {
                 &self.by_hat[index]
