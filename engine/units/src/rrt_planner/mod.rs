@@ -115,7 +115,11 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
         return Err(invalid("delay", delay, "must be finite and >= 0"));
     }
     let err = |e: mimic_plan::PlanError| invalid("reference", format!("\"{}\"", path.display()), e);
-    let method = p.choice_or("method", "laplacian_rrt", &["laplacian_rrt", "potential_field"])?;
+    let method = p.choice_or(
+        "method",
+        "laplacian_rrt",
+        &["laplacian_rrt", "potential_field"],
+    )?;
     // Both methods' parameters are read (a system file may carry both; `--set` picks one).
     let gains = PotentialParams {
         kr: p.f64_or("kr", 1.0)?,
@@ -159,7 +163,12 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
         // IK-feasibility veto (Sec. 2.10.3): the segment's end must be inside the reach sphere.
         let mut veto = |_: &[f64], to: &[f64], _: usize| {
             reach.is_empty()
-                || to.iter().zip(&reach[..m]).map(|(a, c)| (a - c).powi(2)).sum::<f64>().sqrt()
+                || to
+                    .iter()
+                    .zip(&reach[..m])
+                    .map(|(a, c)| (a - c).powi(2))
+                    .sum::<f64>()
+                    .sqrt()
                     <= reach[m]
         };
         let r = laplacian_rrt_star(&reference, &scene, &params, &mut veto).map_err(err)?;
