@@ -118,14 +118,14 @@ def fig2_18() -> None:
     for r in rows("fig2_18_rewiring.csv"):
         agg[r["algorithm"]][0].append(float(r["parent_share"]))
         agg[r["algorithm"]][1].append(float(r["rewire_share"]))
-    names = [n for n in ["RRT*", "unbiased", "biased", "biased, nearest only"] if n in agg]
+    names = [n for n in ["RRT*", "unbiased", "biased", "biased nearest-only"] if n in agg]
     x = np.arange(len(names))
     fig, ax = plt.subplots(figsize=(6, 3.8))
     for k, (label, off) in enumerate([("Parent(-Id)", -0.2), ("Rewire(-Id)", 0.2)]):
         means = [100 * np.mean(agg[n][k]) for n in names]
         sds = [100 * np.std(agg[n][k]) for n in names]
         ax.bar(x + off, means, 0.4, yerr=sds, label=label)
-    ax.set_xticks(x, [n.replace(", ", ",\n") for n in names])
+    ax.set_xticks(x, [n.replace(" ", "\n") for n in names])
     ax.set_ylabel("operations per new node [%]")
     ax.set_title("Share of rewiring operations (10 seeds)")
     ax.legend()

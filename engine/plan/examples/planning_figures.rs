@@ -158,7 +158,7 @@ fn main() {
                 .map(|r| r.stats),
             ),
             (
-                "biased, nearest only",
+                "biased nearest-only",
                 laplacian_rrt_star(
                     &reference,
                     &scene,
