@@ -11,7 +11,6 @@
 //! (`nearest`: `Rewiring::NearestOnly` instead of the default `Reduced`).
 
 #[path = "../tests/common/mod.rs"]
-#[allow(dead_code)] // the other scenes serve the tests
 mod common;
 
 use mimic_plan::rrt::{AlwaysValid, LaplacianParams, laplacian_rrt_star};
