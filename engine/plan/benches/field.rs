@@ -35,7 +35,10 @@ fn bench(c: &mut Criterion) {
                 segment_distance: seg,
                 ..FieldParams::default()
             };
-            let name = format!("{}_{iterations}_iterations", if seg { "segment" } else { "point" });
+            let name = format!(
+                "{}_{iterations}_iterations",
+                if seg { "segment" } else { "point" }
+            );
             g.bench_function(name, |b| b.iter(|| avoid(&r, &obs, &p).unwrap()));
         }
     }

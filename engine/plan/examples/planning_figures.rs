@@ -47,7 +47,13 @@ fn write_obstacles(dir: &Path, name: &str, obstacles: &[Obstacle]) {
     for o in obstacles {
         match o {
             Obstacle::Sphere { c, r } => {
-                writeln!(s, "sphere,{},{},{},{r},{r},{r}", c[0], c[1], c.get(2).unwrap_or(&0.0))
+                writeln!(
+                    s,
+                    "sphere,{},{},{},{r},{r},{r}",
+                    c[0],
+                    c[1],
+                    c.get(2).unwrap_or(&0.0)
+                )
             }
             Obstacle::Box { c, h } => writeln!(
                 s,
@@ -82,7 +88,10 @@ fn main() {
     for seed in 0..30u64 {
         for (name, params) in [
             ("biased", LaplacianParams::biased(10_000, 0.05, seed)),
-            ("unbiased", LaplacianParams::unbiased(5000, 0.05, 0.08, seed)),
+            (
+                "unbiased",
+                LaplacianParams::unbiased(5000, 0.05, 0.08, seed),
+            ),
         ] {
             let r = match laplacian_rrt_star(&reference, &scene, &params, &mut AlwaysValid) {
                 Ok(r) => r,
@@ -199,7 +208,14 @@ fn main() {
     .unwrap();
     let mut rp = rrt_params(3);
     rp.iterations = 10_000;
-    let rrt = rrt_star(straight.point(0), straight.point(49), &sscene, &rp, &mut AlwaysValid).unwrap();
+    let rrt = rrt_star(
+        straight.point(0),
+        straight.point(49),
+        &sscene,
+        &rp,
+        &mut AlwaysValid,
+    )
+    .unwrap();
     write_points(dir, "fig2_17_lap_path.csv", lap.path.points(), 2);
     write_points(dir, "fig2_17_rrt_path.csv", &rrt.path, 2);
     write_tree(dir, "fig2_17_lap_tree.csv", &lap.tree);

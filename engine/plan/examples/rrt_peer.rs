@@ -10,12 +10,29 @@ mod common;
 use mimic_plan::rrt::{AlwaysValid, LaplacianParams, RrtStarParams, laplacian_rrt_star, rrt_star};
 
 fn main() {
-    let seeds: u64 = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(20);
+    let seeds: u64 = std::env::args()
+        .nth(1)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(20);
     let (reference, scene) = common::straight_scene();
     println!("planner,seed,first_solution_s,first_iteration,length_10k,seconds_10k");
     for seed in 0..seeds {
-        let p = RrtStarParams { iterations: 10_000, step: 0.05, gamma: 1.0, near_radius: 0.15, goal_bias: 0.05, seed };
-        let r = rrt_star(reference.point(0), reference.point(49), &scene, &p, &mut AlwaysValid).unwrap();
+        let p = RrtStarParams {
+            iterations: 10_000,
+            step: 0.05,
+            gamma: 1.0,
+            near_radius: 0.15,
+            goal_bias: 0.05,
+            seed,
+        };
+        let r = rrt_star(
+            reference.point(0),
+            reference.point(49),
+            &scene,
+            &p,
+            &mut AlwaysValid,
+        )
+        .unwrap();
         println!(
             "mimic_rrt_star,{seed},{:.6},{},{:.6},{:.6}",
             r.stats.first_solution_seconds.unwrap(),
@@ -23,7 +40,13 @@ fn main() {
             r.length,
             r.stats.seconds
         );
-        let l = laplacian_rrt_star(&reference, &scene, &LaplacianParams::biased(10_000, 0.05, seed), &mut AlwaysValid).unwrap();
+        let l = laplacian_rrt_star(
+            &reference,
+            &scene,
+            &LaplacianParams::biased(10_000, 0.05, seed),
+            &mut AlwaysValid,
+        )
+        .unwrap();
         let len: f64 = l
             .path
             .points()

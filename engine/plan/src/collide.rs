@@ -63,9 +63,10 @@ impl ParryScene {
                 });
             }
             shapes.push(match o {
-                Obstacle::Sphere { c, r } => {
-                    (Pose::from_translation(v3(c)), SharedShape::new(Ball::new(*r)))
-                }
+                Obstacle::Sphere { c, r } => (
+                    Pose::from_translation(v3(c)),
+                    SharedShape::new(Ball::new(*r)),
+                ),
                 Obstacle::Box { c, h } => {
                     let hz = if m == 3 { h[2] } else { 1.0 };
                     (

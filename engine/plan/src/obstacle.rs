@@ -238,7 +238,11 @@ impl Obstacle {
             Obstacle::ConvexMesh(mesh) => {
                 let q = DVec3::new(p[0], p[1], p[2]);
                 let proj = mesh.shape.project_local_point(q, false);
-                let v = if proj.is_inside { proj.point - q } else { q - proj.point };
+                let v = if proj.is_inside {
+                    proj.point - q
+                } else {
+                    q - proj.point
+                };
                 let d = v.length();
                 if d > 0.0 {
                     grad.copy_from_slice(&[v.x / d, v.y / d, v.z / d]);

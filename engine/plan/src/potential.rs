@@ -84,7 +84,11 @@ pub fn potential_field(
             }
         }
         let norm = push.iter().map(|x| x * x).sum::<f64>().sqrt();
-        let s = if norm > p.max_step { p.max_step / norm } else { 1.0 };
+        let s = if norm > p.max_step {
+            p.max_step / norm
+        } else {
+            1.0
+        };
         for k in 0..m {
             out[i * m + k] = prev[k]
                 + (r[i * m + k] - r[(i - 1) * m + k])

@@ -12,7 +12,10 @@ use mimic_plan::rrt::{AlwaysValid, LaplacianParams, LteMetric, laplacian_rrt_sta
 fn laplacian_rrt_star_beats_the_potential_field_in_d_sum() {
     let (reference, scene) = common::cup_scene();
     let parry = ParryScene::new(scene.obstacles(), 3).unwrap();
-    assert!(parry.first_violation(reference.points(), 0.0).is_some(), "the demo hits the books");
+    assert!(
+        parry.first_violation(reference.points(), 0.0).is_some(),
+        "the demo hits the books"
+    );
     // Table 2.4: n_r = 1000, w1 = 0.1, w2 = 1, phi_r = 1e-4, kappa_r = 0.6, sigma_r = 10.
     let mut params = LaplacianParams::biased(1000, 0.02, 0);
     params.phi_r = 1e-4;
@@ -31,7 +34,12 @@ fn laplacian_rrt_star_beats_the_potential_field_in_d_sum() {
     let pf = potential_field(
         &reference,
         scene.obstacles(),
-        &PotentialParams { kr: 1.0, d0: 0.05, ka: 0.2, max_step: 0.05 },
+        &PotentialParams {
+            kr: 1.0,
+            d0: 0.05,
+            ka: 0.2,
+            max_step: 0.05,
+        },
     )
     .unwrap();
     let end_error = pf.end_error;

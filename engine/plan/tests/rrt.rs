@@ -32,7 +32,11 @@ fn metric_and_continuation_match_an_independent_lte_solve() {
         .enumerate()
         .map(|(k, v)| v + 0.01 * ((k * 7919 % 13) as f64 - 6.0) / 6.0)
         .collect();
-    let e: Vec<f64> = path.iter().zip(reference.points()).map(|(a, b)| a - b).collect();
+    let e: Vec<f64> = path
+        .iter()
+        .zip(reference.points())
+        .map(|(a, b)| a - b)
+        .collect();
     let mut l1 = 0.0;
     let mut l2 = 0.0;
     for i in 1..n {
@@ -44,7 +48,11 @@ fn metric_and_continuation_match_an_independent_lte_solve() {
         }
     }
     let d = metric.d_sum(&path).unwrap();
-    assert!((d - (0.1 * l1 + l2)).abs() < 1e-14, "{d} vs {}", 0.1 * l1 + l2);
+    assert!(
+        (d - (0.1 * l1 + l2)).abs() < 1e-14,
+        "{d} vs {}",
+        0.1 * l1 + l2
+    );
 
     // Continuation at l = 20 against a weighted LTE solve of the whole path.
     let l = 20;
@@ -181,7 +189,10 @@ fn straight_reference_laplacian_rrt_star_resembles_rrt_star() {
         peak(&b),
         rrt.length
     );
-    assert!(peak(&a) > 0.05 && peak(&b) > 0.05, "both pass above the disc");
+    assert!(
+        peak(&a) > 0.05 && peak(&b) > 0.05,
+        "both pass above the disc"
+    );
     assert!(hausdorff < 0.06, "Hausdorff {hausdorff}");
 }
 
@@ -225,7 +236,11 @@ fn rewiring_share_falls_with_the_bias() {
         unbiased.stats.rewiring_share(),
         biased.stats.rewiring_share(),
     );
-    for (name, st) in [("RRT*", &rrt.stats), ("unbiased", &unbiased.stats), ("biased", &biased.stats)] {
+    for (name, st) in [
+        ("RRT*", &rrt.stats),
+        ("unbiased", &unbiased.stats),
+        ("biased", &biased.stats),
+    ] {
         println!(
             "rewiring share {name}: parent {:.3}, rewire {:.3}, total {:.3} ({} nodes)",
             st.parent_rewires as f64 / st.nodes_added as f64,
@@ -309,7 +324,10 @@ fn free_reference_is_followed_closely() {
         .zip(reference.points())
         .map(|(a, b)| (a - b).abs())
         .fold(0.0, f64::max);
-    println!("free reference: d_sum {:.3e}, max deviation {dev:.3e}", r.d_sum);
+    println!(
+        "free reference: d_sum {:.3e}, max deviation {dev:.3e}",
+        r.d_sum
+    );
     // Only the tiny exploration offsets (alpha_r <= phi_r 200^kappa_r = 2.8e-3) remain.
     assert!(r.d_sum < 1e-5 && dev < 1e-2, "{} {dev}", r.d_sum);
 }
@@ -340,11 +358,28 @@ fn nearest_only_rewiring_barely_rewires() {
     )
     .unwrap();
     let per = |s: &mimic_plan::rrt::PlanStats, x: usize| x as f64 / s.nodes_added as f64;
-    let (pn, rn) = (per(&near.stats, near.stats.parent_rewires), per(&near.stats, near.stats.rewires));
-    let (po, ro) = (per(&one.stats, one.stats.parent_rewires), per(&one.stats, one.stats.rewires));
-    println!("Near sets: parent {pn:.3} rewire {rn:.3} d_sum {:.4e}", near.d_sum);
-    println!("nearest only: parent {po:.3} rewire {ro:.3} d_sum {:.4e}", one.d_sum);
+    let (pn, rn) = (
+        per(&near.stats, near.stats.parent_rewires),
+        per(&near.stats, near.stats.rewires),
+    );
+    let (po, ro) = (
+        per(&one.stats, one.stats.parent_rewires),
+        per(&one.stats, one.stats.rewires),
+    );
+    println!(
+        "Near sets: parent {pn:.3} rewire {rn:.3} d_sum {:.4e}",
+        near.d_sum
+    );
+    println!(
+        "nearest only: parent {po:.3} rewire {ro:.3} d_sum {:.4e}",
+        one.d_sum
+    );
     assert!(po < 0.01, "parent changes per node {po}");
     assert!(ro < 0.5 * rn, "rewires per node {ro} vs {rn}");
-    assert!(one.d_sum <= 2.0 * near.d_sum, "d_sum {} vs {}", one.d_sum, near.d_sum);
+    assert!(
+        one.d_sum <= 2.0 * near.d_sum,
+        "d_sum {} vs {}",
+        one.d_sum,
+        near.d_sum
+    );
 }

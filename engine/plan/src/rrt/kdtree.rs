@@ -261,7 +261,11 @@ fn knn_in(
         ((mid + 1, hi), (lo, mid))
     };
     knn_in(level, first.0, first.1, q, k, r2, offer, out);
-    let bound = if out.len() == k { out[k - 1].0.min(r2) } else { r2 };
+    let bound = if out.len() == k {
+        out[k - 1].0.min(r2)
+    } else {
+        r2
+    };
     if diff * diff <= bound {
         knn_in(level, second.0, second.1, q, k, r2, offer, out);
     }
@@ -304,7 +308,9 @@ mod tests {
     use super::*;
 
     fn lcg(s: &mut u64) -> f64 {
-        *s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        *s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         (*s >> 11) as f64 / (1u64 << 53) as f64
     }
 

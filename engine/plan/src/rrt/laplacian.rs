@@ -132,7 +132,13 @@ impl LaplacianParams {
     }
 
     fn validate(&self) -> Result<()> {
-        let bad = |name, value, reason| Err(PlanError::InvalidParameter { name, value, reason });
+        let bad = |name, value, reason| {
+            Err(PlanError::InvalidParameter {
+                name,
+                value,
+                reason,
+            })
+        };
         if self.iterations == 0 {
             return bad("iterations", 0.0, "must be >= 1");
         }
@@ -355,7 +361,11 @@ impl<'a> Planner<'a> {
                         .map(|k| (self.p_rand[k] - p[k]).powi(2))
                         .sum::<f64>()
                         .sqrt();
-                    let s = if d > params.step { params.step / d } else { 1.0 };
+                    let s = if d > params.step {
+                        params.step / d
+                    } else {
+                        1.0
+                    };
                     for k in 0..m {
                         self.p_new[k] = p[k] + s * (self.p_rand[k] - p[k]);
                     }
@@ -383,7 +393,9 @@ impl<'a> Planner<'a> {
                     }
                 }
             }
-            let best = self.goal_node.map_or(f64::INFINITY, |g| self.tree.node(g).cost);
+            let best = self
+                .goal_node
+                .map_or(f64::INFINITY, |g| self.tree.node(g).cost);
             if best.is_finite() && self.stats.first_solution_iteration.is_none() {
                 self.stats.first_solution_iteration = Some(it);
                 self.stats.first_solution_seconds = Some(t0.elapsed().as_secs_f64());
@@ -531,7 +543,10 @@ impl<'a> Planner<'a> {
         let mut child_costs = Vec::with_capacity(self.tree.children(y).len());
         for &z in self.tree.children(y) {
             let zn = self.tree.node(z);
-            let c = new_cost + self.metric.edge_cost(zn.index, self.tree.pos(z), &py, Some(&pp));
+            let c = new_cost
+                + self
+                    .metric
+                    .edge_cost(zn.index, self.tree.pos(z), &py, Some(&pp));
             if c > zn.cost {
                 return false;
             }
@@ -591,7 +606,10 @@ impl<'a> Planner<'a> {
         };
         let ids = self.tree.path_to(g);
         debug_assert_eq!(ids.len(), self.metric.len());
-        debug_assert!(ids.iter().all(|&i| self.tree.node(i).parent != NO_PARENT || i == 0));
+        debug_assert!(
+            ids.iter()
+                .all(|&i| self.tree.node(i).parent != NO_PARENT || i == 0)
+        );
         let m = self.metric.dim();
         let mut pts = Vec::with_capacity(ids.len() * m);
         for &i in &ids {

@@ -212,7 +212,10 @@ impl LteMetric {
         let m = self.m;
         let j = (l + k).min(self.n - 1);
         let (a, b) = if l + k < self.n - 1 {
-            (self.a[l * self.sigma + k - 1], self.b[l * self.sigma + k - 1])
+            (
+                self.a[l * self.sigma + k - 1],
+                self.b[l * self.sigma + k - 1],
+            )
         } else {
             (0.0, 0.0)
         };

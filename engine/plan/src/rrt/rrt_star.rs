@@ -37,7 +37,13 @@ pub struct RrtStarParams {
 
 impl RrtStarParams {
     fn validate(&self) -> Result<()> {
-        let bad = |name, value, reason| Err(PlanError::InvalidParameter { name, value, reason });
+        let bad = |name, value, reason| {
+            Err(PlanError::InvalidParameter {
+                name,
+                value,
+                reason,
+            })
+        };
         if self.iterations == 0 {
             return bad("iterations", 0.0, "must be >= 1");
         }
@@ -71,7 +77,11 @@ pub struct RrtStarResult {
 }
 
 fn dist(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum::<f64>().sqrt()
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y) * (x - y))
+        .sum::<f64>()
+        .sqrt()
 }
 
 fn key(p: &[f64]) -> [f64; K] {
@@ -119,7 +129,11 @@ pub fn rrt_star(
         let nearest = e.item;
         let pn = tree.pos(nearest).to_vec();
         let d = dist(&pn, &p_rand);
-        let s = if d > params.step { params.step / d } else { 1.0 };
+        let s = if d > params.step {
+            params.step / d
+        } else {
+            1.0
+        };
         for k in 0..m {
             p_new[k] = pn[k] + s * (p_rand[k] - pn[k]);
         }
