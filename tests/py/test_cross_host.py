@@ -42,6 +42,7 @@ def two_hosts():
 def test_master_and_unit_server_on_two_hosts(two_hosts, mimic_bin, tmp_path):
     master_ns, unit_ns = two_hosts
     text = (REPO / "scenarios" / "msd_split.toml").read_text().replace("stop = 10.0", "stop = 2.0")
+    text = text.replace('script = "reports/', f'script = "{REPO}/scenarios/reports/')
     local = tmp_path / "local.toml"
     local.write_text(text)
     remote = tmp_path / "remote.toml"

@@ -14,6 +14,8 @@ PORT = 17481
 
 def system_text(port, remote=True, rtf=0.0, stop=10.0):
     text = (REPO / "scenarios" / "msd_split.toml").read_text()
+    # the copy lives elsewhere: its report script by absolute path
+    text = text.replace('script = "reports/', f'script = "{REPO}/scenarios/reports/')
     text = text.replace("stop = 10.0", f"stop = {stop}\nreal_time_factor = {rtf}")
     if remote:
         text = text.replace('kind = "msd_mass"', 'kind = "msd_mass"\nremote = true\ntimeout_ms = 3000')
