@@ -30,14 +30,8 @@ def system_copy(tmp_path, method):
 def run(mimic_bin, tmp_path, method):
     system = system_copy(tmp_path, method)
     out = tmp_path / method
-    for attempt in range(2):
-        res = subprocess.run([mimic_bin, "run", str(system), "--out", str(out), "-q"], cwd=REPO, capture_output=True,
-                             text=True, timeout=300, env={**os.environ, "NO_COLOR": "1"})
-        # Known transport flake (about 1 run in 10 here, reported to the lead): after all steps
-        # completed, `terminate` sometimes finds the Python unit's liveliness token already gone.
-        # Only that exact failure is retried, once; anything else fails at once.
-        if res.returncode == 0 or "failed in terminate" not in res.stderr or "liveliness token" not in res.stderr:
-            break
+    res = subprocess.run([mimic_bin, "run", str(system), "--out", str(out), "-q"], cwd=REPO, capture_output=True,
+                         text=True, timeout=300, env={**os.environ, "NO_COLOR": "1"})
     assert res.returncode == 0, res.stderr + res.stdout
     python = REPO / ".venv" / "bin" / "python"
     rep = subprocess.run([str(python if python.exists() else sys.executable),

@@ -130,9 +130,9 @@ impl RemoteUnit {
     fn wait(&mut self, rx: FifoChannelHandler<ZReply>, id: u64, call: &'static str) -> UnitResult<Reply> {
         let deadline = Instant::now() + self.opts.timeout;
         loop {
-            if !self.alive.load(Ordering::SeqCst) {
-                return Err(self.gone());
-            }
+            // The reply is read before liveliness is looked at: a unit that answers and then
+            // exits (the reply to `terminate`) drops its token right after its last reply,
+            // and that reply must not be lost to the race.
             let left = deadline.saturating_duration_since(Instant::now());
             if left.is_zero() {
                 return Err(UnitError::Timeout { call, timeout_ms: self.opts.timeout.as_millis() as u64 });
@@ -150,7 +150,12 @@ impl RemoteUnit {
                     }
                     return Ok(env.body);
                 }
-                Ok(None) => continue,
+                Ok(None) => {
+                    if !self.alive.load(Ordering::SeqCst) {
+                        return Err(self.gone());
+                    }
+                    continue;
+                }
                 Err(_) => {
                     // The query ended without an answer: the unit vanished or timed out.
                     if !self.alive.load(Ordering::SeqCst) {
@@ -354,7 +359,12 @@ impl Unit for RemoteUnit {
         if !self.alive.load(Ordering::SeqCst) {
             return Ok(()); // nothing left to terminate
         }
-        let r = self.call(Request::Terminate)?;
-        Self::expect_ok(r, "terminate")
+        match self.call(Request::Terminate) {
+            Ok(r) => Self::expect_ok(r, "terminate"),
+            // gone while terminating: what terminate asks for has happened, and every result
+            // was already collected by the steps before
+            Err(UnitError::Communication(_)) if !self.alive.load(Ordering::SeqCst) => Ok(()),
+            Err(e) => Err(e),
+        }
     }
 }
