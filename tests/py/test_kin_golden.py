@@ -26,8 +26,8 @@ def test_mimic_kin_matches_mujoco_on_1000_configs(tmp_path: pathlib.Path):
         check=True, cwd=REPO,
     )
     env = dict(os.environ, MIMIC_KIN_GOLDEN_DIR=str(tmp_path))
-    env.setdefault("CARGO_TARGET_DIR", "/work/target-kin" if pathlib.Path("/work/target-kin").exists()
-                   else str(REPO / "target"))
+    # the workspace's own target: `cargo test --workspace` built this test binary already
+    env.setdefault("CARGO_TARGET_DIR", str(REPO / "target"))
     out = subprocess.run(
         ["cargo", "test", "--release", "-p", "mimic-kin", "--test", "golden", "--", "--nocapture"],
         cwd=REPO, env=env, capture_output=True, text=True,
