@@ -273,3 +273,60 @@ fn bad_input_is_a_typed_error() {
     let e = err("model = \"hrp4.xml\"\ntasks = \"position:l_hand position:l_hand\"\n");
     assert!(e.contains("twice"), "{e}");
 }
+
+/// The collision level through the unit: hands sent across each other (the forearms would
+/// interpenetrate) stay apart with `collision = ...`, and `level_error` gains its entry.
+#[test]
+fn collision_pairs_keep_the_forearms_apart_through_the_unit() {
+    use mimic_control::collision::CollisionAvoidance;
+    let pairs = "l_forearm_geom:r_forearm_geom l_upper_arm_geom:r_forearm_geom r_upper_arm_geom:l_forearm_geom";
+    let run = |collision: bool| -> (f64, usize) {
+        let text = if collision {
+            format!("{HUMANOID}collision = \"{pairs}\"\n")
+        } else {
+            HUMANOID.to_string()
+        };
+        let mut u = build(&text).expect("builds");
+        let uu = u.as_mut();
+        init(uu);
+        let (q, bp, bq) = (vr(uu, "q"), vr(uu, "base_pos"), vr(uu, "base_quat"));
+        uu.set_f64(&[q], &STAND[7..]).unwrap();
+        uu.set_f64(&[bp], &STAND[0..3]).unwrap();
+        uu.set_f64(&[bq], &STAND[3..7]).unwrap();
+        uu.exit_initialization().unwrap();
+        let (l, r) = (vr(uu, "l_hand.target_pos"), vr(uu, "r_hand.target_pos"));
+        let model = mimic_kin::Model::from_file(models().join("hrp4.xml")).unwrap();
+        let g = |n: &str| model.geom_id(n).unwrap();
+        let ca = CollisionAvoidance {
+            pairs: vec![
+                (g("l_forearm_geom"), g("r_forearm_geom")),
+                (g("l_upper_arm_geom"), g("r_forearm_geom")),
+                (g("r_upper_arm_geom"), g("l_forearm_geom")),
+            ],
+            d_act: 0.05,
+            gain: 0.5,
+        };
+        let mut ws = model.workspace();
+        let dt = Duration(10_000_000);
+        let mut min_gap = f64::INFINITY;
+        let levels = uu.description().by_name("level_error").unwrap().dims.iter().product::<usize>();
+        for k in 0..150 {
+            uu.set_f64(&[l], &[0.30, -0.12, 1.0]).unwrap();
+            uu.set_f64(&[r], &[0.30, 0.12, 1.0]).unwrap();
+            uu.do_step(Time(k * dt.0), dt).unwrap();
+            let q_ref = get(uu, "q_ref", model.nq);
+            model.forward(&q_ref, &mut ws).unwrap();
+            let gap = (0..3).map(|i| ca.distance(&model, &ws, i).unwrap()).fold(f64::INFINITY, f64::min);
+            min_gap = min_gap.min(gap);
+        }
+        (min_gap, levels)
+    };
+    let (gap0, levels0) = run(false);
+    let (gap1, levels1) = run(true);
+    println!("ik_controller, hands crossing: min arm gap {gap0:.4} m without, {gap1:.4} m with the collision level");
+    assert!(gap0 < 0.0, "without the level the arms interpenetrate: {gap0}");
+    assert!(gap1 > 0.0, "with the level they stay apart: {gap1}");
+    assert_eq!((levels0, levels1), (3, 4));
+    let e = build(&format!("{HUMANOID}collision = \"l_forearm_geom:nope\"\n")).err().expect("unknown geom");
+    assert!(e.to_string().contains("nope"), "{e}");
+}

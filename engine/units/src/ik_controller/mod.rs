@@ -23,7 +23,9 @@
 //! `gain` (default 0.5), `iterations` per step (1), `damping` (`pi_d`, 1e-4), `w0`/`w1`
 //! (manipulability damping (3.6), 0), `max_step` (largest joint change per step, 0.05 rad),
 //! `joint_limits` (true), `prioritization` ("compensated" | "projected"), `feedback`,
-//! `foot_points` ([0.1, 0.05] m, see [`spec`]), `joints` (space-separated 1-dof joint names of `q` / `q_cmd`; default all, model order).
+//! `foot_points` ([0.1, 0.05] m, see [`spec`]), `joints` (space-separated 1-dof joint names of `q` / `q_cmd`; default all, model order),
+//! `collision` (capsule pairs `GEOM:GEOM ...` kept apart by their own priority level, see
+//! `collision_level`; with it `level_error` / `level_residual` gain one entry for that level).
 //!
 //! Inputs: `q` (joint positions), `base_pos` (3) and `base_quat` (4, w x y z) when the model's
 //! first joint is free, `SITE.target_pos` (3) per `position` task and `SITE.target_rot` (9,
@@ -294,7 +296,16 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
         }
         task_levels.push(out);
     }
-    let nl = task_levels.len();
+    let collision = collision_level(p, &model, task_levels.len())?;
+    if let Some((at, _)) = &collision {
+        // task levels at or below the inserted collision level move down by one
+        for bd in &mut bindings {
+            if bd.level >= *at {
+                bd.level += 1;
+            }
+        }
+    }
+    let nl = task_levels.len() + usize::from(collision.is_some());
     let q_cmd = b.var(
         VarSpec::output("q_cmd", VarType::F64)
             .dims(&[nj])
@@ -328,8 +339,11 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
             .start(Value::Bool(vec![false]))
             .describe("q_ref initialized from the inputs"),
     );
-    let ik = Ik::new(&model, task_levels, params)
-        .map_err(|e| invalid("tasks", format!("\"{text}\""), e))?;
+    let ik = match collision {
+        None => Ik::new(&model, task_levels, params),
+        Some((at, ca)) => Ik::with_collision(&model, task_levels, params, at, ca),
+    }
+    .map_err(|e| invalid("tasks", format!("\"{text}\""), e))?;
     let desc = b.build();
     let store = VarStore::new(&desc);
     let (nq, nv) = (model.nq, model.nv);
@@ -534,4 +548,45 @@ impl Unit for IkController {
         self.store.phase = Phase::Terminated;
         Ok(())
     }
+}
+
+/// The optional capsule collision-avoidance level (thesis Sec. 3.4.1, self-collision task):
+/// `collision = "l_forearm_geom:r_forearm_geom ..."` (geom pairs), inserted at priority
+/// `collision_level` (default 1: below the first level, typically the feet, above balance and
+/// hands), active below `collision_distance` (m, default 0.05) with `collision_gain` (default
+/// 0.5 per step). `None` when `collision` is absent or empty.
+fn collision_level(
+    p: &Params,
+    model: &Model,
+    n_levels: usize,
+) -> Result<Option<(usize, mimic_control::collision::CollisionAvoidance)>, ParamError> {
+    let text = p.str_or("collision", "")?;
+    let at = p.usize_or("collision_level", 1.min(n_levels))?;
+    let d_act = p.positive_or("collision_distance", 0.05)?;
+    let gain = p.positive_or("collision_gain", 0.5)?;
+    let mut pairs = Vec::new();
+    for pair in text.split_whitespace() {
+        let bad = |why: String| ParamError::Invalid {
+            key: "collision".into(),
+            value: format!("\"{pair}\""),
+            reason: why,
+        };
+        let (a, b) = pair
+            .split_once(':')
+            .ok_or_else(|| bad("expected GEOM:GEOM".into()))?;
+        let ga = model.geom_id(a).map_err(|e| bad(e.to_string()))?;
+        let gb = model.geom_id(b).map_err(|e| bad(e.to_string()))?;
+        pairs.push((ga, gb));
+    }
+    if pairs.is_empty() {
+        return Ok(None);
+    }
+    if at > n_levels {
+        return Err(ParamError::Invalid {
+            key: "collision_level".into(),
+            value: at.to_string(),
+            reason: format!("there are {n_levels} task levels"),
+        });
+    }
+    Ok(Some((at, mimic_control::collision::CollisionAvoidance { pairs, d_act, gain })))
 }
