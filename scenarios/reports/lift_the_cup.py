@@ -73,6 +73,9 @@ def main() -> None:
     rep.metric("end_error", float(rec["planner.end_error"][-1]), "m", note="planned path's end to the demonstrated goal")
     rep.metric("hand_goal_error", float(np.linalg.norm(hand[-1] - goal)), "m", note="simulated hand at the end to the goal")
     rep.metric("tree_nodes", int(rec["planner.nodes"][-1]))
+    if "planner.ik_checks" in rec:
+        rep.metric("ik_checks", int(rec["planner.ik_checks"][-1]), note="IK feasibility checks while planning")
+        rep.metric("ik_refused", int(rec["planner.ik_refused"][-1]), note="tree segments the IK veto refused")
     rep.metric("book_clearance_planned", clear_plan, "m", note=f"planned hand point to the books (demonstration: {demo_clear:.3f})")
     rep.metric("book_clearance_hand", clear_hand, "m", note="simulated right hand site to the books")
     rep.metric("table_clearance_planned", clear_table, "m", note="planned hand point to the table top")

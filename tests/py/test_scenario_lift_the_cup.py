@@ -68,6 +68,8 @@ def test_laplacian_rrt_clears_the_books_and_reaches_the_goal(runs):
     assert m["end_error"] == 0.0
     assert m["hand_goal_error"] < 0.04
     assert m["tracking_rms"] < 0.03
+    # every tree segment passed the IK feasibility check (feet held, COM over them)
+    assert m["ik_checks"] > m["tree_nodes"] > 0
 
 
 def test_laplacian_rrt_keeps_d_sum_far_below_the_potential_field(runs):

@@ -15,7 +15,10 @@
 //! the IK-feasibility veto of Sec. 2.10.3 in its simplest honest form: a tree segment whose
 //! end lies farther than `r` from `c` (the arm's reach sphere around its shoulder) is
 //! rejected. It is a necessary condition of IK feasibility, not a full IK solve. `delay`
-//! (s, default 0) holds the start before the path is played.
+//! (s, default 0) holds the start before the path is played. `ik_model` (MJCF of the robot,
+//! optional) adds the full IK veto ([`ik_veto`]): the prioritized IK, feet held and COM over
+//! them, must bring `ik_site` ("r_hand") within `ik_tol` (0.01 m) of the segment's end within
+//! `ik_iterations` (30) steps from the model's `qpos0`; outputs `ik_checks`, `ik_refused`.
 //!
 //! Outputs after a step to `t + dt`: `q` (f64\[m\], the path at `t + dt - delay`, linear
 //! between samples, held at the ends), `d_sum` (f64, (2.37) of the path, `w1`, `w2`, for either
@@ -64,6 +67,9 @@ struct Plan {
     d_sum: f64,
     end_error: f64,
     nodes: usize,
+    /// IK checks run / candidates the IK veto refused (0 without `ik_model`).
+    ik_checks: usize,
+    ik_refused: usize,
 }
 
 /// Obstacles from a flat parameter list of `stride`-sized records.
@@ -147,6 +153,8 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
             format!("expected [c_1..c_{m}, r], finite, r > 0"),
         ));
     }
+    // read for either method (unread parameters are refused); used by Laplacian-RRT* only
+    let mut ik = ik_veto(p, m)?;
     let plan = if method == "potential_field" {
         let r = potential_field(&reference, scene.obstacles(), &gains)
             .map_err(|e| invalid("kr/d0/ka/pf_step", "", e))?;
@@ -158,20 +166,26 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
             d_sum,
             end_error: r.end_error,
             nodes: 0,
+            ik_checks: 0,
+            ik_refused: 0,
         }
     } else {
-        // IK-feasibility veto (Sec. 2.10.3): the segment's end must be inside the reach sphere.
+        // IK-feasibility veto (Sec. 2.10.3): the segment's end must be inside the reach sphere
+        // (cheap necessary condition, checked first) and, with `ik_model`, reachable by the
+        // prioritized IK with the feet held and the COM over them.
         let mut veto = |_: &[f64], to: &[f64], _: usize| {
-            reach.is_empty()
+            let in_reach = reach.is_empty()
                 || to
                     .iter()
                     .zip(&reach[..m])
                     .map(|(a, c)| (a - c).powi(2))
                     .sum::<f64>()
                     .sqrt()
-                    <= reach[m]
+                    <= reach[m];
+            in_reach && ik.as_mut().is_none_or(|v| v.feasible(to))
         };
         let r = laplacian_rrt_star(&reference, &scene, &params, &mut veto).map_err(err)?;
+        let (ik_checks, ik_refused) = ik.as_ref().map_or((0, 0), |v| (v.checks, v.refused));
         let n = r.path.len();
         let end_error = r
             .path
@@ -187,6 +201,8 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
             d_sum: r.d_sum,
             end_error,
             nodes: r.stats.tree_nodes,
+            ik_checks,
+            ik_refused,
         }
     };
 
@@ -217,6 +233,16 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
         VarSpec::output("nodes", VarType::I64)
             .start(Value::I64(vec![plan.nodes as i64]))
             .describe("Laplacian-RRT* tree size"),
+    );
+    b.var(
+        VarSpec::output("ik_checks", VarType::I64)
+            .start(Value::I64(vec![plan.ik_checks as i64]))
+            .describe("IK feasibility checks run while planning"),
+    );
+    b.var(
+        VarSpec::output("ik_refused", VarType::I64)
+            .start(Value::I64(vec![plan.ik_refused as i64]))
+            .describe("tree segments the IK veto refused"),
     );
     let desc = b.build();
     let store = VarStore::new(&desc);
@@ -275,6 +301,26 @@ impl Unit for RrtPlanner {
         Ok(())
     }
 }
+
+/// The IK veto of `ik_model` (MJCF, relative to the system file), `ik_site` ("r_hand"),
+/// `ik_tol` (0.01 m), `ik_iterations` (30); `None` without `ik_model`. 3D paths only.
+fn ik_veto(p: &Params, m: usize) -> Result<Option<ik_veto::IkVeto>, ParamError> {
+    let Some(path) = p.path("ik_model")? else {
+        return Ok(None);
+    };
+    let site = p.str_or("ik_site", "r_hand")?;
+    let tol = p.positive_or("ik_tol", 0.01)?;
+    let iterations = p.usize_or("ik_iterations", 30)?;
+    if m != 3 {
+        return Err(invalid("ik_model", path.display(), "the IK veto needs a 3D path"));
+    }
+    let model = mimic_kin::Model::from_file(&path).map_err(|e| invalid("ik_model", path.display(), e))?;
+    ik_veto::IkVeto::new(model, &site, None, tol, iterations)
+        .map(Some)
+        .map_err(|e| invalid("ik_site", &site, e))
+}
+
+mod ik_veto;
 
 #[cfg(test)]
 mod tests;
