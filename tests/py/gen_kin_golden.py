@@ -172,7 +172,7 @@ def collision_pairs(m: mujoco.MjModel) -> list[list[int]]:
     is switched off: its bounding boxes ignore margins and would prune far pairs between
     multi-geom bodies (the world and everything welded to it). Every non-plane geom is turned
     into a small sphere, since some narrow-phase functions (box-box) honour only small margins;
-    the filter itself does not look at shapes."""
+    the filter itself does not look at shapes. Explicit `<pair>`s get the same margin."""
     m = copy.deepcopy(m)
     m.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_MIDPHASE
     plane = m.geom_type == mujoco.mjtGeom.mjGEOM_PLANE
@@ -181,6 +181,9 @@ def collision_pairs(m: mujoco.MjModel) -> list[list[int]]:
     m.geom_rbound[~plane] = 0.01
     m.geom_margin[:] = 100.0
     m.geom_gap[:] = 0.0
+    # explicit <contact><pair> entries carry their own margin
+    m.pair_margin[:] = 100.0
+    m.pair_gap[:] = 0.0
     d = mujoco.MjData(m)
     mujoco.mj_forward(m, d)
     pairs = {tuple(sorted((int(c.geom1), int(c.geom2)))) for c in d.contact[: d.ncon]}

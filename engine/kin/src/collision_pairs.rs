@@ -4,7 +4,10 @@
 //! As in MuJoCo (`mj_collision`): every geom pair `(g1, g2)`, `g1 < g2`, such that
 //! 1. `contype1 & conaffinity2 != 0 || contype2 & conaffinity1 != 0`;
 //! 2. their weld bodies differ (a body without joints that is not mocap is welded to its
-//!    parent; the world and everything welded to it is body 0);
+//!    parent; the world and everything welded to it is body 0), and not both of them are
+//!    static (the world or a mocap body: MuJoCo never collides static with static, so a mocap
+//!    body meets neither the world nor another mocap body; checked against MuJoCo in
+//!    `tests/all_models.rs`);
 //! 3. neither weld body is the other's weld parent, unless one of them is the world
 //!    (MuJoCo's default `filterparent`);
 //! 4. the body pair is not in a `<contact><exclude>`.
@@ -41,7 +44,8 @@ pub(crate) fn collision_pairs(model: &Model, rules: &ContactRules) -> Vec<(GeomI
             }
             let (b1, b2) = (g1.body.0, g2.body.0);
             let (w1, w2) = (weld[b1], weld[b2]);
-            if w1 == w2 {
+            let is_static = |w: usize| w == 0 || model.bodies[w].mocap;
+            if w1 == w2 || (is_static(w1) && is_static(w2)) {
                 continue;
             }
             if w1 != 0 && w2 != 0 && (w1 == weld_parent(w2) || w2 == weld_parent(w1)) {
