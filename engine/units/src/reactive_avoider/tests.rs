@@ -12,7 +12,11 @@ fn floats(v: &[f64]) -> ParamValue {
 fn reference_csv() -> std::path::PathBuf {
     let dir = std::env::temp_dir().join(format!("mimic-reactive-avoider-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("line.csv");
+    // one file per call: the tests run in parallel threads of one process, and a shared file
+    // could be read while another test truncates it
+    static CALLS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let k = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let path = dir.join(format!("line-{k}.csv"));
     let mut s = String::from("t,x,y\n");
     for i in 0..101 {
         let t = i as f64 / 100.0;
