@@ -24,50 +24,9 @@ pub struct CollisionAvoidance {
     pub gain: f64,
 }
 
-/// Closest points `(c1, c2)` of segments `[p1, q1]`, `[p2, q2]` (Ericson, Sec. 5.1.9).
-pub fn closest_points(
-    p1: &Vector3<f64>,
-    q1: &Vector3<f64>,
-    p2: &Vector3<f64>,
-    q2: &Vector3<f64>,
-) -> (Vector3<f64>, Vector3<f64>) {
-    const EPS: f64 = 1e-18;
-    let (d1, d2, r) = (q1 - p1, q2 - p2, p1 - p2);
-    let (a, e, f) = (d1.dot(&d1), d2.dot(&d2), d2.dot(&r));
-    let (s, t);
-    if a <= EPS && e <= EPS {
-        return (*p1, *p2);
-    }
-    if a <= EPS {
-        s = 0.0;
-        t = (f / e).clamp(0.0, 1.0);
-    } else {
-        let c = d1.dot(&r);
-        if e <= EPS {
-            t = 0.0;
-            s = (-c / a).clamp(0.0, 1.0);
-        } else {
-            let b = d1.dot(&d2);
-            let den = a * e - b * b;
-            let mut s0 = if den > EPS {
-                ((b * f - c * e) / den).clamp(0.0, 1.0)
-            } else {
-                0.0
-            };
-            let mut t0 = (b * s0 + f) / e;
-            if t0 < 0.0 {
-                t0 = 0.0;
-                s0 = (-c / a).clamp(0.0, 1.0);
-            } else if t0 > 1.0 {
-                t0 = 1.0;
-                s0 = ((b - c) / a).clamp(0.0, 1.0);
-            }
-            s = s0;
-            t = t0;
-        }
-    }
-    (p1 + d1 * s, p2 + d2 * t)
-}
+/// Closest points `(c1, c2)` of segments `[p1, q1]`, `[p2, q2]` (Ericson, Sec. 5.1.9): the
+/// kinematics crate's, which its capsule distances use too.
+pub use mimic_kin::segment_closest_points as closest_points;
 
 /// Core segment `(start, end, radius)` of a sphere or capsule geom in world coordinates.
 pub fn core_segment(

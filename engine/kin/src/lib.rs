@@ -29,6 +29,7 @@ mod model;
 mod segment;
 mod xml;
 
+pub use segment::segment_closest_points;
 pub use distance::{CollisionShape, GeomShapes, collision_shape};
 pub use error::{KinError, Location, Result};
 pub use kinematics::Workspace;

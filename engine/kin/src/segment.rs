@@ -14,6 +14,18 @@ pub(crate) fn segment_segment_distance(
     p2: &Vector3<f64>,
     q2: &Vector3<f64>,
 ) -> f64 {
+    let (c1, c2) = segment_closest_points(p1, q1, p2, q2);
+    (c1 - c2).norm()
+}
+
+/// Closest points `(c1, c2)` of segments `[p1, q1]` and `[p2, q2]` (Ericson, Sec. 5.1.9);
+/// degenerate segments (points) are handled.
+pub fn segment_closest_points(
+    p1: &Vector3<f64>,
+    q1: &Vector3<f64>,
+    p2: &Vector3<f64>,
+    q2: &Vector3<f64>,
+) -> (Vector3<f64>, Vector3<f64>) {
     let d1 = q1 - p1;
     let d2 = q2 - p2;
     let r = p1 - p2;
@@ -22,7 +34,7 @@ pub(crate) fn segment_segment_distance(
     let f = d2.dot(&r);
     let (s, t);
     if a <= EPS && e <= EPS {
-        return r.norm();
+        return (*p1, *p2);
     }
     if a <= EPS {
         s = 0.0;
@@ -52,9 +64,7 @@ pub(crate) fn segment_segment_distance(
             t = t0;
         }
     }
-    let c1 = p1 + d1 * s;
-    let c2 = p2 + d2 * t;
-    (c1 - c2).norm()
+    (p1 + d1 * s, p2 + d2 * t)
 }
 
 #[cfg(test)]
