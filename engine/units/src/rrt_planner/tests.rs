@@ -13,7 +13,10 @@ fn floats(v: &[f64]) -> ParamValue {
 fn reference_csv() -> std::path::PathBuf {
     let dir = std::env::temp_dir().join(format!("mimic-rrt-planner-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("straight.csv");
+    // one file per call: parallel tests of one process must not share (and truncate) a file
+    static CALLS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let k = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let path = dir.join(format!("straight-{k}.csv"));
     let mut s = String::from("t,x,y\n");
     for i in 0..50 {
         let t = i as f64 / 49.0;
