@@ -17,7 +17,8 @@
 
 use crate::collision::CollisionAvoidance;
 use crate::error::{ControlError, Result, dim};
-use crate::linalg::{Projector, Wdls, adaptive_damping, manipulability};
+use crate::kernels::{LevelSolver, dot, manipulability_t, project_rows};
+use crate::linalg::adaptive_damping;
 use mimic_kin::{BodyId, JointKind, Model, SiteId, Workspace};
 use nalgebra::{DMatrix, Matrix3, Matrix3xX, Quaternion, Rotation3, UnitQuaternion, Vector3};
 
@@ -31,6 +32,32 @@ pub enum TaskKind {
     Orientation { site: SiteId, target: Matrix3<f64> },
     /// Whole-model centre of mass; error `target - c`.
     Com { target: Vector3<f64> },
+    /// COM balance as an inequality (Sec. 3.4.1: the ground projection of the COM stays in
+    /// the support polygon, the convex hull of the ground projections of `points`, e.g. the
+    /// foot corners). One row per hull edge, active only while the COM projection is closer
+    /// than `margin + band` to that edge's line: `n^T (J_com - (1-l) J_a - l J_b) dq =
+    /// gain * max(margin - s, 0)` ([`crate::support`]): inside the band the outward motion
+    /// is stopped, below the margin the COM is pushed back. Reading: the thesis states the
+    /// goal ("keeping the projected COM within the support polygon") and gives the equality
+    /// controller towards the polygon centre; we add the activation form of its collision
+    /// task (rows only near the boundary), so the COM is free inside.
+    ComSupport {
+        points: Vec<SiteId>,
+        margin: f64,
+        band: f64,
+    },
+    /// Imitation task driven by a cost gradient (Sec. 3.4.1: `xdot_im = -K_im c_im`,
+    /// `J_im = (d c_im / d q)^T`): one row, `c = 1/2 sum_i (q_i - r_i)^2` over the listed
+    /// 1-dof joints (`(qpos address, dof)` pairs) against the demonstrated posture
+    /// `reference` (move it every step to follow a demonstration), row `dc/dq`, desired
+    /// velocity `-gain c`. Reading: the thesis writes `q2 = J_im x_im` with `J_im` the cost's
+    /// gradient; we solve the one-row task with the level's WDLS inverse like every task
+    /// (with `Wq = 0`: `dq = -gain c grad / |grad|^2`, i.e. `-gain/2 (q - r)` in the free
+    /// directions), inside the null space of the higher levels.
+    Imitation {
+        joints: Vec<(usize, usize)>,
+        reference: Vec<f64>,
+    },
 }
 
 /// One task: what, which world axes (rows), gain `K` (`xdot = K e`) and task weight (`Wx`).
@@ -78,8 +105,53 @@ impl Task {
         self.weight = weight;
         self
     }
+    /// COM-in-support-polygon inequality over the ground projections of `points` (at least
+    /// three, e.g. foot corners), active within `margin + band` of an edge; gain 1.
+    pub fn com_support(points: Vec<SiteId>, margin: f64, band: f64) -> Task {
+        Task::new(TaskKind::ComSupport {
+            points,
+            margin,
+            band,
+        })
+    }
+    /// Imitation of a demonstrated posture of the 1-dof (hinge / slide) `joints`; `reference`
+    /// holds one value per joint. Errors on other joint kinds or wrong lengths.
+    pub fn imitation(
+        model: &Model,
+        joints: &[mimic_kin::JointId],
+        reference: Vec<f64>,
+    ) -> Result<Task> {
+        if reference.len() != joints.len() {
+            return Err(dim("imitation reference", joints.len(), reference.len()));
+        }
+        let mut adr = Vec::with_capacity(joints.len());
+        for j in joints {
+            let jt = model
+                .joints
+                .get(j.0)
+                .ok_or_else(|| dim("joint id", format!("< {}", model.joints.len()), j.0))?;
+            if !matches!(jt.kind, JointKind::Hinge | JointKind::Slide) {
+                return Err(ControlError::Parameter(format!(
+                    "imitation task: joint {:?} is not a hinge or slide joint",
+                    jt.name
+                )));
+            }
+            adr.push((jt.qpos_adr, jt.dof_adr));
+        }
+        if joints.is_empty() {
+            return Err(ControlError::Parameter("imitation task without joints".into()));
+        }
+        Ok(Task::new(TaskKind::Imitation {
+            joints: adr,
+            reference,
+        }))
+    }
     fn rows(&self) -> usize {
-        self.axes.iter().filter(|a| **a).count()
+        match &self.kind {
+            TaskKind::ComSupport { points, .. } => points.len(),
+            TaskKind::Imitation { .. } => 1,
+            _ => self.axes.iter().filter(|a| **a).count(),
+        }
     }
 }
 
@@ -144,15 +216,63 @@ struct Level {
     tasks: Vec<Task>,
     /// A collision-avoidance level (its rows come from the pairs, `tasks` is empty).
     collision: Option<CollisionAvoidance>,
+    /// All `m` rows (inactive inequality rows zero), for [`Ik::level_system`].
     j: DMatrix<f64>,
     xdot: Vec<f64>,
-    wx: Vec<f64>,
-    b: DMatrix<f64>,
+    /// The `active` rows packed, transposed: `J^T` (nv x m, first `active` columns used),
+    /// their desired velocities and weights: what the cascade solves.
+    jt: Vec<f64>,
+    xs: Vec<f64>,
+    wxs: Vec<f64>,
+    active: usize,
+    /// `(J N)^T` of the active rows.
+    bt: Vec<f64>,
     rhs: Vec<f64>,
-    wdls: Wdls,
-    proj: Projector,
-    jjt: DMatrix<f64>,
+    solver: LevelSolver,
+    scratch: Vec<f64>,
     report: LevelReport,
+}
+
+impl Level {
+    fn new(tasks: Vec<Task>, collision: Option<CollisionAvoidance>, m: usize, nv: usize) -> Level {
+        Level {
+            tasks,
+            collision,
+            j: DMatrix::zeros(m, nv),
+            xdot: vec![0.0; m],
+            jt: vec![0.0; nv * m],
+            xs: vec![0.0; m],
+            wxs: vec![1.0; m],
+            active: 0,
+            bt: vec![0.0; nv * m],
+            rhs: vec![0.0; m],
+            solver: LevelSolver::new(m, nv),
+            scratch: vec![0.0; m * m],
+            report: LevelReport::default(),
+        }
+    }
+
+    /// Appends full row `row` (of `m`): active rows are packed into `jt`, inactive ones are
+    /// zero in `j`. `value(c)` is the Jacobian entry of column `c`.
+    fn put(&mut self, row: usize, active: bool, xdot: f64, wx: f64, value: impl Fn(usize) -> f64) {
+        let nv = self.j.ncols();
+        if !active {
+            self.j.row_mut(row).fill(0.0);
+            self.xdot[row] = 0.0;
+            return;
+        }
+        let k = self.active;
+        let col = &mut self.jt[k * nv..(k + 1) * nv];
+        for c in 0..nv {
+            let v = value(c);
+            col[c] = v;
+            self.j[(row, c)] = v;
+        }
+        self.xdot[row] = xdot;
+        self.xs[k] = xdot;
+        self.wxs[k] = wx;
+        self.active += 1;
+    }
 }
 
 /// Prioritized IK: levels of tasks, highest priority first; all buffers sized in [`Ik::new`].
@@ -165,6 +285,7 @@ pub struct Ik {
     jp: Matrix3xX<f64>,
     jr: Matrix3xX<f64>,
     jp2: Matrix3xX<f64>,
+    jp3: Matrix3xX<f64>,
     row: Vec<f64>,
     n_mat: DMatrix<f64>,
     y: Vec<f64>,
@@ -175,6 +296,10 @@ pub struct Ik {
     /// The site whose Jacobians `jp`, `jr` hold (a position and an orientation task of the
     /// same site share one evaluation); reset at every step.
     cached_site: Option<SiteId>,
+    /// Support polygon scratch: ground points, sort order, hull indices.
+    pts: Vec<[f64; 2]>,
+    order: Vec<usize>,
+    hull: Vec<usize>,
 }
 
 impl Ik {
@@ -195,6 +320,7 @@ impl Ik {
             ));
         }
         let mut out = Vec::with_capacity(levels.len());
+        let mut max_points = 0;
         for tasks in levels {
             let m: usize = tasks.iter().map(Task::rows).sum();
             if m == 0 {
@@ -208,25 +334,49 @@ impl Ik {
                         "task gain finite, weight > 0".into(),
                     ));
                 }
-                if let TaskKind::Position { site, .. } | TaskKind::Orientation { site, .. } = t.kind
-                    && site.0 >= model.sites.len()
-                {
-                    return Err(dim("site id", format!("< {}", model.sites.len()), site.0));
+                let site_ok = |site: &SiteId| -> Result<()> {
+                    if site.0 >= model.sites.len() {
+                        return Err(dim("site id", format!("< {}", model.sites.len()), site.0));
+                    }
+                    Ok(())
+                };
+                match &t.kind {
+                    TaskKind::Position { site, .. } | TaskKind::Orientation { site, .. } => {
+                        site_ok(site)?
+                    }
+                    TaskKind::ComSupport {
+                        points,
+                        margin,
+                        band,
+                    } => {
+                        if points.len() < 3 {
+                            return Err(ControlError::Parameter(format!(
+                                "COM support task needs at least 3 contact points, got {}",
+                                points.len()
+                            )));
+                        }
+                        if !(margin.is_finite() && band.is_finite() && *band >= 0.0) {
+                            return Err(ControlError::Parameter(
+                                "COM support task: margin finite, band finite and >= 0".into(),
+                            ));
+                        }
+                        points.iter().try_for_each(site_ok)?;
+                        max_points = max_points.max(points.len());
+                    }
+                    TaskKind::Imitation { joints, reference } => {
+                        if joints.len() != reference.len() {
+                            return Err(dim("imitation reference", joints.len(), reference.len()));
+                        }
+                        if joints.iter().any(|&(a, d)| a >= model.nq || d >= nv) {
+                            return Err(ControlError::Parameter(
+                                "imitation task: joint address out of range".into(),
+                            ));
+                        }
+                    }
+                    TaskKind::Com { .. } => {}
                 }
             }
-            out.push(Level {
-                tasks,
-                collision: None,
-                j: DMatrix::zeros(m, nv),
-                xdot: vec![0.0; m],
-                wx: vec![1.0; m],
-                b: DMatrix::zeros(m, nv),
-                rhs: vec![0.0; m],
-                wdls: Wdls::new(m, nv),
-                proj: Projector::new(m, nv),
-                jjt: DMatrix::zeros(m, m),
-                report: LevelReport::default(),
-            });
+            out.push(Level::new(tasks, None, m, nv));
         }
         let limits = model
             .joint_limits()
@@ -243,6 +393,7 @@ impl Ik {
             jp: model.jacobian_buffer(),
             jr: model.jacobian_buffer(),
             jp2: model.jacobian_buffer(),
+            jp3: model.jacobian_buffer(),
             row: vec![0.0; nv],
             n_mat: DMatrix::zeros(nv, nv),
             y: vec![0.0; nv],
@@ -250,6 +401,9 @@ impl Ik {
             fixed: vec![false; nv],
             limits,
             cached_site: None,
+            pts: Vec::with_capacity(max_points),
+            order: Vec::with_capacity(max_points),
+            hull: Vec::with_capacity(2 * max_points + 1),
         })
     }
 
@@ -272,22 +426,7 @@ impl Ik {
         }
         let mut ik = Ik::new(model, levels, params)?;
         let (m, nv) = (collision.pairs.len(), model.nv);
-        ik.levels.insert(
-            at,
-            Level {
-                tasks: Vec::new(),
-                collision: Some(collision),
-                j: DMatrix::zeros(m, nv),
-                xdot: vec![0.0; m],
-                wx: vec![1.0; m],
-                b: DMatrix::zeros(m, nv),
-                rhs: vec![0.0; m],
-                wdls: Wdls::new(m, nv),
-                proj: Projector::new(m, nv),
-                jjt: DMatrix::zeros(m, m),
-                report: LevelReport::default(),
-            },
-        );
+        ik.levels.insert(at, Level::new(Vec::new(), Some(collision), m, nv));
         Ok(ik)
     }
 
@@ -306,9 +445,16 @@ impl Ik {
         self.levels[level].report
     }
 
-    /// The level's stacked task Jacobian and desired velocity of the last step.
+    /// The level's stacked task Jacobian and desired velocity of the last step (rows of
+    /// inactive inequality rows are zero).
     pub fn level_system(&self, level: usize) -> (&DMatrix<f64>, &[f64]) {
         (&self.levels[level].j, &self.levels[level].xdot)
+    }
+
+    /// Number of rows of the level that were active in the last step (all rows of an
+    /// equality level; the pairs / edges within their activation distance otherwise).
+    pub fn active_rows(&self, level: usize) -> usize {
+        self.levels[level].active
     }
 
     /// The kinematics workspace of the last step.
@@ -321,18 +467,26 @@ impl Ik {
         if dq.len() != self.nv {
             return Err(dim("dq", self.nv, dq.len()));
         }
+        if q.len() != model.nq {
+            return Err(dim("q", model.nq, q.len()));
+        }
         if q.iter().any(|x| !x.is_finite()) {
             return Err(ControlError::NonFinite("q"));
         }
         model.forward(q, &mut self.ws)?;
         self.cached_site = None;
         for l in 0..self.levels.len() {
-            self.fill_level(model, l)?;
+            self.fill_level(model, q, l)?;
         }
-        // the manipulability (3.5) of each level's Jacobian does not change between the
-        // joint-limit passes: once per step
+        // the manipulability (3.5) of each level's (active) Jacobian does not change between
+        // the joint-limit passes: once per step
+        let nv = self.nv;
         for lv in &mut self.levels {
-            lv.report.manipulability = manipulability(&lv.j, &mut lv.jjt);
+            lv.report.manipulability = if lv.active == 0 {
+                0.0
+            } else {
+                manipulability_t(&lv.jt, nv, lv.active, &mut lv.scratch)
+            };
         }
         dq.fill(0.0);
         self.fixed.fill(false);
@@ -349,9 +503,9 @@ impl Ik {
         }
         for lv in &mut self.levels {
             let mut r2 = 0.0;
-            for r in 0..lv.xdot.len() {
-                let v: f64 = (0..self.nv).map(|c| lv.j[(r, c)] * dq[c]).sum();
-                r2 += (lv.xdot[r] - v).powi(2);
+            for r in 0..lv.active {
+                let v = dot(&lv.jt[r * nv..(r + 1) * nv], dq);
+                r2 += (lv.xs[r] - v).powi(2);
             }
             lv.report.residual = r2.sqrt();
         }
@@ -377,21 +531,31 @@ impl Ik {
     }
 
     /// The cascade over levels with the current fixed set; `dq` holds the fixed joints' steps.
+    /// Works on the packed, transposed active rows ([`crate::kernels`]); levels without an
+    /// active row (inequalities far from their bounds) neither move `dq` nor restrict `N`.
     fn cascade(&mut self, dq: &mut [f64]) -> Result<()> {
         let nv = self.nv;
-        self.n_mat.fill(0.0);
+        let nm = self.n_mat.as_mut_slice();
+        nm.fill(0.0);
         for i in 0..nv {
             if self.fixed[i] {
                 continue;
             }
-            self.n_mat[(i, i)] = 1.0;
+            nm[i + i * nv] = 1.0;
             dq[i] = 0.0;
         }
-        let last = self.levels.len() - 1;
+        // N = diag(free joints) until the first projector update
+        let mut diag = true;
+        // the projector after the last level with active rows is never used
+        let last = self
+            .levels
+            .iter()
+            .rposition(|l| l.active > 0)
+            .unwrap_or(0);
+        let compensated = self.params.prioritization == Prioritization::Compensated;
         for (li, lv) in self.levels.iter_mut().enumerate() {
-            // a collision level with every pair outside its activation distance is all zero
-            // rows: it neither moves dq nor restricts N
-            if lv.collision.is_some() && lv.j.iter().all(|x| *x == 0.0) {
+            let ma = lv.active;
+            if ma == 0 {
                 continue;
             }
             let w = lv.report.manipulability;
@@ -404,57 +568,72 @@ impl Ik {
                 let jw = self.params.joint_weights.get(i).copied().unwrap_or(1.0);
                 self.wq[i] = self.params.damping * jw + extra;
             }
-            if li == 0 {
-                // N = diag(free joints): J N is J with the fixed columns zeroed
-                lv.b.copy_from(&lv.j);
-                for c in 0..nv {
-                    if self.fixed[c] {
-                        lv.b.column_mut(c).fill(0.0);
+            if diag {
+                // J N is J with the fixed columns zeroed (rows of J^T)
+                lv.bt[..ma * nv].copy_from_slice(&lv.jt[..ma * nv]);
+                for r in 0..ma {
+                    for c in 0..nv {
+                        if self.fixed[c] {
+                            lv.bt[r * nv + c] = 0.0;
+                        }
                     }
                 }
             } else {
-                crate::linalg::gemm_into(&lv.j, &self.n_mat, &mut lv.b);
+                project_rows(nm, &lv.jt, nv, ma, &mut lv.bt);
             }
-            let compensated = self.params.prioritization == Prioritization::Compensated;
-            for r in 0..lv.xdot.len() {
-                let v: f64 = if compensated {
-                    (0..nv).map(|c| lv.j[(r, c)] * dq[c]).sum()
+            for r in 0..ma {
+                let v = if compensated {
+                    dot(&lv.jt[r * nv..(r + 1) * nv], dq)
                 } else {
                     0.0
                 };
-                lv.rhs[r] = lv.xdot[r] - v;
+                lv.rhs[r] = lv.xs[r] - v;
             }
-            let jac = if compensated { &lv.b } else { &lv.j };
-            if !lv.wdls.solve(jac, &lv.wx, &self.wq, &lv.rhs, &mut self.y) {
+            let src = if compensated { &lv.bt } else { &lv.jt };
+            if !lv
+                .solver
+                .solve(src, nv, ma, &lv.wxs, &self.wq, &lv.rhs, &mut self.y)
+            {
                 return Err(ControlError::NotPositiveDefinite("J^T Wx J + Wq"));
             }
-            // dq += N y (column-major, zero entries of y skipped)
-            let nm = self.n_mat.as_slice();
-            for c in 0..nv {
-                let yc = self.y[c];
-                if yc == 0.0 {
-                    continue;
+            // dq += N y
+            if diag {
+                for i in 0..nv {
+                    if !self.fixed[i] {
+                        dq[i] += self.y[i];
+                    }
                 }
-                for r in 0..nv {
-                    dq[r] += nm[r + c * nv] * yc;
+            } else {
+                for c in 0..nv {
+                    let yc = self.y[c];
+                    if yc != 0.0 {
+                        for (d, n) in dq.iter_mut().zip(&nm[c * nv..(c + 1) * nv]) {
+                            *d += n * yc;
+                        }
+                    }
                 }
             }
-            // the last level's projector is never used
-            if li < last && !lv.proj.update(&lv.b, &mut self.n_mat) {
-                return Err(ControlError::NonFinite("task Jacobian"));
+            if li < last {
+                if !lv.solver.project_out(&lv.bt, nv, ma, nm) {
+                    return Err(ControlError::NonFinite("task Jacobian"));
+                }
+                diag = false;
             }
         }
         Ok(())
     }
 
-    fn fill_level(&mut self, model: &Model, l: usize) -> Result<()> {
+    fn fill_level(&mut self, model: &Model, q: &[f64], l: usize) -> Result<()> {
+        let nv = self.nv;
         let lv = &mut self.levels[l];
-        if let Some(ca) = &lv.collision {
+        lv.active = 0;
+        if let Some(ca) = lv.collision.take() {
             // rows from the pairs; `jp` is overwritten, the site cache is void
             self.cached_site = None;
             let mut pen: f64 = 0.0;
+            let mut res = Ok(());
             for i in 0..ca.pairs.len() {
-                let (d, v) = ca.row(
+                match ca.row(
                     model,
                     &self.ws,
                     i,
@@ -462,13 +641,21 @@ impl Ik {
                     &mut self.jp2,
                     &mut self.jr,
                     &mut self.row,
-                )?;
-                for c in 0..self.nv {
-                    lv.j[(i, c)] = self.row[c];
+                ) {
+                    Ok((d, v)) => {
+                        // pairs beyond the activation distance give no row
+                        let row = &self.row;
+                        lv.put(i, d < ca.d_act && v != 0.0, v, 1.0, |c| row[c]);
+                        pen = pen.max(-d);
+                    }
+                    Err(e) => {
+                        res = Err(e);
+                        break;
+                    }
                 }
-                lv.xdot[i] = v;
-                pen = pen.max(-d);
             }
+            lv.collision = Some(ca);
+            res?;
             // an inequality: its "error" is the deepest penetration (0 when clear)
             lv.report.error = pen.max(0.0);
             return Ok(());
@@ -476,49 +663,103 @@ impl Ik {
         let cached = &mut self.cached_site;
         let mut row = 0;
         let mut e2 = 0.0;
-        for t in &lv.tasks {
-            let (jac, err): (&Matrix3xX<f64>, Vector3<f64>) = match &t.kind {
-                TaskKind::Position { site, target } => {
-                    if *cached != Some(*site) {
-                        model.site_jacobian(&self.ws, *site, &mut self.jp, &mut self.jr)?;
-                        *cached = Some(*site);
-                    }
-                    (&self.jp, target - self.ws.site_position(*site))
-                }
-                TaskKind::Orientation { site, target } => {
-                    if *cached != Some(*site) {
-                        model.site_jacobian(&self.ws, *site, &mut self.jp, &mut self.jr)?;
-                        *cached = Some(*site);
-                    }
-                    let r = self.ws.site_rotation(*site);
-                    (&self.jr, orientation_error(target, &r))
-                }
-                TaskKind::Com { target } => {
-                    // the COM Jacobian overwrites `jp`: the site cache is void
+        let tasks = std::mem::take(&mut lv.tasks);
+        let ws = &self.ws;
+        let (jp, jp2, jp3, jr) = (&mut self.jp, &mut self.jp2, &mut self.jp3, &mut self.jr);
+        let (grad, pts, order, hull) = (&mut self.row, &mut self.pts, &mut self.order, &mut self.hull);
+        let mut run = || -> Result<()> {
+        for t in &tasks {
+            match &t.kind {
+                TaskKind::ComSupport {
+                    points,
+                    margin,
+                    band,
+                } => {
                     *cached = None;
-                    model.com_jacobian(&self.ws, BodyId(0), &mut self.jp)?;
-                    (&self.jp, target - self.ws.subtree_com(BodyId(0)))
+                    support_rows(
+                        model,
+                        ws,
+                        lv,
+                        row,
+                        t.gain,
+                        t.weight,
+                        (points, *margin, *band),
+                        [&mut *jp, &mut *jp2, &mut *jp3, &mut *jr],
+                        (&mut *pts, &mut *order, &mut *hull),
+                    )
+                    .map(|viol| {
+                        e2 += viol * viol;
+                        row += points.len();
+                    })?
                 }
-            };
-            if err.iter().any(|x| !x.is_finite()) {
-                return Err(ControlError::NonFinite("task target"));
-            }
-            for a in 0..3 {
-                if !t.axes[a] {
-                    continue;
+                TaskKind::Imitation { joints, reference } => {
+                    // c = 1/2 |q - r|^2 over the joints; row dc/dq; xdot = -gain c
+                    let mut c2 = 0.0;
+                    grad.fill(0.0);
+                    for (&(a, d), r) in joints.iter().zip(reference) {
+                        let e = q[a] - r;
+                        grad[d] = e;
+                        c2 += e * e;
+                    }
+                    if !c2.is_finite() {
+                        return Err(ControlError::NonFinite("imitation reference"));
+                    }
+                    let g = &*grad;
+                    lv.put(row, true, -t.gain * 0.5 * c2, t.weight, |c| g[c]);
+                    e2 += c2;
+                    row += 1;
                 }
-                for c in 0..self.nv {
-                    lv.j[(row, c)] = jac[(a, c)];
+                _ => {
+                    let (jac, err): (&Matrix3xX<f64>, Vector3<f64>) = match &t.kind {
+                        TaskKind::Position { site, target } => {
+                            if *cached != Some(*site) {
+                                model.site_jacobian(ws, *site, jp, jr)?;
+                                *cached = Some(*site);
+                            }
+                            (&*jp, target - ws.site_position(*site))
+                        }
+                        TaskKind::Orientation { site, target } => {
+                            if *cached != Some(*site) {
+                                model.site_jacobian(ws, *site, jp, jr)?;
+                                *cached = Some(*site);
+                            }
+                            let r = ws.site_rotation(*site);
+                            (&*jr, orientation_error(target, &r))
+                        }
+                        _ => {
+                            // Com: the COM Jacobian overwrites `jp`: the site cache is void
+                            let TaskKind::Com { target } = &t.kind else {
+                                unreachable!("handled above")
+                            };
+                            *cached = None;
+                            model.com_jacobian(ws, BodyId(0), jp)?;
+                            (&*jp, target - ws.subtree_com(BodyId(0)))
+                        }
+                    };
+                    if err.iter().any(|x| !x.is_finite()) {
+                        return Err(ControlError::NonFinite("task target"));
+                    }
+                    for a in 0..3 {
+                        if !t.axes[a] {
+                            continue;
+                        }
+                        lv.put(row, true, t.gain * err[a], t.weight, |c| jac[(a, c)]);
+                        e2 += err[a] * err[a];
+                        row += 1;
+                    }
                 }
-                lv.xdot[row] = t.gain * err[a];
-                lv.wx[row] = t.weight;
-                e2 += err[a] * err[a];
-                row += 1;
             }
         }
+        Ok(())
+        };
+        let res = run();
+        lv.tasks = tasks;
+        res?;
+        debug_assert!(row == lv.xdot.len() && nv == lv.j.ncols());
         lv.report.error = e2.sqrt();
         Ok(())
     }
+
 
     /// Iterates [`Ik::step`] and `q <- integrate(q, dq)` until every level's error is below
     /// `tol` or `max_iter` steps; returns the steps taken. An unreachable target is not an
@@ -540,6 +781,70 @@ impl Ik {
         }
         Ok(max_iter)
     }
+}
+
+/// Rows of a [`TaskKind::ComSupport`] task starting at full row `row0` of `lv` (one per hull
+/// edge, then zero rows up to `points.len()`): active where the COM projection is closer than
+/// `margin + band` to the edge line. Returns the margin violation `max(margin - s, 0)` over
+/// the edges. `jac` = 4 scratch Jacobians, `scratch` = the hull buffers. No allocation.
+#[allow(clippy::too_many_arguments)]
+fn support_rows(
+    model: &Model,
+    ws: &Workspace,
+    lv: &mut Level,
+    row0: usize,
+    gain: f64,
+    weight: f64,
+    (points, margin, band): (&[SiteId], f64, f64),
+    jac: [&mut Matrix3xX<f64>; 4],
+    (pts, order, hull): (&mut Vec<[f64; 2]>, &mut Vec<usize>, &mut Vec<usize>),
+) -> Result<f64> {
+    let [jc, ja, jb, jr] = jac;
+    pts.clear();
+    for s in points {
+        let p = ws.site_position(*s);
+        pts.push([p.x, p.y]);
+    }
+    let nh = crate::support::convex_hull_ccw(pts, order, hull);
+    if nh < 3 {
+        return Err(ControlError::Parameter(format!(
+            "COM support polygon is degenerate: {nh} hull vertices from {} points",
+            points.len()
+        )));
+    }
+    model.com_jacobian(ws, BodyId(0), jc)?;
+    let com = ws.subtree_com(BodyId(0));
+    let c = [com.x, com.y];
+    if !(c[0].is_finite() && c[1].is_finite()) {
+        return Err(ControlError::NonFinite("COM"));
+    }
+    let mut viol: f64 = 0.0;
+    for e in 0..points.len() {
+        let row = row0 + e;
+        if e >= nh {
+            lv.put(row, false, 0.0, weight, |_| 0.0);
+            continue;
+        }
+        let (ia, ib) = (hull[e], hull[(e + 1) % nh]);
+        let Some((s, n, lam)) = crate::support::edge_distance(pts[ia], pts[ib], c) else {
+            lv.put(row, false, 0.0, weight, |_| 0.0);
+            continue;
+        };
+        viol = viol.max(margin - s);
+        if s >= margin + band {
+            lv.put(row, false, 0.0, weight, |_| 0.0);
+            continue;
+        }
+        model.site_jacobian(ws, points[ia], ja, jr)?;
+        model.site_jacobian(ws, points[ib], jb, jr)?;
+        let (wa, wb) = (1.0 - lam, lam);
+        let xdot = gain * (margin - s).max(0.0);
+        lv.put(row, true, xdot, weight, |k| {
+            n[0] * (jc[(0, k)] - wa * ja[(0, k)] - wb * jb[(0, k)])
+                + n[1] * (jc[(1, k)] - wa * ja[(1, k)] - wb * jb[(1, k)])
+        });
+    }
+    Ok(viol.max(0.0))
 }
 
 /// `q <- q (+) scale * dq` on the configuration manifold: hinge and slide joints add; ball

@@ -456,7 +456,7 @@ impl IkController {
                 K::Orientation { target, .. } => {
                     *target = Matrix3::new(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8])
                 }
-                K::Com { .. } => {}
+                K::Com { .. } | K::ComSupport { .. } | K::Imitation { .. } => {}
             }
         }
     }
