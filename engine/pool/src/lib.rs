@@ -20,7 +20,7 @@ mod validate;
 
 pub use error::{PoolError, Result};
 pub use params::{PiecewiseFriction, RegressionPlane, ThesisParams};
-pub use resolve::ball_energy;
+pub use resolve::{CONTACT_GAP, RESTING_SPEED, ball_energy};
 pub use table::{
     Ball, BallId, BallMotion, N_BALLS, Pocket, RACK_GAP, ShotEvent, ShotOutcome, ShotSimulator,
     Stroke, TableGeometry, TableState,

@@ -40,6 +40,37 @@ pub(crate) fn stroke(ball: &mut Ball, s: &Stroke, m: f64, r: f64) {
     ball.motion = BallMotion::Sliding;
 }
 
+/// Normal approach speed (m/s) below which a ball-ball contact is resting, not a bounce:
+/// it is resolved with restitution 0 (the pair leaves with equal normal velocities) and the
+/// balls are set [`CONTACT_GAP`] apart.
+///
+/// Why (not in the thesis): two touching balls pressed together (a sliding ball driving into
+/// one it touches, a slow cluster whose balls brake at different rates) collide again and
+/// again with `e_bb = 0.95`, a bouncing-ball Zeno sequence of ever shorter flights that an
+/// event-based simulator cannot finish (the study lost 4-19 of 120 games per setting to the
+/// event budget). Physically the pair is in persistent contact and moves together along `n`;
+/// the inelastic micro-collision plus the gap reproduces that on average: the pressed pair
+/// meets again after `sqrt(2 CONTACT_GAP / a)` (a = relative normal acceleration, at most a
+/// few m/s^2), always a positive time. At 5 mm/s a real bounce would move the struck ball
+/// < 2 mm farther than the inelastic one (rolling friction ~0.011 g at that speed).
+pub const RESTING_SPEED: f64 = 5e-3;
+
+/// Gap (m) a resting contact leaves between the two balls (each moves half of it along `n`).
+/// Half of it stays below [`crate::POSITION_TOL`], so a ball pushed into a third one by the
+/// shift never overlaps it by more than the tolerance.
+pub const CONTACT_GAP: f64 = 1e-6;
+
+/// What a ball-ball contact did.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Contact {
+    /// The contact points were not approaching: nothing changed.
+    Separating,
+    /// A resting contact (approach below [`RESTING_SPEED`]): restitution 0.
+    Resting,
+    /// A collision with `e_bb`.
+    Bounce,
+}
+
 /// Ball-ball collision (App. C): with `n` the unit vector from ball 1 to ball 2 and
 /// `v_D = v_D2 - v_D1` the relative velocity of the contact points
 /// (`v_Di = v_Ci + omega_i x r_CiD`, `r_C1D = r_B n = -r_C2D`), ball 1 receives
@@ -50,8 +81,9 @@ pub(crate) fn stroke(ball: &mut Ball, s: &Stroke, m: f64, r: f64) {
 /// ball 2 the opposite impulse. Two guards keep it physical (the thesis states neither):
 /// `|p_t|` is capped at `m |v_Dt| / 7`, the impulse that stops the tangential slip (beyond
 /// it Coulomb friction would reverse the slip and add energy); the vertical part of `p_t`
-/// changes only the spins (the cloth holds the balls on the table).
-pub(crate) fn ball_ball(b1: &mut Ball, b2: &mut Ball, p: &ThesisParams, m: f64, r: f64) {
+/// changes only the spins (the cloth holds the balls on the table). Below [`RESTING_SPEED`]
+/// the restitution is 0 (see there).
+pub(crate) fn ball_ball(b1: &mut Ball, b2: &mut Ball, p: &ThesisParams, m: f64, r: f64) -> Contact {
     let theta = 0.4 * m * r * r;
     let d = [b2.pos[0] - b1.pos[0], b2.pos[1] - b1.pos[1]];
     let len = d[0].hypot(d[1]);
@@ -67,9 +99,10 @@ pub(crate) fn ball_ball(b1: &mut Ball, b2: &mut Ball, p: &ThesisParams, m: f64, 
     ];
     let vn = dot3(vd, n);
     if vn >= 0.0 {
-        return; // separating already
+        return Contact::Separating;
     }
-    let pn_mag = 0.5 * (1.0 + p.e_bb) * m * vn; // along n, negative: pushes ball 1 back
+    let (kind, e) = if -vn < RESTING_SPEED { (Contact::Resting, 0.0) } else { (Contact::Bounce, p.e_bb) };
+    let pn_mag = 0.5 * (1.0 + e) * m * vn; // along n, negative: pushes ball 1 back
     let vt = [vd[0] - vn * n[0], vd[1] - vn * n[1], vd[2]];
     let vt_len = dot3(vt, vt).sqrt();
     let pt = if vt_len > 1e-12 {
@@ -87,6 +120,21 @@ pub(crate) fn ball_ball(b1: &mut Ball, b2: &mut Ball, p: &ThesisParams, m: f64, 
         b.spin = [b.spin[0] + l[0] / theta, b.spin[1] + l[1] / theta, b.spin[2] + l[2] / theta];
         b.motion = BallMotion::Sliding;
     }
+    kind
+}
+
+/// Moves two balls apart along their centre line (each by half) until their centres are at
+/// least `2 r + gap` apart; balls farther apart stay where they are.
+pub(crate) fn separate(b1: &mut Ball, b2: &mut Ball, r: f64, gap: f64) {
+    let d = [b2.pos[0] - b1.pos[0], b2.pos[1] - b1.pos[1]];
+    let len = d[0].hypot(d[1]);
+    let short = 2.0 * r + gap - len;
+    if short <= 0.0 || len == 0.0 {
+        return;
+    }
+    let k = 0.5 * short / len;
+    b1.pos = [b1.pos[0] - k * d[0], b1.pos[1] - k * d[1]];
+    b2.pos = [b2.pos[0] + k * d[0], b2.pos[1] + k * d[1]];
 }
 
 /// Ball-cushion collision (App. C, simplified model of its ref. [112]), `n` the unit normal

@@ -12,7 +12,7 @@
 use crate::motion::Segment;
 use crate::params::ThesisParams;
 use crate::rails::Rails;
-use crate::resolve;
+use crate::resolve::{self, CONTACT_GAP, Contact};
 use crate::search::{Hit, first_contact};
 use crate::table::{
     Ball, BallMotion, N_BALLS, ShotEvent, ShotOutcome, ShotSimulator, Stroke, TableGeometry,
@@ -419,8 +419,15 @@ impl<'a> Shot<'a> {
                     if self.pair[i][j].kind {
                         let mut bi = self.segs[i].state(t, r);
                         let mut bj = self.segs[j].state(t, r);
-                        resolve::ball_ball(&mut bi, &mut bj, &p, m, r);
-                        self.events.push(ShotEvent::BallBall { t, a: i as u8, b: j as u8 });
+                        let contact = resolve::ball_ball(&mut bi, &mut bj, &p, m, r);
+                        if contact != Contact::Separating {
+                            self.events.push(ShotEvent::BallBall { t, a: i as u8, b: j as u8 });
+                        }
+                        if contact != Contact::Bounce {
+                            // Resting (or only grazing) contact: a positive gap, so the pair
+                            // cannot meet again at the same instant.
+                            resolve::separate(&mut bi, &mut bj, r, CONTACT_GAP);
+                        }
                         self.restart(i, bi);
                         self.restart(j, bj);
                         self.refresh(i);

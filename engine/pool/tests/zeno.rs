@@ -1,0 +1,98 @@
+//! Regression: shots from the strategist's games that used to exhaust the event budget
+//! (20,000 events) with pressing ball-ball contacts (a bouncing-ball Zeno sequence with
+//! `e_bb = 0.95`, and a zero-time loop at a grazing contact of zero normal speed). With the
+//! resting-contact rule (`RESTING_SPEED`, `CONTACT_GAP`) each settles in a few hundred
+//! events, the energy never grows and the rest state is valid for the next shot.
+//!
+//! The states were written by `engine/strategy/examples/pool_abort_dump.rs` from the study
+//! before the fix; the file holds them as JSON (parsing reproduces the failing values).
+
+use mimic_pool::{
+    N_BALLS, POSITION_TOL, ShotEvent, ShotSimulator, Stroke, TableState, ThesisPhysics,
+    ball_energy, validate_state,
+};
+
+#[derive(serde::Deserialize)]
+struct Case {
+    note: String,
+    state: TableState,
+    stroke: Stroke,
+}
+
+fn cases() -> Vec<Case> {
+    serde_json::from_str(include_str!("data/zeno_shots.json")).expect("valid json")
+}
+
+#[test]
+fn shots_that_used_to_exhaust_the_event_budget_settle() {
+    let sim = ThesisPhysics::default();
+    let g = *sim.geometry();
+    let (m, r) = (g.ball_mass, g.ball_radius);
+    let cases = cases();
+    assert_eq!(cases.len(), 5);
+    for c in &cases {
+        let mut events = 0usize;
+        let mut last = f64::INFINITY;
+        let mut worst_rise: f64 = 0.0;
+        let mut worst_overlap: f64 = 0.0;
+        let out = sim
+            .simulate_observed(&c.state, &c.stroke, &mut |_, balls| {
+                events += 1;
+                let e: f64 = balls.iter().map(|b| ball_energy(b, m, r)).sum();
+                if last.is_finite() {
+                    worst_rise = worst_rise.max(e - last);
+                }
+                last = e;
+                for i in 0..N_BALLS {
+                    for j in i + 1..N_BALLS {
+                        let (a, b) = (&balls[i], &balls[j]);
+                        if a.on_table() && b.on_table() {
+                            let d = (a.pos[0] - b.pos[0]).hypot(a.pos[1] - b.pos[1]);
+                            worst_overlap = worst_overlap.max(2.0 * r - d);
+                        }
+                    }
+                }
+            })
+            .unwrap_or_else(|e| panic!("{}: {e}", c.note));
+        // Measured after the fix: 127 to 508 events (see the print); the old code hit 20,000.
+        println!("{}: {events} events, {:.3} s, energy rise {worst_rise:.1e} J, overlap {worst_overlap:.1e} m", c.note, out.duration);
+        assert!(events < 4_000, "{}: {events} events", c.note);
+        assert!(worst_rise <= 1e-12, "{}: energy grew by {worst_rise} J", c.note);
+        assert!(worst_overlap < POSITION_TOL, "{}: overlap {worst_overlap} m", c.note);
+        validate_state(&g, &out.final_state).unwrap_or_else(|e| panic!("{}: rest state {e}", c.note));
+        let contacts = out.events.iter().filter(|e| matches!(e, ShotEvent::BallBall { .. })).count();
+        assert!(contacts > 0, "{}: no contact", c.note);
+    }
+}
+
+#[test]
+fn a_slow_pressing_contact_is_inelastic_and_a_fast_one_keeps_e_bb() {
+    // Head-on centred hits on a resting ball, both balls rolling-free (a stun hit): the
+    // struck ball takes (1 + e)/2 of the speed, e = e_bb above RESTING_SPEED and 0 below.
+    let sim = ThesisPhysics::default();
+    let g = *sim.geometry();
+    let r = g.ball_radius;
+    for (v0, e) in [(0.5, 0.95), (0.5 * mimic_pool::RESTING_SPEED, 0.0)] {
+        let mut s = TableState::cue_only([0.8, 0.635]);
+        s.balls[1] = mimic_pool::Ball::at_rest([0.8 + 2.0 * r + 1e-9, 0.635]);
+        // gamma slightly below level with sin(beta) = 2/5: the ball starts rolling; the
+        // observer picks the states right after the first contact.
+        let stroke = Stroke { impulse: g.ball_mass * v0, psi: 0.0, alpha: 0.0, beta: (0.4f64).asin(), gamma: std::f64::consts::FRAC_PI_2 };
+        let mut after = None;
+        let mut n = 0;
+        sim.simulate_observed(&s, &stroke, &mut |_, b| {
+            n += 1;
+            if n == 2 {
+                after = Some(*b);
+            }
+        })
+        .expect("settles");
+        let b = after.expect("a contact");
+        let ratio = b[1].vel[0] / v0;
+        assert!((ratio - 0.5 * (1.0 + e)).abs() < 1e-5, "v0 {v0}: object takes {ratio}, expected {}", 0.5 * (1.0 + e));
+        if e == 0.0 {
+            let gap = b[1].pos[0] - b[0].pos[0] - 2.0 * r;
+            assert!((gap - mimic_pool::CONTACT_GAP).abs() < 1e-9, "resting gap {gap}");
+        }
+    }
+}
