@@ -1,7 +1,9 @@
-//! One prioritized IK step on the humanoid (feet pose / COM x-y / both hands) and one
-//! LQR-IK control step (horizon 10, 3 x 3), both allocation free.
+//! One prioritized IK step on the humanoid (feet pose / COM x-y / both hands; and feet /
+//! collision / COM / hands with the collision rows active) and one LQR-IK control step
+//! (horizon 10, 3 x 3), all allocation free.
 use criterion::{Criterion, criterion_group, criterion_main};
-use mimic_control::ik::{Ik, IkParams, Task};
+use mimic_control::collision::CollisionAvoidance;
+use mimic_control::ik::{Ik, IkParams, Task, integrate};
 use mimic_control::lqr::finite_horizon;
 use mimic_control::lqr_ik::{LqrIk, LqrIkParams};
 use mimic_kin::Model;
@@ -34,6 +36,7 @@ fn bench(c: &mut Criterion) {
         damping: 1e-4,
         ..IkParams::default()
     };
+    let levels_clone = levels.clone();
     let mut ik = Ik::new(&m, levels.clone(), limited).unwrap();
     let p = IkParams {
         damping: 1e-4,
@@ -48,6 +51,44 @@ fn bench(c: &mut Criterion) {
     c.bench_function("hrp4 prioritized IK step, no joint limits", |b| {
         b.iter(|| free.step(&m, black_box(&q), &mut dq).unwrap())
     });
+    // feet / collision (three arm capsule pairs, 5 cm) / COM / hands crossed over: run the
+    // crossing until the forearms are within the activation distance, bench there
+    let g = |n: &str| m.geom_id(n).unwrap();
+    let ca = CollisionAvoidance {
+        pairs: vec![
+            (g("l_forearm_geom"), g("r_forearm_geom")),
+            (g("l_upper_arm_geom"), g("r_forearm_geom")),
+            (g("r_upper_arm_geom"), g("l_forearm_geom")),
+        ],
+        d_act: 0.05,
+        gain: 0.5,
+    };
+    let mut crossed = levels_clone;
+    crossed[2] = vec![
+        Task::position(site("l_hand"), Vector3::new(0.30, -0.12, 1.0)),
+        Task::position(site("r_hand"), Vector3::new(0.30, 0.12, 1.0)),
+    ];
+    let pc = IkParams {
+        damping: 1e-4,
+        max_step: 0.05,
+        ..IkParams::default()
+    };
+    let mut col = Ik::with_collision(&m, crossed, pc, 1, ca).unwrap();
+    let mut qc = q.clone();
+    let mut active = 0;
+    for _ in 0..150 {
+        col.step(&m, &qc, &mut dq).unwrap();
+        active = col.active_rows(1);
+        if active > 0 {
+            break;
+        }
+        integrate(&m, &mut qc, &dq, 1.0).unwrap();
+    }
+    assert!(active > 0, "the crossing must activate the collision level");
+    c.bench_function(
+        &format!("hrp4 prioritized IK step (feet / collision, {active} of 3 pairs active / COM / hands)"),
+        |b| b.iter(|| col.step(&m, black_box(&qc), &mut dq).unwrap()),
+    );
     let mut lqr = LqrIk::new(3, 3, LqrIkParams::default()).unwrap();
     let j = DMatrix::from_row_slice(3, 3, &[-0.3, -0.2, -0.1, 0.6, 0.3, 0.1, 1.0, 1.0, 1.0]);
     let mut dq3 = [0.0; 3];

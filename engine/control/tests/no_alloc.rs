@@ -125,3 +125,71 @@ fn ilqr_cost_augmentation_tracker_and_rls_do_not_allocate() {
     let n = ALLOCS.load(Ordering::SeqCst) - before;
     assert_eq!(n, 0, "{n} allocations in 50 steps");
 }
+
+#[test]
+fn humanoid_step_with_collision_support_polygon_and_imitation_does_not_allocate() {
+    use mimic_control::collision::CollisionAvoidance;
+    use mimic_control::ik::integrate;
+    let mut m = model("hrp4.xml");
+    let site = |m: &mimic_kin::Model, n: &str| m.site_id(n).unwrap();
+    let mut corners = Vec::new();
+    for foot in ["l_sole", "r_sole"] {
+        let base = m.sites[site(&m, foot).0].clone();
+        for (x, y) in [(0.1, 0.06), (0.1, -0.06), (-0.1, -0.06), (-0.1, 0.06)] {
+            m.sites.push(mimic_kin::Site {
+                name: None,
+                body: base.body,
+                pos: base.pos + base.quat * Vector3::new(x, y, 0.0),
+                quat: base.quat,
+            });
+            corners.push(mimic_kin::SiteId(m.sites.len() - 1));
+        }
+    }
+    let mut q = m.qpos0.clone();
+    let mut ws = m.workspace();
+    m.forward(&q, &mut ws).unwrap();
+    let mut feet = Vec::new();
+    for f in ["l_sole", "r_sole"] {
+        feet.push(Task::position(site(&m, f), *ws.site_position(site(&m, f))));
+        feet.push(Task::orientation(site(&m, f), ws.site_rotation(site(&m, f))));
+    }
+    let neck = [m.joint_id("neck_yaw").unwrap(), m.joint_id("neck_pitch").unwrap()];
+    let levels = vec![
+        feet,
+        vec![Task::com_support(corners, 0.03, 0.02)],
+        vec![
+            Task::position(site(&m, "l_hand"), Vector3::new(0.30, -0.12, 1.0)),
+            Task::position(site(&m, "r_hand"), Vector3::new(0.30, 0.12, 1.0)),
+        ],
+        vec![Task::imitation(&m, &neck, vec![0.3, 0.2]).unwrap()],
+    ];
+    let g = |n: &str| m.geom_id(n).unwrap();
+    let ca = CollisionAvoidance {
+        pairs: vec![
+            (g("l_forearm_geom"), g("r_forearm_geom")),
+            (g("l_upper_arm_geom"), g("r_forearm_geom")),
+        ],
+        d_act: 0.05,
+        gain: 0.5,
+    };
+    let p = IkParams {
+        damping: 1e-4,
+        max_step: 0.05,
+        ..IkParams::default()
+    };
+    let mut ik = mimic_control::ik::Ik::with_collision(&m, levels, p, 1, ca).unwrap();
+    let mut dq = vec![0.0; m.nv];
+    ik.step(&m, &q, &mut dq).unwrap(); // warm-up
+    let before = ALLOCS.load(Ordering::SeqCst);
+    let mut active = 0;
+    COUNT.with(|c| c.set(true));
+    for _ in 0..100 {
+        ik.step(&m, &q, &mut dq).unwrap();
+        active += ik.active_rows(1);
+        integrate(&m, &mut q, &dq, 1.0).unwrap();
+    }
+    COUNT.with(|c| c.set(false));
+    let n = ALLOCS.load(Ordering::SeqCst) - before;
+    assert!(active > 0, "the collision rows must have been active");
+    assert_eq!(n, 0, "{n} allocations in 100 humanoid steps");
+}
