@@ -11,9 +11,12 @@
 //! (the weighting by the execution noise f_n; normalised over the sampled window, which is
 //! wide enough to hold the noise mass for the robot's sigma). At the opponent's node the
 //! value is subtracted: the opponent's best (rational model) or the stroke the human model
-//! predicts, with its pocket probability for the opponent's sigma. Leaf nodes take "the
-//! stroke with the highest success rate", from the geometric AAD (no simulation) — the
-//! budget choice that lets the 2400-game study fit (docs/pool.md).
+//! predicts. Depth 1: the opponent's node is a leaf (its pot rated with its pocket
+//! probability). Depth 2 searches it: robot -> opponent -> robot, the opponent's strokes
+//! sampled and simulated with its own skill, its follow-ups (its own next stroke or the
+//! robot's) as leaves ([`Planner::opponent_node_value`]). Leaf nodes take "the stroke with
+//! the highest success rate", from the geometric AAD (no simulation) — the budget choice
+//! that lets the 2400-game study fit (docs/pool.md).
 
 use mimic_pool::{BallId, Pocket, ShotSimulator, Stroke, TableGeometry};
 use rayon::prelude::*;
@@ -301,8 +304,10 @@ impl<'a, S: ShotSimulator + ?Sized> Planner<'a, S> {
         Ok(best)
     }
 
-    fn samples(&self, c: &Candidate) -> Vec<Sample> {
-        let sk = self.cfg.skill;
+    /// The sampled actions around candidate `c` for a player of skill `sk` with impulse
+    /// levels `levels`: `theta_samples` angles over `[theta_l - eps, theta_u + eps]` times
+    /// the levels (times the impulse quadrature nodes).
+    fn samples(&self, c: &Candidate, sk: Skill, levels: &[f64]) -> Vec<Sample> {
         let eps = self.cfg.eps_sigmas * sk.sigma_theta;
         let (lo, hi) = (c.shot.theta_l() - eps, c.shot.theta_u() + eps);
         let n = self.cfg.theta_samples;
@@ -311,10 +316,10 @@ impl<'a, S: ShotSimulator + ?Sized> Planner<'a, S> {
         } else {
             &[(0.0, 1.0)]
         };
-        let mut out = Vec::with_capacity(n * self.cfg.impulses.len() * nodes.len());
+        let mut out = Vec::with_capacity(n * levels.len() * nodes.len());
         for i in 0..n {
             let theta = if n == 1 { c.shot.theta_m } else { lo + (hi - lo) * i as f64 / (n - 1) as f64 };
-            for (level, &mu_p) in self.cfg.impulses.iter().enumerate() {
+            for (level, &mu_p) in levels.iter().enumerate() {
                 for &(z, wp) in nodes {
                     out.push(Sample { theta, level, wp, p: (mu_p + z * sk.sigma_p).max(0.02) });
                 }
@@ -325,48 +330,27 @@ impl<'a, S: ShotSimulator + ?Sized> Planner<'a, S> {
 
     /// Per-node optimisation of (mu_p, mu_theta) for candidate `c`.
     fn optimise(&self, game: &Game, cue: [f64; 2], c: &Candidate, depth: u8, reach: Option<&ReachMap>) -> Result<Plan> {
-        let samples = self.samples(c);
+        let samples = self.samples(c, self.cfg.skill, &self.cfg.impulses);
         let eval = |s: &Sample| -> Result<Option<f64>> { self.action_value(game, s, depth) };
         let q: Vec<Result<Option<f64>>> = if self.cfg.parallel { samples.par_iter().map(eval).collect() } else { samples.iter().map(eval).collect() };
         let mut qv = Vec::with_capacity(q.len());
         for r in q {
             qv.push(r?);
         }
-        let sk = self.cfg.skill;
-        let mut best = (f64::NEG_INFINITY, c.shot.theta_m, self.cfg.impulses[0]);
         // mu_theta candidates: the sampled angles inside [theta_l, theta_u] and theta_m.
         let mut mus: Vec<f64> = samples.iter().map(|s| s.theta).filter(|t| *t >= c.shot.theta_l() - 1e-12 && *t <= c.shot.theta_u() + 1e-12).collect();
         mus.push(c.shot.theta_m);
         mus.dedup();
-        for (level, &mu_p) in self.cfg.impulses.iter().enumerate() {
-            for &mu_t in &mus {
-                if reach.is_some_and(|m| !m.reachable(cue, mu_t)) {
-                    continue;
-                }
-                let (mut num, mut den) = (0.0, 0.0);
-                for (s, q) in samples.iter().zip(&qv) {
-                    let Some(q) = q else { continue };
-                    if s.level != level {
-                        continue;
-                    }
-                    let w = s.wp * if sk.sigma_theta > 0.0 { density(s.theta, mu_t, sk.sigma_theta) } else if (s.theta - mu_t).abs() < 1e-12 { 1.0 } else { 0.0 };
-                    num += w * q;
-                    den += w;
-                }
-                if den > 0.0 && num / den > best.0 {
-                    best = (num / den, mu_t, mu_p);
-                }
-            }
-        }
-        let mut shots = samples.len();
+        mus.retain(|&mu_t| reach.is_none_or(|m| m.reachable(cue, mu_t)));
+        let mut best = best_weighted(&samples, &qv, self.cfg.impulses.len(), &mus, self.cfg.skill.sigma_theta).unwrap_or((f64::NEG_INFINITY, c.shot.theta_m, 0));
+        let shots = samples.len();
         if !best.0.is_finite() {
             // Every sample failed to simulate: fall back to the nominal stroke, value 0.
-            best.0 = 0.0;
-            shots = samples.len();
+            best = (0.0, c.shot.theta_m, 0);
         }
         Ok(Plan {
             kind: PlanKind::Pot { target: c.shot.target, pocket: c.shot.pocket },
-            stroke: Stroke::centre(best.2, best.1),
+            stroke: Stroke::centre(self.cfg.impulses[best.2], best.1),
             cue,
             placed: false,
             repositioned: false,
@@ -389,7 +373,7 @@ impl<'a, S: ShotSimulator + ?Sized> Planner<'a, S> {
         if next.to_move == game.to_move {
             q += gamma * self.own_value(&next, depth - 1)?;
         } else {
-            q -= gamma * self.opponent_value(&next);
+            q -= gamma * self.opponent_node_value(&next, depth - 1)?;
         }
         Ok(Some(q))
     }
@@ -406,6 +390,84 @@ impl<'a, S: ShotSimulator + ?Sized> Planner<'a, S> {
         Ok(leaf(game, self.g(), self.cfg.skill.sigma_theta, self.cfg.w, reach, |c| c.p_pocket * c.reward).map_or(0.0, |c| c.p_pocket * c.reward))
     }
 
+    /// The opponent's value (from its side: its rewards count positive) of the state `game`
+    /// it is to move in, as the planner models it, with `depth` further levels below it.
+    ///
+    /// * `depth == 0`: a leaf, [`Self::opponent_value`] (its pot by the model, rated with its
+    ///   pocket probability).
+    /// * `depth >= 1` (the planner's depth 2: robot -> opponent -> robot): a searched node.
+    ///   The opponent's strokes are sampled around its candidate pots with *its* skill
+    ///   (`cfg.opponent`: the window widened by `eps_sigmas` of its sigma_theta, weighted by
+    ///   its noise), each sample simulated and valued
+    ///   `Q_o = R_o + gamma (V_o(S'') if it shoots again, else -V_robot(S''))` with both
+    ///   follow-ups as leaves (the robot's leaf under its look-ahead constraints). The
+    ///   rational opponent maximises over its top `inner_candidates` pots and over
+    ///   `(mu_p, mu_theta)` as the robot does at its own nodes; the human model's opponent
+    ///   plays the pot with the largest kappa, aimed at the ghost ball with the human's
+    ///   impulse rule ([`crate::human::human_impulse`]), so its node value is that stroke's
+    ///   noise-weighted mean. Ball in hand: the opponent places the cue ball where the leaf
+    ///   model would (its best placement) and is searched from there.
+    pub fn opponent_node_value(&self, game: &Game, depth: u8) -> Result<f64> {
+        if depth == 0 || game.winner.is_some() {
+            return Ok(self.opponent_value(game));
+        }
+        let g = *self.g();
+        let st = self.cfg.opponent;
+        let human = self.cfg.opponent_model == OpponentModel::Human;
+        let score = move |c: &Candidate| if human { c.kappa } else { c.p_pocket * c.reward };
+        let mut state = *game;
+        if game.ball_in_hand || !game.table.balls[0].on_table() {
+            let Some(spot) = placement_candidates(game, &g, st.sigma_theta, self.cfg.w, None, score).first().map(|x| x.0) else { return Ok(0.0) };
+            state.place_cue_ball(&g, spot)?;
+        }
+        let cue = state.table.balls[0].pos;
+        let mut cands = Vec::new();
+        direct_candidates(&state, &g, cue, st.sigma_theta, self.cfg.w, None, &mut cands);
+        cands.sort_by(|a, b| score(b).total_cmp(&score(a)));
+        cands.truncate(if human { 1 } else { self.cfg.inner_candidates.max(1) });
+        let mut best: Option<f64> = None;
+        for c in &cands {
+            let levels = if human { vec![crate::human::human_impulse(c)] } else { self.cfg.impulses.clone() };
+            let samples = self.samples(c, st, &levels);
+            let mut qv = Vec::with_capacity(samples.len());
+            for smp in &samples {
+                qv.push(self.opponent_action_value(&state, smp)?);
+            }
+            let mus: Vec<f64> = if human {
+                vec![c.shot.theta_m]
+            } else {
+                let mut m: Vec<f64> = samples.iter().map(|s| s.theta).filter(|t| *t >= c.shot.theta_l() - 1e-12 && *t <= c.shot.theta_u() + 1e-12).collect();
+                m.push(c.shot.theta_m);
+                m.dedup();
+                m
+            };
+            if let Some((v, _, _)) = best_weighted(&samples, &qv, levels.len(), &mus, st.sigma_theta) {
+                best = Some(best.map_or(v, |b: f64| b.max(v)));
+            }
+        }
+        Ok(best.unwrap_or(0.0))
+    }
+
+    /// `Q_o` of one sampled opponent stroke (see [`Self::opponent_node_value`]); `None` when
+    /// the simulator refuses it.
+    fn opponent_action_value(&self, state: &Game, s: &Sample) -> Result<Option<f64>> {
+        let g = *self.g();
+        let Ok(out) = self.sim.simulate(&state.table, &Stroke::centre(s.p, s.theta)) else { return Ok(None) };
+        let mut next = *state;
+        let v = next.apply(&g, &out)?;
+        let mut q = v.reward(self.cfg.w);
+        if next.winner.is_some() {
+            return Ok(Some(q));
+        }
+        let gamma = self.cfg.skill.gamma;
+        if next.to_move == state.to_move {
+            q += gamma * self.opponent_value(&next);
+        } else {
+            q -= gamma * self.own_value(&next, 0)?;
+        }
+        Ok(Some(q))
+    }
+
     /// The opponent's value of the state it is to move in, as the planner models it.
     fn opponent_value(&self, game: &Game) -> f64 {
         let st = self.cfg.opponent.sigma_theta;
@@ -415,6 +477,33 @@ impl<'a, S: ShotSimulator + ?Sized> Planner<'a, S> {
         };
         pick.map_or(0.0, |c| c.p_pocket * c.reward)
     }
+}
+
+/// Node value (4.8) over sampled actions: the largest noise-weighted mean
+/// `sum_k Q_k f_n(A_k) / sum_k f_n(A_k)` over the impulse levels `0..levels` and the aim
+/// directions `mus` (f_n: the normal density of the angle with `sigma_theta`, times the
+/// impulse node weight; refused samples (`None`) are left out). Returns (value, mu_theta,
+/// level), or `None` when no (mu, level) has a valued sample.
+fn best_weighted(samples: &[Sample], qv: &[Option<f64>], levels: usize, mus: &[f64], sigma_theta: f64) -> Option<(f64, f64, usize)> {
+    let mut best: Option<(f64, f64, usize)> = None;
+    for level in 0..levels {
+        for &mu_t in mus {
+            let (mut num, mut den) = (0.0, 0.0);
+            for (s, q) in samples.iter().zip(qv) {
+                let Some(q) = q else { continue };
+                if s.level != level {
+                    continue;
+                }
+                let w = s.wp * if sigma_theta > 0.0 { density(s.theta, mu_t, sigma_theta) } else if (s.theta - mu_t).abs() < 1e-12 { 1.0 } else { 0.0 };
+                num += w * q;
+                den += w;
+            }
+            if den > 0.0 && best.is_none_or(|b| num / den > b.0) {
+                best = Some((num / den, mu_t, level));
+            }
+        }
+    }
+    best
 }
 
 /// The best candidate by `score` for the player to move (placing the cue ball on ball in

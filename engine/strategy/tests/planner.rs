@@ -157,3 +157,109 @@ fn pocket_probability_ranks_robot_over_human_on_the_same_shot() {
     let aad = 0.015;
     assert!(pocket_probability_aad(aad, Skill::ROBOT.sigma_theta) > pocket_probability_aad(aad, Skill::HUMAN.sigma_theta));
 }
+
+/// The test double, counting its simulations.
+struct Counting {
+    sim: StraightLineTable,
+    calls: std::sync::atomic::AtomicUsize,
+}
+
+impl ShotSimulator for Counting {
+    fn geometry(&self) -> &mimic_pool::TableGeometry {
+        &self.sim.geometry
+    }
+    fn simulate(&self, s: &TableState, k: &Stroke) -> mimic_pool::Result<mimic_pool::ShotOutcome> {
+        self.calls.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        self.sim.simulate(s, k)
+    }
+}
+
+/// The opponent (player 1, stripes) to move with its last stripe (9) straight in front of
+/// the bottom-left corner and the 8 ball easy after it; the robot's solid 3 far away.
+fn opponent_on_the_hill() -> Game {
+    let t = sparse([0.30, 0.30], &[(9, [0.16, 0.16]), (8, [0.10, 0.45]), (3, [2.1, 1.0])]);
+    let mut game = Game::in_progress(t, 1);
+    game.group0 = Some(Group::Solids);
+    game
+}
+
+#[test]
+fn depth_two_searches_the_opponents_reply_and_values_its_follow_up() {
+    // The opponent's node searched (depth 1 below it) against the leaf (depth 0): on the hill
+    // the opponent's pot is worth its own reward and its chance to pot the 8 for w = 8 after
+    // it; the leaf sees only the first pot. The searched value must agree with an independent
+    // Monte Carlo of the stroke the human model predicts (ghost-ball aim, the human impulse
+    // rule, Table 4.5's human noise) valued the same way: R + gamma * follow-up leaf.
+    let sim = StraightLineTable::default();
+    let g = sim.geometry;
+    let game = opponent_on_the_hill();
+    let cfg = SearchConfig { parallel: false, theta_samples: 21, ..SearchConfig::robot(2, OpponentModel::Human, ConstraintMode::None) };
+    let planner = Planner::new(&sim, cfg.clone(), None).unwrap();
+    let leaf_v = planner.opponent_node_value(&game, 0).unwrap();
+    let searched = planner.opponent_node_value(&game, 1).unwrap();
+    // Independent Monte Carlo (4000 noisy strokes).
+    let mut cands = Vec::new();
+    mimic_strategy::candidates::direct_candidates(&game, &g, game.table.balls[0].pos, Skill::HUMAN.sigma_theta, cfg.w, None, &mut cands);
+    let c = *cands.iter().max_by(|a, b| a.kappa.total_cmp(&b.kappa)).unwrap();
+    assert_eq!((c.shot.target, c.shot.pocket), (9, Pocket::BottomLeft));
+    let p = mimic_strategy::human::human_impulse(&c);
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+    let n = 4000;
+    let mut sum = 0.0;
+    let mut pots = 0;
+    for _ in 0..n {
+        let s = Stroke::centre((p + Skill::HUMAN.sigma_p * standard_sample(&mut rng)).max(0.02), c.shot.theta_m + Skill::HUMAN.sigma_theta * standard_sample(&mut rng));
+        let out = sim.simulate(&game.table, &s).unwrap();
+        let mut next = game;
+        let v = next.apply(&g, &out).unwrap();
+        let mut q = v.reward(cfg.w);
+        if next.winner.is_none() {
+            if next.to_move == 1 {
+                pots += 1;
+                q += planner.opponent_node_value(&next, 0).unwrap();
+            } else {
+                let robot_leaf = mimic_strategy::search::leaf(&next, &g, Skill::ROBOT.sigma_theta, cfg.w, None, |c| c.p_pocket * c.reward).map_or(0.0, |c| c.p_pocket * c.reward);
+                q -= robot_leaf;
+            }
+        }
+        sum += q;
+    }
+    let mc = sum / n as f64;
+    let pot_rate = pots as f64 / n as f64;
+    println!("leaf {leaf_v:.3}, searched {searched:.3}, Monte Carlo {mc:.3} (pot rate {pot_rate:.3})");
+    assert!(pot_rate > 0.2 && pot_rate < 0.95, "the pot must be uncertain for the test to mean anything: {pot_rate}");
+    assert!(searched > leaf_v + 0.5, "the 8 after the pot is worth w: searched {searched} vs leaf {leaf_v}");
+    assert!((searched - mc).abs() < 0.1 * mc.abs() + 0.1, "searched {searched} vs Monte Carlo {mc}");
+}
+
+#[test]
+fn depth_two_differs_from_depth_one_when_the_opponent_is_on_the_hill() {
+    // The robot (solids 3, 4, 5, 6, all medium-hard) must play an uncertain pot; whatever it
+    // leaves, the opponent is on the hill: its last stripe 9 hangs in the bottom-left jaws,
+    // the 8 in the bottom side pocket's, and the planner believes it as skilled as itself
+    // (sigma_theta 0.012, rational). Depth 1 sees only the opponent's first pot (a leaf worth
+    // at most 1); depth 2 searches its reply and sees the 8 (w = 8) behind it: the robot's
+    // value drops by more than a unit, and depth 2 spends simulations at the opponent's nodes.
+    let t = sparse([0.95, 0.52], &[(3, [0.40, 0.95]), (4, [1.75, 0.64]), (5, [2.0, 0.70]), (6, [1.9, 0.45]), (9, [0.11, 0.11]), (8, [1.27, 0.10])]);
+    let mut game = Game::in_progress(t, 0);
+    game.group0 = Some(Group::Solids);
+    let mut values = Vec::new();
+    for depth in [1u8, 2] {
+        let sim = Counting { sim: StraightLineTable::default(), calls: 0.into() };
+        let cfg = SearchConfig { parallel: false, opponent: Skill::ROBOT, ..SearchConfig::robot(depth, OpponentModel::Rational, ConstraintMode::None) };
+        let planner = Planner::new(&sim, cfg, None).unwrap();
+        let plan = planner.plan(&game).unwrap();
+        let calls = sim.calls.load(std::sync::atomic::Ordering::Relaxed);
+        assert!(matches!(plan.kind, PlanKind::Pot { .. }), "{plan:?}");
+        values.push((plan.value, calls, plan.shots));
+        println!("depth {depth}: {:?}, value {:.3}, {calls} simulations", plan.kind, plan.value);
+    }
+    // Depth 1 simulates only the root samples (at most root_candidates x 7 x 2); depth 2
+    // also the opponent's replies.
+    assert!(values[0].1 <= 3 * values[0].2, "{values:?}");
+    assert!(values[1].1 > 3 * values[0].1, "{values:?}");
+    assert!(values[0].0 > -1.0, "depth 1: the opponent's leaf is worth at most 1: {values:?}");
+    // Measured: 0.231 (depth 1) and -1.014 (depth 2): a drop larger than the opponent's whole
+    // leaf value (<= 1), so it comes from the searched reply.
+    assert!(values[1].0 < values[0].0 - 1.0, "depth 2 must see the opponent's 8: {values:?}");
+}
