@@ -99,6 +99,9 @@ pub struct SettingResult {
     pub human_successful: usize,
     pub planning_shots: usize,
     pub wall_s: f64,
+    /// CPU seconds of the whole process (all threads) spent on this setting, where the OS
+    /// reports it (Linux `/proc/self/stat`), else `None`.
+    pub cpu_s: Option<f64>,
     pub thesis_wins: Option<u32>,
     #[serde(skip)]
     pub choices: Vec<ChoiceRecord>,
@@ -120,6 +123,7 @@ pub struct StudyConfig {
 /// games (each seeded by (seed, setting index, game index): reproducible for any thread count).
 pub fn run_setting<S: ShotSimulator + ?Sized>(sim: &S, reach: &ReachMap, cfg: &StudyConfig, setting: Setting, index: usize, bar: Option<&ProgressBar>) -> Result<SettingResult> {
     let t0 = std::time::Instant::now();
+    let cpu0 = process_cpu_seconds();
     let mut robot = cfg.robot.clone();
     robot.depth = setting.depth;
     robot.constraints = setting.constraints;
@@ -158,6 +162,7 @@ pub fn run_setting<S: ShotSimulator + ?Sized>(sim: &S, reach: &ReachMap, cfg: &S
         human_successful: 0,
         planning_shots: 0,
         wall_s: 0.0,
+        cpu_s: None,
         thesis_wins: setting.thesis_wins(),
         choices: Vec::new(),
     };
@@ -184,7 +189,21 @@ pub fn run_setting<S: ShotSimulator + ?Sized>(sim: &S, reach: &ReachMap, cfg: &S
         res.choices.extend(r.choices);
     }
     res.wall_s = t0.elapsed().as_secs_f64();
+    res.cpu_s = cpu0.zip(process_cpu_seconds()).map(|(a, b)| b - a);
     Ok(res)
+}
+
+/// User + system CPU seconds of this process, all threads (Linux: fields 14 and 15 of
+/// `/proc/self/stat`, in the fixed 100 Hz USER_HZ ticks of that interface); `None` elsewhere.
+pub fn process_cpu_seconds() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    // The command name (field 2) is in parentheses and may hold spaces: split after it.
+    let rest = &stat[stat.rfind(')')? + 1..];
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    // rest starts at field 3; utime = field 14, stime = field 15.
+    let utime: f64 = f.get(11)?.parse().ok()?;
+    let stime: f64 = f.get(12)?.parse().ok()?;
+    Some((utime + stime) / 100.0)
 }
 
 /// Runs `settings` one after the other with one progress bar over all games.

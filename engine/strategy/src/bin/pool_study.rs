@@ -68,22 +68,26 @@ fn main() {
     let wall = t0.elapsed().as_secs_f64();
 
     std::fs::create_dir_all(&out).unwrap_or_else(|e| usage(&format!("cannot create {}: {e}", out.display())));
-    let mut csv = String::from("setting,constraints,human_model,depth,games,robot_wins,human_wins,unfinished,robot_wins_robot_first,robot_wins_human_first,robot_strokes,robot_successful,robot_fouls,human_strokes,human_successful,thesis_wins,wall_s\n");
-    println!("{:<40} {:>10} {:>8} {:>12} {:>10} {:>8}", "setting", "robot wins", "of", "thesis /2400", "pot rate", "aborted");
+    let mut csv = String::from("setting,constraints,human_model,depth,games,robot_wins,human_wins,unfinished,robot_wins_robot_first,robot_wins_human_first,robot_strokes,robot_successful,robot_fouls,human_strokes,human_successful,thesis_wins,wall_s,cpu_s,cpu_s_per_game\n");
+    println!("{:<40} {:>10} {:>8} {:>12} {:>10} {:>8} {:>12}", "setting", "robot wins", "of", "thesis /2400", "pot rate", "aborted", "CPU s/game");
     for r in &results {
         let scale = r.games as f64 / 2400.0;
+        let per_game = r.cpu_s.map(|c| c / r.games as f64);
         println!(
-            "{:<40} {:>10} {:>8} {:>12} {:>9.1}% {:>8}",
+            "{:<40} {:>10} {:>8} {:>12} {:>9.1}% {:>8} {:>12}",
             r.name,
             r.robot_wins,
             r.games,
             r.thesis_wins.map_or("-".into(), |t| format!("{t} (~{:.0})", t as f64 * scale)),
             100.0 * r.robot_successful as f64 / r.robot_strokes.max(1) as f64,
-            r.aborted
+            r.aborted,
+            per_game.map_or("-".into(), |c| format!("{c:.4}"))
         );
         csv.push_str(&format!(
-            "{},{:?},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{:.2}\n",
-            r.name, r.setting.constraints, r.setting.human_model, r.setting.depth, r.games, r.robot_wins, r.human_wins, r.unfinished, r.robot_wins_robot_first, r.robot_wins_human_first, r.robot_strokes, r.robot_successful, r.robot_fouls, r.human_strokes, r.human_successful, r.thesis_wins.map_or(-1, |t| t as i64), r.wall_s
+            "{},{:?},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{:.2},{},{}\n",
+            r.name, r.setting.constraints, r.setting.human_model, r.setting.depth, r.games, r.robot_wins, r.human_wins, r.unfinished, r.robot_wins_robot_first, r.robot_wins_human_first, r.robot_strokes, r.robot_successful, r.robot_fouls, r.human_strokes, r.human_successful, r.thesis_wins.map_or(-1, |t| t as i64), r.wall_s,
+            r.cpu_s.map_or(String::new(), |c| format!("{c:.2}")),
+            per_game.map_or(String::new(), |c| format!("{c:.5}"))
         ));
     }
     let mut tests = Vec::new();
@@ -104,6 +108,11 @@ fn main() {
         gamma_fit = serde_json::json!({"records": choices.len(), "psi": grid, "mle_beta50": mle});
     }
     println!("\nwall time {wall:.1} s");
+    // Extrapolation to the thesis' size (1200 games per starting player) on an idle machine.
+    let cpu_total: Option<f64> = results.iter().map(|r| r.cpu_s.map(|c| c / r.games as f64 * 2400.0)).sum();
+    if let Some(c) = cpu_total {
+        println!("CPU {:.1} s in all; at 2 x 1200 games per setting: {c:.0} CPU s, ~{:.1} min on 2 idle cores", results.iter().filter_map(|r| r.cpu_s).sum::<f64>(), c / 2.0 / 60.0);
+    }
     let json = serde_json::json!({
         "sim": sim_name, "games_per_start": games, "seed": seed, "wall_s": wall,
         "threads": rayon::current_num_threads(), "results": results, "tests": tests, "gamma_h": gamma_fit,
