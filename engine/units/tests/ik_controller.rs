@@ -330,3 +330,89 @@ fn collision_pairs_keep_the_forearms_apart_through_the_unit() {
     let e = build(&format!("{HUMANOID}collision = \"l_forearm_geom:nope\"\n")).err().expect("unknown geom");
     assert!(e.to_string().contains("nope"), "{e}");
 }
+
+/// `com_support` and `imitation` through the unit: the hands pull forward out of reach;
+/// with the inequality the COM projection stays inside the feet's polygon by the margin; with
+/// reachable hands the head follows a demonstrated posture on the lowest level.
+#[test]
+fn support_polygon_and_imitation_through_the_unit() {
+    use mimic_control::support::{convex_hull_ccw, edge_distance};
+    let model = mimic_kin::Model::from_file(models().join("hrp4.xml")).unwrap();
+    let margin_of = |q: &[f64]| -> f64 {
+        let mut ws = model.workspace();
+        model.forward(q, &mut ws).unwrap();
+        let mut pts = Vec::new();
+        for f in ["l_sole", "r_sole"] {
+            let s = model.site_id(f).unwrap();
+            let (p, r) = (ws.site_position(s), ws.site_rotation(s));
+            for (x, y) in [(0.1, 0.05), (0.1, -0.05), (-0.1, -0.05), (-0.1, 0.05)] {
+                let c = p + r * nalgebra::Vector3::new(x, y, 0.0);
+                pts.push([c.x, c.y]);
+            }
+        }
+        let (mut order, mut hull) = (Vec::new(), Vec::new());
+        let nh = convex_hull_ccw(&pts, &mut order, &mut hull);
+        let c = ws.subtree_com(mimic_kin::BodyId(0));
+        (0..nh)
+            .map(|e| edge_distance(pts[hull[e]], pts[hull[(e + 1) % nh]], [c.x, c.y]).unwrap().0)
+            .fold(f64::INFINITY, f64::min)
+    };
+    let neck: Vec<usize> = ["neck_yaw", "neck_pitch"]
+        .iter()
+        .map(|n| model.joints[model.joint_id(n).unwrap().0].qpos_adr)
+        .collect();
+    let run = |balance: bool, hand_x: f64| -> (f64, f64, f64) {
+        let tasks = if balance {
+            "hold_pose:l_sole hold_pose:r_sole | com_support | position:l_hand position:r_hand | imitation:neck_yaw,neck_pitch"
+        } else {
+            "hold_pose:l_sole hold_pose:r_sole | position:l_hand position:r_hand | imitation:neck_yaw,neck_pitch"
+        };
+        let text = format!(
+            "model = \"hrp4.xml\"\ntasks = \"{tasks}\"\ngain = 0.5\nmax_step = 0.02\nsupport_margin = 0.03\nsupport_band = 0.02\n"
+        );
+        let mut u = build(&text).expect("builds");
+        let uu = u.as_mut();
+        init(uu);
+        let (q, bp, bq) = (vr(uu, "q"), vr(uu, "base_pos"), vr(uu, "base_quat"));
+        uu.set_f64(&[q], &STAND[7..]).unwrap();
+        uu.set_f64(&[bp], &STAND[0..3]).unwrap();
+        uu.set_f64(&[bq], &STAND[3..7]).unwrap();
+        uu.exit_initialization().unwrap();
+        let (l, r, im) = (
+            vr(uu, "l_hand.target_pos"),
+            vr(uu, "r_hand.target_pos"),
+            vr(uu, "imitation.reference"),
+        );
+        let dt = Duration(10_000_000);
+        let (mut worst, mut head) = (f64::INFINITY, 0.0f64);
+        for k in 0..300 {
+            let demo = [0.3 * (0.02 * k as f64).sin(), 0.2];
+            uu.set_f64(&[l], &[hand_x, 0.25, 0.7]).unwrap();
+            uu.set_f64(&[r], &[hand_x, -0.25, 0.7]).unwrap();
+            uu.set_f64(&[im], &demo).unwrap();
+            uu.do_step(Time(k * dt.0), dt).unwrap();
+            let q_ref = get(uu, "q_ref", model.nq);
+            worst = worst.min(margin_of(&q_ref));
+            if k >= 100 {
+                head = head.max((q_ref[neck[0]] - demo[0]).abs().max((q_ref[neck[1]] - demo[1]).abs()));
+            }
+        }
+        let q_ref = get(uu, "q_ref", model.nq);
+        (worst, margin_of(&q_ref), head)
+    };
+    let (w0, _, _) = run(false, 0.9);
+    let (w1, last, _) = run(true, 0.9);
+    // with the hands out of reach every step is cut to `max_step` as a whole (the imitation's
+    // share too): the head is checked with reachable hands
+    let (_, _, head) = run(true, 0.3);
+    println!(
+        "ik_controller, hands pulling forward: COM margin min {w0:.4} m without com_support, min {w1:.4} / final {last:.4} m with it (margin 0.03); head off the demonstration {head:.1e} rad"
+    );
+    assert!(w0 < 0.0, "without the inequality the COM leaves the polygon: {w0}");
+    assert!(last >= 0.03 - 1e-4 && w1 >= 0.03 - 3e-3, "{w1} {last}");
+    assert!(head < 0.02, "the head follows the demonstration: {head}");
+    let e = build("model = \"hrp4.xml\"\ntasks = \"position:l_hand | com_support\"\n").err().expect("no support");
+    assert!(e.to_string().contains("support polygon"), "{e}");
+    let e = build("model = \"hrp4.xml\"\ntasks = \"position:l_hand | imitation:root\"\n").err().expect("free joint");
+    assert!(e.to_string().contains("root"), "{e}");
+}

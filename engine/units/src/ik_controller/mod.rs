@@ -25,11 +25,13 @@
 //! `joint_limits` (true), `prioritization` ("compensated" | "projected"), `feedback`,
 //! `foot_points` ([0.1, 0.05] m, see [`spec`]), `joints` (space-separated 1-dof joint names of `q` / `q_cmd`; default all, model order),
 //! `collision` (capsule pairs `GEOM:GEOM ...` kept apart by their own priority level, see
-//! `collision_level`; with it `level_error` / `level_residual` gain one entry for that level).
+//! `collision_level`; with it `level_error` / `level_residual` gain one entry for that level),
+//! `support_margin` / `support_band` (m, 0.02 / 0.02: the `com_support` inequality, see [`spec`]).
 //!
 //! Inputs: `q` (joint positions), `base_pos` (3) and `base_quat` (4, w x y z) when the model's
 //! first joint is free, `SITE.target_pos` (3) per `position` task and `SITE.target_rot` (9,
-//! row-major) per `orientation` task (start: the site's pose at the model's `qpos0`).
+//! row-major) per `orientation` task (start: the site's pose at the model's `qpos0`),
+//! `imitation.reference` (one value per joint of an `imitation` task).
 //! Outputs: `q_cmd` (joint position commands), `q_ref` (nq), `com` (3, at the configuration of the last IK iteration),
 //! `level_error` and `level_residual` (one per level: `|e_i|` and `|K e_i - J_i dq|`).
 //!
@@ -132,6 +134,15 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
             "gain",
             gain,
             "is the fraction of the error removed per step: (0, 1]",
+        ));
+    }
+    let support_margin = p.f64_or("support_margin", 0.02)?;
+    let support_band = p.f64_or("support_band", 0.02)?;
+    if !(support_margin.is_finite() && support_band >= 0.0 && support_band.is_finite()) {
+        return Err(invalid(
+            "support_band",
+            support_band,
+            "support_margin finite, support_band finite and >= 0",
         ));
     }
     let iterations = p.usize_or("iterations", 1)?;
@@ -285,8 +296,40 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
                     Task::com(*ws.subtree_com(BodyId(0))).axes([true, true, false]),
                     None,
                 ),
+                TaskSpec::ComSupport => {
+                    let points = site
+                        .split_whitespace()
+                        .map(|n| model.site_id(n).map_err(|e| invalid("tasks", n, e)))
+                        .collect::<Result<Vec<_>, _>>()?;
+                    (Task::com_support(points, support_margin, support_band), None)
+                }
+                TaskSpec::Imitation => {
+                    let ids = site
+                        .split(',')
+                        .map(|n| model.joint_id(n).map_err(|e| invalid("tasks", n, e)))
+                        .collect::<Result<Vec<_>, _>>()?;
+                    let r0: Vec<f64> = ids
+                        .iter()
+                        .map(|j| model.qpos0[model.joints[j.0].qpos_adr])
+                        .collect();
+                    let input = b.var(
+                        VarSpec::input("imitation.reference", VarType::F64)
+                            .dims(&[ids.len()])
+                            .start(Value::F64(r0.clone()))
+                            .describe("demonstrated posture of the imitation task's joints"),
+                    );
+                    let t = Task::imitation(&model, &ids, r0)
+                        .map_err(|e| invalid("tasks", format!("\"{text}\""), e))?;
+                    // -2 gain c: unconstrained, `gain` of the error is removed per step
+                    (t.gain(2.0 * gain), Some(input))
+                }
             };
-            out.push(task.gain(gain));
+            let task = if matches!(s, TaskSpec::Imitation) {
+                task
+            } else {
+                task.gain(gain)
+            };
+            out.push(task);
             bindings.push(Binding {
                 level,
                 index,
@@ -456,7 +499,8 @@ impl IkController {
                 K::Orientation { target, .. } => {
                     *target = Matrix3::new(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8])
                 }
-                K::Com { .. } | K::ComSupport { .. } | K::Imitation { .. } => {}
+                K::Imitation { reference, .. } => reference.copy_from_slice(v),
+                K::Com { .. } | K::ComSupport { .. } => {}
             }
         }
     }

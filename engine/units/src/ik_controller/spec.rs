@@ -18,7 +18,22 @@
 //!   `hold_position` site and every `hold_pose` toe and heel point (the centre of the feet's
 //!   support polygon; the initial COM if there is none); the height is left free.
 //!
-//! Example (humanoid): `"hold_pose:l_sole hold_pose:r_sole | com_xy | position:l_hand position:r_hand"`.
+//! * `com_support` — COM balance as an inequality (Sec. 3.4.1, `mimic_control::ik::TaskKind::ComSupport`):
+//!   the ground projection of the COM stays inside the support polygon, the convex hull of the
+//!   four corners `SITE + R (+-a, +-b, 0)` of every `hold_pose` foot (sites `SITE#c0..c3`) and
+//!   of every `hold_position` site, by the unit's `support_margin`; rows are active only within
+//!   `support_margin + support_band` of an edge. Needs at least one `hold_pose` foot or three
+//!   `hold_position` sites.
+//! * `imitation:J1,J2,...` — imitation by the cost gradient (`TaskKind::Imitation`): the
+//!   listed hinge/slide joints follow the demonstrated posture of the input
+//!   `imitation.reference` (one value per joint; start: the joints' `qpos0`), cost
+//!   `c = 1/2 |q_J - r|^2`, row `dc/dq`, desired velocity `-2 gain c` (so that, unconstrained,
+//!   `gain` is again the fraction of the error removed per step). At most one per unit,
+//!   normally on the lowest level.
+//!
+//! Example (humanoid): `"hold_pose:l_sole hold_pose:r_sole | com_xy | position:l_hand position:r_hand"`;
+//! with balance by the inequality and an imitated head and right arm:
+//! `"hold_pose:l_sole hold_pose:r_sole | com_support | position:l_hand | imitation:neck_yaw,neck_pitch,r_shoulder_pitch,r_elbow"`.
 
 use mimic_kin::{Model, Site, SiteId};
 use nalgebra::Vector3;
@@ -38,6 +53,10 @@ pub enum TaskSpec {
     HoldOrientation(SiteId),
     /// Horizontal COM over the centroid of the held sites.
     ComXy,
+    /// COM projection inside the support polygon; its name lists the polygon's point sites.
+    ComSupport,
+    /// Imitation of the demonstrated posture of the joints listed (comma-separated) in its name.
+    Imitation,
 }
 
 /// Why a task list cannot be used.
@@ -50,7 +69,7 @@ pub enum SpecError {
     #[error("priority level {level} (counting from 0) has no task")]
     EmptyLevel { level: usize },
     #[error(
-        "unknown task kind '{kind}' in '{task}'; expected position, orientation, hold_position, hold_orientation, hold_pose or com_xy"
+        "unknown task kind '{kind}' in '{task}'; expected position, orientation, hold_position, hold_orientation, hold_pose, com_xy, com_support or imitation"
     )]
     UnknownKind { task: String, kind: String },
     #[error("task '{task}' needs a site: '{kind}:SITE'")]
@@ -65,6 +84,16 @@ pub enum SpecError {
     BadAxes { task: String, axes: String },
     #[error("task '{task}' appears twice")]
     Duplicate { task: String },
+    #[error(
+        "com_support needs a support polygon: at least one hold_pose foot or three hold_position sites"
+    )]
+    NoSupport,
+    #[error("task '{task}': '{joint}' is not a hinge or slide joint of the model (joints: {valid})")]
+    UnknownJoint {
+        task: String,
+        joint: String,
+        valid: String,
+    },
 }
 
 /// Parses `text` into levels of tasks against `model`'s sites.
@@ -78,6 +107,7 @@ pub fn parse(
     }
     let mut seen = Vec::<String>::new();
     let mut levels = Vec::new();
+    let mut support = Vec::<String>::new();
     for (level, part) in text.split('|').enumerate() {
         let mut tasks = Vec::new();
         for token in part.split_whitespace() {
@@ -137,6 +167,7 @@ pub fn parse(
                 }
                 "hold_position" => {
                     let (id, s) = site_id(site)?;
+                    support.push(s.clone());
                     push(TaskSpec::HoldPosition(id), s, &mut tasks)?;
                 }
                 "hold_orientation" => {
@@ -167,8 +198,56 @@ pub fn parse(
                         };
                         push(TaskSpec::HoldPoint(point, axes), name, &mut tasks)?;
                     }
+                    // the foot's corners: the support polygon of `com_support`
+                    for (k, (x, y)) in [(a, b), (a, -b), (-a, -b), (-a, b)].into_iter().enumerate() {
+                        let name = format!("{s}#c{k}");
+                        if model.site_id(&name).is_err() {
+                            model.sites.push(Site {
+                                name: Some(name.clone()),
+                                body: base.body,
+                                pos: base.pos + base.quat * Vector3::new(x, y, 0.0),
+                                quat: base.quat,
+                            });
+                        }
+                        support.push(name);
+                    }
                 }
                 "com_xy" => push(TaskSpec::ComXy, "com".into(), &mut tasks)?,
+                // the polygon's points are filled in once every level is parsed
+                "com_support" => push(TaskSpec::ComSupport, String::new(), &mut tasks)?,
+                "imitation" => {
+                    let list = site.filter(|s| !s.is_empty()).ok_or_else(|| SpecError::MissingSite {
+                        task: token.into(),
+                        kind: kind.into(),
+                    })?;
+                    for j in list.split(',') {
+                        let ok = model.joint_id(j).ok().is_some_and(|id| {
+                            matches!(
+                                model.joints[id.0].kind,
+                                mimic_kin::JointKind::Hinge | mimic_kin::JointKind::Slide
+                            )
+                        });
+                        if !ok {
+                            return Err(SpecError::UnknownJoint {
+                                task: token.into(),
+                                joint: j.into(),
+                                valid: model
+                                    .joints
+                                    .iter()
+                                    .filter(|x| {
+                                        matches!(
+                                            x.kind,
+                                            mimic_kin::JointKind::Hinge | mimic_kin::JointKind::Slide
+                                        )
+                                    })
+                                    .filter_map(|x| x.name.clone())
+                                    .collect::<Vec<_>>()
+                                    .join(", "),
+                            });
+                        }
+                    }
+                    push(TaskSpec::Imitation, list.to_string(), &mut tasks)?;
+                }
                 other => {
                     return Err(SpecError::UnknownKind {
                         task: token.into(),
@@ -181,6 +260,14 @@ pub fn parse(
             return Err(SpecError::EmptyLevel { level });
         }
         levels.push(tasks);
+    }
+    for (spec, name) in levels.iter_mut().flatten() {
+        if *spec == TaskSpec::ComSupport {
+            if support.len() < 3 {
+                return Err(SpecError::NoSupport);
+            }
+            *name = support.join(" ");
+        }
     }
     Ok(levels)
 }
