@@ -9,7 +9,8 @@
 //!
 //! With `collision`, a collision level (forearm / forearm and upper arm / other forearm,
 //! activation 5 cm) sits between the feet and the COM; `crossing` adds it and crosses the
-//! hand targets over, so that the forearms meet and the level is active.
+//! hand targets over, so that the forearms meet and the level is active. `min_gap_m` is the
+//! smallest surface distance of the three pairs along the run (measured in every mode).
 use mimic_control::ik::{Ik, IkParams, Task, integrate};
 use mimic_kin::Model;
 use nalgebra::Vector3;
@@ -60,28 +61,34 @@ fn main() {
         ..IkParams::default()
     };
     let collision = mode == "collision" || mode == "crossing";
+    let g = |n: &str| m.geom_id(n).expect("geom");
+    let ca = mimic_control::collision::CollisionAvoidance {
+        pairs: vec![
+            (g("l_forearm_geom"), g("r_forearm_geom")),
+            (g("l_upper_arm_geom"), g("r_forearm_geom")),
+            (g("r_upper_arm_geom"), g("l_forearm_geom")),
+        ],
+        d_act: 0.05,
+        gain: 0.5,
+    };
     let mut ik = if collision {
-        let g = |n: &str| m.geom_id(n).expect("geom");
-        let ca = mimic_control::collision::CollisionAvoidance {
-            pairs: vec![
-                (g("l_forearm_geom"), g("r_forearm_geom")),
-                (g("l_upper_arm_geom"), g("r_forearm_geom")),
-                (g("r_upper_arm_geom"), g("l_forearm_geom")),
-            ],
-            d_act: 0.05,
-            gain: 0.5,
-        };
-        Ik::with_collision(&m, levels, params, 1, ca).expect("IK")
+        Ik::with_collision(&m, levels, params, 1, ca.clone()).expect("IK")
     } else {
         Ik::new(&m, levels, params).expect("IK")
     };
     let mut dq = vec![0.0; m.nv];
     let mut times = Vec::with_capacity(iterations);
+    let mut min_gap = f64::INFINITY;
     for _ in 0..iterations {
         let t0 = Instant::now();
         ik.step(&m, &q, &mut dq).expect("IK step");
         times.push(t0.elapsed().as_secs_f64() * 1e6);
         integrate(&m, &mut q, &dq, 1.0).unwrap();
+        // the smallest surface distance of the pairs along the run (not timed)
+        m.forward(&q, &mut ws).unwrap();
+        for i in 0..ca.pairs.len() {
+            min_gap = min_gap.min(ca.distance(&m, &ws, i).unwrap());
+        }
     }
     m.forward(&q, &mut ws).unwrap();
     let hand_err = ((ws.site_position(site("l_hand")) - hands[0]).norm()
@@ -95,7 +102,7 @@ fn main() {
     let mut sorted = times.clone();
     sorted.sort_by(|a, b| a.partial_cmp(b).unwrap());
     println!(
-        "{{\"iterations\": {iterations}, \"collision\": {collision}, \"mean_step_us\": {mean:.3}, \"median_step_us\": {:.3}, \"hand_error_m\": {hand_err:.3e}, \"foot_error_m\": {foot_err:.3e}, \"com_error_m\": {com_err:.3e}}}",
+        "{{\"iterations\": {iterations}, \"collision\": {collision}, \"mean_step_us\": {mean:.3}, \"median_step_us\": {:.3}, \"hand_error_m\": {hand_err:.3e}, \"foot_error_m\": {foot_err:.3e}, \"com_error_m\": {com_err:.3e}, \"min_gap_m\": {min_gap:.4e}}}",
         sorted[sorted.len() / 2]
     );
 }

@@ -139,7 +139,9 @@ impl Task {
             adr.push((jt.qpos_adr, jt.dof_adr));
         }
         if joints.is_empty() {
-            return Err(ControlError::Parameter("imitation task without joints".into()));
+            return Err(ControlError::Parameter(
+                "imitation task without joints".into(),
+            ));
         }
         Ok(Task::new(TaskKind::Imitation {
             joints: adr,
@@ -426,7 +428,8 @@ impl Ik {
         }
         let mut ik = Ik::new(model, levels, params)?;
         let (m, nv) = (collision.pairs.len(), model.nv);
-        ik.levels.insert(at, Level::new(Vec::new(), Some(collision), m, nv));
+        ik.levels
+            .insert(at, Level::new(Vec::new(), Some(collision), m, nv));
         Ok(ik)
     }
 
@@ -547,11 +550,7 @@ impl Ik {
         // N = diag(free joints) until the first projector update
         let mut diag = true;
         // the projector after the last level with active rows is never used
-        let last = self
-            .levels
-            .iter()
-            .rposition(|l| l.active > 0)
-            .unwrap_or(0);
+        let last = self.levels.iter().rposition(|l| l.active > 0).unwrap_or(0);
         let compensated = self.params.prioritization == Prioritization::Compensated;
         for (li, lv) in self.levels.iter_mut().enumerate() {
             let ma = lv.active;
@@ -666,91 +665,96 @@ impl Ik {
         let tasks = std::mem::take(&mut lv.tasks);
         let ws = &self.ws;
         let (jp, jp2, jp3, jr) = (&mut self.jp, &mut self.jp2, &mut self.jp3, &mut self.jr);
-        let (grad, pts, order, hull) = (&mut self.row, &mut self.pts, &mut self.order, &mut self.hull);
+        let (grad, pts, order, hull) = (
+            &mut self.row,
+            &mut self.pts,
+            &mut self.order,
+            &mut self.hull,
+        );
         let mut run = || -> Result<()> {
-        for t in &tasks {
-            match &t.kind {
-                TaskKind::ComSupport {
-                    points,
-                    margin,
-                    band,
-                } => {
-                    *cached = None;
-                    support_rows(
-                        model,
-                        ws,
-                        lv,
-                        row,
-                        t.gain,
-                        t.weight,
-                        (points, *margin, *band),
-                        [&mut *jp, &mut *jp2, &mut *jp3, &mut *jr],
-                        (&mut *pts, &mut *order, &mut *hull),
-                    )
-                    .map(|viol| {
-                        e2 += viol * viol;
-                        row += points.len();
-                    })?
-                }
-                TaskKind::Imitation { joints, reference } => {
-                    // c = 1/2 |q - r|^2 over the joints; row dc/dq; xdot = -gain c
-                    let mut c2 = 0.0;
-                    grad.fill(0.0);
-                    for (&(a, d), r) in joints.iter().zip(reference) {
-                        let e = q[a] - r;
-                        grad[d] = e;
-                        c2 += e * e;
+            for t in &tasks {
+                match &t.kind {
+                    TaskKind::ComSupport {
+                        points,
+                        margin,
+                        band,
+                    } => {
+                        *cached = None;
+                        support_rows(
+                            model,
+                            ws,
+                            lv,
+                            row,
+                            t.gain,
+                            t.weight,
+                            (points, *margin, *band),
+                            [&mut *jp, &mut *jp2, &mut *jp3, &mut *jr],
+                            (&mut *pts, &mut *order, &mut *hull),
+                        )
+                        .map(|viol| {
+                            e2 += viol * viol;
+                            row += points.len();
+                        })?
                     }
-                    if !c2.is_finite() {
-                        return Err(ControlError::NonFinite("imitation reference"));
-                    }
-                    let g = &*grad;
-                    lv.put(row, true, -t.gain * 0.5 * c2, t.weight, |c| g[c]);
-                    e2 += c2;
-                    row += 1;
-                }
-                _ => {
-                    let (jac, err): (&Matrix3xX<f64>, Vector3<f64>) = match &t.kind {
-                        TaskKind::Position { site, target } => {
-                            if *cached != Some(*site) {
-                                model.site_jacobian(ws, *site, jp, jr)?;
-                                *cached = Some(*site);
-                            }
-                            (&*jp, target - ws.site_position(*site))
+                    TaskKind::Imitation { joints, reference } => {
+                        // c = 1/2 |q - r|^2 over the joints; row dc/dq; xdot = -gain c
+                        let mut c2 = 0.0;
+                        grad.fill(0.0);
+                        for (&(a, d), r) in joints.iter().zip(reference) {
+                            let e = q[a] - r;
+                            grad[d] = e;
+                            c2 += e * e;
                         }
-                        TaskKind::Orientation { site, target } => {
-                            if *cached != Some(*site) {
-                                model.site_jacobian(ws, *site, jp, jr)?;
-                                *cached = Some(*site);
-                            }
-                            let r = ws.site_rotation(*site);
-                            (&*jr, orientation_error(target, &r))
+                        if !c2.is_finite() {
+                            return Err(ControlError::NonFinite("imitation reference"));
                         }
-                        _ => {
-                            // Com: the COM Jacobian overwrites `jp`: the site cache is void
-                            let TaskKind::Com { target } = &t.kind else {
-                                unreachable!("handled above")
-                            };
-                            *cached = None;
-                            model.com_jacobian(ws, BodyId(0), jp)?;
-                            (&*jp, target - ws.subtree_com(BodyId(0)))
-                        }
-                    };
-                    if err.iter().any(|x| !x.is_finite()) {
-                        return Err(ControlError::NonFinite("task target"));
-                    }
-                    for a in 0..3 {
-                        if !t.axes[a] {
-                            continue;
-                        }
-                        lv.put(row, true, t.gain * err[a], t.weight, |c| jac[(a, c)]);
-                        e2 += err[a] * err[a];
+                        let g = &*grad;
+                        lv.put(row, true, -t.gain * 0.5 * c2, t.weight, |c| g[c]);
+                        e2 += c2;
                         row += 1;
+                    }
+                    _ => {
+                        let (jac, err): (&Matrix3xX<f64>, Vector3<f64>) = match &t.kind {
+                            TaskKind::Position { site, target } => {
+                                if *cached != Some(*site) {
+                                    model.site_jacobian(ws, *site, jp, jr)?;
+                                    *cached = Some(*site);
+                                }
+                                (&*jp, target - ws.site_position(*site))
+                            }
+                            TaskKind::Orientation { site, target } => {
+                                if *cached != Some(*site) {
+                                    model.site_jacobian(ws, *site, jp, jr)?;
+                                    *cached = Some(*site);
+                                }
+                                let r = ws.site_rotation(*site);
+                                (&*jr, orientation_error(target, &r))
+                            }
+                            _ => {
+                                // Com: the COM Jacobian overwrites `jp`: the site cache is void
+                                let TaskKind::Com { target } = &t.kind else {
+                                    unreachable!("handled above")
+                                };
+                                *cached = None;
+                                model.com_jacobian(ws, BodyId(0), jp)?;
+                                (&*jp, target - ws.subtree_com(BodyId(0)))
+                            }
+                        };
+                        if err.iter().any(|x| !x.is_finite()) {
+                            return Err(ControlError::NonFinite("task target"));
+                        }
+                        for a in 0..3 {
+                            if !t.axes[a] {
+                                continue;
+                            }
+                            lv.put(row, true, t.gain * err[a], t.weight, |c| jac[(a, c)]);
+                            e2 += err[a] * err[a];
+                            row += 1;
+                        }
                     }
                 }
             }
-        }
-        Ok(())
+            Ok(())
         };
         let res = run();
         lv.tasks = tasks;
@@ -759,7 +763,6 @@ impl Ik {
         lv.report.error = e2.sqrt();
         Ok(())
     }
-
 
     /// Iterates [`Ik::step`] and `q <- integrate(q, dq)` until every level's error is below
     /// `tol` or `max_iter` steps; returns the steps taken. An unreachable target is not an

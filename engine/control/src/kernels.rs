@@ -207,7 +207,11 @@ impl LevelSolver {
         cholesky_solve(g, ma, &mut self.z[..ma]);
         out[..n].fill(0.0);
         for c in 0..ma {
-            axpy(&mut out[lo..hi], self.z[c], &self.jd[c * n + lo..c * n + hi]);
+            axpy(
+                &mut out[lo..hi],
+                self.z[c],
+                &self.jd[c * n + lo..c * n + hi],
+            );
         }
         out[..n].iter().all(|x| x.is_finite())
     }

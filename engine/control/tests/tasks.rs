@@ -16,9 +16,14 @@ fn foot_corners(m: &mut Model) -> Vec<SiteId> {
     let mut out = Vec::new();
     for foot in ["l_sole", "r_sole"] {
         let base = m.sites[m.site_id(foot).unwrap().0].clone();
-        for (i, (x, y)) in [(0.112, 0.065), (0.112, -0.065), (-0.112, -0.065), (-0.112, 0.065)]
-            .into_iter()
-            .enumerate()
+        for (i, (x, y)) in [
+            (0.112, 0.065),
+            (0.112, -0.065),
+            (-0.112, -0.065),
+            (-0.112, 0.065),
+        ]
+        .into_iter()
+        .enumerate()
         {
             m.sites.push(Site {
                 name: Some(format!("{foot}#corner{i}")),
@@ -179,7 +184,10 @@ fn lean_forward(com_task: bool) -> (f64, f64, f64, f64, usize) {
     let mut q = m.qpos0.clone();
     let mut ws = m.workspace();
     m.forward(&q, &mut ws).unwrap();
-    let feet0 = (*ws.site_position(site("l_sole")), *ws.site_position(site("r_sole")));
+    let feet0 = (
+        *ws.site_position(site("l_sole")),
+        *ws.site_position(site("r_sole")),
+    );
     let hands = [Vector3::new(0.9, 0.25, 0.7), Vector3::new(0.9, -0.25, 0.7)];
     let mut levels = vec![feet(&m, &ws)];
     if com_task {
@@ -224,7 +232,10 @@ fn com_stays_in_the_support_polygon_while_the_hands_pull_forward() {
     println!(
         "with the COM-support inequality (margin 0.03, band 0.02): min {w1:.4} m, final {l1:.4} m, hand off {h1:.3} m, feet {f1:.1e} m, rows active in {act} of 400 steps"
     );
-    assert!(w0 < 0.0, "without the task the COM leaves the polygon: {w0}");
+    assert!(
+        w0 < 0.0,
+        "without the task the COM leaves the polygon: {w0}"
+    );
     assert!(l1 >= 0.03 - 1e-6, "ends inside by the margin: {l1}");
     assert!(w1 >= 0.03 - 2e-3, "never far below the margin: {w1}");
     assert!(act > 0 && f1 < 1e-6);
@@ -254,16 +265,24 @@ fn imitation_follows_the_demonstration_without_disturbing_higher_tasks() {
         let t = k as f64 * 0.01;
         q0.iter()
             .enumerate()
-            .map(|(i, x)| x + 0.4 * (std::f64::consts::PI * t * (0.5 + 0.2 * i as f64)).sin() - [0.0, 0.3, 0.0, 0.0, 0.0][i])
+            .map(|(i, x)| {
+                x + 0.4 * (std::f64::consts::PI * t * (0.5 + 0.2 * i as f64)).sin()
+                    - [0.0, 0.3, 0.0, 0.0, 0.0][i]
+            })
             .collect()
     };
     let higher = vec![
         feet(&m, &ws),
         vec![Task::com(*ws.subtree_com(BodyId(0))).axes(XY)],
-        vec![Task::position(site("l_hand"), Vector3::new(0.35, 0.25, 0.95))],
+        vec![Task::position(
+            site("l_hand"),
+            Vector3::new(0.35, 0.25, 0.95),
+        )],
     ];
     let mut levels = higher.clone();
-    levels.push(vec![Task::imitation(&m, &joints, demo(1)).unwrap().gain(2.0)]);
+    levels.push(vec![
+        Task::imitation(&m, &joints, demo(1)).unwrap().gain(2.0),
+    ]);
     // joint limits and step scaling act on the whole step, above every level: off here so
     // that the comparison isolates the prioritization
     let p = IkParams {

@@ -301,7 +301,10 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
                         .split_whitespace()
                         .map(|n| model.site_id(n).map_err(|e| invalid("tasks", n, e)))
                         .collect::<Result<Vec<_>, _>>()?;
-                    (Task::com_support(points, support_margin, support_band), None)
+                    (
+                        Task::com_support(points, support_margin, support_band),
+                        None,
+                    )
                 }
                 TaskSpec::Imitation => {
                     let ids = site
@@ -632,5 +635,8 @@ fn collision_level(
             reason: format!("there are {n_levels} task levels"),
         });
     }
-    Ok(Some((at, mimic_control::collision::CollisionAvoidance { pairs, d_act, gain })))
+    Ok(Some((
+        at,
+        mimic_control::collision::CollisionAvoidance { pairs, d_act, gain },
+    )))
 }

@@ -88,7 +88,9 @@ pub enum SpecError {
         "com_support needs a support polygon: at least one hold_pose foot or three hold_position sites"
     )]
     NoSupport,
-    #[error("task '{task}': '{joint}' is not a hinge or slide joint of the model (joints: {valid})")]
+    #[error(
+        "task '{task}': '{joint}' is not a hinge or slide joint of the model (joints: {valid})"
+    )]
     UnknownJoint {
         task: String,
         joint: String,
@@ -199,7 +201,8 @@ pub fn parse(
                         push(TaskSpec::HoldPoint(point, axes), name, &mut tasks)?;
                     }
                     // the foot's corners: the support polygon of `com_support`
-                    for (k, (x, y)) in [(a, b), (a, -b), (-a, -b), (-a, b)].into_iter().enumerate() {
+                    for (k, (x, y)) in [(a, b), (a, -b), (-a, -b), (-a, b)].into_iter().enumerate()
+                    {
                         let name = format!("{s}#c{k}");
                         if model.site_id(&name).is_err() {
                             model.sites.push(Site {
@@ -216,10 +219,12 @@ pub fn parse(
                 // the polygon's points are filled in once every level is parsed
                 "com_support" => push(TaskSpec::ComSupport, String::new(), &mut tasks)?,
                 "imitation" => {
-                    let list = site.filter(|s| !s.is_empty()).ok_or_else(|| SpecError::MissingSite {
-                        task: token.into(),
-                        kind: kind.into(),
-                    })?;
+                    let list =
+                        site.filter(|s| !s.is_empty())
+                            .ok_or_else(|| SpecError::MissingSite {
+                                task: token.into(),
+                                kind: kind.into(),
+                            })?;
                     for j in list.split(',') {
                         let ok = model.joint_id(j).ok().is_some_and(|id| {
                             matches!(
@@ -237,7 +242,8 @@ pub fn parse(
                                     .filter(|x| {
                                         matches!(
                                             x.kind,
-                                            mimic_kin::JointKind::Hinge | mimic_kin::JointKind::Slide
+                                            mimic_kin::JointKind::Hinge
+                                                | mimic_kin::JointKind::Slide
                                         )
                                     })
                                     .filter_map(|x| x.name.clone())
