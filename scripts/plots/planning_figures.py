@@ -118,7 +118,7 @@ def fig2_18() -> None:
     for r in rows("fig2_18_rewiring.csv"):
         agg[r["algorithm"]][0].append(float(r["parent_share"]))
         agg[r["algorithm"]][1].append(float(r["rewire_share"]))
-    names = [n for n in ["RRT*", "unbiased", "biased", "biased nearest-only"] if n in agg]
+    names = [n for n in ["RRT*", "unbiased", "biased", "biased Near sets"] if n in agg]
     x = np.arange(len(names))
     fig, ax = plt.subplots(figsize=(6, 3.8))
     for k, (label, off) in enumerate([("Parent(-Id)", -0.2), ("Rewire(-Id)", 0.2)]):
@@ -131,23 +131,6 @@ def fig2_18() -> None:
     ax.legend()
     fig.tight_layout()
     fig.savefig(IMG / "fig2_18_rewiring.png", dpi=130)
-
-
-def fig2_19() -> None:
-    r = rows("fig2_19_scaling.csv")
-    it = np.array([int(x["iterations"]) for x in r])
-    nodes = np.array([int(x["nodes"]) for x in r])
-    secs = np.array([float(x["seconds"]) for x in r])
-    per = np.diff(np.concatenate([[0.0], secs])) * 1000
-    fig, ax = plt.subplots(figsize=(7, 3.8))
-    ax.plot(nodes, per, "o-", ms=3)
-    ax.set_xlabel("tree nodes")
-    ax.set_ylabel("time per 1000 iterations [ms]")
-    ax.set_title("Biased Laplacian-RRT*, 2D scene of Fig. 2.14 (sigma_r = 3)\n"
-                 "example plan_scaling: fastest of 5 runs per 1000-iteration bucket", fontsize=9)
-    ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(IMG / "fig2_19_scaling.png", dpi=130)
 
 
 def fig2_27() -> None:
@@ -196,7 +179,7 @@ def fig2_27() -> None:
 
 def main() -> None:
     IMG.mkdir(parents=True, exist_ok=True)
-    for f in [fig2_14, fig2_15, fig2_17, fig2_18, fig2_19, fig2_27]:
+    for f in [fig2_14, fig2_15, fig2_17, fig2_18, fig2_27]:  # Fig. 2.19: plan_scaling.py
         f()
         print("plotted", f.__name__)
 

@@ -167,12 +167,12 @@ fn main() {
                 .map(|r| r.stats),
             ),
             (
-                "biased nearest-only",
+                "biased Near sets",
                 laplacian_rrt_star(
                     &reference,
                     &scene,
                     &LaplacianParams {
-                        rewiring: Rewiring::NearestOnly,
+                        rewiring: Rewiring::Reduced,
                         ..LaplacianParams::biased(10_000, 0.05, seed)
                     },
                     &mut AlwaysValid,
@@ -221,18 +221,7 @@ fn main() {
     write_tree(dir, "fig2_17_lap_tree.csv", &lap.tree);
     write_tree(dir, "fig2_17_rrt_tree.csv", &rrt.tree);
 
-    // Fig. 2.19: scaling to 1e5 nodes (no rewiring cap, biased, sigma_r = 3).
-    let mut sc = String::from("iterations,nodes,seconds\n");
-    let big = LaplacianParams::biased(40_000, 0.05, 0);
-    let r = laplacian_rrt_star(&reference, &scene, &big, &mut AlwaysValid).unwrap();
-    for (k, (nodes, secs)) in r.stats.time_at_1000.iter().enumerate() {
-        writeln!(sc, "{},{nodes},{secs:.6}", (k + 1) * 1000).unwrap();
-    }
-    fs::write(dir.join("fig2_19_scaling.csv"), sc).unwrap();
-    println!(
-        "scaling: {} iterations, {} nodes, {:.2} s",
-        big.iterations, r.stats.tree_nodes, r.stats.seconds
-    );
+    // Fig. 2.19: the `plan_scaling` example.
 
     // Fig. 2.27 / 2.28: lift the cup.
     let (cup, cscene) = common::cup_scene();

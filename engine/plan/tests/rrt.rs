@@ -196,9 +196,10 @@ fn straight_reference_laplacian_rrt_star_resembles_rrt_star() {
     assert!(hausdorff < 0.06, "Hausdorff {hausdorff}");
 }
 
-/// Fig. 2.18: share of rewiring operations per new node. Measured here: RRT* rewires most;
-/// the biased Laplacian-RRT* does *not* "barely rewire" as in the thesis (its Parent step picks
-/// among near-duplicate branches grown with tiny early offsets), see docs/planning.md.
+/// Fig. 2.18: share of rewiring operations (Parent + Rewire) per new node. RRT* rewires most;
+/// the unbiased Laplacian-RRT* (Alg. 6 as printed, radius Near sets) far less, the biased one
+/// with the default reduced rewiring (one node of least offset) barely at all. Measured (seed
+/// 1): RRT* 1.57, unbiased 0.48, biased 0.14 (no parent change at all), docs/planning.md.
 #[test]
 fn rewiring_share_falls_with_the_bias() {
     let (reference, scene) = common::sinusoid_scene();
@@ -249,7 +250,12 @@ fn rewiring_share_falls_with_the_bias() {
             st.nodes_added
         );
     }
-    assert!(r > u && r > b, "{r} {u} {b}");
+    assert!(u < 0.5 * r, "unbiased share {u} vs RRT* {r}");
+    assert!(b < 0.2 * r, "biased share {b} vs RRT* {r}");
+    assert!(
+        biased.stats.parent_rewires as f64 / (biased.stats.nodes_added as f64) < 0.01,
+        "biased parent changes"
+    );
 }
 
 /// Same seed, same result bit for bit; another seed, another tree.
@@ -332,31 +338,35 @@ fn free_reference_is_followed_closely() {
     assert!(r.d_sum < 1e-5 && dev < 1e-2, "{} {dev}", r.d_sum);
 }
 
-/// Fig. 2.18, second reading of "Reduced rewiring" (`Rewiring::NearestOnly`: one node of least
-/// offset instead of a Near set): the biased planner then never changes the parent Nearest
-/// gave and rewires far less than with Near sets, with a `d_sum` of the same order (seed 1:
-/// 2.34e-4 vs 1.82e-4; seed 0 in the scaling example: 2.26e-4 vs 2.41e-4; the biased-vs-unbiased
-/// gap of Table 2.2 is orders of magnitude).
+/// Fig. 2.18, the two readings of "Reduced rewiring": the default `Rewiring::NearestOnly` (one
+/// node of least offset) against `Rewiring::Reduced` (a k-nearest Near set): the default never
+/// changes the parent Nearest gave and rewires far less, with a `d_sum` of the same order
+/// (seed 1: 2.34e-4 vs 1.82e-4; seed 0 in the scaling example: 2.00e-4 vs 1.90e-4; the
+/// biased-vs-unbiased gap of Table 2.2 is orders of magnitude).
 #[test]
 fn nearest_only_rewiring_barely_rewires() {
     let (reference, scene) = common::sinusoid_scene();
     let near = laplacian_rrt_star(
         &reference,
         &scene,
-        &LaplacianParams::biased(10_000, 0.05, 1),
+        &LaplacianParams {
+            rewiring: mimic_plan::rrt::Rewiring::Reduced,
+            ..LaplacianParams::biased(10_000, 0.05, 1)
+        },
         &mut AlwaysValid,
     )
     .unwrap();
     let one = laplacian_rrt_star(
         &reference,
         &scene,
-        &LaplacianParams {
-            rewiring: mimic_plan::rrt::Rewiring::NearestOnly,
-            ..LaplacianParams::biased(10_000, 0.05, 1)
-        },
+        &LaplacianParams::biased(10_000, 0.05, 1),
         &mut AlwaysValid,
     )
     .unwrap();
+    assert!(
+        one.stats.rewires > 0,
+        "the default still rewires (index id + 1)"
+    );
     let per = |s: &mimic_plan::rrt::PlanStats, x: usize| x as f64 / s.nodes_added as f64;
     let (pn, rn) = (
         per(&near.stats, near.stats.parent_rewires),

@@ -1,5 +1,5 @@
 //! An incremental kd-tree for the planners' nearest-neighbour queries ("task space nearest
-//! neighbors", Sec. 2.9.3): points in `R^4`, insert-only, robust to the insertion order.
+//! neighbors", Sec. 2.9.3): points in `R^3`, insert-only, robust to the insertion order.
 //!
 //! RRT trees grow along the reference, so points arrive nearly sorted; a plain insert-as-you-go
 //! kd-tree degenerates into a list on such input. This one is the logarithmic method of
@@ -11,9 +11,9 @@
 //!
 //! Queries allocate nothing (the radius query appends to a caller-owned `Vec`).
 
-/// Dimension of the keys. 2D and 3D positions use the first two / three coordinates; the
-/// fourth carries `scale * index` where a query must stay within one sampling index.
-pub const K: usize = 4;
+/// Dimension of the keys: 3D positions, 2D ones with `z = 0` (the planners keep one forest per
+/// sampling index instead of an index coordinate).
+pub const K: usize = 3;
 
 /// Buffer size before the first static level is built.
 const BUFFER: usize = 32;
@@ -37,6 +37,21 @@ struct Level {
     entries: Vec<Entry>,
     /// Split axis of the subtree whose median sits at this position.
     axes: Vec<u8>,
+    /// Bounding box of the level's keys (the root cell of the incremental cell distance).
+    lo: [f64; K],
+    hi: [f64; K],
+}
+
+impl Level {
+    /// Per-axis distance of `q` to the level's bounding box into `off`; returns its square sum.
+    fn cell_offsets(&self, q: &[f64; K], off: &mut [f64; K]) -> f64 {
+        let mut rd = 0.0;
+        for k in 0..K {
+            off[k] = (self.lo[k] - q[k]).max(q[k] - self.hi[k]).max(0.0);
+            rd += off[k] * off[k];
+        }
+        rd
+    }
 }
 
 /// The forest of static levels plus the insertion buffer.
@@ -93,14 +108,23 @@ impl KdForest {
         let mut axes = vec![0u8; merged.len()];
         let n = merged.len();
         build(&mut merged, &mut axes, 0, n);
+        let (mut lo, mut hi) = ([f64::INFINITY; K], [f64::NEG_INFINITY; K]);
+        for e in &merged {
+            for k in 0..K {
+                lo[k] = lo[k].min(e.key[k]);
+                hi[k] = hi[k].max(e.key[k]);
+            }
+        }
         self.levels[slot] = Level {
             entries: merged,
             axes,
+            lo,
+            hi,
         };
         self.buffer = Vec::with_capacity(BUFFER);
     }
 
-    /// The accepted entry nearest to `q` (Euclidean in `R^4`) and its squared distance.
+    /// The accepted entry nearest to `q` (Euclidean) and its squared distance.
     pub fn nearest(&self, q: &[f64; K], accept: impl Fn(&Entry) -> bool) -> Option<(Entry, f64)> {
         let mut best: Option<(Entry, f64)> = None;
         let mut consider = |e: &Entry, best: &mut Option<(Entry, f64)>| {
@@ -109,13 +133,19 @@ impl KdForest {
                 *best = Some((*e, d));
             }
         };
+        // Largest level first: it most likely holds the answer, and its bound prunes the rest.
+        for level in self.levels.iter().rev() {
+            if !level.entries.is_empty() {
+                let mut off = [0.0; K];
+                let rd = level.cell_offsets(q, &mut off);
+                if best.is_none_or(|(_, b)| rd < b) {
+                    let n = level.entries.len();
+                    nearest_in(level, 0, n, q, rd, &mut off, &mut best, &mut consider);
+                }
+            }
+        }
         for e in &self.buffer {
             consider(e, &mut best);
-        }
-        for level in &self.levels {
-            if !level.entries.is_empty() {
-                nearest_in(level, 0, level.entries.len(), q, &mut best, &mut consider);
-            }
         }
         best
     }
@@ -135,25 +165,29 @@ impl KdForest {
             return;
         }
         let r2 = radius * radius;
+        // `out` is a max-heap during the search, sorted at the end.
         let mut offer = |e: &Entry, out: &mut Vec<(f64, Entry)>| {
             let d = dist2(&e.key, q);
-            if d > r2 || (out.len() == k && d >= out[k - 1].0) || !accept(e) {
+            if d > r2 || (out.len() == k && d >= out[0].0) || !accept(e) {
                 return;
             }
-            let at = out.partition_point(|(x, _)| *x <= d);
-            if out.len() == k {
-                out.pop();
-            }
-            out.insert(at, (d, *e));
+            heap_offer(out, k, (d, *e));
         };
+        for level in self.levels.iter().rev() {
+            if !level.entries.is_empty() {
+                let mut off = [0.0; K];
+                let rd = level.cell_offsets(q, &mut off);
+                let bound = if out.len() == k { out[0].0.min(r2) } else { r2 };
+                if rd <= bound {
+                    let n = level.entries.len();
+                    knn_in(level, 0, n, q, k, r2, rd, &mut off, &mut offer, out);
+                }
+            }
+        }
         for e in &self.buffer {
             offer(e, out);
         }
-        for level in &self.levels {
-            if !level.entries.is_empty() {
-                knn_in(level, 0, level.entries.len(), q, k, r2, &mut offer, out);
-            }
-        }
+        out.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
     }
 
     /// Appends every accepted entry within `radius` of `q` to `out`.
@@ -203,11 +237,19 @@ fn build(e: &mut [Entry], axes: &mut [u8], lo: usize, hi: usize) {
     build(e, axes, mid + 1, hi);
 }
 
+/// Nearest search with the incremental cell distance of Arya and Mount: `off[k]` is the
+/// distance of `q` to the current cell along axis `k` and `rd = sum off[k]^2` a lower bound of
+/// the squared distance to every entry of the cell, so the far child of a split is skipped
+/// unless `rd - off[axis]^2 + diff^2` beats the best (the split plane alone is a weaker bound:
+/// queries far from the data, the uniform samples of the biased Nearest, visited many cells).
+#[allow(clippy::too_many_arguments)]
 fn nearest_in(
     level: &Level,
     lo: usize,
     hi: usize,
     q: &[f64; K],
+    rd: f64,
+    off: &mut [f64; K],
     best: &mut Option<(Entry, f64)>,
     consider: &mut impl FnMut(&Entry, &mut Option<(Entry, f64)>),
 ) {
@@ -227,12 +269,17 @@ fn nearest_in(
     } else {
         ((mid + 1, hi), (lo, mid))
     };
-    nearest_in(level, first.0, first.1, q, best, consider);
-    if best.is_none_or(|(_, b)| diff * diff < b) {
-        nearest_in(level, second.0, second.1, q, best, consider);
+    nearest_in(level, first.0, first.1, q, rd, off, best, consider);
+    let old = off[axis];
+    let rd2 = rd - old * old + diff * diff;
+    if best.is_none_or(|(_, b)| rd2 < b) {
+        off[axis] = diff.abs();
+        nearest_in(level, second.0, second.1, q, rd2, off, best, consider);
+        off[axis] = old;
     }
 }
 
+/// k-nearest search, same cell bound as [`nearest_in`].
 #[allow(clippy::too_many_arguments)]
 fn knn_in(
     level: &Level,
@@ -241,6 +288,8 @@ fn knn_in(
     q: &[f64; K],
     k: usize,
     r2: f64,
+    rd: f64,
+    off: &mut [f64; K],
     offer: &mut impl FnMut(&Entry, &mut Vec<(f64, Entry)>),
     out: &mut Vec<(f64, Entry)>,
 ) {
@@ -260,14 +309,50 @@ fn knn_in(
     } else {
         ((mid + 1, hi), (lo, mid))
     };
-    knn_in(level, first.0, first.1, q, k, r2, offer, out);
-    let bound = if out.len() == k {
-        out[k - 1].0.min(r2)
-    } else {
-        r2
-    };
-    if diff * diff <= bound {
-        knn_in(level, second.0, second.1, q, k, r2, offer, out);
+    knn_in(level, first.0, first.1, q, k, r2, rd, off, offer, out);
+    let bound = if out.len() == k { out[0].0.min(r2) } else { r2 };
+    let old = off[axis];
+    let rd2 = rd - old * old + diff * diff;
+    if rd2 <= bound {
+        off[axis] = diff.abs();
+        knn_in(level, second.0, second.1, q, k, r2, rd2, off, offer, out);
+        off[axis] = old;
+    }
+}
+
+/// Offers `item` to the max-heap `heap` of at most `k` entries (largest distance on top):
+/// `O(log k)` per candidate instead of the `O(k)` shift of a sorted insert.
+fn heap_offer(heap: &mut Vec<(f64, Entry)>, k: usize, item: (f64, Entry)) {
+    if heap.len() < k {
+        heap.push(item);
+        let mut c = heap.len() - 1;
+        while c > 0 {
+            let p = (c - 1) / 2;
+            if heap[p].0 >= heap[c].0 {
+                break;
+            }
+            heap.swap(p, c);
+            c = p;
+        }
+        return;
+    }
+    heap[0] = item;
+    let len = heap.len();
+    let mut p = 0;
+    loop {
+        let (l, r) = (2 * p + 1, 2 * p + 2);
+        let mut big = p;
+        if l < len && heap[l].0 > heap[big].0 {
+            big = l;
+        }
+        if r < len && heap[r].0 > heap[big].0 {
+            big = r;
+        }
+        if big == p {
+            break;
+        }
+        heap.swap(p, big);
+        p = big;
     }
 }
 
@@ -324,12 +409,12 @@ mod tests {
             let mut all = Vec::new();
             for i in 0..3000u32 {
                 let x = if sorted { i as f64 * 1e-3 } else { lcg(&mut s) };
-                let key = [x, lcg(&mut s), lcg(&mut s) * 0.1, 0.0];
+                let key = [x, lcg(&mut s), lcg(&mut s) * 0.1];
                 f.insert(key, i, 0);
                 all.push(key);
             }
             for _ in 0..200 {
-                let q = [lcg(&mut s) * 3.0, lcg(&mut s), 0.0, 0.0];
+                let q = [lcg(&mut s) * 3.0, lcg(&mut s), 0.0];
                 let odd = |e: &Entry| e.item % 2 == 1;
                 let (e, d) = f.nearest(&q, odd).unwrap();
                 let brute = all

@@ -20,7 +20,9 @@
 //!   the node's children too (their acceleration term changes with their grandparent), and a
 //!   rewire is taken only if no child gets more expensive, so costs never increase. `Full`
 //!   rewiring also tries nodes of index `id + 2` under the new node's children; `Reduced`
-//!   stops at `id + 1` (the thesis' reduced rewiring); `None` skips the step.
+//!   stops at `id + 1` over a Near set; `NearestOnly` (the biased default, the thesis'
+//!   reduced rewiring read literally, see [`Rewiring`]) considers the single node of least
+//!   offset in ParentId and RewireId; `None` skips the step.
 //! * **Multiple sampling point expansion**: the new node is extended `sigma_r - 1` more times
 //!   by its optimal continuation (no offset), each segment checked.
 //!
@@ -39,25 +41,36 @@ use crate::rrt::kdtree::{Entry, K, KdForest};
 use crate::rrt::metric::LteMetric;
 use crate::rrt::scene::Scene;
 use crate::rrt::tree::{NO_PARENT, Tree};
-use crate::rrt::{PlanStats, Validity};
+use crate::rrt::{PlanStats, Validity, thread_cpu_seconds};
 use mimic_lte::Trajectory;
 
 /// How much of Alg. 6 runs.
+///
+/// **Default of the biased planner: [`Rewiring::NearestOnly`].** Sec. 2.9.3, "Reduced
+/// rewiring": checking every combination `{p_{i-2}, p_{i-1}, p_i}` is the bottleneck
+/// (`O(n_t^2 / n^2)` checks); with `p_q = p_hat_q + dp_q` the cost depends quadratically on the
+/// offset `dp_q`, so "the problem is reduced to find the node with minimal offset", "a nearest
+/// neighbor search over `p_hat_q` when rewiring", and only index `id_rand + 1` is rewired
+/// (`O(n_t / n)`). We read "the node with minimal offset" literally: one nearest neighbour,
+/// not a Near set. This reading is the one that reproduces Fig. 2.18 ("barely any rewiring"
+/// for the biased planner: measured 0.00 parent changes and 0.14 rewires per node, against
+/// 0.68 / 0.35 with k-nearest Near sets, `Reduced`). The unbiased column of Table 2.2 uses
+/// neither `p_hat` nor task-space neighbours, so [`LaplacianParams::unbiased`] keeps Alg. 6 as
+/// printed ([`Rewiring::Full`], radius Near sets).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Rewiring {
     /// Indices `id + 1` and `id + 2` (Alg. 6 as printed).
     Full,
-    /// Index `id + 1` only (Sec. 2.9.3, "Reduced rewiring").
+    /// Index `id + 1` only, over a Near set (`k_nearest` / `near_radius`): the first reading
+    /// of "Reduced rewiring" (the default before; kept as an option).
     Reduced,
     /// No rewiring (the "optional simplification" after Fig. 2.18).
     None,
     /// Index `id + 1` only, and the Near sets of both ParentId and RewireId cut to the single
-    /// node of least offset. The second reading of "Reduced rewiring" (Sec. 2.9.3): with
-    /// `p_q = p_hat_q + dp_q` the cost grows quadratically in the offset `dp_q`, "the problem
-    /// is reduced to find the node with minimal offset", i.e. one nearest neighbour over
-    /// `p_hat` (ParentId, biased) or of `p_hat(new)` (RewireId) instead of a Near set.
-    /// `Reduced` keeps the Near set (`k_nearest` / `near_radius`), this variant keeps one node
-    /// (with `k_nearest`; the radius Near sets of `k_nearest = false` are left whole).
+    /// node of least offset: one nearest neighbour over `p_hat` (ParentId, biased) or of
+    /// `p_hat(new)` (RewireId) instead of a Near set. The literal reading of "Reduced
+    /// rewiring" and the default of [`LaplacianParams::biased`]. Applies with `k_nearest`;
+    /// the radius Near sets of `k_nearest = false` are left whole.
     NearestOnly,
 }
 
@@ -94,7 +107,8 @@ pub struct LaplacianParams {
 }
 
 impl LaplacianParams {
-    /// Table 2.2, biased column (`step`, `near_radius` are the scene's scale: set them).
+    /// Table 2.2, biased column (`step`, `near_radius` are the scene's scale: set them), with
+    /// the literal reading of reduced rewiring ([`Rewiring::NearestOnly`]).
     pub fn biased(iterations: usize, near_radius: f64, seed: u64) -> Self {
         Self {
             iterations,
@@ -107,7 +121,7 @@ impl LaplacianParams {
             step: near_radius,
             near_radius,
             k_nearest: true,
-            rewiring: Rewiring::Reduced,
+            rewiring: Rewiring::NearestOnly,
             seed,
         }
     }
@@ -327,6 +341,7 @@ impl<'a> Planner<'a> {
         let n = self.metric.len();
         let m = self.metric.dim();
         let (lo, hi) = (self.scene.lo().to_vec(), self.scene.hi().to_vec());
+        let cpu0 = thread_cpu_seconds();
         for it in 1..=params.iterations {
             for k in 0..m {
                 self.p_rand[k] = self.rng.random_range(lo[k]..hi[k]);
@@ -339,10 +354,10 @@ impl<'a> Planner<'a> {
                     .map(|(e, _)| e.item)
             } else {
                 let id_rand = self.rng.random_range(1..n);
-                let tree = &self.tree;
                 let q = Self::key(&self.p_rand);
+                // `by_pos[i]` holds only nodes of index `i` (indices never change).
                 self.by_pos[id_rand - 1]
-                    .nearest(&q, |e| tree.node(e.item).index == id_rand - 1)
+                    .nearest(&q, |_| true)
                     .map(|(e, _)| e.item)
             };
             if let Some(mut from) = nearest {
@@ -405,6 +420,9 @@ impl<'a> Planner<'a> {
                 self.stats
                     .time_at_1000
                     .push((self.tree.len(), t0.elapsed().as_secs_f64()));
+                if let (Some(c0), Some(c)) = (cpu0, thread_cpu_seconds()) {
+                    self.stats.cpu_at_1000.push(c - c0);
+                }
             }
         }
     }
@@ -495,10 +513,8 @@ impl<'a> Planner<'a> {
                 &q,
                 k,
                 self.near_radius,
-                |e| {
-                    let node = tree.node(e.item);
-                    node.index == index && (!by_hat || e.stamp == node.stamp)
-                },
+                // One forest per index: only the stamps of `p_hat` keys need checking.
+                |e| !by_hat || e.stamp == tree.node(e.item).stamp,
                 &mut self.knn,
             );
             self.near.extend(self.knn.iter().map(|(_, e)| *e));
@@ -509,20 +525,12 @@ impl<'a> Planner<'a> {
             self.by_hat[index].within(
                 &q,
                 self.near_radius,
-                |e| {
-                    let node = tree.node(e.item);
-                    e.stamp == node.stamp && node.index == index
-                },
+                |e| e.stamp == tree.node(e.item).stamp,
                 &mut self.near,
             );
         } else {
             let q = Self::key(centre);
-            self.by_pos[index].within(
-                &q,
-                self.near_radius,
-                |e| tree.node(e.item).index == index,
-                &mut self.near,
-            );
+            self.by_pos[index].within(&q, self.near_radius, |_| true, &mut self.near);
         }
     }
 

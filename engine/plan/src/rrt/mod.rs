@@ -41,6 +41,14 @@ impl Validity for AlwaysValid {
     }
 }
 
+/// CPU time of the calling thread in seconds (Linux: the first field of
+/// `/proc/thread-self/schedstat`, nanoseconds on a CPU), `None` where unavailable.
+pub fn thread_cpu_seconds() -> Option<f64> {
+    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let ns: f64 = s.split_whitespace().next()?.parse().ok()?;
+    Some(ns * 1e-9)
+}
+
 /// Counters of one planner run.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct PlanStats {
@@ -60,6 +68,10 @@ pub struct PlanStats {
     pub cost_history: Vec<f64>,
     /// `(tree size, elapsed seconds)` after every 1000th iteration (Fig. 2.19).
     pub time_at_1000: Vec<(usize, f64)>,
+    /// CPU time of the planning thread (seconds since the start) after every 1000th
+    /// iteration, where the OS reports it (Linux `/proc/thread-self/schedstat`; empty
+    /// elsewhere). Unlike the wall time it does not count time the thread waited for a core.
+    pub cpu_at_1000: Vec<f64>,
     /// Final tree size.
     pub tree_nodes: usize,
     /// Total wall time.
