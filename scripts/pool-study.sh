@@ -1,14 +1,22 @@
 #!/usr/bin/env bash
-# The Sec. 4.7 pool study (thesis Figs. 4.7, 4.8): robot (Table 4.5) against the modelled
-# human, 9 settings x 2 x GAMES games on the thesis physics, with a progress bar; then the
-# plots. Usage: scripts/pool-study.sh [GAMES_PER_START (default 1200)] [extra pool_study args]
+# The Sec. 4.7 pool study (thesis Figs. 4.6, 4.7, 4.8): robot (Table 4.5) against the modelled
+# human, 9 settings x 2 x GAMES games on the thesis physics, with a progress bar; the depth
+# decisions of Fig. 4.6 on STATES random tables; then the plots and the generated result
+# section of docs/pool.md.
+# Usage: scripts/pool-study.sh [GAMES_PER_START (default 1200)] [extra pool_study args]
+# Environment: POOL_STUDY_OUT (default out/pool_study), POOL_DEPTH_STATES (default 200),
+# POOL_STUDY_DOC (default docs/pool.md; empty: leave the doc alone), CARGO_TARGET_DIR.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 GAMES="${1:-1200}"
 shift || true
 OUT="${POOL_STUDY_OUT:-out/pool_study}"
-CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-target}" cargo build --release -q -p mimic-strategy --bin pool_study
-"${CARGO_TARGET_DIR:-target}/release/pool_study" --games "$GAMES" --out "$OUT" "$@"
+STATES="${POOL_DEPTH_STATES:-200}"
+DOC="${POOL_STUDY_DOC-docs/pool.md}"
+TARGET="${CARGO_TARGET_DIR:-target}"
+CARGO_TARGET_DIR="$TARGET" cargo build --release -q -p mimic-strategy --bin pool_study --bin pool_depth_decisions
+"$TARGET/release/pool_study" --games "$GAMES" --out "$OUT" "$@"
+"$TARGET/release/pool_depth_decisions" --states "$STATES" --out "$OUT"
 if [ -x .venv/bin/python ]; then
-  .venv/bin/python scripts/plots/pool_study.py --study "$OUT" --out docs/img/pool
+  .venv/bin/python scripts/plots/pool_study.py --study "$OUT" --out docs/img/pool ${DOC:+--doc "$DOC"}
 fi

@@ -16,6 +16,7 @@
 
 pub mod candidates;
 pub mod constraints;
+pub mod depth_study;
 pub mod difficulty;
 mod error;
 pub mod game;

@@ -19,8 +19,8 @@ fn constraints_cost_the_robot_games_on_the_thesis_physics() {
     for r in [&free, &bound] {
         assert_eq!(r.games, 30);
         // A game is abandoned when the physics refuses an executed stroke (its event budget);
-        // a few per cent happen on ThesisPhysics at the time of writing (docs/pool.md).
-        assert!(r.aborted <= 3, "{}: simulator refused strokes in {} games", r.name, r.aborted);
+        // since resting contacts are resolved (pool-physics.md) none is.
+        assert_eq!(r.aborted, 0, "{}: simulator refused strokes in {} games: {:?}", r.name, r.aborted, r.abort_reasons);
         assert!(r.unfinished <= 4, "{}: {} games unfinished", r.name, r.unfinished);
         assert_eq!(r.robot_wins + r.human_wins + r.unfinished, r.games);
     }
@@ -33,4 +33,24 @@ fn constraints_cost_the_robot_games_on_the_thesis_physics() {
     let psi_true = percent_correct(&free.choices, 0.5).unwrap();
     let psi_zero = percent_correct(&free.choices, 0.0).unwrap();
     assert!(psi_true >= psi_zero && psi_true > 0.99, "Psi(0.5) = {psi_true}, Psi(0) = {psi_zero}");
+}
+
+#[test]
+fn planning_depth_rarely_changes_the_decision_fig_4_6() {
+    // Fig. 4.6, CI size (16 random states, no constraints, rational opponent model): as in
+    // the thesis ("most of the planned strokes ... are similar regardless of the search
+    // depth"), the states where depths 0, 1 and 2 all pick the same ball and pocket are the
+    // largest region, and the regions partition the states. (200 states: 156 all same, 44
+    // changed = 22 %, thesis "about 20 %"; docs/pool.md.)
+    let sim = ThesisPhysics::default();
+    let cfg = SearchConfig::robot(0, OpponentModel::Rational, ConstraintMode::None);
+    let r = mimic_strategy::depth_study::depth_decisions(&sim, None, &cfg, "no-constraints", 16, 46).unwrap();
+    let a = r.agreement;
+    assert_eq!(a.total(), 16);
+    assert!(r.with_pot >= 14, "random states with a pot: {}", r.with_pot);
+    let others = [a.d01_only, a.d02_only, a.d12_only, a.all_differ];
+    assert!(others.iter().all(|&o| a.all_same > o) && a.all_same >= 8, "{a:?}");
+    // Deterministic: the same seed gives the same decisions.
+    let again = mimic_strategy::depth_study::depth_decisions(&sim, None, &cfg, "no-constraints", 16, 46).unwrap();
+    assert_eq!(r.decisions, again.decisions);
 }
