@@ -85,8 +85,9 @@ fn bench(c: &mut Criterion) {
         integrate(&m, &mut qc, &dq, 1.0).unwrap();
     }
     assert!(active > 0, "the crossing must activate the collision level");
+    let passes = col.passes();
     c.bench_function(
-        &format!("hrp4 prioritized IK step (feet / collision, {active} of 3 pairs active / COM / hands)"),
+        &format!("hrp4 prioritized IK step (feet / collision, {active} of 3 pairs active / COM / hands; {passes} joint-limit passes)"),
         |b| b.iter(|| col.step(&m, black_box(&qc), &mut dq).unwrap()),
     );
     let mut lqr = LqrIk::new(3, 3, LqrIkParams::default()).unwrap();

@@ -79,10 +79,14 @@ fn main() {
     let mut dq = vec![0.0; m.nv];
     let mut times = Vec::with_capacity(iterations);
     let mut min_gap = f64::INFINITY;
+    let mut active_times = Vec::with_capacity(iterations);
     for _ in 0..iterations {
         let t0 = Instant::now();
         ik.step(&m, &q, &mut dq).expect("IK step");
         times.push(t0.elapsed().as_secs_f64() * 1e6);
+        if collision && ik.active_rows(1) > 0 {
+            active_times.push(*times.last().unwrap());
+        }
         integrate(&m, &mut q, &dq, 1.0).unwrap();
         // the smallest surface distance of the pairs along the run (not timed)
         m.forward(&q, &mut ws).unwrap();
@@ -99,10 +103,17 @@ fn main() {
     let c = ws.subtree_com(mimic_kin::BodyId(0));
     let com_err = ((c.x - com.x).powi(2) + (c.y - com.y).powi(2)).sqrt();
     let mean = times.iter().sum::<f64>() / times.len() as f64;
+    active_times.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    let active_median = active_times
+        .get(active_times.len() / 2)
+        .copied()
+        .unwrap_or(f64::NAN);
     let mut sorted = times.clone();
     sorted.sort_by(|a, b| a.partial_cmp(b).unwrap());
     println!(
-        "{{\"iterations\": {iterations}, \"collision\": {collision}, \"mean_step_us\": {mean:.3}, \"median_step_us\": {:.3}, \"hand_error_m\": {hand_err:.3e}, \"foot_error_m\": {foot_err:.3e}, \"com_error_m\": {com_err:.3e}, \"min_gap_m\": {min_gap:.4e}}}",
-        sorted[sorted.len() / 2]
+        "{{\"iterations\": {iterations}, \"collision\": {collision}, \"mean_step_us\": {mean:.3}, \"median_step_us\": {:.3}, \"hand_error_m\": {hand_err:.3e}, \"foot_error_m\": {foot_err:.3e}, \"com_error_m\": {com_err:.3e}, \"min_gap_m\": {min_gap:.4e}, \"collision_active_steps\": {}, \"median_active_step_us\": {:.3}}}",
+        sorted[sorted.len() / 2],
+        active_times.len(),
+        active_median
     );
 }

@@ -298,6 +298,8 @@ pub struct Ik {
     /// The site whose Jacobians `jp`, `jr` hold (a position and an orientation task of the
     /// same site share one evaluation); reset at every step.
     cached_site: Option<SiteId>,
+    /// Cascade passes of the last step (1 + the joint-limit re-solves).
+    passes: usize,
     /// Support polygon scratch: ground points, sort order, hull indices.
     pts: Vec<[f64; 2]>,
     order: Vec<usize>,
@@ -403,6 +405,7 @@ impl Ik {
             fixed: vec![false; nv],
             limits,
             cached_site: None,
+            passes: 0,
             pts: Vec::with_capacity(max_points),
             order: Vec::with_capacity(max_points),
             hull: Vec::with_capacity(2 * max_points + 1),
@@ -460,6 +463,12 @@ impl Ik {
         self.levels[level].active
     }
 
+    /// Cascade passes of the last step: 1, plus one re-solve per round of joints newly
+    /// clamped at a limit.
+    pub fn passes(&self) -> usize {
+        self.passes
+    }
+
     /// The kinematics workspace of the last step.
     pub fn workspace(&self) -> &Workspace {
         &self.ws
@@ -493,7 +502,9 @@ impl Ik {
         }
         dq.fill(0.0);
         self.fixed.fill(false);
+        self.passes = 0;
         for _pass in 0..=self.nv {
+            self.passes += 1;
             self.cascade(dq)?;
             let big = dq.iter().fold(0.0f64, |m, x| m.max(x.abs()));
             if big > self.params.max_step {
