@@ -78,9 +78,10 @@ impl ParryScene {
                     Pose::identity(),
                     SharedShape::new(Capsule::new(v3(a), v3(b), *r)),
                 ),
-                Obstacle::ConvexMesh(mesh) => {
-                    (Pose::identity(), SharedShape::new((*mesh.shape).clone()))
-                }
+                Obstacle::ConvexMesh(mesh) => (
+                    Pose::from_translation(v3(&mesh.offset)),
+                    SharedShape::new((*mesh.shape).clone()),
+                ),
             });
         }
         Ok(Self { m, shapes })

@@ -7,8 +7,9 @@
 //!   `s = ||max(q, 0)|| + min(max_k q_k, 0)`.
 //! * Capsule (segment `a b`, radius `r`): `||p - proj_ab(p)|| - r`.
 //! * Convex mesh (3D only): the convex hull of a point set as a parry3d-f64
-//!   `ConvexPolyhedron`; `s(p) = +-||p - proj(p)||` with parry's boundary projection (negative
-//!   inside), gradient `(p - proj) / s`, support `max_v u . v` over the hull vertices.
+//!   `ConvexPolyhedron`, translated by `offset` (so a moving mesh needs no new hull);
+//!   `s(p) = +-||p - proj(p)||` with parry's boundary projection (negative inside), gradient
+//!   `(p - proj) / s`, support `u . offset + max_v u . v` over the hull vertices.
 
 use std::sync::Arc;
 
@@ -18,18 +19,33 @@ use parry3d_f64::shape::ConvexPolyhedron;
 
 use crate::error::{PlanError, Result};
 
-/// The convex hull of a 3D point set (parry3d-f64 `ConvexPolyhedron`).
+/// The convex hull of a 3D point set (parry3d-f64 `ConvexPolyhedron`), translated by
+/// `offset`: the obstacle is `{v + offset : v in hull}`.
 #[derive(Debug, Clone)]
 pub struct ConvexMesh {
-    /// Hull vertices `(k, 3)`.
+    /// Hull vertices `(k, 3)`, before the offset.
     pub vertices: Vec<f64>,
-    /// The parry shape (shared: obstacles are cloned freely).
+    /// The parry shape (shared: obstacles are cloned freely), before the offset.
     pub shape: Arc<ConvexPolyhedron>,
+    /// Translation of the hull (zero after [`Obstacle::convex_mesh`]); set it to move the
+    /// mesh (a reactive avoider's moving obstacle) without rebuilding the hull.
+    pub offset: [f64; 3],
+}
+
+impl ConvexMesh {
+    /// `p - offset` as a parry point.
+    fn local(&self, p: &[f64]) -> DVec3 {
+        DVec3::new(
+            p[0] - self.offset[0],
+            p[1] - self.offset[1],
+            p[2] - self.offset[2],
+        )
+    }
 }
 
 impl PartialEq for ConvexMesh {
     fn eq(&self, other: &Self) -> bool {
-        self.vertices == other.vertices
+        self.vertices == other.vertices && self.offset == other.offset
     }
 }
 
@@ -134,6 +150,7 @@ impl Obstacle {
         Ok(Self::ConvexMesh(ConvexMesh {
             vertices,
             shape: Arc::new(hull),
+            offset: [0.0; 3],
         }))
     }
 
@@ -201,7 +218,7 @@ impl Obstacle {
                 d.sqrt() - r
             }
             Obstacle::ConvexMesh(mesh) => {
-                let q = DVec3::new(p[0], p[1], p[2]);
+                let q = mesh.local(p);
                 let proj = mesh.shape.project_local_point(q, false);
                 let d = proj.point.distance(q);
                 if proj.is_inside { -d } else { d }
@@ -236,7 +253,7 @@ impl Obstacle {
                 radial(&|k| a[k] + t * (b[k] - a[k]), *r, grad)
             }
             Obstacle::ConvexMesh(mesh) => {
-                let q = DVec3::new(p[0], p[1], p[2]);
+                let q = mesh.local(p);
                 let proj = mesh.shape.project_local_point(q, false);
                 let v = if proj.is_inside {
                     proj.point - q
@@ -286,11 +303,14 @@ impl Obstacle {
                 dot(u, c) + u.iter().zip(h).map(|(x, y)| x.abs() * y).sum::<f64>()
             }
             Obstacle::Capsule { a, b, r } => dot(u, a).max(dot(u, b)) + r * norm(u),
-            Obstacle::ConvexMesh(mesh) => mesh
-                .vertices
-                .chunks_exact(3)
-                .map(|v| dot(u, v))
-                .fold(f64::NEG_INFINITY, f64::max),
+            Obstacle::ConvexMesh(mesh) => {
+                dot(u, &mesh.offset)
+                    + mesh
+                        .vertices
+                        .chunks_exact(3)
+                        .map(|v| dot(u, v))
+                        .fold(f64::NEG_INFINITY, f64::max)
+            }
         }
     }
 

@@ -169,6 +169,59 @@ fn convex_mesh_cube_matches_the_box() {
     }
 }
 
+/// A convex mesh moved by its `offset` (the reactive avoider's moving mesh) is the box moved
+/// by the same vector: distance, gradient, support and the parry scene's segment distance.
+#[test]
+fn translated_convex_mesh_matches_the_moved_box() {
+    let mut pts = Vec::new();
+    for x in [-1.0, 1.0] {
+        for y in [-1.0, 1.0] {
+            for z in [-1.0, 1.0] {
+                pts.extend_from_slice(&[0.1 * x, 0.2 * y, 0.15 * z]);
+            }
+        }
+    }
+    let mut mesh = Obstacle::convex_mesh(&pts).unwrap();
+    let t = [0.3, -0.25, 0.4];
+    if let Obstacle::ConvexMesh(m) = &mut mesh {
+        m.offset = t;
+    }
+    let cube = Obstacle::cuboid(&t, &[0.1, 0.2, 0.15]).unwrap();
+    let (mut g1, mut g2) = ([0.0; 3], [0.0; 3]);
+    let (pm, pc) = (
+        ParryScene::new(std::slice::from_ref(&mesh), 3).unwrap(),
+        ParryScene::new(std::slice::from_ref(&cube), 3).unwrap(),
+    );
+    let mut worst: f64 = 0.0;
+    for i in 0..500 {
+        let s = i as f64 * 0.37;
+        let p = [
+            t[0] + 0.4 * s.sin(),
+            t[1] + 0.5 * (1.3 * s).cos(),
+            t[2] + 0.4 * (0.7 * s).sin(),
+        ];
+        let (a, b) = (
+            mesh.distance_gradient(&p, &mut g1),
+            cube.distance_gradient(&p, &mut g2),
+        );
+        worst = worst.max((a - b).abs());
+        if a > 1e-6 {
+            for k in 0..3 {
+                assert!((g1[k] - g2[k]).abs() < 1e-6);
+            }
+        }
+        let u = [s.cos(), s.sin(), 0.3];
+        assert!((mesh.support(&u) - cube.support(&u)).abs() < 1e-12);
+        let q = [p[0] - 0.3, p[1] + 0.2, p[2] - 0.1];
+        let (dm, dc) = (
+            pm.segment_distance(0, &p, &q),
+            pc.segment_distance(0, &p, &q),
+        );
+        assert!((dm - dc).abs() < 1e-4, "parry {dm} vs {dc}");
+    }
+    assert!(worst < 1e-9, "distance differs by {worst}");
+}
+
 #[test]
 fn bad_input_gives_typed_errors_never_a_hang() {
     let reference = line(30, 2);
