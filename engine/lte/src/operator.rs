@@ -213,15 +213,16 @@ pub(crate) fn binom(k: usize, j: usize) -> f64 {
     b
 }
 
-/// The rows of one weighted operator term, generated one by one in order of their first
-/// point (the George-Heath order the banded QR wants), without materializing a matrix.
+/// The rows of one weighted operator term, generated on demand by row index (no matrix is
+/// materialized). Row `i` touches the consecutive points `first(i)..=last(i)`; both are
+/// non-decreasing in `i`, so rows in index order are in George-Heath order.
 pub(crate) struct TermRows<'a> {
     reference: &'a Trajectory,
     op: Operator,
     weight: f64,
-    /// Weighted finite-difference stencil (empty for the Laplacian).
+    /// Weighted stencil: the finite difference's, or the interior row `w [-1/2, 1, -1/2]` of
+    /// the uniform graph Laplacian (no division per row); empty for scale-dependent weights.
     stencil: Vec<f64>,
-    next: usize,
     nrows: usize,
 }
 
@@ -244,41 +245,60 @@ impl<'a> TermRows<'a> {
                             .collect(),
                         n - order,
                     ),
-                    Operator::GraphLaplacian(_) => (Vec::new(), n),
+                    Operator::GraphLaplacian(Umbrella::Uniform) => {
+                        (vec![-0.5 * weight, weight, -0.5 * weight], n)
+                    }
+                    Operator::GraphLaplacian(Umbrella::ScaleDependent) => (Vec::new(), n),
                 };
                 Self {
                     reference,
                     op,
                     weight,
                     stencil,
-                    next: 0,
                     nrows,
                 }
             })
             .collect())
     }
 
-    /// First point of the next row, `None` when all rows were emitted.
-    pub(crate) fn first(&self) -> Option<usize> {
-        (self.next < self.nrows).then(|| match self.op {
-            Operator::FiniteDifference { .. } => self.next,
-            Operator::GraphLaplacian(_) => self.next.saturating_sub(1),
-        })
+    /// Number of rows of the term.
+    pub(crate) fn len(&self) -> usize {
+        self.nrows
     }
 
-    /// Writes the next row's coefficients (on consecutive points from [`TermRows::first`]) to
+    /// First point touched by row `i`.
+    pub(crate) fn first(&self, i: usize) -> usize {
+        match self.op {
+            Operator::FiniteDifference { .. } => i,
+            Operator::GraphLaplacian(_) => i.saturating_sub(1),
+        }
+    }
+
+    /// Last point touched by row `i`.
+    pub(crate) fn last(&self, i: usize) -> usize {
+        match self.op {
+            Operator::FiniteDifference { .. } => i + self.stencil.len() - 1,
+            Operator::GraphLaplacian(_) => (i + 1).min(self.reference.len() - 1),
+        }
+    }
+
+    /// Writes row `i`'s coefficients (on the consecutive points from [`TermRows::first`]) to
     /// `coeffs` and its right-hand side `W L p_ref` to `rhs` (`m` entries); returns the number
-    /// of coefficients and advances. Call only while `first()` is `Some`.
-    pub(crate) fn emit(&mut self, coeffs: &mut [f64], rhs: &mut [f64]) -> Result<usize> {
-        let first = self.first().unwrap_or(0);
+    /// of coefficients.
+    pub(crate) fn row_into(&self, i: usize, coeffs: &mut [f64], rhs: &mut [f64]) -> Result<usize> {
+        let first = self.first(i);
         let len = match self.op {
             Operator::FiniteDifference { .. } => {
                 coeffs[..self.stencil.len()].copy_from_slice(&self.stencil);
                 self.stencil.len()
             }
+            Operator::GraphLaplacian(Umbrella::Uniform) if i > 0 && i + 1 < self.nrows => {
+                coeffs[..3].copy_from_slice(&self.stencil);
+                3
+            }
             Operator::GraphLaplacian(umbrella) => {
                 let mut row = [0.0; 3];
-                let len = laplacian_row_into(umbrella, self.reference, self.next, &mut row)?;
+                let len = laplacian_row_into(umbrella, self.reference, i, &mut row)?;
                 for (c, r) in coeffs.iter_mut().zip(&row[..len]) {
                     *c = self.weight * r;
                 }
@@ -294,7 +314,6 @@ impl<'a> TermRows<'a> {
             }
             *out = acc;
         }
-        self.next += 1;
         Ok(len)
     }
 }

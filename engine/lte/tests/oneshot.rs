@@ -134,7 +134,10 @@ fn oneshot_matches_an_independent_sparse_qr_and_the_exact_limit() {
     assert!(limit < 1e-9, "vs exact limit {limit:.2e}");
     // The pin at sample 666 is met to 1e-6 relative at omega = 1e6.
     let p = pb.solve_weighted(1e6).unwrap();
-    assert!(max_diff(p.point(666), &[0.0, 1.8, 1.2]) < 1e-6 * 1.8, "pin met");
+    assert!(
+        max_diff(p.point(666), &[0.0, 1.8, 1.2]) < 1e-6 * 1.8,
+        "pin met"
+    );
 }
 
 #[test]

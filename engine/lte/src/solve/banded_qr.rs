@@ -204,6 +204,7 @@ impl BandedQr {
                 w[c - j] = v;
             }
             let mut delta = 1.0;
+            let size2 = w.iter().fold(0.0f64, |a, &x| a.max(x * x));
             while j < n {
                 let w0 = w[0];
                 if w0 == 0.0 {
@@ -218,6 +219,9 @@ impl BandedQr {
                 }
                 let rj = &mut r[j];
                 if !used[j] {
+                    if super::streamed::annihilated(&w, delta, size2) {
+                        break;
+                    }
                     let inv = 1.0 / w0;
                     rj[0] = delta * w0 * w0;
                     for k in 1..W {
@@ -266,6 +270,7 @@ impl BandedQr {
                 w[c - j] = v;
             }
             let mut delta = 1.0;
+            let size2 = w.iter().fold(0.0f64, |a, &x| a.max(x * x));
             while j < n {
                 let w0 = w[0];
                 if w0 == 0.0 {
@@ -280,6 +285,9 @@ impl BandedQr {
                 }
                 let rj = &mut r[j * w1..(j + 1) * w1];
                 if !used[j] {
+                    if super::streamed::annihilated(w, delta, size2) {
+                        break;
+                    }
                     let inv = 1.0 / w0;
                     rj[0] = delta * w0 * w0;
                     for k in 1..w1 {
