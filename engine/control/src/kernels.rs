@@ -199,8 +199,8 @@ impl LevelSolver {
         }
         for i in 0..ma {
             g[i + i * ma] += 1.0 / wx[i];
-            self.z[i] = rhs[i];
         }
+        self.z[..ma].copy_from_slice(&rhs[..ma]);
         if !cholesky(g, ma) {
             return false;
         }

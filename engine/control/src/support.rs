@@ -62,7 +62,8 @@ pub fn convex_hull_ccw(pts: &[[f64; 2]], order: &mut Vec<usize>, hull: &mut Vec<
 pub fn edge_distance(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> Option<(f64, [f64; 2], f64)> {
     let u = [b[0] - a[0], b[1] - a[1]];
     let l = (u[0] * u[0] + u[1] * u[1]).sqrt();
-    if !(l > 1e-12) {
+    // NaN-aware: a non-finite edge is degenerate too
+    if l.is_nan() || l <= 1e-12 {
         return None;
     }
     let t = [u[0] / l, u[1] / l];
