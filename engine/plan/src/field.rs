@@ -261,6 +261,13 @@ impl ForceField {
             for o in obstacles {
                 let s = if p.segment_distance && i + 1 < n {
                     let q = &cur[(i + 1) * m..(i + 2) * m];
+                    // The signed distance is 1-Lipschitz, so along the segment it is at least
+                    // (s(p) + s(q) - |pq|) / 2: far segments skip the golden-section search
+                    // (an exact skip, the repulsion there is zero anyway).
+                    let len = (0..m).map(|d| (q[d] - pi[d]).powi(2)).sum::<f64>().sqrt();
+                    if 0.5 * (o.distance(pi) + o.distance(q) - len) - p.margin >= p.influence {
+                        continue;
+                    }
                     let (_, t) = o.segment_distance(pi, q);
                     for d in 0..m {
                         x[d] = pi[d] + t * (q[d] - pi[d]);

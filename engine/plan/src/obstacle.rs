@@ -375,17 +375,37 @@ pub fn min_distance(obstacles: &[Obstacle], p: &[f64]) -> f64 {
 }
 
 /// Minimum signed distance of the polyline `points (n, m)` (segments included) to the obstacles.
+///
+/// The signed distance is 1-Lipschitz, so on a segment `p q` it is at least
+/// `(s(p) + s(q) - |pq|) / 2`; segments whose bound is not below the best so far skip the
+/// golden-section search (exact: the minimum is unchanged). No allocation.
 pub fn polyline_clearance(obstacles: &[Obstacle], points: &[f64], m: usize) -> f64 {
     let k = points.len() / m;
     let pt = |i: usize| &points[i * m..(i + 1) * m];
     let mut best = f64::INFINITY;
     for o in obstacles {
-        for i in 0..k.saturating_sub(1) {
-            best = best.min(o.segment_distance(pt(i), pt(i + 1)).0);
-        }
         if k == 1 {
             best = best.min(o.distance(pt(0)));
+            continue;
+        }
+        let mut dp = if k > 0 { o.distance(pt(0)) } else { 0.0 };
+        for i in 0..k.saturating_sub(1) {
+            let (p, q) = (pt(i), pt(i + 1));
+            let dq = o.distance(q);
+            let len = norm_diff(p, q);
+            if 0.5 * (dp + dq - len) < best {
+                best = best.min(o.segment_distance(p, q).0);
+            }
+            dp = dq;
         }
     }
     best
+}
+
+fn norm_diff(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y) * (x - y))
+        .sum::<f64>()
+        .sqrt()
 }

@@ -1,17 +1,21 @@
 //! `reactive_avoider`: low-weighted positional constraints as force fields (thesis Sec. 2.9.2,
-//! (2.32)-(2.34)), one force-field LTE iteration per step against sphere obstacles that
-//! arrive as inputs and may move; the LTE solver is factorized once at build time.
+//! (2.32)-(2.34)), one force-field LTE iteration per step against obstacles that arrive as
+//! inputs and may move: spheres, axis-aligned boxes, capsules and convex meshes (parry3d-f64
+//! hulls, moved by an offset); the LTE solver is factorized once at build time.
 //!
-//! Parameters: `reference` (CSV `t, x1..xm`), `spheres` (flat `[c_1..c_m, r]*`, the start
-//! values of the input and its size), `alpha` (0.002), `beta` (1), `gamma` (2), `phi` (0.05),
+//! Parameters: `reference` (CSV `t, x1..xm`), the obstacles (`spheres`, `boxes`, `capsules`,
+//! `mesh_vertices` + `mesh_counts`, see [`obstacles`] for the layouts; each gives the start
+//! value and size of its input), `alpha` (0.002), `beta` (1), `gamma` (2), `phi` (0.05),
 //! `epsilon` (< 0 = unmodified attraction; default -1), `zeta` (0), `margin` (0.05),
 //! `influence` (0.1), `max_step` (0.02), `segment_distance` (true), `iterations_per_step` (1).
 //!
-//! Input: `spheres` (f64\[k (m + 1)\]). Outputs after a step to `t + dt`: `q` (f64\[m\], the
-//! deformed path at `t + dt`, linear between samples), `clearance` (f64, smallest distance of
-//! the deformed polyline to the spheres' surfaces) and `motion` (f64, largest point motion of
-//! the last iteration). A non-finite centre or a radius <= 0 fails the step, naming the sphere.
-//! Steps allocate nothing: the obstacles are updated in place.
+//! Inputs (only for the kinds given): `spheres`, `boxes`, `capsules`, `mesh_offsets`.
+//! Outputs after a step to `t + dt`: `q` (f64\[m\], the deformed path at `t + dt`, linear
+//! between samples), `clearance` (f64, smallest signed distance of the deformed polyline to
+//! the obstacles' surfaces) and `motion` (f64, largest point motion of the last iteration). A
+//! non-finite number or a radius / half extent <= 0 fails the step, naming the obstacle.
+//! Steps allocate nothing: the obstacles are updated in place (tested with a counting
+//! allocator, `engine/units/tests/reactive_avoider.rs`).
 
 use mimic_cosim::description::{Capabilities, DescriptionBuilder, ModelDescription, VarSpec};
 use mimic_cosim::store::VarStore;
@@ -19,15 +23,18 @@ use mimic_cosim::{
     InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitError, UnitResult, Value,
     ValueRef, VarType, forward_to_store,
 };
-use mimic_plan::Obstacle;
 use mimic_plan::field::{FieldParams, ForceField};
 use mimic_plan::obstacle::polyline_clearance;
 
 use crate::lte_planner::read_csv;
 
-pub const SUMMARY: &str = "Reactive avoider: one force-field LTE iteration (2.32)-(2.34) per step around moving sphere inputs";
+pub mod obstacles;
 
-fn invalid(key: &str, value: impl ToString, reason: impl ToString) -> ParamError {
+use obstacles::ObstacleInputs;
+
+pub const SUMMARY: &str = "Reactive avoider: one force-field LTE iteration (2.32)-(2.34) per step around moving sphere, box, capsule and convex-mesh inputs";
+
+pub(crate) fn invalid(key: &str, value: impl ToString, reason: impl ToString) -> ParamError {
     ParamError::Invalid {
         key: key.into(),
         value: value.to_string(),
@@ -38,12 +45,13 @@ fn invalid(key: &str, value: impl ToString, reason: impl ToString) -> ParamError
 pub struct ReactiveAvoider {
     desc: ModelDescription,
     store: VarStore,
-    spheres_in: ValueRef,
+    /// One input per obstacle group (`inputs.groups[g]`).
+    obstacle_in: Vec<ValueRef>,
     q: ValueRef,
     clearance: ValueRef,
     motion: ValueRef,
     field: ForceField,
-    obstacles: Vec<Obstacle>,
+    inputs: ObstacleInputs,
     times: Vec<f64>,
     m: usize,
     iterations: usize,
@@ -51,6 +59,11 @@ pub struct ReactiveAvoider {
 }
 
 pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
+    Ok(Box::new(build_avoider(p)?))
+}
+
+/// [`build`] without the box (the tests look at the whole deformed path).
+pub(crate) fn build_avoider(p: &Params) -> Result<ReactiveAvoider, ParamError> {
     let path = p.path("reference")?.ok_or(ParamError::Missing {
         key: "reference".into(),
         what: "CSV file with columns t, x1..xm",
@@ -58,21 +71,7 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     let reference =
         read_csv(&path).map_err(|e| invalid("reference", format!("\"{}\"", path.display()), e))?;
     let m = reference.dim();
-    let flat = p.f64_vec_or("spheres", &[])?;
-    if flat.len() % (m + 1) != 0 {
-        return Err(invalid(
-            "spheres",
-            format!("{} numbers", flat.len()),
-            format!("expected a multiple of {} ([c_1..c_{m}, r] per sphere)", m + 1),
-        ));
-    }
-    let mut obstacles = Vec::new();
-    for (k, rec) in flat.chunks_exact(m + 1).enumerate() {
-        obstacles.push(
-            Obstacle::sphere(&rec[..m], rec[m])
-                .map_err(|e| invalid("spheres", format!("sphere {k}"), e))?,
-        );
-    }
+    let inputs = ObstacleInputs::from_params(p, m)?;
     let epsilon = p.f64_or("epsilon", -1.0)?;
     let fp = FieldParams {
         alpha: p.f64_or("alpha", 0.002)?,
@@ -89,8 +88,8 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     };
     let field = ForceField::new(&reference, &fp).map_err(|e| invalid("field parameters", "", e))?;
     field
-        .check_obstacles(&obstacles)
-        .map_err(|e| invalid("spheres", "start values", e))?;
+        .check_obstacles(&inputs.obstacles)
+        .map_err(|e| invalid("obstacles", "start values", e))?;
     let iterations = p.usize_or("iterations_per_step", 1)?;
     let mut b = DescriptionBuilder::new("reactive_avoider", SUMMARY).capabilities(Capabilities {
         can_get_and_set_state: false,
@@ -98,12 +97,18 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
         can_handle_variable_step_size: true,
         can_return_early: false,
     });
-    let spheres_in = b.var(
-        VarSpec::input("spheres", VarType::F64)
-            .dims(&[flat.len()])
-            .start(Value::F64(flat.clone()))
-            .describe("sphere obstacles [c.., r]*, may move"),
-    );
+    let obstacle_in = inputs
+        .groups
+        .iter()
+        .map(|g| {
+            b.var(
+                VarSpec::input(g.kind.input(), VarType::F64)
+                    .dims(&[g.start.len()])
+                    .start(Value::F64(g.start.clone()))
+                    .describe("obstacles of this kind, may move (layout: see the unit's doc)"),
+            )
+        })
+        .collect();
     let q = b.var(
         VarSpec::output("q", VarType::F64)
             .dims(&[m])
@@ -111,47 +116,52 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
             .describe("deformed path at the current time"),
     );
     let clearance = b.var(
-        VarSpec::output("clearance", VarType::F64).describe("distance of the path to the spheres"),
+        VarSpec::output("clearance", VarType::F64)
+            .describe("distance of the path to the obstacles"),
     );
     let motion = b.var(
-        VarSpec::output("motion", VarType::F64).describe("largest point motion of the last iteration"),
+        VarSpec::output("motion", VarType::F64)
+            .describe("largest point motion of the last iteration"),
     );
     let desc = b.build();
     let store = VarStore::new(&desc);
-    Ok(Box::new(ReactiveAvoider {
+    Ok(ReactiveAvoider {
         desc,
         store,
-        spheres_in,
+        obstacle_in,
         q,
         clearance,
         motion,
         field,
-        obstacles,
+        inputs,
         times: reference.times().to_vec(),
         m,
         iterations,
         scratch: vec![0.0; m],
-    }))
+    })
 }
 
 impl ReactiveAvoider {
-    /// Copies the `spheres` input into the obstacles in place.
+    /// Copies the obstacle inputs into the obstacles in place.
     fn read_obstacles(&mut self) -> UnitResult<()> {
-        let m = self.m;
-        let flat = self.store.f64s(self.spheres_in);
-        for (k, (rec, o)) in flat.chunks_exact(m + 1).zip(&mut self.obstacles).enumerate() {
-            if !(rec.iter().all(|v| v.is_finite()) && rec[m] > 0.0) {
-                return Err(UnitError::Failed(format!(
-                    "spheres input: sphere {k} has a non-finite centre or a radius <= 0 ({:?})",
-                    rec
-                )));
-            }
-            if let Obstacle::Sphere { c, r } = o {
-                c.copy_from_slice(&rec[..m]);
-                *r = rec[m];
-            }
+        for (g, &vr) in self.obstacle_in.iter().enumerate() {
+            self.inputs
+                .update(g, self.store.f64s(vr))
+                .map_err(UnitError::Failed)?;
         }
         Ok(())
+    }
+
+    /// The whole deformed path `(n, m)`.
+    #[cfg(test)]
+    pub(crate) fn path(&self) -> &[f64] {
+        self.field.path()
+    }
+
+    /// The obstacles as they are now.
+    #[cfg(test)]
+    pub(crate) fn obstacles(&self) -> &[mimic_plan::Obstacle] {
+        &self.inputs.obstacles
     }
 
     fn publish(&mut self, t: f64) {
@@ -163,11 +173,12 @@ impl ReactiveAvoider {
         } else {
             let s = (t - times[k - 1]) / (times[k] - times[k - 1]);
             for d in 0..m {
-                self.scratch[d] = path[(k - 1) * m + d] + s * (path[k * m + d] - path[(k - 1) * m + d]);
+                self.scratch[d] =
+                    path[(k - 1) * m + d] + s * (path[k * m + d] - path[(k - 1) * m + d]);
             }
         }
         self.store.f64s_mut(self.q).copy_from_slice(&self.scratch);
-        let c = polyline_clearance(&self.obstacles, path, m);
+        let c = polyline_clearance(&self.inputs.obstacles, path, m);
         self.store.put_f64(self.clearance, c);
     }
 }
@@ -192,7 +203,7 @@ impl Unit for ReactiveAvoider {
         for _ in 0..self.iterations {
             motion = self
                 .field
-                .iterate(&self.obstacles)
+                .iterate(&self.inputs.obstacles)
                 .map_err(|e| UnitError::Failed(format!("force-field iteration: {e}")))?;
         }
         self.store.put_f64(self.motion, motion);
