@@ -80,10 +80,12 @@ fn main() {
     let mut times = Vec::with_capacity(iterations);
     let mut min_gap = f64::INFINITY;
     let mut active_times = Vec::with_capacity(iterations);
+    let mut passes = 0usize;
     for _ in 0..iterations {
         let t0 = Instant::now();
         ik.step(&m, &q, &mut dq).expect("IK step");
         times.push(t0.elapsed().as_secs_f64() * 1e6);
+        passes += ik.passes();
         if collision && ik.active_rows(1) > 0 {
             active_times.push(*times.last().unwrap());
         }
@@ -111,9 +113,10 @@ fn main() {
     let mut sorted = times.clone();
     sorted.sort_by(|a, b| a.partial_cmp(b).unwrap());
     println!(
-        "{{\"iterations\": {iterations}, \"collision\": {collision}, \"mean_step_us\": {mean:.3}, \"median_step_us\": {:.3}, \"hand_error_m\": {hand_err:.3e}, \"foot_error_m\": {foot_err:.3e}, \"com_error_m\": {com_err:.3e}, \"min_gap_m\": {min_gap:.4e}, \"collision_active_steps\": {}, \"median_active_step_us\": {:.3}}}",
+        "{{\"iterations\": {iterations}, \"collision\": {collision}, \"mean_step_us\": {mean:.3}, \"median_step_us\": {:.3}, \"hand_error_m\": {hand_err:.3e}, \"foot_error_m\": {foot_err:.3e}, \"com_error_m\": {com_err:.3e}, \"min_gap_m\": {min_gap:.4e}, \"collision_active_steps\": {}, \"median_active_step_us\": {:.3}, \"mean_passes\": {:.3}}}",
         sorted[sorted.len() / 2],
         active_times.len(),
-        active_median
+        active_median,
+        passes as f64 / iterations as f64
     );
 }

@@ -219,7 +219,8 @@ impl LevelSolver {
     /// `N <- N - B^+ B` with `B^T` = the first `ma` columns of `bt` (already `(J N)^T`) and
     /// `B^+ = B^T (B B^T + eps I)^-1`: with `B B^T + eps I = L L^T`, `B^+ B = W^T W`,
     /// `W = L^-1 B`, a symmetric rank-`ma` downdate of `N` (n x n) over the rows and columns
-    /// `[lo, hi)` where `B` is non-zero. `false` on non-finite input.
+    /// `[lo, hi)` where `B` is non-zero. `false` on non-finite input (a non-finite `W`; `N` is
+    /// finite on entry, as the cascade starts it from the identity).
     pub fn project_out(&mut self, bt: &[f64], n: usize, ma: usize, n_mat: &mut [f64]) -> bool {
         let range = nonzero_rows(bt, n, ma);
         let (lo, hi) = range;
@@ -248,6 +249,12 @@ impl LevelSolver {
             let d = 1.0 / g[i + i * ma];
             wi[lo..hi].iter_mut().for_each(|x| *x *= d);
         }
+        // a finite N stays finite under a finite downdate: check W (ma x range), not all of N
+        for i in 0..ma {
+            if !self.wt[i * n + lo..i * n + hi].iter().all(|x| x.is_finite()) {
+                return false;
+            }
+        }
         // N[:, c] -= sum_i w_i w_i[c], c in [lo, hi): the same products in the same order for
         // (r, c) and (c, r), so N stays exactly symmetric
         for c in lo..hi {
@@ -259,6 +266,6 @@ impl LevelSolver {
                 }
             }
         }
-        n_mat.iter().all(|x| x.is_finite())
+        true
     }
 }
