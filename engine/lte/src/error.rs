@@ -106,7 +106,15 @@ pub type Result<T> = std::result::Result<T, LteError>;
 
 /// Checks that every value of a row-major `(rows, cols)` buffer is finite.
 pub(crate) fn check_finite(what: &'static str, data: &[f64], cols: usize) -> Result<()> {
-    for (k, &v) in data.iter().enumerate() {
+    // Branch-free scan by blocks (vectorizes); the culprit is located only on failure.
+    const BLOCK: usize = 64;
+    let Some(block) = data
+        .chunks(BLOCK)
+        .position(|c| !c.iter().fold(true, |ok, v| ok & v.is_finite()))
+    else {
+        return Ok(());
+    };
+    for (k, &v) in data.iter().enumerate().skip(block * BLOCK) {
         if !v.is_finite() {
             return Err(LteError::NonFinite {
                 what,

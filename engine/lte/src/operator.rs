@@ -262,11 +262,13 @@ impl<'a> TermRows<'a> {
     }
 
     /// Number of rows of the term.
+    #[inline]
     pub(crate) fn len(&self) -> usize {
         self.nrows
     }
 
     /// First point touched by row `i`.
+    #[inline]
     pub(crate) fn first(&self, i: usize) -> usize {
         match self.op {
             Operator::FiniteDifference { .. } => i,
@@ -275,6 +277,7 @@ impl<'a> TermRows<'a> {
     }
 
     /// Last point touched by row `i`.
+    #[inline]
     pub(crate) fn last(&self, i: usize) -> usize {
         match self.op {
             Operator::FiniteDifference { .. } => i + self.stencil.len() - 1,
@@ -285,6 +288,7 @@ impl<'a> TermRows<'a> {
     /// Writes row `i`'s coefficients (on the consecutive points from [`TermRows::first`]) to
     /// `coeffs` and its right-hand side `W L p_ref` to `rhs` (`m` entries); returns the number
     /// of coefficients.
+    #[inline]
     pub(crate) fn row_into(&self, i: usize, coeffs: &mut [f64], rhs: &mut [f64]) -> Result<usize> {
         let first = self.first(i);
         let len = match self.op {

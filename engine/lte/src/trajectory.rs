@@ -58,9 +58,33 @@ impl Trajectory {
                 expected: "a finite time step > 0",
             });
         }
-        let n = points_nxm.len().checked_div(m).unwrap_or(0);
-        let times = (0..n).map(|i| i as f64 * dt).collect();
-        Self::new(points_nxm, times, m)
+        if m == 0 {
+            return Err(LteError::InvalidDimension { m });
+        }
+        if points_nxm.len() % m != 0 {
+            return Err(LteError::ShapeMismatch {
+                what: "points (n x m, row-major)",
+                expected: points_nxm.len() / m * m,
+                got: points_nxm.len(),
+            });
+        }
+        check_finite("points", &points_nxm, m)?;
+        // i * dt is finite and strictly increasing for finite dt > 0 (checked above) as long
+        // as n * dt does not overflow, which the check below catches.
+        let n = points_nxm.len() / m;
+        let times: Vec<f64> = (0..n).map(|i| i as f64 * dt).collect();
+        if n > 0 && !times[n - 1].is_finite() {
+            return Err(LteError::InvalidParameter {
+                what: "dt",
+                value: dt,
+                expected: "a time step with (n - 1) dt finite",
+            });
+        }
+        Ok(Self {
+            points: Arc::new(points_nxm),
+            times: Arc::new(times),
+            m,
+        })
     }
 
     /// Number of sampling points `n`.
