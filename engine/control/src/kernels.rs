@@ -178,15 +178,16 @@ impl LevelSolver {
             tr += wx[r] * dot(c, c);
         }
         let floor = EPS_REL * (tr / n.max(1) as f64).max(1e-300);
-        for i in 0..n {
+        // outside the rows [lo, hi) every column of J^T, hence of Wq^-1 J^T, is zero
+        for i in lo..hi {
             self.inv[i] = 1.0 / (wq[i] + floor);
         }
         let g = &mut self.g[..ma * ma];
         for c in 0..ma {
-            let src = &jt[c * n..(c + 1) * n];
-            let d = &mut self.jd[c * n..(c + 1) * n];
-            for i in 0..n {
-                d[i] = src[i] * self.inv[i];
+            let src = &jt[c * n + lo..c * n + hi];
+            let d = &mut self.jd[c * n + lo..c * n + hi];
+            for ((d, s), v) in d.iter_mut().zip(src).zip(&self.inv[lo..hi]) {
+                *d = s * v;
             }
         }
         for c in 0..ma {
