@@ -4,9 +4,20 @@ Scene: start (0, 0), goal (1, 0), disc centre (0.5, -0.03) radius 0.12 + margin 
 [-0.1, 1.1] x [-0.5, 0.5], range 0.05 (mimic: step 0.05, near radius <= 0.15, goal bias 0.05).
 OMPL: `og.RRTstar`, range 0.05, goal bias 0.05, motion validity resolution 0.001 of the space
 extent (OMPL checks sampled states along an edge; mimic checks whole segments exactly).
-Reported per planner (median over seeds): time to the first solution (mimic only, see below), path length after
-10,000 iterations, wall time of 10,000 iterations. mimic's numbers come from
-`target-plan/release/examples/rrt_peer` (built by scripts/bench-plan-peers.sh).
+Reported per planner (median over seeds): time and iterations to the first solution, the cost
+then (path length; `d_sum` for Laplacian-RRT*), path length and cost after 10,000 iterations,
+wall time of 10,000 iterations. mimic's numbers come from `<target>/release/examples/rrt_peer`
+(built by scripts/bench-plan-peers.sh).
+
+OMPL's first solution is measured through its termination condition: `og.RRTstar` evaluates the
+planner termination condition once per iteration (`while (ptc == false)`), so a callable
+condition that reads `planner.bestCost()` (finite once a path reaches the goal region) sees
+the first solution in the iteration it is found and records the elapsed time, the iteration
+(`planner.numIterations()`) and the cost. The run goes on to 10,000 iterations. (ompl 2.0.1's
+bindings do not take a Python function as the intermediate-solution callback and bind
+neither `exactSolnPlannerTerminationCondition` nor `IterationTerminationCondition`.) The
+Python callbacks (validity checker, termination condition) are in OMPL's times: they measure
+OMPL driven from Python, not OMPL's C++ alone.
 
 Run: scripts/bench-plan-peers.sh
 """
@@ -57,27 +68,45 @@ def setup():
 
 
 def ompl_run(seed: int):
-    ou.RNG.setSeed(seed + 1)
-    # Time to the first solution is not measured for OMPL: RRTstar reports it only through
-    # the intermediate-solution callback, whose std::function type the Python bindings of
-    # ompl 2.0.1 do not accept from a Python function, and exactSolnPlannerTerminationCondition
-    # / IterationTerminationCondition are not bound. A callable termination condition counts
-    # iterations instead (RRTstar evaluates it once per iteration).
-    first = float("nan")
+    """(first solution s, first iteration, first length, length @10k, 10k seconds)."""
     ou.RNG.setSeed(seed + 1)
     ss = setup()
+    planner = ss.getPlanner()
     calls = [0]
+    first = [math.nan, math.nan, math.nan]
+    t0 = [0.0]
 
-    def count() -> bool:
+    def ptc() -> bool:
         calls[0] += 1
+        if math.isnan(first[0]):
+            c = planner.bestCost().value()
+            if math.isfinite(c):
+                first[:] = [time.perf_counter() - t0[0], planner.numIterations(), c]
         return calls[0] > 10_000
 
-    t0 = time.perf_counter()
-    ss.solve(ob.PlannerTerminationCondition(count))
-    total = time.perf_counter() - t0
+    t0[0] = time.perf_counter()
+    ss.solve(ob.PlannerTerminationCondition(ptc))
+    total = time.perf_counter() - t0[0]
     ok = ss.haveExactSolutionPath()
-    length = ss.getSolutionPath().length() if ok else float("nan")
-    return first, length, total
+    length = ss.getSolutionPath().length() if ok else math.nan
+    return first[0], first[1], first[2], length, total
+
+
+def python_call_overhead() -> float:
+    """Seconds per evaluation of a trivial Python termination condition through
+    `PlannerTerminationCondition.eval` (Python -> C++ -> Python): the order of the overhead the
+    callable condition adds to each OMPL iteration."""
+    n = [0]
+
+    def ptc() -> bool:
+        n[0] += 1
+        return False
+
+    cond = ob.PlannerTerminationCondition(ptc)
+    t0 = time.perf_counter()
+    for _ in range(10_000):
+        cond.eval()
+    return (time.perf_counter() - t0) / 10_000
 
 
 def main() -> None:
@@ -85,23 +114,27 @@ def main() -> None:
     ou.setLogLevel(ou.LOG_NONE)
     mimic = subprocess.run([sys.argv[1], str(seeds)], capture_output=True, text=True, check=True).stdout
     rows = list(csv.DictReader(io.StringIO(mimic)))
+    cols = ["first_solution_s", "first_iteration", "first_cost", "length_10k", "cost_10k", "seconds_10k"]
     res = {}
     for name in ["mimic_rrt_star", "mimic_laplacian_rrt_star"]:
         sel = [r for r in rows if r["planner"] == name]
-        res[name] = (
-            statistics.median(float(r["first_solution_s"]) for r in sel),
-            statistics.median(float(r["length_10k"]) for r in sel),
-            statistics.median(float(r["seconds_10k"]) for r in sel),
-        )
+        res[name] = [statistics.median(float(r[c]) for r in sel) for c in cols]
     runs = [ompl_run(s) for s in range(seeds)]
-    res["ompl_rrt_star"] = tuple(statistics.median(x[i] for x in runs) for i in range(3))
-    print(f"straight-reference scene, {seeds} seeds, medians")
-    print(f"{'planner':28s} {'first solution':>16s} {'length @10k':>12s} {'10k iterations':>15s}")
-    for name, (first, length, total) in res.items():
-        print(f"{name:28s} {first * 1e3:13.2f} ms {length:12.4f} {total * 1e3:12.1f} ms")
+    found = [r for r in runs if math.isfinite(r[0])]
+    med = [statistics.median(x[i] for x in found) for i in range(5)]
+    # OMPL's cost is its path length
+    res["ompl_rrt_star"] = [med[0], med[1], med[2], med[3], med[3], med[4]]
+    print(f"straight-reference scene, {seeds} seeds, medians; OMPL first solution found in "
+          f"{len(found)}/{seeds} runs; cost = length (RRT*), d_sum (Laplacian-RRT*)")
+    print(f"{'planner':26s} {'first sol.':>11s} {'iter.':>6s} {'cost then':>10s} "
+          f"{'length @10k':>12s} {'cost @10k':>10s} {'10k iter.':>10s}")
+    for name, (first, it, c0, length, c1, total) in res.items():
+        print(f"{name:26s} {first * 1e3:8.2f} ms {it:6.0f} {c0:10.4g} {length:12.4f} "
+              f"{c1:10.4g} {total * 1e3:7.1f} ms")
     o, m = res["ompl_rrt_star"], res["mimic_rrt_star"]
-    print(f"ratio OMPL / mimic RRT*: 10k iterations {o[2] / m[2]:.2f}, "
-          f"length {o[1] / m[1]:.4f}")
+    print(f"ratio OMPL / mimic RRT*: first solution {o[0] / m[0]:.1f} (iterations {o[1] / m[1]:.2f}), "
+          f"10k iterations {o[5] / m[5]:.2f}, length @10k {o[3] / m[3]:.4f}")
+    print(f"Python termination condition, one evaluation: {python_call_overhead() * 1e6:.2f} us")
 
 
 if __name__ == "__main__":

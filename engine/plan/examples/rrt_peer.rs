@@ -1,6 +1,9 @@
 //! Prints, for seeds 0..N, mimic's RRT* and Laplacian-RRT* on the straight-reference scene of
-//! Fig. 2.17 as CSV `planner,seed,first_solution_s,first_iteration,cost_10k,length_10k,seconds_10k`
-//! (read by `benches/peers/rrt_vs_ompl.py`).
+//! Fig. 2.17 as CSV
+//! `planner,seed,first_solution_s,first_iteration,first_cost,length_10k,cost_10k,seconds_10k`
+//! (read by `benches/peers/rrt_vs_ompl.py`). The cost is the planner's own: the path length
+//! for RRT*, `d_sum` (2.37) for Laplacian-RRT*; `first_cost` is the best cost in the iteration
+//! of the first solution.
 //!
 //! `cargo run --release -p mimic-plan --example rrt_peer -- 20`
 
@@ -15,7 +18,10 @@ fn main() {
         .and_then(|s| s.parse().ok())
         .unwrap_or(20);
     let (reference, scene) = common::straight_scene();
-    println!("planner,seed,first_solution_s,first_iteration,length_10k,seconds_10k");
+    println!(
+        "planner,seed,first_solution_s,first_iteration,first_cost,length_10k,cost_10k,seconds_10k"
+    );
+    let first_cost = |h: &[f64], it: usize| h[it - 1];
     for seed in 0..seeds {
         let p = RrtStarParams {
             iterations: 10_000,
@@ -33,10 +39,12 @@ fn main() {
             &mut AlwaysValid,
         )
         .unwrap();
+        let it = r.stats.first_solution_iteration.unwrap();
         println!(
-            "mimic_rrt_star,{seed},{:.6},{},{:.6},{:.6}",
+            "mimic_rrt_star,{seed},{:.6},{it},{:.6},{:.6},{:.6},{:.6}",
             r.stats.first_solution_seconds.unwrap(),
-            r.stats.first_solution_iteration.unwrap(),
+            first_cost(&r.stats.cost_history, it),
+            r.length,
             r.length,
             r.stats.seconds
         );
@@ -54,10 +62,12 @@ fn main() {
             .zip(l.path.points().chunks_exact(2).skip(1))
             .map(|(a, b)| ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt())
             .sum();
+        let it = l.stats.first_solution_iteration.unwrap();
         println!(
-            "mimic_laplacian_rrt_star,{seed},{:.6},{},{len:.6},{:.6}",
+            "mimic_laplacian_rrt_star,{seed},{:.6},{it},{:.6e},{len:.6},{:.6e},{:.6}",
             l.stats.first_solution_seconds.unwrap(),
-            l.stats.first_solution_iteration.unwrap(),
+            first_cost(&l.stats.cost_history, it),
+            l.d_sum,
             l.stats.seconds
         );
     }
