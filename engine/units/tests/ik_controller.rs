@@ -416,3 +416,33 @@ fn support_polygon_and_imitation_through_the_unit() {
     let e = build("model = \"hrp4.xml\"\ntasks = \"position:l_hand | imitation:root\"\n").err().expect("free joint");
     assert!(e.to_string().contains("root"), "{e}");
 }
+
+/// The balance inequality and the imitation task step without allocating.
+#[test]
+fn support_and_imitation_step_allocates_nothing() {
+    let mut u = build("model = \"hrp4.xml\"\ntasks = \"hold_pose:l_sole hold_pose:r_sole | com_support | position:l_hand position:r_hand | imitation:neck_yaw,neck_pitch\"\nmax_step = 0.02\nsupport_margin = 0.03\n").expect("builds");
+    let uu = u.as_mut();
+    init(uu);
+    let (q, bp, bq) = (vr(uu, "q"), vr(uu, "base_pos"), vr(uu, "base_quat"));
+    uu.set_f64(&[q], &STAND[7..]).unwrap();
+    uu.set_f64(&[bp], &STAND[0..3]).unwrap();
+    uu.set_f64(&[bq], &STAND[3..7]).unwrap();
+    uu.exit_initialization().unwrap();
+    let (l, r, im) = (
+        vr(uu, "l_hand.target_pos"),
+        vr(uu, "r_hand.target_pos"),
+        vr(uu, "imitation.reference"),
+    );
+    let dt = Duration(10_000_000);
+    uu.do_step(Time(0), dt).unwrap();
+    let mut in_step = 0;
+    for k in 1..120 {
+        uu.set_f64(&[l], &[0.9, 0.25, 0.7]).unwrap();
+        uu.set_f64(&[r], &[0.9, -0.25, 0.7]).unwrap();
+        uu.set_f64(&[im], &[0.01 * k as f64, 0.1]).unwrap();
+        let b = allocations();
+        uu.do_step(Time(k * dt.0), dt).unwrap();
+        in_step += allocations() - b;
+    }
+    assert_eq!(in_step, 0, "allocations in 119 do_step calls");
+}

@@ -38,8 +38,8 @@
 //! An unreachable target is not an error: the damped solve and `max_step` saturate and the
 //! level's `level_error` stays above zero while higher levels are unaffected. NaN inputs are
 //! refused by the variable store (typed `NotFinite` error naming the variable); wrong sizes
-//! by `WrongLength`. No allocation per step with position and COM tasks (an orientation task
-//! currently costs one allocation per step inside `mimic_control::ik`).
+//! by `WrongLength`. No allocation per step (tests: position / COM / feet, and feet /
+//! `com_support` / hands / `imitation`).
 
 // NaN-aware checks read `!(x > 0.0)`; kernels index several arrays by one loop variable.
 #![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
