@@ -55,12 +55,28 @@ fn shots_that_used_to_exhaust_the_event_budget_settle() {
             })
             .unwrap_or_else(|e| panic!("{}: {e}", c.note));
         // Measured after the fix: 127 to 508 events (see the print); the old code hit 20,000.
-        println!("{}: {events} events, {:.3} s, energy rise {worst_rise:.1e} J, overlap {worst_overlap:.1e} m", c.note, out.duration);
+        println!(
+            "{}: {events} events, {:.3} s, energy rise {worst_rise:.1e} J, overlap {worst_overlap:.1e} m",
+            c.note, out.duration
+        );
         assert!(events < 4_000, "{}: {events} events", c.note);
-        assert!(worst_rise <= 1e-12, "{}: energy grew by {worst_rise} J", c.note);
-        assert!(worst_overlap < POSITION_TOL, "{}: overlap {worst_overlap} m", c.note);
-        validate_state(&g, &out.final_state).unwrap_or_else(|e| panic!("{}: rest state {e}", c.note));
-        let contacts = out.events.iter().filter(|e| matches!(e, ShotEvent::BallBall { .. })).count();
+        assert!(
+            worst_rise <= 1e-12,
+            "{}: energy grew by {worst_rise} J",
+            c.note
+        );
+        assert!(
+            worst_overlap < POSITION_TOL,
+            "{}: overlap {worst_overlap} m",
+            c.note
+        );
+        validate_state(&g, &out.final_state)
+            .unwrap_or_else(|e| panic!("{}: rest state {e}", c.note));
+        let contacts = out
+            .events
+            .iter()
+            .filter(|e| matches!(e, ShotEvent::BallBall { .. }))
+            .count();
         assert!(contacts > 0, "{}: no contact", c.note);
     }
 }
@@ -77,7 +93,13 @@ fn a_slow_pressing_contact_is_inelastic_and_a_fast_one_keeps_e_bb() {
         s.balls[1] = mimic_pool::Ball::at_rest([0.8 + 2.0 * r + 1e-9, 0.635]);
         // gamma slightly below level with sin(beta) = 2/5: the ball starts rolling; the
         // observer picks the states right after the first contact.
-        let stroke = Stroke { impulse: g.ball_mass * v0, psi: 0.0, alpha: 0.0, beta: (0.4f64).asin(), gamma: std::f64::consts::FRAC_PI_2 };
+        let stroke = Stroke {
+            impulse: g.ball_mass * v0,
+            psi: 0.0,
+            alpha: 0.0,
+            beta: (0.4f64).asin(),
+            gamma: std::f64::consts::FRAC_PI_2,
+        };
         let mut after = None;
         let mut n = 0;
         sim.simulate_observed(&s, &stroke, &mut |_, b| {
@@ -89,10 +111,17 @@ fn a_slow_pressing_contact_is_inelastic_and_a_fast_one_keeps_e_bb() {
         .expect("settles");
         let b = after.expect("a contact");
         let ratio = b[1].vel[0] / v0;
-        assert!((ratio - 0.5 * (1.0 + e)).abs() < 1e-5, "v0 {v0}: object takes {ratio}, expected {}", 0.5 * (1.0 + e));
+        assert!(
+            (ratio - 0.5 * (1.0 + e)).abs() < 1e-5,
+            "v0 {v0}: object takes {ratio}, expected {}",
+            0.5 * (1.0 + e)
+        );
         if e == 0.0 {
             let gap = b[1].pos[0] - b[0].pos[0] - 2.0 * r;
-            assert!((gap - mimic_pool::CONTACT_GAP).abs() < 1e-9, "resting gap {gap}");
+            assert!(
+                (gap - mimic_pool::CONTACT_GAP).abs() < 1e-9,
+                "resting gap {gap}"
+            );
         }
     }
 }

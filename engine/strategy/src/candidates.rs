@@ -37,11 +37,10 @@ pub fn direct_candidates(game: &Game, g: &TableGeometry, cue: [f64; 2], sigma_th
         }
         for pocket in Pocket::ALL {
             let Some(shot) = direct_shot(&game.table, g, cue, ball, pocket) else { continue };
-            if let Some(map) = reach {
-                if !map.reachable(cue, shot.theta_m) {
+            if let Some(map) = reach
+                && !map.reachable(cue, shot.theta_m) {
                     continue;
                 }
-            }
             out.push(Candidate {
                 shot,
                 kappa: subjective_kappa(shot.cut, shot.d1, shot.d2),

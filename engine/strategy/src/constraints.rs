@@ -9,6 +9,7 @@
 //! * the stiff body, from `body_offset` behind the ball backwards, which must not overlap the
 //!   table (playing surface plus rails): "it has a stiff body which collides with the table if
 //!   the white ball is placed too far away from any cushion".
+//!
 //! The box sizes are our true-to-scale estimate of the drawing in Fig. 4.3 (the numbers are not
 //! printed); all are fields of [`RobotModel`].
 
@@ -223,11 +224,10 @@ impl ReachMap {
                 if !free(p) {
                     continue;
                 }
-                if let Some(th) = theta_of(p) {
-                    if self.reachable(p, th) {
+                if let Some(th) = theta_of(p)
+                    && self.reachable(p, th) {
                         return Some((p, th));
                     }
-                }
             }
         }
         None

@@ -194,11 +194,10 @@ impl<'a, S: ShotSimulator + ?Sized> Planner<'a, S> {
         if let Some(p) = self.root(game, cue, self.cfg.depth, self.cfg.root_candidates, self.planning_reach())? {
             return Ok(p);
         }
-        if self.cfg.constraints == ConstraintMode::WithRepositioning {
-            if let Some(p) = self.reposition(game, cue)? {
+        if self.cfg.constraints == ConstraintMode::WithRepositioning
+            && let Some(p) = self.reposition(game, cue)? {
                 return Ok(p);
             }
-        }
         self.safety(game, cue)
     }
 
@@ -265,11 +264,10 @@ impl<'a, S: ShotSimulator + ?Sized> Planner<'a, S> {
     fn safety(&self, game: &Game, cue: [f64; 2]) -> Result<Plan> {
         let reach = self.planning_reach();
         let impulse = self.cfg.impulses.iter().copied().fold(0.0, f64::max);
-        if let Some((target, theta)) = nearest_clear_target(game, self.g(), cue) {
-            if reach.is_none_or(|m| m.reachable(cue, theta)) {
+        if let Some((target, theta)) = nearest_clear_target(game, self.g(), cue)
+            && reach.is_none_or(|m| m.reachable(cue, theta)) {
                 return Ok(Plan { kind: PlanKind::Safety { target }, stroke: Stroke::centre(impulse, theta), cue, placed: false, repositioned: false, value: 0.0, shots: 0 });
             }
-        }
         // Any reachable direction towards a legal ball's centre (it may be blocked).
         let mask = game.target_mask(game.to_move);
         for b in 1..16u8 {
