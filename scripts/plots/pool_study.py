@@ -139,10 +139,10 @@ def doc_section(data, dd, study_dir):
 
 def write_doc(doc, text):
     body = doc.read_text()
-    pat = re.compile(r"(<!-- pool-study:begin -->\n).*?(\n<!-- pool-study:end -->)", re.S)
+    pat = re.compile(r"(<!-- pool-study:begin -->\n).*?(<!-- pool-study:end -->)", re.S)
     if not pat.search(body):
         raise SystemExit(f"{doc}: no <!-- pool-study:begin --> ... <!-- pool-study:end --> markers")
-    doc.write_text(pat.sub(lambda m: m.group(1) + text + m.group(2), body))
+    doc.write_text(pat.sub(lambda m: m.group(1) + text.rstrip("\n") + "\n" + m.group(2), body))
     print(f"updated {doc}")
 
 
