@@ -83,16 +83,17 @@ fn shots_that_used_to_exhaust_the_event_budget_settle() {
 
 #[test]
 fn a_slow_pressing_contact_is_inelastic_and_a_fast_one_keeps_e_bb() {
-    // Head-on centred hits on a resting ball, both balls rolling-free (a stun hit): the
-    // struck ball takes (1 + e)/2 of the speed, e = e_bb above RESTING_SPEED and 0 below.
+    // Head-on centred hits of a rolling cue ball on a resting ball 1 nm away: the struck ball
+    // takes (1 + e)/2 of the speed (the normal impulse acts on the centres; rolling spin
+    // has no normal component at the contact), e = e_bb above RESTING_SPEED and 0 below.
     let sim = ThesisPhysics::default();
     let g = *sim.geometry();
     let r = g.ball_radius;
     for (v0, e) in [(0.5, 0.95), (0.5 * mimic_pool::RESTING_SPEED, 0.0)] {
         let mut s = TableState::cue_only([0.8, 0.635]);
         s.balls[1] = mimic_pool::Ball::at_rest([0.8 + 2.0 * r + 1e-9, 0.635]);
-        // gamma slightly below level with sin(beta) = 2/5: the ball starts rolling; the
-        // observer picks the states right after the first contact.
+        // A level cue with sin(beta) = 2/5: the ball starts rolling; the observer's second
+        // call is right after the first contact.
         let stroke = Stroke {
             impulse: g.ball_mass * v0,
             psi: 0.0,
