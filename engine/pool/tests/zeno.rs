@@ -126,3 +126,72 @@ fn a_slow_pressing_contact_is_inelastic_and_a_fast_one_keeps_e_bb() {
         }
     }
 }
+
+#[test]
+fn random_strokes_into_racks_and_touching_clusters_always_settle() {
+    // 1000 seeded shots: every other one into the 8-ball rack (0.1 mm gaps), the rest into a
+    // straight row of 3-6 touching balls (1 nm gaps) at a random place and angle, with random
+    // impulse (0.05-1.5 N s), side/top spin and elevation. Before the resting-contact rule
+    // such clusters were where the event budget ran out; now none may, and no shot needs
+    // more than 5,000 events (measured: at most ~3,900 in 4,000 such shots).
+    use rand::{Rng, SeedableRng};
+    let sim = ThesisPhysics::default();
+    let g = *sim.geometry();
+    let r = g.ball_radius;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(99);
+    let mut worst = 0usize;
+    for i in 0..1000 {
+        let mut s = TableState::rack(&g);
+        if i % 2 == 1 {
+            s = TableState::cue_only([0.3, 0.3]);
+            let k = rng.random_range(3..=6);
+            let c = [rng.random_range(0.9..1.9), rng.random_range(0.35..0.9)];
+            let a: f64 = rng.random_range(0.0..std::f64::consts::TAU);
+            for j in 0..k {
+                let t = j as f64 * 2.0 * r * (1.0 + 1e-9);
+                s.balls[1 + j] =
+                    mimic_pool::Ball::at_rest([c[0] + t * a.cos(), c[1] + t * a.sin()]);
+            }
+        }
+        let cue = [rng.random_range(0.1..0.5), rng.random_range(0.1..1.17)];
+        s.balls[0] = mimic_pool::Ball::at_rest(cue);
+        if validate_state(&g, &s).is_err() {
+            continue; // a row that leaves the cloth or meets the cue ball
+        }
+        let target = s.balls[1].pos;
+        let psi = (target[1] - cue[1]).atan2(target[0] - cue[0]) + rng.random_range(-0.05..0.05);
+        let k = Stroke {
+            impulse: rng.random_range(0.05..1.5),
+            psi,
+            alpha: rng.random_range(-0.5..0.5),
+            beta: rng.random_range(-0.5..0.5),
+            gamma: rng.random_range(1.2..std::f64::consts::FRAC_PI_2),
+        };
+        let mut events = 0usize;
+        let out = sim
+            .simulate_observed(&s, &k, &mut |_, _| events += 1)
+            .unwrap_or_else(|e| panic!("shot {i}: {e}"));
+        // No two balls at rest overlap beyond the validation tolerance (what the 1 um shifts
+        // of resting contacts could break). Balls may rest in a pocket's jaws, beyond the
+        // cushion line; the rules tidy those (`mimic_strategy::rules::tidy_rest_state`).
+        let on: Vec<[f64; 2]> = out
+            .final_state
+            .balls
+            .iter()
+            .filter(|b| b.on_table())
+            .map(|b| b.pos)
+            .collect();
+        for (n, p) in on.iter().enumerate() {
+            for q in &on[n + 1..] {
+                let d = (p[0] - q[0]).hypot(p[1] - q[1]);
+                assert!(
+                    d > 2.0 * r - POSITION_TOL,
+                    "shot {i}: balls at {p:?} and {q:?} overlap by {}",
+                    2.0 * r - d
+                );
+            }
+        }
+        worst = worst.max(events);
+    }
+    assert!(worst < 5_000, "{worst} events");
+}
