@@ -144,6 +144,7 @@ pub struct ForceField {
     g: Vec<f64>,
     x: Vec<f64>,
     shift: Vec<f64>,
+    mid: Vec<f64>,
 }
 
 impl ForceField {
@@ -205,6 +206,7 @@ impl ForceField {
             g: vec![0.0; m],
             x: vec![0.0; m],
             shift: vec![0.0; m],
+            mid: vec![0.0; m],
         })
     }
 
@@ -244,13 +246,14 @@ impl ForceField {
         let (n, m, w, w2) = (self.n, self.m, self.w, self.w2);
         let p = &self.p;
         let cur = &self.cur;
-        let (c1, c2, tgt, g, x, shift) = (
+        let (c1, c2, tgt, g, x, shift, mid) = (
             &mut self.c1,
             &mut self.c2,
             &mut self.tgt,
             &mut self.g,
             &mut self.x,
             &mut self.shift,
+            &mut self.mid,
         );
         for (k, &id) in self.ids.iter().enumerate() {
             let i = k + 1;
@@ -258,22 +261,54 @@ impl ForceField {
             // repulsion (2.32): C1 = p_i + alpha d / ||d||^gamma, summed over obstacles
             c1.copy_from_slice(pi);
             shift.iter_mut().for_each(|v| *v = 0.0);
+            let seg = p.segment_distance && i + 1 < n;
+            let len = if seg {
+                let q = &cur[(i + 1) * m..(i + 2) * m];
+                (0..m).map(|d| (q[d] - pi[d]).powi(2)).sum::<f64>().sqrt()
+            } else {
+                0.0
+            };
+            // midpoint and half length of the segment (the point itself without segments)
+            for d in 0..m {
+                mid[d] = if seg {
+                    0.5 * (pi[d] + cur[(i + 1) * m + d])
+                } else {
+                    pi[d]
+                };
+            }
+            let half = 0.5 * len;
             for o in obstacles {
-                let s = if p.segment_distance && i + 1 < n {
+                // Exact cull: the segment lies within `half` of its midpoint, the obstacle
+                // within its bounding ball, so beyond `radius + margin + influence + half` no
+                // point of the segment feels the obstacle.
+                let (bc, br) = o.bounding_ball();
+                let reach = br + p.margin + p.influence + half;
+                if (0..m).map(|d| (mid[d] - bc[d]).powi(2)).sum::<f64>() >= reach * reach {
+                    continue;
+                }
+                let s = if seg {
                     let q = &cur[(i + 1) * m..(i + 2) * m];
                     // The signed distance is 1-Lipschitz, so along the segment it is at least
-                    // (s(p) + s(q) - |pq|) / 2: far segments skip the golden-section search
-                    // (an exact skip, the repulsion there is zero anyway).
-                    let len = (0..m).map(|d| (q[d] - pi[d]).powi(2)).sum::<f64>().sqrt();
-                    if 0.5 * (o.distance(pi) + o.distance(q) - len) - p.margin >= p.influence {
+                    // (s(p) + s(q) - |pq|) / 2: far segments skip the golden-section search of
+                    // boxes, capsules and meshes (an exact skip, the repulsion there is zero
+                    // anyway; spheres have a closed form).
+                    if !matches!(o, Obstacle::Sphere { .. })
+                        && 0.5 * (o.distance(pi) + o.distance(q) - len) - p.margin >= p.influence
+                    {
                         continue;
                     }
-                    let (_, t) = o.segment_distance(pi, q);
+                    let (ds, t) = o.segment_distance(pi, q);
+                    if ds - p.margin >= p.influence {
+                        continue; // no repulsion: skip the gradient
+                    }
                     for d in 0..m {
                         x[d] = pi[d] + t * (q[d] - pi[d]);
                     }
                     o.distance_gradient(x, g)
                 } else {
+                    if o.distance(pi) - p.margin >= p.influence {
+                        continue;
+                    }
                     o.distance_gradient(pi, g)
                 } - p.margin;
                 if s >= p.influence {

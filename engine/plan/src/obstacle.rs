@@ -30,6 +30,8 @@ pub struct ConvexMesh {
     /// Translation of the hull (zero after [`Obstacle::convex_mesh`]); set it to move the
     /// mesh (a reactive avoider's moving obstacle) without rebuilding the hull.
     pub offset: [f64; 3],
+    /// A ball containing the hull (before the offset): centre (vertex mean) and radius.
+    pub ball: ([f64; 3], f64),
 }
 
 impl ConvexMesh {
@@ -146,11 +148,23 @@ impl Obstacle {
                 reason: "degenerate convex mesh (points coplanar, collinear or coincident)",
             });
         }
-        let vertices = hull.points().iter().flat_map(|v| [v.x, v.y, v.z]).collect();
+        let vertices: Vec<f64> = hull.points().iter().flat_map(|v| [v.x, v.y, v.z]).collect();
+        let k = (vertices.len() / 3) as f64;
+        let mut centre = [0.0; 3];
+        for v in vertices.chunks_exact(3) {
+            for d in 0..3 {
+                centre[d] += v[d] / k;
+            }
+        }
+        let radius = vertices
+            .chunks_exact(3)
+            .map(|v| norm_diff(v, &centre))
+            .fold(0.0, f64::max);
         Ok(Self::ConvexMesh(ConvexMesh {
             vertices,
             shape: Arc::new(hull),
             offset: [0.0; 3],
+            ball: (centre, radius),
         }))
     }
 
@@ -182,6 +196,36 @@ impl Obstacle {
             }
         }
         Ok(self)
+    }
+
+    /// A ball containing the obstacle: centre (first `m` coordinates used) and radius. For
+    /// cheap exact culling: a point farther than `radius + x` from the centre is farther than
+    /// `x` from the obstacle.
+    pub fn bounding_ball(&self) -> ([f64; 3], f64) {
+        let mut c = [0.0; 3];
+        match self {
+            Obstacle::Sphere { c: centre, r } => {
+                c[..centre.len()].copy_from_slice(centre);
+                (c, *r)
+            }
+            Obstacle::Box { c: centre, h } => {
+                c[..centre.len()].copy_from_slice(centre);
+                (c, norm(h))
+            }
+            Obstacle::Capsule { a, b, r } => {
+                for d in 0..a.len() {
+                    c[d] = 0.5 * (a[d] + b[d]);
+                }
+                (c, 0.5 * norm_diff(a, b) + r)
+            }
+            Obstacle::ConvexMesh(mesh) => {
+                let (centre, radius) = mesh.ball;
+                for d in 0..3 {
+                    c[d] = centre[d] + mesh.offset[d];
+                }
+                (c, radius)
+            }
+        }
     }
 
     /// The dimension `m`.
@@ -316,7 +360,9 @@ impl Obstacle {
 
     /// Minimum signed distance over the segment `p q` and the parameter `t` where it occurs.
     /// The signed distance of a convex set is convex, so it is convex along the segment and a
-    /// golden-section search finds the minimum (to `1e-12` in `t`, 60 steps).
+    /// golden-section search finds the minimum: until the bracket is shorter than `1e-10` in
+    /// position (`(hi - lo) |pq| < 1e-10`; the distance is 1-Lipschitz, so the value is then
+    /// within `1e-10` of the minimum), at most 60 steps (`1e-12` in `t`).
     /// Spheres use the closed form `||c - proj_pq(c)|| - r`.
     pub fn segment_distance(&self, p: &[f64], q: &[f64]) -> (f64, f64) {
         let m = p.len();
@@ -340,7 +386,11 @@ impl Obstacle {
         let mut a = hi - g * (hi - lo);
         let mut b = lo + g * (hi - lo);
         let (mut fa, mut fb) = (f(a), f(b));
+        let len = norm_diff(p, q);
         for _ in 0..60 {
+            if (hi - lo) * len < 1e-10 {
+                break;
+            }
             if fa <= fb {
                 hi = b;
                 b = a;
