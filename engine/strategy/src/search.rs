@@ -416,6 +416,7 @@ impl<'a, S: ShotSimulator + ?Sized> Planner<'a, S> {
         let mut state = *game;
         if game.ball_in_hand || !game.table.balls[0].on_table() {
             let Some(spot) = placement_candidates(game, &g, st.sigma_theta, self.cfg.w, None, score).first().map(|x| x.0) else { return Ok(0.0) };
+            state.ball_in_hand = true; // a dropped cue ball is always ball in hand
             state.place_cue_ball(&g, spot)?;
         }
         let cue = state.table.balls[0].pos;

@@ -54,3 +54,39 @@ fn planning_depth_rarely_changes_the_decision_fig_4_6() {
     let again = mimic_strategy::depth_study::depth_decisions(&sim, None, &cfg, "no-constraints", 16, 46).unwrap();
     assert_eq!(r.decisions, again.decisions);
 }
+
+/// The thesis physics, counting its simulations.
+struct Counting {
+    sim: ThesisPhysics,
+    calls: std::sync::atomic::AtomicUsize,
+}
+
+impl ShotSimulator for Counting {
+    fn geometry(&self) -> &mimic_pool::TableGeometry {
+        self.sim.geometry()
+    }
+    fn simulate(&self, s: &mimic_pool::TableState, k: &mimic_pool::Stroke) -> mimic_pool::Result<mimic_pool::ShotOutcome> {
+        self.calls.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        self.sim.simulate(s, k)
+    }
+}
+
+#[test]
+fn a_depth_two_robot_plays_full_games_on_the_thesis_physics() {
+    // Depth 2 (the opponent's reply searched) end to end: two games, each player breaking
+    // once, finish with a winner and no simulator refusal; per robot stroke they cost more
+    // than twice the simulations of depth 1 on the same seeds.
+    let mut per_stroke = Vec::new();
+    for depth in [1u8, 2] {
+        let sim = Counting { sim: ThesisPhysics::default(), calls: 0.into() };
+        let reach = ReachMap::new(RobotModel::default(), sim.geometry(), 0.02);
+        let cfg = StudyConfig { games_per_start: 1, seed: 5, robot: SearchConfig::robot(depth, OpponentModel::Human, ConstraintMode::None), human: HumanPlayer::default(), max_shots: 150 };
+        let r = run_setting(&sim, &reach, &cfg, Setting { constraints: ConstraintMode::None, human_model: true, depth }, 0, None).unwrap();
+        assert_eq!(r.games, 2);
+        assert_eq!(r.aborted, 0, "{:?}", r.abort_reasons);
+        assert_eq!(r.unfinished, 0);
+        per_stroke.push(sim.calls.load(std::sync::atomic::Ordering::Relaxed) as f64 / r.robot_strokes.max(1) as f64);
+    }
+    println!("simulations per robot stroke (all players' simulations included): depth 1 {:.0}, depth 2 {:.0}", per_stroke[0], per_stroke[1]);
+    assert!(per_stroke[1] > 2.0 * per_stroke[0], "{per_stroke:?}");
+}
