@@ -31,6 +31,30 @@ impl Setting {
         format!("{c}/{}/d{}", if self.human_model { "human" } else { "nohuman" }, self.depth)
     }
 
+    /// The setting named `name` as [`Setting::name`] writes it (`CONSTRAINTS/MODEL/dDEPTH`,
+    /// e.g. `without-constraints/human/d2`), or `None` for another string. Settings outside
+    /// Figs. 4.7/4.8 (depth 2, say) can be studied this way.
+    pub fn parse(name: &str) -> Option<Setting> {
+        let mut it = name.split('/');
+        let constraints = match it.next()? {
+            "without-constraints" => ConstraintMode::None,
+            "without-repositioning" => ConstraintMode::WithoutRepositioning,
+            "with-repositioning" => ConstraintMode::WithRepositioning,
+            "fake-repositioning" => ConstraintMode::FakeRepositioning,
+            _ => return Option::None,
+        };
+        let human_model = match it.next()? {
+            "human" => true,
+            "nohuman" => false,
+            _ => return Option::None,
+        };
+        let depth: u8 = it.next()?.strip_prefix('d')?.parse().ok()?;
+        if depth > 2 || it.next().is_some() {
+            return Option::None;
+        }
+        Some(Setting { constraints, human_model, depth })
+    }
+
     /// The thesis' robot wins out of 2400 for this setting (Figs. 4.7, 4.8), if it has one.
     pub fn thesis_wins(&self) -> Option<u32> {
         use ConstraintMode::*;
@@ -226,3 +250,22 @@ pub fn run_study<S: ShotSimulator + ?Sized>(sim: &S, reach: &ReachMap, cfg: &Stu
     }
     Ok(out)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn setting_names_round_trip_and_bad_names_are_refused() {
+        for s in thesis_settings() {
+            assert_eq!(Setting::parse(&s.name()), Some(s));
+        }
+        let d2 = Setting::parse("without-constraints/human/d2").unwrap();
+        assert_eq!((d2.constraints, d2.human_model, d2.depth), (ConstraintMode::None, true, 2));
+        assert_eq!(d2.thesis_wins(), None);
+        for bad in ["", "without-constraints/human", "without-constraints/human/d3", "sideways/human/d1", "without-constraints/maybe/d1", "without-constraints/human/d1/x", "without-constraints/human/1"] {
+            assert_eq!(Setting::parse(bad), None, "{bad}");
+        }
+    }
+}
+

@@ -1,4 +1,5 @@
 //! The Sec. 4.7 simulation study: `pool_study [--games N] [--settings fig47,fig48|all|NAME..]
+//! (NAME as `without-constraints/human/d2`: any constraint mode, model and depth 0-2)
 //! [--sim thesis|double] [--seed S] [--out DIR] [--theta-samples K] [--root-candidates K]
 //! [--no-progress]`. Prints robot wins per setting beside the thesis' numbers and the
 //! two-sample tests; writes `DIR/study.json`, `DIR/wins.csv`, `DIR/reach_map.csv` and
@@ -49,7 +50,7 @@ fn main() {
         "all" => all.clone(),
         "fig47" => all.iter().copied().filter(|s| s.depth == 1 && s.constraints != ConstraintMode::FakeRepositioning).collect(),
         "fig48" => all.iter().copied().filter(|s| s.human_model && matches!(s.constraints, ConstraintMode::FakeRepositioning | ConstraintMode::WithoutRepositioning)).collect(),
-        list => list.split(',').map(|n| *all.iter().find(|s| s.name() == n).unwrap_or_else(|| usage(&format!("unknown setting {n}; known: {}", all.iter().map(|s| s.name()).collect::<Vec<_>>().join(", "))))).collect(),
+        list => list.split(',').map(|n| Setting::parse(n).unwrap_or_else(|| usage(&format!("unknown setting {n}: CONSTRAINTS/human|nohuman/d0|d1|d2, e.g. {}", all.iter().map(|s| s.name()).collect::<Vec<_>>().join(", "))))).collect(),
     };
     let sim: Box<dyn ShotSimulator> = match sim_name.as_str() {
         "thesis" => Box::new(ThesisPhysics::default()),
