@@ -89,7 +89,7 @@ fn step_allocates_nothing_with_every_obstacle_kind() {
         rec[..3].copy_from_slice(&[0.6, 0.0, z]);
         unit.set_f64(&[mesh], &rec[..3]).unwrap();
         unit.do_step(t, step).unwrap();
-        t = t + step;
+        t += step;
     }
     let allocated = allocations() - before;
     unit.get_f64(&[clearance], &mut c).unwrap();

@@ -64,7 +64,7 @@ fn path_bends_around_a_sphere_that_moves_onto_it() {
         let y = 0.6 - 0.62 * (k as f64 / 1000.0).min(1.0);
         unit.set_f64(&[spheres], &[0.0, y, 0.15]).unwrap();
         unit.do_step(t, step).unwrap();
-        t = t + step;
+        t += step;
     }
     unit.get_f64(&[clearance], &mut c).unwrap();
     unit.get_f64(&[q], &mut out).unwrap();
@@ -147,7 +147,7 @@ fn bend_around(
         let y = 0.6 + (y_end - 0.6) * (k as f64 / 1000.0).min(1.0);
         unit.set_f64(&[obstacle], &record(y)).unwrap();
         unit.do_step(t, step).unwrap();
-        t = t + step;
+        t += step;
     }
     let mut c = [0.0];
     unit.get_f64(&[clearance], &mut c).unwrap();
