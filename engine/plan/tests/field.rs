@@ -235,3 +235,78 @@ fn sinusoid_lte_keeps_the_shape_elastic_strips_flatten_it() {
     assert!(far_amp(&es) < 0.1, "Elastic Strips flatten them");
     assert!(e_lte < e_es);
 }
+
+/// Fig. 2.9 with its own parameters (LTE: alpha_w 0.05, beta_w 0.05, gamma_w 2, phi_w 0.002,
+/// zeta_w 0, omega 1e6, no influence cut-off, `FieldParams::default()`; Elastic Strips: k_c
+/// 0.05, k_r 0.02, d_0 3, `ElasticParams::default()`), in a scene scaled to d_0 = 3: x in
+/// [0, 40], n = 201, disc of radius 1.5 at x = 22.5. Both go around the disc on both
+/// references; on the sinusoid (amplitude 2, period 10) Elastic Strips flatten the waves away
+/// from the disc and LTE keeps them, E1 (2.18) measured. Measured (2026-12-14): straight:
+/// clearance LTE 3.62, ES 0.77, E1 1.3e-3 vs 30.5; sinusoid: clearance 3.35 / 0.086, amplitude
+/// for x < 12: LTE 2.11, ES 0.10, E1 1.0e-3 vs 43.2, E2 1.56 vs 165. Unlike the thesis' figure
+/// the straight case differs too: without a cut-off the LTE repulsion acts on the whole path
+/// and bends it wide, Elastic Strips only within d_0 of the disc.
+#[test]
+fn fig2_9_parameters_both_clear_elastic_strips_flatten_the_sinusoid() {
+    use mimic_lte::OperatorSpec;
+    use mimic_lte::similarity::e1;
+    use mimic_plan::elastic::{ElasticParams, elastic_strips};
+    for (shape, a) in [("straight", 0.0), ("sinusoid", 2.0)] {
+        let n = 201;
+        let pts: Vec<f64> = (0..n)
+            .flat_map(|i| {
+                let x = 40.0 * i as f64 / (n - 1) as f64;
+                [x, a * (2.0 * std::f64::consts::PI * x / 10.0).sin()]
+            })
+            .collect();
+        let r = Trajectory::equitemporal(pts, 2, 0.01).unwrap();
+        let obs = [Obstacle::sphere(&[22.5, a - 0.3], 1.5).unwrap()];
+        let lte = avoid(
+            &r,
+            &obs,
+            &FieldParams {
+                iterations: 5000,
+                ..FieldParams::default()
+            },
+        )
+        .unwrap()
+        .trajectory;
+        let es = elastic_strips(
+            &r,
+            &obs,
+            &ElasticParams {
+                iterations: 20_000,
+                ..ElasticParams::default()
+            },
+        )
+        .unwrap();
+        let far = |t: &Trajectory| {
+            t.points()
+                .chunks(2)
+                .filter(|p| p[0] < 12.0)
+                .map(|p| p[1].abs())
+                .fold(0.0, f64::max)
+        };
+        let (c_lte, c_es) = (
+            polyline_clearance(&obs, lte.points(), 2),
+            polyline_clearance(&obs, es.points(), 2),
+        );
+        let spec = OperatorSpec::laplacian();
+        let (e1_lte, e1_es) = (e1(&r, &lte, &spec).unwrap(), e1(&r, &es, &spec).unwrap());
+        println!(
+            "Fig. 2.9 {shape}: clearance LTE {c_lte:.3} ES {c_es:.3}; E1 LTE {e1_lte:.3e} ES {e1_es:.3e}; amplitude x < 12: LTE {:.3} ES {:.3}",
+            far(&lte),
+            far(&es)
+        );
+        assert!(c_lte > 0.0 && c_es > 0.0, "{shape}: both go around");
+        assert!(e1_lte < 1e-2 * e1_es, "{shape}: E1 {e1_lte} vs {e1_es}");
+        if a > 0.0 {
+            assert!(far(&lte) > 0.9 * a, "LTE keeps the waves: {}", far(&lte));
+            assert!(
+                far(&es) < 0.1 * a,
+                "Elastic Strips flatten them: {}",
+                far(&es)
+            );
+        }
+    }
+}
