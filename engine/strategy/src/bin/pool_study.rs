@@ -1,7 +1,7 @@
 //! The Sec. 4.7 simulation study: `pool_study [--games N] [--settings fig47,fig48|all|NAME..]
 //! (NAME as `without-constraints/human/d2`: any constraint mode, model and depth 0-2)
 //! [--sim thesis|double] [--seed S] [--out DIR] [--theta-samples K] [--root-candidates K]
-//! [--no-progress]`. Prints robot wins per setting beside the thesis' numbers and the
+//! [--human-skill SIGMA_P,SIGMA_THETA,GAMMA] [--no-progress]`. Prints robot wins per setting beside the thesis' numbers and the
 //! two-sample tests; writes `DIR/study.json`, `DIR/wins.csv`, `DIR/reach_map.csv` and
 //! `DIR/human_choices.json`.
 
@@ -15,7 +15,7 @@ use mimic_strategy::testing::StraightLineTable;
 use mimic_strategy::{ConstraintMode, HumanPlayer, OpponentModel, ReachMap, RobotModel, SearchConfig};
 
 fn usage(msg: &str) -> ! {
-    eprintln!("pool_study: {msg}\nusage: pool_study [--games N] [--settings fig47|fig48|all|NAME,..] [--sim thesis|double] [--seed S] [--out DIR] [--theta-samples K] [--root-candidates K] [--no-progress]");
+    eprintln!("pool_study: {msg}\nusage: pool_study [--games N] [--settings fig47|fig48|all|NAME,..] [--sim thesis|double] [--seed S] [--out DIR] [--theta-samples K] [--root-candidates K] [--human-skill SP,ST,G] [--no-progress]");
     std::process::exit(2)
 }
 
@@ -27,6 +27,7 @@ fn main() {
     let mut out = std::path::PathBuf::from("out/pool_study");
     let mut robot = SearchConfig::robot(1, OpponentModel::Human, ConstraintMode::None);
     let mut progress = true;
+    let mut human_skill = None;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let mut val = || args.next().unwrap_or_else(|| usage(&format!("{a} needs a value")));
@@ -39,6 +40,13 @@ fn main() {
             "--theta-samples" => robot.theta_samples = val().parse().unwrap_or_else(|_| usage("--theta-samples: a count")),
             "--root-candidates" => robot.root_candidates = val().parse().unwrap_or_else(|_| usage("--root-candidates: a count")),
             "--no-progress" => progress = false,
+            "--human-skill" => {
+                // Sensitivity runs: the human's (and the robot's model of it) sigma_p,
+                // sigma_theta, gamma instead of Table 4.5's, e.g. 0.01,0.007,0.5.
+                let v: Vec<f64> = val().split(',').map(|x| x.trim().parse().unwrap_or_else(|_| usage("--human-skill: SIGMA_P,SIGMA_THETA,GAMMA"))).collect();
+                let [sigma_p, sigma_theta, gamma] = v[..] else { usage("--human-skill: SIGMA_P,SIGMA_THETA,GAMMA") };
+                human_skill = Some(mimic_strategy::Skill { sigma_p, sigma_theta, gamma });
+            }
             other => usage(&format!("unknown argument {other}")),
         }
     }
@@ -59,7 +67,12 @@ fn main() {
     };
     let sim = sim.as_ref();
     let reach = ReachMap::new(RobotModel::default(), sim.geometry(), 0.02);
-    let cfg = StudyConfig { games_per_start: games, seed, robot, human: HumanPlayer::default(), max_shots: 150 };
+    let mut human = HumanPlayer::default();
+    if let Some(skill) = human_skill {
+        human.skill = skill;
+        robot.opponent = skill;
+    }
+    let cfg = StudyConfig { games_per_start: games, seed, robot, human, max_shots: 150 };
     eprintln!("pool_study: {} settings x {} games ({} per starting player) on {sim_name}, {} threads", settings.len(), 2 * games, games, rayon::current_num_threads());
     let t0 = std::time::Instant::now();
     let results = run_study(sim, &reach, &cfg, &settings, progress).unwrap_or_else(|e| {
