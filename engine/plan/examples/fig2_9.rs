@@ -1,7 +1,8 @@
 //! Fig. 2.9 with its own parameters: the LTE force field (alpha_w = 0.05, beta_w = 0.05,
 //! gamma_w = 2, phi_w = 0.002, zeta_w = 0, omega = 1e6; `FieldParams::default()`) against
 //! Elastic Strips (k_c = 0.05, k_r = 0.02, d_0 = 3; `ElasticParams::default()`) on a straight
-//! and a sinusoidal reference past a disc, with E1 (2.18) and E2 measured. Writes
+//! and a sinusoidal reference past a disc, with E1 (2.18) and E2 measured; also the LTE field
+//! with the Table 2.3 (bin-the-litter) parameters in the same scene. Writes
 //! `fig2_9_{straight,sinusoid}_{reference,lte,es}.csv` and `fig2_9_summary.csv` into the
 //! directory given (read by `scripts/plots/plan_fig2_9.py`).
 //!
@@ -50,6 +51,22 @@ fn main() {
             ..FieldParams::default()
         };
         let lte = avoid(&r, &obs, &fp).unwrap();
+        // Table 2.3 (bin-the-litter): alpha_w = beta_w = phi_w = 0.001, gamma_w = 3, eps_w = 0
+        // read as (2.33) with eps = 0 (the attraction row holds the current point)
+        let t23 = avoid(
+            &r,
+            &obs,
+            &FieldParams {
+                alpha: 0.001,
+                beta: 0.001,
+                gamma: 3.0,
+                phi: 0.001,
+                epsilon: Some(0.0),
+                iterations: 5000,
+                ..FieldParams::default()
+            },
+        )
+        .unwrap();
         let es = elastic_strips(
             &r,
             &obs,
@@ -62,8 +79,10 @@ fn main() {
         write(dir, &format!("fig2_9_{shape}_reference.csv"), &r);
         write(dir, &format!("fig2_9_{shape}_lte.csv"), &lte.trajectory);
         write(dir, &format!("fig2_9_{shape}_es.csv"), &es);
+        write(dir, &format!("fig2_9_{shape}_lte_t23.csv"), &t23.trajectory);
         for (name, t, it) in [
             ("LTE", &lte.trajectory, lte.iterations),
+            ("LTE Table 2.3", &t23.trajectory, t23.iterations),
             ("Elastic Strips", &es, 20_000),
         ] {
             let c = polyline_clearance(&obs, t.points(), 2);
