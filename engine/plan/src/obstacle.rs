@@ -363,7 +363,8 @@ impl Obstacle {
     /// golden-section search finds the minimum: until the bracket is shorter than `1e-10` in
     /// position (`(hi - lo) |pq| < 1e-10`; the distance is 1-Lipschitz, so the value is then
     /// within `1e-10` of the minimum), at most 60 steps (`1e-12` in `t`).
-    /// Spheres use the closed form `||c - proj_pq(c)|| - r`.
+    /// Spheres use the closed form `||c - proj_pq(c)|| - r`, capsules the closed-form distance
+    /// of two segments minus `r`.
     pub fn segment_distance(&self, p: &[f64], q: &[f64]) -> (f64, f64) {
         let m = p.len();
         if let Obstacle::Sphere { c, r } = self {
@@ -372,6 +373,10 @@ impl Obstacle {
                 .map(|k| (p[k] + t * (q[k] - p[k]) - c[k]).powi(2))
                 .sum();
             return (d2.sqrt() - r, t);
+        }
+        if let Obstacle::Capsule { a, b, r } = self {
+            let (d, t) = segment_segment(p, q, a, b);
+            return (d - r, t);
         }
         // m <= 3 (validated): a stack buffer, no allocation per query.
         let mut buf = [0.0; 3];
@@ -450,6 +455,55 @@ pub fn polyline_clearance(obstacles: &[Obstacle], points: &[f64], m: usize) -> f
         }
     }
     best
+}
+
+/// Distance between the segments `p q` and `a b` and the parameter `s` of the closest point on
+/// `p q` (closed form, Ericson, "Real-Time Collision Detection", 5.1.9; degenerate segments
+/// handled as points). `m <= 3`.
+fn segment_segment(p: &[f64], q: &[f64], a: &[f64], b: &[f64]) -> (f64, f64) {
+    let m = p.len();
+    let (mut d1, mut d2, mut r) = ([0.0; 3], [0.0; 3], [0.0; 3]);
+    for k in 0..m {
+        d1[k] = q[k] - p[k];
+        d2[k] = b[k] - a[k];
+        r[k] = p[k] - a[k];
+    }
+    let dot3 = |u: &[f64; 3], v: &[f64; 3]| u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+    let (aa, ee, f) = (dot3(&d1, &d1), dot3(&d2, &d2), dot3(&d2, &r));
+    let tiny = 1e-300;
+    let (s, t) = if aa <= tiny && ee <= tiny {
+        (0.0, 0.0)
+    } else if aa <= tiny {
+        (0.0, (f / ee).clamp(0.0, 1.0))
+    } else {
+        let c = dot3(&d1, &r);
+        if ee <= tiny {
+            ((-c / aa).clamp(0.0, 1.0), 0.0)
+        } else {
+            let bb = dot3(&d1, &d2);
+            let denom = aa * ee - bb * bb;
+            let mut s = if denom > 0.0 {
+                ((bb * f - c * ee) / denom).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            let mut t = (bb * s + f) / ee;
+            if t < 0.0 {
+                t = 0.0;
+                s = (-c / aa).clamp(0.0, 1.0);
+            } else if t > 1.0 {
+                t = 1.0;
+                s = ((bb - c) / aa).clamp(0.0, 1.0);
+            }
+            (s, t)
+        }
+    };
+    let mut d2sum = 0.0;
+    for k in 0..m {
+        let e = p[k] + s * d1[k] - (a[k] + t * d2[k]);
+        d2sum += e * e;
+    }
+    (d2sum.sqrt(), s)
 }
 
 fn norm_diff(a: &[f64], b: &[f64]) -> f64 {
