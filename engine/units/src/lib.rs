@@ -21,7 +21,7 @@
 //!   ([`lqr_lte_tracker`]): the LQR/LTE cost-augmentation tracker and the WDLS/LQR/ILQR
 //!   singularity study (Sec. 3.4.2-3.4.3) with their plants.
 //! * `reactive_avoider` ([`reactive_avoider`]): one force-field LTE iteration (Sec. 2.9.2) per
-//!   step around sphere obstacles given as (moving) inputs.
+//!   step around sphere, box, capsule and convex-mesh obstacles given as (moving) inputs.
 //! * `rrt_planner` ([`rrt_planner`]): Laplacian-RRT* (Sec. 2.9.3) around sphere/box obstacles
 //!   at build time, then plays the planned path.
 //! * `pool_table` ([`pool_table`]): the thesis' pool table (App. C physics, event-based):
