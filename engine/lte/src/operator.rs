@@ -268,7 +268,7 @@ impl<'a> TermRows<'a> {
     }
 
     /// First point touched by row `i`.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn first(&self, i: usize) -> usize {
         match self.op {
             Operator::FiniteDifference { .. } => i,
@@ -277,28 +277,35 @@ impl<'a> TermRows<'a> {
     }
 
     /// Last point touched by row `i`.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn last(&self, i: usize) -> usize {
         match self.op {
             Operator::FiniteDifference { .. } => i + self.stencil.len() - 1,
-            Operator::GraphLaplacian(_) => (i + 1).min(self.reference.len() - 1),
+            // nrows = n for the Laplacian (one row per point).
+            Operator::GraphLaplacian(_) => (i + 1).min(self.nrows - 1),
         }
     }
 
     /// Writes row `i`'s coefficients (on the consecutive points from [`TermRows::first`]) to
-    /// `coeffs` and its right-hand side `W L p_ref` to `rhs` (`m` entries); returns the number
-    /// of coefficients.
-    #[inline]
-    pub(crate) fn row_into(&self, i: usize, coeffs: &mut [f64], rhs: &mut [f64]) -> Result<usize> {
+    /// `coeffs` (zero-padded to `W`) and its right-hand side `W L p_ref` to `rhs`; returns the
+    /// number of coefficients. Fixed sizes (`W` = row window, `M` = dimension) so that the
+    /// streamed kernels' per-row work unrolls; the stencil must fit the window.
+    #[inline(always)]
+    pub(crate) fn row_into<const W: usize, const M: usize>(
+        &self,
+        i: usize,
+        coeffs: &mut [f64; W],
+        rhs: &mut [f64; M],
+    ) -> Result<usize> {
         let first = self.first(i);
+        let stencil = |coeffs: &mut [f64; W], len: usize| {
+            coeffs[..len].copy_from_slice(&self.stencil[..len]);
+            len
+        };
         let len = match self.op {
-            Operator::FiniteDifference { .. } => {
-                coeffs[..self.stencil.len()].copy_from_slice(&self.stencil);
-                self.stencil.len()
-            }
+            Operator::FiniteDifference { .. } => stencil(coeffs, self.stencil.len()),
             Operator::GraphLaplacian(Umbrella::Uniform) if i > 0 && i + 1 < self.nrows => {
-                coeffs[..3].copy_from_slice(&self.stencil);
-                3
+                stencil(coeffs, 3)
             }
             Operator::GraphLaplacian(umbrella) => {
                 let mut row = [0.0; 3];
@@ -309,15 +316,14 @@ impl<'a> TermRows<'a> {
                 len
             }
         };
-        let m = self.reference.dim();
-        let pts = &self.reference.points()[first * m..(first + len) * m];
-        for (d, out) in rhs.iter_mut().enumerate().take(m) {
-            let mut acc = 0.0;
-            for (j, &v) in coeffs[..len].iter().enumerate() {
-                acc += v * pts[j * m + d];
+        let (pts, _) = self.reference.points()[first * M..(first + len) * M].as_chunks::<M>();
+        let mut acc = [0.0; M];
+        for (&c, p) in coeffs.iter().zip(pts) {
+            for d in 0..M {
+                acc[d] += c * p[d];
             }
-            *out = acc;
         }
+        *rhs = acc;
         Ok(len)
     }
 }

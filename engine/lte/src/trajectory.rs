@@ -61,7 +61,7 @@ impl Trajectory {
         if m == 0 {
             return Err(LteError::InvalidDimension { m });
         }
-        if points_nxm.len() % m != 0 {
+        if !points_nxm.len().is_multiple_of(m) {
             return Err(LteError::ShapeMismatch {
                 what: "points (n x m, row-major)",
                 expected: points_nxm.len() / m * m,

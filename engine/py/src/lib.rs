@@ -11,6 +11,14 @@ mod system;
 
 use pyo3::prelude::*;
 
+/// The module's Rust allocations (trajectory copies, solver bands, the arrays handed to numpy)
+/// come from mimalloc, which keeps freed pages for reuse. With the system allocator a batch
+/// solve at n = 1e5 faulted its ~1400 pages in afresh on every call (glibc trims the freed top
+/// of the heap): a quarter of `mimic.lte.deform`'s time in `perf`. Python's and numpy's own
+/// allocations are untouched. (polars' extension module makes the same choice.)
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 pyo3::create_exception!(_native, MimicError, pyo3::exceptions::PyException, "Root of every mimic error.");
 pyo3::create_exception!(_native, SystemFileError, MimicError, "A system file that cannot be read, parsed or validated.");
 pyo3::create_exception!(_native, RunError, MimicError, "A run that stopped before its stop time (a unit failed).");

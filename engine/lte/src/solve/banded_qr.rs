@@ -204,7 +204,7 @@ impl BandedQr {
                 w[c - j] = v;
             }
             let mut delta = 1.0;
-            let size2 = w.iter().fold(0.0f64, |a, &x| a.max(x * x));
+            let size2 = super::streamed::norm2(&w[..]);
             while j < n {
                 let w0 = w[0];
                 if w0 == 0.0 {
@@ -270,7 +270,7 @@ impl BandedQr {
                 w[c - j] = v;
             }
             let mut delta = 1.0;
-            let size2 = w.iter().fold(0.0f64, |a, &x| a.max(x * x));
+            let size2 = super::streamed::norm2(&w[..]);
             while j < n {
                 let w0 = w[0];
                 if w0 == 0.0 {

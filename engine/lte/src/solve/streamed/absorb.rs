@@ -15,7 +15,7 @@ const TINY: f64 = 1e-150;
 pub(crate) const DROP_TOL: f64 = 64.0 * f64::EPSILON;
 
 /// `true` when the remainder `sqrt(delta) w` of a row that arrived with size `size2`
-/// (`delta max_k w_k^2` on arrival) is rounding noise. Placing such a remainder as a pivot
+/// (`delta ||w||^2` on arrival) is rounding noise. Placing such a remainder as a pivot
 /// would give a pivot weight near `eps^2` and a transformed right-hand side `ybar = b / w_0`
 /// near `1 / eps`; the next row rotated into it computes `b - w_0 ybar` and loses its own
 /// right-hand side to cancellation (a row parallel to an earlier one, e.g. an acceleration
@@ -23,8 +23,13 @@ pub(crate) const DROP_TOL: f64 = 64.0 * f64::EPSILON;
 /// by less than `DROP_TOL` of its size: backward stable. Compares squares: no square root.
 #[inline(always)]
 pub(crate) fn annihilated(w: &[f64], delta: f64, size2: f64) -> bool {
-    let max2 = w.iter().fold(0.0f64, |a, &x| a.max(x * x));
-    delta * max2 <= DROP_TOL * DROP_TOL * size2
+    delta * norm2(w) <= DROP_TOL * DROP_TOL * size2
+}
+
+/// `||w||^2`.
+#[inline(always)]
+pub(crate) fn norm2(w: &[f64]) -> f64 {
+    w.iter().map(|x| x * x).sum()
 }
 
 /// Rotates the row `sqrt(delta) (w, b)`, whose first coefficient is at column `j`, into the
@@ -39,7 +44,7 @@ pub(super) fn absorb<const W: usize, const M: usize>(
     mut delta: f64,
 ) {
     let n = r.len();
-    let size2 = delta * w.iter().fold(0.0f64, |a, &x| a.max(x * x));
+    let size2 = delta * norm2(&w);
     while j < n {
         let w0 = w[0];
         if w0 == 0.0 {

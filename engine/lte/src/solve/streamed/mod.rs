@@ -10,7 +10,7 @@
 //!
 //! **Two-ended factorization.** Each rotation divides by the pivot it has just updated, so one
 //! stream of rows is a chain of dependent divisions: the kernel is latency-bound, not
-//! throughput-bound. Above [`SPLIT_MIN_N`] points the rows are split at the middle point `h`:
+//! throughput-bound. From [`SPLIT_MIN_N`] points on the rows are split at the middle point `h`:
 //! rows that start before `h` are rotated top-down (as usual), the others bottom-up in the
 //! mirrored column order `c -> n - 1 - c`, and the two independent chains are interleaved
 //! row by row in one loop, so the core overlaps them. The rows of the top factor that reach
@@ -27,8 +27,8 @@ mod tests;
 
 use std::cell::RefCell;
 
-pub(crate) use absorb::annihilated;
 use absorb::{absorb, back_substitute};
+pub(crate) use absorb::{annihilated, norm2};
 use rows::{Backward, ConstraintRow, Forward, NextRow};
 
 use crate::error::{LteError, Result};
@@ -40,10 +40,6 @@ const RANK_TOL: f64 = 1e-26;
 
 /// Problems with at least this many points use the two-ended factorization.
 pub(crate) const SPLIT_MIN_N: usize = 2048;
-
-/// From this many points on the two ends are factorized on two threads (when the process has
-/// two cores), below that they are interleaved on one.
-pub(crate) const PARALLEL_MIN_N: usize = 32_768;
 
 thread_local! {
     /// The bands of the last one-shot solve on this thread, kept for the next one. A batch
@@ -215,20 +211,7 @@ impl Job<'_, '_> {
             let (ya, _) = out[..na * M].as_chunks_mut::<M>();
             let mut top = Forward::new(self.terms, &top_rows, h, self.omega);
             let mut bottom = Backward::new(self.terms, &bottom_rows, h, n, self.omega);
-            if n >= PARALLEL_MIN_N && cores() > 1 {
-                // The two ends on two threads (the bottom one spawned: ~20 us, against ~2 ms
-                // of rotations per end at n = 1e5).
-                let (top_done, bottom_done) = std::thread::scope(|scope| {
-                    let bottom_end = scope.spawn(|| rotate_all(&mut bottom, rb, yb));
-                    let top_done = rotate_all(&mut top, ra, ya);
-                    let bottom_done = bottom_end
-                        .join()
-                        .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
-                    (top_done, bottom_done)
-                });
-                top_done?;
-                bottom_done?;
-            } else {
+            {
                 let (mut wa, mut ba, mut wb, mut bb) = ([0.0; W], [0.0; M], [0.0; W], [0.0; M]);
                 loop {
                     let a = top.next(&mut wa, &mut ba)?;
@@ -283,12 +266,6 @@ fn rotate_all<const W: usize, const M: usize>(
         absorb(r, y, w, b, j, 1.0);
     }
     Ok(())
-}
-
-/// Number of cores available to this process (read once).
-fn cores() -> usize {
-    static CORES: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
-    *CORES.get_or_init(|| std::thread::available_parallelism().map_or(1, |c| c.get()))
 }
 
 /// Fails on the first pivot (in point order) that is NaN or below `RANK_TOL` of the largest.

@@ -66,7 +66,7 @@ impl<'s, 'r> Forward<'s, 'r> {
             (false, Some((f, t)), _) => {
                 let i = self.cursor[t];
                 self.cursor[t] += 1;
-                self.terms[t].row_into(i, w, b)?;
+                self.terms[t].row_into::<W, M>(i, w, b)?;
                 Ok(Some(f))
             }
             (_, _, Some((c, target))) => {
@@ -150,7 +150,7 @@ impl<'s, 'r> Backward<'s, 'r> {
             (false, Some((l, t)), _) => {
                 self.cursor[t] -= 1;
                 let mut coeffs = [0.0; W];
-                let len = self.terms[t].row_into(self.cursor[t], &mut coeffs, b)?;
+                let len = self.terms[t].row_into::<W, M>(self.cursor[t], &mut coeffs, b)?;
                 for k in 0..len {
                     w[k] = coeffs[len - 1 - k];
                 }
