@@ -29,7 +29,7 @@ use std::cell::RefCell;
 
 use absorb::{absorb, back_substitute};
 pub(crate) use absorb::{annihilated, norm2};
-use rows::{Backward, ConstraintRow, Forward, NextRow};
+use rows::{Backward, ConstraintRow, Forward};
 
 use crate::error::{LteError, Result};
 use crate::operator::TermRows;
@@ -257,12 +257,12 @@ impl Job<'_, '_> {
 
 /// Rotates every row of `rows` into the band `r` (right-hand sides `y`).
 fn rotate_all<const W: usize, const M: usize>(
-    rows: &mut impl NextRow,
+    rows: &mut Forward<'_, '_>,
     r: &mut [[f64; W]],
     y: &mut [[f64; M]],
 ) -> Result<()> {
     let (mut w, mut b) = ([0.0; W], [0.0; M]);
-    while let Some(j) = rows.next_row(&mut w, &mut b)? {
+    while let Some(j) = rows.next(&mut w, &mut b)? {
         absorb(r, y, w, b, j, 1.0);
     }
     Ok(())

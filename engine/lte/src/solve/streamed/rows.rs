@@ -171,35 +171,3 @@ impl<'s, 'r> Backward<'s, 'r> {
         }
     }
 }
-
-/// Either row source, for the kernel that rotates all its rows in one go.
-pub(super) trait NextRow {
-    /// The next row into `w`, `b`; returns its first column (in the source's column order).
-    fn next_row<const W: usize, const M: usize>(
-        &mut self,
-        w: &mut [f64; W],
-        b: &mut [f64; M],
-    ) -> Result<Option<usize>>;
-}
-
-impl NextRow for Forward<'_, '_> {
-    #[inline(always)]
-    fn next_row<const W: usize, const M: usize>(
-        &mut self,
-        w: &mut [f64; W],
-        b: &mut [f64; M],
-    ) -> Result<Option<usize>> {
-        self.next(w, b)
-    }
-}
-
-impl NextRow for Backward<'_, '_> {
-    #[inline(always)]
-    fn next_row<const W: usize, const M: usize>(
-        &mut self,
-        w: &mut [f64; W],
-        b: &mut [f64; M],
-    ) -> Result<Option<usize>> {
-        self.next(w, b)
-    }
-}

@@ -118,7 +118,11 @@ fn auto_split_agrees_with_one_stream() {
                 .fold(0.0f64, |a, (x, y)| a.max((x - y).abs()));
             let scale = one.iter().fold(1.0f64, |a, v| a.max(v.abs()));
             // L2 at n = 4e4 has cond ~ n^2 = 1.6e9; measured 1.2e-9 relative there.
-            assert!(gap / scale < 1e-8, "n {n}: relative gap {:.2e}", gap / scale);
+            assert!(
+                gap / scale < 1e-8,
+                "n {n}: relative gap {:.2e}",
+                gap / scale
+            );
         }
     }
 }
