@@ -44,6 +44,7 @@ pub(super) fn absorb<const W: usize, const M: usize>(
     mut delta: f64,
 ) {
     let n = r.len();
+    let y = &mut y[..n];
     let size2 = delta * norm2(&w);
     while j < n {
         let w0 = w[0];
@@ -59,11 +60,14 @@ pub(super) fn absorb<const W: usize, const M: usize>(
         let rj = &mut r[j];
         let yj = &mut y[j];
         if rj[0] == 0.0 {
-            if annihilated(&w, delta, size2) {
+            let pivot = delta * w0 * w0;
+            // ||w||^2 >= w0^2: a pivot above the bound is never noise (the common case, no
+            // norm to compute).
+            if pivot <= DROP_TOL * DROP_TOL * size2 && annihilated(&w, delta, size2) {
                 return;
             }
             let inv = 1.0 / w0;
-            rj[0] = delta * w0 * w0;
+            rj[0] = pivot;
             for k in 1..W {
                 rj[k] = w[k] * inv;
             }
