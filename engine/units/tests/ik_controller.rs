@@ -5,33 +5,11 @@
 use mimic_cosim::{
     Duration, InitConfig, ParamError, ParamValue, Params, Time, Unit, UnitContext, UnitError,
 };
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
-struct Counting;
-thread_local! {
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-fn allocations() -> usize {
-    ALLOCATIONS.with(Cell::get)
-}
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-#[global_allocator]
-static GLOBAL: Counting = Counting;
+mod counting_alloc;
+use counting_alloc::allocations;
 
 fn models() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../py-sims/models")
@@ -174,7 +152,8 @@ fn humanoid_step_allocates_nothing() {
     let dt = Duration(10_000_000);
     let mut in_step = 0;
     for k in 200..260 {
-        uu.set_f64(&[l], &[0.3, 0.25, 0.95 + 0.001 * (k - 200) as f64]).unwrap();
+        uu.set_f64(&[l], &[0.3, 0.25, 0.95 + 0.001 * (k - 200) as f64])
+            .unwrap();
         uu.set_f64(&[r], &[0.3, -0.25, 0.95]).unwrap();
         let b = allocations();
         uu.do_step(Time(k * dt.0), dt).unwrap();
@@ -309,25 +288,40 @@ fn collision_pairs_keep_the_forearms_apart_through_the_unit() {
         let mut ws = model.workspace();
         let dt = Duration(10_000_000);
         let mut min_gap = f64::INFINITY;
-        let levels = uu.description().by_name("level_error").unwrap().dims.iter().product::<usize>();
+        let levels = uu
+            .description()
+            .by_name("level_error")
+            .unwrap()
+            .dims
+            .iter()
+            .product::<usize>();
         for k in 0..150 {
             uu.set_f64(&[l], &[0.30, -0.12, 1.0]).unwrap();
             uu.set_f64(&[r], &[0.30, 0.12, 1.0]).unwrap();
             uu.do_step(Time(k * dt.0), dt).unwrap();
             let q_ref = get(uu, "q_ref", model.nq);
             model.forward(&q_ref, &mut ws).unwrap();
-            let gap = (0..3).map(|i| ca.distance(&model, &ws, i).unwrap()).fold(f64::INFINITY, f64::min);
+            let gap = (0..3)
+                .map(|i| ca.distance(&model, &ws, i).unwrap())
+                .fold(f64::INFINITY, f64::min);
             min_gap = min_gap.min(gap);
         }
         (min_gap, levels)
     };
     let (gap0, levels0) = run(false);
     let (gap1, levels1) = run(true);
-    println!("ik_controller, hands crossing: min arm gap {gap0:.4} m without, {gap1:.4} m with the collision level");
-    assert!(gap0 < 0.0, "without the level the arms interpenetrate: {gap0}");
+    println!(
+        "ik_controller, hands crossing: min arm gap {gap0:.4} m without, {gap1:.4} m with the collision level"
+    );
+    assert!(
+        gap0 < 0.0,
+        "without the level the arms interpenetrate: {gap0}"
+    );
     assert!(gap1 > 0.0, "with the level they stay apart: {gap1}");
     assert_eq!((levels0, levels1), (3, 4));
-    let e = build(&format!("{HUMANOID}collision = \"l_forearm_geom:nope\"\n")).err().expect("unknown geom");
+    let e = build(&format!("{HUMANOID}collision = \"l_forearm_geom:nope\"\n"))
+        .err()
+        .expect("unknown geom");
     assert!(e.to_string().contains("nope"), "{e}");
 }
 
@@ -354,7 +348,11 @@ fn support_polygon_and_imitation_through_the_unit() {
         let nh = convex_hull_ccw(&pts, &mut order, &mut hull);
         let c = ws.subtree_com(mimic_kin::BodyId(0));
         (0..nh)
-            .map(|e| edge_distance(pts[hull[e]], pts[hull[(e + 1) % nh]], [c.x, c.y]).unwrap().0)
+            .map(|e| {
+                edge_distance(pts[hull[e]], pts[hull[(e + 1) % nh]], [c.x, c.y])
+                    .unwrap()
+                    .0
+            })
             .fold(f64::INFINITY, f64::min)
     };
     let neck: Vec<usize> = ["neck_yaw", "neck_pitch"]
@@ -394,7 +392,11 @@ fn support_polygon_and_imitation_through_the_unit() {
             let q_ref = get(uu, "q_ref", model.nq);
             worst = worst.min(margin_of(&q_ref));
             if k >= 100 {
-                head = head.max((q_ref[neck[0]] - demo[0]).abs().max((q_ref[neck[1]] - demo[1]).abs()));
+                head = head.max(
+                    (q_ref[neck[0]] - demo[0])
+                        .abs()
+                        .max((q_ref[neck[1]] - demo[1]).abs()),
+                );
             }
         }
         let q_ref = get(uu, "q_ref", model.nq);
@@ -408,12 +410,19 @@ fn support_polygon_and_imitation_through_the_unit() {
     println!(
         "ik_controller, hands pulling forward: COM margin min {w0:.4} m without com_support, min {w1:.4} / final {last:.4} m with it (margin 0.03); head off the demonstration {head:.1e} rad"
     );
-    assert!(w0 < 0.0, "without the inequality the COM leaves the polygon: {w0}");
+    assert!(
+        w0 < 0.0,
+        "without the inequality the COM leaves the polygon: {w0}"
+    );
     assert!(last >= 0.03 - 1e-4 && w1 >= 0.03 - 3e-3, "{w1} {last}");
     assert!(head < 0.02, "the head follows the demonstration: {head}");
-    let e = build("model = \"hrp4.xml\"\ntasks = \"position:l_hand | com_support\"\n").err().expect("no support");
+    let e = build("model = \"hrp4.xml\"\ntasks = \"position:l_hand | com_support\"\n")
+        .err()
+        .expect("no support");
     assert!(e.to_string().contains("support polygon"), "{e}");
-    let e = build("model = \"hrp4.xml\"\ntasks = \"position:l_hand | imitation:root\"\n").err().expect("free joint");
+    let e = build("model = \"hrp4.xml\"\ntasks = \"position:l_hand | imitation:root\"\n")
+        .err()
+        .expect("free joint");
     assert!(e.to_string().contains("root"), "{e}");
 }
 
