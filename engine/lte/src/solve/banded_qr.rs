@@ -34,6 +34,7 @@
 
 use crate::error::{LteError, Result};
 use crate::rows::RowSystem;
+use crate::solve::givens::{is_noise, norm2, rescale, rotate};
 
 /// One recorded step of `Q^T` at the current pivot `j` (see the module doc): a rotation
 /// (`s` finite; advances `j`), a placement (`s == PLACE`; the row becomes pivot row `j`, `a`
@@ -49,10 +50,6 @@ struct Op {
 const PLACE: f64 = f64::INFINITY;
 /// `s` of a rescaling step.
 const RESCALE: f64 = f64::NEG_INFINITY;
-/// A carried row whose scale `delta` falls below this is rescaled (`w <- sqrt(delta) w`,
-/// `delta <- 1`) so that `delta` cannot underflow. Never reached by LTE rows in practice
-/// (a row meets at most `bw + 1` pivots), kept for safety with extreme weights.
-const TINY: f64 = 1e-150;
 /// Pivots with `d_j <= RANK_TOL * max_j d_j` (i.e. `|R_jj| <= 1e-13 max |R_jj|`) count as
 /// undetermined.
 const RANK_TOL: f64 = 1e-26;
@@ -204,7 +201,7 @@ impl BandedQr {
                 w[c - j] = v;
             }
             let mut delta = 1.0;
-            let size2 = super::streamed::norm2(&w[..]);
+            let size2 = norm2(&w[..]);
             while j < n {
                 let w0 = w[0];
                 if w0 == 0.0 {
@@ -219,11 +216,12 @@ impl BandedQr {
                 }
                 let rj = &mut r[j];
                 if !used[j] {
-                    if super::streamed::annihilated(&w, delta, size2) {
+                    let pivot = delta * w0 * w0;
+                    if is_noise(pivot, &w, delta, size2) {
                         break;
                     }
                     let inv = 1.0 / w0;
-                    rj[0] = delta * w0 * w0;
+                    rj[0] = pivot;
                     for k in 1..W {
                         rj[k] = w[k] * inv;
                     }
@@ -231,25 +229,10 @@ impl BandedQr {
                     ops.push(Op { a: inv, s: PLACE });
                     break;
                 }
-                let d = rj[0];
-                let dw = delta * w0;
-                let dn = d + dw * w0;
-                let inv = 1.0 / dn;
-                let s = dw * inv;
-                delta *= d * inv;
-                rj[0] = dn;
-                for k in 1..W {
-                    let wk = w[k] - w0 * rj[k];
-                    rj[k] += s * wk;
-                    w[k - 1] = wk;
-                }
-                w[W - 1] = 0.0;
-                ops.push(Op { a: w0, s });
+                let (a, s) = rotate(rj, &mut w, &mut delta);
+                ops.push(Op { a, s });
                 j += 1;
-                if delta < TINY {
-                    let sc = delta.sqrt();
-                    w.iter_mut().for_each(|x| *x *= sc);
-                    delta = 1.0;
+                if let Some(sc) = rescale(&mut w, &mut delta) {
                     ops.push(Op { a: sc, s: RESCALE });
                 }
             }
@@ -270,7 +253,7 @@ impl BandedQr {
                 w[c - j] = v;
             }
             let mut delta = 1.0;
-            let size2 = super::streamed::norm2(&w[..]);
+            let size2 = norm2(&w[..]);
             while j < n {
                 let w0 = w[0];
                 if w0 == 0.0 {
@@ -285,11 +268,12 @@ impl BandedQr {
                 }
                 let rj = &mut r[j * w1..(j + 1) * w1];
                 if !used[j] {
-                    if super::streamed::annihilated(w, delta, size2) {
+                    let pivot = delta * w0 * w0;
+                    if is_noise(pivot, w, delta, size2) {
                         break;
                     }
                     let inv = 1.0 / w0;
-                    rj[0] = delta * w0 * w0;
+                    rj[0] = pivot;
                     for k in 1..w1 {
                         rj[k] = w[k] * inv;
                     }
@@ -297,25 +281,10 @@ impl BandedQr {
                     ops.push(Op { a: inv, s: PLACE });
                     break;
                 }
-                let d = rj[0];
-                let dw = delta * w0;
-                let dn = d + dw * w0;
-                let inv = 1.0 / dn;
-                let s = dw * inv;
-                delta *= d * inv;
-                rj[0] = dn;
-                for k in 1..w1 {
-                    let wk = w[k] - w0 * rj[k];
-                    rj[k] += s * wk;
-                    w[k - 1] = wk;
-                }
-                w[w1 - 1] = 0.0;
-                ops.push(Op { a: w0, s });
+                let (a, s) = rotate(rj, w, &mut delta);
+                ops.push(Op { a, s });
                 j += 1;
-                if delta < TINY {
-                    let sc = delta.sqrt();
-                    w.iter_mut().for_each(|x| *x *= sc);
-                    delta = 1.0;
+                if let Some(sc) = rescale(w, &mut delta) {
                     ops.push(Op { a: sc, s: RESCALE });
                 }
             }

@@ -3,6 +3,7 @@
 mod band_cholesky;
 mod banded_qr;
 mod eliminated;
+mod givens;
 mod lsq;
 mod sparse_qr;
 mod streamed;

@@ -1,36 +1,9 @@
-//! Gentleman's square-root-free Givens rotation of one row into a band `R`, and the unit band
-//! back substitution (see `banded_qr` for the representation).
-//!
-//! Row `j` of the band holds the pivot weight `d_j` at 0 (0 = pivot not yet placed) and
-//! `rbar(j, j + k)` at `k`; the row of the factor is `sqrt(d_j) [1, rbar(j, j+1), ...]`, its
-//! right-hand side `sqrt(d_j) ybar_j`. An incoming row is `sqrt(delta) w` with right-hand side
-//! `sqrt(delta) b`: rotating it against `R` never forms a square root nor squares `Omega`.
+//! One row and its right-hand side rotated into a band `R` (the rotation of `solve::givens`,
+//! with the right-hand side carried along), and the unit band back substitution. The
+//! transformed right-hand side of band row `j` is `sqrt(d_j) ybar_j`; an incoming row's is
+//! `sqrt(delta) b`.
 
-/// Rescaling threshold of the carried row weight `delta`.
-const TINY: f64 = 1e-150;
-
-/// A row whose remainder, when it reaches an empty pivot, is below this fraction of its
-/// size on arrival is numerically annihilated (it depends on the rows before it) and is
-/// dropped, its right-hand side going to the residual: see [`annihilated`].
-pub(crate) const DROP_TOL: f64 = 64.0 * f64::EPSILON;
-
-/// `true` when the remainder `sqrt(delta) w` of a row that arrived with size `size2`
-/// (`delta ||w||^2` on arrival) is rounding noise. Placing such a remainder as a pivot
-/// would give a pivot weight near `eps^2` and a transformed right-hand side `ybar = b / w_0`
-/// near `1 / eps`; the next row rotated into it computes `b - w_0 ybar` and loses its own
-/// right-hand side to cancellation (a row parallel to an earlier one, e.g. an acceleration
-/// constraint on an L2 operator row, gave a solution 0.1-1 off). Dropping it perturbs the row
-/// by less than `DROP_TOL` of its size: backward stable. Compares squares: no square root.
-#[inline(always)]
-pub(crate) fn annihilated(w: &[f64], delta: f64, size2: f64) -> bool {
-    delta * norm2(w) <= DROP_TOL * DROP_TOL * size2
-}
-
-/// `||w||^2`.
-#[inline(always)]
-pub(crate) fn norm2(w: &[f64]) -> f64 {
-    w.iter().map(|x| x * x).sum()
-}
+use crate::solve::givens::{is_noise, norm2, rescale, rotate};
 
 /// Rotates the row `sqrt(delta) (w, b)`, whose first coefficient is at column `j`, into the
 /// band `r` (right-hand sides `y`) until it lands on an empty pivot or vanishes.
@@ -61,9 +34,7 @@ pub(super) fn absorb<const W: usize, const M: usize>(
         let yj = &mut y[j];
         if rj[0] == 0.0 {
             let pivot = delta * w0 * w0;
-            // ||w||^2 >= w0^2: a pivot above the bound is never noise (the common case, no
-            // norm to compute).
-            if pivot <= DROP_TOL * DROP_TOL * size2 && annihilated(&w, delta, size2) {
+            if is_noise(pivot, &w, delta, size2) {
                 return;
             }
             let inv = 1.0 / w0;
@@ -74,30 +45,15 @@ pub(super) fn absorb<const W: usize, const M: usize>(
             *yj = b.map(|bd| bd * inv);
             return;
         }
-        let d = rj[0];
-        let dw = delta * w0;
-        let dn = d + dw * w0;
-        let inv = 1.0 / dn;
-        let s = dw * inv;
-        delta *= d * inv;
-        rj[0] = dn;
-        for k in 1..W {
-            let wk = w[k] - w0 * rj[k];
-            rj[k] += s * wk;
-            w[k - 1] = wk;
-        }
-        w[W - 1] = 0.0;
+        let (w0, s) = rotate(rj, &mut w, &mut delta);
         for k in 0..M {
             let bk = b[k] - w0 * yj[k];
             yj[k] += s * bk;
             b[k] = bk;
         }
         j += 1;
-        if delta < TINY {
-            let sc = delta.sqrt();
-            w.iter_mut().for_each(|x| *x *= sc);
+        if let Some(sc) = rescale(&mut w, &mut delta) {
             b.iter_mut().for_each(|x| *x *= sc);
-            delta = 1.0;
         }
     }
 }

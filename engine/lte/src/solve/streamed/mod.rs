@@ -28,7 +28,6 @@ mod tests;
 use std::cell::RefCell;
 
 use absorb::{absorb, back_substitute};
-pub(crate) use absorb::{annihilated, norm2};
 use rows::{Backward, ConstraintRow, Forward};
 
 use crate::error::{LteError, Result};
