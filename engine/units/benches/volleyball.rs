@@ -6,48 +6,24 @@
 //! `CARGO_TARGET_DIR=/work/target-volley cargo bench -p mimic-units --bench volleyball`
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use mimic_units::volleyball::arm::Arm;
-use mimic_units::volleyball::hull::Workspace;
 use mimic_units::volleyball::impact::{ImpactModel, Parabola};
-use mimic_units::volleyball::reference::Reference;
 use mimic_units::volleyball::{HitPlanner, PlannerConfig};
 use std::hint::black_box;
-use std::path::PathBuf;
 
-const G: f64 = 2.539;
+#[path = "../tests/common/volleyball_scene.rs"]
+mod scene;
 
 fn config() -> PlannerConfig {
-    PlannerConfig {
-        arm: Arm::default(),
-        impact: ImpactModel { restitution: 0.1, stick: 0.5 },
-        g: G,
-        base: [0.0, 0.0],
-        rc: 0.5,
-        arc_deg: [40.0, 150.0],
-        waypoints: [[-0.40, 0.34], [-0.80, 0.0]],
-        puck_radius: 0.032,
-        min_reach: 0.2,
-        max_reach: 0.45,
-        freeze: 0.04,
-        horizon: 1.5,
-        max_plate_speed: 3.0,
-        workspace: Workspace { x: [-0.33, 0.33], y: [0.0, 0.68] },
-        eta: 1.5,
-        max_iter: 20,
-        joint_margin: 0.02,
-        check_step: 0.005,
-    }
+    scene::config(ImpactModel { restitution: 0.1, stick: 0.5 })
 }
 
+/// A throw from the far end of the table onto the circle at `angle` deg after `t`.
 fn throw(angle: f64, t: f64) -> Parabola {
-    let (x0, y0) = (-0.85, 0.15);
-    let (xt, yt) = (0.5 * angle.to_radians().cos(), 0.5 * angle.to_radians().sin());
-    Parabola { t0: 0.0, p0: [x0, y0], v0: [(xt - x0) / t, (yt - y0 + 0.5 * G * t * t) / t], g: G }
+    scene::throw(-0.85, 0.15, angle, t)
 }
 
 fn bench(c: &mut Criterion) {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/data/volleyball_reference.csv");
-    let reference = Reference::read_csv(&path, 0.35, 0.05).unwrap();
+    let reference = scene::reference();
     let start = reference.start();
     let f = throw(95.0, 0.7);
     let mut p = HitPlanner::new(config(), reference.clone());

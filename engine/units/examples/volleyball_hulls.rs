@@ -6,41 +6,19 @@
 //! `cargo run --release -p mimic-units --example volleyball_hulls > hulls.csv`
 //! (`scripts/plots/volleyball_hulls.py` runs it and draws the figure.)
 
-use mimic_units::volleyball::arm::Arm;
 use mimic_units::volleyball::hull::{Workspace, piece_box};
-use mimic_units::volleyball::impact::{ImpactModel, Parabola};
-use mimic_units::volleyball::reference::Reference;
+use mimic_units::volleyball::impact::ImpactModel;
 use mimic_units::volleyball::spline::DIM;
-use mimic_units::volleyball::{HitPlanner, PlannerConfig};
-use std::path::PathBuf;
+use mimic_units::volleyball::HitPlanner;
 
-const G: f64 = 2.539;
+#[path = "../tests/common/volleyball_scene.rs"]
+mod scene;
 
 fn main() {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/data/volleyball_reference.csv");
-    let reference = Reference::read_csv(&path, 0.35, 0.05).expect("reference");
-    let cfg = PlannerConfig {
-        arm: Arm::default(),
-        impact: ImpactModel { restitution: 0.083, stick: 0.344 },
-        g: G,
-        base: [0.0, 0.0],
-        rc: 0.5,
-        arc_deg: [40.0, 150.0],
-        waypoints: [[-0.40, 0.34], [-0.80, 0.0]],
-        puck_radius: 0.032,
-        min_reach: 0.2,
-        max_reach: 0.45,
-        freeze: 0.04,
-        horizon: 1.5,
-        max_plate_speed: 3.0,
-        workspace: Workspace { x: [-0.33, 0.33], y: [0.0, 0.68] },
-        eta: 1.5,
-        max_iter: 20,
-        joint_margin: 0.02,
-        check_step: 0.005,
-    };
-    let (x0, y0, a, t) = (-0.85, 0.15, 70f64.to_radians(), 0.8);
-    let flight = Parabola { t0: 0.0, p0: [x0, y0], v0: [(0.5 * a.cos() - x0) / t, (0.5 * a.sin() - y0 + 0.5 * G * t * t) / t], g: G };
+    let reference = scene::reference();
+    // the unit's default impact model (hit_planner's restitution / stick defaults)
+    let cfg = scene::config(ImpactModel { restitution: 0.083, stick: 0.344 });
+    let flight = scene::throw(-0.85, 0.15, 70.0, 0.8);
     // without avoidance: the same plan with the workspace opened up (no shifts needed)
     let mut open = cfg.clone();
     open.workspace = Workspace { x: [-1.0, 1.0], y: [-1.0, 1.0] };
