@@ -54,6 +54,18 @@ fn non_finite_points_and_times() {
         Trajectory::equitemporal(vec![0.0; 4], 2, -1.0),
         Err(LteError::InvalidParameter { what: "dt", .. })
     ));
+    // A finite dt whose timestamps overflow: (n - 1) dt = inf.
+    let e = Trajectory::equitemporal(vec![0.0; 6], 2, f64::MAX).unwrap_err();
+    assert!(
+        matches!(e, LteError::InvalidParameter { what: "dt", .. }),
+        "{e}"
+    );
+    assert!(e.to_string().contains("dt"), "{e}");
+    // Points not a whole number of rows.
+    assert!(matches!(
+        Trajectory::equitemporal(vec![0.0; 5], 2, 0.1),
+        Err(LteError::ShapeMismatch { expected: 4, got: 5, .. })
+    ));
 }
 
 #[test]
