@@ -21,6 +21,16 @@ use zenoh::handlers::FifoChannelHandler;
 use zenoh::query::{ConsolidationMode, Reply as ZReply};
 use zenoh::sample::SampleKind;
 
+/// How long Zenoh's own query deadline outlasts the unit's `timeout_ms`: the client's
+/// deadline must be the one that fires, so that the error names the timeout.
+const ZENOH_DEADLINE_MARGIN: std::time::Duration = std::time::Duration::from_millis(500);
+
+/// Whether an error reply is Zenoh ending the query at its deadline (payload "Timeout"),
+/// as opposed to an error sent by the unit's server.
+fn is_zenoh_timeout(e: &zenoh::query::ReplyError) -> bool {
+    e.payload().to_bytes().as_ref() == b"Timeout"
+}
+
 /// Options of a remote unit.
 #[derive(Clone, Copy, Debug)]
 pub struct RemoteOptions {
@@ -121,7 +131,10 @@ impl RemoteUnit {
             .get(&self.keys.rpc)
             .payload(self.buf.as_slice())
             .consolidation(ConsolidationMode::None)
-            .timeout(self.opts.timeout)
+            // Zenoh's own query deadline is set past ours, so that `wait` names the timeout
+            // (Zenoh would end the query with an error reply carrying "Timeout", or a
+            // routing node could send that reply first in a race with our deadline).
+            .timeout(self.opts.timeout + ZENOH_DEADLINE_MARGIN)
             .wait()
             .map_err(|e| UnitError::Communication(format!("cannot send '{}': {e}", req.call())))?;
         Ok((rx, id))
@@ -139,7 +152,16 @@ impl RemoteUnit {
             }
             match rx.recv_timeout(left.min(std::time::Duration::from_millis(20))) {
                 Ok(Some(reply)) => {
-                    let sample = reply.into_result().map_err(|e| UnitError::Communication(format!("error reply to '{call}': {e:?}")))?;
+                    let sample = match reply.into_result() {
+                        Ok(sample) => sample,
+                        Err(e) if is_zenoh_timeout(&e) => {
+                            return Err(UnitError::Timeout { call, timeout_ms: self.opts.timeout.as_millis() as u64 });
+                        }
+                        Err(e) => {
+                            let text = String::from_utf8_lossy(&e.payload().to_bytes()).into_owned();
+                            return Err(UnitError::Communication(format!("error reply to '{call}': {text}")));
+                        }
+                    };
                     let bytes = sample.payload().to_bytes();
                     let env = decode::<Reply>(&bytes).map_err(|e| UnitError::Communication(format!("garbled reply to '{call}': {e}")))?;
                     if env.request_id != id {
