@@ -286,6 +286,27 @@ impl<'a> TermRows<'a> {
         }
     }
 
+    /// The rows that share one constant stencil, `(rows, stencil, offset)` with
+    /// `first(i) = i - offset`: every row of a finite difference (offset 0), the interior rows
+    /// `1..n-1` of the uniform graph Laplacian (offset 1); `None` for scale-dependent weights.
+    /// The streamed kernels generate these rows without the per-row dispatch of
+    /// [`TermRows::row_into`].
+    pub(crate) fn constant_rows(&self) -> Option<(std::ops::Range<usize>, &[f64], usize)> {
+        match self.op {
+            Operator::FiniteDifference { .. } => Some((0..self.nrows, &self.stencil, 0)),
+            Operator::GraphLaplacian(Umbrella::Uniform) if self.nrows >= 3 => {
+                Some((1..self.nrows - 1, &self.stencil, 1))
+            }
+            Operator::GraphLaplacian(_) => None,
+        }
+    }
+
+    /// The reference trajectory.
+    #[inline(always)]
+    pub(crate) fn reference(&self) -> &'a Trajectory {
+        self.reference
+    }
+
     /// Writes row `i`'s coefficients (on the consecutive points from [`TermRows::first`]) to
     /// `coeffs` (zero-padded to `W`) and its right-hand side `W L p_ref` to `rhs`; returns the
     /// number of coefficients. Fixed sizes (`W` = row window, `M` = dimension) so that the

@@ -64,7 +64,11 @@ fn non_finite_points_and_times() {
     // Points not a whole number of rows.
     assert!(matches!(
         Trajectory::equitemporal(vec![0.0; 5], 2, 0.1),
-        Err(LteError::ShapeMismatch { expected: 4, got: 5, .. })
+        Err(LteError::ShapeMismatch {
+            expected: 4,
+            got: 5,
+            ..
+        })
     ));
 }
 

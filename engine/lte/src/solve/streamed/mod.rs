@@ -27,8 +27,8 @@ mod tests;
 
 use std::cell::RefCell;
 
-use absorb::{absorb, back_substitute};
-use rows::{Backward, ConstraintRow, Forward};
+use absorb::{absorb, absorb_row, back_substitute};
+use rows::{Backward, ConstraintRow, Forward, Stencil};
 
 use crate::error::{LteError, Result};
 use crate::operator::TermRows;
@@ -212,14 +212,26 @@ impl Job<'_, '_> {
             let mut bottom = Backward::new(self.terms, &bottom_rows, h, n, self.omega);
             {
                 let (mut wa, mut ba, mut wb, mut bb) = ([0.0; W], [0.0; M], [0.0; W], [0.0; M]);
+                let stencil = Stencil::<W>::of(self.terms);
                 loop {
+                    // Runs of stencil rows on both ends, generated straight from the stencil;
+                    // the row after a run (an end row, a constraint row) takes the general path.
+                    if let Some(st) = &stencil {
+                        let run = top.stencil_run(st).min(bottom.stencil_run(st));
+                        for _ in 0..run {
+                            let ja = top.stencil_row(st, &mut wa, &mut ba);
+                            let jb = bottom.stencil_row(st, &mut wb, &mut bb);
+                            absorb_row(ra, ya, wa, ba, ja);
+                            absorb_row(rb, yb, wb, bb, jb);
+                        }
+                    }
                     let a = top.next(&mut wa, &mut ba)?;
                     let b = bottom.next(&mut wb, &mut bb)?;
                     if let Some(j) = a {
-                        absorb(ra, ya, wa, ba, j, 1.0);
+                        absorb_row(ra, ya, wa, ba, j);
                     }
                     if let Some(j) = b {
-                        absorb(rb, yb, wb, bb, j, 1.0);
+                        absorb_row(rb, yb, wb, bb, j);
                     }
                     if a.is_none() && b.is_none() {
                         break;
@@ -261,10 +273,19 @@ fn rotate_all<const W: usize, const M: usize>(
     y: &mut [[f64; M]],
 ) -> Result<()> {
     let (mut w, mut b) = ([0.0; W], [0.0; M]);
-    while let Some(j) = rows.next(&mut w, &mut b)? {
-        absorb(r, y, w, b, j, 1.0);
+    let stencil = Stencil::<W>::of(rows.terms());
+    loop {
+        if let Some(st) = &stencil {
+            for _ in 0..rows.stencil_run(st) {
+                let j = rows.stencil_row(st, &mut w, &mut b);
+                absorb_row(r, y, w, b, j);
+            }
+        }
+        match rows.next(&mut w, &mut b)? {
+            Some(j) => absorb_row(r, y, w, b, j),
+            None => return Ok(()),
+        }
     }
-    Ok(())
 }
 
 /// Fails on the first pivot (in point order) that is NaN or below `RANK_TOL` of the largest.

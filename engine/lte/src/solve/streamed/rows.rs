@@ -2,8 +2,67 @@
 //! from their stencils, constraint rows scaled by `Omega`, one row at a time into a fixed-width
 //! window `w` (coefficients from its first column) and right-hand side `b`.
 
+use std::ops::Range;
+
 use crate::error::Result;
 use crate::operator::TermRows;
+
+/// The constant stencil of a one-term operator (every finite-difference row, the interior
+/// rows of the uniform graph Laplacian), zero-padded to the window `W`: the kernels' fast
+/// path generates these rows straight from it, in runs between constraint rows. Row and
+/// right-hand side are the ones [`TermRows::row_into`] gives, summed in the same order.
+pub(super) struct Stencil<'r, const W: usize> {
+    rows: Range<usize>,
+    /// `first(i) = i - offset`.
+    offset: usize,
+    len: usize,
+    forward: [f64; W],
+    /// The stencil in the mirrored column order.
+    backward: [f64; W],
+    points: &'r [f64],
+    n: usize,
+}
+
+impl<'r, const W: usize> Stencil<'r, W> {
+    /// `Some` for a single term with a constant stencil that fits the window.
+    pub(super) fn of(terms: &[TermRows<'r>]) -> Option<Self> {
+        let [term] = terms else { return None };
+        let (rows, stencil, offset) = term.constant_rows()?;
+        let len = stencil.len();
+        if len == 0 || len > W {
+            return None;
+        }
+        let (mut forward, mut backward) = ([0.0; W], [0.0; W]);
+        forward[..len].copy_from_slice(stencil);
+        for k in 0..len {
+            backward[k] = stencil[len - 1 - k];
+        }
+        let reference = term.reference();
+        Some(Self {
+            rows,
+            offset,
+            len,
+            forward,
+            backward,
+            points: reference.points(),
+            n: reference.len(),
+        })
+    }
+
+    /// Row right-hand side `sum_k s_k p_{first + k}` over the window `W` (zero-padded, so
+    /// the sum is the one over the stencil; the runs keep the window inside the points).
+    #[inline(always)]
+    fn rhs<const M: usize>(&self, first: usize, b: &mut [f64; M]) {
+        let (pts, _) = self.points[first * M..(first + W) * M].as_chunks::<M>();
+        let mut acc = [0.0; M];
+        for (&c, p) in self.forward.iter().zip(pts) {
+            for d in 0..M {
+                acc[d] += c * p[d];
+            }
+        }
+        *b = acc;
+    }
+}
 
 /// A constraint row: coefficients on increasing sampling points, and its target.
 pub(super) type ConstraintRow<'a> = (Vec<(usize, f64)>, &'a [f64]);
@@ -35,6 +94,48 @@ impl<'s, 'r> Forward<'s, 'r> {
             limit,
             omega,
         }
+    }
+
+    /// The operator terms.
+    pub(super) fn terms(&self) -> &'s [TermRows<'r>] {
+        self.terms
+    }
+
+    /// How many of the next rows are stencil rows: before the limit, the next constraint row
+    /// and the end of the stencil rows, with their window inside the points.
+    #[inline(always)]
+    pub(super) fn stencil_run<const W: usize>(&self, st: &Stencil<'_, W>) -> usize {
+        let i = self.cursor[0];
+        let mut end = st
+            .rows
+            .end
+            .min(self.limit + st.offset)
+            .min((st.n + st.offset + 1).saturating_sub(W));
+        if let Some((c, _)) = self.rows.get(self.next_row) {
+            // An operator row comes first on a tie (first point <= the constraint's).
+            end = end.min(c[0].0 + st.offset + 1);
+        }
+        if i < st.rows.start {
+            0
+        } else {
+            end.saturating_sub(i)
+        }
+    }
+
+    /// The next row, known to be a stencil row ([`Forward::stencil_run`] > 0), into `w`, `b`;
+    /// returns its first column.
+    #[inline(always)]
+    pub(super) fn stencil_row<const W: usize, const M: usize>(
+        &mut self,
+        st: &Stencil<'_, W>,
+        w: &mut [f64; W],
+        b: &mut [f64; M],
+    ) -> usize {
+        let first = self.cursor[0] - st.offset;
+        self.cursor[0] += 1;
+        *w = st.forward;
+        st.rhs(first, b);
+        first
     }
 
     /// The next row into `w`, `b`; returns its first column, `None` when done.
@@ -118,6 +219,42 @@ impl<'s, 'r> Backward<'s, 'r> {
             n,
             omega,
         }
+    }
+
+    /// How many of the next rows (counting down) are stencil rows: at or above the limit,
+    /// before the next constraint row in this order, inside the stencil rows, with their
+    /// window inside the points.
+    #[inline(always)]
+    pub(super) fn stencil_run<const W: usize>(&self, st: &Stencil<'_, W>) -> usize {
+        let Some(i) = self.cursor[0].checked_sub(1) else {
+            return 0;
+        };
+        if i >= st.rows.end || i + W > st.n + st.offset {
+            return 0;
+        }
+        let mut lowest = st.rows.start.max(self.limit + st.offset);
+        if let Some((c, _)) = self.rows.get(self.next_row) {
+            // An operator row comes first on a tie (last point >= the constraint's):
+            // last(i) = i - offset + len - 1 >= last(c).
+            lowest = lowest.max((c[c.len() - 1].0 + st.offset + 1).saturating_sub(st.len));
+        }
+        if i < lowest { 0 } else { i - lowest + 1 }
+    }
+
+    /// The next row, known to be a stencil row ([`Backward::stencil_run`] > 0), mirrored into
+    /// `w`, `b`; returns its first mirrored column.
+    #[inline(always)]
+    pub(super) fn stencil_row<const W: usize, const M: usize>(
+        &mut self,
+        st: &Stencil<'_, W>,
+        w: &mut [f64; W],
+        b: &mut [f64; M],
+    ) -> usize {
+        self.cursor[0] -= 1;
+        let first = self.cursor[0] - st.offset;
+        *w = st.backward;
+        st.rhs(first, b);
+        self.n - first - st.len
     }
 
     /// The next row into `w`, `b` (mirrored); returns its first mirrored column.

@@ -1,7 +1,10 @@
 //! The two-ended kernel against the one-stream kernel: the same least-squares solution (to
-//! rounding) for every operator, dimension, weight and split point, and the same errors.
+//! rounding) for every operator, dimension, weight and split point, and the same errors; the
+//! stencil fast path of the row sources against their general path: the same rows.
 
+use super::rows::{Backward, ConstraintRow, Forward, Stencil};
 use super::{Split, solve_weighted_split};
+use crate::operator::TermRows;
 use crate::{Constraint, LteError, LteProblem, Operator, OperatorSpec, Trajectory, Umbrella};
 
 fn curve(n: usize, m: usize) -> Trajectory {
@@ -236,4 +239,111 @@ fn a_row_parallel_to_an_operator_row_is_dropped_not_placed_as_a_noise_pivot() {
             );
         }
     }
+}
+
+/// The rows of one source, through the general path only or with the stencil runs taken
+/// wherever offered: `(first column, coefficients, right-hand side)` in order.
+type Rows = Vec<(usize, [f64; 5], [f64; 3])>;
+
+fn forward_rows(terms: &[TermRows<'_>], rows: &[ConstraintRow<'_>], h: usize, fast: bool) -> Rows {
+    let mut src = Forward::new(terms, rows, h, 1e6);
+    let stencil = Stencil::<5>::of(terms).filter(|_| fast);
+    let (mut w, mut b, mut out) = ([0.0; 5], [0.0; 3], Vec::new());
+    loop {
+        if let Some(st) = &stencil {
+            for _ in 0..src.stencil_run(st) {
+                let j = src.stencil_row(st, &mut w, &mut b);
+                out.push((j, w, b));
+            }
+        }
+        match src.next(&mut w, &mut b).unwrap() {
+            Some(j) => out.push((j, w, b)),
+            None => return out,
+        }
+    }
+}
+
+fn backward_rows(
+    terms: &[TermRows<'_>],
+    rows: &[ConstraintRow<'_>],
+    h: usize,
+    n: usize,
+    fast: bool,
+) -> Rows {
+    let mut src = Backward::new(terms, rows, h, n, 1e6);
+    let stencil = Stencil::<5>::of(terms).filter(|_| fast);
+    let (mut w, mut b, mut out) = ([0.0; 5], [0.0; 3], Vec::new());
+    loop {
+        if let Some(st) = &stencil {
+            for _ in 0..src.stencil_run(st) {
+                let j = src.stencil_row(st, &mut w, &mut b);
+                out.push((j, w, b));
+            }
+        }
+        match src.next(&mut w, &mut b).unwrap() {
+            Some(j) => out.push((j, w, b)),
+            None => return out,
+        }
+    }
+}
+
+#[test]
+fn stencil_runs_give_the_rows_of_the_general_path_in_its_order() {
+    let n = 40;
+    let single = [
+        Operator::GraphLaplacian(Umbrella::Uniform),
+        Operator::FiniteDifference { order: 0 },
+        Operator::FiniteDifference { order: 1 },
+        Operator::FiniteDifference { order: 2 },
+        Operator::FiniteDifference { order: 4 },
+    ];
+    for op in single {
+        for near in [1, 7, 20, 21, 38] {
+            let pb = problem(n, 3, OperatorSpec::single(op), near);
+            let reference = pb.reference();
+            let terms = TermRows::of(pb.operator(), reference).unwrap();
+            assert!(
+                Stencil::<5>::of(&terms).is_some(),
+                "{op:?} has a constant stencil"
+            );
+            let mut rows: Vec<ConstraintRow<'_>> = pb
+                .constraints()
+                .iter()
+                .enumerate()
+                .map(|(id, c)| (c.coefficients(id, reference).unwrap(), c.target()))
+                .collect();
+            for h in [0, 1, 5, n / 2, n - 6, n] {
+                let (mut top, mut bottom): (Vec<_>, Vec<_>) =
+                    rows.iter().cloned().partition(|(c, _)| c[0].0 < h);
+                top.sort_by_key(|(c, _)| c[0].0);
+                bottom.sort_by_key(|(c, _)| std::cmp::Reverse(c[c.len() - 1].0));
+                let general = forward_rows(&terms, &top, h, false);
+                assert_eq!(
+                    forward_rows(&terms, &top, h, true),
+                    general,
+                    "{op:?} forward, h = {h}"
+                );
+                assert!(!general.is_empty() || h == 0);
+                let general = backward_rows(&terms, &bottom, h, n, false);
+                assert_eq!(
+                    backward_rows(&terms, &bottom, h, n, true),
+                    general,
+                    "{op:?} backward, h = {h}"
+                );
+            }
+            rows.clear();
+        }
+    }
+    // Scale-dependent weights and stacked terms have no constant stencil: general path only.
+    let pb = problem(
+        n,
+        2,
+        OperatorSpec::single(Operator::GraphLaplacian(Umbrella::ScaleDependent)),
+        7,
+    );
+    assert!(Stencil::<5>::of(&TermRows::of(pb.operator(), pb.reference()).unwrap()).is_none());
+    let stacked = OperatorSpec::single(Operator::FiniteDifference { order: 1 })
+        .with(Operator::FiniteDifference { order: 2 }, 2.0);
+    let pb = problem(n, 2, stacked, 7);
+    assert!(Stencil::<5>::of(&TermRows::of(pb.operator(), pb.reference()).unwrap()).is_none());
 }
