@@ -37,7 +37,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use crate::error::{PlanError, Result};
-use crate::rrt::kdtree::{Entry, K, KdForest};
+use crate::rrt::kdtree::{Entry, K, KdTree};
 use crate::rrt::metric::LteMetric;
 use crate::rrt::scene::Scene;
 use crate::rrt::tree::{NO_PARENT, Tree};
@@ -232,19 +232,19 @@ struct Planner<'a> {
     validity: &'a mut dyn Validity,
     rng: ChaCha8Rng,
     tree: Tree,
-    /// Position keys `[p, 0]`, one forest per sampling index (`by_pos[i]` holds the nodes of
+    /// Position keys `[p, 0]`, one kd-tree per sampling index (`by_pos[i]` holds the nodes of
     /// index `i`).
-    by_pos: Vec<KdForest>,
+    by_pos: Vec<KdTree>,
     /// Continuation keys `[p_hat, 0]` (biased Nearest, any index), stamped with the node's
     /// stamp.
-    by_hat_any: KdForest,
-    /// Continuation keys `[p_hat, 0]`, one forest per sampling index (biased Near sets of one
-    /// index). One forest per index, not one forest with `scale * index` as a fourth key:
+    by_hat_any: KdTree,
+    /// Continuation keys `[p_hat, 0]`, one kd-tree per sampling index (biased Near sets of one
+    /// index). One tree per index, not one tree with `scale * index` as a fourth key:
     /// there, a subtree holding many nodes of index `i` and a few of `i + 1` keeps splitting on
     /// the index axis at a median of value `i`, every such split sends a query of index `i`
     /// down both sides, and the k-nearest search visited a share of all nodes of the index
     /// (measured: time per 1000 iterations grew about linearly with the tree, Fig. 2.19).
-    by_hat: Vec<KdForest>,
+    by_hat: Vec<KdTree>,
     goal_node: Option<u32>,
     stats: PlanStats,
     // scratch
@@ -275,9 +275,9 @@ impl<'a> Planner<'a> {
             validity,
             rng: ChaCha8Rng::seed_from_u64(params.seed),
             tree: Tree::new(start),
-            by_pos: vec![KdForest::new(); metric.len()],
-            by_hat_any: KdForest::new(),
-            by_hat: vec![KdForest::new(); metric.len()],
+            by_pos: vec![KdTree::new(); metric.len()],
+            by_hat_any: KdTree::new(),
+            by_hat: vec![KdTree::new(); metric.len()],
             goal_node: None,
             stats: PlanStats::default(),
             near: Vec::new(),
@@ -291,7 +291,7 @@ impl<'a> Planner<'a> {
         p
     }
 
-    /// The kd key of a position (`[p, 0..]`: the index selects the forest, not a coordinate).
+    /// The kd key of a position (`[p, 0..]`: the index selects the tree, not a coordinate).
     fn key(p: &[f64]) -> [f64; K] {
         let mut k = [0.0; K];
         k[..p.len()].copy_from_slice(p);
@@ -503,17 +503,17 @@ impl<'a> Planner<'a> {
                 (2.0 * std::f64::consts::E * (tree.len() as f64).ln()).ceil() as usize
             };
             let k = k.max(1);
-            let forest = if by_hat {
+            let tree_of_index = if by_hat {
                 &self.by_hat[index]
             } else {
                 &self.by_pos[index]
             };
             let q = Self::key(centre);
-            forest.k_nearest(
+            tree_of_index.k_nearest(
                 &q,
                 k,
                 self.near_radius,
-                // One forest per index: only the stamps of `p_hat` keys need checking.
+                // One tree per index: only the stamps of `p_hat` keys need checking.
                 |e| !by_hat || e.stamp == tree.node(e.item).stamp,
                 &mut self.knn,
             );

@@ -13,7 +13,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use crate::error::{PlanError, Result};
-use crate::rrt::kdtree::{Entry, K, KdForest};
+use crate::rrt::kdtree::{Entry, K, KdTree};
 use crate::rrt::scene::Scene;
 use crate::rrt::tree::Tree;
 use crate::rrt::{PlanStats, Validity};
@@ -105,7 +105,7 @@ pub fn rrt_star(
     let t0 = Instant::now();
     let mut rng = ChaCha8Rng::seed_from_u64(params.seed);
     let mut tree = Tree::new(start);
-    let mut kd = KdForest::new();
+    let mut kd = KdTree::new();
     kd.insert(key(start), 0, 0);
     let mut stats = PlanStats::default();
     let mut goal_node: Option<u32> = None;
