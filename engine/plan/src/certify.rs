@@ -111,6 +111,18 @@ impl Default for HullParams {
     }
 }
 
+/// A segment bound of the last round of [`avoid_hull`] that is not certified clear of an
+/// obstacle: why a result is not `certified`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HullViolation {
+    /// Segment `j` (between the pins `j` and `j + 1`).
+    pub segment: usize,
+    /// Index of the obstacle in the slice given to [`avoid_hull`].
+    pub obstacle: usize,
+    /// Its certified gap (at most the required clearance; negative: the bounds overlap).
+    pub gap: f64,
+}
+
 /// What [`avoid_hull`] returns.
 #[derive(Debug, Clone)]
 pub struct HullResult {
@@ -120,6 +132,9 @@ pub struct HullResult {
     pub spline: SplineLte,
     /// Every segment bound is separated from every obstacle by at least `clearance`.
     pub certified: bool,
+    /// The pairs still closer than `clearance` when the rounds ran out (empty when
+    /// `certified`), one per segment bound and obstacle, worst gap first.
+    pub violations: Vec<HullViolation>,
     /// Shifting rounds run.
     pub iterations: usize,
     /// The pins `(index, target)` of the last round.
@@ -209,16 +224,20 @@ pub fn avoid_hull(
         let spline = SplineLte::new(reference, p.kind, &pins)?;
         // penetration vector per segment j (between pins j and j + 1)
         let mut dv = vec![vec![0.0; m]; p.segments];
-        let mut clear = true;
+        let mut violations = Vec::new();
         for (a, _, b) in spline.segment_bounds() {
             let j = idx
                 .partition_point(|&k| k <= a)
                 .saturating_sub(1)
                 .min(p.segments - 1);
-            for o in obstacles {
+            for (k, o) in obstacles.iter().enumerate() {
                 let (g, u) = separation(&b, o);
                 if g <= p.clearance {
-                    clear = false;
+                    violations.push(HullViolation {
+                        segment: j,
+                        obstacle: k,
+                        gap: g,
+                    });
                     let depth = p.clearance - g + 1e-9;
                     for d in 0..m {
                         dv[j][d] -= u[d] * depth;
@@ -226,11 +245,14 @@ pub fn avoid_hull(
                 }
             }
         }
+        let clear = violations.is_empty();
         if clear || it >= p.iterations {
+            violations.sort_by(|a, b| a.gap.total_cmp(&b.gap));
             return Ok(HullResult {
                 trajectory: spline.trajectory(),
                 spline,
                 certified: clear,
+                violations,
                 iterations: it,
                 pins,
             });

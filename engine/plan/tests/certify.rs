@@ -53,8 +53,32 @@ fn sphere_on_a_straight_line_is_certified_clear() {
             certified_gap(&res.spline, &obs)
         );
         assert!(res.certified);
+        assert!(res.violations.is_empty());
         assert!(fine >= 0.02 - 1e-9);
         assert!(end < 1e-9);
+        // Without shifting rounds the result is not certified and says why: the two segments
+        // around x = 0 (of 8 on [-1, 1]) overlap the sphere.
+        let none = avoid_hull(
+            &r,
+            &obs,
+            &HullParams {
+                iterations: 0,
+                ..p.clone()
+            },
+        )
+        .unwrap();
+        assert!(!none.certified);
+        let segments: Vec<usize> = none.violations.iter().map(|v| v.segment).collect();
+        println!("m = {m}: no rounds: {:?}", none.violations);
+        assert!(
+            segments.contains(&3) && segments.contains(&4),
+            "{segments:?}"
+        );
+        assert!(
+            none.violations
+                .iter()
+                .all(|v| v.obstacle == 0 && v.gap < 0.0)
+        );
     }
 }
 
@@ -111,8 +135,18 @@ proptest! {
         match avoid_hull(&r, &obs, &p) {
             Ok(res) => {
                 if res.certified {
+                    prop_assert!(res.violations.is_empty());
                     let fine = fine_clearance(&r, &res, &obs);
                     prop_assert!(fine > 0.0, "certified but a sample is inside: {fine}");
+                } else {
+                    // An uncertified result names the segment bounds and obstacles that are
+                    // still too close, worst first, with their certified gaps.
+                    prop_assert!(!res.violations.is_empty());
+                    prop_assert!(res.violations.windows(2).all(|w| w[0].gap <= w[1].gap));
+                    for v in &res.violations {
+                        prop_assert!(v.segment < segments && v.obstacle < obs.len());
+                        prop_assert!(v.gap <= p.clearance);
+                    }
                 }
             }
             Err(PlanError::EndpointInCollision { .. }) => {}
