@@ -28,7 +28,7 @@ mod tests;
 use std::cell::RefCell;
 
 use absorb::{absorb, absorb_row, back_substitute};
-use rows::{Backward, ConstraintRow, Forward, Stencil};
+use rows::{Backward, ConstraintRow, Forward, RowSource, Stencil};
 
 use crate::error::{LteError, Result};
 use crate::operator::TermRows;
@@ -175,6 +175,7 @@ impl Job<'_, '_> {
         let (r, _) = band.as_chunks_mut::<W>();
         rotate_all(
             &mut Forward::new(self.terms, &self.rows, n, self.omega),
+            Stencil::<W>::of(self.terms).as_ref(),
             r,
             y,
         )?;
@@ -266,16 +267,17 @@ impl Job<'_, '_> {
     }
 }
 
-/// Rotates every row of `rows` into the band `r` (right-hand sides `y`).
+/// Rotates every row of `rows` into the band `r` (right-hand sides `y`), runs of stencil rows
+/// through the fast path when the operator has one.
 fn rotate_all<const W: usize, const M: usize>(
-    rows: &mut Forward<'_, '_>,
+    rows: &mut impl RowSource,
+    stencil: Option<&Stencil<'_, W>>,
     r: &mut [[f64; W]],
     y: &mut [[f64; M]],
 ) -> Result<()> {
     let (mut w, mut b) = ([0.0; W], [0.0; M]);
-    let stencil = Stencil::<W>::of(rows.terms());
     loop {
-        if let Some(st) = &stencil {
+        if let Some(st) = stencil {
             for _ in 0..rows.stencil_run(st) {
                 let j = rows.stencil_row(st, &mut w, &mut b);
                 absorb_row(r, y, w, b, j);

@@ -64,6 +64,31 @@ impl<'r, const W: usize> Stencil<'r, W> {
     }
 }
 
+/// A stream of the rows of (2.4) in the order a streamed kernel consumes them: the general
+/// path ([`RowSource::next`]) and the stencil fast path that may replace it for runs of
+/// constant-stencil rows.
+pub(super) trait RowSource {
+    /// How many of the next rows are stencil rows of `st`, each to be taken with
+    /// [`RowSource::stencil_row`] (0: take the next row with [`RowSource::next`]).
+    fn stencil_run<const W: usize>(&self, st: &Stencil<'_, W>) -> usize;
+
+    /// The next row, known to be a stencil row, into `w`, `b`; returns its first column (in
+    /// the source's column order).
+    fn stencil_row<const W: usize, const M: usize>(
+        &mut self,
+        st: &Stencil<'_, W>,
+        w: &mut [f64; W],
+        b: &mut [f64; M],
+    ) -> usize;
+
+    /// The next row into `w`, `b`; returns its first column, `None` when done.
+    fn next<const W: usize, const M: usize>(
+        &mut self,
+        w: &mut [f64; W],
+        b: &mut [f64; M],
+    ) -> Result<Option<usize>>;
+}
+
 /// A constraint row: coefficients on increasing sampling points, and its target.
 pub(super) type ConstraintRow<'a> = (Vec<(usize, f64)>, &'a [f64]);
 
@@ -95,16 +120,13 @@ impl<'s, 'r> Forward<'s, 'r> {
             omega,
         }
     }
+}
 
-    /// The operator terms.
-    pub(super) fn terms(&self) -> &'s [TermRows<'r>] {
-        self.terms
-    }
-
+impl RowSource for Forward<'_, '_> {
     /// How many of the next rows are stencil rows: before the limit, the next constraint row
     /// and the end of the stencil rows, with their window inside the points.
     #[inline(always)]
-    pub(super) fn stencil_run<const W: usize>(&self, st: &Stencil<'_, W>) -> usize {
+    fn stencil_run<const W: usize>(&self, st: &Stencil<'_, W>) -> usize {
         let i = self.cursor[0];
         let mut end = st
             .rows
@@ -125,7 +147,7 @@ impl<'s, 'r> Forward<'s, 'r> {
     /// The next row, known to be a stencil row ([`Forward::stencil_run`] > 0), into `w`, `b`;
     /// returns its first column.
     #[inline(always)]
-    pub(super) fn stencil_row<const W: usize, const M: usize>(
+    fn stencil_row<const W: usize, const M: usize>(
         &mut self,
         st: &Stencil<'_, W>,
         w: &mut [f64; W],
@@ -140,7 +162,7 @@ impl<'s, 'r> Forward<'s, 'r> {
 
     /// The next row into `w`, `b`; returns its first column, `None` when done.
     #[inline(always)]
-    pub(super) fn next<const W: usize, const M: usize>(
+    fn next<const W: usize, const M: usize>(
         &mut self,
         w: &mut [f64; W],
         b: &mut [f64; M],
@@ -220,12 +242,14 @@ impl<'s, 'r> Backward<'s, 'r> {
             omega,
         }
     }
+}
 
+impl RowSource for Backward<'_, '_> {
     /// How many of the next rows (counting down) are stencil rows: at or above the limit,
     /// before the next constraint row in this order, inside the stencil rows, with their
     /// window inside the points.
     #[inline(always)]
-    pub(super) fn stencil_run<const W: usize>(&self, st: &Stencil<'_, W>) -> usize {
+    fn stencil_run<const W: usize>(&self, st: &Stencil<'_, W>) -> usize {
         let Some(i) = self.cursor[0].checked_sub(1) else {
             return 0;
         };
@@ -244,7 +268,7 @@ impl<'s, 'r> Backward<'s, 'r> {
     /// The next row, known to be a stencil row ([`Backward::stencil_run`] > 0), mirrored into
     /// `w`, `b`; returns its first mirrored column.
     #[inline(always)]
-    pub(super) fn stencil_row<const W: usize, const M: usize>(
+    fn stencil_row<const W: usize, const M: usize>(
         &mut self,
         st: &Stencil<'_, W>,
         w: &mut [f64; W],
@@ -259,7 +283,7 @@ impl<'s, 'r> Backward<'s, 'r> {
 
     /// The next row into `w`, `b` (mirrored); returns its first mirrored column.
     #[inline(always)]
-    pub(super) fn next<const W: usize, const M: usize>(
+    fn next<const W: usize, const M: usize>(
         &mut self,
         w: &mut [f64; W],
         b: &mut [f64; M],

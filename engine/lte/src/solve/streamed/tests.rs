@@ -2,7 +2,7 @@
 //! rounding) for every operator, dimension, weight and split point, and the same errors; the
 //! stencil fast path of the row sources against their general path: the same rows.
 
-use super::rows::{Backward, ConstraintRow, Forward, Stencil};
+use super::rows::{Backward, ConstraintRow, Forward, RowSource, Stencil};
 use super::{Split, solve_weighted_split};
 use crate::operator::TermRows;
 use crate::{Constraint, LteError, LteProblem, Operator, OperatorSpec, Trajectory, Umbrella};
@@ -245,44 +245,20 @@ fn a_row_parallel_to_an_operator_row_is_dropped_not_placed_as_a_noise_pivot() {
 /// wherever offered: `(first column, coefficients, right-hand side)` in order.
 type Rows = Vec<(usize, [f64; 5], [f64; 3])>;
 
-fn forward_rows(terms: &[TermRows<'_>], rows: &[ConstraintRow<'_>], h: usize, fast: bool) -> Rows {
-    let mut src = Forward::new(terms, rows, h, 1e6);
-    let stencil = Stencil::<5>::of(terms).filter(|_| fast);
-    let (mut w, mut b, mut out) = ([0.0; 5], [0.0; 3], Vec::new());
+/// Also returns how many rows came through the fast path.
+fn rows_of(src: &mut impl RowSource, stencil: Option<&Stencil<'_, 5>>) -> (Rows, usize) {
+    let (mut w, mut b, mut out, mut fast) = ([0.0; 5], [0.0; 3], Vec::new(), 0);
     loop {
-        if let Some(st) = &stencil {
+        if let Some(st) = stencil {
             for _ in 0..src.stencil_run(st) {
                 let j = src.stencil_row(st, &mut w, &mut b);
                 out.push((j, w, b));
+                fast += 1;
             }
         }
         match src.next(&mut w, &mut b).unwrap() {
             Some(j) => out.push((j, w, b)),
-            None => return out,
-        }
-    }
-}
-
-fn backward_rows(
-    terms: &[TermRows<'_>],
-    rows: &[ConstraintRow<'_>],
-    h: usize,
-    n: usize,
-    fast: bool,
-) -> Rows {
-    let mut src = Backward::new(terms, rows, h, n, 1e6);
-    let stencil = Stencil::<5>::of(terms).filter(|_| fast);
-    let (mut w, mut b, mut out) = ([0.0; 5], [0.0; 3], Vec::new());
-    loop {
-        if let Some(st) = &stencil {
-            for _ in 0..src.stencil_run(st) {
-                let j = src.stencil_row(st, &mut w, &mut b);
-                out.push((j, w, b));
-            }
-        }
-        match src.next(&mut w, &mut b).unwrap() {
-            Some(j) => out.push((j, w, b)),
-            None => return out,
+            None => return (out, fast),
         }
     }
 }
@@ -317,19 +293,24 @@ fn stencil_runs_give_the_rows_of_the_general_path_in_its_order() {
                     rows.iter().cloned().partition(|(c, _)| c[0].0 < h);
                 top.sort_by_key(|(c, _)| c[0].0);
                 bottom.sort_by_key(|(c, _)| std::cmp::Reverse(c[c.len() - 1].0));
-                let general = forward_rows(&terms, &top, h, false);
-                assert_eq!(
-                    forward_rows(&terms, &top, h, true),
-                    general,
-                    "{op:?} forward, h = {h}"
-                );
+                let st = Stencil::<5>::of(&terms);
+                let forward = || Forward::new(&terms, &top, h, 1e6);
+                let (general, _) = rows_of(&mut forward(), None);
+                let (rows_fast, fast_top) = rows_of(&mut forward(), st.as_ref());
+                assert_eq!(rows_fast, general, "{op:?} forward, h = {h}");
                 assert!(!general.is_empty() || h == 0);
-                let general = backward_rows(&terms, &bottom, h, n, false);
-                assert_eq!(
-                    backward_rows(&terms, &bottom, h, n, true),
-                    general,
-                    "{op:?} backward, h = {h}"
-                );
+                let backward = || Backward::new(&terms, &bottom, h, n, 1e6);
+                let (general, _) = rows_of(&mut backward(), None);
+                let (rows_fast, fast_bottom) = rows_of(&mut backward(), st.as_ref());
+                assert_eq!(rows_fast, general, "{op:?} backward, h = {h}");
+                // Most operator rows take the fast path (all but the ends and the rows next to
+                // constraint rows).
+                if h == n / 2 {
+                    assert!(
+                        fast_top > 5 && fast_bottom > 5,
+                        "{op:?}: {fast_top} {fast_bottom}"
+                    );
+                }
             }
             rows.clear();
         }
