@@ -59,9 +59,13 @@ variables = ["mass.x", "mass.v", "coupled.F"]
     )
 }
 
-/// Serves unit `unit` of the system file at `path` on its own session, in a thread.
+/// Serves unit `unit` of the system file at `path` on its own session, in a thread. The
+/// thread reads its own copy of the file (made here, before it starts): `run` writes `path`
+/// again, and a server reading it meanwhile could see it truncated.
 fn serve_in_thread(path: &Path, unit: &str, port: u16) -> std::thread::JoinHandle<()> {
-    let path = path.to_path_buf();
+    let own = path.with_file_name(format!("serve-{unit}.toml"));
+    std::fs::copy(path, &own).unwrap();
+    let path = own;
     let unit = unit.to_string();
     std::thread::spawn(move || {
         let reg = registry(port, Role::Server);
