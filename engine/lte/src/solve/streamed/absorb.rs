@@ -7,8 +7,9 @@ use crate::solve::givens::{is_noise, norm2, rescale, rotate};
 
 /// [`absorb`] for a row arriving with `delta = 1`: the rotations into the placed pivots
 /// `j, j + 1, ...` and the placement on the first empty one, for up to `W` pivots, unrolled,
-/// so that the row stays in registers (the general loop keeps it in memory and reloads it
-/// with wider loads than it stored it with, a stall on the critical path). In a banded row
+/// so that the row stays in registers (the general loop keeps it in memory, where its
+/// `copy_within` shift needs it, and reloads it with wider loads than it stored it with: a
+/// store-forwarding stall on the chain of dependent divisions, ~40 % of the one-shot solve). In a banded row
 /// stream a row lands within `W` pivots; any other case (a leading zero, the end of the band,
 /// a longer way) continues in the general loop from the state reached. The arithmetic is
 /// that of [`absorb`], step for step.
