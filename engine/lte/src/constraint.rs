@@ -56,6 +56,20 @@ impl Constraint {
 
     /// The row coefficients `(point, value)` in ascending point order, validated against `traj`.
     pub(crate) fn coefficients(&self, id: usize, traj: &Trajectory) -> Result<Vec<(usize, f64)>> {
+        let mut out = Vec::with_capacity(3);
+        self.coefficients_into(id, traj, &mut out)?;
+        Ok(out)
+    }
+
+    /// [`Constraint::coefficients`] into `out` (cleared first; no allocation once `out` has
+    /// room: the refactorization path of a replanning solver).
+    pub(crate) fn coefficients_into(
+        &self,
+        id: usize,
+        traj: &Trajectory,
+        out: &mut Vec<(usize, f64)>,
+    ) -> Result<()> {
+        out.clear();
         let n = traj.len();
         let t = traj.times();
         let m = traj.dim();
@@ -78,10 +92,10 @@ impl Constraint {
                 Ok(())
             }
         };
-        Ok(match *self {
+        match *self {
             Constraint::Position { index, .. } => {
                 range(index, 0, n, "positional constraint point")?;
-                vec![(index, 1.0)]
+                out.push((index, 1.0));
             }
             Constraint::Velocity { index, .. } => {
                 if n < 2 {
@@ -93,7 +107,7 @@ impl Constraint {
                 }
                 range(index, 1, n, "velocity constraint point (needs 1 <= index)")?;
                 let h = t[index] - t[index - 1];
-                vec![(index - 1, -1.0 / h), (index, 1.0 / h)]
+                out.extend_from_slice(&[(index - 1, -1.0 / h), (index, 1.0 / h)]);
             }
             Constraint::Acceleration { index, .. } => {
                 if n < 3 {
@@ -112,11 +126,11 @@ impl Constraint {
                 let h1 = t[index] - t[index - 1];
                 let h2 = t[index + 1] - t[index];
                 let s = 2.0 / (h1 + h2);
-                vec![
+                out.extend_from_slice(&[
                     (index - 1, s / h1),
                     (index, -s * (1.0 / h1 + 1.0 / h2)),
                     (index + 1, s / h2),
-                ]
+                ]);
             }
             Constraint::Linear { ref entries, .. } => {
                 if entries.is_empty() {
@@ -140,9 +154,10 @@ impl Constraint {
                         });
                     }
                 }
-                entries.clone()
+                out.extend_from_slice(entries);
             }
-        })
+        }
+        Ok(())
     }
 }
 

@@ -138,17 +138,31 @@ impl OperatorSpec {
         let n = reference.len();
         self.validate(n)?;
         spans.reserve(self.row_counts(n).0);
-        let mut stencil = Vec::with_capacity(16);
         for &(op, w) in &self.terms {
             match op {
                 Operator::FiniteDifference { order } => {
-                    stencil.clear();
-                    stencil.extend((0..=order).map(|j| {
-                        let sign = if (order - j) % 2 == 0 { 1.0 } else { -1.0 };
+                    let coefficient = |j: usize| {
+                        let sign = if (order - j).is_multiple_of(2) {
+                            1.0
+                        } else {
+                            -1.0
+                        };
                         w * sign * binom(order, j)
-                    }));
+                    };
+                    // On the stack up to order 15 (no allocation in a refactorization).
+                    let mut fixed = [0.0; 16];
+                    let heap: Vec<f64>;
+                    let stencil: &[f64] = if order < fixed.len() {
+                        for (j, c) in fixed.iter_mut().enumerate().take(order + 1) {
+                            *c = coefficient(j);
+                        }
+                        &fixed[..=order]
+                    } else {
+                        heap = (0..=order).map(coefficient).collect();
+                        &heap
+                    };
                     for r in 0..n - order {
-                        push_stencil(reference, &col_of, sys, r, &stencil);
+                        push_stencil(reference, &col_of, sys, r, stencil);
                         spans.push((r, r + order));
                     }
                 }
@@ -156,10 +170,10 @@ impl OperatorSpec {
                     for r in 0..n {
                         let first = r.saturating_sub(1);
                         let last = (r + 1).min(n - 1);
-                        stencil.clear();
-                        laplacian_row(umbrella, reference, r, &mut stencil)?;
-                        stencil.iter_mut().for_each(|v| *v *= w);
-                        push_stencil(reference, &col_of, sys, first, &stencil);
+                        let mut row = [0.0; 3];
+                        let len = laplacian_row_into(umbrella, reference, r, &mut row)?;
+                        row.iter_mut().for_each(|v| *v *= w);
+                        push_stencil(reference, &col_of, sys, first, &row[..len]);
                         spans.push((first, last));
                     }
                 }
@@ -188,20 +202,6 @@ fn push_stencil(
         }
         acc
     });
-}
-
-/// Coefficients of row `r` of the graph Laplacian on points `r - 1 ..= r + 1` (clipped at the
-/// ends), in ascending point order.
-fn laplacian_row(
-    umbrella: Umbrella,
-    reference: &Trajectory,
-    r: usize,
-    out: &mut Vec<f64>,
-) -> Result<()> {
-    let mut row = [0.0; 3];
-    let len = laplacian_row_into(umbrella, reference, r, &mut row)?;
-    out.extend_from_slice(&row[..len]);
-    Ok(())
 }
 
 /// Binomial coefficient as f64.
@@ -349,7 +349,8 @@ impl<'a> TermRows<'a> {
     }
 }
 
-/// [`laplacian_row`] into a fixed array; returns the number of coefficients (2 or 3).
+/// Coefficients of row `r` of the graph Laplacian on points `r - 1 ..= r + 1` (clipped at the
+/// ends), in ascending point order, into a fixed array; returns their number (2 or 3).
 fn laplacian_row_into(
     umbrella: Umbrella,
     reference: &Trajectory,

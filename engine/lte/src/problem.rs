@@ -1,7 +1,7 @@
 //! An LTE problem: a reference trajectory, its local path properties and constraints.
 
 use crate::constraint::{Constraint, check_conflicts};
-use crate::error::{Result, check_weight};
+use crate::error::{LteError, Result, check_weight};
 use crate::operator::OperatorSpec;
 use crate::rows::RowSystem;
 use crate::solve::{EliminatedSolver, FreeFactor, LteSolver, QrBackend, WeightedSolver};
@@ -17,6 +17,8 @@ pub struct LteProblem {
     reference: Trajectory,
     operator: OperatorSpec,
     constraints: Vec<Constraint>,
+    /// Target buffers of constraints dropped by [`LteProblem::repin`], reused by the next.
+    spare_targets: Vec<Vec<f64>>,
 }
 
 impl LteProblem {
@@ -27,6 +29,7 @@ impl LteProblem {
             reference,
             operator,
             constraints: Vec::new(),
+            spare_targets: Vec::new(),
         })
     }
 
@@ -45,6 +48,92 @@ impl LteProblem {
             index,
             target: target.to_vec(),
         })
+    }
+
+    /// Replaces every constraint by the positional pins `pins` (`(index, target)`; handles
+    /// `ConstraintId(0)..ConstraintId(pins.len() - 1)` in this order), reusing the storage of
+    /// the constraints replaced: the replanning case where the pinned points move or change in
+    /// number. Nothing is allocated once the problem has held as many positional constraints.
+    /// Checks like [`LteProblem::pin`] (index, target length, finiteness, duplicates and
+    /// contradictions) before changing anything: on error the problem is unchanged.
+    pub fn repin(&mut self, pins: &[(usize, &[f64])]) -> Result<()> {
+        let (n, m) = (self.reference.len(), self.reference.dim());
+        for (k, &(index, target)) in pins.iter().enumerate() {
+            if target.len() != m {
+                return Err(LteError::ShapeMismatch {
+                    what: "constraint target",
+                    expected: m,
+                    got: target.len(),
+                });
+            }
+            if let Some(d) = target.iter().position(|v| !v.is_finite()) {
+                // Row `k`: the pin's place in the set.
+                return Err(LteError::NonFinite {
+                    what: "repin target (row: the pin's place in the set)",
+                    row: k,
+                    col: d,
+                    value: target[d],
+                });
+            }
+            if index >= n {
+                return Err(LteError::IndexOutOfRange {
+                    what: "positional constraint point",
+                    index,
+                    len: n,
+                });
+            }
+            if let Some(&(_, first)) = pins[..k].iter().find(|(i, _)| *i == index) {
+                if let Some(dim) = (0..m).find(|&d| first[d] != target[d]) {
+                    return Err(LteError::ContradictoryConstraints {
+                        kind: "positional",
+                        index,
+                        dim,
+                        first: first[dim],
+                        second: target[dim],
+                    });
+                }
+                return Err(LteError::DuplicateConstraint {
+                    kind: "positional",
+                    index,
+                });
+            }
+        }
+        while self.constraints.len() > pins.len() {
+            if let Some(Constraint::Position { target, .. }) = self.constraints.pop() {
+                self.spare_targets.push(target);
+            }
+        }
+        for (k, &(index, target)) in pins.iter().enumerate() {
+            let spare = &mut self.spare_targets;
+            let mut buffer = || {
+                let mut t = spare.pop().unwrap_or_default();
+                t.clear();
+                t.extend_from_slice(target);
+                t
+            };
+            match self.constraints.get_mut(k) {
+                Some(Constraint::Position {
+                    index: i,
+                    target: t,
+                }) => {
+                    *i = index;
+                    t.clear();
+                    t.extend_from_slice(target);
+                }
+                Some(other) => {
+                    *other = Constraint::Position {
+                        index,
+                        target: buffer(),
+                    }
+                }
+                None => {
+                    let target = buffer();
+                    self.constraints
+                        .push(Constraint::Position { index, target });
+                }
+            }
+        }
+        Ok(())
     }
 
     /// The reference trajectory.
@@ -124,16 +213,16 @@ impl LteProblem {
         omega: f64,
         sys: &mut RowSystem,
         spans: &mut Vec<(usize, usize)>,
+        coeffs: &mut Vec<(usize, f64)>,
     ) -> Result<usize> {
         self.operator_rows_into(sys, spans)?;
         let n_op_rows = sys.nrows();
-        let mut t = vec![0.0; self.reference.dim()];
         for (id, c) in self.constraints.iter().enumerate() {
-            let coeffs = c.coefficients(id, &self.reference)?;
-            for (dst, v) in t.iter_mut().zip(c.target()) {
-                *dst = omega * v;
-            }
-            sys.push(coeffs.into_iter().map(|(i, v)| (i, omega * v)), &t);
+            c.coefficients_into(id, &self.reference, coeffs)?;
+            let target = c.target();
+            sys.push_with_rhs(coeffs.iter().map(|&(i, v)| (i, omega * v)), |d| {
+                omega * target[d]
+            });
         }
         Ok(n_op_rows)
     }

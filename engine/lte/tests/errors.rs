@@ -283,3 +283,40 @@ proptest! {
         let _ = SplineLte::new(&t, SplineKind::MinAcceleration, &pins);
     }
 }
+
+#[test]
+fn repin_rejects_bad_pins_and_leaves_the_problem_unchanged() {
+    let traj = common::helix(50);
+    let mut pb = LteProblem::new(traj.clone(), OperatorSpec::laplacian()).unwrap();
+    let (a, b) = (traj.point(0).to_vec(), [0.5, 0.5, 0.5]);
+    pb.repin(&[(0, &a[..]), (49, &b[..])]).unwrap();
+    let before = pb.weighted(1e6).unwrap().solve().unwrap();
+    let nan = [0.0, f64::NAN, 0.0];
+    type Pins<'a> = &'a [(usize, &'a [f64])];
+    let cases: [(Pins, &str); 5] = [
+        (
+            &[(0, &a[..]), (49, &nan[..])],
+            "non-finite value NaN at row 1, column 1",
+        ),
+        (&[(0, &a[..2])], "constraint target"),
+        (&[(50, &b[..])], "out of range"),
+        (&[(7, &b[..]), (7, &b[..])], "duplicate positional"),
+        (&[(7, &b[..]), (7, &a[..])], "contradictory positional"),
+    ];
+    for (pins, words) in cases {
+        let err = pb.repin(pins).unwrap_err().to_string();
+        assert!(err.contains(words), "{pins:?}: {err}");
+        let after = pb.weighted(1e6).unwrap().solve().unwrap();
+        assert_eq!(
+            after.points(),
+            before.points(),
+            "{pins:?} changed the problem"
+        );
+    }
+    // A valid repin replaces the whole set (handles 0.., in order).
+    pb.repin(&[(0, &a[..]), (20, &b[..]), (49, &b[..])])
+        .unwrap();
+    let s = pb.eliminated().unwrap().solve().unwrap();
+    assert_eq!(s.point(20), &b[..]);
+    assert_eq!(s.point(49), &b[..]);
+}

@@ -1,5 +1,7 @@
 //! The replanning hot path allocates nothing: a counting global allocator watches
-//! `set_target` + `solve_into` on factorized solvers.
+//! `set_target` + `solve_into` on factorized solvers, and a change of the constraint set
+//! through `LteProblem::repin` + `WeightedSolver::refactor` once the storage has grown. (One
+//! test function: the counter is global, a second test running in parallel would be counted.)
 
 mod common;
 
@@ -87,4 +89,63 @@ fn replanning_does_not_allocate() {
         cs.solve_into(&mut out2).unwrap();
     });
     assert_eq!(n, 0, "coop: {n} allocations");
+
+    // A new constraint set every cycle (the planner's continuity hold): two, three or four
+    // positional pins moving along the trajectory, refactorized in place.
+    let mut pb = LteProblem::new(traj.clone(), OperatorSpec::laplacian()).unwrap();
+    let (start, end) = (traj.point(0).to_vec(), traj.point(499).to_vec());
+    let sets = |k: usize| -> Vec<(usize, Vec<f64>)> {
+        let hold = 50 + 10 * k;
+        let mut pins = vec![
+            (hold, traj.point(hold).to_vec()),
+            (hold + 1, traj.point(hold + 1).to_vec()),
+        ];
+        if k.is_multiple_of(2) {
+            pins.push((300, vec![0.0, 1.0, 2.0 + k as f64 * 0.1]));
+        }
+        pins.push((499, end.clone()));
+        pins
+    };
+    pb.repin(&[
+        (0, &start[..]),
+        (250, &[0.0, 1.0, 2.0][..]),
+        (400, &[1.0; 3][..]),
+        (499, &end[..]),
+    ])
+    .unwrap();
+    let mut w = pb.weighted(1e6).unwrap();
+    w.solve_into(&mut out).unwrap();
+    let prepared: Vec<Vec<(usize, Vec<f64>)>> = (0..10).map(sets).collect();
+    let views: Vec<Vec<(usize, &[f64])>> = prepared
+        .iter()
+        .map(|set| set.iter().map(|(i, t)| (*i, &t[..])).collect())
+        .collect();
+    let mut cycle = || {
+        for set in &views {
+            pb.repin(set).unwrap();
+            w.refactor(&pb, 1e6).unwrap();
+            w.solve_into(&mut out).unwrap();
+        }
+    };
+    cycle(); // the storage grows to the largest set once
+    let n = allocations_during(cycle);
+    assert_eq!(
+        n, 0,
+        "repin + refactor: {n} allocations for 10 new constraint sets"
+    );
+    // And the last plan is the one a fresh problem gives.
+    let mut fresh = LteProblem::new(traj.clone(), OperatorSpec::laplacian()).unwrap();
+    for &(i, t) in views.last().unwrap() {
+        fresh.pin(i, t).unwrap();
+    }
+    let mut expect = vec![0.0; 1500];
+    fresh
+        .weighted(1e6)
+        .unwrap()
+        .solve_into(&mut expect)
+        .unwrap();
+    assert_eq!(
+        out, expect,
+        "repin + refactor gives the fresh problem's plan"
+    );
 }

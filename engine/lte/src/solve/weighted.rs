@@ -16,6 +16,8 @@ pub struct WeightedSolver {
     /// `[Delta; omega C_bar]`. Kept so `refactor` can reuse the storage.
     sys: RowSystem,
     spans: Vec<(usize, usize)>,
+    /// Scratch for one constraint row's coefficients (kept so `refactor` does not allocate).
+    coeffs: Vec<(usize, f64)>,
     n_op_rows: usize,
     omega: f64,
     backend: QrBackend,
@@ -27,13 +29,15 @@ impl WeightedSolver {
     pub(crate) fn new(problem: &LteProblem, omega: f64, backend: QrBackend) -> Result<Self> {
         let mut sys = RowSystem::new(0, 1);
         let mut spans = Vec::new();
-        let n_op_rows = problem.weighted_rows_into(omega, &mut sys, &mut spans)?;
+        let mut coeffs = Vec::with_capacity(3);
+        let n_op_rows = problem.weighted_rows_into(omega, &mut sys, &mut spans, &mut coeffs)?;
         let qr = LsqFactor::factor(&sys, backend, &|c| c)?;
         Ok(Self {
             reference: problem.reference().clone(),
             qr,
             sys,
             spans,
+            coeffs,
             n_op_rows,
             omega,
             backend,
@@ -48,7 +52,8 @@ impl WeightedSolver {
     pub fn refactor(&mut self, problem: &LteProblem, omega: f64) -> Result<()> {
         check_weight("omega", omega)?;
         self.valid = false;
-        self.n_op_rows = problem.weighted_rows_into(omega, &mut self.sys, &mut self.spans)?;
+        self.n_op_rows =
+            problem.weighted_rows_into(omega, &mut self.sys, &mut self.spans, &mut self.coeffs)?;
         self.qr.refactor(&self.sys, self.backend, &|c| c)?;
         self.reference.assign_from(problem.reference());
         self.omega = omega;

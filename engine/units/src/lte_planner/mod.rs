@@ -25,10 +25,11 @@
 //! pins the plan samples around `t` (`t_k <= t < t_{k+1}`, samples `k` and `k + 1`) to their
 //! current values, so `q` keeps its value and its slope at the change and the new targets
 //! act from the following samples on; the samples before are kept. That is a new constraint
-//! set per replan (weighted: refactorized in place; a few small allocations per replan, none
-//! in steps without an input change). With `continuity = false` the whole plan is retargeted
-//! (`set_target` + `solve_into` on the kept factorization, no allocation) and `q` may jump, as
-//! in a plain re-solve of (2.4). Inputs set before the run (initialization) replan without
+//! set per replan (the problem re-pinned in place and, weighted, refactorized in place: no
+//! allocation once the storage has grown; eliminated: factorized anew), and nothing is
+//! allocated in steps without an input change. With `continuity = false` the whole plan is
+//! retargeted (`set_target` + `solve_into` on the kept factorization, no allocation) and `q`
+//! may jump, as in a plain re-solve of (2.4). Inputs set before the run (initialization) replan without
 //! continuity: nothing has been commanded yet.
 
 mod plan;

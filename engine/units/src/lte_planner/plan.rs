@@ -15,8 +15,9 @@
 //!
 //! Targets that move with an unchanged constraint set (no hold, same via index) reuse the
 //! factorization (`set_target` + `solve_into`, no allocation); a hold or a new via index is a
-//! new constraint set (weighted: refactorized in place, reusing the factor storage;
-//! eliminated: factorized anew).
+//! new constraint set: the kept problem is re-pinned in place (`LteProblem::repin`) and,
+//! weighted, refactorized in place, reusing the factor storage (no allocation once it has
+//! grown); eliminated: factorized anew.
 
 use mimic_lte::{
     ConstraintId, EliminatedSolver, LteProblem, LteSolver, OperatorSpec, Result, Trajectory,
@@ -59,7 +60,8 @@ struct Pins {
 /// its variable store, so saved states include them).
 pub struct Plan {
     reference: Trajectory,
-    operator: OperatorSpec,
+    /// The problem of the current constraint set, re-pinned in place at each new set.
+    problem: LteProblem,
     method: Method,
     solver: Solver,
     pins: Pins,
@@ -67,40 +69,46 @@ pub struct Plan {
     scratch: Vec<f64>,
 }
 
-/// The problem with pins `0 -> reference start` (or the hold pins), `n-1 -> goal` and
-/// optionally `(i, via)`; a via point at or before the held samples is in the past and left
-/// out.
-fn problem(
-    reference: &Trajectory,
-    operator: &OperatorSpec,
-    goal: &[f64],
-    via: Option<(usize, &[f64])>,
-    hold: Option<(usize, &[f64])>,
-) -> Result<(LteProblem, Pins)> {
-    let mut p = LteProblem::new(reference.clone(), operator.clone())?;
+/// At most four pins: the start (or the two hold pins), the goal and a via point.
+type PinSet<'a> = ([(usize, &'a [f64]); 4], usize);
+
+/// The pins `0 -> reference start` (or the hold pins), `n-1 -> goal` and optionally
+/// `(i, via)`, with their handles (positions in the set, as `LteProblem::repin` numbers
+/// them); a via point at or before the held samples is in the past and left out.
+fn pin_set<'a>(
+    reference: &'a Trajectory,
+    goal: &'a [f64],
+    via: Option<(usize, &'a [f64])>,
+    hold: Option<(usize, &'a [f64])>,
+) -> (PinSet<'a>, Pins) {
     let m = reference.dim();
+    let mut set: [(usize, &[f64]); 4] = [(0, &[]); 4];
+    let mut len = 0;
+    let mut push = |pin: (usize, &'a [f64])| {
+        set[len] = pin;
+        len += 1;
+        ConstraintId(len - 1)
+    };
     match hold {
         Some((k, plan)) => {
-            p.pin(k, &plan[k * m..(k + 1) * m])?;
-            p.pin(k + 1, &plan[(k + 1) * m..(k + 2) * m])?;
+            push((k, &plan[k * m..(k + 1) * m]));
+            push((k + 1, &plan[(k + 1) * m..(k + 2) * m]));
         }
         None => {
-            p.pin(0, reference.point(0))?;
+            push((0, reference.point(0)));
         }
     }
-    let goal = p.pin(reference.len() - 1, goal)?;
+    let goal = push((reference.len() - 1, goal));
     let via = match via {
-        Some((i, c)) if hold.is_none_or(|(k, _)| i > k + 1) => Some((i, p.pin(i, c)?)),
+        Some((i, c)) if hold.is_none_or(|(k, _)| i > k + 1) => Some((i, push((i, c)))),
         _ => None,
     };
-    Ok((
-        p,
-        Pins {
-            goal,
-            via,
-            hold: hold.map(|h| h.0),
-        },
-    ))
+    let pins = Pins {
+        goal,
+        via,
+        hold: hold.map(|h| h.0),
+    };
+    ((set, len), pins)
 }
 
 impl Plan {
@@ -113,15 +121,17 @@ impl Plan {
         points: &mut [f64],
     ) -> Result<Self> {
         let end = reference.point(reference.len() - 1).to_vec();
-        let (p, pins) = problem(&reference, &operator, &end, None, None)?;
+        let mut problem = LteProblem::new(reference.clone(), operator)?;
+        let ((set, len), pins) = pin_set(&reference, &end, None, None);
+        problem.repin(&set[..len])?;
         let solver = match method {
-            Method::Weighted { omega } => Solver::Weighted(p.weighted(omega)?),
-            Method::Eliminated => Solver::Eliminated(p.eliminated()?),
+            Method::Weighted { omega } => Solver::Weighted(problem.weighted(omega)?),
+            Method::Eliminated => Solver::Eliminated(problem.eliminated()?),
         };
         let scratch = vec![0.0; reference.points().len()];
         let mut plan = Plan {
             reference,
-            operator,
+            problem,
             method,
             solver,
             pins,
@@ -166,10 +176,14 @@ impl Plan {
             return self.solver.get().solve_into(points);
         }
         let hold_pins = hold.map(|k| (k, &*points));
-        let (p, pins) = problem(&self.reference, &self.operator, goal, via, hold_pins)?;
+        let ((set, len), pins) = pin_set(&self.reference, goal, via, hold_pins);
+        self.problem.repin(&set[..len])?;
         match (&mut self.solver, self.method) {
-            (Solver::Weighted(s), Method::Weighted { omega }) => s.refactor(&p, omega)?,
-            _ => self.solver = Solver::Eliminated(p.eliminated()?),
+            // Refactorized in place: no allocation once the storage has grown.
+            (Solver::Weighted(s), Method::Weighted { omega }) => {
+                s.refactor(&self.problem, omega)?
+            }
+            _ => self.solver = Solver::Eliminated(self.problem.eliminated()?),
         }
         self.pins = pins;
         self.solver.get().solve_into(&mut self.scratch)?;
