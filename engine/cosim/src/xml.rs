@@ -84,10 +84,10 @@ pub fn model_description_xml(d: &ModelDescription) -> String {
         }
         let numeric = matches!(v.ty, VarType::F64 | VarType::I64);
         if numeric {
-            if let Some(u) = &v.unit {
-                if v.ty == VarType::F64 {
-                    attr(&mut x, "unit", u);
-                }
+            if let Some(u) = &v.unit
+                && v.ty == VarType::F64
+            {
+                attr(&mut x, "unit", u);
             }
             if let Some(m) = v.min {
                 attr(&mut x, "min", &number_text(v.ty, m));

@@ -18,7 +18,7 @@ use pyo3::types::{PyString, PyTuple};
 
 pub fn register(r: &mut Registry) {
     r.register("python", "a Python object following mimic.Unit, in-process (module = \"pkg.mod:Class\")", |ctx, p| {
-        Python::attach(|py| PyUnit::instantiate(py, &ctx.name, p)).map_err(|e| ParamError::Other(e))
+        Python::attach(|py| PyUnit::instantiate(py, &ctx.name, p)).map_err(ParamError::Other)
     });
 }
 

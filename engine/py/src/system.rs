@@ -4,7 +4,7 @@ use crate::{RunError, SystemFileError, registry_with, results};
 use mimic_cosim::{Master, system};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicU64, Ordering};
 
@@ -20,7 +20,7 @@ pub struct System {
     master: Mutex<Option<Master>>,
 }
 
-fn load_master(path: &PathBuf) -> PyResult<Master> {
+fn load_master(path: &Path) -> PyResult<Master> {
     let settings = mimic_transport::ZenohSettings::from_system_file(path).map_err(|e| SystemFileError::new_err(e.to_string()))?;
     system::load(path, &registry_with(settings, mimic_transport::Role::Master)).map_err(|e| SystemFileError::new_err(e.to_string()))
 }

@@ -18,14 +18,14 @@ impl Master {
     #[inline]
     fn due(&self, u: usize, t: Time) -> bool {
         let s = self.units[u].step.0;
-        s == self.base_step.0 || (t.0 - self.start.0) % s == 0
+        s == self.base_step.0 || (t.0 - self.start.0).is_multiple_of(s)
     }
 
     /// Whether unit `u` ends a step at `t` (its outputs are refreshed then).
     #[inline]
     fn completes(&self, u: usize, t: Time) -> bool {
         let s = self.units[u].step.0;
-        s == self.base_step.0 || (t.0 - self.start.0) % s == 0 || t >= self.stop
+        s == self.base_step.0 || (t.0 - self.start.0).is_multiple_of(s) || t >= self.stop
     }
 
     /// One sweep over the units from `t` towards `t + h`. Units whose own step is longer

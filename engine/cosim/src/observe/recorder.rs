@@ -65,7 +65,7 @@ impl CsvRecorder {
 
     /// Writes a row if this communication point is one to record (`force` for the last).
     pub fn record(&mut self, t: Time, lanes: &Lanes, force: bool) -> io::Result<()> {
-        let due = self.seen % self.every == 0 || force;
+        let due = self.seen.is_multiple_of(self.every) || force;
         self.seen += 1;
         if !due {
             return Ok(());

@@ -47,6 +47,10 @@ struct Instance {
     step: Option<u64>,
 }
 
+/// A connection already made into an input `(unit, var)`: the element it sets (`None`: the
+/// whole input) and the source's text, for the "connected twice" message.
+type InputSource = (Option<usize>, String);
+
 impl Builder<'_> {
     fn problem(&mut self, span: Option<std::ops::Range<usize>>, error: V) {
         let line = span.map(|s| file::line_of(self.text, s.start));
@@ -72,10 +76,10 @@ impl Builder<'_> {
             self.problem(None, V::ZeroTime { field: "[system] step".into() });
         }
         let algorithm_name = sys.algorithm.unwrap_or(AlgorithmName::Jacobi);
-        if let Some(report) = &file.report {
-            if !base_dir.join(report.script.get_ref()).is_file() {
-                self.problem(Some(report.script.span()), V::MissingReportScript { script: report.script.get_ref().clone() });
-            }
+        if let Some(report) = &file.report
+            && !base_dir.join(report.script.get_ref()).is_file()
+        {
+            self.problem(Some(report.script.span()), V::MissingReportScript { script: report.script.get_ref().clone() });
         }
         if let (Some(a), Some(b), Some(h)) = (start, stop, step) {
             if b < a {
@@ -88,10 +92,10 @@ impl Builder<'_> {
         if !rtf.is_finite() || rtf < 0.0 {
             self.problem(None, V::BadRealTimeFactor { value: rtf });
         }
-        if let Some(tol) = sys.tolerance {
-            if !(tol.is_finite() && tol > 0.0) {
-                self.problem(None, V::BadTolerance { field: "tolerance", value: tol });
-            }
+        if let Some(tol) = sys.tolerance
+            && !(tol.is_finite() && tol > 0.0)
+        {
+            self.problem(None, V::BadTolerance { field: "tolerance", value: tol });
         }
 
         let units = self.instantiate(file, registry, base_dir, &sys.name, step);
@@ -163,10 +167,10 @@ impl Builder<'_> {
             let mut inst = Instance { name: name.clone(), unit: None, desc: None, step: None };
             if let Some(spec) = &us.step {
                 inst.step = self.time(&format!("unit '{name}': step"), spec);
-                if let (Some(s), Some(b)) = (inst.step, base) {
-                    if s == 0 || b == 0 || s % b != 0 {
-                        self.problem(span.clone(), V::StepNotMultiple { unit: name.clone(), step: format_secs(s), base: format_secs(b) });
-                    }
+                if let (Some(s), Some(b)) = (inst.step, base)
+                    && (s == 0 || b == 0 || s % b != 0)
+                {
+                    self.problem(span.clone(), V::StepNotMultiple { unit: name.clone(), step: format_secs(s), base: format_secs(b) });
                 }
             }
             let remote = matches!(us.extra.get("remote"), Some(ParamValue::Bool(true)));
@@ -206,7 +210,7 @@ impl Builder<'_> {
 
     fn connections(&mut self, file: &SystemFile, units: &Units) -> Vec<LinkPlan> {
         let mut links: Vec<LinkPlan> = Vec::new();
-        let mut sources: HashMap<(usize, usize), Vec<(Option<usize>, String)>> = HashMap::new();
+        let mut sources: HashMap<(usize, usize), Vec<InputSource>> = HashMap::new();
         for c in &file.connections {
             let (from_text, to_text) = (c.from.get_ref(), c.to.get_ref());
             let span = Some(c.from.span());
@@ -404,14 +408,14 @@ impl Builder<'_> {
                 fix: "remove the unit steps",
             });
         }
-        if units.len() > 1 {
-            if let Some(stuck) = units.iter().find(|u| u.desc.as_ref().is_some_and(|d| !d.capabilities.can_get_and_set_state)) {
-                self.problem(None, V::EarlyReturnUnsupported {
-                    unit: first.name.clone(),
-                    reason: format!("every unit to roll back, and '{}' cannot save its state", stuck.name),
-                    fix: "use units that can get/set state",
-                });
-            }
+        if units.len() > 1
+            && let Some(stuck) = units.iter().find(|u| u.desc.as_ref().is_some_and(|d| !d.capabilities.can_get_and_set_state))
+        {
+            self.problem(None, V::EarlyReturnUnsupported {
+                unit: first.name.clone(),
+                reason: format!("every unit to roll back, and '{}' cannot save its state", stuck.name),
+                fix: "use units that can get/set state",
+            });
         }
     }
 

@@ -171,8 +171,8 @@ impl Unit for LqrIkController {
         if let Some(e) = bad {
             return Err(fail(e));
         }
-        for i in 0..3 {
-            self.store.f64s_mut(qdot)[i] = dq[i] / dt;
+        for (v, d) in self.store.f64s_mut(qdot).iter_mut().zip(&dq) {
+            *v = d / dt;
         }
         self.store.f64s_mut(pv).copy_from_slice(&p);
         self.store.f64s_mut(prv).copy_from_slice(&r0);
