@@ -30,6 +30,19 @@ pub struct InitConfig {
     pub early_return_allowed: bool,
 }
 
+impl InitConfig {
+    /// Starting at `start`: no stop time, no tolerance, no early return (what a test or a
+    /// standalone unit driver usually wants; set the other fields with struct update syntax).
+    pub fn at(start: Time) -> Self {
+        Self {
+            start,
+            stop: None,
+            tolerance: None,
+            early_return_allowed: false,
+        }
+    }
+}
+
 /// How a `do_step` call ended (FMI `fmi3OK` with or without `earlyReturn`, or `fmi3Discard`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum StepOutcome {

@@ -169,22 +169,28 @@ pub(crate) fn check_conflicts(existing: &[Constraint], new: &Constraint) -> Resu
     };
     for c in existing {
         if std::mem::discriminant(c) == std::mem::discriminant(new) && c.index() == Some(index) {
-            for (dim, (&a, &b)) in c.target().iter().zip(new.target()).enumerate() {
-                if a != b {
-                    return Err(LteError::ContradictoryConstraints {
-                        kind: new.kind(),
-                        index,
-                        dim,
-                        first: a,
-                        second: b,
-                    });
-                }
-            }
-            return Err(LteError::DuplicateConstraint {
-                kind: new.kind(),
-                index,
-            });
+            return Err(conflict(new.kind(), index, c.target(), new.target()));
         }
     }
     Ok(())
+}
+
+/// The error for two `kind` constraints at the same point: contradictory (naming the first
+/// dimension where the targets differ) or duplicate.
+pub(crate) fn conflict(
+    kind: &'static str,
+    index: usize,
+    first: &[f64],
+    second: &[f64],
+) -> LteError {
+    match first.iter().zip(second).position(|(a, b)| a != b) {
+        Some(dim) => LteError::ContradictoryConstraints {
+            kind,
+            index,
+            dim,
+            first: first[dim],
+            second: second[dim],
+        },
+        None => LteError::DuplicateConstraint { kind, index },
+    }
 }

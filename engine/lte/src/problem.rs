@@ -1,6 +1,6 @@
 //! An LTE problem: a reference trajectory, its local path properties and constraints.
 
-use crate::constraint::{Constraint, check_conflicts};
+use crate::constraint::{Constraint, check_conflicts, conflict};
 use crate::error::{LteError, Result, check_weight};
 use crate::operator::OperatorSpec;
 use crate::rows::RowSystem;
@@ -83,19 +83,7 @@ impl LteProblem {
                 });
             }
             if let Some(&(_, first)) = pins[..k].iter().find(|(i, _)| *i == index) {
-                if let Some(dim) = (0..m).find(|&d| first[d] != target[d]) {
-                    return Err(LteError::ContradictoryConstraints {
-                        kind: "positional",
-                        index,
-                        dim,
-                        first: first[dim],
-                        second: target[dim],
-                    });
-                }
-                return Err(LteError::DuplicateConstraint {
-                    kind: "positional",
-                    index,
-                });
+                return Err(conflict("positional", index, first, target));
             }
         }
         while self.constraints.len() > pins.len() {

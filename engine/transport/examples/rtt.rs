@@ -39,7 +39,7 @@ fn large_arrays() {
         let name = if shm { "big_shm" } else { "big_tcp" };
         let mut c = child(&["large", name, if shm { "1" } else { "0" }]);
         let mut u = RemoteUnit::connect(&master, UnitKeys::new("bench", name).unwrap(), RemoteOptions::default()).unwrap();
-        u.enter_initialization(&mimic_cosim::InitConfig { start: mimic_cosim::Time(0), stop: None, tolerance: None, early_return_allowed: false }).unwrap();
+        u.enter_initialization(&mimic_cosim::InitConfig::at(mimic_cosim::Time(0))).unwrap();
         u.exit_initialization().unwrap();
         let (uin, yout) = (ValueRef(3), ValueRef(4));
         let input: Vec<f64> = (0..ELEMS).map(|i| i as f64).collect();
@@ -120,7 +120,7 @@ fn main() {
     // One remote unit: set input, step, get output — the master's pattern.
     children.push(child(&["unit", "u0"]));
     let mut u = RemoteUnit::connect(&master, UnitKeys::new("bench", "u0").unwrap(), RemoteOptions::default()).unwrap();
-    u.enter_initialization(&mimic_cosim::InitConfig { start: mimic_cosim::Time(0), stop: None, tolerance: None, early_return_allowed: false }).unwrap();
+    u.enter_initialization(&mimic_cosim::InitConfig::at(mimic_cosim::Time(0))).unwrap();
     u.exit_initialization().unwrap();
     let (uin, yout) = (ValueRef(1), ValueRef(2));
     let mut y = [0.0];
@@ -153,7 +153,7 @@ fn main() {
             .map(|name| RemoteUnit::connect(&master, UnitKeys::new("bench", name).unwrap(), RemoteOptions::default()).unwrap())
             .collect();
         for u in &mut units {
-            u.enter_initialization(&mimic_cosim::InitConfig { start: mimic_cosim::Time(0), stop: None, tolerance: None, early_return_allowed: false }).unwrap();
+            u.enter_initialization(&mimic_cosim::InitConfig::at(mimic_cosim::Time(0))).unwrap();
             u.exit_initialization().unwrap();
         }
         let mut per = Vec::new();

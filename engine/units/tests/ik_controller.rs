@@ -43,12 +43,7 @@ fn get(u: &mut dyn Unit, name: &str, n: usize) -> Vec<f64> {
 }
 
 fn init(u: &mut dyn Unit) {
-    u.enter_initialization(&InitConfig {
-        start: Time(0),
-        stop: None,
-        tolerance: None,
-        early_return_allowed: false,
-    })
+    u.enter_initialization(&InitConfig::at(Time(0)))
     .unwrap();
 }
 

@@ -33,12 +33,7 @@ fn step_allocates_nothing_with_every_obstacle_kind() {
         ("mesh_counts", floats(&[6.0])),
     ]);
     let mut unit = mimic_units::reactive_avoider::build(&p).unwrap();
-    let cfg = InitConfig {
-        start: Time(0),
-        stop: None,
-        tolerance: None,
-        early_return_allowed: false,
-    };
+    let cfg = InitConfig::at(Time(0));
     unit.enter_initialization(&cfg).unwrap();
     unit.exit_initialization().unwrap();
     let desc = unit.description().clone();

@@ -34,12 +34,7 @@ fn vr(u: &dyn Unit, name: &str) -> mimic_cosim::ValueRef {
 }
 
 fn start(u: &mut dyn Unit) {
-    let cfg = InitConfig {
-        start: Time(0),
-        stop: Some(Time(3_000_000_000)),
-        tolerance: None,
-        early_return_allowed: false,
-    };
+    let cfg = InitConfig { stop: Some(Time(3_000_000_000)), ..InitConfig::at(Time(0)) };
     u.enter_initialization(&cfg).unwrap();
     u.exit_initialization().unwrap();
 }

@@ -44,12 +44,7 @@ fn path_bends_around_a_sphere_that_moves_onto_it() {
         ("spheres", floats(&[0.0, 0.6, 0.15])),
     ]);
     let mut unit = build(&p).unwrap();
-    let cfg = InitConfig {
-        start: Time(0),
-        stop: None,
-        tolerance: None,
-        early_return_allowed: false,
-    };
+    let cfg = InitConfig::at(Time(0));
     unit.enter_initialization(&cfg).unwrap();
     unit.exit_initialization().unwrap();
     let desc = unit.description().clone();
@@ -130,12 +125,7 @@ fn bend_around(
     )];
     pairs.extend(params.iter().cloned());
     let mut unit = build_avoider(&Params::from_pairs(&pairs)).unwrap();
-    let cfg = InitConfig {
-        start: Time(0),
-        stop: None,
-        tolerance: None,
-        early_return_allowed: false,
-    };
+    let cfg = InitConfig::at(Time(0));
     unit.enter_initialization(&cfg).unwrap();
     unit.exit_initialization().unwrap();
     let desc = unit.description().clone();
@@ -232,12 +222,7 @@ fn mixed_obstacles_and_bad_records_name_the_obstacle() {
         ("capsules", floats(&[0.0, 0.4, 0.0, 0.6, 0.05])),
     ]);
     let mut unit: Box<dyn Unit> = build(&p).unwrap();
-    let cfg = InitConfig {
-        start: Time(0),
-        stop: None,
-        tolerance: None,
-        early_return_allowed: false,
-    };
+    let cfg = InitConfig::at(Time(0));
     unit.enter_initialization(&cfg).unwrap();
     unit.exit_initialization().unwrap();
     let desc = unit.description().clone();

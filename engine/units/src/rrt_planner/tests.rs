@@ -48,12 +48,7 @@ fn params(extra: &[(&str, ParamValue)]) -> Params {
 #[test]
 fn plans_around_the_sphere_and_plays_to_the_goal() {
     let mut unit = build(&params(&[])).unwrap();
-    let cfg = InitConfig {
-        start: Time(0),
-        stop: None,
-        tolerance: None,
-        early_return_allowed: false,
-    };
+    let cfg = InitConfig::at(Time(0));
     unit.enter_initialization(&cfg).unwrap();
     unit.exit_initialization().unwrap();
     let desc = unit.description().clone();
@@ -103,12 +98,7 @@ fn bad_parameters_name_the_culprit() {
 /// clearance to the sphere and the `d_sum` / `end_error` outputs.
 fn play(extra: &[(&str, ParamValue)]) -> ([f64; 2], f64, f64, f64) {
     let mut unit = build(&params(extra)).unwrap();
-    let cfg = InitConfig {
-        start: Time(0),
-        stop: None,
-        tolerance: None,
-        early_return_allowed: false,
-    };
+    let cfg = InitConfig::at(Time(0));
     unit.enter_initialization(&cfg).unwrap();
     unit.exit_initialization().unwrap();
     let desc = unit.description().clone();

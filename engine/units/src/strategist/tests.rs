@@ -100,7 +100,7 @@ fn referee_robot_and_human_play_a_full_legal_game() {
     let mut referee = build_referee(&p(&[("first", ParamValue::Int(0)), ("seed", ParamValue::Int(3))])).unwrap();
     let mut robot = build_player(&p(&[("player", ParamValue::Str("robot".into())), ("index", ParamValue::Int(0)), ("constraints", ParamValue::Str("with_repositioning".into()))])).unwrap();
     let mut human = build_player(&p(&[("player", ParamValue::Str("human".into())), ("index", ParamValue::Int(1))])).unwrap();
-    let cfg = InitConfig { start: Time(0), stop: None, tolerance: None, early_return_allowed: false };
+    let cfg = InitConfig::at(Time(0));
     for u in [&mut referee, &mut robot, &mut human] {
         u.enter_initialization(&cfg).unwrap();
         u.exit_initialization().unwrap();
