@@ -1,34 +1,12 @@
 //! The comparison hot path allocates nothing: `similarity` on stored trees, and the
 //! baselines once their scratch has grown to the longest path.
 
+use mimic_alloc_count::allocations;
 use mimic_classify::baselines::{Scratch, discrete_frechet, dtw, lcss_distance};
 use mimic_classify::{BasisMethod, CurvatureTree, PathView, TreeConfig, similarity};
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-
-/// Counts allocations of the current thread only (the test harness allocates on others).
-struct Counting;
-
-thread_local! {
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-fn allocations() -> usize {
-    ALLOCATIONS.with(Cell::get)
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
 
 #[global_allocator]
-static GLOBAL: Counting = Counting;
+static ALLOCATOR: mimic_alloc_count::CountingAllocator = mimic_alloc_count::CountingAllocator;
 
 #[test]
 fn comparisons_do_not_allocate() {

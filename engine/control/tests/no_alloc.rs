@@ -1,41 +1,13 @@
 //! The solve loops allocate nothing once the buffers are sized.
 mod common;
 use common::model;
+use mimic_alloc_count::allocations;
 use mimic_control::ik::{Ik, IkParams, Task};
 use mimic_control::lqr_ik::{LqrIk, LqrIkParams};
 use nalgebra::{DMatrix, Matrix3, Vector3};
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
-
-struct Counting;
-static ALLOCS: AtomicUsize = AtomicUsize::new(0);
-thread_local! {
-    // Count only this thread's allocations (the test harness allocates on its own threads).
-    static COUNT: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
-}
-
-fn count() {
-    if COUNT.with(|c| c.get()) {
-        ALLOCS.fetch_add(1, Ordering::SeqCst);
-    }
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        count();
-        unsafe { System.alloc(l) }
-    }
-    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
-        unsafe { System.dealloc(p, l) }
-    }
-    unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
-        count();
-        unsafe { System.realloc(p, l, n) }
-    }
-}
 
 #[global_allocator]
-static A: Counting = Counting;
+static ALLOCATOR: mimic_alloc_count::CountingAllocator = mimic_alloc_count::CountingAllocator;
 
 #[test]
 fn ik_step_and_lqr_ik_do_not_allocate() {
@@ -58,8 +30,7 @@ fn ik_step_and_lqr_ik_do_not_allocate() {
     let j = DMatrix::from_fn(3, 7, |r, c| ((r * 7 + c) as f64).sin());
     let mut dq2 = [0.0; 7];
     ik.step(&m, &q, &mut dq).unwrap(); // warm-up
-    let before = ALLOCS.load(Ordering::SeqCst);
-    COUNT.with(|c| c.set(true));
+    let before = allocations();
     for _ in 0..50 {
         ik.step(&m, &q, &mut dq).unwrap();
         for (a, d) in q.iter_mut().zip(&dq) {
@@ -68,8 +39,7 @@ fn ik_step_and_lqr_ik_do_not_allocate() {
         lqr.control(&j, &[0.01, 0.02, -0.01], &[0.0; 7], &mut dq2)
             .unwrap();
     }
-    COUNT.with(|c| c.set(false));
-    let n = ALLOCS.load(Ordering::SeqCst) - before;
+    let n = allocations() - before;
     assert_eq!(n, 0, "{n} allocations in 50 steps");
 }
 
@@ -109,8 +79,7 @@ fn ilqr_cost_augmentation_tracker_and_rls_do_not_allocate() {
     let mut s = [0.0, 1.0];
     let pt = mimic_control::particle::Particle::default();
     s = pt.step(s, tr.step(s).unwrap());
-    let before = ALLOCS.load(Ordering::SeqCst);
-    COUNT.with(|c| c.set(true));
+    let before = allocations();
     for k in 0..50 {
         ilqr.control(&mut task, &q, &p_ref, &dq_ref, &mut dq)
             .unwrap();
@@ -121,8 +90,7 @@ fn ilqr_cost_augmentation_tracker_and_rls_do_not_allocate() {
         s = pt.step(s, u);
         rls.update_unit(k, 1e3, 0.1).unwrap();
     }
-    COUNT.with(|c| c.set(false));
-    let n = ALLOCS.load(Ordering::SeqCst) - before;
+    let n = allocations() - before;
     assert_eq!(n, 0, "{n} allocations in 50 steps");
 }
 
@@ -151,9 +119,15 @@ fn humanoid_step_with_collision_support_polygon_and_imitation_does_not_allocate(
     let mut feet = Vec::new();
     for f in ["l_sole", "r_sole"] {
         feet.push(Task::position(site(&m, f), *ws.site_position(site(&m, f))));
-        feet.push(Task::orientation(site(&m, f), ws.site_rotation(site(&m, f))));
+        feet.push(Task::orientation(
+            site(&m, f),
+            ws.site_rotation(site(&m, f)),
+        ));
     }
-    let neck = [m.joint_id("neck_yaw").unwrap(), m.joint_id("neck_pitch").unwrap()];
+    let neck = [
+        m.joint_id("neck_yaw").unwrap(),
+        m.joint_id("neck_pitch").unwrap(),
+    ];
     let levels = vec![
         feet,
         vec![Task::com_support(corners, 0.03, 0.02)],
@@ -180,16 +154,14 @@ fn humanoid_step_with_collision_support_polygon_and_imitation_does_not_allocate(
     let mut ik = mimic_control::ik::Ik::with_collision(&m, levels, p, 1, ca).unwrap();
     let mut dq = vec![0.0; m.nv];
     ik.step(&m, &q, &mut dq).unwrap(); // warm-up
-    let before = ALLOCS.load(Ordering::SeqCst);
+    let before = allocations();
     let mut active = 0;
-    COUNT.with(|c| c.set(true));
     for _ in 0..100 {
         ik.step(&m, &q, &mut dq).unwrap();
         active += ik.active_rows(1);
         integrate(&m, &mut q, &dq, 1.0).unwrap();
     }
-    COUNT.with(|c| c.set(false));
-    let n = ALLOCS.load(Ordering::SeqCst) - before;
+    let n = allocations() - before;
     assert!(active > 0, "the collision rows must have been active");
     assert_eq!(n, 0, "{n} allocations in 100 humanoid steps");
 }

@@ -1,28 +1,13 @@
 //! The FK/Jacobian hot path allocates nothing: a counting global allocator watches
 //! `forward`, `site_jacobian` and `com_jacobian` on the humanoid after the workspace exists.
 
-use std::alloc::{GlobalAlloc, Layout, System};
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
+use mimic_alloc_count::allocations;
 use mimic_kin::{BodyId, Model};
 
-struct Counting;
-
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
-
 #[global_allocator]
-static GLOBAL: Counting = Counting;
+static ALLOCATOR: mimic_alloc_count::CountingAllocator = mimic_alloc_count::CountingAllocator;
 
 #[test]
 fn forward_and_jacobians_do_not_allocate() {
@@ -38,7 +23,7 @@ fn forward_and_jacobians_do_not_allocate() {
     );
     let mut q = model.qpos0.clone();
 
-    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    let before = allocations();
     for k in 0..100 {
         q[7 + k % 34] += 0.01;
         model.forward(&q, &mut ws).unwrap();
@@ -46,7 +31,7 @@ fn forward_and_jacobians_do_not_allocate() {
         model.site_jacobian(&ws, r, &mut jp, &mut jr).unwrap();
         model.com_jacobian(&ws, BodyId(0), &mut jc).unwrap();
     }
-    let after = ALLOCATIONS.load(Ordering::SeqCst);
+    let after = allocations();
     assert_eq!(
         after - before,
         0,

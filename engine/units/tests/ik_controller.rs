@@ -8,8 +8,10 @@ use mimic_cosim::{
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
-mod counting_alloc;
-use counting_alloc::allocations;
+use mimic_alloc_count::allocations;
+
+#[global_allocator]
+static ALLOCATOR: mimic_alloc_count::CountingAllocator = mimic_alloc_count::CountingAllocator;
 
 fn models() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../py-sims/models")
@@ -43,8 +45,7 @@ fn get(u: &mut dyn Unit, name: &str, n: usize) -> Vec<f64> {
 }
 
 fn init(u: &mut dyn Unit) {
-    u.enter_initialization(&InitConfig::at(Time(0)))
-    .unwrap();
+    u.enter_initialization(&InitConfig::at(Time(0))).unwrap();
 }
 
 /// The HRP-4 "stand" keyframe: pelvis pose and the 34 joints.

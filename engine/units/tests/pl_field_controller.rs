@@ -7,8 +7,10 @@ use mimic_cosim::{Duration, InitConfig, ParamError, ParamValue, Params, Time, Un
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
-mod counting_alloc;
-use counting_alloc::allocations;
+use mimic_alloc_count::allocations;
+
+#[global_allocator]
+static ALLOCATOR: mimic_alloc_count::CountingAllocator = mimic_alloc_count::CountingAllocator;
 
 const SCENARIO: &str = r#"
 demonstrations = "data/tunnel_demos.csv"

@@ -9,8 +9,10 @@ use common::{dir_with_reference, reference};
 use mimic_cosim::{Duration, InitConfig, ParamValue, Params, Time, Unit, UnitContext};
 use std::collections::BTreeMap;
 
-mod counting_alloc;
-use counting_alloc::allocations;
+use mimic_alloc_count::allocations;
+
+#[global_allocator]
+static ALLOCATOR: mimic_alloc_count::CountingAllocator = mimic_alloc_count::CountingAllocator;
 
 fn planner(tag: &str, method: &str) -> (Box<dyn Unit>, common::Rows) {
     let rows = reference(201, 2.0);
@@ -33,7 +35,10 @@ fn vr(u: &dyn Unit, name: &str) -> mimic_cosim::ValueRef {
 }
 
 fn start(u: &mut dyn Unit) {
-    let cfg = InitConfig { stop: Some(Time(2_000_000_000)), ..InitConfig::at(Time(0)) };
+    let cfg = InitConfig {
+        stop: Some(Time(2_000_000_000)),
+        ..InitConfig::at(Time(0))
+    };
     u.enter_initialization(&cfg).unwrap();
     u.exit_initialization().unwrap();
 }

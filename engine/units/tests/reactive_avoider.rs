@@ -3,8 +3,10 @@
 
 use mimic_cosim::{Duration, InitConfig, ParamValue, Params, Time};
 
-mod counting_alloc;
-use counting_alloc::allocations;
+use mimic_alloc_count::allocations;
+
+#[global_allocator]
+static ALLOCATOR: mimic_alloc_count::CountingAllocator = mimic_alloc_count::CountingAllocator;
 
 fn floats(v: &[f64]) -> ParamValue {
     ParamValue::Array(v.iter().map(|&x| ParamValue::Float(x)).collect())

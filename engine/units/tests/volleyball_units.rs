@@ -9,8 +9,10 @@ use mimic_units::volleyball::impact::Parabola;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
-mod counting_alloc;
-use counting_alloc::allocations;
+use mimic_alloc_count::allocations;
+
+#[global_allocator]
+static ALLOCATOR: mimic_alloc_count::CountingAllocator = mimic_alloc_count::CountingAllocator;
 
 const G: f64 = 2.539;
 
@@ -34,7 +36,10 @@ fn vr(u: &dyn Unit, name: &str) -> mimic_cosim::ValueRef {
 }
 
 fn start(u: &mut dyn Unit) {
-    let cfg = InitConfig { stop: Some(Time(3_000_000_000)), ..InitConfig::at(Time(0)) };
+    let cfg = InitConfig {
+        stop: Some(Time(3_000_000_000)),
+        ..InitConfig::at(Time(0))
+    };
     u.enter_initialization(&cfg).unwrap();
     u.exit_initialization().unwrap();
 }

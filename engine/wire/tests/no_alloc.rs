@@ -1,47 +1,15 @@
 //! Encoding a step into a warmed-up buffer allocates nothing (counted by a global
 //! allocator that only counts on the thread under test).
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-
 use mimic_cosim::{Duration, Time, ValueRef};
 use mimic_wire::{Assign, Envelope, Outcome, Reply, Request, TypedRefs, TypedValues, encode_into};
 
-struct Counting;
-
-thread_local! {
-    static ARMED: Cell<bool> = const { Cell::new(false) };
-    static COUNT: Cell<usize> = const { Cell::new(0) };
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        if ARMED.with(Cell::get) {
-            COUNT.with(|c| c.set(c.get() + 1));
-        }
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        if ARMED.with(Cell::get) {
-            COUNT.with(|c| c.set(c.get() + 1));
-        }
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-
 #[global_allocator]
-static ALLOC: Counting = Counting;
+static ALLOCATOR: mimic_alloc_count::CountingAllocator = mimic_alloc_count::CountingAllocator;
 
 /// Allocations made by `f` on this thread.
 fn allocations(f: impl FnOnce()) -> usize {
-    COUNT.with(|c| c.set(0));
-    ARMED.with(|a| a.set(true));
-    f();
-    ARMED.with(|a| a.set(false));
-    COUNT.with(Cell::get)
+    mimic_alloc_count::allocations_during(f).0
 }
 
 #[test]
@@ -84,7 +52,7 @@ fn step_request_and_reply_encode_without_allocating_after_warm_up() {
     encode_into(&request, &mut buf).unwrap();
     encode_into(&reply, &mut buf).unwrap();
     assert!(
-        allocations(|| drop(Vec::<u8>::with_capacity(8))) == 1,
+        allocations(|| drop(std::hint::black_box(Vec::<u8>::with_capacity(8)))) == 1,
         "the counter counts"
     );
     let n = allocations(|| {
