@@ -1,5 +1,9 @@
-//! Diagnostic: plays a few study games and writes every (state, stroke) that the thesis
-//! physics refuses to `out/pool_aborts.json`.
+//! Diagnostic: plays study games and writes to `out/pool_aborts.json` every (state, stroke,
+//! reason) that the thesis physics refuses, and every accepted stroke whose rest state the
+//! rules' tidying cannot make valid (with the untidied state in the reason).
+//!
+//! Usage: `pool_abort_dump [GAMES_PER_START (5)] [SETTING,SETTING,..]` (names as in
+//! `docs/pool.md`, e.g. `with-repositioning/human/d1`; default: all nine).
 use std::sync::Mutex;
 
 use mimic_pool::{
@@ -21,13 +25,25 @@ impl ShotSimulator for Recorder {
     }
     fn simulate(&self, state: &TableState, stroke: &Stroke) -> Result<ShotOutcome, PoolError> {
         let r = self.sim.simulate(state, stroke);
-        if let Err(e) = &r
-            && matches!(e, PoolError::EventBudget(_)) {
-                self.failed
-                    .lock()
-                    .unwrap()
-                    .push((*state, *stroke, e.to_string()));
+        let refused = match &r {
+            Err(e) => Some(e.to_string()),
+            // a shot the physics accepts must leave a state it would accept in turn
+            // once the rules have tidied it (a pocketed cue ball is the rules' business)
+            Ok(out) => {
+                let mut rest = out.final_state;
+                mimic_strategy::rules::tidy_rest_state(self.geometry(), &mut rest);
+                match mimic_pool::validate_state(self.geometry(), &rest) {
+                    Err(PoolError::CueBallPocketed) | Ok(()) => None,
+                    Err(e) => Some(format!(
+                        "left a rest state the tidying cannot mend: {e}; untidied: {}",
+                        serde_json::to_string(&out.final_state).unwrap()
+                    )),
+                }
             }
+        };
+        if let Some(why) = refused {
+            self.failed.lock().unwrap().push((*state, *stroke, why));
+        }
         r
     }
 }
@@ -50,7 +66,16 @@ fn main() {
         max_shots: 150,
     };
     let settings = thesis_settings();
+    // optional second argument: a comma-separated list of setting names to play
+    let only: Option<Vec<String>> = std::env::args()
+        .nth(2)
+        .map(|s| s.split(',').map(str::to_owned).collect());
     for (i, s) in settings.iter().enumerate() {
+        if let Some(names) = &only
+            && !names.iter().any(|n| *n == s.name())
+        {
+            continue;
+        }
         let r = run_setting(&rec, &reach, &cfg, *s, i, None).unwrap();
         eprintln!(
             "{}: robot {} aborted {} ({:.1}s)",

@@ -11,6 +11,9 @@ use mimic_pool::{Ball, BallId, ShotOutcome, TableGeometry, TableState};
 use crate::error::{Result, StrategyError};
 use crate::geometry::placement_free;
 
+mod tidy;
+pub use tidy::{nearest_free_spot, tidy_rest_state};
+
 /// The two groups of object balls.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 pub enum Group {
@@ -293,44 +296,6 @@ impl Game {
             x += 0.25 * g.ball_radius;
         }
         self.table.balls[8] = Ball::at_rest([x, y]);
-    }
-}
-
-/// Makes a simulator's rest state valid input for the next shot: balls resting beyond the
-/// cushion noses (in the pocket jaws) are pushed back to the playing area, and overlaps of
-/// rounding size (< 1 mm) are resolved by moving the later ball apart along the line of
-/// centres. Larger overlaps are left for the simulator to reject.
-pub fn tidy_rest_state(g: &TableGeometry, table: &mut TableState) {
-    let r = g.ball_radius;
-    let clearance = 2.0 * r + 1e-7;
-    for _ in 0..4 {
-        let mut moved = false;
-        for b in table.balls.iter_mut().filter(|b| b.on_table()) {
-            let x = b.pos[0].clamp(r + 1e-9, g.length - r - 1e-9);
-            let y = b.pos[1].clamp(r + 1e-9, g.width - r - 1e-9);
-            if x != b.pos[0] || y != b.pos[1] {
-                b.pos = [x, y];
-                moved = true;
-            }
-        }
-        for i in 0..table.balls.len() {
-            for j in i + 1..table.balls.len() {
-                let (a, b) = (table.balls[i], table.balls[j]);
-                if !(a.on_table() && b.on_table()) {
-                    continue;
-                }
-                let d = [b.pos[0] - a.pos[0], b.pos[1] - a.pos[1]];
-                let n = d[0].hypot(d[1]);
-                if n < clearance && n > 2.0 * r - 1e-3 && n > 0.0 {
-                    let push = clearance - n;
-                    table.balls[j].pos = [b.pos[0] + d[0] / n * push, b.pos[1] + d[1] / n * push];
-                    moved = true;
-                }
-            }
-        }
-        if !moved {
-            break;
-        }
     }
 }
 
