@@ -6,7 +6,9 @@
 //! * [`ThesisPhysics`]: the thesis' physics (stroke, sliding, rolling, spin decay (C.1),
 //!   ball-ball and ball-cushion collisions, pockets) with the calibrated coefficients
 //!   ([`ThesisParams`]), simulated event by event in closed form.
-//! * [`validate_state`] / [`validate_stroke`]: the input checks every simulator shares.
+//! * [`validate_state`] / [`validate_stroke`]: the input checks every simulator shares, and
+//!   [`tidy_rest_state`], which makes a rest state valid input for the next shot (a ball
+//!   resting in a pocket jaw moves to the nearest free point).
 
 mod error;
 mod motion;
@@ -16,6 +18,7 @@ mod resolve;
 mod search;
 pub mod table;
 mod thesis;
+mod tidy;
 mod validate;
 
 pub use error::{PoolError, Result};
@@ -26,4 +29,5 @@ pub use table::{
     Stroke, TableGeometry, TableState,
 };
 pub use thesis::{DEFAULT_MAX_EVENTS, Observer, ThesisPhysics};
+pub use tidy::{nearest_free_spot, tidy_rest_state};
 pub use validate::{POSITION_TOL, validate_state, validate_stroke};

@@ -173,7 +173,7 @@ fn random_strokes_into_racks_and_touching_clusters_always_settle() {
             .unwrap_or_else(|e| panic!("shot {i}: {e}"));
         // No two balls at rest overlap beyond the validation tolerance (what the 1 um shifts
         // of resting contacts could break). Balls may rest in a pocket's jaws, beyond the
-        // cushion line; the rules tidy those (`mimic_strategy::rules::tidy_rest_state`).
+        // cushion line; the table units and the rules tidy those (`mimic_pool::tidy_rest_state`).
         let on: Vec<[f64; 2]> = out
             .final_state
             .balls

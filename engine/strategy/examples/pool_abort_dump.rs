@@ -31,7 +31,7 @@ impl ShotSimulator for Recorder {
             // once the rules have tidied it (a pocketed cue ball is the rules' business)
             Ok(out) => {
                 let mut rest = out.final_state;
-                mimic_strategy::rules::tidy_rest_state(self.geometry(), &mut rest);
+                mimic_pool::tidy_rest_state(self.geometry(), &mut rest);
                 match mimic_pool::validate_state(self.geometry(), &rest) {
                     Err(PoolError::CueBallPocketed) | Ok(()) => None,
                     Err(e) => Some(format!(

@@ -6,13 +6,10 @@
 //! after it; an 8 ball pocketed on the break is re-spotted; no call-shot (any legally
 //! pocketed own ball continues the turn); three consecutive fouls do not lose.
 
-use mimic_pool::{Ball, BallId, ShotOutcome, TableGeometry, TableState};
+use mimic_pool::{Ball, BallId, ShotOutcome, TableGeometry, TableState, tidy_rest_state};
 
 use crate::error::{Result, StrategyError};
 use crate::geometry::placement_free;
-
-mod tidy;
-pub use tidy::{nearest_free_spot, tidy_rest_state};
 
 /// The two groups of object balls.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]

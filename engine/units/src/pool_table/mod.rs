@@ -2,7 +2,9 @@
 //!
 //! A stroke is played whenever the input counter `shoot` changes; the whole shot is simulated
 //! to rest inside that one step (event-based, typically 10 us to 1 ms), so the outputs after
-//! the step show the table at rest and the events of the shot. Ball in hand: when `place`
+//! the step show the table at rest and the events of the shot. The rest state is tidied for the
+//! next stroke ([`mimic_pool::tidy_rest_state`]: a ball resting in a pocket jaw moves to the
+//! nearest free point of the playing area, rounding overlaps are pushed apart). Ball in hand: when `place`
 //! changes, the cue ball is put at `cue_place` first (also un-pocketing it); `rerack` changes
 //! rack the table again. Same step, order: rerack, place, shoot.
 //!
@@ -80,6 +82,10 @@ fn start_state(layout: &str, g: &TableGeometry) -> TableState {
 }
 
 pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
+    Ok(Box::new(build_table(p)?))
+}
+
+fn build_table(p: &Params) -> Result<PoolTable, ParamError> {
     let layout = p.choice_or("layout", "rack", &["rack", "cue_only"])?;
     let max_events = p.usize_or("max_events", mimic_pool::DEFAULT_MAX_EVENTS)?;
     let sim = ThesisPhysics::default().with_max_events(max_events.max(1));
@@ -185,7 +191,7 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
         seen_place,
         seen_rerack,
     };
-    Ok(Box::new(PoolTable { desc, store, v, sim, initial }))
+    Ok(PoolTable { desc, store, v, sim, initial })
 }
 
 fn mask(s: &TableState) -> i64 {
@@ -250,6 +256,9 @@ impl PoolTable {
             .simulate(&table, &stroke)
             .map_err(|e| UnitError::Failed(format!("pool_table: stroke rejected: {e}")))?;
         table = out.final_state;
+        // a ball resting in a pocket jaw (beyond the cushion line) is not valid input for the
+        // next stroke: it moves to the nearest free point of the playing area
+        mimic_pool::tidy_rest_state(self.sim.geometry(), &mut table);
         let cushions = out.events.iter().filter(|e| matches!(e, ShotEvent::Cushion { .. })).count();
         let dropped = out.pocketed().fold(0i64, |m, (b, _)| m | (1 << b));
         let v = &self.v;
@@ -289,3 +298,6 @@ impl Unit for PoolTable {
         Ok(StepOutcome::Complete)
     }
 }
+
+#[cfg(test)]
+mod tests;

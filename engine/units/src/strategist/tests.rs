@@ -77,7 +77,7 @@ impl HarnessTable {
             let rail = out.rail_after_contact();
             let mask = out.pocketed().fold(0i64, |m, (b, _)| m | 1 << b);
             self.state = out.final_state;
-            mimic_strategy::rules::tidy_rest_state(self.sim.geometry(), &mut self.state);
+            mimic_pool::tidy_rest_state(self.sim.geometry(), &mut self.state);
             self.report = (first, rail, mask);
         }
         let pos: Vec<f64> = self.state.balls.iter().flat_map(|b| b.pos).collect();

@@ -1,4 +1,5 @@
-//! Making a simulator's rest state valid input for the next shot.
+//! Making a simulator's rest state valid input for the next shot: the table units do it after
+//! every shot, and the 8-ball rules on the state they keep (`mimic_strategy::rules`).
 //!
 //! The thesis physics (and pymunk) can leave a ball at rest a few mm beyond a cushion nose,
 //! in a pocket's jaw, where the playing rectangle `[r, L - r] x [r, W - r]` that every shot's
@@ -16,7 +17,8 @@
 //! rectangle's corners. The nearest feasible candidate is the answer (`O(n^3)` for `n` <= 16
 //! balls, microseconds).
 
-use mimic_pool::{BallId, N_BALLS, POSITION_TOL, TableGeometry, TableState};
+use crate::table::{BallId, N_BALLS, TableGeometry, TableState};
+use crate::validate::POSITION_TOL;
 
 /// The distance a moved ball keeps from every other: the validation's `2r`, plus a margin.
 const CLEARANCE_MARGIN: f64 = 1e-7;

@@ -5,10 +5,12 @@
 //! with-repositioning/human/d1 and fake-repositioning/human/d0, 1200 games per start) that the
 //! old tidying (clamp onto the playing rectangle, push apart overlaps below 1 mm) left invalid:
 //! the clamped ball landed 1.2-7.7 mm deep in a ball resting at the jaw, the next stroke was
-//! refused and 3 games were abandoned. Written by `examples/pool_abort_dump.rs`.
+//! refused and 3 games were abandoned. Written by
+//! `engine/strategy/examples/pool_abort_dump.rs`.
 
-use mimic_pool::{Ball, PoolError, TableGeometry, TableState, validate_state};
-use mimic_strategy::rules::{nearest_free_spot, tidy_rest_state};
+use mimic_pool::{
+    Ball, PoolError, TableGeometry, TableState, nearest_free_spot, tidy_rest_state, validate_state,
+};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
