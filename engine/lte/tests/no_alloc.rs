@@ -1,7 +1,8 @@
 //! The replanning hot path allocates nothing: a counting global allocator watches
 //! `set_target` + `solve_into` on factorized solvers, and a change of the constraint set
-//! through `LteProblem::repin` + `WeightedSolver::refactor` once the storage has grown. (One
-//! test function: the counter is global, a second test running in parallel would be counted.)
+//! through `LteProblem::repin` + `WeightedSolver::refactor` / `EliminatedSolver::refactor`
+//! once the storage has grown. (The counter counts the test's own thread only, so the tests
+//! may run in parallel.)
 
 mod common;
 
@@ -127,4 +128,101 @@ fn replanning_does_not_allocate() {
         out, expect,
         "repin + refactor gives the fresh problem's plan"
     );
+}
+
+#[test]
+fn eliminated_refactor_does_not_allocate_once_grown() {
+    // The exact limit with a new pin set every cycle (the planner's continuity hold, method
+    // "eliminated"), for both factorizations of the free part. After one cycle has grown the
+    // storage, 10 re-pins + refactorizations allocate nothing, and the last plan is
+    // bit-identical to a freshly built eliminated solver's.
+    let traj = helix(500);
+    let end = traj.point(499).to_vec();
+    let prepared: Vec<Vec<(usize, Vec<f64>)>> = (0..10)
+        .map(|k| {
+            let hold = 40 + 13 * k;
+            let mut pins = vec![(hold, traj.point(hold).to_vec())];
+            if k % 3 != 0 {
+                pins.push((hold + 1, traj.point(hold + 1).to_vec()));
+            }
+            pins.push((320, vec![0.2, 1.0, 2.0 + k as f64 * 0.1]));
+            pins.push((499, end.clone()));
+            pins
+        })
+        .collect();
+    let views: Vec<Vec<(usize, &[f64])>> = prepared
+        .iter()
+        .map(|set| set.iter().map(|(i, t)| (*i, &t[..])).collect())
+        .collect();
+    for how in [FreeFactor::Qr, FreeFactor::Cholesky] {
+        let mut pb = LteProblem::new(traj.clone(), OperatorSpec::laplacian()).unwrap();
+        pb.repin(&views[0]).unwrap();
+        let mut s = pb.eliminated_with(how).unwrap();
+        let mut out = vec![0.0; 1500];
+        let mut cycle = || {
+            for set in &views {
+                pb.repin(set).unwrap();
+                s.refactor(&pb).unwrap();
+                s.solve_into(&mut out).unwrap();
+            }
+        };
+        cycle();
+        let n = allocations_during(cycle);
+        assert_eq!(n, 0, "{how:?}: {n} allocations for 10 new pin sets");
+        let mut fresh = LteProblem::new(traj.clone(), OperatorSpec::laplacian()).unwrap();
+        for &(i, t) in views.last().unwrap() {
+            fresh.pin(i, t).unwrap();
+        }
+        let mut expect = vec![0.0; 1500];
+        fresh
+            .eliminated_with(how)
+            .unwrap()
+            .solve_into(&mut expect)
+            .unwrap();
+        assert_eq!(
+            out, expect,
+            "{how:?}: refactor gives the fresh solver's plan"
+        );
+        for &(i, t) in views.last().unwrap() {
+            assert_eq!(&out[3 * i..3 * i + 3], t, "{how:?}: pin {i} met exactly");
+        }
+    }
+}
+
+#[test]
+fn a_failed_eliminated_refactor_refuses_to_solve_until_a_good_one() {
+    // A velocity row and a general row that is twice it are dependent: the refactorization
+    // fails, and the solver reports NotFactorized instead of handing out the stale plan.
+    let traj = helix(20);
+    let mut pb = LteProblem::new(traj.clone(), OperatorSpec::laplacian()).unwrap();
+    pb.pin(0, traj.point(0)).unwrap();
+    pb.pin(19, traj.point(19)).unwrap();
+    let mut s = pb.eliminated().unwrap();
+    let mut out = vec![0.0; 60];
+    s.solve_into(&mut out).unwrap();
+    let mut bad = LteProblem::new(traj.clone(), OperatorSpec::laplacian()).unwrap();
+    bad.pin(0, traj.point(0)).unwrap();
+    bad.add(Constraint::Velocity {
+        index: 5,
+        target: vec![0.0; 3],
+    })
+    .unwrap();
+    let dt = traj.times()[5] - traj.times()[4];
+    bad.add(Constraint::Linear {
+        entries: vec![(4, -2.0 / dt), (5, 2.0 / dt)],
+        target: vec![0.0; 3],
+    })
+    .unwrap();
+    let err = s.refactor(&bad).unwrap_err();
+    assert!(
+        matches!(err, mimic_lte::LteError::DependentConstraints { id: 2 }),
+        "{err}"
+    );
+    assert!(matches!(
+        s.solve_into(&mut out),
+        Err(mimic_lte::LteError::NotFactorized)
+    ));
+    s.refactor(&pb).unwrap();
+    s.solve_into(&mut out).unwrap();
+    assert_eq!(&out[57..60], traj.point(19));
 }

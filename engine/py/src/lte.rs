@@ -133,6 +133,8 @@ fn to_numpy(py: Python<'_>, traj: Trajectory) -> PyResult<Bound<'_, PyArray2<f64
 }
 
 /// Either solver of (2.4).
+// One per planner, made once and never moved in a loop: the size difference costs nothing.
+#[allow(clippy::large_enum_variant)]
 enum Inner {
     Weighted(WeightedSolver),
     Eliminated(EliminatedSolver),

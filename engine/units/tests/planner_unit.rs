@@ -93,45 +93,48 @@ fn replans_only_on_change_and_without_allocation() {
 
 #[test]
 fn continuity_replans_allocate_only_while_the_storage_grows() {
-    // A hold is a new constraint set: the problem is re-pinned in place and the weighted
-    // solver refactorized in place. The first hold grows the storage (one more pin than the
-    // initial set); the holds after it allocate nothing, nor do the steps in between.
-    let (mut u, _) = planner("cont-alloc", "omega = 1e6");
-    let u = u.as_mut();
-    start(u);
-    let goal = vr(u, "goal");
-    let replans = vr(u, "replans");
-    let dt = Duration(10_000_000);
-    let mut t = Time(0);
-    let mut quiet = 0;
-    let mut at_changes = Vec::new();
-    for k in 0..150u32 {
-        let before = allocations();
-        let change = k >= 40 && k.is_multiple_of(10);
-        if change {
-            u.set_f64(&[goal], &[2.0 + 0.05 * k as f64, -0.5]).unwrap();
+    // A hold is a new constraint set: the problem is re-pinned in place and the solver
+    // (weighted or eliminated) refactorized in place. The first hold grows the storage (one
+    // more pin than the initial set); the holds after it allocate nothing, nor do the steps
+    // in between.
+    for method in ["omega = 1e6", "method = \"eliminated\""] {
+        let (mut u, _) = planner("cont-alloc", method);
+        let u = u.as_mut();
+        start(u);
+        let goal = vr(u, "goal");
+        let replans = vr(u, "replans");
+        let dt = Duration(10_000_000);
+        let mut t = Time(0);
+        let mut quiet = 0;
+        let mut at_changes = Vec::new();
+        for k in 0..150u32 {
+            let before = allocations();
+            let change = k >= 40 && k.is_multiple_of(10);
+            if change {
+                u.set_f64(&[goal], &[2.0 + 0.05 * k as f64, -0.5]).unwrap();
+            }
+            u.do_step(t, dt).unwrap();
+            let n = allocations() - before;
+            if change {
+                at_changes.push(n);
+            } else {
+                quiet += n;
+            }
+            t += dt;
         }
-        u.do_step(t, dt).unwrap();
-        let n = allocations() - before;
-        if change {
-            at_changes.push(n);
-        } else {
-            quiet += n;
-        }
-        t += dt;
+        let mut count = [0i64];
+        u.get_i64(&[replans], &mut count).unwrap();
+        eprintln!(
+            "continuity, {method}: allocations at the {} changes {at_changes:?}, {quiet} in the other steps",
+            count[0]
+        );
+        assert_eq!(count[0], at_changes.len() as i64);
+        assert_eq!(quiet, 0, "steps without an input change must not allocate");
+        assert!(
+            at_changes[1..].iter().all(|&n| n == 0),
+            "{method}: holds after the first: {at_changes:?}"
+        );
     }
-    let mut count = [0i64];
-    u.get_i64(&[replans], &mut count).unwrap();
-    eprintln!(
-        "continuity: allocations at the {} changes {at_changes:?}, {quiet} in the other steps",
-        count[0]
-    );
-    assert_eq!(count[0], at_changes.len() as i64);
-    assert_eq!(quiet, 0, "steps without an input change must not allocate");
-    assert!(
-        at_changes[1..].iter().all(|&n| n == 0),
-        "holds after the first: {at_changes:?}"
-    );
 }
 
 #[test]

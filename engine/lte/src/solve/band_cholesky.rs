@@ -30,6 +30,14 @@ impl SymBand {
         }
     }
 
+    /// Makes `self` the zero `(n, n)` matrix with lower bandwidth `bw`, reusing its storage.
+    pub fn reset(&mut self, n: usize, bw: usize) {
+        self.n = n;
+        self.bw = bw;
+        self.a.clear();
+        self.a.resize(n * (bw + 1), 0.0);
+    }
+
     /// Adds `v` to entries `(i, j)` and `(j, i)` (pass each unordered pair once, `i >= j`).
     pub fn add(&mut self, i: usize, j: usize, v: f64) {
         debug_assert!(i >= j && i - j <= self.bw);
@@ -40,10 +48,32 @@ impl SymBand {
 impl BandCholesky {
     /// Factorizes; returns `Err(i)` with the first column whose pivot is not positive
     /// (relative to the diagonal), i.e. the matrix is singular or indefinite there.
-    pub fn factor(a: SymBand) -> std::result::Result<Self, usize> {
+    pub fn factor(mut a: SymBand) -> std::result::Result<Self, usize> {
+        let mut c = Self::empty();
+        c.refactor(&mut a)?;
+        Ok(c)
+    }
+
+    /// The factor of the empty matrix, to be filled by [`BandCholesky::refactor`].
+    pub fn empty() -> Self {
+        Self {
+            n: 0,
+            bw: 0,
+            l: Vec::new(),
+        }
+    }
+
+    /// Factorizes `a` in place of this factor: the two swap storage, so alternating calls
+    /// with the same `a` allocate nothing once both have grown. `a` is left holding this
+    /// factor's old storage (reset it before assembling again). Errors as
+    /// [`BandCholesky::factor`]; on error this factor is unusable until the next success.
+    pub fn refactor(&mut self, a: &mut SymBand) -> std::result::Result<(), usize> {
         let (n, bw) = (a.n, a.bw);
         let w1 = bw + 1;
-        let mut l = a.a;
+        std::mem::swap(&mut self.l, &mut a.a);
+        self.n = n;
+        self.bw = bw;
+        let l = &mut self.l;
         for i in 0..n {
             let i0 = i.saturating_sub(bw);
             for j in i0..=i {
@@ -64,7 +94,7 @@ impl BandCholesky {
                 }
             }
         }
-        Ok(Self { n, bw, l })
+        Ok(())
     }
 
     /// Solves `N X = B` in place for `B` row-major `(n, m)`.

@@ -81,7 +81,14 @@ impl BandedQr {
     /// Factorizes the rows of `sys`. `point_of(column)` names the sampling point of an unknown
     /// for error messages. Fails with `Underdetermined` if a column is not determined.
     pub fn factor(sys: &RowSystem, point_of: &dyn Fn(usize) -> usize) -> Result<Self> {
-        let mut qr = Self {
+        let mut qr = Self::empty();
+        qr.refactor(sys, point_of)?;
+        Ok(qr)
+    }
+
+    /// A factorization with no storage yet, to be filled by [`BandedQr::refactor`].
+    pub fn empty() -> Self {
+        Self {
             n: 0,
             bw: 0,
             m: 0,
@@ -94,9 +101,7 @@ impl BandedQr {
             count: Vec::new(),
             used: Vec::new(),
             w: Vec::new(),
-        };
-        qr.refactor(sys, point_of)?;
-        Ok(qr)
+        }
     }
 
     /// Factorizes a new row system in place, reusing this factorization's storage (no fresh

@@ -38,6 +38,8 @@ enum Factor {
     /// touches those rows before the QR solve.
     Qr {
         qr: Box<BandedQr>,
+        /// The reduced rows `L_F` (kept for their storage).
+        reduced: RowSystem,
         rows: Vec<u32>,
         rhs: Vec<f64>,
         pin_rows: Vec<Vec<u32>>,
@@ -68,65 +70,122 @@ pub struct EliminatedSolver {
     spans: Vec<(usize, usize)>,
     /// Per point: `u32::MAX` if pinned, else its free index.
     free_of: Vec<u32>,
+    /// Per free index: its point.
+    point_of_free: Vec<usize>,
     /// Per point: pin slot or `u32::MAX`.
     pin_of: Vec<u32>,
     /// Pin targets `(pins, m)`.
     pin_targets: Vec<f64>,
     slots: Vec<Slot>,
     hard: RowSystem,
+    /// Constraint id of each hard row (for errors).
+    hard_ids: Vec<usize>,
+    /// Scratch for one constraint's coefficients.
+    coeffs: Vec<(usize, f64)>,
     factor: Factor,
     /// `Z = (L^T L)_F^{-1} C_F^T`, row-major `(n_free, k)`.
     z: Vec<f64>,
-    schur: Option<BandCholesky>,
+    /// Factor of the Schur complement `S` (used when there are hard rows).
+    schur: BandCholesky,
+    /// Assembly storage of the band matrices (the free normal matrix, then `S`), traded with
+    /// the factors at each refactorization.
+    assembly: SymBand,
     g: Vec<f64>,
     e: Vec<f64>,
     t: Vec<f64>,
     /// `Delta` changed since the reduced right-hand side was last built.
     dirty: bool,
+    /// The last (re)factorization succeeded.
+    valid: bool,
 }
 
 const NONE: u32 = u32::MAX;
 
 impl EliminatedSolver {
     pub(crate) fn new(problem: &LteProblem, how: FreeFactor) -> Result<Self> {
-        let reference = problem.reference().clone();
-        let (n, m) = (reference.len(), reference.dim());
-        let (op, spans) = problem.operator_rows()?;
-        let mut pin_of = vec![NONE; n];
-        let mut pin_targets = Vec::new();
-        let mut slots = Vec::new();
-        let mut hard = RowSystem::new(n, m);
-        let mut hard_ids = Vec::new();
+        let (n, m) = (problem.reference().len(), problem.reference().dim());
+        let factor = match how {
+            FreeFactor::Cholesky => Factor::Chol(BandCholesky::empty()),
+            FreeFactor::Qr => Factor::Qr {
+                qr: Box::new(BandedQr::empty()),
+                reduced: RowSystem::new(0, m),
+                rows: Vec::new(),
+                rhs: Vec::new(),
+                pin_rows: Vec::new(),
+            },
+        };
+        let mut solver = Self {
+            reference: problem.reference().clone(),
+            op: RowSystem::new(n, m),
+            delta: Vec::new(),
+            spans: Vec::new(),
+            free_of: Vec::new(),
+            point_of_free: Vec::new(),
+            pin_of: Vec::new(),
+            pin_targets: Vec::new(),
+            slots: Vec::new(),
+            hard: RowSystem::new(n, m),
+            hard_ids: Vec::new(),
+            coeffs: Vec::new(),
+            factor,
+            z: Vec::new(),
+            schur: BandCholesky::empty(),
+            assembly: SymBand::zeros(0, 0),
+            g: Vec::new(),
+            e: Vec::new(),
+            t: Vec::new(),
+            dirty: true,
+            valid: false,
+        };
+        solver.refactor(problem)?;
+        Ok(solver)
+    }
+
+    /// Factorizes `problem` (typically the same trajectory with a new constraint set, e.g.
+    /// after [`LteProblem::repin`]) in place, reusing this solver's storage: once the buffers
+    /// have grown to the largest constraint set seen, a refactorization allocates nothing.
+    /// The factorization of the free part ([`FreeFactor`]) stays the one chosen at creation.
+    /// On error the solver refuses to solve ([`LteError::NotFactorized`]) until a later
+    /// refactorization succeeds.
+    pub fn refactor(&mut self, problem: &LteProblem) -> Result<()> {
+        self.valid = false;
+        self.reference.assign_from(problem.reference());
+        let (n, m) = (self.reference.len(), self.reference.dim());
+        problem.operator_rows_into(&mut self.op, &mut self.spans)?;
+        reset(&mut self.pin_of, n, NONE);
+        self.pin_targets.clear();
+        self.slots.clear();
+        self.hard.clear(n, m);
+        self.hard_ids.clear();
         for (id, c) in problem.constraints().iter().enumerate() {
-            let coeffs = c.coefficients(id, &reference)?;
+            c.coefficients_into(id, &self.reference, &mut self.coeffs)?;
             match c {
                 Constraint::Position { index, target } => {
-                    pin_of[*index] = (pin_targets.len() / m) as u32;
-                    slots.push(Slot::Pin(pin_targets.len() / m));
-                    pin_targets.extend_from_slice(target);
+                    let slot = self.pin_targets.len() / m;
+                    self.pin_of[*index] = slot as u32;
+                    self.slots.push(Slot::Pin(slot));
+                    self.pin_targets.extend_from_slice(target);
                 }
                 _ => {
-                    slots.push(Slot::Hard(hard.nrows()));
-                    hard_ids.push(id);
-                    hard.push(coeffs, c.target());
+                    self.slots.push(Slot::Hard(self.hard.nrows()));
+                    self.hard_ids.push(id);
+                    self.hard.push(self.coeffs.iter().copied(), c.target());
                 }
             }
         }
-        let mut free_of = vec![NONE; n];
-        let mut point_of_free = Vec::new();
+        reset(&mut self.free_of, n, NONE);
+        self.point_of_free.clear();
         for i in 0..n {
-            if pin_of[i] == NONE {
-                free_of[i] = point_of_free.len() as u32;
-                point_of_free.push(i);
+            if self.pin_of[i] == NONE {
+                self.free_of[i] = self.point_of_free.len() as u32;
+                self.point_of_free.push(i);
             }
         }
-        let nf = point_of_free.len();
-        let underdetermined = |f: usize| LteError::Underdetermined {
-            column: f,
-            point: point_of_free[f],
-        };
-        let factor = match how {
-            FreeFactor::Cholesky => {
+        let nf = self.point_of_free.len();
+        let (op, free_of, pin_of, point_of_free) =
+            (&self.op, &self.free_of, &self.pin_of, &self.point_of_free);
+        match &mut self.factor {
+            Factor::Chol(chol) => {
                 let mut bw = 0;
                 for r in 0..op.nrows() {
                     let (c, _) = op.row(r);
@@ -135,7 +194,8 @@ impl EliminatedSolver {
                         bw = bw.max((free.next_back().unwrap_or(a) - a) as usize);
                     }
                 }
-                let mut nmat = SymBand::zeros(nf, bw);
+                let nmat = &mut self.assembly;
+                nmat.reset(nf, bw);
                 for r in 0..op.nrows() {
                     let (c, v) = op.row(r);
                     for (a, (&pa, &va)) in c.iter().zip(v).enumerate() {
@@ -151,14 +211,27 @@ impl EliminatedSolver {
                         }
                     }
                 }
-                Factor::Chol(BandCholesky::factor(nmat).map_err(underdetermined)?)
+                chol.refactor(nmat).map_err(|f| LteError::Underdetermined {
+                    column: f,
+                    point: point_of_free[f],
+                })?;
             }
-            FreeFactor::Qr => {
-                let mut reduced = RowSystem::new(nf, m);
+            Factor::Qr {
+                qr,
+                reduced,
+                rows,
+                rhs,
+                pin_rows,
+            } => {
+                reduced.clear(nf, m);
                 reduced.reserve(op.nrows(), op.cols.len());
-                let mut rows = Vec::new();
-                let mut pin_rows = vec![Vec::new(); pin_targets.len() / m];
-                let zero = vec![0.0; m];
+                rows.clear();
+                let pins = self.pin_targets.len() / m;
+                // never shrunk: the lists of slots beyond `pins` keep their storage unused
+                pin_rows.iter_mut().for_each(Vec::clear);
+                if pin_rows.len() < pins {
+                    pin_rows.resize_with(pins, Vec::new);
+                }
                 for r in 0..op.nrows() {
                     let (c, v) = op.row(r);
                     if c.iter().all(|&p| free_of[p] == NONE) {
@@ -174,70 +247,53 @@ impl EliminatedSolver {
                         .zip(v)
                         .filter(|(p, _)| free_of[**p] != NONE)
                         .map(|(&p, &val)| (free_of[p] as usize, val));
-                    reduced.push(entries, &zero);
+                    reduced.push_with_rhs(entries, |_| 0.0);
                     rows.push(r as u32);
                 }
-                let qr = Box::new(BandedQr::factor(&reduced, &|f| point_of_free[f])?);
-                let rhs = vec![0.0; rows.len() * m];
-                Factor::Qr {
-                    qr,
-                    rows,
-                    rhs,
-                    pin_rows,
-                }
+                qr.refactor(reduced, &|f| point_of_free[f])?;
+                reset(rhs, rows.len() * m, 0.0);
             }
-        };
-        let k = hard.nrows();
-        let mut z = vec![0.0; nf * k];
+        }
+        let k = self.hard.nrows();
+        reset(&mut self.z, nf * k, 0.0);
         for h in 0..k {
-            let (c, v) = hard.row(h);
+            let (c, v) = self.hard.row(h);
             for (&p, &val) in c.iter().zip(v) {
                 if free_of[p] != NONE {
-                    z[free_of[p] as usize * k + h] += val;
+                    self.z[free_of[p] as usize * k + h] += val;
                 }
             }
         }
-        factor.solve_normal_in_place(&mut z, k);
-        let schur = if k > 0 {
-            let mut s = SymBand::zeros(k, k - 1);
+        self.factor.solve_normal_in_place(&mut self.z, k);
+        if k > 0 {
+            let s = &mut self.assembly;
+            s.reset(k, k - 1);
             for h1 in 0..k {
-                let (c, v) = hard.row(h1);
+                let (c, v) = self.hard.row(h1);
                 for h2 in 0..=h1 {
                     let mut acc = 0.0;
                     for (&p, &val) in c.iter().zip(v) {
                         if free_of[p] != NONE {
-                            acc += val * z[free_of[p] as usize * k + h2];
+                            acc += val * self.z[free_of[p] as usize * k + h2];
                         }
                     }
                     s.add(h1, h2, acc);
                 }
             }
-            Some(
-                BandCholesky::factor(s)
-                    .map_err(|h| LteError::DependentConstraints { id: hard_ids[h] })?,
-            )
-        } else {
-            None
-        };
-        let delta = op.rhs.clone();
-        Ok(Self {
-            reference,
-            op,
-            delta,
-            spans,
-            free_of,
-            pin_of,
-            pin_targets,
-            slots,
-            hard,
-            factor,
-            z,
-            schur,
-            g: vec![0.0; nf * m],
-            e: vec![0.0; k * m],
-            t: vec![0.0; m],
-            dirty: true,
-        })
+            self.schur
+                .refactor(s)
+                .map_err(|h| LteError::DependentConstraints {
+                    id: self.hard_ids[h],
+                })?;
+        }
+        self.delta.clear();
+        self.delta.extend_from_slice(&self.op.rhs);
+        reset(&mut self.g, nf * m, 0.0);
+        reset(&mut self.e, k * m, 0.0);
+        reset(&mut self.t, m, 0.0);
+        self.dirty = true;
+        self.valid = true;
+        Ok(())
     }
 
     /// Number of free (not pinned) sampling points.
@@ -327,6 +383,9 @@ impl LteSolver for EliminatedSolver {
     fn solve_into(&mut self, out: &mut [f64]) -> Result<()> {
         let m = self.reference.dim();
         check_out(out, self.reference.points().len())?;
+        if !self.valid {
+            return Err(LteError::NotFactorized);
+        }
         match &mut self.factor {
             Factor::Chol(chol) => {
                 self.g.iter_mut().for_each(|v| *v = 0.0);
@@ -370,8 +429,9 @@ impl LteSolver for EliminatedSolver {
                 }
             }
         }
-        if let Some(schur) = &self.schur {
-            let k = self.hard.nrows();
+        let k = self.hard.nrows();
+        if k > 0 {
+            let schur = &self.schur;
             for h in 0..k {
                 Self::reduced_rhs(
                     &mut self.t,
@@ -416,4 +476,9 @@ impl LteSolver for EliminatedSolver {
         }
         Ok(())
     }
+}
+
+fn reset<T: Clone>(v: &mut Vec<T>, len: usize, value: T) {
+    v.clear();
+    v.resize(len, value);
 }

@@ -15,9 +15,9 @@
 //!
 //! Targets that move with an unchanged constraint set (no hold, same via index) reuse the
 //! factorization (`set_target` + `solve_into`, no allocation); a hold or a new via index is a
-//! new constraint set: the kept problem is re-pinned in place (`LteProblem::repin`) and,
-//! weighted, refactorized in place, reusing the factor storage (no allocation once it has
-//! grown); eliminated: factorized anew.
+//! new constraint set: the kept problem is re-pinned in place (`LteProblem::repin`) and
+//! refactorized in place (weighted or eliminated alike), reusing the factor storage (no
+//! allocation once it has grown).
 
 use mimic_lte::{
     ConstraintId, EliminatedSolver, LteProblem, LteSolver, OperatorSpec, Result, Trajectory,
@@ -33,6 +33,8 @@ pub enum Method {
     Eliminated,
 }
 
+// One per planner, made once and never moved in a loop: the size difference costs nothing.
+#[allow(clippy::large_enum_variant)]
 enum Solver {
     Weighted(WeightedSolver),
     Eliminated(EliminatedSolver),
@@ -62,7 +64,7 @@ pub struct Plan {
     reference: Trajectory,
     /// The problem of the current constraint set, re-pinned in place at each new set.
     problem: LteProblem,
-    method: Method,
+    /// Weighted or eliminated, as the method chose (the weight lives in the solver).
     solver: Solver,
     pins: Pins,
     /// Solve target, `(n, m)`: the past is copied back from the current plan after a hold.
@@ -132,7 +134,6 @@ impl Plan {
         let mut plan = Plan {
             reference,
             problem,
-            method,
             solver,
             pins,
             scratch,
@@ -178,12 +179,13 @@ impl Plan {
         let hold_pins = hold.map(|k| (k, &*points));
         let ((set, len), pins) = pin_set(&self.reference, goal, via, hold_pins);
         self.problem.repin(&set[..len])?;
-        match (&mut self.solver, self.method) {
-            // Refactorized in place: no allocation once the storage has grown.
-            (Solver::Weighted(s), Method::Weighted { omega }) => {
+        // Refactorized in place: no allocation once the storage has grown.
+        match &mut self.solver {
+            Solver::Weighted(s) => {
+                let omega = s.omega();
                 s.refactor(&self.problem, omega)?
             }
-            _ => self.solver = Solver::Eliminated(self.problem.eliminated()?),
+            Solver::Eliminated(s) => s.refactor(&self.problem)?,
         }
         self.pins = pins;
         self.solver.get().solve_into(&mut self.scratch)?;
