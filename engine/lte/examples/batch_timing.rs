@@ -132,5 +132,17 @@ fn main() {
                     .unwrap(),
             );
         });
+        for how in [FreeFactor::Qr, FreeFactor::Cholesky] {
+            let mut e = pb.eliminated_with(how).unwrap();
+            time(
+                &format!("{name}: eliminated {how:?} refactor+solve_into (storage reused)"),
+                reps,
+                || {
+                    e.refactor(&pb).unwrap();
+                    e.solve_into(&mut out).unwrap();
+                    black_box(out[0]);
+                },
+            );
+        }
     }
 }
