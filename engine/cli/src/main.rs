@@ -24,7 +24,7 @@ const EXIT_INVALID: u8 = 3;
 
 #[derive(Parser)]
 #[command(name = "mimic", version, about = "Co-simulation engine for robot motion imitation, adaptation and reasoning")]
-#[command(after_help = "Exit codes: 0 ok, 1 run failed, 2 bad command line, 3 invalid system file or unit kind.")]
+#[command(after_help = "Exit codes: 0 ok, 1 run failed, 2 bad command line, 3 invalid system file or unit kind, 4 transport failure (`mimic serve`).")]
 struct Cli {
     #[command(subcommand)]
     command: Command,
