@@ -11,6 +11,18 @@ command -v "$PYTHON" >/dev/null || PYTHON=python3
 "$PYTHON" -c 'import sys; assert sys.version_info >= (3, 10), sys.version' \
   || { echo "setup: Python >= 3.10 is required ($PYTHON)" >&2; exit 1; }
 
+# A first build with the tests fills about 6 GB (target/ 5.6 GB, .venv 0.5 GB, measured on a
+# fresh clone): say so up front rather than fail half way with "No space left on device".
+target_dir=${CARGO_TARGET_DIR:-target}
+if [ ! -d "$target_dir/release" ]; then
+  probe=$target_dir
+  while [ ! -d "$probe" ]; do probe=$(dirname "$probe"); done
+  free_kb=$(df -Pk "$probe" | awk 'NR == 2 {print $4}')
+  if [ -n "$free_kb" ] && [ "$free_kb" -lt $((7 * 1024 * 1024)) ]; then
+    echo "setup: warning: $((free_kb / 1024)) MB free for $target_dir; a first build with the tests needs about 6 GB" >&2
+  fi
+fi
+
 echo "setup: building the mimic binary (release)" >&2
 cargo build --release --quiet -p mimic-cli
 
