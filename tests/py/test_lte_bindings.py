@@ -116,6 +116,44 @@ def test_replanning_equals_fresh_solve():
         np.testing.assert_allclose(s.solve(), fresh, atol=1e-10)
 
 
+@pytest.mark.parametrize("omega", [1e6, None])
+def test_repin_equals_fresh_solver_and_keeps_the_old_set_on_bad_input(omega):
+    ref = wave(500)
+    s = lte.Solver(ref, {0: ref[0], 499: ref[-1]}, omega=omega)
+    sets = [
+        {0: ref[0], 120: [0.3, 0.9], 499: [1.1, 0.2]},
+        {0: ref[0], 120: [0.3, 0.9], 121: [0.31, 0.88], 300: [0.5, -1.2], 499: [1.1, 0.2]},
+        {10: ref[10], 499: ref[-1]},
+    ]
+    for pins in sets:
+        s.repin(pins)
+        assert s.indices == sorted(pins)
+        fresh = lte.Solver(ref, pins, omega=omega).solve()
+        out = s.solve()
+        np.testing.assert_array_equal(out, fresh)  # same factorization, bit for bit
+        for i, c in pins.items():
+            np.testing.assert_allclose(out[i], c, atol=1e-5 if omega else 1e-12)
+    # set_target addresses the new set
+    s.set_target(10, [0.0, 0.5])
+    np.testing.assert_allclose(s.solve()[10], [0.0, 0.5], atol=1e-5 if omega else 1e-12)
+    before = s.solve()
+    with pytest.raises(mimic.LteError, match="out of range"):
+        s.repin({0: ref[0], 900: [0.0, 0.0]})
+    with pytest.raises(ValueError, match="non-finite"):
+        s.repin({0: [np.nan, 0.0]})
+    assert s.indices == [10, 499]
+    np.testing.assert_array_equal(s.solve(), before)
+    # a set that cannot be factorized (L2 needs two pins in the exact limit): the solver refuses
+    # to solve until a good set comes
+    e = lte.Solver(ref, {0: ref[0], 1: ref[1], 499: ref[-1]}, operator="l2", omega=None)
+    with pytest.raises(mimic.LteError, match="determine"):
+        e.repin({0: ref[0]})
+    with pytest.raises(mimic.LteError, match="no valid factorization"):
+        e.solve()
+    e.repin({0: ref[0], 1: ref[1], 499: [1.0, 1.0]})
+    np.testing.assert_allclose(e.solve()[499], [1.0, 1.0], atol=1e-12)
+
+
 def test_spline_passes_through_pins_and_solver_arap():
     ref = helix(120)
     pins = {0: ref[0], 60: [0.0, 0.5, 1.0], 119: ref[-1]}

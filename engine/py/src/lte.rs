@@ -177,22 +177,25 @@ fn build(
     spec: OperatorSpec,
     pins: &[(usize, Vec<f64>)],
     omega: Option<f64>,
-) -> Result<(Inner, BTreeMap<usize, ConstraintId>), Error> {
+) -> Result<(LteProblem, Inner, BTreeMap<usize, ConstraintId>), Error> {
     let (problem, ids) = problem_of(reference, spec, pins)?;
     let inner = match omega {
         Some(w) if w != 0.0 => Inner::Weighted(problem.weighted(w)?),
         _ => Inner::Eliminated(problem.eliminated()?),
     };
-    Ok((inner, ids))
+    Ok((problem, inner, ids))
 }
 
 /// A factorized LTE problem for replanning: `set_target` moves a constraint, `solve` reuses
-/// the factorization (thesis Sec. 2.4).
+/// the factorization, `repin` replaces the constraint set and refactorizes in place (thesis
+/// Sec. 2.4).
 ///
 /// `Solver(points, constraints, *, omega=1e6, operator="laplacian", umbrella="uniform",
 /// times=None, dt=1.0)`.
 #[pyclass(name = "Solver", module = "mimic.lte")]
 pub struct PySolver {
+    /// The problem of the current constraint set (re-pinned in place by `repin`).
+    problem: LteProblem,
     inner: Inner,
     ids: BTreeMap<usize, ConstraintId>,
     out: Vec<f64>,
@@ -219,10 +222,11 @@ impl PySolver {
         let spec = spec_or_laplacian(operator, umbrella)?;
         let pins = pins_arg(constraints)?;
         let (n, m) = (reference.len(), reference.dim());
-        let (inner, ids) = py
+        let (problem, inner, ids) = py
             .detach(|| build(reference, spec, &pins, omega))
             .map_err(to_py)?;
         Ok(Self {
+            problem,
             inner,
             ids,
             out: vec![0.0; n * m],
@@ -240,6 +244,33 @@ impl PySolver {
             ))
         })?;
         self.inner.solver().set_target(id, &row).map_err(to_py)
+    }
+
+    /// Replaces every constraint by `constraints` `{index: target}` (the replanning case where
+    /// the pinned samples move or change in number) and refactorizes in place, reusing the
+    /// storage: weighted or eliminated as the solver was made. On a bad constraint the solver
+    /// is unchanged; if the new set cannot be factorized, the error says why and the solver
+    /// refuses to solve until a later `repin` succeeds.
+    fn repin(&mut self, py: Python<'_>, constraints: &Bound<'_, PyDict>) -> PyResult<()> {
+        let pins = pins_arg(Some(constraints))?;
+        let views: Vec<(usize, &[f64])> = pins.iter().map(|(i, t)| (*i, &t[..])).collect();
+        self.problem.repin(&views).map_err(to_py)?;
+        // the handles follow the problem's constraints: 0.. in ascending sample order
+        self.ids = pins
+            .iter()
+            .enumerate()
+            .map(|(k, (i, _))| (*i, ConstraintId(k)))
+            .collect();
+        let (problem, inner) = (&self.problem, &mut self.inner);
+        py.detach(|| match inner {
+            Inner::Weighted(w) => {
+                let omega = w.omega();
+                w.refactor(problem, omega)
+            }
+            Inner::Eliminated(e) => e.refactor(problem),
+        })
+        .map_err(to_py)?;
+        Ok(())
     }
 
     /// Solves with the current targets; returns a new `(n, m)` array.
