@@ -58,6 +58,15 @@ pub enum TaskKind {
         joints: Vec<(usize, usize)>,
         reference: Vec<f64>,
     },
+    /// Imitation in task space, the thesis' own example of `c_im` ("the squared distance in
+    /// task space", Sec. 3.4.1): one row, `c = 1/2 sum_i |p_i - r_i|^2` over the world
+    /// positions `p_i` of `sites` against the demonstrated points `reference` (move them
+    /// every step to follow a demonstration), row `dc/dq = sum_i (p_i - r_i)^T J_i`, desired
+    /// velocity `-gain c`; solved like [`TaskKind::Imitation`].
+    ImitationPoints {
+        sites: Vec<SiteId>,
+        reference: Vec<Vector3<f64>>,
+    },
 }
 
 /// One task: what, which world axes (rows), gain `K` (`xdot = K e`) and task weight (`Wx`).
@@ -148,10 +157,27 @@ impl Task {
             reference,
         }))
     }
+    /// Imitation of demonstrated world positions of `sites` (one `reference` point per
+    /// site; [`TaskKind::ImitationPoints`]). Errors on wrong lengths or no sites.
+    pub fn imitation_points(sites: Vec<SiteId>, reference: Vec<Vector3<f64>>) -> Result<Task> {
+        if reference.len() != sites.len() {
+            return Err(dim(
+                "imitation points reference",
+                sites.len(),
+                reference.len(),
+            ));
+        }
+        if sites.is_empty() {
+            return Err(ControlError::Parameter(
+                "imitation points task without sites".into(),
+            ));
+        }
+        Ok(Task::new(TaskKind::ImitationPoints { sites, reference }))
+    }
     fn rows(&self) -> usize {
         match &self.kind {
             TaskKind::ComSupport { points, .. } => points.len(),
-            TaskKind::Imitation { .. } => 1,
+            TaskKind::Imitation { .. } | TaskKind::ImitationPoints { .. } => 1,
             _ => self.axes.iter().filter(|a| **a).count(),
         }
     }
@@ -376,6 +402,21 @@ impl Ik {
                                 "imitation task: joint address out of range".into(),
                             ));
                         }
+                    }
+                    TaskKind::ImitationPoints { sites, reference } => {
+                        if sites.len() != reference.len() {
+                            return Err(dim(
+                                "imitation points reference",
+                                sites.len(),
+                                reference.len(),
+                            ));
+                        }
+                        if sites.is_empty() {
+                            return Err(ControlError::Parameter(
+                                "imitation points task without sites".into(),
+                            ));
+                        }
+                        sites.iter().try_for_each(site_ok)?;
                     }
                     TaskKind::Com { .. } => {}
                 }
@@ -718,6 +759,29 @@ impl Ik {
                         }
                         if !c2.is_finite() {
                             return Err(ControlError::NonFinite("imitation reference"));
+                        }
+                        let g = &*grad;
+                        lv.put(row, true, -t.gain * 0.5 * c2, t.weight, |c| g[c]);
+                        e2 += c2;
+                        row += 1;
+                    }
+                    TaskKind::ImitationPoints { sites, reference } => {
+                        // c = 1/2 sum |p_i - r_i|^2; row sum (p_i - r_i)^T J_i; xdot = -gain c
+                        let mut c2 = 0.0;
+                        grad.fill(0.0);
+                        for (site, r) in sites.iter().zip(reference) {
+                            if *cached != Some(*site) {
+                                model.site_jacobian(ws, *site, jp, jr)?;
+                                *cached = Some(*site);
+                            }
+                            let e = ws.site_position(*site) - r;
+                            for (c, g) in grad.iter_mut().enumerate() {
+                                *g += e.x * jp[(0, c)] + e.y * jp[(1, c)] + e.z * jp[(2, c)];
+                            }
+                            c2 += e.norm_squared();
+                        }
+                        if !c2.is_finite() {
+                            return Err(ControlError::NonFinite("imitation points reference"));
                         }
                         let g = &*grad;
                         lv.put(row, true, -t.gain * 0.5 * c2, t.weight, |c| g[c]);

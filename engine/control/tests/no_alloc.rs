@@ -136,6 +136,13 @@ fn humanoid_step_with_collision_support_polygon_and_imitation_does_not_allocate(
             Task::position(site(&m, "r_hand"), Vector3::new(0.30, 0.12, 1.0)),
         ],
         vec![Task::imitation(&m, &neck, vec![0.3, 0.2]).unwrap()],
+        vec![
+            Task::imitation_points(
+                vec![site(&m, "head"), site(&m, "r_hand")],
+                vec![Vector3::new(0.05, 0.0, 1.5), Vector3::new(0.3, -0.3, 0.9)],
+            )
+            .unwrap(),
+        ],
     ];
     let g = |n: &str| m.geom_id(n).unwrap();
     let ca = CollisionAvoidance {

@@ -376,3 +376,257 @@ fn bad_task_input_is_a_typed_error() {
         Err(ControlError::NonFinite(_))
     ));
 }
+
+#[test]
+fn imitation_points_row_matches_finite_differences() {
+    // c = 1/2 sum |p_i - r_i|^2 over both hands and the head; its row is dc/dq
+    let m = model("hrp4.xml");
+    let sites: Vec<SiteId> = ["l_hand", "r_hand", "head"]
+        .iter()
+        .map(|n| m.site_id(n).unwrap())
+        .collect();
+    let mut q = m.qpos0.clone();
+    for (i, x) in q.iter_mut().enumerate().skip(7) {
+        *x += 0.2 * ((i as f64) * 1.3).cos();
+    }
+    let reference = vec![
+        Vector3::new(0.3, 0.3, 1.0),
+        Vector3::new(0.2, -0.4, 0.8),
+        Vector3::new(0.05, 0.0, 1.5),
+    ];
+    let task = Task::imitation_points(sites.clone(), reference.clone()).unwrap();
+    let mut ik = Ik::new(&m, vec![vec![task]], IkParams::default()).unwrap();
+    let mut dq = vec![0.0; m.nv];
+    ik.step(&m, &q, &mut dq).unwrap();
+    let cost = |q: &[f64]| -> f64 {
+        let mut ws = m.workspace();
+        m.forward(q, &mut ws).unwrap();
+        sites
+            .iter()
+            .zip(&reference)
+            .map(|(s, r)| (ws.site_position(*s) - r).norm_squared())
+            .sum::<f64>()
+            * 0.5
+    };
+    let v: Vec<f64> = (0..m.nv).map(|i| ((i as f64) * 0.53 + 0.2).sin()).collect();
+    let h = 1e-6;
+    let (mut qp, mut qm) = (q.clone(), q.clone());
+    integrate(&m, &mut qp, &v, h).unwrap();
+    integrate(&m, &mut qm, &v, -h).unwrap();
+    let fd = (cost(&qp) - cost(&qm)) / (2.0 * h);
+    let row = jdq(ik.level_system(0).0, &v)[0];
+    println!("imitation-points row {row:.9} vs central difference {fd:.9}");
+    assert!((row - fd).abs() < 1e-7 * fd.abs().max(1.0), "{row} vs {fd}");
+    // the desired rate is -gain c
+    assert!((ik.level_system(0).1[0] + cost(&q)).abs() < 1e-12);
+}
+
+#[test]
+fn imitation_points_follow_demonstrated_hand_paths_without_disturbing_higher_tasks() {
+    // The demonstration: the right hand and the head move along the paths a demonstrated
+    // arm-and-neck posture gives them (forward kinematics of slow sinusoids, 2 s at 100 Hz).
+    // Level 4 imitates those points (task space, not joints) under feet, COM and the left hand.
+    let m = model("hrp4.xml");
+    let site = |n: &str| m.site_id(n).unwrap();
+    let mut q = m.qpos0.clone();
+    let mut ws = m.workspace();
+    m.forward(&q, &mut ws).unwrap();
+    let names = [
+        "r_shoulder_pitch",
+        "r_shoulder_roll",
+        "r_elbow",
+        "neck_yaw",
+        "neck_pitch",
+    ];
+    let adr: Vec<usize> = names
+        .iter()
+        .map(|n| m.joints[m.joint_id(n).unwrap().0].qpos_adr)
+        .collect();
+    let points = vec![site("r_hand"), site("head")];
+    let demo = |k: usize| -> Vec<Vector3<f64>> {
+        let t = k as f64 * 0.01;
+        let mut qd = m.qpos0.clone();
+        for (i, &a) in adr.iter().enumerate() {
+            qd[a] += 0.4 * (std::f64::consts::PI * t * (0.5 + 0.2 * i as f64)).sin()
+                - [0.0, 0.3, 0.0, 0.0, 0.0][i];
+        }
+        let mut wd = m.workspace();
+        m.forward(&qd, &mut wd).unwrap();
+        points.iter().map(|s| *wd.site_position(*s)).collect()
+    };
+    let higher = vec![
+        feet(&m, &ws),
+        vec![Task::com(*ws.subtree_com(BodyId(0))).axes(XY)],
+        vec![Task::position(
+            site("l_hand"),
+            Vector3::new(0.35, 0.25, 0.95),
+        )],
+    ];
+    let mut levels = higher.clone();
+    levels.push(vec![
+        Task::imitation_points(points.clone(), demo(1))
+            .unwrap()
+            .gain(2.0),
+    ]);
+    let p = IkParams {
+        damping: 1e-6,
+        joint_limits: false,
+        ..IkParams::default()
+    };
+    let mut ik = Ik::new(&m, levels, p.clone()).unwrap();
+    let mut solo = Ik::new(&m, higher, p).unwrap();
+    let (mut dq, mut dq_solo) = (vec![0.0; m.nv], vec![0.0; m.nv]);
+    let mut q_none = q.clone();
+    let (mut worst_prio, mut err_late, mut err_none): (f64, f64, f64) = (0.0, 0.0, 0.0);
+    for k in 0..200 {
+        let TaskKind::ImitationPoints { reference, .. } = &mut ik.task_mut(3, 0).kind else {
+            unreachable!()
+        };
+        reference.copy_from_slice(&demo(k + 1));
+        ik.step(&m, &q, &mut dq).unwrap();
+        solo.step(&m, &q, &mut dq_solo).unwrap();
+        for l in 0..3 {
+            let j = ik.level_system(l).0;
+            let d = jdq(j, &dq)
+                .iter()
+                .zip(jdq(j, &dq_solo))
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
+            worst_prio = worst_prio.max(d);
+        }
+        integrate(&m, &mut q, &dq, 1.0).unwrap();
+        let mut dqn = vec![0.0; m.nv];
+        solo.step(&m, &q_none, &mut dqn).unwrap();
+        integrate(&m, &mut q_none, &dqn, 1.0).unwrap();
+        let r = demo(k + 1);
+        let off = |q: &[f64]| -> f64 {
+            let mut w = m.workspace();
+            m.forward(q, &mut w).unwrap();
+            points
+                .iter()
+                .zip(&r)
+                .map(|(s, r)| (w.site_position(*s) - r).norm())
+                .fold(0.0, f64::max)
+        };
+        if k >= 50 {
+            err_late = err_late.max(off(&q));
+            err_none = err_none.max(off(&q_none));
+        }
+    }
+    m.forward(&q, &mut ws).unwrap();
+    let hand = (ws.site_position(site("l_hand")) - Vector3::new(0.35, 0.25, 0.95)).norm();
+    println!(
+        "imitation points (level 4 of 4), right hand + head, 2 s demo: max point error after 0.5 s {err_late:.2e} m (without the task {err_none:.3} m); higher levels' J dq vs without it: max diff {worst_prio:.1e}; left hand off {hand:.1e} m"
+    );
+    assert!(worst_prio < 1e-9, "{worst_prio}");
+    // the COM level keeps the body from matching a demonstration recorded with a fixed
+    // pelvis, so the points lag; still ~10x closer than without the task (measured 0.047 m
+    // against 0.449 m)
+    assert!(err_late < 0.2 * err_none, "{err_late} {err_none}");
+    // second-order drift of the big null-space motion on the left hand's level
+    assert!(hand < 1e-4, "{hand}");
+}
+
+#[test]
+fn imitation_points_reach_a_reachable_demonstrated_pose() {
+    // Only the feet above: the points of a demonstrated posture are reachable, and the cost
+    // gradient task drives them there.
+    let m = model("hrp4.xml");
+    let site = |n: &str| m.site_id(n).unwrap();
+    let mut q = m.qpos0.clone();
+    let mut ws = m.workspace();
+    m.forward(&q, &mut ws).unwrap();
+    let points = vec![site("r_hand"), site("l_hand"), site("head")];
+    let mut qd = m.qpos0.clone();
+    for (n, d) in [
+        ("r_shoulder_pitch", -0.5),
+        ("r_elbow", 0.6),
+        ("l_shoulder_pitch", -0.3),
+        ("neck_yaw", 0.3),
+    ] {
+        qd[m.joints[m.joint_id(n).unwrap().0].qpos_adr] += d;
+    }
+    let mut wd = m.workspace();
+    m.forward(&qd, &mut wd).unwrap();
+    let reference: Vec<Vector3<f64>> = points.iter().map(|s| *wd.site_position(*s)).collect();
+    let levels = vec![
+        feet(&m, &ws),
+        vec![
+            Task::imitation_points(points.clone(), reference.clone())
+                .unwrap()
+                .gain(1.0),
+        ],
+    ];
+    let p = IkParams {
+        damping: 1e-8,
+        ..IkParams::default()
+    };
+    let mut ik = Ik::new(&m, levels, p).unwrap();
+    let mut dq = vec![0.0; m.nv];
+    let cost = |q: &[f64]| -> f64 {
+        let mut w = m.workspace();
+        m.forward(q, &mut w).unwrap();
+        points
+            .iter()
+            .zip(&reference)
+            .map(|(s, r)| (w.site_position(*s) - r).norm_squared())
+            .sum::<f64>()
+            * 0.5
+    };
+    // The one-row task asks `dc = -gain c` (a Newton step towards c = 0 along the gradient),
+    // so it removes most of c in a few steps, then converges slowly where `J J^T` is poorly
+    // conditioned; it may overshoot there (c is not monotone: measured rises up to 6e-3).
+    let c0 = cost(&q);
+    let mut c_prev = c0;
+    let mut worst_rise: f64 = 0.0;
+    let mut c_at = Vec::new();
+    for k in 0..400 {
+        ik.step(&m, &q, &mut dq).unwrap();
+        integrate(&m, &mut q, &dq, 1.0).unwrap();
+        let c = cost(&q);
+        worst_rise = worst_rise.max(c - c_prev);
+        c_prev = c;
+        if [0, 1, 2, 3, 9, 49, 99, 399].contains(&k) {
+            c_at.push(c);
+        }
+    }
+    m.forward(&q, &mut ws).unwrap();
+    let end: f64 = points
+        .iter()
+        .zip(&reference)
+        .map(|(s, r)| (ws.site_position(*s) - r).norm())
+        .fold(0.0, f64::max);
+    println!(
+        "imitation points, reachable pose: c {c0:.3e} -> after 1/2/3/4/10/50/100/400 steps {}, worst rise {worst_rise:.1e}; worst point {end:.2e} m",
+        c_at.iter()
+            .map(|c| format!("{c:.2e}"))
+            .collect::<Vec<_>>()
+            .join(" ")
+    );
+    assert!(c_at[3] < 0.05 * c0, "after 4 steps: {c0} -> {}", c_at[3]);
+    assert!(c_prev < 1e-3 * c0, "after 400 steps: {c0} -> {c_prev}");
+    assert!(end < 5e-3, "{end}");
+}
+
+#[test]
+fn bad_imitation_points_input_is_a_typed_error() {
+    let m = model("hrp4.xml");
+    let hand = m.site_id("r_hand").unwrap();
+    assert!(matches!(
+        Task::imitation_points(vec![hand], vec![]),
+        Err(ControlError::Dimension { .. })
+    ));
+    assert!(matches!(
+        Task::imitation_points(vec![], vec![]),
+        Err(ControlError::Parameter(_))
+    ));
+    let far = Task::imitation_points(vec![SiteId(999)], vec![Vector3::zeros()]).unwrap();
+    assert!(Ik::new(&m, vec![vec![far]], IkParams::default()).is_err());
+    let nan = Task::imitation_points(vec![hand], vec![Vector3::new(f64::NAN, 0.0, 1.0)]).unwrap();
+    let mut ik = Ik::new(&m, vec![vec![nan]], IkParams::default()).unwrap();
+    let mut dq = vec![0.0; m.nv];
+    assert!(matches!(
+        ik.step(&m, &m.qpos0, &mut dq),
+        Err(ControlError::NonFinite(_))
+    ));
+}

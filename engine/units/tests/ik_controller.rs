@@ -451,3 +451,67 @@ fn support_and_imitation_step_allocates_nothing() {
     }
     assert_eq!(in_step, 0, "allocations in 119 do_step calls");
 }
+
+/// `imitation_points` through the unit: the head and the right hand follow demonstrated world
+/// points (task space) under the held feet; the step allocates nothing; a bad site is named.
+#[test]
+fn imitation_points_through_the_unit() {
+    let text = "model = \"hrp4.xml\"\ntasks = \"hold_pose:l_sole hold_pose:r_sole | imitation_points:head,r_hand\"\ngain = 0.5\nmax_step = 0.05\n";
+    let mut u = build(text).expect("builds");
+    let uu = u.as_mut();
+    init(uu);
+    let (q, bp, bq) = (vr(uu, "q"), vr(uu, "base_pos"), vr(uu, "base_quat"));
+    uu.set_f64(&[q], &STAND[7..]).unwrap();
+    uu.set_f64(&[bp], &STAND[0..3]).unwrap();
+    uu.set_f64(&[bq], &STAND[3..7]).unwrap();
+    uu.exit_initialization().unwrap();
+    // the demonstrated points, from an independent forward kinematics of the stand pose
+    let model = mimic_kin::Model::from_file(models().join("hrp4.xml")).unwrap();
+    let mut ws = model.workspace();
+    let at = |ws: &mimic_kin::Workspace, n: &str| *ws.site_position(model.site_id(n).unwrap());
+    model.forward(&STAND, &mut ws).unwrap();
+    let (head0, hand0) = (at(&ws, "head"), at(&ws, "r_hand"));
+    let (lsole0, rsole0) = (at(&ws, "l_sole"), at(&ws, "r_sole"));
+    let reference = vr(uu, "imitation_points.reference");
+    let dt = Duration(10_000_000);
+    let mut in_step = 0;
+    for k in 0..300u64 {
+        // the hand moves 12 cm forward and up over the first second, the head stays
+        let s = (k as f64 / 100.0).min(1.0);
+        let hand = hand0 + nalgebra::Vector3::new(0.08, 0.0, 0.09) * s;
+        uu.set_f64(
+            &[reference],
+            &[head0.x, head0.y, head0.z, hand.x, hand.y, hand.z],
+        )
+        .unwrap();
+        let b = allocations();
+        uu.do_step(Time(k * dt.0), dt).unwrap();
+        if k > 0 {
+            in_step += allocations() - b;
+        }
+    }
+    let qv = get(uu, "q_ref", 41);
+    model.forward(&qv, &mut ws).unwrap();
+    let target = hand0 + nalgebra::Vector3::new(0.08, 0.0, 0.09);
+    let (hand_err, head_err) = (
+        (at(&ws, "r_hand") - target).norm(),
+        (at(&ws, "head") - head0).norm(),
+    );
+    let feet = (at(&ws, "l_sole") - lsole0)
+        .norm()
+        .max((at(&ws, "r_sole") - rsole0).norm());
+    println!(
+        "imitation_points unit: right hand {hand_err:.2e} m from the demonstrated point (moved 0.12 m), head {head_err:.2e} m, feet {feet:.1e} m, {in_step} allocations in 299 steps"
+    );
+    assert!(hand_err < 0.01 && head_err < 0.01, "{hand_err} {head_err}");
+    assert!(feet < 1e-4, "{feet}");
+    assert_eq!(in_step, 0);
+    let e = build("model = \"hrp4.xml\"\ntasks = \"imitation_points:head,nosuch\"\n")
+        .err()
+        .expect("unknown site");
+    assert!(e.to_string().contains("nosuch"), "{e}");
+    let e = build("model = \"hrp4.xml\"\ntasks = \"imitation_points:\"\n")
+        .err()
+        .expect("no site");
+    assert!(e.to_string().contains("imitation_points"), "{e}");
+}

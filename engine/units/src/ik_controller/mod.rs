@@ -31,7 +31,8 @@
 //! Inputs: `q` (joint positions), `base_pos` (3) and `base_quat` (4, w x y z) when the model's
 //! first joint is free, `SITE.target_pos` (3) per `position` task and `SITE.target_rot` (9,
 //! row-major) per `orientation` task (start: the site's pose at the model's `qpos0`),
-//! `imitation.reference` (one value per joint of an `imitation` task).
+//! `imitation.reference` (one value per joint of an `imitation` task),
+//! `imitation_points.reference` (x y z per site of an `imitation_points` task, m).
 //! Outputs: `q_cmd` (joint position commands), `q_ref` (nq), `com` (3, at the configuration of the last IK iteration),
 //! `level_error` and `level_residual` (one per level: `|e_i|` and `|K e_i - J_i dq|`).
 //!
@@ -39,7 +40,7 @@
 //! level's `level_error` stays above zero while higher levels are unaffected. NaN inputs are
 //! refused by the variable store (typed `NotFinite` error naming the variable); wrong sizes
 //! by `WrongLength`. No allocation per step (tests: position / COM / feet, and feet /
-//! `com_support` / hands / `imitation`).
+//! `com_support` / hands / `imitation`, and feet / `imitation_points`).
 
 // NaN-aware checks read `!(x > 0.0)`; kernels index several arrays by one loop variable.
 #![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
@@ -326,8 +327,31 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
                     // -2 gain c: unconstrained, `gain` of the error is removed per step
                     (t.gain(2.0 * gain), Some(input))
                 }
+                TaskSpec::ImitationPoints => {
+                    let ids = site
+                        .split(',')
+                        .map(|n| model.site_id(n).map_err(|e| invalid("tasks", n, e)))
+                        .collect::<Result<Vec<_>, _>>()?;
+                    let mut ws0 = model.workspace();
+                    model
+                        .forward(&model.qpos0, &mut ws0)
+                        .map_err(|e| invalid("model", "qpos0", e))?;
+                    let r0: Vec<Vector3<f64>> =
+                        ids.iter().map(|s| *ws0.site_position(*s)).collect();
+                    let input = b.var(
+                        VarSpec::input("imitation_points.reference", VarType::F64)
+                            .dims(&[3 * ids.len()])
+                            .start(Value::F64(r0.iter().flat_map(|p| [p.x, p.y, p.z]).collect()))
+                            .unit("m")
+                            .describe("demonstrated world points of the imitation_points sites (x y z per site)"),
+                    );
+                    let t = Task::imitation_points(ids, r0)
+                        .map_err(|e| invalid("tasks", format!("\"{text}\""), e))?;
+                    // -2 gain c: unconstrained and isotropic, `gain` of the error per step
+                    (t.gain(2.0 * gain), Some(input))
+                }
             };
-            let task = if matches!(s, TaskSpec::Imitation) {
+            let task = if matches!(s, TaskSpec::Imitation | TaskSpec::ImitationPoints) {
                 task
             } else {
                 task.gain(gain)
@@ -503,6 +527,11 @@ impl IkController {
                     *target = Matrix3::new(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8])
                 }
                 K::Imitation { reference, .. } => reference.copy_from_slice(v),
+                K::ImitationPoints { reference, .. } => {
+                    for (r, p) in reference.iter_mut().zip(v.chunks_exact(3)) {
+                        *r = Vector3::new(p[0], p[1], p[2]);
+                    }
+                }
                 K::Com { .. } | K::ComSupport { .. } => {}
             }
         }

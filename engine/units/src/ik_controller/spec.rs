@@ -30,6 +30,11 @@
 //!   `c = 1/2 |q_J - r|^2`, row `dc/dq`, desired velocity `-2 gain c` (so that, unconstrained,
 //!   `gain` is again the fraction of the error removed per step). At most one per unit,
 //!   normally on the lowest level.
+//! * `imitation_points:S1,S2,...` — imitation in task space (`TaskKind::ImitationPoints`, the
+//!   thesis' "squared distance in task space"): the listed sites follow the demonstrated world
+//!   points of the input `imitation_points.reference` (3 per site, x y z; start: the sites'
+//!   positions at `qpos0`), cost `c = 1/2 sum |p_i - r_i|^2`, one row `dc/dq`, desired
+//!   velocity `-2 gain c`. At most one per unit.
 //!
 //! Example (humanoid): `"hold_pose:l_sole hold_pose:r_sole | com_xy | position:l_hand position:r_hand"`;
 //! with balance by the inequality and an imitated head and right arm:
@@ -57,6 +62,9 @@ pub enum TaskSpec {
     ComSupport,
     /// Imitation of the demonstrated posture of the joints listed (comma-separated) in its name.
     Imitation,
+    /// Imitation of demonstrated world positions of the sites listed (comma-separated) in its
+    /// name.
+    ImitationPoints,
 }
 
 /// Why a task list cannot be used.
@@ -69,7 +77,7 @@ pub enum SpecError {
     #[error("priority level {level} (counting from 0) has no task")]
     EmptyLevel { level: usize },
     #[error(
-        "unknown task kind '{kind}' in '{task}'; expected position, orientation, hold_position, hold_orientation, hold_pose, com_xy, com_support or imitation"
+        "unknown task kind '{kind}' in '{task}'; expected position, orientation, hold_position, hold_orientation, hold_pose, com_xy, com_support, imitation or imitation_points"
     )]
     UnknownKind { task: String, kind: String },
     #[error("task '{task}' needs a site: '{kind}:SITE'")]
@@ -253,6 +261,18 @@ pub fn parse(
                         }
                     }
                     push(TaskSpec::Imitation, list.to_string(), &mut tasks)?;
+                }
+                "imitation_points" => {
+                    let list =
+                        site.filter(|s| !s.is_empty())
+                            .ok_or_else(|| SpecError::MissingSite {
+                                task: token.into(),
+                                kind: kind.into(),
+                            })?;
+                    for name in list.split(',') {
+                        site_id(Some(name))?;
+                    }
+                    push(TaskSpec::ImitationPoints, list.to_string(), &mut tasks)?;
                 }
                 other => {
                     return Err(SpecError::UnknownKind {
