@@ -17,7 +17,7 @@ target_dir=${CARGO_TARGET_DIR:-target}
 if [ ! -d "$target_dir/release" ]; then
   probe=$target_dir
   while [ ! -d "$probe" ]; do probe=$(dirname "$probe"); done
-  free_kb=$(df -Pk "$probe" | awk 'NR == 2 {print $4}')
+  free_kb=$(df -Pk "$probe" 2>/dev/null | awk 'NR == 2 {print $4}' || true)
   if [ -n "$free_kb" ] && [ "$free_kb" -lt $((7 * 1024 * 1024)) ]; then
     echo "setup: warning: $((free_kb / 1024)) MB free for $target_dir; a first build with the tests needs about 6 GB (7 GB to be safe)" >&2
   fi
