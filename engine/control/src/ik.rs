@@ -160,18 +160,7 @@ impl Task {
     /// Imitation of demonstrated world positions of `sites` (one `reference` point per
     /// site; [`TaskKind::ImitationPoints`]). Errors on wrong lengths or no sites.
     pub fn imitation_points(sites: Vec<SiteId>, reference: Vec<Vector3<f64>>) -> Result<Task> {
-        if reference.len() != sites.len() {
-            return Err(dim(
-                "imitation points reference",
-                sites.len(),
-                reference.len(),
-            ));
-        }
-        if sites.is_empty() {
-            return Err(ControlError::Parameter(
-                "imitation points task without sites".into(),
-            ));
-        }
+        check_imitation_points(&sites, &reference)?;
         Ok(Task::new(TaskKind::ImitationPoints { sites, reference }))
     }
     fn rows(&self) -> usize {
@@ -181,6 +170,24 @@ impl Task {
             _ => self.axes.iter().filter(|a| **a).count(),
         }
     }
+}
+
+/// One demonstrated point per site, and at least one site (the task's kind may be edited
+/// between construction and [`Ik::new`], so both check).
+fn check_imitation_points(sites: &[SiteId], reference: &[Vector3<f64>]) -> Result<()> {
+    if reference.len() != sites.len() {
+        return Err(dim(
+            "imitation points reference",
+            sites.len(),
+            reference.len(),
+        ));
+    }
+    if sites.is_empty() {
+        return Err(ControlError::Parameter(
+            "imitation points task without sites".into(),
+        ));
+    }
+    Ok(())
 }
 
 /// The two prioritization variants of Sec. 3.4.1, cascaded over levels.
@@ -404,18 +411,7 @@ impl Ik {
                         }
                     }
                     TaskKind::ImitationPoints { sites, reference } => {
-                        if sites.len() != reference.len() {
-                            return Err(dim(
-                                "imitation points reference",
-                                sites.len(),
-                                reference.len(),
-                            ));
-                        }
-                        if sites.is_empty() {
-                            return Err(ControlError::Parameter(
-                                "imitation points task without sites".into(),
-                            ));
-                        }
+                        check_imitation_points(sites, reference)?;
                         sites.iter().try_for_each(site_ok)?;
                     }
                     TaskKind::Com { .. } => {}

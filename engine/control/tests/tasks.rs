@@ -243,6 +243,21 @@ fn com_stays_in_the_support_polygon_while_the_hands_pull_forward() {
     assert!(h1 > h0);
 }
 
+/// The largest change of any of the first `levels` task velocities `J_l dq` between the
+/// step `dq` (with the lower levels) and `dq_solo` (without them): 0 under strict priority.
+fn higher_levels_change(ik: &Ik, levels: usize, dq: &[f64], dq_solo: &[f64]) -> f64 {
+    (0..levels)
+        .map(|l| {
+            let j = ik.level_system(l).0;
+            jdq(j, dq)
+                .iter()
+                .zip(jdq(j, dq_solo))
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max)
+        })
+        .fold(0.0, f64::max)
+}
+
 #[test]
 fn imitation_follows_the_demonstration_without_disturbing_higher_tasks() {
     let m = model("hrp4.xml");
@@ -304,15 +319,7 @@ fn imitation_follows_the_demonstration_without_disturbing_higher_tasks() {
         ik.step(&m, &q, &mut dq).unwrap();
         solo.step(&m, &q, &mut dq_solo).unwrap();
         // every higher level's task velocity is the one without the imitation level
-        for l in 0..3 {
-            let j = ik.level_system(l).0;
-            let d = jdq(j, &dq)
-                .iter()
-                .zip(jdq(j, &dq_solo))
-                .map(|(a, b)| (a - b).abs())
-                .fold(0.0, f64::max);
-            worst_prio = worst_prio.max(d);
-        }
+        worst_prio = worst_prio.max(higher_levels_change(&ik, 3, &dq, &dq_solo));
         integrate(&m, &mut q, &dq, 1.0).unwrap();
         // the same higher tasks without imitation, for comparison
         let mut dqn = vec![0.0; m.nv];
@@ -377,6 +384,18 @@ fn bad_task_input_is_a_typed_error() {
     ));
 }
 
+/// The imitation-points cost `1/2 sum |p_i(q) - r_i|^2`, by an independent forward pass.
+fn points_cost(m: &Model, sites: &[SiteId], reference: &[Vector3<f64>], q: &[f64]) -> f64 {
+    let mut ws = m.workspace();
+    m.forward(q, &mut ws).unwrap();
+    sites
+        .iter()
+        .zip(reference)
+        .map(|(s, r)| (ws.site_position(*s) - r).norm_squared())
+        .sum::<f64>()
+        * 0.5
+}
+
 #[test]
 fn imitation_points_row_matches_finite_differences() {
     // c = 1/2 sum |p_i - r_i|^2 over both hands and the head; its row is dc/dq
@@ -398,16 +417,7 @@ fn imitation_points_row_matches_finite_differences() {
     let mut ik = Ik::new(&m, vec![vec![task]], IkParams::default()).unwrap();
     let mut dq = vec![0.0; m.nv];
     ik.step(&m, &q, &mut dq).unwrap();
-    let cost = |q: &[f64]| -> f64 {
-        let mut ws = m.workspace();
-        m.forward(q, &mut ws).unwrap();
-        sites
-            .iter()
-            .zip(&reference)
-            .map(|(s, r)| (ws.site_position(*s) - r).norm_squared())
-            .sum::<f64>()
-            * 0.5
-    };
+    let cost = |q: &[f64]| points_cost(&m, &sites, &reference, q);
     let v: Vec<f64> = (0..m.nv).map(|i| ((i as f64) * 0.53 + 0.2).sin()).collect();
     let h = 1e-6;
     let (mut qp, mut qm) = (q.clone(), q.clone());
@@ -485,15 +495,7 @@ fn imitation_points_follow_demonstrated_hand_paths_without_disturbing_higher_tas
         reference.copy_from_slice(&demo(k + 1));
         ik.step(&m, &q, &mut dq).unwrap();
         solo.step(&m, &q, &mut dq_solo).unwrap();
-        for l in 0..3 {
-            let j = ik.level_system(l).0;
-            let d = jdq(j, &dq)
-                .iter()
-                .zip(jdq(j, &dq_solo))
-                .map(|(a, b)| (a - b).abs())
-                .fold(0.0, f64::max);
-            worst_prio = worst_prio.max(d);
-        }
+        worst_prio = worst_prio.max(higher_levels_change(&ik, 3, &dq, &dq_solo));
         integrate(&m, &mut q, &dq, 1.0).unwrap();
         let mut dqn = vec![0.0; m.nv];
         solo.step(&m, &q_none, &mut dqn).unwrap();
@@ -563,16 +565,7 @@ fn imitation_points_reach_a_reachable_demonstrated_pose() {
     };
     let mut ik = Ik::new(&m, levels, p).unwrap();
     let mut dq = vec![0.0; m.nv];
-    let cost = |q: &[f64]| -> f64 {
-        let mut w = m.workspace();
-        m.forward(q, &mut w).unwrap();
-        points
-            .iter()
-            .zip(&reference)
-            .map(|(s, r)| (w.site_position(*s) - r).norm_squared())
-            .sum::<f64>()
-            * 0.5
-    };
+    let cost = |q: &[f64]| points_cost(&m, &points, &reference, q);
     // The one-row task asks `dc = -gain c` (a Newton step towards c = 0 along the gradient),
     // so it removes most of c in a few steps, then converges slowly where `J J^T` is poorly
     // conditioned; it may overshoot there (c is not monotone: measured rises up to 6e-3).

@@ -30,6 +30,14 @@ fn build(text: &str) -> Result<Box<dyn Unit>, ParamError> {
     (r.get("ik_controller").unwrap().factory)(&ctx, &params)
 }
 
+/// The unit refuses `text`, and its error names `culprit`.
+fn assert_build_error(text: &str, culprit: &str) {
+    let e = build(text)
+        .err()
+        .expect("the unit must refuse these parameters");
+    assert!(e.to_string().contains(culprit), "{e}");
+}
+
 fn vr(u: &dyn Unit, name: &str) -> mimic_cosim::ValueRef {
     u.description()
         .by_name(name)
@@ -412,14 +420,14 @@ fn support_polygon_and_imitation_through_the_unit() {
     );
     assert!(last >= 0.03 - 1e-4 && w1 >= 0.03 - 3e-3, "{w1} {last}");
     assert!(head < 0.02, "the head follows the demonstration: {head}");
-    let e = build("model = \"hrp4.xml\"\ntasks = \"position:l_hand | com_support\"\n")
-        .err()
-        .expect("no support");
-    assert!(e.to_string().contains("support polygon"), "{e}");
-    let e = build("model = \"hrp4.xml\"\ntasks = \"position:l_hand | imitation:root\"\n")
-        .err()
-        .expect("free joint");
-    assert!(e.to_string().contains("root"), "{e}");
+    assert_build_error(
+        "model = \"hrp4.xml\"\ntasks = \"position:l_hand | com_support\"\n",
+        "support polygon",
+    );
+    assert_build_error(
+        "model = \"hrp4.xml\"\ntasks = \"position:l_hand | imitation:root\"\n",
+        "root",
+    );
 }
 
 /// The balance inequality and the imitation task step without allocating.
@@ -506,12 +514,12 @@ fn imitation_points_through_the_unit() {
     assert!(hand_err < 0.01 && head_err < 0.01, "{hand_err} {head_err}");
     assert!(feet < 1e-4, "{feet}");
     assert_eq!(in_step, 0);
-    let e = build("model = \"hrp4.xml\"\ntasks = \"imitation_points:head,nosuch\"\n")
-        .err()
-        .expect("unknown site");
-    assert!(e.to_string().contains("nosuch"), "{e}");
-    let e = build("model = \"hrp4.xml\"\ntasks = \"imitation_points:\"\n")
-        .err()
-        .expect("no site");
-    assert!(e.to_string().contains("imitation_points"), "{e}");
+    assert_build_error(
+        "model = \"hrp4.xml\"\ntasks = \"imitation_points:head,nosuch\"\n",
+        "nosuch",
+    );
+    assert_build_error(
+        "model = \"hrp4.xml\"\ntasks = \"imitation_points:\"\n",
+        "imitation_points",
+    );
 }

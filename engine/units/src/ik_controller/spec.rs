@@ -144,6 +144,14 @@ pub fn parse(
                 })?;
                 Ok((id, s.to_string()))
             };
+            // the comma-separated list of `kind:A,B,...` (imitation tasks)
+            let listed = || {
+                site.filter(|s| !s.is_empty())
+                    .ok_or_else(|| SpecError::MissingSite {
+                        task: token.into(),
+                        kind: kind.into(),
+                    })
+            };
             let mut push = |spec: TaskSpec, name: String, tasks: &mut Vec<(TaskSpec, String)>| {
                 let key = format!("{spec:?}");
                 if seen.contains(&key) {
@@ -227,12 +235,7 @@ pub fn parse(
                 // the polygon's points are filled in once every level is parsed
                 "com_support" => push(TaskSpec::ComSupport, String::new(), &mut tasks)?,
                 "imitation" => {
-                    let list =
-                        site.filter(|s| !s.is_empty())
-                            .ok_or_else(|| SpecError::MissingSite {
-                                task: token.into(),
-                                kind: kind.into(),
-                            })?;
+                    let list = listed()?;
                     for j in list.split(',') {
                         let ok = model.joint_id(j).ok().is_some_and(|id| {
                             matches!(
@@ -263,12 +266,7 @@ pub fn parse(
                     push(TaskSpec::Imitation, list.to_string(), &mut tasks)?;
                 }
                 "imitation_points" => {
-                    let list =
-                        site.filter(|s| !s.is_empty())
-                            .ok_or_else(|| SpecError::MissingSite {
-                                task: token.into(),
-                                kind: kind.into(),
-                            })?;
+                    let list = listed()?;
                     for name in list.split(',') {
                         site_id(Some(name))?;
                     }
