@@ -73,7 +73,7 @@ TYPED_VALUES = struct_(
 )
 ASSIGN = struct_(("refs", TYPED_REFS), ("values", TYPED_VALUES))
 OUTCOME = enum("Outcome", ("Complete", None), ("EarlyReturn", ("fields", [("t_ns", U64)])),
-               ("Discard", ("fields", [("t_ns", U64)])))
+               ("Discard", ("fields", [("t_ns", U64)])), ("Terminate", ("fields", [("t_ns", U64)])))
 STATUS = unit_enum("Status", "Ok", "Warning", "Discard", "Error", "Fatal")
 
 VAR_TYPE = unit_enum("VarType", "F64", "I64", "Bool", "Str", "Bytes")

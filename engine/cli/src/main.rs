@@ -59,10 +59,15 @@ enum Command {
         #[arg(long = "set", short = 's', value_name = "KEY=VALUE")]
         set: Vec<String>,
     },
-    /// Print a unit kind's FMI 3.0 modelDescription.xml.
+    /// Print a unit kind's FMI 3.0 modelDescription.xml, or (with --fmu) what mimic sees
+    /// in a third-party FMU.
     Describe {
         /// The unit kind (see `mimic list`).
-        kind: String,
+        #[arg(required_unless_present = "fmu")]
+        kind: Option<String>,
+        /// An FMI 2.0 / 3.0 Co-Simulation FMU to inspect instead of a kind.
+        #[arg(long, conflicts_with = "kind")]
+        fmu: Option<PathBuf>,
         /// Parameters for the instance, as key=value (TOML values: 3, 1.5, true, "text", [1, 2]).
         #[arg(long = "param", short = 'p', value_name = "KEY=VALUE")]
         params: Vec<String>,
@@ -159,7 +164,17 @@ fn main() -> ExitCode {
                 ExitCode::from(EXIT_INVALID)
             }
         },
-        Command::Describe { kind, params } => match describe::describe(&registry::registry(Default::default(), Role::Master), &kind, &params) {
+        Command::Describe { fmu: Some(path), .. } => match mimic_fmi::Fmu::inspect(&path) {
+            Ok((model, desc)) => {
+                print!("{}", mimic_fmi::inspect::report(&model, &desc));
+                ExitCode::SUCCESS
+            }
+            Err(e) => {
+                eprintln!("error: {e}");
+                ExitCode::from(EXIT_INVALID)
+            }
+        },
+        Command::Describe { kind, params, .. } => match describe::describe(&registry::registry(Default::default(), Role::Master), kind.as_deref().unwrap_or_default(), &params) {
             Ok(xml) => {
                 print!("{xml}");
                 ExitCode::SUCCESS

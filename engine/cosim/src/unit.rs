@@ -54,6 +54,11 @@ pub enum StepOutcome {
     /// The step was rejected (FMI Discard); the state is that at `last_successful_time`.
     /// The master retries with a smaller step where the algorithm allows, or stops.
     Discard { last_successful_time: Time },
+    /// The unit asks to end the whole simulation at `at` (FMI 3.0 `terminateSimulation`
+    /// of `fmi3DoStep`, FMI 2.0 `fmi2Terminated`): its state is valid at `at`
+    /// (`t < at <= t + dt`); the master shortens the step to `at` where it can, records
+    /// that point and ends the run cleanly, keeping every row.
+    Terminate { at: Time },
 }
 
 /// FMI status of a failed call.

@@ -2,6 +2,7 @@
 
 mod classify;
 mod convert;
+mod fmu;
 mod lte;
 mod numpy_util;
 mod py_unit;
@@ -29,6 +30,7 @@ pub(crate) fn registry_with(settings: mimic_transport::ZenohSettings, role: mimi
     let mut r = mimic_cosim::Registry::with_reference_units();
     py_unit::register(&mut r);
     mimic_units::register(&mut r);
+    mimic_fmi::register(&mut r);
     mimic_transport::register(&mut r, mimic_transport::LazySession::new(settings, role));
     r
 }
@@ -61,6 +63,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<system::System>()?;
     m.add_function(wrap_pyfunction!(describe, m)?)?;
     m.add_function(wrap_pyfunction!(kinds, m)?)?;
+    m.add_function(wrap_pyfunction!(fmu::fmu_inspect, m)?)?;
     m.add_function(wrap_pyfunction!(serve::serve, m)?)?;
     m.add_function(wrap_pyfunction!(serve::serve_system_unit, m)?)?;
     m.add("MimicError", m.py().get_type::<MimicError>())?;

@@ -6,7 +6,8 @@ use serde::{Deserialize, Serialize};
 use crate::typed::TypedValues;
 
 /// How a remote `do_step` ended (mirrors [`StepOutcome`], which has no serde form).
-/// Tags: `Complete` 0, `EarlyReturn` 1, `Discard` 2.
+/// Tags: `Complete` 0, `EarlyReturn` 1, `Discard` 2, `Terminate` 3 (appended: every
+/// message of the earlier three tags keeps its bytes, so the protocol version stays).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Outcome {
     Complete,
@@ -16,6 +17,10 @@ pub enum Outcome {
     },
     /// The step was rejected; the state is that at `t_ns`.
     Discard {
+        t_ns: Time,
+    },
+    /// The unit asks to end the simulation at `t_ns`.
+    Terminate {
         t_ns: Time,
     },
 }
@@ -34,6 +39,7 @@ impl From<StepOutcome> for Outcome {
             } => Outcome::Discard {
                 t_ns: last_successful_time,
             },
+            StepOutcome::Terminate { at } => Outcome::Terminate { t_ns: at },
         }
     }
 }
@@ -48,6 +54,7 @@ impl From<Outcome> for StepOutcome {
             Outcome::Discard { t_ns } => StepOutcome::Discard {
                 last_successful_time: t_ns,
             },
+            Outcome::Terminate { t_ns } => StepOutcome::Terminate { at: t_ns },
         }
     }
 }

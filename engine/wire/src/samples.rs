@@ -448,7 +448,7 @@ pub fn garbled() -> Vec<Garbled> {
         edit("unknown_status", "reply_error_fatal", Malformed, &|b| {
             b[16..20].copy_from_slice(&5u32.to_le_bytes())
         }),
-        // Reply::StepDone: 16: the Outcome tag (3 variants).
+        // Reply::StepDone: 16: the Outcome tag (4 variants).
         edit(
             "unknown_outcome",
             "reply_step_done_complete",

@@ -124,6 +124,18 @@ impl Master {
                 last_successful_time
             }
             StepOutcome::Discard { .. } => return Ok(Some(SweepEnd::Discarded { unit: u })),
+            StepOutcome::Terminate { at } => {
+                if at <= t || at > t + dt {
+                    return Err(self.unit_error(
+                        u,
+                        "do_step",
+                        t,
+                        crate::unit::UnitError::InvalidState(format!("terminate request at {at} lies outside the step ({t}, {}]", t + dt)),
+                    ));
+                }
+                self.scratch.terminate_requested.get_or_insert(u);
+                at
+            }
         };
         Ok(None)
     }
@@ -167,6 +179,8 @@ impl Master {
             self.save_all(t)?;
         }
         loop {
+            // A terminate request counts only from the sweep that is kept.
+            self.scratch.terminate_requested = None;
             match self.sweep(t, h, gs)? {
                 SweepEnd::Discarded { unit } => {
                     return Err(RunError::Discarded { unit: self.units[unit].name.clone(), at: t, algorithm: self.algorithm.name() });
@@ -187,6 +201,7 @@ impl Master {
         }
         self.now = Time(t.0 + h);
         self.summary.steps += 1;
+        self.end_if_terminate_requested();
         self.apply_events()?;
         Ok(self.now)
     }

@@ -116,6 +116,8 @@ pub(crate) struct Scratch {
     pub multirate: bool,
     /// Error scale of each coupling signal (variable step).
     pub magnitude: Vec<f64>,
+    /// The first unit that asked to end the simulation in the current step.
+    pub terminate_requested: Option<usize>,
 }
 
 impl Master {
@@ -243,6 +245,16 @@ impl Master {
         match self.algorithm {
             Algorithm::Variable { .. } => self.variable_step(),
             Algorithm::Jacobi | Algorithm::GaussSeidel => self.fixed_step(),
+        }
+    }
+
+    /// After a step in which a unit asked to end the simulation: the stop time becomes
+    /// now, so that the run records this point and ends cleanly.
+    pub(crate) fn end_if_terminate_requested(&mut self) {
+        if let Some(u) = self.scratch.terminate_requested.take() {
+            tracing::info!(target: "mimic::master", "unit '{}' asked to end the simulation at {}", self.units[u].name, self.now);
+            self.summary.terminated_by = Some(self.units[u].name.clone());
+            self.stop = self.now;
         }
     }
 

@@ -38,6 +38,8 @@ impl Master {
                 limit = limit.min(te.0.saturating_sub(t.0).max(1));
             }
             h = h.min(limit).max(2);
+            // A terminate request counts only from the attempt that is accepted.
+            self.scratch.terminate_requested = None;
             self.refresh_feedthrough(t)?;
             self.save_all(t)?;
             // One step of h.
@@ -87,6 +89,7 @@ impl Master {
                 self.scratch.variable_step = ((h as f64 * grow) as u64).clamp(min_step.0, max_step.0);
                 self.now = Time(t.0 + h);
                 self.summary.steps += 1;
+                self.end_if_terminate_requested();
                 self.apply_events()?;
                 return Ok(self.now);
             }

@@ -18,6 +18,8 @@ pub struct Summary {
     pub real_time_factor: f64,
     /// Rows written per recorder file.
     pub recorded_rows: Vec<(String, u64)>,
+    /// The unit that ended the run early by asking to terminate (FMI `terminateSimulation`).
+    pub terminated_by: Option<String>,
 }
 
 impl fmt::Display for Summary {
@@ -27,6 +29,9 @@ impl fmt::Display for Summary {
             "{}: {} steps to {} in {:.3} s wall (real-time factor {:.1}), {} rejected, {} early returns",
             self.system, self.steps, self.end_time, self.wall_seconds, self.real_time_factor, self.rejected_steps, self.early_returns
         )?;
+        if let Some(unit) = &self.terminated_by {
+            write!(f, "; ended by unit '{unit}' (terminate request)")?;
+        }
         for (file, rows) in &self.recorded_rows {
             write!(f, "\n  {file}: {rows} rows")?;
         }

@@ -13,6 +13,7 @@ from .unit import Unit, Variable, input, local, output, parameter
 from . import classify
 from .classify import ClassifyError
 from . import lte
+from . import fmu
 from .lte import LteError
 
 __all__ = [
@@ -27,6 +28,7 @@ __all__ = [
     "__version__",
     "classify",
     "describe",
+    "fmu",
     "input",
     "kinds",
     "local",

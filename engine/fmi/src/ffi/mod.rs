@@ -1,0 +1,30 @@
+//! The FMI C APIs as tables of function pointers resolved from the FMU's shared library.
+//!
+//! A table owns its [`libloading::Library`], so its pointers stay valid for as long as the
+//! table lives; units hold the table in an `Arc`.
+
+pub mod fmi2;
+pub mod fmi3;
+
+use crate::error::FmiError;
+use std::path::Path;
+
+/// Resolves `name` in `lib` as a function pointer of type `T`.
+///
+/// # Safety
+/// `T` must be the C signature the FMI standard gives for `name`.
+pub(crate) unsafe fn resolve<T: Copy>(lib: &libloading::Library, path: &Path, name: &str) -> Result<T, FmiError> {
+    let mut symbol = Vec::with_capacity(name.len() + 1);
+    symbol.extend_from_slice(name.as_bytes());
+    symbol.push(0);
+    // SAFETY: the caller guarantees that T is the function's C signature.
+    unsafe { lib.get::<T>(&symbol) }
+        .map(|s| *s)
+        .map_err(|_| FmiError::MissingFunction { library: path.to_path_buf(), function: name.to_string() })
+}
+
+/// Loads a shared library.
+pub(crate) fn open(path: &Path) -> Result<libloading::Library, FmiError> {
+    // SAFETY: loading an FMU runs its initialisers; that is what running an FMU means.
+    unsafe { libloading::Library::new(path) }.map_err(|source| FmiError::Load { library: path.to_path_buf(), source })
+}

@@ -1,0 +1,461 @@
+//! An FMI 2.0 Co-Simulation instance as a mimic [`Unit`].
+//!
+//! Lifecycle as FMI 2.0 (Sec. 4.2.4) gives it: `fmi2Instantiate` (type
+//! `fmi2CoSimulation`), the start values, `fmi2SetupExperiment`,
+//! `fmi2EnterInitializationMode`, `fmi2ExitInitializationMode`, `fmi2DoStep`*,
+//! `fmi2Terminate`, `fmi2FreeInstance`. A `fmi2Discard` from `fmi2DoStep` is asked about
+//! with `fmi2GetBooleanStatus(fmi2Terminated)`: true means the FMU wants the simulation to
+//! end (mimic's terminate request); otherwise `fmi2GetRealStatus(fmi2LastSuccessfulTime)`
+//! gives the discarded step's end. FMI 2.0 has no early return.
+
+use super::{Phase, VarMap, check_int, for_runs, secs, time_of};
+use crate::ffi::fmi2::{self as c, Api, CallbackFunctions, Component, FmuState};
+use crate::log::{LogSink, calloc, free, mimic_fmi2_logger};
+use mimic_cosim::{Duration, InitConfig, ModelDescription, StepOutcome, Time, Unit, UnitError, UnitResult, Value, ValueRef, VarType};
+use std::ffi::{CStr, CString, c_char, c_int, c_void};
+use std::sync::Arc;
+
+pub use super::fmi3::Setup;
+
+#[derive(Default)]
+struct Scratch {
+    vrs: Vec<u32>,
+    ints: Vec<c_int>,
+    ptrs: Vec<*const c_char>,
+    cstrings: Vec<CString>,
+}
+
+/// An FMI 2.0 instance.
+pub struct Fmi2Unit {
+    desc: ModelDescription,
+    map: Vec<VarMap>,
+    api: Arc<Api>,
+    setup: Setup,
+    sink: Box<LogSink>,
+    /// Must outlive the component: FMI 2.0 lets the FMU keep the pointer.
+    callbacks: Box<CallbackFunctions>,
+    component: Component,
+    phase: Phase,
+    states: Vec<FmuState>,
+    scratch: Scratch,
+}
+
+// SAFETY: as for Fmi3Unit: one thread at a time.
+unsafe impl Send for Fmi2Unit {}
+
+unsafe extern "C" fn allocate(n: usize, size: usize) -> *mut c_void {
+    // SAFETY: libc calloc.
+    unsafe { calloc(n, size) }
+}
+unsafe extern "C" fn release(p: *mut c_void) {
+    // SAFETY: memory from `allocate`.
+    unsafe { free(p) }
+}
+
+impl Fmi2Unit {
+    pub fn new(desc: ModelDescription, map: Vec<VarMap>, api: Arc<Api>, setup: Setup) -> Self {
+        let sink = LogSink::new(&setup.instance_name);
+        let callbacks = Box::new(CallbackFunctions {
+            logger: mimic_fmi2_logger,
+            allocate_memory: allocate,
+            free_memory: release,
+            step_finished: None,
+            component_environment: &*sink as *const LogSink as *mut c_void,
+        });
+        Fmi2Unit {
+            desc,
+            map,
+            api,
+            setup,
+            sink,
+            callbacks,
+            component: std::ptr::null_mut(),
+            phase: Phase::Created,
+            states: Vec::new(),
+            scratch: Scratch::default(),
+        }
+    }
+
+    fn check(&mut self, call: &'static str, status: c::Status) -> UnitResult<c::Status> {
+        match status {
+            c::OK | c::DISCARD => Ok(status),
+            c::WARNING => {
+                if let Some(m) = self.sink.take_last() {
+                    tracing::warn!(target: "mimic::fmu", "{}: {call} returned Warning: {m}", self.setup.instance_name);
+                }
+                Ok(status)
+            }
+            c::FATAL => {
+                self.phase = Phase::Fatal;
+                let msg = self.sink.take_last().unwrap_or_else(|| "no message from the FMU".into());
+                Err(UnitError::Fatal(format!("{call} returned Fatal: {msg}")))
+            }
+            other => {
+                let msg = self.sink.take_last().unwrap_or_else(|| "no message from the FMU".into());
+                let kind = match other {
+                    c::ERROR => "Error".to_string(),
+                    c::PENDING => "Pending (asynchronous doStep is not supported)".to_string(),
+                    _ => format!("status {other}"),
+                };
+                Err(UnitError::Failed(format!("{call} returned {kind}: {msg}")))
+            }
+        }
+    }
+
+    fn live(&self, call: &str) -> UnitResult<()> {
+        match self.phase {
+            Phase::Initializing | Phase::Stepping => Ok(()),
+            p => Err(UnitError::InvalidState(format!("{call} while the FMU instance is {}", p.name()))),
+        }
+    }
+
+    fn apply_starts(&mut self) -> UnitResult<()> {
+        let starts = std::mem::take(&mut self.setup.starts);
+        let result = (|| {
+            for (vr, value) in &starts {
+                match value {
+                    Value::F64(x) => self.set_f64(&[*vr], x)?,
+                    Value::I64(x) => self.set_i64(&[*vr], x)?,
+                    Value::Bool(x) => self.set_bool(&[*vr], x)?,
+                    Value::Str(x) => self.set_str(&[*vr], x)?,
+                    Value::Bytes(_) => return Err(UnitError::Unsupported("binary variables in FMI 2.0")),
+                }
+            }
+            Ok(())
+        })();
+        self.setup.starts = starts;
+        result
+    }
+}
+
+impl Unit for Fmi2Unit {
+    fn description(&self) -> &ModelDescription {
+        &self.desc
+    }
+
+    fn enter_initialization(&mut self, config: &InitConfig) -> UnitResult<()> {
+        if self.phase != Phase::Created {
+            return Err(UnitError::InvalidState(format!("enter_initialization while the FMU instance is {}", self.phase.name())));
+        }
+        let cs = |s: &str, what: &str| CString::new(s).map_err(|_| UnitError::Failed(format!("{what} holds NUL")));
+        let name = cs(&self.setup.instance_name, "instance name")?;
+        let guid = cs(&self.setup.token, "guid")?;
+        let location = cs(&format!("file://{}", self.setup.resource_path), "resource location")?;
+        // SAFETY: arguments as FMI 2.0 specifies; `callbacks` outlives the component.
+        let comp = unsafe {
+            (self.api.instantiate)(name.as_ptr(), c::CO_SIMULATION, guid.as_ptr(), location.as_ptr(), &*self.callbacks, 0, self.setup.debug_logging as c_int)
+        };
+        if comp.is_null() {
+            let msg = self.sink.take_last().unwrap_or_else(|| "no message from the FMU".into());
+            return Err(UnitError::Failed(format!("fmi2Instantiate returned NULL: {msg}")));
+        }
+        self.component = comp;
+        self.phase = Phase::Initializing;
+        let tol = config.tolerance;
+        let stop = config.stop;
+        // SAFETY: a live component.
+        let st = unsafe {
+            (self.api.setup_experiment)(
+                comp,
+                tol.is_some() as c_int,
+                tol.unwrap_or(0.0),
+                secs(config.start.0),
+                stop.is_some() as c_int,
+                stop.map_or(0.0, |t| secs(t.0)),
+            )
+        };
+        self.check("fmi2SetupExperiment", st)?;
+        self.apply_starts()?;
+        // SAFETY: a live component.
+        let st = unsafe { (self.api.enter_initialization_mode)(comp) };
+        self.check("fmi2EnterInitializationMode", st)?;
+        Ok(())
+    }
+
+    fn exit_initialization(&mut self) -> UnitResult<()> {
+        if self.phase != Phase::Initializing {
+            return Err(UnitError::InvalidState(format!("exit_initialization while the FMU instance is {}", self.phase.name())));
+        }
+        // SAFETY: a live component.
+        let st = unsafe { (self.api.exit_initialization_mode)(self.component) };
+        self.check("fmi2ExitInitializationMode", st)?;
+        self.phase = Phase::Stepping;
+        Ok(())
+    }
+
+    fn get_f64(&mut self, vrs: &[ValueRef], values: &mut [f64]) -> UnitResult<()> {
+        self.live("get_f64")?;
+        let map = std::mem::take(&mut self.map);
+        let mut sv = std::mem::take(&mut self.scratch.vrs);
+        let r = for_runs(&map, VarType::F64, vrs, values.len(), "get_f64", &mut sv, |_, fvrs, range| {
+            let out = &mut values[range];
+            // SAFETY: fvrs and out have one element per scalar.
+            let st = unsafe { (self.api.get_real)(self.component, fvrs.as_ptr(), fvrs.len(), out.as_mut_ptr()) };
+            self.check("fmi2GetReal", st).map(drop)
+        });
+        self.scratch.vrs = sv;
+        self.map = map;
+        r
+    }
+
+    fn set_f64(&mut self, vrs: &[ValueRef], values: &[f64]) -> UnitResult<()> {
+        self.live("set_f64")?;
+        let map = std::mem::take(&mut self.map);
+        let mut sv = std::mem::take(&mut self.scratch.vrs);
+        let r = for_runs(&map, VarType::F64, vrs, values.len(), "set_f64", &mut sv, |_, fvrs, range| {
+            let vals = &values[range];
+            // SAFETY: as get_f64.
+            let st = unsafe { (self.api.set_real)(self.component, fvrs.as_ptr(), fvrs.len(), vals.as_ptr()) };
+            self.check("fmi2SetReal", st).map(drop)
+        });
+        self.scratch.vrs = sv;
+        self.map = map;
+        r
+    }
+
+    fn get_i64(&mut self, vrs: &[ValueRef], values: &mut [i64]) -> UnitResult<()> {
+        self.live("get_i64")?;
+        let map = std::mem::take(&mut self.map);
+        let mut sv = std::mem::take(&mut self.scratch.vrs);
+        let r = for_runs(&map, VarType::I64, vrs, values.len(), "get_i64", &mut sv, |_, fvrs, range| {
+            let out = &mut values[range];
+            self.scratch.ints.resize(out.len(), 0);
+            // SAFETY: as get_f64.
+            let st = unsafe { (self.api.get_integer)(self.component, fvrs.as_ptr(), fvrs.len(), self.scratch.ints.as_mut_ptr()) };
+            for (o, &x) in out.iter_mut().zip(&self.scratch.ints) {
+                *o = x as i64;
+            }
+            self.check("fmi2GetInteger", st).map(drop)
+        });
+        self.scratch.vrs = sv;
+        self.map = map;
+        r
+    }
+
+    fn set_i64(&mut self, vrs: &[ValueRef], values: &[i64]) -> UnitResult<()> {
+        self.live("set_i64")?;
+        let map = std::mem::take(&mut self.map);
+        let mut sv = std::mem::take(&mut self.scratch.vrs);
+        let name = vrs.first().and_then(|vr| self.desc.variables.get(vr.0 as usize)).map_or("?".to_string(), |v| v.name.clone());
+        let r = for_runs(&map, VarType::I64, vrs, values.len(), "set_i64", &mut sv, |ty, fvrs, range| {
+            let vals = &values[range];
+            self.scratch.ints.clear();
+            for &x in vals {
+                check_int(&name, ty, x)?;
+                self.scratch.ints.push(x as c_int);
+            }
+            // SAFETY: as get_f64.
+            let st = unsafe { (self.api.set_integer)(self.component, fvrs.as_ptr(), fvrs.len(), self.scratch.ints.as_ptr()) };
+            self.check("fmi2SetInteger", st).map(drop)
+        });
+        self.scratch.vrs = sv;
+        self.map = map;
+        r
+    }
+
+    fn get_bool(&mut self, vrs: &[ValueRef], values: &mut [bool]) -> UnitResult<()> {
+        self.live("get_bool")?;
+        let map = std::mem::take(&mut self.map);
+        let mut sv = std::mem::take(&mut self.scratch.vrs);
+        let r = for_runs(&map, VarType::Bool, vrs, values.len(), "get_bool", &mut sv, |_, fvrs, range| {
+            let out = &mut values[range];
+            self.scratch.ints.resize(out.len(), 0);
+            // SAFETY: fmi2Boolean is a C int.
+            let st = unsafe { (self.api.get_boolean)(self.component, fvrs.as_ptr(), fvrs.len(), self.scratch.ints.as_mut_ptr()) };
+            for (o, &x) in out.iter_mut().zip(&self.scratch.ints) {
+                *o = x != 0;
+            }
+            self.check("fmi2GetBoolean", st).map(drop)
+        });
+        self.scratch.vrs = sv;
+        self.map = map;
+        r
+    }
+
+    fn set_bool(&mut self, vrs: &[ValueRef], values: &[bool]) -> UnitResult<()> {
+        self.live("set_bool")?;
+        let map = std::mem::take(&mut self.map);
+        let mut sv = std::mem::take(&mut self.scratch.vrs);
+        let r = for_runs(&map, VarType::Bool, vrs, values.len(), "set_bool", &mut sv, |_, fvrs, range| {
+            self.scratch.ints.clear();
+            self.scratch.ints.extend(values[range].iter().map(|&b| b as c_int));
+            // SAFETY: as get_bool.
+            let st = unsafe { (self.api.set_boolean)(self.component, fvrs.as_ptr(), fvrs.len(), self.scratch.ints.as_ptr()) };
+            self.check("fmi2SetBoolean", st).map(drop)
+        });
+        self.scratch.vrs = sv;
+        self.map = map;
+        r
+    }
+
+    fn get_str(&mut self, vrs: &[ValueRef], values: &mut [String]) -> UnitResult<()> {
+        self.live("get_str")?;
+        let map = std::mem::take(&mut self.map);
+        let mut sv = std::mem::take(&mut self.scratch.vrs);
+        let r = for_runs(&map, VarType::Str, vrs, values.len(), "get_str", &mut sv, |_, fvrs, range| {
+            let out = &mut values[range];
+            self.scratch.ptrs.clear();
+            self.scratch.ptrs.resize(out.len(), std::ptr::null());
+            // SAFETY: one pointer per scalar, valid until the next call.
+            let st = unsafe { (self.api.get_string)(self.component, fvrs.as_ptr(), fvrs.len(), self.scratch.ptrs.as_mut_ptr()) };
+            self.check("fmi2GetString", st)?;
+            for (o, &p) in out.iter_mut().zip(&self.scratch.ptrs) {
+                o.clear();
+                if !p.is_null() {
+                    // SAFETY: a NUL-terminated string owned by the FMU.
+                    o.push_str(&unsafe { CStr::from_ptr(p) }.to_string_lossy());
+                }
+            }
+            Ok(())
+        });
+        self.scratch.vrs = sv;
+        self.map = map;
+        r
+    }
+
+    fn set_str(&mut self, vrs: &[ValueRef], values: &[String]) -> UnitResult<()> {
+        self.live("set_str")?;
+        let map = std::mem::take(&mut self.map);
+        let mut sv = std::mem::take(&mut self.scratch.vrs);
+        let r = for_runs(&map, VarType::Str, vrs, values.len(), "set_str", &mut sv, |_, fvrs, range| {
+            self.scratch.cstrings.clear();
+            for s in &values[range] {
+                self.scratch.cstrings.push(CString::new(s.as_str()).map_err(|_| UnitError::Failed(format!("string {s:?} holds a NUL byte")))?);
+            }
+            self.scratch.ptrs.clear();
+            self.scratch.ptrs.extend(self.scratch.cstrings.iter().map(|c| c.as_ptr()));
+            // SAFETY: pointers valid for the call.
+            let st = unsafe { (self.api.set_string)(self.component, fvrs.as_ptr(), fvrs.len(), self.scratch.ptrs.as_ptr()) };
+            self.check("fmi2SetString", st).map(drop)
+        });
+        self.scratch.vrs = sv;
+        self.map = map;
+        r
+    }
+
+    fn do_step(&mut self, t: Time, step: Duration) -> UnitResult<StepOutcome> {
+        if self.phase != Phase::Stepping {
+            return Err(UnitError::InvalidState(format!("do_step while the FMU instance is {}", self.phase.name())));
+        }
+        let no_rollback = !self.desc.capabilities.can_get_and_set_state as c_int;
+        // SAFETY: a live component.
+        let st = unsafe { (self.api.do_step)(self.component, secs(t.0), secs(step.0), no_rollback) };
+        let st = self.check("fmi2DoStep", st)?;
+        if st != c::DISCARD {
+            return Ok(StepOutcome::Complete);
+        }
+        let end = Time(t.0 + step.0);
+        let mut last = secs(end.0);
+        // SAFETY: status queries after a discarded step.
+        let st = unsafe { (self.api.get_real_status)(self.component, c::LAST_SUCCESSFUL_TIME, &mut last) };
+        if st != c::OK {
+            last = secs(t.0);
+        }
+        let reached = time_of(last).clamp(t, end);
+        let mut terminated: c_int = 0;
+        // SAFETY: as above.
+        let st = unsafe { (self.api.get_boolean_status)(self.component, c::TERMINATED, &mut terminated) };
+        if st == c::OK && terminated != 0 {
+            if let Some(m) = self.sink.take_last() {
+                tracing::info!(target: "mimic::fmu", "{}: terminated at {}: {m}", self.setup.instance_name, reached);
+            }
+            return Ok(StepOutcome::Terminate { at: if reached > t { reached } else { end } });
+        }
+        Ok(StepOutcome::Discard { last_successful_time: reached })
+    }
+
+    fn save_state(&mut self, slot: usize) -> UnitResult<()> {
+        self.live("save_state")?;
+        let Some(state) = self.api.state.as_ref() else { return Err(UnitError::Unsupported("get/set FMU state (canGetAndSetFMUstate=false)")) };
+        if slot >= self.states.len() {
+            self.states.resize(slot + 1, std::ptr::null_mut());
+        }
+        // SAFETY: a non-null slot is reused by the FMU.
+        let st = unsafe { (state.get)(self.component, &mut self.states[slot]) };
+        self.check("fmi2GetFMUstate", st).map(drop)
+    }
+
+    fn restore_state(&mut self, slot: usize) -> UnitResult<()> {
+        self.live("restore_state")?;
+        let Some(state) = self.api.state.as_ref() else { return Err(UnitError::Unsupported("get/set FMU state (canGetAndSetFMUstate=false)")) };
+        let s = self.states.get(slot).copied().unwrap_or(std::ptr::null_mut());
+        if s.is_null() {
+            return Err(UnitError::InvalidState(format!("no state saved in slot {slot}")));
+        }
+        // SAFETY: a state of this component.
+        let st = unsafe { (state.set)(self.component, s) };
+        self.check("fmi2SetFMUstate", st).map(drop)
+    }
+
+    fn serialize_state(&mut self, slot: usize) -> UnitResult<Vec<u8>> {
+        self.live("serialize_state")?;
+        let api = self.api.clone();
+        let Some(ser) = api.serialize.as_ref() else { return Err(UnitError::Unsupported("FMU state serialization (canSerializeFMUstate=false)")) };
+        let s = self.states.get(slot).copied().unwrap_or(std::ptr::null_mut());
+        if s.is_null() {
+            return Err(UnitError::InvalidState(format!("no state saved in slot {slot}")));
+        }
+        let mut size = 0usize;
+        // SAFETY: a state of this component; a buffer of the size asked for.
+        let st = unsafe { (ser.size)(self.component, s, &mut size) };
+        self.check("fmi2SerializedFMUstateSize", st)?;
+        let mut bytes = vec![0u8; size];
+        let st = unsafe { (ser.serialize)(self.component, s, bytes.as_mut_ptr() as *mut c_char, size) };
+        self.check("fmi2SerializeFMUstate", st)?;
+        Ok(bytes)
+    }
+
+    fn deserialize_state(&mut self, slot: usize, bytes: &[u8]) -> UnitResult<()> {
+        self.live("deserialize_state")?;
+        let api = self.api.clone();
+        let (Some(ser), Some(state)) = (api.serialize.as_ref(), api.state.as_ref()) else {
+            return Err(UnitError::Unsupported("FMU state serialization (canSerializeFMUstate=false)"));
+        };
+        if slot >= self.states.len() {
+            self.states.resize(slot + 1, std::ptr::null_mut());
+        }
+        if !self.states[slot].is_null() {
+            // SAFETY: freed once.
+            let st = unsafe { (state.free)(self.component, &mut self.states[slot]) };
+            self.check("fmi2FreeFMUstate", st)?;
+            self.states[slot] = std::ptr::null_mut();
+        }
+        let mut s: FmuState = std::ptr::null_mut();
+        // SAFETY: bytes valid for the call.
+        let st = unsafe { (ser.deserialize)(self.component, bytes.as_ptr() as *const c_char, bytes.len(), &mut s) };
+        self.check("fmi2DeSerializeFMUstate", st)?;
+        self.states[slot] = s;
+        Ok(())
+    }
+
+    fn terminate(&mut self) -> UnitResult<()> {
+        match self.phase {
+            Phase::Initializing | Phase::Stepping => {
+                // SAFETY: a live component.
+                let st = unsafe { (self.api.terminate)(self.component) };
+                self.phase = Phase::Terminated;
+                self.check("fmi2Terminate", st).map(drop)
+            }
+            _ => Ok(()),
+        }
+    }
+}
+
+impl Drop for Fmi2Unit {
+    fn drop(&mut self) {
+        if self.component.is_null() || self.phase == Phase::Fatal {
+            return;
+        }
+        if let Some(state) = self.api.state.as_ref() {
+            for s in &mut self.states {
+                if !s.is_null() {
+                    // SAFETY: states of this component, each freed once.
+                    unsafe { (state.free)(self.component, s) };
+                }
+            }
+        }
+        // SAFETY: freed once.
+        unsafe { (self.api.free_instance)(self.component) };
+        self.component = std::ptr::null_mut();
+    }
+}
