@@ -46,11 +46,15 @@ FMUS = {
     "Stateless3": "Dahlquist.c",
     "Failer3": "Failer.c",
     "Gain3": "Gain.c",
+    "MsdMass3": "MsdMass.c",
+    "MsdCoupled3": "MsdCoupled.c",
     "Dahlquist2": "Dahlquist.c",
     "VanDerPol2": "VanDerPol.c",
     "Feedthrough2": "Feedthrough2.c",
     "Terminator2": "Terminator.c",
     "Stateless2": "Dahlquist.c",
+    "MsdMass2": "MsdMass.c",
+    "MsdCoupled2": "MsdCoupled.c",
 }
 
 # Broken FMUs for importer error tests (see README.md).
@@ -62,7 +66,10 @@ FIXTURES = [
     "model_exchange_only",
 ]
 
-CFLAGS = ["-shared", "-fPIC", "-O2", "-std=c11", "-Wall", "-Werror", "-fvisibility=hidden"]
+# -ffp-contract=off: no fused multiply-add, so that MsdMass / MsdCoupled round like
+# mimic's Rust units (it is already the default of -std=c11; stated for clarity).
+CFLAGS = ["-shared", "-fPIC", "-O2", "-std=c11", "-ffp-contract=off", "-Wall", "-Werror",
+          "-fvisibility=hidden"]
 
 
 class BuildError(Exception):

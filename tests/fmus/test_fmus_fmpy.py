@@ -29,8 +29,9 @@ from fmpy.validation import validate_fmu  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
 FMI3_FMUS = ["Dahlquist3", "VanDerPol3", "BouncingBall3", "Feedthrough3", "Terminator3",
-             "Stateless3", "Failer3", "Gain3"]
-FMI2_FMUS = ["Dahlquist2", "VanDerPol2", "Feedthrough2", "Terminator2", "Stateless2"]
+             "Stateless3", "Failer3", "Gain3", "MsdMass3", "MsdCoupled3"]
+FMI2_FMUS = ["Dahlquist2", "VanDerPol2", "Feedthrough2", "Terminator2", "Stateless2",
+             "MsdMass2", "MsdCoupled2"]
 ALL_FMUS = FMI3_FMUS + FMI2_FMUS
 FIXTURES = ["corrupt", "no_model_description", "no_linux_binary", "missing_function",
             "model_exchange_only"]
@@ -466,10 +467,328 @@ def test_failer3_fails_at_t_fail(fmus, fatal, status):
             fmu.doStep(0.0, 0.25)
 
 
+# ---------------------------------------------------------------- mass-spring-damper
+
+# MsdMass / MsdCoupled reproduce mimic's built-in units msd_mass / msd_coupled
+# (engine/cosim/src/reference/msd.rs) bit for bit. Two references here: _rust_rk4 is a
+# transcription of msd.rs (same operations in the same order: results must be EQUAL),
+# _generic_rk4 an independent vector RK4 of the same equations (agreement to 1e-12).
+
+MSD_MASS_DEFAULTS = dict(m=1.0, k=10.0, c=0.1, x0=1.0, v0=0.0, substeps=10)
+MSD_COUPLED_DEFAULTS = dict(m=1.0, k=10.0, c=0.1, kc=100.0, cc=1.0, x0=0.0, v0=0.0, substeps=10)
+
+
+def _rust_rk4(x, v, h, a):
+    """fn rk4 of msd.rs, term by term."""
+    k1x, k1v = v, a(x, v)
+    k2x, k2v = v + 0.5 * h * k1v, a(x + 0.5 * h * k1x, v + 0.5 * h * k1v)
+    k3x, k3v = v + 0.5 * h * k2v, a(x + 0.5 * h * k2x, v + 0.5 * h * k2v)
+    k4x, k4v = v + h * k3v, a(x + h * k3x, v + h * k3v)
+    return (x + h / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x),
+            v + h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v))
+
+
+class RustMass:
+    """MsdMass of msd.rs (do_step)."""
+
+    def __init__(self, p):
+        self.p, self.x, self.v, self.F = p, p["x0"], p["v0"], 0.0
+
+    def step(self, dt):
+        m, k, c = (self.p[q] for q in ("m", "k", "c"))
+        f, n = self.F, max(self.p["substeps"], 1)
+        h = dt / n
+        for _ in range(n):
+            self.x, self.v = _rust_rk4(self.x, self.v, h, lambda x, v: (-k * x - c * v + f) / m)
+
+
+class RustCoupled:
+    """MsdCoupled of msd.rs (do_step, update_force)."""
+
+    def __init__(self, p):
+        self.p, self.x, self.v, self.x_in, self.v_in = p, p["x0"], p["v0"], 0.0, 0.0
+        self.update_force()
+
+    def set_inputs(self, x_in, v_in):
+        self.x_in, self.v_in = x_in, v_in
+        self.update_force()
+
+    def update_force(self):
+        p = self.p
+        self.F = p["kc"] * (self.x - self.x_in) + p["cc"] * (self.v - self.v_in)
+
+    def step(self, dt):
+        m, k, c, kc, cc = (self.p[q] for q in ("m", "k", "c", "kc", "cc"))
+        x1, v1, n = self.x_in, self.v_in, max(self.p["substeps"], 1)
+        h = dt / n
+
+        def a(x, v):
+            return (-k * x - c * v - kc * (x - x1) - cc * (v - v1)) / m
+        for _ in range(n):
+            self.x, self.v = _rust_rk4(self.x, self.v, h, a)
+        self.update_force()
+
+
+def _generic_rk4(f, y, h):
+    """Classic RK4 for y' = f(y), y a list (an implementation independent of msd.rs)."""
+    def shifted(k, s):
+        return [yi + s * ki for yi, ki in zip(y, k)]
+    k1 = f(y)
+    k2 = f(shifted(k1, h / 2))
+    k3 = f(shifted(k2, h / 2))
+    k4 = f(shifted(k3, h))
+    return [yi + h * (a + 2 * b + 2 * c + d) / 6 for yi, a, b, c, d in zip(y, k1, k2, k3, k4)]
+
+
+def _coupling_force(p, x2, v2, x1, v1):
+    return p["kc"] * (x2 - x1) + p["cc"] * (v2 - v1)
+
+
+class GenericMass:
+    def __init__(self, p):
+        self.p, self.y, self.F = p, [p["x0"], p["v0"]], 0.0
+
+    def rhs(self, y):
+        p = self.p
+        return [y[1], (self.F - p["k"] * y[0] - p["c"] * y[1]) / p["m"]]
+
+    def step(self, dt):
+        n = max(self.p["substeps"], 1)
+        for _ in range(n):
+            self.y = _generic_rk4(self.rhs, self.y, dt / n)
+
+
+class GenericCoupled:
+    def __init__(self, p):
+        self.p, self.y, self.u = p, [p["x0"], p["v0"]], [0.0, 0.0]
+
+    @property
+    def F(self):
+        return _coupling_force(self.p, self.y[0], self.y[1], *self.u)
+
+    def rhs(self, y):
+        p = self.p
+        force = _coupling_force(p, y[0], y[1], *self.u)
+        return [y[1], -(p["k"] * y[0] + p["c"] * y[1] + force) / p["m"]]
+
+    def step(self, dt):
+        n = max(self.p["substeps"], 1)
+        for _ in range(n):
+            self.y = _generic_rk4(self.rhs, self.y, dt / n)
+
+
+def _simulate_alone(path, start_values):
+    """simulate_fmu with a 10 ms output grid (its step sizes are t[i+1] - t[i]). Inputs
+    keep the start values given here (an FMPy input signal would be interpolated as
+    w0 v0 + w1 v1, which is not always exactly v0 for a constant signal)."""
+    return fmpy.simulate_fmu(str(path), stop_time=10.0, output_interval=0.01,
+                             start_values=start_values)
+
+
+@pytest.mark.parametrize("version", [3, 2])
+def test_msd_mass_alone_matches_msd_rs(fmus, version):
+    path = fmus / f"MsdMass{version}.fmu"
+    for params, force in [({}, 0.0), (dict(m=2.0, k=5.0, c=0.3, x0=-1.0, v0=3.0, substeps=3), 2.5),
+                          (dict(substeps=0), -1.0)]:
+        r = _simulate_alone(path, {**params, "F": force} if force else params)
+        assert r["time"][0] == 0.0 and r["time"][-1] == pytest.approx(10.0, abs=1e-9)
+        assert np.isfinite(r["x"]).all() and np.isfinite(r["v"]).all()
+        rust = RustMass({**MSD_MASS_DEFAULTS, **params})
+        generic = GenericMass({**MSD_MASS_DEFAULTS, **params})
+        rust.F = generic.F = force
+        ref, gen = [(rust.x, rust.v)], [tuple(generic.y)]
+        for t0, t1 in zip(r["time"][:-1], r["time"][1:]):
+            rust.step(float(t1 - t0))
+            generic.step(float(t1 - t0))
+            ref.append((rust.x, rust.v))
+            gen.append(tuple(generic.y))
+        ref, gen = np.array(ref), np.array(gen)
+        assert np.array_equal(r["x"], ref[:, 0]) and np.array_equal(r["v"], ref[:, 1]), params
+        np.testing.assert_allclose(r["x"], gen[:, 0], rtol=0, atol=1e-12)
+        np.testing.assert_allclose(r["v"], gen[:, 1], rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("version", [3, 2])
+def test_msd_coupled_alone_matches_msd_rs(fmus, version):
+    path = fmus / f"MsdCoupled{version}.fmu"
+    r = _simulate_alone(path, {})
+    assert (r["x"] == 0).all() and (r["v"] == 0).all() and (r["F"] == 0).all()  # at rest
+    params = dict(x0=0.5, v0=-0.2, kc=50.0, substeps=4)
+    r = _simulate_alone(path, {**params, "x_in": 0.1, "v_in": -0.3})
+    p = {**MSD_COUPLED_DEFAULTS, **params}
+    rust, generic = RustCoupled(p), GenericCoupled(p)
+    rust.set_inputs(0.1, -0.3)
+    generic.u = [0.1, -0.3]
+    ref, gen = [(rust.x, rust.v, rust.F)], [(*generic.y, generic.F)]
+    for t0, t1 in zip(r["time"][:-1], r["time"][1:]):
+        rust.step(float(t1 - t0))
+        generic.step(float(t1 - t0))
+        ref.append((rust.x, rust.v, rust.F))
+        gen.append((*generic.y, generic.F))
+    ref, gen = np.array(ref), np.array(gen)
+    for i, name in enumerate(["x", "v", "F"]):
+        assert np.isfinite(r[name]).all()
+        assert np.array_equal(r[name], ref[:, i]), name
+        np.testing.assert_allclose(r[name], gen[:, i], rtol=0, atol=1e-12)
+
+
+def test_msd_coupled_force_is_direct_feedthrough(fmus):
+    path = fmus / "MsdCoupled3.fmu"
+    x_in, v_in, F, x0, v0 = (vr(path, n) for n in ["x_in", "v_in", "F", "x0", "v0"])
+    with opened(path) as fmu:
+        fmu.setFloat64([x0, v0], [0.5, 0.25])
+        fmu.enterInitializationMode(startTime=0.0)
+        assert fmu.getFloat64([F]) == [100.0 * 0.5 + 1.0 * 0.25]  # at initialization
+        fmu.setFloat64([x_in], [0.125])
+        assert fmu.getFloat64([F]) == [100.0 * (0.5 - 0.125) + 1.0 * 0.25]  # after a set
+        fmu.exitInitializationMode()
+        fmu.setFloat64([v_in], [-1.0])  # in Step Mode: no step needed
+        assert fmu.getFloat64([F]) == [100.0 * (0.5 - 0.125) + 1.0 * (0.25 + 1.0)]
+        fmu.doStep(0.0, 0.001)  # and after a step, from the new state
+        x, v = fmu.getFloat64([vr(path, "x"), vr(path, "v")])
+        assert fmu.getFloat64([F]) == [100.0 * (x - 0.125) + 1.0 * (v - -1.0)]
+        fmu.terminate()
+    md = fmpy.read_model_description(str(path))
+    deps = {md.modelVariables[md.modelVariables.index(o.variable)].name:
+            sorted(d.name for d in o.dependencies) for o in md.outputs}
+    assert deps == {"F": ["v_in", "x_in"], "x": [], "v": []}
+    md = fmpy.read_model_description(str(fmus / "MsdMass3.fmu"))
+    assert all(o.dependencies == [] for o in md.outputs)
+
+
+@pytest.mark.parametrize("name", ["MsdMass3", "MsdCoupled2"])
+def test_msd_rejects_what_msd_rs_rejects(fmus, name):
+    path = fmus / f"{name}.fmu"
+    for params in [{"m": 0.0}, {"m": -1.0}, {"substeps": -1}]:
+        log = Log()
+        with opened(path, log) as fmu:
+            (key, value), = params.items()
+            if key == "substeps":
+                (fmu.setInt32 if name.endswith("3") else fmu.setInteger)([vr(path, key)], [value])
+            else:
+                (fmu.setFloat64 if name.endswith("3") else fmu.setReal)([vr(path, key)], [value])
+            (start3 if name.endswith("3") else start2)(fmu)
+            raises_status(3, fmu.doStep, 0.0, 0.001)
+        assert f"{name}: m must be > 0 and substeps >= 0" in log.text()
+
+
+class _Slave:
+    """An FMU3Slave / FMU2Slave driven by name through FMPy's low-level API."""
+
+    def __init__(self, fmu, path):
+        self.fmu, self.path = fmu, path
+        self.v3 = isinstance(fmu, fmi3.FMU3Slave)
+        self.vrs = {v.name: v.valueReference for v in
+                    fmpy.read_model_description(str(path)).modelVariables}
+
+    def set(self, **values):
+        for name, value in values.items():
+            if isinstance(value, int):
+                (self.fmu.setInt32 if self.v3 else self.fmu.setInteger)([self.vrs[name]], [value])
+            else:
+                (self.fmu.setFloat64 if self.v3 else self.fmu.setReal)([self.vrs[name]], [value])
+
+    def get(self, *names):
+        vrs = [self.vrs[n] for n in names]
+        return self.fmu.getFloat64(vrs) if self.v3 else self.fmu.getReal(vrs)
+
+    def enter_initialization(self, stop):
+        if self.v3:
+            self.fmu.enterInitializationMode(startTime=0.0, stopTime=stop)
+        else:
+            self.fmu.setupExperiment(startTime=0.0, stopTime=stop)
+            self.fmu.enterInitializationMode()
+
+    def step(self, t, h):
+        result = self.fmu.doStep(t, h)
+        if self.v3:
+            assert result == (False, False, False, pytest.approx(t + h, abs=1e-12))
+
+
+# the msd_split scenario, with substeps and v0 off their defaults
+MSD_SPLIT_MASS = dict(MSD_MASS_DEFAULTS, m=1.0, k=10.0, c=0.1, x0=1.0, substeps=7)
+MSD_SPLIT_COUPLED = dict(MSD_COUPLED_DEFAULTS, m=1.5, k=20.0, c=0.2, kc=100.0, cc=1.0, v0=0.25)
+
+
+def _msd_split_in_python(model_mass, model_coupled, h, n):
+    """The Gauss-Seidel loop of the FMU master below, with Python models."""
+    mass, coupled = model_mass(MSD_SPLIT_MASS), model_coupled(MSD_SPLIT_COUPLED)
+
+    def state():
+        if isinstance(mass, RustMass):
+            return (mass.x, mass.v, coupled.x, coupled.v, coupled.F)
+        return (*mass.y, *coupled.y, coupled.F)
+
+    def set_coupled_inputs(x, v):
+        if isinstance(coupled, RustCoupled):
+            coupled.set_inputs(x, v)
+        else:
+            coupled.u = [x, v]
+
+    x1, v1 = state()[:2]
+    set_coupled_inputs(x1, v1)
+    rows = [(0.0, *state())]
+    for i in range(n):
+        mass.F = coupled.F
+        mass.step(h)
+        x1, v1 = state()[:2]
+        set_coupled_inputs(x1, v1)
+        coupled.step(h)
+        rows.append(((i + 1) * h, *state()))
+    return np.array(rows)
+
+
+@pytest.mark.parametrize("version", [3, 2])
+def test_msd_split_cosimulation_with_fmpy_master(fmus, version):
+    """msd_split (10 s, h = 1 ms, Gauss-Seidel) by a master written here with FMPy's
+    FMU3Slave / FMU2Slave: the mass steps with F from the coupled unit, then the coupled
+    unit gets x_in, v_in from the mass and steps; F is read back."""
+    h, n, stop = 0.001, 10_000, 10.0
+    paths = fmus / f"MsdMass{version}.fmu", fmus / f"MsdCoupled{version}.fmu"
+    with opened(paths[0]) as fmu_mass, opened(paths[1]) as fmu_coupled:
+        mass, coupled = _Slave(fmu_mass, paths[0]), _Slave(fmu_coupled, paths[1])
+        mass.set(**{k: v for k, v in MSD_SPLIT_MASS.items() if MSD_MASS_DEFAULTS[k] != v})
+        coupled.set(**{k: v for k, v in MSD_SPLIT_COUPLED.items() if MSD_COUPLED_DEFAULTS[k] != v})
+        for s in (mass, coupled):
+            s.enter_initialization(stop)
+        x1, v1 = mass.get("x", "v")
+        coupled.set(x_in=x1, v_in=v1)
+        x2, v2, F = coupled.get("x", "v", "F")
+        mass.set(F=F)
+        for s in (mass, coupled):
+            s.fmu.exitInitializationMode()
+        rows = [(0.0, x1, v1, x2, v2, F)]
+        for i in range(n):
+            t = i * h
+            mass.set(F=F)
+            mass.step(t, h)
+            x1, v1 = mass.get("x", "v")
+            coupled.set(x_in=x1, v_in=v1)
+            coupled.step(t, h)
+            x2, v2, F = coupled.get("x", "v", "F")
+            rows.append(((i + 1) * h, x1, v1, x2, v2, F))
+        assert mass.get("time") == [pytest.approx(stop, abs=1e-9)]
+        for s in (mass, coupled):
+            s.fmu.terminate()
+    fmu = np.array(rows)
+    print(f"\nMsdMass{version} + MsdCoupled{version}, t = {fmu[-1, 0]:g}: x1 = {fmu[-1, 1]!r}, "
+          f"v1 = {fmu[-1, 2]!r}, x2 = {fmu[-1, 3]!r}, v2 = {fmu[-1, 4]!r}, F = {fmu[-1, 5]!r}")
+    assert np.isfinite(fmu).all()
+    assert fmu[:, 1].max() > 0.9 and fmu[:, 1].min() < -0.5  # mass 1 oscillates
+    assert abs(fmu[:, 5]).max() > 10  # and the coupling carries force
+
+    rust = _msd_split_in_python(RustMass, RustCoupled, h, n)
+    assert np.array_equal(fmu, rust)  # bit for bit
+    generic = _msd_split_in_python(GenericMass, GenericCoupled, h, n)
+    diff = abs(fmu - generic).max(axis=0)
+    print(f"max |FMU - independent RK4| (x1, v1, x2, v2, F): {diff[1:]}")
+    np.testing.assert_allclose(fmu, generic, rtol=0, atol=1e-12)
+
+
 # ---------------------------------------------------------------- FMU states
 
 
-@pytest.mark.parametrize("name", ["Dahlquist3", "Feedthrough3", "BouncingBall3"])
+@pytest.mark.parametrize("name", ["Dahlquist3", "Feedthrough3", "BouncingBall3", "MsdCoupled3"])
 def test_fmu_state_round_trip_fmi3(fmus, name):
     path = fmus / f"{name}.fmu"
     md = fmpy.read_model_description(str(path))
@@ -487,7 +806,7 @@ def test_fmu_state_round_trip_fmi3(fmus, name):
         fmu.doStep(0.2, 0.3)
         after = fmu.getFloat64(outs, nValues=n)
         fmu.setFMUState(state)
-        assert fmu.getFloat64([0]) == [0.2]
+        assert fmu.getFloat64([vr(path, "time")]) == [0.2]
         fmu.doStep(0.2, 0.3)
         assert fmu.getFloat64(outs, nValues=n) == after or name == "Feedthrough3"
         restored = fmu.deserializeFMUState(blob)

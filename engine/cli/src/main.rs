@@ -4,7 +4,7 @@
 //! - 0: success
 //! - 1: the run failed (a unit error, a NaN output, a recorder that cannot write)
 //! - 2: bad command line (unknown flag, missing argument)
-//! - 3: the system file cannot be read, parsed or validated; unknown unit kind
+//! - 3: the system file (or SSP archive) cannot be read, parsed, validated or converted; unknown unit kind
 //! - 4: `mimic serve`: the transport failed (Zenoh session, key expressions)
 
 mod describe;
@@ -12,6 +12,7 @@ mod overrides;
 mod registry;
 mod report;
 mod serve;
+mod ssp;
 
 use clap::{Parser, Subcommand};
 use mimic_cosim::system;
@@ -20,6 +21,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 const EXIT_RUN_FAILED: u8 = 1;
+const EXIT_USAGE: u8 = 2;
 const EXIT_INVALID: u8 = 3;
 
 #[derive(Parser)]
@@ -34,7 +36,7 @@ struct Cli {
 enum Command {
     /// Run a system file to its stop time, writing recorders under --out.
     Run {
-        /// The TOML system file.
+        /// The TOML system file, or an SSP archive (.ssp).
         system: PathBuf,
         /// Output directory for recorder files [default: out/<system name>].
         #[arg(long)]
@@ -51,13 +53,28 @@ enum Command {
         /// Do not run the system file's [report] script after the run.
         #[arg(long)]
         no_report: bool,
+        #[command(flatten)]
+        master: MasterFlags,
     },
-    /// Load and validate a system file without running it.
+    /// Load and validate a system file (or SSP archive) without running it.
     Validate {
         system: PathBuf,
         /// Override a setting, as for `run`.
         #[arg(long = "set", short = 's', value_name = "KEY=VALUE")]
         set: Vec<String>,
+        #[command(flatten)]
+        master: MasterFlags,
+    },
+    /// Convert an SSP archive into a system file (FMUs copied into OUT_STEM_fmus/ beside
+    /// it), or a system file into an SSP archive, by the files' extensions.
+    Convert {
+        /// The .ssp or .toml to read.
+        input: PathBuf,
+        /// The .toml or .ssp to write.
+        #[arg(long, short)]
+        output: PathBuf,
+        #[command(flatten)]
+        master: MasterFlags,
     },
     /// Print a unit kind's FMI 3.0 modelDescription.xml, or (with --fmu) what mimic sees
     /// in a third-party FMU.
@@ -84,6 +101,39 @@ enum Command {
     },
 }
 
+/// The master settings an SSP archive may lack (for a TOML system file they override
+/// `[system]`, like `--set system.step=...`).
+#[derive(clap::Args)]
+struct MasterFlags {
+    /// Base communication step ("1ms", 0.001); overrides the SSP's org.mimic.system annotation.
+    #[arg(long)]
+    step: Option<String>,
+    /// jacobi, gauss-seidel or variable.
+    #[arg(long)]
+    algorithm: Option<String>,
+    /// Stop time ("10s", 10); overrides the SSP's annotation and default experiment.
+    #[arg(long)]
+    stop: Option<String>,
+}
+
+impl MasterFlags {
+    fn options(self) -> mimic_fmi::ssp::SspOptions {
+        ssp::options(self.step, self.algorithm, self.stop)
+    }
+}
+
+/// The system file to load: `system` itself, or the file generated from an SSP archive;
+/// `--step`/`--algorithm`/`--stop` join `set` for a system file.
+fn source(system: &std::path::Path, master: MasterFlags, set: &mut Vec<String>) -> Result<(PathBuf, Option<ssp::Generated>), String> {
+    let opts = master.options();
+    if ssp::is_ssp(system) {
+        let g = ssp::generate(system, &opts)?;
+        return Ok((g.path().to_path_buf(), Some(g)));
+    }
+    set.extend(ssp::as_overrides(&opts));
+    Ok((system.to_path_buf(), None))
+}
+
 fn main() -> ExitCode {
     tracing_subscriber::fmt()
         .with_env_filter(tracing_subscriber::EnvFilter::try_from_env("MIMIC_LOG").unwrap_or_else(|_| "warn,zenoh=error".into()))
@@ -91,8 +141,15 @@ fn main() -> ExitCode {
         .init();
     let cli = Cli::parse();
     match cli.command {
-        Command::Run { system: original, out, quiet, json, set, no_report } => {
-            let effective = match overrides::apply(&original, &set) {
+        Command::Run { system: original, out, quiet, json, mut set, no_report, master } => {
+            let (source, mut generated) = match source(&original, master, &mut set) {
+                Ok(s) => s,
+                Err(e) => {
+                    eprintln!("error: {e}");
+                    return ExitCode::from(EXIT_INVALID);
+                }
+            };
+            let effective = match overrides::apply(&source, &set) {
                 Ok(f) => f,
                 Err(e) => {
                     eprintln!("error: {e}");
@@ -111,6 +168,9 @@ fn main() -> ExitCode {
                 Ok(m) => m,
                 Err(e) => {
                     eprintln!("error: {e}");
+                    if let Some(g) = generated.as_mut() {
+                        eprintln!("{}", g.keep(&original));
+                    }
                     return ExitCode::from(EXIT_INVALID);
                 }
             };
@@ -142,10 +202,25 @@ fn main() -> ExitCode {
             }
         }
         Command::Serve { system, unit } => serve::serve(&system, &unit),
-        Command::Validate { system, set } => match overrides::apply(&system, &set)
-            .map_err(|e| e.to_string())
-            .and_then(|f| system::load(f.path(), &registry::registry(Default::default(), Role::Master)).map_err(|e| e.to_string()))
-        {
+        Command::Convert { input, output, master } => match ssp::convert(&input, &output, &master.options()) {
+            Ok(()) => {
+                println!("{}: written from {}", output.display(), input.display());
+                ExitCode::SUCCESS
+            }
+            Err(e) => {
+                eprintln!("error: {e}");
+                ExitCode::from(if e.starts_with("cannot convert ") { EXIT_USAGE } else { EXIT_INVALID })
+            }
+        },
+        Command::Validate { system, mut set, master } => match source(&system, master, &mut set).and_then(|(source, generated)| {
+            overrides::apply(&source, &set)
+                .map_err(|e| e.to_string())
+                .and_then(|f| system::load(f.path(), &registry::registry(Default::default(), Role::Master)).map_err(|e| e.to_string()))
+                .map_err(|e| match generated {
+                    Some(mut g) => format!("{e}\n{}", g.keep(&system)),
+                    None => e,
+                })
+        }) {
             Ok(m) => {
                 println!(
                     "{}: ok: system '{}', {} units ({}), algorithm {}, {} to {}",

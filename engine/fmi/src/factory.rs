@@ -64,6 +64,22 @@ fn starts(fmu: &Fmu, p: &Params) -> Result<Vec<(ValueRef, Value)>, ParamError> {
         }
         out.push((ValueRef(i as u32), value_for(key, v, value)?));
     }
+    // An input whose FMU start value does not fit mimic's lane needs one from the system.
+    for (i, v) in fmu.model.variables.iter().enumerate() {
+        if v.causality == Causality::Input && v.start.is_none() && v.start_text.is_some() && !out.iter().any(|(vr, _)| vr.0 as usize == i) {
+            return Err(ParamError::Invalid {
+                key: v.name.clone(),
+                value: v.start_text.clone().unwrap_or_default(),
+                reason: format!(
+                    "the FMU's start value of input '{}' ({}) lies beyond mimic's integer lane (i64, at most {}); give '{}' a start value in parameters, or connect it",
+                    v.name,
+                    v.ty.name(),
+                    i64::MAX,
+                    v.name
+                ),
+            });
+        }
+    }
     Ok(out)
 }
 

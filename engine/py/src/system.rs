@@ -13,7 +13,9 @@ static RUNS: AtomicU64 = AtomicU64::new(0);
 /// A validated system, ready to run.
 #[pyclass(module = "mimic._native")]
 pub struct System {
+    /// The system file (for an SSP archive: the one generated from it, removed on drop).
     path: PathBuf,
+    generated: bool,
     name: String,
     units: Vec<String>,
     algorithm: String,
@@ -25,13 +27,57 @@ fn load_master(path: &Path) -> PyResult<Master> {
     system::load(path, &registry_with(settings, mimic_transport::Role::Master)).map_err(|e| SystemFileError::new_err(e.to_string()))
 }
 
+/// Translates an SSP archive into a system file in the temporary directory (every
+/// component recorded); its warnings become Python warnings.
+fn generate_from_ssp(py: Python<'_>, archive: &Path, opts: &mimic_fmi::ssp::SspOptions) -> PyResult<PathBuf> {
+    let t = mimic_fmi::ssp::translate(archive, opts).map_err(|e| SystemFileError::new_err(e.to_string()))?;
+    for w in &t.warnings {
+        PyErr::warn(py, &py.get_type::<pyo3::exceptions::PyUserWarning>(), &std::ffi::CString::new(w.as_str()).unwrap_or_default(), 1)?;
+    }
+    let stem = archive.file_stem().and_then(|s| s.to_str()).unwrap_or("system");
+    let path = std::env::temp_dir().join(format!("mimic-ssp-{stem}-{}-{}.toml", std::process::id(), RUNS.fetch_add(1, Ordering::Relaxed)));
+    std::fs::write(&path, t.toml).map_err(|e| SystemFileError::new_err(format!("{}: {e}", path.display())))?;
+    Ok(path)
+}
+
+impl Drop for System {
+    fn drop(&mut self) {
+        if self.generated {
+            let _ = std::fs::remove_file(&self.path);
+        }
+    }
+}
+
 #[pymethods]
 impl System {
-    /// Loads and validates a TOML system file; raises `SystemFileError` naming every problem.
+    /// Loads and validates a TOML system file, or an SSP archive (`.ssp`, translated as by
+    /// `mimic run x.ssp`; `step`, `algorithm`, `stop` as the command line's flags); raises
+    /// `SystemFileError` naming every problem.
     #[staticmethod]
-    fn load(path: PathBuf) -> PyResult<Self> {
-        let master = load_master(&path)?;
+    #[pyo3(signature = (path, step=None, algorithm=None, stop=None))]
+    fn load(py: Python<'_>, path: PathBuf, step: Option<Bound<'_, PyAny>>, algorithm: Option<String>, stop: Option<Bound<'_, PyAny>>) -> PyResult<Self> {
+        let text = |v: Option<Bound<'_, PyAny>>| v.map(|v| v.str().map(|s| s.to_string())).transpose();
+        let (step, stop) = (text(step)?, text(stop)?);
+        let is_ssp = path.extension().and_then(|e| e.to_str()).is_some_and(|e| e.eq_ignore_ascii_case("ssp"));
+        let path = if is_ssp {
+            let opts = mimic_fmi::ssp::SspOptions { step, algorithm, stop, name: None, record_all: true };
+            generate_from_ssp(py, &path, &opts)?
+        } else if step.is_some() || algorithm.is_some() || stop.is_some() {
+            return Err(pyo3::exceptions::PyValueError::new_err("step, algorithm and stop apply to SSP archives (.ssp); a system file says them in [system]"));
+        } else {
+            path
+        };
+        let master = match load_master(&path) {
+            Ok(m) => m,
+            Err(e) => {
+                if is_ssp {
+                    let _ = std::fs::remove_file(&path);
+                }
+                return Err(e);
+            }
+        };
         Ok(System {
+            generated: is_ssp,
             name: master.name().to_string(),
             units: master.unit_names().iter().map(|s| s.to_string()).collect(),
             algorithm: master.algorithm().name().to_string(),

@@ -121,7 +121,7 @@ pub(crate) fn system(holder: Node, file: &str, rep: &mut Report) -> Option<Mimic
     let node = payload(holder, SYSTEM_TYPE, "System", file, rep)?;
     let tag = xml::tag(node, &["algorithm", "step", "stop"]).replacen("<", "<mimic:", 1);
     let mut m = MimicSystem::default();
-    let mut bad = |rep: &mut Report, msg: String| rep.err(file, &tag, msg);
+    let bad = |rep: &mut Report, msg: String| rep.err(file, &tag, msg);
     if let Some(a) = node.attribute("algorithm") {
         if ALGORITHMS.contains(&a) {
             m.algorithm = Some(a.to_string());

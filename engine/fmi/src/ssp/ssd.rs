@@ -31,7 +31,6 @@ pub(crate) struct Ssd {
 
 pub(crate) struct System {
     pub name: String,
-    pub tag: String,
     pub connectors: Vec<Connector>,
     pub bindings: Vec<Binding>,
     pub elements: Vec<Element>,
@@ -162,7 +161,6 @@ fn shown(list: &[String]) -> String {
 }
 
 fn system(node: Node, rep: &mut Report) -> System {
-    let tag = xml::tag(node, &["name"]);
     let mut elements = Vec::new();
     if let Some(els) = xml::child(node, "Elements") {
         for e in els.children().filter(|c| c.is_element() && xml::ns_of(*c).is_some()) {
@@ -191,7 +189,6 @@ fn system(node: Node, rep: &mut Report) -> System {
         bindings: bindings(node, rep),
         elements,
         connections,
-        tag,
     }
 }
 

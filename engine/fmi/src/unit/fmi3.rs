@@ -56,6 +56,12 @@ pub struct Fmi3Unit {
     phase: Phase,
     states: Vec<FmuState>,
     scratch: Scratch,
+    /// After an early return: mimic's time of it (nearest nanosecond) and the FMU's exact
+    /// `lastSuccessfulTime`. The next step from that time starts at the exact value, so
+    /// the FMU continues from where it stopped, as FMPy's loop does.
+    early_at: Option<(Time, f64)>,
+    /// `early_at` as it was when each state slot was saved.
+    slot_early: Vec<Option<(Time, f64)>>,
 }
 
 // SAFETY: the instance is used by one thread at a time (the unit is owned, `&mut self`
@@ -75,6 +81,8 @@ impl Fmi3Unit {
             phase: Phase::Created,
             states: Vec::new(),
             scratch: Scratch::default(),
+            early_at: None,
+            slot_early: Vec::new(),
         }
     }
 
@@ -469,19 +477,37 @@ impl Unit for Fmi3Unit {
             return Err(UnitError::InvalidState(format!("do_step while the FMU instance is {}", self.phase.name())));
         }
         let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0f64);
-        // SAFETY: a live instance; out-pointers to locals.
-        let st = unsafe {
-            (self.api.do_step)(
-                self.instance,
-                secs(t.0),
-                secs(step.0),
-                !self.desc.capabilities.can_get_and_set_state,
-                &mut event,
-                &mut terminate,
-                &mut early,
-                &mut last,
-            )
+        let end_secs = secs(t.0 + step.0);
+        let (mut from, mut h) = match self.early_at.take() {
+            Some((at, exact)) if at == t => (exact, end_secs - exact),
+            _ => (secs(t.0), secs(step.0)),
         };
+        let mut st;
+        let mut repeats = 0;
+        loop {
+            // SAFETY: a live instance; out-pointers to locals.
+            st = unsafe {
+                (self.api.do_step)(
+                    self.instance,
+                    from,
+                    h,
+                    !self.desc.capabilities.can_get_and_set_state,
+                    &mut event,
+                    &mut terminate,
+                    &mut early,
+                    &mut last,
+                )
+            };
+            // An early return within half a nanosecond of the step's start cannot be
+            // told to the master (its time is integer nanoseconds): the FMU has handled
+            // its event, so the step goes on from there.
+            if st == c::OK && early && !terminate && time_of(last) <= t && last > from && repeats < 16 {
+                (from, h) = (last, end_secs - last);
+                repeats += 1;
+                continue;
+            }
+            break;
+        }
         let st = self.check("fmi3DoStep", st)?;
         let end = Time(t.0 + step.0);
         let reached = if early || st == c::DISCARD { time_of(last).clamp(t, end) } else { end };
@@ -495,6 +521,7 @@ impl Unit for Fmi3Unit {
             return Ok(StepOutcome::Discard { last_successful_time: reached });
         }
         if early && reached < end {
+            self.early_at = Some((reached, last));
             return Ok(StepOutcome::EarlyReturn { last_successful_time: reached });
         }
         Ok(StepOutcome::Complete)
@@ -506,6 +533,10 @@ impl Unit for Fmi3Unit {
         if slot >= self.states.len() {
             self.states.resize(slot + 1, std::ptr::null_mut());
         }
+        if slot >= self.slot_early.len() {
+            self.slot_early.resize(slot + 1, None);
+        }
+        self.slot_early[slot] = self.early_at;
         // SAFETY: a non-null slot is reused by the FMU (FMI 3.0 fmi3GetFMUState).
         let st = unsafe { (state.get)(self.instance, &mut self.states[slot]) };
         self.check("fmi3GetFMUState", st).map(drop)
@@ -518,6 +549,7 @@ impl Unit for Fmi3Unit {
         if s.is_null() {
             return Err(UnitError::InvalidState(format!("no state saved in slot {slot}")));
         }
+        self.early_at = self.slot_early.get(slot).copied().flatten();
         // SAFETY: a state this instance produced.
         let st = unsafe { (state.set)(self.instance, s) };
         self.check("fmi3SetFMUState", st).map(drop)

@@ -8,7 +8,8 @@ class RunError(MimicError): ...
 
 class System:
     @staticmethod
-    def load(path: str) -> System: ...
+    def load(path: str, step: str | float | None = None, algorithm: str | None = None, stop: str | float | None = None) -> System:
+        """A TOML system file, or an SSP archive (.ssp; step/algorithm/stop as `mimic run`'s flags)."""
     @property
     def name(self) -> str: ...
     @property
