@@ -216,3 +216,30 @@ def test_python_system_runs_an_fmu_system(fmus, tmp_path):
     result = mimic.System.load(str(system)).run(out=str(tmp_path / "out"))
     x = result["recordings"]["f.csv"]["f.x"]
     np.testing.assert_allclose(x, 0.98 ** np.arange(101), rtol=1e-13)
+
+
+@pytest.fixture(scope="session")
+def pythonfmu3_fmu(tmp_path_factory):
+    """Oscillator.fmu, built by the third-party tool pythonfmu3 (pinned in requirements.txt)."""
+    out = tmp_path_factory.mktemp("pythonfmu3")
+    src = REPO / "tests" / "fmus" / "pythonfmu3" / "Oscillator.py"
+    subprocess.run([sys.executable, "-m", "pythonfmu3", "build", "-f", str(src), "-d", str(out)], check=True, capture_output=True)
+    return out / "Oscillator.fmu"
+
+
+def test_a_pythonfmu3_fmu_equals_fmpy(pythonfmu3_fmu, run_mimic, tmp_path):
+    params = {"k": 9.0, "d": 0.3, "u": 0.5}
+    names = ["x", "v", "n", "moving", "phase"]
+    ref = fmpy.simulate_fmu(str(pythonfmu3_fmu), stop_time=2.0, output_interval=0.01, start_values=params, output=names)
+    system = one_unit_system(tmp_path / "s.toml", pythonfmu3_fmu, params, 2.0, "10ms")
+    header, rows = mimic_run(run_mimic, system, tmp_path / "out")
+    assert len(rows) == len(ref) == 201
+    col = lambda n: [r[header.index(f"f.{n}")] for r in rows]
+    for n in ("x", "v"):
+        np.testing.assert_allclose([float(x) for x in col(n)], ref[n], rtol=0, atol=1e-12, err_msg=n)
+    assert [int(x) for x in col("n")] == list(ref["n"]) == list(range(201))
+    assert [x == "1" for x in col("moving")] == [bool(b) for b in ref["moving"]]
+    phases = col("phase")
+    assert set(phases) == {"positive", "negative"}
+    # FMPy's recorder keeps no strings: the phase is checked against the recorded x
+    assert all((p == "positive") == (float(x) >= 0) for p, x in zip(phases[1:], col("x")[1:]))

@@ -30,6 +30,9 @@ pub enum FmiError {
     /// `dlopen` failed.
     #[error("{library}: cannot load the FMU's shared library: {source}")]
     Load { library: PathBuf, source: libloading::Error },
+    /// The library expects a Python host (pythonfmu3) and none could be provided.
+    #[error("{library}: {reason}")]
+    PythonHost { library: PathBuf, reason: String },
     /// A function the FMI standard requires is not exported by the library.
     #[error("{library}: the FMU's library does not export '{function}'")]
     MissingFunction { library: PathBuf, function: String },

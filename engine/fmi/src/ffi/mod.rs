@@ -5,6 +5,7 @@
 
 pub mod fmi2;
 pub mod fmi3;
+mod python_host;
 
 use crate::error::FmiError;
 use std::path::Path;
@@ -23,8 +24,17 @@ pub(crate) unsafe fn resolve<T: Copy>(lib: &libloading::Library, path: &Path, na
         .map_err(|_| FmiError::MissingFunction { library: path.to_path_buf(), function: name.to_string() })
 }
 
-/// Loads a shared library.
+/// Loads a shared library. A library that expects a Python host (see [`python_host`]) is
+/// loaded again after libpython.
 pub(crate) fn open(path: &Path) -> Result<libloading::Library, FmiError> {
     // SAFETY: loading an FMU runs its initialisers; that is what running an FMU means.
-    unsafe { libloading::Library::new(path) }.map_err(|source| FmiError::Load { library: path.to_path_buf(), source })
+    match unsafe { libloading::Library::new(path) } {
+        Ok(lib) => Ok(lib),
+        Err(source) if python_host::needs_python(&source.to_string()) => {
+            python_host::ensure().map_err(|reason| FmiError::PythonHost { library: path.to_path_buf(), reason })?;
+            // SAFETY: as above.
+            unsafe { libloading::Library::new(path) }.map_err(|source| FmiError::Load { library: path.to_path_buf(), source })
+        }
+        Err(source) => Err(FmiError::Load { library: path.to_path_buf(), source }),
+    }
 }

@@ -199,7 +199,7 @@ fn locate(source: &str, ssp: &Extracted, ssp_dir: &Path, tag: &str, rep: &mut Re
         SSD_FILE,
         tag,
         format!(
-            "the FMU '{source}' is not in the archive (it has: {}) nor at {}",
+            "the FMU '{source}' is not in the archive (it has: {}) nor beside it ({})",
             if found.is_empty() { "no .fmu files".to_string() } else { found.join(", ") },
             beside.display()
         ),
