@@ -7,7 +7,7 @@ repeated in one run:
    mimic's per-step time is the difference of two runs (N and 4N steps) divided by 3N, so
    process start and loading cancel. Target: under 1 us added per FMU step.
 2. The coupled system of tests/py/test_fmi_coupled.py (Van der Pol -> gain, Gauss-Seidel,
-   h = 1 ms) under mimic against the same call sequence on FMPy's low-level API, with the
+   h = 10 ms, 100 s) under mimic against the same call sequence on FMPy's low-level API, with the
    largest difference of their results beside the ratio.
 
     .venv/bin/python benches/fmi/fmu_overhead.py [--quick]
@@ -139,14 +139,14 @@ def main():
         sys.path.insert(0, str(REPO / "tests" / "py"))
         import test_fmi_coupled as pair
 
-        pair.STOP = 2.0 if args.quick else 10.0
+        pair.STOP = 2.0 if args.quick else 100.0
         stop = pair.STOP
         sysfile = tmp / "pair.toml"
         sysfile.write_text(pair.system(tmp, "gauss-seidel"))
         mimic_s, fmpy_s = [], []
         for _ in range(reps):
             t0 = time.perf_counter()
-            subprocess.run([str(MIMIC), "run", str(sysfile), "--out", str(tmp / "p"), "-q"], check=True)
+            subprocess.run([str(MIMIC), "run", str(sysfile), "--out", str(tmp / "p"), "-q"], check=True, capture_output=True)
             mimic_s.append(time.perf_counter() - t0)
             t0 = time.perf_counter()
             ref = pair.independent_master(tmp, True)
