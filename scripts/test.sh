@@ -8,5 +8,5 @@ echo "test: cargo test --release --workspace" >&2
 # engine/py is an extension module (no libpython to link a test binary against): its
 # behaviour is tested from Python below.
 cargo test --release --workspace --exclude mimic-py --quiet
-echo "test: pytest tests/py py-sims/tests" >&2
-PATH="$PWD/target/release:$PATH" .venv/bin/python -m pytest -q tests/py py-sims/tests
+echo "test: pytest tests/py py-sims/tests tests/fmus" >&2
+PATH="$PWD/target/release:$PATH" .venv/bin/python -m pytest -q tests/py py-sims/tests tests/fmus

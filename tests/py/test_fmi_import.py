@@ -243,3 +243,43 @@ def test_a_pythonfmu3_fmu_equals_fmpy(pythonfmu3_fmu, run_mimic, tmp_path):
     assert set(phases) == {"positive", "negative"}
     # FMPy's recorder keeps no strings: the phase is checked against the recorded x
     assert all((p == "positive") == (float(x) >= 0) for p, x in zip(phases[1:], col("x")[1:]))
+
+
+BAD = [
+    ("corrupt", {}, "not a valid FMU/SSP archive"),
+    ("no_model_description", {}, "the archive has no 'modelDescription.xml'"),
+    ("no_linux_binary", {}, "no Linux x86_64 binary"),
+    ("missing_function", {}, "does not export 'fmi3DoStep'"),
+    ("model_exchange_only", {}, "no Co-Simulation interface"),
+    ("Dahlquist3", {"kk": 1.0}, "unknown parameter 'kk'"),
+]
+
+
+@pytest.mark.parametrize("name,params,message", BAD, ids=[b[0] if not b[1] else "unknown_variable" for b in BAD])
+def test_bad_fmus_are_refused_before_the_run_with_exit_code_3(fmus, run_mimic, tmp_path, name, params, message):
+    system = one_unit_system(tmp_path / "s.toml", fmus / f"{name}.fmu", params, 1.0, "10ms")
+    for command in ("validate", "run"):
+        r = run_mimic(command, system, *(["--out", tmp_path / "out", "-q"] if command == "run" else []))
+        assert r.returncode == 3, (command, r.stderr)
+        assert message in r.stderr and "unit 'f'" in r.stderr, r.stderr
+        assert f"{name}.fmu" in r.stderr or "kk" in r.stderr, r.stderr
+
+
+def test_an_fmu_error_mid_run_shows_its_log_line_and_keeps_the_rows(fmus, run_mimic, tmp_path):
+    system = one_unit_system(tmp_path / "s.toml", fmus / "Failer3.fmu", {"t_fail": 0.5}, 1.0, "10ms")
+    r = run_mimic("run", system, "--out", tmp_path / "out", "-q")
+    assert r.returncode == 1, r.stderr  # a run that failed mid-way (exit 3 is for input refused before the run)
+    assert "f [logStatusError]: Failer3: simulated failure" in r.stderr, "the FMU's log line, with the instance name"
+    assert "fmi3DoStep returned Error: Failer3: simulated failure" in r.stderr, r.stderr
+    _, rows = read_csv(tmp_path / "out" / "f.csv")
+    assert len(rows) == 50 and float(rows[-1][0]) == pytest.approx(0.49)
+
+
+def test_the_readme_fmu_tour_runs(run_mimic):
+    subprocess.run([sys.executable, str(BUILD), str(REPO / "out" / "fmus")], check=True, capture_output=True)
+    r = run_mimic("run", "scenarios/fmu_pair.toml", "-q")
+    assert r.returncode == 0, r.stderr
+    _, rows = read_csv(REPO / "out" / "fmu_pair" / "pair.csv")
+    assert len(rows) == 2001
+    y, x0 = [float(r[3]) for r in rows], [float(r[1]) for r in rows]
+    assert all(abs(yy - (2.0 * (3.0 * xx + 0.25) + 0.5)) < 1e-12 for yy, xx in zip(y, x0))

@@ -28,14 +28,14 @@ pub enum FmiError {
     #[error("{archive}: no Linux x86_64 binary ('{expected}'); the archive has: {found}")]
     NoBinary { archive: PathBuf, expected: String, found: String },
     /// `dlopen` failed.
-    #[error("{library}: cannot load the FMU's shared library: {source}")]
-    Load { library: PathBuf, source: libloading::Error },
+    #[error("{}{}: cannot load the FMU's shared library: {source}", archive_prefix(archive), library.display())]
+    Load { archive: Option<PathBuf>, library: PathBuf, source: libloading::Error },
     /// The library expects a Python host (pythonfmu3) and none could be provided.
-    #[error("{library}: {reason}")]
-    PythonHost { library: PathBuf, reason: String },
+    #[error("{}{}: {reason}", archive_prefix(archive), library.display())]
+    PythonHost { archive: Option<PathBuf>, library: PathBuf, reason: String },
     /// A function the FMI standard requires is not exported by the library.
-    #[error("{library}: the FMU's library does not export '{function}'")]
-    MissingFunction { library: PathBuf, function: String },
+    #[error("{}{}: the FMU's library does not export '{function}'", archive_prefix(archive), library.display())]
+    MissingFunction { archive: Option<PathBuf>, library: PathBuf, function: String },
     /// An SSP archive that cannot be translated into a system: every problem found, one per
     /// line, each naming the archive, the file inside it and the element.
     #[error("{}", crate::ssp::render_problems(.archive, .problems))]
@@ -45,7 +45,23 @@ pub enum FmiError {
     SspConvert { path: PathBuf, message: String },
 }
 
+fn archive_prefix(archive: &Option<PathBuf>) -> String {
+    archive.as_ref().map_or(String::new(), |a| format!("{}: ", a.display()))
+}
+
 impl FmiError {
+    /// Names the archive in a library error and shows the library's path inside it.
+    pub(crate) fn in_archive(self, fmu: &crate::archive::Extracted) -> Self {
+        let rel = |p: PathBuf| p.strip_prefix(&fmu.dir).map(|r| r.to_path_buf()).unwrap_or(p);
+        let archive = Some(fmu.archive.clone());
+        match self {
+            FmiError::Load { library, source, .. } => FmiError::Load { archive, library: rel(library), source },
+            FmiError::PythonHost { library, reason, .. } => FmiError::PythonHost { archive, library: rel(library), reason },
+            FmiError::MissingFunction { library, function, .. } => FmiError::MissingFunction { archive, library: rel(library), function },
+            other => other,
+        }
+    }
+
     pub(crate) fn invalid(archive: &std::path::Path, file: &str, message: impl Into<String>) -> Self {
         FmiError::Invalid { archive: archive.to_path_buf(), file: file.to_string(), message: message.into() }
     }

@@ -43,8 +43,14 @@ impl Fmu {
         let library = library_path(&extracted, &model)?;
         let cs = &model.cosim;
         let api = match model.version {
-            FmiVersion::V3 => Api::V3(Arc::new(ffi::fmi3::Api::load(&library, cs.can_get_and_set_state, cs.can_serialize_state && cs.can_get_and_set_state)?)),
-            FmiVersion::V2 => Api::V2(Arc::new(ffi::fmi2::Api::load(&library, cs.can_get_and_set_state, cs.can_serialize_state && cs.can_get_and_set_state)?)),
+            FmiVersion::V3 => Api::V3(Arc::new(
+                ffi::fmi3::Api::load(&library, cs.can_get_and_set_state, cs.can_serialize_state && cs.can_get_and_set_state)
+                    .map_err(|e| e.in_archive(&extracted))?,
+            )),
+            FmiVersion::V2 => Api::V2(Arc::new(
+                ffi::fmi2::Api::load(&library, cs.can_get_and_set_state, cs.can_serialize_state && cs.can_get_and_set_state)
+                    .map_err(|e| e.in_archive(&extracted))?,
+            )),
         };
         let (description, map) = unit::describe(&model);
         Ok(Fmu { extracted, model, description, map, api })

@@ -384,3 +384,40 @@ fn ssp_2_types_and_differing_units() {
     assert!(t.warnings[0].contains("units differ: 'osc.x0' is [m] and 'gain.u' is [mm]"), "{:?}", t.warnings);
     assert!(t.toml.contains("# warning: "), "{}", t.toml);
 }
+
+#[test]
+fn a_parameter_on_a_system_connector_reaches_what_it_is_connected_to() {
+    let dir = tempfile::tempdir().unwrap();
+    // The root's input connector "drive" is bound to 0.5 and connected (factor 2) to
+    // gain.u, which nothing else drives: gain.u starts at 1.0.
+    let body = format!(
+        r#"<ssd:Connectors><ssd:Connector name="drive" kind="input"><ssc:Real/></ssd:Connector></ssd:Connectors>
+        <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues><ssv:ParameterSet version="1.0" name="i"><ssv:Parameters>
+        <ssv:Parameter name="drive"><ssv:Real value="0.5"/></ssv:Parameter></ssv:Parameters></ssv:ParameterSet></ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>
+        <ssd:Elements>{GAIN}</ssd:Elements>
+        <ssd:Connections><ssd:Connection startConnector="drive" endElement="gain" endConnector="u"><ssc:LinearTransformation factor="2"/></ssd:Connection></ssd:Connections>{ANNOTATION}"#
+    );
+    let toml = ssp::load(&archive(dir.path(), "plant.ssp", &ssd(&body), &[]), &opts()).unwrap_or_else(|e| panic!("{e}"));
+    assert!(toml.contains("parameters = { u = 1.0 }") && !toml.contains("[[connections]]"), "{toml}");
+}
+
+#[test]
+fn unit_steps_settings_and_events_survive_the_round_trip() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = TWIN
+        .replace("fmu = \"GAIN\"", "fmu = \"GAIN\"\nstep = \"20ms\"\ninstance = \"g1\"")
+        .replace("VDP", &common::fmu("VanDerPol3"))
+        .replace("GAIN", &common::fmu("Gain3"))
+        + "\n[[events]]\ntime = 0.5\nset = \"gain.u\"\nvalue = 1.0\n";
+    let text = text.replace("[[connections]]\nfrom = \"osc.x0\"\nto = \"gain.u\"\ngain = 3.0\noffset = 0.25\n", "");
+    let toml = dir.path().join("sys.toml");
+    std::fs::write(&toml, &text).unwrap();
+    let packed = dir.path().join("sys.ssp");
+    ssp::convert_to_ssp(&toml, &packed).unwrap();
+    let back = ssp::load(&packed, &opts()).unwrap_or_else(|e| panic!("{e}"));
+    assert!(back.contains("step = \"20ms\"\ninstance = \"g1\""), "{back}");
+    assert!(back.contains("[[events]]\ntime = 0.5\nset = \"gain.u\"\nvalue = 1.0"), "{back}");
+    let generated = dir.path().join("back.toml");
+    std::fs::write(&generated, back).unwrap();
+    assert_eq!(run_file(&generated, "vdp_gain.csv"), run_file(&toml, "vdp_gain.csv"));
+}

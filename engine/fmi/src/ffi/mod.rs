@@ -21,7 +21,7 @@ pub(crate) unsafe fn resolve<T: Copy>(lib: &libloading::Library, path: &Path, na
     // SAFETY: the caller guarantees that T is the function's C signature.
     unsafe { lib.get::<T>(&symbol) }
         .map(|s| *s)
-        .map_err(|_| FmiError::MissingFunction { library: path.to_path_buf(), function: name.to_string() })
+        .map_err(|_| FmiError::MissingFunction { archive: None, library: path.to_path_buf(), function: name.to_string() })
 }
 
 /// Loads a shared library. A library that expects a Python host (see [`python_host`]) is
@@ -31,10 +31,10 @@ pub(crate) fn open(path: &Path) -> Result<libloading::Library, FmiError> {
     match unsafe { libloading::Library::new(path) } {
         Ok(lib) => Ok(lib),
         Err(source) if python_host::needs_python(&source.to_string()) => {
-            python_host::ensure().map_err(|reason| FmiError::PythonHost { library: path.to_path_buf(), reason })?;
+            python_host::ensure().map_err(|reason| FmiError::PythonHost { archive: None, library: path.to_path_buf(), reason })?;
             // SAFETY: as above.
-            unsafe { libloading::Library::new(path) }.map_err(|source| FmiError::Load { library: path.to_path_buf(), source })
+            unsafe { libloading::Library::new(path) }.map_err(|source| FmiError::Load { archive: None, library: path.to_path_buf(), source })
         }
-        Err(source) => Err(FmiError::Load { library: path.to_path_buf(), source }),
+        Err(source) => Err(FmiError::Load { archive: None, library: path.to_path_buf(), source }),
     }
 }

@@ -47,7 +47,7 @@ pub(crate) enum Impl {
         path: PathBuf,
         /// The source as written.
         source: String,
-        model: FmuModel,
+        model: Box<FmuModel>,
     },
     Mimic {
         kind: String,
@@ -158,7 +158,7 @@ fn implementation(c: &Component, ssp: &Extracted, ssp_dir: &Path, rep: &mut Repo
     }
     let Some(path) = locate(source, ssp, ssp_dir, &c.tag, rep) else { return Impl::Broken };
     match Fmu::inspect(&path) {
-        Ok((model, _)) => Impl::Fmu { path, source: source.clone(), model },
+        Ok((model, _)) => Impl::Fmu { path, source: source.clone(), model: Box::new(model) },
         Err(e) => {
             rep.err(SSD_FILE, &c.tag, format!("the FMU cannot be read: {e}"));
             Impl::Broken

@@ -107,7 +107,7 @@ pub(crate) fn read(ssp: &Extracted, rep: &mut Report) -> Option<Ssd> {
     let text = match ssp.read_text(SSD_FILE) {
         Ok(t) => t,
         Err(_) => {
-            let found = ssp.list("");
+            let found: Vec<String> = ssp.list("").into_iter().filter(|f| !f.starts_with('.')).collect();
             rep.err(SSD_FILE, "", format!("the archive has no {SSD_FILE} at its root (it has: {})", shown(&found)));
             return None;
         }
