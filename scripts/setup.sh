@@ -24,7 +24,8 @@ if [ ! -d "$target_dir/release" ]; then
 fi
 
 echo "setup: building the mimic binary (release)" >&2
-cargo build --release --quiet -p mimic-cli
+# The CLI, and libmimic_fmu.so: the binary of every FMU that `mimic export` writes.
+cargo build --release --quiet -p mimic-cli -p mimic-fmu
 
 if [ ! -x .venv/bin/python ]; then
   echo "setup: creating .venv with $PYTHON" >&2

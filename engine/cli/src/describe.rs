@@ -4,10 +4,9 @@ use anyhow::{Context, Result, anyhow, bail};
 use mimic_cosim::{ParamValue, Params, Registry, UnitContext, xml};
 use std::collections::BTreeMap;
 
-pub fn describe(registry: &Registry, kind: &str, pairs: &[String]) -> Result<String> {
-    let Some(k) = registry.get(kind) else {
-        bail!("unknown unit kind '{kind}'; known kinds: {}", registry.names().join(", "));
-    };
+/// `key=value` pairs (TOML values: 3, 1.5, true, "text", [1, 2]; anything else is a
+/// string) as unit parameters.
+pub fn parse_params(pairs: &[String]) -> Result<BTreeMap<String, ParamValue>> {
     let mut map = BTreeMap::new();
     for pair in pairs {
         let (key, value) = pair.split_once('=').ok_or_else(|| anyhow!("--param '{pair}': expected KEY=VALUE"))?;
@@ -17,6 +16,14 @@ pub fn describe(registry: &Registry, kind: &str, pairs: &[String]) -> Result<Str
             .unwrap_or_else(|| ParamValue::Str(value.to_string()));
         map.insert(key.trim().to_string(), parsed);
     }
+    Ok(map)
+}
+
+pub fn describe(registry: &Registry, kind: &str, pairs: &[String]) -> Result<String> {
+    let Some(k) = registry.get(kind) else {
+        bail!("unknown unit kind '{kind}'; known kinds: {}", registry.names().join(", "));
+    };
+    let map = parse_params(pairs)?;
     let params = Params::new(map, ".".into());
     let ctx = UnitContext { system: "describe".into(), name: kind.into(), system_file: None };
     let unit = (k.factory)(&ctx, &params).map_err(|e| anyhow!(e)).with_context(|| format!("cannot instantiate '{kind}'"))?;

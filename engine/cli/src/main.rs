@@ -8,6 +8,7 @@
 //! - 4: `mimic serve`: the transport failed (Zenoh session, key expressions)
 
 mod describe;
+mod export;
 mod overrides;
 mod registry;
 mod report;
@@ -88,6 +89,21 @@ enum Command {
         /// Parameters for the instance, as key=value (TOML values: 3, 1.5, true, "text", [1, 2]).
         #[arg(long = "param", short = 'p', value_name = "KEY=VALUE")]
         params: Vec<String>,
+    },
+    /// Export a unit kind with its parameters as an FMI 3.0 Co-Simulation FMU, for any
+    /// FMI master (FMPy, OMSimulator, Simulink, ...).
+    Export {
+        /// The unit kind (see `mimic list`).
+        kind: String,
+        /// A parameter, as key=value (TOML values, as for describe; repeatable).
+        #[arg(long = "param", short = 'p', value_name = "KEY=VALUE")]
+        params: Vec<String>,
+        /// A TOML file of parameters (`key = value` lines); --param entries override it.
+        #[arg(long = "set-file")]
+        set_file: Option<PathBuf>,
+        /// The .fmu to write.
+        #[arg(long, short)]
+        output: PathBuf,
     },
     /// List the unit kinds this build knows.
     List,
@@ -252,6 +268,16 @@ fn main() -> ExitCode {
         Command::Describe { kind, params, .. } => match describe::describe(&registry::registry(Default::default(), Role::Master), kind.as_deref().unwrap_or_default(), &params) {
             Ok(xml) => {
                 print!("{xml}");
+                ExitCode::SUCCESS
+            }
+            Err(e) => {
+                eprintln!("error: {e}");
+                ExitCode::from(EXIT_INVALID)
+            }
+        },
+        Command::Export { kind, params, set_file, output } => match export::export(&kind, &params, set_file.as_deref(), &output) {
+            Ok(text) => {
+                println!("{text}");
                 ExitCode::SUCCESS
             }
             Err(e) => {

@@ -5,6 +5,7 @@ use std::fmt;
 
 /// FMI value reference: a unit-local handle of one variable (scalar or array).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize, serde::Deserialize)]
+#[repr(transparent)]
 pub struct ValueRef(pub u32);
 
 impl fmt::Display for ValueRef {
