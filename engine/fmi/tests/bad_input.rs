@@ -120,3 +120,65 @@ fn fatal_mid_run_ends_the_run_and_no_call_reaches_the_instance_again() {
     // Terminate and free are not called after Fatal (the instance is left alone): the
     // test process survives the master's terminate and drop, which is what it can see.
 }
+
+/// A copy of `name`.fmu whose modelDescription.xml has `from` replaced by `to`.
+fn patched(name: &str, from: &str, to: &str, dir: &std::path::Path) -> String {
+    use std::io::{Read, Write};
+    let src = std::fs::File::open(fmu(name)).unwrap();
+    let mut zin = zip::ZipArchive::new(src).unwrap();
+    let out_path = dir.join(format!("{name}_patched.fmu"));
+    let mut zout = zip::ZipWriter::new(std::fs::File::create(&out_path).unwrap());
+    for i in 0..zin.len() {
+        let mut e = zin.by_index(i).unwrap();
+        let mut bytes = Vec::new();
+        e.read_to_end(&mut bytes).unwrap();
+        if e.name() == "modelDescription.xml" {
+            let text = String::from_utf8(bytes).unwrap();
+            assert!(text.contains(from), "{from} in {name}'s description");
+            bytes = text.replace(from, to).into_bytes();
+        }
+        let opts = zip::write::SimpleFileOptions::default().unix_permissions(e.unix_mode().unwrap_or(0o644));
+        zout.start_file(e.name(), opts).unwrap();
+        zout.write_all(&bytes).unwrap();
+    }
+    zout.finish().unwrap();
+    out_path.display().to_string()
+}
+
+#[test]
+fn an_fmu_that_cannot_vary_its_step_is_refused_beside_one_that_returns_early() {
+    let dir = tempfile::tempdir().unwrap();
+    let fixed = patched(
+        "Gain3",
+        "canHandleVariableCommunicationStepSize=\"true\"",
+        "canHandleVariableCommunicationStepSize=\"false\"",
+        dir.path(),
+    );
+    let text = format!(
+        r#"[system]
+name = "mixed"
+stop = 1.0
+step = "10ms"
+
+[[units]]
+name = "ball"
+kind = "fmu"
+fmu = "{}"
+
+[[units]]
+name = "gain"
+kind = "fmu"
+fmu = "{fixed}"
+
+[[connections]]
+from = "ball.h"
+to = "gain.u"
+"#,
+        fmu("BouncingBall3")
+    );
+    let e = load_error(&text);
+    assert!(e.contains("'gain' cannot vary its communication step size"), "{e}");
+    // without early return the same system is fine
+    let (_d, path) = system_file(&text.replace("step = \"10ms\"", "step = \"10ms\"\nearly_return = false"));
+    load(&path).unwrap();
+}

@@ -35,3 +35,31 @@ pub fn params_to_kwargs<'py>(
     }
     Ok(kw)
 }
+
+/// A Python value as a unit parameter: bool, int, float, str, or a list/tuple of those
+/// (numpy arrays through `.tolist()`). Anything else is a `TypeError` naming the key.
+pub fn py_to_param(key: &str, v: &Bound<'_, PyAny>) -> PyResult<ParamValue> {
+    if let Ok(b) = v.cast::<pyo3::types::PyBool>() {
+        return Ok(ParamValue::Bool(b.is_true()));
+    }
+    if v.is_instance_of::<pyo3::types::PyInt>() {
+        return Ok(ParamValue::Int(v.extract::<i64>()?));
+    }
+    if v.is_instance_of::<pyo3::types::PyFloat>() {
+        return Ok(ParamValue::Float(v.extract::<f64>()?));
+    }
+    if v.is_instance_of::<pyo3::types::PyString>() {
+        return Ok(ParamValue::Str(v.extract::<String>()?));
+    }
+    if v.hasattr("tolist")? && !v.is_instance_of::<PyList>() {
+        return py_to_param(key, &v.call_method0("tolist")?);
+    }
+    if v.is_instance_of::<PyList>() || v.is_instance_of::<pyo3::types::PyTuple>() {
+        let items: Vec<ParamValue> = v.try_iter()?.map(|item| py_to_param(key, &item?)).collect::<PyResult<_>>()?;
+        return Ok(ParamValue::Array(items));
+    }
+    Err(pyo3::exceptions::PyTypeError::new_err(format!(
+        "parameter '{key}': {} is not a bool, int, float, str or list of those",
+        v.get_type().name()?
+    )))
+}

@@ -74,3 +74,24 @@ pub fn fmu_inspect<'py>(py: Python<'py>, path: PathBuf) -> PyResult<Bound<'py, P
     d.set_item("variables", vars)?;
     Ok(d)
 }
+
+/// Exports a unit kind with parameters as an FMI 3.0 Co-Simulation FMU at `path`; returns
+/// the modelIdentifier. `library` is `libmimic_fmu.so` (the FMU's binary).
+#[pyfunction]
+#[pyo3(signature = (kind, path, library, params))]
+pub fn fmu_export(kind: &str, path: PathBuf, library: PathBuf, params: &Bound<'_, PyDict>) -> PyResult<String> {
+    let mut parameters = std::collections::BTreeMap::new();
+    for (k, v) in params.iter() {
+        let key: String = k.extract()?;
+        let value = crate::convert::py_to_param(&key, &v)?;
+        parameters.insert(key, value);
+    }
+    let export = mimic_fmu::Export {
+        kind: kind.to_string(),
+        parameters,
+        base_dir: std::env::current_dir().unwrap_or_default(),
+        library,
+        out: path,
+    };
+    mimic_fmu::export(&export).map(|e| e.model_identifier).map_err(SystemFileError::new_err)
+}

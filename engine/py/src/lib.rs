@@ -64,6 +64,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(describe, m)?)?;
     m.add_function(wrap_pyfunction!(kinds, m)?)?;
     m.add_function(wrap_pyfunction!(fmu::fmu_inspect, m)?)?;
+    m.add_function(wrap_pyfunction!(fmu::fmu_export, m)?)?;
     m.add_function(wrap_pyfunction!(serve::serve, m)?)?;
     m.add_function(wrap_pyfunction!(serve::serve_system_unit, m)?)?;
     m.add("MimicError", m.py().get_type::<MimicError>())?;

@@ -408,6 +408,15 @@ impl Builder<'_> {
                 fix: "remove the unit steps",
             });
         }
+        // An early return shortens the communication step of every unit (FMI
+        // canHandleVariableCommunicationStepSize).
+        if let Some(fixed) = units.iter().find(|u| u.desc.as_ref().is_some_and(|d| !d.capabilities.can_handle_variable_step_size)) {
+            self.problem(None, V::EarlyReturnUnsupported {
+                unit: first.name.clone(),
+                reason: format!("every unit to take a shortened step, and '{}' cannot vary its communication step size", fixed.name),
+                fix: "use units that can handle variable communication step sizes",
+            });
+        }
         if units.len() > 1
             && let Some(stuck) = units.iter().find(|u| u.desc.as_ref().is_some_and(|d| !d.capabilities.can_get_and_set_state))
         {

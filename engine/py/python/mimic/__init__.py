@@ -14,6 +14,7 @@ from . import classify
 from .classify import ClassifyError
 from . import lte
 from . import fmu
+from .fmu import export
 from .lte import LteError
 
 __all__ = [
@@ -28,6 +29,7 @@ __all__ = [
     "__version__",
     "classify",
     "describe",
+    "export",
     "fmu",
     "input",
     "kinds",
