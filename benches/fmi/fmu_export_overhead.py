@@ -5,8 +5,8 @@ one run:
    loop (bare_loop.c: fmi3SetFloat64, fmi3DoStep, fmi3GetFloat64 per step) against the
    built-in `delay` stepped by mimic's master (a two-delay Gauss-Seidel loop, per unit
    step; difference of N- and 4N-step runs). Target: under 200 ns added.
-2. The exported LTE planner (scenarios/lte_replan.toml's parameters) per step under FMPy
-   (`simulate_fmu`) against the built-in planner under `mimic run`, with the largest
+2. The exported LTE planner (scenarios/lte_replan.toml's parameters) per step under FMPy's
+   low-level API (an FMU3Slave loop of doStep + getFloat64) against the built-in planner under `mimic run`, with the largest
    difference of their outputs beside the ratio.
 
     .venv/bin/python benches/fmi/fmu_export_overhead.py [--quick]
@@ -39,6 +39,30 @@ def bare_exported(exe, fmu, steps):
     out = subprocess.run([str(exe), str(lib), md.guid, str(d / "resources") + "/", str(steps), "0.001"],
                          capture_output=True, text=True, check=True)
     return float(out.stdout.split()[0])
+
+
+def fmpy_loop(path, stop):
+    """The planner under FMPy's low-level API: instantiate and initialize (not timed), then
+    doStep and read q each step, as a careful FMPy user's own master loop would."""
+    from fmpy.fmi3 import FMU3Slave
+
+    md = fmpy.read_model_description(str(path))
+    q = [v for v in md.modelVariables if v.name == "q"][0]
+    n_q = int(q.dimensions[0].start) if q.dimensions else 1
+    fmu = FMU3Slave(guid=md.guid, unzipDirectory=fmpy.extract(str(path)), modelIdentifier=md.coSimulation.modelIdentifier, instanceName="p")
+    fmu.instantiate()
+    fmu.enterInitializationMode(startTime=0.0, stopTime=stop)
+    fmu.exitInitializationMode()
+    rows = [fmu.getFloat64([q.valueReference], n_q)]
+    steps = round(stop / 0.01)
+    t0 = time.perf_counter()
+    for i in range(steps):
+        fmu.doStep(i * 10_000_000 / 1e9, 10_000_000 / 1e9)
+        rows.append(fmu.getFloat64([q.valueReference], n_q))
+    secs = time.perf_counter() - t0
+    fmu.terminate()
+    fmu.freeInstance()
+    return secs, rows
 
 
 def main():
@@ -89,19 +113,18 @@ variables = ["p.q"]
             t0 = time.perf_counter()
             r = subprocess.run([str(MIMIC), "run", str(system), "--out", str(tmp / "o"), "-q", "--json"], capture_output=True, text=True, check=True)
             mimic_s.append(json.loads(r.stdout)["wall_seconds"])
-            t0 = time.perf_counter()
-            res = fmpy.simulate_fmu(str(planner), stop_time=stop, output_interval=0.01, output=["q"])
-            fmpy_s.append(time.perf_counter() - t0)
+            secs, res = fmpy_loop(planner, stop)
+            fmpy_s.append(secs)
             loads.append(os.getloadavg()[0])
         rows = list(csv.reader(open(tmp / "o" / "p.csv")))
         header = rows[0]
         mine = np.array([[float(x) for x in row[1:]] for row in rows[1:]])
-        theirs = np.array(res["q"]).reshape(len(res), -1)
+        theirs = np.array(res)
         err = float(np.max(np.abs(mine - theirs))) if mine.shape == theirs.shape else float("nan")
         steps = round(stop / 0.01)
         m, fm = statistics.median(mimic_s), statistics.median(fmpy_s)
         print(f"2. lte_planner, {steps} steps: mimic {m / steps * 1e6:.1f} us per step (master run), FMPy "
-              f"{fm / steps * 1e6:.1f} us per step (simulate_fmu, whole call); ratio {fm / m:.1f}x; "
+              f"{fm / steps * 1e6:.1f} us per step (FMU3Slave loop: doStep + getFloat64, instantiation not timed); ratio {fm / m:.1f}x; "
               f"max |difference| of q {err:.1e} ({header[1:]})")
     print(f"load average during the run: {min(loads):.2f} .. {max(loads):.2f}")
 
