@@ -1,7 +1,7 @@
 //! The FMI 2.0 C API for Co-Simulation (`fmi2FunctionTypes.h` of the standard, written
 //! here from the specification's signatures).
 
-use super::resolve;
+use super::{SerializeApi, StateApi, StateNames, resolve};
 use crate::error::FmiError;
 use std::ffi::{c_char, c_int, c_void};
 use std::path::{Path, PathBuf};
@@ -61,19 +61,17 @@ pub struct Api {
     _lib: libloading::Library,
 }
 
-/// `fmi2GetFMUstate` and friends (only when `canGetAndSetFMUstate`).
-pub struct StateApi {
-    pub get: unsafe extern "C" fn(Component, *mut FmuState) -> Status,
-    pub set: unsafe extern "C" fn(Component, FmuState) -> Status,
-    pub free: unsafe extern "C" fn(Component, *mut FmuState) -> Status,
-}
-
-/// `fmi2SerializeFMUstate` and friends (only when `canSerializeFMUstate`).
-pub struct SerializeApi {
-    pub size: unsafe extern "C" fn(Component, FmuState, *mut usize) -> Status,
-    pub serialize: unsafe extern "C" fn(Component, FmuState, *mut c_char, usize) -> Status,
-    pub deserialize: unsafe extern "C" fn(Component, *const c_char, usize, *mut FmuState) -> Status,
-}
+/// FMI 2.0's state functions and capability flags.
+pub static STATE_NAMES: StateNames = StateNames {
+    get: "fmi2GetFMUstate",
+    set: "fmi2SetFMUstate",
+    free: "fmi2FreeFMUstate",
+    size: "fmi2SerializedFMUstateSize",
+    serialize: "fmi2SerializeFMUstate",
+    deserialize: "fmi2DeSerializeFMUstate",
+    no_state: "get/set FMU state (canGetAndSetFMUstate=false)",
+    no_serialize: "FMU state serialization (canSerializeFMUstate=false)",
+};
 
 impl Api {
     /// Loads `path` and resolves every function mimic calls.
@@ -86,20 +84,7 @@ impl Api {
                     resolve(&lib, path, $name)?
                 };
             }
-            let state = if with_state {
-                Some(StateApi { get: f!("fmi2GetFMUstate"), set: f!("fmi2SetFMUstate"), free: f!("fmi2FreeFMUstate") })
-            } else {
-                None
-            };
-            let serialize = if with_serialize {
-                Some(SerializeApi {
-                    size: f!("fmi2SerializedFMUstateSize"),
-                    serialize: f!("fmi2SerializeFMUstate"),
-                    deserialize: f!("fmi2DeSerializeFMUstate"),
-                })
-            } else {
-                None
-            };
+            let (state, serialize) = super::state_api(&lib, path, &STATE_NAMES, with_state, with_serialize)?;
             Ok(Api {
                 library: path.to_path_buf(),
                 get_version: f!("fmi2GetVersion"),

@@ -1,7 +1,7 @@
 //! The FMI 3.0 C API for Co-Simulation (`fmi3FunctionTypes.h` of the standard, written
 //! here from the specification's signatures).
 
-use super::resolve;
+use super::{SerializeApi, StateApi, StateNames, resolve};
 use crate::error::FmiError;
 use std::ffi::{c_char, c_void};
 use std::path::{Path, PathBuf};
@@ -90,19 +90,19 @@ pub struct Api {
     _lib: libloading::Library,
 }
 
-/// `fmi3GetFMUState` and friends (only when `canGetAndSetFMUState`).
-pub struct StateApi {
-    pub get: unsafe extern "C" fn(Instance, *mut FmuState) -> Status,
-    pub set: unsafe extern "C" fn(Instance, FmuState) -> Status,
-    pub free: unsafe extern "C" fn(Instance, *mut FmuState) -> Status,
-}
 
-/// `fmi3SerializeFMUState` and friends (only when `canSerializeFMUState`).
-pub struct SerializeApi {
-    pub size: unsafe extern "C" fn(Instance, FmuState, *mut usize) -> Status,
-    pub serialize: unsafe extern "C" fn(Instance, FmuState, *mut u8, usize) -> Status,
-    pub deserialize: unsafe extern "C" fn(Instance, *const u8, usize, *mut FmuState) -> Status,
-}
+
+/// FMI 3.0's state functions and capability flags.
+pub static STATE_NAMES: StateNames = StateNames {
+    get: "fmi3GetFMUState",
+    set: "fmi3SetFMUState",
+    free: "fmi3FreeFMUState",
+    size: "fmi3SerializedFMUStateSize",
+    serialize: "fmi3SerializeFMUState",
+    deserialize: "fmi3DeserializeFMUState",
+    no_state: "get/set FMU state (canGetAndSetFMUState=false)",
+    no_serialize: "FMU state serialization (canSerializeFMUState=false)",
+};
 
 impl Api {
     /// Loads `path` and resolves every function; a missing one is
@@ -117,20 +117,7 @@ impl Api {
                     resolve(&lib, path, $name)?
                 };
             }
-            let state = if with_state {
-                Some(StateApi { get: f!("fmi3GetFMUState"), set: f!("fmi3SetFMUState"), free: f!("fmi3FreeFMUState") })
-            } else {
-                None
-            };
-            let serialize = if with_serialize {
-                Some(SerializeApi {
-                    size: f!("fmi3SerializedFMUStateSize"),
-                    serialize: f!("fmi3SerializeFMUState"),
-                    deserialize: f!("fmi3DeserializeFMUState"),
-                })
-            } else {
-                None
-            };
+            let (state, serialize) = super::state_api(&lib, path, &STATE_NAMES, with_state, with_serialize)?;
             Ok(Api {
                 library: path.to_path_buf(),
                 get_version: f!("fmi3GetVersion"),

@@ -8,7 +8,65 @@ pub mod fmi3;
 mod python_host;
 
 use crate::error::FmiError;
+use std::ffi::c_void;
 use std::path::Path;
+
+/// The FMU-state functions, the same C signatures in FMI 2.0 and 3.0 (`fmi2Component` and
+/// `fmi3Instance`, `fmi2FMUstate` and `fmi3FMUState` are all `void*`; `fmi2Byte` is `char`).
+pub struct StateApi {
+    pub get: unsafe extern "C" fn(*mut c_void, *mut *mut c_void) -> i32,
+    pub set: unsafe extern "C" fn(*mut c_void, *mut c_void) -> i32,
+    pub free: unsafe extern "C" fn(*mut c_void, *mut *mut c_void) -> i32,
+    pub names: &'static StateNames,
+}
+
+/// Serialization of FMU states (only when the FMU declares it).
+pub struct SerializeApi {
+    pub size: unsafe extern "C" fn(*mut c_void, *mut c_void, *mut usize) -> i32,
+    pub serialize: unsafe extern "C" fn(*mut c_void, *mut c_void, *mut u8, usize) -> i32,
+    pub deserialize: unsafe extern "C" fn(*mut c_void, *const u8, usize, *mut *mut c_void) -> i32,
+}
+
+/// The names of the state functions in one FMI version, and of the capability flags.
+pub struct StateNames {
+    pub get: &'static str,
+    pub set: &'static str,
+    pub free: &'static str,
+    pub size: &'static str,
+    pub serialize: &'static str,
+    pub deserialize: &'static str,
+    pub no_state: &'static str,
+    pub no_serialize: &'static str,
+}
+
+/// Resolves the state functions named in `names` (`with_state`, `with_serialize`: what the
+/// FMU declares).
+pub(crate) fn state_api(
+    lib: &libloading::Library,
+    path: &Path,
+    names: &'static StateNames,
+    with_state: bool,
+    with_serialize: bool,
+) -> Result<(Option<StateApi>, Option<SerializeApi>), FmiError> {
+    // SAFETY: each name is resolved with its standard signature (see StateApi).
+    unsafe {
+        let state = if with_state {
+            Some(StateApi { get: resolve(lib, path, names.get)?, set: resolve(lib, path, names.set)?, free: resolve(lib, path, names.free)?, names })
+        } else {
+            None
+        };
+        let serialize = if with_serialize {
+            Some(SerializeApi {
+                size: resolve(lib, path, names.size)?,
+                serialize: resolve(lib, path, names.serialize)?,
+                deserialize: resolve(lib, path, names.deserialize)?,
+            })
+        } else {
+            None
+        };
+        Ok((state, serialize))
+    }
+}
 
 /// Resolves `name` in `lib` as a function pointer of type `T`.
 ///

@@ -9,7 +9,8 @@
 //! gives the discarded step's end. FMI 2.0 has no early return.
 
 use super::{Phase, VarMap, check_int, for_runs, secs, time_of};
-use crate::ffi::fmi2::{self as c, Api, CallbackFunctions, Component, FmuState};
+use super::states::States;
+use crate::ffi::fmi2::{self as c, Api, CallbackFunctions, Component, STATE_NAMES};
 use crate::log::{LogSink, calloc, free, mimic_fmi2_logger};
 use mimic_cosim::{Duration, InitConfig, ModelDescription, StepOutcome, Time, Unit, UnitError, UnitResult, Value, ValueRef, VarType};
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
@@ -36,7 +37,7 @@ pub struct Fmi2Unit {
     callbacks: Box<CallbackFunctions>,
     component: Component,
     phase: Phase,
-    states: Vec<FmuState>,
+    states: States,
     scratch: Scratch,
 }
 
@@ -71,7 +72,7 @@ impl Fmi2Unit {
             callbacks,
             component: std::ptr::null_mut(),
             phase: Phase::Created,
-            states: Vec::new(),
+            states: States::default(),
             scratch: Scratch::default(),
         }
     }
@@ -366,66 +367,34 @@ impl Unit for Fmi2Unit {
 
     fn save_state(&mut self, slot: usize) -> UnitResult<()> {
         self.live("save_state")?;
-        let Some(state) = self.api.state.as_ref() else { return Err(UnitError::Unsupported("get/set FMU state (canGetAndSetFMUstate=false)")) };
-        if slot >= self.states.len() {
-            self.states.resize(slot + 1, std::ptr::null_mut());
-        }
-        // SAFETY: a non-null slot is reused by the FMU.
-        let st = unsafe { (state.get)(self.component, &mut self.states[slot]) };
-        self.check("fmi2GetFMUstate", st).map(drop)
+        let (api, mut states) = (self.api.clone(), std::mem::take(&mut self.states));
+        let r = states.save(self.component, api.state.as_ref(), STATE_NAMES.no_state, &mut |n, st| self.check(n, st), slot);
+        self.states = states;
+        r
     }
 
     fn restore_state(&mut self, slot: usize) -> UnitResult<()> {
         self.live("restore_state")?;
-        let Some(state) = self.api.state.as_ref() else { return Err(UnitError::Unsupported("get/set FMU state (canGetAndSetFMUstate=false)")) };
-        let s = self.states.get(slot).copied().unwrap_or(std::ptr::null_mut());
-        if s.is_null() {
-            return Err(UnitError::InvalidState(format!("no state saved in slot {slot}")));
-        }
-        // SAFETY: a state of this component.
-        let st = unsafe { (state.set)(self.component, s) };
-        self.check("fmi2SetFMUstate", st).map(drop)
+        let (api, mut states) = (self.api.clone(), std::mem::take(&mut self.states));
+        let r = states.restore(self.component, api.state.as_ref(), STATE_NAMES.no_state, &mut |n, st| self.check(n, st), slot);
+        self.states = states;
+        r
     }
 
     fn serialize_state(&mut self, slot: usize) -> UnitResult<Vec<u8>> {
         self.live("serialize_state")?;
-        let api = self.api.clone();
-        let Some(ser) = api.serialize.as_ref() else { return Err(UnitError::Unsupported("FMU state serialization (canSerializeFMUstate=false)")) };
-        let s = self.states.get(slot).copied().unwrap_or(std::ptr::null_mut());
-        if s.is_null() {
-            return Err(UnitError::InvalidState(format!("no state saved in slot {slot}")));
-        }
-        let mut size = 0usize;
-        // SAFETY: a state of this component; a buffer of the size asked for.
-        let st = unsafe { (ser.size)(self.component, s, &mut size) };
-        self.check("fmi2SerializedFMUstateSize", st)?;
-        let mut bytes = vec![0u8; size];
-        let st = unsafe { (ser.serialize)(self.component, s, bytes.as_mut_ptr() as *mut c_char, size) };
-        self.check("fmi2SerializeFMUstate", st)?;
-        Ok(bytes)
+        let (api, states) = (self.api.clone(), std::mem::take(&mut self.states));
+        let r = states.serialize(self.component, api.serialize.as_ref(), &STATE_NAMES, &mut |n, st| self.check(n, st), slot);
+        self.states = states;
+        r
     }
 
     fn deserialize_state(&mut self, slot: usize, bytes: &[u8]) -> UnitResult<()> {
         self.live("deserialize_state")?;
-        let api = self.api.clone();
-        let (Some(ser), Some(state)) = (api.serialize.as_ref(), api.state.as_ref()) else {
-            return Err(UnitError::Unsupported("FMU state serialization (canSerializeFMUstate=false)"));
-        };
-        if slot >= self.states.len() {
-            self.states.resize(slot + 1, std::ptr::null_mut());
-        }
-        if !self.states[slot].is_null() {
-            // SAFETY: freed once.
-            let st = unsafe { (state.free)(self.component, &mut self.states[slot]) };
-            self.check("fmi2FreeFMUstate", st)?;
-            self.states[slot] = std::ptr::null_mut();
-        }
-        let mut s: FmuState = std::ptr::null_mut();
-        // SAFETY: bytes valid for the call.
-        let st = unsafe { (ser.deserialize)(self.component, bytes.as_ptr() as *const c_char, bytes.len(), &mut s) };
-        self.check("fmi2DeSerializeFMUstate", st)?;
-        self.states[slot] = s;
-        Ok(())
+        let (api, mut states) = (self.api.clone(), std::mem::take(&mut self.states));
+        let r = states.deserialize(self.component, (api.state.as_ref(), api.serialize.as_ref()), &STATE_NAMES, &mut |n, st| self.check(n, st), slot, bytes);
+        self.states = states;
+        r
     }
 
     fn terminate(&mut self) -> UnitResult<()> {
@@ -446,14 +415,7 @@ impl Drop for Fmi2Unit {
         if self.component.is_null() || self.phase == Phase::Fatal {
             return;
         }
-        if let Some(state) = self.api.state.as_ref() {
-            for s in &mut self.states {
-                if !s.is_null() {
-                    // SAFETY: states of this component, each freed once.
-                    unsafe { (state.free)(self.component, s) };
-                }
-            }
-        }
+        self.states.free_all(self.component, self.api.state.as_ref());
         // SAFETY: freed once.
         unsafe { (self.api.free_instance)(self.component) };
         self.component = std::ptr::null_mut();

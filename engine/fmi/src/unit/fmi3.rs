@@ -8,7 +8,8 @@
 //! `fmi3FreeInstance`.
 
 use super::{Phase, VarMap, check_int, for_runs, secs, time_of};
-use crate::ffi::fmi3::{self as c, Api, FmuState, Instance};
+use super::states::States;
+use crate::ffi::fmi3::{self as c, Api, Instance, STATE_NAMES};
 use crate::log::{LogSink, log3};
 use crate::model::FmiType;
 use mimic_cosim::{Duration, InitConfig, ModelDescription, StepOutcome, Time, Unit, UnitError, UnitResult, Value, ValueRef, VarType};
@@ -54,7 +55,7 @@ pub struct Fmi3Unit {
     sink: Box<LogSink>,
     instance: Instance,
     phase: Phase,
-    states: Vec<FmuState>,
+    states: States,
     scratch: Scratch,
     /// After an early return: mimic's time of it (nearest nanosecond) and the FMU's exact
     /// `lastSuccessfulTime`. The next step from that time starts at the exact value, so
@@ -79,7 +80,7 @@ impl Fmi3Unit {
             sink,
             instance: std::ptr::null_mut(),
             phase: Phase::Created,
-            states: Vec::new(),
+            states: States::default(),
             scratch: Scratch::default(),
             early_at: None,
             slot_early: Vec::new(),
@@ -529,71 +530,39 @@ impl Unit for Fmi3Unit {
 
     fn save_state(&mut self, slot: usize) -> UnitResult<()> {
         self.live("save_state")?;
-        let Some(state) = self.api.state.as_ref() else { return Err(UnitError::Unsupported("get/set FMU state (canGetAndSetFMUState=false)")) };
-        if slot >= self.states.len() {
-            self.states.resize(slot + 1, std::ptr::null_mut());
-        }
         if slot >= self.slot_early.len() {
             self.slot_early.resize(slot + 1, None);
         }
         self.slot_early[slot] = self.early_at;
-        // SAFETY: a non-null slot is reused by the FMU (FMI 3.0 fmi3GetFMUState).
-        let st = unsafe { (state.get)(self.instance, &mut self.states[slot]) };
-        self.check("fmi3GetFMUState", st).map(drop)
+        let (api, mut states) = (self.api.clone(), std::mem::take(&mut self.states));
+        let r = states.save(self.instance, api.state.as_ref(), STATE_NAMES.no_state, &mut |n, st| self.check(n, st), slot);
+        self.states = states;
+        r
     }
 
     fn restore_state(&mut self, slot: usize) -> UnitResult<()> {
         self.live("restore_state")?;
-        let Some(state) = self.api.state.as_ref() else { return Err(UnitError::Unsupported("get/set FMU state (canGetAndSetFMUState=false)")) };
-        let s = self.states.get(slot).copied().unwrap_or(std::ptr::null_mut());
-        if s.is_null() {
-            return Err(UnitError::InvalidState(format!("no state saved in slot {slot}")));
-        }
         self.early_at = self.slot_early.get(slot).copied().flatten();
-        // SAFETY: a state this instance produced.
-        let st = unsafe { (state.set)(self.instance, s) };
-        self.check("fmi3SetFMUState", st).map(drop)
+        let (api, mut states) = (self.api.clone(), std::mem::take(&mut self.states));
+        let r = states.restore(self.instance, api.state.as_ref(), STATE_NAMES.no_state, &mut |n, st| self.check(n, st), slot);
+        self.states = states;
+        r
     }
 
     fn serialize_state(&mut self, slot: usize) -> UnitResult<Vec<u8>> {
         self.live("serialize_state")?;
-        let api = self.api.clone();
-        let Some(ser) = api.serialize.as_ref() else { return Err(UnitError::Unsupported("FMU state serialization (canSerializeFMUState=false)")) };
-        let s = self.states.get(slot).copied().unwrap_or(std::ptr::null_mut());
-        if s.is_null() {
-            return Err(UnitError::InvalidState(format!("no state saved in slot {slot}")));
-        }
-        let mut size = 0usize;
-        // SAFETY: a state of this instance; a buffer of the size the FMU asked for.
-        let st = unsafe { (ser.size)(self.instance, s, &mut size) };
-        self.check("fmi3SerializedFMUStateSize", st)?;
-        let mut bytes = vec![0u8; size];
-        let st = unsafe { (ser.serialize)(self.instance, s, bytes.as_mut_ptr(), size) };
-        self.check("fmi3SerializeFMUState", st)?;
-        Ok(bytes)
+        let (api, states) = (self.api.clone(), std::mem::take(&mut self.states));
+        let r = states.serialize(self.instance, api.serialize.as_ref(), &STATE_NAMES, &mut |n, st| self.check(n, st), slot);
+        self.states = states;
+        r
     }
 
     fn deserialize_state(&mut self, slot: usize, bytes: &[u8]) -> UnitResult<()> {
         self.live("deserialize_state")?;
-        let api = self.api.clone();
-        let (Some(ser), Some(state)) = (api.serialize.as_ref(), api.state.as_ref()) else {
-            return Err(UnitError::Unsupported("FMU state serialization (canSerializeFMUState=false)"));
-        };
-        if slot >= self.states.len() {
-            self.states.resize(slot + 1, std::ptr::null_mut());
-        }
-        if !self.states[slot].is_null() {
-            // SAFETY: a state of this instance, freed once.
-            let st = unsafe { (state.free)(self.instance, &mut self.states[slot]) };
-            self.check("fmi3FreeFMUState", st)?;
-            self.states[slot] = std::ptr::null_mut();
-        }
-        let mut s: FmuState = std::ptr::null_mut();
-        // SAFETY: bytes valid for the call.
-        let st = unsafe { (ser.deserialize)(self.instance, bytes.as_ptr(), bytes.len(), &mut s) };
-        self.check("fmi3DeserializeFMUState", st)?;
-        self.states[slot] = s;
-        Ok(())
+        let (api, mut states) = (self.api.clone(), std::mem::take(&mut self.states));
+        let r = states.deserialize(self.instance, (api.state.as_ref(), api.serialize.as_ref()), &STATE_NAMES, &mut |n, st| self.check(n, st), slot, bytes);
+        self.states = states;
+        r
     }
 
     fn terminate(&mut self) -> UnitResult<()> {
@@ -615,14 +584,7 @@ impl Drop for Fmi3Unit {
             // After Fatal the standard allows no call at all: the instance is leaked.
             return;
         }
-        if let Some(state) = self.api.state.as_ref() {
-            for s in &mut self.states {
-                if !s.is_null() {
-                    // SAFETY: states of this instance, each freed once.
-                    unsafe { (state.free)(self.instance, s) };
-                }
-            }
-        }
+        self.states.free_all(self.instance, self.api.state.as_ref());
         // SAFETY: the instance is freed once; nothing uses it afterwards.
         unsafe { (self.api.free_instance)(self.instance) };
         self.instance = std::ptr::null_mut();

@@ -3,6 +3,7 @@
 
 pub mod fmi2;
 pub mod fmi3;
+mod states;
 
 use crate::model::{FmiType, FmuModel, FmuVariable};
 use mimic_cosim::{
