@@ -22,6 +22,7 @@ fn panic_text(p: Box<dyn std::any::Any + Send>) -> String {
 /// Runs `f` on a live instance; `call` names the function in messages.
 fn with(inst: *mut c_void, call: &str, f: impl FnOnce(&mut Instance) -> Status) -> Status {
     if inst.is_null() || !instance::is_live(inst) {
+        not_live(call, inst);
         return ERROR;
     }
     // SAFETY: the pointer is a live instance made by fmi3InstantiateCoSimulation; FMI
@@ -31,6 +32,17 @@ fn with(inst: *mut c_void, call: &str, f: impl FnOnce(&mut Instance) -> Status) 
         Ok(s) => s,
         Err(p) => i.fail(&format!("{call}: internal error: {}", panic_text(p))),
     }
+}
+
+/// A call on a pointer that is not a live instance has no logger to report to (the logger
+/// belongs to the instance): the message goes to the process's stderr.
+fn not_live(call: &str, inst: *mut c_void) {
+    let what = if inst.is_null() {
+        "the instance is NULL".to_string()
+    } else {
+        format!("{inst:p} is not a live instance of this FMU (freed, or not returned by fmi3InstantiateCoSimulation)")
+    };
+    let _ = catch_unwind(|| eprintln!("mimic-fmu: {call}: {what}"));
 }
 
 fn phase_in(i: &Instance, call: &str, allowed: &[Phase]) -> Result<(), Status> {
@@ -72,6 +84,27 @@ fn vrs<'a>(p: *const u32, n: usize) -> &'a [ValueRef] {
     unsafe { std::slice::from_raw_parts(p as *const ValueRef, n) }
 }
 
+/// Every value reference names a variable of type `ty` (the independent variable counts as
+/// a Float64 output where `time_readable`): a clear message for an unknown reference or a
+/// wrong type, before the unit sees the call.
+fn check_refs(i: &Instance, refs: &[ValueRef], ty: VarType, time_readable: bool) -> Result<(), String> {
+    for r in refs {
+        match i.desc.variable(*r) {
+            Some(v) if v.ty == ty => {}
+            Some(v) => {
+                return Err(format!("value reference {} is '{}', a {} variable, not {}", r.0, v.name, v.ty.fmi_element(), ty.fmi_element()));
+            }
+            None if r.0 == i.time_vr() && ty == VarType::F64 && time_readable => {}
+            None if r.0 == i.time_vr() && ty == VarType::F64 => return Err("the independent variable 'time' cannot be set".into()),
+            None if r.0 == i.time_vr() => {
+                return Err(format!("value reference {} is the independent variable 'time', a Float64 variable, not {}", r.0, ty.fmi_element()));
+            }
+            None => return Err(format!("no {} variable with value reference {}", ty.fmi_element(), r.0)),
+        }
+    }
+    Ok(())
+}
+
 macro_rules! try_s {
     ($e:expr) => {
         match $e {
@@ -102,7 +135,7 @@ pub extern "C" fn fmi3SetDebugLogging(inst: *mut c_void, logging_on: bool, _n: u
 #[allow(clippy::too_many_arguments)]
 pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     instance_name: *const c_char,
-    _token: *const c_char,
+    token: *const c_char,
     resource_path: *const c_char,
     _visible: bool,
     logging_on: bool,
@@ -145,6 +178,16 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
             return std::ptr::null_mut();
         };
         match Instance::new(&name, res.into(), logger, env, logging_on, early_return_allowed) {
+            // A token from another modelDescription.xml (another kind, other parameters) is
+            // refused: the importer would read variables this instance does not have.
+            Ok(inst) if text(token).is_some_and(|t| !t.is_empty() && t != inst.desc.instantiation_token) => {
+                say(&format!(
+                    "instantiationToken '{}' does not match this FMU's '{}' (a modelDescription.xml of another export?)",
+                    text(token).unwrap_or_default(),
+                    inst.desc.instantiation_token
+                ));
+                std::ptr::null_mut()
+            }
             Ok(inst) => {
                 let p = Box::into_raw(Box::new(inst));
                 instance::register(p);
@@ -161,7 +204,12 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
 
 #[unsafe(no_mangle)]
 pub extern "C" fn fmi3FreeInstance(inst: *mut c_void) {
-    if inst.is_null() || !instance::unregister(inst as *mut Instance) {
+    // FMI 3.0: a NULL instance is ignored.
+    if inst.is_null() {
+        return;
+    }
+    if !instance::unregister(inst as *mut Instance) {
+        not_live("fmi3FreeInstance", inst);
         return;
     }
     let _ = catch_unwind(AssertUnwindSafe(|| {
@@ -278,6 +326,7 @@ pub extern "C" fn fmi3GetFloat64(inst: *mut c_void, vr: *const u32, nvr: usize, 
         try_s!(unsafe { arr(i, "fmi3GetFloat64", "valueReferences", vr, nvr) });
         let out = try_s!(unsafe { arr_mut(i, "fmi3GetFloat64", "values", values, n) });
         let refs = vrs(vr, nvr);
+        try_s!(check_refs(i, refs, VarType::F64, true).map_err(|e| i.fail(&format!("fmi3GetFloat64: {e}"))));
         let tvr = i.time_vr();
         let r = if refs.iter().any(|r| r.0 == tvr) {
             get_with_time(i, refs, out)
@@ -312,13 +361,14 @@ fn get_with_time(i: &mut Instance, refs: &[ValueRef], out: &mut [f64]) -> Result
 }
 
 macro_rules! get_plain {
-    ($name:ident, $t:ty, $method:ident) => {
+    ($name:ident, $t:ty, $method:ident, $lane:expr) => {
         #[unsafe(no_mangle)]
         pub extern "C" fn $name(inst: *mut c_void, vr: *const u32, nvr: usize, values: *mut $t, n: usize) -> Status {
             with(inst, stringify!($name), |i| {
                 try_s!(phase_in(i, stringify!($name), &[Phase::Initialization, Phase::Step, Phase::Terminated]));
                 try_s!(unsafe { arr(i, stringify!($name), "valueReferences", vr, nvr) });
                 let out = try_s!(unsafe { arr_mut(i, stringify!($name), "values", values, n) });
+                try_s!(check_refs(i, vrs(vr, nvr), $lane, true).map_err(|e| i.fail(&format!("{}: {e}", stringify!($name)))));
                 match i.unit.$method(vrs(vr, nvr), out) {
                     Ok(()) => OK,
                     Err(e) => i.fail(&format!("{}: {e}", stringify!($name))),
@@ -328,8 +378,8 @@ macro_rules! get_plain {
     };
 }
 
-get_plain!(fmi3GetInt64, i64, get_i64);
-get_plain!(fmi3GetBoolean, bool, get_bool);
+get_plain!(fmi3GetInt64, i64, get_i64, VarType::I64);
+get_plain!(fmi3GetBoolean, bool, get_bool, VarType::Bool);
 
 macro_rules! set_plain {
     ($name:ident, $t:ty, $method:ident, $lane:expr, $wrap:expr) => {
@@ -339,6 +389,7 @@ macro_rules! set_plain {
                 try_s!(unsafe { arr(i, stringify!($name), "valueReferences", vr, nvr) });
                 let vals = try_s!(unsafe { arr(i, stringify!($name), "values", values, n) });
                 let refs = vrs(vr, nvr);
+                try_s!(check_refs(i, refs, $lane, false).map_err(|e| i.fail(&format!("{}: {e}", stringify!($name)))));
                 let r = if i.phase == Phase::Step {
                     i.unit.$method(refs, vals).map_err(|e| e.to_string())
                 } else {
@@ -363,6 +414,7 @@ pub extern "C" fn fmi3GetString(inst: *mut c_void, vr: *const u32, nvr: usize, v
         try_s!(phase_in(i, "fmi3GetString", &[Phase::Initialization, Phase::Step, Phase::Terminated]));
         try_s!(unsafe { arr(i, "fmi3GetString", "valueReferences", vr, nvr) });
         let out = try_s!(unsafe { arr_mut(i, "fmi3GetString", "values", values, n) });
+        try_s!(check_refs(i, vrs(vr, nvr), VarType::Str, true).map_err(|e| i.fail(&format!("fmi3GetString: {e}"))));
         let mut scratch = std::mem::take(&mut i.str_scratch);
         scratch.resize(n, String::new());
         let r = i.unit.get_str(vrs(vr, nvr), &mut scratch);
@@ -390,6 +442,7 @@ pub extern "C" fn fmi3SetString(inst: *mut c_void, vr: *const u32, nvr: usize, v
         // SAFETY: NUL-terminated strings from the importer.
         let strings: Vec<String> = ptrs.iter().map(|&p| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()).collect();
         let refs = vrs(vr, nvr);
+        try_s!(check_refs(i, refs, VarType::Str, false).map_err(|e| i.fail(&format!("fmi3SetString: {e}"))));
         let r = if i.phase == Phase::Step {
             i.unit.set_str(refs, &strings).map_err(|e| e.to_string())
         } else {
@@ -409,6 +462,7 @@ pub extern "C" fn fmi3GetBinary(inst: *mut c_void, vr: *const u32, nvr: usize, s
         try_s!(unsafe { arr(i, "fmi3GetBinary", "valueReferences", vr, nvr) });
         let out = try_s!(unsafe { arr_mut(i, "fmi3GetBinary", "values", values, n) });
         let sz = try_s!(unsafe { arr_mut(i, "fmi3GetBinary", "valueSizes", sizes, n) });
+        try_s!(check_refs(i, vrs(vr, nvr), VarType::Bytes, true).map_err(|e| i.fail(&format!("fmi3GetBinary: {e}"))));
         let mut bins = std::mem::take(&mut i.bins);
         bins.resize(n, Vec::new());
         if let Err(e) = i.unit.get_bytes(vrs(vr, nvr), &mut bins) {
@@ -435,6 +489,7 @@ pub extern "C" fn fmi3SetBinary(inst: *mut c_void, vr: *const u32, nvr: usize, s
             bins.push(try_s!(unsafe { arr(i, "fmi3SetBinary", "a binary value", p, len) }).to_vec());
         }
         let refs = vrs(vr, nvr);
+        try_s!(check_refs(i, refs, VarType::Bytes, false).map_err(|e| i.fail(&format!("fmi3SetBinary: {e}"))));
         let r = if i.phase == Phase::Step {
             i.unit.set_bytes(refs, &bins).map_err(|e| e.to_string())
         } else {

@@ -4,7 +4,8 @@
 //! Parameters are the factory's arguments in mimic (a unit may fold them into its
 //! equations when it is built), so an `fmi3Set*` of a parameter before or during
 //! initialization rebuilds the unit with the new value and replays the inputs set so far;
-//! a set of an input is passed to the unit (buffered until the unit is initializing).
+//! a set of an input is passed to the unit at once (so a bad value is refused by that call)
+//! and kept, to be replayed after `fmi3EnterInitializationMode` and after a rebuild.
 
 use crate::config::UnitConfig;
 use crate::registry::registry;
@@ -52,7 +53,14 @@ pub fn register(p: *mut Instance) {
     LIVE.lock().unwrap_or_else(|e| e.into_inner()).get_or_insert_with(HashSet::new).insert(p as usize);
 }
 pub fn unregister(p: *mut Instance) -> bool {
-    LIVE.lock().unwrap_or_else(|e| e.into_inner()).get_or_insert_with(HashSet::new).remove(&(p as usize))
+    let mut live = LIVE.lock().unwrap_or_else(|e| e.into_inner());
+    let removed = live.as_mut().is_some_and(|s| s.remove(&(p as usize)));
+    // With the last instance gone the table itself goes: a library that is unloaded
+    // (dlclose) after its instances are freed leaves nothing allocated behind.
+    if live.as_ref().is_some_and(|s| s.is_empty()) {
+        *live = None;
+    }
+    removed
 }
 pub fn is_live(p: *mut c_void) -> bool {
     LIVE.lock().unwrap_or_else(|e| e.into_inner()).as_ref().is_some_and(|s| s.contains(&(p as usize)))
@@ -195,8 +203,12 @@ impl Instance {
         self.rebuild()?;
         self.phase = Phase::Instantiated;
         self.time = Time(0);
-        self.slot_time.clear();
-        self.free_slots.clear();
+        // The rebuilt unit has no saved states, but the importer may still hold (and later
+        // set or free) states taken before the reset: their slots stay reserved, emptied,
+        // so that a new state never shares a slot with an old one.
+        for t in &mut self.slot_time {
+            *t = None;
+        }
         Ok(())
     }
 
@@ -249,13 +261,11 @@ impl Instance {
             self.rebuild()?;
         }
         for (vr, v) in direct {
-            if self.phase == Phase::Instantiated {
-                self.inputs.retain(|(r, _)| *r != vr);
-                self.inputs.push((vr, v));
-                continue;
-            }
+            // Applied at once, also while Instantiated, so that a bad value (NaN, an output
+            // or local variable) is refused by this call, not later by
+            // fmi3EnterInitializationMode; kept to be replayed after a rebuild.
             apply(self.unit.as_mut(), vr, &v).map_err(|e| e.to_string())?;
-            if self.phase == Phase::Initialization {
+            if self.phase != Phase::Step {
                 self.inputs.retain(|(r, _)| *r != vr);
                 self.inputs.push((vr, v));
             }

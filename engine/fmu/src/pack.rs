@@ -73,6 +73,17 @@ pub fn export(e: &Export) -> Result<Exported, String> {
     if id.is_empty() || !id.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') || id.starts_with(|c: char| c.is_ascii_digit()) {
         return Err(format!("model name '{id}' is not a C identifier, so it cannot be the modelIdentifier"));
     }
+    // FMI 3.0 requires unique variable names ("time" is the independent variable the
+    // description adds): an importer would resolve a duplicated name to one of them only.
+    let mut seen: BTreeMap<&str, u32> = BTreeMap::from([("time", desc.variables.len() as u32)]);
+    for v in &desc.variables {
+        if let Some(first) = seen.insert(v.name.as_str(), v.vr.0) {
+            return Err(format!(
+                "'{}' has two variables named '{}' (value references {first} and {}); FMI 3.0 requires unique names, so it cannot be exported until the unit renames one",
+                e.kind, v.name, v.vr.0
+            ));
+        }
+    }
     let xml = xml::model_description_xml(desc);
     let library = std::fs::read(&e.library).map_err(|err| {
         format!("{}: {err} (the FMU library; build it with `cargo build --release -p mimic-fmu`, or set MIMIC_FMU_LIBRARY)", e.library.display())
