@@ -8,6 +8,11 @@
 //! Execution, clocks, derivatives, configuration mode) exist, log why, and return
 //! `fmi3Error`.
 
+// These are C entry points: their contract is the FMI 3.0 standard, which a Rust `unsafe`
+// marker cannot express to a C caller; every pointer argument is checked (null, sizes,
+// live instance, live state) before it is dereferenced.
+#![allow(clippy::not_unsafe_ptr_arg_deref)]
+
 use crate::instance::{self, DISCARD, ERROR, Instance, OK, Phase, SavedState};
 use mimic_cosim::{InitConfig, StepOutcome, Time, ValueRef, VarType};
 use std::ffi::{CStr, CString, c_char, c_void};

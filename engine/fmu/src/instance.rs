@@ -300,7 +300,7 @@ impl Instance {
 
 /// Seconds to nanoseconds (nearest); negative or non-finite times are refused.
 pub fn nanos(secs: f64) -> Result<u64, String> {
-    if !secs.is_finite() || secs < 0.0 || secs > 1.8e10 {
+    if !secs.is_finite() || !(0.0..=1.8e10).contains(&secs) {
         return Err(format!("time {secs} s is not a valid simulation time"));
     }
     Ok((secs * 1e9).round() as u64)
