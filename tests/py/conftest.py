@@ -35,3 +35,18 @@ def run_mimic(mimic_bin):
         )
 
     return run
+
+
+@pytest.fixture(scope="session", autouse=True)
+def fmu_cache(tmp_path_factory):
+    """FMUs unzip into a cache of this test session (not ~/.cache/mimic/fmu), so exported
+    FMUs, which carry the whole unit library, do not pile up across runs."""
+    cache = tmp_path_factory.mktemp("fmu-cache")
+    old = os.environ.get("MIMIC_FMU_CACHE")
+    os.environ["MIMIC_FMU_CACHE"] = str(cache)
+    yield cache
+    if old is None:
+        os.environ.pop("MIMIC_FMU_CACHE", None)
+    else:
+        os.environ["MIMIC_FMU_CACHE"] = old
+    shutil.rmtree(cache, ignore_errors=True)
