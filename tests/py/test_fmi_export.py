@@ -1282,3 +1282,24 @@ def test_instance_lifecycles_under_valgrind_leak_nothing(c_drivers, workdir):
 
 
 CYCLES_UNDER_VALGRIND = 1000
+
+
+def test_python_export_writes_the_same_fmu_as_the_cli(tmp_path, run_mimic):
+    """`mimic.export(kind, path, **params)` is `mimic export KIND -p ... -o PATH`."""
+    import zipfile
+
+    import mimic
+
+    assert mimic.export("msd_mass", tmp_path / "py.fmu", m=2.0, k=20.0, substeps=4) == "msd_mass"
+    r = run_mimic("export", "msd_mass", "-p", "m=2.0", "-p", "k=20.0", "-p", "substeps=4", "-o", tmp_path / "cli.fmu")
+    assert r.returncode == 0, r.stderr
+    with zipfile.ZipFile(tmp_path / "py.fmu") as a, zipfile.ZipFile(tmp_path / "cli.fmu") as b:
+        for name in ("modelDescription.xml", "resources/mimic-unit.toml"):
+            assert a.read(name) == b.read(name), name
+    ref = fmpy.simulate_fmu(str(tmp_path / "py.fmu"), stop_time=0.5, output_interval=0.01)
+    again = fmpy.simulate_fmu(str(tmp_path / "cli.fmu"), stop_time=0.5, output_interval=0.01)
+    assert (ref["x"] == again["x"]).all() and ref["x"][-1] != ref["x"][0]
+    with pytest.raises(mimic.SystemFileError, match="not exportable"):
+        mimic.export("python", tmp_path / "p.fmu")
+    with pytest.raises(mimic.SystemFileError, match="unknown parameter 'mm'"):
+        mimic.export("msd_mass", tmp_path / "p.fmu", mm=1.0)
