@@ -96,9 +96,6 @@ NOT_EXPORTABLE = {
     "fmu": ("is not exportable", "an imported FMU is already an FMU: hand the foreign master that FMU"),
     "remote": ("unknown unit kind 'remote'", "a proxy for a unit served by another mimic process over Zenoh; "
                "not in the export registry (in-process kinds only)"),
-    "pool_referee": ("two variables named 'shots'", "its description has an input and an output both named "
-                     "'shots' (engine/units/src/strategist/referee.rs); FMI 3.0 requires unique names, so "
-                     "the export refuses it until the unit renames one"),
 }
 
 # Outputs that are not a function of the inputs (wall-clock measurements): never compared.

@@ -9,8 +9,9 @@
 //!
 //! Inputs from the table (the variables of `pool_table` and the pymunk `PoolTableUnit`, see
 //! docs/pool-physics.md): `positions` (f64\[32\]), `first_hit` (i64, -1 none),
-//! `rail_after_contact` (bool), `dropped_mask` (i64, balls pocketed by the last shot), `shots`
-//! (i64, strokes played). From the players: `stroke_k` (f64\[5\]), `place_k` (f64\[3\]),
+//! `rail_after_contact` (bool), `dropped_mask` (i64, balls pocketed by the last shot),
+//! `table_shots` (i64, the table's `shots`: strokes played; named apart from the output
+//! `shots`, as FMI 3.0 wants every variable name once). From the players: `stroke_k` (f64\[5\]), `place_k` (f64\[3\]),
 //! `status_k`, `decision_k` (i64) for k = 0, 1.
 //!
 //! Outputs to the table: `impulse`, `psi`, `alpha`, `beta`, `gamma` (f64), `cue_place`
@@ -107,7 +108,7 @@ pub fn build_referee(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     let first_hit = i64_in(&mut b, "first_hit", -1, "first ball the cue ball touched, -1 none");
     let rail = b.var(VarSpec::input("rail_after_contact", VarType::Bool).start(Value::Bool(vec![false])).describe("a ball touched a cushion after the first contact"));
     let dropped_mask = i64_in(&mut b, "dropped_mask", 0, "balls pocketed by the last shot");
-    let shot_count = i64_in(&mut b, "shots", 0, "strokes the table played");
+    let shot_count = i64_in(&mut b, "table_shots", 0, "strokes the table played (the table's `shots`)");
     let mut stroke = [positions; 2];
     let mut place_in = [positions; 2];
     let mut status = [positions; 2];

@@ -127,7 +127,7 @@ fn referee_robot_and_human_play_a_full_legal_game() {
         let (rv, _, _) = vr(referee.as_ref(), "rail_after_contact");
         referee.set_bool(&[rv], &[rail]).unwrap();
         put_i(referee.as_mut(), "dropped_mask", mask);
-        put_i(referee.as_mut(), "shots", count);
+        put_i(referee.as_mut(), "table_shots", count);
         for u in [&mut referee, &mut robot, &mut human] {
             u.do_step(t, dt).unwrap();
         }
