@@ -28,7 +28,7 @@ proven against independent FMI masters.
    1000 instance lifecycles (tests/fmu_export/cycles.c), also under valgrind when it is
    installed (skipped with MIMIC_SKIP_VALGRIND=1).
 
-The export of one FMU takes ~1.5 s (the 43 MB library is deflated into every archive), so
+The export of one FMU takes ~0.3 s (the 6.8 MB library is deflated into every archive), so
 archives are made once per parameter set and shared by the tests of this module; the
 module takes about 2 minutes on the 2-core development machine (test 1's 22 exports: 40 s).
 """
@@ -118,7 +118,7 @@ def param_args(params):
 @pytest.fixture(scope="module")
 def workdir():
     """A scratch directory for archives, extractions and mimic's FMU cache, removed at the
-    end of the module (each archive is ~9.5 MB, each extraction ~43 MB; ~1 GB in all). Not
+    end of the module (each archive is ~2 MB, each extraction ~7 MB; ~200 MB in all). Not
     under pytest's basetemp, which a concurrent pytest session may prune mid-run."""
     d = Path(tempfile.mkdtemp(prefix="mimic_fmi_export_"))
     yield d
@@ -266,7 +266,7 @@ def test_every_exportable_kind_validates_and_carries_the_describe_xml(mimic_bin,
             assert d.returncode != 0 and any(f"'{key}'" in d.stderr for key in REQUIRED[kind]), (kind, d.stderr)
         else:
             assert d.returncode == 0, (kind, d.stderr)
-    # export in parallel (each export deflates the 43 MB library)
+    # export in parallel (each export deflates the 6.8 MB library)
     with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as pool:
         paths = dict(zip(exportable, pool.map(lambda k: exporter(k, REQUIRED.get(k)), exportable)))
     table = []
@@ -1266,7 +1266,7 @@ def test_bad_calls_under_valgrind_have_no_memory_errors_and_no_leaks(c_drivers, 
 def test_instance_lifecycles_under_valgrind_leak_nothing(c_drivers, workdir):
     """The 1000 lifecycles of test_a_thousand_instance_lifecycles under valgrind, all of
     them: measured on the 2-core development machine, valgrind takes 2-3 s for the 1000
-    cycles (msd_mass; most of it loading the 43 MB library), far under the 2 minutes above
+    cycles (msd_mass; most of it loading the 6.8 MB library), far under the 2 minutes above
     which this would run 100 cycles under valgrind and the 1000 without. The driver
     dlcloses the library at the end, so a table the library kept past its last instance
     shows as "definitely lost" (it did: the live-instance set, fixed in
