@@ -158,3 +158,62 @@ variables = ["ball.h", "follow.y"]
         assert_eq!(y[i], 2.0 * h[i] + 0.5, "Gauss-Seidel: the follower sees the ball at the same time (row {i})");
     }
 }
+
+#[test]
+fn multi_rate_fmus_equal_the_built_in_units() {
+    // the coupled mass steps every 5 ms, the base step is 1 ms (Jacobi, multi-rate)
+    let multi = |t: String| {
+        t.replace("algorithm = \"gauss-seidel\"", "algorithm = \"jacobi\"").replacen(
+            "name = \"coupled\"",
+            "name = \"coupled\"\nstep = \"5ms\"",
+            1,
+        )
+    };
+    let text = strip_report(&multi(with_fmus("msd_split.toml", 3)));
+    assert!(text.contains("step = \"5ms\""), "the coupled unit has its own step");
+    let (fr, fcsv) = run(&text, "msd.csv");
+    let (br, bcsv) = run(&strip_report(&multi(builtin("msd_split.toml"))), "msd.csv");
+    fr.unwrap();
+    br.unwrap();
+    assert!(fcsv.lines().count() > 100);
+    assert_eq!(fcsv, bcsv, "multi-rate: FMU and built-in CSVs differ");
+}
+
+#[test]
+fn events_on_fmu_inputs_equal_events_on_built_in_inputs() {
+    let system = |kind: &str| {
+        format!(
+            r#"[system]
+name = "kick"
+stop = 2.0
+step = "1ms"
+
+[[units]]
+name = "mass"
+{kind}
+parameters = {{ m = 1.5, k = 8.0, c = 0.2, x0 = 0.0 }}
+
+[[events]]
+time = 0.3
+set = "mass.F"
+value = 2.0
+
+[[events]]
+time = 1.1
+set = "mass.F"
+value = -0.5
+
+[[recorders]]
+file = "kick.csv"
+variables = ["mass.*"]
+"#
+        )
+    };
+    let (fr, fcsv) = run(&system(&format!("kind = \"fmu\"\nfmu = \"{}\"", fmu("MsdMass3"))), "kick.csv");
+    let (br, bcsv) = run(&system("kind = \"msd_mass\""), "kick.csv");
+    fr.unwrap();
+    br.unwrap();
+    let x = column(&fcsv, "mass.x [m]");
+    assert!(x[299] == 0.0 && x[600] > 0.01, "the kick at 0.3 s moves the mass: {} {}", x[299], x[600]);
+    assert_eq!(fcsv, bcsv, "events: FMU and built-in CSVs differ");
+}
