@@ -78,36 +78,11 @@ impl Fmi2Unit {
     }
 
     fn check(&mut self, call: &'static str, status: c::Status) -> UnitResult<c::Status> {
-        match status {
-            c::OK | c::DISCARD => Ok(status),
-            c::WARNING => {
-                if let Some(m) = self.sink.take_last() {
-                    tracing::warn!(target: "mimic::fmu", "{}: {call} returned Warning: {m}", self.setup.instance_name);
-                }
-                Ok(status)
-            }
-            c::FATAL => {
-                self.phase = Phase::Fatal;
-                let msg = self.sink.take_last().unwrap_or_else(|| "no message from the FMU".into());
-                Err(UnitError::Fatal(format!("{call} returned Fatal: {msg}")))
-            }
-            other => {
-                let msg = self.sink.take_last().unwrap_or_else(|| "no message from the FMU".into());
-                let kind = match other {
-                    c::ERROR => "Error".to_string(),
-                    c::PENDING => "Pending (asynchronous doStep is not supported)".to_string(),
-                    _ => format!("status {other}"),
-                };
-                Err(UnitError::Failed(format!("{call} returned {kind}: {msg}")))
-            }
-        }
+        super::check_status(&self.sink, &mut self.phase, call, status)
     }
 
     fn live(&self, call: &str) -> UnitResult<()> {
-        match self.phase {
-            Phase::Initializing | Phase::Stepping => Ok(()),
-            p => Err(UnitError::InvalidState(format!("{call} while the FMU instance is {}", p.name()))),
-        }
+        super::check_live(self.phase, call)
     }
 
     fn apply_starts(&mut self) -> UnitResult<()> {

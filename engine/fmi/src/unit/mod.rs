@@ -149,6 +149,38 @@ impl Phase {
     }
 }
 
+/// An FMI status as a result, the same in FMI 2.0 and 3.0 (OK 0, Warning 1, Discard 2,
+/// Error 3, Fatal 4; FMI 2.0's Pending 5): OK and Discard pass (Discard is the step's to
+/// handle); Warning is logged with the FMU's message and passes; Error and Fatal carry the
+/// FMU's last log message, and Fatal closes the instance for good (`phase`).
+pub(crate) fn check_status(sink: &crate::log::LogSink, phase: &mut Phase, call: &'static str, status: i32) -> UnitResult<i32> {
+    let last = || sink.take_last().unwrap_or_else(|| "no message from the FMU".into());
+    match status {
+        0 | 2 => Ok(status),
+        1 => {
+            if let Some(m) = sink.take_last() {
+                tracing::warn!(target: "mimic::fmu", "{}: {call} returned Warning: {m}", sink.instance);
+            }
+            Ok(status)
+        }
+        4 => {
+            *phase = Phase::Fatal;
+            Err(UnitError::Fatal(format!("{call} returned Fatal: {}", last())))
+        }
+        3 => Err(UnitError::Failed(format!("{call} returned Error: {}", last()))),
+        5 => Err(UnitError::Failed(format!("{call} returned Pending (asynchronous doStep is not supported): {}", last()))),
+        other => Err(UnitError::Failed(format!("{call} returned status {other}: {}", last()))),
+    }
+}
+
+/// Refuses a call unless the instance is initializing or stepping.
+pub(crate) fn check_live(phase: Phase, call: &str) -> UnitResult<()> {
+    match phase {
+        Phase::Initializing | Phase::Stepping => Ok(()),
+        p => Err(UnitError::InvalidState(format!("{call} while the FMU instance is {}", p.name()))),
+    }
+}
+
 /// Checks that an integer from the i64 lane fits the FMU's type.
 #[inline]
 pub fn check_int(name: &str, ty: FmiType, x: i64) -> UnitResult<()> {
