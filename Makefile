@@ -1,7 +1,7 @@
 # The two commands of the README:
 #   make run    set everything up and run the flagship scenario
 #   make test   set everything up and run all tests
-.PHONY: setup run test bench fmt lint
+.PHONY: setup run test bench bench-fmi fmt lint
 
 setup:
 	scripts/setup.sh
@@ -14,6 +14,11 @@ test:
 
 bench:
 	cargo bench -p mimic-cosim --bench master_overhead
+
+# FMU import and export overhead (docs/benchmarks.md, "FMU import" / "FMU export").
+bench-fmi: setup
+	.venv/bin/python benches/fmi/fmu_overhead.py
+	.venv/bin/python benches/fmi/fmu_export_overhead.py
 
 fmt:
 	cargo fmt --all
