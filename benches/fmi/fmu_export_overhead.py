@@ -34,7 +34,7 @@ import fmu_overhead as imp  # noqa: E402  (the delay-loop system and the wall-ti
 
 def bare_exported(exe, fmu, steps):
     md = fmpy.read_model_description(str(fmu))
-    d = Path(fmpy.extract(str(fmu)))
+    d = Path(fmpy.extract(str(fmu), unzipdir=str(fmu.with_suffix(".unzipped"))))
     lib = d / "binaries" / "x86_64-linux" / f"{md.coSimulation.modelIdentifier}.so"
     out = subprocess.run([str(exe), str(lib), md.guid, str(d / "resources") + "/", str(steps), "0.001"],
                          capture_output=True, text=True, check=True)
@@ -49,7 +49,7 @@ def fmpy_loop(path, stop):
     md = fmpy.read_model_description(str(path))
     q = [v for v in md.modelVariables if v.name == "q"][0]
     n_q = int(q.dimensions[0].start) if q.dimensions else 1
-    fmu = FMU3Slave(guid=md.guid, unzipDirectory=fmpy.extract(str(path)), modelIdentifier=md.coSimulation.modelIdentifier, instanceName="p")
+    fmu = FMU3Slave(guid=md.guid, unzipDirectory=fmpy.extract(str(path), unzipdir=str(path.with_suffix(".unzipped"))), modelIdentifier=md.coSimulation.modelIdentifier, instanceName="p")
     fmu.instantiate()
     fmu.enterInitializationMode(startTime=0.0, stopTime=stop)
     fmu.exitInitializationMode()

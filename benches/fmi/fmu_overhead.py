@@ -39,7 +39,7 @@ def build(tmp):
 
 def bare(exe, fmu, steps):
     md = fmpy.read_model_description(str(fmu))
-    d = Path(fmpy.extract(str(fmu)))
+    d = Path(fmpy.extract(str(fmu), unzipdir=str(fmu.with_suffix(".unzipped"))))
     lib = d / "binaries" / "x86_64-linux" / "Gain3.so"
     out = subprocess.run([str(exe), str(lib), md.guid, str(d / "resources") + "/", str(steps), "0.001"], capture_output=True, text=True, check=True)
     return float(out.stdout.split()[0])

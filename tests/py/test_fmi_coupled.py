@@ -5,9 +5,10 @@ must equal an independent master written here on FMPy's low-level API, call for 
 give a byte-identical CSV.
 """
 
+import shutil
 import subprocess
 import sys
-import time
+import tempfile
 
 import fmpy
 import numpy as np
@@ -65,7 +66,8 @@ class Slave:
     def __init__(self, path, name):
         md = fmpy.read_model_description(str(path))
         self.vr = {v.name: v.valueReference for v in md.modelVariables}
-        self.fmu = FMU3Slave(guid=md.guid, unzipDirectory=fmpy.extract(str(path)),
+        self.dir = tempfile.mkdtemp(prefix="mimic-fmpy-slave-")
+        self.fmu = FMU3Slave(guid=md.guid, unzipDirectory=fmpy.extract(str(path), unzipdir=self.dir),
                              modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
         self.fmu.instantiate()
 
@@ -105,6 +107,7 @@ def independent_master(fmus, gauss_seidel):
     for s in (osc, gain):
         s.fmu.terminate()
         s.fmu.freeInstance()
+        shutil.rmtree(s.dir, ignore_errors=True)
     return np.array(rows)
 
 
