@@ -16,7 +16,7 @@
 
 use crate::description::ModelDescription;
 use crate::time::{Duration, Time};
-use crate::value::{ValueRef, VarType};
+use crate::value::{Value, ValueRef, VarType};
 
 /// What the master tells a unit when it enters initialization
 /// (`fmi3EnterInitializationMode` and the `earlyReturnAllowed` flag of instantiation).
@@ -181,5 +181,18 @@ pub trait Unit: Send {
 
     fn terminate(&mut self) -> UnitResult<()> {
         Ok(())
+    }
+}
+
+/// Sets one variable to an owned value through the typed setter of its type
+/// (`set_f64` for [`Value::F64`], ...): for start values and replayed inputs, not for the
+/// stepping path, which uses the typed slices directly.
+pub fn set_value(unit: &mut dyn Unit, vr: ValueRef, value: &Value) -> UnitResult<()> {
+    match value {
+        Value::F64(x) => unit.set_f64(&[vr], x),
+        Value::I64(x) => unit.set_i64(&[vr], x),
+        Value::Bool(x) => unit.set_bool(&[vr], x),
+        Value::Str(x) => unit.set_str(&[vr], x),
+        Value::Bytes(x) => unit.set_bytes(&[vr], x),
     }
 }

@@ -176,10 +176,16 @@ impl Instance {
         self.unit = build(&self.config, &self.resources, &self.name)?;
         self.desc = self.unit.description().clone();
         if let Some(init) = self.init {
-            self.unit.enter_initialization(&init).map_err(|e| e.to_string())?;
-            for (vr, v) in self.inputs.clone() {
-                apply(self.unit.as_mut(), vr, &v).map_err(|e| e.to_string())?;
-            }
+            self.initialize_and_replay(init)?;
+        }
+        Ok(())
+    }
+
+    /// The unit's `enter_initialization`, then the inputs set so far.
+    fn initialize_and_replay(&mut self, init: InitConfig) -> Result<(), String> {
+        self.unit.enter_initialization(&init).map_err(|e| e.to_string())?;
+        for (vr, v) in &self.inputs {
+            mimic_cosim::unit::set_value(self.unit.as_mut(), *vr, v).map_err(|e| e.to_string())?;
         }
         Ok(())
     }
@@ -187,10 +193,7 @@ impl Instance {
     pub fn enter_initialization(&mut self, init: InitConfig) -> Result<(), String> {
         self.init = Some(init);
         self.time = init.start;
-        self.unit.enter_initialization(&init).map_err(|e| e.to_string())?;
-        for (vr, v) in self.inputs.clone() {
-            apply(self.unit.as_mut(), vr, &v).map_err(|e| e.to_string())?;
-        }
+        self.initialize_and_replay(init)?;
         self.phase = Phase::Initialization;
         Ok(())
     }
@@ -264,7 +267,7 @@ impl Instance {
             // Applied at once, also while Instantiated, so that a bad value (NaN, an output
             // or local variable) is refused by this call, not later by
             // fmi3EnterInitializationMode; kept to be replayed after a rebuild.
-            apply(self.unit.as_mut(), vr, &v).map_err(|e| e.to_string())?;
+            mimic_cosim::unit::set_value(self.unit.as_mut(), vr, &v).map_err(|e| e.to_string())?;
             if self.phase != Phase::Step {
                 self.inputs.retain(|(r, _)| *r != vr);
                 self.inputs.push((vr, v));
@@ -327,12 +330,3 @@ fn to_param(v: &Value, array: bool) -> ParamValue {
     if array || items.len() != 1 { ParamValue::Array(items) } else { items.into_iter().next().expect("one item") }
 }
 
-fn apply(unit: &mut dyn Unit, vr: ValueRef, v: &Value) -> mimic_cosim::UnitResult<()> {
-    match v {
-        Value::F64(x) => unit.set_f64(&[vr], x),
-        Value::I64(x) => unit.set_i64(&[vr], x),
-        Value::Bool(x) => unit.set_bool(&[vr], x),
-        Value::Str(x) => unit.set_str(&[vr], x),
-        Value::Bytes(x) => unit.set_bytes(&[vr], x),
-    }
-}

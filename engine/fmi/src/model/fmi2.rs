@@ -31,11 +31,9 @@ pub(super) fn parse(ctx: &Ctx, root: Node) -> Result<FmuModel, FmiError> {
     if let Some(mv) = root.children().find(|n| n.has_tag_name("ModelVariables")) {
         for sv in mv.children().filter(|n| n.has_tag_name("ScalarVariable")) {
             match scalar_variable(ctx, sv, &units)? {
+                // Aliases (two names, one value reference) are legal in FMI 2.0: both
+                // names stay variables and read the same value.
                 Some(v) => {
-                    if variables.iter().any(|o: &FmuVariable| o.vr == v.vr && o.ty.lane() == v.ty.lane() && same_fmi2_type(o.ty, v.ty)) {
-                        // Aliases (two names, one value reference) are legal in FMI 2.0; keep the first.
-                        tracing::debug!(target: "mimic::fmu", "{}: '{}' aliases value reference {}", ctx.archive.display(), v.name, v.vr);
-                    }
                     by_index.push(Some(variables.len()));
                     variables.push(v);
                 }
@@ -75,12 +73,6 @@ pub(super) fn parse(ctx: &Ctx, root: Node) -> Result<FmuModel, FmiError> {
         default_experiment: super::fmi3::default_experiment(ctx, root)?,
         variables,
     })
-}
-
-fn same_fmi2_type(a: FmiType, b: FmiType) -> bool {
-    // Integer and Enumeration share fmi2GetInteger's value references.
-    let k = |t| matches!(t, FmiType::Int32 | FmiType::Enumeration);
-    a == b || (k(a) && k(b))
 }
 
 fn declared_units(root: Node) -> std::collections::HashMap<String, String> {

@@ -12,7 +12,7 @@ use super::{Phase, VarMap, check_int, for_runs, secs, time_of};
 use super::states::States;
 use crate::ffi::fmi2::{self as c, Api, CallbackFunctions, Component, STATE_NAMES};
 use crate::log::{LogSink, calloc, free, mimic_fmi2_logger};
-use mimic_cosim::{Duration, InitConfig, ModelDescription, StepOutcome, Time, Unit, UnitError, UnitResult, Value, ValueRef, VarType};
+use mimic_cosim::{Duration, InitConfig, ModelDescription, StepOutcome, Time, Unit, UnitError, UnitResult, ValueRef, VarType};
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::sync::Arc;
 
@@ -87,18 +87,7 @@ impl Fmi2Unit {
 
     fn apply_starts(&mut self) -> UnitResult<()> {
         let starts = std::mem::take(&mut self.setup.starts);
-        let result = (|| {
-            for (vr, value) in &starts {
-                match value {
-                    Value::F64(x) => self.set_f64(&[*vr], x)?,
-                    Value::I64(x) => self.set_i64(&[*vr], x)?,
-                    Value::Bool(x) => self.set_bool(&[*vr], x)?,
-                    Value::Str(x) => self.set_str(&[*vr], x)?,
-                    Value::Bytes(_) => return Err(UnitError::Unsupported("binary variables in FMI 2.0")),
-                }
-            }
-            Ok(())
-        })();
+        let result = starts.iter().try_for_each(|(vr, value)| mimic_cosim::unit::set_value(self, *vr, value));
         self.setup.starts = starts;
         result
     }

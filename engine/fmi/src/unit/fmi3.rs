@@ -135,18 +135,7 @@ impl Fmi3Unit {
 
     fn apply_starts(&mut self) -> UnitResult<()> {
         let starts = std::mem::take(&mut self.setup.starts);
-        let result = (|| {
-            for (vr, value) in &starts {
-                match value {
-                    Value::F64(x) => self.set_f64(&[*vr], x)?,
-                    Value::I64(x) => self.set_i64(&[*vr], x)?,
-                    Value::Bool(x) => self.set_bool(&[*vr], x)?,
-                    Value::Str(x) => self.set_str(&[*vr], x)?,
-                    Value::Bytes(x) => self.set_bytes(&[*vr], x)?,
-                }
-            }
-            Ok(())
-        })();
+        let result = starts.iter().try_for_each(|(vr, value)| mimic_cosim::unit::set_value(self, *vr, value));
         self.setup.starts = starts;
         result
     }

@@ -7,7 +7,7 @@ mod states;
 
 use crate::model::{FmiType, FmuModel, FmuVariable};
 use mimic_cosim::{
-    Capabilities, Causality, ModelDescription, Time, UnitError, UnitResult, Value, ValueRef, VarType, Variable,
+    Capabilities, Causality, ModelDescription, Time, UnitError, UnitResult, ValueRef, VarType, Variable,
 };
 use std::ops::Range;
 
@@ -118,11 +118,6 @@ pub(crate) fn for_runs(
     }
     Ok(())
 }
-
-/// The start values a system file gives an FMU unit (`parameters = { name = value }`),
-/// checked against the variable and converted to its lane.
-#[derive(Clone, Debug, Default)]
-pub struct Starts(pub Vec<(ValueRef, Value)>);
 
 /// The lifecycle of an instance, for refusing calls out of order.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
