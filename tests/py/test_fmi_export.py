@@ -1300,3 +1300,10 @@ def test_python_export_writes_the_same_fmu_as_the_cli(tmp_path, run_mimic):
         mimic.export("python", tmp_path / "p.fmu")
     with pytest.raises(mimic.SystemFileError, match="unknown parameter 'mm'"):
         mimic.export("msd_mass", tmp_path / "p.fmu", mm=1.0)
+
+
+def test_python_export_refuses_a_parameter_it_cannot_convert(tmp_path):
+    import mimic
+
+    with pytest.raises(TypeError, match="parameter 'm': dict is not a bool, int, float, str or list"):
+        mimic.export("msd_mass", tmp_path / "p.fmu", m={"a": 1})

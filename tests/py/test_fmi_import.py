@@ -283,3 +283,11 @@ def test_the_readme_fmu_tour_runs(run_mimic):
     assert len(rows) == 2001
     y, x0 = [float(r[3]) for r in rows], [float(r[1]) for r in rows]
     assert all(abs(yy - (2.0 * (3.0 * xx + 0.25) + 0.5)) < 1e-12 for yy, xx in zip(y, x0))
+
+
+def test_a_python_host_fmu_without_a_usable_python_is_refused_naming_it(pythonfmu3_fmu, run_mimic, tmp_path, monkeypatch):
+    monkeypatch.setenv("MIMIC_PYTHON", "/nonexistent/python3")
+    system = one_unit_system(tmp_path / "s.toml", pythonfmu3_fmu, {}, 0.1, "10ms")
+    r = run_mimic("run", system, "--out", tmp_path / "out", "-q")
+    assert r.returncode == 3, r.stderr
+    assert "Oscillator.fmu" in r.stderr and "needs a Python host" in r.stderr and "/nonexistent/python3" in r.stderr, r.stderr
