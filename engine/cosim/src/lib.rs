@@ -19,6 +19,7 @@ pub mod observe;
 pub mod params;
 pub mod reference;
 pub mod registry;
+pub mod steering;
 pub mod store;
 pub mod system;
 pub mod time;

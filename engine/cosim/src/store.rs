@@ -7,7 +7,7 @@
 use crate::description::ModelDescription;
 use crate::unit::{UnitError, UnitResult};
 use crate::value::{Value, ValueRef, VarType};
-use crate::variable::Causality;
+use crate::variable::{Causality, Variability};
 
 #[derive(Clone, Copy, Debug)]
 struct Slot {
@@ -15,6 +15,8 @@ struct Slot {
     offset: usize,
     len: usize,
     causality: Causality,
+    /// A parameter with `variability = "tunable"`: settable between steps (FMI 3.0 Step Mode).
+    tunable: bool,
 }
 
 /// The lifecycle phase, which decides what may be set.
@@ -134,7 +136,7 @@ impl VarStore {
                 (_, VarType::Str) => now.strs.extend(std::iter::repeat_n(String::new(), len)),
                 (_, VarType::Bytes) => now.bytes.extend(std::iter::repeat_n(Vec::new(), len)),
             }
-            slots.push(Slot { ty: v.ty, offset, len, causality: v.causality });
+            slots.push(Slot { ty: v.ty, offset, len, causality: v.causality, tunable: v.variability == Variability::Tunable });
         }
         VarStore {
             slots,
@@ -156,6 +158,7 @@ impl VarStore {
         let s = self.slot(ty, vr)?;
         let ok = match s.causality {
             Causality::Input => self.phase != Phase::Terminated,
+            Causality::Parameter if s.tunable => self.phase != Phase::Terminated,
             Causality::Parameter => matches!(self.phase, Phase::Instantiated | Phase::Initialization),
             _ => false,
         };

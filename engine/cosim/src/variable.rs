@@ -27,6 +27,18 @@ impl Causality {
             Causality::Local => "local",
         }
     }
+
+    /// The causality in a sentence: "an input", "a parameter", ...
+    pub fn with_article(self) -> &'static str {
+        match self {
+            Causality::Parameter => "a parameter",
+            Causality::CalculatedParameter => "a calculated parameter",
+            Causality::StructuralParameter => "a structural parameter",
+            Causality::Input => "an input",
+            Causality::Output => "an output",
+            Causality::Local => "a local variable",
+        }
+    }
 }
 
 /// FMI 3.0 variability.

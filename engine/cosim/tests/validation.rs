@@ -236,7 +236,7 @@ fn early_return_with_a_unit_that_cannot_roll_back() {
 #[test]
 fn bad_events() {
     let msg = load_error(&with("[[events]]\ntime = 0.5\nset = \"mass.x\"\nvalue = 1.0\n"));
-    assert_has(&msg, &["event at 0.5 s sets 'mass.x'", "it is an output; events set inputs"]);
+    assert_has(&msg, &["event at 0.5 s sets 'mass.x'", "it is an output; events set inputs and tunable parameters"]);
     let msg = load_error(&with("[[connections]]\nfrom = \"coupled.F\"\nto = \"mass.F\"\n[[events]]\ntime = 0.5\nset = \"mass.F\"\nvalue = 1.0\n"));
     assert_has(&msg, &["it is connected from 'coupled.F'"]);
     let msg = load_error(&with("[[events]]\ntime = 0.5\nset = \"mass.F\"\nvalue = \"big\"\n"));

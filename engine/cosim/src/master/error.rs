@@ -15,6 +15,8 @@ pub enum RunError {
     StepTooSmall { at: Time, min: crate::time::Duration, ratio: f64 },
     #[error("recorder '{file}': {source}")]
     Recorder { file: String, source: std::io::Error },
+    #[error("the run is at its stop time {stop}; there is no further step")]
+    AtStop { stop: Time },
 }
 
 impl RunError {

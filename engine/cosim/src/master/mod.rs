@@ -1,8 +1,11 @@
 //! The master: owns the units and the exchange buffers and advances the system.
 //!
 //! Build one with [`crate::system::load`] (from a system file) and call [`Master::run`],
-//! or drive it yourself with [`Master::initialize`], [`Master::step`] and
-//! [`Master::terminate`].
+//! or drive it yourself: [`Master::begin`] (recorders opened, units initialized, the first
+//! row recorded), [`Master::advance`] per communication step, [`Master::finish`] (recorders
+//! flushed, units terminated). `run` is exactly these three calls in a loop, so a script
+//! that steps the master itself gets the same numbers. Between steps a script may read and
+//! set variables by name and save or restore the whole system (see [`crate::steering`]).
 
 mod error;
 mod fixed;
@@ -99,6 +102,18 @@ pub struct Master {
     pub(crate) summary: Summary,
     pub(crate) scratch: Scratch,
     pub(crate) recorders: Vec<CsvRecorder>,
+    /// Wall-clock start of the run (set by [`Master::begin`]), for pacing and the summary.
+    pub(crate) wall: Option<Instant>,
+    /// State slots handed out by [`Master::save_system_state`] (slot 0 is the rollback's).
+    pub(crate) state_slots: usize,
+    /// Unique in the process: ties a saved system state to the master that saved it.
+    pub(crate) id: u64,
+}
+
+/// A fresh master id.
+pub(crate) fn next_id() -> u64 {
+    static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
+    NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
 }
 
 /// Buffers sized once, reused by rollback and error estimation.
@@ -301,45 +316,88 @@ impl Master {
         first.map_or(Ok(()), Err)
     }
 
-    /// Runs from start to stop: initialize, step, record, terminate. Recorders write under
-    /// `out_dir`. On failure every completed row is on disk and the summary so far is
-    /// available through [`Master::summary`].
-    pub fn run(&mut self, out_dir: &Path, show_progress: bool) -> Result<Summary, RunError> {
-        let wall = Instant::now();
+    /// Starts a run: recorders are created under `out_dir` (their headers written), the
+    /// units are initialized and the first communication point is recorded. Call
+    /// [`Master::advance`] until [`Master::time`] reaches [`Master::stop_time`], then
+    /// [`Master::finish`]. If this fails, call `finish` too: it terminates the units that
+    /// were initialized and keeps whatever was recorded.
+    pub fn begin(&mut self, out_dir: &Path) -> Result<(), RunError> {
+        self.wall = Some(Instant::now());
         self.summary = Summary { system: self.name.clone(), ..Summary::default() };
         self.open_recorders(out_dir)?;
-        let result = self.run_inner(wall, show_progress);
-        self.summary.end_time = self.now;
-        self.summary.wall_seconds = wall.elapsed().as_secs_f64();
+        self.initialize()?;
+        self.record(false)
+    }
+
+    /// One communication step after [`Master::begin`]: the units step, the new point is
+    /// recorded (always the last one, at the stop time), and with a real-time factor the
+    /// call sleeps until wall-clock time catches up. Returns the new time. Fails with
+    /// [`RunError::AtStop`] when the run is already at its stop time.
+    pub fn advance(&mut self) -> Result<Time, RunError> {
+        if self.now >= self.stop {
+            return Err(RunError::AtStop { stop: self.stop });
+        }
+        self.step()?;
+        self.record(self.now >= self.stop)?;
+        if self.real_time_factor > 0.0 {
+            let sim = self.now.since(self.start).unwrap_or_default().as_secs_f64();
+            let target = sim / self.real_time_factor;
+            let elapsed = self.wall.map_or(0.0, |w| w.elapsed().as_secs_f64());
+            if target > elapsed {
+                std::thread::sleep(std::time::Duration::from_secs_f64(target - elapsed));
+            }
+        }
+        Ok(self.now)
+    }
+
+    /// The summary of the run so far (steps, time reached, wall time, rows recorded).
+    pub fn summary_so_far(&self) -> Summary {
+        let mut s = self.summary.clone();
+        s.end_time = self.now;
+        s.wall_seconds = self.wall.map_or(0.0, |w| w.elapsed().as_secs_f64());
         let simulated = self.now.since(self.start).unwrap_or_default().as_secs_f64();
-        self.summary.real_time_factor = simulated / self.summary.wall_seconds.max(1e-9);
+        s.real_time_factor = simulated / s.wall_seconds.max(1e-9);
+        s.recorded_rows = self.recorders.iter().map(|r| (r.path().display().to_string(), r.rows())).collect();
+        s
+    }
+
+    /// Writes every buffered row to the recorder files, so that they can be read now.
+    pub fn flush_recorders(&mut self) -> Result<(), RunError> {
+        for rec in &mut self.recorders {
+            rec.flush().map_err(|source| RunError::Recorder { file: rec.path().display().to_string(), source })?;
+        }
+        Ok(())
+    }
+
+    /// Ends a run begun with [`Master::begin`]: the summary is completed, every row is
+    /// flushed and every unit terminated (all three are attempted even if one fails; the
+    /// first error is returned).
+    pub fn finish(&mut self) -> Result<Summary, RunError> {
+        self.summary = self.summary_so_far();
         let flushed = self.finish_recorders();
-        let terminated = if result.is_ok() { self.terminate() } else { self.terminate().or(Ok(())) };
-        result?;
+        let terminated = self.terminate();
         flushed?;
         terminated?;
         Ok(self.summary.clone())
     }
 
-    fn run_inner(&mut self, wall: Instant, show_progress: bool) -> Result<(), RunError> {
+    /// Runs from start to stop: [`Master::begin`], [`Master::advance`] to the stop time,
+    /// [`Master::finish`]. Recorders write under `out_dir`. On failure every completed row
+    /// is on disk, the units are terminated, and the summary so far is available through
+    /// [`Master::summary`].
+    pub fn run(&mut self, out_dir: &Path, show_progress: bool) -> Result<Summary, RunError> {
         let mut progress = Progress::new(self.start, self.stop, show_progress);
-        self.initialize()?;
-        self.record(false)?;
-        while self.now < self.stop {
-            self.step()?;
-            self.record(self.now >= self.stop)?;
-            progress.update(self.now);
-            if self.real_time_factor > 0.0 {
-                let sim = self.now.since(self.start).unwrap_or_default().as_secs_f64();
-                let target = sim / self.real_time_factor;
-                let ahead = target - wall.elapsed().as_secs_f64();
-                if ahead > 0.0 {
-                    std::thread::sleep(std::time::Duration::from_secs_f64(ahead));
-                }
+        let result = self.begin(out_dir).and_then(|()| {
+            while self.now < self.stop {
+                self.advance()?;
+                progress.update(self.now);
             }
-        }
-        progress.finish();
-        Ok(())
+            progress.finish();
+            Ok(())
+        });
+        let finished = self.finish();
+        result?;
+        finished
     }
 }
 

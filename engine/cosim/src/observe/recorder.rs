@@ -9,7 +9,7 @@ use crate::master::lanes::Lanes;
 use crate::time::{Time, format_secs};
 use crate::value::VarType;
 use std::fs::File;
-use std::io::{self, BufWriter, Write};
+use std::io::{self, BufWriter, Seek, SeekFrom, Write};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -101,6 +101,33 @@ impl CsvRecorder {
         self.last_flush = Instant::now();
         self.out.flush()
     }
+
+    /// Where the file stands now (everything buffered is flushed first), for [`CsvRecorder::rewind`].
+    pub fn mark(&mut self) -> io::Result<RecorderMark> {
+        self.flush()?;
+        let bytes = self.out.get_mut().stream_position()?;
+        Ok(RecorderMark { bytes, seen: self.seen, rows: self.rows })
+    }
+
+    /// Cuts the file back to `mark` (a mark of this recorder): the rows written since are
+    /// removed and recording continues from there, as if they had never been written.
+    pub fn rewind(&mut self, mark: &RecorderMark) -> io::Result<()> {
+        self.flush()?;
+        let file = self.out.get_mut();
+        file.set_len(mark.bytes)?;
+        file.seek(SeekFrom::Start(mark.bytes))?;
+        self.seen = mark.seen;
+        self.rows = mark.rows;
+        Ok(())
+    }
+}
+
+/// A position in a recorder's file: bytes written, communication points seen, rows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct RecorderMark {
+    bytes: u64,
+    seen: u64,
+    rows: u64,
 }
 
 fn csv_field(s: &str) -> String {

@@ -16,6 +16,7 @@ use crate::store::VarStore;
 use crate::time::{Duration, Time};
 use crate::unit::{InitConfig, StepOutcome, Unit, UnitResult};
 use crate::value::{ValueRef, VarType};
+use crate::variable::Variability;
 use crate::{forward_to_store, store_lifecycle};
 
 pub const SUMMARY_MASS: &str = "mass m1 on spring k1 / damper c1 to the wall, driven by the coupling force F";
@@ -97,8 +98,9 @@ pub struct MsdCoupled {
     m: f64,
     k: f64,
     c: f64,
-    kc: f64,
-    cc: f64,
+    /// Tunable: read from the store at every step, so a master may change them mid-run.
+    kc: ValueRef,
+    cc: ValueRef,
     substeps: usize,
     x_in: ValueRef,
     v_in: ValueRef,
@@ -120,8 +122,8 @@ pub fn build_coupled(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     b.var(VarSpec::parameter("m", VarType::F64).start_f64(m).unit("kg"));
     b.var(VarSpec::parameter("k", VarType::F64).start_f64(k).unit("N/m"));
     b.var(VarSpec::parameter("c", VarType::F64).start_f64(c).unit("N.s/m"));
-    b.var(VarSpec::parameter("kc", VarType::F64).start_f64(kc).unit("N/m"));
-    b.var(VarSpec::parameter("cc", VarType::F64).start_f64(cc).unit("N.s/m"));
+    let kc = b.var(VarSpec::parameter("kc", VarType::F64).start_f64(kc).unit("N/m").variability(Variability::Tunable));
+    let cc = b.var(VarSpec::parameter("cc", VarType::F64).start_f64(cc).unit("N.s/m").variability(Variability::Tunable));
     let x_in = b.var(VarSpec::input("x_in", VarType::F64).start_f64(0.0).unit("m").describe("position of mass 1"));
     let v_in = b.var(VarSpec::input("v_in", VarType::F64).start_f64(0.0).unit("m/s").describe("velocity of mass 1"));
     let f_out = b.var(
@@ -145,7 +147,7 @@ impl MsdCoupled {
     /// F = kc (x2 - x1) + cc (v2 - v1), from the current state and inputs.
     fn update_force(&mut self) {
         let s = &self.store;
-        let f = self.kc * (s.f64(self.x) - s.f64(self.x_in)) + self.cc * (s.f64(self.v) - s.f64(self.v_in));
+        let f = s.f64(self.kc) * (s.f64(self.x) - s.f64(self.x_in)) + s.f64(self.cc) * (s.f64(self.v) - s.f64(self.v_in));
         self.store.put_f64(self.f_out, f);
     }
 }
@@ -161,7 +163,8 @@ impl Unit for MsdCoupled {
     }
 
     fn do_step(&mut self, _t: Time, step: Duration) -> UnitResult<StepOutcome> {
-        let (m, k, c, kc, cc) = (self.m, self.k, self.c, self.kc, self.cc);
+        let (m, k, c) = (self.m, self.k, self.c);
+        let (kc, cc) = (self.store.f64(self.kc), self.store.f64(self.cc));
         let (x1, v1) = (self.store.f64(self.x_in), self.store.f64(self.v_in));
         let h = step.as_secs_f64() / self.substeps as f64;
         let (mut x, mut v) = (self.store.f64(self.x), self.store.f64(self.v));

@@ -149,6 +149,9 @@ impl Builder<'_> {
             summary: Default::default(),
             scratch: Default::default(),
             recorders: Vec::new(),
+            wall: None,
+            state_slots: 0,
+            id: crate::master::next_id(),
         })
     }
 
@@ -225,11 +228,11 @@ impl Builder<'_> {
             let (fv, tv) = (units.var(from), units.var(to));
             let mut ok = true;
             if fv.causality != Causality::Output {
-                self.problem(span.clone(), V::SourceNotOutput { from: from_text.clone(), to: to_text.clone(), causality: article(fv.causality) });
+                self.problem(span.clone(), V::SourceNotOutput { from: from_text.clone(), to: to_text.clone(), causality: fv.causality.with_article() });
                 ok = false;
             }
             if tv.causality != Causality::Input {
-                self.problem(span.clone(), V::TargetNotInput { from: from_text.clone(), to: to_text.clone(), causality: article(tv.causality) });
+                self.problem(span.clone(), V::TargetNotInput { from: from_text.clone(), to: to_text.clone(), causality: tv.causality.with_article() });
                 ok = false;
             }
             if fv.ty != tv.ty {
@@ -281,8 +284,10 @@ impl Builder<'_> {
             };
             let v = units.var(target);
             let bad = |reason: String| V::BadEvent { time: format_secs(time) + " s", target: text.clone(), reason };
-            if v.causality != Causality::Input {
-                self.problem(span, bad(format!("it is {}; events set inputs", article(v.causality))));
+            let tunable = v.causality == Causality::Parameter && v.variability == crate::variable::Variability::Tunable;
+            if v.causality != Causality::Input && !tunable {
+                let what = if v.causality == Causality::Parameter { "a fixed parameter".to_string() } else { v.causality.with_article().to_string() };
+                self.problem(span, bad(format!("it is {what}; events set inputs and tunable parameters")));
                 continue;
             }
             if let Some(l) = links.iter().find(|l| l.to.unit == target.unit && l.to.var == target.var) {
@@ -494,16 +499,6 @@ pub fn instantiate_unit(path: &Path, registry: &Registry, unit: &str) -> Result<
     }
 }
 
-fn article(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "a parameter",
-        Causality::CalculatedParameter => "a calculated parameter",
-        Causality::StructuralParameter => "a structural parameter",
-        Causality::Input => "an input",
-        Causality::Output => "an output",
-        Causality::Local => "a local variable",
-    }
-}
 
 /// Converts an event's TOML value to the target's type and length (a scalar fills arrays).
 fn event_value(v: &ParamValue, ty: VarType, len: usize) -> Result<Value, String> {

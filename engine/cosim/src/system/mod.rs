@@ -6,7 +6,7 @@ pub mod file;
 mod graph;
 mod layout;
 pub mod reference;
-mod resolve;
+pub(crate) mod resolve;
 
 pub use build::{REMOTE_KIND, instantiate_unit, load, load_str};
 pub use error::{LoadError, Problem, ValidationError};
