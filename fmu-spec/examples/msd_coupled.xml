@@ -14,8 +14,8 @@
     <Float64 name="m" valueReference="0" causality="parameter" variability="fixed" initial="exact" unit="kg" start="1"/>
     <Float64 name="k" valueReference="1" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="10"/>
     <Float64 name="c" valueReference="2" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0.1"/>
-    <Float64 name="kc" valueReference="3" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="100"/>
-    <Float64 name="cc" valueReference="4" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="1"/>
+    <Float64 name="kc" valueReference="3" causality="parameter" variability="tunable" initial="exact" unit="N/m" start="100"/>
+    <Float64 name="cc" valueReference="4" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" start="1"/>
     <Float64 name="x_in" valueReference="5" description="position of mass 1" causality="input" variability="continuous" unit="m" start="0"/>
     <Float64 name="v_in" valueReference="6" description="velocity of mass 1" causality="input" variability="continuous" unit="m/s" start="0"/>
     <Float64 name="F" valueReference="7" description="coupling force on mass 1" causality="output" variability="continuous" initial="calculated" unit="N"/>

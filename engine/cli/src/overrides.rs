@@ -1,8 +1,7 @@
 //! `--set KEY=VALUE`: change a system file's settings from the command line.
 //!
-//! `system.KEY` sets a key of `[system]`; `UNIT.KEY` sets parameter `KEY` of the unit named
-//! `UNIT` (inside its `parameters` table, or a top-level key of its section such as `step`
-//! when that key is already there). Values are TOML (`3`, `1.5`, `true`, `"text"`, `[1, 2]`);
+//! The keys are those of [`mimic_cosim::system::overrides`] (`system.KEY`, `UNIT.KEY`).
+//! Values are TOML (`3`, `1.5`, `true`, `"text"`, `[1, 2]`);
 //! anything that does not parse as TOML is taken as a string.
 //!
 //! The effective file is written next to the original (hidden, removed when the run ends) so
@@ -15,8 +14,9 @@ use std::path::{Path, PathBuf};
 pub enum OverrideError {
     #[error("--set '{0}': expected SECTION.KEY=VALUE (e.g. system.stop=2.0 or arm.substeps=5)")]
     Syntax(String),
-    #[error("--set '{key}': no unit named '{unit}' in the system file")]
-    NoSuchUnit { key: String, unit: String },
+    /// The key names no section (shown inline: it is the whole message, not a cause).
+    #[error("--set {0}")]
+    Key(mimic_cosim::system::overrides::OverrideError),
     #[error("{path}: cannot read or write the system file: {source}")]
     Io { path: PathBuf, source: std::io::Error },
     #[error("{path}: {message}")]
@@ -65,34 +65,10 @@ pub fn apply(system: &Path, sets: &[String]) -> Result<EffectiveFile, OverrideEr
 
 fn apply_one(doc: &mut toml::Table, set: &str) -> Result<(), OverrideError> {
     let (key, value) = set.split_once('=').ok_or_else(|| OverrideError::Syntax(set.into()))?;
-    let (section, field) = key.trim().split_once('.').ok_or_else(|| OverrideError::Syntax(set.into()))?;
-    if section.is_empty() || field.is_empty() {
+    if !key.contains('.') {
         return Err(OverrideError::Syntax(set.into()));
     }
-    let value = parse_value(value.trim());
-    if section == "system" {
-        let sys = doc.entry("system").or_insert_with(|| toml::Value::Table(Default::default()));
-        if let toml::Value::Table(t) = sys {
-            t.insert(field.into(), value);
-        }
-        return Ok(());
-    }
-    let units = doc.get_mut("units").and_then(|u| u.as_array_mut());
-    let unit = units
-        .into_iter()
-        .flatten()
-        .filter_map(|u| u.as_table_mut())
-        .find(|u| u.get("name").and_then(|n| n.as_str()) == Some(section))
-        .ok_or_else(|| OverrideError::NoSuchUnit { key: key.into(), unit: section.into() })?;
-    if unit.contains_key(field) && field != "parameters" {
-        unit.insert(field.into(), value);
-    } else {
-        let params = unit.entry("parameters").or_insert_with(|| toml::Value::Table(Default::default()));
-        if let toml::Value::Table(t) = params {
-            t.insert(field.into(), value);
-        }
-    }
-    Ok(())
+    mimic_cosim::system::overrides::apply(doc, key, parse_value(value.trim())).map_err(OverrideError::Key)
 }
 
 fn parse_value(text: &str) -> toml::Value {
@@ -130,7 +106,7 @@ mod tests {
     #[test]
     fn names_the_culprit() {
         let mut d = doc();
-        assert!(matches!(apply_one(&mut d, "nobody.x=1"), Err(OverrideError::NoSuchUnit { .. })));
+        assert!(matches!(apply_one(&mut d, "nobody.x=1"), Err(OverrideError::Key(_))));
         assert!(matches!(apply_one(&mut d, "stop=1"), Err(OverrideError::Syntax(_))));
         assert!(matches!(apply_one(&mut d, "system.stop"), Err(OverrideError::Syntax(_))));
     }

@@ -63,3 +63,30 @@ pub fn py_to_param(key: &str, v: &Bound<'_, PyAny>) -> PyResult<ParamValue> {
         v.get_type().name()?
     )))
 }
+
+/// A Python value as TOML for a system document: what [`py_to_param`] accepts, plus dicts
+/// (as tables, for `zenoh = {...}`). `None` is refused: TOML has no null.
+pub fn py_to_toml(key: &str, v: &Bound<'_, PyAny>) -> PyResult<toml::Value> {
+    if let Ok(d) = v.cast::<PyDict>() {
+        let mut t = toml::Table::new();
+        for (k, item) in d.iter() {
+            let k: String = k.extract()?;
+            t.insert(k.clone(), py_to_toml(&format!("{key}.{k}"), &item)?);
+        }
+        return Ok(toml::Value::Table(t));
+    }
+    if v.is_none() {
+        return Err(pyo3::exceptions::PyTypeError::new_err(format!("'{key}': None is not a value (leave the argument out instead)")));
+    }
+    Ok(param_to_toml(py_to_param(key, v)?))
+}
+
+fn param_to_toml(p: ParamValue) -> toml::Value {
+    match p {
+        ParamValue::Bool(b) => toml::Value::Boolean(b),
+        ParamValue::Int(i) => toml::Value::Integer(i),
+        ParamValue::Float(x) => toml::Value::Float(x),
+        ParamValue::Str(s) => toml::Value::String(s),
+        ParamValue::Array(items) => toml::Value::Array(items.into_iter().map(param_to_toml).collect()),
+    }
+}

@@ -8,7 +8,10 @@ mod numpy_util;
 mod py_unit;
 mod results;
 mod serve;
+mod sim;
 mod system;
+mod system_doc;
+mod values;
 
 use pyo3::prelude::*;
 
@@ -23,12 +26,27 @@ static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 pyo3::create_exception!(_native, MimicError, pyo3::exceptions::PyException, "Root of every mimic error.");
 pyo3::create_exception!(_native, SystemFileError, MimicError, "A system file that cannot be read, parsed or validated.");
 pyo3::create_exception!(_native, RunError, MimicError, "A run that stopped before its stop time (a unit failed).");
+pyo3::create_exception!(
+    _native,
+    SimulationError,
+    MimicError,
+    "A call on a running simulation that cannot be honoured (an unknown variable, a value FMI does not let a master set, stepping after the end)."
+);
 
 /// The registry the Python module uses: the built-in units, `kind = "python"` (in-process)
 /// and remote units over a Zenoh session opened on first use.
 pub(crate) fn registry_with(settings: mimic_transport::ZenohSettings, role: mimic_transport::Role) -> mimic_cosim::Registry {
+    registry_for(settings, role, None)
+}
+
+/// As [`registry_with`], with the Python objects a system built in code hands to its units.
+pub(crate) fn registry_for(
+    settings: mimic_transport::ZenohSettings,
+    role: mimic_transport::Role,
+    objects: Option<py_unit::Objects>,
+) -> mimic_cosim::Registry {
     let mut r = mimic_cosim::Registry::with_reference_units();
-    py_unit::register(&mut r);
+    py_unit::register(&mut r, objects);
     mimic_units::register(&mut r);
     mimic_fmi::register(&mut r);
     mimic_transport::register(&mut r, mimic_transport::LazySession::new(settings, role));
@@ -61,6 +79,8 @@ fn kinds() -> Vec<(String, String)> {
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<system::System>()?;
+    m.add_class::<sim::Simulation>()?;
+    m.add_class::<sim::SavedState>()?;
     m.add_function(wrap_pyfunction!(describe, m)?)?;
     m.add_function(wrap_pyfunction!(kinds, m)?)?;
     m.add_function(wrap_pyfunction!(fmu::fmu_inspect, m)?)?;
@@ -70,6 +90,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("MimicError", m.py().get_type::<MimicError>())?;
     m.add("SystemFileError", m.py().get_type::<SystemFileError>())?;
     m.add("RunError", m.py().get_type::<RunError>())?;
+    m.add("SimulationError", m.py().get_type::<SimulationError>())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     classify::register(m)?;
     lte::register(m)?;

@@ -16,9 +16,22 @@ use pyo3::IntoPyObjectExt;
 use pyo3::prelude::*;
 use pyo3::types::{PyString, PyTuple};
 
-pub fn register(r: &mut Registry) {
-    r.register("python", "a Python object following mimic.Unit, in-process (module = \"pkg.mod:Class\")", |ctx, p| {
-        Python::attach(|py| PyUnit::instantiate(py, &ctx.name, p)).map_err(ParamError::Other)
+/// Python objects handed to `System.add_unit(name, obj)`: the unit's `object` parameter
+/// (`"python-object:N"`) is an index here. Shared by a system and the registries it loads with.
+pub type Objects = std::sync::Arc<std::sync::Mutex<Vec<Py<PyAny>>>>;
+
+/// The `object` parameter of a unit made from `objects[n]`.
+pub fn object_key(n: usize) -> String {
+    format!("python-object:{n}")
+}
+
+pub fn register(r: &mut Registry, objects: Option<Objects>) {
+    r.register("python", "a Python object following mimic.Unit, in-process (module = \"pkg.mod:Class\")", move |ctx, p| {
+        Python::attach(|py| match p.all().get("object") {
+            Some(mimic_cosim::ParamValue::Str(key)) => PyUnit::from_object(py, key, objects.as_ref()),
+            _ => PyUnit::instantiate(py, &ctx.name, p),
+        })
+        .map_err(ParamError::Other)
     });
 }
 
@@ -55,6 +68,21 @@ impl PyUnit {
         let obj = cls.call((), Some(&kwargs)).map_err(|e| format!("{target}(**parameters) raised {e}"))?;
         let _ = name;
         Ok(Box::new(Self::wrap(obj, class).map_err(|e| format!("{target}.{e}"))?))
+    }
+
+    /// The object `key` (`"python-object:N"`) of `objects`, as given to `System.add_unit`.
+    fn from_object(py: Python<'_>, key: &str, objects: Option<&Objects>) -> Result<Box<dyn Unit>, String> {
+        let n = key.strip_prefix("python-object:").and_then(|n| n.parse::<usize>().ok());
+        let obj = match (n, objects) {
+            (Some(n), Some(objects)) => objects.lock().unwrap_or_else(|e| e.into_inner()).get(n).map(|o| o.clone_ref(py)),
+            _ => None,
+        };
+        let obj = obj.ok_or_else(|| {
+            format!("object = \"{key}\" names no Python object of this system (objects are given to System.add_unit in Python; a file names a class with module = \"pkg.mod:Class\")")
+        })?;
+        let obj = obj.into_bound(py);
+        let class: String = obj.get_type().name().map(|n| n.to_string()).unwrap_or_else(|_| "Unit".into());
+        Ok(Box::new(Self::wrap(obj, &class).map_err(|e| format!("{class}.{e}"))?))
     }
 
     /// Wraps a Python object following `mimic.Unit`; `class` names it in the description.
@@ -123,6 +151,9 @@ fn describe(obj: &Bound<'_, PyAny>, class: &str) -> PyResult<ModelDescription> {
         }
         if let Ok(Some(d)) = v.getattr("description").and_then(|u| u.extract::<Option<String>>()) {
             spec = spec.describe(&d);
+        }
+        if causality == "parameter" && v.getattr("tunable").and_then(|t| t.extract::<bool>()).unwrap_or(false) {
+            spec = spec.variability(mimic_cosim::Variability::Tunable);
         }
         let start = v.getattr("start")?;
         if !start.is_none() {

@@ -3,6 +3,7 @@
 mod build;
 pub mod error;
 pub mod file;
+pub mod overrides;
 mod graph;
 mod layout;
 pub mod reference;

@@ -2,13 +2,36 @@
 
     import mimic
     result = mimic.System.load("scenarios/msd_split.toml").run()
-    x = result["recordings"]["msd.csv"]["mass.x"]        # numpy array
+    x = result.recordings["msd.csv"]["mass.x"]           # numpy array
+
+    with mimic.System.load("scenarios/msd_split.toml").start() as sim:
+        sim.run_until(5.0)
+        sim.set("coupled.kc", 250.0)                     # steer a tunable parameter
+        sim.run()
+
+Master scripts build systems in code too (``mimic.System(stop=..., step=...)`` with
+``add_unit``, ``connect``, ``record``, ``event``) and sweep them (:func:`mimic.sweep`);
+the tutorial is docs/python.md.
 
 Units written in Python subclass :class:`mimic.Unit` and appear in system files as
 ``kind = "python"``, ``module = "package.module:Class"``.
 """
 
-from ._native import MimicError, RunError, System, SystemFileError, __version__, describe, kinds, serve
+from ._native import (
+    MimicError,
+    RunError,
+    SavedState,
+    Simulation,
+    SimulationError,
+    System,
+    SystemFileError,
+    __version__,
+    describe,
+    kinds,
+    serve,
+)
+from .result import Result
+from .sweep import SweepResult, sweep
 from .unit import Unit, Variable, input, local, output, parameter
 from . import classify
 from .classify import ClassifyError
@@ -21,7 +44,12 @@ __all__ = [
     "ClassifyError",
     "LteError",
     "MimicError",
+    "Result",
     "RunError",
+    "SavedState",
+    "Simulation",
+    "SimulationError",
+    "SweepResult",
     "System",
     "SystemFileError",
     "Unit",
@@ -38,4 +66,5 @@ __all__ = [
     "output",
     "parameter",
     "serve",
+    "sweep",
 ]

@@ -34,6 +34,9 @@ class Variable:
     description: str | None = None
     #: For outputs: the inputs this output depends on within a step (direct feedthrough).
     depends_on: Sequence[str] = field(default_factory=tuple)
+    #: For parameters: FMI ``variability="tunable"``, so a master may change it between steps
+    #: (``sim.set`` or a timed event); the unit must read it at every step.
+    tunable: bool = False
 
     def __post_init__(self) -> None:
         if self.type not in _TYPES:
@@ -55,7 +58,7 @@ def output(name: str, start: Any = None, **kw: Any) -> Variable:
 
 
 def parameter(name: str, start: Any, **kw: Any) -> Variable:
-    """A parameter (fixed before initialization)."""
+    """A parameter: fixed before initialization, or changeable between steps with ``tunable=True``."""
     return Variable(name, "parameter", start=start, **kw)
 
 
