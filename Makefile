@@ -1,7 +1,7 @@
 # The two commands of the README:
 #   make run    set everything up and run the flagship scenario
 #   make test   set everything up and run all tests
-.PHONY: setup run test bench bench-fmi fmt lint
+.PHONY: setup run test bench bench-fmi bench-python fmt lint
 
 setup:
 	scripts/setup.sh
@@ -19,6 +19,10 @@ bench:
 bench-fmi: setup
 	.venv/bin/python benches/fmi/fmu_overhead.py
 	.venv/bin/python benches/fmi/fmu_export_overhead.py
+
+# Stepping from a Python master script (docs/benchmarks.md, "Python master scripts").
+bench-python: setup
+	.venv/bin/python benches/python/master_script_overhead.py
 
 fmt:
 	cargo fmt --all
