@@ -161,6 +161,9 @@ def test_errors_name_the_call_and_the_variable(tmp_path):
         sim.step()
     with pytest.raises(mimic.SimulationError, match=r"sim.set.*the simulation is closed"):
         sim.set("coupled.kc", 1.0)
+    with pytest.raises(mimic.SimulationError, match=r"sim.save_state\(\): the simulation is closed"):
+        sim.save_state()
+    assert sim.get("coupled.kc") == 100.0, "final values stay readable after terminate (FMI 3.0)"
 
     # Validation problems name the Python call that caused them.
     bad = mimic.System("bad", stop=1.0, step=0.1)

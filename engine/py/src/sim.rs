@@ -331,12 +331,11 @@ impl Simulation {
 
     /// The current value of a variable (`"unit.var"` or `"unit.var[i]"`): a float, int,
     /// bool, str or bytes for a scalar, a numpy array of the variable's shape for an array.
+    /// Allowed after a failed step and after `close()` (FMI lets a master read the final
+    /// values of a terminated unit).
     fn get<'py>(&self, py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyAny>> {
         let call = format!("sim.get({name:?})");
         let mut inner = self.lock();
-        if matches!(inner.phase, Phase::Closed) {
-            self.check_running(&inner, &call)?;
-        }
         let h = Self::handle(&mut inner, &call, name)?;
         let v = inner.master.get_value(&h).map_err(|e| steer_err(&call, e))?;
         values::to_py(py, &h, v)

@@ -69,7 +69,8 @@ def _final(recordings: dict) -> dict:
     for columns in recordings.values():
         for name, values in columns.items():
             if name != "time" and len(values):
-                out[name] = values[-1]
+                last = values[-1]
+                out[name] = last.item() if hasattr(last, "item") else last
     return out
 
 
