@@ -258,3 +258,89 @@ def _has_pandas():
         return True
     except ImportError:
         return False
+
+
+@pytest.fixture(scope="module")
+def fmus(tmp_path_factory):
+    import subprocess
+    import sys
+
+    out = tmp_path_factory.mktemp("fmus")
+    subprocess.run([sys.executable, str(REPO / "tests" / "fmus" / "build.py"), str(out)], check=True, capture_output=True)
+    return out
+
+
+def test_an_fmu_in_a_coded_system_steps_saves_and_follows_fmi_rules(fmus, tmp_path):
+    def with_fmu():
+        s = mimic.System("split", stop=10.0, step="1ms", algorithm="gauss-seidel")
+        s.add_unit("mass", "msd_mass", m=1.0, k=10.0, c=0.1, x0=1.0)
+        s.add_unit("coupled", "fmu", fmu=str(fmus / "MsdCoupled3.fmu"), m=1.5, k=20.0, c=0.2, kc=100.0, cc=1.0)
+        s.connect("mass.x", "coupled.x_in").connect("mass.v", "coupled.v_in").connect("coupled.F", "mass.F")
+        s.record("msd.csv", COLUMNS, every=10)
+        return s
+
+    with with_fmu().start(out=str(tmp_path / "fmu")) as sim:
+        sim.run_until(3.0)
+        saved = sim.save_state()  # fmi3GetFMUState on the FMU, the store on the Rust unit
+        sim.run_until(6.0)
+        x6 = sim.get("coupled.x")
+        sim.restore_state(saved)
+        sim.run_until(6.0)
+        assert sim.get("coupled.x") == x6
+        with pytest.raises(mimic.SimulationError, match="'coupled.kc' cannot be set: it is a fixed parameter"):
+            sim.set("coupled.kc", 250.0)  # the FMU declares kc fixed: FMI forbids it mid-run
+        result = sim.run()
+    # The C FMU is a twin of msd_coupled: the whole run equals the built-in one.
+    assert csv_bytes(result) == csv_bytes(split().run(out=str(tmp_path / "rust")))
+
+
+def test_a_remote_unit_in_a_coded_system_equals_the_local_run(mimic_bin, tmp_path):
+    import subprocess
+
+    def remote_split():
+        s = split()
+        s.set("system.stop", 2.0)
+        return s
+
+    local = remote_split().run(out=str(tmp_path / "local"))
+    coded = mimic.System("split", stop=2.0, step="1ms", algorithm="gauss-seidel", zenoh={"endpoint": "tcp/127.0.0.1:17493"}, base_dir=str(HERE))
+    coded.add_unit("mass", "msd_mass", remote=True, timeout_ms=3000, m=1.0, k=10.0, c=0.1, x0=1.0)
+    coded.add_unit("coupled", "msd_coupled", m=1.5, k=20.0, c=0.2, kc=100.0, cc=1.0)
+    coded.connect("mass.x", "coupled.x_in").connect("mass.v", "coupled.v_in").connect("coupled.F", "mass.F")
+    coded.record("msd.csv", COLUMNS, every=10)
+    served = tmp_path / "served.toml"
+    served.write_text(coded.to_toml())  # the server reads the same system from the written file
+    server = subprocess.Popen([mimic_bin, "serve", str(served), "--unit", "mass"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        with coded.start(out=str(tmp_path / "remote")) as sim:
+            sim.run_until(1.0)
+            assert sim.get("mass.x") == pytest.approx(sim.get_many(["mass.x"])["mass.x"])
+            result = sim.run()
+        assert server.wait(timeout=15) == 0, server.stderr.read()
+    finally:
+        server.kill()
+    assert csv_bytes(result) == csv_bytes(local)
+
+
+def test_the_gil_is_released_while_rust_steps(tmp_path):
+    import threading
+
+    count, done = [0], threading.Event()
+
+    def spin():
+        while not done.is_set():
+            count[0] += 1
+
+    t = threading.Thread(target=spin)
+    t.start()
+    try:
+        s = split()
+        s.set("system.stop", 10.0)
+        before = count[0]
+        s.run(out=str(tmp_path))
+        during = count[0] - before
+    finally:
+        done.set()
+        t.join()
+    # With the GIL held for the whole run the thread could not count at all.
+    assert during > 1000, during
