@@ -161,7 +161,7 @@ def fmu_cache(workdir):
 
 def listed_kinds(mimic_bin):
     r = subprocess.run([mimic_bin, "list"], capture_output=True, text=True, check=True)
-    return [line.split()[0] for line in r.stdout.splitlines() if line.strip()]
+    return [line.split()[0] for line in r.stdout.splitlines() if line.startswith("  ")]  # group headers are not indented
 
 
 def one_unit_system(path, kind, params, stop, step, inputs=None, early_return=False, fmu=None, variables=("f.*",)):

@@ -17,7 +17,7 @@ SCHEMA = etree.XMLSchema(
 def kinds(run_mimic):
     out = run_mimic("list")
     assert out.returncode == 0, out.stderr
-    return [line.split()[0] for line in out.stdout.splitlines() if line.strip()]
+    return [line.split()[0] for line in out.stdout.splitlines() if line.startswith("  ")]  # group headers are not indented
 
 
 def test_every_kind_is_listed(run_mimic):

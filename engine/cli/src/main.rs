@@ -288,8 +288,23 @@ fn main() -> ExitCode {
         Command::List => {
             let registry = registry::registry(Default::default(), Role::Master);
             let width = registry.kinds().map(|k| k.name.len()).max().unwrap_or(0);
-            for k in registry.kinds() {
-                println!("{:width$}  {}", k.name, k.summary);
+            println!("generic kinds (engine/):");
+            for k in registry.kinds().filter(|k| k.origin == mimic_cosim::Origin::Engine) {
+                println!("  {:width$}  {}", k.name, k.summary);
+            }
+            let mut experiments: Vec<&str> = registry
+                .kinds()
+                .filter_map(|k| match &k.origin {
+                    mimic_cosim::Origin::Experiment(e) => Some(e.as_str()),
+                    mimic_cosim::Origin::Engine => None,
+                })
+                .collect();
+            experiments.dedup();
+            for e in experiments {
+                println!("experiment kinds, {e} (experiments/):");
+                for k in registry.kinds().filter(|k| k.origin == mimic_cosim::Origin::Experiment(e.into())) {
+                    println!("  {:width$}  {}", k.name, k.summary);
+                }
             }
             ExitCode::SUCCESS
         }

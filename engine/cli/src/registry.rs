@@ -13,6 +13,7 @@ pub fn zenoh_settings(system: &Path) -> Result<ZenohSettings, String> {
 pub fn registry(settings: ZenohSettings, role: Role) -> Registry {
     let mut r = Registry::with_reference_units();
     mimic_units::register(&mut r);
+    mimic_experiments::register(&mut r);
     mimic_fmi::register(&mut r);
     let session = LazySession::new(settings, role);
     mimic_transport::register(&mut r, session.clone());

@@ -32,7 +32,7 @@ pub use description::{Capabilities, DescriptionBuilder, ModelDescription, VarSpe
 pub use master::{Algorithm, Master, RunError};
 pub use observe::summary::Summary;
 pub use params::{ParamError, ParamValue, Params};
-pub use registry::{Registry, UnitContext};
+pub use registry::{Origin, Registry, UnitContext};
 pub use time::{Duration, Time};
 pub use unit::{InitConfig, Status, StepOutcome, Unit, UnitError, UnitResult};
 pub use value::{Value, ValueRef, VarType};

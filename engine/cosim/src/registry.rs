@@ -20,12 +20,23 @@ pub struct UnitContext {
 /// Builds a unit from its parameters.
 pub type Factory = Arc<dyn Fn(&UnitContext, &Params) -> Result<Box<dyn Unit>, ParamError> + Send + Sync>;
 
+/// Where a kind comes from: the generic engine, or one thesis experiment (a crate under
+/// `experiments/`). `mimic list` shows the two apart.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Origin {
+    /// A generic kind (the reference units, `engine/units`, FMU, Python, remote).
+    Engine,
+    /// A kind that belongs to one experiment, named by it (e.g. "volleyball").
+    Experiment(String),
+}
+
 /// A registered kind.
 #[derive(Clone)]
 pub struct UnitKind {
     pub name: String,
     pub summary: String,
     pub factory: Factory,
+    pub origin: Origin,
 }
 
 /// The table of unit kinds a master can instantiate.
@@ -49,7 +60,17 @@ impl Registry {
         F: Fn(&UnitContext, &Params) -> Result<Box<dyn Unit>, ParamError> + Send + Sync + 'static,
     {
         self.kinds.retain(|k| k.name != name);
-        self.kinds.push(UnitKind { name: name.into(), summary: summary.into(), factory: Arc::new(factory) });
+        self.kinds.push(UnitKind { name: name.into(), summary: summary.into(), factory: Arc::new(factory), origin: Origin::Engine });
+    }
+    /// Registers a kind that belongs to the thesis experiment `experiment`.
+    pub fn register_experiment<F>(&mut self, experiment: &str, name: &str, summary: &str, factory: F)
+    where
+        F: Fn(&UnitContext, &Params) -> Result<Box<dyn Unit>, ParamError> + Send + Sync + 'static,
+    {
+        self.register(name, summary, factory);
+        if let Some(k) = self.kinds.last_mut() {
+            k.origin = Origin::Experiment(experiment.into());
+        }
     }
     pub fn get(&self, name: &str) -> Option<&UnitKind> {
         self.kinds.iter().find(|k| k.name == name)

@@ -9,6 +9,7 @@ use mimic_cosim::Registry;
 pub fn registry() -> Registry {
     let mut r = Registry::with_reference_units();
     mimic_units::register(&mut r);
+    mimic_experiments::register(&mut r);
     r
 }
 

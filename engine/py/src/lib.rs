@@ -48,6 +48,7 @@ pub(crate) fn registry_for(
     let mut r = mimic_cosim::Registry::with_reference_units();
     py_unit::register(&mut r, objects);
     mimic_units::register(&mut r);
+    mimic_experiments::register(&mut r);
     mimic_fmi::register(&mut r);
     mimic_transport::register(&mut r, mimic_transport::LazySession::new(settings, role));
     r
