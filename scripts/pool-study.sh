@@ -14,7 +14,7 @@ OUT="${POOL_STUDY_OUT:-out/pool_study}"
 STATES="${POOL_DEPTH_STATES:-200}"
 DOC="${POOL_STUDY_DOC-docs/pool.md}"
 TARGET="${CARGO_TARGET_DIR:-target}"
-CARGO_TARGET_DIR="$TARGET" cargo build --release -q -p mimic-strategy --bin pool_study --bin pool_depth_decisions
+CARGO_TARGET_DIR="$TARGET" cargo build --release -q -p mimic-pool-study --bin pool_study --bin pool_depth_decisions
 "$TARGET/release/pool_study" --games "$GAMES" --out "$OUT" "$@"
 "$TARGET/release/pool_depth_decisions" --states "$STATES" --out "$OUT"
 if [ -x .venv/bin/python ]; then

@@ -1,4 +1,4 @@
-"""Plots the Fig. 3.1, 3.2 and 3.5 reproductions of mimic-control into docs/img/control/.
+"""Plots the Fig. 3.1, 3.2 and 3.5 reproductions of mimic-control-studies into docs/img/control/.
 
 Runs the `control_figures` example (Rust) to produce the CSVs, then draws:
 
@@ -166,7 +166,7 @@ def main() -> None:
         data = REPO / "target" / "control_figures"
         env = {**os.environ}
         env.setdefault("CARGO_TARGET_DIR", str(REPO / "target"))
-        subprocess.run(["cargo", "run", "--release", "-q", "-p", "mimic-control", "--example", "control_figures", "--", str(data)], cwd=REPO, check=True, env=env)
+        subprocess.run(["cargo", "run", "--release", "-q", "-p", "mimic-control-studies", "--example", "control_figures", "--", str(data)], cwd=REPO, check=True, env=env)
     OUT.mkdir(parents=True, exist_ok=True)
     fig3_1(data)
     fig3_2(data)

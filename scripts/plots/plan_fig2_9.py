@@ -1,7 +1,7 @@
 """Fig. 2.9 with its own parameters: LTE force field vs Elastic Strips, straight and sinusoidal
 reference past a disc.
 
-Data: `cargo run --release -p mimic-plan --example fig2_9 -- out/fig2_9`
+Data: `cargo run --release -p mimic-trajectory-figures --example fig2_9 -- out/fig2_9`
 Then: `.venv/bin/python scripts/plots/plan_fig2_9.py [out/fig2_9]`
 Writes docs/img/planning/fig2_9.png.
 """
@@ -21,7 +21,7 @@ import numpy as np  # noqa: E402
 ROOT = Path(__file__).resolve().parents[2]
 DATA = Path(sys.argv[1]) if len(sys.argv) > 1 else ROOT / "out" / "fig2_9"
 IMG = ROOT / "docs" / "img" / "planning"
-# the scene of engine/plan/examples/fig2_9.rs: disc radius 1.5 at (22.5, amplitude - 0.3)
+# the scene of experiments/trajectory_figures/examples/fig2_9.rs: disc radius 1.5 at (22.5, amplitude - 0.3)
 DISC = {"straight": (22.5, -0.3, 1.5), "sinusoid": (22.5, 1.7, 1.5)}
 
 

@@ -2,8 +2,8 @@
 
 Data (2D scene of Fig. 2.14, sigma_r = 3, seed 0; each 1000-iteration bucket keeps the fastest
 of the repeated runs):
-    cargo run --release -p mimic-plan --example plan_scaling -- 40000 5 > out/plan_scaling/nearest.csv
-    cargo run --release -p mimic-plan --example plan_scaling -- 40000 3 reduced > out/plan_scaling/reduced.csv
+    cargo run --release -p mimic-trajectory-figures --example plan_scaling -- 40000 5 > out/plan_scaling/nearest.csv
+    cargo run --release -p mimic-trajectory-figures --example plan_scaling -- 40000 3 reduced > out/plan_scaling/reduced.csv
 Then: `.venv/bin/python scripts/plots/plan_scaling.py [out/plan_scaling]`
 Writes docs/img/planning/fig2_19_scaling.png and prints the fitted curves.
 

@@ -1,6 +1,6 @@
 """Plots of the Sec. 2.9.3 / 2.10.3 figures (Laplacian-RRT*, RRT*, lift-the-cup).
 
-Data: `cargo run --release -p mimic-plan --example planning_figures -- out/planning_figures`
+Data: `cargo run --release -p mimic-trajectory-figures --example planning_figures -- out/planning_figures`
 Then: `.venv/bin/python scripts/plots/planning_figures.py [out/planning_figures]`
 Writes PNGs to docs/img/planning/.
 """

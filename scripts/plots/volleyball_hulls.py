@@ -24,7 +24,7 @@ REPO = Path(__file__).resolve().parents[2]
 
 def main() -> None:
     env = dict(os.environ)
-    out = subprocess.run(["cargo", "run", "--release", "-q", "-p", "mimic-units", "--example", "volleyball_hulls"],
+    out = subprocess.run(["cargo", "run", "--release", "-q", "-p", "mimic-volleyball", "--example", "volleyball_hulls"],
                          cwd=REPO, env=env, check=True, capture_output=True, text=True)
     rows = list(csv.reader(io.StringIO(out.stdout)))[1:]
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.2), sharey=True)

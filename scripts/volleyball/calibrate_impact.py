@@ -1,5 +1,5 @@
 """Measures the plate-puck hit of scene_airhockey.xml in MuJoCo as the two numbers of the
-impact model (thesis App. A, (A.2); engine/units/src/volleyball/impact.rs):
+impact model (thesis App. A, (A.2); experiments/volleyball/src/impact.rs):
 
     restitution eps:  v'_n - w_n = -eps (v_n - w_n)          (normal, relative to the plate)
     stick kappa:      v'_t - w_t = (1 - kappa) (v_t - w_t)   (tangential)

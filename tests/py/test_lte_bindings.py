@@ -1,6 +1,6 @@
 """The Python bindings of mimic-lte (`mimic.lte`, engine/py/src/lte.rs).
 
-Reference numbers: the helix of Fig. 2.6 (`engine/lte/examples/figures.rs`, n = 400, four
+Reference numbers: the helix of Fig. 2.6 (`experiments/trajectory_figures/examples/figures.rs`, n = 400, four
 pins), whose E1-E4 the Rust example printed into the table in docs/lte.md (4 significant
 digits there; the helix is rebuilt here with numpy's sin/cos, equal to a few ulp).
 """

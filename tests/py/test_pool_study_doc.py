@@ -20,7 +20,7 @@ def bins():
     """The two study binaries, built in the workspace target (a no-op when up to date)."""
     target = Path(os.environ.get("CARGO_TARGET_DIR", REPO / "target"))
     subprocess.run(
-        ["cargo", "build", "--release", "-q", "-p", "mimic-strategy", "--bin", "pool_study", "--bin", "pool_depth_decisions"],
+        ["cargo", "build", "--release", "-q", "-p", "mimic-pool-study", "--bin", "pool_study", "--bin", "pool_depth_decisions"],
         cwd=REPO, check=True, timeout=900,
     )
     return target / "release" / "pool_study", target / "release" / "pool_depth_decisions"

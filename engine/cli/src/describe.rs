@@ -1,7 +1,8 @@
-//! `mimic describe KIND`: instantiate with the given parameters and print the XML.
+//! `mimic describe KIND`: instantiate with the given parameters and print the XML; with
+//! `--parameters`, the kind's parameter list (from its typed parameter struct).
 
-use anyhow::{Context, Result, anyhow, bail};
-use mimic_cosim::{ParamValue, Params, Registry, UnitContext, xml};
+use anyhow::{Result, anyhow, bail};
+use mimic_cosim::{ParamValue, Params, Registry, UnitContext, params::typed, xml};
 use std::collections::BTreeMap;
 
 /// `key=value` pairs (TOML values: 3, 1.5, true, "text", [1, 2]; anything else is a
@@ -26,9 +27,21 @@ pub fn describe(registry: &Registry, kind: &str, pairs: &[String]) -> Result<Str
     let map = parse_params(pairs)?;
     let params = Params::new(map, ".".into());
     let ctx = UnitContext { system: "describe".into(), name: kind.into(), system_file: None };
-    let unit = (k.factory)(&ctx, &params).map_err(|e| anyhow!(e)).with_context(|| format!("cannot instantiate '{kind}'"))?;
+    let hint = if k.params.is_some() { format!(" (`mimic describe {kind} --parameters` lists its parameters)") } else { String::new() };
+    let unit = (k.factory)(&ctx, &params).map_err(|e| anyhow!("cannot instantiate '{kind}': {e}{hint}"))?;
     if let Some(key) = params.unread().first() {
         bail!("unknown parameter '{key}' for '{kind}'; accepted: {}", params.asked().join(", "));
     }
     Ok(xml::model_description_xml(unit.description()))
+}
+
+/// The parameter table of `kind` (Markdown: key, type, default, meaning).
+pub fn parameters(registry: &Registry, kind: &str) -> Result<String> {
+    let Some(k) = registry.get(kind) else {
+        bail!("unknown unit kind '{kind}'; known kinds: {}", registry.names().join(", "));
+    };
+    let Some(docs) = k.params else {
+        bail!("unit kind '{kind}' does not declare its parameters; its documentation lists them (an unknown key's error names the accepted ones)");
+    };
+    Ok(typed::table(&docs()))
 }

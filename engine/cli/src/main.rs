@@ -89,6 +89,10 @@ enum Command {
         /// Parameters for the instance, as key=value (TOML values: 3, 1.5, true, "text", [1, 2]).
         #[arg(long = "param", short = 'p', value_name = "KEY=VALUE")]
         params: Vec<String>,
+        /// Print the kind's parameters (key, type, default, meaning) instead, for kinds that
+        /// declare them.
+        #[arg(long, conflicts_with_all = ["fmu", "params"])]
+        parameters: bool,
     },
     /// Export a unit kind with its parameters as an FMI 3.0 Co-Simulation FMU, for any
     /// FMI master (FMPy, OMSimulator, Simulink, ...).
@@ -262,6 +266,16 @@ fn main() -> ExitCode {
             }
             Err(e) => {
                 eprintln!("error: {e}");
+                ExitCode::from(EXIT_INVALID)
+            }
+        },
+        Command::Describe { kind, parameters: true, .. } => match describe::parameters(&registry::registry(Default::default(), Role::Master), kind.as_deref().unwrap_or_default()) {
+            Ok(table) => {
+                print!("{table}");
+                ExitCode::SUCCESS
+            }
+            Err(e) => {
+                eprintln!("error: {e:#}");
                 ExitCode::from(EXIT_INVALID)
             }
         },

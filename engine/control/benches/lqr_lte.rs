@@ -7,10 +7,16 @@ use mimic_control::lqr_ik::{LqrIk, LqrIkParams};
 use mimic_control::lqr_lte::tracker::lte_rls;
 use mimic_control::lqr_lte::{CostAugmentedLqr, Horizon, LteReplanner, Tracker, TrackerParams};
 use mimic_control::particle::Particle;
-use mimic_control::studies::singularity::q_ref;
 use mimic_control::task_map::{PlanarPose, TaskMap};
 use nalgebra::{DMatrix, DVector};
 use std::hint::black_box;
+
+/// The reference joint trajectory of Fig. 3.2 at step `k` (the singularity study of
+/// `mimic-control-studies`): joint 2 passes 0 (arm stretched) at `t = 1 s`.
+fn q_ref(dt: f64, k: usize) -> [f64; 3] {
+    let t = k as f64 * dt;
+    [0.3 - 0.3 * t, 1.0 - t, -0.6 + 0.4 * t]
+}
 
 fn bench(c: &mut Criterion) {
     let path = concat!(

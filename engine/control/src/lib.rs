@@ -26,7 +26,6 @@ pub mod lqr_ik;
 pub mod lqr_lte;
 pub mod particle;
 pub mod rls;
-pub mod studies;
 pub mod support;
 pub mod task_map;
 pub mod pl_field;

@@ -43,12 +43,18 @@ fn ik_step_and_lqr_ik_do_not_allocate() {
     assert_eq!(n, 0, "{n} allocations in 50 steps");
 }
 
+/// The reference joint trajectory of Fig. 3.2 at step `k` (the singularity study of
+/// `mimic-control-studies`).
+fn q_ref(dt: f64, k: usize) -> [f64; 3] {
+    let t = k as f64 * dt;
+    [0.3 - 0.3 * t, 1.0 - t, -0.6 + 0.4 * t]
+}
+
 #[test]
 fn ilqr_cost_augmentation_tracker_and_rls_do_not_allocate() {
     use mimic_control::ilqr::{Ilqr, IlqrParams};
     use mimic_control::lqr_lte::tracker::lte_rls;
     use mimic_control::lqr_lte::{Tracker, TrackerParams};
-    use mimic_control::studies::singularity::q_ref;
     use mimic_control::task_map::{PlanarPose, TaskMap};
     let mut task = PlanarPose::new(model("planar3.xml"), "p3_ee").unwrap();
     let h = 10;

@@ -1,5 +1,10 @@
 //! The immutable description of a unit: its variables and capabilities
 //! (what FMI 3.0 keeps in `modelDescription.xml`).
+//!
+//! A unit builds its [`ModelDescription`] once, in its factory, with a [`DescriptionBuilder`]
+//! and one [`VarSpec`] per variable; value references are handed out densely in declaration
+//! order. The system loader validates connections against it, the master lays out its
+//! exchange buffers from it, and [`crate::xml`] writes it as FMI XML.
 
 use crate::value::{Value, ValueRef, VarType};
 use crate::variable::{Causality, Initial, Variability, Variable};
@@ -23,19 +28,24 @@ pub struct Capabilities {
 pub struct ModelDescription {
     /// The unit kind (`modelName` and `modelIdentifier`).
     pub model_name: String,
+    /// One line on what the unit is (`description` attribute; `mimic list` shows it).
     pub description: String,
     /// Identifies this exact interface (`instantiationToken`): a hash of the variables.
     pub instantiation_token: String,
+    /// The optional FMI features the unit implements.
     pub capabilities: Capabilities,
+    /// Every variable, `variables[i].vr == ValueRef(i)`.
     pub variables: Vec<Variable>,
     /// Suggested step in nanoseconds (`<DefaultExperiment stepSize>`), if any.
     pub default_step_ns: Option<u64>,
 }
 
 impl ModelDescription {
+    /// The variable with value reference `vr` (an index), if there is one.
     pub fn variable(&self, vr: ValueRef) -> Option<&Variable> {
         self.variables.get(vr.0 as usize)
     }
+    /// The variable named `name` (a linear search: for loading, not for stepping).
     pub fn by_name(&self, name: &str) -> Option<&Variable> {
         self.variables.iter().find(|v| v.name == name)
     }
@@ -43,12 +53,21 @@ impl ModelDescription {
     pub fn names(&self) -> Vec<&str> {
         self.variables.iter().map(|v| v.name.as_str()).collect()
     }
+    /// The variables of causality `c`, in value-reference order.
     pub fn with_causality(&self, c: Causality) -> impl Iterator<Item = &Variable> {
         self.variables.iter().filter(move |v| v.causality == c)
     }
 }
 
-/// Builder for a variable, used with [`DescriptionBuilder::var`].
+/// Builder for a variable, used with [`DescriptionBuilder::var`]: a constructor per
+/// causality sets FMI's defaults (variability, `initial`), the chained methods the rest.
+///
+/// ```
+/// use mimic_cosim::{VarSpec, VarType};
+/// let k = VarSpec::parameter("k", VarType::F64).start_f64(10.0).unit("N/m").describe("spring stiffness");
+/// let q = VarSpec::output("q", VarType::F64).dims(&[3]).unit("rad");
+/// # let _ = (k, q);
+/// ```
 #[derive(Clone, Debug)]
 pub struct VarSpec(Variable);
 
@@ -70,32 +89,44 @@ impl VarSpec {
             depends_on: Vec::new(),
         })
     }
+    /// An input: continuous for f64, discrete otherwise; give it a start value
+    /// ([`VarSpec::start`]) unless every system connects it.
     pub fn input(name: &str, ty: VarType) -> Self {
         let v = if ty == VarType::F64 { Variability::Continuous } else { Variability::Discrete };
         Self::new(name, ty, Causality::Input, v)
     }
+    /// An output: continuous for f64, discrete otherwise, `initial = "calculated"`.
     pub fn output(name: &str, ty: VarType) -> Self {
         let v = if ty == VarType::F64 { Variability::Continuous } else { Variability::Discrete };
         Self::new(name, ty, Causality::Output, v).initial(Initial::Calculated)
     }
+    /// A local variable (recordable, not connectable): as an output otherwise.
     pub fn local(name: &str, ty: VarType) -> Self {
         let v = if ty == VarType::F64 { Variability::Continuous } else { Variability::Discrete };
         Self::new(name, ty, Causality::Local, v).initial(Initial::Calculated)
     }
+    /// A fixed parameter, `initial = "exact"`; make it tunable with
+    /// `.variability(Variability::Tunable)`.
     pub fn parameter(name: &str, ty: VarType) -> Self {
         Self::new(name, ty, Causality::Parameter, Variability::Fixed).initial(Initial::Exact)
     }
+    /// A structural parameter (it shapes the unit, e.g. an array length): fixed, exact, set
+    /// only through the factory's parameters.
     pub fn structural(name: &str, ty: VarType) -> Self {
         Self::new(name, ty, Causality::StructuralParameter, Variability::Fixed).initial(Initial::Exact)
     }
+    /// Makes the variable an array of these dimensions (row-major).
     pub fn dims(mut self, dims: &[usize]) -> Self {
         self.0.dims = dims.to_vec();
         self
     }
+    /// The physical unit, as text (`"m"`, `"N/m"`, `"N.s/m"`).
     pub fn unit(mut self, unit: &str) -> Self {
         self.0.unit = Some(unit.to_string());
         self
     }
+    /// The start value (every element, or for f64 one to repeat); makes `initial = "exact"`
+    /// for a variable that is neither an output nor a local and has no `initial` yet.
     pub fn start(mut self, value: Value) -> Self {
         self.0.start = Some(value);
         if self.0.causality != Causality::Output && self.0.causality != Causality::Local {
@@ -103,22 +134,29 @@ impl VarSpec {
         }
         self
     }
+    /// [`VarSpec::start`] with one f64.
     pub fn start_f64(self, x: f64) -> Self {
         self.start(Value::F64(vec![x]))
     }
+    /// The valid range `[min, max]` of a numeric variable (written to the model
+    /// description, not enforced).
     pub fn range(mut self, min: f64, max: f64) -> Self {
         self.0.min = Some(min);
         self.0.max = Some(max);
         self
     }
+    /// A sentence on what the variable is.
     pub fn describe(mut self, text: &str) -> Self {
         self.0.description = Some(text.to_string());
         self
     }
+    /// Overrides the variability (e.g. [`Variability::Tunable`] for a parameter a master may
+    /// change between steps).
     pub fn variability(mut self, v: Variability) -> Self {
         self.0.variability = v;
         self
     }
+    /// Overrides FMI's `initial` attribute.
     pub fn initial(mut self, i: Initial) -> Self {
         self.0.initial = Some(i);
         self
@@ -137,6 +175,8 @@ pub struct DescriptionBuilder {
 }
 
 impl DescriptionBuilder {
+    /// A description of kind `model_name` with one line of `description`, no variables and
+    /// no capabilities.
     pub fn new(model_name: &str, description: &str) -> Self {
         DescriptionBuilder {
             desc: ModelDescription {
@@ -149,10 +189,13 @@ impl DescriptionBuilder {
             },
         }
     }
+    /// The capabilities the unit implements (what the master may rely on: state save and
+    /// restore for rollback, variable steps, early return).
     pub fn capabilities(mut self, caps: Capabilities) -> Self {
         self.desc.capabilities = caps;
         self
     }
+    /// The suggested communication step, in nanoseconds.
     pub fn default_step_ns(mut self, ns: u64) -> Self {
         self.desc.default_step_ns = Some(ns);
         self
@@ -165,6 +208,7 @@ impl DescriptionBuilder {
         self.desc.variables.push(v);
         vr
     }
+    /// The finished description, with its instantiation token computed from the interface.
     pub fn build(mut self) -> ModelDescription {
         self.desc.instantiation_token = interface_token(&self.desc);
         self.desc

@@ -1,7 +1,10 @@
 //! Unit parameters from the system file, read by unit factories with typed accessors.
 //!
 //! Every key a factory reads is remembered; the master reports the keys that no factory
-//! read as unknown parameters, listing the ones the kind accepts.
+//! read as unknown parameters, listing the ones the kind accepts. A kind may instead declare
+//! all its parameters as one struct and read them at once ([`typed`], [`Params::typed`]).
+
+pub mod typed;
 
 use std::cell::RefCell;
 use std::collections::{BTreeMap, BTreeSet};
@@ -11,10 +14,15 @@ use std::path::PathBuf;
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(untagged)]
 pub enum ParamValue {
+    /// `true` / `false`.
     Bool(bool),
+    /// An integer (also accepted where a number is expected).
     Int(i64),
+    /// A floating-point number.
     Float(f64),
+    /// A string (file paths, names, enum choices).
     Str(String),
+    /// An array of values (vectors, lists of names).
     Array(Vec<ParamValue>),
 }
 
@@ -40,14 +48,43 @@ impl ParamValue {
 /// Why a parameter could not be used.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ParamError {
+    /// The value has the wrong TOML type.
     #[error("parameter '{key}' must be {expected}, got {got}")]
-    WrongType { key: String, expected: &'static str, got: &'static str },
+    WrongType {
+        /// The parameter.
+        key: String,
+        /// What the kind expects ("a number", ...).
+        expected: &'static str,
+        /// What the file gives.
+        got: &'static str,
+    },
+    /// A required parameter is absent.
     #[error("parameter '{key}' is required ({what})")]
-    Missing { key: String, what: &'static str },
+    Missing {
+        /// The parameter.
+        key: String,
+        /// What it is for, so the message says what to write.
+        what: &'static str,
+    },
+    /// The value has the right type but is out of range or inconsistent.
     #[error("parameter '{key}' = {value}: {reason}")]
-    Invalid { key: String, value: String, reason: String },
+    Invalid {
+        /// The parameter.
+        key: String,
+        /// The value as written.
+        value: String,
+        /// Why it is refused.
+        reason: String,
+    },
+    /// The file gives a key the kind does not read.
     #[error("unknown parameter '{key}'; this kind accepts: {accepted}")]
-    Unknown { key: String, accepted: String },
+    Unknown {
+        /// The unknown key.
+        key: String,
+        /// The keys the kind accepts, comma-separated.
+        accepted: String,
+    },
+    /// Any other problem with the parameters, in words (a file that does not parse, ...).
     #[error("{0}")]
     Other(String),
 }
@@ -62,6 +99,7 @@ pub struct Params {
 }
 
 impl Params {
+    /// The parameters `map` of a unit whose system file lives in `base_dir`.
     pub fn new(map: BTreeMap<String, ParamValue>, base_dir: PathBuf) -> Self {
         Params { map, read: RefCell::new(BTreeSet::new()), base_dir }
     }
@@ -73,11 +111,13 @@ impl Params {
         self.read.borrow_mut().insert(key.to_string());
         self.map.get(key)
     }
+    /// Whether the file gives `key` (the key counts as read).
     pub fn contains(&self, key: &str) -> bool {
         self.read.borrow_mut().insert(key.to_string());
         self.map.contains_key(key)
     }
 
+    /// A finite number (an integer is accepted), or `default` when absent.
     pub fn f64_or(&self, key: &str, default: f64) -> Result<f64, ParamError> {
         match self.get(key) {
             None => Ok(default),
@@ -100,6 +140,7 @@ impl Params {
             Err(ParamError::Invalid { key: key.into(), value: x.to_string(), reason: "must be > 0".into() })
         }
     }
+    /// An integer, or `default` when absent.
     pub fn i64_or(&self, key: &str, default: i64) -> Result<i64, ParamError> {
         match self.get(key) {
             None => Ok(default),
@@ -107,6 +148,7 @@ impl Params {
             Some(v) => Err(wrong(key, "an integer", v)),
         }
     }
+    /// A non-negative integer (a count), or `default` when absent.
     pub fn usize_or(&self, key: &str, default: usize) -> Result<usize, ParamError> {
         let i = self.i64_or(key, default as i64)?;
         usize::try_from(i).map_err(|_| ParamError::Invalid {
@@ -115,6 +157,7 @@ impl Params {
             reason: "must be >= 0".into(),
         })
     }
+    /// A boolean, or `default` when absent.
     pub fn bool_or(&self, key: &str, default: bool) -> Result<bool, ParamError> {
         match self.get(key) {
             None => Ok(default),
@@ -122,6 +165,7 @@ impl Params {
             Some(v) => Err(wrong(key, "a boolean", v)),
         }
     }
+    /// A string, or `default` when absent.
     pub fn str_or(&self, key: &str, default: &str) -> Result<String, ParamError> {
         match self.get(key) {
             None => Ok(default.to_string()),
@@ -142,6 +186,7 @@ impl Params {
             })
         }
     }
+    /// An array of finite numbers (a single number is a one-element array), or `default`.
     pub fn f64_vec_or(&self, key: &str, default: &[f64]) -> Result<Vec<f64>, ParamError> {
         match self.get(key) {
             None => Ok(default.to_vec()),

@@ -34,41 +34,71 @@ pub enum SteerError {
     #[error(transparent)]
     Reference(#[from] ValidationError),
     /// FMI does not allow setting this variable now.
+    ///
+    /// Only inputs and tunable parameters may be set between steps, and an input fed by a
+    /// connection is the master's to set.
     #[error("'{reference}' cannot be set: {reason}")]
-    NotSettable { reference: String, reason: String },
+    NotSettable {
+        /// The reference as written.
+        reference: String,
+        /// Why, in a sentence that names the causality or the connection.
+        reason: String,
+    },
     /// The value has the wrong type or number of elements.
     #[error("'{reference}' is {expected}; got {got}")]
-    WrongValue { reference: String, expected: String, got: String },
-    /// The unit refused a get or set.
+    WrongValue {
+        /// The reference as written.
+        reference: String,
+        /// What it takes (`"a f64 scalar"`, `"f64 with 3 elements"`).
+        expected: String,
+        /// What was given.
+        got: String,
+    },
+    /// The unit refused a get or set (a non-finite value, a unit-specific check).
     #[error("'{reference}': unit '{unit}' refused the {call}")]
     Unit {
+        /// The reference as written.
         reference: String,
+        /// The unit's instance name.
         unit: String,
+        /// `"get"` or `"set"`.
         call: &'static str,
+        /// What the unit reported.
         #[source]
         error: UnitError,
     },
     /// A unit of the system cannot save its state.
     #[error("unit '{unit}' cannot save its state (its canGetAndSetFMUState is false), so the system's state cannot be saved")]
-    NoState { unit: String },
+    NoState {
+        /// The first unit without `canGetAndSetFMUState`.
+        unit: String,
+    },
     /// Saving or restoring one unit's state failed.
     #[error("unit '{unit}': {call} failed")]
     State {
+        /// The unit's instance name.
         unit: String,
+        /// `"save_state"` or `"restore_state"`.
         call: &'static str,
+        /// What the unit reported.
         #[source]
         error: UnitError,
     },
     /// Moving a recorder's file position failed.
     #[error("recorder '{file}'")]
     Recorder {
+        /// The recorder's file.
         file: String,
+        /// The I/O error.
         #[source]
         source: std::io::Error,
     },
-    /// The state was saved from another master.
+    /// The state was saved from another master (or the recorders changed since).
     #[error("this state was saved from another simulation of system '{system}'; restore it into the simulation that saved it")]
-    ForeignState { system: String },
+    ForeignState {
+        /// This master's system name.
+        system: String,
+    },
 }
 
 /// A resolved variable of a master: what [`Master::get_value`] and [`Master::set_value`] use.
@@ -78,13 +108,17 @@ pub struct VarHandle {
     pub reference: String,
     /// Index of the unit in the master.
     pub unit: usize,
+    /// The variable's value reference in its unit.
     pub vr: ValueRef,
+    /// The variable's type.
     pub ty: VarType,
     /// Dimensions of the whole variable (empty for a scalar).
     pub dims: Vec<usize>,
     /// The one element the reference names, for `unit.var[i]`.
     pub elem: Option<usize>,
+    /// The variable's causality (what decides whether it may be set).
     pub causality: Causality,
+    /// The variable's variability (a parameter may be set only when tunable).
     pub variability: Variability,
     /// Elements of the whole variable.
     whole_len: usize,

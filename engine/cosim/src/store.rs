@@ -2,7 +2,13 @@
 //!
 //! Units written in Rust keep their variables here and forward the [`crate::Unit`]
 //! accessors to it; the store checks value references, lengths, causality and finiteness,
-//! so each unit does not have to.
+//! so each unit does not have to. It is the reference implementation of the accessor
+//! contract of [`crate::Unit`]: the `forward_to_store!` and `store_lifecycle!` macros
+//! (`src/reference/forward.rs`) wire a unit to it, and the unit keeps [`VarStore::phase`]
+//! current so that the causality rules apply.
+//!
+//! Values live in one flat vector per type, each variable a contiguous run of its elements
+//! (arrays row-major); saved states are copies of those vectors kept in numbered slots.
 
 use crate::description::ModelDescription;
 use crate::unit::{UnitError, UnitResult};
@@ -19,12 +25,18 @@ struct Slot {
     tunable: bool,
 }
 
-/// The lifecycle phase, which decides what may be set.
+/// The lifecycle phase, which decides what may be set (the FMI 3.0 states of the
+/// [`crate::unit`] table).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Phase {
+    /// Fresh from the factory: inputs and all parameters may be set.
     Instantiated,
+    /// Between `enter_initialization` and `exit_initialization`: inputs and all parameters
+    /// may be set.
     Initialization,
+    /// Step Mode: inputs and tunable parameters may be set.
     Stepping,
+    /// After `terminate`: nothing may be set; values can still be read.
     Terminated,
 }
 
@@ -55,11 +67,17 @@ pub struct VarStore {
     names: Vec<String>,
     now: Snapshot,
     saved: Vec<Option<Snapshot>>,
+    /// The unit's lifecycle phase; the unit advances it (`store_lifecycle!` does so in
+    /// `enter_initialization`, `exit_initialization` and `terminate`). Starts at
+    /// [`Phase::Instantiated`].
     pub phase: Phase,
 }
 
 macro_rules! accessors {
     ($get:ident, $set:ident, $field:ident, $t:ty, $ty:expr) => {
+        #[doc = concat!("Copies the elements of the listed `", stringify!($t), "` variables into `values`, in order (the `", stringify!($get), "` of [`crate::Unit`]).")]
+        #[doc = ""]
+        #[doc = "Answers in every phase. `values.len()` must be the summed element count of `vrs`: [`UnitError::WrongLength`] otherwise; a vr that names no variable of this type is [`UnitError::UnknownValueReference`]."]
         pub fn $get(&self, vrs: &[ValueRef], values: &mut [$t]) -> UnitResult<()> {
             let mut k = 0;
             for &vr in vrs {
@@ -75,6 +93,9 @@ macro_rules! accessors {
             }
             self.check_exact(k, values.len(), concat!(stringify!($get), " values"))
         }
+        #[doc = concat!("Writes `values` into the listed `", stringify!($t), "` variables, in order (the `", stringify!($set), "` of [`crate::Unit`]).")]
+        #[doc = ""]
+        #[doc = "Checks, in this order: the length of `values` against the summed element count of the known vrs ([`UnitError::WrongLength`]); then per variable its value reference ([`UnitError::UnknownValueReference`]), whether its causality may be set in [`VarStore::phase`] ([`UnitError::NotSettable`]: inputs and tunable parameters in every phase but [`Phase::Terminated`], fixed parameters in [`Phase::Instantiated`] and [`Phase::Initialization`] only, no other causality ever) and, for f64, finiteness ([`UnitError::NotFinite`]). Variables before a refused one keep their new values."]
         pub fn $set(&mut self, vrs: &[ValueRef], values: &[$t]) -> UnitResult<()> {
             let expected = self.total_len($ty, vrs);
             if expected != values.len() {
@@ -200,32 +221,42 @@ impl VarStore {
         let s = self.slots[vr.0 as usize];
         &self.now.f64s[s.offset..s.offset + s.len]
     }
+    /// The elements of an f64 variable, writable, for the unit's own equations (no causality
+    /// check: the unit writes its outputs and locals here; panics on a wrong vr).
     pub fn f64s_mut(&mut self, vr: ValueRef) -> &mut [f64] {
         let s = self.slots[vr.0 as usize];
         &mut self.now.f64s[s.offset..s.offset + s.len]
     }
+    /// The first (for a scalar, the only) element of an f64 variable.
     pub fn f64(&self, vr: ValueRef) -> f64 {
         self.f64s(vr)[0]
     }
+    /// Writes the first (for a scalar, the only) element of an f64 variable, bypassing the
+    /// causality and finiteness checks of `set_f64` (the unit's own outputs).
     pub fn put_f64(&mut self, vr: ValueRef, x: f64) {
         self.f64s_mut(vr)[0] = x;
     }
+    /// The first element of an i64 variable (panics on a wrong vr).
     pub fn i64(&self, vr: ValueRef) -> i64 {
         self.now.i64s[self.slots[vr.0 as usize].offset]
     }
+    /// Writes the first element of an i64 variable, without the checks of `set_i64`.
     pub fn put_i64(&mut self, vr: ValueRef, x: i64) {
         let o = self.slots[vr.0 as usize].offset;
         self.now.i64s[o] = x;
     }
+    /// The first element of a bool variable (panics on a wrong vr).
     pub fn bool(&self, vr: ValueRef) -> bool {
         self.now.bools[self.slots[vr.0 as usize].offset]
     }
+    /// Writes the first element of a bool variable, without the checks of `set_bool`.
     pub fn put_bool(&mut self, vr: ValueRef, x: bool) {
         let o = self.slots[vr.0 as usize].offset;
         self.now.bools[o] = x;
     }
 
-    /// Copies all values into `slot`, reusing its buffers.
+    /// Copies all values into `slot`, reusing its buffers (`fmi3GetFMUState`; any slot
+    /// number, the slot list grows as needed). Never fails.
     pub fn save(&mut self, slot: usize) {
         if self.saved.len() <= slot {
             self.saved.resize(slot + 1, None);
@@ -236,7 +267,8 @@ impl VarStore {
         }
     }
 
-    /// Restores the values saved in `slot`.
+    /// Restores the values saved in `slot` (`fmi3SetFMUState`); the slot keeps them.
+    /// [`UnitError::InvalidState`] when nothing was saved there.
     pub fn restore(&mut self, slot: usize) -> UnitResult<()> {
         match self.saved.get(slot) {
             Some(Some(s)) => {
@@ -247,7 +279,9 @@ impl VarStore {
         }
     }
 
-    /// The values in `slot` as bytes: per type, a little-endian u64 count then the items.
+    /// The values in `slot` as bytes: per type, a little-endian u64 count then the items
+    /// (strings and byte strings each prefixed by their length). [`UnitError::InvalidState`]
+    /// when nothing was saved there.
     pub fn serialize(&self, slot: usize) -> UnitResult<Vec<u8>> {
         let s = match self.saved.get(slot) {
             Some(Some(s)) => s,
@@ -274,7 +308,9 @@ impl VarStore {
         Ok(out)
     }
 
-    /// Inverse of [`VarStore::serialize`]; refuses bytes that do not fit this unit.
+    /// Inverse of [`VarStore::serialize`], into `slot`; refuses bytes that do not fit this
+    /// unit's variables (counts, lengths, UTF-8, trailing bytes) with [`UnitError::Failed`],
+    /// leaving the slot as it was.
     pub fn deserialize(&mut self, slot: usize, bytes: &[u8]) -> UnitResult<()> {
         let mut r = ByteReader(bytes);
         let mut snap = self.now.clone();

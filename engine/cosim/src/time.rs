@@ -18,11 +18,14 @@ pub struct Time(pub u64);
 pub struct Duration(pub u64);
 
 impl Time {
+    /// The epoch, `t = 0`.
     pub const ZERO: Time = Time(0);
 
+    /// The point `ns` nanoseconds after the epoch.
     pub const fn from_nanos(ns: u64) -> Self {
         Time(ns)
     }
+    /// Nanoseconds since the epoch.
     pub const fn as_nanos(self) -> u64 {
         self.0
     }
@@ -34,23 +37,30 @@ impl Time {
     pub fn since(self, earlier: Time) -> Option<Duration> {
         self.0.checked_sub(earlier.0).map(Duration)
     }
+    /// `self + d`, or `None` when it would pass `u64::MAX` nanoseconds (about 584 years).
     pub fn checked_add(self, d: Duration) -> Option<Time> {
         self.0.checked_add(d.0).map(Time)
     }
 }
 
 impl Duration {
+    /// No time at all.
     pub const ZERO: Duration = Duration(0);
 
+    /// A span of `ns` nanoseconds.
     pub const fn from_nanos(ns: u64) -> Self {
         Duration(ns)
     }
+    /// A span of `ms` milliseconds (overflows, as `u64` arithmetic does, past about 584
+    /// years).
     pub const fn from_millis(ms: u64) -> Self {
         Duration(ms * 1_000_000)
     }
+    /// The span in nanoseconds.
     pub const fn as_nanos(self) -> u64 {
         self.0
     }
+    /// The span in seconds as `f64` (a step size inside unit equations).
     pub fn as_secs_f64(self) -> f64 {
         self.0 as f64 / NANOS_PER_SEC as f64
     }
@@ -72,10 +82,14 @@ impl std::ops::AddAssign<Duration> for Time {
 /// Why a number of seconds could not become whole nanoseconds.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum TimeParseError {
+    /// The seconds are NaN, infinite, negative, or more than `u64::MAX` nanoseconds.
     #[error("{0} is not a finite, non-negative number of seconds")]
     NotFiniteNonNegative(f64),
+    /// The seconds would need rounding to more than a thousandth of a nanosecond (e.g.
+    /// `1e-10`).
     #[error("{0} s is not a whole number of nanoseconds")]
     NotWholeNanos(f64),
+    /// The text is neither a number nor a number followed by `s`, `ms`, `us`/`µs` or `ns`.
     #[error("'{0}' is not a time: write seconds as a number (0.001) or with a unit (\"1ms\", \"250us\", \"2s\", \"10ns\")")]
     BadText(String),
 }

@@ -17,10 +17,15 @@ impl fmt::Display for ValueRef {
 /// The base type of a variable, named as in the FMI 3.0 schema where one exists.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 pub enum VarType {
+    /// `Float64` (FMI `Float32` FMUs travel on it too).
     F64,
+    /// `Int64` (and, from FMUs, the narrower integer types and enumerations).
     I64,
+    /// `Boolean`.
     Bool,
+    /// `String` (UTF-8).
     Str,
+    /// `Binary`: each element one byte string.
     Bytes,
 }
 
@@ -35,6 +40,7 @@ impl VarType {
             VarType::Bytes => "Binary",
         }
     }
+    /// Every type, in lane order (f64, i64, bool, string, bytes).
     pub fn all() -> [VarType; 5] {
         [VarType::F64, VarType::I64, VarType::Bool, VarType::Str, VarType::Bytes]
     }
@@ -55,14 +61,20 @@ impl fmt::Display for VarType {
 /// An owned value of any type; arrays are flattened row-major, a scalar has one element.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum Value {
+    /// Elements of an f64 variable.
     F64(Vec<f64>),
+    /// Elements of an i64 variable.
     I64(Vec<i64>),
+    /// Elements of a bool variable.
     Bool(Vec<bool>),
+    /// Elements of a string variable.
     Str(Vec<String>),
+    /// Elements of a bytes variable, one byte string each.
     Bytes(Vec<Vec<u8>>),
 }
 
 impl Value {
+    /// The type of the elements.
     pub fn var_type(&self) -> VarType {
         match self {
             Value::F64(_) => VarType::F64,
@@ -72,6 +84,7 @@ impl Value {
             Value::Bytes(_) => VarType::Bytes,
         }
     }
+    /// Number of elements (1 for a scalar).
     pub fn len(&self) -> usize {
         match self {
             Value::F64(v) => v.len(),
@@ -81,6 +94,7 @@ impl Value {
             Value::Bytes(v) => v.len(),
         }
     }
+    /// Whether there are no elements (a zero-sized array).
     pub fn is_empty(&self) -> bool {
         self.len() == 0
     }

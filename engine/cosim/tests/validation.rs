@@ -312,3 +312,15 @@ mod test_doubles {
         plain(true)
     }
 }
+
+#[test]
+fn a_factory_setup_failure_keeps_its_cause() {
+    let mut registry = mimic_cosim::Registry::with_reference_units();
+    registry.register_with_setup("needs_peer", "test double whose setup fails", |_, _| {
+        let cause = std::io::Error::new(std::io::ErrorKind::ConnectionRefused, "connection refused by 10.0.0.7:7447");
+        Err(mimic_cosim::FactoryError::setup("peer 'plant'", cause))
+    });
+    let text = format!("{HEAD}[[units]]\nname = \"p\"\nkind = \"needs_peer\"\n");
+    let err = mimic_cosim::system::load_str(&text, std::path::Path::new("bad.toml"), &registry).err().expect("rejected").to_string();
+    assert_has(&err, &["bad.toml:5: unit 'p' failed during setup: peer 'plant': connection refused by 10.0.0.7:7447"]);
+}

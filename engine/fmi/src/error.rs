@@ -1,6 +1,6 @@
 //! The one error type of this crate: why an FMU (or an SSP archive) could not be used.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// Why an FMU or SSP archive could not be opened, read or loaded. Every variant names the
 /// archive (and, where there is one, the element or file inside it).
@@ -38,11 +38,36 @@ pub enum FmiError {
     MissingFunction { archive: Option<PathBuf>, library: PathBuf, function: String },
     /// An SSP archive that cannot be translated into a system: every problem found, one per
     /// line, each naming the archive, the file inside it and the element.
-    #[error("{}", crate::ssp::render_problems(.archive, .problems))]
-    Ssp { archive: PathBuf, problems: Vec<crate::ssp::Problem> },
+    #[error("{}", render_problems(.archive, .problems))]
+    Ssp { archive: PathBuf, problems: Vec<Problem> },
     /// A system file that cannot be converted into an SSP archive.
     #[error("{path}: cannot convert to SSP: {message}")]
     SspConvert { path: PathBuf, message: String },
+}
+
+/// One problem of an SSP archive ([`FmiError::Ssp`], re-exported as `ssp::Problem`): the file
+/// inside the archive, the element (its start tag) and what is wrong.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Problem {
+    pub file: String,
+    pub element: String,
+    pub message: String,
+}
+
+impl std::fmt::Display for Problem {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match (self.file.is_empty(), self.element.is_empty()) {
+            (false, false) => write!(f, "{}: {}: {}", self.file, self.element, self.message),
+            (false, true) => write!(f, "{}: {}", self.file, self.message),
+            (true, false) => write!(f, "{}: {}", self.element, self.message),
+            (true, true) => f.write_str(&self.message),
+        }
+    }
+}
+
+/// The text of [`FmiError::Ssp`]: one line per problem, each starting with the archive.
+pub fn render_problems(archive: &Path, problems: &[Problem]) -> String {
+    problems.iter().map(|p| format!("{}: {p}", archive.display())).collect::<Vec<_>>().join("\n")
 }
 
 fn archive_prefix(archive: &Option<PathBuf>) -> String {
@@ -50,10 +75,11 @@ fn archive_prefix(archive: &Option<PathBuf>) -> String {
 }
 
 impl FmiError {
-    /// Names the archive in a library error and shows the library's path inside it.
-    pub(crate) fn in_archive(self, fmu: &crate::archive::Extracted) -> Self {
-        let rel = |p: PathBuf| p.strip_prefix(&fmu.dir).map(|r| r.to_path_buf()).unwrap_or(p);
-        let archive = Some(fmu.archive.clone());
+    /// Names the archive in a library error and shows the library's path inside it:
+    /// `archive` as the user named it, `dir` the folder it was extracted into.
+    pub(crate) fn in_archive(self, archive: &Path, dir: &Path) -> Self {
+        let rel = |p: PathBuf| p.strip_prefix(dir).map(|r| r.to_path_buf()).unwrap_or(p);
+        let archive = Some(archive.to_path_buf());
         match self {
             FmiError::Load { library, source, .. } => FmiError::Load { archive, library: rel(library), source },
             FmiError::PythonHost { library, reason, .. } => FmiError::PythonHost { archive, library: rel(library), reason },
@@ -62,7 +88,7 @@ impl FmiError {
         }
     }
 
-    pub(crate) fn invalid(archive: &std::path::Path, file: &str, message: impl Into<String>) -> Self {
+    pub(crate) fn invalid(archive: &Path, file: &str, message: impl Into<String>) -> Self {
         FmiError::Invalid { archive: archive.to_path_buf(), file: file.to_string(), message: message.into() }
     }
 }

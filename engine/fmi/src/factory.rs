@@ -5,25 +5,25 @@
 
 use crate::fmu::Fmu;
 use crate::model::FmuVariable;
-use mimic_cosim::{Causality, Initial, ParamError, ParamValue, Params, Registry, Unit, UnitContext, Value, ValueRef, VarType, Variability};
+use mimic_cosim::{Causality, FactoryError, Initial, ParamError, ParamValue, Params, Registry, Unit, UnitContext, Value, ValueRef, VarType, Variability};
 
 /// Keys of an `fmu` unit that are not FMU variables.
 pub const RESERVED: [&str; 3] = ["fmu", "instance", "debug_logging"];
 
 /// Registers `fmu`.
 pub fn register(r: &mut Registry) {
-    r.register(
+    r.register_with_setup(
         "fmu",
         "a third-party FMI 2.0 / 3.0 Co-Simulation FMU: fmu = \"path.fmu\", start values by variable name",
         build,
     );
 }
 
-fn build(ctx: &UnitContext, p: &Params) -> Result<Box<dyn Unit>, ParamError> {
+fn build(ctx: &UnitContext, p: &Params) -> Result<Box<dyn Unit>, FactoryError> {
     let path = p.path("fmu")?.ok_or(ParamError::Missing { key: "fmu".into(), what: "the path of the .fmu archive, relative to the system file" })?;
     let instance = p.str_or("instance", &ctx.name)?;
     let debug = p.bool_or("debug_logging", false)?;
-    let fmu = Fmu::open(&path).map_err(|e| ParamError::Other(e.to_string()))?;
+    let fmu = Fmu::open(&path).map_err(|e| FactoryError::setup("cannot load the FMU", e))?;
     let starts = starts(&fmu, p)?;
     Ok(fmu.instantiate(&instance, starts, debug))
 }

@@ -45,11 +45,11 @@ impl Fmu {
         let api = match model.version {
             FmiVersion::V3 => Api::V3(Arc::new(
                 ffi::fmi3::Api::load(&library, cs.can_get_and_set_state, cs.can_serialize_state && cs.can_get_and_set_state)
-                    .map_err(|e| e.in_archive(&extracted))?,
+                    .map_err(|e| e.in_archive(&extracted.archive, &extracted.dir))?,
             )),
             FmiVersion::V2 => Api::V2(Arc::new(
                 ffi::fmi2::Api::load(&library, cs.can_get_and_set_state, cs.can_serialize_state && cs.can_get_and_set_state)
-                    .map_err(|e| e.in_archive(&extracted))?,
+                    .map_err(|e| e.in_archive(&extracted.archive, &extracted.dir))?,
             )),
         };
         let (description, map) = unit::describe(&model);

@@ -14,8 +14,14 @@
 //!
 //! Every explicit `<contact><pair>` is added.
 
-use crate::mjcf::ContactRules;
-use crate::model::{GeomId, Model};
+use crate::model::{BodyId, GeomId, Model};
+
+/// Body pairs never tested and geom pairs always tested, from every `<contact>` section
+/// (filled by the MJCF reader, `mjcf/contact.rs`).
+pub(crate) struct ContactRules {
+    pub exclude: Vec<(BodyId, BodyId)>,
+    pub pairs: Vec<(GeomId, GeomId)>,
+}
 
 /// `weld[b]`: the moving body that `b` is rigidly attached to (0 for the world and static
 /// bodies).

@@ -4,6 +4,10 @@
 use crate::error::{LteError, Result, check_finite};
 use crate::trajectory::Trajectory;
 
+/// Handle of a constraint inside a problem and the solvers built from it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct ConstraintId(pub usize);
+
 /// One constraint on a single trajectory; every target has `m` entries.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Constraint {

@@ -9,10 +9,9 @@
 //! (`column = i * l + agent`), so the stacked system stays banded (bandwidth `2 l` for the
 //! graph Laplacian) and the weighted banded Givens QR solves it without squaring `omega_c`.
 
-use crate::constraint::{Constraint, check_conflicts};
+use crate::constraint::{Constraint, ConstraintId, check_conflicts};
 use crate::error::{LteError, Result, check_weight};
 use crate::operator::OperatorSpec;
-use crate::problem::ConstraintId;
 use crate::rows::RowSystem;
 use crate::solve::{LsqFactor, QrBackend, check_out, check_target};
 use crate::trajectory::Trajectory;

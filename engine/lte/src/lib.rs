@@ -54,10 +54,10 @@ pub mod solve;
 mod trajectory;
 
 pub use arap::{ArapOptions, ArapResult, arap, arap_problem};
-pub use constraint::Constraint;
+pub use constraint::{Constraint, ConstraintId};
 pub use coop::{CoopProblem, CoopSolver};
 pub use error::{LteError, Result};
 pub use operator::{Operator, OperatorSpec, Umbrella};
-pub use problem::{ConstraintId, LteProblem};
+pub use problem::LteProblem;
 pub use solve::{EliminatedSolver, FreeFactor, LteSolver, QrBackend, WeightedSolver};
 pub use trajectory::Trajectory;

@@ -1,15 +1,11 @@
 //! An LTE problem: a reference trajectory, its local path properties and constraints.
 
-use crate::constraint::{Constraint, check_conflicts, conflict};
+use crate::constraint::{Constraint, ConstraintId, check_conflicts, conflict};
 use crate::error::{LteError, Result, check_weight};
 use crate::operator::OperatorSpec;
 use crate::rows::RowSystem;
 use crate::solve::{EliminatedSolver, FreeFactor, LteSolver, QrBackend, WeightedSolver};
 use crate::trajectory::Trajectory;
-
-/// Handle of a constraint inside a problem and the solvers built from it.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub struct ConstraintId(pub usize);
 
 /// `min ||L P_s - Delta||` subject to `P_bar P_s = C_bar` (2.3), with `Delta = L P_ref`.
 #[derive(Debug, Clone)]

@@ -6,7 +6,7 @@
 //! old tidying (clamp onto the playing rectangle, push apart overlaps below 1 mm) left invalid:
 //! the clamped ball landed 1.2-7.7 mm deep in a ball resting at the jaw, the next stroke was
 //! refused and 3 games were abandoned. Written by
-//! `engine/strategy/examples/pool_abort_dump.rs`.
+//! `experiments/pool_study/examples/pool_abort_dump.rs`.
 
 use mimic_pool::{
     Ball, PoolError, TableGeometry, TableState, nearest_free_spot, tidy_rest_state, validate_state,

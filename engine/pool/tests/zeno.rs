@@ -4,7 +4,7 @@
 //! resting-contact rule (`RESTING_SPEED`, `CONTACT_GAP`) each settles in a few hundred
 //! events, the energy never grows and the rest state is valid for the next shot.
 //!
-//! The states were written by `engine/strategy/examples/pool_abort_dump.rs` from the study
+//! The states were written by `experiments/pool_study/examples/pool_abort_dump.rs` from the study
 //! before the fix; the file holds them as JSON (parsing reproduces the failing values).
 
 use mimic_pool::{

@@ -26,6 +26,13 @@ impl Candidate {
     }
 }
 
+/// The human's impulse for a pot (the human model of Sec. 4.6, also the planner's human-model
+/// opponent): enough for the object ball to reach the pocket comfortably,
+/// `p = 0.12 + 0.07 (d1 + d2)` N s, capped to [0.12, 0.4].
+pub fn human_impulse(c: &Candidate) -> f64 {
+    (0.12 + 0.07 * (c.shot.d1 + c.shot.d2)).clamp(0.12, 0.4)
+}
+
 /// Every playable direct shot from cue position `cue` for the player to move, into `out`
 /// (cleared first). With `reach`, only shots whose nominal direction the robot can execute.
 pub fn direct_candidates(game: &Game, g: &TableGeometry, cue: [f64; 2], sigma_theta: f64, w: f64, reach: Option<&ReachMap>, out: &mut Vec<Candidate>) {

@@ -9,11 +9,15 @@
 
 use mimic_pool::{ShotSimulator, Stroke, TableGeometry};
 
-use crate::candidates::{Candidate, direct_candidates};
+use crate::candidates::direct_candidates;
 use crate::error::{Result, StrategyError, check_range};
 use crate::rules::Game;
 use crate::search::{Plan, PlanKind, free_spot, leaf};
 use crate::skill::Skill;
+
+// The impulse rule lives beside the candidates it reads, where the planner's human-model
+// opponent uses it too; it is part of the human model's public face.
+pub use crate::candidates::human_impulse;
 
 /// One option a human had: its objective difficulty now and the best one after it.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -114,12 +118,6 @@ impl Default for HumanPlayer {
     fn default() -> Self {
         Self { skill: Skill::HUMAN, lookahead: 4, w: 8.0 }
     }
-}
-
-/// The human's impulse for a pot: enough for the object ball to reach the pocket comfortably,
-/// `p = 0.12 + 0.07 (d1 + d2)` N s, capped to [0.12, 0.4].
-pub fn human_impulse(c: &Candidate) -> f64 {
-    (0.12 + 0.07 * (c.shot.d1 + c.shot.d2)).clamp(0.12, 0.4)
 }
 
 impl HumanPlayer {

@@ -8,15 +8,15 @@
 //!   with per-node optimisation of (mu_p, mu_theta), depth 0-2, parallel with rayon.
 //! * [`human`]: the human model of Sec. 4.6 and the MLE of gamma_h.
 //! * [`constraints`]: the robot's bounding-box reach model (Fig. 4.3) and its three variants.
-//! * [`game`], [`study`], [`stats`]: full games with execution noise, the Sec. 4.7 study and
-//!   its two-sample tests.
+//! * [`game`], [`stats`]: full games with execution noise and the two-sample tests of the
+//!   Sec. 4.7 study (the study itself, `pool_study`, is the experiment crate
+//!   `experiments/pool_study`, `mimic-pool-study`).
 //! * [`testing`]: a straight-line test double of a table simulator (not the thesis physics).
 //!
 //! Everything works on any [`mimic_pool::ShotSimulator`].
 
 pub mod candidates;
 pub mod constraints;
-pub mod depth_study;
 pub mod difficulty;
 mod error;
 pub mod game;
@@ -27,7 +27,6 @@ pub mod rules;
 pub mod search;
 pub mod skill;
 pub mod stats;
-pub mod study;
 pub mod testing;
 
 pub use constraints::{ConstraintMode, ReachMap, RobotModel};

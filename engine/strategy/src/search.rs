@@ -402,7 +402,7 @@ impl<'a, S: ShotSimulator + ?Sized> Planner<'a, S> {
     ///   rational opponent maximises over its top `inner_candidates` pots and over
     ///   `(mu_p, mu_theta)` as the robot does at its own nodes; the human model's opponent
     ///   plays the pot with the largest kappa, aimed at the ghost ball with the human's
-    ///   impulse rule ([`crate::human::human_impulse`]), so its node value is that stroke's
+    ///   impulse rule ([`crate::candidates::human_impulse`]), so its node value is that stroke's
     ///   noise-weighted mean. Ball in hand: the opponent places the cue ball where the leaf
     ///   model would (its best placement) and is searched from there.
     pub fn opponent_node_value(&self, game: &Game, depth: u8) -> Result<f64> {
@@ -426,7 +426,7 @@ impl<'a, S: ShotSimulator + ?Sized> Planner<'a, S> {
         cands.truncate(if human { 1 } else { self.cfg.inner_candidates.max(1) });
         let mut best: Option<f64> = None;
         for c in &cands {
-            let levels = if human { vec![crate::human::human_impulse(c)] } else { self.cfg.impulses.clone() };
+            let levels = if human { vec![crate::candidates::human_impulse(c)] } else { self.cfg.impulses.clone() };
             let samples = self.samples(c, st, &levels);
             let mut qv = Vec::with_capacity(samples.len());
             for smp in &samples {

@@ -17,7 +17,7 @@ pub use remote::{RemoteOptions, RemoteUnit};
 pub use server::{ServeEnd, serve};
 pub use settings::{DEFAULT_ENDPOINT, Role, ZenohSettings};
 
-use mimic_cosim::{ParamError, Registry};
+use mimic_cosim::{FactoryError, Registry};
 use mimic_wire::keys::UnitKeys;
 use std::sync::{Arc, Mutex};
 use zenoh::Wait;
@@ -53,18 +53,18 @@ impl LazySession {
 /// Registers `kind = "remote"` (parameters: `unit`, `system`, `timeout_ms`, `wait_ms`),
 /// which system files reach with `remote = true` on a unit.
 pub fn register(registry: &mut Registry, session: LazySession) {
-    registry.register("remote", "a unit served elsewhere over Zenoh (`mimic serve`)", move |ctx, p| {
+    registry.register_with_setup("remote", "a unit served elsewhere over Zenoh (`mimic serve`)", move |ctx, p| {
         let unit = p.str_or("unit", &ctx.name)?;
         let system = p.str_or("system", &ctx.system)?;
         let timeout = p.usize_or("timeout_ms", 5000)?;
         let wait = p.usize_or("wait_ms", 10000)?;
-        let keys = UnitKeys::new(&system, &unit).map_err(|e| ParamError::Other(e.to_string()))?;
-        let s = session.get().map_err(|e| ParamError::Other(e.to_string()))?;
+        let keys = UnitKeys::new(&system, &unit).map_err(|e| FactoryError::setup(format!("the key of remote unit '{unit}'"), e))?;
+        let s = session.get().map_err(|e| FactoryError::setup("zenoh", e))?;
         let opts = RemoteOptions {
             timeout: std::time::Duration::from_millis(timeout as u64),
             wait: std::time::Duration::from_millis(wait as u64),
         };
-        let remote = RemoteUnit::connect(&s, keys, opts).map_err(|e| ParamError::Other(e.to_string()))?;
+        let remote = RemoteUnit::connect(&s, keys, opts).map_err(|e| FactoryError::setup(format!("remote unit '{unit}'"), e))?;
         Ok(Box::new(remote))
     });
 }

@@ -3,7 +3,7 @@
 //! bad input gives typed errors, and a step allocates nothing.
 
 use mimic_cosim::{
-    Duration, InitConfig, ParamError, ParamValue, Params, Time, Unit, UnitContext, UnitError,
+    Duration, InitConfig, ParamValue, Params, Time, Unit, UnitContext, UnitError,
 };
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -17,7 +17,7 @@ fn models() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../py-sims/models")
 }
 
-fn build(text: &str) -> Result<Box<dyn Unit>, ParamError> {
+fn build(text: &str) -> Result<Box<dyn Unit>, mimic_cosim::FactoryError> {
     let map: BTreeMap<String, ParamValue> = toml::from_str(text).expect("parameters");
     let params = Params::new(map, models());
     let ctx = UnitContext {

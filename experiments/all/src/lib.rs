@@ -9,5 +9,7 @@ use mimic_cosim::Registry;
 
 /// Registers the unit kinds of every experiment.
 pub fn register(r: &mut Registry) {
-    let _ = r;
+    mimic_control_studies::register(r);
+    mimic_volleyball::register(r);
+    mimic_bin_the_litter::register(r);
 }

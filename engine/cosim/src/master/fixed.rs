@@ -1,4 +1,12 @@
 //! Fixed-step Jacobi and Gauss-Seidel sweeps, multi-rate, and early return.
+//!
+//! A sweep sets each due unit's inputs from the exchange buffers, steps it and reads its
+//! outputs back. Jacobi starts every unit from the outputs of the last communication point
+//! (remote units then step concurrently, through `start_step`); Gauss-Seidel steps them in
+//! `order`, each reading the newest outputs of those before it. A unit with its own, longer
+//! step starts only at its multiples, and its outputs hold in between. When a unit returns
+//! early, the communication step of the whole system is shortened to that time: every unit
+//! is restored from state slot 0 and steps again to it.
 
 use super::{Algorithm, Master, RunError};
 use crate::time::{Duration, Time};

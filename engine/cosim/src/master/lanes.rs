@@ -8,8 +8,11 @@ use std::ops::Range;
 
 /// A value type that can travel through a lane.
 pub trait Elem: Clone + Default + Send + 'static {
+    /// The variable type this element type carries.
     const TYPE: VarType;
+    /// The unit's typed getter for this type (`get_f64`, ...).
     fn get(unit: &mut dyn Unit, vrs: &[ValueRef], out: &mut [Self]) -> UnitResult<()>;
+    /// The unit's typed setter for this type (`set_f64`, ...).
     fn set(unit: &mut dyn Unit, vrs: &[ValueRef], values: &[Self]) -> UnitResult<()>;
     /// `gain * x + offset` for numeric types; a plain copy otherwise.
     fn transfer(dst: &mut Self, src: &Self, scale: Option<(f64, f64)>);
@@ -93,9 +96,13 @@ plain_elem!(Vec<u8>, VarType::Bytes, get_bytes, set_bytes, Bytes);
 /// What one unit reads and writes in one lane.
 #[derive(Clone, Debug, Default)]
 pub struct UnitLane {
+    /// The variables of this type read from the unit after each of its steps.
     pub read_vrs: Vec<ValueRef>,
+    /// Where their elements land in `Lane::signals` (their summed element count long).
     pub read: Range<usize>,
+    /// The inputs of this type the master sets before each of the unit's steps.
     pub write_vrs: Vec<ValueRef>,
+    /// Where their elements sit in `Lane::inputs`.
     pub write: Range<usize>,
     /// Links into this unit: a range of `Lane::links` (sorted by destination unit).
     pub links: Range<usize>,
@@ -104,18 +111,26 @@ pub struct UnitLane {
 /// Copies `len` elements from `signals[src..]` to `inputs[dst..]`.
 #[derive(Clone, Copy, Debug)]
 pub struct Link {
+    /// First element in `signals` (the source output).
     pub src: usize,
+    /// First element in `inputs` (the destination input).
     pub dst: usize,
+    /// Number of elements copied.
     pub len: usize,
+    /// `(gain, offset)` of the connection, for f64 and i64: `dst = gain * src + offset`.
     pub scale: Option<(f64, f64)>,
 }
 
 /// All buffers of one type.
 #[derive(Clone, Debug, Default)]
 pub struct Lane<T: Elem> {
+    /// Every value read from the units (outputs, and what recorders record).
     pub signals: Vec<T>,
+    /// Every value written into the units (connected and event-driven inputs).
     pub inputs: Vec<T>,
+    /// Per unit (by index in the master), what it reads and writes here.
     pub units: Vec<UnitLane>,
+    /// The connections of this type, sorted by destination unit.
     pub links: Vec<Link>,
 }
 
@@ -149,14 +164,20 @@ impl<T: Elem> Lane<T> {
 /// The five lanes.
 #[derive(Clone, Debug, Default)]
 pub struct Lanes {
+    /// The f64 lane.
     pub f64: Lane<f64>,
+    /// The i64 lane.
     pub i64: Lane<i64>,
+    /// The bool lane.
     pub bool: Lane<bool>,
+    /// The string lane.
     pub str: Lane<String>,
+    /// The bytes lane.
     pub bytes: Lane<Vec<u8>>,
 }
 
 impl Lanes {
+    /// Reads unit `u`'s outputs of every type into the signal buffers ([`Lane::read`]).
     pub fn read(&mut self, u: usize, unit: &mut dyn Unit) -> UnitResult<()> {
         self.f64.read(u, unit)?;
         self.i64.read(u, unit)?;
@@ -164,6 +185,8 @@ impl Lanes {
         self.str.read(u, unit)?;
         self.bytes.read(u, unit)
     }
+    /// Copies the linked signals into unit `u`'s inputs and sets them, for every type
+    /// ([`Lane::write`]).
     pub fn write(&mut self, u: usize, unit: &mut dyn Unit) -> UnitResult<()> {
         self.f64.write(u, unit)?;
         self.i64.write(u, unit)?;
@@ -202,6 +225,7 @@ impl Lanes {
         save_lane(&self.str, &mut s.str);
         save_lane(&self.bytes, &mut s.bytes);
     }
+    /// Puts back the buffers saved by [`Lanes::save`], reusing this lanes' capacity.
     pub fn restore(&mut self, s: &LanesSnapshot) {
         restore_lane(&mut self.f64, &s.f64);
         restore_lane(&mut self.i64, &s.i64);

@@ -32,11 +32,23 @@ pub enum Algorithm {
     Jacobi,
     /// Units step in `order`, each using the newest outputs of those before it.
     GaussSeidel,
-    /// Step-doubling error control on the coupling signals, with rollback.
-    Variable { rtol: f64, atol: f64, min_step: Duration, max_step: Duration },
+    /// Step-doubling error control on the coupling signals, with rollback. Every unit must
+    /// be able to save and restore its state and to take variable steps.
+    Variable {
+        /// Relative tolerance on the coupling error, per unit of simulated time (default 1e-4).
+        rtol: f64,
+        /// Absolute tolerance, in the signals' own units (default 1e-8).
+        atol: f64,
+        /// The smallest step; a step that would need less fails with
+        /// [`RunError::StepTooSmall`] (at least 2 ns).
+        min_step: Duration,
+        /// The largest step.
+        max_step: Duration,
+    },
 }
 
 impl Algorithm {
+    /// The name a system file uses for it (`"jacobi"`, `"gauss-seidel"`, `"variable"`).
     pub fn name(&self) -> &'static str {
         match self {
             Algorithm::Jacobi => "jacobi",
@@ -48,10 +60,13 @@ impl Algorithm {
 
 /// One unit in the master.
 pub struct Slot {
+    /// The instance name from the system file.
     pub name: String,
+    /// The unit itself.
     pub unit: Box<dyn Unit>,
     /// Communication step of this unit (a multiple of the base step).
     pub step: Duration,
+    /// The unit's capabilities, copied from its description.
     pub caps: Capabilities,
 }
 
@@ -59,19 +74,27 @@ pub struct Slot {
 /// into an input.
 #[derive(Clone, Debug)]
 pub struct Event {
+    /// When the event is due.
     pub time: Time,
+    /// The variable it sets, as written (`unit.var` or `unit.var[i]`), for messages.
     pub target: String,
+    /// The lane it writes into.
     pub ty: VarType,
     /// Offset in the lane's `inputs` buffer.
     pub offset: usize,
+    /// The elements written from `offset` on, of type `ty`.
     pub value: Value,
 }
 
 /// A recorder as planned from the system file; the file is opened when the run starts.
 #[derive(Clone, Debug)]
 pub struct RecorderPlan {
+    /// The CSV file, relative to the output directory of a run.
     pub file: PathBuf,
+    /// The recorded scalars, in column order.
     pub columns: Vec<Column>,
+    /// Record every `every`-th communication point (1: all of them); the last point is
+    /// always recorded.
     pub every: u64,
 }
 
@@ -136,21 +159,28 @@ pub(crate) struct Scratch {
 }
 
 impl Master {
+    /// The system's name (`[system] name`).
     pub fn name(&self) -> &str {
         &self.name
     }
+    /// The current communication point: the start time before the first step.
     pub fn time(&self) -> Time {
         self.now
     }
+    /// The start time of the run.
     pub fn start_time(&self) -> Time {
         self.start
     }
+    /// The stop time: the last communication point. A unit's terminate request moves it to
+    /// the time of that request.
     pub fn stop_time(&self) -> Time {
         self.stop
     }
+    /// The co-simulation algorithm.
     pub fn algorithm(&self) -> Algorithm {
         self.algorithm
     }
+    /// The unit instance names, in declaration order.
     pub fn unit_names(&self) -> Vec<&str> {
         self.units.iter().map(|s| s.name.as_str()).collect()
     }
@@ -162,6 +192,8 @@ impl Master {
     pub fn recorder_files(&self) -> Vec<&Path> {
         self.recorder_plans.iter().map(|p| p.file.as_path()).collect()
     }
+    /// The summary as last completed: of the finished (or failed) run after
+    /// [`Master::finish`], empty before [`Master::begin`] (see [`Master::summary_so_far`]).
     pub fn summary(&self) -> &Summary {
         &self.summary
     }

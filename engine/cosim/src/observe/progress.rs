@@ -1,10 +1,16 @@
 //! A progress bar on stderr for runs longer than a second, only when stderr is a terminal.
+//!
+//! [`crate::Master::run`] makes one per run and updates it at every communication point;
+//! the bar shows the fraction of simulated time done, the current time and an estimate of
+//! the wall time left.
 
 use crate::time::Time;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::IsTerminal;
 use std::time::Instant;
 
+/// The progress bar of one run: simulated time between start and stop, drawn only when
+/// enabled, on a terminal, and after the first wall-clock second.
 pub struct Progress {
     bar: Option<ProgressBar>,
     enabled: bool,
@@ -44,6 +50,7 @@ impl Progress {
         }
     }
 
+    /// Removes the bar, if one was drawn.
     pub fn finish(&mut self) {
         if let Some(bar) = self.bar.take() {
             bar.finish_and_clear();

@@ -16,8 +16,11 @@ use std::time::Instant;
 /// One recorded scalar: where it sits in the lanes' signal buffers.
 #[derive(Clone, Debug)]
 pub struct Column {
+    /// The column header, `unit.var [unit]` or `unit.q[0] [rad]`.
     pub header: String,
+    /// The lane the value is in.
     pub ty: VarType,
+    /// Its offset in that lane's `signals`.
     pub offset: usize,
 }
 
@@ -34,6 +37,8 @@ pub struct CsvRecorder {
 }
 
 impl CsvRecorder {
+    /// Creates the file (and its directory), writes the header `time [s],...` and flushes
+    /// it. `every` is the recording interval in communication points (0 counts as 1).
     pub fn create(path: &Path, columns: Vec<Column>, every: u64) -> io::Result<Self> {
         if let Some(dir) = path.parent() {
             std::fs::create_dir_all(dir)?;
@@ -56,9 +61,11 @@ impl CsvRecorder {
         })
     }
 
+    /// The file's path.
     pub fn path(&self) -> &Path {
         &self.path
     }
+    /// Data rows written so far (the header not counted).
     pub fn rows(&self) -> u64 {
         self.rows
     }
@@ -97,6 +104,7 @@ impl CsvRecorder {
         Ok(())
     }
 
+    /// Writes every buffered row to the file.
     pub fn flush(&mut self) -> io::Result<()> {
         self.last_flush = Instant::now();
         self.out.flush()

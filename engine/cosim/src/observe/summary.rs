@@ -1,10 +1,15 @@
-//! The end-of-run summary.
+//! The end-of-run summary: steps taken, rejected and shortened, simulated time reached,
+//! wall time and real-time factor, rows per recorder, and who ended the run early; what
+//! `mimic run` prints and `--json` writes.
 
 use crate::time::Time;
 use std::fmt;
 
+/// What a run did ([`crate::Master::run`], [`crate::Master::finish`]); `Display` writes it
+/// in one line plus one per recorder.
 #[derive(Clone, Debug, Default, PartialEq, serde::Serialize)]
 pub struct Summary {
+    /// The system's name.
     pub system: String,
     /// Accepted communication steps.
     pub steps: u64,
@@ -12,7 +17,9 @@ pub struct Summary {
     pub rejected_steps: u64,
     /// Communication steps shortened by a unit's early return.
     pub early_returns: u64,
+    /// The last communication point reached.
     pub end_time: Time,
+    /// Wall-clock duration of the run, seconds.
     pub wall_seconds: f64,
     /// Simulated seconds per wall-clock second.
     pub real_time_factor: f64,

@@ -61,7 +61,10 @@ macro_rules! forward_to_store {
     };
 }
 
-/// The lifecycle bookkeeping every store-backed unit shares.
+/// The lifecycle bookkeeping every store-backed unit shares: `enter_initialization`,
+/// `exit_initialization` and `terminate` advance `self.$store.phase` (so that the store
+/// applies FMI's rules on what may be set when), and `enter_initialization` then calls the
+/// unit's own `fn init(&mut self, config: &InitConfig) -> UnitResult<()>`.
 #[macro_export]
 macro_rules! store_lifecycle {
     ($store:ident) => {

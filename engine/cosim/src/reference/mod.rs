@@ -1,4 +1,8 @@
 //! Built-in reference units: analytic test systems for the master, and test doubles.
+//!
+//! Each unit lives in its own file with its equations, its description and its factory;
+//! [`register`] puts all of them into a [`Registry`]. `msd.rs` (the two-mass oscillator) is
+//! the template for a new unit: see "How to write a unit" in the crate documentation.
 
 mod bouncing_ball;
 mod dahlquist;
@@ -10,6 +14,15 @@ mod msd;
 mod signal;
 
 use crate::registry::Registry;
+
+impl Registry {
+    /// The built-in reference units (`mimic list` shows them).
+    pub fn with_reference_units() -> Self {
+        let mut r = Registry::empty();
+        register(&mut r);
+        r
+    }
+}
 
 /// Registers every reference unit kind.
 pub fn register(r: &mut Registry) {

@@ -204,7 +204,8 @@ impl Builder<'_> {
                         inst.unit = Some(unit);
                     }
                 }
-                Err(error) => self.problem(span.clone(), V::Param { unit: name.clone(), error }),
+                Err(crate::registry::FactoryError::Param(error)) => self.problem(span.clone(), V::Param { unit: name.clone(), error }),
+                Err(setup) => self.problem(span.clone(), V::Setup { unit: name.clone(), message: setup.chain() }),
             }
             out.push(inst);
         }

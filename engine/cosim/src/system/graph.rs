@@ -1,4 +1,9 @@
 //! The connection graph: algebraic-loop detection and the Gauss-Seidel order.
+//!
+//! Nodes are variables (unit index, variable index); edges are the connections plus, inside
+//! a unit, input -> output wherever the output depends directly on the input
+//! (`depends_on`). A cycle is an algebraic loop, refused at load time; the Gauss-Seidel order
+//! steps a unit with direct feedthrough after the units that feed it.
 
 /// A connection between variables, by unit index and variable index.
 #[derive(Clone, Copy, Debug)]

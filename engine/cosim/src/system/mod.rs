@@ -1,4 +1,10 @@
 //! System files: parsing, validation, and building a [`crate::Master`].
+//!
+//! [`load`] reads a TOML system file ([`mod@file`]), instantiates every unit through the
+//! registry, resolves variable references ([`mod@reference`]), checks connections, events,
+//! recorders, the algorithm and the units' capabilities, reports every problem at once
+//! ([`error`]), and lays out the exchange buffers of a ready master. [`overrides`] edits a
+//! parsed file before that (the command line's `--set`).
 
 mod build;
 pub mod error;

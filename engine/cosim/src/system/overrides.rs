@@ -9,10 +9,19 @@
 /// Why an override cannot be applied.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum OverrideError {
+    /// The key (given in full) is not `SECTION.KEY` with both parts non-empty.
     #[error("'{0}': expected SECTION.KEY (e.g. system.stop or arm.substeps)")]
     Syntax(String),
+    /// The section is neither `system` nor the name of a unit of the file.
     #[error("'{key}': no unit named '{unit}' in the system; units: {known}")]
-    NoSuchUnit { key: String, unit: String, known: String },
+    NoSuchUnit {
+        /// The key as given.
+        key: String,
+        /// The unit name it starts with.
+        unit: String,
+        /// The units of the file, comma-separated.
+        known: String,
+    },
 }
 
 /// Sets `key` (`system.KEY` or `UNIT.KEY`) to `value` in a parsed system file.

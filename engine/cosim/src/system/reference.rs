@@ -1,8 +1,13 @@
 //! Variable references in system files: `unit.var`, `unit.var[i]`, `unit.*`.
+//!
+//! Parsing only splits the text; [`crate::system`] resolves the parts against the units'
+//! descriptions. Unit names cannot contain `.`, so the first `.` ends the unit name and a
+//! variable name may contain dots (`arm.joint.q`).
 
 /// A parsed reference, before it is resolved against the units.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct VarRef<'a> {
+    /// The unit name, before the first `.`.
     pub unit: &'a str,
     /// `None` for the wildcard `unit.*`.
     pub variable: Option<&'a str>,

@@ -1,4 +1,8 @@
 //! Resolving `unit.var[i]` references against instantiated units.
+//!
+//! Used by the loader (connections, events, recorders) and by steering ([`crate::steering`]):
+//! an unknown unit or variable is an error that lists what exists, and a reference to a unit
+//! that failed to instantiate resolves to nothing, so one mistake yields one message.
 
 use super::error::ValidationError;
 use super::reference;

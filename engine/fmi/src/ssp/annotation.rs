@@ -1,5 +1,5 @@
-//! mimic's annotations in an SSD (namespace `https://mimic.invalid/ssp/1`) and the
-//! `[system]` settings chosen from them, the default experiment and the caller's options.
+//! mimic's annotations in an SSD (namespace `https://mimic.invalid/ssp/1`), read into
+//! `MimicSystem` and `MimicUnit` (`settings` chooses the `[system]` settings from them).
 //!
 //! ```xml
 //! <ssc:Annotation type="org.mimic.system">
@@ -18,14 +18,14 @@
 //! Event values and unit settings are TOML literals (`1.0`, `true`, `"text"`, `[1, 2]`).
 
 use super::xml::{self, MIMIC_NS};
-use super::{Report, SspOptions};
+use super::Report;
 use mimic_cosim::ParamValue;
 use mimic_cosim::system::file::TimeSpec;
 use roxmltree::Node;
 
 pub const SYSTEM_TYPE: &str = "org.mimic.system";
 pub const UNIT_TYPE: &str = "org.mimic.unit";
-const ALGORITHMS: [&str; 3] = ["jacobi", "gauss-seidel", "variable"];
+pub(crate) const ALGORITHMS: [&str; 3] = ["jacobi", "gauss-seidel", "variable"];
 
 /// `<mimic:System>`.
 #[derive(Clone, Debug, Default)]
@@ -63,17 +63,6 @@ pub(crate) struct Event {
 pub(crate) struct MimicUnit {
     pub step: Option<TimeSpec>,
     pub settings: Vec<(String, ParamValue)>,
-}
-
-/// The `[system]` section of the generated file.
-#[derive(Clone, Debug)]
-pub(crate) struct Settings {
-    pub name: String,
-    pub start: Option<TimeSpec>,
-    pub stop: TimeSpec,
-    pub step: TimeSpec,
-    pub algorithm: Option<String>,
-    pub mimic: MimicSystem,
 }
 
 /// Text as a time: a number of seconds or a number with a unit (`"1ms"`), checked.
@@ -225,40 +214,4 @@ pub(crate) fn unit(component: Node, file: &str, ctag: &str, rep: &mut Report) ->
         }
     }
     u
-}
-
-/// Chooses the `[system]` settings: the caller's options first (the command line's
-/// `--step`, `--algorithm`, `--stop`), then the `org.mimic.system` annotation, then the
-/// default experiment (start and stop only).
-pub(crate) fn settings(ssd: &super::ssd::Ssd, opts: &SspOptions, rep: &mut Report) -> Option<Settings> {
-    let file = super::ssd::SSD_FILE;
-    let m = ssd.mimic.clone().unwrap_or_default();
-    let opt_time = |rep: &mut Report, flag: &str, v: &Option<String>| -> Option<TimeSpec> {
-        let v = v.as_ref()?;
-        match time(v) {
-            Ok(t) => Some(t),
-            Err(e) => {
-                rep.err(file, "", format!("--{flag}: {e}"));
-                None
-            }
-        }
-    };
-    let step = opt_time(rep, "step", &opts.step).or(m.step.clone());
-    let stop = opt_time(rep, "stop", &opts.stop).or(m.stop.clone()).or(ssd.stop.map(TimeSpec::Secs));
-    let start = m.start.clone().or(ssd.start.filter(|s| *s != 0.0).map(TimeSpec::Secs));
-    let algorithm = match &opts.algorithm {
-        Some(a) if !ALGORITHMS.contains(&a.as_str()) => {
-            rep.err(file, "", format!("--algorithm {a}: not one of {}", ALGORITHMS.join(", ")));
-            None
-        }
-        Some(a) => Some(a.clone()),
-        None => m.algorithm.clone(),
-    };
-    if step.is_none() {
-        rep.err(file, "", "no step: give --step or the org.mimic.system annotation");
-    }
-    if stop.is_none() {
-        rep.err(file, "", "no stop time: give --stop, <ssd:DefaultExperiment stopTime> or the org.mimic.system annotation");
-    }
-    Some(Settings { name: opts.name.clone().unwrap_or_else(|| ssd.name.clone()), start, stop: stop?, step: step?, algorithm, mimic: m })
 }

@@ -1,6 +1,7 @@
 //! Writes the mimic system file (TOML) of a translated SSP.
 
-use super::annotation::{self, Settings};
+use super::annotation;
+use super::settings::Settings;
 use mimic_cosim::ParamValue;
 use mimic_cosim::system::file::TimeSpec;
 use std::collections::BTreeMap;

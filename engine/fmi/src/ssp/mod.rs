@@ -10,7 +10,7 @@
 //! ```
 //!
 //! Layout: [`xml`] (namespaces, lookup, tags), `ssd` (the SSD parsed), `ssv` (parameter
-//! sets and mappings), `annotation` (mimic's annotations, the `[system]` settings),
+//! sets and mappings), `annotation` (mimic's annotations), `settings` (the `[system]` settings),
 //! `resolve` (the hierarchy and each component's FMU), `validate` (connectors against the
 //! FMUs), `params` (parameter bindings), `flatten` (connections), `emit` (the TOML),
 //! `pack` (reading a system file for `.ssp` output), `write` (the SSD and SSV texts).
@@ -21,12 +21,14 @@ mod flatten;
 mod pack;
 mod params;
 mod resolve;
+mod settings;
 mod ssd;
 mod ssv;
 mod validate;
 mod write;
 pub mod xml;
 
+pub use crate::error::{Problem, render_problems};
 pub use pack::convert_to_ssp;
 
 use crate::archive;
@@ -48,30 +50,6 @@ pub struct SspOptions {
     /// Adds `[[recorders]] file = "<name>.csv"` with `unit.*` for every component (unless
     /// the `org.mimic.system` annotation lists recorders: then those are the recorders).
     pub record_all: bool,
-}
-
-/// One problem: the file inside the archive, the element (its start tag) and what is wrong.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Problem {
-    pub file: String,
-    pub element: String,
-    pub message: String,
-}
-
-impl std::fmt::Display for Problem {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match (self.file.is_empty(), self.element.is_empty()) {
-            (false, false) => write!(f, "{}: {}: {}", self.file, self.element, self.message),
-            (false, true) => write!(f, "{}: {}", self.file, self.message),
-            (true, false) => write!(f, "{}: {}", self.element, self.message),
-            (true, true) => f.write_str(&self.message),
-        }
-    }
-}
-
-/// The text of [`FmiError::Ssp`]: one line per problem, each starting with the archive.
-pub fn render_problems(archive: &Path, problems: &[Problem]) -> String {
-    problems.iter().map(|p| format!("{}: {p}", archive.display())).collect::<Vec<_>>().join("\n")
 }
 
 /// Problems and warnings, collected so that all of them are reported at once.
@@ -156,7 +134,7 @@ fn translate_with(ssp: &Path, opts: &SspOptions, mode: Mode) -> Result<Translati
     validate::connectors(&tree, &mut rep);
     let mut bound = params::apply(&ssd, &tree, &extracted, &mut rep);
     let conns = flatten::connect(&tree, &mut bound, &mut rep);
-    let settings = annotation::settings(&ssd, opts, &mut rep);
+    let settings = settings::settings(&ssd, opts, &mut rep);
     let settings = match settings {
         Some(s) if rep.problems.is_empty() => s,
         _ => return Err(rep.into_error()),

@@ -1,14 +1,9 @@
 //! `<contact>`: `<exclude body1 body2>` and `<pair geom1 geom2>`, by name.
 
+use crate::collision_pairs::ContactRules;
 use crate::error::{KinError, Result};
-use crate::model::{BodyId, GeomId, Model};
+use crate::model::Model;
 use crate::xml::Element;
-
-/// Body pairs never tested and geom pairs always tested, from every `<contact>` section.
-pub(crate) struct ContactRules {
-    pub exclude: Vec<(BodyId, BodyId)>,
-    pub pairs: Vec<(GeomId, GeomId)>,
-}
 
 fn named<'a>(el: &'a Element, attribute: &'static str) -> Result<&'a str> {
     el.attr(attribute)

@@ -21,8 +21,6 @@ mod orientation;
 
 use std::path::Path;
 
-pub(crate) use contact::ContactRules;
-
 use crate::error::Result;
 use crate::model::Model;
 use crate::xml;

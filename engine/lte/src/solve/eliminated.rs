@@ -13,9 +13,9 @@
 //! at moderate `n`, measurably worse for `L2`/`L3` at `n >~ 1e3`).
 
 use super::{BandCholesky, BandedQr, LteSolver, SymBand, check_out, check_target};
-use crate::constraint::Constraint;
+use crate::constraint::{Constraint, ConstraintId};
 use crate::error::{LteError, Result};
-use crate::problem::{ConstraintId, LteProblem};
+use crate::problem::LteProblem;
 use crate::rows::RowSystem;
 use crate::trajectory::Trajectory;
 

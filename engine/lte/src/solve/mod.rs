@@ -19,7 +19,7 @@ pub(crate) use streamed::solve_weighted_into;
 pub use weighted::WeightedSolver;
 
 use crate::error::{LteError, Result};
-use crate::problem::ConstraintId;
+use crate::constraint::ConstraintId;
 use crate::trajectory::Trajectory;
 
 /// A factorized LTE problem. Targets and the operator right-hand side `Delta` may change;

@@ -2,8 +2,9 @@
 //! Givens QR (no normal equations, so large `omega` does not square the condition number).
 
 use super::{LsqFactor, LteSolver, QrBackend, check_out, check_target};
+use crate::constraint::ConstraintId;
 use crate::error::{LteError, Result, check_weight};
-use crate::problem::{ConstraintId, LteProblem};
+use crate::problem::LteProblem;
 use crate::rows::RowSystem;
 use crate::trajectory::Trajectory;
 

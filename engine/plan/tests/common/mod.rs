@@ -1,4 +1,5 @@
-//! Scenes shared by the planner tests (also used by the figure example, which copies them).
+//! Scenes shared by the planner tests (also included with `#[path]` by the `rrt_peer` example and
+//! by the `planning_figures` and `plan_scaling` examples of experiments/trajectory_figures).
 
 #![allow(dead_code)]
 

@@ -19,14 +19,14 @@
 //! offset under gravity would otherwise be fed back as a drift. `"measured"` resets `q_ref`
 //! to the inputs (joint positions, and base pose if floating) before every step.
 //!
-//! Parameters: `model` (MJCF file, relative to the system file), `tasks` (see [`spec`]),
-//! `gain` (default 0.5), `iterations` per step (1), `damping` (`pi_d`, 1e-4), `w0`/`w1`
-//! (manipulability damping (3.6), 0), `max_step` (largest joint change per step, 0.05 rad),
-//! `joint_limits` (true), `prioritization` ("compensated" | "projected"), `feedback`,
-//! `foot_points` ([0.1, 0.05] m, see [`spec`]), `joints` (space-separated 1-dof joint names of `q` / `q_cmd`; default all, model order),
-//! `collision` (capsule pairs `GEOM:GEOM ...` kept apart by their own priority level, see
-//! `collision_level`; with it `level_error` / `level_residual` gain one entry for that level),
-//! `support_margin` / `support_band` (m, 0.02 / 0.02: the `com_support` inequality, see [`spec`]).
+//! Parameters: [`IkControllerParams`] (every key with its type, default and doc; `mimic
+//! describe ik_controller --parameters`): `model` (MJCF file, relative to the system file),
+//! `tasks` (see [`spec`]), the solver's `gain`, `iterations`, `damping`, `w0` / `w1`,
+//! `max_step`, `joint_limits`, `prioritization`, `feedback`, the `hold_pose` `foot_points`
+//! (see [`spec`]), the commanded `joints`, `collision` (capsule pairs `GEOM:GEOM ...` kept
+//! apart by their own priority level, see `collision_level`; with it `level_error` /
+//! `level_residual` gain one entry for that level) and `support_margin` / `support_band` (the
+//! `com_support` inequality, see [`spec`]).
 //!
 //! Inputs: `q` (joint positions), `base_pos` (3) and `base_quat` (4, w x y z) when the model's
 //! first joint is free, `SITE.target_pos` (3) per `position` task and `SITE.target_rot` (9,
@@ -45,9 +45,12 @@
 // NaN-aware checks read `!(x > 0.0)`; kernels index several arrays by one loop variable.
 #![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod params;
 pub mod spec;
 
-use mimic_control::ik::{Ik, IkParams, Prioritization, Task, integrate};
+pub use params::{Feedback, IkControllerParams};
+
+use mimic_control::ik::{Ik, Task, integrate};
 use mimic_cosim::description::{Capabilities, DescriptionBuilder, ModelDescription, VarSpec};
 use mimic_cosim::store::{Phase, VarStore};
 use mimic_cosim::{
@@ -81,12 +84,6 @@ struct Vars {
     started: ValueRef,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Feedback {
-    Reference,
-    Measured,
-}
-
 pub struct IkController {
     desc: ModelDescription,
     store: VarStore,
@@ -103,121 +100,54 @@ pub struct IkController {
 }
 
 fn invalid(key: &str, value: impl ToString, reason: impl ToString) -> ParamError {
-    ParamError::Invalid {
-        key: key.into(),
-        value: value.to_string(),
-        reason: reason.to_string(),
+    ParamError::invalid(key, value, reason)
+}
+
+/// The robot as the parameters select it: the model (with the foot sites `hold_pose` adds),
+/// the parsed task levels, the commanded joints and their qpos addresses.
+struct Robot {
+    model: Model,
+    levels: Vec<Vec<(TaskSpec, String)>>,
+    joints: Vec<usize>,
+    qadr: Vec<usize>,
+    floating: bool,
+    /// `model` as errors show it.
+    shown: String,
+}
+
+impl Robot {
+    fn load(cfg: &IkControllerParams) -> Result<Robot, ParamError> {
+        let shown = cfg.model.shown();
+        let mut model = Model::from_file(&cfg.model).map_err(|e| invalid("model", &shown, e))?;
+        let text = &cfg.tasks;
+        let levels = spec::parse(&mut model, text, cfg.foot_points()).map_err(|e| invalid("tasks", format!("\"{text}\""), e))?;
+        let one_dof: Vec<usize> = (0..model.joints.len()).filter(|&j| matches!(model.joints[j].kind, JointKind::Hinge | JointKind::Slide)).collect();
+        let joints: Vec<usize> = if cfg.joints.trim().is_empty() {
+            one_dof.clone()
+        } else {
+            cfg.joints
+                .split_whitespace()
+                .map(|n| {
+                    model.joint_id(n).ok().map(|j| j.0).filter(|j| one_dof.contains(j)).ok_or_else(|| invalid("joints", n, "is not a hinge or slide joint of the model"))
+                })
+                .collect::<Result<_, _>>()?
+        };
+        if joints.is_empty() {
+            return Err(invalid("model", &shown, "has no hinge or slide joint to command"));
+        }
+        let qadr: Vec<usize> = joints.iter().map(|&j| model.joints[j].qpos_adr).collect();
+        let floating = model.joints.first().map(|j| j.kind == JointKind::Free && j.qpos_adr == 0) == Some(true);
+        Ok(Robot { model, levels, joints, qadr, floating, shown })
     }
 }
 
-/// Builds the unit from its parameters (see the module documentation).
+/// Builds the unit: reads and checks its parameters ([`IkControllerParams`]), loads the robot
+/// and its tasks, declares the variables (the tasks' target inputs among them), builds the
+/// solver.
 pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
-    let path = p.path("model")?.ok_or(ParamError::Missing {
-        key: "model".into(),
-        what: "MJCF file of the robot",
-    })?;
-    let shown = format!("\"{}\"", path.display());
-    let mut model = Model::from_file(&path).map_err(|e| invalid("model", &shown, e))?;
-    let text = p.str_or("tasks", "")?;
-    let fp = p.f64_vec_or("foot_points", &[0.1, 0.05])?;
-    if fp.len() != 2 || fp.iter().any(|x| !(*x > 0.0)) {
-        return Err(invalid(
-            "foot_points",
-            format!("{fp:?}"),
-            "expected two lengths > 0 (toe/heel, side)",
-        ));
-    }
-    let levels = spec::parse(&mut model, &text, (fp[0], fp[1]))
-        .map_err(|e| invalid("tasks", format!("\"{text}\""), e))?;
-    let gain = p.positive_or("gain", 0.5)?;
-    if gain > 1.0 {
-        return Err(invalid(
-            "gain",
-            gain,
-            "is the fraction of the error removed per step: (0, 1]",
-        ));
-    }
-    let support_margin = p.f64_or("support_margin", 0.02)?;
-    let support_band = p.f64_or("support_band", 0.02)?;
-    if !(support_margin.is_finite() && support_band >= 0.0 && support_band.is_finite()) {
-        return Err(invalid(
-            "support_band",
-            support_band,
-            "support_margin finite, support_band finite and >= 0",
-        ));
-    }
-    let iterations = p.usize_or("iterations", 1)?;
-    if iterations == 0 {
-        return Err(invalid("iterations", 0, "must be >= 1"));
-    }
-    let prioritization = match p
-        .choice_or(
-            "prioritization",
-            "compensated",
-            &["compensated", "projected"],
-        )?
-        .as_str()
-    {
-        "projected" => Prioritization::Projected,
-        _ => Prioritization::Compensated,
-    };
-    let feedback = match p
-        .choice_or("feedback", "reference", &["reference", "measured"])?
-        .as_str()
-    {
-        "measured" => Feedback::Measured,
-        _ => Feedback::Reference,
-    };
-    let params = IkParams {
-        damping: p.f64_or("damping", 1e-4)?,
-        joint_weights: Vec::new(),
-        w0: p.f64_or("w0", 0.0)?,
-        w1: p.f64_or("w1", 0.0)?,
-        joint_limits: p.bool_or("joint_limits", true)?,
-        prioritization,
-        max_step: p.positive_or("max_step", 0.05)?,
-    };
-    let one_dof: Vec<usize> = (0..model.joints.len())
-        .filter(|&j| matches!(model.joints[j].kind, JointKind::Hinge | JointKind::Slide))
-        .collect();
-    let joint_list = p.str_or("joints", "")?;
-    let joints: Vec<usize> = if joint_list.trim().is_empty() {
-        one_dof.clone()
-    } else {
-        joint_list
-            .split_whitespace()
-            .map(|n| {
-                model
-                    .joint_id(n)
-                    .ok()
-                    .map(|j| j.0)
-                    .filter(|j| one_dof.contains(j))
-                    .ok_or_else(|| {
-                        invalid("joints", n, "is not a hinge or slide joint of the model")
-                    })
-            })
-            .collect::<Result<_, _>>()?
-    };
-    if joints.is_empty() {
-        return Err(invalid(
-            "model",
-            &shown,
-            "has no hinge or slide joint to command",
-        ));
-    }
-    let qadr: Vec<usize> = joints.iter().map(|&j| model.joints[j].qpos_adr).collect();
-    let floating = model
-        .joints
-        .first()
-        .map(|j| j.kind == JointKind::Free && j.qpos_adr == 0)
-        == Some(true);
-
-    // targets at qpos0: start values of the inputs and the placeholder targets of the tasks
-    let mut ws = model.workspace();
-    model
-        .forward(&model.qpos0, &mut ws)
-        .map_err(|e| invalid("model", &shown, e))?;
-    let mut task_levels: Vec<Vec<Task>> = Vec::new();
+    let cfg: IkControllerParams = p.typed()?;
+    cfg.validate()?;
+    let Robot { model, levels, joints, qadr, floating, shown } = Robot::load(&cfg)?;
     let mut b = DescriptionBuilder::new("ik_controller", SUMMARY).capabilities(Capabilities {
         can_get_and_set_state: true,
         can_serialize_state: true,
@@ -255,6 +185,98 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     } else {
         (None, None)
     };
+    let (task_levels, mut bindings) = bind_tasks(&mut b, &model, &levels, &cfg, &shown)?;
+    let collision = collision_level(&cfg, &model, task_levels.len())?;
+    if let Some((at, _)) = &collision {
+        // task levels at or below the inserted collision level move down by one
+        for bd in &mut bindings {
+            if bd.level >= *at {
+                bd.level += 1;
+            }
+        }
+    }
+    let nl = task_levels.len() + usize::from(collision.is_some());
+    let q_cmd = b.var(
+        VarSpec::output("q_cmd", VarType::F64)
+            .dims(&[nj])
+            .start(Value::F64(q0))
+            .describe("joint position commands"),
+    );
+    let q_ref = b.var(
+        VarSpec::output("q_ref", VarType::F64)
+            .dims(&[model.nq])
+            .start(Value::F64(model.qpos0.clone()))
+            .describe("the IK's reference configuration"),
+    );
+    let com = b.var(
+        VarSpec::output("com", VarType::F64)
+            .dims(&[3])
+            .unit("m")
+            .describe("centre of mass of q_ref"),
+    );
+    let level_error = b.var(
+        VarSpec::output("level_error", VarType::F64)
+            .dims(&[nl])
+            .describe("task error norm per priority level"),
+    );
+    let level_residual = b.var(
+        VarSpec::output("level_residual", VarType::F64)
+            .dims(&[nl])
+            .describe("velocity residual |K e - J dq| per level"),
+    );
+    let started = b.var(
+        VarSpec::local("started", VarType::Bool)
+            .start(Value::Bool(vec![false]))
+            .describe("q_ref initialized from the inputs"),
+    );
+    let ik = match collision {
+        None => Ik::new(&model, task_levels, cfg.ik()),
+        Some((at, ca)) => Ik::with_collision(&model, task_levels, cfg.ik(), at, ca),
+    }
+    .map_err(|e| invalid("tasks", format!("\"{}\"", cfg.tasks), e))?;
+    let desc = b.build();
+    let store = VarStore::new(&desc);
+    let (nq, nv) = (model.nq, model.nv);
+    Ok(Box::new(IkController {
+        desc,
+        store,
+        vars: Vars {
+            q,
+            base_pos,
+            base_quat,
+            q_cmd,
+            q_ref,
+            com,
+            level_error,
+            level_residual,
+            started,
+        },
+        model,
+        ik,
+        bindings,
+        qadr,
+        iterations: cfg.iterations,
+        feedback: cfg.feedback,
+        q: vec![0.0; nq],
+        dq: vec![0.0; nv],
+    }))
+}
+
+/// The solver's tasks per level, their placeholder targets at `qpos0`, and where each
+/// target comes from: the target inputs are declared on `b`, in task order.
+fn bind_tasks(
+    b: &mut DescriptionBuilder,
+    model: &Model,
+    levels: &[Vec<(TaskSpec, String)>],
+    cfg: &IkControllerParams,
+    shown: &str,
+) -> Result<(Vec<Vec<Task>>, Vec<Binding>), ParamError> {
+    let (gain, text) = (cfg.gain, &cfg.tasks);
+    let mut ws = model.workspace();
+    model
+        .forward(&model.qpos0, &mut ws)
+        .map_err(|e| invalid("model", shown, e))?;
+    let mut task_levels: Vec<Vec<Task>> = Vec::new();
     let mut bindings = Vec::new();
     for (level, tasks) in levels.iter().enumerate() {
         let mut out = Vec::new();
@@ -303,7 +325,7 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
                         .map(|n| model.site_id(n).map_err(|e| invalid("tasks", n, e)))
                         .collect::<Result<Vec<_>, _>>()?;
                     (
-                        Task::com_support(points, support_margin, support_band),
+                        Task::com_support(points, cfg.support_margin, cfg.support_band),
                         None,
                     )
                 }
@@ -322,7 +344,7 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
                             .start(Value::F64(r0.clone()))
                             .describe("demonstrated posture of the imitation task's joints"),
                     );
-                    let t = Task::imitation(&model, &ids, r0)
+                    let t = Task::imitation(model, &ids, r0)
                         .map_err(|e| invalid("tasks", format!("\"{text}\""), e))?;
                     // -2 gain c: unconstrained, `gain` of the error is removed per step
                     (t.gain(2.0 * gain), Some(input))
@@ -366,80 +388,7 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
         }
         task_levels.push(out);
     }
-    let collision = collision_level(p, &model, task_levels.len())?;
-    if let Some((at, _)) = &collision {
-        // task levels at or below the inserted collision level move down by one
-        for bd in &mut bindings {
-            if bd.level >= *at {
-                bd.level += 1;
-            }
-        }
-    }
-    let nl = task_levels.len() + usize::from(collision.is_some());
-    let q_cmd = b.var(
-        VarSpec::output("q_cmd", VarType::F64)
-            .dims(&[nj])
-            .start(Value::F64(q0))
-            .describe("joint position commands"),
-    );
-    let q_ref = b.var(
-        VarSpec::output("q_ref", VarType::F64)
-            .dims(&[model.nq])
-            .start(Value::F64(model.qpos0.clone()))
-            .describe("the IK's reference configuration"),
-    );
-    let com = b.var(
-        VarSpec::output("com", VarType::F64)
-            .dims(&[3])
-            .unit("m")
-            .describe("centre of mass of q_ref"),
-    );
-    let level_error = b.var(
-        VarSpec::output("level_error", VarType::F64)
-            .dims(&[nl])
-            .describe("task error norm per priority level"),
-    );
-    let level_residual = b.var(
-        VarSpec::output("level_residual", VarType::F64)
-            .dims(&[nl])
-            .describe("velocity residual |K e - J dq| per level"),
-    );
-    let started = b.var(
-        VarSpec::local("started", VarType::Bool)
-            .start(Value::Bool(vec![false]))
-            .describe("q_ref initialized from the inputs"),
-    );
-    let ik = match collision {
-        None => Ik::new(&model, task_levels, params),
-        Some((at, ca)) => Ik::with_collision(&model, task_levels, params, at, ca),
-    }
-    .map_err(|e| invalid("tasks", format!("\"{text}\""), e))?;
-    let desc = b.build();
-    let store = VarStore::new(&desc);
-    let (nq, nv) = (model.nq, model.nv);
-    Ok(Box::new(IkController {
-        desc,
-        store,
-        vars: Vars {
-            q,
-            base_pos,
-            base_quat,
-            q_cmd,
-            q_ref,
-            com,
-            level_error,
-            level_residual,
-            started,
-        },
-        model,
-        ik,
-        bindings,
-        qadr,
-        iterations,
-        feedback,
-        q: vec![0.0; nq],
-        dq: vec![0.0; nv],
-    }))
+    Ok((task_levels, bindings))
 }
 
 fn failed(what: &str, e: impl std::fmt::Display) -> UnitError {
@@ -629,17 +578,14 @@ impl Unit for IkController {
 /// The optional capsule collision-avoidance level (thesis Sec. 3.4.1, self-collision task):
 /// `collision = "l_forearm_geom:r_forearm_geom ..."` (geom pairs), inserted at priority
 /// `collision_level` (default 1: below the first level, typically the feet, above balance and
-/// hands), active below `collision_distance` (m, default 0.05) with `collision_gain` (default
+/// hands; at most the number of task levels), active below `collision_distance` (m, default 0.05) with `collision_gain` (default
 /// 0.5 per step). `None` when `collision` is absent or empty.
 fn collision_level(
-    p: &Params,
+    cfg: &IkControllerParams,
     model: &Model,
     n_levels: usize,
 ) -> Result<Option<(usize, mimic_control::collision::CollisionAvoidance)>, ParamError> {
-    let text = p.str_or("collision", "")?;
-    let at = p.usize_or("collision_level", 1.min(n_levels))?;
-    let d_act = p.positive_or("collision_distance", 0.05)?;
-    let gain = p.positive_or("collision_gain", 0.5)?;
+    let (text, at, d_act, gain) = (&cfg.collision, cfg.collision_level, cfg.collision_distance, cfg.collision_gain);
     let mut pairs = Vec::new();
     for pair in text.split_whitespace() {
         let bad = |why: String| ParamError::Invalid {

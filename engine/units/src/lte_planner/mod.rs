@@ -2,13 +2,13 @@
 //! editing (thesis Sec. 2.4, `P_s = [L; Omega P_bar]^+ [Delta; Omega C_bar]` (2.4), graph
 //! Laplacian with uniform umbrella weights) whenever an input changes.
 //!
-//! Parameters: `reference` (CSV file, header then rows `t, x1..xm`, resolved against the system
-//! file's directory; `t` is simulation time), `omega` (default 1e6; `0` selects the exact
-//! limit, as does `method = "eliminated"`), `window` (look-ahead samples, default 10),
-//! `continuity` (default true: a replan while running keeps the commanded position and
-//! velocity, see [`plan`]), `operator` (`"laplacian"`, default: the uniform graph Laplacian;
-//! `"l1"`, `"l2"`, `"l3"`: finite differences (2.6)-(2.10), e.g. `"l2"` for the minimum
-//! acceleration deformation).
+//! Parameters: [`LteParams`] (every key with its type, default and doc; `mimic describe
+//! lte_planner --parameters`): `reference` (CSV file, header then rows `t, x1..xm`, resolved
+//! against the system file's directory; `t` is simulation time), `omega` (`0` selects the
+//! exact limit, as does `method = "eliminated"`), `window` (look-ahead samples),
+//! `continuity` (a replan while running keeps the commanded position and velocity, see
+//! [`plan`]), `operator` (`"laplacian"`: the uniform graph Laplacian; `"l1"`, `"l2"`, `"l3"`:
+//! finite differences (2.6)-(2.10), e.g. `"l2"` for the minimum acceleration deformation).
 //!
 //! Inputs: `goal` (f64\[m\], start: the reference's last point), `via` (f64\[m\]) and
 //! `via_index` (i64, start -1 = no via point; else a sample in `1..n-1`). The start stays
@@ -32,12 +32,12 @@
 //! may jump, as in a plain re-solve of (2.4). Inputs set before the run (initialization) replan without
 //! continuity: nothing has been commanded yet.
 
+pub mod params;
 mod plan;
 mod reference;
 
+pub use params::LteParams;
 pub use plan::{Method, Plan};
-
-use mimic_lte::{Operator, OperatorSpec};
 pub use reference::{ReferenceError, read_csv};
 
 use mimic_cosim::description::{Capabilities, DescriptionBuilder, ModelDescription, VarSpec};
@@ -77,57 +77,20 @@ pub struct LtePlanner {
     start: f64,
 }
 
-fn invalid(key: &str, value: impl ToString, reason: impl ToString) -> ParamError {
-    ParamError::Invalid {
-        key: key.into(),
-        value: value.to_string(),
-        reason: reason.to_string(),
-    }
-}
-
+/// Builds the unit: reads and checks its parameters ([`LteParams`]), reads the reference and
+/// factorizes the plan, declares the variables.
 pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
-    let path = p.path("reference")?.ok_or(ParamError::Missing {
-        key: "reference".into(),
-        what: "CSV file with columns t, x1..xm",
-    })?;
-    let omega = p.f64_or("omega", 1e6)?;
-    let method_name = p.choice_or("method", "weighted", &["weighted", "eliminated"])?;
-    let window = p.usize_or("window", 10)?;
-    let continuity = p.bool_or("continuity", true)?;
-    let operator = match p
-        .choice_or("operator", "laplacian", &["laplacian", "l1", "l2", "l3"])?
-        .as_str()
-    {
-        "laplacian" => OperatorSpec::laplacian(),
-        "l1" => OperatorSpec::single(Operator::FiniteDifference { order: 1 }),
-        "l2" => OperatorSpec::single(Operator::FiniteDifference { order: 2 }),
-        _ => OperatorSpec::single(Operator::FiniteDifference { order: 3 }),
-    };
-    let method = match (method_name.as_str(), omega) {
-        ("eliminated", _) | (_, 0.0) => Method::Eliminated,
-        (_, w) if w > 0.0 => Method::Weighted { omega: w },
-        (_, w) => {
-            return Err(invalid(
-                "omega",
-                w,
-                "must be > 0, or 0 for the exact (eliminated) form",
-            ));
-        }
-    };
-    let reference =
-        read_csv(&path).map_err(|e| invalid("reference", format!("\"{}\"", path.display()), e))?;
+    let cfg: LteParams = p.typed()?;
+    let method = cfg.validate()?;
+    let shown = cfg.reference.shown();
+    let reference = read_csv(cfg.reference.path()).map_err(|e| ParamError::invalid("reference", &shown, e))?;
     if reference.len() < 3 {
-        return Err(invalid(
-            "reference",
-            format!("\"{}\"", path.display()),
-            "needs at least 3 samples",
-        ));
+        return Err(ParamError::invalid("reference", &shown, "needs at least 3 samples"));
     }
-    let (n, m) = (reference.len(), reference.dim());
+    let (n, m, window, omega) = (reference.len(), reference.dim(), cfg.window, cfg.omega);
     let end = reference.point(n - 1).to_vec();
     let mut points = vec![0.0; n * m];
-    let plan = Plan::new(reference, operator, method, &mut points)
-        .map_err(|e| invalid("reference", format!("\"{}\"", path.display()), e))?;
+    let plan = Plan::new(reference, cfg.operator(), method, &mut points).map_err(|e| ParamError::invalid("reference", &shown, e))?;
 
     let mut b = DescriptionBuilder::new("lte_planner", SUMMARY).capabilities(Capabilities {
         can_get_and_set_state: true,
@@ -210,7 +173,7 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
         store,
         vars,
         plan,
-        continuity,
+        continuity: cfg.continuity,
         points,
         q: vec![0.0; m],
         window: vec![0.0; window * m],
@@ -247,7 +210,7 @@ impl LtePlanner {
         self.points.copy_from_slice(self.store.f64s(v.plan));
         self.plan
             .retarget(goal, via_pin, hold, &mut self.points)
-            .map_err(|e| UnitError::Failed(format!("replanning failed: {e}")))?;
+            .map_err(|e| UnitError::computation("replanning failed", e))?;
         let (goal_vr, via_vr) = (v.goal, v.via);
         let (plan_vr, ag, av, ai) = (v.plan, v.applied_goal, v.applied_via, v.applied_index);
         self.store.f64s_mut(plan_vr).copy_from_slice(&self.points);

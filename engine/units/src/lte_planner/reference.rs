@@ -1,18 +1,19 @@
-//! The reference trajectory of the planner: a CSV file with a header and columns `t, x1..xm`.
+//! The reference trajectory of the planner: a CSV file with a header and columns `t, x1..xm`
+//! (read by [`mimic_cosim::csv`]).
 
+use mimic_cosim::csv::{self, CsvError, Layout};
 use mimic_lte::Trajectory;
 use std::path::Path;
+
+/// The columns of a reference file.
+const LAYOUT: Layout = Layout { header: "t, x1, .., xm", leading: "t", min_columns: 2 };
 
 /// Why a reference file cannot be used.
 #[derive(Debug, thiserror::Error)]
 pub enum ReferenceError {
-    #[error("cannot read reference file {path}: {source}")]
-    Io {
-        path: String,
-        source: std::io::Error,
-    },
-    #[error("reference file {path}: {reason}")]
-    Format { path: String, reason: String },
+    /// Unreadable, or not a table of numbers `t, x1..xm`.
+    #[error(transparent)]
+    Csv(#[from] CsvError),
     #[error("reference file {path}: {source}")]
     Trajectory {
         path: String,
@@ -22,71 +23,36 @@ pub enum ReferenceError {
 
 /// Reads `t, x1..xm` rows (after one header line; blank lines and `#` comments skipped).
 pub fn read_csv(path: &Path) -> Result<Trajectory, ReferenceError> {
-    let shown = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|source| ReferenceError::Io {
-        path: shown.clone(),
+    let table = csv::read(path, "reference file", &LAYOUT)?;
+    trajectory(&table).map_err(|source| ReferenceError::Trajectory {
+        path: path.display().to_string(),
         source,
-    })?;
-    parse_csv(&text).map_err(|e| match e {
-        ParseError::Format(reason) => ReferenceError::Format {
-            path: shown,
-            reason,
-        },
-        ParseError::Lte(source) => ReferenceError::Trajectory {
-            path: shown,
-            source,
-        },
     })
 }
 
+/// What [`parse_csv`] found wrong (for the tests of the format).
+#[cfg(test)]
 pub(crate) enum ParseError {
     Format(String),
     Lte(mimic_lte::LteError),
 }
 
 /// Parses the CSV text (see [`read_csv`]).
+#[cfg(test)]
 pub(crate) fn parse_csv(text: &str) -> Result<Trajectory, ParseError> {
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
-    let (_, header) = lines
-        .next()
-        .ok_or_else(|| ParseError::Format("empty; expected a header 't, x1, .., xm'".into()))?;
-    let cols = header.split(',').count();
-    if cols < 2 {
-        return Err(ParseError::Format(format!(
-            "header '{header}' has {cols} column(s); expected t and at least one coordinate"
-        )));
+    let table = csv::parse(text, &LAYOUT).map_err(ParseError::Format)?;
+    trajectory(&table).map_err(ParseError::Lte)
+}
+
+/// The trajectory of the table's rows: times from the first column, points from the others.
+fn trajectory(table: &csv::Table) -> Result<Trajectory, mimic_lte::LteError> {
+    let m = table.columns() - 1;
+    let (mut times, mut points) = (Vec::with_capacity(table.len()), Vec::with_capacity(table.len() * m));
+    for (_, row) in table.rows() {
+        times.push(row[0]);
+        points.extend_from_slice(&row[1..]);
     }
-    let m = cols - 1;
-    let (mut times, mut points) = (Vec::new(), Vec::new());
-    for (no, line) in lines {
-        let cells: Vec<&str> = line.split(',').collect();
-        if cells.len() != cols {
-            return Err(ParseError::Format(format!(
-                "line {} has {} columns; the header has {cols}",
-                no + 1,
-                cells.len()
-            )));
-        }
-        for (k, c) in cells.iter().enumerate() {
-            let x: f64 = c.trim().parse().map_err(|_| {
-                ParseError::Format(format!(
-                    "line {}, column {}: '{}' is not a number",
-                    no + 1,
-                    k + 1,
-                    c.trim()
-                ))
-            })?;
-            if k == 0 {
-                times.push(x)
-            } else {
-                points.push(x)
-            }
-        }
-    }
-    Trajectory::new(points, times, m).map_err(ParseError::Lte)
+    Trajectory::new(points, times, m)
 }
 
 #[cfg(test)]

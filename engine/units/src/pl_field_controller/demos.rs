@@ -1,78 +1,49 @@
 //! Demonstration files: CSV with a header and rows `demo, t, x1..xm` (`demo` an integer id;
 //! rows of one demonstration contiguous, times increasing within it). `#` comments and blank
-//! lines are skipped.
+//! lines are skipped (read by [`mimic_cosim::csv`]).
 
 use mimic_control::demo::Demonstration;
+use mimic_cosim::csv::{self, CsvError, Layout};
 use std::path::Path;
+
+/// The columns of a demonstration file.
+const LAYOUT: Layout = Layout { header: "demo, t, x1, .., xm", leading: "demo, t", min_columns: 3 };
 
 /// Why a demonstration file cannot be used.
 #[derive(Debug, thiserror::Error)]
 pub enum DemoFileError {
-    #[error("cannot read demonstrations {path}: {source}")]
-    Io {
-        path: String,
-        source: std::io::Error,
-    },
+    /// Unreadable, or not a table of numbers `demo, t, x1..xm`.
+    #[error(transparent)]
+    Csv(#[from] CsvError),
     #[error("demonstrations {path}: {reason}")]
     Format { path: String, reason: String },
 }
 
 /// Reads the demonstrations and their dimension `m`.
 pub fn read_demonstrations(path: &Path) -> Result<(Vec<Demonstration>, usize), DemoFileError> {
-    let shown = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|source| DemoFileError::Io {
-        path: shown.clone(),
-        source,
-    })?;
-    parse(&text).map_err(|reason| DemoFileError::Format {
-        path: shown,
+    let table = csv::read(path, "demonstrations", &LAYOUT)?;
+    demonstrations(&table).map_err(|reason| DemoFileError::Format {
+        path: path.display().to_string(),
         reason,
     })
 }
 
+/// Parses the text of a demonstration file (for the tests of the format).
+#[cfg(test)]
 pub(crate) fn parse(text: &str) -> Result<(Vec<Demonstration>, usize), String> {
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
-    let (_, header) = lines
-        .next()
-        .ok_or("empty; expected a header 'demo, t, x1, .., xm'")?;
-    let cols = header.split(',').count();
-    if cols < 3 {
-        return Err(format!(
-            "header '{header}' has {cols} columns; expected demo, t and at least one coordinate"
-        ));
-    }
-    let m = cols - 2;
+    demonstrations(&csv::parse(text, &LAYOUT)?)
+}
+
+/// The demonstrations of the table's rows (contiguous per `demo` id) and their dimension.
+fn demonstrations(table: &csv::Table) -> Result<(Vec<Demonstration>, usize), String> {
+    let m = table.columns() - 2;
     let mut demos: Vec<Demonstration> = Vec::new();
     let mut ids: Vec<i64> = Vec::new();
-    for (no, line) in lines {
-        let cells: Vec<&str> = line.split(',').map(str::trim).collect();
-        if cells.len() != cols {
-            return Err(format!(
-                "line {} has {} columns; the header has {cols}",
-                no + 1,
-                cells.len()
-            ));
-        }
-        let num = |k: usize| -> Result<f64, String> {
-            cells[k].parse::<f64>().map_err(|_| {
-                format!(
-                    "line {}, column {}: '{}' is not a number",
-                    no + 1,
-                    k + 1,
-                    cells[k]
-                )
-            })
-        };
-        let id = num(0)? as i64;
+    for (line, row) in table.rows() {
+        let id = row[0] as i64;
         if ids.last() != Some(&id) {
             if ids.contains(&id) {
-                return Err(format!(
-                    "line {}: rows of demonstration {id} are not contiguous",
-                    no + 1
-                ));
+                return Err(format!("line {line}: rows of demonstration {id} are not contiguous"));
             }
             ids.push(id);
             demos.push(Demonstration {
@@ -81,10 +52,8 @@ pub(crate) fn parse(text: &str) -> Result<(Vec<Demonstration>, usize), String> {
             });
         }
         let d = demos.last_mut().expect("pushed above");
-        d.times.push(num(1)?);
-        for k in 2..cols {
-            d.points.push(num(k)?);
-        }
+        d.times.push(row[1]);
+        d.points.extend_from_slice(&row[2..]);
     }
     if demos.is_empty() {
         return Err("no rows".into());

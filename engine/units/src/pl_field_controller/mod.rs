@@ -11,7 +11,8 @@
 //! goal, the start stays) and the field re-pointed in place; then `v = xdot(x)` of the field
 //! is output, scaled down to `max_speed` if faster. Nothing allocates in `do_step`.
 //!
-//! Parameters: `demonstrations` (file, required), `samples` (prototype points, 40),
+//! Parameters ([`PlFieldParams`]: every key with its type, default and doc; `mimic describe
+//! pl_field_controller --parameters`): `demonstrations` (file, required), `samples` (prototype points, 40),
 //! `components` (GMM states, 8), `reg` (GMM covariance regularization in m^2, 1e-6),
 //! `kappa_min` (0.5 1/s), `kappa_max` (10 1/s), `max_speed` (0.5 m/s), `obstacle_demo`
 //! (m, obstacle position during the demonstrations; required), `obstacle_half_extent` (m, box
@@ -29,10 +30,12 @@
 
 pub mod adapt;
 pub mod demos;
+pub mod params;
 
 use adapt::Adaptation;
 use mimic_control::demo::{EmOptions, PrototypeOptions, prototype};
 use mimic_control::pl_field::{PlField, kappa_from_covariances};
+pub use params::PlFieldParams;
 use mimic_cosim::description::{Capabilities, DescriptionBuilder, ModelDescription, VarSpec};
 use mimic_cosim::store::{Phase, VarStore};
 use mimic_cosim::{
@@ -78,74 +81,24 @@ pub struct PlFieldController {
     points: Vec<f64>,
 }
 
-fn invalid(key: &str, value: impl ToString, reason: impl ToString) -> ParamError {
-    ParamError::Invalid {
-        key: key.into(),
-        value: value.to_string(),
-        reason: reason.to_string(),
-    }
-}
-
-fn vec_param(p: &Params, key: &str, m: usize) -> Result<Vec<f64>, ParamError> {
-    if !p.contains(key) {
-        return Err(ParamError::Missing {
-            key: key.into(),
-            what: "an array of m numbers",
-        });
-    }
-    let v = p.f64_vec_or(key, &[])?;
-    if v.len() != m || v.iter().any(|x| !x.is_finite()) {
-        return Err(invalid(
-            key,
-            format!("{v:?}"),
-            format!("expected {m} finite numbers (the demonstrations' dimension)"),
-        ));
-    }
-    Ok(v)
-}
-
+/// Builds the unit: reads and checks its parameters ([`PlFieldParams`]), reads the
+/// demonstrations and builds the prototype, its field and its adaptation, declares the
+/// variables.
 pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
-    let path = p.path("demonstrations")?.ok_or(ParamError::Missing {
-        key: "demonstrations".into(),
-        what: "CSV file with columns demo, t, x1..xm",
-    })?;
-    let shown = format!("\"{}\"", path.display());
-    let (demos, m) =
-        demos::read_demonstrations(&path).map_err(|e| invalid("demonstrations", &shown, e))?;
-    let samples = p.usize_or("samples", 40)?;
-    let em = EmOptions {
-        components: p.usize_or("components", 8)?,
-        reg: p.f64_or("reg", 1e-6)?,
-        ..EmOptions::default()
-    };
-    let kappa_min = p.positive_or("kappa_min", 0.5)?;
-    let kappa_max = p.positive_or("kappa_max", 10.0)?;
-    let max_speed = p.positive_or("max_speed", 0.5)?;
-    let tube_start = p.positive_or("tube_start", 0.05)?;
-    let goal_radius = p.f64_or("goal_radius", 0.03)?;
-    let obstacle_demo = vec_param(p, "obstacle_demo", m)?;
-    let half_extent = vec_param(p, "obstacle_half_extent", m)?;
-    let goal_demo = vec_param(p, "goal_demo", m)?;
-    let proto = prototype(&demos, m, &PrototypeOptions { samples, em })
-        .map_err(|e| invalid("demonstrations", &shown, e))?;
-    let kappa = kappa_from_covariances(&proto.covs, m, kappa_min, kappa_max)
-        .map_err(|e| invalid("kappa_max", kappa_max, e))?;
-    let field = PlField::new(&proto.points, &proto.times, &kappa, m).map_err(|e| {
-        invalid(
-            "demonstrations",
-            &shown,
-            format!("the prototype gives no PL field: {e}"),
-        )
-    })?;
-    let adapt = Adaptation::new(
-        &proto.points,
-        &proto.times,
-        m,
-        &obstacle_demo,
-        &half_extent,
-        goal_radius,
-    )
-    .map_err(|e| invalid("obstacle_half_extent", format!("{half_extent:?}"), e))?;
+    let cfg: PlFieldParams = p.typed()?;
+    cfg.validate()?;
+    let shown = cfg.demonstrations.shown();
+    let (demos, m) = demos::read_demonstrations(cfg.demonstrations.path()).map_err(|e| ParamError::invalid("demonstrations", &shown, e))?;
+    cfg.check_dimension(m)?;
+    let em = EmOptions { components: cfg.components, reg: cfg.reg, ..EmOptions::default() };
+    let proto = prototype(&demos, m, &PrototypeOptions { samples: cfg.samples, em }).map_err(|e| ParamError::invalid("demonstrations", &shown, e))?;
+    let kappa = kappa_from_covariances(&proto.covs, m, cfg.kappa_min, cfg.kappa_max).map_err(|e| ParamError::invalid("kappa_max", cfg.kappa_max, e))?;
+    let field = PlField::new(&proto.points, &proto.times, &kappa, m)
+        .map_err(|e| ParamError::invalid("demonstrations", &shown, format!("the prototype gives no PL field: {e}")))?;
+    let adapt = Adaptation::new(&proto.points, &proto.times, m, &cfg.obstacle_demo, &cfg.obstacle_half_extent, cfg.goal_radius)
+        .map_err(|e| ParamError::invalid("obstacle_half_extent", format!("{:?}", cfg.obstacle_half_extent), e))?;
+    let (kappa_max, max_speed, tube_start) = (cfg.kappa_max, cfg.max_speed, cfg.tube_start);
+    let (obstacle_demo, goal_demo) = (cfg.obstacle_demo, cfg.goal_demo);
     let n = proto.times.len();
     let sigma: Vec<f64> = (0..n)
         .map(|i| {
@@ -333,7 +286,7 @@ impl PlFieldController {
         let (obstacle_shift, goal_shift) = self.shift.split_at(m);
         self.adapt
             .solve(obstacle_shift, goal_shift, &mut self.points)
-            .map_err(|e| UnitError::Failed(format!("LTE adaptation failed: {e}")))?;
+            .map_err(|e| UnitError::computation("LTE adaptation failed", e))?;
         self.field
             .set_trajectory(&self.points, &self.times)
             .map_err(|e| {

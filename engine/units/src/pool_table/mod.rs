@@ -254,7 +254,7 @@ impl PoolTable {
         let out = self
             .sim
             .simulate(&table, &stroke)
-            .map_err(|e| UnitError::Failed(format!("pool_table: stroke rejected: {e}")))?;
+            .map_err(|e| UnitError::computation("pool_table: stroke rejected", e))?;
         table = out.final_state;
         // a ball resting in a pocket jaw (beyond the cushion line) is not valid input for the
         // next stroke: it moves to the nearest free point of the playing area
@@ -288,7 +288,7 @@ impl Unit for PoolTable {
             let mut placed = table;
             placed.balls[0] = Ball::at_rest([p[0], p[1]]);
             mimic_pool::validate_state(self.sim.geometry(), &placed)
-                .map_err(|e| UnitError::Failed(format!("pool_table: cannot place the cue ball: {e}")))?;
+                .map_err(|e| UnitError::computation("pool_table: cannot place the cue ball", e))?;
             table = placed;
         }
         if self.triggered(self.v.shoot, self.v.seen_shoot) {

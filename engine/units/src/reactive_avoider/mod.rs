@@ -204,7 +204,7 @@ impl Unit for ReactiveAvoider {
             motion = self
                 .field
                 .iterate(&self.inputs.obstacles)
-                .map_err(|e| UnitError::Failed(format!("force-field iteration: {e}")))?;
+                .map_err(|e| UnitError::computation("force-field iteration", e))?;
         }
         self.store.put_f64(self.motion, motion);
         self.publish((t + step).as_secs_f64());

@@ -2,7 +2,8 @@
 //! task-space bias (2.39), growing exploration ratio, multiple sampling point expansion,
 //! reduced rewiring) when the unit is built, then plays the planned path.
 //!
-//! Parameters: `reference` (CSV `t, x1..xm`, m = 2 or 3, resolved against the system file),
+//! Parameters ([`RrtParams`]: every key with its type, default and doc; `mimic describe
+//! rrt_planner --parameters`): `reference` (CSV `t, x1..xm`, m = 2 or 3, resolved against the system file),
 //! `lo`, `hi` (f64\[m\], the sampling box), `spheres` (flat `[c_1..c_m, r]*`), `boxes` (flat
 //! axis-aligned `[c_1..c_m, h_1..h_m]*`), `margin` (default 0.01), `iterations` (Table 2.4:
 //! 1000), `w1` (0.1), `w2` (1), `phi_r` (1e-4), `kappa_r` (0.6), `sigma_r` (10),
@@ -32,22 +33,22 @@ use mimic_cosim::{
     InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitResult, Value, ValueRef, VarType,
     forward_to_store,
 };
-use mimic_plan::Obstacle;
-use mimic_plan::potential::{PotentialParams, potential_field};
-use mimic_plan::rrt::{LaplacianParams, LteMetric, Scene, laplacian_rrt_star};
+use mimic_lte::Trajectory;
+use mimic_plan::PlanError;
+use mimic_plan::potential::potential_field;
+use mimic_plan::rrt::{LteMetric, Scene, laplacian_rrt_star};
 
 use crate::lte_planner::read_csv;
 
-pub const SUMMARY: &str =
-    "Laplacian-RRT* planner: plans around sphere/box obstacles at build time, then plays the path";
+pub mod params;
+pub use params::{RrtMethod, RrtParams};
 
 fn invalid(key: &str, value: impl ToString, reason: impl ToString) -> ParamError {
-    ParamError::Invalid {
-        key: key.into(),
-        value: value.to_string(),
-        reason: reason.to_string(),
-    }
+    ParamError::invalid(key, value, reason)
 }
+
+pub const SUMMARY: &str =
+    "Laplacian-RRT* planner: plans around sphere/box obstacles at build time, then plays the path";
 
 pub struct RrtPlanner {
     desc: ModelDescription,
@@ -72,139 +73,17 @@ struct Plan {
     ik_refused: usize,
 }
 
-/// Obstacles from a flat parameter list of `stride`-sized records.
-fn obstacles(
-    p: &Params,
-    key: &'static str,
-    m: usize,
-    out: &mut Vec<Obstacle>,
-) -> Result<(), ParamError> {
-    let flat = p.f64_vec_or(key, &[])?;
-    let stride = if key == "spheres" { m + 1 } else { 2 * m };
-    if flat.len() % stride != 0 {
-        return Err(invalid(
-            key,
-            format!("{} numbers", flat.len()),
-            format!("expected a multiple of {stride} ({key} in {m}D)"),
-        ));
-    }
-    for (k, rec) in flat.chunks_exact(stride).enumerate() {
-        let o = if key == "spheres" {
-            Obstacle::sphere(&rec[..m], rec[m])
-        } else {
-            Obstacle::cuboid(&rec[..m], &rec[m..])
-        };
-        out.push(o.map_err(|e| invalid(key, format!("record {k}"), e))?);
-    }
-    Ok(())
-}
-
+/// Builds the unit: reads and checks its parameters ([`RrtParams`]), reads the reference,
+/// plans, declares the variables.
 pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
-    let path = p.path("reference")?.ok_or(ParamError::Missing {
-        key: "reference".into(),
-        what: "CSV file with columns t, x1..xm",
-    })?;
-    let reference =
-        read_csv(&path).map_err(|e| invalid("reference", format!("\"{}\"", path.display()), e))?;
+    let cfg: RrtParams = p.typed()?;
+    cfg.validate(|key| p.contains(key))?;
+    let shown = cfg.reference.shown();
+    let reference = read_csv(cfg.reference.path()).map_err(|e| invalid("reference", &shown, e))?;
     let m = reference.dim();
-    let lo = p.f64_vec_or("lo", &[])?;
-    let hi = p.f64_vec_or("hi", &[])?;
-    let mut obs = Vec::new();
-    obstacles(p, "spheres", m, &mut obs)?;
-    obstacles(p, "boxes", m, &mut obs)?;
-    let margin = p.f64_or("margin", 0.01)?;
-    let scene = Scene::new(obs, &lo, &hi, margin).map_err(|e| invalid("lo/hi/margin", "", e))?;
-    let w1 = p.f64_or("w1", 0.1)?;
-    let w2 = p.f64_or("w2", 1.0)?;
-    let delay = p.f64_or("delay", 0.0)?;
-    if !(delay.is_finite() && delay >= 0.0) {
-        return Err(invalid("delay", delay, "must be finite and >= 0"));
-    }
-    let err = |e: mimic_plan::PlanError| invalid("reference", format!("\"{}\"", path.display()), e);
-    let method = p.choice_or(
-        "method",
-        "laplacian_rrt",
-        &["laplacian_rrt", "potential_field"],
-    )?;
-    // Both methods' parameters are read (a system file may carry both; `--set` picks one).
-    let gains = PotentialParams {
-        kr: p.f64_or("kr", 1.0)?,
-        d0: p.f64_or("d0", 0.05)?,
-        ka: p.f64_or("ka", 0.2)?,
-        max_step: p.f64_or("pf_step", 0.05)?,
-    };
-    let mut params = LaplacianParams::biased(
-        p.usize_or("iterations", 1000)?,
-        p.f64_or("near_radius", 0.02)?,
-        p.usize_or("seed", 0)? as u64,
-    );
-    params.w1 = w1;
-    params.w2 = w2;
-    params.phi_r = p.f64_or("phi_r", 1e-4)?;
-    params.kappa_r = p.f64_or("kappa_r", 0.6)?;
-    params.sigma_r = p.usize_or("sigma_r", 10)?;
-    let reach = p.f64_vec_or("reach", &[])?;
-    if !reach.is_empty()
-        && (reach.len() != m + 1 || reach.iter().any(|x| !x.is_finite()) || reach[m] <= 0.0)
-    {
-        return Err(invalid(
-            "reach",
-            format!("{reach:?}"),
-            format!("expected [c_1..c_{m}, r], finite, r > 0"),
-        ));
-    }
-    // read for either method (unread parameters are refused); used by Laplacian-RRT* only
-    let mut ik = ik_veto(p, m)?;
-    let plan = if method == "potential_field" {
-        let r = potential_field(&reference, scene.obstacles(), &gains)
-            .map_err(|e| invalid("kr/d0/ka/pf_step", "", e))?;
-        let metric = LteMetric::new(&reference, w1, w2, 1).map_err(|e| invalid("w1/w2", "", e))?;
-        let d_sum = metric.d_sum(r.path.points()).map_err(err)?;
-        Plan {
-            times: r.path.times().to_vec(),
-            points: r.path.points().to_vec(),
-            d_sum,
-            end_error: r.end_error,
-            nodes: 0,
-            ik_checks: 0,
-            ik_refused: 0,
-        }
-    } else {
-        // IK-feasibility veto (Sec. 2.10.3): the segment's end must be inside the reach sphere
-        // (cheap necessary condition, checked first) and, with `ik_model`, reachable by the
-        // prioritized IK with the feet held and the COM over them.
-        let mut veto = |_: &[f64], to: &[f64], _: usize| {
-            let in_reach = reach.is_empty()
-                || to
-                    .iter()
-                    .zip(&reach[..m])
-                    .map(|(a, c)| (a - c).powi(2))
-                    .sum::<f64>()
-                    .sqrt()
-                    <= reach[m];
-            in_reach && ik.as_mut().is_none_or(|v| v.feasible(to))
-        };
-        let r = laplacian_rrt_star(&reference, &scene, &params, &mut veto).map_err(err)?;
-        let (ik_checks, ik_refused) = ik.as_ref().map_or((0, 0), |v| (v.checks, v.refused));
-        let n = r.path.len();
-        let end_error = r
-            .path
-            .point(n - 1)
-            .iter()
-            .zip(reference.point(reference.len() - 1))
-            .map(|(a, b)| (a - b).powi(2))
-            .sum::<f64>()
-            .sqrt();
-        Plan {
-            times: r.path.times().to_vec(),
-            points: r.path.points().to_vec(),
-            d_sum: r.d_sum,
-            end_error,
-            nodes: r.stats.tree_nodes,
-            ik_checks,
-            ik_refused,
-        }
-    };
+    let scene = Scene::new(cfg.obstacles(m)?, &cfg.lo, &cfg.hi, cfg.margin).map_err(|e| invalid("lo/hi/margin", "", e))?;
+    let mut ik = ik_veto(&cfg, m)?;
+    let plan = plan(&cfg, &reference, &scene, ik.as_mut(), &shown)?;
 
     let mut b = DescriptionBuilder::new("rrt_planner", SUMMARY).capabilities(Capabilities {
         can_get_and_set_state: true,
@@ -253,7 +132,7 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
         times: plan.times,
         path: plan.points,
         m,
-        delay,
+        delay: cfg.delay,
         scratch: vec![0.0; m],
     }))
 }
@@ -302,22 +181,60 @@ impl Unit for RrtPlanner {
     }
 }
 
-/// The IK veto of `ik_model` (MJCF, relative to the system file), `ik_site` ("r_hand"),
-/// `ik_tol` (0.01 m), `ik_iterations` (30); `None` without `ik_model`. 3D paths only.
-fn ik_veto(p: &Params, m: usize) -> Result<Option<ik_veto::IkVeto>, ParamError> {
-    let Some(path) = p.path("ik_model")? else {
+/// The IK veto of `ik_model` (MJCF, relative to the system file), `ik_site`, `ik_tol`,
+/// `ik_iterations`; `None` without `ik_model`. 3D paths only.
+fn ik_veto(cfg: &RrtParams, m: usize) -> Result<Option<ik_veto::IkVeto>, ParamError> {
+    let Some(path) = &cfg.ik_model else {
         return Ok(None);
     };
-    let site = p.str_or("ik_site", "r_hand")?;
-    let tol = p.positive_or("ik_tol", 0.01)?;
-    let iterations = p.usize_or("ik_iterations", 30)?;
     if m != 3 {
-        return Err(invalid("ik_model", path.display(), "the IK veto needs a 3D path"));
+        return Err(invalid("ik_model", path.path().display(), "the IK veto needs a 3D path"));
     }
-    let model = mimic_kin::Model::from_file(&path).map_err(|e| invalid("ik_model", path.display(), e))?;
-    ik_veto::IkVeto::new(model, &site, None, tol, iterations)
+    let model = mimic_kin::Model::from_file(path).map_err(|e| invalid("ik_model", path.path().display(), e))?;
+    ik_veto::IkVeto::new(model, &cfg.ik_site, None, cfg.ik_tol, cfg.ik_iterations)
         .map(Some)
-        .map_err(|e| invalid("ik_site", &site, e))
+        .map_err(|e| invalid("ik_site", &cfg.ik_site, e))
+}
+
+/// Plans with `cfg.method` (the potential field ignores the vetoes); a failure names the
+/// parameters, or the reference (`shown`) when the planner found no path.
+fn plan(cfg: &RrtParams, reference: &Trajectory, scene: &Scene, mut ik: Option<&mut ik_veto::IkVeto>, shown: &str) -> Result<Plan, ParamError> {
+    let m = reference.dim();
+    let err = |e: PlanError| invalid("reference", shown, e);
+    if cfg.method == RrtMethod::PotentialField {
+        let r = potential_field(reference, scene.obstacles(), &cfg.gains()).map_err(|e| invalid("kr/d0/ka/pf_step", "", e))?;
+        let metric = LteMetric::new(reference, cfg.w1, cfg.w2, 1).map_err(|e| invalid("w1/w2", "", e))?;
+        return Ok(Plan {
+            times: r.path.times().to_vec(),
+            points: r.path.points().to_vec(),
+            d_sum: metric.d_sum(r.path.points()).map_err(err)?,
+            end_error: r.end_error,
+            nodes: 0,
+            ik_checks: 0,
+            ik_refused: 0,
+        });
+    }
+    // IK-feasibility veto (Sec. 2.10.3): the segment's end must be inside the reach sphere
+    // (cheap necessary condition, checked first) and, with `ik_model`, reachable by the
+    // prioritized IK with the feet held and the COM over them.
+    let reach = &cfg.reach;
+    let mut veto = |_: &[f64], to: &[f64], _: usize| {
+        let in_reach = reach.is_empty() || to.iter().zip(&reach[..m]).map(|(a, c)| (a - c).powi(2)).sum::<f64>().sqrt() <= reach[m];
+        in_reach && ik.as_mut().is_none_or(|v| v.feasible(to))
+    };
+    let r = laplacian_rrt_star(reference, scene, &cfg.laplacian(), &mut veto).map_err(err)?;
+    let (ik_checks, ik_refused) = ik.as_ref().map_or((0, 0), |v| (v.checks, v.refused));
+    let n = r.path.len();
+    let end_error = r.path.point(n - 1).iter().zip(reference.point(reference.len() - 1)).map(|(a, b)| (a - b).powi(2)).sum::<f64>().sqrt();
+    Ok(Plan {
+        times: r.path.times().to_vec(),
+        points: r.path.points().to_vec(),
+        d_sum: r.d_sum,
+        end_error,
+        nodes: r.stats.tree_nodes,
+        ik_checks,
+        ik_refused,
+    })
 }
 
 mod ik_veto;

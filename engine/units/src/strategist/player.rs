@@ -142,7 +142,7 @@ impl PoolPlayer {
         let mut game = Game::in_progress(table, self.index as usize);
         game.group0 = group_of_code(self.store.i64(self.v.group0));
         game.ball_in_hand = self.store.bool(self.v.ball_in_hand);
-        let fail = |e: mimic_strategy::StrategyError| UnitError::Failed(format!("pool_strategist {}: {e}", self.index));
+        let fail = |e: mimic_strategy::StrategyError| UnitError::computation(format!("pool_strategist {}", self.index), e);
         let plan = match &self.role {
             Role::Robot(cfg) => Planner::new(&self.sim, cfg.clone(), self.reach.as_ref()).and_then(|p| p.plan(&game)).map_err(fail)?,
             Role::Human(h) => h.decide(&self.sim, &game).map_err(fail)?.0,

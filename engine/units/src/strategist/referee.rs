@@ -266,7 +266,7 @@ impl PoolReferee {
 
     fn after_shot(&mut self) -> UnitResult<()> {
         let out = self.outcome();
-        let v = self.game.apply(&Self::g(), &out).map_err(|e| UnitError::Failed(format!("pool_referee: {e}")))?;
+        let v = self.game.apply(&Self::g(), &out).map_err(|e| UnitError::computation("pool_referee", e))?;
         self.record(v);
         self.next_turn();
         Ok(())
@@ -289,7 +289,7 @@ impl PoolReferee {
 
     fn on_decision(&mut self, k: usize) -> UnitResult<()> {
         if self.store.i64(self.v.status[k]) == 1 {
-            let v = self.game.apply_unreachable().map_err(|e| UnitError::Failed(format!("pool_referee: {e}")))?;
+            let v = self.game.apply_unreachable().map_err(|e| UnitError::computation("pool_referee", e))?;
             self.record(v);
             self.next_turn();
             return Ok(());
@@ -303,7 +303,7 @@ impl PoolReferee {
         let place = if pl[0] != 0.0 { Some([pl[1], pl[2]]) } else { None };
         if let Some(p) = place {
             if self.game.ball_in_hand {
-                self.game.place_cue_ball(&Self::g(), p).map_err(|e| UnitError::Failed(format!("pool_referee: player {k}: {e}")))?;
+                self.game.place_cue_ball(&Self::g(), p).map_err(|e| UnitError::computation(format!("pool_referee: player {k}"), e))?;
             } else {
                 // Repositioning by the robot (Sec. 4.7 "with repositioning").
                 self.game.table.balls[0] = Ball::at_rest(p);

@@ -1,0 +1,317 @@
+//! # mimic-bin-the-litter
+//!
+//! The bin-the-litter experiment: the bin-the-litter scenario's two-hand plan (multiresolution
+//! LTE fit, force-field avoidance, cooperative coupling; thesis Sec. 2.10.2) and its carried
+//! objects. One kind, `bin_litter_planner`, used by `scenarios/bin_the_litter.toml` and
+//! `scenarios/bin_the_litter_distributed.toml`; [`register`] adds it to a
+//! [`mimic_cosim::Registry`], tagged with the experiment "bin_the_litter".
+//!
+//! `bin_litter_planner`: the hand targets and the carried objects of the bin-the-litter
+//! scenario (thesis Sec. 2.10.2, Table 2.3).
+//!
+//! At build time it reads the demonstration of both hands ([`demo`]) and plans both runs
+//! ([`plan`]): the imitation (multiresolution LTE fit to the robot and scene) and the
+//! adaptation (bag raised, cooperative hand coupling while the bag is held, force field around
+//! the book while the bin is carried). During the run it plays the chosen run back, stretched
+//! by `time_scale` after a `delay`, and moves the objects ([`objects`]).
+//!
+//! Object physics is simplified (the robot's motion and balance are fully simulated): the bin,
+//! the bag, the book and the bag's stand are mocap bodies of the MuJoCo scene without
+//! collision. While grasped, an object follows the *measured* hand (bin: left hand; bag: the
+//! hands' midpoint) with the offset it had at the grasp; a released bin is set down on the
+//! table top at the release point; a released bag is emptied into the bin (put inside it).
+//! The objects' weight does not load the robot.
+//!
+//! Parameters: `demo` (CSV, see [`demo`]), `mode` ("adaptation" | "imitation"), `time_scale`
+//! (2.0), `delay` (1.0 s), the scene (arrays of 3: `l_start`, `r_start`, `handle_stand`,
+//! `handle_table`, `bag_l`, `bag_r`, `dump_l`, `dump_r`, `bin_offset`, `bin_half`,
+//! `book_center`, `book_half`; `table_z`), `bag_raise` (0.40), LTE: `support_points` (50), `reconstruction` ("laplacian" | "affine"),
+//! `omega` (1e6), `omega_c` (1e4), force field (Table 2.3): `alpha` (0.001), `beta` (0.001),
+//! `gamma` (3), `phi` (0.001), `zeta` (0), plus `margin` (0.03), `influence` (0.10),
+//! `field_max_step` (0.15; with `phi = beta` the equilibrium displacement of a point is at most this), `field_iterations` (3000).
+//!
+//! Inputs: `l_hand`, `r_hand` (measured hand positions, 3). Outputs: `l_target`, `r_target`
+//! (the executed run), `l_imitation`, `r_imitation` (the imitation run, for comparison),
+//! `phase` (0 free, 1 bin carried, 2 bag held), `bin_pos`, `bag_pos`, `book_pos`,
+//! `stand_pos` (mocap positions), `planned_clearance` (2: imitation, adapted; bin to book).
+
+// NaN-aware checks read `!(x > 0.0)`; kernels index several arrays by one loop variable.
+#![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
+
+pub mod demo;
+pub mod objects;
+pub mod plan;
+
+use mimic_cosim::description::{Capabilities, DescriptionBuilder, ModelDescription, VarSpec};
+use mimic_cosim::store::VarStore;
+use mimic_cosim::{
+    InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitResult, Value, ValueRef, VarType,
+    forward_to_store, store_lifecycle,
+};
+use mimic_lte::multires::{Reconstruction, RotationInterp};
+use mimic_plan::field::FieldParams;
+use objects::{ObjectVars, Objects};
+use plan::{Adaptation, LteSettings, Plans, Scene};
+
+pub const SUMMARY: &str = "bin-the-litter planner: multiresolution LTE fit of a two-hand demonstration, force-field avoidance, cooperative coupling; plays the hand targets and moves the carried objects";
+
+/// Registers `bin_litter_planner` (experiment "bin_the_litter").
+pub fn register(r: &mut mimic_cosim::Registry) {
+    r.register_experiment("bin_the_litter", "bin_litter_planner", SUMMARY, |_ctx, p| build(p));
+}
+
+/// Why the planner cannot be built.
+#[derive(Debug, thiserror::Error)]
+pub enum BinLitterError {
+    #[error("demonstration {path}: {reason}")]
+    Demo { path: String, reason: String },
+    #[error("LTE: {0}")]
+    Lte(#[from] mimic_lte::LteError),
+    #[error("force field: {0}")]
+    Plan(#[from] mimic_plan::PlanError),
+}
+
+struct Vars {
+    l_target: ValueRef,
+    r_target: ValueRef,
+    l_imitation: ValueRef,
+    r_imitation: ValueRef,
+    phase: ValueRef,
+    objects: ObjectVars,
+}
+
+pub struct BinLitterPlanner {
+    desc: ModelDescription,
+    store: VarStore,
+    vars: Vars,
+    plans: Plans,
+    phase: Vec<i64>,
+    dt: f64,
+    time_scale: f64,
+    delay: f64,
+    adapted: bool,
+    objects: Objects,
+}
+
+fn invalid(key: &str, value: impl ToString, reason: impl ToString) -> ParamError {
+    ParamError::Invalid {
+        key: key.into(),
+        value: value.to_string(),
+        reason: reason.to_string(),
+    }
+}
+
+fn vec3(p: &Params, key: &str, default: [f64; 3]) -> Result<[f64; 3], ParamError> {
+    let v = p.f64_vec_or(key, &default)?;
+    v.as_slice()
+        .try_into()
+        .map_err(|_| invalid(key, format!("{v:?}"), "expected 3 numbers"))
+}
+
+fn scene(p: &Params) -> Result<Scene, ParamError> {
+    Ok(Scene {
+        l_start: vec3(p, "l_start", [0.087, 0.226, 0.692])?,
+        r_start: vec3(p, "r_start", [0.087, -0.226, 0.692])?,
+        handle_stand: vec3(p, "handle_stand", [0.24, 0.40, 0.80])?,
+        handle_table: vec3(p, "handle_table", [0.42, 0.0, 1.00])?,
+        bag_l: vec3(p, "bag_l", [0.37, -0.09, 0.80])?,
+        bag_r: vec3(p, "bag_r", [0.37, -0.29, 0.80])?,
+        dump_l: vec3(p, "dump_l", [0.42, 0.10, 1.06])?,
+        dump_r: vec3(p, "dump_r", [0.42, -0.10, 1.06])?,
+        bin_offset: vec3(p, "bin_offset", [0.0, 0.0, -0.20])?,
+        bin_half: vec3(p, "bin_half", [0.09, 0.09, 0.08])?,
+        book_center: vec3(p, "book_center", [0.40, 0.21, 0.735])?,
+        book_half: vec3(p, "book_half", [0.07, 0.07, 0.015])?,
+    })
+}
+
+/// Builds the unit: reads the demonstration and plans both runs.
+pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
+    let path = p.path("demo")?.ok_or(ParamError::Missing {
+        key: "demo".into(),
+        what: "CSV file t,lx,ly,lz,rx,ry,rz,phase",
+    })?;
+    let shown = format!("\"{}\"", path.display());
+    let demo = demo::read(&path).map_err(|e| invalid("demo", &shown, e))?;
+    let adapted = p.choice_or("mode", "adaptation", &["adaptation", "imitation"])? == "adaptation";
+    let time_scale = p.positive_or("time_scale", 2.0)?;
+    let delay = p.f64_or("delay", 1.0)?;
+    if delay < 0.0 {
+        return Err(invalid("delay", delay, "must be >= 0"));
+    }
+    let s = scene(p)?;
+    let table_z = p.f64_or("table_z", 0.72)?;
+    let ad = Adaptation {
+        bag_raise: p.f64_or("bag_raise", 0.40)?,
+        book: true,
+    };
+    let field = FieldParams {
+        alpha: p.f64_or("alpha", 0.001)?,
+        beta: p.f64_or("beta", 0.001)?,
+        gamma: p.f64_or("gamma", 3.0)?,
+        phi: p.f64_or("phi", 0.001)?,
+        epsilon: None,
+        zeta: p.f64_or("zeta", 0.0)?,
+        omega: p.f64_or("omega", 1e6)?,
+        margin: p.f64_or("margin", 0.03)?,
+        influence: p.positive_or("influence", 0.10)?,
+        max_step: p.positive_or("field_max_step", 0.15)?,
+        iterations: p.usize_or("field_iterations", 3000)?,
+        tolerance: 1e-7,
+        segment_distance: false,
+    };
+    let lte = LteSettings {
+        support_points: p.usize_or("support_points", 50)?,
+        reconstruction: match p
+            .choice_or("reconstruction", "laplacian", &["laplacian", "affine"])?
+            .as_str()
+        {
+            "affine" => Reconstruction::Affine,
+            _ => Reconstruction::Laplacian(RotationInterp::Slerp),
+        },
+        omega: field.omega,
+        omega_c: p.positive_or("omega_c", 1e4)?,
+        field,
+    };
+    let plans = plan::plan(&demo, &s, &ad, &lte).map_err(|e| invalid("demo", &shown, e))?;
+
+    let mut b = DescriptionBuilder::new("bin_litter_planner", SUMMARY).capabilities(Capabilities {
+        can_get_and_set_state: true,
+        can_serialize_state: true,
+        can_handle_variable_step_size: true,
+        can_return_early: false,
+    });
+    let run = if adapted {
+        &plans.adapted
+    } else {
+        &plans.imitation
+    };
+    let out3 = |b: &mut DescriptionBuilder, name: &str, start: &[f64], what: &str| {
+        b.var(
+            VarSpec::output(name, VarType::F64)
+                .dims(&[3])
+                .unit("m")
+                .start(Value::F64(start.to_vec()))
+                .describe(what),
+        )
+    };
+    let l_target = out3(
+        &mut b,
+        "l_target",
+        &run[0][0..3],
+        "left hand target (executed run)",
+    );
+    let r_target = out3(
+        &mut b,
+        "r_target",
+        &run[1][0..3],
+        "right hand target (executed run)",
+    );
+    let l_imitation = out3(
+        &mut b,
+        "l_imitation",
+        &plans.imitation[0][0..3],
+        "left hand, imitation run",
+    );
+    let r_imitation = out3(
+        &mut b,
+        "r_imitation",
+        &plans.imitation[1][0..3],
+        "right hand, imitation run",
+    );
+    let phase = b.var(
+        VarSpec::output("phase", VarType::I64)
+            .start(Value::I64(vec![0]))
+            .describe("0 free, 1 bin carried, 2 bag held"),
+    );
+    b.var(
+        VarSpec::parameter("planned_clearance", VarType::F64)
+            .dims(&[2])
+            .start(Value::F64(vec![
+                plans.planned_clearance.0,
+                plans.planned_clearance.1,
+            ]))
+            .describe("planned bin-to-book clearance: imitation, adapted (m)"),
+    );
+    b.var(
+        VarSpec::parameter("field_iterations", VarType::I64)
+            .start(Value::I64(vec![plans.field_iterations as i64]))
+            .describe("force-field iterations"),
+    );
+    let objects = Objects::new(&s, table_z, adapted, ad.bag_raise);
+    let object_vars = objects.declare(&mut b);
+    let desc = b.build();
+    let store = VarStore::new(&desc);
+    Ok(Box::new(BinLitterPlanner {
+        desc,
+        store,
+        vars: Vars {
+            l_target,
+            r_target,
+            l_imitation,
+            r_imitation,
+            phase,
+            objects: object_vars,
+        },
+        phase: demo.phase.clone(),
+        dt: demo.times[1] - demo.times[0],
+        plans,
+        time_scale,
+        delay,
+        adapted,
+        objects,
+    }))
+}
+
+/// Linear interpolation of a row-major `(n, 3)` trajectory at fractional sample `s`.
+fn sample(points: &[f64], s: f64, out: &mut [f64]) {
+    let n = points.len() / 3;
+    let i = (s.floor() as usize).min(n - 2);
+    let f = (s - i as f64).clamp(0.0, 1.0);
+    for k in 0..3 {
+        out[k] = points[3 * i + k] * (1.0 - f) + points[3 * (i + 1) + k] * f;
+    }
+}
+
+impl BinLitterPlanner {
+    fn publish(&mut self, t: f64) {
+        let n = self.phase.len();
+        let s = ((t - self.delay) / self.time_scale / self.dt).clamp(0.0, (n - 1) as f64);
+        let run = if self.adapted {
+            &self.plans.adapted
+        } else {
+            &self.plans.imitation
+        };
+        sample(&run[0], s, self.store.f64s_mut(self.vars.l_target));
+        sample(&run[1], s, self.store.f64s_mut(self.vars.r_target));
+        sample(
+            &self.plans.imitation[0],
+            s,
+            self.store.f64s_mut(self.vars.l_imitation),
+        );
+        sample(
+            &self.plans.imitation[1],
+            s,
+            self.store.f64s_mut(self.vars.r_imitation),
+        );
+        let ph = self.phase[(s.round() as usize).min(n - 1)];
+        self.store.put_i64(self.vars.phase, ph);
+        self.objects.update(&mut self.store, &self.vars.objects, ph);
+    }
+
+    fn init(&mut self, c: &InitConfig) -> UnitResult<()> {
+        self.objects.reset(&mut self.store, &self.vars.objects);
+        let _ = c;
+        Ok(())
+    }
+}
+
+impl Unit for BinLitterPlanner {
+    forward_to_store!(store, desc);
+    store_lifecycle!(store);
+
+    fn do_step(&mut self, t: Time, step: mimic_cosim::Duration) -> UnitResult<StepOutcome> {
+        self.publish((t + step).as_secs_f64());
+        Ok(StepOutcome::Complete)
+    }
+}

@@ -1,0 +1,271 @@
+//! The simulation study of Sec. 4.7: robot (Table 4.5) against the modelled human, many
+//! games per setting, both starting players, wins with two-sample tests (Figs. 4.7, 4.8).
+
+use indicatif::{ProgressBar, ProgressStyle};
+use mimic_pool::ShotSimulator;
+use rayon::prelude::*;
+
+use mimic_strategy::constraints::{ConstraintMode, ReachMap};
+use mimic_strategy::Result;
+use mimic_strategy::game::{Match, PlayerSpec};
+use mimic_strategy::human::{ChoiceRecord, HumanPlayer};
+use mimic_strategy::search::{OpponentModel, SearchConfig};
+
+/// One setting: how the robot treats its constraints, whether it models the human, its depth.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
+pub struct Setting {
+    pub constraints: ConstraintMode,
+    pub human_model: bool,
+    pub depth: u8,
+}
+
+impl Setting {
+    /// Short name, e.g. `without-repositioning/human/d1`.
+    pub fn name(&self) -> String {
+        let c = match self.constraints {
+            ConstraintMode::None => "without-constraints",
+            ConstraintMode::WithoutRepositioning => "without-repositioning",
+            ConstraintMode::WithRepositioning => "with-repositioning",
+            ConstraintMode::FakeRepositioning => "fake-repositioning",
+        };
+        format!("{c}/{}/d{}", if self.human_model { "human" } else { "nohuman" }, self.depth)
+    }
+
+    /// The setting named `name` as [`Setting::name`] writes it (`CONSTRAINTS/MODEL/dDEPTH`,
+    /// e.g. `without-constraints/human/d2`), or `None` for another string. Settings outside
+    /// Figs. 4.7/4.8 (depth 2, say) can be studied this way.
+    pub fn parse(name: &str) -> Option<Setting> {
+        let mut it = name.split('/');
+        let constraints = match it.next()? {
+            "without-constraints" => ConstraintMode::None,
+            "without-repositioning" => ConstraintMode::WithoutRepositioning,
+            "with-repositioning" => ConstraintMode::WithRepositioning,
+            "fake-repositioning" => ConstraintMode::FakeRepositioning,
+            _ => return Option::None,
+        };
+        let human_model = match it.next()? {
+            "human" => true,
+            "nohuman" => false,
+            _ => return Option::None,
+        };
+        let depth: u8 = it.next()?.strip_prefix('d')?.parse().ok()?;
+        if depth > 2 || it.next().is_some() {
+            return Option::None;
+        }
+        Some(Setting { constraints, human_model, depth })
+    }
+
+    /// The thesis' robot wins out of 2400 for this setting (Figs. 4.7, 4.8), if it has one.
+    pub fn thesis_wins(&self) -> Option<u32> {
+        use ConstraintMode::*;
+        match (self.constraints, self.human_model, self.depth) {
+            (None, false, 1) => Some(720),
+            (None, true, 1) => Some(794),
+            (WithoutRepositioning, false, 1) => Some(266),
+            (WithoutRepositioning, true, 1) => Some(319),
+            (WithRepositioning, false, 1) => Some(535),
+            (WithRepositioning, true, 1) => Some(597),
+            (WithoutRepositioning, true, 0) => Some(272),
+            (FakeRepositioning, true, 0) => Some(226),
+            (FakeRepositioning, true, 1) => Some(250),
+            _ => Option::None,
+        }
+    }
+}
+
+/// The nine distinct settings of Figs. 4.7 and 4.8.
+pub fn thesis_settings() -> Vec<Setting> {
+    use ConstraintMode::*;
+    let mut v = Vec::new();
+    for c in [None, WithoutRepositioning, WithRepositioning] {
+        for h in [false, true] {
+            v.push(Setting { constraints: c, human_model: h, depth: 1 });
+        }
+    }
+    v.push(Setting { constraints: WithoutRepositioning, human_model: true, depth: 0 });
+    v.push(Setting { constraints: FakeRepositioning, human_model: true, depth: 0 });
+    v.push(Setting { constraints: FakeRepositioning, human_model: true, depth: 1 });
+    v
+}
+
+/// The comparisons the thesis tests: (a, b, thesis p-value).
+pub fn thesis_comparisons() -> Vec<(Setting, Setting, Option<f64>)> {
+    use ConstraintMode::*;
+    let s = |c, h, d| Setting { constraints: c, human_model: h, depth: d };
+    vec![
+        (s(WithoutRepositioning, false, 1), s(WithoutRepositioning, true, 1), Some(0.019)),
+        (s(WithRepositioning, false, 1), s(WithRepositioning, true, 1), Some(0.035)),
+        (s(None, false, 1), s(None, true, 1), Some(0.022)),
+        (s(FakeRepositioning, true, 0), s(FakeRepositioning, true, 1), Some(0.24)),
+        (s(WithoutRepositioning, true, 0), s(WithoutRepositioning, true, 1), Some(0.039)),
+    ]
+}
+
+/// Per-setting result.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct SettingResult {
+    pub setting: Setting,
+    pub name: String,
+    pub games: usize,
+    pub robot_wins: usize,
+    pub human_wins: usize,
+    pub unfinished: usize,
+    /// Games abandoned because the simulator refused an executed stroke.
+    pub aborted: usize,
+    pub abort_reasons: Vec<String>,
+    /// Robot wins when the robot broke / when the human broke.
+    pub robot_wins_robot_first: usize,
+    pub robot_wins_human_first: usize,
+    pub robot_strokes: usize,
+    pub robot_successful: usize,
+    pub robot_fouls: usize,
+    pub human_strokes: usize,
+    pub human_successful: usize,
+    pub planning_shots: usize,
+    pub wall_s: f64,
+    /// CPU seconds of the whole process (all threads) spent on this setting, where the OS
+    /// reports it (Linux `/proc/self/stat`), else `None`.
+    pub cpu_s: Option<f64>,
+    pub thesis_wins: Option<u32>,
+    #[serde(skip)]
+    pub choices: Vec<ChoiceRecord>,
+}
+
+/// Study parameters.
+#[derive(Debug, Clone)]
+pub struct StudyConfig {
+    /// Games per starting player (thesis: 1200).
+    pub games_per_start: usize,
+    pub seed: u64,
+    /// Robot planner template (depth, constraints and opponent model are set per setting).
+    pub robot: SearchConfig,
+    pub human: HumanPlayer,
+    pub max_shots: usize,
+}
+
+/// Runs one setting: `games_per_start` games with each starting player, in parallel over
+/// games (each seeded by (seed, setting index, game index): reproducible for any thread count).
+pub fn run_setting<S: ShotSimulator + ?Sized>(sim: &S, reach: &ReachMap, cfg: &StudyConfig, setting: Setting, index: usize, bar: Option<&ProgressBar>) -> Result<SettingResult> {
+    let t0 = std::time::Instant::now();
+    let cpu0 = process_cpu_seconds();
+    let mut robot = cfg.robot.clone();
+    robot.depth = setting.depth;
+    robot.constraints = setting.constraints;
+    robot.opponent_model = if setting.human_model { OpponentModel::Human } else { OpponentModel::Rational };
+    robot.parallel = false; // parallel over games instead
+    // Robot is player 0.
+    let m = Match { max_shots: cfg.max_shots, ..Match::new(sim, [PlayerSpec::Robot(robot), PlayerSpec::Human(cfg.human)], Some(reach)) };
+    let n = cfg.games_per_start;
+    let recs: Vec<Result<mimic_strategy::game::GameRecord>> = (0..2 * n)
+        .into_par_iter()
+        .map(|i| {
+            let first = i % 2;
+            let seed = cfg.seed ^ ((index as u64) << 40) ^ (i as u64 / 2).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+            let r = m.play(first, seed);
+            if let Some(b) = bar {
+                b.inc(1);
+            }
+            r
+        })
+        .collect();
+    let mut res = SettingResult {
+        setting,
+        name: setting.name(),
+        games: 2 * n,
+        robot_wins: 0,
+        human_wins: 0,
+        unfinished: 0,
+        aborted: 0,
+        abort_reasons: Vec::new(),
+        robot_wins_robot_first: 0,
+        robot_wins_human_first: 0,
+        robot_strokes: 0,
+        robot_successful: 0,
+        robot_fouls: 0,
+        human_strokes: 0,
+        human_successful: 0,
+        planning_shots: 0,
+        wall_s: 0.0,
+        cpu_s: None,
+        thesis_wins: setting.thesis_wins(),
+        choices: Vec::new(),
+    };
+    for r in recs {
+        let r = r?;
+        if let Some(e) = &r.aborted {
+            res.aborted += 1;
+            res.abort_reasons.push(e.to_string());
+        }
+        match r.winner {
+            Some(0) => {
+                res.robot_wins += 1;
+                if r.first == 0 { res.robot_wins_robot_first += 1 } else { res.robot_wins_human_first += 1 }
+            }
+            Some(_) => res.human_wins += 1,
+            None => res.unfinished += 1,
+        }
+        res.robot_strokes += r.strokes(0);
+        res.robot_successful += r.successful(0);
+        res.robot_fouls += r.fouls(0);
+        res.human_strokes += r.strokes(1);
+        res.human_successful += r.successful(1);
+        res.planning_shots += r.planning_shots;
+        res.choices.extend(r.choices);
+    }
+    res.wall_s = t0.elapsed().as_secs_f64();
+    res.cpu_s = cpu0.zip(process_cpu_seconds()).map(|(a, b)| b - a);
+    Ok(res)
+}
+
+/// User + system CPU seconds of this process, all threads (Linux: fields 14 and 15 of
+/// `/proc/self/stat`, in the fixed 100 Hz USER_HZ ticks of that interface); `None` elsewhere.
+pub fn process_cpu_seconds() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    // The command name (field 2) is in parentheses and may hold spaces: split after it.
+    let rest = &stat[stat.rfind(')')? + 1..];
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    // rest starts at field 3; utime = field 14, stime = field 15.
+    let utime: f64 = f.get(11)?.parse().ok()?;
+    let stime: f64 = f.get(12)?.parse().ok()?;
+    Some((utime + stime) / 100.0)
+}
+
+/// Runs `settings` one after the other with one progress bar over all games.
+pub fn run_study<S: ShotSimulator + ?Sized>(sim: &S, reach: &ReachMap, cfg: &StudyConfig, settings: &[Setting], progress: bool) -> Result<Vec<SettingResult>> {
+    let total = (settings.len() * 2 * cfg.games_per_start) as u64;
+    let bar = progress.then(|| {
+        let b = ProgressBar::new(total);
+        b.set_style(ProgressStyle::with_template("{bar:40} {pos}/{len} games  {elapsed_precise} eta {eta}  {msg}").expect("static template"));
+        b
+    });
+    let mut out = Vec::with_capacity(settings.len());
+    for (i, s) in settings.iter().enumerate() {
+        if let Some(b) = &bar {
+            b.set_message(s.name());
+        }
+        out.push(run_setting(sim, reach, cfg, *s, i, bar.as_ref())?);
+    }
+    if let Some(b) = bar {
+        b.finish();
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn setting_names_round_trip_and_bad_names_are_refused() {
+        for s in thesis_settings() {
+            assert_eq!(Setting::parse(&s.name()), Some(s));
+        }
+        let d2 = Setting::parse("without-constraints/human/d2").unwrap();
+        assert_eq!((d2.constraints, d2.human_model, d2.depth), (ConstraintMode::None, true, 2));
+        assert_eq!(d2.thesis_wins(), None);
+        for bad in ["", "without-constraints/human", "without-constraints/human/d3", "sideways/human/d1", "without-constraints/maybe/d1", "without-constraints/human/d1/x", "without-constraints/human/1"] {
+            assert_eq!(Setting::parse(bad), None, "{bad}");
+        }
+    }
+}
+

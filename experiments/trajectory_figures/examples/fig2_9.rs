@@ -1,0 +1,108 @@
+//! Fig. 2.9 with its own parameters: the LTE force field (alpha_w = 0.05, beta_w = 0.05,
+//! gamma_w = 2, phi_w = 0.002, zeta_w = 0, omega = 1e6; `FieldParams::default()`) against
+//! Elastic Strips (k_c = 0.05, k_r = 0.02, d_0 = 3; `ElasticParams::default()`) on a straight
+//! and a sinusoidal reference past a disc, with E1 (2.18) and E2 measured; also the LTE field
+//! with the Table 2.3 (bin-the-litter) parameters in the same scene. Writes
+//! `fig2_9_{straight,sinusoid}_{reference,lte,es}.csv` and `fig2_9_summary.csv` into the
+//! directory given (read by `scripts/plots/plan_fig2_9.py`).
+//!
+//! `cargo run --release -p mimic-trajectory-figures --example fig2_9 -- out/fig2_9`
+
+use std::fmt::Write as _;
+use std::fs;
+use std::path::Path;
+
+use mimic_lte::similarity::{e1, e2};
+use mimic_lte::{OperatorSpec, Trajectory, Umbrella};
+use mimic_plan::Obstacle;
+use mimic_plan::elastic::{ElasticParams, elastic_strips};
+use mimic_plan::field::{FieldParams, avoid};
+use mimic_plan::obstacle::polyline_clearance;
+
+fn write(dir: &Path, name: &str, t: &Trajectory) {
+    let mut s = String::from("x,y\n");
+    for p in t.points().chunks_exact(2) {
+        writeln!(s, "{:.6},{:.6}", p[0], p[1]).unwrap();
+    }
+    fs::write(dir.join(name), s).unwrap();
+}
+
+fn main() {
+    let dir = std::env::args()
+        .nth(1)
+        .unwrap_or_else(|| "out/fig2_9".into());
+    let dir = Path::new(&dir);
+    fs::create_dir_all(dir).unwrap();
+    let n = 201;
+    let amp_ref = |shape: &str| if shape == "straight" { 0.0 } else { 2.0 };
+    let mut summary = String::from("shape,method,clearance,E1,E2,far_amplitude,iterations\n");
+    for shape in ["straight", "sinusoid"] {
+        let a = amp_ref(shape);
+        let pts: Vec<f64> = (0..n)
+            .flat_map(|i| {
+                let x = 40.0 * i as f64 / (n - 1) as f64;
+                [x, a * (2.0 * std::f64::consts::PI * x / 10.0).sin()]
+            })
+            .collect();
+        let r = Trajectory::equitemporal(pts, 2, 0.01).unwrap();
+        let obs = [Obstacle::sphere(&[22.5, a - 0.3], 1.5).unwrap()];
+        let fp = FieldParams {
+            iterations: 5000,
+            ..FieldParams::default()
+        };
+        let lte = avoid(&r, &obs, &fp).unwrap();
+        // Table 2.3 (bin-the-litter): alpha_w = beta_w = phi_w = 0.001, gamma_w = 3, eps_w = 0
+        // read as (2.33) with eps = 0 (the attraction row holds the current point)
+        let t23 = avoid(
+            &r,
+            &obs,
+            &FieldParams {
+                alpha: 0.001,
+                beta: 0.001,
+                gamma: 3.0,
+                phi: 0.001,
+                epsilon: Some(0.0),
+                iterations: 5000,
+                ..FieldParams::default()
+            },
+        )
+        .unwrap();
+        let es = elastic_strips(
+            &r,
+            &obs,
+            &ElasticParams {
+                iterations: 20_000,
+                ..ElasticParams::default()
+            },
+        )
+        .unwrap();
+        write(dir, &format!("fig2_9_{shape}_reference.csv"), &r);
+        write(dir, &format!("fig2_9_{shape}_lte.csv"), &lte.trajectory);
+        write(dir, &format!("fig2_9_{shape}_es.csv"), &es);
+        write(dir, &format!("fig2_9_{shape}_lte_t23.csv"), &t23.trajectory);
+        for (name, t, it) in [
+            ("LTE", &lte.trajectory, lte.iterations),
+            ("LTE Table 2.3", &t23.trajectory, t23.iterations),
+            ("Elastic Strips", &es, 20_000),
+        ] {
+            let c = polyline_clearance(&obs, t.points(), 2);
+            let e1v = e1(&r, t, &OperatorSpec::laplacian()).unwrap();
+            let e2v = e2(&r, t, Umbrella::Uniform).unwrap();
+            let far = t
+                .points()
+                .chunks(2)
+                .filter(|p| p[0] < 12.0)
+                .map(|p| p[1].abs())
+                .fold(0.0, f64::max);
+            println!(
+                "{shape:9} {name:15} clearance {c:.3} E1 {e1v:.3e} E2 {e2v:.3e} amplitude (x < 12) {far:.3} iterations {it}"
+            );
+            writeln!(
+                summary,
+                "{shape},{name},{c:.6},{e1v:.6e},{e2v:.6e},{far:.6},{it}"
+            )
+            .unwrap();
+        }
+    }
+    fs::write(dir.join("fig2_9_summary.csv"), summary).unwrap();
+}
