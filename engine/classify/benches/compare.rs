@@ -12,9 +12,7 @@ use mimic_classify::{BasisMethod, CurvatureTree, Path, PathView, TreeConfig, sim
 use std::hint::black_box;
 
 fn shape_path(class: usize, n: usize) -> Path {
-    let data = (0..n)
-        .flat_map(|k| base_shape(class, k as f64 / (n - 1) as f64))
-        .collect();
+    let data = (0..n).flat_map(|k| base_shape(class, k as f64 / (n - 1) as f64)).collect();
     Path::new(data, 3).unwrap()
 }
 
@@ -27,45 +25,22 @@ fn comparison(c: &mut Criterion) {
         let ta = CurvatureTree::build(a.view(), config).unwrap();
         let tb = CurvatureTree::build(b.view(), config).unwrap();
         for depth in [3, 5] {
-            group.bench_function(
-                BenchmarkId::new(format!("curvature_tree_{method:?}"), depth),
-                |bench| bench.iter(|| similarity(black_box(&ta), black_box(&tb), depth).unwrap()),
-            );
+            group.bench_function(BenchmarkId::new(format!("curvature_tree_{method:?}"), depth), |bench| {
+                bench.iter(|| similarity(black_box(&ta), black_box(&tb), depth).unwrap())
+            });
         }
     }
-    let (na, nb) = (
-        center_and_scale(a.view()).unwrap(),
-        center_and_scale(b.view()).unwrap(),
-    );
+    let (na, nb) = (center_and_scale(a.view()).unwrap(), center_and_scale(b.view()).unwrap());
     let mut scratch = Scratch::with_capacity(600);
     let label = format!("{}x{}", a.n_points(), b.n_points());
     group.bench_function(BenchmarkId::new("dtw_window_0.1", &label), |bench| {
-        bench.iter(|| {
-            dtw(
-                black_box(na.view()),
-                black_box(nb.view()),
-                0.1,
-                &mut scratch,
-            )
-            .unwrap()
-        })
+        bench.iter(|| dtw(black_box(na.view()), black_box(nb.view()), 0.1, &mut scratch).unwrap())
     });
     group.bench_function(BenchmarkId::new("lcss", &label), |bench| {
-        bench.iter(|| {
-            lcss_distance(
-                black_box(na.view()),
-                black_box(nb.view()),
-                0.25,
-                0.1,
-                &mut scratch,
-            )
-            .unwrap()
-        })
+        bench.iter(|| lcss_distance(black_box(na.view()), black_box(nb.view()), 0.25, 0.1, &mut scratch).unwrap())
     });
     group.bench_function(BenchmarkId::new("frechet", &label), |bench| {
-        bench.iter(|| {
-            discrete_frechet(black_box(na.view()), black_box(nb.view()), &mut scratch).unwrap()
-        })
+        bench.iter(|| discrete_frechet(black_box(na.view()), black_box(nb.view()), &mut scratch).unwrap())
     });
     group.finish();
 }
@@ -77,10 +52,7 @@ fn construction(c: &mut Criterion) {
         let p = shape_path(6, n);
         let view: PathView<'_> = p.view();
         group.bench_with_input(BenchmarkId::from_parameter(n), &n, |bench, _| {
-            bench.iter(|| {
-                CurvatureTree::build(black_box(view), TreeConfig::new(5, BasisMethod::Parent))
-                    .unwrap()
-            })
+            bench.iter(|| CurvatureTree::build(black_box(view), TreeConfig::new(5, BasisMethod::Parent)).unwrap())
         });
     }
     group.finish();

@@ -36,13 +36,7 @@ impl BasisMethod {
 
 /// Appends up to `needed` extra basis point indices for node `idx` to `out` (which is
 /// cleared first). Fewer than `needed` are returned only when the tree has no more points.
-pub(crate) fn extra_points(
-    tree: &ShapeTree,
-    idx: usize,
-    method: BasisMethod,
-    needed: usize,
-    out: &mut Vec<usize>,
-) {
+pub(crate) fn extra_points(tree: &ShapeTree, idx: usize, method: BasisMethod, needed: usize, out: &mut Vec<usize>) {
     out.clear();
     if needed == 0 {
         return;
@@ -50,12 +44,7 @@ pub(crate) fn extra_points(
     let nodes = tree.nodes();
     let node = nodes[idx];
     let offer = |k: usize, out: &mut Vec<usize>| -> bool {
-        if out.len() < needed
-            && k != node.start
-            && k != node.split
-            && k != node.end
-            && !out.contains(&k)
-        {
+        if out.len() < needed && k != node.start && k != node.split && k != node.end && !out.contains(&k) {
             out.push(k);
         }
         out.len() == needed

@@ -38,10 +38,7 @@ impl TreeConfig {
 /// Deserialization checks that the stored arrays are consistent (see
 /// [`ClassifyError::CorruptTree`]), so a damaged file cannot make a comparison panic.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(
-    try_from = "crate::tree_data::TreeData",
-    into = "crate::tree_data::TreeData"
-)]
+#[serde(try_from = "crate::tree_data::TreeData", into = "crate::tree_data::TreeData")]
 pub struct CurvatureTree {
     pub(crate) dim: usize,
     pub(crate) n_points: usize,
@@ -68,17 +65,11 @@ impl CurvatureTree {
             return Err(ClassifyError::DimensionTooSmall { dim: d, min: 2 });
         }
         if config.max_depth == 0 || config.max_depth > MAX_DEPTH {
-            return Err(ClassifyError::InvalidDepth {
-                depth: config.max_depth,
-                max: MAX_DEPTH,
-            });
+            return Err(ClassifyError::InvalidDepth { depth: config.max_depth, max: MAX_DEPTH });
         }
         let n = path.n_points();
         if n < 3 {
-            return Err(ClassifyError::TooFewPoints {
-                n_points: n,
-                needed: 3,
-            });
+            return Err(ClassifyError::TooFewPoints { n_points: n, needed: 3 });
         }
         let first = path.point(0);
         if (1..n).all(|k| path.point(k) == first) {
@@ -94,9 +85,7 @@ impl CurvatureTree {
         let data = path.as_slice();
         for (i, node) in shape.nodes()[..n_nodes].iter().enumerate() {
             extra_points(&shape, i, config.method, d - 2, &mut extra_idx);
-            let extra: Vec<Option<&[f64]>> = (0..d - 2)
-                .map(|k| extra_idx.get(k).map(|&p| path.point(p)))
-                .collect();
+            let extra: Vec<Option<&[f64]>> = (0..d - 2).map(|k| extra_idx.get(k).map(|&p| path.point(p))).collect();
             node_features(
                 d,
                 &data[node.start * d..(node.end + 1) * d],
@@ -105,9 +94,7 @@ impl CurvatureTree {
                 &mut features[i * stride..(i + 1) * stride],
             );
         }
-        let level_offsets = (0..=levels)
-            .map(|l| if l == 0 { 0 } else { shape.level_range(l).end })
-            .collect();
+        let level_offsets = (0..=levels).map(|l| if l == 0 { 0 } else { shape.level_range(l).end }).collect();
         Ok(Self {
             dim: d,
             n_points: n,
@@ -115,10 +102,7 @@ impl CurvatureTree {
             level_offsets,
             r_mid: shape.nodes()[..n_nodes].iter().map(|s| s.r[1]).collect(),
             features,
-            segments: shape.nodes()[..n_nodes]
-                .iter()
-                .map(|s| [s.start, s.split, s.end])
-                .collect(),
+            segments: shape.nodes()[..n_nodes].iter().map(|s| [s.start, s.split, s.end]).collect(),
         })
     }
 

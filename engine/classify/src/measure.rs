@@ -20,12 +20,7 @@ pub trait Measure {
     fn prepare(&self, path: PathView<'_>) -> Result<Self::Prepared>;
 
     /// The dissimilarity of `a` to `b`.
-    fn distance(
-        &self,
-        a: &Self::Prepared,
-        b: &Self::Prepared,
-        scratch: &mut Scratch,
-    ) -> Result<f64>;
+    fn distance(&self, a: &Self::Prepared, b: &Self::Prepared, scratch: &mut Scratch) -> Result<f64>;
 }
 
 /// `l_f` of Sec. 3.8 on trees built with `config`, compared down to `depth`.
@@ -41,10 +36,7 @@ impl Measure for CurvatureTreeMeasure {
     type Prepared = CurvatureTree;
 
     fn label(&self) -> String {
-        format!(
-            "curvature tree ({:?}, d = {})",
-            self.config.method, self.depth
-        )
+        format!("curvature tree ({:?}, d = {})", self.config.method, self.depth)
     }
 
     fn prepare(&self, path: PathView<'_>) -> Result<CurvatureTree> {

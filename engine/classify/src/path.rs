@@ -25,17 +25,10 @@ impl<'a> PathView<'a> {
             return Err(ClassifyError::DimensionTooSmall { dim, min: 1 });
         }
         if !data.len().is_multiple_of(dim) {
-            return Err(ClassifyError::ShapeMismatch {
-                len: data.len(),
-                dim,
-            });
+            return Err(ClassifyError::ShapeMismatch { len: data.len(), dim });
         }
         if let Some(i) = data.iter().position(|v| !v.is_finite()) {
-            return Err(ClassifyError::NonFinite {
-                point: i / dim,
-                coord: i % dim,
-                value: data[i],
-            });
+            return Err(ClassifyError::NonFinite { point: i / dim, coord: i % dim, value: data[i] });
         }
         Ok(Self { data, dim })
     }
@@ -63,10 +56,7 @@ impl<'a> PathView<'a> {
 
     /// Copies the view into an owned [`Path`].
     pub fn to_path(&self) -> Path {
-        Path {
-            data: self.data.to_vec(),
-            dim: self.dim,
-        }
+        Path { data: self.data.to_vec(), dim: self.dim }
     }
 }
 
@@ -102,10 +92,7 @@ impl Path {
 
     /// Borrowed view.
     pub fn view(&self) -> PathView<'_> {
-        PathView {
-            data: &self.data,
-            dim: self.dim,
-        }
+        PathView { data: &self.data, dim: self.dim }
     }
 
     /// Number of points `n`.

@@ -53,17 +53,10 @@ impl ShapeTree {
     pub fn build(path: PathView<'_>, max_depth: usize) -> Result<Self> {
         let n = path.n_points();
         if n < 3 {
-            return Err(ClassifyError::TooFewPoints {
-                n_points: n,
-                needed: 3,
-            });
+            return Err(ClassifyError::TooFewPoints { n_points: n, needed: 3 });
         }
         if max_depth == 0 {
-            return Err(ClassifyError::InvalidParameter {
-                name: "max_depth",
-                value: 0.0,
-                expected: "at least 1",
-            });
+            return Err(ClassifyError::InvalidParameter { name: "max_depth", value: 0.0, expected: "at least 1" });
         }
         let mut scratch = SplitScratch::default();
         let mut nodes = vec![ShapeNode {
@@ -111,10 +104,7 @@ impl ShapeTree {
             }
             level_offsets.push(nodes.len());
         }
-        Ok(Self {
-            nodes,
-            level_offsets,
-        })
+        Ok(Self { nodes, level_offsets })
     }
 
     /// All nodes, breadth first.

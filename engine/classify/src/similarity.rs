@@ -25,16 +25,10 @@ use crate::error::{ClassifyError, Result};
 
 fn check(a: &CurvatureTree, b: &CurvatureTree, depth: usize) -> Result<()> {
     if a.dim() != b.dim() {
-        return Err(ClassifyError::DimensionMismatch {
-            left: a.dim(),
-            right: b.dim(),
-        });
+        return Err(ClassifyError::DimensionMismatch { left: a.dim(), right: b.dim() });
     }
     if a.config().method != b.config().method {
-        return Err(ClassifyError::MethodMismatch {
-            left: a.config().method,
-            right: b.config().method,
-        });
+        return Err(ClassifyError::MethodMismatch { left: a.config().method, right: b.config().method });
     }
     let max = a.config().max_depth.min(b.config().max_depth);
     if depth == 0 || depth > max {
@@ -76,12 +70,7 @@ fn similarity_unchecked(a: &CurvatureTree, b: &CurvatureTree, depth: usize) -> f
             while j + 1 < lb.end && (rb[j + 1] - r).abs() < (rb[j] - r).abs() {
                 j += 1;
             }
-            level_sum += a
-                .node_features(i)
-                .iter()
-                .zip(b.node_features(j))
-                .map(|(x, y)| (x - y).abs())
-                .sum::<f64>();
+            level_sum += a.node_features(i).iter().zip(b.node_features(j)).map(|(x, y)| (x - y).abs()).sum::<f64>();
         }
         total += weight * level_sum;
     }

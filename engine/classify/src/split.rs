@@ -65,12 +65,7 @@ fn perpendicular_energy(outer: &[f64], chord: &[f64]) -> f64 {
 }
 
 /// The splitting point of the segment `[a, b]` of `path` by (3.38). Requires `b >= a + 2`.
-pub(crate) fn best_split(
-    path: PathView<'_>,
-    a: usize,
-    b: usize,
-    scratch: &mut SplitScratch,
-) -> usize {
+pub(crate) fn best_split(path: PathView<'_>, a: usize, b: usize, scratch: &mut SplitScratch) -> usize {
     debug_assert!(b >= a + 2);
     let d = path.dim();
     let m = b - a + 1;
@@ -140,10 +135,7 @@ pub(crate) fn best_split(
         energies.push(l_left + s_left + l_right + s_right);
     }
     let min = energies.iter().copied().fold(f64::INFINITY, f64::min);
-    let first = energies
-        .iter()
-        .position(|&e| e <= min + TIE_TOL * min.abs())
-        .unwrap_or(1);
+    let first = energies.iter().position(|&e| e <= min + TIE_TOL * min.abs()).unwrap_or(1);
     scratch.chord = chord;
     scratch.energy = energies;
     a + first

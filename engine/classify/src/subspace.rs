@@ -48,22 +48,12 @@ fn norm(a: &[f64]) -> f64 {
 ///
 /// `points` is the segment `[p_{s1}, ..., p_{s2}]` row-major; `split` is `p_s`; `extra`
 /// holds the extra basis points (`None` = missing, treated as a zero vector).
-pub(crate) fn node_features(
-    dim: usize,
-    segment: &[f64],
-    split: &[f64],
-    extra: &[Option<&[f64]>],
-    out: &mut [f64],
-) {
+pub(crate) fn node_features(dim: usize, segment: &[f64], split: &[f64], extra: &[Option<&[f64]>], out: &mut [f64]) {
     let d = dim;
     let start = &segment[..d];
     let end = &segment[segment.len() - d..];
     let v: Vec<f64> = (0..d).map(|r| split[r] - start[r]).collect();
-    let l_s = norm(&v)
-        + (0..d)
-            .map(|r| (end[r] - split[r]).powi(2))
-            .sum::<f64>()
-            .sqrt();
+    let l_s = norm(&v) + (0..d).map(|r| (end[r] - split[r]).powi(2)).sum::<f64>().sqrt();
 
     let mut basis: Vec<Vec<f64>> = Vec::with_capacity(d - 1);
     basis.push((0..d).map(|r| end[r] - start[r]).collect());
@@ -101,23 +91,13 @@ pub(crate) fn node_features(
                 perp.iter_mut().zip(e).for_each(|(x, y)| *x -= c * y);
             }
         }
-        lengths[q] = if l_s > 0.0 {
-            (2.0 * norm(&perp) / l_s).min(1.0)
-        } else {
-            0.0
-        };
+        lengths[q] = if l_s > 0.0 { (2.0 * norm(&perp) / l_s).min(1.0) } else { 0.0 };
 
         let cols = q + 1;
         let mat = DMatrix::from_fn(d, cols, |r, c| basis[c][r]);
         let sv = mat.singular_values();
-        let (lo, hi) = sv.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), &s| {
-            (lo.min(s), hi.max(s))
-        });
-        kappas[q] = if hi > 0.0 {
-            (lo / hi).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
+        let (lo, hi) = sv.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), &s| (lo.min(s), hi.max(s)));
+        kappas[q] = if hi > 0.0 { (lo / hi).clamp(0.0, 1.0) } else { 0.0 };
     }
 
     // PCA of the segment's points.
@@ -139,18 +119,10 @@ pub(crate) fn node_features(
         }
     }
     cov /= m as f64;
-    let mut eig: Vec<f64> = SymmetricEigen::new(cov)
-        .eigenvalues
-        .iter()
-        .map(|x| x.max(0.0))
-        .collect();
+    let mut eig: Vec<f64> = SymmetricEigen::new(cov).eigenvalues.iter().map(|x| x.max(0.0)).collect();
     eig.sort_by(|a, b| b.total_cmp(a));
     let top = eig[0];
     for (f, l) in lambdas.iter_mut().enumerate() {
-        *l = if top > 0.0 {
-            (eig[f] / top).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
+        *l = if top > 0.0 { (eig[f] / top).clamp(0.0, 1.0) } else { 0.0 };
     }
 }

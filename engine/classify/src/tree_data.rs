@@ -58,11 +58,7 @@ impl TryFrom<TreeData> for CurvatureTree {
         if t.features.len() != n_nodes * feature_len(t.dim) || t.segments.len() != n_nodes {
             return corrupt("feature or segment count does not match the node count");
         }
-        if t.features
-            .iter()
-            .chain(&t.r_mid)
-            .any(|v| !(0.0..=1.0).contains(v))
-        {
+        if t.features.iter().chain(&t.r_mid).any(|v| !(0.0..=1.0).contains(v)) {
             return corrupt("stored value outside [0, 1] or not finite");
         }
         for w in t.level_offsets.windows(2) {
@@ -70,10 +66,7 @@ impl TryFrom<TreeData> for CurvatureTree {
                 return corrupt("node positions not sorted within a level");
             }
         }
-        if t.segments
-            .iter()
-            .any(|&[s, m, e]| !(s < m && m < e && e < t.n_points))
-        {
+        if t.segments.iter().any(|&[s, m, e]| !(s < m && m < e && e < t.n_points)) {
             return corrupt("segment indices not start < split < end < n_points");
         }
         Ok(CurvatureTree {

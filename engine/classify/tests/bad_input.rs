@@ -4,10 +4,7 @@
 use mimic_classify::baselines::{Scratch, center_and_scale, discrete_frechet, dtw, lcss_distance};
 use mimic_classify::{BasisMethod, ClassifyError, CurvatureTree, PathView, TreeConfig, similarity};
 
-const PARENT5: TreeConfig = TreeConfig {
-    max_depth: 5,
-    method: BasisMethod::Parent,
-};
+const PARENT5: TreeConfig = TreeConfig { max_depth: 5, method: BasisMethod::Parent };
 
 fn build(data: &[f64], d: usize, config: TreeConfig) -> mimic_classify::Result<CurvatureTree> {
     CurvatureTree::build(PathView::new(data, d)?, config)
@@ -16,10 +13,7 @@ fn build(data: &[f64], d: usize, config: TreeConfig) -> mimic_classify::Result<C
 fn assert_sane(tree: &CurvatureTree) {
     for i in 0..tree.n_nodes() {
         for &v in tree.node_features(i) {
-            assert!(
-                v.is_finite() && (0.0..=1.0).contains(&v),
-                "node {i} value {v}"
-            );
+            assert!(v.is_finite() && (0.0..=1.0).contains(&v), "node {i} value {v}");
         }
     }
 }
@@ -38,17 +32,8 @@ fn fewer_than_three_points_is_a_typed_error() {
     for n in 0..3 {
         let data = helix(n);
         let err = build(&data, 3, PARENT5).unwrap_err();
-        assert_eq!(
-            err,
-            ClassifyError::TooFewPoints {
-                n_points: n,
-                needed: 3
-            }
-        );
-        assert!(
-            err.to_string().contains(&format!("{n} points"))
-                && err.to_string().contains("at least 3")
-        );
+        assert_eq!(err, ClassifyError::TooFewPoints { n_points: n, needed: 3 });
+        assert!(err.to_string().contains(&format!("{n} points")) && err.to_string().contains("at least 3"));
     }
 }
 
@@ -57,27 +42,10 @@ fn nan_and_infinity_name_the_point_and_coordinate() {
     let mut data = helix(10);
     data[3 * 4 + 1] = f64::NAN;
     let err = PathView::new(&data, 3).unwrap_err();
-    assert!(
-        matches!(
-            err,
-            ClassifyError::NonFinite {
-                point: 4,
-                coord: 1,
-                ..
-            }
-        ),
-        "{err:?}"
-    );
+    assert!(matches!(err, ClassifyError::NonFinite { point: 4, coord: 1, .. }), "{err:?}");
     assert!(err.to_string().contains("coordinate 1 of point 4"));
     data[3 * 4 + 1] = f64::NEG_INFINITY;
-    assert!(matches!(
-        PathView::new(&data, 3),
-        Err(ClassifyError::NonFinite {
-            point: 4,
-            coord: 1,
-            ..
-        })
-    ));
+    assert!(matches!(PathView::new(&data, 3), Err(ClassifyError::NonFinite { point: 4, coord: 1, .. })));
 }
 
 #[test]
@@ -86,32 +54,20 @@ fn ragged_buffer_and_zero_dimension_are_rejected() {
     let err = PathView::new(&data, 3).unwrap_err();
     assert_eq!(err, ClassifyError::ShapeMismatch { len: 7, dim: 3 });
     assert!(err.to_string().contains("multiple of 3"));
-    assert!(matches!(
-        PathView::new(&data, 0),
-        Err(ClassifyError::DimensionTooSmall { dim: 0, .. })
-    ));
+    assert!(matches!(PathView::new(&data, 0), Err(ClassifyError::DimensionTooSmall { dim: 0, .. })));
 }
 
 #[test]
 fn one_dimensional_paths_have_no_subspace() {
     let data: Vec<f64> = (0..10).map(|k| k as f64).collect();
-    assert_eq!(
-        build(&data, 1, PARENT5).unwrap_err(),
-        ClassifyError::DimensionTooSmall { dim: 1, min: 2 }
-    );
+    assert_eq!(build(&data, 1, PARENT5).unwrap_err(), ClassifyError::DimensionTooSmall { dim: 1, min: 2 });
 }
 
 #[test]
 fn all_points_coinciding_is_zero_extent() {
     let data = [1.5, -2.0, 3.0].repeat(20);
-    assert_eq!(
-        build(&data, 3, PARENT5).unwrap_err(),
-        ClassifyError::ZeroExtent { n_points: 20 }
-    );
-    assert!(matches!(
-        center_and_scale(PathView::new(&data, 3).unwrap()),
-        Err(ClassifyError::ZeroExtent { .. })
-    ));
+    assert_eq!(build(&data, 3, PARENT5).unwrap_err(), ClassifyError::ZeroExtent { n_points: 20 });
+    assert!(matches!(center_and_scale(PathView::new(&data, 3).unwrap()), Err(ClassifyError::ZeroExtent { .. })));
 }
 
 #[test]
@@ -124,14 +80,8 @@ fn depth_out_of_range_is_rejected() {
     let err = mimic_classify::ShapeTree::build(PathView::new(&data, 3).unwrap(), 0).unwrap_err();
     assert!(err.to_string().contains("max_depth") && err.to_string().contains("at least 1"));
     let t = build(&data, 3, TreeConfig::new(3, BasisMethod::Parent)).unwrap();
-    assert_eq!(
-        similarity(&t, &t, 4).unwrap_err(),
-        ClassifyError::InvalidDepth { depth: 4, max: 3 }
-    );
-    assert_eq!(
-        similarity(&t, &t, 0).unwrap_err(),
-        ClassifyError::InvalidDepth { depth: 0, max: 3 }
-    );
+    assert_eq!(similarity(&t, &t, 4).unwrap_err(), ClassifyError::InvalidDepth { depth: 4, max: 3 });
+    assert_eq!(similarity(&t, &t, 0).unwrap_err(), ClassifyError::InvalidDepth { depth: 0, max: 3 });
 }
 
 #[test]
@@ -139,10 +89,7 @@ fn mismatched_trees_are_rejected() {
     let a = build(&helix(40), 3, PARENT5).unwrap();
     let flat: Vec<f64> = helix(40).chunks(3).flat_map(|p| [p[0], p[1]]).collect();
     let b = build(&flat, 2, PARENT5).unwrap();
-    assert_eq!(
-        similarity(&a, &b, 2).unwrap_err(),
-        ClassifyError::DimensionMismatch { left: 3, right: 2 }
-    );
+    assert_eq!(similarity(&a, &b, 2).unwrap_err(), ClassifyError::DimensionMismatch { left: 3, right: 2 });
     let c = build(&helix(40), 3, TreeConfig::new(5, BasisMethod::Neighbor)).unwrap();
     let err = similarity(&a, &c, 2).unwrap_err();
     assert!(err.to_string().contains("Parent") && err.to_string().contains("Neighbor"));
@@ -201,15 +148,8 @@ fn collinear_path_has_zero_offsets_and_singular_plane_basis() {
         for i in 0..t.n_nodes() {
             let f = t.node_features(i); // [l'_2, l'_3, k'_2, k'_3, lam'_1, lam'_2, lam'_3]
             assert!(f[0] < 1e-7 && f[1] < 1e-7, "node {i}: offsets {f:?}");
-            assert!(
-                f[3] < 1e-7,
-                "node {i}: collinear basis must be singular, kappa'_3 = {}",
-                f[3]
-            );
-            assert!(
-                (f[4] - 1.0).abs() < 1e-12 && f[5] < 1e-9 && f[6] < 1e-9,
-                "node {i}: PCA {f:?}"
-            );
+            assert!(f[3] < 1e-7, "node {i}: collinear basis must be singular, kappa'_3 = {}", f[3]);
+            assert!((f[4] - 1.0).abs() < 1e-12 && f[5] < 1e-9 && f[6] < 1e-9, "node {i}: PCA {f:?}");
         }
     }
 }
@@ -241,68 +181,29 @@ fn short_path_stores_fewer_levels_and_missing_levels_cost_the_maximum() {
     let long = helix(200);
     let ts = build(&short, 3, PARENT5).unwrap();
     let tl = build(&long, 3, PARENT5).unwrap();
-    assert!(
-        ts.levels() < 5 && ts.levels() >= 2,
-        "levels {}",
-        ts.levels()
-    );
+    assert!(ts.levels() < 5 && ts.levels() >= 2, "levels {}", ts.levels());
     assert_sane(&ts);
     let stride = ts.stride() as f64;
     let have = similarity(&tl, &ts, ts.levels()).unwrap();
-    let penalty: f64 = (ts.levels() + 1..=5)
-        .map(|d| tl.level_range(d).len() as f64 * stride / 2f64.powi(d as i32))
-        .sum();
+    let penalty: f64 = (ts.levels() + 1..=5).map(|d| tl.level_range(d).len() as f64 * stride / 2f64.powi(d as i32)).sum();
     let full = similarity(&tl, &ts, 5).unwrap();
-    assert!(
-        (full - have - penalty).abs() < 1e-12,
-        "{full} != {have} + {penalty}"
-    );
+    assert!((full - have - penalty).abs() < 1e-12, "{full} != {have} + {penalty}");
     // the short tree against the long one only sums its own nodes
-    assert_eq!(
-        similarity(&ts, &tl, 5).unwrap(),
-        similarity(&ts, &tl, ts.levels()).unwrap()
-    );
+    assert_eq!(similarity(&ts, &tl, 5).unwrap(), similarity(&ts, &tl, ts.levels()).unwrap());
 }
 
 #[test]
 fn baselines_reject_bad_pairs_and_parameters() {
     let a = helix(10);
     let flat: Vec<f64> = a.chunks(3).flat_map(|p| [p[0], p[1]]).collect();
-    let (pa, pf) = (
-        PathView::new(&a, 3).unwrap(),
-        PathView::new(&flat, 2).unwrap(),
-    );
+    let (pa, pf) = (PathView::new(&a, 3).unwrap(), PathView::new(&flat, 2).unwrap());
     let empty = PathView::new(&[], 3).unwrap();
     let mut s = Scratch::default();
-    assert!(matches!(
-        dtw(pa, pf, 0.1, &mut s),
-        Err(ClassifyError::DimensionMismatch { left: 3, right: 2 })
-    ));
-    assert!(matches!(
-        discrete_frechet(pa, empty, &mut s),
-        Err(ClassifyError::TooFewPoints { n_points: 0, .. })
-    ));
+    assert!(matches!(dtw(pa, pf, 0.1, &mut s), Err(ClassifyError::DimensionMismatch { left: 3, right: 2 })));
+    assert!(matches!(discrete_frechet(pa, empty, &mut s), Err(ClassifyError::TooFewPoints { n_points: 0, .. })));
     let err = dtw(pa, pa, 1.5, &mut s).unwrap_err();
     assert!(err.to_string().contains("window") && err.to_string().contains("[0, 1]"));
-    assert!(matches!(
-        lcss_distance(pa, pa, 0.0, 0.1, &mut s),
-        Err(ClassifyError::InvalidParameter {
-            name: "epsilon",
-            ..
-        })
-    ));
-    assert!(matches!(
-        lcss_distance(pa, pa, f64::NAN, 0.1, &mut s),
-        Err(ClassifyError::InvalidParameter {
-            name: "epsilon",
-            ..
-        })
-    ));
-    assert!(matches!(
-        lcss_distance(pa, pa, 0.1, -0.1, &mut s),
-        Err(ClassifyError::InvalidParameter {
-            name: "time_window",
-            ..
-        })
-    ));
+    assert!(matches!(lcss_distance(pa, pa, 0.0, 0.1, &mut s), Err(ClassifyError::InvalidParameter { name: "epsilon", .. })));
+    assert!(matches!(lcss_distance(pa, pa, f64::NAN, 0.1, &mut s), Err(ClassifyError::InvalidParameter { name: "epsilon", .. })));
+    assert!(matches!(lcss_distance(pa, pa, 0.1, -0.1, &mut s), Err(ClassifyError::InvalidParameter { name: "time_window", .. })));
 }

@@ -10,11 +10,7 @@ use proptest::prelude::*;
 use std::collections::HashMap;
 
 fn dist(a: &[f64], b: &[f64]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).powi(2))
-        .sum::<f64>()
-        .sqrt()
+    a.iter().zip(b).map(|(x, y)| (x - y).powi(2)).sum::<f64>().sqrt()
 }
 
 /// Full-matrix DTW restricted to a predicate on cells; paths as vectors of points.
@@ -25,8 +21,7 @@ fn dtw_naive(a: &[Vec<f64>], b: &[Vec<f64>], allowed: impl Fn(usize, usize) -> b
     for i in 1..=n {
         for j in 1..=m {
             if allowed(i - 1, j - 1) {
-                g[i][j] =
-                    dist(&a[i - 1], &b[j - 1]) + g[i - 1][j].min(g[i][j - 1]).min(g[i - 1][j - 1]);
+                g[i][j] = dist(&a[i - 1], &b[j - 1]) + g[i - 1][j].min(g[i][j - 1]).min(g[i - 1][j - 1]);
             }
         }
     }
@@ -35,13 +30,7 @@ fn dtw_naive(a: &[Vec<f64>], b: &[Vec<f64>], allowed: impl Fn(usize, usize) -> b
 
 /// Eiter-Mannila recursion with memoisation, straight from the definition.
 fn frechet_naive(a: &[Vec<f64>], b: &[Vec<f64>]) -> f64 {
-    fn c(
-        i: usize,
-        j: usize,
-        a: &[Vec<f64>],
-        b: &[Vec<f64>],
-        memo: &mut HashMap<(usize, usize), f64>,
-    ) -> f64 {
+    fn c(i: usize, j: usize, a: &[Vec<f64>], b: &[Vec<f64>], memo: &mut HashMap<(usize, usize), f64>) -> f64 {
         if let Some(&v) = memo.get(&(i, j)) {
             return v;
         }
@@ -50,10 +39,7 @@ fn frechet_naive(a: &[Vec<f64>], b: &[Vec<f64>]) -> f64 {
             (0, 0) => d,
             (0, _) => c(0, j - 1, a, b, memo).max(d),
             (_, 0) => c(i - 1, 0, a, b, memo).max(d),
-            _ => c(i - 1, j, a, b, memo)
-                .min(c(i - 1, j - 1, a, b, memo))
-                .min(c(i, j - 1, a, b, memo))
-                .max(d),
+            _ => c(i - 1, j, a, b, memo).min(c(i - 1, j - 1, a, b, memo)).min(c(i, j - 1, a, b, memo)).max(d),
         };
         memo.insert((i, j), v);
         v
@@ -66,11 +52,7 @@ fn lcss_naive(n: usize, m: usize, matches: impl Fn(usize, usize) -> bool) -> usi
     let mut t = vec![vec![0usize; m + 1]; n + 1];
     for i in 1..=n {
         for j in 1..=m {
-            t[i][j] = if matches(i - 1, j - 1) {
-                t[i - 1][j - 1] + 1
-            } else {
-                t[i - 1][j].max(t[i][j - 1])
-            };
+            t[i][j] = if matches(i - 1, j - 1) { t[i - 1][j - 1] + 1 } else { t[i - 1][j].max(t[i][j - 1]) };
         }
     }
     t[n][m]

@@ -4,17 +4,11 @@ mod common;
 
 use approx::assert_abs_diff_eq;
 use common::walk;
-use mimic_classify::{
-    BasisMethod, CurvatureTree, PathView, TreeConfig, similarity, similarity_symmetric,
-};
+use mimic_classify::{BasisMethod, CurvatureTree, PathView, TreeConfig, similarity, similarity_symmetric};
 use proptest::prelude::*;
 
 fn build(data: &[f64], d: usize, depth: usize, method: BasisMethod) -> CurvatureTree {
-    CurvatureTree::build(
-        PathView::new(data, d).unwrap(),
-        TreeConfig::new(depth, method),
-    )
-    .unwrap()
+    CurvatureTree::build(PathView::new(data, d).unwrap(), TreeConfig::new(depth, method)).unwrap()
 }
 
 /// `l_f` by brute force from the public accessors: for every node of `a`, scan all nodes
@@ -25,17 +19,11 @@ fn l_f_reference(a: &CurvatureTree, b: &CurvatureTree, depth: usize) -> f64 {
         let weight = 0.5f64.powi(d as i32);
         for i in a.level_range(d) {
             let candidates: Vec<usize> = b.level_range(d).collect();
-            let diff = match candidates.iter().min_by(|&&x, &&y| {
-                (b.r_mid()[x] - a.r_mid()[i])
-                    .abs()
-                    .total_cmp(&(b.r_mid()[y] - a.r_mid()[i]).abs())
-            }) {
-                Some(&j) => a
-                    .node_features(i)
-                    .iter()
-                    .zip(b.node_features(j))
-                    .map(|(x, y)| (x - y).abs())
-                    .sum(),
+            let diff = match candidates
+                .iter()
+                .min_by(|&&x, &&y| (b.r_mid()[x] - a.r_mid()[i]).abs().total_cmp(&(b.r_mid()[y] - a.r_mid()[i]).abs()))
+            {
+                Some(&j) => a.node_features(i).iter().zip(b.node_features(j)).map(|(x, y)| (x - y).abs()).sum(),
                 None => a.stride() as f64,
             };
             total += weight * diff;
@@ -103,16 +91,9 @@ fn right_angle_corner_values_by_hand() {
     // diagonal the covariance is [[a, -b, 0], [-b, a, 0], [0, 0, 0]], lambda = a +- b
     let pts: Vec<[f64; 2]> = data.chunks(3).map(|p| [p[0], p[1]]).collect();
     let n = pts.len() as f64;
-    let mean = [
-        pts.iter().map(|p| p[0]).sum::<f64>() / n,
-        pts.iter().map(|p| p[1]).sum::<f64>() / n,
-    ];
+    let mean = [pts.iter().map(|p| p[0]).sum::<f64>() / n, pts.iter().map(|p| p[1]).sum::<f64>() / n];
     let cxx = pts.iter().map(|p| (p[0] - mean[0]).powi(2)).sum::<f64>() / n;
-    let cxy = pts
-        .iter()
-        .map(|p| (p[0] - mean[0]) * (p[1] - mean[1]))
-        .sum::<f64>()
-        / n;
+    let cxy = pts.iter().map(|p| (p[0] - mean[0]) * (p[1] - mean[1])).sum::<f64>() / n;
     let expected = (cxx - cxy.abs()) / (cxx + cxy.abs());
     assert_abs_diff_eq!(f[5], expected, epsilon = 1e-12);
     assert!(f[6] < 1e-15);
@@ -123,11 +104,7 @@ fn both_methods_agree_at_the_root_and_differ_below() {
     let data: Vec<f64> = (0..300)
         .flat_map(|k| {
             let t = k as f64 * 0.03;
-            [
-                t.cos() * (1.0 + 0.2 * t),
-                (1.5 * t).sin(),
-                0.3 * (0.7 * t).cos(),
-            ]
+            [t.cos() * (1.0 + 0.2 * t), (1.5 * t).sin(), 0.3 * (0.7 * t).cos()]
         })
         .collect();
     let tp = build(&data, 3, 4, BasisMethod::Parent);
@@ -135,51 +112,25 @@ fn both_methods_agree_at_the_root_and_differ_below() {
     assert_eq!(tp.node_features(0), tn.node_features(0));
     assert_eq!(tp.r_mid(), tn.r_mid());
     let differ = (1..tp.n_nodes()).any(|i| tp.node_features(i) != tn.node_features(i));
-    assert!(
-        differ,
-        "the extra basis points of the two methods should differ below the root"
-    );
+    assert!(differ, "the extra basis points of the two methods should differ below the root");
 }
 
 #[test]
 fn serde_round_trip_keeps_the_tree_and_its_distances() {
-    let a: Vec<f64> = (0..120)
-        .flat_map(|k| {
-            [
-                (k as f64 * 0.1).sin(),
-                k as f64 * 0.01,
-                (k as f64 * 0.05).cos(),
-            ]
-        })
-        .collect();
-    let b: Vec<f64> = (0..90)
-        .flat_map(|k| {
-            [
-                (k as f64 * 0.12).cos(),
-                (k as f64 * 0.07).sin(),
-                k as f64 * 0.02,
-            ]
-        })
-        .collect();
+    let a: Vec<f64> = (0..120).flat_map(|k| [(k as f64 * 0.1).sin(), k as f64 * 0.01, (k as f64 * 0.05).cos()]).collect();
+    let b: Vec<f64> = (0..90).flat_map(|k| [(k as f64 * 0.12).cos(), (k as f64 * 0.07).sin(), k as f64 * 0.02]).collect();
     let ta = build(&a, 3, 5, BasisMethod::Neighbor);
     let tb = build(&b, 3, 5, BasisMethod::Neighbor);
     let json = serde_json::to_string(&ta).unwrap();
     let back: CurvatureTree = serde_json::from_str(&json).unwrap();
     assert_eq!(back, ta);
-    assert_eq!(
-        similarity(&back, &tb, 5).unwrap(),
-        similarity(&ta, &tb, 5).unwrap()
-    );
+    assert_eq!(similarity(&back, &tb, 5).unwrap(), similarity(&ta, &tb, 5).unwrap());
 }
 
 #[test]
 fn deeper_comparison_adds_exactly_the_next_level() {
-    let a: Vec<f64> = (0..200)
-        .flat_map(|k| [(k as f64 * 0.04).sin(), (k as f64 * 0.09).cos()])
-        .collect();
-    let b: Vec<f64> = (0..150)
-        .flat_map(|k| [(k as f64 * 0.05).cos(), (k as f64 * 0.02).sin()])
-        .collect();
+    let a: Vec<f64> = (0..200).flat_map(|k| [(k as f64 * 0.04).sin(), (k as f64 * 0.09).cos()]).collect();
+    let b: Vec<f64> = (0..150).flat_map(|k| [(k as f64 * 0.05).cos(), (k as f64 * 0.02).sin()]).collect();
     let ta = build(&a, 2, 5, BasisMethod::Parent);
     let tb = build(&b, 2, 5, BasisMethod::Parent);
     let mut prev = 0.0;
@@ -194,15 +145,7 @@ fn deeper_comparison_adds_exactly_the_next_level() {
 
 #[test]
 fn corrupt_serialized_trees_are_rejected_not_compared() {
-    let a: Vec<f64> = (0..60)
-        .flat_map(|k| {
-            [
-                (k as f64 * 0.1).sin(),
-                (k as f64 * 0.2).cos(),
-                k as f64 * 0.01,
-            ]
-        })
-        .collect();
+    let a: Vec<f64> = (0..60).flat_map(|k| [(k as f64 * 0.1).sin(), (k as f64 * 0.2).cos(), k as f64 * 0.01]).collect();
     let t = build(&a, 3, 4, BasisMethod::Parent);
     let good: serde_json::Value = serde_json::to_value(&t).unwrap();
     let cases: [(&str, serde_json::Value); 5] = [

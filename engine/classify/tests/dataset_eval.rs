@@ -25,11 +25,7 @@ fn sets_have_the_thesis_sizes() {
     assert_eq!((six.len(), six.paths[0].dim()), (160, 6));
     for set in [&base, &paused, &six] {
         for (i, p) in set.paths.iter().enumerate() {
-            assert!(
-                (62..=564).contains(&p.n_points()),
-                "path {i}: {} points",
-                p.n_points()
-            );
+            assert!((62..=564).contains(&p.n_points()), "path {i}: {} points", p.n_points());
             assert_eq!(set.labels[i], i / 5);
         }
     }
@@ -39,15 +35,8 @@ fn sets_have_the_thesis_sizes() {
 #[test]
 fn same_seed_same_set_other_seed_other_set() {
     let cfg = DatasetConfig::default();
-    assert_eq!(
-        Dataset::base_3d(cfg).unwrap(),
-        Dataset::base_3d(cfg).unwrap()
-    );
-    let other = Dataset::base_3d(DatasetConfig {
-        seed: cfg.seed + 1,
-        ..cfg
-    })
-    .unwrap();
+    assert_eq!(Dataset::base_3d(cfg).unwrap(), Dataset::base_3d(cfg).unwrap());
+    let other = Dataset::base_3d(DatasetConfig { seed: cfg.seed + 1, ..cfg }).unwrap();
     assert_ne!(Dataset::base_3d(cfg).unwrap().paths[0], other.paths[0]);
 }
 
@@ -59,11 +48,7 @@ fn paused_classes_repeat_a_point_and_base_classes_do_not() {
         let mut best = 0;
         let mut run = 0;
         for i in 1..p.n_points() {
-            run = if p.point(i) == p.point(i - 1) {
-                run + 1
-            } else {
-                0
-            };
+            run = if p.point(i) == p.point(i - 1) { run + 1 } else { 0 };
             best = best.max(run);
         }
         best
@@ -73,10 +58,7 @@ fn paused_classes_repeat_a_point_and_base_classes_do_not() {
     }
     for k in 160..200 {
         let share = longest_run(k) as f64 / set.paths[k].n_points() as f64;
-        assert!(
-            (0.2..0.45).contains(&share),
-            "paused path {k}: pause share {share}"
-        );
+        assert!((0.2..0.45).contains(&share), "paused path {k}: pause share {share}");
     }
 }
 
@@ -89,21 +71,12 @@ fn noise_has_the_requested_deviation() {
         .paths
         .iter()
         .zip(&noisy.paths)
-        .flat_map(|(a, b)| {
-            a.as_slice()
-                .iter()
-                .zip(b.as_slice())
-                .map(|(x, y)| y - x)
-                .collect::<Vec<_>>()
-        })
+        .flat_map(|(a, b)| a.as_slice().iter().zip(b.as_slice()).map(|(x, y)| y - x).collect::<Vec<_>>())
         .collect();
     let n = diffs.len() as f64;
     let mean = diffs.iter().sum::<f64>() / n;
     let sd = (diffs.iter().map(|d| (d - mean).powi(2)).sum::<f64>() / n).sqrt();
-    assert!(
-        mean.abs() < 3e-4 && (sd - 0.01).abs() < 3e-4,
-        "mean {mean}, sd {sd}"
-    );
+    assert!(mean.abs() < 3e-4 && (sd - 0.01).abs() < 3e-4, "mean {mean}, sd {sd}");
     assert!(Dataset::noisy(cfg, -1.0).is_err());
 }
 
@@ -123,10 +96,7 @@ fn dendrogram_top_split_separates_well_separated_classes() {
     let pos: [f64; _] = [0.0, 0.2, 0.1, 10.0, 10.3, 9.9];
     let labels = [0, 0, 0, 1, 1, 1];
     let m = matrix(6, |i, j| (pos[i] - pos[j]).abs());
-    assert_eq!(
-        top_split(&m, &[0, 1, 2, 3, 4, 5]).unwrap(),
-        (vec![0, 1, 2], vec![3, 4, 5])
-    );
+    assert_eq!(top_split(&m, &[0, 1, 2, 3, 4, 5]).unwrap(), (vec![0, 1, 2], vec![3, 4, 5]));
     assert_eq!(dendrogram_accuracy(&m, &labels, 2).unwrap(), 1.0);
     // an outlier of class 1 at 30 becomes its own top cluster: the pair fails
     let pos: [f64; _] = [0.0, 0.2, 0.1, 10.0, 10.3, 30.0];
@@ -139,10 +109,7 @@ fn dendrogram_top_split_separates_well_separated_classes() {
 fn curvature_tree_classifies_the_generated_set_far_above_chance() {
     use mimic_classify::{BasisMethod, CurvatureTreeMeasure, TreeConfig};
     let set = Dataset::base_3d(DatasetConfig::default()).unwrap();
-    let measure = CurvatureTreeMeasure {
-        config: TreeConfig::new(5, BasisMethod::Neighbor),
-        depth: 5,
-    };
+    let measure = CurvatureTreeMeasure { config: TreeConfig::new(5, BasisMethod::Neighbor), depth: 5 };
     let m = DistanceMatrix::compute(&measure, &set.paths).unwrap();
     let acc = one_nn_accuracy(&m, &set.labels).unwrap();
     // chance is 1/32; docs/classify.md reports 93.1% for this set
@@ -154,29 +121,14 @@ fn arbitrary_orientation_changes_no_curvature_tree_distance() {
     // Theorem 5 on the data set: the generator draws the same stream and only scales the
     // rotation angle, so the two sets differ by one rigid motion per path.
     use mimic_classify::{BasisMethod, CurvatureTreeMeasure, TreeConfig};
-    let cfg = DatasetConfig {
-        samples_per_class: 2,
-        ..DatasetConfig::default()
-    };
+    let cfg = DatasetConfig { samples_per_class: 2, ..DatasetConfig::default() };
     let small = Dataset::base_3d(cfg).unwrap();
-    let any_pose = Dataset::base_3d(DatasetConfig {
-        max_rotation_deg: 180.0,
-        ..cfg
-    })
-    .unwrap();
+    let any_pose = Dataset::base_3d(DatasetConfig { max_rotation_deg: 180.0, ..cfg }).unwrap();
     for method in BasisMethod::ALL {
-        let measure = CurvatureTreeMeasure {
-            config: TreeConfig::new(5, method),
-            depth: 5,
-        };
+        let measure = CurvatureTreeMeasure { config: TreeConfig::new(5, method), depth: 5 };
         let a = DistanceMatrix::compute(&measure, &small.paths).unwrap();
         let b = DistanceMatrix::compute(&measure, &any_pose.paths).unwrap();
-        let worst = a
-            .values
-            .iter()
-            .zip(&b.values)
-            .map(|(x, y)| (x - y).abs())
-            .fold(0.0, f64::max);
+        let worst = a.values.iter().zip(&b.values).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
         assert!(worst < 1e-9, "{method:?}: largest change {worst}");
     }
 }
@@ -186,23 +138,9 @@ fn harness_rejects_mismatched_labels_and_items() {
     use mimic_classify::ClassifyError;
     let m = matrix(3, |i, j| (i as f64 - j as f64).abs());
     let err = one_nn_accuracy(&m, &[0, 1]).unwrap_err();
-    assert_eq!(
-        err,
-        ClassifyError::LengthMismatch {
-            what: "labels",
-            len: 2,
-            expected: 3
-        }
-    );
+    assert_eq!(err, ClassifyError::LengthMismatch { what: "labels", len: 2, expected: 3 });
     assert!(dendrogram_accuracy(&m, &[0; 4], 1).is_err());
     let err = top_split(&m, &[0, 7]).unwrap_err();
-    assert_eq!(
-        err,
-        ClassifyError::IndexOutOfRange {
-            what: "item",
-            index: 7,
-            len: 3
-        }
-    );
+    assert_eq!(err, ClassifyError::IndexOutOfRange { what: "item", index: 7, len: 3 });
     assert!(err.to_string().contains("expected < 3"));
 }

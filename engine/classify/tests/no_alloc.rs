@@ -10,30 +10,11 @@ static ALLOCATOR: mimic_alloc_count::CountingAllocator = mimic_alloc_count::Coun
 
 #[test]
 fn comparisons_do_not_allocate() {
-    let a: Vec<f64> = (0..300)
-        .flat_map(|k| {
-            [
-                (k as f64 * 0.03).sin(),
-                (k as f64 * 0.05).cos(),
-                k as f64 * 0.01,
-            ]
-        })
-        .collect();
-    let b: Vec<f64> = (0..200)
-        .flat_map(|k| {
-            [
-                (k as f64 * 0.04).cos(),
-                (k as f64 * 0.02).sin(),
-                k as f64 * 0.02,
-            ]
-        })
-        .collect();
+    let a: Vec<f64> = (0..300).flat_map(|k| [(k as f64 * 0.03).sin(), (k as f64 * 0.05).cos(), k as f64 * 0.01]).collect();
+    let b: Vec<f64> = (0..200).flat_map(|k| [(k as f64 * 0.04).cos(), (k as f64 * 0.02).sin(), k as f64 * 0.02]).collect();
     let (pa, pb) = (PathView::new(&a, 3).unwrap(), PathView::new(&b, 3).unwrap());
     let config = TreeConfig::new(5, BasisMethod::Parent);
-    let (ta, tb) = (
-        CurvatureTree::build(pa, config).unwrap(),
-        CurvatureTree::build(pb, config).unwrap(),
-    );
+    let (ta, tb) = (CurvatureTree::build(pa, config).unwrap(), CurvatureTree::build(pb, config).unwrap());
     let mut scratch = Scratch::with_capacity(300);
     // grow the scratch once
     dtw(pa, pb, 0.1, &mut scratch).unwrap();
@@ -50,10 +31,5 @@ fn comparisons_do_not_allocate() {
     sink += discrete_frechet(pa, pb, &mut scratch).unwrap();
     let after = allocations();
     assert!(sink.is_finite());
-    assert_eq!(
-        after - before,
-        0,
-        "the hot path allocated {} times",
-        after - before
-    );
+    assert_eq!(after - before, 0, "the hot path allocated {} times", after - before);
 }

@@ -16,24 +16,11 @@ fn energy(p: &[Vec<f64>], a: usize, i: usize, b: usize) -> f64 {
         let mut s = 0.0;
         for k in lo..=hi {
             if k > lo {
-                arc += p[k]
-                    .iter()
-                    .zip(&p[k - 1])
-                    .map(|(x, y)| (x - y).powi(2))
-                    .sum::<f64>()
-                    .sqrt();
+                arc += p[k].iter().zip(&p[k - 1]).map(|(x, y)| (x - y).powi(2)).sum::<f64>().sqrt();
             }
             let rel: Vec<f64> = p[k].iter().zip(&p[lo]).map(|(x, y)| x - y).collect();
-            let t = if c2 > 0.0 {
-                rel.iter().zip(&chord).map(|(x, y)| x * y).sum::<f64>() / c2
-            } else {
-                0.0
-            };
-            s += rel
-                .iter()
-                .zip(&chord)
-                .map(|(x, y)| (x - t * y).powi(2))
-                .sum::<f64>();
+            let t = if c2 > 0.0 { rel.iter().zip(&chord).map(|(x, y)| x * y).sum::<f64>() / c2 } else { 0.0 };
+            s += rel.iter().zip(&chord).map(|(x, y)| (x - t * y).powi(2)).sum::<f64>();
         }
         (hi - lo + 1) as f64 * arc * arc + s
     };
@@ -61,9 +48,7 @@ proptest! {
 #[test]
 fn equidistant_line_splits_in_the_middle() {
     // S = 0 on a straight line, so (3.38) minimizes m1 A1^2 + m2 A2^2: the middle index.
-    let data: Vec<f64> = (0..33)
-        .flat_map(|k| [0.5 * k as f64, 1.0, -0.25 * k as f64])
-        .collect();
+    let data: Vec<f64> = (0..33).flat_map(|k| [0.5 * k as f64, 1.0, -0.25 * k as f64]).collect();
     let tree = ShapeTree::build(PathView::new(&data, 3).unwrap(), 3).unwrap();
     let splits: Vec<usize> = tree.nodes().iter().map(|n| n.split).collect();
     assert_eq!(splits, vec![16, 8, 24, 4, 12, 20, 28]);

@@ -63,10 +63,7 @@ fn symmetric_arc_ties_resolve_the_same_way_in_every_pose() {
             [t.cos(), t.sin(), 0.1 * t]
         })
         .collect();
-    let b: Vec<f64> = a
-        .chunks(3)
-        .flat_map(|p| [3.0 * p[1] + 1.0, -3.0 * p[0], 3.0 * p[2] - 2.0])
-        .collect();
+    let b: Vec<f64> = a.chunks(3).flat_map(|p| [3.0 * p[1] + 1.0, -3.0 * p[0], 3.0 * p[2] - 2.0]).collect();
     for method in BasisMethod::ALL {
         let (ta, tb) = (tree(&a, 3, method), tree(&b, 3, method));
         for depth in 1..=5 {

@@ -41,7 +41,9 @@ pub fn parameters(registry: &Registry, kind: &str) -> Result<String> {
         bail!("unknown unit kind '{kind}'; known kinds: {}", registry.names().join(", "));
     };
     let Some(docs) = k.params else {
-        bail!("unit kind '{kind}' does not declare its parameters; its documentation lists them (an unknown key's error names the accepted ones)");
+        bail!(
+            "unit kind '{kind}' does not declare its parameters; its documentation lists them (an unknown key's error names the accepted ones)"
+        );
     };
     Ok(typed::table(&docs()))
 }

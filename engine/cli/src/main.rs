@@ -27,7 +27,9 @@ const EXIT_INVALID: u8 = 3;
 
 #[derive(Parser)]
 #[command(name = "mimic", version, about = "Co-simulation engine for robot motion imitation, adaptation and reasoning")]
-#[command(after_help = "Exit codes: 0 ok, 1 run failed, 2 bad command line, 3 invalid system file or unit kind, 4 transport failure (`mimic serve`).")]
+#[command(
+    after_help = "Exit codes: 0 ok, 1 run failed, 2 bad command line, 3 invalid system file or unit kind, 4 transport failure (`mimic serve`)."
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -269,26 +271,30 @@ fn main() -> ExitCode {
                 ExitCode::from(EXIT_INVALID)
             }
         },
-        Command::Describe { kind, parameters: true, .. } => match describe::parameters(&registry::registry(Default::default(), Role::Master), kind.as_deref().unwrap_or_default()) {
-            Ok(table) => {
-                print!("{table}");
-                ExitCode::SUCCESS
+        Command::Describe { kind, parameters: true, .. } => {
+            match describe::parameters(&registry::registry(Default::default(), Role::Master), kind.as_deref().unwrap_or_default()) {
+                Ok(table) => {
+                    print!("{table}");
+                    ExitCode::SUCCESS
+                }
+                Err(e) => {
+                    eprintln!("error: {e:#}");
+                    ExitCode::from(EXIT_INVALID)
+                }
             }
-            Err(e) => {
-                eprintln!("error: {e:#}");
-                ExitCode::from(EXIT_INVALID)
+        }
+        Command::Describe { kind, params, .. } => {
+            match describe::describe(&registry::registry(Default::default(), Role::Master), kind.as_deref().unwrap_or_default(), &params) {
+                Ok(xml) => {
+                    print!("{xml}");
+                    ExitCode::SUCCESS
+                }
+                Err(e) => {
+                    eprintln!("error: {e:#}");
+                    ExitCode::from(EXIT_INVALID)
+                }
             }
-        },
-        Command::Describe { kind, params, .. } => match describe::describe(&registry::registry(Default::default(), Role::Master), kind.as_deref().unwrap_or_default(), &params) {
-            Ok(xml) => {
-                print!("{xml}");
-                ExitCode::SUCCESS
-            }
-            Err(e) => {
-                eprintln!("error: {e:#}");
-                ExitCode::from(EXIT_INVALID)
-            }
-        },
+        }
         Command::Export { kind, params, set_file, output } => match export::export(&kind, &params, set_file.as_deref(), &output) {
             Ok(text) => {
                 println!("{text}");

@@ -36,14 +36,6 @@ pub fn run(system: &Path, effective: &Path, section: &file::ReportSection, out: 
         .args(&section.args)
         .stdout(if json { Stdio::from(std::io::stderr()) } else { Stdio::inherit() })
         .status()
-        .map_err(|source| ReportError::Spawn {
-            script: script.display().to_string(),
-            python: python.display().to_string(),
-            source,
-        })?;
-    if status.success() {
-        Ok(())
-    } else {
-        Err(ReportError::Failed { script: script.display().to_string(), status })
-    }
+        .map_err(|source| ReportError::Spawn { script: script.display().to_string(), python: python.display().to_string(), source })?;
+    if status.success() { Ok(()) } else { Err(ReportError::Failed { script: script.display().to_string(), status }) }
 }

@@ -27,30 +27,16 @@ fn bench(c: &mut Criterion) {
             Task::orientation(site("r_sole"), rr),
         ],
         vec![Task::com(Vector3::new(0.03, 0.0, 0.0)).axes([true, true, false])],
-        vec![
-            Task::position(site("l_hand"), Vector3::new(0.4, 0.3, 1.0)),
-            Task::position(site("r_hand"), Vector3::new(0.4, -0.3, 1.0)),
-        ],
+        vec![Task::position(site("l_hand"), Vector3::new(0.4, 0.3, 1.0)), Task::position(site("r_hand"), Vector3::new(0.4, -0.3, 1.0))],
     ];
-    let limited = IkParams {
-        damping: 1e-4,
-        ..IkParams::default()
-    };
+    let limited = IkParams { damping: 1e-4, ..IkParams::default() };
     let levels_clone = levels.clone();
     let mut ik = Ik::new(&m, levels.clone(), limited).unwrap();
-    let p = IkParams {
-        damping: 1e-4,
-        joint_limits: false,
-        ..IkParams::default()
-    };
+    let p = IkParams { damping: 1e-4, joint_limits: false, ..IkParams::default() };
     let mut free = Ik::new(&m, levels, p).unwrap();
     let mut dq = vec![0.0; m.nv];
-    c.bench_function("hrp4 prioritized IK step (feet / COM / hands)", |b| {
-        b.iter(|| ik.step(&m, black_box(&q), &mut dq).unwrap())
-    });
-    c.bench_function("hrp4 prioritized IK step, no joint limits", |b| {
-        b.iter(|| free.step(&m, black_box(&q), &mut dq).unwrap())
-    });
+    c.bench_function("hrp4 prioritized IK step (feet / COM / hands)", |b| b.iter(|| ik.step(&m, black_box(&q), &mut dq).unwrap()));
+    c.bench_function("hrp4 prioritized IK step, no joint limits", |b| b.iter(|| free.step(&m, black_box(&q), &mut dq).unwrap()));
     // feet / collision (three arm capsule pairs, 5 cm) / COM / hands crossed over: run the
     // crossing until the forearms are within the activation distance, bench there
     let g = |n: &str| m.geom_id(n).unwrap();
@@ -64,15 +50,9 @@ fn bench(c: &mut Criterion) {
         gain: 0.5,
     };
     let mut crossed = levels_clone;
-    crossed[2] = vec![
-        Task::position(site("l_hand"), Vector3::new(0.30, -0.12, 1.0)),
-        Task::position(site("r_hand"), Vector3::new(0.30, 0.12, 1.0)),
-    ];
-    let pc = IkParams {
-        damping: 1e-4,
-        max_step: 0.05,
-        ..IkParams::default()
-    };
+    crossed[2] =
+        vec![Task::position(site("l_hand"), Vector3::new(0.30, -0.12, 1.0)), Task::position(site("r_hand"), Vector3::new(0.30, 0.12, 1.0))];
+    let pc = IkParams { damping: 1e-4, max_step: 0.05, ..IkParams::default() };
     let mut col = Ik::with_collision(&m, crossed, pc, 1, ca).unwrap();
     let mut qc = q.clone();
     let mut active = 0;
@@ -94,10 +74,7 @@ fn bench(c: &mut Criterion) {
     let j = DMatrix::from_row_slice(3, 3, &[-0.3, -0.2, -0.1, 0.6, 0.3, 0.1, 1.0, 1.0, 1.0]);
     let mut dq3 = [0.0; 3];
     c.bench_function("LQR-IK control step (3 x 3, horizon 10)", |b| {
-        b.iter(|| {
-            lqr.control(black_box(&j), &[0.01, 0.0, 0.0], &[0.0; 3], &mut dq3)
-                .unwrap()
-        })
+        b.iter(|| lqr.control(black_box(&j), &[0.01, 0.0, 0.0], &[0.0; 3], &mut dq3).unwrap())
     });
     let a = DMatrix::from_row_slice(2, 2, &[1.0, 0.1, 0.0, 1.0]);
     let bm = DMatrix::from_row_slice(2, 1, &[0.005, 0.1]);

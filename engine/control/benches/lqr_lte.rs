@@ -19,10 +19,7 @@ fn q_ref(dt: f64, k: usize) -> [f64; 3] {
 }
 
 fn bench(c: &mut Criterion) {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../py-sims/models/planar3.xml"
-    );
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../py-sims/models/planar3.xml");
     let model = mimic_kin::Model::from_file(path).unwrap();
     let mut task = PlanarPose::new(model, "p3_ee").unwrap();
     // Fig. 3.2 at t = 0.8 s (near the singularity), shifted reference
@@ -45,61 +42,37 @@ fn bench(c: &mut Criterion) {
     task.eval(&q, &mut p, &mut j).unwrap();
     let mut dq = [0.0; 3];
     let mut ilqr = Ilqr::new(3, 3, IlqrParams::default()).unwrap();
-    c.bench_function(
-        "ILQR-IK control step (planar3, horizon 10, <= 20 iterations, cold start)",
-        |b| {
-            b.iter(|| {
-                ilqr.reset();
-                ilqr.control(&mut task, black_box(&q), &p_ref, &dq_ref, &mut dq)
-                    .unwrap()
-            })
-        },
-    );
+    c.bench_function("ILQR-IK control step (planar3, horizon 10, <= 20 iterations, cold start)", |b| {
+        b.iter(|| {
+            ilqr.reset();
+            ilqr.control(&mut task, black_box(&q), &p_ref, &dq_ref, &mut dq).unwrap()
+        })
+    });
     let mut lqr = LqrIk::new(3, 3, LqrIkParams::default()).unwrap();
     let err = [p[0] - p_ref[0], p[1] - p_ref[1], p[2] - p_ref[2]];
-    c.bench_function(
-        "LQR-IK control step incl. task evaluation (planar3, horizon 10)",
-        |b| {
-            b.iter(|| {
-                task.eval(black_box(&q), &mut p, &mut j).unwrap();
-                lqr.control(&j, &err, &dq_ref[..3], &mut dq).unwrap()
-            })
-        },
-    );
+    c.bench_function("LQR-IK control step incl. task evaluation (planar3, horizon 10)", |b| {
+        b.iter(|| {
+            task.eval(black_box(&q), &mut p, &mut j).unwrap();
+            lqr.control(&j, &err, &dq_ref[..3], &mut dq).unwrap()
+        })
+    });
 
     // cost augmentation, particle (Table 3.3), horizon 100
     let pt = Particle::default();
     let diag = |v: &[f64]| DMatrix::from_diagonal(&DVector::from_column_slice(v));
-    let mut ca = CostAugmentedLqr::new(
-        pt.a(),
-        pt.b(),
-        diag(&[1e4, 1e3]),
-        diag(&[1.0]),
-        diag(&[1e4, 1e3]),
-        diag(&[1.0]),
-    )
-    .unwrap();
+    let mut ca = CostAugmentedLqr::new(pt.a(), pt.b(), diag(&[1e4, 1e3]), diag(&[1.0]), diag(&[1e4, 1e3]), diag(&[1.0])).unwrap();
     let n = 100;
     let ph: Vec<f64> = (0..2 * (n + 1)).map(|i| (i as f64 * 0.01).sin()).collect();
     let pb: Vec<f64> = (0..2 * (n + 1)).map(|i| (i as f64 * 0.012).sin()).collect();
     let uh = vec![0.5; n];
     let ub = vec![0.3; n];
-    let hz = Horizon {
-        p_hat: &ph,
-        u_hat: &uh,
-        p_breve: &pb,
-        u_breve: &ub,
-        ref_scale: &[],
-    };
+    let hz = Horizon { p_hat: &ph, u_hat: &uh, p_breve: &pb, u_breve: &ub, ref_scale: &[] };
     let mut u = [0.0];
-    c.bench_function(
-        "cost-augmented LQR recursion (3.18) / App. B, horizon 100",
-        |b| b.iter(|| ca.control(black_box(&[0.1, 0.2]), &hz, &mut u).unwrap()),
-    );
+    c.bench_function("cost-augmented LQR recursion (3.18) / App. B, horizon 100", |b| {
+        b.iter(|| ca.control(black_box(&[0.1, 0.2]), &hz, &mut u).unwrap())
+    });
 
-    let xr: Vec<f64> = (0..601)
-        .map(|i| 0.5 * (1.0 - (std::f64::consts::TAU * i as f64 / 600.0).cos()))
-        .collect();
+    let xr: Vec<f64> = (0..601).map(|i| 0.5 * (1.0 - (std::f64::consts::TAU * i as f64 / 600.0).cos())).collect();
     let mut lte = LteReplanner::new(&xr, 1).unwrap();
     lte.pin(0, &[0.0]).unwrap();
     lte.pin(1, &[0.01]).unwrap();
@@ -113,33 +86,27 @@ fn bench(c: &mut Criterion) {
     });
     let mut rls = lte_rls(&xr, 1e3).unwrap();
     let mut i = 0usize;
-    c.bench_function(
-        "RLS update of the LTE plan, 601 samples (one new pin)",
-        |b| {
-            b.iter(|| {
-                i = (i + 1) % 500;
-                rls.update_unit(black_box(i), 1e3, xr[i] + 0.01).unwrap()
-            })
-        },
-    );
+    c.bench_function("RLS update of the LTE plan, 601 samples (one new pin)", |b| {
+        b.iter(|| {
+            i = (i + 1) % 500;
+            rls.update_unit(black_box(i), 1e3, xr[i] + 0.01).unwrap()
+        })
+    });
     // one full tracker step: replanning + recursion (the tracker advances; restart when done)
     let mk = || Tracker::new(&xr, TrackerParams::default()).unwrap();
     let mut tr = mk();
     let mut s = [0.0, 1.0];
-    c.bench_function(
-        "LQR/LTE tracker step (batch replan of 601 samples + horizon 100)",
-        |b| {
-            b.iter(|| {
-                if tr.sample() >= 590 {
-                    tr = mk();
-                    s = [0.0, 1.0];
-                }
-                let u = tr.step(black_box(s)).unwrap();
-                s = pt.step(s, u);
-                u
-            })
-        },
-    );
+    c.bench_function("LQR/LTE tracker step (batch replan of 601 samples + horizon 100)", |b| {
+        b.iter(|| {
+            if tr.sample() >= 590 {
+                tr = mk();
+                s = [0.0, 1.0];
+            }
+            let u = tr.step(black_box(s)).unwrap();
+            s = pt.step(s, u);
+            u
+        })
+    });
 }
 
 criterion_group! {

@@ -23,9 +23,7 @@ fn bench(c: &mut Criterion) {
         let f = PlField::new(&p, &t, &k, 3).unwrap();
         let x = [0.43, 0.05, 0.02];
         let mut v = [0.0; 3];
-        g.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
-            b.iter(|| f.velocity(black_box(&x), &mut v).unwrap())
-        });
+        g.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| b.iter(|| f.velocity(black_box(&x), &mut v).unwrap()));
     }
     g.finish();
     // the control-loop variant: nearest-segment search in a window around the last segment
@@ -36,18 +34,14 @@ fn bench(c: &mut Criterion) {
         let x = [0.43, 0.05, 0.02];
         let mut v = [0.0; 3];
         let hint = f.velocity(&x, &mut v).unwrap().segment;
-        g.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
-            b.iter(|| f.velocity_near(black_box(&x), hint, &mut v))
-        });
+        g.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| b.iter(|| f.velocity_near(black_box(&x), hint, &mut v)));
     }
     g.finish();
     let mut g = c.benchmark_group("pl_field_set_trajectory");
     for n in [10usize, 50, 200, 1000] {
         let (p, t, k) = path(n);
         let mut f = PlField::new(&p, &t, &k, 3).unwrap();
-        g.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
-            b.iter(|| f.set_trajectory(black_box(&p), &t).unwrap())
-        });
+        g.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| b.iter(|| f.set_trajectory(black_box(&p), &t).unwrap()));
     }
     g.finish();
 }

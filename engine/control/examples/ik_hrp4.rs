@@ -17,27 +17,19 @@ use nalgebra::Vector3;
 use std::time::Instant;
 
 fn main() {
-    let iterations: usize = std::env::args()
-        .nth(1)
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(100);
+    let iterations: usize = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(100);
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../py-sims/models/hrp4.xml");
     let m = Model::from_file(path).expect("hrp4 model");
     let site = |n: &str| m.site_id(n).expect("site");
     let mut q = m.qpos0.clone();
     let mut ws = m.workspace();
     m.forward(&q, &mut ws).unwrap();
-    let pose = |ws: &mimic_kin::Workspace, n: &str| {
-        (*ws.site_position(site(n)), ws.site_rotation(site(n)))
-    };
+    let pose = |ws: &mimic_kin::Workspace, n: &str| (*ws.site_position(site(n)), ws.site_rotation(site(n)));
     let ((lp, lr), (rp, rr)) = (pose(&ws, "l_sole"), pose(&ws, "r_sole"));
     let mode = std::env::args().nth(2).unwrap_or_default();
     // `crossing`: the hands cross over (the forearms meet, the collision level is active)
     let hands = if mode == "crossing" {
-        [
-            Vector3::new(0.30, -0.12, 1.0),
-            Vector3::new(0.30, 0.12, 1.0),
-        ]
+        [Vector3::new(0.30, -0.12, 1.0), Vector3::new(0.30, 0.12, 1.0)]
     } else {
         [Vector3::new(0.4, 0.3, 1.0), Vector3::new(0.4, -0.3, 1.0)]
     };
@@ -50,16 +42,9 @@ fn main() {
             Task::orientation(site("r_sole"), rr),
         ],
         vec![Task::com(com).axes([true, true, false])],
-        vec![
-            Task::position(site("l_hand"), hands[0]),
-            Task::position(site("r_hand"), hands[1]),
-        ],
+        vec![Task::position(site("l_hand"), hands[0]), Task::position(site("r_hand"), hands[1])],
     ];
-    let params = IkParams {
-        damping: 1e-4,
-        max_step: if mode == "crossing" { 0.05 } else { 0.1 },
-        ..IkParams::default()
-    };
+    let params = IkParams { damping: 1e-4, max_step: if mode == "crossing" { 0.05 } else { 0.1 }, ..IkParams::default() };
     let collision = mode == "collision" || mode == "crossing";
     let g = |n: &str| m.geom_id(n).expect("geom");
     let ca = mimic_control::collision::CollisionAvoidance {
@@ -97,19 +82,13 @@ fn main() {
         }
     }
     m.forward(&q, &mut ws).unwrap();
-    let hand_err = ((ws.site_position(site("l_hand")) - hands[0]).norm()
-        + (ws.site_position(site("r_hand")) - hands[1]).norm())
-        / 2.0;
-    let foot_err = ((ws.site_position(site("l_sole")) - lp).norm())
-        .max((ws.site_position(site("r_sole")) - rp).norm());
+    let hand_err = ((ws.site_position(site("l_hand")) - hands[0]).norm() + (ws.site_position(site("r_hand")) - hands[1]).norm()) / 2.0;
+    let foot_err = ((ws.site_position(site("l_sole")) - lp).norm()).max((ws.site_position(site("r_sole")) - rp).norm());
     let c = ws.subtree_com(mimic_kin::BodyId(0));
     let com_err = ((c.x - com.x).powi(2) + (c.y - com.y).powi(2)).sqrt();
     let mean = times.iter().sum::<f64>() / times.len() as f64;
     active_times.sort_by(|a, b| a.partial_cmp(b).unwrap());
-    let active_median = active_times
-        .get(active_times.len() / 2)
-        .copied()
-        .unwrap_or(f64::NAN);
+    let active_median = active_times.get(active_times.len() / 2).copied().unwrap_or(f64::NAN);
     let mut sorted = times.clone();
     sorted.sort_by(|a, b| a.partial_cmp(b).unwrap());
     println!(

@@ -22,18 +22,8 @@ fn corners(m: &mut Model) -> Vec<SiteId> {
     let mut out = Vec::new();
     for foot in ["l_sole", "r_sole"] {
         let base = m.sites[m.site_id(foot).expect("sole").0].clone();
-        for (x, y) in [
-            (0.112, 0.065),
-            (0.112, -0.065),
-            (-0.112, -0.065),
-            (-0.112, 0.065),
-        ] {
-            m.sites.push(Site {
-                name: None,
-                body: base.body,
-                pos: base.pos + base.quat * Vector3::new(x, y, 0.0),
-                quat: base.quat,
-            });
+        for (x, y) in [(0.112, 0.065), (0.112, -0.065), (-0.112, -0.065), (-0.112, 0.065)] {
+            m.sites.push(Site { name: None, body: base.body, pos: base.pos + base.quat * Vector3::new(x, y, 0.0), quat: base.quat });
             out.push(SiteId(m.sites.len() - 1));
         }
     }
@@ -42,20 +32,12 @@ fn corners(m: &mut Model) -> Vec<SiteId> {
 
 /// Hull (CCW, as points) of the sites' ground projections and the COM's smallest edge distance.
 fn polygon(ws: &Workspace, pts_sites: &[SiteId]) -> (Vec<[f64; 2]>, f64) {
-    let pts: Vec<[f64; 2]> = pts_sites
-        .iter()
-        .map(|s| [ws.site_position(*s).x, ws.site_position(*s).y])
-        .collect();
+    let pts: Vec<[f64; 2]> = pts_sites.iter().map(|s| [ws.site_position(*s).x, ws.site_position(*s).y]).collect();
     let (mut order, mut hull) = (Vec::new(), Vec::new());
     let nh = convex_hull_ccw(&pts, &mut order, &mut hull);
     let c = ws.subtree_com(BodyId(0));
-    let s = (0..nh)
-        .map(|e| {
-            edge_distance(pts[hull[e]], pts[hull[(e + 1) % nh]], [c.x, c.y])
-                .expect("edge")
-                .0
-        })
-        .fold(f64::INFINITY, f64::min);
+    let s =
+        (0..nh).map(|e| edge_distance(pts[hull[e]], pts[hull[(e + 1) % nh]], [c.x, c.y]).expect("edge").0).fold(f64::INFINITY, f64::min);
     (hull.iter().map(|&i| pts[i]).collect(), s)
 }
 
@@ -85,11 +67,7 @@ fn balance(path: &Path, out: &Path) {
             Task::position(site("l_hand"), Vector3::new(0.9, 0.25, 0.7)),
             Task::position(site("r_hand"), Vector3::new(0.9, -0.25, 0.7)),
         ]);
-        let p = IkParams {
-            damping: 1e-4,
-            max_step: 0.02,
-            ..IkParams::default()
-        };
+        let p = IkParams { damping: 1e-4, max_step: 0.02, ..IkParams::default() };
         let mut ik = Ik::new(&m, levels, p).expect("IK");
         let mut dq = vec![0.0; m.nv];
         let mut csv = String::from("step,com_x,com_y,margin,active,hand_x,hand_z\n");
@@ -103,11 +81,7 @@ fn balance(path: &Path, out: &Path) {
             let h = ws.site_position(site("l_hand"));
             writeln!(csv, "{k},{},{},{s},{active},{},{}", c.x, c.y, h.x, h.z).unwrap();
         }
-        let name = if support {
-            "balance_support.csv"
-        } else {
-            "balance_free.csv"
-        };
+        let name = if support { "balance_support.csv" } else { "balance_free.csv" };
         std::fs::write(out.join(name), csv).expect("write");
         if support {
             let (hull, _) = polygon(&ws, &cs);
@@ -126,48 +100,25 @@ fn imitation(path: &Path, out: &Path) {
     let mut q = m.qpos0.clone();
     let mut ws = m.workspace();
     m.forward(&q, &mut ws).unwrap();
-    let names = [
-        "r_shoulder_pitch",
-        "r_shoulder_roll",
-        "r_elbow",
-        "neck_yaw",
-        "neck_pitch",
-    ];
-    let joints: Vec<_> = names
-        .iter()
-        .map(|n| m.joint_id(n).expect("joint"))
-        .collect();
+    let names = ["r_shoulder_pitch", "r_shoulder_roll", "r_elbow", "neck_yaw", "neck_pitch"];
+    let joints: Vec<_> = names.iter().map(|n| m.joint_id(n).expect("joint")).collect();
     let adr: Vec<usize> = joints.iter().map(|j| m.joints[j.0].qpos_adr).collect();
     let q0: Vec<f64> = adr.iter().map(|&a| q[a]).collect();
     let demo = |k: usize| -> Vec<f64> {
         let t = k as f64 * 0.01;
         q0.iter()
             .enumerate()
-            .map(|(i, x)| {
-                x + 0.4 * (std::f64::consts::PI * t * (0.5 + 0.2 * i as f64)).sin()
-                    - [0.0, 0.3, 0.0, 0.0, 0.0][i]
-            })
+            .map(|(i, x)| x + 0.4 * (std::f64::consts::PI * t * (0.5 + 0.2 * i as f64)).sin() - [0.0, 0.3, 0.0, 0.0, 0.0][i])
             .collect()
     };
     let higher = vec![
         feet(&m, &ws),
         vec![Task::com(*ws.subtree_com(BodyId(0))).axes([true, true, false])],
-        vec![Task::position(
-            site("l_hand"),
-            Vector3::new(0.35, 0.25, 0.95),
-        )],
+        vec![Task::position(site("l_hand"), Vector3::new(0.35, 0.25, 0.95))],
     ];
     let mut levels = higher.clone();
-    levels.push(vec![
-        Task::imitation(&m, &joints, demo(1))
-            .expect("task")
-            .gain(2.0),
-    ]);
-    let p = IkParams {
-        damping: 1e-6,
-        joint_limits: false,
-        ..IkParams::default()
-    };
+    levels.push(vec![Task::imitation(&m, &joints, demo(1)).expect("task").gain(2.0)]);
+    let p = IkParams { damping: 1e-6, joint_limits: false, ..IkParams::default() };
     let mut ik = Ik::new(&m, levels, p.clone()).expect("IK");
     let mut solo = Ik::new(&m, higher, p).expect("IK");
     let (mut dq, mut dqn) = (vec![0.0; m.nv], vec![0.0; m.nv]);
@@ -196,16 +147,9 @@ fn imitation(path: &Path, out: &Path) {
 }
 
 fn main() {
-    let out = PathBuf::from(
-        std::env::args()
-            .nth(1)
-            .unwrap_or_else(|| "target/ik_tasks".into()),
-    );
+    let out = PathBuf::from(std::env::args().nth(1).unwrap_or_else(|| "target/ik_tasks".into()));
     std::fs::create_dir_all(&out).expect("output directory");
-    let path = PathBuf::from(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../py-sims/models/hrp4.xml"
-    ));
+    let path = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../py-sims/models/hrp4.xml"));
     balance(&path, &out);
     imitation(&path, &out);
     println!("wrote {}", out.display());

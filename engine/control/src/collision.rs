@@ -29,21 +29,11 @@ pub struct CollisionAvoidance {
 pub use mimic_kin::segment_closest_points as closest_points;
 
 /// Core segment `(start, end, radius)` of a sphere or capsule geom in world coordinates.
-pub fn core_segment(
-    model: &Model,
-    ws: &Workspace,
-    g: GeomId,
-) -> Result<(Vector3<f64>, Vector3<f64>, f64)> {
-    let geom = model
-        .geoms
-        .get(g.0)
-        .ok_or_else(|| ControlError::Parameter(format!("geom id {} out of range", g.0)))?;
+pub fn core_segment(model: &Model, ws: &Workspace, g: GeomId) -> Result<(Vector3<f64>, Vector3<f64>, f64)> {
+    let geom = model.geoms.get(g.0).ok_or_else(|| ControlError::Parameter(format!("geom id {} out of range", g.0)))?;
     let (radius, half) = match geom.shape {
         Shape::Sphere { radius } => (radius, 0.0),
-        Shape::Capsule {
-            radius,
-            half_length,
-        } => (radius, half_length),
+        Shape::Capsule { radius, half_length } => (radius, half_length),
         _ => {
             return Err(ControlError::Parameter(format!(
                 "collision avoidance needs sphere or capsule geoms; geom {} ({:?}) is not",
@@ -53,26 +43,17 @@ pub fn core_segment(
     };
     let pose = ws.geom_pose(model, g);
     let h = Vector3::new(0.0, 0.0, half);
-    Ok((
-        (pose * Point3::from(-h)).coords,
-        (pose * Point3::from(h)).coords,
-        radius,
-    ))
+    Ok(((pose * Point3::from(-h)).coords, (pose * Point3::from(h)).coords, radius))
 }
 
 impl CollisionAvoidance {
     /// Checks the pairs (sphere / capsule geoms of `model`) and the gains.
     pub fn validate(&self, model: &Model) -> Result<()> {
         if self.pairs.is_empty() {
-            return Err(ControlError::Parameter(
-                "collision level without pairs".into(),
-            ));
+            return Err(ControlError::Parameter("collision level without pairs".into()));
         }
-        if !(self.d_act > 0.0 && self.d_act.is_finite() && self.gain.is_finite() && self.gain > 0.0)
-        {
-            return Err(ControlError::Parameter(
-                "collision avoidance needs d_act > 0 and gain > 0".into(),
-            ));
+        if !(self.d_act > 0.0 && self.d_act.is_finite() && self.gain.is_finite() && self.gain > 0.0) {
+            return Err(ControlError::Parameter("collision avoidance needs d_act > 0 and gain > 0".into()));
         }
         let ws = model.workspace();
         for &(a, b) in &self.pairs {
@@ -119,9 +100,7 @@ impl CollisionAvoidance {
         model.point_jacobian(ws, model.geoms[a.0].body, &ca, jpa, jr)?;
         model.point_jacobian(ws, model.geoms[b.0].body, &cb, jpb, jr)?;
         for c in 0..jrow.len() {
-            jrow[c] = n.x * (jpa[(0, c)] - jpb[(0, c)])
-                + n.y * (jpa[(1, c)] - jpb[(1, c)])
-                + n.z * (jpa[(2, c)] - jpb[(2, c)]);
+            jrow[c] = n.x * (jpa[(0, c)] - jpb[(0, c)]) + n.y * (jpa[(1, c)] - jpb[(1, c)]) + n.z * (jpa[(2, c)] - jpb[(2, c)]);
         }
         Ok((d, self.gain * (self.d_act - d)))
     }

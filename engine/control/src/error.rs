@@ -8,11 +8,7 @@ pub enum ControlError {
     Kin(#[from] mimic_kin::KinError),
     /// A vector or matrix has the wrong size.
     #[error("{what} has size {got}, expected {expected}")]
-    Dimension {
-        what: &'static str,
-        expected: String,
-        got: String,
-    },
+    Dimension { what: &'static str, expected: String, got: String },
     /// A NaN or infinite value where a finite one is required.
     #[error("{0} is not finite")]
     NonFinite(&'static str),
@@ -24,19 +20,12 @@ pub enum ControlError {
     Parameter(String),
     /// An iteration did not converge.
     #[error("{what} did not converge in {iterations} iterations")]
-    NoConvergence {
-        what: &'static str,
-        iterations: usize,
-    },
+    NoConvergence { what: &'static str, iterations: usize },
 }
 
 /// `Result` with [`ControlError`].
 pub type Result<T> = std::result::Result<T, ControlError>;
 
 pub(crate) fn dim(what: &'static str, expected: impl ToString, got: impl ToString) -> ControlError {
-    ControlError::Dimension {
-        what,
-        expected: expected.to_string(),
-        got: got.to_string(),
-    }
+    ControlError::Dimension { what, expected: expected.to_string(), got: got.to_string() }
 }

@@ -41,11 +41,7 @@ pub enum TaskKind {
     /// goal ("keeping the projected COM within the support polygon") and gives the equality
     /// controller towards the polygon centre; we add the activation form of its collision
     /// task (rows only near the boundary), so the COM is free inside.
-    ComSupport {
-        points: Vec<SiteId>,
-        margin: f64,
-        band: f64,
-    },
+    ComSupport { points: Vec<SiteId>, margin: f64, band: f64 },
     /// Imitation task driven by a cost gradient (Sec. 3.4.1: `xdot_im = -K_im c_im`,
     /// `J_im = (d c_im / d q)^T`): one row, `c = 1/2 sum_i (q_i - r_i)^2` over the listed
     /// 1-dof joints (`(qpos address, dof)` pairs) against the demonstrated posture
@@ -54,19 +50,13 @@ pub enum TaskKind {
     /// gradient; we solve the one-row task with the level's WDLS inverse like every task
     /// (with `Wq = 0`: `dq = -gain c grad / |grad|^2`, i.e. `-gain/2 (q - r)` in the free
     /// directions), inside the null space of the higher levels.
-    Imitation {
-        joints: Vec<(usize, usize)>,
-        reference: Vec<f64>,
-    },
+    Imitation { joints: Vec<(usize, usize)>, reference: Vec<f64> },
     /// Imitation in task space, the thesis' own example of `c_im` ("the squared distance in
     /// task space", Sec. 3.4.1): one row, `c = 1/2 sum_i |p_i - r_i|^2` over the world
     /// positions `p_i` of `sites` against the demonstrated points `reference` (move them
     /// every step to follow a demonstration), row `dc/dq = sum_i (p_i - r_i)^T J_i`, desired
     /// velocity `-gain c`; solved like [`TaskKind::Imitation`].
-    ImitationPoints {
-        sites: Vec<SiteId>,
-        reference: Vec<Vector3<f64>>,
-    },
+    ImitationPoints { sites: Vec<SiteId>, reference: Vec<Vector3<f64>> },
 }
 
 /// One task: what, which world axes (rows), gain `K` (`xdot = K e`) and task weight (`Wx`).
@@ -80,12 +70,7 @@ pub struct Task {
 
 impl Task {
     fn new(kind: TaskKind) -> Task {
-        Task {
-            kind,
-            axes: [true; 3],
-            gain: 1.0,
-            weight: 1.0,
-        }
+        Task { kind, axes: [true; 3], gain: 1.0, weight: 1.0 }
     }
     /// Site position task, all three axes, gain 1, weight 1.
     pub fn position(site: SiteId, target: Vector3<f64>) -> Task {
@@ -117,45 +102,26 @@ impl Task {
     /// COM-in-support-polygon inequality over the ground projections of `points` (at least
     /// three, e.g. foot corners), active within `margin + band` of an edge; gain 1.
     pub fn com_support(points: Vec<SiteId>, margin: f64, band: f64) -> Task {
-        Task::new(TaskKind::ComSupport {
-            points,
-            margin,
-            band,
-        })
+        Task::new(TaskKind::ComSupport { points, margin, band })
     }
     /// Imitation of a demonstrated posture of the 1-dof (hinge / slide) `joints`; `reference`
     /// holds one value per joint. Errors on other joint kinds or wrong lengths.
-    pub fn imitation(
-        model: &Model,
-        joints: &[mimic_kin::JointId],
-        reference: Vec<f64>,
-    ) -> Result<Task> {
+    pub fn imitation(model: &Model, joints: &[mimic_kin::JointId], reference: Vec<f64>) -> Result<Task> {
         if reference.len() != joints.len() {
             return Err(dim("imitation reference", joints.len(), reference.len()));
         }
         let mut adr = Vec::with_capacity(joints.len());
         for j in joints {
-            let jt = model
-                .joints
-                .get(j.0)
-                .ok_or_else(|| dim("joint id", format!("< {}", model.joints.len()), j.0))?;
+            let jt = model.joints.get(j.0).ok_or_else(|| dim("joint id", format!("< {}", model.joints.len()), j.0))?;
             if !matches!(jt.kind, JointKind::Hinge | JointKind::Slide) {
-                return Err(ControlError::Parameter(format!(
-                    "imitation task: joint {:?} is not a hinge or slide joint",
-                    jt.name
-                )));
+                return Err(ControlError::Parameter(format!("imitation task: joint {:?} is not a hinge or slide joint", jt.name)));
             }
             adr.push((jt.qpos_adr, jt.dof_adr));
         }
         if joints.is_empty() {
-            return Err(ControlError::Parameter(
-                "imitation task without joints".into(),
-            ));
+            return Err(ControlError::Parameter("imitation task without joints".into()));
         }
-        Ok(Task::new(TaskKind::Imitation {
-            joints: adr,
-            reference,
-        }))
+        Ok(Task::new(TaskKind::Imitation { joints: adr, reference }))
     }
     /// Imitation of demonstrated world positions of `sites` (one `reference` point per
     /// site; [`TaskKind::ImitationPoints`]). Errors on wrong lengths or no sites.
@@ -176,16 +142,10 @@ impl Task {
 /// between construction and [`Ik::new`], so both check).
 fn check_imitation_points(sites: &[SiteId], reference: &[Vector3<f64>]) -> Result<()> {
     if reference.len() != sites.len() {
-        return Err(dim(
-            "imitation points reference",
-            sites.len(),
-            reference.len(),
-        ));
+        return Err(dim("imitation points reference", sites.len(), reference.len()));
     }
     if sites.is_empty() {
-        return Err(ControlError::Parameter(
-            "imitation points task without sites".into(),
-        ));
+        return Err(ControlError::Parameter("imitation points task without sites".into()));
     }
     Ok(())
 }
@@ -347,29 +307,20 @@ impl Ik {
             return Err(dim("joint_weights", nv, params.joint_weights.len()));
         }
         if !(params.damping >= 0.0 && params.w0 >= 0.0 && params.w1 >= 0.0 && params.max_step > 0.0)
-            || params
-                .joint_weights
-                .iter()
-                .any(|w| !(*w > 0.0 && w.is_finite()))
+            || params.joint_weights.iter().any(|w| !(*w > 0.0 && w.is_finite()))
         {
-            return Err(ControlError::Parameter(
-                "damping, w0, w1 must be >= 0 and joint weights > 0".into(),
-            ));
+            return Err(ControlError::Parameter("damping, w0, w1 must be >= 0 and joint weights > 0".into()));
         }
         let mut out = Vec::with_capacity(levels.len());
         let mut max_points = 0;
         for tasks in levels {
             let m: usize = tasks.iter().map(Task::rows).sum();
             if m == 0 {
-                return Err(ControlError::Parameter(
-                    "a priority level has no task rows".into(),
-                ));
+                return Err(ControlError::Parameter("a priority level has no task rows".into()));
             }
             for t in &tasks {
                 if !(t.gain.is_finite() && t.weight > 0.0 && t.weight.is_finite()) {
-                    return Err(ControlError::Parameter(
-                        "task gain finite, weight > 0".into(),
-                    ));
+                    return Err(ControlError::Parameter("task gain finite, weight > 0".into()));
                 }
                 let site_ok = |site: &SiteId| -> Result<()> {
                     if site.0 >= model.sites.len() {
@@ -378,14 +329,8 @@ impl Ik {
                     Ok(())
                 };
                 match &t.kind {
-                    TaskKind::Position { site, .. } | TaskKind::Orientation { site, .. } => {
-                        site_ok(site)?
-                    }
-                    TaskKind::ComSupport {
-                        points,
-                        margin,
-                        band,
-                    } => {
+                    TaskKind::Position { site, .. } | TaskKind::Orientation { site, .. } => site_ok(site)?,
+                    TaskKind::ComSupport { points, margin, band } => {
                         if points.len() < 3 {
                             return Err(ControlError::Parameter(format!(
                                 "COM support task needs at least 3 contact points, got {}",
@@ -393,9 +338,7 @@ impl Ik {
                             )));
                         }
                         if !(margin.is_finite() && band.is_finite() && *band >= 0.0) {
-                            return Err(ControlError::Parameter(
-                                "COM support task: margin finite, band finite and >= 0".into(),
-                            ));
+                            return Err(ControlError::Parameter("COM support task: margin finite, band finite and >= 0".into()));
                         }
                         points.iter().try_for_each(site_ok)?;
                         max_points = max_points.max(points.len());
@@ -405,9 +348,7 @@ impl Ik {
                             return Err(dim("imitation reference", joints.len(), reference.len()));
                         }
                         if joints.iter().any(|&(a, d)| a >= model.nq || d >= nv) {
-                            return Err(ControlError::Parameter(
-                                "imitation task: joint address out of range".into(),
-                            ));
+                            return Err(ControlError::Parameter("imitation task: joint address out of range".into()));
                         }
                     }
                     TaskKind::ImitationPoints { sites, reference } => {
@@ -451,25 +392,14 @@ impl Ik {
 
     /// As [`Ik::new`], plus a collision-avoidance level ([`CollisionAvoidance`], one row per
     /// pair) inserted at priority `at` (0 = highest; `levels.len()` = lowest).
-    pub fn with_collision(
-        model: &Model,
-        levels: Vec<Vec<Task>>,
-        params: IkParams,
-        at: usize,
-        collision: CollisionAvoidance,
-    ) -> Result<Ik> {
+    pub fn with_collision(model: &Model, levels: Vec<Vec<Task>>, params: IkParams, at: usize, collision: CollisionAvoidance) -> Result<Ik> {
         collision.validate(model)?;
         if at > levels.len() {
-            return Err(dim(
-                "collision level index",
-                format!("<= {}", levels.len()),
-                at,
-            ));
+            return Err(dim("collision level index", format!("<= {}", levels.len()), at));
         }
         let mut ik = Ik::new(model, levels, params)?;
         let (m, nv) = (collision.pairs.len(), model.nv);
-        ik.levels
-            .insert(at, Level::new(Vec::new(), Some(collision), m, nv));
+        ik.levels.insert(at, Level::new(Vec::new(), Some(collision), m, nv));
         Ok(ik)
     }
 
@@ -531,11 +461,7 @@ impl Ik {
         // the joint-limit passes: once per step
         let nv = self.nv;
         for lv in &mut self.levels {
-            lv.report.manipulability = if lv.active == 0 {
-                0.0
-            } else {
-                manipulability_t(&lv.jt, nv, lv.active, &mut lv.scratch)
-            };
+            lv.report.manipulability = if lv.active == 0 { 0.0 } else { manipulability_t(&lv.jt, nv, lv.active, &mut lv.scratch) };
         }
         dq.fill(0.0);
         self.fixed.fill(false);
@@ -606,11 +532,7 @@ impl Ik {
                 continue;
             }
             let w = lv.report.manipulability;
-            let extra = if self.params.w0 > 0.0 {
-                adaptive_damping(w, self.params.w0, self.params.w1)
-            } else {
-                0.0
-            };
+            let extra = if self.params.w0 > 0.0 { adaptive_damping(w, self.params.w0, self.params.w1) } else { 0.0 };
             for i in 0..nv {
                 let jw = self.params.joint_weights.get(i).copied().unwrap_or(1.0);
                 self.wq[i] = self.params.damping * jw + extra;
@@ -629,18 +551,11 @@ impl Ik {
                 project_rows(nm, &lv.jt, nv, ma, &mut lv.bt);
             }
             for r in 0..ma {
-                let v = if compensated {
-                    dot(&lv.jt[r * nv..(r + 1) * nv], dq)
-                } else {
-                    0.0
-                };
+                let v = if compensated { dot(&lv.jt[r * nv..(r + 1) * nv], dq) } else { 0.0 };
                 lv.rhs[r] = lv.xs[r] - v;
             }
             let src = if compensated { &lv.bt } else { &lv.jt };
-            if !lv
-                .solver
-                .solve(src, nv, ma, &lv.wxs, &self.wq, &lv.rhs, &mut self.y)
-            {
+            if !lv.solver.solve(src, nv, ma, &lv.wxs, &self.wq, &lv.rhs, &mut self.y) {
                 return Err(ControlError::NotPositiveDefinite("J^T Wx J + Wq"));
             }
             // dq += N y
@@ -680,15 +595,7 @@ impl Ik {
             let mut pen: f64 = 0.0;
             let mut res = Ok(());
             for i in 0..ca.pairs.len() {
-                match ca.row(
-                    model,
-                    &self.ws,
-                    i,
-                    &mut self.jp,
-                    &mut self.jp2,
-                    &mut self.jr,
-                    &mut self.row,
-                ) {
+                match ca.row(model, &self.ws, i, &mut self.jp, &mut self.jp2, &mut self.jr, &mut self.row) {
                     Ok((d, v)) => {
                         // pairs beyond the activation distance give no row
                         let row = &self.row;
@@ -713,20 +620,11 @@ impl Ik {
         let tasks = std::mem::take(&mut lv.tasks);
         let ws = &self.ws;
         let (jp, jp2, jp3, jr) = (&mut self.jp, &mut self.jp2, &mut self.jp3, &mut self.jr);
-        let (grad, pts, order, hull) = (
-            &mut self.row,
-            &mut self.pts,
-            &mut self.order,
-            &mut self.hull,
-        );
+        let (grad, pts, order, hull) = (&mut self.row, &mut self.pts, &mut self.order, &mut self.hull);
         let mut run = || -> Result<()> {
             for t in &tasks {
                 match &t.kind {
-                    TaskKind::ComSupport {
-                        points,
-                        margin,
-                        band,
-                    } => {
+                    TaskKind::ComSupport { points, margin, band } => {
                         *cached = None;
                         support_rows(
                             model,
@@ -803,9 +701,7 @@ impl Ik {
                             }
                             _ => {
                                 // Com: the COM Jacobian overwrites `jp`: the site cache is void
-                                let TaskKind::Com { target } = &t.kind else {
-                                    unreachable!("handled above")
-                                };
+                                let TaskKind::Com { target } = &t.kind else { unreachable!("handled above") };
                                 *cached = None;
                                 model.com_jacobian(ws, BodyId(0), jp)?;
                                 (&*jp, target - ws.subtree_com(BodyId(0)))
@@ -838,14 +734,7 @@ impl Ik {
     /// Iterates [`Ik::step`] and `q <- integrate(q, dq)` until every level's error is below
     /// `tol` or `max_iter` steps; returns the steps taken. An unreachable target is not an
     /// error: the iteration saturates at the best reachable configuration and returns `max_iter`.
-    pub fn solve(
-        &mut self,
-        model: &Model,
-        q: &mut [f64],
-        dq: &mut [f64],
-        max_iter: usize,
-        tol: f64,
-    ) -> Result<usize> {
+    pub fn solve(&mut self, model: &Model, q: &mut [f64], dq: &mut [f64], max_iter: usize, tol: f64) -> Result<usize> {
         for it in 0..max_iter {
             self.step(model, q, dq)?;
             if self.levels.iter().all(|l| l.report.error < tol) {
@@ -881,10 +770,7 @@ fn support_rows(
     }
     let nh = crate::support::convex_hull_ccw(pts, order, hull);
     if nh < 3 {
-        return Err(ControlError::Parameter(format!(
-            "COM support polygon is degenerate: {nh} hull vertices from {} points",
-            points.len()
-        )));
+        return Err(ControlError::Parameter(format!("COM support polygon is degenerate: {nh} hull vertices from {} points", points.len())));
     }
     model.com_jacobian(ws, BodyId(0), jc)?;
     let com = ws.subtree_com(BodyId(0));
@@ -914,8 +800,7 @@ fn support_rows(
         let (wa, wb) = (1.0 - lam, lam);
         let xdot = gain * (margin - s).max(0.0);
         lv.put(row, true, xdot, weight, |k| {
-            n[0] * (jc[(0, k)] - wa * ja[(0, k)] - wb * jb[(0, k)])
-                + n[1] * (jc[(1, k)] - wa * ja[(1, k)] - wb * jb[(1, k)])
+            n[0] * (jc[(0, k)] - wa * ja[(0, k)] - wb * jb[(0, k)]) + n[1] * (jc[(1, k)] - wa * ja[(1, k)] - wb * jb[(1, k)])
         });
     }
     Ok(viol.max(0.0))
@@ -945,18 +830,12 @@ pub fn integrate(model: &Model, q: &mut [f64], dq: &[f64], scale: f64) -> Result
         };
         match jt.kind {
             JointKind::Hinge | JointKind::Slide => q[a] += scale * dq[d],
-            JointKind::Ball => rotate(
-                &mut q[a..a + 4],
-                scale * Vector3::new(dq[d], dq[d + 1], dq[d + 2]),
-            ),
+            JointKind::Ball => rotate(&mut q[a..a + 4], scale * Vector3::new(dq[d], dq[d + 1], dq[d + 2])),
             JointKind::Free => {
                 for k in 0..3 {
                     q[a + k] += scale * dq[d + k];
                 }
-                rotate(
-                    &mut q[a + 3..a + 7],
-                    scale * Vector3::new(dq[d + 3], dq[d + 4], dq[d + 5]),
-                );
+                rotate(&mut q[a + 3..a + 7], scale * Vector3::new(dq[d + 3], dq[d + 4], dq[d + 5]));
             }
         }
     }
@@ -969,21 +848,12 @@ pub fn orientation_error(target: &Matrix3<f64>, current: &Matrix3<f64>) -> Vecto
     let m = target * current.transpose();
     // sin(theta) * axis and cos(theta): atan2 keeps full precision at small angles, where
     // acos((trace - 1) / 2) loses half the digits.
-    let v = 0.5
-        * Vector3::new(
-            m[(2, 1)] - m[(1, 2)],
-            m[(0, 2)] - m[(2, 0)],
-            m[(1, 0)] - m[(0, 1)],
-        );
+    let v = 0.5 * Vector3::new(m[(2, 1)] - m[(1, 2)], m[(0, 2)] - m[(2, 0)], m[(1, 0)] - m[(0, 1)]);
     let s = v.norm();
     let c = 0.5 * (m.trace() - 1.0);
     let theta = s.atan2(c);
     if theta < 3.0 {
-        if s < 1e-300 {
-            Vector3::zeros()
-        } else {
-            v * (theta / s)
-        }
+        if s < 1e-300 { Vector3::zeros() } else { v * (theta / s) }
     } else {
         Rotation3::from_matrix_unchecked(m).scaled_axis()
     }

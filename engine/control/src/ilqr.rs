@@ -37,11 +37,7 @@ pub struct IlqrParams {
 
 impl Default for IlqrParams {
     fn default() -> Self {
-        IlqrParams {
-            lqr: LqrIkParams::default(),
-            max_iter: 20,
-            tol: 1e-6,
-        }
+        IlqrParams { lqr: LqrIkParams::default(), max_iter: 20, tol: 1e-6 }
     }
 }
 
@@ -92,15 +88,11 @@ impl Ilqr {
     pub fn new(m: usize, n: usize, params: IlqrParams) -> Result<Ilqr> {
         let h = params.lqr.horizon;
         if h == 0 || params.max_iter == 0 {
-            return Err(ControlError::Parameter(
-                "ILQR horizon and max_iter must be at least 1".into(),
-            ));
+            return Err(ControlError::Parameter("ILQR horizon and max_iter must be at least 1".into()));
         }
         let p = params.lqr;
         if !(p.w0 >= 0.0 && p.wq >= 0.0 && p.wr >= 0.0 && p.w_eps >= 0.0 && params.tol >= 0.0) {
-            return Err(ControlError::Parameter(
-                "w0, wq, wr, w_eps, tol must be >= 0".into(),
-            ));
+            return Err(ControlError::Parameter("w0, wq, wr, w_eps, tol must be >= 0".into()));
         }
         let ma = m + 1;
         Ok(Ilqr {
@@ -139,33 +131,16 @@ impl Ilqr {
 
     /// One control step at `q` (n): `p_ref` holds `H + 1` task references (`(H + 1) m`),
     /// `dq_ref` the `H` reference joint steps (`H n`); writes the joint step into `dq`.
-    pub fn control<T: TaskMap>(
-        &mut self,
-        task: &mut T,
-        q: &[f64],
-        p_ref: &[f64],
-        dq_ref: &[f64],
-        dq: &mut [f64],
-    ) -> Result<IlqrReport> {
+    pub fn control<T: TaskMap>(&mut self, task: &mut T, q: &[f64], p_ref: &[f64], dq_ref: &[f64], dq: &mut [f64]) -> Result<IlqrReport> {
         let (m, n, h) = (self.m, self.n, self.params.lqr.horizon);
         if task.dims() != (m, n) {
-            return Err(dim(
-                "task dims",
-                format!("{m} x {n}"),
-                format!("{:?}", task.dims()),
-            ));
+            return Err(dim("task dims", format!("{m} x {n}"), format!("{:?}", task.dims())));
         }
         if q.len() != n || dq.len() != n || p_ref.len() != (h + 1) * m || dq_ref.len() != h * n {
             return Err(dim(
                 "q / dq / p_ref / dq_ref",
                 format!("{n} / {n} / {} / {}", (h + 1) * m, h * n),
-                format!(
-                    "{} / {} / {} / {}",
-                    q.len(),
-                    dq.len(),
-                    p_ref.len(),
-                    dq_ref.len()
-                ),
+                format!("{} / {} / {} / {}", q.len(), dq.len(), p_ref.len(), dq_ref.len()),
             ));
         }
         if q.iter().chain(p_ref).chain(dq_ref).any(|x| !x.is_finite()) {
@@ -181,19 +156,9 @@ impl Ilqr {
         }
         // roll the nominal out
         self.q_nom[..n].copy_from_slice(q);
-        let mut cost = rollout_open(
-            task,
-            &mut self.q_nom,
-            &mut self.p_nom,
-            &self.dq_nom,
-            &mut self.jac,
-            (m, n, h),
-        )?;
+        let mut cost = rollout_open(task, &mut self.q_nom, &mut self.p_nom, &self.dq_nom, &mut self.jac, (m, n, h))?;
         self.weights(p_ref, dq_ref, &mut cost);
-        let mut report = IlqrReport {
-            manipulability: manipulability(&self.jac[0], &mut self.jjt),
-            ..IlqrReport::default()
-        };
+        let mut report = IlqrReport { manipulability: manipulability(&self.jac[0], &mut self.jjt), ..IlqrReport::default() };
         for it in 0..self.params.max_iter {
             report.iterations = it + 1;
             self.backward(p_ref, dq_ref)?;
@@ -234,14 +199,10 @@ impl Ilqr {
             let (qw, rw) = singularity_weights(&self.params.lqr, w);
             self.qw[k] = qw;
             self.rw[k] = rw;
-            let e2: f64 = (0..m)
-                .map(|i| (self.p_nom[k * m + i] - p_ref[k * m + i]).powi(2))
-                .sum();
+            let e2: f64 = (0..m).map(|i| (self.p_nom[k * m + i] - p_ref[k * m + i]).powi(2)).sum();
             c += qw * e2;
             if k < h {
-                let v2: f64 = (0..n)
-                    .map(|i| (self.dq_nom[k * n + i] - dq_ref[k * n + i]).powi(2))
-                    .sum();
+                let v2: f64 = (0..n).map(|i| (self.dq_nom[k * n + i] - dq_ref[k * n + i]).powi(2)).sum();
                 c += rw * v2;
             }
         }
@@ -264,8 +225,7 @@ impl Ilqr {
             }
             let jk = &self.jac[k];
             for i in 0..m {
-                let mut c = self.p_nom[(k + 1) * m + i] - p_ref[(k + 1) * m + i] + p_ref[k * m + i]
-                    - self.p_nom[k * m + i];
+                let mut c = self.p_nom[(k + 1) * m + i] - p_ref[(k + 1) * m + i] + p_ref[k * m + i] - self.p_nom[k * m + i];
                 for j in 0..n {
                     c += jk[(i, j)] * (dq_ref[k * n + j] - self.dq_nom[k * n + j]);
                 }
@@ -285,9 +245,7 @@ impl Ilqr {
                 self.s[(i, i)] += rw;
             }
             if !cholesky_in_place(&mut self.s) {
-                return Err(ControlError::NotPositiveDefinite(
-                    "J^T V J + R in ILQR (set w_eps > 0)",
-                ));
+                return Err(ControlError::NotPositiveDefinite("J^T V J + R in ILQR (set w_eps > 0)"));
             }
             let g = &mut self.gains[k];
             self.vb.tr_mul_to(&self.a, g); // (V B)^T A = B^T V A (V symmetric)
@@ -318,23 +276,13 @@ impl Ilqr {
 
     /// Closed-loop rollout through the true kinematics into the `*_new` buffers; its cost
     /// with the nominal's weights.
-    fn forward<T: TaskMap>(
-        &mut self,
-        task: &mut T,
-        q: &[f64],
-        p_ref: &[f64],
-        dq_ref: &[f64],
-        alpha: f64,
-    ) -> Result<f64> {
+    fn forward<T: TaskMap>(&mut self, task: &mut T, q: &[f64], p_ref: &[f64], dq_ref: &[f64], alpha: f64) -> Result<f64> {
         let (m, n, h) = (self.m, self.n, self.params.lqr.horizon);
         self.q_new[..n].copy_from_slice(q);
         let mut cost = 0.0;
         for k in 0..=h {
             {
-                let (qk, pk) = (
-                    &self.q_new[k * n..(k + 1) * n],
-                    &mut self.p_new[k * m..(k + 1) * m],
-                );
+                let (qk, pk) = (&self.q_new[k * n..(k + 1) * n], &mut self.p_new[k * m..(k + 1) * m]);
                 task.eval(qk, pk, &mut self.jac_new[k])?;
             }
             for i in 0..m {
@@ -375,11 +323,7 @@ fn rollout_open<T: TaskMap>(
     (m, n, h): (usize, usize, usize),
 ) -> Result<f64> {
     for k in 0..=h {
-        task.eval(
-            &q[k * n..(k + 1) * n],
-            &mut p[k * m..(k + 1) * m],
-            &mut jac[k],
-        )?;
+        task.eval(&q[k * n..(k + 1) * n], &mut p[k * m..(k + 1) * m], &mut jac[k])?;
         if k < h {
             for j in 0..n {
                 q[(k + 1) * n + j] = q[k * n + j] + dq[k * n + j];

@@ -146,13 +146,7 @@ pub struct LevelSolver {
 impl LevelSolver {
     /// Buffers for up to `m` task rows and `n` joints.
     pub fn new(m: usize, n: usize) -> LevelSolver {
-        LevelSolver {
-            g: vec![0.0; m * m],
-            jd: vec![0.0; n * m],
-            wt: vec![0.0; n * m],
-            z: vec![0.0; m],
-            inv: vec![0.0; n],
-        }
+        LevelSolver { g: vec![0.0; m * m], jd: vec![0.0; n * m], wt: vec![0.0; n * m], z: vec![0.0; m], inv: vec![0.0; n] }
     }
 
     /// WDLS (3.4) `out = (J^T Wx J + Wq)^-1 J^T Wx rhs` with `J^T` = the first `ma` columns
@@ -160,16 +154,7 @@ impl LevelSolver {
     /// the [`EPS_REL`] floor on `Wq` (as [`crate::linalg::Wdls::solve`]). `false` if the
     /// system is not positive definite or the result is not finite.
     #[allow(clippy::too_many_arguments)]
-    pub fn solve(
-        &mut self,
-        jt: &[f64],
-        n: usize,
-        ma: usize,
-        wx: &[f64],
-        wq: &[f64],
-        rhs: &[f64],
-        out: &mut [f64],
-    ) -> bool {
+    pub fn solve(&mut self, jt: &[f64], n: usize, ma: usize, wx: &[f64], wq: &[f64], rhs: &[f64], out: &mut [f64]) -> bool {
         let range = nonzero_rows(jt, n, ma);
         let (lo, hi) = range;
         let mut tr = 0.0;
@@ -208,11 +193,7 @@ impl LevelSolver {
         cholesky_solve(g, ma, &mut self.z[..ma]);
         out[..n].fill(0.0);
         for c in 0..ma {
-            axpy(
-                &mut out[lo..hi],
-                self.z[c],
-                &self.jd[c * n + lo..c * n + hi],
-            );
+            axpy(&mut out[lo..hi], self.z[c], &self.jd[c * n + lo..c * n + hi]);
         }
         out[..n].iter().all(|x| x.is_finite())
     }

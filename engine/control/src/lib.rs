@@ -25,10 +25,10 @@ pub mod lqr;
 pub mod lqr_ik;
 pub mod lqr_lte;
 pub mod particle;
+pub mod pl_field;
 pub mod rls;
 pub mod support;
 pub mod task_map;
-pub mod pl_field;
 pub mod torque_bound;
 
 pub use error::{ControlError, Result};

@@ -113,9 +113,7 @@ pub fn manipulability(j: &DMatrix<f64>, scratch: &mut DMatrix<f64>) -> f64 {
     if !cholesky_in_place(scratch) {
         return 0.0;
     }
-    (0..scratch.nrows())
-        .map(|i| scratch[(i, i)])
-        .product::<f64>()
+    (0..scratch.nrows()).map(|i| scratch[(i, i)]).product::<f64>()
 }
 
 /// Adaptive damping (3.6): `0` for `w >= w0`, `w1 (1 - w / w0)` below.
@@ -137,11 +135,7 @@ pub struct Wdls {
 impl Wdls {
     /// Buffers for an `m x n` Jacobian.
     pub fn new(m: usize, n: usize) -> Wdls {
-        Wdls {
-            g: DMatrix::zeros(m, m),
-            jd: DMatrix::zeros(n, m),
-            z: DMatrix::zeros(m, 1),
-        }
+        Wdls { g: DMatrix::zeros(m, m), jd: DMatrix::zeros(n, m), z: DMatrix::zeros(m, 1) }
     }
 
     /// WDLS / singular-robust inverse (3.4) applied to `xdot`:
@@ -151,14 +145,7 @@ impl Wdls {
     /// space through the identity `(J^T Wx J + Wq)^-1 J^T Wx = Wq^-1 J^T (J Wq^-1 J^T + Wx^-1)^-1`
     /// (an m x m instead of an n x n factorization). No allocation.
     /// Returns `false` if the system is not positive definite (non-finite input).
-    pub fn solve(
-        &mut self,
-        j: &DMatrix<f64>,
-        wx: &[f64],
-        wq: &[f64],
-        xdot: &[f64],
-        out: &mut [f64],
-    ) -> bool {
+    pub fn solve(&mut self, j: &DMatrix<f64>, wx: &[f64], wq: &[f64], xdot: &[f64], out: &mut [f64]) -> bool {
         let (m, n) = j.shape();
         // floor: EPS_REL of the mean diagonal of J^T Wx J
         let mut tr = 0.0;
@@ -207,11 +194,7 @@ pub struct Projector {
 impl Projector {
     /// Buffers for `m` task rows and `n` joints.
     pub fn new(m: usize, n: usize) -> Projector {
-        Projector {
-            bbt: DMatrix::zeros(m, m),
-            t: DMatrix::zeros(m, n),
-            nz: Vec::with_capacity(n),
-        }
+        Projector { bbt: DMatrix::zeros(m, m), t: DMatrix::zeros(m, n), nz: Vec::with_capacity(n) }
     }
 
     /// `n_mat <- n_mat - B^+ B` for `B = b` (already `J N`). Returns `false` on non-finite input.

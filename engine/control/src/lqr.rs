@@ -54,9 +54,7 @@ pub fn riccati_step(
 ) -> Result<(DMatrix<f64>, DMatrix<f64>)> {
     let btv = b.transpose() * v;
     let s = &btv * b + r;
-    let chol = s
-        .cholesky()
-        .ok_or(ControlError::NotPositiveDefinite("B^T V B + R"))?;
+    let chol = s.cholesky().ok_or(ControlError::NotPositiveDefinite("B^T V B + R"))?;
     let k = -chol.solve(&(&btv * a));
     let acl = a + b * &k;
     let mut vn = q + k.transpose() * r * &k + acl.transpose() * v * &acl;
@@ -75,16 +73,10 @@ pub fn finite_horizon(
 ) -> Result<FiniteHorizonLqr> {
     check(a, b, q, r)?;
     if qf.shape() != q.shape() {
-        return Err(dim(
-            "Q_f",
-            format!("{}x{}", q.nrows(), q.ncols()),
-            format!("{}x{}", qf.nrows(), qf.ncols()),
-        ));
+        return Err(dim("Q_f", format!("{}x{}", q.nrows(), q.ncols()), format!("{}x{}", qf.nrows(), qf.ncols())));
     }
     if n == 0 {
-        return Err(ControlError::Parameter(
-            "LQR horizon must be at least 1".into(),
-        ));
+        return Err(ControlError::Parameter("LQR horizon must be at least 1".into()));
     }
     let mut cost = vec![qf.clone(); n + 1];
     let mut gains = vec![DMatrix::zeros(b.ncols(), a.nrows()); n];
@@ -119,23 +111,16 @@ pub fn dare_hewer(
         let at = acl.transpose();
         let lhs = DMatrix::identity(nx * nx, nx * nx) - at.kronecker(&at);
         let vec_rhs = DMatrix::from_column_slice(nx * nx, 1, rhs.as_slice());
-        let sol = lhs
-            .lu()
-            .solve(&vec_rhs)
-            .ok_or(ControlError::Parameter("K0 not stabilizing".into()))?;
+        let sol = lhs.lu().solve(&vec_rhs).ok_or(ControlError::Parameter("K0 not stabilizing".into()))?;
         let vn = DMatrix::from_column_slice(nx, nx, sol.as_slice());
         // A stabilizing gain gives V >= 0; otherwise the Lyapunov solution is indefinite.
         let shift = DMatrix::identity(nx, nx) * (1e-12 * vn.amax().max(1e-300));
         if (&vn + shift).cholesky().is_none() || vn.iter().any(|x| !x.is_finite()) {
-            return Err(ControlError::Parameter(
-                "Hewer iteration: K0 is not stabilizing".into(),
-            ));
+            return Err(ControlError::Parameter("Hewer iteration: K0 is not stabilizing".into()));
         }
         let btv = b.transpose() * &vn;
         let s = &btv * b + r;
-        let chol = s
-            .cholesky()
-            .ok_or(ControlError::NotPositiveDefinite("B^T V B + R"))?;
+        let chol = s.cholesky().ok_or(ControlError::NotPositiveDefinite("B^T V B + R"))?;
         k = -chol.solve(&(&btv * a));
         let change = (&vn - &v).amax();
         v = vn;
@@ -143,25 +128,14 @@ pub fn dare_hewer(
             return Ok((k, v));
         }
     }
-    Err(ControlError::NoConvergence {
-        what: "Hewer iteration",
-        iterations: max_iter,
-    })
+    Err(ControlError::NoConvergence { what: "Hewer iteration", iterations: max_iter })
 }
 
 /// Residual of the DARE `V - (A^T V A - A^T V B (B^T V B + R)^-1 B^T V A + Q)` (max abs).
-pub fn dare_residual(
-    a: &DMatrix<f64>,
-    b: &DMatrix<f64>,
-    q: &DMatrix<f64>,
-    r: &DMatrix<f64>,
-    v: &DMatrix<f64>,
-) -> f64 {
+pub fn dare_residual(a: &DMatrix<f64>, b: &DMatrix<f64>, q: &DMatrix<f64>, r: &DMatrix<f64>, v: &DMatrix<f64>) -> f64 {
     let atvb = a.transpose() * v * b;
     let s = b.transpose() * v * b + r;
-    let inv = s
-        .try_inverse()
-        .unwrap_or_else(|| DMatrix::from_element(b.ncols(), b.ncols(), f64::NAN));
+    let inv = s.try_inverse().unwrap_or_else(|| DMatrix::from_element(b.ncols(), b.ncols(), f64::NAN));
     let rhs = a.transpose() * v * a - &atvb * inv * atvb.transpose() + q;
     (v - rhs).amax()
 }

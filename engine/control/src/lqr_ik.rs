@@ -37,24 +37,13 @@ pub struct LqrIkParams {
 
 impl Default for LqrIkParams {
     fn default() -> Self {
-        LqrIkParams {
-            horizon: 10,
-            w0: 0.05,
-            wq: 1.0,
-            wr: 1.0,
-            w_eps: 1e-12,
-            singularity_weighting: true,
-        }
+        LqrIkParams { horizon: 10, w0: 0.05, wq: 1.0, wr: 1.0, w_eps: 1e-12, singularity_weighting: true }
     }
 }
 
 /// The weights `(q, r)` of `Q = q I`, `R = r I` at manipulability `w` ((3.13)-(3.14)).
 pub fn singularity_weights(p: &LqrIkParams, w: f64) -> (f64, f64) {
-    if !p.singularity_weighting || w >= p.w0 {
-        (p.wq, p.w_eps)
-    } else {
-        (p.wq * w / p.w0, p.w_eps + p.wr * (1.0 - w / p.w0))
-    }
+    if !p.singularity_weighting || w >= p.w0 { (p.wq, p.w_eps) } else { (p.wq * w / p.w0, p.w_eps + p.wr * (1.0 - w / p.w0)) }
 }
 
 /// LQR-IK controller for `m` task rows and `n` joints; buffers sized once.
@@ -75,14 +64,10 @@ impl LqrIk {
     /// Buffers for `m` task rows and `n` joints.
     pub fn new(m: usize, n: usize, params: LqrIkParams) -> Result<LqrIk> {
         if params.horizon == 0 {
-            return Err(ControlError::Parameter(
-                "LQR-IK horizon must be at least 1".into(),
-            ));
+            return Err(ControlError::Parameter("LQR-IK horizon must be at least 1".into()));
         }
         if !(params.w0 >= 0.0 && params.wq >= 0.0 && params.wr >= 0.0 && params.w_eps >= 0.0) {
-            return Err(ControlError::Parameter(
-                "w0, wq, wr, w_eps must be >= 0".into(),
-            ));
+            return Err(ControlError::Parameter("w0, wq, wr, w_eps must be >= 0".into()));
         }
         Ok(LqrIk {
             params,
@@ -104,27 +89,13 @@ impl LqrIk {
 
     /// Joint step (3.12) for task Jacobian `j` (m x n), error `err = p - p^` (m) and
     /// reference step `dq_ref` (n), into `dq` (n). Returns the manipulability `w`.
-    pub fn control(
-        &mut self,
-        j: &DMatrix<f64>,
-        err: &[f64],
-        dq_ref: &[f64],
-        dq: &mut [f64],
-    ) -> Result<f64> {
+    pub fn control(&mut self, j: &DMatrix<f64>, err: &[f64], dq_ref: &[f64], dq: &mut [f64]) -> Result<f64> {
         let (m, n) = (self.v.nrows(), self.s.nrows());
         if j.shape() != (m, n) {
-            return Err(dim(
-                "J",
-                format!("{m}x{n}"),
-                format!("{}x{}", j.nrows(), j.ncols()),
-            ));
+            return Err(dim("J", format!("{m}x{n}"), format!("{}x{}", j.nrows(), j.ncols())));
         }
         if err.len() != m || dq_ref.len() != n || dq.len() != n {
-            return Err(dim(
-                "err / dq_ref / dq",
-                format!("{m} / {n} / {n}"),
-                format!("{} / {} / {}", err.len(), dq_ref.len(), dq.len()),
-            ));
+            return Err(dim("err / dq_ref / dq", format!("{m} / {n} / {n}"), format!("{} / {} / {}", err.len(), dq_ref.len(), dq.len())));
         }
         if j.iter().chain(err).chain(dq_ref).any(|x| !x.is_finite()) {
             return Err(ControlError::NonFinite("J, err or dq_ref"));
@@ -142,9 +113,7 @@ impl LqrIk {
                 self.s[(i, i)] += rw;
             }
             if !cholesky_in_place(&mut self.s) {
-                return Err(ControlError::NotPositiveDefinite(
-                    "J^T V J + R (set w_eps > 0)",
-                ));
+                return Err(ControlError::NotPositiveDefinite("J^T V J + R (set w_eps > 0)"));
             }
             self.vj.transpose_to(&mut self.k); // J^T V (n x m), V symmetric
             cholesky_solve_in_place(&self.s, &mut self.k);

@@ -24,11 +24,7 @@ pub struct Particle {
 impl Default for Particle {
     /// Table 3.3: `dt = 0.01`, `M_p = 20`, `D_p = 5`.
     fn default() -> Self {
-        Particle {
-            dt: 0.01,
-            mass: 20.0,
-            damping: 5.0,
-        }
+        Particle { dt: 0.01, mass: 20.0, damping: 5.0 }
     }
 }
 
@@ -61,10 +57,7 @@ impl Particle {
 
     /// One step of (3.19): `(x, v) <- A (x, v) + B u`.
     pub fn step(&self, state: [f64; 2], u: f64) -> [f64; 2] {
-        [
-            state[0] + self.dt * state[1],
-            self.decay() * state[1] + self.dt / self.mass * u,
-        ]
+        [state[0] + self.dt * state[1], self.decay() * state[1] + self.dt / self.mass * u]
     }
 
     /// A dynamically consistent state and input reference from positions `x` (n >= 2):
@@ -72,12 +65,7 @@ impl Particle {
     /// that `(x, v)_{i+1} = A (x, v)_i + B u_i` holds exactly; the last velocity repeats the one
     /// before it and the last input holds it. `states` gets `2 n` values (x, v interleaved),
     /// `inputs` `n`. No allocation.
-    pub fn reference_from_positions(
-        &self,
-        x: &[f64],
-        states: &mut [f64],
-        inputs: &mut [f64],
-    ) -> Result<()> {
+    pub fn reference_from_positions(&self, x: &[f64], states: &mut [f64], inputs: &mut [f64]) -> Result<()> {
         let n = x.len();
         if n < 2 || states.len() != 2 * n || inputs.len() != n {
             return Err(crate::error::dim(
@@ -90,20 +78,12 @@ impl Particle {
             return Err(ControlError::NonFinite("reference positions"));
         }
         for i in 0..n {
-            let v = if i + 1 < n {
-                (x[i + 1] - x[i]) / self.dt
-            } else {
-                (x[n - 1] - x[n - 2]) / self.dt
-            };
+            let v = if i + 1 < n { (x[i + 1] - x[i]) / self.dt } else { (x[n - 1] - x[n - 2]) / self.dt };
             states[2 * i] = x[i];
             states[2 * i + 1] = v;
         }
         for i in 0..n {
-            let (v, vn) = if i + 1 < n {
-                (states[2 * i + 1], states[2 * i + 3])
-            } else {
-                (states[2 * i + 1], states[2 * i + 1])
-            };
+            let (v, vn) = if i + 1 < n { (states[2 * i + 1], states[2 * i + 3]) } else { (states[2 * i + 1], states[2 * i + 1]) };
             inputs[i] = self.mass * (vn - self.decay() * v) / self.dt;
         }
         Ok(())

@@ -32,20 +32,12 @@ impl Rls {
     pub fn new(z0: Vec<f64>, e0: DMatrix<f64>) -> Result<Rls> {
         let n = z0.len();
         if e0.shape() != (n, n) {
-            return Err(dim(
-                "E0",
-                format!("{n}x{n}"),
-                format!("{}x{}", e0.nrows(), e0.ncols()),
-            ));
+            return Err(dim("E0", format!("{n}x{n}"), format!("{}x{}", e0.nrows(), e0.ncols())));
         }
         if z0.iter().chain(e0.iter()).any(|x| !x.is_finite()) {
             return Err(ControlError::NonFinite("z0 or E0"));
         }
-        Ok(Rls {
-            z: z0,
-            eh: vec![0.0; n],
-            e: e0,
-        })
+        Ok(Rls { z: z0, eh: vec![0.0; n], e: e0 })
     }
 
     /// The batch solution of `min |H z - y|` as the starting point (allocating, once):
@@ -58,9 +50,7 @@ impl Rls {
             return Err(ControlError::NonFinite("H or y"));
         }
         let hth = h.transpose() * h;
-        let chol = hth.cholesky().ok_or(ControlError::NotPositiveDefinite(
-            "H^T H (initial RLS system)",
-        ))?;
+        let chol = hth.cholesky().ok_or(ControlError::NotPositiveDefinite("H^T H (initial RLS system)"))?;
         let e = chol.inverse();
         let z = &e * (h.transpose() * DMatrix::from_column_slice(y.len(), 1, y));
         Rls::new(z.as_slice().to_vec(), e)

@@ -21,32 +21,21 @@ pub fn convex_hull_ccw(pts: &[[f64; 2]], order: &mut Vec<usize>, hull: &mut Vec<
     let k = pts.len();
     order.clear();
     order.extend(0..k);
-    order.sort_unstable_by(|&i, &j| {
-        pts[i][0]
-            .total_cmp(&pts[j][0])
-            .then(pts[i][1].total_cmp(&pts[j][1]))
-    });
+    order.sort_unstable_by(|&i, &j| pts[i][0].total_cmp(&pts[j][0]).then(pts[i][1].total_cmp(&pts[j][1])));
     hull.clear();
     if k < 3 {
         hull.extend_from_slice(order);
         return hull.len();
     }
     let cross = |o: usize, a: usize, b: usize| {
-        (pts[a][0] - pts[o][0]) * (pts[b][1] - pts[o][1])
-            - (pts[a][1] - pts[o][1]) * (pts[b][0] - pts[o][0])
+        (pts[a][0] - pts[o][0]) * (pts[b][1] - pts[o][1]) - (pts[a][1] - pts[o][1]) * (pts[b][0] - pts[o][0])
     };
     // lower hull, then upper hull
     for pass in 0..2 {
         let start = hull.len();
         for s in 0..k {
-            let i = if pass == 0 {
-                order[s]
-            } else {
-                order[k - 1 - s]
-            };
-            while hull.len() >= start + 2
-                && cross(hull[hull.len() - 2], hull[hull.len() - 1], i) <= 0.0
-            {
+            let i = if pass == 0 { order[s] } else { order[k - 1 - s] };
+            while hull.len() >= start + 2 && cross(hull[hull.len() - 2], hull[hull.len() - 1], i) <= 0.0 {
                 hull.pop();
             }
             hull.push(i);
@@ -69,9 +58,5 @@ pub fn edge_distance(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> Option<(f64, [f64
     let t = [u[0] / l, u[1] / l];
     let n = [-t[1], t[0]];
     let w = [c[0] - a[0], c[1] - a[1]];
-    Some((
-        n[0] * w[0] + n[1] * w[1],
-        n,
-        (t[0] * w[0] + t[1] * w[1]) / l,
-    ))
+    Some((n[0] * w[0] + n[1] * w[1], n, (t[0] * w[0] + t[1] * w[1]) / l))
 }

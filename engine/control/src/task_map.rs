@@ -36,14 +36,7 @@ impl PlanarPose {
             )));
         }
         let site = model.site_id(site)?;
-        Ok(PlanarPose {
-            ws: model.workspace(),
-            jp: model.jacobian_buffer(),
-            jr: model.jacobian_buffer(),
-            model,
-            site,
-            last_phi: None,
-        })
+        Ok(PlanarPose { ws: model.workspace(), jp: model.jacobian_buffer(), jr: model.jacobian_buffer(), model, site, last_phi: None })
     }
 
     /// Forgets the unwrapping history.
@@ -65,18 +58,13 @@ impl TaskMap for PlanarPose {
     fn eval(&mut self, q: &[f64], p: &mut [f64], j: &mut DMatrix<f64>) -> Result<()> {
         let n = self.model.nv;
         if p.len() != 3 || j.shape() != (3, n) {
-            return Err(dim(
-                "p / J",
-                format!("3 / 3x{n}"),
-                format!("{} / {}x{}", p.len(), j.nrows(), j.ncols()),
-            ));
+            return Err(dim("p / J", format!("3 / 3x{n}"), format!("{} / {}x{}", p.len(), j.nrows(), j.ncols())));
         }
         if q.iter().any(|x| !x.is_finite()) {
             return Err(ControlError::NonFinite("q"));
         }
         self.model.forward(q, &mut self.ws)?;
-        self.model
-            .site_jacobian(&self.ws, self.site, &mut self.jp, &mut self.jr)?;
+        self.model.site_jacobian(&self.ws, self.site, &mut self.jp, &mut self.jr)?;
         for c in 0..n {
             j[(0, c)] = self.jp[(0, c)];
             j[(1, c)] = self.jp[(1, c)];

@@ -40,13 +40,9 @@ pub struct DynamicsBounds {
 impl DynamicsBounds {
     /// `tau_max` for task speed bound `v` and acceleration bound `a` (Theorem 3).
     pub fn tau_max(&self, v: f64, a: f64) -> Result<f64> {
-        let all = [
-            self.m_max, self.c_max, self.g_max, self.j_max, self.s_max, v, a,
-        ];
+        let all = [self.m_max, self.c_max, self.g_max, self.j_max, self.s_max, v, a];
         if all.iter().any(|x| !(x.is_finite() && *x >= 0.0)) {
-            return Err(ControlError::Parameter(
-                "torque-bound constants and v, a must be finite and >= 0".into(),
-            ));
+            return Err(ControlError::Parameter("torque-bound constants and v, a must be finite and >= 0".into()));
         }
         let s = self.s_max;
         Ok(self.m_max * s * (a + self.j_max * s * v) + self.c_max * s * s * v * v + self.g_max)
@@ -55,40 +51,20 @@ impl DynamicsBounds {
 
 fn dist(a: &[f64], b: &[f64], c: Option<&[f64]>) -> f64 {
     match c {
-        None => a
-            .iter()
-            .zip(b)
-            .map(|(x, y)| (y - x) * (y - x))
-            .sum::<f64>()
-            .sqrt(),
-        Some(c) => a
-            .iter()
-            .zip(b)
-            .zip(c)
-            .map(|((x, y), z)| (z - 2.0 * y + x).powi(2))
-            .sum::<f64>()
-            .sqrt(),
+        None => a.iter().zip(b).map(|(x, y)| (y - x) * (y - x)).sum::<f64>().sqrt(),
+        Some(c) => a.iter().zip(b).zip(c).map(|((x, y), z)| (z - 2.0 * y + x).powi(2)).sum::<f64>().sqrt(),
     }
 }
 
 /// Bounds `(v, a)` of (3.24) on the speed and acceleration of the Bernstein deformation with
 /// control points `points` (degree `l = points.len() - 1`, all of one dimension) over duration `T`,
 /// added to the bounds `xd_max`, `xdd_max` of the undeformed part.
-pub fn bernstein_bounds(
-    points: &[Vec<f64>],
-    duration: f64,
-    xd_max: f64,
-    xdd_max: f64,
-) -> Result<(f64, f64)> {
+pub fn bernstein_bounds(points: &[Vec<f64>], duration: f64, xd_max: f64, xdd_max: f64) -> Result<(f64, f64)> {
     if points.is_empty() {
-        return Err(ControlError::Parameter(
-            "a Bernstein curve needs at least one control point".into(),
-        ));
+        return Err(ControlError::Parameter("a Bernstein curve needs at least one control point".into()));
     }
     if !(duration.is_finite() && duration > 0.0) {
-        return Err(ControlError::Parameter(format!(
-            "duration must be > 0, got {duration}"
-        )));
+        return Err(ControlError::Parameter(format!("duration must be > 0, got {duration}")));
     }
     let d = points[0].len();
     if points.iter().any(|p| p.len() != d) {
@@ -98,18 +74,9 @@ pub fn bernstein_bounds(
         return Err(ControlError::NonFinite("control points"));
     }
     let l = (points.len() - 1) as f64;
-    let dv = points
-        .windows(2)
-        .map(|w| dist(&w[0], &w[1], None))
-        .fold(0.0, f64::max);
-    let da = points
-        .windows(3)
-        .map(|w| dist(&w[0], &w[1], Some(&w[2])))
-        .fold(0.0, f64::max);
-    Ok((
-        xd_max + l / duration * dv,
-        xdd_max + l * (l - 1.0) / (duration * duration) * da,
-    ))
+    let dv = points.windows(2).map(|w| dist(&w[0], &w[1], None)).fold(0.0, f64::max);
+    let da = points.windows(3).map(|w| dist(&w[0], &w[1], Some(&w[2]))).fold(0.0, f64::max);
+    Ok((xd_max + l / duration * dv, xdd_max + l * (l - 1.0) / (duration * duration) * da))
 }
 
 /// Theorem 3 as a check: `(tau_max, tau_max <= tau_limit)` for the deformation `points`.

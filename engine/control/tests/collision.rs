@@ -12,14 +12,8 @@ fn closest_points_match_dense_sampling() {
     let mut worst: f64 = 0.0;
     for k in 0..200 {
         let f = |i: usize| ((k * 7 + i) as f64 * 0.731).sin();
-        let (p1, q1) = (
-            Vector3::new(f(0), f(1), f(2)),
-            Vector3::new(f(3), f(4), f(5)),
-        );
-        let (p2, q2) = (
-            Vector3::new(f(6), f(7), f(8)),
-            Vector3::new(f(9), f(10), f(11)),
-        );
+        let (p1, q1) = (Vector3::new(f(0), f(1), f(2)), Vector3::new(f(3), f(4), f(5)));
+        let (p2, q2) = (Vector3::new(f(6), f(7), f(8)), Vector3::new(f(9), f(10), f(11)));
         let (a, b) = closest_points(&p1, &q1, &p2, &q2);
         let d = (a - b).norm();
         let mut best = f64::INFINITY;
@@ -30,15 +24,10 @@ fn closest_points_match_dense_sampling() {
                 best = best.min((x - y).norm());
             }
         }
-        assert!(
-            d <= best + 1e-12,
-            "closest points not closest: {d} > {best}"
-        );
+        assert!(d <= best + 1e-12, "closest points not closest: {d} > {best}");
         worst = worst.max(best - d);
     }
-    println!(
-        "closest points vs 201 x 201 sampling of 200 segment pairs: sampling at most {worst:.1e} above"
-    );
+    println!("closest points vs 201 x 201 sampling of 200 segment pairs: sampling at most {worst:.1e} above");
     assert!(worst < 0.02);
 }
 
@@ -60,9 +49,7 @@ fn setup() -> (mimic_kin::Model, CollisionAvoidance) {
 fn forearm_gap(m: &mimic_kin::Model, ca: &CollisionAvoidance, q: &[f64]) -> f64 {
     let mut ws = m.workspace();
     m.forward(q, &mut ws).unwrap();
-    (0..ca.pairs.len())
-        .map(|i| ca.distance(m, &ws, i).unwrap())
-        .fold(f64::INFINITY, f64::min)
+    (0..ca.pairs.len()).map(|i| ca.distance(m, &ws, i).unwrap()).fold(f64::INFINITY, f64::min)
 }
 
 /// Hands cross over: the left hand to the right of the right one (forearms would collide).
@@ -74,10 +61,7 @@ fn run(collision: bool) -> (f64, f64, f64) {
     m.forward(&q, &mut ws).unwrap();
     let lp = *ws.site_position(site("l_sole"));
     let rp = *ws.site_position(site("r_sole"));
-    let (lr, rr) = (
-        ws.site_rotation(site("l_sole")),
-        ws.site_rotation(site("r_sole")),
-    );
+    let (lr, rr) = (ws.site_rotation(site("l_sole")), ws.site_rotation(site("r_sole")));
     let levels = vec![
         vec![
             Task::position(site("l_sole"), lp),
@@ -85,21 +69,10 @@ fn run(collision: bool) -> (f64, f64, f64) {
             Task::position(site("r_sole"), rp),
             Task::orientation(site("r_sole"), rr),
         ],
-        vec![
-            Task::position(site("l_hand"), Vector3::new(0.30, -0.12, 1.0)),
-            Task::position(site("r_hand"), Vector3::new(0.30, 0.12, 1.0)),
-        ],
+        vec![Task::position(site("l_hand"), Vector3::new(0.30, -0.12, 1.0)), Task::position(site("r_hand"), Vector3::new(0.30, 0.12, 1.0))],
     ];
-    let p = IkParams {
-        damping: 1e-4,
-        max_step: 0.05,
-        ..IkParams::default()
-    };
-    let mut ik = if collision {
-        Ik::with_collision(&m, levels, p, 1, ca.clone()).unwrap()
-    } else {
-        Ik::new(&m, levels, p).unwrap()
-    };
+    let p = IkParams { damping: 1e-4, max_step: 0.05, ..IkParams::default() };
+    let mut ik = if collision { Ik::with_collision(&m, levels, p, 1, ca.clone()).unwrap() } else { Ik::new(&m, levels, p).unwrap() };
     let mut dq = vec![0.0; m.nv];
     let mut min_gap = f64::INFINITY;
     for _ in 0..150 {
@@ -108,9 +81,7 @@ fn run(collision: bool) -> (f64, f64, f64) {
         min_gap = min_gap.min(forearm_gap(&m, &ca, &q));
     }
     m.forward(&q, &mut ws).unwrap();
-    let foot = (ws.site_position(site("l_sole")) - lp)
-        .norm()
-        .max((ws.site_position(site("r_sole")) - rp).norm());
+    let foot = (ws.site_position(site("l_sole")) - lp).norm().max((ws.site_position(site("r_sole")) - rp).norm());
     let hand = (ws.site_position(site("l_hand")) - Vector3::new(0.30, -0.12, 1.0)).norm();
     (min_gap, foot, hand)
 }
@@ -119,20 +90,10 @@ fn run(collision: bool) -> (f64, f64, f64) {
 fn collision_level_keeps_the_forearms_apart() {
     let (gap0, foot0, hand0) = run(false);
     let (gap1, foot1, hand1) = run(true);
-    println!(
-        "hands crossing, no collision level: min arm gap {gap0:.4} m, feet moved {foot0:.1e} m, left hand off {hand0:.4} m"
-    );
-    println!(
-        "hands crossing, collision level 2 of 3: min arm gap {gap1:.4} m, feet moved {foot1:.1e} m, left hand off {hand1:.4} m"
-    );
-    assert!(
-        gap0 < 0.0,
-        "without avoidance the arms interpenetrate: {gap0}"
-    );
-    assert!(
-        gap1 > -0.005,
-        "the collision level keeps them (nearly) apart: {gap1}"
-    );
+    println!("hands crossing, no collision level: min arm gap {gap0:.4} m, feet moved {foot0:.1e} m, left hand off {hand0:.4} m");
+    println!("hands crossing, collision level 2 of 3: min arm gap {gap1:.4} m, feet moved {foot1:.1e} m, left hand off {hand1:.4} m");
+    assert!(gap0 < 0.0, "without avoidance the arms interpenetrate: {gap0}");
+    assert!(gap1 > -0.005, "the collision level keeps them (nearly) apart: {gap1}");
     assert!(foot1 < 1e-6, "the feet (level 1) stay: {foot1}");
     // here the arms find a way around each other: the hands still reach their targets
     assert!(hand1 < 0.05, "{hand1}");
@@ -150,11 +111,7 @@ fn collision_row_matches_finite_differences_of_the_distance() {
             Task::position(site("l_hand"), Vector3::new(0.30, -0.02, 1.0)),
             Task::position(site("r_hand"), Vector3::new(0.30, 0.02, 1.0)),
         ]],
-        IkParams {
-            damping: 1e-4,
-            max_step: 0.05,
-            ..IkParams::default()
-        },
+        IkParams { damping: 1e-4, max_step: 0.05, ..IkParams::default() },
     )
     .unwrap();
     let mut dq = vec![0.0; m.nv];
@@ -171,14 +128,7 @@ fn collision_row_matches_finite_differences_of_the_distance() {
         }
     }
     assert!(found, "the forearms come within the activation distance");
-    let mut col = Ik::with_collision(
-        &m,
-        vec![vec![Task::com(Vector3::zeros())]],
-        IkParams::default(),
-        0,
-        ca.clone(),
-    )
-    .unwrap();
+    let mut col = Ik::with_collision(&m, vec![vec![Task::com(Vector3::zeros())]], IkParams::default(), 0, ca.clone()).unwrap();
     col.step(&m, &q, &mut dq).unwrap();
     let (j, _) = col.level_system(0);
     let v: Vec<f64> = (0..m.nv).map(|i| ((i * 13) as f64).sin() * 0.3).collect();
@@ -200,15 +150,9 @@ fn collision_row_matches_finite_differences_of_the_distance() {
 #[test]
 fn non_capsule_geoms_are_refused() {
     let m = model("hrp4.xml");
-    let boxy = (0..m.geoms.len())
-        .find(|&g| matches!(m.geoms[g].shape, mimic_kin::Shape::Box { .. }))
-        .map(mimic_kin::GeomId);
+    let boxy = (0..m.geoms.len()).find(|&g| matches!(m.geoms[g].shape, mimic_kin::Shape::Box { .. })).map(mimic_kin::GeomId);
     if let Some(b) = boxy {
-        let ca = CollisionAvoidance {
-            pairs: vec![(b, b)],
-            d_act: 0.05,
-            gain: 0.5,
-        };
+        let ca = CollisionAvoidance { pairs: vec![(b, b)], d_act: 0.05, gain: 0.5 };
         assert!(matches!(ca.validate(&m), Err(ControlError::Parameter(_))));
     }
     let (m, mut ca) = setup();

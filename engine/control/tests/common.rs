@@ -3,9 +3,7 @@ use mimic_kin::Model;
 use std::path::PathBuf;
 
 pub fn model(name: &str) -> Model {
-    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../py-sims/models")
-        .join(name);
+    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../py-sims/models").join(name);
     Model::from_file(p).expect("model loads")
 }
 
@@ -15,7 +13,5 @@ pub fn norm(v: &[f64]) -> f64 {
 
 /// J (rows of a level) times dq.
 pub fn jdq(j: &nalgebra::DMatrix<f64>, dq: &[f64]) -> Vec<f64> {
-    (0..j.nrows())
-        .map(|r| (0..j.ncols()).map(|c| j[(r, c)] * dq[c]).sum())
-        .collect()
+    (0..j.nrows()).map(|r| (0..j.ncols()).map(|c| j[(r, c)] * dq[c]).sum()).collect()
 }

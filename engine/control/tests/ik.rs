@@ -19,12 +19,7 @@ fn planar_converges_to_reachable_target() {
     let m = model("planar3.xml");
     let ee = m.site_id("p3_ee").unwrap();
     let (target, _) = fk_site(&m, &[0.7, -1.1, 0.6], "p3_ee");
-    let mut ik = Ik::new(
-        &m,
-        vec![vec![Task::position(ee, target).axes(XY)]],
-        IkParams::default(),
-    )
-    .unwrap();
+    let mut ik = Ik::new(&m, vec![vec![Task::position(ee, target).axes(XY)]], IkParams::default()).unwrap();
     let mut q = vec![0.2, 0.5, 0.3];
     let mut dq = vec![0.0; 3];
     let it = ik.solve(&m, &mut q, &mut dq, 100, 1e-10).unwrap();
@@ -43,21 +38,12 @@ fn iiwa_converges_to_reachable_pose() {
     let mut dq = vec![0.0; 7];
     let it = ik.solve(&m, &mut q, &mut dq, 200, 1e-10).unwrap();
     let (p2, r2) = fk_site(&m, &q, "iiwa_tcp");
-    println!(
-        "iiwa: {it} iterations, pos {:.2e}, rot {:.2e}",
-        (p2 - p).norm(),
-        orientation_error(&r, &r2).norm()
-    );
+    println!("iiwa: {it} iterations, pos {:.2e}, rot {:.2e}", (p2 - p).norm(), orientation_error(&r, &r2).norm());
     assert!(it < 200 && (p2 - p).norm() < 1e-9 && orientation_error(&r, &r2).norm() < 1e-9);
 }
 
 /// Level-1 velocity `J1 dq` with and without lower levels.
-fn priority_check(
-    m: &Model,
-    q: &[f64],
-    levels: Vec<Vec<Task>>,
-    params: IkParams,
-) -> (f64, f64, f64) {
+fn priority_check(m: &Model, q: &[f64], levels: Vec<Vec<Task>>, params: IkParams) -> (f64, f64, f64) {
     let nv = m.nv;
     let mut full = Ik::new(m, levels.clone(), params.clone()).unwrap();
     let mut solo = Ik::new(m, vec![levels[0].clone()], params).unwrap();
@@ -66,17 +52,9 @@ fn priority_check(
     solo.step(m, q, &mut dq_solo).unwrap();
     let j1 = full.level_system(0).0;
     let (a, b) = (jdq(j1, &dq_full), jdq(j1, &dq_solo));
-    let diff = a
-        .iter()
-        .zip(&b)
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f64::max);
+    let diff = a.iter().zip(&b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
     let dd: Vec<f64> = dq_full.iter().zip(&dq_solo).map(|(x, y)| x - y).collect();
-    (
-        diff,
-        (full.report(0).residual - solo.report(0).residual).abs(),
-        norm(&dd),
-    )
+    (diff, (full.report(0).residual - solo.report(0).residual).abs(), norm(&dd))
 }
 
 #[test]
@@ -88,25 +66,12 @@ fn planar_lower_priority_does_not_disturb_higher() {
         vec![Task::com(Vector3::new(-0.3, 0.2, 0.0)).axes(XY).gain(5.0)],
     ];
     for params in [
-        IkParams {
-            joint_limits: false,
-            ..IkParams::default()
-        },
-        IkParams {
-            damping: 0.05,
-            joint_limits: false,
-            ..IkParams::default()
-        },
-        IkParams {
-            joint_limits: false,
-            prioritization: Prioritization::Projected,
-            ..IkParams::default()
-        },
+        IkParams { joint_limits: false, ..IkParams::default() },
+        IkParams { damping: 0.05, joint_limits: false, ..IkParams::default() },
+        IkParams { joint_limits: false, prioritization: Prioritization::Projected, ..IkParams::default() },
     ] {
         let (diff, res, moved) = priority_check(&m, &[0.3, 0.9, -0.4], levels.clone(), params);
-        println!(
-            "planar priority: |J1 dq - J1 dq_solo| = {diff:.1e}, residual diff {res:.1e}, dq change {moved:.3}"
-        );
+        println!("planar priority: |J1 dq - J1 dq_solo| = {diff:.1e}, residual diff {res:.1e}, dq change {moved:.3}");
         assert!(diff < 1e-9 && res < 1e-9);
         assert!(moved > 1e-3, "the lower task must act in the null space");
     }
@@ -122,22 +87,13 @@ fn iiwa_three_levels_strict_priority() {
     let levels = vec![
         vec![Task::position(tcp, Vector3::new(0.5, 0.2, 0.6))],
         vec![Task::orientation(tcp, rot)],
-        vec![
-            Task::com(Vector3::new(0.3, 0.3, 0.3)),
-            Task::position(fl, Vector3::new(0.0, 0.0, 1.5)),
-        ],
+        vec![Task::com(Vector3::new(0.3, 0.3, 0.3)), Task::position(fl, Vector3::new(0.0, 0.0, 1.5))],
     ];
-    let p = IkParams {
-        joint_limits: false,
-        ..IkParams::default()
-    };
+    let p = IkParams { joint_limits: false, ..IkParams::default() };
     let (diff, res, moved) = priority_check(&m, &q, levels.clone(), p.clone());
     println!("iiwa priority level 1: {diff:.1e} {res:.1e} dq change {moved:.3}");
     assert!(diff < 1e-9 && res < 1e-9 && moved > 1e-3);
-    let pp = IkParams {
-        prioritization: Prioritization::Projected,
-        ..p.clone()
-    };
+    let pp = IkParams { prioritization: Prioritization::Projected, ..p.clone() };
     let (diff, res, moved) = priority_check(&m, &q, levels.clone(), pp);
     println!("iiwa priority level 1, projected variant: {diff:.1e} {res:.1e} dq change {moved:.3}");
     assert!(diff < 1e-9 && res < 1e-9 && moved > 1e-3);
@@ -148,11 +104,7 @@ fn iiwa_three_levels_strict_priority() {
     two.step(&m, &q, &mut a).unwrap();
     three.step(&m, &q, &mut b).unwrap();
     let j2 = three.level_system(1).0;
-    let d = jdq(j2, &a)
-        .iter()
-        .zip(jdq(j2, &b))
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f64::max);
+    let d = jdq(j2, &a).iter().zip(jdq(j2, &b)).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
     println!("iiwa priority level 2 vs level 3: {d:.1e}");
     assert!(d < 1e-9);
 }
@@ -165,20 +117,13 @@ fn damping_bounds_joint_speed_at_singularity() {
     let q = [0.0, 1e-4, 0.0];
     let mut peak = Vec::new();
     for lambda in [1e-10, 1e-4, 1e-2, 1e-1] {
-        let p = IkParams {
-            damping: lambda,
-            joint_limits: false,
-            ..IkParams::default()
-        };
+        let p = IkParams { damping: lambda, joint_limits: false, ..IkParams::default() };
         let mut ik = Ik::new(&m, vec![vec![Task::position(ee, target).axes(XY)]], p).unwrap();
         let mut dq = vec![0.0; 3];
         ik.step(&m, &q, &mut dq).unwrap();
         let xdot = norm(ik.level_system(0).1);
         let bound = xdot / (2.0 * lambda.sqrt());
-        println!(
-            "DLS lambda {lambda:.0e}: |dq| = {:.3e}, bound |xdot|/(2 sqrt(lambda)) = {bound:.3e}",
-            norm(&dq)
-        );
+        println!("DLS lambda {lambda:.0e}: |dq| = {:.3e}, bound |xdot|/(2 sqrt(lambda)) = {bound:.3e}", norm(&dq));
         assert!(norm(&dq) <= bound * (1.0 + 1e-9));
         peak.push(norm(&dq));
     }
@@ -189,16 +134,8 @@ fn damping_bounds_joint_speed_at_singularity() {
 fn adaptive_damping_zero_error_far_bounded_near() {
     let m = model("planar3.xml");
     let ee = m.site_id("p3_ee").unwrap();
-    let p = IkParams {
-        damping: 0.0,
-        w0: 0.05,
-        w1: 0.1,
-        joint_limits: false,
-        ..IkParams::default()
-    };
-    let levels = vec![vec![
-        Task::position(ee, Vector3::new(1.2, 0.05, 0.0)).axes(XY),
-    ]];
+    let p = IkParams { damping: 0.0, w0: 0.05, w1: 0.1, joint_limits: false, ..IkParams::default() };
+    let levels = vec![vec![Task::position(ee, Vector3::new(1.2, 0.05, 0.0)).axes(XY)]];
     let mut ik = Ik::new(&m, levels, p).unwrap();
     let mut dq = vec![0.0; 3];
     // far from singularity: (3.6) gives Wq = 0, zero velocity residual
@@ -206,9 +143,7 @@ fn adaptive_damping_zero_error_far_bounded_near() {
     let (w_far, r_far) = (ik.report(0).manipulability, ik.report(0).residual);
     ik.step(&m, &[0.0, 1e-4, 0.0], &mut dq).unwrap();
     let (w_near, n_near) = (ik.report(0).manipulability, norm(&dq));
-    println!(
-        "WDLS (3.6): far w = {w_far:.3} residual {r_far:.1e}; near w = {w_near:.1e} |dq| = {n_near:.3}"
-    );
+    println!("WDLS (3.6): far w = {w_far:.3} residual {r_far:.1e}; near w = {w_near:.1e} |dq| = {n_near:.3}");
     assert!(w_far > 0.05 && r_far < 1e-9);
     assert!(w_near < 1e-3 && n_near < 5.0);
 }
@@ -219,21 +154,9 @@ fn joint_limits_are_respected() {
     let ee = m.site_id("p3_ee").unwrap();
     let limits: Vec<_> = m.joint_limits().collect();
     assert_eq!(limits.len(), 3);
-    let levels = vec![vec![
-        Task::position(ee, Vector3::new(0.05, 0.02, 0.0))
-            .axes(XY)
-            .gain(0.5),
-    ]];
+    let levels = vec![vec![Task::position(ee, Vector3::new(0.05, 0.02, 0.0)).axes(XY).gain(0.5)]];
     let mut ik = Ik::new(&m, levels.clone(), IkParams::default()).unwrap();
-    let mut free = Ik::new(
-        &m,
-        levels,
-        IkParams {
-            joint_limits: false,
-            ..IkParams::default()
-        },
-    )
-    .unwrap();
+    let mut free = Ik::new(&m, levels, IkParams { joint_limits: false, ..IkParams::default() }).unwrap();
     let (mut q, mut qf) = (vec![0.3, 2.0, 1.5], vec![0.3, 2.0, 1.5]);
     let mut dq = vec![0.0; 3];
     let mut violated_free = false;
@@ -244,11 +167,7 @@ fn joint_limits_are_respected() {
         }
         for (j, lo, hi) in &limits {
             let a = m.joints[j.0].qpos_adr;
-            assert!(
-                q[a] >= lo - 1e-12 && q[a] <= hi + 1e-12,
-                "joint {a} at {}",
-                q[a]
-            );
+            assert!(q[a] >= lo - 1e-12 && q[a] <= hi + 1e-12, "joint {a} at {}", q[a]);
         }
         free.step(&m, &qf, &mut dq).unwrap();
         for (a, d) in qf.iter_mut().zip(&dq) {
@@ -259,14 +178,8 @@ fn joint_limits_are_respected() {
             qf[a] < *lo || qf[a] > *hi
         });
     }
-    println!(
-        "limits: final error {:.2e} with limits, q = {q:?}; free solver left the range: {violated_free}",
-        ik.report(0).error
-    );
-    assert!(
-        violated_free,
-        "the target must need a joint beyond its range"
-    );
+    println!("limits: final error {:.2e} with limits, q = {q:?}; free solver left the range: {violated_free}", ik.report(0).error);
+    assert!(violated_free, "the target must need a joint beyond its range");
 }
 
 #[test]
@@ -287,10 +200,7 @@ fn task_jacobians_match_finite_differences() {
     let err = |q: &[f64]| -> Vec<f64> {
         let mut ws = m.workspace();
         m.forward(q, &mut ws).unwrap();
-        let mut e: Vec<f64> = (Vector3::new(0.5, 0.2, 0.6) - ws.site_position(tcp))
-            .iter()
-            .copied()
-            .collect();
+        let mut e: Vec<f64> = (Vector3::new(0.5, 0.2, 0.6) - ws.site_position(tcp)).iter().copied().collect();
         e.extend(orientation_error(&r0, &ws.site_rotation(tcp)).iter());
         e.extend((Vector3::new(0.1, 0.0, 0.3) - ws.subtree_com(BodyId(0))).iter());
         e
@@ -316,39 +226,17 @@ fn task_jacobians_match_finite_differences() {
 fn bad_input_is_an_error() {
     let m = model("planar3.xml");
     let ee = m.site_id("p3_ee").unwrap();
-    let t = || {
-        vec![vec![
-            Task::position(ee, Vector3::new(0.3, 0.3, 0.0)).axes(XY),
-        ]]
-    };
+    let t = || vec![vec![Task::position(ee, Vector3::new(0.3, 0.3, 0.0)).axes(XY)]];
     let mut ik = Ik::new(&m, t(), IkParams::default()).unwrap();
     let mut dq = vec![0.0; 3];
-    assert!(matches!(
-        ik.step(&m, &[0.0; 3], &mut [0.0; 2]),
-        Err(ControlError::Dimension { .. })
-    ));
-    assert!(matches!(
-        ik.step(&m, &[f64::NAN, 0.0, 0.0], &mut dq),
-        Err(ControlError::NonFinite(_))
-    ));
+    assert!(matches!(ik.step(&m, &[0.0; 3], &mut [0.0; 2]), Err(ControlError::Dimension { .. })));
+    assert!(matches!(ik.step(&m, &[f64::NAN, 0.0, 0.0], &mut dq), Err(ControlError::NonFinite(_))));
     assert!(ik.step(&m, &[0.0; 2], &mut dq).is_err());
-    let bad = IkParams {
-        joint_weights: vec![1.0; 2],
-        ..IkParams::default()
-    };
-    assert!(matches!(
-        Ik::new(&m, t(), bad),
-        Err(ControlError::Dimension { .. })
-    ));
+    let bad = IkParams { joint_weights: vec![1.0; 2], ..IkParams::default() };
+    assert!(matches!(Ik::new(&m, t(), bad), Err(ControlError::Dimension { .. })));
     assert!(Ik::new(&m, vec![vec![]], IkParams::default()).is_err());
-    ik.task_mut(0, 0).kind = mimic_control::ik::TaskKind::Position {
-        site: ee,
-        target: Vector3::new(f64::NAN, 0.0, 0.0),
-    };
-    assert!(matches!(
-        ik.step(&m, &[0.0; 3], &mut dq),
-        Err(ControlError::NonFinite(_))
-    ));
+    ik.task_mut(0, 0).kind = mimic_control::ik::TaskKind::Position { site: ee, target: Vector3::new(f64::NAN, 0.0, 0.0) };
+    assert!(matches!(ik.step(&m, &[0.0; 3], &mut dq), Err(ControlError::NonFinite(_))));
 }
 
 #[test]
@@ -361,14 +249,8 @@ fn humanoid_feet_com_hands_strict_priority() {
     }
     let mut ws = m.workspace();
     m.forward(&q, &mut ws).unwrap();
-    let (lp, lr) = (
-        *ws.site_position(site("l_sole")),
-        ws.site_rotation(site("l_sole")),
-    );
-    let (rp, rr) = (
-        *ws.site_position(site("r_sole")),
-        ws.site_rotation(site("r_sole")),
-    );
+    let (lp, lr) = (*ws.site_position(site("l_sole")), ws.site_rotation(site("l_sole")));
+    let (rp, rr) = (*ws.site_position(site("r_sole")), ws.site_rotation(site("r_sole")));
     let levels = vec![
         vec![
             Task::position(site("l_sole"), lp),
@@ -377,16 +259,9 @@ fn humanoid_feet_com_hands_strict_priority() {
             Task::orientation(site("r_sole"), rr),
         ],
         vec![Task::com(Vector3::new(0.03, 0.0, 0.0)).axes(XY)],
-        vec![
-            Task::position(site("l_hand"), Vector3::new(0.4, 0.3, 1.0)),
-            Task::position(site("r_hand"), Vector3::new(0.4, -0.3, 1.0)),
-        ],
+        vec![Task::position(site("l_hand"), Vector3::new(0.4, 0.3, 1.0)), Task::position(site("r_hand"), Vector3::new(0.4, -0.3, 1.0))],
     ];
-    let p = IkParams {
-        joint_limits: false,
-        damping: 1e-4,
-        ..IkParams::default()
-    };
+    let p = IkParams { joint_limits: false, damping: 1e-4, ..IkParams::default() };
     let (diff, res, moved) = priority_check(&m, &q, levels.clone(), p.clone());
     println!("hrp4 feet vs COM + hands: {diff:.1e} {res:.1e} dq change {moved:.3}");
     assert!(diff < 1e-9 && res < 1e-9 && moved > 1e-3);
@@ -396,11 +271,7 @@ fn humanoid_feet_com_hands_strict_priority() {
     two.step(&m, &q, &mut a).unwrap();
     three.step(&m, &q, &mut b).unwrap();
     let j2 = three.level_system(1).0;
-    let d = jdq(j2, &a)
-        .iter()
-        .zip(jdq(j2, &b))
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f64::max);
+    let d = jdq(j2, &a).iter().zip(jdq(j2, &b)).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
     println!("hrp4 COM vs hands: {d:.1e}");
     assert!(d < 1e-9);
 }
@@ -427,10 +298,7 @@ fn integrate_matches_the_jacobians_on_the_free_floating_humanoid() {
     let (pm, rm) = (*ws.site_position(hand), ws.site_rotation(hand));
     let dv = ((pp - pm) / (2.0 * h) - v).amax();
     let dw = (orientation_error(&rp, &rm) / (2.0 * h) - w).amax();
-    println!(
-        "integrate vs J on hrp4 (free base): linear {dv:.1e}, angular {dw:.1e}, |v| {:.2}",
-        v.norm()
-    );
+    println!("integrate vs J on hrp4 (free base): linear {dv:.1e}, angular {dw:.1e}, |v| {:.2}", v.norm());
     assert!(dv < 1e-7 && dw < 1e-7);
 }
 
@@ -452,24 +320,12 @@ fn humanoid_reaches_with_feet_fixed() {
         ],
         vec![Task::position(site("l_hand"), target)],
     ];
-    let mut ik = Ik::new(
-        &m,
-        levels,
-        IkParams {
-            damping: 1e-6,
-            ..IkParams::default()
-        },
-    )
-    .unwrap();
+    let mut ik = Ik::new(&m, levels, IkParams { damping: 1e-6, ..IkParams::default() }).unwrap();
     let mut dq = vec![0.0; m.nv];
     let it = ik.solve(&m, &mut q, &mut dq, 200, 1e-9).unwrap();
     let (lp2, _) = fk_site(&m, &q, "l_sole");
     let (h2, _) = fk_site(&m, &q, "l_hand");
-    println!(
-        "hrp4 reach: {it} iterations, hand {:.1e} m, left foot moved {:.1e} m",
-        (h2 - target).norm(),
-        (lp2 - lp).norm()
-    );
+    println!("hrp4 reach: {it} iterations, hand {:.1e} m, left foot moved {:.1e} m", (h2 - target).norm(), (lp2 - lp).norm());
     assert!(it < 200 && (h2 - target).norm() < 1e-8 && (lp2 - lp).norm() < 1e-8);
 }
 
@@ -477,30 +333,15 @@ fn humanoid_reaches_with_feet_fixed() {
 fn unreachable_target_saturates_without_error() {
     let m = model("planar3.xml");
     let ee = m.site_id("p3_ee").unwrap();
-    let levels = vec![vec![
-        Task::position(ee, Vector3::new(3.0, 1.0, 0.0)).axes(XY),
-    ]];
-    let p = IkParams {
-        damping: 0.1,
-        max_step: 0.1,
-        ..IkParams::default()
-    };
+    let levels = vec![vec![Task::position(ee, Vector3::new(3.0, 1.0, 0.0)).axes(XY)]];
+    let p = IkParams { damping: 0.1, max_step: 0.1, ..IkParams::default() };
     let mut ik = Ik::new(&m, levels, p).unwrap();
     let (mut q, mut dq) = (vec![0.3, 0.4, 0.2], vec![0.0; 3]);
     let it = ik.solve(&m, &mut q, &mut dq, 300, 1e-9).unwrap();
     let (p_end, _) = fk_site(&m, &q, "p3_ee");
     let reach = p_end.xy().norm();
-    println!(
-        "unreachable: {it} iterations, distance left {:.4} m, reach {reach:.4} m, q = {q:?}",
-        ik.report(0).error
-    );
+    println!("unreachable: {it} iterations, distance left {:.4} m, reach {reach:.4} m, q = {q:?}", ik.report(0).error);
     assert_eq!(it, 300);
-    assert!(
-        q.iter().all(|x| x.is_finite()) && reach > 0.75,
-        "stretched towards the target"
-    );
-    assert!(
-        (q[0] - 1.0f64.atan2(3.0)).abs() < 0.05,
-        "pointing at the target"
-    );
+    assert!(q.iter().all(|x| x.is_finite()) && reach > 0.75, "stretched towards the target");
+    assert!((q[0] - 1.0f64.atan2(3.0)).abs() < 0.05, "pointing at the target");
 }

@@ -4,10 +4,7 @@ use mimic_control::lqr::{dare_hewer, dare_residual, finite_horizon};
 use nalgebra::{DMatrix, DVector};
 
 fn double_integrator(dt: f64) -> (DMatrix<f64>, DMatrix<f64>) {
-    (
-        DMatrix::from_row_slice(2, 2, &[1.0, dt, 0.0, 1.0]),
-        DMatrix::from_row_slice(2, 1, &[0.5 * dt * dt, dt]),
-    )
+    (DMatrix::from_row_slice(2, 2, &[1.0, dt, 0.0, 1.0]), DMatrix::from_row_slice(2, 1, &[0.5 * dt * dt, dt]))
 }
 
 #[test]
@@ -24,14 +21,8 @@ fn infinite_horizon_limit_matches_dare_and_is_stable() {
     let acl = &a + &b * &k;
     let (tr, det) = (acl.trace(), acl.determinant());
     let disc = tr * tr - 4.0 * det;
-    let rho = if disc >= 0.0 {
-        ((tr.abs() + disc.sqrt()) / 2.0).abs()
-    } else {
-        det.sqrt()
-    };
-    println!(
-        "LQR horizon 400 vs Hewer DARE: |dK| = {dk:.1e}, |dV| = {dv:.1e}, DARE residual {res:.1e}, K = {k}, spectral radius {rho:.4}"
-    );
+    let rho = if disc >= 0.0 { ((tr.abs() + disc.sqrt()) / 2.0).abs() } else { det.sqrt() };
+    println!("LQR horizon 400 vs Hewer DARE: |dK| = {dk:.1e}, |dV| = {dv:.1e}, DARE residual {res:.1e}, K = {k}, spectral radius {rho:.4}");
     assert!(dk < 1e-9 && dv < 1e-8 && res < 1e-9 && rho < 1.0);
     // closed-loop regulation to zero
     let mut x = DVector::from_vec(vec![1.0, -0.5]);
@@ -79,10 +70,7 @@ fn finite_horizon_matches_batch_least_squares() {
     let cost = (u.transpose() * &h * &u)[(0, 0)] + 2.0 * f.dot(&u) + c0;
     let u0 = (&fh.gains[0] * &x0)[(0, 0)];
     let v_cost = (x0.transpose() * &fh.cost[0] * &x0)[(0, 0)];
-    println!(
-        "horizon {n}: u0 Riccati {u0:.12} batch {:.12}; cost Riccati {v_cost:.12} batch {cost:.12}",
-        u[0]
-    );
+    println!("horizon {n}: u0 Riccati {u0:.12} batch {:.12}; cost Riccati {v_cost:.12} batch {cost:.12}", u[0]);
     assert!((u0 - u[0]).abs() < 1e-9 && (cost - v_cost).abs() < 1e-9);
 }
 
@@ -91,27 +79,15 @@ fn bad_input_is_an_error() {
     let (a, b) = double_integrator(0.1);
     let q = DMatrix::identity(2, 2);
     let r = DMatrix::from_element(1, 1, 0.1);
-    assert!(matches!(
-        finite_horizon(&a, &b, &q, &r, &q, 0),
-        Err(ControlError::Parameter(_))
-    ));
+    assert!(matches!(finite_horizon(&a, &b, &q, &r, &q, 0), Err(ControlError::Parameter(_))));
     let q3 = DMatrix::identity(3, 3);
-    assert!(matches!(
-        finite_horizon(&a, &b, &q3, &r, &q3, 5),
-        Err(ControlError::Dimension { .. })
-    ));
+    assert!(matches!(finite_horizon(&a, &b, &q3, &r, &q3, 5), Err(ControlError::Dimension { .. })));
     let mut an = a.clone();
     an[(0, 0)] = f64::NAN;
-    assert!(matches!(
-        finite_horizon(&an, &b, &q, &r, &q, 5),
-        Err(ControlError::NonFinite(_))
-    ));
+    assert!(matches!(finite_horizon(&an, &b, &q, &r, &q, 5), Err(ControlError::NonFinite(_))));
     let rneg = DMatrix::from_element(1, 1, -1.0);
     let z = DMatrix::zeros(2, 2);
-    assert!(matches!(
-        finite_horizon(&a, &b, &z, &rneg, &z, 5),
-        Err(ControlError::NotPositiveDefinite(_))
-    ));
+    assert!(matches!(finite_horizon(&a, &b, &z, &rneg, &z, 5), Err(ControlError::NotPositiveDefinite(_))));
     let k_bad = DMatrix::from_row_slice(1, 2, &[10.0, 10.0]);
     assert!(dare_hewer(&a, &b, &q, &r, &k_bad, 1e-12, 50).is_err());
 }

@@ -31,20 +31,12 @@ struct Arm {
 impl Arm {
     fn new() -> Arm {
         let m = model("planar3.xml");
-        Arm {
-            ws: m.workspace(),
-            jp: m.jacobian_buffer(),
-            jr: m.jacobian_buffer(),
-            ee: m.site_id("p3_ee").unwrap(),
-            m,
-        }
+        Arm { ws: m.workspace(), jp: m.jacobian_buffer(), jr: m.jacobian_buffer(), ee: m.site_id("p3_ee").unwrap(), m }
     }
     /// Task (x, y, phi) and its Jacobian rows.
     fn task(&mut self, q: &[f64], j: &mut DMatrix<f64>) -> Vector3<f64> {
         self.m.forward(q, &mut self.ws).unwrap();
-        self.m
-            .site_jacobian(&self.ws, self.ee, &mut self.jp, &mut self.jr)
-            .unwrap();
+        self.m.site_jacobian(&self.ws, self.ee, &mut self.jp, &mut self.jr).unwrap();
         for c in 0..3 {
             j[(0, c)] = self.jp[(0, c)];
             j[(1, c)] = self.jp[(1, c)];
@@ -73,9 +65,7 @@ fn run(ctrl: &mut Ctrl) -> Run {
     let mut arm = Arm::new();
     let mut j = DMatrix::zeros(3, 3);
     let mut jjt = DMatrix::zeros(3, 3);
-    let refs: Vec<Vector3<f64>> = (0..=STEPS)
-        .map(|k| arm.task(&q_ref(k), &mut j) + Vector3::new(SHIFT[0], SHIFT[1], 0.0))
-        .collect();
+    let refs: Vec<Vector3<f64>> = (0..=STEPS).map(|k| arm.task(&q_ref(k), &mut j) + Vector3::new(SHIFT[0], SHIFT[1], 0.0)).collect();
     let mut q = q_ref(0);
     let mut dq = [0.0; 3];
     let mut out = Run::default();
@@ -118,49 +108,23 @@ fn run(ctrl: &mut Ctrl) -> Run {
 #[test]
 fn singularity_weighting_bounds_joint_velocity() {
     let weighted = LqrIkParams::default();
-    let plain = LqrIkParams {
-        singularity_weighting: false,
-        w_eps: 1e-8,
-        ..weighted
-    };
+    let plain = LqrIkParams { singularity_weighting: false, w_eps: 1e-8, ..weighted };
     let mut lw = Ctrl::Lqr(Box::new(LqrIk::new(3, 3, weighted).unwrap()));
     let mut lp = Ctrl::Lqr(Box::new(LqrIk::new(3, 3, plain).unwrap()));
     let mut wd = Ctrl::Wdls(Wdls::new(3, 3), 0.05, 1.0);
     let (a, b, c) = (run(&mut lw), run(&mut lp), run(&mut wd));
-    for (name, r) in [
-        ("LQR + (3.13)-(3.14)", &a),
-        ("LQR, constant Q, R", &b),
-        ("WDLS (3.6)", &c),
-    ] {
+    for (name, r) in [("LQR + (3.13)-(3.14)", &a), ("LQR, constant Q, R", &b), ("WDLS (3.6)", &c)] {
         println!(
             "{name:22}: peak joint speed {:8.3} rad/s (first {SETTLE} steps {:8.3}), mean offset {:.4} m, final offset {:.2e} m, steps with w < w0: {}",
             r.peak_speed, r.start_speed, r.mean_offset, r.final_offset, r.singular_steps
         );
     }
-    assert!(
-        a.singular_steps > 0,
-        "the run must pass the singular region"
-    );
-    assert!(
-        a.singular_steps < c.singular_steps,
-        "LQR-IK leaves the singular region sooner than WDLS"
-    );
-    assert!(
-        a.peak_speed < 5.0,
-        "weighted LQR-IK keeps joint speeds bounded"
-    );
-    assert!(
-        b.peak_speed > 5.0 * a.peak_speed,
-        "without weighting the joint speed blows up"
-    );
-    assert!(
-        a.final_offset < 1e-3,
-        "LQR-IK tracks again after the singular region"
-    );
-    assert!(
-        c.final_offset > 10.0 * a.final_offset,
-        "WDLS keeps a persistent offset (velocity-level error)"
-    );
+    assert!(a.singular_steps > 0, "the run must pass the singular region");
+    assert!(a.singular_steps < c.singular_steps, "LQR-IK leaves the singular region sooner than WDLS");
+    assert!(a.peak_speed < 5.0, "weighted LQR-IK keeps joint speeds bounded");
+    assert!(b.peak_speed > 5.0 * a.peak_speed, "without weighting the joint speed blows up");
+    assert!(a.final_offset < 1e-3, "LQR-IK tracks again after the singular region");
+    assert!(c.final_offset > 10.0 * a.final_offset, "WDLS keeps a persistent offset (velocity-level error)");
 }
 
 #[test]
@@ -172,24 +136,14 @@ fn reference_is_tracked_exactly_when_reachable() {
     let mut dq = [0.0; 3];
     let q = q_ref(10);
     let _ = arm.task(&q, &mut j);
-    c.control(&j, &[0.0; 3], &[0.01, -0.02, 0.03], &mut dq)
-        .unwrap();
-    assert!(
-        (dq[0] - 0.01).abs() < 1e-15
-            && (dq[1] + 0.02).abs() < 1e-15
-            && (dq[2] - 0.03).abs() < 1e-15
-    );
+    c.control(&j, &[0.0; 3], &[0.01, -0.02, 0.03], &mut dq).unwrap();
+    assert!((dq[0] - 0.01).abs() < 1e-15 && (dq[1] + 0.02).abs() < 1e-15 && (dq[2] - 0.03).abs() < 1e-15);
     // Away from singularities with w_eps -> 0 and horizon 1 the step is the Newton step -J^-1 e.
-    let p = LqrIkParams {
-        horizon: 1,
-        ..LqrIkParams::default()
-    };
+    let p = LqrIkParams { horizon: 1, ..LqrIkParams::default() };
     let mut c1 = LqrIk::new(3, 3, p).unwrap();
     let e = [0.01, -0.005, 0.002];
     c1.control(&j, &e, &[0.0; 3], &mut dq).unwrap();
-    let jdq: Vec<f64> = (0..3)
-        .map(|r| (0..3).map(|k| j[(r, k)] * dq[k]).sum())
-        .collect();
+    let jdq: Vec<f64> = (0..3).map(|r| (0..3).map(|k| j[(r, k)] * dq[k]).sum()).collect();
     for r in 0..3 {
         assert!((jdq[r] + e[r]).abs() < 1e-9, "{jdq:?}");
     }
@@ -197,36 +151,13 @@ fn reference_is_tracked_exactly_when_reachable() {
 
 #[test]
 fn bad_input_is_an_error() {
-    assert!(matches!(
-        LqrIk::new(
-            3,
-            3,
-            LqrIkParams {
-                horizon: 0,
-                ..LqrIkParams::default()
-            }
-        ),
-        Err(ControlError::Parameter(_))
-    ));
+    assert!(matches!(LqrIk::new(3, 3, LqrIkParams { horizon: 0, ..LqrIkParams::default() }), Err(ControlError::Parameter(_))));
     let mut c = LqrIk::new(3, 3, LqrIkParams::default()).unwrap();
     let mut dq = [0.0; 3];
     let j = DMatrix::identity(3, 3);
-    assert!(matches!(
-        c.control(&DMatrix::identity(2, 3), &[0.0; 3], &[0.0; 3], &mut dq),
-        Err(ControlError::Dimension { .. })
-    ));
-    assert!(matches!(
-        c.control(&j, &[f64::NAN, 0.0, 0.0], &[0.0; 3], &mut dq),
-        Err(ControlError::NonFinite(_))
-    ));
-    let zero = LqrIkParams {
-        singularity_weighting: false,
-        w_eps: 0.0,
-        ..LqrIkParams::default()
-    };
+    assert!(matches!(c.control(&DMatrix::identity(2, 3), &[0.0; 3], &[0.0; 3], &mut dq), Err(ControlError::Dimension { .. })));
+    assert!(matches!(c.control(&j, &[f64::NAN, 0.0, 0.0], &[0.0; 3], &mut dq), Err(ControlError::NonFinite(_))));
+    let zero = LqrIkParams { singularity_weighting: false, w_eps: 0.0, ..LqrIkParams::default() };
     let mut cz = LqrIk::new(3, 3, zero).unwrap();
-    assert!(matches!(
-        cz.control(&DMatrix::zeros(3, 3), &[0.1; 3], &[0.0; 3], &mut dq),
-        Err(ControlError::NotPositiveDefinite(_))
-    ));
+    assert!(matches!(cz.control(&DMatrix::zeros(3, 3), &[0.1; 3], &[0.0; 3], &mut dq), Err(ControlError::NotPositiveDefinite(_))));
 }

@@ -18,11 +18,7 @@ fn ik_step_and_lqr_ik_do_not_allocate() {
         vec![Task::orientation(tcp, Matrix3::identity())],
         vec![Task::com(Vector3::new(0.1, 0.0, 0.3))],
     ];
-    let p = IkParams {
-        w0: 0.01,
-        w1: 0.1,
-        ..IkParams::default()
-    };
+    let p = IkParams { w0: 0.01, w1: 0.1, ..IkParams::default() };
     let mut ik = Ik::new(&m, levels, p).unwrap();
     let mut q = vec![0.3, 0.6, -0.2, -1.0, 0.4, 0.7, 0.1];
     let mut dq = vec![0.0; 7];
@@ -36,8 +32,7 @@ fn ik_step_and_lqr_ik_do_not_allocate() {
         for (a, d) in q.iter_mut().zip(&dq) {
             *a += 0.1 * d;
         }
-        lqr.control(&j, &[0.01, 0.02, -0.01], &[0.0; 7], &mut dq2)
-            .unwrap();
+        lqr.control(&j, &[0.01, 0.02, -0.01], &[0.0; 7], &mut dq2).unwrap();
     }
     let n = allocations() - before;
     assert_eq!(n, 0, "{n} allocations in 50 steps");
@@ -69,26 +64,17 @@ fn ilqr_cost_augmentation_tracker_and_rls_do_not_allocate() {
     let mut q = q_ref(0.01, 50);
     let mut dq = [0.0; 3];
     let xr: Vec<f64> = (0..301).map(|i| (i as f64 * 0.01).sin()).collect();
-    let mut tr = Tracker::new(
-        &xr,
-        TrackerParams {
-            horizon: 30,
-            ..TrackerParams::default()
-        },
-    )
-    .unwrap();
+    let mut tr = Tracker::new(&xr, TrackerParams { horizon: 30, ..TrackerParams::default() }).unwrap();
     tr.add_upper_bound(100, 200, 0.5).unwrap();
     let mut rls = lte_rls(&xr, 1e3).unwrap();
     // warm-up
-    ilqr.control(&mut task, &q, &p_ref, &dq_ref, &mut dq)
-        .unwrap();
+    ilqr.control(&mut task, &q, &p_ref, &dq_ref, &mut dq).unwrap();
     let mut s = [0.0, 1.0];
     let pt = mimic_control::particle::Particle::default();
     s = pt.step(s, tr.step(s).unwrap());
     let before = allocations();
     for k in 0..50 {
-        ilqr.control(&mut task, &q, &p_ref, &dq_ref, &mut dq)
-            .unwrap();
+        ilqr.control(&mut task, &q, &p_ref, &dq_ref, &mut dq).unwrap();
         for i in 0..3 {
             q[i] += dq[i];
         }
@@ -125,15 +111,9 @@ fn humanoid_step_with_collision_support_polygon_and_imitation_does_not_allocate(
     let mut feet = Vec::new();
     for f in ["l_sole", "r_sole"] {
         feet.push(Task::position(site(&m, f), *ws.site_position(site(&m, f))));
-        feet.push(Task::orientation(
-            site(&m, f),
-            ws.site_rotation(site(&m, f)),
-        ));
+        feet.push(Task::orientation(site(&m, f), ws.site_rotation(site(&m, f))));
     }
-    let neck = [
-        m.joint_id("neck_yaw").unwrap(),
-        m.joint_id("neck_pitch").unwrap(),
-    ];
+    let neck = [m.joint_id("neck_yaw").unwrap(), m.joint_id("neck_pitch").unwrap()];
     let levels = vec![
         feet,
         vec![Task::com_support(corners, 0.03, 0.02)],
@@ -152,18 +132,11 @@ fn humanoid_step_with_collision_support_polygon_and_imitation_does_not_allocate(
     ];
     let g = |n: &str| m.geom_id(n).unwrap();
     let ca = CollisionAvoidance {
-        pairs: vec![
-            (g("l_forearm_geom"), g("r_forearm_geom")),
-            (g("l_upper_arm_geom"), g("r_forearm_geom")),
-        ],
+        pairs: vec![(g("l_forearm_geom"), g("r_forearm_geom")), (g("l_upper_arm_geom"), g("r_forearm_geom"))],
         d_act: 0.05,
         gain: 0.5,
     };
-    let p = IkParams {
-        damping: 1e-4,
-        max_step: 0.05,
-        ..IkParams::default()
-    };
+    let p = IkParams { damping: 1e-4, max_step: 0.05, ..IkParams::default() };
     let mut ik = mimic_control::ik::Ik::with_collision(&m, levels, p, 1, ca).unwrap();
     let mut dq = vec![0.0; m.nv];
     ik.step(&m, &q, &mut dq).unwrap(); // warm-up

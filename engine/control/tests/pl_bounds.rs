@@ -11,9 +11,7 @@ fn bounding_volume_contains_simulated_curves_and_transition_times_mostly_hold() 
     for case in 0..60 {
         let m = 2 + case % 2;
         let f = random_field(&mut rng, m, 8, 0.8, (0.5, 6.0));
-        let limit = (0..f.segments())
-            .map(|i| f.admissible_offset(i))
-            .fold(0.1f64, f64::min);
+        let limit = (0..f.segments()).map(|i| f.admissible_offset(i)).fold(0.1f64, f64::min);
         let d0 = rng.range(0.1, 0.9) * limit;
         let x0 = on_hyperplane(&mut rng, &f, 0, d0);
         let dt = 1e-3;
@@ -38,10 +36,7 @@ fn bounding_volume_contains_simulated_curves_and_transition_times_mostly_hold() 
         "bounding volume: worst d / bound = {worst_bv:.3}; transition times outside [t_l, t_u]: {outside_time} of {transitions}, worst {:.1} % late",
         100.0 * worst_late
     );
-    assert!(
-        worst_bv <= 1.0,
-        "a curve left the bounding volume (3.33)-(3.35): ratio {worst_bv}"
-    );
+    assert!(worst_bv <= 1.0, "a curve left the bounding volume (3.33)-(3.35): ratio {worst_bv}");
     // The temporal bounds neglect the blend of the next segment's speed before h_{i+1}:
     // measured 4 of 420 transitions (1 %) up to 2 % later than t_u (seed 99).
     assert!(outside_time * 50 <= transitions && worst_late < 0.05);
@@ -58,28 +53,17 @@ fn collinear(rng: &mut Rng, vary_kappa: bool, vary_speed: bool) -> PlField {
         let speed = if vary_speed { rng.range(0.1, 0.5) } else { 0.3 };
         t.push(t[t.len() - 1] + l / speed);
     }
-    let k: Vec<f64> = (0..n)
-        .map(|_| if vary_kappa { rng.range(0.5, 6.0) } else { 3.0 })
-        .collect();
+    let k: Vec<f64> = (0..n).map(|_| if vary_kappa { rng.range(0.5, 6.0) } else { 3.0 }).collect();
     PlField::new(&p, &t, &k, 3).unwrap()
 }
 
 /// Simulated offset / tube radius on every mid plane, for curves started on the tube.
 fn tube_ratios(f: &PlField, rng: &mut Rng, conservative: bool) -> Vec<f64> {
     let d0 = 0.05;
-    let curve = f
-        .integral_curve(&on_hyperplane(rng, f, 0, d0), 1e-3, 20000)
-        .unwrap();
-    let tube = if conservative {
-        f.tube_radius_conservative(d0)
-    } else {
-        f.tube_radius(d0)
-    }
-    .unwrap();
+    let curve = f.integral_curve(&on_hyperplane(rng, f, 0, d0), 1e-3, 20000).unwrap();
+    let tube = if conservative { f.tube_radius_conservative(d0) } else { f.tube_radius(d0) }.unwrap();
     let cross = crossings(f, &curve, 1e-3);
-    (1..f.segments())
-        .map(|i| dist(&cross[i].as_ref().unwrap().1, &mid(f, i)) / tube[i])
-        .collect()
+    (1..f.segments()).map(|i| dist(&cross[i].as_ref().unwrap().1, &mid(f, i)) / tube[i]).collect()
 }
 
 #[test]
@@ -87,12 +71,8 @@ fn tube_radius_3_36_contains_curves_started_on_it() {
     let mut rng = Rng(4);
     // Under the assumptions of (3.36) (gamma = 0, equal speeds, here one strength) the
     // approximation is exact: the curve stays on the tube.
-    let r: Vec<f64> = (0..20)
-        .flat_map(|_| tube_ratios(&collinear(&mut rng, false, false), &mut rng, false))
-        .collect();
-    let (lo, hi) = r
-        .iter()
-        .fold((f64::INFINITY, 0.0f64), |(a, b), x| (a.min(*x), b.max(*x)));
+    let r: Vec<f64> = (0..20).flat_map(|_| tube_ratios(&collinear(&mut rng, false, false), &mut rng, false)).collect();
+    let (lo, hi) = r.iter().fold((f64::INFINITY, 0.0f64), |(a, b), x| (a.min(*x), b.max(*x)));
     println!("(3.36), constant kappa and speed: d / radius in [{lo:.6}, {hi:.6}]");
     assert!(lo > 1.0 - 1e-4 && hi < 1.0 + 1e-4);
     // Varying strengths and speeds break the approximation (measured up to x8 and x1900 in a
@@ -101,11 +81,7 @@ fn tube_radius_3_36_contains_curves_started_on_it() {
     for (vk, vs) in [(true, false), (false, true), (true, true)] {
         for _ in 0..15 {
             let f = collinear(&mut rng, vk, vs);
-            worst = worst.max(
-                tube_ratios(&f, &mut rng, true)
-                    .into_iter()
-                    .fold(0.0, f64::max),
-            );
+            worst = worst.max(tube_ratios(&f, &mut rng, true).into_iter().fold(0.0, f64::max));
         }
     }
     println!("conservative tube, varying kappa / speed: worst d / radius = {worst:.4}");

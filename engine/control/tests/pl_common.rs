@@ -33,23 +33,13 @@ pub fn norm(v: &[f64]) -> f64 {
 }
 
 pub fn dist(a: &[f64], b: &[f64]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).powi(2))
-        .sum::<f64>()
-        .sqrt()
+    a.iter().zip(b).map(|(x, y)| (x - y).powi(2)).sum::<f64>().sqrt()
 }
 
 /// A random polyline in `m` dimensions (2 or 3): `segments` segments with lengths in
 /// `[0.05, 0.3]`, turning by at most `max_turn` rad per vertex; random segment durations and
 /// strengths in `kappa`.
-pub fn random_field(
-    rng: &mut Rng,
-    m: usize,
-    segments: usize,
-    max_turn: f64,
-    kappa: (f64, f64),
-) -> PlField {
+pub fn random_field(rng: &mut Rng, m: usize, segments: usize, max_turn: f64, kappa: (f64, f64)) -> PlField {
     let mut dir = vec![0.0; m];
     dir[0] = 1.0;
     let mut p = vec![0.0; m];
@@ -93,17 +83,13 @@ pub fn on_hyperplane(rng: &mut Rng, f: &PlField, i: usize, d: f64) -> Vec<f64> {
         u[k] -= along * a[k];
     }
     let un = norm(&u);
-    (0..m)
-        .map(|k| 0.5 * (f.point(i)[k] + f.point(i + 1)[k]) + d * u[k] / un)
-        .collect()
+    (0..m).map(|k| 0.5 * (f.point(i)[k] + f.point(i + 1)[k]) + d * u[k] / un).collect()
 }
 
 /// Signed distance of `x` to the mid hyperplane `h_i` (positive past it).
 pub fn past_hyperplane(f: &PlField, i: usize, x: &[f64]) -> f64 {
     let a = f.direction(i);
-    (0..f.dim())
-        .map(|k| (x[k] - 0.5 * (f.point(i)[k] + f.point(i + 1)[k])) * a[k])
-        .sum()
+    (0..f.dim()).map(|k| (x[k] - 0.5 * (f.point(i)[k] + f.point(i + 1)[k])) * a[k]).sum()
 }
 
 /// Crossings of the mid hyperplanes by a traced curve `(steps + 1, m)` with step `dt`: for
@@ -128,7 +114,5 @@ pub fn crossings(f: &PlField, curve: &[f64], dt: f64) -> Vec<Option<(f64, Vec<f6
 }
 
 pub fn mid(f: &PlField, i: usize) -> Vec<f64> {
-    (0..f.dim())
-        .map(|k| 0.5 * (f.point(i)[k] + f.point(i + 1)[k]))
-        .collect()
+    (0..f.dim()).map(|k| 0.5 * (f.point(i)[k] + f.point(i + 1)[k])).collect()
 }

@@ -42,14 +42,8 @@ fn solve_orthogonal(f: &PlField, i: usize) -> (DMatrix<f64>, DVector<f64>) {
     for q in &basis[1..] {
         equation(&(&pm + q), &(q * -k));
     }
-    let sol = lhs
-        .lu()
-        .solve(&rhs)
-        .expect("equation system of (3.27) is regular");
-    (
-        DMatrix::from_fn(m, m, |r, c| sol[r * m + c]),
-        sol.rows(m * m, m).clone_owned(),
-    )
+    let sol = lhs.lu().solve(&rhs).expect("equation system of (3.27) is regular");
+    (DMatrix::from_fn(m, m, |r, c| sol[r * m + c]), sol.rows(m * m, m).clone_owned())
 }
 
 #[test]
@@ -72,9 +66,7 @@ fn orthogonal_system_matches_the_equation_system_of_3_27() {
             // parallel system (3.26): zero eigenvalues, velocity (p_{i+1} - p_i) / dt
             let p = f.parallel_system(i);
             let dt = f.times()[i + 1] - f.times()[i];
-            let expect: Vec<f64> = (0..m)
-                .map(|d| (f.point(i + 1)[d] - f.point(i)[d]) / dt)
-                .collect();
+            let expect: Vec<f64> = (0..m).map(|d| (f.point(i + 1)[d] - f.point(i)[d]) / dt).collect();
             assert!(p.a.amax() == 0.0);
             assert!(dist(p.b.as_slice(), &expect) < 1e-12);
         }
@@ -104,11 +96,7 @@ fn field_on_the_mid_points_is_the_parallel_velocity_and_blends_continuously() {
     for i in 0..f.segments() - 1 {
         let e = f.velocity(&mid(&f, i), &mut v).unwrap();
         // all weight on segment i (reported as (i, 1) or, on the plane's other side, (i - 1, 0))
-        assert!(
-            (e.segment == i && (e.weight - 1.0).abs() < 1e-9)
-                || (e.segment + 1 == i && e.weight < 1e-9),
-            "{e:?}"
-        );
+        assert!((e.segment == i && (e.weight - 1.0).abs() < 1e-9) || (e.segment + 1 == i && e.weight < 1e-9), "{e:?}");
         let b = f.parallel_system(i).b;
         assert!(dist(&v, b.as_slice()) < 1e-12, "xdot(p_m,{i}) = b_par,{i}");
     }
@@ -123,11 +111,7 @@ fn field_on_the_mid_points_is_the_parallel_velocity_and_blends_continuously() {
         let (mut v0, mut v1) = ([0.0; 3], [0.0; 3]);
         f.velocity(&x0, &mut v0).unwrap();
         f.velocity(&x1, &mut v1).unwrap();
-        assert!(
-            dist(&v0, &v1) < 1e-4 * (1.0 + norm(&v0)),
-            "jump {} at h_{i}",
-            dist(&v0, &v1)
-        );
+        assert!(dist(&v0, &v1) < 1e-4 * (1.0 + norm(&v0)), "jump {} at h_{i}", dist(&v0, &v1));
     }
 }
 
@@ -146,86 +130,29 @@ fn bad_input_gives_typed_errors() {
     let t = [0.0, 1.0, 2.0];
     let k = [1.0, 1.0];
     assert!(PlField::new(&p, &t, &k, 2).is_ok());
-    assert_eq!(
-        PlField::new(&p[..2], &t[..1], &k[..0], 2).unwrap_err(),
-        PlError::TooFewPoints(1)
-    );
-    assert_eq!(
-        PlField::new(&p, &t, &k, 0).unwrap_err(),
-        PlError::ZeroDimension
-    );
-    assert!(matches!(
-        PlField::new(&p[..5], &t, &k, 2),
-        Err(PlError::Length { what: "points", .. })
-    ));
-    assert!(matches!(
-        PlField::new(&p, &t[..2], &k, 2),
-        Err(PlError::Length { what: "times", .. })
-    ));
-    assert!(matches!(
-        PlField::new(&p, &t, &k[..1], 2),
-        Err(PlError::Length { what: "kappa", .. })
-    ));
+    assert_eq!(PlField::new(&p[..2], &t[..1], &k[..0], 2).unwrap_err(), PlError::TooFewPoints(1));
+    assert_eq!(PlField::new(&p, &t, &k, 0).unwrap_err(), PlError::ZeroDimension);
+    assert!(matches!(PlField::new(&p[..5], &t, &k, 2), Err(PlError::Length { what: "points", .. })));
+    assert!(matches!(PlField::new(&p, &t[..2], &k, 2), Err(PlError::Length { what: "times", .. })));
+    assert!(matches!(PlField::new(&p, &t, &k[..1], 2), Err(PlError::Length { what: "kappa", .. })));
     let mut nan = p;
     nan[3] = f64::NAN;
-    assert_eq!(
-        PlField::new(&nan, &t, &k, 2).unwrap_err(),
-        PlError::NonFinite {
-            what: "points",
-            index: 3
-        }
-    );
+    assert_eq!(PlField::new(&nan, &t, &k, 2).unwrap_err(), PlError::NonFinite { what: "points", index: 3 });
     let zero = [0.0, 0.0, 1.0, 0.0, 1.0, 0.0];
-    assert_eq!(
-        PlField::new(&zero, &t, &k, 2).unwrap_err(),
-        PlError::DegenerateSegment { index: 1 }
-    );
-    assert!(matches!(
-        PlField::new(&p, &[0.0, 1.0, 1.0], &k, 2),
-        Err(PlError::NonIncreasingTime { index: 2, .. })
-    ));
-    assert!(matches!(
-        PlField::new(&p, &t, &[1.0, 0.0], 2),
-        Err(PlError::Strength { index: 1, .. })
-    ));
-    assert!(matches!(
-        PlField::new(&p, &t, &[f64::NAN, 1.0], 2),
-        Err(PlError::Strength { index: 0, .. })
-    ));
+    assert_eq!(PlField::new(&zero, &t, &k, 2).unwrap_err(), PlError::DegenerateSegment { index: 1 });
+    assert!(matches!(PlField::new(&p, &[0.0, 1.0, 1.0], &k, 2), Err(PlError::NonIncreasingTime { index: 2, .. })));
+    assert!(matches!(PlField::new(&p, &t, &[1.0, 0.0], 2), Err(PlError::Strength { index: 1, .. })));
+    assert!(matches!(PlField::new(&p, &t, &[f64::NAN, 1.0], 2), Err(PlError::Strength { index: 0, .. })));
     let hairpin = [0.0, 0.0, 1.0, 0.0, 0.5, 0.1];
-    assert!(matches!(
-        PlField::new(&hairpin, &t, &k, 2),
-        Err(PlError::SharpTurn { index: 0, .. })
-    ));
+    assert!(matches!(PlField::new(&hairpin, &t, &k, 2), Err(PlError::SharpTurn { index: 0, .. })));
     let f = PlField::new(&p, &t, &k, 2).unwrap();
     let mut v = [0.0; 2];
-    assert!(matches!(
-        f.velocity(&[0.0; 3], &mut v),
-        Err(PlError::Length { what: "x", .. })
-    ));
-    assert!(matches!(
-        f.velocity(&[0.0, f64::INFINITY], &mut v),
-        Err(PlError::NonFinite {
-            what: "x",
-            index: 1
-        })
-    ));
-    assert!(matches!(
-        f.velocity(&[0.0, 0.0], &mut [0.0; 1]),
-        Err(PlError::Length { what: "out", .. })
-    ));
-    assert!(matches!(
-        f.integral_curve(&[0.0, 0.0], 0.0, 3),
-        Err(PlError::Parameter { what: "dt", .. })
-    ));
-    assert!(matches!(
-        f.bounding_volume(-1.0),
-        Err(PlError::Parameter { what: "offset", .. })
-    ));
-    assert!(matches!(
-        f.tube_radius(f64::NAN),
-        Err(PlError::Parameter { what: "offset", .. })
-    ));
+    assert!(matches!(f.velocity(&[0.0; 3], &mut v), Err(PlError::Length { what: "x", .. })));
+    assert!(matches!(f.velocity(&[0.0, f64::INFINITY], &mut v), Err(PlError::NonFinite { what: "x", index: 1 })));
+    assert!(matches!(f.velocity(&[0.0, 0.0], &mut [0.0; 1]), Err(PlError::Length { what: "out", .. })));
+    assert!(matches!(f.integral_curve(&[0.0, 0.0], 0.0, 3), Err(PlError::Parameter { what: "dt", .. })));
+    assert!(matches!(f.bounding_volume(-1.0), Err(PlError::Parameter { what: "offset", .. })));
+    assert!(matches!(f.tube_radius(f64::NAN), Err(PlError::Parameter { what: "offset", .. })));
     // a failed update leaves the field as it was
     let mut g = f.clone();
     assert!(g.set_trajectory(&zero, &t).is_err());

@@ -10,10 +10,7 @@ use proptest::test_runner::RngSeed;
 /// RK4 step and horizon for a field: 40 steps per shortest segment traversal; the
 /// reference duration twice plus 12 time constants of the end attractor.
 fn horizon(f: &PlField) -> (f64, usize) {
-    let dt = (0..f.segments())
-        .map(|i| f.segment_length(i) / f.parallel_speed(i))
-        .fold(f64::INFINITY, f64::min)
-        / 40.0;
+    let dt = (0..f.segments()).map(|i| f.segment_length(i) / f.parallel_speed(i)).fold(f64::INFINITY, f64::min) / 40.0;
     let t = 2.0 * (f.times()[f.len() - 1] - f.times()[0]) + 12.0 / f.end_gain();
     (dt, (t / dt).ceil() as usize)
 }
@@ -61,16 +58,7 @@ proptest! {
 fn condition_3_30_is_sharp_on_the_inner_side() {
     for (gamma_deg, kappa, speed) in [(20.0f64, 2.0, 0.3), (45.0, 5.0, 0.5), (70.0, 1.0, 0.2)] {
         let g = gamma_deg.to_radians();
-        let p = [
-            0.0,
-            0.0,
-            0.2,
-            0.0,
-            0.2 + 0.2 * g.cos(),
-            0.2 * g.sin(),
-            0.2 + 0.4 * g.cos(),
-            0.4 * g.sin(),
-        ];
+        let p = [0.0, 0.0, 0.2, 0.0, 0.2 + 0.2 * g.cos(), 0.2 * g.sin(), 0.2 + 0.4 * g.cos(), 0.4 * g.sin()];
         let t = [0.0, 0.2 / speed, 0.4 / speed, 0.6 / speed];
         let f = PlField::new(&p, &t, &[kappa, kappa, kappa], 2).unwrap();
         let d_adm = f.admissible_offset(0);
@@ -83,11 +71,7 @@ fn condition_3_30_is_sharp_on_the_inner_side() {
             let e = f.velocity(&x, &mut v).unwrap();
             let forward = v[0] * a1[0] + v[1] * a1[1];
             assert!((e.weight - 1.0).abs() < 1e-9 || e.weight < 1e-9);
-            assert_eq!(
-                forward > 0.0,
-                inside,
-                "gamma {gamma_deg}: xdot . a_1 = {forward} at {scale} d_adm"
-            );
+            assert_eq!(forward > 0.0, inside, "gamma {gamma_deg}: xdot . a_1 = {forward} at {scale} d_adm");
             assert_eq!(f.in_convergence_region(&x).unwrap(), inside);
         }
     }

@@ -134,11 +134,7 @@ impl Params {
     /// A number that must be strictly positive.
     pub fn positive_or(&self, key: &str, default: f64) -> Result<f64, ParamError> {
         let x = self.f64_or(key, default)?;
-        if x > 0.0 {
-            Ok(x)
-        } else {
-            Err(ParamError::Invalid { key: key.into(), value: x.to_string(), reason: "must be > 0".into() })
-        }
+        if x > 0.0 { Ok(x) } else { Err(ParamError::Invalid { key: key.into(), value: x.to_string(), reason: "must be > 0".into() }) }
     }
     /// An integer, or `default` when absent.
     pub fn i64_or(&self, key: &str, default: i64) -> Result<i64, ParamError> {
@@ -151,11 +147,7 @@ impl Params {
     /// A non-negative integer (a count), or `default` when absent.
     pub fn usize_or(&self, key: &str, default: usize) -> Result<usize, ParamError> {
         let i = self.i64_or(key, default as i64)?;
-        usize::try_from(i).map_err(|_| ParamError::Invalid {
-            key: key.into(),
-            value: i.to_string(),
-            reason: "must be >= 0".into(),
-        })
+        usize::try_from(i).map_err(|_| ParamError::Invalid { key: key.into(), value: i.to_string(), reason: "must be >= 0".into() })
     }
     /// A boolean, or `default` when absent.
     pub fn bool_or(&self, key: &str, default: bool) -> Result<bool, ParamError> {

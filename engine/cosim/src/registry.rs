@@ -117,7 +117,13 @@ impl Registry {
         F: Fn(&UnitContext, &Params) -> Result<Box<dyn Unit>, FactoryError> + Send + Sync + 'static,
     {
         self.kinds.retain(|k| k.name != name);
-        self.kinds.push(UnitKind { name: name.into(), summary: summary.into(), factory: Arc::new(factory), origin: Origin::Engine, params: None });
+        self.kinds.push(UnitKind {
+            name: name.into(),
+            summary: summary.into(),
+            factory: Arc::new(factory),
+            origin: Origin::Engine,
+            params: None,
+        });
     }
     /// Registers a kind that belongs to the thesis experiment `experiment`.
     pub fn register_experiment<F>(&mut self, experiment: &str, name: &str, summary: &str, factory: F)

@@ -329,7 +329,10 @@ impl Master {
                 return Err(refuse("it is a fixed parameter; FMI lets a master change inputs and tunable parameters between steps (give it at load time instead: set={...})".into()));
             }
             (c, _) => {
-                return Err(refuse(format!("it is {}; FMI lets a master change inputs and tunable parameters between steps", c.with_article())));
+                return Err(refuse(format!(
+                    "it is {}; FMI lets a master change inputs and tunable parameters between steps",
+                    c.with_article()
+                )));
             }
         }
         if let Some(from) = &h.connected_from {
@@ -337,7 +340,11 @@ impl Master {
         }
         if value.var_type() != h.ty || value.len() != h.len() {
             let expected = if h.shape().is_empty() { format!("a {} scalar", h.ty) } else { format!("{} with {} elements", h.ty, h.len()) };
-            let got = if value.len() == 1 { format!("a {} value", value.var_type()) } else { format!("{} {} values", value.len(), value.var_type()) };
+            let got = if value.len() == 1 {
+                format!("a {} value", value.var_type())
+            } else {
+                format!("{} {} values", value.len(), value.var_type())
+            };
             return Err(SteerError::WrongValue { reference: h.reference.clone(), expected, got });
         }
         let whole = match h.elem {

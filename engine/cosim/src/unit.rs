@@ -61,12 +61,7 @@ impl InitConfig {
     /// Starting at `start`: no stop time, no tolerance, no early return (what a test or a
     /// standalone unit driver usually wants; set the other fields with struct update syntax).
     pub fn at(start: Time) -> Self {
-        Self {
-            start,
-            stop: None,
-            tolerance: None,
-            early_return_allowed: false,
-        }
+        Self { start, stop: None, tolerance: None, early_return_allowed: false }
     }
 }
 

@@ -108,11 +108,7 @@ impl Value {
             Value::I64(v) => join(v),
             Value::Bool(v) => join(v),
             Value::Str(v) => v.join(" "),
-            Value::Bytes(v) => v
-                .iter()
-                .map(|b| b.iter().map(|x| format!("{x:02x}")).collect::<String>())
-                .collect::<Vec<_>>()
-                .join(" "),
+            Value::Bytes(v) => v.iter().map(|b| b.iter().map(|x| format!("{x:02x}")).collect::<String>()).collect::<Vec<_>>().join(" "),
         }
     }
 }

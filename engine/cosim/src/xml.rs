@@ -138,8 +138,7 @@ pub fn model_description_xml(d: &ModelDescription) -> String {
         x.push_str("/>\n");
     }
     for v in d.variables.iter().filter(|v| {
-        (v.causality == Causality::Output && v.initial != Some(Initial::Exact))
-            || v.causality == Causality::CalculatedParameter
+        (v.causality == Causality::Output && v.initial != Some(Initial::Exact)) || v.causality == Causality::CalculatedParameter
     }) {
         x.push_str("    <InitialUnknown");
         attr(&mut x, "valueReference", &v.vr.0.to_string());

@@ -132,7 +132,13 @@ variables = ["d.y"]
     for r in &rows {
         let t = r[0];
         // y(t) = u(t - 0.1): 0 up to 0.3, 5 from 0.4 to 0.6, -1 from 0.7.
-        let expect = if t < 0.35 { 0.0 } else if t < 0.65 { 5.0 } else { -1.0 };
+        let expect = if t < 0.35 {
+            0.0
+        } else if t < 0.65 {
+            5.0
+        } else {
+            -1.0
+        };
         assert_eq!(r[1], expect, "t = {t}");
     }
 }

@@ -127,7 +127,9 @@ fn connection_from_an_input_is_a_causality_mismatch() {
 
 #[test]
 fn input_connected_twice_names_both_sources() {
-    let msg = load_error(&with("[[connections]]\nfrom = \"mass.x\"\nto = \"coupled.x_in\"\n[[connections]]\nfrom = \"mass.v\"\nto = \"coupled.x_in\"\n"));
+    let msg = load_error(&with(
+        "[[connections]]\nfrom = \"mass.x\"\nto = \"coupled.x_in\"\n[[connections]]\nfrom = \"mass.v\"\nto = \"coupled.x_in\"\n",
+    ));
     assert_has(&msg, &["input 'coupled.x_in' is connected twice", "from 'mass.x' and from 'mass.v'"]);
 }
 
@@ -144,10 +146,14 @@ fn required_input_left_unconnected() {
     assert!(msg.is_ok(), "inputs with start values may stay unconnected");
     let mut registry = mimic_cosim::Registry::with_reference_units();
     registry.register("needy", "test double: an input without a start value", |_, _| Ok(test_doubles::needy()));
-    let err = mimic_cosim::system::load_str(&format!("{HEAD}[[units]]\nname = \"n\"\nkind = \"needy\"\n"), std::path::Path::new("bad.toml"), &registry)
-        .err()
-        .expect("rejected")
-        .to_string();
+    let err = mimic_cosim::system::load_str(
+        &format!("{HEAD}[[units]]\nname = \"n\"\nkind = \"needy\"\n"),
+        std::path::Path::new("bad.toml"),
+        &registry,
+    )
+    .err()
+    .expect("rejected")
+    .to_string();
     assert_has(&err, &["input 'n.u' has no start value and is not connected"]);
 }
 
@@ -205,9 +211,7 @@ fn gain_on_a_string_and_non_finite_gain() {
 
 #[test]
 fn variable_step_needs_state_capable_units() {
-    let msg = load_error(&format!(
-        "{HEAD}algorithm = \"variable\"\n[[units]]\nname = \"n\"\nkind = \"stateless\"\n"
-    ));
+    let msg = load_error(&format!("{HEAD}algorithm = \"variable\"\n[[units]]\nname = \"n\"\nkind = \"stateless\"\n"));
     assert_has(&msg, &["unknown kind 'stateless'"]);
     let mut registry = mimic_cosim::Registry::with_reference_units();
     registry.register("stateless", "test double without state", |_, _| Ok(test_doubles::stateless()));
@@ -237,7 +241,9 @@ fn early_return_with_a_unit_that_cannot_roll_back() {
 fn bad_events() {
     let msg = load_error(&with("[[events]]\ntime = 0.5\nset = \"mass.x\"\nvalue = 1.0\n"));
     assert_has(&msg, &["event at 0.5 s sets 'mass.x'", "it is an output; events set inputs and tunable parameters"]);
-    let msg = load_error(&with("[[connections]]\nfrom = \"coupled.F\"\nto = \"mass.F\"\n[[events]]\ntime = 0.5\nset = \"mass.F\"\nvalue = 1.0\n"));
+    let msg = load_error(&with(
+        "[[connections]]\nfrom = \"coupled.F\"\nto = \"mass.F\"\n[[events]]\ntime = 0.5\nset = \"mass.F\"\nvalue = 1.0\n",
+    ));
     assert_has(&msg, &["it is connected from 'coupled.F'"]);
     let msg = load_error(&with("[[events]]\ntime = 0.5\nset = \"mass.F\"\nvalue = \"big\"\n"));
     assert_has(&msg, &["does not fit a f64 variable"]);
@@ -251,13 +257,19 @@ fn bad_recorders() {
 
 #[test]
 fn bad_gauss_seidel_order() {
-    let msg = load_error(&with("order = [\"mass\"]\n").replacen("step = 0.01\n", "step = 0.01\norder = [\"mass\", \"mass\"]\n", 1).replace("order = [\"mass\"]\n", ""));
+    let msg = load_error(
+        &with("order = [\"mass\"]\n")
+            .replacen("step = 0.01\n", "step = 0.01\norder = [\"mass\", \"mass\"]\n", 1)
+            .replace("order = [\"mass\"]\n", ""),
+    );
     assert_has(&msg, &["order: 'mass' is listed twice"]);
 }
 
 #[test]
 fn several_problems_are_all_reported_with_lines() {
-    let msg = load_error(&with("[[connections]]\nfrom = \"mass.x\"\nto = \"coupled.x\"\n[[connections]]\nfrom = \"mass.nope\"\nto = \"coupled.x_in\"\n"));
+    let msg = load_error(&with(
+        "[[connections]]\nfrom = \"mass.x\"\nto = \"coupled.x\"\n[[connections]]\nfrom = \"mass.nope\"\nto = \"coupled.x_in\"\n",
+    ));
     assert_eq!(msg.lines().count(), 2, "{msg}");
     assert!(msg.lines().all(|l| l.starts_with("bad.toml:")), "{msg}");
 }

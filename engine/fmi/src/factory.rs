@@ -5,22 +5,22 @@
 
 use crate::fmu::Fmu;
 use crate::model::FmuVariable;
-use mimic_cosim::{Causality, FactoryError, Initial, ParamError, ParamValue, Params, Registry, Unit, UnitContext, Value, ValueRef, VarType, Variability};
+use mimic_cosim::{
+    Causality, FactoryError, Initial, ParamError, ParamValue, Params, Registry, Unit, UnitContext, Value, ValueRef, VarType, Variability,
+};
 
 /// Keys of an `fmu` unit that are not FMU variables.
 pub const RESERVED: [&str; 3] = ["fmu", "instance", "debug_logging"];
 
 /// Registers `fmu`.
 pub fn register(r: &mut Registry) {
-    r.register_with_setup(
-        "fmu",
-        "a third-party FMI 2.0 / 3.0 Co-Simulation FMU: fmu = \"path.fmu\", start values by variable name",
-        build,
-    );
+    r.register_with_setup("fmu", "a third-party FMI 2.0 / 3.0 Co-Simulation FMU: fmu = \"path.fmu\", start values by variable name", build);
 }
 
 fn build(ctx: &UnitContext, p: &Params) -> Result<Box<dyn Unit>, FactoryError> {
-    let path = p.path("fmu")?.ok_or(ParamError::Missing { key: "fmu".into(), what: "the path of the .fmu archive, relative to the system file" })?;
+    let path = p
+        .path("fmu")?
+        .ok_or(ParamError::Missing { key: "fmu".into(), what: "the path of the .fmu archive, relative to the system file" })?;
     let instance = p.str_or("instance", &ctx.name)?;
     let debug = p.bool_or("debug_logging", false)?;
     let fmu = Fmu::open(&path).map_err(|e| FactoryError::setup("cannot load the FMU", e))?;
@@ -51,7 +51,12 @@ fn starts(fmu: &Fmu, p: &Params) -> Result<Vec<(ValueRef, Value)>, ParamError> {
             let accepted: Vec<&str> = fmu.model.variables.iter().filter(|v| settable(v)).map(|v| v.name.as_str()).collect();
             return Err(ParamError::Unknown {
                 key: key.clone(),
-                accepted: format!("{} (the variables of {} that take a start value) and {}", accepted.join(", "), fmu.extracted.archive.display(), RESERVED.join(", ")),
+                accepted: format!(
+                    "{} (the variables of {} that take a start value) and {}",
+                    accepted.join(", "),
+                    fmu.extracted.archive.display(),
+                    RESERVED.join(", ")
+                ),
             });
         };
         let v = &fmu.model.variables[i];
@@ -59,7 +64,12 @@ fn starts(fmu: &Fmu, p: &Params) -> Result<Vec<(ValueRef, Value)>, ParamError> {
             return Err(ParamError::Invalid {
                 key: key.clone(),
                 value: format!("{value:?}"),
-                reason: format!("'{}' is a {} {} variable; FMI allows start values only where initial is exact or approx", v.name, v.variability.fmi_name(), v.causality.fmi_name()),
+                reason: format!(
+                    "'{}' is a {} {} variable; FMI allows start values only where initial is exact or approx",
+                    v.name,
+                    v.variability.fmi_name(),
+                    v.causality.fmi_name()
+                ),
             });
         }
         out.push((ValueRef(i as u32), value_for(key, v, value)?));
@@ -123,7 +133,11 @@ pub fn value_for(key: &str, v: &FmuVariable, value: &ParamValue) -> Result<Value
                 .iter()
                 .map(|x| match x {
                     ParamValue::Int(i) => {
-                        crate::unit::check_int(&v.name, v.ty, *i).map_err(|e| ParamError::Invalid { key: key.into(), value: i.to_string(), reason: e.to_string() })?;
+                        crate::unit::check_int(&v.name, v.ty, *i).map_err(|e| ParamError::Invalid {
+                            key: key.into(),
+                            value: i.to_string(),
+                            reason: e.to_string(),
+                        })?;
                         Ok(*i)
                     }
                     o => Err(wrong("an integer", o)),

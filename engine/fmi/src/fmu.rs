@@ -79,7 +79,8 @@ impl Fmu {
         for (vr, value) in &starts {
             description.variables[vr.0 as usize].start = Some(value.clone());
         }
-        let setup = Setup { instance_name: instance_name.to_string(), token: self.model.token.clone(), resource_path, debug_logging, starts };
+        let setup =
+            Setup { instance_name: instance_name.to_string(), token: self.model.token.clone(), resource_path, debug_logging, starts };
         match &self.api {
             Api::V3(api) => Box::new(Fmi3Unit::new(description, self.map.clone(), api.clone(), setup)),
             Api::V2(api) => Box::new(Fmi2Unit::new(description, self.map.clone(), api.clone(), setup)),

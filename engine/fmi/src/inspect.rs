@@ -25,9 +25,14 @@ pub fn report(model: &FmuModel, desc: &ModelDescription) -> String {
     let de = &model.default_experiment;
     if de.start.is_some() || de.stop.is_some() || de.step.is_some() {
         let f = |x: Option<f64>| x.map_or("-".to_string(), |v| v.to_string());
-        let _ = writeln!(s, "default experiment: start {} stop {} step {} tolerance {}", f(de.start), f(de.stop), f(de.step), f(de.tolerance));
+        let _ =
+            writeln!(s, "default experiment: start {} stop {} step {} tolerance {}", f(de.start), f(de.stop), f(de.step), f(de.tolerance));
     }
-    let _ = writeln!(s, "{:<24} {:>4} {:>6}  {:<11} {:<8} {:<19} {:<10} {:<16} unit", "variable", "vr", "fmu vr", "FMI type", "mimic", "causality", "variab.", "start");
+    let _ = writeln!(
+        s,
+        "{:<24} {:>4} {:>6}  {:<11} {:<8} {:<19} {:<10} {:<16} unit",
+        "variable", "vr", "fmu vr", "FMI type", "mimic", "causality", "variab.", "start"
+    );
     for (v, m) in model.variables.iter().zip(&desc.variables) {
         let start = v.start_text.clone().or_else(|| v.start.as_ref().map(show)).unwrap_or_default();
         let _ = writeln!(

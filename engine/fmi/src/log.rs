@@ -56,7 +56,13 @@ pub(crate) unsafe extern "C" fn log3(env: *mut c_void, status: i32, category: *c
 
 /// Called by the C shim `mimic_fmi2_logger` with the formatted message.
 #[unsafe(no_mangle)]
-pub extern "C" fn mimic_fmi2_log_sink(env: *mut c_void, _instance: *const c_char, status: c_int, category: *const c_char, message: *const c_char) {
+pub extern "C" fn mimic_fmi2_log_sink(
+    env: *mut c_void,
+    _instance: *const c_char,
+    status: c_int,
+    category: *const c_char,
+    message: *const c_char,
+) {
     if env.is_null() {
         return;
     }
@@ -67,7 +73,13 @@ pub extern "C" fn mimic_fmi2_log_sink(env: *mut c_void, _instance: *const c_char
 
 unsafe extern "C" {
     /// The C shim (csrc/fmi2_logger.c) that formats FMI 2.0's variadic log calls.
-    pub(crate) fn mimic_fmi2_logger(env: *mut c_void, instance: *const c_char, status: c_int, category: *const c_char, message: *const c_char);
+    pub(crate) fn mimic_fmi2_logger(
+        env: *mut c_void,
+        instance: *const c_char,
+        status: c_int,
+        category: *const c_char,
+        message: *const c_char,
+    );
     pub(crate) fn calloc(n: usize, size: usize) -> *mut c_void;
     pub(crate) fn free(p: *mut c_void);
 }

@@ -148,12 +148,8 @@ fn patched(name: &str, from: &str, to: &str, dir: &std::path::Path) -> String {
 #[test]
 fn an_fmu_that_cannot_vary_its_step_is_refused_beside_one_that_returns_early() {
     let dir = tempfile::tempdir().unwrap();
-    let fixed = patched(
-        "Gain3",
-        "canHandleVariableCommunicationStepSize=\"true\"",
-        "canHandleVariableCommunicationStepSize=\"false\"",
-        dir.path(),
-    );
+    let fixed =
+        patched("Gain3", "canHandleVariableCommunicationStepSize=\"true\"", "canHandleVariableCommunicationStepSize=\"false\"", dir.path());
     let text = format!(
         r#"[system]
 name = "mixed"

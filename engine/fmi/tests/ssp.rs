@@ -24,12 +24,16 @@ const BIND: &str = r#"<ssd:ParameterBindings><ssd:ParameterBinding source="resou
 
 fn params_ssv(entries: &[(&str, &str)]) -> String {
     let ps: String = entries.iter().map(|(n, v)| format!(r#"<ssv:Parameter name="{n}"><ssv:Real value="{v}"/></ssv:Parameter>"#)).collect();
-    format!(r#"<?xml version="1.0"?><ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="p"><ssv:Parameters>{ps}</ssv:Parameters></ssv:ParameterSet>"#)
+    format!(
+        r#"<?xml version="1.0"?><ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="p"><ssv:Parameters>{ps}</ssv:Parameters></ssv:ParameterSet>"#
+    )
 }
 
 /// An SSD with `system` (bindings, elements, connections, annotations: its content).
 fn ssd(system: &str) -> String {
-    format!(r#"<?xml version="1.0" encoding="UTF-8"?><ssd:SystemStructureDescription {NS} version="1.0" name="vdp_gain"><ssd:System name="root">{system}</ssd:System><ssd:DefaultExperiment startTime="0" stopTime="2"/></ssd:SystemStructureDescription>"#)
+    format!(
+        r#"<?xml version="1.0" encoding="UTF-8"?><ssd:SystemStructureDescription {NS} version="1.0" name="vdp_gain"><ssd:System name="root">{system}</ssd:System><ssd:DefaultExperiment startTime="0" stopTime="2"/></ssd:SystemStructureDescription>"#
+    )
 }
 
 fn standard(bind: &str, link: &str) -> String {
@@ -235,7 +239,11 @@ fn bindings_follow_the_precedence_prefix_and_mapping_rules() {
         dir.path(),
         "plant.ssp",
         &ssd(&body),
-        &[("resources/gain.ssv", params_ssv(&[("k", "6")])), ("resources/osc.ssv", params_ssv(&[("damping", "0.75"), ("unmapped", "1")])), ("resources/osc.ssm", ssm.into())],
+        &[
+            ("resources/gain.ssv", params_ssv(&[("k", "6")])),
+            ("resources/osc.ssv", params_ssv(&[("damping", "0.75"), ("unmapped", "1")])),
+            ("resources/osc.ssm", ssm.into()),
+        ],
     );
     let toml = ssp::load(&path, &opts()).unwrap_or_else(|e| panic!("{e}"));
     assert!(toml.contains("parameters = { c = 2.0, k = 6.0 }"), "{toml}");
@@ -253,9 +261,13 @@ fn nested_systems_are_flattened_through_their_connectors() {
     let link = r#"<ssd:Connection startElement="gain" startConnector="u" endElement="plant" endConnector="pos"><ssc:LinearTransformation factor="1.5" offset="0.25"/></ssd:Connection>"#;
     let bind = r#"<ssd:ParameterBindings><ssd:ParameterBinding source="resources/params.ssv"/></ssd:ParameterBindings>"#;
     let body = format!("{bind}<ssd:Elements>{plant}{GAIN}</ssd:Elements><ssd:Connections>{link}</ssd:Connections>{ANNOTATION}");
-    let path = archive(dir.path(), "plant.ssp", &ssd(&body), &[("resources/params.ssv", params_ssv(&[("gain.k", "4"), ("plant.osc.mu", "1.5")]))]);
+    let path =
+        archive(dir.path(), "plant.ssp", &ssd(&body), &[("resources/params.ssv", params_ssv(&[("gain.k", "4"), ("plant.osc.mu", "1.5")]))]);
     let toml = ssp::load(&path, &opts()).unwrap_or_else(|e| panic!("{e}"));
-    assert!(toml.contains("name = \"plant_osc\"") && toml.contains("from = \"plant_osc.x0\"\nto = \"gain.u\"\ngain = 3.0\noffset = 0.25"), "{toml}");
+    assert!(
+        toml.contains("name = \"plant_osc\"") && toml.contains("from = \"plant_osc.x0\"\nto = \"gain.u\"\ngain = 3.0\noffset = 0.25"),
+        "{toml}"
+    );
     let nested = run_ssp(&path);
     let flat = run_ssp(&valid_ssp(&dir.path().join("flat").tap_mkdir()));
     assert_eq!(common::column(&nested, "gain.y"), common::column(&flat, "gain.y"));
@@ -298,7 +310,11 @@ fn the_two_ends_must_have_the_same_type() {
     let e = error(&archive(dir.path(), "plant.ssp", &ssd(&body), &[]));
     assert!(e.contains(r#"SystemStructure.ssd: <ssd:Connection startElement="osc" startConnector="x0" endElement="ft" endConnector="Int32_in">: type mismatch: 'osc.x0' is Float64 but 'ft.Int32_in' is Int32"#), "{e}");
     // A connector declared with the wrong type is caught at the declaration.
-    let e = broken(&dir.path().join("b").tap_mkdir(), r#"<ssd:Connector name="u" kind="input"><ssc:Real/>"#, r#"<ssd:Connector name="u" kind="input"><ssc:Integer/>"#);
+    let e = broken(
+        &dir.path().join("b").tap_mkdir(),
+        r#"<ssd:Connector name="u" kind="input"><ssc:Real/>"#,
+        r#"<ssd:Connector name="u" kind="input"><ssc:Integer/>"#,
+    );
     assert!(e.contains(r#"<ssd:Connector name="u" kind="input">: component 'gain': connector 'u' is declared <ssc:Integer> but the FMU's variable is Float64"#), "{e}");
 }
 
@@ -321,9 +337,17 @@ fn a_binding_to_a_variable_that_does_not_exist_is_named() {
         "{e}"
     );
     // An output cannot take a start value.
-    let path = archive(&dir.path().join("o").tap_mkdir(), "plant.ssp", &standard(BIND, LINK), &[("resources/params.ssv", params_ssv(&[("gain.y", "4")]))]);
+    let path = archive(
+        &dir.path().join("o").tap_mkdir(),
+        "plant.ssp",
+        &standard(BIND, LINK),
+        &[("resources/params.ssv", params_ssv(&[("gain.y", "4")]))],
+    );
     let e = error(&path);
-    assert!(e.contains("component 'gain': 'y' is a continuous output variable; FMI allows start values only where initial is exact or approx"), "{e}");
+    assert!(
+        e.contains("component 'gain': 'y' is a continuous output variable; FMI allows start values only where initial is exact or approx"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -332,7 +356,12 @@ fn a_missing_or_malformed_parameter_file_is_named() {
     let path = archive(dir.path(), "plant.ssp", &standard(BIND, LINK), &[]);
     let e = error(&path);
     assert!(e.contains(r#"plant.ssp: SystemStructure.ssd: <ssd:ParameterBinding source="resources/params.ssv">: the parameter file 'resources/params.ssv' is not in the archive"#), "{e}");
-    let path = archive(&dir.path().join("m").tap_mkdir(), "plant.ssp", &standard(BIND, LINK), &[("resources/params.ssv", "<ssv:ParameterSet".into())]);
+    let path = archive(
+        &dir.path().join("m").tap_mkdir(),
+        "plant.ssp",
+        &standard(BIND, LINK),
+        &[("resources/params.ssv", "<ssv:ParameterSet".into())],
+    );
     let e = error(&path);
     assert!(e.contains("plant.ssp: resources/params.ssv: not well-formed XML"), "{e}");
     let bad_value = params_ssv(&[("gain.k", "four")]);
@@ -340,9 +369,13 @@ fn a_missing_or_malformed_parameter_file_is_named() {
     let e = error(&path);
     assert!(e.contains(r#"resources/params.ssv: <ssv:Parameter name="gain.k">: <ssv:Real> value "four" is not a number"#), "{e}");
     let wrong_root = r#"<ParameterSet version="1.0" name="p"><Parameters/></ParameterSet>"#;
-    let path = archive(&dir.path().join("r").tap_mkdir(), "plant.ssp", &standard(BIND, LINK), &[("resources/params.ssv", wrong_root.into())]);
+    let path =
+        archive(&dir.path().join("r").tap_mkdir(), "plant.ssp", &standard(BIND, LINK), &[("resources/params.ssv", wrong_root.into())]);
     let e = error(&path);
-    assert!(e.contains("resources/params.ssv: the root element is <ParameterSet> in namespace '(none)', expected <ssv:ParameterSet>"), "{e}");
+    assert!(
+        e.contains("resources/params.ssv: the root element is <ParameterSet> in namespace '(none)', expected <ssv:ParameterSet>"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -356,7 +389,9 @@ fn mapping_transformations_on_connections_are_refused_by_name() {
 #[test]
 fn every_problem_is_reported_at_once() {
     let dir = tempfile::tempdir().unwrap();
-    let text = standard(BIND, LINK).replace(r#"startConnector="x0""#, r#"startConnector="y""#).replace("resources/Gain3.fmu", "resources/Missing.fmu");
+    let text = standard(BIND, LINK)
+        .replace(r#"startConnector="x0""#, r#"startConnector="y""#)
+        .replace("resources/Gain3.fmu", "resources/Missing.fmu");
     let path = archive(dir.path(), "plant.ssp", &text, &[("resources/params.ssv", params_ssv(&[("osc.nope", "1")]))]);
     let e = error(&path);
     assert_eq!(e.lines().count(), 3, "{e}");
@@ -368,7 +403,12 @@ fn elements_outside_the_ssp_namespaces_are_refused() {
     let dir = tempfile::tempdir().unwrap();
     let text = standard(BIND, LINK).replace("http://ssp-standard.org/SSP1/SystemStructureDescription", "http://example.com/not-ssp");
     let e = error(&archive(dir.path(), "plant.ssp", &text, &[]));
-    assert!(e.contains("plant.ssp: SystemStructure.ssd: the root element is <SystemStructureDescription> in namespace 'http://example.com/not-ssp'"), "{e}");
+    assert!(
+        e.contains(
+            "plant.ssp: SystemStructure.ssd: the root element is <SystemStructureDescription> in namespace 'http://example.com/not-ssp'"
+        ),
+        "{e}"
+    );
 }
 
 #[test]
@@ -376,7 +416,10 @@ fn ssp_2_types_and_differing_units() {
     let dir = tempfile::tempdir().unwrap();
     let text = standard(BIND, LINK)
         .replace(r#"version="1.0" name="vdp_gain""#, r#"version="2.0" name="vdp_gain""#)
-        .replace(r#"<ssd:Connector name="x0" kind="output"><ssc:Real/>"#, r#"<ssd:Connector name="x0" kind="output"><ssc:Float64 unit="m"/>"#)
+        .replace(
+            r#"<ssd:Connector name="x0" kind="output"><ssc:Real/>"#,
+            r#"<ssd:Connector name="x0" kind="output"><ssc:Float64 unit="m"/>"#,
+        )
         .replace(r#"<ssd:Connector name="u" kind="input"><ssc:Real/>"#, r#"<ssd:Connector name="u" kind="input"><ssc:Float64 unit="mm"/>"#);
     let path = archive(dir.path(), "plant.ssp", &text, &[("resources/params.ssv", params_ssv(&[("gain.k", "4")]))]);
     let t = ssp::translate(&path, &opts()).unwrap_or_else(|e| panic!("{e}"));

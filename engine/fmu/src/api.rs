@@ -51,11 +51,7 @@ fn not_live(call: &str, inst: *mut c_void) {
 }
 
 fn phase_in(i: &Instance, call: &str, allowed: &[Phase]) -> Result<(), Status> {
-    if allowed.contains(&i.phase) {
-        Ok(())
-    } else {
-        Err(i.fail(&format!("{call} is not allowed in {}", i.phase.name())))
-    }
+    if allowed.contains(&i.phase) { Ok(()) } else { Err(i.fail(&format!("{call} is not allowed in {}", i.phase.name()))) }
 }
 
 /// A slice from a C array, refusing NULL with a nonzero length.
@@ -97,12 +93,22 @@ fn check_refs(i: &Instance, refs: &[ValueRef], ty: VarType, time_readable: bool)
         match i.desc.variable(*r) {
             Some(v) if v.ty == ty => {}
             Some(v) => {
-                return Err(format!("value reference {} is '{}', a {} variable, not {}", r.0, v.name, v.ty.fmi_element(), ty.fmi_element()));
+                return Err(format!(
+                    "value reference {} is '{}', a {} variable, not {}",
+                    r.0,
+                    v.name,
+                    v.ty.fmi_element(),
+                    ty.fmi_element()
+                ));
             }
             None if r.0 == i.time_vr() && ty == VarType::F64 && time_readable => {}
             None if r.0 == i.time_vr() && ty == VarType::F64 => return Err("the independent variable 'time' cannot be set".into()),
             None if r.0 == i.time_vr() => {
-                return Err(format!("value reference {} is the independent variable 'time', a Float64 variable, not {}", r.0, ty.fmi_element()));
+                return Err(format!(
+                    "value reference {} is the independent variable 'time', a Float64 variable, not {}",
+                    r.0,
+                    ty.fmi_element()
+                ));
             }
             None => return Err(format!("no {} variable with value reference {}", ty.fmi_element(), r.0)),
         }
@@ -461,7 +467,14 @@ pub extern "C" fn fmi3SetString(inst: *mut c_void, vr: *const u32, nvr: usize, v
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn fmi3GetBinary(inst: *mut c_void, vr: *const u32, nvr: usize, sizes: *mut usize, values: *mut *const u8, n: usize) -> Status {
+pub extern "C" fn fmi3GetBinary(
+    inst: *mut c_void,
+    vr: *const u32,
+    nvr: usize,
+    sizes: *mut usize,
+    values: *mut *const u8,
+    n: usize,
+) -> Status {
     with(inst, "fmi3GetBinary", |i| {
         try_s!(phase_in(i, "fmi3GetBinary", &[Phase::Initialization, Phase::Step, Phase::Terminated]));
         try_s!(unsafe { arr(i, "fmi3GetBinary", "valueReferences", vr, nvr) });
@@ -484,7 +497,14 @@ pub extern "C" fn fmi3GetBinary(inst: *mut c_void, vr: *const u32, nvr: usize, s
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn fmi3SetBinary(inst: *mut c_void, vr: *const u32, nvr: usize, sizes: *const usize, values: *const *const u8, n: usize) -> Status {
+pub extern "C" fn fmi3SetBinary(
+    inst: *mut c_void,
+    vr: *const u32,
+    nvr: usize,
+    sizes: *const usize,
+    values: *const *const u8,
+    n: usize,
+) -> Status {
     with(inst, "fmi3SetBinary", |i| {
         try_s!(unsafe { arr(i, "fmi3SetBinary", "valueReferences", vr, nvr) });
         let ptrs = try_s!(unsafe { arr(i, "fmi3SetBinary", "values", values, n) });

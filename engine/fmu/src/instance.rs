@@ -293,8 +293,9 @@ impl Instance {
         let r = self.unit.do_step(t, h).map_err(|e| e.to_string())?;
         self.time = match r {
             mimic_cosim::StepOutcome::Complete => Time(t.0 + h.0),
-            mimic_cosim::StepOutcome::EarlyReturn { last_successful_time }
-            | mimic_cosim::StepOutcome::Discard { last_successful_time } => last_successful_time,
+            mimic_cosim::StepOutcome::EarlyReturn { last_successful_time } | mimic_cosim::StepOutcome::Discard { last_successful_time } => {
+                last_successful_time
+            }
             mimic_cosim::StepOutcome::Terminate { at } => at,
         };
         Ok(r)
@@ -329,4 +330,3 @@ fn to_param(v: &Value, array: bool) -> ParamValue {
     };
     if array || items.len() != 1 { ParamValue::Array(items) } else { items.into_iter().next().expect("one item") }
 }
-

@@ -86,7 +86,10 @@ pub fn export(e: &Export) -> Result<Exported, String> {
     }
     let xml = xml::model_description_xml(desc);
     let library = std::fs::read(&e.library).map_err(|err| {
-        format!("{}: {err} (the FMU library; build it with `cargo build --release -p mimic-fmu`, or set MIMIC_FMU_LIBRARY)", e.library.display())
+        format!(
+            "{}: {err} (the FMU library; build it with `cargo build --release -p mimic-fmu`, or set MIMIC_FMU_LIBRARY)",
+            e.library.display()
+        )
     })?;
     let config = UnitConfig { kind: e.kind.clone(), parameters };
     let file = std::fs::File::create(&e.out).map_err(|err| format!("{}: {err}", e.out.display()))?;

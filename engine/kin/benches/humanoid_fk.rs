@@ -28,9 +28,7 @@ fn configs(model: &Model, n: usize) -> Vec<Vec<f64>> {
                             q[a + k] = rng.random_range(-1.0..1.0);
                         }
                     }
-                    (JointKind::Hinge | JointKind::Slide, Some((lo, hi))) => {
-                        q[a] = rng.random_range(lo..hi)
-                    }
+                    (JointKind::Hinge | JointKind::Slide, Some((lo, hi))) => q[a] = rng.random_range(lo..hi),
                     _ => {}
                 }
             }
@@ -59,19 +57,16 @@ fn bench(c: &mut Criterion) {
             model.forward(black_box(&qs[i]), &mut ws).unwrap();
         })
     });
-    c.bench_function(
-        "hrp4 forward + hand Jacobians (pos, rot) + COM Jacobian",
-        |b| {
-            b.iter(|| {
-                i = (i + 1) % qs.len();
-                model.forward(black_box(&qs[i]), &mut ws).unwrap();
-                model.site_jacobian(&ws, l, &mut jp_l, &mut jr_l).unwrap();
-                model.site_jacobian(&ws, r, &mut jp_r, &mut jr_r).unwrap();
-                model.com_jacobian(&ws, BodyId(0), &mut jc).unwrap();
-                black_box((&jp_l, &jr_l, &jp_r, &jr_r, &jc));
-            })
-        },
-    );
+    c.bench_function("hrp4 forward + hand Jacobians (pos, rot) + COM Jacobian", |b| {
+        b.iter(|| {
+            i = (i + 1) % qs.len();
+            model.forward(black_box(&qs[i]), &mut ws).unwrap();
+            model.site_jacobian(&ws, l, &mut jp_l, &mut jr_l).unwrap();
+            model.site_jacobian(&ws, r, &mut jp_r, &mut jr_r).unwrap();
+            model.com_jacobian(&ws, BodyId(0), &mut jc).unwrap();
+            black_box((&jp_l, &jr_l, &jp_r, &jr_r, &jc));
+        })
+    });
 }
 
 criterion_group!(benches, bench);

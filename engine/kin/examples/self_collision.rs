@@ -9,19 +9,11 @@ use std::path::PathBuf;
 use mimic_kin::{GeomShapes, Model};
 
 fn main() -> mimic_kin::Result<()> {
-    let knee: f64 = std::env::args()
-        .nth(1)
-        .and_then(|a| a.parse().ok())
-        .unwrap_or(1.5);
+    let knee: f64 = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(1.5);
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../py-sims/models/hrp4.xml");
     let model = Model::from_file(path)?;
     let mut q = model.qpos0.clone();
-    for (name, value) in [
-        ("l_knee", knee),
-        ("r_knee", knee),
-        ("l_hip_pitch", -knee),
-        ("r_hip_pitch", -knee),
-    ] {
+    for (name, value) in [("l_knee", knee), ("r_knee", knee), ("l_hip_pitch", -knee), ("r_hip_pitch", -knee)] {
         q[model.joints[model.joint_id(name)?.0].qpos_adr] = value;
     }
     let mut ws = model.workspace();
@@ -36,10 +28,7 @@ fn main() -> mimic_kin::Result<()> {
         }
     }
     rows.sort_by(|x, y| x.0.total_cmp(&y.0));
-    println!(
-        "{} self-collision pairs; closest at knee = {knee} rad:",
-        rows.len()
-    );
+    println!("{} self-collision pairs; closest at knee = {knee} rad:", rows.len());
     for (d, a, b) in rows.iter().take(5) {
         println!("  {d:8.4} m  {a} - {b}");
     }

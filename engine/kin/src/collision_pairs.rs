@@ -29,11 +29,7 @@ pub(crate) fn weld_ids(model: &Model) -> Vec<usize> {
     let mut weld = vec![0; model.bodies.len()];
     for b in 1..model.bodies.len() {
         let body = &model.bodies[b];
-        weld[b] = if !body.joints.is_empty() || body.mocap {
-            b
-        } else {
-            weld[body.parent.0]
-        };
+        weld[b] = if !body.joints.is_empty() || body.mocap { b } else { weld[body.parent.0] };
     }
     weld
 }
@@ -57,10 +53,7 @@ pub(crate) fn collision_pairs(model: &Model, rules: &ContactRules) -> Vec<(GeomI
             if w1 != 0 && w2 != 0 && (w1 == weld_parent(w2) || w2 == weld_parent(w1)) {
                 continue;
             }
-            let excluded = rules
-                .exclude
-                .iter()
-                .any(|&(x, y)| (x.0 == b1 && y.0 == b2) || (x.0 == b2 && y.0 == b1));
+            let excluded = rules.exclude.iter().any(|&(x, y)| (x.0 == b1 && y.0 == b2) || (x.0 == b2 && y.0 == b1));
             if excluded {
                 continue;
             }

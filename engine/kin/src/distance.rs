@@ -28,9 +28,7 @@ pub struct CollisionShape {
 
 impl std::fmt::Debug for CollisionShape {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("CollisionShape")
-            .field("shape", &self.shape.shape_type())
-            .finish()
+        f.debug_struct("CollisionShape").field("shape", &self.shape.shape_type()).finish()
     }
 }
 
@@ -39,50 +37,30 @@ pub fn collision_shape(model: &Model, g: GeomId) -> Result<CollisionShape> {
     let geom = &model.geoms[g.0];
     let identity = UnitQuaternion::identity();
     Ok(match geom.shape {
-        Shape::Sphere { radius } => CollisionShape {
-            shape: SharedShape::new(Ball::new(radius)),
-            quat_shape_to_geom: identity,
-        },
-        Shape::Capsule {
-            radius,
-            half_length,
-        } => CollisionShape {
-            shape: SharedShape::new(Capsule::new_z(half_length, radius)),
-            quat_shape_to_geom: identity,
-        },
-        Shape::Cylinder {
-            radius,
-            half_length,
-        } => CollisionShape {
+        Shape::Sphere { radius } => CollisionShape { shape: SharedShape::new(Ball::new(radius)), quat_shape_to_geom: identity },
+        Shape::Capsule { radius, half_length } => {
+            CollisionShape { shape: SharedShape::new(Capsule::new_z(half_length, radius)), quat_shape_to_geom: identity }
+        }
+        Shape::Cylinder { radius, half_length } => CollisionShape {
             shape: SharedShape::new(Cylinder::new(half_length, radius)),
-            quat_shape_to_geom: UnitQuaternion::from_axis_angle(
-                &Vector3::x_axis(),
-                std::f64::consts::FRAC_PI_2,
-            ),
+            quat_shape_to_geom: UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2),
         },
-        Shape::Box { half_extents: h } => CollisionShape {
-            shape: SharedShape::new(Cuboid::new(DVec3::new(h.x, h.y, h.z))),
-            quat_shape_to_geom: identity,
-        },
+        Shape::Box { half_extents: h } => {
+            CollisionShape { shape: SharedShape::new(Cuboid::new(DVec3::new(h.x, h.y, h.z))), quat_shape_to_geom: identity }
+        }
         Shape::Ellipsoid { .. } | Shape::Plane => return Err(no_shape(model, g)),
     })
 }
 
 fn no_shape(model: &Model, g: GeomId) -> KinError {
     let geom = &model.geoms[g.0];
-    KinError::NoDistanceShape {
-        name: geom.name.clone().unwrap_or_else(|| format!("#{}", g.0)),
-        shape: geom.shape.name(),
-    }
+    KinError::NoDistanceShape { name: geom.name.clone().unwrap_or_else(|| format!("#{}", g.0)), shape: geom.shape.name() }
 }
 
 fn to_pose(iso: &Isometry3<f64>) -> Pose {
     let t = iso.translation.vector;
     let q = iso.rotation.quaternion();
-    Pose::from_parts(
-        DVec3::new(t.x, t.y, t.z),
-        DQuat::from_xyzw(q.i, q.j, q.k, q.w),
-    )
+    Pose::from_parts(DVec3::new(t.x, t.y, t.z), DQuat::from_xyzw(q.i, q.j, q.k, q.w))
 }
 
 impl Workspace {
@@ -102,11 +80,7 @@ pub struct GeomShapes {
 impl GeomShapes {
     /// Builds the shapes of all geoms of `model`.
     pub fn new(model: &Model) -> GeomShapes {
-        GeomShapes {
-            shapes: (0..model.geoms.len())
-                .map(|g| collision_shape(model, GeomId(g)).ok())
-                .collect(),
-        }
+        GeomShapes { shapes: (0..model.geoms.len()).map(|g| collision_shape(model, GeomId(g)).ok()).collect() }
     }
 
     /// Distance in m between geoms `a` and `b` at the configuration in `ws` (0 if they touch).
@@ -130,25 +104,13 @@ impl GeomShapes {
 }
 
 /// A sphere or capsule as (segment start, segment end, radius) in world coordinates.
-fn core_segment(
-    model: &Model,
-    ws: &Workspace,
-    g: GeomId,
-) -> Option<(Vector3<f64>, Vector3<f64>, f64)> {
+fn core_segment(model: &Model, ws: &Workspace, g: GeomId) -> Option<(Vector3<f64>, Vector3<f64>, f64)> {
     let (radius, half_length) = match model.geoms[g.0].shape {
         Shape::Sphere { radius } => (radius, 0.0),
-        Shape::Capsule {
-            radius,
-            half_length,
-        } => (radius, half_length),
+        Shape::Capsule { radius, half_length } => (radius, half_length),
         _ => return None,
     };
     let pose = ws.geom_pose(model, g);
     let h = Vector3::new(0.0, 0.0, half_length);
-    Some((
-        pose * nalgebra::Point3::from(-h),
-        pose * nalgebra::Point3::from(h),
-        radius,
-    ))
-    .map(|(p, q, r)| (p.coords, q.coords, r))
+    Some((pose * nalgebra::Point3::from(-h), pose * nalgebra::Point3::from(h), radius)).map(|(p, q, r)| (p.coords, q.coords, r))
 }

@@ -41,43 +41,19 @@ pub enum KinError {
     NotMjcf { at: Location, found: String },
     /// An MJCF element that mimic-kin does not implement.
     #[error("{at}: <{element}> is not supported by mimic-kin ({hint})")]
-    UnsupportedElement {
-        at: Location,
-        element: String,
-        hint: &'static str,
-    },
+    UnsupportedElement { at: Location, element: String, hint: &'static str },
     /// An attribute value mimic-kin does not implement (for example `type="mesh"`).
     #[error("{at}: <{element} {attribute}=\"{value}\"> is not supported (supported: {supported})")]
-    UnsupportedValue {
-        at: Location,
-        element: String,
-        attribute: &'static str,
-        value: String,
-        supported: &'static str,
-    },
+    UnsupportedValue { at: Location, element: String, attribute: &'static str, value: String, supported: &'static str },
     /// An attribute that could not be parsed (wrong number of values, not a number, ...).
     #[error("{at}: <{element} {attribute}=\"{value}\">: {expected}")]
-    BadAttribute {
-        at: Location,
-        element: String,
-        attribute: &'static str,
-        value: String,
-        expected: &'static str,
-    },
+    BadAttribute { at: Location, element: String, attribute: &'static str, value: String, expected: &'static str },
     /// A required attribute is missing.
     #[error("{at}: <{element}> needs attribute `{attribute}`")]
-    MissingAttribute {
-        at: Location,
-        element: String,
-        attribute: &'static str,
-    },
+    MissingAttribute { at: Location, element: String, attribute: &'static str },
     /// A `class="..."` that no `<default>` defines.
     #[error("{at}: <{element}> refers to default class `{class}`, which is not defined")]
-    UnknownClass {
-        at: Location,
-        element: String,
-        class: String,
-    },
+    UnknownClass { at: Location, element: String, class: String },
     /// An `<include>` that includes itself, directly or through other files.
     #[error("{at}: include cycle through {path}")]
     IncludeCycle { at: Location, path: PathBuf },
@@ -95,11 +71,7 @@ pub enum KinError {
     UnknownGeom { name: String, available: String },
     /// A configuration or output buffer of the wrong size.
     #[error("{what} has length {found}, expected {expected}")]
-    WrongSize {
-        what: &'static str,
-        expected: usize,
-        found: usize,
-    },
+    WrongSize { what: &'static str, expected: usize, found: usize },
     /// A geom whose shape has no distance query here (planes).
     #[error("geom `{name}` is a {shape}; distance queries support sphere, capsule, cylinder, box")]
     NoDistanceShape { name: String, shape: &'static str },

@@ -23,19 +23,12 @@ use crate::model::{BodyId, JointKind, Model, SiteId};
 #[derive(Debug, Clone, Copy)]
 enum Motion {
     Translation(Vector3<f64>),
-    Rotation {
-        axis: Vector3<f64>,
-        anchor: Vector3<f64>,
-    },
+    Rotation { axis: Vector3<f64>, anchor: Vector3<f64> },
 }
 
 fn check(what: &'static str, m: &Matrix3xX<f64>, nv: usize) -> Result<()> {
     if m.ncols() != nv {
-        return Err(KinError::WrongSize {
-            what,
-            expected: nv,
-            found: m.ncols(),
-        });
+        return Err(KinError::WrongSize { what, expected: nv, found: m.ncols() });
     }
     Ok(())
 }
@@ -55,23 +48,11 @@ impl Model {
             let anchor = ws.anchor_joint_in_world[j];
             let rot = &ws.rot_body_to_world[b];
             match joint.kind {
-                JointKind::Hinge => f(
-                    d,
-                    Motion::Rotation {
-                        axis: ws.axis_joint_in_world[j],
-                        anchor,
-                    },
-                ),
+                JointKind::Hinge => f(d, Motion::Rotation { axis: ws.axis_joint_in_world[j], anchor }),
                 JointKind::Slide => f(d, Motion::Translation(ws.axis_joint_in_world[j])),
                 JointKind::Ball => {
                     for k in 0..3 {
-                        f(
-                            d + k,
-                            Motion::Rotation {
-                                axis: rot.column(k).into_owned(),
-                                anchor,
-                            },
-                        );
+                        f(d + k, Motion::Rotation { axis: rot.column(k).into_owned(), anchor });
                     }
                 }
                 JointKind::Free => {
@@ -81,13 +62,7 @@ impl Model {
                         f(d + k, Motion::Translation(e));
                     }
                     for k in 0..3 {
-                        f(
-                            d + 3 + k,
-                            Motion::Rotation {
-                                axis: rot.column(k).into_owned(),
-                                anchor,
-                            },
-                        );
+                        f(d + 3 + k, Motion::Rotation { axis: rot.column(k).into_owned(), anchor });
                     }
                 }
             }
@@ -124,25 +99,14 @@ impl Model {
 
     /// Jacobians of a site: `J_p` = d pos_site_in_world / d v, `J_r` = d omega_world / d v, each
     /// (3, nv) (MuJoCo `mj_jacSite`).
-    pub fn site_jacobian(
-        &self,
-        ws: &Workspace,
-        site: SiteId,
-        jac_pos: &mut Matrix3xX<f64>,
-        jac_rot: &mut Matrix3xX<f64>,
-    ) -> Result<()> {
+    pub fn site_jacobian(&self, ws: &Workspace, site: SiteId, jac_pos: &mut Matrix3xX<f64>, jac_rot: &mut Matrix3xX<f64>) -> Result<()> {
         let p = ws.pos_site_in_world[site.0];
         self.point_jacobian(ws, self.sites[site.0].body, &p, jac_pos, jac_rot)
     }
 
     /// Jacobian (3, nv) of the centre of mass of the subtree rooted at `root` (`BodyId(0)`:
     /// the whole model) (MuJoCo `mj_jacSubtreeCom`).
-    pub fn com_jacobian(
-        &self,
-        ws: &Workspace,
-        root: BodyId,
-        jac_com: &mut Matrix3xX<f64>,
-    ) -> Result<()> {
+    pub fn com_jacobian(&self, ws: &Workspace, root: BodyId, jac_com: &mut Matrix3xX<f64>) -> Result<()> {
         check("jac_com columns", jac_com, self.nv)?;
         jac_com.fill(0.0);
         let r = root.0;

@@ -64,10 +64,7 @@ impl Workspace {
     }
     /// `transform_body_to_world`.
     pub fn body_pose(&self, b: BodyId) -> Isometry3<f64> {
-        Isometry3::from_parts(
-            Translation3::from(self.pos_body_in_world[b.0]),
-            self.quat_body_to_world[b.0],
-        )
+        Isometry3::from_parts(Translation3::from(self.pos_body_in_world[b.0]), self.quat_body_to_world[b.0])
     }
     /// The body's centre of mass in world coordinates (MuJoCo `xipos`).
     pub fn body_com(&self, b: BodyId) -> &Vector3<f64> {
@@ -88,10 +85,7 @@ impl Workspace {
     }
     /// `transform_site_to_world`.
     pub fn site_pose(&self, s: SiteId) -> Isometry3<f64> {
-        Isometry3::from_parts(
-            Translation3::from(self.pos_site_in_world[s.0]),
-            self.quat_site_to_world[s.0],
-        )
+        Isometry3::from_parts(Translation3::from(self.pos_site_in_world[s.0]), self.quat_site_to_world[s.0])
     }
 }
 
@@ -109,17 +103,12 @@ impl Model {
     /// the centres of mass. No allocation.
     pub fn forward(&self, q: &[f64], ws: &mut Workspace) -> Result<()> {
         if q.len() != self.nq || ws.nq != self.nq {
-            return Err(KinError::WrongSize {
-                what: "q",
-                expected: self.nq,
-                found: if q.len() != self.nq { q.len() } else { ws.nq },
-            });
+            return Err(KinError::WrongSize { what: "q", expected: self.nq, found: if q.len() != self.nq { q.len() } else { ws.nq } });
         }
         for b in 1..self.bodies.len() {
             let body = &self.bodies[b];
             let p = body.parent.0;
-            let free =
-                body.joints.len() == 1 && self.joints[body.joints.start].kind == JointKind::Free;
+            let free = body.joints.len() == 1 && self.joints[body.joints.start].kind == JointKind::Free;
             let (mut pos, mut quat) = if free {
                 let a = self.joints[body.joints.start].qpos_adr;
                 let quat = unit(Quaternion::new(q[a + 3], q[a + 4], q[a + 5], q[a + 6]));
@@ -131,10 +120,7 @@ impl Model {
             } else if p == 0 {
                 (body.pos, body.quat)
             } else {
-                (
-                    ws.pos_body_in_world[p] + ws.rot_body_to_world[p] * body.pos,
-                    ws.quat_body_to_world[p] * body.quat,
-                )
+                (ws.pos_body_in_world[p] + ws.rot_body_to_world[p] * body.pos, ws.quat_body_to_world[p] * body.quat)
             };
             if !free {
                 for j in body.joints.clone() {
@@ -146,10 +132,7 @@ impl Model {
                         JointKind::Slide => pos += axis * (q[a] - self.qpos0[a]),
                         JointKind::Hinge | JointKind::Ball => {
                             let local = if joint.kind == JointKind::Hinge {
-                                UnitQuaternion::from_axis_angle(
-                                    &Unit::new_unchecked(joint.axis),
-                                    q[a] - self.qpos0[a],
-                                )
+                                UnitQuaternion::from_axis_angle(&Unit::new_unchecked(joint.axis), q[a] - self.qpos0[a])
                             } else {
                                 unit(Quaternion::new(q[a], q[a + 1], q[a + 2], q[a + 3]))
                             };
@@ -157,9 +140,7 @@ impl Model {
                             pos = anchor - quat * joint.pos;
                         }
                         JointKind::Free => {
-                            unreachable!(
-                                "the loader allows a free joint only as a body's only joint"
-                            )
+                            unreachable!("the loader allows a free joint only as a body's only joint")
                         }
                     }
                     ws.anchor_joint_in_world[j] = anchor;
@@ -194,11 +175,7 @@ impl Model {
         }
         for b in 0..self.bodies.len() {
             let m = self.subtree_mass[b];
-            ws.subtree_com_in_world[b] = if m < MIN_MASS {
-                ws.com_body_in_world[b]
-            } else {
-                ws.subtree_com_in_world[b] / m
-            };
+            ws.subtree_com_in_world[b] = if m < MIN_MASS { ws.com_body_in_world[b] } else { ws.subtree_com_in_world[b] / m };
         }
     }
 }

@@ -29,10 +29,8 @@ mod model;
 mod segment;
 mod xml;
 
-pub use segment::segment_closest_points;
 pub use distance::{CollisionShape, GeomShapes, collision_shape};
 pub use error::{KinError, Location, Result};
 pub use kinematics::Workspace;
-pub use model::{
-    Body, BodyId, Geom, GeomId, Joint, JointId, JointKind, Model, Shape, Site, SiteId,
-};
+pub use model::{Body, BodyId, Geom, GeomId, Joint, JointId, JointKind, Model, Shape, Site, SiteId};
+pub use segment::segment_closest_points;

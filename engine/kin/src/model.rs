@@ -182,48 +182,33 @@ impl Model {
     pub fn body_id(&self, name: &str) -> Result<BodyId> {
         find(&self.bodies, name, |b| b.name.as_deref())
             .map(BodyId)
-            .ok_or_else(|| KinError::UnknownBody {
-                name: name.to_string(),
-                available: names(&self.bodies, |b| b.name.as_deref()),
-            })
+            .ok_or_else(|| KinError::UnknownBody { name: name.to_string(), available: names(&self.bodies, |b| b.name.as_deref()) })
     }
     /// The joint named `name`.
     pub fn joint_id(&self, name: &str) -> Result<JointId> {
         find(&self.joints, name, |j| j.name.as_deref())
             .map(JointId)
-            .ok_or_else(|| KinError::UnknownJoint {
-                name: name.to_string(),
-                available: names(&self.joints, |j| j.name.as_deref()),
-            })
+            .ok_or_else(|| KinError::UnknownJoint { name: name.to_string(), available: names(&self.joints, |j| j.name.as_deref()) })
     }
     /// The site named `name`.
     pub fn site_id(&self, name: &str) -> Result<SiteId> {
         find(&self.sites, name, |s| s.name.as_deref())
             .map(SiteId)
-            .ok_or_else(|| KinError::UnknownSite {
-                name: name.to_string(),
-                available: names(&self.sites, |s| s.name.as_deref()),
-            })
+            .ok_or_else(|| KinError::UnknownSite { name: name.to_string(), available: names(&self.sites, |s| s.name.as_deref()) })
     }
     /// The geom named `name`.
     pub fn geom_id(&self, name: &str) -> Result<GeomId> {
         find(&self.geoms, name, |g| g.name.as_deref())
             .map(GeomId)
-            .ok_or_else(|| KinError::UnknownGeom {
-                name: name.to_string(),
-                available: names(&self.geoms, |g| g.name.as_deref()),
-            })
+            .ok_or_else(|| KinError::UnknownGeom { name: name.to_string(), available: names(&self.geoms, |g| g.name.as_deref()) })
     }
 
     /// Joint limits of the limited hinge and slide joints: `(joint, lower, upper)`.
     pub fn joint_limits(&self) -> impl Iterator<Item = (JointId, f64, f64)> + '_ {
-        self.joints
-            .iter()
-            .enumerate()
-            .filter_map(|(i, j)| match (j.kind, j.range) {
-                (JointKind::Hinge | JointKind::Slide, Some((lo, hi))) => Some((JointId(i), lo, hi)),
-                _ => None,
-            })
+        self.joints.iter().enumerate().filter_map(|(i, j)| match (j.kind, j.range) {
+            (JointKind::Hinge | JointKind::Slide, Some((lo, hi))) => Some((JointId(i), lo, hi)),
+            _ => None,
+        })
     }
 
     /// The geom pairs MuJoCo's collision filter would test (contype/conaffinity, weld bodies,

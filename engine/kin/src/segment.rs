@@ -8,24 +8,14 @@ use nalgebra::Vector3;
 const EPS: f64 = 1e-18;
 
 /// Smallest distance between segments `[p1, q1]` and `[p2, q2]`.
-pub(crate) fn segment_segment_distance(
-    p1: &Vector3<f64>,
-    q1: &Vector3<f64>,
-    p2: &Vector3<f64>,
-    q2: &Vector3<f64>,
-) -> f64 {
+pub(crate) fn segment_segment_distance(p1: &Vector3<f64>, q1: &Vector3<f64>, p2: &Vector3<f64>, q2: &Vector3<f64>) -> f64 {
     let (c1, c2) = segment_closest_points(p1, q1, p2, q2);
     (c1 - c2).norm()
 }
 
 /// Closest points `(c1, c2)` of segments `[p1, q1]` and `[p2, q2]` (Ericson, Sec. 5.1.9);
 /// degenerate segments (points) are handled.
-pub fn segment_closest_points(
-    p1: &Vector3<f64>,
-    q1: &Vector3<f64>,
-    p2: &Vector3<f64>,
-    q2: &Vector3<f64>,
-) -> (Vector3<f64>, Vector3<f64>) {
+pub fn segment_closest_points(p1: &Vector3<f64>, q1: &Vector3<f64>, p2: &Vector3<f64>, q2: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
     let d1 = q1 - p1;
     let d2 = q2 - p2;
     let r = p1 - p2;
@@ -47,11 +37,7 @@ pub fn segment_closest_points(
         } else {
             let b = d1.dot(&d2);
             let denom = a * e - b * b;
-            let mut s0 = if denom > EPS * a * e {
-                ((b * f - c * e) / denom).clamp(0.0, 1.0)
-            } else {
-                0.0
-            };
+            let mut s0 = if denom > EPS * a * e { ((b * f - c * e) / denom).clamp(0.0, 1.0) } else { 0.0 };
             let mut t0 = (b * s0 + f) / e;
             if t0 < 0.0 {
                 t0 = 0.0;

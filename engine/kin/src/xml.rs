@@ -24,19 +24,12 @@ pub(crate) struct Element {
 impl Element {
     /// The attribute's value, if the element itself sets it.
     pub fn attr(&self, name: &str) -> Option<&str> {
-        self.attrs
-            .iter()
-            .find(|(k, _)| k == name)
-            .map(|(_, v)| v.as_str())
+        self.attrs.iter().find(|(k, _)| k == name).map(|(_, v)| v.as_str())
     }
 
     /// The element's location for error messages.
     pub fn at(&self) -> Location {
-        Location {
-            file: (*self.file).clone(),
-            line: self.line,
-            col: self.col,
-        }
+        Location { file: (*self.file).clone(), line: self.line, col: self.col }
     }
 }
 
@@ -54,53 +47,27 @@ pub(crate) fn parse_mjcf_str(text: &str, path: &Path) -> Result<Element> {
     parse_text(text, path, &base_dir, &mut stack)
 }
 
-fn load_file(
-    path: &Path,
-    base_dir: &Path,
-    stack: &mut Vec<PathBuf>,
-    included_at: Option<Location>,
-) -> Result<Element> {
+fn load_file(path: &Path, base_dir: &Path, stack: &mut Vec<PathBuf>, included_at: Option<Location>) -> Result<Element> {
     let canonical = path.canonicalize().unwrap_or_else(|_| path.to_path_buf());
     if stack.contains(&canonical) {
         // `included_at` is always set here: the main file is never on the stack before itself.
-        let at = included_at.unwrap_or(Location {
-            file: path.to_path_buf(),
-            line: 1,
-            col: 1,
-        });
-        return Err(KinError::IncludeCycle {
-            at,
-            path: path.to_path_buf(),
-        });
+        let at = included_at.unwrap_or(Location { file: path.to_path_buf(), line: 1, col: 1 });
+        return Err(KinError::IncludeCycle { at, path: path.to_path_buf() });
     }
-    let text = std::fs::read_to_string(path).map_err(|source| KinError::Io {
-        path: path.to_path_buf(),
-        source,
-    })?;
+    let text = std::fs::read_to_string(path).map_err(|source| KinError::Io { path: path.to_path_buf(), source })?;
     stack.push(canonical);
     let root = parse_text(&text, path, base_dir, stack)?;
     stack.pop();
     Ok(root)
 }
 
-fn parse_text(
-    text: &str,
-    path: &Path,
-    base_dir: &Path,
-    stack: &mut Vec<PathBuf>,
-) -> Result<Element> {
-    let doc = roxmltree::Document::parse(text).map_err(|source| KinError::Xml {
-        path: path.to_path_buf(),
-        source,
-    })?;
+fn parse_text(text: &str, path: &Path, base_dir: &Path, stack: &mut Vec<PathBuf>) -> Result<Element> {
+    let doc = roxmltree::Document::parse(text).map_err(|source| KinError::Xml { path: path.to_path_buf(), source })?;
     let file = Rc::new(path.to_path_buf());
     let root = doc.root_element();
     let mut out = convert(&doc, root, &file);
     if out.tag != "mujoco" {
-        return Err(KinError::NotMjcf {
-            at: out.at(),
-            found: out.tag,
-        });
+        return Err(KinError::NotMjcf { at: out.at(), found: out.tag });
     }
     out.children = expand_includes(std::mem::take(&mut out.children), base_dir, stack)?;
     Ok(out)
@@ -110,35 +77,20 @@ fn convert(doc: &roxmltree::Document, node: roxmltree::Node, file: &Rc<PathBuf>)
     let pos = doc.text_pos_at(node.range().start);
     Element {
         tag: node.tag_name().name().to_string(),
-        attrs: node
-            .attributes()
-            .map(|a| (a.name().to_string(), a.value().to_string()))
-            .collect(),
-        children: node
-            .children()
-            .filter(|c| c.is_element())
-            .map(|c| convert(doc, c, file))
-            .collect(),
+        attrs: node.attributes().map(|a| (a.name().to_string(), a.value().to_string())).collect(),
+        children: node.children().filter(|c| c.is_element()).map(|c| convert(doc, c, file)).collect(),
         file: Rc::clone(file),
         line: pos.row,
         col: pos.col,
     }
 }
 
-fn expand_includes(
-    children: Vec<Element>,
-    base_dir: &Path,
-    stack: &mut Vec<PathBuf>,
-) -> Result<Vec<Element>> {
+fn expand_includes(children: Vec<Element>, base_dir: &Path, stack: &mut Vec<PathBuf>) -> Result<Vec<Element>> {
     let mut out = Vec::with_capacity(children.len());
     for mut child in children {
         if child.tag == "include" {
             let Some(file) = child.attr("file") else {
-                return Err(KinError::MissingAttribute {
-                    at: child.at(),
-                    element: child.tag,
-                    attribute: "file",
-                });
+                return Err(KinError::MissingAttribute { at: child.at(), element: child.tag, attribute: "file" });
             };
             let included = load_file(&base_dir.join(file), base_dir, stack, Some(child.at()))?;
             out.extend(included.children);

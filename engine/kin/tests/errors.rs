@@ -16,10 +16,7 @@ fn models_dir() -> PathBuf {
 #[test]
 fn missing_file_is_an_io_error_naming_the_path() {
     let err = Model::from_file("/nonexistent/robot.xml").unwrap_err();
-    assert!(
-        matches!(&err, KinError::Io { path, .. } if path.ends_with("robot.xml")),
-        "{err}"
-    );
+    assert!(matches!(&err, KinError::Io { path, .. } if path.ends_with("robot.xml")), "{err}");
     assert!(err.to_string().contains("/nonexistent/robot.xml"));
 }
 
@@ -28,32 +25,17 @@ fn missing_include_names_the_included_file() {
     let dir = std::env::temp_dir().join(format!("mimic-kin-inc-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let main = dir.join("main.xml");
-    std::fs::write(
-        &main,
-        "<mujoco>\n  <include file=\"nothere.xml\"/>\n</mujoco>\n",
-    )
-    .unwrap();
+    std::fs::write(&main, "<mujoco>\n  <include file=\"nothere.xml\"/>\n</mujoco>\n").unwrap();
     let err = Model::from_file(&main).unwrap_err();
-    assert!(
-        matches!(&err, KinError::Io { path, .. } if path.ends_with("nothere.xml")),
-        "{err}"
-    );
+    assert!(matches!(&err, KinError::Io { path, .. } if path.ends_with("nothere.xml")), "{err}");
 }
 
 #[test]
 fn include_cycle_is_detected_at_the_include_line() {
     let dir = std::env::temp_dir().join(format!("mimic-kin-cycle-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    std::fs::write(
-        dir.join("a.xml"),
-        "<mujoco>\n<include file=\"b.xml\"/>\n</mujoco>",
-    )
-    .unwrap();
-    std::fs::write(
-        dir.join("b.xml"),
-        "<mujoco>\n\n<include file=\"a.xml\"/>\n</mujoco>",
-    )
-    .unwrap();
+    std::fs::write(dir.join("a.xml"), "<mujoco>\n<include file=\"b.xml\"/>\n</mujoco>").unwrap();
+    std::fs::write(dir.join("b.xml"), "<mujoco>\n\n<include file=\"a.xml\"/>\n</mujoco>").unwrap();
     let err = Model::from_file(dir.join("a.xml")).unwrap_err();
     match &err {
         KinError::IncludeCycle { at, .. } => {
@@ -66,10 +48,8 @@ fn include_cycle_is_detected_at_the_include_line() {
 
 #[test]
 fn unsupported_frame_element_names_element_and_line() {
-    let err = load(
-        "<mujoco>\n  <worldbody>\n    <body name=\"a\">\n      <frame pos=\"0 0 1\"/>\n    </body>\n  </worldbody>\n</mujoco>",
-    )
-    .unwrap_err();
+    let err = load("<mujoco>\n  <worldbody>\n    <body name=\"a\">\n      <frame pos=\"0 0 1\"/>\n    </body>\n  </worldbody>\n</mujoco>")
+        .unwrap_err();
     match &err {
         KinError::UnsupportedElement { at, element, .. } => {
             assert_eq!(element, "frame");
@@ -82,17 +62,9 @@ fn unsupported_frame_element_names_element_and_line() {
 
 #[test]
 fn mesh_geom_is_unsupported_value_with_line() {
-    let err = load(
-        "<mujoco><worldbody>\n<body><geom type=\"mesh\" mesh=\"m\"/></body></worldbody></mujoco>",
-    )
-    .unwrap_err();
+    let err = load("<mujoco><worldbody>\n<body><geom type=\"mesh\" mesh=\"m\"/></body></worldbody></mujoco>").unwrap_err();
     match &err {
-        KinError::UnsupportedValue {
-            at,
-            attribute,
-            value,
-            ..
-        } => {
+        KinError::UnsupportedValue { at, attribute, value, .. } => {
             assert_eq!(*attribute, "type");
             assert_eq!(value, "mesh");
             assert_eq!(at.line, 2);
@@ -103,57 +75,22 @@ fn mesh_geom_is_unsupported_value_with_line() {
 
 #[test]
 fn unknown_default_class_is_reported() {
-    let err = load("<mujoco><worldbody><body><joint class=\"nope\"/></body></worldbody></mujoco>")
-        .unwrap_err();
-    assert!(
-        matches!(&err, KinError::UnknownClass { class, .. } if class == "nope"),
-        "{err}"
-    );
+    let err = load("<mujoco><worldbody><body><joint class=\"nope\"/></body></worldbody></mujoco>").unwrap_err();
+    assert!(matches!(&err, KinError::UnknownClass { class, .. } if class == "nope"), "{err}");
 }
 
 #[test]
 fn malformed_numbers_and_xml_are_reported() {
     let err = load("<mujoco><worldbody><body pos=\"0 x 1\"/></worldbody></mujoco>").unwrap_err();
-    assert!(
-        matches!(
-            &err,
-            KinError::BadAttribute {
-                attribute: "pos",
-                ..
-            }
-        ),
-        "{err}"
-    );
+    assert!(matches!(&err, KinError::BadAttribute { attribute: "pos", .. }), "{err}");
     let err = load("<mujoco><worldbody><body pos=\"0 0\"/></worldbody></mujoco>").unwrap_err();
-    assert!(
-        matches!(
-            &err,
-            KinError::BadAttribute {
-                attribute: "pos",
-                ..
-            }
-        ),
-        "{err}"
-    );
+    assert!(matches!(&err, KinError::BadAttribute { attribute: "pos", .. }), "{err}");
     let err = load("<mujoco><worldbody>").unwrap_err();
     assert!(matches!(&err, KinError::Xml { .. }), "{err}");
     let err = load("<robot/>").unwrap_err();
-    assert!(
-        matches!(&err, KinError::NotMjcf { found, .. } if found == "robot"),
-        "{err}"
-    );
-    let err = load("<mujoco><worldbody><body><joint type=\"spiral\"/></body></worldbody></mujoco>")
-        .unwrap_err();
-    assert!(
-        matches!(
-            &err,
-            KinError::UnsupportedValue {
-                attribute: "type",
-                ..
-            }
-        ),
-        "{err}"
-    );
+    assert!(matches!(&err, KinError::NotMjcf { found, .. } if found == "robot"), "{err}");
+    let err = load("<mujoco><worldbody><body><joint type=\"spiral\"/></body></worldbody></mujoco>").unwrap_err();
+    assert!(matches!(&err, KinError::UnsupportedValue { attribute: "type", .. }), "{err}");
 }
 
 #[test]
@@ -165,14 +102,8 @@ fn unknown_names_list_the_alternatives() {
     let err = model.site_id("tool").unwrap_err();
     assert!(matches!(&err, KinError::UnknownSite { .. }));
     assert!(err.to_string().contains("p3_ee"), "{err}");
-    assert!(matches!(
-        model.body_id("x"),
-        Err(KinError::UnknownBody { .. })
-    ));
-    assert!(matches!(
-        model.geom_id("x"),
-        Err(KinError::UnknownGeom { .. })
-    ));
+    assert!(matches!(model.body_id("x"), Err(KinError::UnknownBody { .. })));
+    assert!(matches!(model.geom_id("x"), Err(KinError::UnknownGeom { .. })));
 }
 
 #[test]
@@ -180,35 +111,13 @@ fn wrong_sizes_are_reported() {
     let model = Model::from_file(models_dir().join("planar3.xml")).unwrap();
     let mut ws = model.workspace();
     let err = model.forward(&[0.0; 2], &mut ws).unwrap_err();
-    assert!(
-        matches!(
-            err,
-            KinError::WrongSize {
-                what: "q",
-                expected: 3,
-                found: 2
-            }
-        ),
-        "{err}"
-    );
+    assert!(matches!(err, KinError::WrongSize { what: "q", expected: 3, found: 2 }), "{err}");
     model.forward(&model.qpos0, &mut ws).unwrap();
     let mut small = nalgebra::Matrix3xX::zeros(2);
     let mut ok = model.jacobian_buffer();
     let site = model.site_id("p3_ee").unwrap();
-    let err = model
-        .site_jacobian(&ws, site, &mut small, &mut ok)
-        .unwrap_err();
-    assert!(
-        matches!(
-            err,
-            KinError::WrongSize {
-                expected: 3,
-                found: 2,
-                ..
-            }
-        ),
-        "{err}"
-    );
+    let err = model.site_jacobian(&ws, site, &mut small, &mut ok).unwrap_err();
+    assert!(matches!(err, KinError::WrongSize { expected: 3, found: 2, .. }), "{err}");
 }
 
 #[test]
@@ -216,33 +125,23 @@ fn plane_has_no_distance_shape() {
     let model = Model::from_file(models_dir().join("hrp4.xml")).unwrap();
     let floor = model.geom_id("floor").unwrap();
     let err = mimic_kin::collision_shape(&model, floor).unwrap_err();
-    assert!(
-        matches!(err, KinError::NoDistanceShape { shape: "plane", .. }),
-        "{err}"
-    );
+    assert!(matches!(err, KinError::NoDistanceShape { shape: "plane", .. }), "{err}");
 }
 
 #[test]
 fn free_joint_below_the_top_level_is_rejected_like_mujoco() {
-    let err = load(
-        "<mujoco><worldbody><body><geom size=\".1\"/>\n<body><freejoint/><geom size=\".1\"/></body></body></worldbody></mujoco>",
-    )
-    .unwrap_err();
-    assert!(
-        matches!(&err, KinError::UnsupportedElement { at, element, .. } if element == "body" && at.line == 2),
-        "{err}"
-    );
-    let err = load("<mujoco><worldbody><body><freejoint/><joint/><geom size=\".1\"/></body></worldbody></mujoco>")
-        .unwrap_err();
+    let err =
+        load("<mujoco><worldbody><body><geom size=\".1\"/>\n<body><freejoint/><geom size=\".1\"/></body></body></worldbody></mujoco>")
+            .unwrap_err();
+    assert!(matches!(&err, KinError::UnsupportedElement { at, element, .. } if element == "body" && at.line == 2), "{err}");
+    let err = load("<mujoco><worldbody><body><freejoint/><joint/><geom size=\".1\"/></body></worldbody></mujoco>").unwrap_err();
     assert!(err.to_string().contains("only joint"), "{err}");
 }
 
 #[test]
 fn two_orientation_forms_on_one_element_are_rejected() {
-    let err = load(
-        "<mujoco><worldbody>\n<body quat=\"1 0 0 0\" euler=\"0 0 1\"><geom size=\".1\"/></body></worldbody></mujoco>",
-    )
-    .unwrap_err();
+    let err =
+        load("<mujoco><worldbody>\n<body quat=\"1 0 0 0\" euler=\"0 0 1\"><geom size=\".1\"/></body></worldbody></mujoco>").unwrap_err();
     match &err {
         KinError::BadAttribute { at, value, .. } => {
             assert_eq!(at.line, 2);
@@ -254,14 +153,8 @@ fn two_orientation_forms_on_one_element_are_rejected() {
 
 #[test]
 fn unknown_childclass_is_reported_at_the_body() {
-    let err = load(
-        "<mujoco><worldbody>\n\n<body childclass=\"ghost\"><geom size=\".1\"/></body></worldbody></mujoco>",
-    )
-    .unwrap_err();
-    assert!(
-        matches!(&err, KinError::UnknownClass { at, class, .. } if class == "ghost" && at.line == 3),
-        "{err}"
-    );
+    let err = load("<mujoco><worldbody>\n\n<body childclass=\"ghost\"><geom size=\".1\"/></body></worldbody></mujoco>").unwrap_err();
+    assert!(matches!(&err, KinError::UnknownClass { at, class, .. } if class == "ghost" && at.line == 3), "{err}");
 }
 
 #[test]
@@ -271,8 +164,5 @@ fn unknown_body_in_contact_exclude_is_reported() {
          <contact><exclude body1=\"a\" body2=\"b\"/></contact></mujoco>",
     )
     .unwrap_err();
-    assert!(
-        matches!(&err, KinError::UnknownBody { name, .. } if name == "b"),
-        "{err}"
-    );
+    assert!(matches!(&err, KinError::UnknownBody { name, .. } if name == "b"), "{err}");
 }

@@ -21,12 +21,7 @@ fn integrate(model: &Model, q: &[f64], dof: usize, h: f64) -> Vec<f64> {
         }
         let k = dof - d;
         let rotate = |out: &mut Vec<f64>, at: usize, axis: usize| {
-            let quat = UnitQuaternion::from_quaternion(Quaternion::new(
-                out[at],
-                out[at + 1],
-                out[at + 2],
-                out[at + 3],
-            ));
+            let quat = UnitQuaternion::from_quaternion(Quaternion::new(out[at], out[at + 1], out[at + 2], out[at + 3]));
             let mut w = Vector3::zeros();
             w[axis] = h;
             let quat = quat * UnitQuaternion::from_scaled_axis(w);
@@ -53,11 +48,7 @@ fn site_and_com_jacobians_match_finite_differences() {
     let model = Model::from_file(path).unwrap();
     let mut rng = ChaCha8Rng::seed_from_u64(3);
     let mut ws = model.workspace();
-    let (mut jp, mut jr, mut jc) = (
-        model.jacobian_buffer(),
-        model.jacobian_buffer(),
-        model.jacobian_buffer(),
-    );
+    let (mut jp, mut jr, mut jc) = (model.jacobian_buffer(), model.jacobian_buffer(), model.jacobian_buffer());
     let h = 1e-6;
     let mut worst: f64 = 0.0;
     for _ in 0..50 {
@@ -71,30 +62,14 @@ fn site_and_com_jacobians_match_finite_differences() {
             model.site_jacobian(&ws, site, &mut jp, &mut jr).unwrap();
             model.com_jacobian(&ws, BodyId(0), &mut jc).unwrap();
             for dof in 0..model.nv {
-                model
-                    .forward(&integrate(&model, &q, dof, h), &mut ws)
-                    .unwrap();
-                let (p_plus, r_plus, c_plus) = (
-                    *ws.site_position(site),
-                    ws.site_rotation(site),
-                    *ws.subtree_com(BodyId(0)),
-                );
-                model
-                    .forward(&integrate(&model, &q, dof, -h), &mut ws)
-                    .unwrap();
-                let (p_minus, r_minus, c_minus) = (
-                    *ws.site_position(site),
-                    ws.site_rotation(site),
-                    *ws.subtree_com(BodyId(0)),
-                );
+                model.forward(&integrate(&model, &q, dof, h), &mut ws).unwrap();
+                let (p_plus, r_plus, c_plus) = (*ws.site_position(site), ws.site_rotation(site), *ws.subtree_com(BodyId(0)));
+                model.forward(&integrate(&model, &q, dof, -h), &mut ws).unwrap();
+                let (p_minus, r_minus, c_minus) = (*ws.site_position(site), ws.site_rotation(site), *ws.subtree_com(BodyId(0)));
                 let fd_p = (p_plus - p_minus) / (2.0 * h);
-                let fd_r =
-                    vee(&(r_plus * r_minus.transpose() - r_minus * r_plus.transpose())) / (4.0 * h);
+                let fd_r = vee(&(r_plus * r_minus.transpose() - r_minus * r_plus.transpose())) / (4.0 * h);
                 let fd_c = (c_plus - c_minus) / (2.0 * h);
-                worst = worst
-                    .max((fd_p - jp.column(dof)).amax())
-                    .max((fd_r - jr.column(dof)).amax())
-                    .max((fd_c - jc.column(dof)).amax());
+                worst = worst.max((fd_p - jp.column(dof)).amax()).max((fd_r - jr.column(dof)).amax()).max((fd_c - jc.column(dof)).amax());
             }
         }
     }

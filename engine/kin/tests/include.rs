@@ -8,21 +8,9 @@ use mimic_kin::Model;
 fn nested_include_resolves_against_the_main_file_folder() {
     let dir = std::env::temp_dir().join(format!("mimic-kin-nested-{}", std::process::id()));
     std::fs::create_dir_all(dir.join("sub")).unwrap();
-    std::fs::write(
-        dir.join("main.xml"),
-        r#"<mujoco><include file="sub/a.xml"/></mujoco>"#,
-    )
-    .unwrap();
-    std::fs::write(
-        dir.join("sub/a.xml"),
-        r#"<mujoco><include file="b.xml"/></mujoco>"#,
-    )
-    .unwrap();
-    let body = |name: &str| {
-        format!(
-            r#"<mujoco><worldbody><body name="{name}"><geom size=".1"/></body></worldbody></mujoco>"#
-        )
-    };
+    std::fs::write(dir.join("main.xml"), r#"<mujoco><include file="sub/a.xml"/></mujoco>"#).unwrap();
+    std::fs::write(dir.join("sub/a.xml"), r#"<mujoco><include file="b.xml"/></mujoco>"#).unwrap();
+    let body = |name: &str| format!(r#"<mujoco><worldbody><body name="{name}"><geom size=".1"/></body></worldbody></mujoco>"#);
     std::fs::write(dir.join("sub/b.xml"), body("in_sub")).unwrap();
     std::fs::write(dir.join("b.xml"), body("in_main_dir")).unwrap();
     let model = Model::from_file(dir.join("main.xml")).unwrap();

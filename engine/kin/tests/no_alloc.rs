@@ -16,11 +16,7 @@ fn forward_and_jacobians_do_not_allocate() {
     let l = model.site_id("l_hand").unwrap();
     let r = model.site_id("r_hand").unwrap();
     let mut ws = model.workspace();
-    let (mut jp, mut jr, mut jc) = (
-        model.jacobian_buffer(),
-        model.jacobian_buffer(),
-        model.jacobian_buffer(),
-    );
+    let (mut jp, mut jr, mut jc) = (model.jacobian_buffer(), model.jacobian_buffer(), model.jacobian_buffer());
     let mut q = model.qpos0.clone();
 
     let before = allocations();
@@ -32,11 +28,6 @@ fn forward_and_jacobians_do_not_allocate() {
         model.com_jacobian(&ws, BodyId(0), &mut jc).unwrap();
     }
     let after = allocations();
-    assert_eq!(
-        after - before,
-        0,
-        "hot path allocated {} times",
-        after - before
-    );
+    assert_eq!(after - before, 0, "hot path allocated {} times", after - before);
     assert!(jc.norm() > 0.0);
 }

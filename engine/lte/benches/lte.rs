@@ -4,10 +4,7 @@
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use mimic_lte::bounds::{SplineKind, SplineLte};
 use mimic_lte::multires::{MultiresOptions, multires};
-use mimic_lte::{
-    ArapOptions, FreeFactor, LteProblem, LteSolver, Operator, OperatorSpec, QrBackend, Trajectory,
-    arap,
-};
+use mimic_lte::{ArapOptions, FreeFactor, LteProblem, LteSolver, Operator, OperatorSpec, QrBackend, Trajectory, arap};
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -21,12 +18,7 @@ fn helix(n: usize) -> Trajectory {
 }
 
 fn pins(n: usize) -> Vec<(usize, Vec<f64>)> {
-    vec![
-        (0, vec![1.0, 0.0, 0.0]),
-        (n / 3, vec![0.0, 1.8, 1.2]),
-        (2 * n / 3, vec![-1.5, 0.5, 2.0]),
-        (n - 1, vec![1.0, -1.0, 3.5]),
-    ]
+    vec![(0, vec![1.0, 0.0, 0.0]), (n / 3, vec![0.0, 1.8, 1.2]), (2 * n / 3, vec![-1.5, 0.5, 2.0]), (n - 1, vec![1.0, -1.0, 3.5])]
 }
 
 fn problem(n: usize, spec: OperatorSpec) -> LteProblem {
@@ -41,72 +33,39 @@ const SIZES: [usize; 4] = [100, 1_000, 10_000, 100_000];
 
 fn bench_solvers(c: &mut Criterion) {
     let mut g = c.benchmark_group("lte");
-    g.sample_size(10)
-        .measurement_time(Duration::from_secs(2))
-        .warm_up_time(Duration::from_millis(300));
+    g.sample_size(10).measurement_time(Duration::from_secs(2)).warm_up_time(Duration::from_millis(300));
     for n in SIZES {
         let pb = problem(n, OperatorSpec::laplacian());
         g.bench_with_input(BenchmarkId::new("batch_weighted_qr", n), &n, |b, _| {
             b.iter(|| black_box(pb.weighted(1e6).unwrap().solve().unwrap()))
         });
-        g.bench_with_input(BenchmarkId::new("batch_weighted_oneshot", n), &n, |b, _| {
-            b.iter(|| black_box(pb.solve_weighted(1e6).unwrap()))
+        g.bench_with_input(BenchmarkId::new("batch_weighted_oneshot", n), &n, |b, _| b.iter(|| black_box(pb.solve_weighted(1e6).unwrap())));
+        let pb2 = problem(n, OperatorSpec::single(Operator::FiniteDifference { order: 2 }));
+        g.bench_with_input(BenchmarkId::new("batch_weighted_oneshot_l2", n), &n, |b, _| {
+            b.iter(|| black_box(pb2.solve_weighted(1e6).unwrap()))
         });
-        let pb2 = problem(
-            n,
-            OperatorSpec::single(Operator::FiniteDifference { order: 2 }),
-        );
-        g.bench_with_input(
-            BenchmarkId::new("batch_weighted_oneshot_l2", n),
-            &n,
-            |b, _| b.iter(|| black_box(pb2.solve_weighted(1e6).unwrap())),
-        );
         let mut warm = pb.weighted(1e6).unwrap();
         let mut out = vec![0.0; n * 3];
-        g.bench_with_input(
-            BenchmarkId::new("batch_weighted_qr_refactor", n),
-            &n,
-            |b, _| {
-                b.iter(|| {
-                    warm.refactor(&pb, 1e6).unwrap();
-                    warm.solve_into(&mut out).unwrap();
-                    black_box(out[0])
-                })
-            },
-        );
-        g.bench_with_input(BenchmarkId::new("batch_sparse_qr_faer", n), &n, |b, _| {
+        g.bench_with_input(BenchmarkId::new("batch_weighted_qr_refactor", n), &n, |b, _| {
             b.iter(|| {
-                black_box(
-                    pb.weighted_with(1e6, QrBackend::Sparse)
-                        .unwrap()
-                        .solve()
-                        .unwrap(),
-                )
+                warm.refactor(&pb, 1e6).unwrap();
+                warm.solve_into(&mut out).unwrap();
+                black_box(out[0])
             })
+        });
+        g.bench_with_input(BenchmarkId::new("batch_sparse_qr_faer", n), &n, |b, _| {
+            b.iter(|| black_box(pb.weighted_with(1e6, QrBackend::Sparse).unwrap().solve().unwrap()))
         });
         g.bench_with_input(BenchmarkId::new("eliminated_qr", n), &n, |b, _| {
             b.iter(|| black_box(pb.eliminated().unwrap().solve().unwrap()))
         });
         g.bench_with_input(BenchmarkId::new("eliminated_cholesky", n), &n, |b, _| {
-            b.iter(|| {
-                black_box(
-                    pb.eliminated_with(FreeFactor::Cholesky)
-                        .unwrap()
-                        .solve()
-                        .unwrap(),
-                )
-            })
+            b.iter(|| black_box(pb.eliminated_with(FreeFactor::Cholesky).unwrap().solve().unwrap()))
         });
         let traj = helix(n);
         let p = pins(n);
         g.bench_with_input(BenchmarkId::new("spline_cubic", n), &n, |b, _| {
-            b.iter(|| {
-                black_box(
-                    SplineLte::new(&traj, SplineKind::MinAcceleration, &p)
-                        .unwrap()
-                        .trajectory(),
-                )
-            })
+            b.iter(|| black_box(SplineLte::new(&traj, SplineKind::MinAcceleration, &p).unwrap().trajectory()))
         });
         let opts = MultiresOptions::default();
         g.bench_with_input(BenchmarkId::new("multires_50_support", n), &n, |b, _| {
@@ -114,18 +73,7 @@ fn bench_solvers(c: &mut Criterion) {
         });
         let mut solver = pb.eliminated().unwrap();
         g.bench_with_input(BenchmarkId::new("arap_10_rounds", n), &n, |b, _| {
-            b.iter(|| {
-                black_box(
-                    arap(
-                        &mut solver,
-                        ArapOptions {
-                            max_iterations: 10,
-                            tolerance: 0.0,
-                        },
-                    )
-                    .unwrap(),
-                )
-            })
+            b.iter(|| black_box(arap(&mut solver, ArapOptions { max_iterations: 10, tolerance: 0.0 }).unwrap()))
         });
     }
     g.finish();
@@ -133,9 +81,7 @@ fn bench_solvers(c: &mut Criterion) {
 
 fn bench_replan(c: &mut Criterion) {
     let mut g = c.benchmark_group("replan");
-    g.sample_size(50)
-        .measurement_time(Duration::from_secs(2))
-        .warm_up_time(Duration::from_millis(300));
+    g.sample_size(50).measurement_time(Duration::from_secs(2)).warm_up_time(Duration::from_millis(300));
     for n in [500usize, 10_000, 100_000] {
         let pb = problem(n, OperatorSpec::laplacian());
         let id = mimic_lte::ConstraintId(1);
@@ -170,16 +116,12 @@ fn bench_replan(c: &mut Criterion) {
         });
     }
     // L2 at n = 500 as well (the min-acceleration planner case).
-    let pb = problem(
-        500,
-        OperatorSpec::single(Operator::FiniteDifference { order: 2 }),
-    );
+    let pb = problem(500, OperatorSpec::single(Operator::FiniteDifference { order: 2 }));
     let mut e = pb.eliminated().unwrap();
     let mut out = vec![0.0; 1500];
     g.bench_function("eliminated_qr_l2/500", |b| {
         b.iter(|| {
-            e.set_target(mimic_lte::ConstraintId(1), &[0.1, 1.8, 1.2])
-                .unwrap();
+            e.set_target(mimic_lte::ConstraintId(1), &[0.1, 1.8, 1.2]).unwrap();
             e.solve_into(&mut out).unwrap();
             black_box(out[700]);
         })

@@ -15,12 +15,7 @@ fn problem(n: usize, spec: OperatorSpec) -> LteProblem {
         pts.extend_from_slice(&[s.cos(), s.sin(), 0.2 * s]);
     }
     let mut pb = LteProblem::new(Trajectory::equitemporal(pts, 3, 0.01).unwrap(), spec).unwrap();
-    for (i, c) in [
-        (0, [1.0, 0.0, 0.0]),
-        (n / 3, [0.0, 1.8, 1.2]),
-        (2 * n / 3, [-1.5, 0.5, 2.0]),
-        (n - 1, [1.0, -1.0, 3.5]),
-    ] {
+    for (i, c) in [(0, [1.0, 0.0, 0.0]), (n / 3, [0.0, 1.8, 1.2]), (2 * n / 3, [-1.5, 0.5, 2.0]), (n - 1, [1.0, -1.0, 3.5])] {
         pb.pin(i, &c).unwrap();
     }
     pb
@@ -55,94 +50,50 @@ fn time(label: &str, repeats: usize, mut f: impl FnMut()) {
         .collect();
     let cpu = (cpu_seconds() - cpu0) * 1e3 / repeats as f64;
     t.sort_by(f64::total_cmp);
-    println!(
-        "{label:<44} min {:8.3} ms  median {:8.3} ms  cpu {cpu:8.3} ms",
-        t[0],
-        t[t.len() / 2]
-    );
+    println!("{label:<44} min {:8.3} ms  median {:8.3} ms  cpu {cpu:8.3} ms", t[0], t[t.len() / 2]);
 }
 
 fn main() {
-    let args: Vec<usize> = std::env::args()
-        .skip(1)
-        .take(2)
-        .map(|a| a.parse().expect("n and repeats are integers"))
-        .collect();
+    let args: Vec<usize> = std::env::args().skip(1).take(2).map(|a| a.parse().expect("n and repeats are integers")).collect();
     let n = args.first().copied().unwrap_or(100_000);
     let reps = args.get(1).copied().unwrap_or(41);
-    for (name, spec) in [
-        ("laplacian", OperatorSpec::laplacian()),
-        (
-            "L2",
-            OperatorSpec::single(Operator::FiniteDifference { order: 2 }),
-        ),
-    ] {
+    for (name, spec) in [("laplacian", OperatorSpec::laplacian()), ("L2", OperatorSpec::single(Operator::FiniteDifference { order: 2 }))] {
         let pb = problem(n, spec);
-        time(
-            &format!("{name}: weighted fresh (build+factor+solve)"),
-            reps,
-            || {
-                black_box(pb.weighted(1e6).unwrap().solve().unwrap());
-            },
-        );
-        time(
-            &format!("{name}: weighted one-shot solve_weighted"),
-            reps,
-            || {
-                black_box(pb.solve_weighted(1e6).unwrap());
-            },
-        );
+        time(&format!("{name}: weighted fresh (build+factor+solve)"), reps, || {
+            black_box(pb.weighted(1e6).unwrap().solve().unwrap());
+        });
+        time(&format!("{name}: weighted one-shot solve_weighted"), reps, || {
+            black_box(pb.solve_weighted(1e6).unwrap());
+        });
         let mut w = pb.weighted(1e6).unwrap();
         let mut out = vec![0.0; n * 3];
-        time(
-            &format!("{name}: weighted refactor + solve_into"),
-            reps,
-            || {
-                w.refactor(&pb, 1e6).unwrap();
-                w.solve_into(&mut out).unwrap();
-                black_box(out[0]);
-            },
-        );
-        time(
-            &format!("{name}: weighted one-shot into a kept buffer"),
-            reps,
-            || {
-                pb.solve_weighted_into(1e6, &mut out).unwrap();
-                black_box(out[0]);
-            },
-        );
-        time(
-            &format!("{name}: weighted replan (set_target+solve)"),
-            reps,
-            || {
-                w.set_target(mimic_lte::ConstraintId(1), &[0.1, 1.8, 1.2])
-                    .unwrap();
-                w.solve_into(&mut out).unwrap();
-                black_box(out[0]);
-            },
-        );
+        time(&format!("{name}: weighted refactor + solve_into"), reps, || {
+            w.refactor(&pb, 1e6).unwrap();
+            w.solve_into(&mut out).unwrap();
+            black_box(out[0]);
+        });
+        time(&format!("{name}: weighted one-shot into a kept buffer"), reps, || {
+            pb.solve_weighted_into(1e6, &mut out).unwrap();
+            black_box(out[0]);
+        });
+        time(&format!("{name}: weighted replan (set_target+solve)"), reps, || {
+            w.set_target(mimic_lte::ConstraintId(1), &[0.1, 1.8, 1.2]).unwrap();
+            w.solve_into(&mut out).unwrap();
+            black_box(out[0]);
+        });
         time(&format!("{name}: eliminated QR fresh"), reps, || {
             black_box(pb.eliminated().unwrap().solve().unwrap());
         });
         time(&format!("{name}: eliminated Cholesky fresh"), reps, || {
-            black_box(
-                pb.eliminated_with(FreeFactor::Cholesky)
-                    .unwrap()
-                    .solve()
-                    .unwrap(),
-            );
+            black_box(pb.eliminated_with(FreeFactor::Cholesky).unwrap().solve().unwrap());
         });
         for how in [FreeFactor::Qr, FreeFactor::Cholesky] {
             let mut e = pb.eliminated_with(how).unwrap();
-            time(
-                &format!("{name}: eliminated {how:?} refactor+solve_into (storage reused)"),
-                reps,
-                || {
-                    e.refactor(&pb).unwrap();
-                    e.solve_into(&mut out).unwrap();
-                    black_box(out[0]);
-                },
-            );
+            time(&format!("{name}: eliminated {how:?} refactor+solve_into (storage reused)"), reps, || {
+                e.refactor(&pb).unwrap();
+                e.solve_into(&mut out).unwrap();
+                black_box(out[0]);
+            });
         }
     }
 }

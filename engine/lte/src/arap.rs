@@ -29,10 +29,7 @@ pub struct ArapOptions {
 
 impl Default for ArapOptions {
     fn default() -> Self {
-        Self {
-            max_iterations: 50,
-            tolerance: 1e-9,
-        }
+        Self { max_iterations: 50, tolerance: 1e-9 }
     }
 }
 
@@ -65,12 +62,7 @@ pub(crate) fn point_rotations(from: &[f64], to: &[f64], m: usize, out: &mut [f64
                 k += 1;
             }
         }
-        best_rotation_into(
-            &a[..k * m],
-            &b[..k * m],
-            m,
-            &mut out[i * m * m..(i + 1) * m * m],
-        );
+        best_rotation_into(&a[..k * m], &b[..k * m], m, &mut out[i * m * m..(i + 1) * m * m]);
     }
 }
 
@@ -78,11 +70,7 @@ pub(crate) fn point_rotations(from: &[f64], to: &[f64], m: usize, out: &mut [f64
 /// every round. The solver's `Delta` is restored afterwards.
 pub fn arap<S: LteSolver + ?Sized>(solver: &mut S, options: ArapOptions) -> Result<ArapResult> {
     if options.max_iterations == 0 {
-        return Err(LteError::InvalidParameter {
-            what: "max_iterations",
-            value: 0.0,
-            expected: "at least one ARAP round",
-        });
+        return Err(LteError::InvalidParameter { what: "max_iterations", value: 0.0, expected: "at least one ARAP round" });
     }
     let reference = solver.reference().clone();
     let m = reference.dim();
@@ -115,11 +103,7 @@ pub fn arap<S: LteSolver + ?Sized>(solver: &mut S, options: ArapOptions) -> Resu
             }
         }
         solver.solve_into(&mut next)?;
-        change = x
-            .iter()
-            .zip(&next)
-            .map(|(a, b)| (a - b).abs())
-            .fold(0.0, f64::max);
+        change = x.iter().zip(&next).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
         std::mem::swap(&mut x, &mut next);
         iterations += 1;
         if change <= options.tolerance {
@@ -128,22 +112,14 @@ pub fn arap<S: LteSolver + ?Sized>(solver: &mut S, options: ArapOptions) -> Resu
     }
     point_rotations(reference.points(), &x, m, &mut rot);
     solver.delta_mut().copy_from_slice(&base);
-    Ok(ArapResult {
-        trajectory: reference.with_points(x),
-        rotations: rot,
-        iterations,
-        last_change: change,
-    })
+    Ok(ArapResult { trajectory: reference.with_points(x), rotations: rot, iterations, last_change: change })
 }
 
 /// The full ARAP optimisation of `problem` (Sorkine & Alexa; minimises `E2` with uniform
 /// weights): same reference and constraints, operator `L1`, positional constraints eliminated
 /// exactly and other constraints met exactly (see [`crate::LteProblem::eliminated`]).
 pub fn arap_problem(problem: &LteProblem, options: ArapOptions) -> Result<ArapResult> {
-    let mut edge = LteProblem::new(
-        problem.reference().clone(),
-        OperatorSpec::single(Operator::FiniteDifference { order: 1 }),
-    )?;
+    let mut edge = LteProblem::new(problem.reference().clone(), OperatorSpec::single(Operator::FiniteDifference { order: 1 }))?;
     for c in problem.constraints() {
         edge.add(c.clone())?;
     }

@@ -21,10 +21,7 @@ pub enum Constraint {
     /// `(p_{i+1} - 2 p_i + p_{i-1}) / dt^2` (2.9) for equitemporal points.
     Acceleration { index: usize, target: Vec<f64> },
     /// A general row `sum_k coeff_k p_{point_k} = target`; points ascending and distinct.
-    Linear {
-        entries: Vec<(usize, f64)>,
-        target: Vec<f64>,
-    },
+    Linear { entries: Vec<(usize, f64)>, target: Vec<f64> },
 }
 
 impl Constraint {
@@ -51,9 +48,9 @@ impl Constraint {
     /// The sampling point a point-wise constraint refers to.
     pub(crate) fn index(&self) -> Option<usize> {
         match self {
-            Constraint::Position { index, .. }
-            | Constraint::Velocity { index, .. }
-            | Constraint::Acceleration { index, .. } => Some(*index),
+            Constraint::Position { index, .. } | Constraint::Velocity { index, .. } | Constraint::Acceleration { index, .. } => {
+                Some(*index)
+            }
             Constraint::Linear { .. } => None,
         }
     }
@@ -67,34 +64,17 @@ impl Constraint {
 
     /// [`Constraint::coefficients`] into `out` (cleared first; no allocation once `out` has
     /// room: the refactorization path of a replanning solver).
-    pub(crate) fn coefficients_into(
-        &self,
-        id: usize,
-        traj: &Trajectory,
-        out: &mut Vec<(usize, f64)>,
-    ) -> Result<()> {
+    pub(crate) fn coefficients_into(&self, id: usize, traj: &Trajectory, out: &mut Vec<(usize, f64)>) -> Result<()> {
         out.clear();
         let n = traj.len();
         let t = traj.times();
         let m = traj.dim();
         if self.target().len() != m {
-            return Err(LteError::ShapeMismatch {
-                what: "constraint target",
-                expected: m,
-                got: self.target().len(),
-            });
+            return Err(LteError::ShapeMismatch { what: "constraint target", expected: m, got: self.target().len() });
         }
         check_finite("constraint target", self.target(), m)?;
         let range = |index: usize, lo: usize, hi_excl: usize, what| {
-            if index < lo || index >= hi_excl {
-                Err(LteError::IndexOutOfRange {
-                    what,
-                    index,
-                    len: hi_excl,
-                })
-            } else {
-                Ok(())
-            }
+            if index < lo || index >= hi_excl { Err(LteError::IndexOutOfRange { what, index, len: hi_excl }) } else { Ok(()) }
         };
         match *self {
             Constraint::Position { index, .. } => {
@@ -103,11 +83,7 @@ impl Constraint {
             }
             Constraint::Velocity { index, .. } => {
                 if n < 2 {
-                    return Err(LteError::TooFewPoints {
-                        what: "velocity constraint",
-                        needed: 2,
-                        n,
-                    });
+                    return Err(LteError::TooFewPoints { what: "velocity constraint", needed: 2, n });
                 }
                 range(index, 1, n, "velocity constraint point (needs 1 <= index)")?;
                 let h = t[index] - t[index - 1];
@@ -115,47 +91,25 @@ impl Constraint {
             }
             Constraint::Acceleration { index, .. } => {
                 if n < 3 {
-                    return Err(LteError::TooFewPoints {
-                        what: "acceleration constraint",
-                        needed: 3,
-                        n,
-                    });
+                    return Err(LteError::TooFewPoints { what: "acceleration constraint", needed: 3, n });
                 }
-                range(
-                    index,
-                    1,
-                    n - 1,
-                    "acceleration constraint point (needs 1 <= index)",
-                )?;
+                range(index, 1, n - 1, "acceleration constraint point (needs 1 <= index)")?;
                 let h1 = t[index] - t[index - 1];
                 let h2 = t[index + 1] - t[index];
                 let s = 2.0 / (h1 + h2);
-                out.extend_from_slice(&[
-                    (index - 1, s / h1),
-                    (index, -s * (1.0 / h1 + 1.0 / h2)),
-                    (index + 1, s / h2),
-                ]);
+                out.extend_from_slice(&[(index - 1, s / h1), (index, -s * (1.0 / h1 + 1.0 / h2)), (index + 1, s / h2)]);
             }
             Constraint::Linear { ref entries, .. } => {
                 if entries.is_empty() {
-                    return Err(LteError::MalformedConstraint {
-                        id,
-                        reason: "a linear constraint needs at least one coefficient",
-                    });
+                    return Err(LteError::MalformedConstraint { id, reason: "a linear constraint needs at least one coefficient" });
                 }
                 for (k, &(p, v)) in entries.iter().enumerate() {
                     range(p, 0, n, "linear constraint point")?;
                     if !v.is_finite() {
-                        return Err(LteError::MalformedConstraint {
-                            id,
-                            reason: "coefficients must be finite",
-                        });
+                        return Err(LteError::MalformedConstraint { id, reason: "coefficients must be finite" });
                     }
                     if k > 0 && p <= entries[k - 1].0 {
-                        return Err(LteError::MalformedConstraint {
-                            id,
-                            reason: "points must be ascending and distinct",
-                        });
+                        return Err(LteError::MalformedConstraint { id, reason: "points must be ascending and distinct" });
                     }
                 }
                 out.extend_from_slice(entries);
@@ -181,20 +135,9 @@ pub(crate) fn check_conflicts(existing: &[Constraint], new: &Constraint) -> Resu
 
 /// The error for two `kind` constraints at the same point: contradictory (naming the first
 /// dimension where the targets differ) or duplicate.
-pub(crate) fn conflict(
-    kind: &'static str,
-    index: usize,
-    first: &[f64],
-    second: &[f64],
-) -> LteError {
+pub(crate) fn conflict(kind: &'static str, index: usize, first: &[f64], second: &[f64]) -> LteError {
     match first.iter().zip(second).position(|(a, b)| a != b) {
-        Some(dim) => LteError::ContradictoryConstraints {
-            kind,
-            index,
-            dim,
-            first: first[dim],
-            second: second[dim],
-        },
+        Some(dim) => LteError::ContradictoryConstraints { kind, index, dim, first: first[dim], second: second[dim] },
         None => LteError::DuplicateConstraint { kind, index },
     }
 }

@@ -37,30 +37,16 @@ impl CoopProblem {
     /// All agents must have the same `(n, m)`; the operator is validated against them.
     pub fn new(agents: Vec<Trajectory>, operator: OperatorSpec) -> Result<Self> {
         let Some(first) = agents.first() else {
-            return Err(LteError::InvalidParameter {
-                what: "number of agents",
-                value: 0.0,
-                expected: "at least one agent",
-            });
+            return Err(LteError::InvalidParameter { what: "number of agents", value: 0.0, expected: "at least one agent" });
         };
         let shape = (first.len(), first.dim());
         for (k, a) in agents.iter().enumerate() {
             if (a.len(), a.dim()) != shape {
-                return Err(LteError::AgentShapeMismatch {
-                    agent: k,
-                    got: "shape",
-                    got_shape: (a.len(), a.dim()),
-                    expected: shape,
-                });
+                return Err(LteError::AgentShapeMismatch { agent: k, got: "shape", got_shape: (a.len(), a.dim()), expected: shape });
             }
         }
         operator.validate(shape.0)?;
-        Ok(Self {
-            agents,
-            operator,
-            couplings: Vec::new(),
-            constraints: Vec::new(),
-        })
+        Ok(Self { agents, operator, couplings: Vec::new(), constraints: Vec::new() })
     }
 
     /// Couples agents `a != b` with weight `omega_c > 0`.
@@ -68,11 +54,7 @@ impl CoopProblem {
         let l = self.agents.len();
         for x in [a, b] {
             if x >= l {
-                return Err(LteError::IndexOutOfRange {
-                    what: "coupled agent",
-                    index: x,
-                    len: l,
-                });
+                return Err(LteError::IndexOutOfRange { what: "coupled agent", index: x, len: l });
             }
         }
         if a == b {
@@ -83,15 +65,8 @@ impl CoopProblem {
             });
         }
         check_weight("coupling weight omega_c", weight)?;
-        if self
-            .couplings
-            .iter()
-            .any(|c| (c.a, c.b) == (a, b) || (c.a, c.b) == (b, a))
-        {
-            return Err(LteError::DuplicateConstraint {
-                kind: "coupling",
-                index: a.min(b),
-            });
+        if self.couplings.iter().any(|c| (c.a, c.b) == (a, b) || (c.a, c.b) == (b, a)) {
+            return Err(LteError::DuplicateConstraint { kind: "coupling", index: a.min(b) });
         }
         self.couplings.push(Coupling { a, b, weight });
         Ok(())
@@ -101,19 +76,10 @@ impl CoopProblem {
     pub fn add(&mut self, agent: usize, c: Constraint) -> Result<ConstraintId> {
         let l = self.agents.len();
         if agent >= l {
-            return Err(LteError::IndexOutOfRange {
-                what: "constrained agent",
-                index: agent,
-                len: l,
-            });
+            return Err(LteError::IndexOutOfRange { what: "constrained agent", index: agent, len: l });
         }
         c.coefficients(self.constraints.len(), &self.agents[agent])?;
-        let same: Vec<Constraint> = self
-            .constraints
-            .iter()
-            .filter(|(a, _)| *a == agent)
-            .map(|(_, c)| c.clone())
-            .collect();
+        let same: Vec<Constraint> = self.constraints.iter().filter(|(a, _)| *a == agent).map(|(_, c)| c.clone()).collect();
         check_conflicts(&same, &c)?;
         self.constraints.push((agent, c));
         Ok(ConstraintId(self.constraints.len() - 1))
@@ -121,13 +87,7 @@ impl CoopProblem {
 
     /// Convenience: positional constraint on one agent.
     pub fn pin(&mut self, agent: usize, index: usize, target: &[f64]) -> Result<ConstraintId> {
-        self.add(
-            agent,
-            Constraint::Position {
-                index,
-                target: target.to_vec(),
-            },
-        )
+        self.add(agent, Constraint::Position { index, target: target.to_vec() })
     }
 
     /// The agents' reference trajectories.
@@ -143,27 +103,16 @@ impl CoopProblem {
         let mut sys = RowSystem::new(n * l, m);
         let mut spans = Vec::new();
         for (a, traj) in self.agents.iter().enumerate() {
-            self.operator
-                .append_rows(traj, |i| i * l + a, &mut sys, &mut spans)?;
+            self.operator.append_rows(traj, |i| i * l + a, &mut sys, &mut spans)?;
         }
         let mut d = vec![0.0; m];
         for c in &self.couplings {
-            let (lo, hi, sign) = if c.a < c.b {
-                (c.a, c.b, 1.0)
-            } else {
-                (c.b, c.a, -1.0)
-            };
+            let (lo, hi, sign) = if c.a < c.b { (c.a, c.b, 1.0) } else { (c.b, c.a, -1.0) };
             for i in 0..n {
                 for (k, dd) in d.iter_mut().enumerate() {
                     *dd = c.weight * (self.agents[c.a].point(i)[k] - self.agents[c.b].point(i)[k]);
                 }
-                sys.push(
-                    [
-                        (i * l + lo, sign * c.weight),
-                        (i * l + hi, -sign * c.weight),
-                    ],
-                    &d,
-                );
+                sys.push([(i * l + lo, sign * c.weight), (i * l + hi, -sign * c.weight)], &d);
             }
         }
         let first_constraint_row = sys.nrows();
@@ -173,14 +122,7 @@ impl CoopProblem {
             sys.push(coeffs.into_iter().map(|(i, v)| (i * l + a, omega * v)), &t);
         }
         let qr = LsqFactor::factor(&sys, QrBackend::Auto, &|c| c / l)?;
-        Ok(CoopSolver {
-            agents: self.agents.clone(),
-            qr,
-            rhs: sys.rhs,
-            first_constraint_row,
-            omega,
-            x: vec![0.0; n * l * m],
-        })
+        Ok(CoopSolver { agents: self.agents.clone(), qr, rhs: sys.rhs, first_constraint_row, omega, x: vec![0.0; n * l * m] })
     }
 }
 
@@ -232,8 +174,6 @@ impl CoopSolver {
         let (n, m) = (self.agents[0].len(), self.agents[0].dim());
         let mut out = vec![0.0; l * n * m];
         self.solve_into(&mut out)?;
-        Ok((0..l)
-            .map(|a| self.agents[a].with_points(out[a * n * m..(a + 1) * n * m].to_vec()))
-            .collect())
+        Ok((0..l).map(|a| self.agents[a].with_points(out[a * n * m..(a + 1) * n * m].to_vec())).collect())
     }
 }

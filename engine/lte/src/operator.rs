@@ -57,9 +57,7 @@ pub struct OperatorSpec {
 impl OperatorSpec {
     /// A single operator with weight 1.
     pub fn single(op: Operator) -> Self {
-        Self {
-            terms: vec![(op, 1.0)],
-        }
+        Self { terms: vec![(op, 1.0)] }
     }
 
     /// The thesis default: the uniform graph Laplacian.
@@ -100,11 +98,7 @@ impl OperatorSpec {
     /// Validates the spec against a trajectory of `n` points.
     pub(crate) fn validate(&self, n: usize) -> Result<()> {
         if self.terms.is_empty() {
-            return Err(LteError::InvalidParameter {
-                what: "operator terms",
-                value: 0.0,
-                expected: "at least one operator",
-            });
+            return Err(LteError::InvalidParameter { what: "operator terms", value: 0.0, expected: "at least one operator" });
         }
         for &(op, w) in &self.terms {
             check_weight("operator weight", w)?;
@@ -142,11 +136,7 @@ impl OperatorSpec {
             match op {
                 Operator::FiniteDifference { order } => {
                     let coefficient = |j: usize| {
-                        let sign = if (order - j).is_multiple_of(2) {
-                            1.0
-                        } else {
-                            -1.0
-                        };
+                        let sign = if (order - j).is_multiple_of(2) { 1.0 } else { -1.0 };
                         w * sign * binom(order, j)
                     };
                     // On the stack up to order 15 (no allocation in a refactorization).
@@ -186,13 +176,7 @@ impl OperatorSpec {
 /// Pushes the row with coefficients `stencil` on points `first..first + stencil.len()` and
 /// its right-hand side `sum_j stencil_j p_ref(first + j)`.
 #[inline]
-fn push_stencil(
-    reference: &Trajectory,
-    col_of: &impl Fn(usize) -> usize,
-    sys: &mut RowSystem,
-    first: usize,
-    stencil: &[f64],
-) {
+fn push_stencil(reference: &Trajectory, col_of: &impl Fn(usize) -> usize, sys: &mut RowSystem, first: usize, stencil: &[f64]) {
     let m = reference.dim();
     let pts = &reference.points()[first * m..(first + stencil.len()) * m];
     sys.push_mapped(first, stencil, col_of, |d| {
@@ -245,18 +229,10 @@ impl<'a> TermRows<'a> {
                             .collect(),
                         n - order,
                     ),
-                    Operator::GraphLaplacian(Umbrella::Uniform) => {
-                        (vec![-0.5 * weight, weight, -0.5 * weight], n)
-                    }
+                    Operator::GraphLaplacian(Umbrella::Uniform) => (vec![-0.5 * weight, weight, -0.5 * weight], n),
                     Operator::GraphLaplacian(Umbrella::ScaleDependent) => (Vec::new(), n),
                 };
-                Self {
-                    reference,
-                    op,
-                    weight,
-                    stencil,
-                    nrows,
-                }
+                Self { reference, op, weight, stencil, nrows }
             })
             .collect())
     }
@@ -294,9 +270,7 @@ impl<'a> TermRows<'a> {
     pub(crate) fn constant_rows(&self) -> Option<(std::ops::Range<usize>, &[f64], usize)> {
         match self.op {
             Operator::FiniteDifference { .. } => Some((0..self.nrows, &self.stencil, 0)),
-            Operator::GraphLaplacian(Umbrella::Uniform) if self.nrows >= 3 => {
-                Some((1..self.nrows - 1, &self.stencil, 1))
-            }
+            Operator::GraphLaplacian(Umbrella::Uniform) if self.nrows >= 3 => Some((1..self.nrows - 1, &self.stencil, 1)),
             Operator::GraphLaplacian(_) => None,
         }
     }
@@ -312,12 +286,7 @@ impl<'a> TermRows<'a> {
     /// number of coefficients. Fixed sizes (`W` = row window, `M` = dimension) so that the
     /// streamed kernels' per-row work unrolls; the stencil must fit the window.
     #[inline(always)]
-    pub(crate) fn row_into<const W: usize, const M: usize>(
-        &self,
-        i: usize,
-        coeffs: &mut [f64; W],
-        rhs: &mut [f64; M],
-    ) -> Result<usize> {
+    pub(crate) fn row_into<const W: usize, const M: usize>(&self, i: usize, coeffs: &mut [f64; W], rhs: &mut [f64; M]) -> Result<usize> {
         let first = self.first(i);
         let stencil = |coeffs: &mut [f64; W], len: usize| {
             coeffs[..len].copy_from_slice(&self.stencil[..len]);
@@ -325,9 +294,7 @@ impl<'a> TermRows<'a> {
         };
         let len = match self.op {
             Operator::FiniteDifference { .. } => stencil(coeffs, self.stencil.len()),
-            Operator::GraphLaplacian(Umbrella::Uniform) if i > 0 && i + 1 < self.nrows => {
-                stencil(coeffs, 3)
-            }
+            Operator::GraphLaplacian(Umbrella::Uniform) if i > 0 && i + 1 < self.nrows => stencil(coeffs, 3),
             Operator::GraphLaplacian(umbrella) => {
                 let mut row = [0.0; 3];
                 let len = laplacian_row_into(umbrella, self.reference, i, &mut row)?;
@@ -351,12 +318,7 @@ impl<'a> TermRows<'a> {
 
 /// Coefficients of row `r` of the graph Laplacian on points `r - 1 ..= r + 1` (clipped at the
 /// ends), in ascending point order, into a fixed array; returns their number (2 or 3).
-fn laplacian_row_into(
-    umbrella: Umbrella,
-    reference: &Trajectory,
-    r: usize,
-    out: &mut [f64; 3],
-) -> Result<usize> {
+fn laplacian_row_into(umbrella: Umbrella, reference: &Trajectory, r: usize, out: &mut [f64; 3]) -> Result<usize> {
     let n = reference.len();
     let w = |j: usize| -> Result<f64> {
         match umbrella {

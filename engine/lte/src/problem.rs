@@ -21,12 +21,7 @@ impl LteProblem {
     /// Validates the operator against the reference (weights > 0, enough points).
     pub fn new(reference: Trajectory, operator: OperatorSpec) -> Result<Self> {
         operator.validate(reference.len())?;
-        Ok(Self {
-            reference,
-            operator,
-            constraints: Vec::new(),
-            spare_targets: Vec::new(),
-        })
+        Ok(Self { reference, operator, constraints: Vec::new(), spare_targets: Vec::new() })
     }
 
     /// Adds a constraint; rejects out-of-range indices, wrong target length, NaN/inf, duplicates
@@ -40,10 +35,7 @@ impl LteProblem {
 
     /// Convenience: positional constraint `p_index = target` (2.5).
     pub fn pin(&mut self, index: usize, target: &[f64]) -> Result<ConstraintId> {
-        self.add(Constraint::Position {
-            index,
-            target: target.to_vec(),
-        })
+        self.add(Constraint::Position { index, target: target.to_vec() })
     }
 
     /// Replaces every constraint by the positional pins `pins` (`(index, target)`; handles
@@ -56,11 +48,7 @@ impl LteProblem {
         let (n, m) = (self.reference.len(), self.reference.dim());
         for (k, &(index, target)) in pins.iter().enumerate() {
             if target.len() != m {
-                return Err(LteError::ShapeMismatch {
-                    what: "constraint target",
-                    expected: m,
-                    got: target.len(),
-                });
+                return Err(LteError::ShapeMismatch { what: "constraint target", expected: m, got: target.len() });
             }
             if let Some(d) = target.iter().position(|v| !v.is_finite()) {
                 // Row `k`: the pin's place in the set.
@@ -72,11 +60,7 @@ impl LteProblem {
                 });
             }
             if index >= n {
-                return Err(LteError::IndexOutOfRange {
-                    what: "positional constraint point",
-                    index,
-                    len: n,
-                });
+                return Err(LteError::IndexOutOfRange { what: "positional constraint point", index, len: n });
             }
             if let Some(&(_, first)) = pins[..k].iter().find(|(i, _)| *i == index) {
                 return Err(conflict("positional", index, first, target));
@@ -96,24 +80,15 @@ impl LteProblem {
                 t
             };
             match self.constraints.get_mut(k) {
-                Some(Constraint::Position {
-                    index: i,
-                    target: t,
-                }) => {
+                Some(Constraint::Position { index: i, target: t }) => {
                     *i = index;
                     t.clear();
                     t.extend_from_slice(target);
                 }
-                Some(other) => {
-                    *other = Constraint::Position {
-                        index,
-                        target: buffer(),
-                    }
-                }
+                Some(other) => *other = Constraint::Position { index, target: buffer() },
                 None => {
                     let target = buffer();
-                    self.constraints
-                        .push(Constraint::Position { index, target });
+                    self.constraints.push(Constraint::Position { index, target });
                 }
             }
         }
@@ -204,26 +179,19 @@ impl LteProblem {
         for (id, c) in self.constraints.iter().enumerate() {
             c.coefficients_into(id, &self.reference, coeffs)?;
             let target = c.target();
-            sys.push_with_rhs(coeffs.iter().map(|&(i, v)| (i, omega * v)), |d| {
-                omega * target[d]
-            });
+            sys.push_with_rhs(coeffs.iter().map(|&(i, v)| (i, omega * v)), |d| omega * target[d]);
         }
         Ok(n_op_rows)
     }
 
     /// Operator rows into `sys` and `spans` (both cleared first, storage reused).
-    pub(crate) fn operator_rows_into(
-        &self,
-        sys: &mut RowSystem,
-        spans: &mut Vec<(usize, usize)>,
-    ) -> Result<()> {
+    pub(crate) fn operator_rows_into(&self, sys: &mut RowSystem, spans: &mut Vec<(usize, usize)>) -> Result<()> {
         sys.clear(self.reference.len(), self.reference.dim());
         spans.clear();
         // One reservation for operator and constraint rows, so appending does not copy.
         let (rows, nnz) = self.operator.row_counts(self.reference.len());
         let k = self.constraints.len();
         sys.reserve(rows + k, nnz + 3 * k);
-        self.operator
-            .append_rows(&self.reference, |i| i, sys, spans)
+        self.operator.append_rows(&self.reference, |i| i, sys, spans)
     }
 }

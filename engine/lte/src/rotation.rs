@@ -67,11 +67,7 @@ pub fn arun(pr: &[f64], pd: &[f64], m: usize) -> Result<Similarity> {
             translation[a] -= scale * rot[a * m + b] * cr[b];
         }
     }
-    Ok(Similarity {
-        scale,
-        rotation: rot,
-        translation,
-    })
+    Ok(Similarity { scale, rotation: rot, translation })
 }
 
 /// Validates two row-major `(k, m)` point/vector sets.
@@ -80,18 +76,10 @@ fn check_pairs(a: &[f64], b: &[f64], m: usize) -> Result<()> {
         return Err(LteError::InvalidDimension { m });
     }
     if a.is_empty() || !a.len().is_multiple_of(m) {
-        return Err(LteError::ShapeMismatch {
-            what: "first point set (k x m, k >= 1)",
-            expected: m * (a.len() / m).max(1),
-            got: a.len(),
-        });
+        return Err(LteError::ShapeMismatch { what: "first point set (k x m, k >= 1)", expected: m * (a.len() / m).max(1), got: a.len() });
     }
     if b.len() != a.len() {
-        return Err(LteError::ShapeMismatch {
-            what: "second point set (k x m)",
-            expected: a.len(),
-            got: b.len(),
-        });
+        return Err(LteError::ShapeMismatch { what: "second point set (k x m)", expected: a.len(), got: b.len() });
     }
     check_finite("first point set", a, m)?;
     check_finite("second point set", b, m)
@@ -106,11 +94,7 @@ fn check_pairs(a: &[f64], b: &[f64], m: usize) -> Result<()> {
 pub fn best_rotation(a: &[f64], b: &[f64], m: usize, out: &mut [f64]) -> Result<()> {
     check_pairs(a, b, m)?;
     if out.len() != m * m {
-        return Err(LteError::ShapeMismatch {
-            what: "rotation output (m x m)",
-            expected: m * m,
-            got: out.len(),
-        });
+        return Err(LteError::ShapeMismatch { what: "rotation output (m x m)", expected: m * m, got: out.len() });
     }
     best_rotation_into(a, b, m, out);
     Ok(())
@@ -134,11 +118,7 @@ fn rotation_2d(a: &[f64], b: &[f64], out: &mut [f64]) {
         sc += x[0] * y[0] + x[1] * y[1];
         ss += x[0] * y[1] - x[1] * y[0];
     }
-    let th = if sc == 0.0 && ss == 0.0 {
-        0.0
-    } else {
-        ss.atan2(sc)
-    };
+    let th = if sc == 0.0 && ss == 0.0 { 0.0 } else { ss.atan2(sc) };
     let (s, c) = th.sin_cos();
     out.copy_from_slice(&[c, -s, s, c]);
 }
@@ -146,11 +126,7 @@ fn rotation_2d(a: &[f64], b: &[f64], out: &mut [f64]) {
 type V3 = [f64; 3];
 
 fn cross(a: V3, b: V3) -> V3 {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
+    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 }
 fn dot(a: V3, b: V3) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
@@ -169,11 +145,7 @@ pub(crate) fn axis_angle(u: V3, theta: f64) -> [f64; 9] {
 }
 
 fn mat_vec(r: &[f64; 9], a: V3) -> V3 {
-    [
-        r[0] * a[0] + r[1] * a[1] + r[2] * a[2],
-        r[3] * a[0] + r[4] * a[1] + r[5] * a[2],
-        r[6] * a[0] + r[7] * a[1] + r[8] * a[2],
-    ]
+    [r[0] * a[0] + r[1] * a[1] + r[2] * a[2], r[3] * a[0] + r[4] * a[1] + r[5] * a[2], r[6] * a[0] + r[7] * a[1] + r[8] * a[2]]
 }
 
 fn mat_mul(x: &[f64; 9], y: &[f64; 9]) -> [f64; 9] {
@@ -196,11 +168,7 @@ fn align(u: V3, v: V3) -> [f64; 9] {
             return [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
         }
         // Half turn about any axis orthogonal to u.
-        let t = if u[0].abs() < 0.9 {
-            [1.0, 0.0, 0.0]
-        } else {
-            [0.0, 1.0, 0.0]
-        };
+        let t = if u[0].abs() < 0.9 { [1.0, 0.0, 0.0] } else { [0.0, 1.0, 0.0] };
         let w = cross(u, t);
         let nw = norm(w);
         return axis_angle([w[0] / nw, w[1] / nw, w[2] / nw], std::f64::consts::PI);
@@ -231,24 +199,12 @@ fn rotation_3d_two(a: &[f64], b: &[f64], out: &mut [f64]) {
         out.copy_from_slice(&ident);
         return;
     }
-    let na = if k == 2 {
-        cross(av[0], av[1])
-    } else {
-        [0.0; 3]
-    };
-    let nb = if k == 2 {
-        cross(bv[0], bv[1])
-    } else {
-        [0.0; 3]
-    };
+    let na = if k == 2 { cross(av[0], av[1]) } else { [0.0; 3] };
+    let nb = if k == 2 { cross(bv[0], bv[1]) } else { [0.0; 3] };
     let tol = 1e-12;
     if norm(na) <= tol * scale_a * scale_a || norm(nb) <= tol * scale_b * scale_b {
         // Rank-one case: dominant direction of a, matched direction of b.
-        let i0 = if k == 2 && norm(av[1]) > norm(av[0]) {
-            1
-        } else {
-            0
-        };
+        let i0 = if k == 2 && norm(av[1]) > norm(av[0]) { 1 } else { 0 };
         let ua = unit(av[i0]);
         let mut v = [0.0; 3];
         for (x, y) in av.iter().zip(bv) {
@@ -257,11 +213,7 @@ fn rotation_3d_two(a: &[f64], b: &[f64], out: &mut [f64]) {
                 v[d] += p * y[d];
             }
         }
-        let r = if norm(v) == 0.0 {
-            ident
-        } else {
-            align(ua, unit(v))
-        };
+        let r = if norm(v) == 0.0 { ident } else { align(ua, unit(v)) };
         out.copy_from_slice(&r);
         return;
     }
@@ -287,11 +239,7 @@ fn rotation_3d_two(a: &[f64], b: &[f64], out: &mut [f64]) {
             ss += dot(n, cross(xr, *y));
         }
         let h = (sc * sc + ss * ss).sqrt();
-        let (c, s) = if h > 0.0 {
-            (sc / h, ss / h)
-        } else {
-            (1.0, 0.0)
-        };
+        let (c, s) = if h > 0.0 { (sc / h, ss / h) } else { (1.0, 0.0) };
         let r = mat_mul(&axis_cos_sin(n, c, s), &r0);
         let cost: f64 = av
             .iter()

@@ -18,15 +18,7 @@ pub struct RowSystem {
 
 impl RowSystem {
     pub(crate) fn new(ncols: usize, m: usize) -> Self {
-        Self {
-            ncols,
-            m,
-            row_ptr: vec![0],
-            cols: Vec::new(),
-            vals: Vec::new(),
-            rhs: Vec::new(),
-            max_span: 0,
-        }
+        Self { ncols, m, row_ptr: vec![0], cols: Vec::new(), vals: Vec::new(), rhs: Vec::new(), max_span: 0 }
     }
 
     /// Empties the system for `ncols` unknowns and `m` dimensions, keeping the storage.
@@ -58,11 +50,7 @@ impl RowSystem {
     /// Appends a row whose right-hand side entry `d` is `rhs_of(d)`; entries must have
     /// ascending, distinct columns.
     #[inline]
-    pub(crate) fn push_with_rhs(
-        &mut self,
-        entries: impl IntoIterator<Item = (usize, f64)>,
-        rhs_of: impl Fn(usize) -> f64,
-    ) {
+    pub(crate) fn push_with_rhs(&mut self, entries: impl IntoIterator<Item = (usize, f64)>, rhs_of: impl Fn(usize) -> f64) {
         let start = self.cols.len();
         for (c, v) in entries {
             debug_assert!(c < self.ncols);
@@ -81,13 +69,7 @@ impl RowSystem {
     /// Appends the row with values `vals` on the unknowns `col_of(first + j)` (`col_of`
     /// increasing) and right-hand side entries `rhs_of(d)`: the operator-row fast path.
     #[inline]
-    pub(crate) fn push_mapped(
-        &mut self,
-        first: usize,
-        vals: &[f64],
-        col_of: impl Fn(usize) -> usize,
-        rhs_of: impl Fn(usize) -> f64,
-    ) {
+    pub(crate) fn push_mapped(&mut self, first: usize, vals: &[f64], col_of: impl Fn(usize) -> usize, rhs_of: impl Fn(usize) -> f64) {
         let Some(last) = (first + vals.len()).checked_sub(1) else {
             return;
         };

@@ -40,20 +40,10 @@ pub fn e3(reference: &Trajectory, deformed: &Trajectory, weights: Umbrella) -> R
 /// `E4 = sum_i ||p_{i,s} - p_i||^2` (2.19).
 pub fn e4(reference: &Trajectory, deformed: &Trajectory) -> Result<f64> {
     same_shape(reference, deformed)?;
-    Ok(reference
-        .points()
-        .iter()
-        .zip(deformed.points())
-        .map(|(a, b)| (a - b) * (a - b))
-        .sum())
+    Ok(reference.points().iter().zip(deformed.points()).map(|(a, b)| (a - b) * (a - b)).sum())
 }
 
-fn edge_energy(
-    reference: &Trajectory,
-    deformed: &Trajectory,
-    weights: Umbrella,
-    scaled: bool,
-) -> Result<f64> {
+fn edge_energy(reference: &Trajectory, deformed: &Trajectory, weights: Umbrella, scaled: bool) -> Result<f64> {
     same_shape(reference, deformed)?;
     let (n, m) = (reference.len(), reference.dim());
     let (p, q) = (reference.points(), deformed.points());
@@ -97,9 +87,7 @@ fn edge_energy(
         }
         for e in 0..k {
             apply(&r, &a[e * m..(e + 1) * m], &mut y);
-            total += (0..m)
-                .map(|d| (b[e * m + d] - c * y[d]).powi(2))
-                .sum::<f64>();
+            total += (0..m).map(|d| (b[e * m + d] - c * y[d]).powi(2)).sum::<f64>();
         }
     }
     Ok(total)

@@ -25,38 +25,22 @@ impl Trajectory {
             return Err(LteError::InvalidDimension { m });
         }
         if points_nxm.len() != times_n.len() * m {
-            return Err(LteError::ShapeMismatch {
-                what: "points (n x m, row-major)",
-                expected: times_n.len() * m,
-                got: points_nxm.len(),
-            });
+            return Err(LteError::ShapeMismatch { what: "points (n x m, row-major)", expected: times_n.len() * m, got: points_nxm.len() });
         }
         check_finite("points", &points_nxm, m)?;
         check_finite("timestamps", &times_n, 1)?;
         for i in 1..times_n.len() {
             if times_n[i] <= times_n[i - 1] {
-                return Err(LteError::NonIncreasingTime {
-                    index: i,
-                    previous: times_n[i - 1],
-                    current: times_n[i],
-                });
+                return Err(LteError::NonIncreasingTime { index: i, previous: times_n[i - 1], current: times_n[i] });
             }
         }
-        Ok(Self {
-            points: Arc::new(points_nxm),
-            times: Arc::new(times_n),
-            m,
-        })
+        Ok(Self { points: Arc::new(points_nxm), times: Arc::new(times_n), m })
     }
 
     /// Builds a trajectory with equitemporal timestamps `t_i = i * dt`.
     pub fn equitemporal(points_nxm: Vec<f64>, m: usize, dt: f64) -> Result<Self> {
         if !(dt.is_finite() && dt > 0.0) {
-            return Err(LteError::InvalidParameter {
-                what: "dt",
-                value: dt,
-                expected: "a finite time step > 0",
-            });
+            return Err(LteError::InvalidParameter { what: "dt", value: dt, expected: "a finite time step > 0" });
         }
         if m == 0 {
             return Err(LteError::InvalidDimension { m });
@@ -74,17 +58,9 @@ impl Trajectory {
         let n = points_nxm.len() / m;
         let times: Vec<f64> = (0..n).map(|i| i as f64 * dt).collect();
         if n > 0 && !times[n - 1].is_finite() {
-            return Err(LteError::InvalidParameter {
-                what: "dt",
-                value: dt,
-                expected: "a time step with (n - 1) dt finite",
-            });
+            return Err(LteError::InvalidParameter { what: "dt", value: dt, expected: "a time step with (n - 1) dt finite" });
         }
-        Ok(Self {
-            points: Arc::new(points_nxm),
-            times: Arc::new(times),
-            m,
-        })
+        Ok(Self { points: Arc::new(points_nxm), times: Arc::new(times), m })
     }
 
     /// Number of sampling points `n`.
@@ -125,11 +101,7 @@ impl Trajectory {
         if i < self.len() {
             Ok(self.point(i))
         } else {
-            Err(LteError::IndexOutOfRange {
-                what: "sampling point",
-                index: i,
-                len: self.len(),
-            })
+            Err(LteError::IndexOutOfRange { what: "sampling point", index: i, len: self.len() })
         }
     }
 
@@ -148,11 +120,7 @@ impl Trajectory {
     /// A copy with the same timestamps and new row-major points (unchecked shape: internal).
     pub(crate) fn with_points(&self, points_nxm: Vec<f64>) -> Self {
         debug_assert_eq!(points_nxm.len(), self.points.len());
-        Self {
-            points: Arc::new(points_nxm),
-            times: Arc::clone(&self.times),
-            m: self.m,
-        }
+        Self { points: Arc::new(points_nxm), times: Arc::clone(&self.times), m: self.m }
     }
 
     /// Euclidean distance between points `i` and `j` (panics like [`Trajectory::point`]).
@@ -163,9 +131,5 @@ impl Trajectory {
 
 /// Euclidean distance of two equally long slices.
 pub(crate) fn dist(a: &[f64], b: &[f64]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y) * (x - y))
-        .sum::<f64>()
-        .sqrt()
+    a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum::<f64>().sqrt()
 }

@@ -5,20 +5,14 @@ mod common;
 use common::{helix, max_diff, smooth_curve};
 use mimic_lte::rotation::{arun, best_rotation};
 use mimic_lte::similarity::{e1, e2, e3, e4};
-use mimic_lte::{
-    ArapOptions, LteProblem, LteSolver, OperatorSpec, Trajectory, Umbrella, arap, arap_problem,
-};
+use mimic_lte::{ArapOptions, LteProblem, LteSolver, OperatorSpec, Trajectory, Umbrella, arap, arap_problem};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 fn cost(a: &[f64], b: &[f64], r: &[f64], m: usize) -> f64 {
     a.chunks(m)
         .zip(b.chunks(m))
-        .map(|(x, y)| {
-            (0..m)
-                .map(|i| (y[i] - (0..m).map(|j| r[i * m + j] * x[j]).sum::<f64>()).powi(2))
-                .sum::<f64>()
-        })
+        .map(|(x, y)| (0..m).map(|i| (y[i] - (0..m).map(|j| r[i * m + j] * x[j]).sum::<f64>()).powi(2)).sum::<f64>())
         .sum()
 }
 
@@ -26,8 +20,7 @@ fn cost(a: &[f64], b: &[f64], r: &[f64], m: usize) -> f64 {
 fn svd_rotation(a: &[f64], b: &[f64]) -> Vec<f64> {
     let mut h = nalgebra::Matrix3::<f64>::zeros();
     for (x, y) in a.chunks(3).zip(b.chunks(3)) {
-        h +=
-            nalgebra::Vector3::from_row_slice(y) * nalgebra::Vector3::from_row_slice(x).transpose();
+        h += nalgebra::Vector3::from_row_slice(y) * nalgebra::Vector3::from_row_slice(x).transpose();
     }
     let svd = h.svd(true, true);
     let (u, vt) = (svd.u.unwrap(), svd.v_t.unwrap());
@@ -87,10 +80,7 @@ fn word(n: usize) -> Trajectory {
     let mut pts = Vec::new();
     for i in 0..n {
         let s = i as f64 / (n - 1) as f64 * 5.0;
-        pts.extend_from_slice(&[
-            s + 0.3 * (7.0 * s).sin(),
-            0.6 * (5.0 * s).sin() * (1.3 * s).cos(),
-        ]);
+        pts.extend_from_slice(&[s + 0.3 * (7.0 * s).sin(), 0.6 * (5.0 * s).sin() * (1.3 * s).cos()]);
     }
     Trajectory::equitemporal(pts, 2, 0.01).unwrap()
 }
@@ -108,30 +98,13 @@ fn rotated_constraints_shear_linear_lte_but_not_arap() {
     }
     let mut solver = pb.eliminated().unwrap();
     let linear = solver.solve().unwrap();
-    let result = arap_problem(
-        &pb,
-        ArapOptions {
-            max_iterations: 2000,
-            tolerance: 1e-10,
-        },
-    )
-    .unwrap();
+    let result = arap_problem(&pb, ArapOptions { max_iterations: 2000, tolerance: 1e-10 }).unwrap();
     let e2_lin = e2(&traj, &linear, Umbrella::Uniform).unwrap();
     let e2_arap = e2(&traj, &result.trajectory, Umbrella::Uniform).unwrap();
-    eprintln!(
-        "E2 linear {e2_lin:.3e}, ARAP {e2_arap:.3e} after {} rounds",
-        result.iterations
-    );
-    assert!(
-        e2_arap < 1e-3 * e2_lin,
-        "ARAP must not shear: {e2_arap} vs {e2_lin}"
-    );
+    eprintln!("E2 linear {e2_lin:.3e}, ARAP {e2_arap:.3e} after {} rounds", result.iterations);
+    assert!(e2_arap < 1e-3 * e2_lin, "ARAP must not shear: {e2_arap} vs {e2_lin}");
     // Edge lengths: ARAP keeps them, the sheared linear solution does not.
-    let stretch = |t: &Trajectory| {
-        (1..300)
-            .map(|i| (t.distance(i, i - 1) / traj.distance(i, i - 1) - 1.0).abs())
-            .fold(0.0, f64::max)
-    };
+    let stretch = |t: &Trajectory| (1..300).map(|i| (t.distance(i, i - 1) / traj.distance(i, i - 1) - 1.0).abs()).fold(0.0, f64::max);
     let (s_lin, s_arap) = (stretch(&linear), stretch(&result.trajectory));
     eprintln!("max edge stretch linear {s_lin:.3e}, ARAP {s_arap:.3e}");
     assert!(s_arap < 0.1 * s_lin);
@@ -146,41 +119,22 @@ fn rotated_constraints_shear_linear_lte_but_not_arap() {
 fn similarity_measures_vanish_on_identity_and_see_rigid_motion_correctly() {
     let traj = helix(100);
     for (i, f) in [e2, e3].into_iter().enumerate() {
-        assert!(
-            f(&traj, &traj, Umbrella::Uniform).unwrap() < 1e-20,
-            "E{}",
-            i + 2
-        );
+        assert!(f(&traj, &traj, Umbrella::Uniform).unwrap() < 1e-20, "E{}", i + 2);
     }
     assert_eq!(e4(&traj, &traj).unwrap(), 0.0);
     assert!(e1(&traj, &traj, &OperatorSpec::laplacian()).unwrap() < 1e-20);
     // Rigid rotation + translation: E2 = E3 = 0, E4 > 0.
-    let r = mimic_lte::rotation::arun(
-        &[1.0, 0.0, 0.0, 0.0, 1.0, 0.0],
-        &[0.0, 1.0, 0.0, -1.0, 0.0, 0.0],
-        3,
-    )
-    .unwrap()
-    .rotation;
+    let r = mimic_lte::rotation::arun(&[1.0, 0.0, 0.0, 0.0, 1.0, 0.0], &[0.0, 1.0, 0.0, -1.0, 0.0, 0.0], 3).unwrap().rotation;
     let moved: Vec<f64> = traj
         .points()
         .chunks(3)
-        .flat_map(|p| {
-            (0..3)
-                .map(|i| (0..3).map(|j| r[i * 3 + j] * p[j]).sum::<f64>() + 2.0)
-                .collect::<Vec<_>>()
-        })
+        .flat_map(|p| (0..3).map(|i| (0..3).map(|j| r[i * 3 + j] * p[j]).sum::<f64>() + 2.0).collect::<Vec<_>>())
         .collect();
     let moved = Trajectory::new(moved, traj.times().to_vec(), 3).unwrap();
     assert!(e2(&traj, &moved, Umbrella::ScaleDependent).unwrap() < 1e-18);
     assert!(e4(&traj, &moved).unwrap() > 1.0);
     // Uniform scaling by 2: E2 > 0, E3 = 0.
-    let scaled = Trajectory::new(
-        traj.points().iter().map(|v| 2.0 * v).collect(),
-        traj.times().to_vec(),
-        3,
-    )
-    .unwrap();
+    let scaled = Trajectory::new(traj.points().iter().map(|v| 2.0 * v).collect(), traj.times().to_vec(), 3).unwrap();
     assert!(e2(&traj, &scaled, Umbrella::Uniform).unwrap() > 1e-4);
     assert!(e3(&traj, &scaled, Umbrella::Uniform).unwrap() < 1e-18);
 }
@@ -188,22 +142,10 @@ fn similarity_measures_vanish_on_identity_and_see_rigid_motion_correctly() {
 #[test]
 fn rotation_helpers_reject_bad_shapes() {
     let mut out = [0.0; 9];
-    assert!(matches!(
-        best_rotation(&[1.0, 0.0, 0.0], &[1.0, 0.0], 3, &mut out),
-        Err(mimic_lte::LteError::ShapeMismatch { .. })
-    ));
-    assert!(matches!(
-        best_rotation(&[1.0, 0.0, 0.0], &[1.0, 0.0, 0.0], 3, &mut out[..4]),
-        Err(mimic_lte::LteError::ShapeMismatch { .. })
-    ));
-    assert!(matches!(
-        arun(&[], &[], 0),
-        Err(mimic_lte::LteError::InvalidDimension { m: 0 })
-    ));
-    assert!(matches!(
-        arun(&[f64::NAN, 0.0], &[0.0, 0.0], 2),
-        Err(mimic_lte::LteError::NonFinite { .. })
-    ));
+    assert!(matches!(best_rotation(&[1.0, 0.0, 0.0], &[1.0, 0.0], 3, &mut out), Err(mimic_lte::LteError::ShapeMismatch { .. })));
+    assert!(matches!(best_rotation(&[1.0, 0.0, 0.0], &[1.0, 0.0, 0.0], 3, &mut out[..4]), Err(mimic_lte::LteError::ShapeMismatch { .. })));
+    assert!(matches!(arun(&[], &[], 0), Err(mimic_lte::LteError::InvalidDimension { m: 0 })));
+    assert!(matches!(arun(&[f64::NAN, 0.0], &[0.0, 0.0], 2), Err(mimic_lte::LteError::NonFinite { .. })));
 }
 
 #[test]
@@ -216,10 +158,7 @@ fn arap_reduces_e2_on_a_3d_deformation() {
     let mut s = pb.weighted(1e6).unwrap();
     let lin = s.solve().unwrap();
     let res = arap(&mut s, ArapOptions::default()).unwrap();
-    let (a, b) = (
-        e2(&traj, &lin, Umbrella::Uniform).unwrap(),
-        e2(&traj, &res.trajectory, Umbrella::Uniform).unwrap(),
-    );
+    let (a, b) = (e2(&traj, &lin, Umbrella::Uniform).unwrap(), e2(&traj, &res.trajectory, Umbrella::Uniform).unwrap());
     eprintln!("3D E2 linear {a:.3e} ARAP {b:.3e}");
     assert!(b < a);
 }

@@ -7,11 +7,7 @@ use common::helix;
 use mimic_lte::{CoopProblem, LteError, OperatorSpec, Trajectory};
 
 fn shifted(t: &Trajectory, s: [f64; 3]) -> Trajectory {
-    let p = t
-        .points()
-        .chunks(3)
-        .flat_map(|p| [p[0] + s[0], p[1] + s[1], p[2] + s[2]])
-        .collect();
+    let p = t.points().chunks(3).flat_map(|p| [p[0] + s[0], p[1] + s[1], p[2] + s[2]]).collect();
     Trajectory::new(p, t.times().to_vec(), 3).unwrap()
 }
 
@@ -54,11 +50,7 @@ fn three_agents_keep_all_pairwise_distances() {
     let a = helix(400);
     let b = shifted(&a, [0.3, 0.0, 0.0]);
     let c = shifted(&a, [0.0, 0.3, 0.1]);
-    let mut pb = CoopProblem::new(
-        vec![a.clone(), b.clone(), c.clone()],
-        OperatorSpec::laplacian(),
-    )
-    .unwrap();
+    let mut pb = CoopProblem::new(vec![a.clone(), b.clone(), c.clone()], OperatorSpec::laplacian()).unwrap();
     for (x, y) in [(0, 1), (0, 2), (1, 2)] {
         pb.couple(x, y, 1e6).unwrap();
     }
@@ -82,31 +74,12 @@ fn coupling_errors_are_typed() {
         Err(LteError::AgentShapeMismatch { agent: 1, .. })
     ));
     let mut pb = CoopProblem::new(vec![a.clone(), a.clone()], OperatorSpec::laplacian()).unwrap();
-    assert!(matches!(
-        pb.couple(0, 0, 1.0),
-        Err(LteError::InvalidParameter { .. })
-    ));
-    assert!(matches!(
-        pb.couple(0, 2, 1.0),
-        Err(LteError::IndexOutOfRange {
-            index: 2,
-            len: 2,
-            ..
-        })
-    ));
-    assert!(matches!(
-        pb.couple(0, 1, -1.0),
-        Err(LteError::InvalidWeight { .. })
-    ));
+    assert!(matches!(pb.couple(0, 0, 1.0), Err(LteError::InvalidParameter { .. })));
+    assert!(matches!(pb.couple(0, 2, 1.0), Err(LteError::IndexOutOfRange { index: 2, len: 2, .. })));
+    assert!(matches!(pb.couple(0, 1, -1.0), Err(LteError::InvalidWeight { .. })));
     pb.couple(0, 1, 1.0).unwrap();
-    assert!(matches!(
-        pb.couple(1, 0, 1.0),
-        Err(LteError::DuplicateConstraint { .. })
-    ));
-    assert!(matches!(
-        pb.pin(3, 0, &[0.0; 3]),
-        Err(LteError::IndexOutOfRange { .. })
-    ));
+    assert!(matches!(pb.couple(1, 0, 1.0), Err(LteError::DuplicateConstraint { .. })));
+    assert!(matches!(pb.pin(3, 0, &[0.0; 3]), Err(LteError::IndexOutOfRange { .. })));
 }
 
 /// The coupled system of Sec. 2.8 assembled densely from the thesis' block matrix
@@ -153,14 +126,7 @@ fn coupled_solve_matches_a_dense_block_reference() {
             rhs[(2 * n + i, d)] = wc * (a.point(i)[d] - b.point(i)[d]);
         }
     }
-    for (r, (agent, i, c)) in [
-        (0usize, 0usize, [0.0, 0.0, 0.0]),
-        (0, 29, [1.0, 2.0, 3.0]),
-        (1, 15, [0.5, 0.5, 0.5]),
-    ]
-    .iter()
-    .enumerate()
-    {
+    for (r, (agent, i, c)) in [(0usize, 0usize, [0.0, 0.0, 0.0]), (0, 29, [1.0, 2.0, 3.0]), (1, 15, [0.5, 0.5, 0.5])].iter().enumerate() {
         m[(3 * n + r, agent * n + i)] = w;
         for d in 0..3 {
             rhs[(3 * n + r, d)] = w * c[d];

@@ -6,29 +6,18 @@
 mod common;
 
 use common::{helix, max_abs, max_diff, smooth_curve};
-use mimic_lte::{
-    Constraint, FreeFactor, LteError, LteProblem, LteSolver, Operator, OperatorSpec, QrBackend,
-    Trajectory, Umbrella,
-};
+use mimic_lte::{Constraint, FreeFactor, LteError, LteProblem, LteSolver, Operator, OperatorSpec, QrBackend, Trajectory, Umbrella};
 use nalgebra::DMatrix;
 
 /// Dense `[L; Omega P_bar]` and rhs built independently from the thesis matrices (2.6)-(2.12).
-fn dense_reference(
-    reference: &Trajectory,
-    omega: f64,
-    pins: &[(usize, Vec<f64>)],
-    vel: &[(usize, Vec<f64>)],
-) -> DMatrix<f64> {
+fn dense_reference(reference: &Trajectory, omega: f64, pins: &[(usize, Vec<f64>)], vel: &[(usize, Vec<f64>)]) -> DMatrix<f64> {
     let (n, m) = (reference.len(), reference.dim());
     let p = DMatrix::from_row_slice(n, m, reference.points());
     // Uniform graph Laplacian L_g (Sec. 2.5).
     let mut l = DMatrix::zeros(n, n);
     for i in 0..n {
         l[(i, i)] = 1.0;
-        let nb: Vec<usize> = [i.wrapping_sub(1), i + 1]
-            .into_iter()
-            .filter(|&j| j < n)
-            .collect();
+        let nb: Vec<usize> = [i.wrapping_sub(1), i + 1].into_iter().filter(|&j| j < n).collect();
         for &j in &nb {
             l[(i, j)] = -1.0 / nb.len() as f64;
         }
@@ -57,29 +46,19 @@ fn dense_reference(
     // Dense Householder QR: x = R^{-1} Q^T b.
     let qr = a.qr();
     let qtb = qr.q().transpose() * b;
-    qr.r()
-        .solve_upper_triangular(&qtb.rows(0, n).into_owned())
-        .unwrap()
+    qr.r().solve_upper_triangular(&qtb.rows(0, n).into_owned()).unwrap()
 }
 
 #[test]
 fn weighted_matches_dense_householder_qr() {
     let traj = smooth_curve(40, 3, 1);
-    let pins = vec![
-        (0, vec![0.0, 0.0, 0.0]),
-        (20, vec![1.0, 2.0, -1.0]),
-        (39, vec![3.0, 0.5, 0.0]),
-    ];
+    let pins = vec![(0, vec![0.0, 0.0, 0.0]), (20, vec![1.0, 2.0, -1.0]), (39, vec![3.0, 0.5, 0.0])];
     let vel = vec![(10, vec![5.0, 0.0, 1.0])];
     let mut pb = LteProblem::new(traj.clone(), OperatorSpec::laplacian()).unwrap();
     for (i, c) in &pins {
         pb.pin(*i, c).unwrap();
     }
-    pb.add(Constraint::Velocity {
-        index: 10,
-        target: vel[0].1.clone(),
-    })
-    .unwrap();
+    pb.add(Constraint::Velocity { index: 10, target: vel[0].1.clone() }).unwrap();
     for omega in [1.0, 1e3, 1e6] {
         let got = pb.weighted(omega).unwrap().solve().unwrap();
         let want = dense_reference(&traj, omega, &pins, &vel);
@@ -93,13 +72,8 @@ fn weighted_matches_dense_householder_qr() {
             let exact = pb.eliminated().unwrap().solve().unwrap();
             let ours = max_diff(got.points(), exact.points());
             let dense = max_diff(&want, exact.points());
-            eprintln!(
-                "omega 1e6: banded Givens vs limit {ours:.2e}, dense Householder vs limit {dense:.2e}"
-            );
-            assert!(
-                ours < 1e-6 && ours <= dense * 2.0,
-                "ours {ours} dense {dense}"
-            );
+            eprintln!("omega 1e6: banded Givens vs limit {ours:.2e}, dense Householder vs limit {dense:.2e}");
+            assert!(ours < 1e-6 && ours <= dense * 2.0, "ours {ours} dense {dense}");
         }
     }
 }
@@ -107,12 +81,7 @@ fn weighted_matches_dense_householder_qr() {
 #[test]
 fn omega_1e6_meets_constraints_and_eliminated_is_exact_at_n2000() {
     let traj = helix(2000);
-    let targets = [
-        (0usize, [0.0, 0.0, 0.0]),
-        (600, [1.5, 0.3, 1.0]),
-        (1400, [-1.0, 2.0, 3.0]),
-        (1999, [2.0, 2.0, 5.0]),
-    ];
+    let targets = [(0usize, [0.0, 0.0, 0.0]), (600, [1.5, 0.3, 1.0]), (1400, [-1.0, 2.0, 3.0]), (1999, [2.0, 2.0, 5.0])];
     let mut pb = LteProblem::new(traj, OperatorSpec::laplacian()).unwrap();
     for (i, c) in &targets {
         pb.pin(*i, c).unwrap();
@@ -153,11 +122,7 @@ fn translating_all_constraints_translates_the_solution() {
             (Operator::GraphLaplacian(Umbrella::ScaleDependent), 2.0),
         ]),
     ] {
-        let targets = [
-            (5usize, [0.1, 0.2, 0.3]),
-            (150, [1.0, 1.0, 0.0]),
-            (290, [2.0, -1.0, 0.5]),
-        ];
+        let targets = [(5usize, [0.1, 0.2, 0.3]), (150, [1.0, 1.0, 0.0]), (290, [2.0, -1.0, 0.5])];
         let mut a = LteProblem::new(traj.clone(), op.clone()).unwrap();
         let mut b = LteProblem::new(traj.clone(), op).unwrap();
         for (i, c) in &targets {
@@ -166,14 +131,8 @@ fn translating_all_constraints_translates_the_solution() {
             b.pin(*i, &moved).unwrap();
         }
         for (sa, sb) in [
-            (
-                a.weighted(1e4).unwrap().solve().unwrap(),
-                b.weighted(1e4).unwrap().solve().unwrap(),
-            ),
-            (
-                a.eliminated().unwrap().solve().unwrap(),
-                b.eliminated().unwrap().solve().unwrap(),
-            ),
+            (a.weighted(1e4).unwrap().solve().unwrap(), b.weighted(1e4).unwrap().solve().unwrap()),
+            (a.eliminated().unwrap().solve().unwrap(), b.eliminated().unwrap().solve().unwrap()),
         ] {
             for i in 0..traj.len() {
                 for d in 0..3 {
@@ -189,8 +148,7 @@ fn translating_all_constraints_translates_the_solution() {
 fn unconstrained_and_reference_targets_return_the_reference() {
     let traj = smooth_curve(200, 2, 3);
     // L0 + L2 has full column rank: the unconstrained problem has the unique solution P.
-    let spec = OperatorSpec::single(Operator::FiniteDifference { order: 2 })
-        .with(Operator::FiniteDifference { order: 0 }, 1e-3);
+    let spec = OperatorSpec::single(Operator::FiniteDifference { order: 2 }).with(Operator::FiniteDifference { order: 0 }, 1e-3);
     let pb = LteProblem::new(traj.clone(), spec).unwrap();
     let w = pb.weighted(1e6).unwrap().solve().unwrap();
     let e = pb.eliminated().unwrap().solve().unwrap();
@@ -200,18 +158,8 @@ fn unconstrained_and_reference_targets_return_the_reference() {
     let mut pb = LteProblem::new(traj.clone(), OperatorSpec::laplacian()).unwrap();
     pb.pin(0, traj.point(0)).unwrap();
     pb.pin(199, traj.point(199)).unwrap();
-    assert!(
-        max_diff(
-            pb.weighted(1e6).unwrap().solve().unwrap().points(),
-            traj.points()
-        ) < 1e-8
-    );
-    assert!(
-        max_diff(
-            pb.eliminated().unwrap().solve().unwrap().points(),
-            traj.points()
-        ) < 1e-8
-    );
+    assert!(max_diff(pb.weighted(1e6).unwrap().solve().unwrap().points(), traj.points()) < 1e-8);
+    assert!(max_diff(pb.eliminated().unwrap().solve().unwrap().points(), traj.points()) < 1e-8);
 }
 
 #[test]
@@ -220,11 +168,7 @@ fn replanning_reuses_the_factorization() {
     let mut pb = LteProblem::new(traj.clone(), OperatorSpec::laplacian()).unwrap();
     let a = pb.pin(0, traj.point(0)).unwrap();
     let b = pb.pin(499, traj.point(499)).unwrap();
-    pb.add(Constraint::Velocity {
-        index: 250,
-        target: vec![0.0, 0.0, 1.0],
-    })
-    .unwrap();
+    pb.add(Constraint::Velocity { index: 250, target: vec![0.0, 0.0, 1.0] }).unwrap();
     let mut w = pb.weighted(1e5).unwrap();
     let mut e = pb.eliminated().unwrap();
     let new_b = [3.0, 1.0, 2.0];
@@ -234,21 +178,13 @@ fn replanning_reuses_the_factorization() {
     let mut fresh = LteProblem::new(traj.clone(), OperatorSpec::laplacian()).unwrap();
     fresh.pin(0, traj.point(0)).unwrap();
     fresh.pin(499, &new_b).unwrap();
-    fresh
-        .add(Constraint::Velocity {
-            index: 250,
-            target: vec![0.0, 0.0, 1.0],
-        })
-        .unwrap();
+    fresh.add(Constraint::Velocity { index: 250, target: vec![0.0, 0.0, 1.0] }).unwrap();
     let mut out = vec![0.0; 1500];
     w.solve_into(&mut out).unwrap();
     assert!(max_diff(&out, fresh.weighted(1e5).unwrap().solve().unwrap().points()) < 1e-10);
     e.solve_into(&mut out).unwrap();
     assert!(max_diff(&out, fresh.eliminated().unwrap().solve().unwrap().points()) < 1e-10);
-    assert_eq!(
-        w.set_target(mimic_lte::ConstraintId(9), &new_b),
-        Err(LteError::UnknownConstraint { id: 9, count: 3 })
-    );
+    assert_eq!(w.set_target(mimic_lte::ConstraintId(9), &new_b), Err(LteError::UnknownConstraint { id: 9, count: 3 }));
 }
 
 #[test]
@@ -259,88 +195,41 @@ fn eliminated_meets_hard_velocity_and_acceleration_rows_exactly() {
     pb.pin(399, &[1.0, 1.0, 1.0]).unwrap();
     let v = [2.0, -1.0, 0.5];
     let acc = [10.0, 0.0, -10.0];
-    pb.add(Constraint::Velocity {
-        index: 100,
-        target: v.to_vec(),
-    })
-    .unwrap();
-    pb.add(Constraint::Acceleration {
-        index: 300,
-        target: acc.to_vec(),
-    })
-    .unwrap();
+    pb.add(Constraint::Velocity { index: 100, target: v.to_vec() }).unwrap();
+    pb.add(Constraint::Acceleration { index: 300, target: acc.to_vec() }).unwrap();
     let e = pb.eliminated().unwrap().solve().unwrap();
     let w = pb.weighted(1e6).unwrap().solve().unwrap();
     let dt = 0.01;
     for d in 0..3 {
         let vel = (e.point(100)[d] - e.point(99)[d]) / dt;
         let a = (e.point(301)[d] - 2.0 * e.point(300)[d] + e.point(299)[d]) / (dt * dt);
-        assert!(
-            (vel - v[d]).abs() < 1e-8 * v[d].abs().max(1.0),
-            "velocity {vel} vs {}",
-            v[d]
-        );
-        assert!(
-            (a - acc[d]).abs() < 1e-6 * acc[d].abs().max(1.0),
-            "acceleration {a} vs {}",
-            acc[d]
-        );
+        assert!((vel - v[d]).abs() < 1e-8 * v[d].abs().max(1.0), "velocity {vel} vs {}", v[d]);
+        assert!((a - acc[d]).abs() < 1e-6 * acc[d].abs().max(1.0), "acceleration {a} vs {}", acc[d]);
     }
-    assert!(
-        max_diff(e.points(), w.points()) < 1e-5,
-        "{}",
-        max_diff(e.points(), w.points())
-    );
+    assert!(max_diff(e.points(), w.points()) < 1e-5, "{}", max_diff(e.points(), w.points()));
 }
 
 #[test]
 fn l2_with_one_pin_is_underdetermined() {
     let traj = smooth_curve(50, 2, 5);
-    let mut pb = LteProblem::new(
-        traj,
-        OperatorSpec::single(Operator::FiniteDifference { order: 2 }),
-    )
-    .unwrap();
+    let mut pb = LteProblem::new(traj, OperatorSpec::single(Operator::FiniteDifference { order: 2 })).unwrap();
     pb.pin(10, &[0.0, 0.0]).unwrap();
-    assert!(matches!(
-        pb.weighted(1e3),
-        Err(LteError::Underdetermined { .. })
-    ));
-    assert!(matches!(
-        pb.eliminated(),
-        Err(LteError::Underdetermined { .. })
-    ));
+    assert!(matches!(pb.weighted(1e3), Err(LteError::Underdetermined { .. })));
+    assert!(matches!(pb.eliminated(), Err(LteError::Underdetermined { .. })));
 }
 
 #[test]
 fn eliminated_qr_and_cholesky_agree_and_qr_is_more_accurate_for_l2() {
     let traj = smooth_curve(3000, 3, 2);
-    let mut pb = LteProblem::new(
-        traj.clone(),
-        OperatorSpec::single(Operator::FiniteDifference { order: 2 }),
-    )
-    .unwrap();
+    let mut pb = LteProblem::new(traj.clone(), OperatorSpec::single(Operator::FiniteDifference { order: 2 })).unwrap();
     pb.pin(300, &[0.0, 1.0, 0.0]).unwrap();
     pb.pin(2700, &[1.0, 0.0, 2.0]).unwrap();
-    pb.add(Constraint::Velocity {
-        index: 1500,
-        target: vec![1.0, 1.0, 1.0],
-    })
-    .unwrap();
+    pb.add(Constraint::Velocity { index: 1500, target: vec![1.0, 1.0, 1.0] }).unwrap();
     let q = pb.eliminated_with(FreeFactor::Qr).unwrap().solve().unwrap();
-    let c = pb
-        .eliminated_with(FreeFactor::Cholesky)
-        .unwrap()
-        .solve()
-        .unwrap();
+    let c = pb.eliminated_with(FreeFactor::Cholesky).unwrap().solve().unwrap();
     let w = pb.weighted(1e6).unwrap().solve().unwrap();
-    let (dq, dc) = (
-        max_diff(q.points(), w.points()),
-        max_diff(c.points(), w.points()),
-    );
-    eprintln!(
-        "L2 n=3000: eliminated QR vs weighted QR {dq:.2e}, eliminated Cholesky vs weighted QR {dc:.2e}"
-    );
+    let (dq, dc) = (max_diff(q.points(), w.points()), max_diff(c.points(), w.points()));
+    eprintln!("L2 n=3000: eliminated QR vs weighted QR {dq:.2e}, eliminated Cholesky vs weighted QR {dc:.2e}");
     assert!(dq < 1e-6);
     assert!(dc < 1e-1);
     assert!(dq <= dc);
@@ -352,49 +241,27 @@ fn sparse_qr_backend_matches_banded_and_handles_loop_closure() {
     let mut pb = LteProblem::new(traj.clone(), OperatorSpec::laplacian()).unwrap();
     pb.pin(0, &[0.0, 0.0, 0.0]).unwrap();
     pb.pin(150, &[1.0, 2.0, 0.5]).unwrap();
-    pb.add(Constraint::Velocity {
-        index: 200,
-        target: vec![1.0, 0.0, -1.0],
-    })
-    .unwrap();
+    pb.add(Constraint::Velocity { index: 200, target: vec![1.0, 0.0, -1.0] }).unwrap();
     let mut banded = pb.weighted_with(1e6, QrBackend::Banded).unwrap();
     let mut sparse = pb.weighted_with(1e6, QrBackend::Sparse).unwrap();
     assert_eq!(pb.weighted(1e6).unwrap().backend(), QrBackend::Banded);
     let (b, s) = (banded.solve().unwrap(), sparse.solve().unwrap());
     let gap = max_diff(b.points(), s.points());
     let mild = max_diff(
-        pb.weighted_with(1e3, QrBackend::Sparse)
-            .unwrap()
-            .solve()
-            .unwrap()
-            .points(),
-        pb.weighted_with(1e3, QrBackend::Banded)
-            .unwrap()
-            .solve()
-            .unwrap()
-            .points(),
+        pb.weighted_with(1e3, QrBackend::Sparse).unwrap().solve().unwrap().points(),
+        pb.weighted_with(1e3, QrBackend::Banded).unwrap().solve().unwrap().points(),
     );
-    eprintln!(
-        "sparse (faer, supernodal) vs banded Givens QR: omega 1e3 {mild:.2e}, omega 1e6 {gap:.2e}"
-    );
+    eprintln!("sparse (faer, supernodal) vs banded Givens QR: omega 1e3 {mild:.2e}, omega 1e6 {gap:.2e}");
     assert!(mild < 1e-7, "both backward stable; cond(A) ~ 1e10 here");
     // Householder without row pivoting loses digits on the 1e8-weighted velocity row.
     assert!(gap < 1e-5);
     // Loop closure: p_0 - p_{n-1} = 0 spans the whole band; Auto switches to sparse QR.
-    pb.add(Constraint::Linear {
-        entries: vec![(0, 1.0), (299, -1.0)],
-        target: vec![0.0, 0.0, 0.0],
-    })
-    .unwrap();
+    pb.add(Constraint::Linear { entries: vec![(0, 1.0), (299, -1.0)], target: vec![0.0, 0.0, 0.0] }).unwrap();
     let mut auto = pb.weighted(1e6).unwrap();
     assert_eq!(auto.backend(), QrBackend::Sparse);
     let closed = auto.solve().unwrap();
     assert!(max_diff(closed.point(0), closed.point(299)) < 1e-8);
-    let forced = pb
-        .weighted_with(1e6, QrBackend::Banded)
-        .unwrap()
-        .solve()
-        .unwrap();
+    let forced = pb.weighted_with(1e6, QrBackend::Banded).unwrap().solve().unwrap();
     let exact = pb.eliminated().unwrap().solve().unwrap();
     eprintln!(
         "loop closure: sparse vs banded {:.2e}, sparse vs exact limit {:.2e}",
@@ -417,11 +284,7 @@ fn refactor_reuses_storage_and_matches_a_fresh_factorization() {
     let mut b = LteProblem::new(other.clone(), OperatorSpec::laplacian()).unwrap();
     b.pin(10, &[0.0, 0.0, 0.0]).unwrap();
     b.pin(300, &[1.0, -1.0, 2.0]).unwrap();
-    b.add(Constraint::Velocity {
-        index: 500,
-        target: vec![1.0, 0.0, 0.0],
-    })
-    .unwrap();
+    b.add(Constraint::Velocity { index: 500, target: vec![1.0, 0.0, 0.0] }).unwrap();
     b.pin(599, &[3.0, 0.0, 0.0]).unwrap();
     solver.refactor(&b, 1e5).unwrap();
     let got = solver.solve().unwrap();
@@ -429,25 +292,13 @@ fn refactor_reuses_storage_and_matches_a_fresh_factorization() {
     assert_eq!(got.len(), 600);
     assert!(max_diff(got.points(), want.points()) < 1e-12);
     // A failing refactor leaves no factorization behind, and a good one restores it.
-    let mut bad = LteProblem::new(
-        other,
-        OperatorSpec::single(Operator::FiniteDifference { order: 2 }),
-    )
-    .unwrap();
+    let mut bad = LteProblem::new(other, OperatorSpec::single(Operator::FiniteDifference { order: 2 })).unwrap();
     bad.pin(3, &[0.0, 0.0, 0.0]).unwrap();
-    assert!(matches!(
-        solver.refactor(&bad, 1e5),
-        Err(LteError::Underdetermined { .. })
-    ));
+    assert!(matches!(solver.refactor(&bad, 1e5), Err(LteError::Underdetermined { .. })));
     assert_eq!(solver.solve().unwrap_err(), LteError::NotFactorized);
     // Storage stays bounded over many cycles (regression: capacities once doubled per refactor).
     for _ in 0..40 {
         solver.refactor(&a, 1e6).unwrap();
     }
-    assert!(
-        max_diff(
-            solver.solve().unwrap().points(),
-            a.weighted(1e6).unwrap().solve().unwrap().points()
-        ) < 1e-12
-    );
+    assert!(max_diff(solver.solve().unwrap().points(), a.weighted(1e6).unwrap().solve().unwrap().points()) < 1e-12);
 }

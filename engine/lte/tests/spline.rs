@@ -23,26 +23,14 @@ fn setup(n: usize, k: usize) -> (Trajectory, Vec<(usize, Vec<f64>)>) {
         .map(|(j, f)| {
             let i = (f * (n - 1) as f64).round() as usize;
             let p = traj.point(i);
-            (
-                i,
-                vec![p[0] + 0.5 * j as f64, p[1] - 0.3, p[2] + (j as f64).sin()],
-            )
+            (i, vec![p[0] + 0.5 * j as f64, p[1] - 0.3, p[2] + (j as f64).sin()])
         })
         .collect();
     (traj, pins)
 }
 
-fn batch(
-    traj: &Trajectory,
-    k: usize,
-    pins: &[(usize, Vec<f64>)],
-    omega: Option<f64>,
-) -> Trajectory {
-    let mut pb = LteProblem::new(
-        traj.clone(),
-        OperatorSpec::single(Operator::FiniteDifference { order: k }),
-    )
-    .unwrap();
+fn batch(traj: &Trajectory, k: usize, pins: &[(usize, Vec<f64>)], omega: Option<f64>) -> Trajectory {
+    let mut pb = LteProblem::new(traj.clone(), OperatorSpec::single(Operator::FiniteDifference { order: k })).unwrap();
     for (i, c) in pins {
         pb.pin(*i, c).unwrap();
     }
@@ -60,48 +48,24 @@ fn theorem1_batch_approaches_spline_as_omega_grows() {
         for n in [200usize, 800, 3200] {
             let (traj, pins) = setup(n, k);
             let spline = SplineLte::new(&traj, kind, &pins).unwrap().trajectory();
-            let disp = max_abs(
-                &spline
-                    .points()
-                    .iter()
-                    .zip(traj.points())
-                    .map(|(a, b)| a - b)
-                    .collect::<Vec<_>>(),
-            );
+            let disp = max_abs(&spline.points().iter().zip(traj.points()).map(|(a, b)| a - b).collect::<Vec<_>>());
             let mut gaps = Vec::new();
-            let omegas: [f64; 4] = if k == 2 {
-                [1e-2, 1e0, 1e2, 1e4]
-            } else {
-                [1e-5, 1e-4, 1e-3, 1e2]
-            };
+            let omegas: [f64; 4] = if k == 2 { [1e-2, 1e0, 1e2, 1e4] } else { [1e-5, 1e-4, 1e-3, 1e2] };
             for omega in omegas {
                 // Omega relative to the operator scale of L_k on this grid.
-                gaps.push(
-                    max_diff(
-                        batch(&traj, k, &pins, Some(omega)).points(),
-                        spline.points(),
-                    ) / disp,
-                );
+                gaps.push(max_diff(batch(&traj, k, &pins, Some(omega)).points(), spline.points()) / disp);
             }
             let floor = max_diff(batch(&traj, k, &pins, None).points(), spline.points()) / disp;
-            eprintln!(
-                "k={k} n={n}: relative gap for Omega {omegas:?}: {gaps:?}, Omega->inf {floor:.3e}"
-            );
+            eprintln!("k={k} n={n}: relative gap for Omega {omegas:?}: {gaps:?}, Omega->inf {floor:.3e}");
             for w in gaps.windows(2) {
-                assert!(
-                    w[1] <= w[0] * 1.0001 || w[1] < 1.5 * floor,
-                    "gap must shrink with Omega: {gaps:?}"
-                );
+                assert!(w[1] <= w[0] * 1.0001 || w[1] < 1.5 * floor, "gap must shrink with Omega: {gaps:?}");
             }
             assert!(gaps[0] > 10.0 * floor);
             assert!(*gaps.last().unwrap() <= floor * 1.25 + 1e-9);
             floors.push(floor);
         }
         // The remaining gap is the O(dt^2) discretisation error: it shrinks with n.
-        assert!(
-            floors[1] < 0.3 * floors[0] && floors[2] < 0.3 * floors[1],
-            "floors {floors:?}"
-        );
+        assert!(floors[1] < 0.3 * floors[0] && floors[2] < 0.3 * floors[1], "floors {floors:?}");
         assert!(floors[2] < 1e-3, "floors {floors:?}");
     }
 }
@@ -110,24 +74,13 @@ fn theorem1_batch_approaches_spline_as_omega_grows() {
 fn leader_follower_bound_holds() {
     let traj = helix(300);
     let mut pb = LteProblem::new(traj.clone(), OperatorSpec::laplacian()).unwrap();
-    let pins = [
-        (0usize, [0.1, 0.0, 0.0]),
-        (100, [0.0, 1.5, 1.0]),
-        (200, [-1.0, 0.0, 3.0]),
-        (299, [1.0, 0.0, 2.0]),
-    ];
+    let pins = [(0usize, [0.1, 0.0, 0.0]), (100, [0.0, 1.5, 1.0]), (200, [-1.0, 0.0, 3.0]), (299, [1.0, 0.0, 2.0])];
     for (i, c) in &pins {
         pb.pin(*i, c).unwrap();
     }
     let b = leader_follower_bound(&pb).unwrap();
     let sol = pb.eliminated().unwrap().solve().unwrap();
-    let actual = sol
-        .points()
-        .iter()
-        .zip(traj.points())
-        .map(|(a, b)| (a - b) * (a - b))
-        .sum::<f64>()
-        .sqrt();
+    let actual = sol.points().iter().zip(traj.points()).map(|(a, b)| (a - b) * (a - b)).sum::<f64>().sqrt();
     let leaders = b.leader_displacement;
     let followers = (actual * actual - leaders * leaders).max(0.0).sqrt();
     eprintln!(
@@ -148,9 +101,7 @@ fn directions(m: usize) -> Vec<Vec<f64>> {
         }
     }
     for k in 0..40 {
-        let v: Vec<f64> = (0..m)
-            .map(|d| ((k * 31 + d * 17) as f64 * 0.7).sin())
-            .collect();
+        let v: Vec<f64> = (0..m).map(|d| ((k * 31 + d * 17) as f64 * 0.7).sin()).collect();
         out.push(v);
     }
     out
@@ -164,11 +115,7 @@ fn inside_distance(poly: &[[f64; 2]], p: [f64; 2]) -> f64 {
             let cross = (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]);
             let len = ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt();
             // Edges of rounding-level length have no meaningful normal.
-            if len < 1e-9 {
-                f64::INFINITY
-            } else {
-                cross / len
-            }
+            if len < 1e-9 { f64::INFINITY } else { cross / len }
         })
         .fold(f64::INFINITY, f64::min)
 }
@@ -220,30 +167,9 @@ proptest! {
 #[test]
 fn spline_needs_enough_pins() {
     let traj = smooth_curve(50, 2, 1);
-    assert!(
-        SplineLte::new(
-            &traj,
-            SplineKind::MinJerk,
-            &[(3, vec![0.0, 0.0]), (40, vec![1.0, 1.0])]
-        )
-        .is_err()
-    );
-    assert!(
-        SplineLte::new(
-            &traj,
-            SplineKind::MinAcceleration,
-            &[(3, vec![0.0, 0.0]), (3, vec![0.0, 0.0])]
-        )
-        .is_err()
-    );
-    assert!(
-        SplineLte::new(
-            &traj,
-            SplineKind::MinAcceleration,
-            &[(3, vec![0.0, 0.0]), (60, vec![0.0, 0.0])]
-        )
-        .is_err()
-    );
+    assert!(SplineLte::new(&traj, SplineKind::MinJerk, &[(3, vec![0.0, 0.0]), (40, vec![1.0, 1.0])]).is_err());
+    assert!(SplineLte::new(&traj, SplineKind::MinAcceleration, &[(3, vec![0.0, 0.0]), (3, vec![0.0, 0.0])]).is_err());
+    assert!(SplineLte::new(&traj, SplineKind::MinAcceleration, &[(3, vec![0.0, 0.0]), (60, vec![0.0, 0.0])]).is_err());
 }
 
 /// Regression (proptest counterexample seed = 5115, n = 46, 3 pins, quintic): two Minkowski
@@ -252,23 +178,10 @@ fn spline_needs_enough_pins() {
 #[test]
 fn regression_hull_with_rounding_level_duplicate_vertices() {
     let (m, n) = (2usize, 46usize);
-    let targets = [
-        0.24262968132876309,
-        2.0859929254536302,
-        0.2735740194235271,
-        1.3388069403721943,
-        2.109083124533185,
-        -0.0930355895669118,
-    ];
+    let targets = [0.24262968132876309, 2.0859929254536302, 0.2735740194235271, 1.3388069403721943, 2.109083124533185, -0.0930355895669118];
     let traj = smooth_curve(n, m, 5115);
-    let pins: Vec<(usize, Vec<f64>)> = (0..3)
-        .map(|j| {
-            (
-                ((j as f64 + 0.5) / 3.0 * (n - 1) as f64) as usize,
-                targets[2 * j..2 * j + 2].to_vec(),
-            )
-        })
-        .collect();
+    let pins: Vec<(usize, Vec<f64>)> =
+        (0..3).map(|j| (((j as f64 + 0.5) / 3.0 * (n - 1) as f64) as usize, targets[2 * j..2 * j + 2].to_vec())).collect();
     let s = SplineLte::new(&traj, SplineKind::MinJerk, &pins).unwrap();
     let out = s.trajectory();
     let poly = convex_hull_2d(&s.hull_bound().points());
@@ -278,10 +191,7 @@ fn regression_hull_with_rounding_level_duplicate_vertices() {
             ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt()
         })
         .fold(f64::INFINITY, f64::min);
-    assert!(
-        shortest > 1e-9,
-        "hull keeps a rounding-level edge of length {shortest:e}"
-    );
+    assert!(shortest > 1e-9, "hull keeps a rounding-level edge of length {shortest:e}");
     for i in 0..n {
         let d = inside_distance(&poly, [out.point(i)[0], out.point(i)[1]]);
         assert!(d >= -1e-9, "point {i}: {d:e}");

@@ -17,13 +17,9 @@ use mimic_plan::field::{FieldParams, ForceField, avoid};
 
 fn bench(c: &mut Criterion) {
     let n = 500;
-    let pts: Vec<f64> = (0..n)
-        .flat_map(|i| [-1.0 + 2.0 * i as f64 / (n - 1) as f64, 0.0])
-        .collect();
+    let pts: Vec<f64> = (0..n).flat_map(|i| [-1.0 + 2.0 * i as f64 / (n - 1) as f64, 0.0]).collect();
     let r = Trajectory::equitemporal(pts, 2, 0.01).unwrap();
-    let obs: Vec<Obstacle> = (0..10)
-        .map(|k| Obstacle::sphere(&[-0.9 + 0.2 * k as f64, 0.3], 0.05).unwrap())
-        .collect();
+    let obs: Vec<Obstacle> = (0..10).map(|k| Obstacle::sphere(&[-0.9 + 0.2 * k as f64, 0.3], 0.05).unwrap()).collect();
     let mut g = c.benchmark_group("avoider_n500_10_spheres");
     for seg in [false, true] {
         for iterations in [1, 201] {
@@ -40,10 +36,7 @@ fn bench(c: &mut Criterion) {
                 segment_distance: seg,
                 ..FieldParams::default()
             };
-            let name = format!(
-                "{}_{iterations}_iterations",
-                if seg { "segment" } else { "point" }
-            );
+            let name = format!("{}_{iterations}_iterations", if seg { "segment" } else { "point" });
             g.bench_function(name, |b| b.iter(|| avoid(&r, &obs, &p).unwrap()));
         }
     }
@@ -51,9 +44,7 @@ fn bench(c: &mut Criterion) {
 
     let mut g = c.benchmark_group("avoider_step_n500_10_obstacles");
     let x = |k: usize| -0.9 + 0.2 * k as f64;
-    let spheres: Vec<Obstacle> = (0..10)
-        .map(|k| Obstacle::sphere(&[x(k), 0.03], 0.04).unwrap())
-        .collect();
+    let spheres: Vec<Obstacle> = (0..10).map(|k| Obstacle::sphere(&[x(k), 0.03], 0.04).unwrap()).collect();
     let mixed: Vec<Obstacle> = (0..10)
         .map(|k| match k % 3 {
             0 => Obstacle::sphere(&[x(k), 0.03], 0.04).unwrap(),

@@ -14,15 +14,7 @@ fn bench(c: &mut Criterion) {
     g.sample_size(10);
     let (reference, scene) = common::sinusoid_scene();
     g.bench_function("2d", |b| {
-        b.iter(|| {
-            laplacian_rrt_star(
-                &reference,
-                &scene,
-                &LaplacianParams::biased(10_000, 0.05, 0),
-                &mut AlwaysValid,
-            )
-            .unwrap()
-        })
+        b.iter(|| laplacian_rrt_star(&reference, &scene, &LaplacianParams::biased(10_000, 0.05, 0), &mut AlwaysValid).unwrap())
     });
     let (cup, cscene) = common::cup_scene();
     g.bench_function("3d", |b| {
@@ -43,14 +35,7 @@ fn bench(c: &mut Criterion) {
                 straight.point(0),
                 straight.point(49),
                 &sscene,
-                &RrtStarParams {
-                    iterations: 10_000,
-                    step: 0.05,
-                    gamma: 1.0,
-                    near_radius: 0.15,
-                    goal_bias: 0.05,
-                    seed: 0,
-                },
+                &RrtStarParams { iterations: 10_000, step: 0.05, gamma: 1.0, near_radius: 0.15, goal_bias: 0.05, seed: 0 },
                 &mut AlwaysValid,
             )
             .unwrap()

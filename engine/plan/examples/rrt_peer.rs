@@ -13,32 +13,13 @@ mod common;
 use mimic_plan::rrt::{AlwaysValid, LaplacianParams, RrtStarParams, laplacian_rrt_star, rrt_star};
 
 fn main() {
-    let seeds: u64 = std::env::args()
-        .nth(1)
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(20);
+    let seeds: u64 = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(20);
     let (reference, scene) = common::straight_scene();
-    println!(
-        "planner,seed,first_solution_s,first_iteration,first_cost,length_10k,cost_10k,seconds_10k"
-    );
+    println!("planner,seed,first_solution_s,first_iteration,first_cost,length_10k,cost_10k,seconds_10k");
     let first_cost = |h: &[f64], it: usize| h[it - 1];
     for seed in 0..seeds {
-        let p = RrtStarParams {
-            iterations: 10_000,
-            step: 0.05,
-            gamma: 1.0,
-            near_radius: 0.15,
-            goal_bias: 0.05,
-            seed,
-        };
-        let r = rrt_star(
-            reference.point(0),
-            reference.point(49),
-            &scene,
-            &p,
-            &mut AlwaysValid,
-        )
-        .unwrap();
+        let p = RrtStarParams { iterations: 10_000, step: 0.05, gamma: 1.0, near_radius: 0.15, goal_bias: 0.05, seed };
+        let r = rrt_star(reference.point(0), reference.point(49), &scene, &p, &mut AlwaysValid).unwrap();
         let it = r.stats.first_solution_iteration.unwrap();
         println!(
             "mimic_rrt_star,{seed},{:.6},{it},{:.6},{:.6},{:.6},{:.6}",
@@ -48,13 +29,7 @@ fn main() {
             r.length,
             r.stats.seconds
         );
-        let l = laplacian_rrt_star(
-            &reference,
-            &scene,
-            &LaplacianParams::biased(10_000, 0.05, seed),
-            &mut AlwaysValid,
-        )
-        .unwrap();
+        let l = laplacian_rrt_star(&reference, &scene, &LaplacianParams::biased(10_000, 0.05, seed), &mut AlwaysValid).unwrap();
         let len: f64 = l
             .path
             .points()

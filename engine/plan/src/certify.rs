@@ -101,13 +101,7 @@ pub struct HullParams {
 
 impl Default for HullParams {
     fn default() -> Self {
-        Self {
-            segments: 8,
-            eta: 1.2,
-            clearance: 0.0,
-            kind: SplineKind::MinAcceleration,
-            iterations: 200,
-        }
+        Self { segments: 8, eta: 1.2, clearance: 0.0, kind: SplineKind::MinAcceleration, iterations: 200 }
     }
 }
 
@@ -171,39 +165,20 @@ pub fn path_point(reference: &Trajectory, spline: &SplineLte, t: f64, out: &mut 
 /// Deforms `reference` with high-weighted pins at the segment ends (exact spline limit) until
 /// every segment's hull (2.28) is certified clear of every convex obstacle (Sec. 2.9.1).
 /// Start and goal stay fixed.
-pub fn avoid_hull(
-    reference: &Trajectory,
-    obstacles: &[Obstacle],
-    p: &HullParams,
-) -> Result<HullResult> {
+pub fn avoid_hull(reference: &Trajectory, obstacles: &[Obstacle], p: &HullParams) -> Result<HullResult> {
     let (n, m) = (reference.len(), reference.dim());
     if p.segments < 1 || p.segments > n - 1 {
-        return Err(PlanError::InvalidParameter {
-            name: "segments",
-            value: p.segments as f64,
-            reason: "needs 1 <= segments <= n - 1",
-        });
+        return Err(PlanError::InvalidParameter { name: "segments", value: p.segments as f64, reason: "needs 1 <= segments <= n - 1" });
     }
     if !(p.eta > 1.0 && p.eta.is_finite()) {
-        return Err(PlanError::InvalidParameter {
-            name: "eta",
-            value: p.eta,
-            reason: "needs eta > 1",
-        });
+        return Err(PlanError::InvalidParameter { name: "eta", value: p.eta, reason: "needs eta > 1" });
     }
     if !(p.clearance >= 0.0 && p.clearance.is_finite()) {
-        return Err(PlanError::InvalidParameter {
-            name: "clearance",
-            value: p.clearance,
-            reason: "needs a finite clearance >= 0",
-        });
+        return Err(PlanError::InvalidParameter { name: "clearance", value: p.clearance, reason: "needs a finite clearance >= 0" });
     }
     for o in obstacles {
         if o.dim() != m {
-            return Err(PlanError::DimensionMismatch {
-                expected: m,
-                got: o.dim(),
-            });
+            return Err(PlanError::DimensionMismatch { expected: m, got: o.dim() });
         }
     }
     for (which, i) in [("start", 0), ("goal", n - 1)] {
@@ -212,13 +187,8 @@ pub fn avoid_hull(
             return Err(PlanError::EndpointInCollision { which, distance: d });
         }
     }
-    let idx: Vec<usize> = (0..=p.segments)
-        .map(|j| ((j * (n - 1)) as f64 / p.segments as f64).round() as usize)
-        .collect();
-    let mut pins: Vec<(usize, Vec<f64>)> = idx
-        .iter()
-        .map(|&i| (i, reference.point(i).to_vec()))
-        .collect();
+    let idx: Vec<usize> = (0..=p.segments).map(|j| ((j * (n - 1)) as f64 / p.segments as f64).round() as usize).collect();
+    let mut pins: Vec<(usize, Vec<f64>)> = idx.iter().map(|&i| (i, reference.point(i).to_vec())).collect();
     let mut it = 0;
     loop {
         let spline = SplineLte::new(reference, p.kind, &pins)?;
@@ -226,18 +196,11 @@ pub fn avoid_hull(
         let mut dv = vec![vec![0.0; m]; p.segments];
         let mut violations = Vec::new();
         for (a, _, b) in spline.segment_bounds() {
-            let j = idx
-                .partition_point(|&k| k <= a)
-                .saturating_sub(1)
-                .min(p.segments - 1);
+            let j = idx.partition_point(|&k| k <= a).saturating_sub(1).min(p.segments - 1);
             for (k, o) in obstacles.iter().enumerate() {
                 let (g, u) = separation(&b, o);
                 if g <= p.clearance {
-                    violations.push(HullViolation {
-                        segment: j,
-                        obstacle: k,
-                        gap: g,
-                    });
+                    violations.push(HullViolation { segment: j, obstacle: k, gap: g });
                     let depth = p.clearance - g + 1e-9;
                     for d in 0..m {
                         dv[j][d] -= u[d] * depth;
@@ -248,14 +211,7 @@ pub fn avoid_hull(
         let clear = violations.is_empty();
         if clear || it >= p.iterations {
             violations.sort_by(|a, b| a.gap.total_cmp(&b.gap));
-            return Ok(HullResult {
-                trajectory: spline.trajectory(),
-                spline,
-                certified: clear,
-                violations,
-                iterations: it,
-                pins,
-            });
+            return Ok(HullResult { trajectory: spline.trajectory(), spline, certified: clear, violations, iterations: it, pins });
         }
         it += 1;
         let nrm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>();

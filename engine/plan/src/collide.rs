@@ -29,10 +29,7 @@ pub struct ParryScene {
 
 impl std::fmt::Debug for ParryScene {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("ParryScene")
-            .field("m", &self.m)
-            .field("shapes", &self.shapes.len())
-            .finish()
+        f.debug_struct("ParryScene").field("m", &self.m).field("shapes", &self.shapes.len()).finish()
     }
 }
 
@@ -57,31 +54,16 @@ impl ParryScene {
         let mut shapes = Vec::with_capacity(obstacles.len());
         for o in obstacles {
             if o.dim() != m {
-                return Err(PlanError::DimensionMismatch {
-                    expected: m,
-                    got: o.dim(),
-                });
+                return Err(PlanError::DimensionMismatch { expected: m, got: o.dim() });
             }
             shapes.push(match o {
-                Obstacle::Sphere { c, r } => (
-                    Pose::from_translation(v3(c)),
-                    SharedShape::new(Ball::new(*r)),
-                ),
+                Obstacle::Sphere { c, r } => (Pose::from_translation(v3(c)), SharedShape::new(Ball::new(*r))),
                 Obstacle::Box { c, h } => {
                     let hz = if m == 3 { h[2] } else { 1.0 };
-                    (
-                        Pose::from_translation(v3(c)),
-                        SharedShape::new(Cuboid::new(DVec3::new(h[0], h[1], hz))),
-                    )
+                    (Pose::from_translation(v3(c)), SharedShape::new(Cuboid::new(DVec3::new(h[0], h[1], hz))))
                 }
-                Obstacle::Capsule { a, b, r } => (
-                    Pose::identity(),
-                    SharedShape::new(Capsule::new(v3(a), v3(b), *r)),
-                ),
-                Obstacle::ConvexMesh(mesh) => (
-                    Pose::from_translation(v3(&mesh.offset)),
-                    SharedShape::new((*mesh.shape).clone()),
-                ),
+                Obstacle::Capsule { a, b, r } => (Pose::identity(), SharedShape::new(Capsule::new(v3(a), v3(b), *r))),
+                Obstacle::ConvexMesh(mesh) => (Pose::from_translation(v3(&mesh.offset)), SharedShape::new((*mesh.shape).clone())),
             });
         }
         Ok(Self { m, shapes })
@@ -91,9 +73,7 @@ impl ParryScene {
     pub fn segment_distance(&self, k: usize, p: &[f64], q: &[f64]) -> f64 {
         let seg = Segment::new(v3(p), v3(q));
         let (pose, shape) = &self.shapes[k];
-        query::distance(&Pose::identity(), &seg, pose, shape.as_ref())
-            .map(|d| d.distance)
-            .unwrap_or(0.0)
+        query::distance(&Pose::identity(), &seg, pose, shape.as_ref()).map(|d| d.distance).unwrap_or(0.0)
     }
 
     /// Smallest distance of the polyline `path (k, m)` to any obstacle (`inf` without any).
@@ -118,11 +98,7 @@ impl ParryScene {
             for k in 0..self.shapes.len() {
                 let d = self.segment_distance(k, p, q);
                 if d <= margin {
-                    return Some(Violation {
-                        segment: w,
-                        obstacle: k,
-                        distance: d,
-                    });
+                    return Some(Violation { segment: w, obstacle: k, distance: d });
                 }
             }
         }

@@ -20,56 +20,30 @@ pub struct ElasticParams {
 
 impl Default for ElasticParams {
     fn default() -> Self {
-        Self {
-            kc: 0.05,
-            kr: 0.02,
-            d0: 3.0,
-            iterations: 2000,
-        }
+        Self { kc: 0.05, kr: 0.02, d0: 3.0, iterations: 2000 }
     }
 }
 
 /// Runs the Elastic Strips iteration on `reference`.
-pub fn elastic_strips(
-    reference: &Trajectory,
-    obstacles: &[Obstacle],
-    p: &ElasticParams,
-) -> Result<Trajectory> {
+pub fn elastic_strips(reference: &Trajectory, obstacles: &[Obstacle], p: &ElasticParams) -> Result<Trajectory> {
     let (n, m) = (reference.len(), reference.dim());
     for (name, v) in [("kc", p.kc), ("kr", p.kr), ("d0", p.d0)] {
         if !(v.is_finite() && v >= 0.0) {
-            return Err(PlanError::InvalidParameter {
-                name,
-                value: v,
-                reason: "needs a finite value >= 0",
-            });
+            return Err(PlanError::InvalidParameter { name, value: v, reason: "needs a finite value >= 0" });
         }
     }
     for o in obstacles {
         if o.dim() != m {
-            return Err(PlanError::DimensionMismatch {
-                expected: m,
-                got: o.dim(),
-            });
+            return Err(PlanError::DimensionMismatch { expected: m, got: o.dim() });
         }
     }
     let mut cur = reference.points().to_vec();
     let mut next = cur.clone();
     let mut g = vec![0.0; m];
-    let dist = |a: &[f64], b: &[f64]| {
-        a.iter()
-            .zip(b)
-            .map(|(x, y)| (x - y) * (x - y))
-            .sum::<f64>()
-            .sqrt()
-    };
+    let dist = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum::<f64>().sqrt();
     for _ in 0..p.iterations {
         for i in 1..n - 1 {
-            let (pm, pi, pp) = (
-                &cur[(i - 1) * m..i * m],
-                &cur[i * m..(i + 1) * m],
-                &cur[(i + 1) * m..(i + 2) * m],
-            );
+            let (pm, pi, pp) = (&cur[(i - 1) * m..i * m], &cur[i * m..(i + 1) * m], &cur[(i + 1) * m..(i + 2) * m]);
             let (dm, dp) = (dist(pm, pi), dist(pi, pp));
             let s = if dm + dp > 0.0 { dm / (dm + dp) } else { 0.5 };
             for d in 0..m {

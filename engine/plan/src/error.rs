@@ -10,11 +10,7 @@ pub enum PlanError {
     InvalidObstacle { reason: &'static str },
     /// A planner parameter is out of range.
     #[error("invalid parameter {name} = {value}: {reason}")]
-    InvalidParameter {
-        name: &'static str,
-        value: f64,
-        reason: &'static str,
-    },
+    InvalidParameter { name: &'static str, value: f64, reason: &'static str },
     /// Obstacle and trajectory dimensions disagree, or the dimension is not 2 or 3.
     #[error("dimension mismatch: expected {expected}, got {got}")]
     DimensionMismatch { expected: usize, got: usize },

@@ -18,9 +18,7 @@
 
 use crate::error::{PlanError, Result};
 use crate::obstacle::Obstacle;
-use mimic_lte::{
-    Constraint, ConstraintId, LteProblem, LteSolver, OperatorSpec, Trajectory, WeightedSolver,
-};
+use mimic_lte::{Constraint, ConstraintId, LteProblem, LteSolver, OperatorSpec, Trajectory, WeightedSolver};
 
 /// Tuning of the force field (defaults follow Fig. 2.9 where it gives a value).
 #[derive(Debug, Clone, PartialEq)]
@@ -85,24 +83,12 @@ pub struct FieldResult {
 }
 
 fn check(name: &'static str, value: f64, ok: bool) -> Result<()> {
-    if ok && !value.is_nan() {
-        Ok(())
-    } else {
-        Err(PlanError::InvalidParameter {
-            name,
-            value,
-            reason: "out of range",
-        })
-    }
+    if ok && !value.is_nan() { Ok(()) } else { Err(PlanError::InvalidParameter { name, value, reason: "out of range" }) }
 }
 
 /// Deforms `reference` away from `obstacles` by iterating the force-field LTE (2.32)-(2.34)
 /// with the graph Laplacian (uniform umbrella). Start and goal stay pinned.
-pub fn avoid(
-    reference: &Trajectory,
-    obstacles: &[Obstacle],
-    p: &FieldParams,
-) -> Result<FieldResult> {
+pub fn avoid(reference: &Trajectory, obstacles: &[Obstacle], p: &FieldParams) -> Result<FieldResult> {
     let mut field = ForceField::new(reference, p)?;
     field.check_obstacles(obstacles)?;
     let m = reference.dim();
@@ -115,11 +101,7 @@ pub fn avoid(
             break;
         }
     }
-    Ok(FieldResult {
-        trajectory: Trajectory::new(field.path().to_vec(), reference.times().to_vec(), m)?,
-        iterations: it,
-        last_motion,
-    })
+    Ok(FieldResult { trajectory: Trajectory::new(field.path().to_vec(), reference.times().to_vec(), m)?, iterations: it, last_motion })
 }
 
 /// The force-field iteration with its LTE solver factorized once: the per-step core of a
@@ -159,31 +141,24 @@ impl ForceField {
         check("omega", p.omega, p.omega > 0.0 && p.omega.is_finite())?;
         check("margin", p.margin, p.margin >= 0.0 && p.margin.is_finite())?;
         check("influence", p.influence, p.influence > 0.0)?;
-        check(
-            "max_step",
-            p.max_step,
-            p.max_step > 0.0 && p.max_step.is_finite(),
-        )?;
+        check("max_step", p.max_step, p.max_step > 0.0 && p.max_step.is_finite())?;
         check("tolerance", p.tolerance, p.tolerance >= 0.0)?;
         if let Some(e) = p.epsilon {
             check("epsilon", e, e >= 0.0 && e.is_finite())?;
         }
         let spec = OperatorSpec::laplacian();
         let mut problem = LteProblem::new(reference.clone(), spec)?;
-        let pin = |i: usize| Constraint::Linear {
-            entries: vec![(i, p.omega)],
-            target: reference.point(i).iter().map(|x| x * p.omega).collect(),
-        };
+        let pin =
+            |i: usize| Constraint::Linear { entries: vec![(i, p.omega)], target: reference.point(i).iter().map(|x| x * p.omega).collect() };
         problem.add(pin(0))?;
         problem.add(pin(n - 1))?;
         let w2 = p.beta * p.beta + p.phi * p.phi;
         let w = w2.sqrt();
         let mut ids: Vec<ConstraintId> = Vec::with_capacity(n);
         for i in 1..n - 1 {
-            ids.push(problem.add(Constraint::Linear {
-                entries: vec![(i, w)],
-                target: reference.point(i).iter().map(|x| x * w).collect(),
-            })?);
+            ids.push(
+                problem.add(Constraint::Linear { entries: vec![(i, w)], target: reference.point(i).iter().map(|x| x * w).collect() })?,
+            );
         }
         let solver = problem.weighted(1.0)?;
         let delta_o = solver.delta().to_vec();
@@ -214,10 +189,7 @@ impl ForceField {
     pub fn check_obstacles(&self, obstacles: &[Obstacle]) -> Result<()> {
         for o in obstacles {
             if o.dim() != self.m {
-                return Err(PlanError::DimensionMismatch {
-                    expected: self.m,
-                    got: o.dim(),
-                });
+                return Err(PlanError::DimensionMismatch { expected: self.m, got: o.dim() });
             }
         }
         let m = self.m;
@@ -246,15 +218,8 @@ impl ForceField {
         let (n, m, w, w2) = (self.n, self.m, self.w, self.w2);
         let p = &self.p;
         let cur = &self.cur;
-        let (c1, c2, tgt, g, x, shift, mid) = (
-            &mut self.c1,
-            &mut self.c2,
-            &mut self.tgt,
-            &mut self.g,
-            &mut self.x,
-            &mut self.shift,
-            &mut self.mid,
-        );
+        let (c1, c2, tgt, g, x, shift, mid) =
+            (&mut self.c1, &mut self.c2, &mut self.tgt, &mut self.g, &mut self.x, &mut self.shift, &mut self.mid);
         for (k, &id) in self.ids.iter().enumerate() {
             let i = k + 1;
             let pi = &cur[i * m..(i + 1) * m];
@@ -270,11 +235,7 @@ impl ForceField {
             };
             // midpoint and half length of the segment (the point itself without segments)
             for d in 0..m {
-                mid[d] = if seg {
-                    0.5 * (pi[d] + cur[(i + 1) * m + d])
-                } else {
-                    pi[d]
-                };
+                mid[d] = if seg { 0.5 * (pi[d] + cur[(i + 1) * m + d]) } else { pi[d] };
             }
             let half = 0.5 * len;
             for o in obstacles {
@@ -292,9 +253,7 @@ impl ForceField {
                     // (s(p) + s(q) - |pq|) / 2: far segments skip the golden-section search of
                     // boxes, capsules and meshes (an exact skip, the repulsion there is zero
                     // anyway; spheres have a closed form).
-                    if !matches!(o, Obstacle::Sphere { .. })
-                        && 0.5 * (o.distance(pi) + o.distance(q) - len) - p.margin >= p.influence
-                    {
+                    if !matches!(o, Obstacle::Sphere { .. }) && 0.5 * (o.distance(pi) + o.distance(q) - len) - p.margin >= p.influence {
                         continue;
                     }
                     let (ds, t) = o.segment_distance(pi, q);
@@ -320,11 +279,7 @@ impl ForceField {
                 }
             }
             let sn = shift.iter().map(|v| v * v).sum::<f64>().sqrt();
-            let scale = if sn > p.max_step {
-                p.max_step / sn
-            } else {
-                1.0
-            };
+            let scale = if sn > p.max_step { p.max_step / sn } else { 1.0 };
             for d in 0..m {
                 c1[d] += scale * shift[d];
             }
@@ -361,12 +316,7 @@ impl ForceField {
             }
         }
         self.solver.solve_into(&mut self.next)?;
-        let motion = self
-            .cur
-            .iter()
-            .zip(&self.next)
-            .map(|(a, b)| (a - b).abs())
-            .fold(0.0, f64::max);
+        let motion = self.cur.iter().zip(&self.next).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
         std::mem::swap(&mut self.cur, &mut self.next);
         Ok(motion)
     }

@@ -37,11 +37,7 @@ pub struct ConvexMesh {
 impl ConvexMesh {
     /// `p - offset` as a parry point.
     fn local(&self, p: &[f64]) -> DVec3 {
-        DVec3::new(
-            p[0] - self.offset[0],
-            p[1] - self.offset[1],
-            p[2] - self.offset[2],
-        )
+        DVec3::new(p[0] - self.offset[0], p[1] - self.offset[1], p[2] - self.offset[2])
     }
 }
 
@@ -85,11 +81,7 @@ fn seg_param(p: &[f64], a: &[f64], b: &[f64]) -> f64 {
         ab2 += e * e;
         ap_ab += (p[k] - a[k]) * e;
     }
-    if ab2 > 0.0 {
-        (ap_ab / ab2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    }
+    if ab2 > 0.0 { (ap_ab / ab2).clamp(0.0, 1.0) } else { 0.0 }
 }
 
 impl Obstacle {
@@ -99,54 +91,32 @@ impl Obstacle {
     }
     /// Axis-aligned box, validated.
     pub fn cuboid(c: &[f64], h: &[f64]) -> Result<Self> {
-        Self::Box {
-            c: c.to_vec(),
-            h: h.to_vec(),
-        }
-        .validated()
+        Self::Box { c: c.to_vec(), h: h.to_vec() }.validated()
     }
     /// Capsule, validated.
     pub fn capsule(a: &[f64], b: &[f64], r: f64) -> Result<Self> {
-        Self::Capsule {
-            a: a.to_vec(),
-            b: b.to_vec(),
-            r,
-        }
-        .validated()
+        Self::Capsule { a: a.to_vec(), b: b.to_vec(), r }.validated()
     }
 
     /// Convex hull of `points (k, 3)`, validated: finite, at least 4 points not all in one
     /// plane (parry's hull of a degenerate set is rejected as `InvalidObstacle`).
     pub fn convex_mesh(points: &[f64]) -> Result<Self> {
         if !points.len().is_multiple_of(3) || points.len() < 12 {
-            return Err(PlanError::InvalidObstacle {
-                reason: "convex mesh needs (k, 3) points with k >= 4",
-            });
+            return Err(PlanError::InvalidObstacle { reason: "convex mesh needs (k, 3) points with k >= 4" });
         }
         if !finite(points) {
-            return Err(PlanError::InvalidObstacle {
-                reason: "convex mesh points must be finite",
-            });
+            return Err(PlanError::InvalidObstacle { reason: "convex mesh points must be finite" });
         }
-        let pts: Vec<DVec3> = points
-            .chunks_exact(3)
-            .map(|c| DVec3::new(c[0], c[1], c[2]))
-            .collect();
-        let hull = ConvexPolyhedron::from_convex_hull(&pts).ok_or(PlanError::InvalidObstacle {
-            reason: "degenerate convex mesh (points coplanar, collinear or coincident)",
-        })?;
+        let pts: Vec<DVec3> = points.chunks_exact(3).map(|c| DVec3::new(c[0], c[1], c[2])).collect();
+        let hull = ConvexPolyhedron::from_convex_hull(&pts)
+            .ok_or(PlanError::InvalidObstacle { reason: "degenerate convex mesh (points coplanar, collinear or coincident)" })?;
         // A flat hull has no interior: reject it like a zero-size box.
-        let (lo, hi) = pts.iter().fold(
-            (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY)),
-            |(a, b), p| (a.min(*p), b.max(*p)),
-        );
+        let (lo, hi) = pts.iter().fold((DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY)), |(a, b), p| (a.min(*p), b.max(*p)));
         let scale = (hi - lo).length().max(1e-300);
         let c = pts.iter().fold(DVec3::ZERO, |a, p| a + *p) / pts.len() as f64;
         let depth = -hull.project_local_point(c, false).point.distance(c);
         if hull.points().len() < 4 || -depth < 1e-9 * scale {
-            return Err(PlanError::InvalidObstacle {
-                reason: "degenerate convex mesh (points coplanar, collinear or coincident)",
-            });
+            return Err(PlanError::InvalidObstacle { reason: "degenerate convex mesh (points coplanar, collinear or coincident)" });
         }
         let vertices: Vec<f64> = hull.points().iter().flat_map(|v| [v.x, v.y, v.z]).collect();
         let k = (vertices.len() / 3) as f64;
@@ -156,25 +126,14 @@ impl Obstacle {
                 centre[d] += v[d] / k;
             }
         }
-        let radius = vertices
-            .chunks_exact(3)
-            .map(|v| norm_diff(v, &centre))
-            .fold(0.0, f64::max);
-        Ok(Self::ConvexMesh(ConvexMesh {
-            vertices,
-            shape: Arc::new(hull),
-            offset: [0.0; 3],
-            ball: (centre, radius),
-        }))
+        let radius = vertices.chunks_exact(3).map(|v| norm_diff(v, &centre)).fold(0.0, f64::max);
+        Ok(Self::ConvexMesh(ConvexMesh { vertices, shape: Arc::new(hull), offset: [0.0; 3], ball: (centre, radius) }))
     }
 
     fn validated(self) -> Result<Self> {
         let m = self.dim();
         if m != 2 && m != 3 {
-            return Err(PlanError::DimensionMismatch {
-                expected: 3,
-                got: m,
-            });
+            return Err(PlanError::DimensionMismatch { expected: 3, got: m });
         }
         let bad = |reason| Err(PlanError::InvalidObstacle { reason });
         match &self {
@@ -256,9 +215,7 @@ impl Obstacle {
             }
             Obstacle::Capsule { a, b, r } => {
                 let t = seg_param(p, a, b);
-                let d: f64 = (0..p.len())
-                    .map(|k| (p[k] - a[k] - t * (b[k] - a[k])).powi(2))
-                    .sum();
+                let d: f64 = (0..p.len()).map(|k| (p[k] - a[k] - t * (b[k] - a[k])).powi(2)).sum();
                 d.sqrt() - r
             }
             Obstacle::ConvexMesh(mesh) => {
@@ -299,11 +256,7 @@ impl Obstacle {
             Obstacle::ConvexMesh(mesh) => {
                 let q = mesh.local(p);
                 let proj = mesh.shape.project_local_point(q, false);
-                let v = if proj.is_inside {
-                    proj.point - q
-                } else {
-                    q - proj.point
-                };
+                let v = if proj.is_inside { proj.point - q } else { q - proj.point };
                 let d = v.length();
                 if d > 0.0 {
                     grad.copy_from_slice(&[v.x / d, v.y / d, v.z / d]);
@@ -343,17 +296,10 @@ impl Obstacle {
     pub fn support(&self, u: &[f64]) -> f64 {
         match self {
             Obstacle::Sphere { c, r } => dot(u, c) + r * norm(u),
-            Obstacle::Box { c, h } => {
-                dot(u, c) + u.iter().zip(h).map(|(x, y)| x.abs() * y).sum::<f64>()
-            }
+            Obstacle::Box { c, h } => dot(u, c) + u.iter().zip(h).map(|(x, y)| x.abs() * y).sum::<f64>(),
             Obstacle::Capsule { a, b, r } => dot(u, a).max(dot(u, b)) + r * norm(u),
             Obstacle::ConvexMesh(mesh) => {
-                dot(u, &mesh.offset)
-                    + mesh
-                        .vertices
-                        .chunks_exact(3)
-                        .map(|v| dot(u, v))
-                        .fold(f64::NEG_INFINITY, f64::max)
+                dot(u, &mesh.offset) + mesh.vertices.chunks_exact(3).map(|v| dot(u, v)).fold(f64::NEG_INFINITY, f64::max)
             }
         }
     }
@@ -369,9 +315,7 @@ impl Obstacle {
         let m = p.len();
         if let Obstacle::Sphere { c, r } = self {
             let t = seg_param(c, p, q);
-            let d2: f64 = (0..m)
-                .map(|k| (p[k] + t * (q[k] - p[k]) - c[k]).powi(2))
-                .sum();
+            let d2: f64 = (0..m).map(|k| (p[k] + t * (q[k] - p[k]) - c[k]).powi(2)).sum();
             return (d2.sqrt() - r, t);
         }
         if let Obstacle::Capsule { a, b, r } = self {
@@ -423,10 +367,7 @@ impl Obstacle {
 
 /// Minimum signed distance of point `p` to a set of obstacles (`+inf` if empty).
 pub fn min_distance(obstacles: &[Obstacle], p: &[f64]) -> f64 {
-    obstacles
-        .iter()
-        .map(|o| o.distance(p))
-        .fold(f64::INFINITY, f64::min)
+    obstacles.iter().map(|o| o.distance(p)).fold(f64::INFINITY, f64::min)
 }
 
 /// Minimum signed distance of the polyline `points (n, m)` (segments included) to the obstacles.
@@ -482,11 +423,7 @@ fn segment_segment(p: &[f64], q: &[f64], a: &[f64], b: &[f64]) -> (f64, f64) {
         } else {
             let bb = dot3(&d1, &d2);
             let denom = aa * ee - bb * bb;
-            let mut s = if denom > 0.0 {
-                ((bb * f - c * ee) / denom).clamp(0.0, 1.0)
-            } else {
-                0.0
-            };
+            let mut s = if denom > 0.0 { ((bb * f - c * ee) / denom).clamp(0.0, 1.0) } else { 0.0 };
             let mut t = (bb * s + f) / ee;
             if t < 0.0 {
                 t = 0.0;
@@ -507,9 +444,5 @@ fn segment_segment(p: &[f64], q: &[f64], a: &[f64], b: &[f64]) -> (f64, f64) {
 }
 
 fn norm_diff(a: &[f64], b: &[f64]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y) * (x - y))
-        .sum::<f64>()
-        .sqrt()
+    a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum::<f64>().sqrt()
 }

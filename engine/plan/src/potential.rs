@@ -39,33 +39,18 @@ pub struct PotentialResult {
 }
 
 /// Runs the tracker along `reference`.
-pub fn potential_field(
-    reference: &Trajectory,
-    obstacles: &[Obstacle],
-    p: &PotentialParams,
-) -> Result<PotentialResult> {
+pub fn potential_field(reference: &Trajectory, obstacles: &[Obstacle], p: &PotentialParams) -> Result<PotentialResult> {
     let (n, m) = (reference.len(), reference.dim());
     for (name, v) in [("kr", p.kr), ("d0", p.d0), ("max_step", p.max_step)] {
         if !(v.is_finite() && v > 0.0) {
-            return Err(PlanError::InvalidParameter {
-                name,
-                value: v,
-                reason: "must be finite and > 0",
-            });
+            return Err(PlanError::InvalidParameter { name, value: v, reason: "must be finite and > 0" });
         }
     }
     if !(p.ka.is_finite() && (0.0..=1.0).contains(&p.ka)) {
-        return Err(PlanError::InvalidParameter {
-            name: "ka",
-            value: p.ka,
-            reason: "must be in [0, 1]",
-        });
+        return Err(PlanError::InvalidParameter { name: "ka", value: p.ka, reason: "must be in [0, 1]" });
     }
     if let Some(o) = obstacles.iter().find(|o| o.dim() != m) {
-        return Err(PlanError::DimensionMismatch {
-            expected: m,
-            got: o.dim(),
-        });
+        return Err(PlanError::DimensionMismatch { expected: m, got: o.dim() });
     }
     let r = reference.points();
     let mut out = r.to_vec();
@@ -84,24 +69,11 @@ pub fn potential_field(
             }
         }
         let norm = push.iter().map(|x| x * x).sum::<f64>().sqrt();
-        let s = if norm > p.max_step {
-            p.max_step / norm
-        } else {
-            1.0
-        };
+        let s = if norm > p.max_step { p.max_step / norm } else { 1.0 };
         for k in 0..m {
-            out[i * m + k] = prev[k]
-                + (r[i * m + k] - r[(i - 1) * m + k])
-                + p.ka * (r[(i - 1) * m + k] - prev[k])
-                + s * push[k];
+            out[i * m + k] = prev[k] + (r[i * m + k] - r[(i - 1) * m + k]) + p.ka * (r[(i - 1) * m + k] - prev[k]) + s * push[k];
         }
     }
-    let end_error = (0..m)
-        .map(|k| (out[(n - 1) * m + k] - r[(n - 1) * m + k]).powi(2))
-        .sum::<f64>()
-        .sqrt();
-    Ok(PotentialResult {
-        path: Trajectory::new(out, reference.times().to_vec(), m)?,
-        end_error,
-    })
+    let end_error = (0..m).map(|k| (out[(n - 1) * m + k] - r[(n - 1) * m + k]).powi(2)).sum::<f64>().sqrt();
+    Ok(PotentialResult { path: Trajectory::new(out, reference.times().to_vec(), m)?, end_error })
 }

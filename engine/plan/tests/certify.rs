@@ -38,10 +38,7 @@ fn sphere_on_a_straight_line_is_certified_clear() {
         let mut c = vec![0.0; m];
         c[1] = -0.02;
         let obs = [Obstacle::sphere(&c, 0.2).unwrap()];
-        let p = HullParams {
-            clearance: 0.02,
-            ..HullParams::default()
-        };
+        let p = HullParams { clearance: 0.02, ..HullParams::default() };
         let res = avoid_hull(&r, &obs, &p).unwrap();
         let fine = fine_clearance(&r, &res, &obs);
         let pts = res.trajectory.points();
@@ -58,27 +55,12 @@ fn sphere_on_a_straight_line_is_certified_clear() {
         assert!(end < 1e-9);
         // Without shifting rounds the result is not certified and says why: the two segments
         // around x = 0 (of 8 on [-1, 1]) overlap the sphere.
-        let none = avoid_hull(
-            &r,
-            &obs,
-            &HullParams {
-                iterations: 0,
-                ..p.clone()
-            },
-        )
-        .unwrap();
+        let none = avoid_hull(&r, &obs, &HullParams { iterations: 0, ..p.clone() }).unwrap();
         assert!(!none.certified);
         let segments: Vec<usize> = none.violations.iter().map(|v| v.segment).collect();
         println!("m = {m}: no rounds: {:?}", none.violations);
-        assert!(
-            segments.contains(&3) && segments.contains(&4),
-            "{segments:?}"
-        );
-        assert!(
-            none.violations
-                .iter()
-                .all(|v| v.obstacle == 0 && v.gap < 0.0)
-        );
+        assert!(segments.contains(&3) && segments.contains(&4), "{segments:?}");
+        assert!(none.violations.iter().all(|v| v.obstacle == 0 && v.gap < 0.0));
     }
 }
 
@@ -86,22 +68,10 @@ fn sphere_on_a_straight_line_is_certified_clear() {
 fn bad_parameters() {
     let r = line(21, 2);
     let obs = [Obstacle::sphere(&[1.0, 0.0], 0.1).unwrap()];
-    assert!(matches!(
-        avoid_hull(&r, &obs, &HullParams::default()),
-        Err(PlanError::EndpointInCollision { which: "goal", .. })
-    ));
-    let p = HullParams {
-        eta: 1.0,
-        ..HullParams::default()
-    };
-    assert!(matches!(
-        avoid_hull(&r, &[], &p),
-        Err(PlanError::InvalidParameter { name: "eta", .. })
-    ));
-    let p = HullParams {
-        segments: 0,
-        ..HullParams::default()
-    };
+    assert!(matches!(avoid_hull(&r, &obs, &HullParams::default()), Err(PlanError::EndpointInCollision { which: "goal", .. })));
+    let p = HullParams { eta: 1.0, ..HullParams::default() };
+    assert!(matches!(avoid_hull(&r, &[], &p), Err(PlanError::InvalidParameter { name: "eta", .. })));
+    let p = HullParams { segments: 0, ..HullParams::default() };
     assert!(avoid_hull(&r, &[], &p).is_err());
 }
 
@@ -109,8 +79,7 @@ fn obstacle(m: usize) -> impl Strategy<Value = Obstacle> {
     let v = move || prop::collection::vec(-0.8f64..0.8, m);
     prop_oneof![
         (v(), 0.05f64..0.3).prop_map(|(c, r)| Obstacle::sphere(&c, r).unwrap()),
-        (v(), prop::collection::vec(0.03f64..0.25, m))
-            .prop_map(|(c, h)| Obstacle::cuboid(&c, &h).unwrap()),
+        (v(), prop::collection::vec(0.03f64..0.25, m)).prop_map(|(c, h)| Obstacle::cuboid(&c, &h).unwrap()),
         (v(), v(), 0.03f64..0.2).prop_map(|(a, b, r)| Obstacle::capsule(&a, &b, r).unwrap()),
     ]
 }

@@ -12,10 +12,7 @@ use mimic_plan::rrt::{AlwaysValid, LaplacianParams, LteMetric, laplacian_rrt_sta
 fn laplacian_rrt_star_beats_the_potential_field_in_d_sum() {
     let (reference, scene) = common::cup_scene();
     let parry = ParryScene::new(scene.obstacles(), 3).unwrap();
-    assert!(
-        parry.first_violation(reference.points(), 0.0).is_some(),
-        "the demo hits the books"
-    );
+    assert!(parry.first_violation(reference.points(), 0.0).is_some(), "the demo hits the books");
     // Table 2.4: n_r = 1000, w1 = 0.1, w2 = 1, phi_r = 1e-4, kappa_r = 0.6, sigma_r = 10.
     let mut params = LaplacianParams::biased(1000, 0.02, 0);
     params.phi_r = 1e-4;
@@ -24,24 +21,13 @@ fn laplacian_rrt_star_beats_the_potential_field_in_d_sum() {
     let mut d_lap = Vec::new();
     for seed in 0..5 {
         params.seed = seed;
-        let r = laplacian_rrt_star(&reference, &scene, &params, &mut AlwaysValid)
-            .expect("Table 2.4 parameters find a path");
+        let r = laplacian_rrt_star(&reference, &scene, &params, &mut AlwaysValid).expect("Table 2.4 parameters find a path");
         assert!(parry.first_violation(r.path.points(), 0.0).is_none());
         d_lap.push(r.d_sum);
     }
     // The collision-free setting with the lowest d_sum of a 96-point gain grid
     // (k_r 0.2-2, d_0 0.03/0.05, k_a 0.1-0.5, max_step 0.01-0.05; see docs/planning.md).
-    let pf = potential_field(
-        &reference,
-        scene.obstacles(),
-        &PotentialParams {
-            kr: 1.0,
-            d0: 0.05,
-            ka: 0.2,
-            max_step: 0.05,
-        },
-    )
-    .unwrap();
+    let pf = potential_field(&reference, scene.obstacles(), &PotentialParams { kr: 1.0, d0: 0.05, ka: 0.2, max_step: 0.05 }).unwrap();
     let end_error = pf.end_error;
     let pf = pf.path;
     let metric = LteMetric::new(&reference, 0.1, 1.0, 1).unwrap();

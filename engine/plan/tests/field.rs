@@ -6,9 +6,7 @@ use mimic_plan::obstacle::polyline_clearance;
 use mimic_plan::{Obstacle, PlanError};
 
 fn line(n: usize) -> Trajectory {
-    let pts: Vec<f64> = (0..n)
-        .flat_map(|i| [-1.0 + 2.0 * i as f64 / (n - 1) as f64, 0.0])
-        .collect();
+    let pts: Vec<f64> = (0..n).flat_map(|i| [-1.0 + 2.0 * i as f64 / (n - 1) as f64, 0.0]).collect();
     Trajectory::equitemporal(pts, 2, 0.01).unwrap()
 }
 
@@ -41,9 +39,7 @@ fn straight_line_goes_around_a_sphere_locally_with_exact_ends() {
         let pts = out.trajectory.points();
         let clear = polyline_clearance(&obs, pts, 2);
         let start = (pts[0] - -1.0f64).abs().max(pts[1].abs());
-        let goal = (pts[2 * (n - 1)] - 1.0)
-            .abs()
-            .max(pts[2 * (n - 1) + 1].abs());
+        let goal = (pts[2 * (n - 1)] - 1.0).abs().max(pts[2 * (n - 1) + 1].abs());
         // points farther than 0.55 from the obstacle centre (0.25 + margin + influence + 0.15)
         let mut far = 0.0f64;
         for i in 0..n {
@@ -72,32 +68,14 @@ fn straight_line_goes_around_a_sphere_locally_with_exact_ends() {
 fn bad_input_gives_errors() {
     let r = line(21);
     let inside = [Obstacle::sphere(&[-1.0, 0.0], 0.1).unwrap()];
-    assert!(matches!(
-        avoid(&r, &inside, &FieldParams::default()),
-        Err(PlanError::EndpointInCollision { which: "start", .. })
-    ));
+    assert!(matches!(avoid(&r, &inside, &FieldParams::default()), Err(PlanError::EndpointInCollision { which: "start", .. })));
     let obs = [Obstacle::sphere(&[0.0, 0.0, 0.0], 0.1).unwrap()];
-    assert!(matches!(
-        avoid(&r, &obs, &FieldParams::default()),
-        Err(PlanError::DimensionMismatch { .. })
-    ));
-    let p = FieldParams {
-        beta: f64::NAN,
-        ..FieldParams::default()
-    };
-    assert!(matches!(
-        avoid(&r, &[], &p),
-        Err(PlanError::InvalidParameter { name: "beta", .. })
-    ));
+    assert!(matches!(avoid(&r, &obs, &FieldParams::default()), Err(PlanError::DimensionMismatch { .. })));
+    let p = FieldParams { beta: f64::NAN, ..FieldParams::default() };
+    assert!(matches!(avoid(&r, &[], &p), Err(PlanError::InvalidParameter { name: "beta", .. })));
     // no obstacles: reference returned
     let out = avoid(&r, &[], &FieldParams::default()).unwrap();
-    let dev = out
-        .trajectory
-        .points()
-        .iter()
-        .zip(r.points())
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, f64::max);
+    let dev = out.trajectory.points().iter().zip(r.points()).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
     assert!(dev < 1e-9, "{dev}");
 }
 
@@ -116,51 +94,24 @@ fn segment_distances_stop_the_path_slipping_through_a_small_obstacle() {
         iterations: 3000,
         ..FieldParams::default()
     };
-    let point = avoid(
-        &r,
-        &obs,
-        &FieldParams {
-            segment_distance: false,
-            ..base.clone()
-        },
-    )
-    .unwrap();
-    let seg = avoid(
-        &r,
-        &obs,
-        &FieldParams {
-            segment_distance: true,
-            ..base
-        },
-    )
-    .unwrap();
+    let point = avoid(&r, &obs, &FieldParams { segment_distance: false, ..base.clone() }).unwrap();
+    let seg = avoid(&r, &obs, &FieldParams { segment_distance: true, ..base }).unwrap();
     let cp = polyline_clearance(&obs, point.trajectory.points(), 2);
     let cs = polyline_clearance(&obs, seg.trajectory.points(), 2);
     println!("slip-through: polyline clearance unmodified {cp:.4}, modified (d_hat) {cs:.4}");
-    assert!(
-        cp < 0.0,
-        "the unmodified scheme sees no sample near the obstacle"
-    );
+    assert!(cp < 0.0, "the unmodified scheme sees no sample near the obstacle");
     assert!(cs >= 0.0, "{cs}");
 }
 
 #[test]
 fn laplacian_blending_and_bounded_attraction_keep_clearance_in_3d() {
     let n = 101;
-    let pts: Vec<f64> = (0..n)
-        .flat_map(|i| [-1.0 + 2.0 * i as f64 / (n - 1) as f64, 0.0, 0.0])
-        .collect();
+    let pts: Vec<f64> = (0..n).flat_map(|i| [-1.0 + 2.0 * i as f64 / (n - 1) as f64, 0.0, 0.0]).collect();
     let r = Trajectory::equitemporal(pts, 3, 0.01).unwrap();
-    let obs = [
-        Obstacle::sphere(&[0.0, -0.02, 0.01], 0.2).unwrap(),
-        Obstacle::capsule(&[0.5, -0.3, 0.3], &[0.5, 0.05, -0.3], 0.05).unwrap(),
-    ];
+    let obs =
+        [Obstacle::sphere(&[0.0, -0.02, 0.01], 0.2).unwrap(), Obstacle::capsule(&[0.5, -0.3, 0.3], &[0.5, 0.05, -0.3], 0.05).unwrap()];
     for (zeta, eps) in [(0.0, None), (0.3, Some(0.02))] {
-        let p = FieldParams {
-            zeta,
-            epsilon: eps,
-            ..params(0.05)
-        };
+        let p = FieldParams { zeta, epsilon: eps, ..params(0.05) };
         let out = avoid(&r, &obs, &p).unwrap();
         let pts = out.trajectory.points();
         let clear = polyline_clearance(&obs, pts, 3);
@@ -170,10 +121,7 @@ fn laplacian_blending_and_bounded_attraction_keep_clearance_in_3d() {
             .chain(pts[3 * (n - 1)..].iter().zip(r.point(n - 1)))
             .map(|(a, b)| (a - b).abs())
             .fold(0.0, f64::max);
-        println!(
-            "3D zeta = {zeta}, eps = {eps:?}: clearance {clear:.4}, end error {ends:.1e}, iterations {}",
-            out.iterations
-        );
+        println!("3D zeta = {zeta}, eps = {eps:?}: clearance {clear:.4}, end error {ends:.1e}, iterations {}", out.iterations);
         assert!(clear >= 0.05 - 1e-9, "{clear}");
         assert!(ends < 1e-5);
     }
@@ -194,33 +142,11 @@ fn sinusoid_lte_keeps_the_shape_elastic_strips_flatten_it() {
     let r = Trajectory::equitemporal(pts, 2, 0.01).unwrap();
     let obs = [Obstacle::sphere(&[0.25, 0.05], 0.1).unwrap()];
     let lte = avoid(&r, &obs, &params(0.05)).unwrap().trajectory;
-    let es = elastic_strips(
-        &r,
-        &obs,
-        &ElasticParams {
-            kc: 0.05,
-            kr: 0.02,
-            d0: 0.15,
-            iterations: 20000,
-        },
-    )
-    .unwrap();
+    let es = elastic_strips(&r, &obs, &ElasticParams { kc: 0.05, kr: 0.02, d0: 0.15, iterations: 20000 }).unwrap();
     let amp = |t: &Trajectory| t.points().chunks(2).map(|p| p[1].abs()).fold(0.0, f64::max);
-    let far_amp = |t: &Trajectory| {
-        t.points()
-            .chunks(2)
-            .filter(|p| p[0] < -0.2)
-            .map(|p| p[1].abs())
-            .fold(0.0, f64::max)
-    };
-    let (e_lte, e_es) = (
-        e2(&r, &lte, Umbrella::Uniform).unwrap(),
-        e2(&r, &es, Umbrella::Uniform).unwrap(),
-    );
-    let (c_lte, c_es) = (
-        polyline_clearance(&obs, lte.points(), 2),
-        polyline_clearance(&obs, es.points(), 2),
-    );
+    let far_amp = |t: &Trajectory| t.points().chunks(2).filter(|p| p[0] < -0.2).map(|p| p[1].abs()).fold(0.0, f64::max);
+    let (e_lte, e_es) = (e2(&r, &lte, Umbrella::Uniform).unwrap(), e2(&r, &es, Umbrella::Uniform).unwrap());
+    let (c_lte, c_es) = (polyline_clearance(&obs, lte.points(), 2), polyline_clearance(&obs, es.points(), 2));
     println!(
         "sinusoid (amplitude 0.2): LTE amplitude {:.3} (x < -0.2: {:.3}), E2 {e_lte:.3e}, clearance {c_lte:.3}; Elastic Strips amplitude {:.3} (x < -0.2: {:.3}), E2 {e_es:.3e}, clearance {c_es:.3}",
         amp(&lte),
@@ -228,10 +154,7 @@ fn sinusoid_lte_keeps_the_shape_elastic_strips_flatten_it() {
         amp(&es),
         far_amp(&es)
     );
-    assert!(
-        far_amp(&lte) > 0.19,
-        "LTE keeps the waves away from the obstacle"
-    );
+    assert!(far_amp(&lte) > 0.19, "LTE keeps the waves away from the obstacle");
     assert!(far_amp(&es) < 0.1, "Elastic Strips flatten them");
     assert!(e_lte < e_es);
 }
@@ -261,36 +184,10 @@ fn fig2_9_parameters_both_clear_elastic_strips_flatten_the_sinusoid() {
             .collect();
         let r = Trajectory::equitemporal(pts, 2, 0.01).unwrap();
         let obs = [Obstacle::sphere(&[22.5, a - 0.3], 1.5).unwrap()];
-        let lte = avoid(
-            &r,
-            &obs,
-            &FieldParams {
-                iterations: 5000,
-                ..FieldParams::default()
-            },
-        )
-        .unwrap()
-        .trajectory;
-        let es = elastic_strips(
-            &r,
-            &obs,
-            &ElasticParams {
-                iterations: 20_000,
-                ..ElasticParams::default()
-            },
-        )
-        .unwrap();
-        let far = |t: &Trajectory| {
-            t.points()
-                .chunks(2)
-                .filter(|p| p[0] < 12.0)
-                .map(|p| p[1].abs())
-                .fold(0.0, f64::max)
-        };
-        let (c_lte, c_es) = (
-            polyline_clearance(&obs, lte.points(), 2),
-            polyline_clearance(&obs, es.points(), 2),
-        );
+        let lte = avoid(&r, &obs, &FieldParams { iterations: 5000, ..FieldParams::default() }).unwrap().trajectory;
+        let es = elastic_strips(&r, &obs, &ElasticParams { iterations: 20_000, ..ElasticParams::default() }).unwrap();
+        let far = |t: &Trajectory| t.points().chunks(2).filter(|p| p[0] < 12.0).map(|p| p[1].abs()).fold(0.0, f64::max);
+        let (c_lte, c_es) = (polyline_clearance(&obs, lte.points(), 2), polyline_clearance(&obs, es.points(), 2));
         let spec = OperatorSpec::laplacian();
         let (e1_lte, e1_es) = (e1(&r, &lte, &spec).unwrap(), e1(&r, &es, &spec).unwrap());
         println!(
@@ -302,11 +199,7 @@ fn fig2_9_parameters_both_clear_elastic_strips_flatten_the_sinusoid() {
         assert!(e1_lte < 1e-2 * e1_es, "{shape}: E1 {e1_lte} vs {e1_es}");
         if a > 0.0 {
             assert!(far(&lte) > 0.9 * a, "LTE keeps the waves: {}", far(&lte));
-            assert!(
-                far(&es) < 0.1 * a,
-                "Elastic Strips flatten them: {}",
-                far(&es)
-            );
+            assert!(far(&es) < 0.1 * a, "Elastic Strips flatten them: {}", far(&es));
         }
     }
 }

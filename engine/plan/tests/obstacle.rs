@@ -9,11 +9,7 @@ fn shapes(m: usize) -> Vec<Obstacle> {
     let c = vec![0.3; m];
     let h: Vec<f64> = (0..m).map(|k| 0.2 + 0.1 * k as f64).collect();
     let b: Vec<f64> = (0..m).map(|k| if k == 0 { 1.0 } else { -0.4 }).collect();
-    vec![
-        Obstacle::sphere(&c, 0.5).unwrap(),
-        Obstacle::cuboid(&c, &h).unwrap(),
-        Obstacle::capsule(&c, &b, 0.25).unwrap(),
-    ]
+    vec![Obstacle::sphere(&c, 0.5).unwrap(), Obstacle::cuboid(&c, &h).unwrap(), Obstacle::capsule(&c, &b, 0.25).unwrap()]
 }
 
 #[test]
@@ -41,11 +37,7 @@ fn gradient_matches_finite_differences() {
                 if (fdn - 1.0).abs() > 1e-4 {
                     continue;
                 }
-                let err = g
-                    .iter()
-                    .zip(&fd)
-                    .map(|(a, b)| (a - b).abs())
-                    .fold(0.0, f64::max);
+                let err = g.iter().zip(&fd).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
                 worst = worst.max(err);
                 checked += 1;
             }
@@ -79,10 +71,7 @@ fn distance_is_zero_on_surface_and_support_matches_sampling() {
                 let h = o.support(&u);
                 assert!(best <= h + 1e-12, "support below a member point");
                 let un = u.iter().map(|x| x * x).sum::<f64>().sqrt();
-                assert!(
-                    h - best < 0.05 * un,
-                    "support far above sampled points: {h} vs {best}"
-                );
+                assert!(h - best < 0.05 * un, "support far above sampled points: {h} vs {best}");
             }
         }
     }
@@ -115,17 +104,11 @@ fn segment_distance_is_the_minimum_along_the_segment() {
 
 #[test]
 fn bad_obstacles_are_rejected() {
-    assert!(matches!(
-        Obstacle::sphere(&[0.0, f64::NAN], 1.0),
-        Err(PlanError::InvalidObstacle { .. })
-    ));
+    assert!(matches!(Obstacle::sphere(&[0.0, f64::NAN], 1.0), Err(PlanError::InvalidObstacle { .. })));
     assert!(Obstacle::sphere(&[0.0, 0.0], 0.0).is_err());
     assert!(Obstacle::sphere(&[0.0, 0.0], -1.0).is_err());
     assert!(Obstacle::cuboid(&[0.0, 0.0], &[1.0]).is_err());
     assert!(Obstacle::cuboid(&[0.0, 0.0], &[1.0, 0.0]).is_err());
     assert!(Obstacle::capsule(&[0.0, 0.0], &[1.0, 0.0, 0.0], 1.0).is_err());
-    assert!(matches!(
-        Obstacle::sphere(&[0.0; 4], 1.0),
-        Err(PlanError::DimensionMismatch { .. })
-    ));
+    assert!(matches!(Obstacle::sphere(&[0.0; 4], 1.0), Err(PlanError::DimensionMismatch { .. })));
 }

@@ -3,9 +3,7 @@
 
 use mimic_lte::Trajectory;
 use mimic_plan::collide::ParryScene;
-use mimic_plan::rrt::{
-    AlwaysValid, LaplacianParams, RrtStarParams, Scene, laplacian_rrt_star, rrt_star,
-};
+use mimic_plan::rrt::{AlwaysValid, LaplacianParams, RrtStarParams, Scene, laplacian_rrt_star, rrt_star};
 use mimic_plan::{Obstacle, PlanError};
 use proptest::prelude::*;
 
@@ -35,12 +33,7 @@ fn obstacle(kind: u8, m: usize, c: &[f64], s: f64) -> Obstacle {
         (_, 3) => {
             // A random-ish tetrahedron-plus hull around c.
             let mut pts = Vec::new();
-            for (dx, dy, dz) in [
-                (1.0, 0.0, -0.5),
-                (-0.6, 0.8, -0.5),
-                (-0.6, -0.8, -0.5),
-                (0.0, 0.0, 1.0),
-            ] {
+            for (dx, dy, dz) in [(1.0, 0.0, -0.5), (-0.6, 0.8, -0.5), (-0.6, -0.8, -0.5), (0.0, 0.0, 1.0)] {
                 pts.extend_from_slice(&[c[0] + s * dx, c[1] + s * dy, c[2] + s * dz]);
             }
             Obstacle::convex_mesh(&pts).unwrap()
@@ -113,9 +106,7 @@ fn segment_distances_agree_with_parry() {
     let parry = ParryScene::new(&obstacles, 3).unwrap();
     let mut s = 11u64;
     let mut rnd = || {
-        s = s
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
+        s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
         (s >> 11) as f64 / (1u64 << 53) as f64
     };
     let mut worst = 0.0f64;
@@ -149,15 +140,8 @@ fn convex_mesh_cube_matches_the_box() {
     let (mut g1, mut g2) = ([0.0; 3], [0.0; 3]);
     for i in 0..500 {
         let t = i as f64 * 0.37;
-        let p = [
-            0.3 + 0.4 * t.sin(),
-            0.5 * (1.3 * t).cos(),
-            -0.1 + 0.4 * (0.7 * t).sin(),
-        ];
-        let (a, b) = (
-            mesh.distance_gradient(&p, &mut g1),
-            cube.distance_gradient(&p, &mut g2),
-        );
+        let p = [0.3 + 0.4 * t.sin(), 0.5 * (1.3 * t).cos(), -0.1 + 0.4 * (0.7 * t).sin()];
+        let (a, b) = (mesh.distance_gradient(&p, &mut g1), cube.distance_gradient(&p, &mut g2));
         assert!((a - b).abs() < 1e-9, "distance {a} vs {b} at {p:?}");
         if a > 1e-6 {
             for k in 0..3 {
@@ -188,22 +172,12 @@ fn translated_convex_mesh_matches_the_moved_box() {
     }
     let cube = Obstacle::cuboid(&t, &[0.1, 0.2, 0.15]).unwrap();
     let (mut g1, mut g2) = ([0.0; 3], [0.0; 3]);
-    let (pm, pc) = (
-        ParryScene::new(std::slice::from_ref(&mesh), 3).unwrap(),
-        ParryScene::new(std::slice::from_ref(&cube), 3).unwrap(),
-    );
+    let (pm, pc) = (ParryScene::new(std::slice::from_ref(&mesh), 3).unwrap(), ParryScene::new(std::slice::from_ref(&cube), 3).unwrap());
     let mut worst: f64 = 0.0;
     for i in 0..500 {
         let s = i as f64 * 0.37;
-        let p = [
-            t[0] + 0.4 * s.sin(),
-            t[1] + 0.5 * (1.3 * s).cos(),
-            t[2] + 0.4 * (0.7 * s).sin(),
-        ];
-        let (a, b) = (
-            mesh.distance_gradient(&p, &mut g1),
-            cube.distance_gradient(&p, &mut g2),
-        );
+        let p = [t[0] + 0.4 * s.sin(), t[1] + 0.5 * (1.3 * s).cos(), t[2] + 0.4 * (0.7 * s).sin()];
+        let (a, b) = (mesh.distance_gradient(&p, &mut g1), cube.distance_gradient(&p, &mut g2));
         worst = worst.max((a - b).abs());
         if a > 1e-6 {
             for k in 0..3 {
@@ -213,10 +187,7 @@ fn translated_convex_mesh_matches_the_moved_box() {
         let u = [s.cos(), s.sin(), 0.3];
         assert!((mesh.support(&u) - cube.support(&u)).abs() < 1e-12);
         let q = [p[0] - 0.3, p[1] + 0.2, p[2] - 0.1];
-        let (dm, dc) = (
-            pm.segment_distance(0, &p, &q),
-            pc.segment_distance(0, &p, &q),
-        );
+        let (dm, dc) = (pm.segment_distance(0, &p, &q), pc.segment_distance(0, &p, &q));
         assert!((dm - dc).abs() < 1e-4, "parry {dm} vs {dc}");
     }
     assert!(worst < 1e-9, "distance differs by {worst}");
@@ -229,115 +200,48 @@ fn bad_input_gives_typed_errors_never_a_hang() {
     let hi = [1.1, 0.5];
     let run = |obstacles: Vec<Obstacle>, it: usize| {
         let scene = Scene::new(obstacles, &lo, &hi, 0.0).unwrap();
-        laplacian_rrt_star(
-            &reference,
-            &scene,
-            &LaplacianParams::biased(it, 0.05, 0),
-            &mut AlwaysValid,
-        )
+        laplacian_rrt_star(&reference, &scene, &LaplacianParams::biased(it, 0.05, 0), &mut AlwaysValid)
     };
     // Start enclosed by an obstacle.
     let e = run(vec![Obstacle::sphere(&[0.0, 0.0], 0.05).unwrap()], 100).unwrap_err();
-    assert!(
-        matches!(e, PlanError::EndpointInCollision { which: "start", .. }),
-        "{e}"
-    );
+    assert!(matches!(e, PlanError::EndpointInCollision { which: "start", .. }), "{e}");
     // Goal enclosed.
     let g = reference.point(29).to_vec();
     let e = run(vec![Obstacle::sphere(&g, 0.05).unwrap()], 100).unwrap_err();
-    assert!(
-        matches!(e, PlanError::EndpointInCollision { which: "goal", .. }),
-        "{e}"
-    );
+    assert!(matches!(e, PlanError::EndpointInCollision { which: "goal", .. }), "{e}");
     // A wall across the whole box: no free path; the run ends after its iterations.
     let wall = Obstacle::cuboid(&[0.5, 0.0], &[0.02, 1.0]).unwrap();
     let t = std::time::Instant::now();
     let e = run(vec![wall.clone()], 3000).unwrap_err();
-    assert!(
-        matches!(
-            e,
-            PlanError::NoSolution {
-                iterations: 3000,
-                ..
-            }
-        ),
-        "{e}"
-    );
+    assert!(matches!(e, PlanError::NoSolution { iterations: 3000, .. }), "{e}");
     println!("walled-off: {e} after {:.3} s", t.elapsed().as_secs_f64());
     let scene = Scene::new(vec![wall], &lo, &hi, 0.0).unwrap();
-    let rrt = RrtStarParams {
-        iterations: 3000,
-        step: 0.05,
-        gamma: 1.0,
-        near_radius: 0.15,
-        goal_bias: 0.05,
-        seed: 0,
-    };
-    let e = rrt_star(
-        reference.point(0),
-        reference.point(29),
-        &scene,
-        &rrt,
-        &mut AlwaysValid,
-    )
-    .unwrap_err();
+    let rrt = RrtStarParams { iterations: 3000, step: 0.05, gamma: 1.0, near_radius: 0.15, goal_bias: 0.05, seed: 0 };
+    let e = rrt_star(reference.point(0), reference.point(29), &scene, &rrt, &mut AlwaysValid).unwrap_err();
     assert!(matches!(e, PlanError::NoSolution { .. }), "{e}");
     // A validity check that vetoes everything.
     let scene = Scene::new(vec![], &lo, &hi, 0.0).unwrap();
     let mut never = |_: &[f64], _: &[f64], _: usize| false;
-    let e = laplacian_rrt_star(
-        &reference,
-        &scene,
-        &LaplacianParams::biased(500, 0.05, 0),
-        &mut never,
-    )
-    .unwrap_err();
+    let e = laplacian_rrt_star(&reference, &scene, &LaplacianParams::biased(500, 0.05, 0), &mut never).unwrap_err();
     assert!(matches!(e, PlanError::NoSolution { .. }), "{e}");
     // Degenerate shapes.
-    assert!(matches!(
-        Obstacle::sphere(&[0.0, 0.0], 0.0),
-        Err(PlanError::InvalidObstacle { .. })
-    ));
-    assert!(matches!(
-        Obstacle::sphere(&[f64::NAN, 0.0], 0.1),
-        Err(PlanError::InvalidObstacle { .. })
-    ));
+    assert!(matches!(Obstacle::sphere(&[0.0, 0.0], 0.0), Err(PlanError::InvalidObstacle { .. })));
+    assert!(matches!(Obstacle::sphere(&[f64::NAN, 0.0], 0.1), Err(PlanError::InvalidObstacle { .. })));
     let flat = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0];
-    assert!(matches!(
-        Obstacle::convex_mesh(&flat),
-        Err(PlanError::InvalidObstacle { .. })
-    ));
-    assert!(matches!(
-        Obstacle::convex_mesh(&[0.0; 7]),
-        Err(PlanError::InvalidObstacle { .. })
-    ));
+    assert!(matches!(Obstacle::convex_mesh(&flat), Err(PlanError::InvalidObstacle { .. })));
+    assert!(matches!(Obstacle::convex_mesh(&[0.0; 7]), Err(PlanError::InvalidObstacle { .. })));
     // Bad box, margin, dimension mismatch.
-    assert!(matches!(
-        Scene::new(vec![], &[0.0, 1.0], &[1.0, 0.0], 0.0),
-        Err(PlanError::InvalidParameter { .. })
-    ));
-    assert!(matches!(
-        Scene::new(vec![], &lo, &hi, f64::NAN),
-        Err(PlanError::InvalidParameter { .. })
-    ));
+    assert!(matches!(Scene::new(vec![], &[0.0, 1.0], &[1.0, 0.0], 0.0), Err(PlanError::InvalidParameter { .. })));
+    assert!(matches!(Scene::new(vec![], &lo, &hi, f64::NAN), Err(PlanError::InvalidParameter { .. })));
     let s3 = Scene::new(vec![], &[0.0; 3], &[1.0; 3], 0.0).unwrap();
-    let e = laplacian_rrt_star(
-        &reference,
-        &s3,
-        &LaplacianParams::biased(10, 0.05, 0),
-        &mut AlwaysValid,
-    )
-    .unwrap_err();
+    let e = laplacian_rrt_star(&reference, &s3, &LaplacianParams::biased(10, 0.05, 0), &mut AlwaysValid).unwrap_err();
     assert!(matches!(e, PlanError::DimensionMismatch { .. }), "{e}");
     // NaN parameters.
     let scene = Scene::new(vec![], &lo, &hi, 0.0).unwrap();
     let mut p = LaplacianParams::biased(10, 0.05, 0);
     p.phi_r = f64::NAN;
     let e = laplacian_rrt_star(&reference, &scene, &p, &mut AlwaysValid).unwrap_err();
-    assert!(
-        matches!(e, PlanError::InvalidParameter { name: "phi_r", .. }),
-        "{e}"
-    );
+    assert!(matches!(e, PlanError::InvalidParameter { name: "phi_r", .. }), "{e}");
     let mut p = LaplacianParams::biased(10, 0.05, 0);
     p.near_radius = 0.0;
     assert!(laplacian_rrt_star(&reference, &scene, &p, &mut AlwaysValid).is_err());
@@ -345,15 +249,6 @@ fn bad_input_gives_typed_errors_never_a_hang() {
     assert!(Trajectory::equitemporal(vec![0.0, f64::NAN, 1.0, 1.0], 2, 0.1).is_err());
     // Start outside the box.
     let far = Trajectory::equitemporal(vec![5.0, 0.0, 0.5, 0.0, 1.0, 0.0], 2, 0.1).unwrap();
-    let e = laplacian_rrt_star(
-        &far,
-        &scene,
-        &LaplacianParams::biased(10, 0.05, 0),
-        &mut AlwaysValid,
-    )
-    .unwrap_err();
-    assert!(
-        matches!(e, PlanError::InvalidParameter { name: "start", .. }),
-        "{e}"
-    );
+    let e = laplacian_rrt_star(&far, &scene, &LaplacianParams::biased(10, 0.05, 0), &mut AlwaysValid).unwrap_err();
+    assert!(matches!(e, PlanError::InvalidParameter { name: "start", .. }), "{e}");
 }

@@ -38,13 +38,8 @@ fn parse_shot(v: &Value) -> Option<(TableState, Stroke)> {
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    let repeat = args
-        .iter()
-        .position(|a| a == "--repeat")
-        .and_then(|i| args.get(i + 1))
-        .and_then(|r| r.parse::<usize>().ok())
-        .unwrap_or(21)
-        .max(1);
+    let repeat =
+        args.iter().position(|a| a == "--repeat").and_then(|i| args.get(i + 1)).and_then(|r| r.parse::<usize>().ok()).unwrap_or(21).max(1);
     let mut input = String::new();
     if std::io::stdin().read_to_string(&mut input).is_err() {
         eprintln!("shots: could not read stdin");
@@ -75,12 +70,8 @@ fn main() {
         times.sort_by(f64::total_cmp);
         match result.expect("repeat >= 1") {
             Ok(o) => {
-                let fin: Vec<Value> = o
-                    .final_state
-                    .balls
-                    .iter()
-                    .map(|b| if b.on_table() { json!([b.pos[0], b.pos[1]]) } else { Value::Null })
-                    .collect();
+                let fin: Vec<Value> =
+                    o.final_state.balls.iter().map(|b| if b.on_table() { json!([b.pos[0], b.pos[1]]) } else { Value::Null }).collect();
                 out.push(json!({
                     "final": fin,
                     "events": o.events.len(),

@@ -25,8 +25,7 @@ pub use error::{PoolError, Result};
 pub use params::{PiecewiseFriction, RegressionPlane, ThesisParams};
 pub use resolve::{CONTACT_GAP, RESTING_SPEED, ball_energy};
 pub use table::{
-    Ball, BallId, BallMotion, N_BALLS, Pocket, RACK_GAP, ShotEvent, ShotOutcome, ShotSimulator,
-    Stroke, TableGeometry, TableState,
+    Ball, BallId, BallMotion, N_BALLS, Pocket, RACK_GAP, ShotEvent, ShotOutcome, ShotSimulator, Stroke, TableGeometry, TableState,
 };
 pub use thesis::{DEFAULT_MAX_EVENTS, Observer, ThesisPhysics};
 pub use tidy::{nearest_free_spot, tidy_rest_state};

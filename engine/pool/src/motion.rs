@@ -44,11 +44,7 @@ fn phi1(b: f64, t: f64) -> f64 {
 /// `integral_0^t phi1 = ((1 - e^{-bt})/b - t)/b` (-> -t^2/2 for b = 0), series near bt = 0.
 fn phi2(b: f64, t: f64) -> f64 {
     let x = b * t;
-    if x.abs() < 1e-3 {
-        t * t * (-0.5 + x / 6.0 - x * x / 24.0 + x * x * x / 120.0)
-    } else {
-        (-phi1(b, t) - t) / b
-    }
+    if x.abs() < 1e-3 { t * t * (-0.5 + x / 6.0 - x * x / 24.0 + x * x * x / 120.0) } else { (-phi1(b, t) - t) / b }
 }
 
 impl SpeedLaw {
@@ -176,11 +172,8 @@ impl Segment {
             seg.dir = [u[0] / us, u[1] / us];
             seg.s0 = us;
             seg.law = SpeedLaw::of(&p.sliding, us, 3.5 * p.g);
-            let (target, ends) = if us > p.sliding.threshold * (1.0 + 1e-9) {
-                (p.sliding.threshold, SegEnd::Branch)
-            } else {
-                (0.0, SegEnd::Stop)
-            };
+            let (target, ends) =
+                if us > p.sliding.threshold * (1.0 + 1e-9) { (p.sliding.threshold, SegEnd::Branch) } else { (0.0, SegEnd::Stop) };
             seg.ends = ends;
             move_end = seg.law.time_to(us, target);
             let dv = 2.0 / 7.0 * (target - us);
@@ -195,11 +188,8 @@ impl Segment {
             w[1] = b.vel[0] / radius;
             seg.s0 = vs;
             seg.law = SpeedLaw::of(&p.rolling, vs, p.g);
-            let (target, ends) = if vs > p.rolling.threshold * (1.0 + 1e-9) {
-                (p.rolling.threshold, SegEnd::Branch)
-            } else {
-                (0.0, SegEnd::Stop)
-            };
+            let (target, ends) =
+                if vs > p.rolling.threshold * (1.0 + 1e-9) { (p.rolling.threshold, SegEnd::Branch) } else { (0.0, SegEnd::Stop) };
             seg.ends = ends;
             move_end = seg.law.time_to(vs, target);
             seg.v_end = [seg.dir[0] * target, seg.dir[1] * target];
@@ -231,9 +221,7 @@ impl Segment {
     pub fn approaches(&self, n: [f64; 2]) -> bool {
         match self.phase {
             Phase::Rolling => n[0] * self.dir[0] + n[1] * self.dir[1] < 0.0,
-            Phase::Sliding => {
-                n[0] * self.v0[0] + n[1] * self.v0[1] < 0.0 || n[0] * self.v_end[0] + n[1] * self.v_end[1] < 0.0
-            }
+            Phase::Sliding => n[0] * self.v0[0] + n[1] * self.v0[1] < 0.0 || n[0] * self.v_end[0] + n[1] * self.v_end[1] < 0.0,
             Phase::Stationary | Phase::Spinning => false,
         }
     }
@@ -283,10 +271,7 @@ impl Segment {
                 let dv = 2.0 / 7.0 * (us - self.s0);
                 let dx = 2.0 / 7.0 * (self.law.distance(self.s0, tau) - self.s0 * tau);
                 (
-                    [
-                        self.r0[0] + self.v0[0] * tau + d[0] * dx,
-                        self.r0[1] + self.v0[1] * tau + d[1] * dx,
-                    ],
+                    [self.r0[0] + self.v0[0] * tau + d[0] * dx, self.r0[1] + self.v0[1] * tau + d[1] * dx],
                     [self.v0[0] + d[0] * dv, self.v0[1] + d[1] * dv],
                 )
             }

@@ -29,11 +29,7 @@ impl PiecewiseFriction {
     /// `(c, k)` of the branch that holds at speed `s` (a speed within 1e-9 relative of the
     /// threshold counts as below it: after a branch change the low branch holds).
     pub fn branch(&self, s: f64) -> (f64, f64) {
-        if s <= self.threshold * (1.0 + 1e-9) {
-            (self.c_low, self.k_low)
-        } else {
-            (self.c_high, self.k_high)
-        }
+        if s <= self.threshold * (1.0 + 1e-9) { (self.c_low, self.k_low) } else { (self.c_high, self.k_high) }
     }
 
     /// The coefficient `mu(s)`.
@@ -107,20 +103,8 @@ impl Default for ThesisParams {
     fn default() -> Self {
         Self {
             g: 9.81,
-            rolling: PiecewiseFriction {
-                threshold: 0.0473,
-                c_low: 0.0011,
-                k_low: 0.1350,
-                c_high: 0.0075,
-                k_high: -0.0004,
-            },
-            sliding: PiecewiseFriction {
-                threshold: 0.0672,
-                c_low: 0.2014,
-                k_low: 0.4763,
-                c_high: 0.2322,
-                k_high: 0.0180,
-            },
+            rolling: PiecewiseFriction { threshold: 0.0473, c_low: 0.0011, k_low: 0.1350, c_high: 0.0075, k_high: -0.0004 },
+            sliding: PiecewiseFriction { threshold: 0.0672, c_low: 0.2014, k_low: 0.4763, c_high: 0.2322, k_high: 0.0180 },
             rho: 0.0027,
             e_bb: 0.95,
             lambda_bb: 0.05,

@@ -54,23 +54,11 @@ impl Rails {
         let (l, w) = (g.length, g.width);
         let d = g.corner_mouth / std::f64::consts::SQRT_2;
         let s = 0.5 * g.side_mouth;
-        let long = |c: f64, n: [f64; 2]| Cushion {
-            n,
-            c,
-            along: 0,
-            spans: [[d, 0.5 * l - s], [0.5 * l + s, l - d]],
-            n_spans: 2,
-        };
-        let short = |c: f64, n: [f64; 2]| Cushion {
-            n,
-            c,
-            along: 1,
-            spans: [[d, w - d], [0.0, 0.0]],
-            n_spans: 1,
-        };
+        let long = |c: f64, n: [f64; 2]| Cushion { n, c, along: 0, spans: [[d, 0.5 * l - s], [0.5 * l + s, l - d]], n_spans: 2 };
+        let short = |c: f64, n: [f64; 2]| Cushion { n, c, along: 1, spans: [[d, w - d], [0.0, 0.0]], n_spans: 1 };
         let cushions = [
-            long(0.0, [0.0, 1.0]), // bottom: y = 0
-            long(-w, [0.0, -1.0]), // top: -y = -w
+            long(0.0, [0.0, 1.0]),  // bottom: y = 0
+            long(-w, [0.0, -1.0]),  // top: -y = -w
             short(0.0, [1.0, 0.0]), // left: x = 0
             short(-l, [-1.0, 0.0]), // right: -x = -l
         ];

@@ -92,11 +92,7 @@ pub(crate) fn ball_ball(b1: &mut Ball, b2: &mut Ball, p: &ThesisParams, m: f64, 
     let r2 = [-r1[0], -r1[1], 0.0];
     let w1c = cross(b1.spin, r1);
     let w2c = cross(b2.spin, r2);
-    let vd = [
-        b2.vel[0] + w2c[0] - b1.vel[0] - w1c[0],
-        b2.vel[1] + w2c[1] - b1.vel[1] - w1c[1],
-        w2c[2] - w1c[2],
-    ];
+    let vd = [b2.vel[0] + w2c[0] - b1.vel[0] - w1c[0], b2.vel[1] + w2c[1] - b1.vel[1] - w1c[1], w2c[2] - w1c[2]];
     let vn = dot3(vd, n);
     if vn >= 0.0 {
         return Contact::Separating;

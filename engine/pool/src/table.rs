@@ -31,14 +31,7 @@ pub struct TableGeometry {
 
 impl Default for TableGeometry {
     fn default() -> Self {
-        Self {
-            length: 2.54,
-            width: 1.27,
-            ball_radius: 0.028575,
-            ball_mass: 0.17,
-            corner_mouth: 0.116,
-            side_mouth: 0.129,
-        }
+        Self { length: 2.54, width: 1.27, ball_radius: 0.028575, ball_mass: 0.17, corner_mouth: 0.116, side_mouth: 0.129 }
     }
 }
 
@@ -55,14 +48,8 @@ pub enum Pocket {
 
 impl Pocket {
     /// All pockets in numbering order.
-    pub const ALL: [Pocket; 6] = [
-        Pocket::BottomLeft,
-        Pocket::BottomSide,
-        Pocket::BottomRight,
-        Pocket::TopRight,
-        Pocket::TopSide,
-        Pocket::TopLeft,
-    ];
+    pub const ALL: [Pocket; 6] =
+        [Pocket::BottomLeft, Pocket::BottomSide, Pocket::BottomRight, Pocket::TopRight, Pocket::TopSide, Pocket::TopLeft];
 
     /// Index 0..6 in [`Pocket::ALL`].
     pub fn index(self) -> usize {

@@ -14,10 +14,7 @@ use crate::params::ThesisParams;
 use crate::rails::Rails;
 use crate::resolve::{self, CONTACT_GAP, Contact};
 use crate::search::{Hit, first_contact};
-use crate::table::{
-    Ball, BallMotion, N_BALLS, ShotEvent, ShotOutcome, ShotSimulator, Stroke, TableGeometry,
-    TableState,
-};
+use crate::table::{Ball, BallMotion, N_BALLS, ShotEvent, ShotOutcome, ShotSimulator, Stroke, TableGeometry, TableState};
 use crate::validate::{validate_state, validate_stroke};
 use crate::{PoolError, Result};
 
@@ -105,24 +102,13 @@ impl ThesisPhysics {
 
     /// Like [`ShotSimulator::simulate`], calling `observer(t, balls)` with every ball's state
     /// right after the stroke and after each event.
-    pub fn simulate_observed(
-        &self,
-        state: &TableState,
-        stroke: &Stroke,
-        observer: &mut Observer<'_>,
-    ) -> Result<ShotOutcome> {
+    pub fn simulate_observed(&self, state: &TableState, stroke: &Stroke, observer: &mut Observer<'_>) -> Result<ShotOutcome> {
         self.run(state, stroke, Some(observer), None)
     }
 
     /// Like [`ShotSimulator::simulate`], calling `observer(t, balls)` at `t = 0, dt, 2 dt, ...`
     /// until every ball rests (a trajectory for plots and comparisons; `dt > 0` and finite).
-    pub fn simulate_sampled(
-        &self,
-        state: &TableState,
-        stroke: &Stroke,
-        dt: f64,
-        observer: &mut Observer<'_>,
-    ) -> Result<ShotOutcome> {
+    pub fn simulate_sampled(&self, state: &TableState, stroke: &Stroke, dt: f64, observer: &mut Observer<'_>) -> Result<ShotOutcome> {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(PoolError::InvalidParameter { name: "dt", value: dt });
         }
@@ -342,11 +328,7 @@ impl<'a> Shot<'a> {
         self.segs[k] = Segment::start(self.t, &b, &self.sim.params, self.r);
     }
 
-    fn run(
-        &mut self,
-        mut observer: Option<&mut Observer<'_>>,
-        mut samples: Option<(f64, &mut Observer<'_>)>,
-    ) -> Result<()> {
+    fn run(&mut self, mut observer: Option<&mut Observer<'_>>, mut samples: Option<(f64, &mut Observer<'_>)>) -> Result<()> {
         let (m, r) = (self.sim.geometry.ball_mass, self.r);
         let p = self.sim.params;
         if let Some(obs) = observer.as_deref_mut() {

@@ -46,12 +46,7 @@ pub fn tidy_rest_state(g: &TableGeometry, table: &mut TableState) {
 /// The point nearest to `target` where ball `ball` would lie inside the playing rectangle,
 /// at least `2r` (plus a 0.1 um margin) from every other ball on the table. `None` only when
 /// the table has no free point at all (or `target` is not finite).
-pub fn nearest_free_spot(
-    g: &TableGeometry,
-    table: &TableState,
-    ball: BallId,
-    target: [f64; 2],
-) -> Option<[f64; 2]> {
+pub fn nearest_free_spot(g: &TableGeometry, table: &TableState, ball: BallId, target: [f64; 2]) -> Option<[f64; 2]> {
     if !(target[0].is_finite() && target[1].is_finite()) {
         return None;
     }
@@ -67,13 +62,8 @@ pub fn nearest_free_spot(
         }
     }
     let others = &centres[..count];
-    let feasible = |q: [f64; 2]| {
-        q[0] >= x0
-            && q[0] <= x1
-            && q[1] >= y0
-            && q[1] <= y1
-            && others.iter().all(|c| dist(q, *c) >= rho - FEASIBLE_SLACK)
-    };
+    let feasible =
+        |q: [f64; 2]| q[0] >= x0 && q[0] <= x1 && q[1] >= y0 && q[1] <= y1 && others.iter().all(|c| dist(q, *c) >= rho - FEASIBLE_SLACK);
     let mut best: Option<([f64; 2], f64)> = None;
     let mut offer = |q: [f64; 2]| {
         if q[0].is_finite() && q[1].is_finite() && feasible(q) {
@@ -90,22 +80,12 @@ pub fn nearest_free_spot(
     for (k, &c) in others.iter().enumerate() {
         let v = sub(target, c);
         let n = v[0].hypot(v[1]);
-        let u = if n > 1e-12 {
-            [v[0] / n, v[1] / n]
-        } else {
-            [1.0, 0.0]
-        };
+        let u = if n > 1e-12 { [v[0] / n, v[1] / n] } else { [1.0, 0.0] };
         offer([c[0] + rho * u[0], c[1] + rho * u[1]]);
-        for q in circle_line(c, rho, 0, x0)
-            .into_iter()
-            .chain(circle_line(c, rho, 0, x1))
-        {
+        for q in circle_line(c, rho, 0, x0).into_iter().chain(circle_line(c, rho, 0, x1)) {
             offer(q);
         }
-        for q in circle_line(c, rho, 1, y0)
-            .into_iter()
-            .chain(circle_line(c, rho, 1, y1))
-        {
+        for q in circle_line(c, rho, 1, y0).into_iter().chain(circle_line(c, rho, 1, y1)) {
             offer(q);
         }
         for &c2 in &others[k + 1..] {
@@ -122,14 +102,8 @@ pub fn nearest_free_spot(
 fn placed_validly(g: &TableGeometry, table: &TableState, ball: usize) -> bool {
     let r = g.ball_radius;
     let [x, y] = table.balls[ball].pos;
-    let inside = x >= r - POSITION_TOL
-        && x <= g.length - r + POSITION_TOL
-        && y >= r - POSITION_TOL
-        && y <= g.width - r + POSITION_TOL;
-    inside
-        && table.balls.iter().enumerate().all(|(j, b)| {
-            j == ball || !b.on_table() || 2.0 * r - dist(b.pos, [x, y]) <= POSITION_TOL
-        })
+    let inside = x >= r - POSITION_TOL && x <= g.length - r + POSITION_TOL && y >= r - POSITION_TOL && y <= g.width - r + POSITION_TOL;
+    inside && table.balls.iter().enumerate().all(|(j, b)| j == ball || !b.on_table() || 2.0 * r - dist(b.pos, [x, y]) <= POSITION_TOL)
 }
 
 /// Overlaps of rounding size: the later ball of the pair moves apart along the line of

@@ -26,10 +26,7 @@ pub fn validate_state(g: &TableGeometry, s: &TableState) -> Result<()> {
     }
     for (i, b) in s.balls.iter().enumerate().filter(|(_, b)| b.on_table()) {
         let [x, y] = b.pos;
-        let inside = x >= r - POSITION_TOL
-            && x <= g.length - r + POSITION_TOL
-            && y >= r - POSITION_TOL
-            && y <= g.width - r + POSITION_TOL;
+        let inside = x >= r - POSITION_TOL && x <= g.length - r + POSITION_TOL && y >= r - POSITION_TOL && y <= g.width - r + POSITION_TOL;
         if !inside {
             return Err(PoolError::OffTable { ball: i as u8, x, y });
         }
@@ -54,13 +51,7 @@ pub fn validate_state(g: &TableGeometry, s: &TableState) -> Result<()> {
 /// a cue elevation `gamma` in (0, pi/2] and a contact point on the visible half of the ball
 /// (`|alpha|, |beta| < pi/2`).
 pub fn validate_stroke(g: &TableGeometry, s: &Stroke, max_speed: f64) -> Result<()> {
-    let fields = [
-        ("impulse", s.impulse),
-        ("psi", s.psi),
-        ("alpha", s.alpha),
-        ("beta", s.beta),
-        ("gamma", s.gamma),
-    ];
+    let fields = [("impulse", s.impulse), ("psi", s.psi), ("alpha", s.alpha), ("beta", s.beta), ("gamma", s.gamma)];
     for (name, value) in fields {
         if !value.is_finite() {
             return Err(PoolError::NonFiniteStroke { name, value });
@@ -77,12 +68,7 @@ pub fn validate_stroke(g: &TableGeometry, s: &Stroke, max_speed: f64) -> Result<
     }
     let max_impulse = max_speed * g.ball_mass;
     if s.impulse * s.gamma.sin() > max_impulse {
-        return Err(PoolError::StrokeOutOfRange {
-            name: "impulse",
-            value: s.impulse,
-            min: 0.0,
-            max: max_impulse / s.gamma.sin(),
-        });
+        return Err(PoolError::StrokeOutOfRange { name: "impulse", value: s.impulse, min: 0.0, max: max_impulse / s.gamma.sin() });
     }
     Ok(())
 }

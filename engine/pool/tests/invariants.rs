@@ -1,9 +1,7 @@
 //! Invariants over random shots (energy never grows, no overlap, balls stay on the table)
 //! and typed errors for bad input.
 
-use mimic_pool::{
-    Ball, N_BALLS, PoolError, ShotSimulator, Stroke, TableState, ThesisPhysics, ball_energy,
-};
+use mimic_pool::{Ball, N_BALLS, PoolError, ShotSimulator, Stroke, TableState, ThesisPhysics, ball_energy};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -104,10 +102,7 @@ fn bad_input_gets_a_typed_error_naming_the_culprit() {
     let tight = ThesisPhysics::default().with_max_events(5);
     assert_eq!(tight.simulate(&TableState::rack(&g), &Stroke::centre(1.5, 0.0)), Err(PoolError::EventBudget(5)));
     let bad = ThesisPhysics::default();
-    assert!(matches!(
-        bad.simulate_sampled(&s, &ok, 0.0, &mut |_, _| {}),
-        Err(PoolError::InvalidParameter { name: "dt", .. })
-    ));
+    assert!(matches!(bad.simulate_sampled(&s, &ok, 0.0, &mut |_, _| {}), Err(PoolError::InvalidParameter { name: "dt", .. })));
 }
 
 #[test]

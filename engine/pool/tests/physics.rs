@@ -4,9 +4,7 @@
 mod common;
 
 use common::{M, R, RefBall};
-use mimic_pool::{
-    Ball, BallMotion, N_BALLS, Pocket, ShotEvent, ShotSimulator, Stroke, TableState, ThesisPhysics,
-};
+use mimic_pool::{Ball, BallMotion, N_BALLS, Pocket, ShotEvent, ShotSimulator, Stroke, TableState, ThesisPhysics};
 
 fn two_balls(cue: [f64; 2], object: [f64; 2]) -> TableState {
     let mut s = TableState::cue_only(cue);
@@ -37,10 +35,7 @@ fn centre_hit_rolls_at_five_sevenths_after_the_analytic_sliding_distance() {
         // momentum about the contact point), whatever the friction law.
         assert!((speed(&b) - 5.0 / 7.0 * v0).abs() < 1e-12, "v0 {v0}: {}", speed(&b));
         assert!(b.vel[1].abs() < 1e-15);
-        let (rb, t_ref) = common::slide_until_rolling(
-            RefBall { x: start[0], y: start[1], vx: v0, vy: 0.0, wx: 0.0, wy: 0.0 },
-            1e-6,
-        );
+        let (rb, t_ref) = common::slide_until_rolling(RefBall { x: start[0], y: start[1], vx: v0, vy: 0.0, wx: 0.0, wy: 0.0 }, 1e-6);
         assert!((b.pos[0] - rb.x).abs() < 1e-6, "v0 {v0}: x {} vs RK4 {}", b.pos[0], rb.x);
         assert!((t_roll - t_ref).abs() < 1e-5, "v0 {v0}: t {t_roll} vs RK4 {t_ref}");
     }
@@ -53,10 +48,7 @@ fn slow_shot_rests_where_the_rolling_law_says() {
     let start = [0.3, 0.635];
     let out = sim.simulate(&TableState::cue_only(start), &Stroke::centre(M * v0, 0.0)).unwrap();
     assert!(out.events.is_empty());
-    let (rb, t_slide) = common::slide_until_rolling(
-        RefBall { x: start[0], y: start[1], vx: v0, vy: 0.0, wx: 0.0, wy: 0.0 },
-        1e-6,
-    );
+    let (rb, t_slide) = common::slide_until_rolling(RefBall { x: start[0], y: start[1], vx: v0, vy: 0.0, wx: 0.0, wy: 0.0 }, 1e-6);
     let (_, s_roll, t_roll) = common::roll(rb.vx, f64::INFINITY, 1e-5);
     let x_ref = rb.x + s_roll;
     let x = out.final_state.balls[0].pos[0];
@@ -87,11 +79,7 @@ fn head_on_centred_hit_transfers_speed_per_e_bb() {
         // gap 0.02 m: the cue ball still slides at contact (stun), 0.7 m: it rolls.
         let s = two_balls([0.5, 0.635], [0.5 + 2.0 * R + gap, 0.635]);
         let tr = trace(&sim, &s, &Stroke::centre(M * v0, 0.0));
-        let (_, after) = tr
-            .iter()
-            .zip(&tr[1..])
-            .find_map(|(_, b)| (b.1[1].vel[0] > 0.0).then_some(b))
-            .unwrap();
+        let (_, after) = tr.iter().zip(&tr[1..]).find_map(|(_, b)| (b.1[1].vel[0] > 0.0).then_some(b)).unwrap();
         let (c, o) = (after[0], after[1]);
         // Equal masses, normal impulse only: v_obj' / (v_cue' + v_obj') = (1 + e_bb) / 2.
         let ratio = o.vel[0] / (c.vel[0] + o.vel[0]);
@@ -110,10 +98,7 @@ fn cushion_rebound_follows_the_regression_planes() {
             let start = [xc - dist * d.sin(), R + dist * d.cos()];
             let psi = -std::f64::consts::FRAC_PI_2 + d;
             let tr = trace(&sim, &TableState::cue_only(start), &Stroke::centre(M * v0, psi));
-            let i = tr
-                .iter()
-                .position(|(_, b)| b[0].vel[1] > 0.0)
-                .expect("the ball reaches the cushion");
+            let i = tr.iter().position(|(_, b)| b[0].vel[1] > 0.0).expect("the ball reaches the cushion");
             let (t1, before) = tr[i - 1];
             let (tc, after) = tr[i];
             assert_eq!(before[0].motion, BallMotion::Rolling, "{deg} deg: rolls into the cushion");

@@ -8,9 +8,7 @@
 //! refused and 3 games were abandoned. Written by
 //! `experiments/pool_study/examples/pool_abort_dump.rs`.
 
-use mimic_pool::{
-    Ball, PoolError, TableGeometry, TableState, nearest_free_spot, tidy_rest_state, validate_state,
-};
+use mimic_pool::{Ball, PoolError, TableGeometry, TableState, nearest_free_spot, tidy_rest_state, validate_state};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -21,22 +19,12 @@ struct Case {
 }
 
 fn valid_or_scratch(g: &TableGeometry, s: &TableState) -> bool {
-    matches!(
-        validate_state(g, s),
-        Ok(()) | Err(PoolError::CueBallPocketed)
-    )
+    matches!(validate_state(g, s), Ok(()) | Err(PoolError::CueBallPocketed))
 }
 
 /// Independent reference: the nearest feasible point of a `step` grid in a window around
 /// `target` (a grid point is feasible when it is inside the rectangle and `2r` clear).
-fn grid_nearest(
-    g: &TableGeometry,
-    s: &TableState,
-    ball: usize,
-    target: [f64; 2],
-    half: f64,
-    step: f64,
-) -> Option<f64> {
+fn grid_nearest(g: &TableGeometry, s: &TableState, ball: usize, target: [f64; 2], half: f64, step: f64) -> Option<f64> {
     let r = g.ball_radius;
     let k = (half / step) as i64;
     let mut best: Option<f64> = None;
@@ -44,9 +32,8 @@ fn grid_nearest(
         for b in -k..=k {
             let q = [target[0] + a as f64 * step, target[1] + b as f64 * step];
             let inside = q[0] >= r && q[0] <= g.length - r && q[1] >= r && q[1] <= g.width - r;
-            let clear = s.balls.iter().enumerate().all(|(j, o)| {
-                j == ball || !o.on_table() || (o.pos[0] - q[0]).hypot(o.pos[1] - q[1]) >= 2.0 * r
-            });
+            let clear =
+                s.balls.iter().enumerate().all(|(j, o)| j == ball || !o.on_table() || (o.pos[0] - q[0]).hypot(o.pos[1] - q[1]) >= 2.0 * r);
             if inside && clear {
                 let d = (q[0] - target[0]).hypot(q[1] - target[1]);
                 best = Some(best.map_or(d, |x: f64| x.min(d)));
@@ -63,10 +50,7 @@ fn study_rest_states_with_a_ball_in_a_jaw_become_valid_with_minimal_moves() {
     assert_eq!(cases.len(), 16);
     let step = 2e-4;
     for c in &cases {
-        assert!(
-            !valid_or_scratch(&g, &c.rest_state),
-            "the recorded state is invalid as it stands"
-        );
+        assert!(!valid_or_scratch(&g, &c.rest_state), "the recorded state is invalid as it stands");
         let mut tidied = c.rest_state;
         tidy_rest_state(&g, &mut tidied);
         assert!(
@@ -84,21 +68,10 @@ fn study_rest_states_with_a_ball_in_a_jaw_become_valid_with_minimal_moves() {
             // only the ball in the jaw moves (the rest state has no overlaps)
             let r = g.ball_radius;
             let [x, y] = before.pos;
-            assert!(
-                x < r || x > g.length - r || y < r || y > g.width - r,
-                "ball {i} moved although it was in place"
-            );
-            let reference = grid_nearest(&g, &c.rest_state, i, before.pos, 0.08, step)
-                .expect("a free grid point nearby");
-            println!(
-                "ball {i}: moved {:.2} mm (grid {:.2} mm)",
-                moved * 1e3,
-                reference * 1e3
-            );
-            assert!(
-                moved <= reference + 1e-6,
-                "ball {i}: moved {moved:.6} m, the grid finds {reference:.6} m"
-            );
+            assert!(x < r || x > g.length - r || y < r || y > g.width - r, "ball {i} moved although it was in place");
+            let reference = grid_nearest(&g, &c.rest_state, i, before.pos, 0.08, step).expect("a free grid point nearby");
+            println!("ball {i}: moved {:.2} mm (grid {:.2} mm)", moved * 1e3, reference * 1e3);
+            assert!(moved <= reference + 1e-6, "ball {i}: moved {moved:.6} m, the grid finds {reference:.6} m");
         }
     }
 }
@@ -111,10 +84,7 @@ fn the_nearest_free_spot_is_feasible_and_no_grid_point_is_nearer() {
     let step = 5e-4;
     for trial in 0..60 {
         // a crowded patch: 15 balls dropped around one point, kept only where they fit
-        let centre = [
-            rng.random_range(0.1..g.length - 0.1),
-            rng.random_range(0.1..g.width - 0.1),
-        ];
+        let centre = [rng.random_range(0.1..g.length - 0.1), rng.random_range(0.1..g.width - 0.1)];
         let mut s = TableState::rack(&g);
         for k in 0..s.balls.len() {
             loop {
@@ -122,33 +92,21 @@ fn the_nearest_free_spot_is_feasible_and_no_grid_point_is_nearer() {
                     (centre[0] + rng.random_range(-0.15..0.15)).clamp(r, g.length - r),
                     (centre[1] + rng.random_range(-0.15..0.15)).clamp(r, g.width - r),
                 ];
-                let free = s.balls[..k]
-                    .iter()
-                    .all(|o| (o.pos[0] - p[0]).hypot(o.pos[1] - p[1]) >= 2.0 * r + 1e-6);
+                let free = s.balls[..k].iter().all(|o| (o.pos[0] - p[0]).hypot(o.pos[1] - p[1]) >= 2.0 * r + 1e-6);
                 if free {
                     s.balls[k] = Ball::at_rest(p);
                     break;
                 }
             }
         }
-        let target = [
-            centre[0] + rng.random_range(-0.05..0.05),
-            centre[1] + rng.random_range(-0.05..0.05),
-        ];
+        let target = [centre[0] + rng.random_range(-0.05..0.05), centre[1] + rng.random_range(-0.05..0.05)];
         let spot = nearest_free_spot(&g, &s, 0, target).expect("a free spot");
         let mut placed = s;
         placed.balls[0].pos = spot;
-        assert!(
-            valid_or_scratch(&g, &placed),
-            "trial {trial}: {:?}",
-            validate_state(&g, &placed)
-        );
+        assert!(valid_or_scratch(&g, &placed), "trial {trial}: {:?}", validate_state(&g, &placed));
         let d = (spot[0] - target[0]).hypot(spot[1] - target[1]);
         let reference = grid_nearest(&g, &s, 0, target, 0.12, step).expect("a free grid point");
-        assert!(
-            d <= reference + 1e-6,
-            "trial {trial}: {d:.6} m, the grid finds {reference:.6} m"
-        );
+        assert!(d <= reference + 1e-6, "trial {trial}: {d:.6} m, the grid finds {reference:.6} m");
     }
 }
 

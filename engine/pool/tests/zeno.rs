@@ -7,10 +7,7 @@
 //! The states were written by `experiments/pool_study/examples/pool_abort_dump.rs` from the study
 //! before the fix; the file holds them as JSON (parsing reproduces the failing values).
 
-use mimic_pool::{
-    N_BALLS, POSITION_TOL, ShotEvent, ShotSimulator, Stroke, TableState, ThesisPhysics,
-    ball_energy, validate_state,
-};
+use mimic_pool::{N_BALLS, POSITION_TOL, ShotEvent, ShotSimulator, Stroke, TableState, ThesisPhysics, ball_energy, validate_state};
 
 #[derive(serde::Deserialize)]
 struct Case {
@@ -55,28 +52,12 @@ fn shots_that_used_to_exhaust_the_event_budget_settle() {
             })
             .unwrap_or_else(|e| panic!("{}: {e}", c.note));
         // Measured after the fix: 127 to 508 events (see the print); the old code hit 20,000.
-        println!(
-            "{}: {events} events, {:.3} s, energy rise {worst_rise:.1e} J, overlap {worst_overlap:.1e} m",
-            c.note, out.duration
-        );
+        println!("{}: {events} events, {:.3} s, energy rise {worst_rise:.1e} J, overlap {worst_overlap:.1e} m", c.note, out.duration);
         assert!(events < 4_000, "{}: {events} events", c.note);
-        assert!(
-            worst_rise <= 1e-12,
-            "{}: energy grew by {worst_rise} J",
-            c.note
-        );
-        assert!(
-            worst_overlap < POSITION_TOL,
-            "{}: overlap {worst_overlap} m",
-            c.note
-        );
-        validate_state(&g, &out.final_state)
-            .unwrap_or_else(|e| panic!("{}: rest state {e}", c.note));
-        let contacts = out
-            .events
-            .iter()
-            .filter(|e| matches!(e, ShotEvent::BallBall { .. }))
-            .count();
+        assert!(worst_rise <= 1e-12, "{}: energy grew by {worst_rise} J", c.note);
+        assert!(worst_overlap < POSITION_TOL, "{}: overlap {worst_overlap} m", c.note);
+        validate_state(&g, &out.final_state).unwrap_or_else(|e| panic!("{}: rest state {e}", c.note));
+        let contacts = out.events.iter().filter(|e| matches!(e, ShotEvent::BallBall { .. })).count();
         assert!(contacts > 0, "{}: no contact", c.note);
     }
 }
@@ -94,13 +75,7 @@ fn a_slow_pressing_contact_is_inelastic_and_a_fast_one_keeps_e_bb() {
         s.balls[1] = mimic_pool::Ball::at_rest([0.8 + 2.0 * r + 1e-9, 0.635]);
         // A level cue with sin(beta) = 2/5: the ball starts rolling; the observer's second
         // call is right after the first contact.
-        let stroke = Stroke {
-            impulse: g.ball_mass * v0,
-            psi: 0.0,
-            alpha: 0.0,
-            beta: (0.4f64).asin(),
-            gamma: std::f64::consts::FRAC_PI_2,
-        };
+        let stroke = Stroke { impulse: g.ball_mass * v0, psi: 0.0, alpha: 0.0, beta: (0.4f64).asin(), gamma: std::f64::consts::FRAC_PI_2 };
         let mut after = None;
         let mut n = 0;
         sim.simulate_observed(&s, &stroke, &mut |_, b| {
@@ -112,17 +87,10 @@ fn a_slow_pressing_contact_is_inelastic_and_a_fast_one_keeps_e_bb() {
         .expect("settles");
         let b = after.expect("a contact");
         let ratio = b[1].vel[0] / v0;
-        assert!(
-            (ratio - 0.5 * (1.0 + e)).abs() < 1e-5,
-            "v0 {v0}: object takes {ratio}, expected {}",
-            0.5 * (1.0 + e)
-        );
+        assert!((ratio - 0.5 * (1.0 + e)).abs() < 1e-5, "v0 {v0}: object takes {ratio}, expected {}", 0.5 * (1.0 + e));
         if e == 0.0 {
             let gap = b[1].pos[0] - b[0].pos[0] - 2.0 * r;
-            assert!(
-                (gap - mimic_pool::CONTACT_GAP).abs() < 1e-9,
-                "resting gap {gap}"
-            );
+            assert!((gap - mimic_pool::CONTACT_GAP).abs() < 1e-9, "resting gap {gap}");
         }
     }
 }
@@ -149,8 +117,7 @@ fn random_strokes_into_racks_and_touching_clusters_always_settle() {
             let a: f64 = rng.random_range(0.0..std::f64::consts::TAU);
             for j in 0..k {
                 let t = j as f64 * 2.0 * r * (1.0 + 1e-9);
-                s.balls[1 + j] =
-                    mimic_pool::Ball::at_rest([c[0] + t * a.cos(), c[1] + t * a.sin()]);
+                s.balls[1 + j] = mimic_pool::Ball::at_rest([c[0] + t * a.cos(), c[1] + t * a.sin()]);
             }
         }
         let cue = [rng.random_range(0.1..0.5), rng.random_range(0.1..1.17)];
@@ -168,27 +135,15 @@ fn random_strokes_into_racks_and_touching_clusters_always_settle() {
             gamma: rng.random_range(1.2..std::f64::consts::FRAC_PI_2),
         };
         let mut events = 0usize;
-        let out = sim
-            .simulate_observed(&s, &k, &mut |_, _| events += 1)
-            .unwrap_or_else(|e| panic!("shot {i}: {e}"));
+        let out = sim.simulate_observed(&s, &k, &mut |_, _| events += 1).unwrap_or_else(|e| panic!("shot {i}: {e}"));
         // No two balls at rest overlap beyond the validation tolerance (what the 1 um shifts
         // of resting contacts could break). Balls may rest in a pocket's jaws, beyond the
         // cushion line; the table units and the rules tidy those (`mimic_pool::tidy_rest_state`).
-        let on: Vec<[f64; 2]> = out
-            .final_state
-            .balls
-            .iter()
-            .filter(|b| b.on_table())
-            .map(|b| b.pos)
-            .collect();
+        let on: Vec<[f64; 2]> = out.final_state.balls.iter().filter(|b| b.on_table()).map(|b| b.pos).collect();
         for (n, p) in on.iter().enumerate() {
             for q in &on[n + 1..] {
                 let d = (p[0] - q[0]).hypot(p[1] - q[1]);
-                assert!(
-                    d > 2.0 * r - POSITION_TOL,
-                    "shot {i}: balls at {p:?} and {q:?} overlap by {}",
-                    2.0 * r - d
-                );
+                assert!(d > 2.0 * r - POSITION_TOL, "shot {i}: balls at {p:?} and {q:?} overlap by {}", 2.0 * r - d);
             }
         }
         worst = worst.max(events);

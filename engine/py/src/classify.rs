@@ -7,12 +7,10 @@
 //! points, coincident points, mismatched dimensions, a depth or parameter out of range, a
 //! corrupt stored tree) raises `mimic.ClassifyError`. Heavy work runs with the GIL released.
 
+use crate::numpy_util::{F64Array, f64_array, slice_to_2d};
 use mimic_classify::baselines::{self, Scratch};
 use mimic_classify::dataset::{BASE_SHAPE_NAMES, Dataset, DatasetConfig, PAUSED_BASES};
-use mimic_classify::{
-    BasisMethod, ClassifyError as Error, CurvatureTree as Tree, MAX_DEPTH, PathView, TreeConfig,
-};
-use crate::numpy_util::{F64Array, f64_array, slice_to_2d};
+use mimic_classify::{BasisMethod, ClassifyError as Error, CurvatureTree as Tree, MAX_DEPTH, PathView, TreeConfig};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -66,9 +64,7 @@ fn parse_method(method: &str) -> PyResult<BasisMethod> {
     match method.to_ascii_lowercase().as_str() {
         "parent" => Ok(BasisMethod::Parent),
         "neighbor" | "neighbour" => Ok(BasisMethod::Neighbor),
-        _ => Err(PyValueError::new_err(format!(
-            "method '{method}' is unknown: expected 'parent' or 'neighbor'"
-        ))),
+        _ => Err(PyValueError::new_err(format!("method '{method}' is unknown: expected 'parent' or 'neighbor'"))),
     }
 }
 
@@ -79,11 +75,7 @@ fn method_name(m: BasisMethod) -> &'static str {
     }
 }
 
-fn path_to_numpy<'py>(
-    py: Python<'py>,
-    data: &[f64],
-    dim: usize,
-) -> PyResult<Bound<'py, PyArray2<f64>>> {
+fn path_to_numpy<'py>(py: Python<'py>, data: &[f64], dim: usize) -> PyResult<Bound<'py, PyArray2<f64>>> {
     slice_to_2d(py, data, dim)
 }
 
@@ -99,12 +91,7 @@ pub struct PyCurvatureTree {
 
 impl PyCurvatureTree {
     fn default_depth(&self, other: &Self, depth: Option<usize>) -> usize {
-        depth.unwrap_or_else(|| {
-            self.inner
-                .config()
-                .max_depth
-                .min(other.inner.config().max_depth)
-        })
+        depth.unwrap_or_else(|| self.inner.config().max_depth.min(other.inner.config().max_depth))
     }
 }
 
@@ -112,18 +99,11 @@ impl PyCurvatureTree {
 impl PyCurvatureTree {
     #[new]
     #[pyo3(signature = (path, *, max_depth = 5, method = "parent"))]
-    fn new(
-        py: Python<'_>,
-        path: &Bound<'_, PyAny>,
-        max_depth: usize,
-        method: &str,
-    ) -> PyResult<Self> {
+    fn new(py: Python<'_>, path: &Bound<'_, PyAny>, max_depth: usize, method: &str) -> PyResult<Self> {
         let config = TreeConfig::new(max_depth, parse_method(method)?);
         let arg = path_arg(path, "path")?;
         let view = arg.view("path")?;
-        let inner = py
-            .detach(|| Tree::build(view, config))
-            .map_err(|e| to_py(e, Some("path")))?;
+        let inner = py.detach(|| Tree::build(view, config)).map_err(|e| to_py(e, Some("path")))?;
         Ok(Self { inner })
     }
 
@@ -131,19 +111,13 @@ impl PyCurvatureTree {
     /// 0 for identical shapes, invariant to rotation, translation and uniform scaling.
     #[pyo3(signature = (other, depth = None))]
     fn similarity(&self, other: PyRef<'_, Self>, depth: Option<usize>) -> PyResult<f64> {
-        mimic_classify::similarity(&self.inner, &other.inner, self.default_depth(&other, depth))
-            .map_err(|e| to_py(e, None))
+        mimic_classify::similarity(&self.inner, &other.inner, self.default_depth(&other, depth)).map_err(|e| to_py(e, None))
     }
 
     /// `(l_f(self, other) + l_f(other, self)) / 2`.
     #[pyo3(signature = (other, depth = None))]
     fn similarity_symmetric(&self, other: PyRef<'_, Self>, depth: Option<usize>) -> PyResult<f64> {
-        mimic_classify::similarity_symmetric(
-            &self.inner,
-            &other.inner,
-            self.default_depth(&other, depth),
-        )
-        .map_err(|e| to_py(e, None))
+        mimic_classify::similarity_symmetric(&self.inner, &other.inner, self.default_depth(&other, depth)).map_err(|e| to_py(e, None))
     }
 
     /// Dimension of the path.
@@ -195,17 +169,13 @@ impl PyCurvatureTree {
     /// `[l'_2..l'_d, kappa'_2..kappa'_d, lambda'_1..lambda'_d]`.
     #[getter]
     fn features<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let flat: Vec<f64> = (0..self.inner.n_nodes())
-            .flat_map(|i| self.inner.node_features(i).to_vec())
-            .collect();
+        let flat: Vec<f64> = (0..self.inner.n_nodes()).flat_map(|i| self.inner.node_features(i).to_vec()).collect();
         PyArray1::from_vec(py, flat).reshape([self.inner.n_nodes(), self.inner.stride()])
     }
     /// `(start, split, end)` point indices of every node, int64 array of shape `(n_nodes, 3)`.
     #[getter]
     fn segments<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<i64>>> {
-        let flat: Vec<i64> = (0..self.inner.n_nodes())
-            .flat_map(|i| self.inner.segment(i).map(|k| k as i64))
-            .collect();
+        let flat: Vec<i64> = (0..self.inner.n_nodes()).flat_map(|i| self.inner.segment(i).map(|k| k as i64)).collect();
         PyArray1::from_vec(py, flat).reshape([self.inner.n_nodes(), 3])
     }
     /// `(first, end)` node indices of level `depth` (1-based); `(0, 0)` past the deepest level.
@@ -216,8 +186,7 @@ impl PyCurvatureTree {
 
     /// The tree as JSON (serde), for storage; `CurvatureTree.from_json` reads it back.
     fn to_json(&self) -> PyResult<String> {
-        serde_json::to_string(&self.inner)
-            .map_err(|e| ClassifyError::new_err(format!("cannot serialize the tree: {e}")))
+        serde_json::to_string(&self.inner).map_err(|e| ClassifyError::new_err(format!("cannot serialize the tree: {e}")))
     }
 
     /// Reads a tree written by `to_json`; a damaged one raises `ClassifyError`.
@@ -225,14 +194,10 @@ impl PyCurvatureTree {
     fn from_json(text: &str) -> PyResult<Self> {
         serde_json::from_str(text)
             .map(|inner| Self { inner })
-            .map_err(|e| {
-                ClassifyError::new_err(format!("cannot read a curvature tree from JSON: {e}"))
-            })
+            .map_err(|e| ClassifyError::new_err(format!("cannot read a curvature tree from JSON: {e}")))
     }
 
-    fn __reduce__<'py>(
-        slf: &Bound<'py, Self>,
-    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
         let ctor = slf.get_type().getattr("from_json")?;
         let args = PyTuple::new(slf.py(), [slf.get().to_json()?])?;
         Ok((ctor, args))
@@ -262,8 +227,7 @@ fn similarity_matrix<'py>(
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let refs: Vec<&Tree> = trees.iter().map(|t| &t.inner).collect();
     let n = refs.len();
-    let depth =
-        depth.unwrap_or_else(|| refs.iter().map(|t| t.config().max_depth).min().unwrap_or(1));
+    let depth = depth.unwrap_or_else(|| refs.iter().map(|t| t.config().max_depth).min().unwrap_or(1));
     let values = py
         .detach(|| {
             let mut out = Vec::with_capacity(n * n);
@@ -302,12 +266,7 @@ fn pair<'py, T: Send>(
 /// length in [0, 1] (default 1 = no window).
 #[pyfunction]
 #[pyo3(signature = (a, b, window = None))]
-fn dtw<'py>(
-    py: Python<'py>,
-    a: &Bound<'py, PyAny>,
-    b: &Bound<'py, PyAny>,
-    window: Option<f64>,
-) -> PyResult<f64> {
+fn dtw<'py>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>, window: Option<f64>) -> PyResult<f64> {
     let w = window.unwrap_or(1.0);
     pair(py, a, b, move |a, b, s| baselines::dtw(a, b, w, s))
 }
@@ -324,9 +283,7 @@ fn lcss_distance<'py>(
     time_window: Option<f64>,
 ) -> PyResult<f64> {
     let tw = time_window.unwrap_or(1.0);
-    pair(py, a, b, move |a, b, s| {
-        baselines::lcss_distance(a, b, epsilon, tw, s)
-    })
+    pair(py, a, b, move |a, b, s| baselines::lcss_distance(a, b, epsilon, tw, s))
 }
 
 /// LCSS length (number of matched pairs), same parameters as `lcss_distance`.
@@ -340,9 +297,7 @@ fn lcss_length<'py>(
     time_window: Option<f64>,
 ) -> PyResult<usize> {
     let tw = time_window.unwrap_or(1.0);
-    pair(py, a, b, move |a, b, s| {
-        baselines::lcss_length(a, b, epsilon, tw, s)
-    })
+    pair(py, a, b, move |a, b, s| baselines::lcss_length(a, b, epsilon, tw, s))
 }
 
 /// Discrete Fréchet distance (Eiter and Mannila).
@@ -354,15 +309,10 @@ fn frechet<'py>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>) -
 /// The path translated to its centroid and divided by its RMS distance to it (what the
 /// evaluation applies before the baselines).
 #[pyfunction]
-fn center_and_scale<'py>(
-    py: Python<'py>,
-    path: &Bound<'py, PyAny>,
-) -> PyResult<Bound<'py, PyArray2<f64>>> {
+fn center_and_scale<'py>(py: Python<'py>, path: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let arg = path_arg(path, "path")?;
     let view = arg.view("path")?;
-    let out = py
-        .detach(|| baselines::center_and_scale(view))
-        .map_err(|e| to_py(e, Some("path")))?;
+    let out = py.detach(|| baselines::center_and_scale(view)).map_err(|e| to_py(e, Some("path")))?;
     path_to_numpy(py, out.as_slice(), out.dim())
 }
 
@@ -374,18 +324,8 @@ type PathsAndLabels<'py> = (Vec<Bound<'py, PyArray2<f64>>>, Vec<usize>);
 /// "with_pauses" (40), "six_d" (32, 6-D) or "noisy" (base_3d plus Gaussian noise `sigma_m`).
 #[pyfunction]
 #[pyo3(signature = (name, seed = 2012, *, samples_per_class = 5, sigma_m = 0.002))]
-fn dataset<'py>(
-    py: Python<'py>,
-    name: &str,
-    seed: u64,
-    samples_per_class: usize,
-    sigma_m: f64,
-) -> PyResult<PathsAndLabels<'py>> {
-    let cfg = DatasetConfig {
-        seed,
-        samples_per_class,
-        ..DatasetConfig::default()
-    };
+fn dataset<'py>(py: Python<'py>, name: &str, seed: u64, samples_per_class: usize, sigma_m: f64) -> PyResult<PathsAndLabels<'py>> {
+    let cfg = DatasetConfig { seed, samples_per_class, ..DatasetConfig::default() };
     let build: fn(DatasetConfig, f64) -> mimic_classify::Result<Dataset> = match name {
         "base_3d" => |c, _| Dataset::base_3d(c),
         "with_pauses" => |c, _| Dataset::with_pauses(c),
@@ -397,14 +337,8 @@ fn dataset<'py>(
             )));
         }
     };
-    let set = py
-        .detach(|| build(cfg, sigma_m))
-        .map_err(|e| to_py(e, None))?;
-    let paths = set
-        .paths
-        .iter()
-        .map(|p| path_to_numpy(py, p.as_slice(), p.dim()))
-        .collect::<PyResult<_>>()?;
+    let set = py.detach(|| build(cfg, sigma_m)).map_err(|e| to_py(e, None))?;
+    let paths = set.paths.iter().map(|p| path_to_numpy(py, p.as_slice(), p.dim())).collect::<PyResult<_>>()?;
     Ok((paths, set.labels))
 }
 

@@ -16,7 +16,11 @@ fn value<'py>(py: Python<'py>, v: &Value, scalar: bool) -> PyResult<Bound<'py, P
         Value::F64(x) => out!(x),
         Value::I64(x) => out!(x),
         Value::Bool(x) => {
-            if scalar && x.len() == 1 { pyo3::types::PyBool::new(py, x[0]).to_owned().into_any() } else { x.clone().into_pyobject(py)?.into_any() }
+            if scalar && x.len() == 1 {
+                pyo3::types::PyBool::new(py, x[0]).to_owned().into_any()
+            } else {
+                x.clone().into_pyobject(py)?.into_any()
+            }
         }
         Value::Str(x) => out!(x),
         Value::Bytes(x) => {
@@ -86,12 +90,7 @@ pub fn fmu_export(kind: &str, path: PathBuf, library: PathBuf, params: &Bound<'_
         let value = crate::convert::py_to_param(&key, &v)?;
         parameters.insert(key, value);
     }
-    let export = mimic_fmu::Export {
-        kind: kind.to_string(),
-        parameters,
-        base_dir: std::env::current_dir().unwrap_or_default(),
-        library,
-        out: path,
-    };
+    let export =
+        mimic_fmu::Export { kind: kind.to_string(), parameters, base_dir: std::env::current_dir().unwrap_or_default(), library, out: path };
     mimic_fmu::export(&export).map(|e| e.model_identifier).map_err(SystemFileError::new_err)
 }

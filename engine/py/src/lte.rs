@@ -9,13 +9,13 @@
 //! points, an index out of range, an underdetermined system, ...) raises `mimic.LteError`
 //! with the crate's message. Solves run with the GIL released.
 
+use crate::numpy_util::{f64_array, slice_to_2d, vec_to_2d};
 use mimic_lte::bounds::{SplineKind, SplineLte};
 use mimic_lte::multires::{MultiresOptions, Reconstruction, RotationInterp, Smoothing};
 use mimic_lte::{
-    ArapOptions, ConstraintId, EliminatedSolver, LteError as Error, LteProblem, LteSolver,
-    Operator, OperatorSpec, Trajectory, Umbrella, WeightedSolver, similarity,
+    ArapOptions, ConstraintId, EliminatedSolver, LteError as Error, LteProblem, LteSolver, Operator, OperatorSpec, Trajectory, Umbrella,
+    WeightedSolver, similarity,
 };
-use crate::numpy_util::{f64_array, slice_to_2d, vec_to_2d};
 use numpy::PyArray2;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -32,20 +32,13 @@ pyo3::create_exception!(
 /// A crate error as a Python exception: shape and finiteness problems are `ValueError`.
 fn to_py(e: Error) -> PyErr {
     match e {
-        Error::NonFinite { .. } | Error::ShapeMismatch { .. } | Error::InvalidDimension { .. } => {
-            PyValueError::new_err(e.to_string())
-        }
+        Error::NonFinite { .. } | Error::ShapeMismatch { .. } | Error::InvalidDimension { .. } => PyValueError::new_err(e.to_string()),
         _ => LteError::new_err(e.to_string()),
     }
 }
 
 /// The reference trajectory: `points` `(n, m)` with `times` `(n,)` or equitemporal `dt`.
-fn trajectory_arg(
-    points: &Bound<'_, PyAny>,
-    name: &str,
-    times: Option<&Bound<'_, PyAny>>,
-    dt: f64,
-) -> PyResult<Trajectory> {
+fn trajectory_arg(points: &Bound<'_, PyAny>, name: &str, times: Option<&Bound<'_, PyAny>>, dt: f64) -> PyResult<Trajectory> {
     let points = f64_array(points, name, 2, "(n, m)")?;
     let m = points.shape()[1];
     let data = points.into_vec();
@@ -63,9 +56,7 @@ fn umbrella_arg(name: &str) -> PyResult<Umbrella> {
     match name.to_ascii_lowercase().as_str() {
         "uniform" => Ok(Umbrella::Uniform),
         "scale" | "scale_dependent" => Ok(Umbrella::ScaleDependent),
-        _ => Err(PyValueError::new_err(format!(
-            "umbrella '{name}' is unknown: expected 'uniform' or 'scale'"
-        ))),
+        _ => Err(PyValueError::new_err(format!("umbrella '{name}' is unknown: expected 'uniform' or 'scale'"))),
     }
 }
 
@@ -76,14 +67,9 @@ fn operator_arg(name: &str, umbrella: Umbrella) -> PyResult<Operator> {
     if lower == "laplacian" || lower == "lg" {
         return Ok(Operator::GraphLaplacian(umbrella));
     }
-    match lower
-        .strip_prefix('l')
-        .and_then(|k| k.parse::<usize>().ok())
-    {
+    match lower.strip_prefix('l').and_then(|k| k.parse::<usize>().ok()) {
         Some(order) if order <= 9 => Ok(Operator::FiniteDifference { order }),
-        _ => Err(PyValueError::new_err(format!(
-            "operator '{name}' is unknown: expected 'laplacian' or 'l0'..'l9' (finite differences)"
-        ))),
+        _ => Err(PyValueError::new_err(format!("operator '{name}' is unknown: expected 'laplacian' or 'l0'..'l9' (finite differences)"))),
     }
 }
 
@@ -93,13 +79,10 @@ fn spec_arg(operator: &Bound<'_, PyAny>, umbrella: &str) -> PyResult<OperatorSpe
     if let Ok(name) = operator.extract::<String>() {
         return Ok(OperatorSpec::single(operator_arg(&name, u)?));
     }
-    let terms: Vec<(String, f64)> = operator.extract().map_err(|_| {
-        PyValueError::new_err("operator: expected a name such as 'laplacian' or 'l2', or a list of (name, weight) pairs")
-    })?;
-    let terms = terms
-        .iter()
-        .map(|(n, w)| Ok((operator_arg(n, u)?, *w)))
-        .collect::<PyResult<Vec<_>>>()?;
+    let terms: Vec<(String, f64)> = operator
+        .extract()
+        .map_err(|_| PyValueError::new_err("operator: expected a name such as 'laplacian' or 'l2', or a list of (name, weight) pairs"))?;
+    let terms = terms.iter().map(|(n, w)| Ok((operator_arg(n, u)?, *w))).collect::<PyResult<Vec<_>>>()?;
     Ok(OperatorSpec::stacked(terms))
 }
 
@@ -110,16 +93,10 @@ fn pins_arg(constraints: Option<&Bound<'_, PyDict>>) -> PyResult<Vec<(usize, Vec
     };
     let mut pins = Vec::with_capacity(c.len());
     for (k, v) in c.iter() {
-        let index: usize = k.extract().map_err(|_| {
-            PyValueError::new_err(format!(
-                "constraints: key {k} is not a non-negative sample index"
-            ))
-        })?;
-        let target: Vec<f64> = v.extract().map_err(|_| {
-            PyValueError::new_err(format!(
-                "constraints[{index}]: expected a sequence of floats"
-            ))
-        })?;
+        let index: usize =
+            k.extract().map_err(|_| PyValueError::new_err(format!("constraints: key {k} is not a non-negative sample index")))?;
+        let target: Vec<f64> =
+            v.extract().map_err(|_| PyValueError::new_err(format!("constraints[{index}]: expected a sequence of floats")))?;
         pins.push((index, target));
     }
     pins.sort_by_key(|p| p.0);
@@ -222,26 +199,14 @@ impl PySolver {
         let spec = spec_or_laplacian(operator, umbrella)?;
         let pins = pins_arg(constraints)?;
         let (n, m) = (reference.len(), reference.dim());
-        let (problem, inner, ids) = py
-            .detach(|| build(reference, spec, &pins, omega))
-            .map_err(to_py)?;
-        Ok(Self {
-            problem,
-            inner,
-            ids,
-            out: vec![0.0; n * m],
-            n,
-            m,
-        })
+        let (problem, inner, ids) = py.detach(|| build(reference, spec, &pins, omega)).map_err(to_py)?;
+        Ok(Self { problem, inner, ids, out: vec![0.0; n * m], n, m })
     }
 
     /// Moves the target of the constraint at sample `index` (it must have been given).
     fn set_target(&mut self, index: usize, row: Vec<f64>) -> PyResult<()> {
         let id = *self.ids.get(&index).ok_or_else(|| {
-            LteError::new_err(format!(
-                "no constraint at sample {index}; constrained samples: {:?}",
-                self.ids.keys().collect::<Vec<_>>()
-            ))
+            LteError::new_err(format!("no constraint at sample {index}; constrained samples: {:?}", self.ids.keys().collect::<Vec<_>>()))
         })?;
         self.inner.solver().set_target(id, &row).map_err(to_py)
     }
@@ -256,11 +221,7 @@ impl PySolver {
         let views: Vec<(usize, &[f64])> = pins.iter().map(|(i, t)| (*i, &t[..])).collect();
         self.problem.repin(&views).map_err(to_py)?;
         // the handles follow the problem's constraints: 0.. in ascending sample order
-        self.ids = pins
-            .iter()
-            .enumerate()
-            .map(|(k, (i, _))| (*i, ConstraintId(k)))
-            .collect();
+        self.ids = pins.iter().enumerate().map(|(k, (i, _))| (*i, ConstraintId(k))).collect();
         let (problem, inner) = (&self.problem, &mut self.inner);
         py.detach(|| match inner {
             Inner::Weighted(w) => {
@@ -276,31 +237,15 @@ impl PySolver {
     /// Solves with the current targets; returns a new `(n, m)` array.
     fn solve<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let (inner, out) = (&mut self.inner, &mut self.out);
-        py.detach(|| inner.solver().solve_into(out))
-            .map_err(to_py)?;
+        py.detach(|| inner.solver().solve_into(out)).map_err(to_py)?;
         slice_to_2d(py, &self.out, self.m)
     }
 
     /// ARAP (Sec. 2.5) on this factorization: rotate the Laplacian coordinates, re-solve.
     #[pyo3(signature = (max_iterations = 50, tolerance = 1e-9))]
-    fn arap<'py>(
-        &mut self,
-        py: Python<'py>,
-        max_iterations: usize,
-        tolerance: f64,
-    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    fn arap<'py>(&mut self, py: Python<'py>, max_iterations: usize, tolerance: f64) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let inner = &mut self.inner;
-        let r = py
-            .detach(|| {
-                mimic_lte::arap(
-                    inner.solver(),
-                    ArapOptions {
-                        max_iterations,
-                        tolerance,
-                    },
-                )
-            })
-            .map_err(to_py)?;
+        let r = py.detach(|| mimic_lte::arap(inner.solver(), ArapOptions { max_iterations, tolerance })).map_err(to_py)?;
         to_numpy(py, r.trajectory)
     }
 
@@ -315,12 +260,7 @@ impl PySolver {
             Inner::Weighted(_) => "weighted",
             Inner::Eliminated(_) => "eliminated",
         };
-        format!(
-            "Solver(n={}, m={}, {kind}, constraints={})",
-            self.n,
-            self.m,
-            self.ids.len()
-        )
+        format!("Solver(n={}, m={}, {kind}, constraints={})", self.n, self.m, self.ids.len())
     }
 }
 
@@ -376,13 +316,7 @@ fn arap<'py>(
             for (i, c) in &pins {
                 p.pin(*i, c)?;
             }
-            mimic_lte::arap_problem(
-                &p,
-                ArapOptions {
-                    max_iterations,
-                    tolerance,
-                },
-            )
+            mimic_lte::arap_problem(&p, ArapOptions { max_iterations, tolerance })
         })
         .map_err(to_py)?;
     to_numpy(py, r.trajectory)
@@ -415,9 +349,7 @@ fn multires<'py>(
         Some("sma") | Some("moving_average") => Smoothing::MovingAverage { half_window },
         Some("fourier") | Some("fft") => Smoothing::Fourier { keep },
         Some(o) => {
-            return Err(PyValueError::new_err(format!(
-                "smoothing '{o}' is unknown: expected None, 'sma' or 'fourier'"
-            )));
+            return Err(PyValueError::new_err(format!("smoothing '{o}' is unknown: expected None, 'sma' or 'fourier'")));
         }
     };
     let reconstruction = match reconstruction.to_ascii_lowercase().as_str() {
@@ -425,24 +357,17 @@ fn multires<'py>(
         "nlerp" => Reconstruction::Laplacian(RotationInterp::Nlerp),
         "affine" => Reconstruction::Affine,
         o => {
-            return Err(PyValueError::new_err(format!(
-                "reconstruction '{o}' is unknown: expected 'slerp', 'nlerp' or 'affine'"
-            )));
+            return Err(PyValueError::new_err(format!("reconstruction '{o}' is unknown: expected 'slerp', 'nlerp' or 'affine'")));
         }
     };
     let opts = MultiresOptions {
         support_points,
         smoothing,
         reconstruction,
-        arap: ArapOptions {
-            max_iterations,
-            tolerance,
-        },
+        arap: ArapOptions { max_iterations, tolerance },
         condition_weights: None,
     };
-    let r = py
-        .detach(|| mimic_lte::multires::multires(&reference, &pins, &opts))
-        .map_err(to_py)?;
+    let r = py.detach(|| mimic_lte::multires::multires(&reference, &pins, &opts)).map_err(to_py)?;
     Ok((to_numpy(py, r.trajectory)?, r.support))
 }
 
@@ -465,34 +390,22 @@ fn spline<'py>(
         "acceleration" | "cubic" => SplineKind::MinAcceleration,
         "jerk" | "quintic" => SplineKind::MinJerk,
         o => {
-            return Err(PyValueError::new_err(format!(
-                "kind '{o}' is unknown: expected 'acceleration' or 'jerk'"
-            )));
+            return Err(PyValueError::new_err(format!("kind '{o}' is unknown: expected 'acceleration' or 'jerk'")));
         }
     };
-    let t = py
-        .detach(|| SplineLte::new(&reference, kind, &pins).map(|s| s.trajectory()))
-        .map_err(to_py)?;
+    let t = py.detach(|| SplineLte::new(&reference, kind, &pins).map(|s| s.trajectory())).map_err(to_py)?;
     to_numpy(py, t)
 }
 
 /// The two trajectories of a similarity measure (same shape).
 fn pair(a: &Bound<'_, PyAny>, b: &Bound<'_, PyAny>) -> PyResult<(Trajectory, Trajectory)> {
-    Ok((
-        trajectory_arg(a, "reference", None, 1.0)?,
-        trajectory_arg(b, "deformed", None, 1.0)?,
-    ))
+    Ok((trajectory_arg(a, "reference", None, 1.0)?, trajectory_arg(b, "deformed", None, 1.0)?))
 }
 
 /// E1 = `||L P_s - Delta||_F^2` (2.18), the change of the Laplacian coordinates (what LTE minimises).
 #[pyfunction]
 #[pyo3(signature = (reference, deformed, *, operator = None, umbrella = "uniform"))]
-fn e1(
-    reference: &Bound<'_, PyAny>,
-    deformed: &Bound<'_, PyAny>,
-    operator: Option<&Bound<'_, PyAny>>,
-    umbrella: &str,
-) -> PyResult<f64> {
+fn e1(reference: &Bound<'_, PyAny>, deformed: &Bound<'_, PyAny>, operator: Option<&Bound<'_, PyAny>>, umbrella: &str) -> PyResult<f64> {
     let spec = match operator {
         Some(o) => spec_arg(o, umbrella)?,
         None => OperatorSpec::single(Operator::GraphLaplacian(umbrella_arg(umbrella)?)),

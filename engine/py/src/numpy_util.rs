@@ -6,8 +6,8 @@
 //! order. Results go back as new arrays that take over the Rust buffer (no copy).
 
 use numpy::{
-    IntoPyArray, PyArray1, PyArray2, PyArrayDescrMethods, PyArrayDyn, PyArrayMethods,
-    PyReadonlyArrayDyn, PyUntypedArray, PyUntypedArrayMethods,
+    IntoPyArray, PyArray1, PyArray2, PyArrayDescrMethods, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArray,
+    PyUntypedArrayMethods,
 };
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
@@ -48,22 +48,11 @@ impl F64Array<'_> {
 
 /// Checks that `obj` (the argument `name`) is a float64 numpy array with `ndim` dimensions.
 /// `layout` names the expected shape in messages, e.g. `"(n_points, dim)"`.
-pub fn f64_array<'py>(
-    obj: &Bound<'py, PyAny>,
-    name: &str,
-    ndim: usize,
-    layout: &str,
-) -> PyResult<F64Array<'py>> {
+pub fn f64_array<'py>(obj: &Bound<'py, PyAny>, name: &str, ndim: usize, layout: &str) -> PyResult<F64Array<'py>> {
     let py = obj.py();
     let Ok(arr) = obj.cast::<PyUntypedArray>() else {
-        let ty = obj
-            .get_type()
-            .name()
-            .map(|n| n.to_string())
-            .unwrap_or_else(|_| "?".into());
-        return Err(PyTypeError::new_err(format!(
-            "{name}: expected a numpy.ndarray of dtype float64 and shape {layout}, got {ty}"
-        )));
+        let ty = obj.get_type().name().map(|n| n.to_string()).unwrap_or_else(|_| "?".into());
+        return Err(PyTypeError::new_err(format!("{name}: expected a numpy.ndarray of dtype float64 and shape {layout}, got {ty}")));
     };
     if arr.ndim() != ndim {
         return Err(PyValueError::new_err(format!(
@@ -80,15 +69,8 @@ pub fn f64_array<'py>(
         )));
     }
     let shape = arr.shape().to_vec();
-    let ro = arr
-        .cast::<PyArrayDyn<f64>>()?
-        .try_readonly()
-        .map_err(|e| PyValueError::new_err(format!("{name}: {e}")))?;
-    let data = if ro.is_c_contiguous() {
-        Data::Borrowed(ro)
-    } else {
-        Data::Owned(ro.as_array().iter().copied().collect())
-    };
+    let ro = arr.cast::<PyArrayDyn<f64>>()?.try_readonly().map_err(|e| PyValueError::new_err(format!("{name}: {e}")))?;
+    let data = if ro.is_c_contiguous() { Data::Borrowed(ro) } else { Data::Owned(ro.as_array().iter().copied().collect()) };
     Ok(F64Array { data, shape })
 }
 
@@ -96,14 +78,7 @@ pub fn f64_array<'py>(
 pub fn shape_str(shape: &[usize]) -> String {
     match shape {
         [n] => format!("({n},)"),
-        _ => format!(
-            "({})",
-            shape
-                .iter()
-                .map(|n| n.to_string())
-                .collect::<Vec<_>>()
-                .join(", ")
-        ),
+        _ => format!("({})", shape.iter().map(|n| n.to_string()).collect::<Vec<_>>().join(", ")),
     }
 }
 

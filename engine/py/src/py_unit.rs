@@ -8,8 +8,8 @@
 
 use crate::convert::params_to_kwargs;
 use mimic_cosim::{
-    Capabilities, DescriptionBuilder, Duration, InitConfig, ModelDescription, ParamError, Params, Registry, StepOutcome,
-    Time, Unit, UnitError, UnitResult, Value, ValueRef, VarSpec, VarType,
+    Capabilities, DescriptionBuilder, Duration, InitConfig, ModelDescription, ParamError, Params, Registry, StepOutcome, Time, Unit,
+    UnitError, UnitResult, Value, ValueRef, VarSpec, VarType,
 };
 use numpy::{PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn};
 use pyo3::IntoPyObjectExt;
@@ -53,9 +53,7 @@ impl PyUnit {
             Some(mimic_cosim::ParamValue::Str(s)) => s.clone(),
             _ => return Err("parameter 'module' is required: \"package.module:Class\"".into()),
         };
-        let (module, class) = target
-            .split_once(':')
-            .ok_or_else(|| format!("module = \"{target}\": expected \"package.module:Class\""))?;
+        let (module, class) = target.split_once(':').ok_or_else(|| format!("module = \"{target}\": expected \"package.module:Class\""))?;
         let sys_path = py.import("sys").and_then(|s| s.getattr("path")).map_err(|e| e.to_string())?;
         let dir = p.base_dir.display().to_string();
         let dir = if dir.is_empty() { ".".to_string() } else { dir };
@@ -180,9 +178,9 @@ fn describe(obj: &Bound<'_, PyAny>, class: &str) -> PyResult<ModelDescription> {
     for (vr, depends) in deps {
         let mut refs = Vec::new();
         for d in depends {
-            let input = desc.by_name(&d).ok_or_else(|| {
-                pyo3::exceptions::PyValueError::new_err(format!("depends_on names '{d}', which is not a variable"))
-            })?;
+            let input = desc
+                .by_name(&d)
+                .ok_or_else(|| pyo3::exceptions::PyValueError::new_err(format!("depends_on names '{d}', which is not a variable")))?;
             refs.push(input.vr);
         }
         desc.variables[vr.0 as usize].depends_on = refs;
@@ -212,7 +210,10 @@ macro_rules! py_get_set {
                 for &vr in vrs {
                     let (v, n) = self.get_value(py, vr, $ty)?;
                     let items: Vec<$t> = if n == 1 && self.dims(vr).is_empty() {
-                        vec![v.extract().map_err(|e| UnitError::Failed(format!("get('{}'): {e}", self.desc.variables[vr.0 as usize].name)))?]
+                        vec![
+                            v.extract()
+                                .map_err(|e| UnitError::Failed(format!("get('{}'): {e}", self.desc.variables[vr.0 as usize].name)))?,
+                        ]
                     } else {
                         v.extract().map_err(|e| UnitError::Failed(format!("get('{}'): {e}", self.desc.variables[vr.0 as usize].name)))?
                     };
@@ -231,7 +232,8 @@ macro_rules! py_get_set {
                 for &vr in vrs {
                     let v = self.desc.variable(vr).filter(|v| v.ty == $ty).ok_or(UnitError::UnknownValueReference { vr, ty: $ty })?;
                     let n = v.len();
-                    let slice = values.get(k..k + n).ok_or(UnitError::WrongLength { what: "set values", expected: k + n, got: values.len() })?;
+                    let slice =
+                        values.get(k..k + n).ok_or(UnitError::WrongLength { what: "set values", expected: k + n, got: values.len() })?;
                     let obj = if v.dims.is_empty() {
                         slice[0].clone().into_bound_py_any(py).map_err(py_err)?
                     } else {
@@ -293,9 +295,14 @@ impl Unit for PyUnit {
         Python::attach(|py| {
             let mut k = 0;
             for &vr in vrs {
-                let v = self.desc.variable(vr).filter(|v| v.ty == VarType::F64).ok_or(UnitError::UnknownValueReference { vr, ty: VarType::F64 })?;
+                let v = self
+                    .desc
+                    .variable(vr)
+                    .filter(|v| v.ty == VarType::F64)
+                    .ok_or(UnitError::UnknownValueReference { vr, ty: VarType::F64 })?;
                 let n = v.len();
-                let slice = values.get(k..k + n).ok_or(UnitError::WrongLength { what: "set_f64 values", expected: k + n, got: values.len() })?;
+                let slice =
+                    values.get(k..k + n).ok_or(UnitError::WrongLength { what: "set_f64 values", expected: k + n, got: values.len() })?;
                 if let Some(bad) = slice.iter().find(|x| !x.is_finite()) {
                     return Err(UnitError::NotFinite { name: v.name.clone(), value: *bad });
                 }
@@ -332,11 +339,7 @@ impl Unit for PyUnit {
             }
             let at: f64 = r.extract().map_err(|_| UnitError::Failed("do_step must return None, a float time or 'discard'".into()))?;
             let ns = mimic_cosim::time::nanos_from_secs(at).map_err(|e| UnitError::Failed(format!("early-return time: {e}")))?;
-            if ns >= (t + step).0 {
-                Ok(StepOutcome::Complete)
-            } else {
-                Ok(StepOutcome::EarlyReturn { last_successful_time: Time(ns) })
-            }
+            if ns >= (t + step).0 { Ok(StepOutcome::Complete) } else { Ok(StepOutcome::EarlyReturn { last_successful_time: Time(ns) }) }
         })
     }
 

@@ -11,12 +11,8 @@ pub fn read_recording<'py>(py: Python<'py>, path: &Path) -> PyResult<Bound<'py, 
     let text = std::fs::read_to_string(path)
         .map_err(|e| crate::RunError::new_err(format!("cannot read the recording {}: {e}", path.display())))?;
     let mut lines = text.lines();
-    let header: Vec<String> = lines
-        .next()
-        .unwrap_or_default()
-        .split(',')
-        .map(|h| h.split(" [").next().unwrap_or(h).trim_matches('"').to_string())
-        .collect();
+    let header: Vec<String> =
+        lines.next().unwrap_or_default().split(',').map(|h| h.split(" [").next().unwrap_or(h).trim_matches('"').to_string()).collect();
     let mut columns: Vec<Vec<&str>> = vec![Vec::new(); header.len()];
     for line in lines {
         for (c, field) in line.split(',').enumerate().take(header.len()) {

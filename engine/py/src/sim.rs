@@ -121,9 +121,9 @@ impl Simulation {
     fn check_running(&self, inner: &Inner, call: &str) -> PyResult<()> {
         match &inner.phase {
             Phase::Running => Ok(()),
-            Phase::Failed(msg) => Err(SimulationError::new_err(format!(
-                "{call}: the simulation failed ({msg}); restore a saved state or close it"
-            ))),
+            Phase::Failed(msg) => {
+                Err(SimulationError::new_err(format!("{call}: the simulation failed ({msg}); restore a saved state or close it")))
+            }
             Phase::Closed => Err(SimulationError::new_err(format!(
                 "{call}: the simulation is closed (terminated at t = {} s); start a new one with system.start()",
                 inner.master.time().as_secs_f64()

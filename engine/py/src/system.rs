@@ -99,7 +99,10 @@ impl System {
             let registry = registry_for(settings, mimic_transport::Role::Master, objects);
             return system::load(path, &registry).map(|m| (m, None)).map_err(file_err);
         }
-        let (file, text) = inner.doc.write().map_err(|e| SystemFileError::new_err(format!("cannot write the system file into {}: {e}", inner.doc.base_dir.display())))?;
+        let (file, text) = inner
+            .doc
+            .write()
+            .map_err(|e| SystemFileError::new_err(format!("cannot write the system file into {}: {e}", inner.doc.base_dir.display())))?;
         let explain = |msg: String| SystemFileError::new_err(msg.replace(&file.path.display().to_string(), &inner.doc.label()));
         let settings = mimic_transport::ZenohSettings::from_system_file(&file.path).map_err(|e| explain(e.to_string()))?;
         let registry = registry_for(settings, mimic_transport::Role::Master, objects);
@@ -115,7 +118,8 @@ impl System {
     }
 
     fn read_file(path: &Path) -> PyResult<Doc> {
-        let text = std::fs::read_to_string(path).map_err(|e| SystemFileError::new_err(format!("{}: cannot read the system file: {e}", path.display())))?;
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| SystemFileError::new_err(format!("{}: cannot read the system file: {e}", path.display())))?;
         let table: toml::Table = toml::from_str(&text).map_err(|e| SystemFileError::new_err(format!("{}: {e}", path.display())))?;
         let base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
         Ok(Doc { table, base_dir, calls: Vec::new(), origin: Some(path.to_path_buf()) })
@@ -266,7 +270,8 @@ impl System {
         parameters: Option<Bound<'py, PyDict>>,
     ) -> PyResult<PyRef<'py, Self>> {
         let py = slf.py();
-        let unit_name: String = name.extract().map_err(|_| pyo3::exceptions::PyTypeError::new_err("add_unit(name, ...): name must be a str"))?;
+        let unit_name: String =
+            name.extract().map_err(|_| pyo3::exceptions::PyTypeError::new_err("add_unit(name, ...): name must be a str"))?;
         let mut kw: Vec<(String, Bound<'py, PyAny>)> = Vec::new();
         for (k, v) in [("step", &step), ("remote", &remote), ("timeout_ms", &timeout_ms), ("wait_ms", &wait_ms)] {
             if let Some(v) = v {
@@ -296,7 +301,9 @@ impl System {
             entry.insert("module".into(), toml::Value::String(format!("{module}:{qual}")));
         } else if kind.hasattr("describe")? && kind.hasattr("do_step")? {
             if parameters.as_ref().is_some_and(|p| !p.is_empty()) {
-                return Err(err("parameters go to a class, not to an object that already exists; pass the class or drop the parameters".into()));
+                return Err(err(
+                    "parameters go to a class, not to an object that already exists; pass the class or drop the parameters".into()
+                ));
             }
             let mut objects = slf.objects.lock().unwrap_or_else(|e| e.into_inner());
             objects.push(kind.clone().unbind());
@@ -367,7 +374,12 @@ impl System {
     /// Records variables (`"unit.var"`, `"unit.var[i]"`, `"unit.*"`) into a CSV file under
     /// the run's output directory, every `every`-th communication point. Returns the system.
     #[pyo3(signature = (file, variables, *, every=None))]
-    fn record<'py>(slf: PyRef<'py, Self>, file: Bound<'py, PyAny>, variables: Bound<'py, PyAny>, every: Option<Bound<'py, PyAny>>) -> PyResult<PyRef<'py, Self>> {
+    fn record<'py>(
+        slf: PyRef<'py, Self>,
+        file: Bound<'py, PyAny>,
+        variables: Bound<'py, PyAny>,
+        every: Option<Bound<'py, PyAny>>,
+    ) -> PyResult<PyRef<'py, Self>> {
         let mut kw = Vec::new();
         if let Some(e) = &every {
             kw.push(("every", e));
@@ -395,7 +407,12 @@ impl System {
 
     /// At the first communication point at or after `time`, sets an unconnected input or
     /// a tunable parameter to `value`. Returns the system.
-    fn event<'py>(slf: PyRef<'py, Self>, time: Bound<'py, PyAny>, target: Bound<'py, PyAny>, value: Bound<'py, PyAny>) -> PyResult<PyRef<'py, Self>> {
+    fn event<'py>(
+        slf: PyRef<'py, Self>,
+        time: Bound<'py, PyAny>,
+        target: Bound<'py, PyAny>,
+        value: Bound<'py, PyAny>,
+    ) -> PyResult<PyRef<'py, Self>> {
         let call = call_text("event", &[&time, &target, &value], &[]);
         let err = |e: PyErr| SystemFileError::new_err(format!("{call}: {e}"));
         let mut entry = toml::Table::new();

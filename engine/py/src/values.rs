@@ -54,7 +54,10 @@ fn as_f64(v: &Bound<'_, PyAny>) -> Option<f64> {
     if v.is_instance_of::<PyBool>() || v.get_type().name().is_ok_and(|n| n == "bool_") {
         return None;
     }
-    if v.is_instance_of::<PyFloat>() || v.is_instance_of::<PyInt>() || v.hasattr("__float__").unwrap_or(false) && !v.hasattr("__len__").unwrap_or(true) {
+    if v.is_instance_of::<PyFloat>()
+        || v.is_instance_of::<PyInt>()
+        || v.hasattr("__float__").unwrap_or(false) && !v.hasattr("__len__").unwrap_or(true)
+    {
         return v.extract::<f64>().ok();
     }
     None

@@ -17,7 +17,25 @@ fn main() {
     let m = Match::new(sim, [PlayerSpec::Robot(robot), PlayerSpec::Human(HumanPlayer::default())], Some(&map));
     let rec = m.play(0, seed).expect("game");
     for s in &rec.shots {
-        println!("p{} {:?} placed={} repos={} foul={:?} own={} opp={} cont={} win={:?}", s.player, s.kind, s.placed, s.repositioned, s.verdict.foul, s.verdict.own_pocketed, s.verdict.opp_pocketed, s.verdict.continues, s.verdict.winner);
+        println!(
+            "p{} {:?} placed={} repos={} foul={:?} own={} opp={} cont={} win={:?}",
+            s.player,
+            s.kind,
+            s.placed,
+            s.repositioned,
+            s.verdict.foul,
+            s.verdict.own_pocketed,
+            s.verdict.opp_pocketed,
+            s.verdict.continues,
+            s.verdict.winner
+        );
     }
-    println!("winner {:?} after {} shots, {} planning simulations, {:.2} s, aborted {:?}", rec.winner, rec.shots.len(), rec.planning_shots, t0.elapsed().as_secs_f64(), rec.aborted);
+    println!(
+        "winner {:?} after {} shots, {} planning simulations, {:.2} s, aborted {:?}",
+        rec.winner,
+        rec.shots.len(),
+        rec.planning_shots,
+        t0.elapsed().as_secs_f64(),
+        rec.aborted
+    );
 }

@@ -35,7 +35,15 @@ pub fn human_impulse(c: &Candidate) -> f64 {
 
 /// Every playable direct shot from cue position `cue` for the player to move, into `out`
 /// (cleared first). With `reach`, only shots whose nominal direction the robot can execute.
-pub fn direct_candidates(game: &Game, g: &TableGeometry, cue: [f64; 2], sigma_theta: f64, w: f64, reach: Option<&ReachMap>, out: &mut Vec<Candidate>) {
+pub fn direct_candidates(
+    game: &Game,
+    g: &TableGeometry,
+    cue: [f64; 2],
+    sigma_theta: f64,
+    w: f64,
+    reach: Option<&ReachMap>,
+    out: &mut Vec<Candidate>,
+) {
     out.clear();
     let mask = game.target_mask(game.to_move);
     for ball in 1..16u8 {
@@ -45,9 +53,10 @@ pub fn direct_candidates(game: &Game, g: &TableGeometry, cue: [f64; 2], sigma_th
         for pocket in Pocket::ALL {
             let Some(shot) = direct_shot(&game.table, g, cue, ball, pocket) else { continue };
             if let Some(map) = reach
-                && !map.reachable(cue, shot.theta_m) {
-                    continue;
-                }
+                && !map.reachable(cue, shot.theta_m)
+            {
+                continue;
+            }
             out.push(Candidate {
                 shot,
                 kappa: subjective_kappa(shot.cut, shot.d1, shot.d2),
@@ -61,7 +70,14 @@ pub fn direct_candidates(game: &Game, g: &TableGeometry, cue: [f64; 2], sigma_th
 /// Ball-in-hand placements: for each target and pocket, the free positions of
 /// [`placements_for`], each with its best candidate by `score`. Returns (position, best
 /// candidate) pairs sorted best first.
-pub fn placement_candidates(game: &Game, g: &TableGeometry, sigma_theta: f64, w: f64, reach: Option<&ReachMap>, score: impl Fn(&Candidate) -> f64) -> Vec<([f64; 2], Candidate)> {
+pub fn placement_candidates(
+    game: &Game,
+    g: &TableGeometry,
+    sigma_theta: f64,
+    w: f64,
+    reach: Option<&ReachMap>,
+    score: impl Fn(&Candidate) -> f64,
+) -> Vec<([f64; 2], Candidate)> {
     let mask = game.target_mask(game.to_move);
     let mut table = game.table;
     let mut spots = Vec::new();

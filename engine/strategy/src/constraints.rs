@@ -212,7 +212,12 @@ impl ReachMap {
 
     /// Nearest cue position within the model's repositioning radius (rings of 1 cm) from
     /// which `theta_of(pos)` is reachable and `free(pos)` holds.
-    pub fn reposition(&self, cue: [f64; 2], mut theta_of: impl FnMut([f64; 2]) -> Option<f64>, mut free: impl FnMut([f64; 2]) -> bool) -> Option<([f64; 2], f64)> {
+    pub fn reposition(
+        &self,
+        cue: [f64; 2],
+        mut theta_of: impl FnMut([f64; 2]) -> Option<f64>,
+        mut free: impl FnMut([f64; 2]) -> bool,
+    ) -> Option<([f64; 2], f64)> {
         let step = 0.01;
         let rings = (self.model.reposition_radius / step).round() as usize;
         for i in 1..=rings {
@@ -225,9 +230,10 @@ impl ReachMap {
                     continue;
                 }
                 if let Some(th) = theta_of(p)
-                    && self.reachable(p, th) {
-                        return Some((p, th));
-                    }
+                    && self.reachable(p, th)
+                {
+                    return Some((p, th));
+                }
             }
         }
         None

@@ -117,7 +117,13 @@ impl SimulatedAad {
 /// the target just drops into the intended pocket, with a centre-ball stroke of `impulse`.
 /// `Ok(None)` when no angle near the nominal one pockets the ball. The interval found is the
 /// connected one around the first pocketing angle.
-pub fn simulated_aad<S: ShotSimulator + ?Sized>(sim: &S, table: &TableState, shot: &DirectShot, impulse: f64, tol: f64) -> Result<Option<SimulatedAad>> {
+pub fn simulated_aad<S: ShotSimulator + ?Sized>(
+    sim: &S,
+    table: &TableState,
+    shot: &DirectShot,
+    impulse: f64,
+    tol: f64,
+) -> Result<Option<SimulatedAad>> {
     check_range("impulse", impulse, 1e-6, f64::MAX, "a positive impulse in N s")?;
     check_range("tol", tol, 1e-9, 0.1, "a tolerance in (1e-9, 0.1] rad")?;
     let mut shots = 0usize;

@@ -10,11 +10,7 @@ pub enum StrategyError {
     GameOver { winner: usize },
     /// A numeric parameter is NaN, infinite or outside its range.
     #[error("parameter `{name}` = {value} is invalid: expected {expected}")]
-    InvalidParameter {
-        name: &'static str,
-        value: f64,
-        expected: &'static str,
-    },
+    InvalidParameter { name: &'static str, value: f64, expected: &'static str },
     /// The cue ball is off the table and must be placed (ball in hand) first.
     #[error("the cue ball is off the table: place it (ball in hand) before a stroke")]
     CueBallNotPlaced,
@@ -29,11 +25,7 @@ pub enum StrategyError {
     NoData { what: &'static str },
     /// A recorded choice names an option that does not exist.
     #[error("record {record}: chosen option {chosen} but only {options} options")]
-    BadRecord {
-        record: usize,
-        chosen: usize,
-        options: usize,
-    },
+    BadRecord { record: usize, chosen: usize, options: usize },
     /// The table simulator refused a shot.
     #[error("table simulator: {0}")]
     Pool(#[from] PoolError),
@@ -44,9 +36,5 @@ pub type Result<T> = std::result::Result<T, StrategyError>;
 
 /// Checks that `value` is finite and `lo <= value <= hi`.
 pub(crate) fn check_range(name: &'static str, value: f64, lo: f64, hi: f64, expected: &'static str) -> Result<f64> {
-    if value.is_finite() && value >= lo && value <= hi {
-        Ok(value)
-    } else {
-        Err(StrategyError::InvalidParameter { name, value, expected })
-    }
+    if value.is_finite() && value >= lo && value <= hi { Ok(value) } else { Err(StrategyError::InvalidParameter { name, value, expected }) }
 }

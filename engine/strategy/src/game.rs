@@ -65,7 +65,10 @@ impl GameRecord {
     }
     /// Strokes of `player` that pocketed an own ball (or won).
     pub fn successful(&self, player: usize) -> usize {
-        self.shots.iter().filter(|s| s.player == player && (s.verdict.own_pocketed > 0 || s.verdict.winner.is_some_and(|w| w.0 == player))).count()
+        self.shots
+            .iter()
+            .filter(|s| s.player == player && (s.verdict.own_pocketed > 0 || s.verdict.winner.is_some_and(|w| w.0 == player)))
+            .count()
     }
     /// Shots of `player`.
     pub fn strokes(&self, player: usize) -> usize {
@@ -117,7 +120,15 @@ impl<'a, S: ShotSimulator + ?Sized> Match<'a, S> {
                 }
             };
             let verdict = game.apply(&g, &out)?;
-            rec.shots.push(ShotRecord { player, planned: Some(stroke), executed: Some(stroke), kind: None, placed: false, repositioned: false, verdict });
+            rec.shots.push(ShotRecord {
+                player,
+                planned: Some(stroke),
+                executed: Some(stroke),
+                kind: None,
+                placed: false,
+                repositioned: false,
+                verdict,
+            });
             return Ok(());
         }
         let (plan, choice) = self.decide(game)?;
@@ -140,7 +151,15 @@ impl<'a, S: ShotSimulator + ?Sized> Match<'a, S> {
         if !reachable || plan.value == f64::NEG_INFINITY {
             let verdict = game.apply_unreachable()?;
             debug_assert_eq!(verdict.foul, Some(Foul::Unreachable));
-            rec.shots.push(ShotRecord { player, planned: Some(plan.stroke), executed: None, kind: Some(plan.kind), placed: plan.placed, repositioned: plan.repositioned, verdict });
+            rec.shots.push(ShotRecord {
+                player,
+                planned: Some(plan.stroke),
+                executed: None,
+                kind: Some(plan.kind),
+                placed: plan.placed,
+                repositioned: plan.repositioned,
+                verdict,
+            });
             return Ok(());
         }
         let sk = self.players[player].skill();
@@ -149,7 +168,15 @@ impl<'a, S: ShotSimulator + ?Sized> Match<'a, S> {
         executed.impulse = (executed.impulse + sk.sigma_p * standard_sample(rng)).max(0.02);
         let out = self.sim.simulate(&game.table, &executed)?;
         let verdict = game.apply(&g, &out)?;
-        rec.shots.push(ShotRecord { player, planned: Some(plan.stroke), executed: Some(executed), kind: Some(plan.kind), placed: plan.placed, repositioned: plan.repositioned, verdict });
+        rec.shots.push(ShotRecord {
+            player,
+            planned: Some(plan.stroke),
+            executed: Some(executed),
+            kind: Some(plan.kind),
+            placed: plan.placed,
+            repositioned: plan.repositioned,
+            verdict,
+        });
         Ok(())
     }
 

@@ -63,7 +63,8 @@ pub fn percent_correct(records: &[ChoiceRecord], gamma: f64) -> Result<f64> {
     let hits = records
         .iter()
         .filter(|r| {
-            let best = r.options.iter().enumerate().max_by(|a, b| choice_score(a.1, gamma).total_cmp(&choice_score(b.1, gamma))).map(|x| x.0);
+            let best =
+                r.options.iter().enumerate().max_by(|a, b| choice_score(a.1, gamma).total_cmp(&choice_score(b.1, gamma))).map(|x| x.0);
             best == Some(r.chosen)
         })
         .count();
@@ -130,7 +131,9 @@ impl HumanPlayer {
         let mut state = *game;
         let mut placed = false;
         if game.ball_in_hand {
-            let spot = leaf(game, &g, self.skill.sigma_theta, self.w, None, |c| c.kappa).map(|c| c.shot.cue).unwrap_or_else(|| free_spot(game, &g, None));
+            let spot = leaf(game, &g, self.skill.sigma_theta, self.w, None, |c| c.kappa)
+                .map(|c| c.shot.cue)
+                .unwrap_or_else(|| free_spot(game, &g, None));
             state.place_cue_ball(&g, spot)?;
             placed = true;
         }
@@ -141,8 +144,19 @@ impl HumanPlayer {
         cands.sort_by(|a, b| b.kappa.total_cmp(&a.kappa));
         cands.truncate(self.lookahead.max(1));
         if cands.is_empty() {
-            let mut plan = crate::search::Planner::new(sim, crate::search::SearchConfig { impulses: vec![0.25], ..crate::search::SearchConfig::robot(0, crate::search::OpponentModel::Rational, crate::constraints::ConstraintMode::None) }, None)?
-                .plan(&state)?;
+            let mut plan = crate::search::Planner::new(
+                sim,
+                crate::search::SearchConfig {
+                    impulses: vec![0.25],
+                    ..crate::search::SearchConfig::robot(
+                        0,
+                        crate::search::OpponentModel::Rational,
+                        crate::constraints::ConstraintMode::None,
+                    )
+                },
+                None,
+            )?
+            .plan(&state)?;
             plan.placed = placed;
             plan.value = 0.0;
             return Ok((plan, None));
@@ -161,7 +175,11 @@ impl HumanPlayer {
             }
             options.push(ChoiceOption { p_o: c.p_objective(), v_next });
         }
-        let (k, _) = options.iter().enumerate().max_by(|a, b| choice_score(a.1, self.skill.gamma).total_cmp(&choice_score(b.1, self.skill.gamma))).expect("non-empty");
+        let (k, _) = options
+            .iter()
+            .enumerate()
+            .max_by(|a, b| choice_score(a.1, self.skill.gamma).total_cmp(&choice_score(b.1, self.skill.gamma)))
+            .expect("non-empty");
         let c = cands[k];
         let plan = Plan {
             kind: PlanKind::Pot { target: c.shot.target, pocket: c.shot.pocket },
@@ -188,7 +206,8 @@ mod tests {
         (0..n)
             .map(|_| {
                 let k = rng.random_range(2..5);
-                let options: Vec<ChoiceOption> = (0..k).map(|_| ChoiceOption { p_o: rng.random_range(0.3..1.0), v_next: rng.random_range(0.0..1.0) }).collect();
+                let options: Vec<ChoiceOption> =
+                    (0..k).map(|_| ChoiceOption { p_o: rng.random_range(0.3..1.0), v_next: rng.random_range(0.0..1.0) }).collect();
                 let m = options.iter().map(|o| beta * choice_score(o, gamma)).fold(f64::NEG_INFINITY, f64::max);
                 let ws: Vec<f64> = options.iter().map(|o| (beta * choice_score(o, gamma) - m).exp()).collect();
                 let mut u = rng.random::<f64>() * ws.iter().sum::<f64>();

@@ -261,7 +261,15 @@ impl Game {
         if let Some((winner, _)) = self.winner {
             return Err(StrategyError::GameOver { winner });
         }
-        let v = Verdict { shooter: self.to_move, foul: Some(Foul::Unreachable), own_pocketed: 0, opp_pocketed: 0, continues: false, winner: None, assigned: None };
+        let v = Verdict {
+            shooter: self.to_move,
+            foul: Some(Foul::Unreachable),
+            own_pocketed: 0,
+            opp_pocketed: 0,
+            continues: false,
+            winner: None,
+            assigned: None,
+        };
         self.finish(v);
         Ok(v)
     }
@@ -284,9 +292,12 @@ impl Game {
         let y = 0.5 * g.width;
         let mut x = 0.75 * g.length;
         while x < g.length - g.ball_radius {
-            let free = self.table.balls.iter().enumerate().all(|(i, b)| {
-                i == 8 || !b.on_table() || ((b.pos[0] - x).hypot(b.pos[1] - y) >= 2.0 * g.ball_radius + 1e-6)
-            });
+            let free = self
+                .table
+                .balls
+                .iter()
+                .enumerate()
+                .all(|(i, b)| i == 8 || !b.on_table() || ((b.pos[0] - x).hypot(b.pos[1] - y) >= 2.0 * g.ball_radius + 1e-6));
             if free {
                 break;
             }

@@ -160,7 +160,11 @@ impl<'a, S: ShotSimulator + ?Sized> Planner<'a, S> {
     pub fn new(sim: &'a S, cfg: SearchConfig, reach: Option<&'a ReachMap>) -> Result<Self> {
         cfg.validated()?;
         if cfg.constraints.enforced() && reach.is_none() {
-            return Err(StrategyError::InvalidParameter { name: "reach", value: 0.0, expected: "a reach map when constraints are enforced" });
+            return Err(StrategyError::InvalidParameter {
+                name: "reach",
+                value: 0.0,
+                expected: "a reach map when constraints are enforced",
+            });
         }
         Ok(Self { sim, cfg, reach })
     }
@@ -195,9 +199,10 @@ impl<'a, S: ShotSimulator + ?Sized> Planner<'a, S> {
             return Ok(p);
         }
         if self.cfg.constraints == ConstraintMode::WithRepositioning
-            && let Some(p) = self.reposition(game, cue)? {
-                return Ok(p);
-            }
+            && let Some(p) = self.reposition(game, cue)?
+        {
+            return Ok(p);
+        }
         self.safety(game, cue)
     }
 
@@ -265,9 +270,18 @@ impl<'a, S: ShotSimulator + ?Sized> Planner<'a, S> {
         let reach = self.planning_reach();
         let impulse = self.cfg.impulses.iter().copied().fold(0.0, f64::max);
         if let Some((target, theta)) = nearest_clear_target(game, self.g(), cue)
-            && reach.is_none_or(|m| m.reachable(cue, theta)) {
-                return Ok(Plan { kind: PlanKind::Safety { target }, stroke: Stroke::centre(impulse, theta), cue, placed: false, repositioned: false, value: 0.0, shots: 0 });
-            }
+            && reach.is_none_or(|m| m.reachable(cue, theta))
+        {
+            return Ok(Plan {
+                kind: PlanKind::Safety { target },
+                stroke: Stroke::centre(impulse, theta),
+                cue,
+                placed: false,
+                repositioned: false,
+                value: 0.0,
+                shots: 0,
+            });
+        }
         // Any reachable direction towards a legal ball's centre (it may be blocked).
         let mask = game.target_mask(game.to_move);
         for b in 1..16u8 {
@@ -275,11 +289,27 @@ impl<'a, S: ShotSimulator + ?Sized> Planner<'a, S> {
                 let p = game.table.balls[b as usize].pos;
                 let theta = (p[1] - cue[1]).atan2(p[0] - cue[0]);
                 if reach.is_none_or(|m| m.reachable(cue, theta)) {
-                    return Ok(Plan { kind: PlanKind::NoLegalShot, stroke: Stroke::centre(impulse, theta), cue, placed: false, repositioned: false, value: 0.0, shots: 0 });
+                    return Ok(Plan {
+                        kind: PlanKind::NoLegalShot,
+                        stroke: Stroke::centre(impulse, theta),
+                        cue,
+                        placed: false,
+                        repositioned: false,
+                        value: 0.0,
+                        shots: 0,
+                    });
                 }
             }
         }
-        Ok(Plan { kind: PlanKind::NoLegalShot, stroke: Stroke::centre(impulse, 0.0), cue, placed: false, repositioned: false, value: f64::NEG_INFINITY, shots: 0 })
+        Ok(Plan {
+            kind: PlanKind::NoLegalShot,
+            stroke: Stroke::centre(impulse, 0.0),
+            cue,
+            placed: false,
+            repositioned: false,
+            value: f64::NEG_INFINITY,
+            shots: 0,
+        })
     }
 
     /// The sampled, optimised root (or inner own) node: best plan over the top `k` pots.
@@ -330,17 +360,23 @@ impl<'a, S: ShotSimulator + ?Sized> Planner<'a, S> {
     fn optimise(&self, game: &Game, cue: [f64; 2], c: &Candidate, depth: u8, reach: Option<&ReachMap>) -> Result<Plan> {
         let samples = self.samples(c, self.cfg.skill, &self.cfg.impulses);
         let eval = |s: &Sample| -> Result<Option<f64>> { self.action_value(game, s, depth) };
-        let q: Vec<Result<Option<f64>>> = if self.cfg.parallel { samples.par_iter().map(eval).collect() } else { samples.iter().map(eval).collect() };
+        let q: Vec<Result<Option<f64>>> =
+            if self.cfg.parallel { samples.par_iter().map(eval).collect() } else { samples.iter().map(eval).collect() };
         let mut qv = Vec::with_capacity(q.len());
         for r in q {
             qv.push(r?);
         }
         // mu_theta candidates: the sampled angles inside [theta_l, theta_u] and theta_m.
-        let mut mus: Vec<f64> = samples.iter().map(|s| s.theta).filter(|t| *t >= c.shot.theta_l() - 1e-12 && *t <= c.shot.theta_u() + 1e-12).collect();
+        let mut mus: Vec<f64> =
+            samples.iter().map(|s| s.theta).filter(|t| *t >= c.shot.theta_l() - 1e-12 && *t <= c.shot.theta_u() + 1e-12).collect();
         mus.push(c.shot.theta_m);
         mus.dedup();
         mus.retain(|&mu_t| reach.is_none_or(|m| m.reachable(cue, mu_t)));
-        let mut best = best_weighted(&samples, &qv, self.cfg.impulses.len(), &mus, self.cfg.skill.sigma_theta).unwrap_or((f64::NEG_INFINITY, c.shot.theta_m, 0));
+        let mut best = best_weighted(&samples, &qv, self.cfg.impulses.len(), &mus, self.cfg.skill.sigma_theta).unwrap_or((
+            f64::NEG_INFINITY,
+            c.shot.theta_m,
+            0,
+        ));
         let shots = samples.len();
         if !best.0.is_finite() {
             // Every sample failed to simulate: fall back to the nominal stroke, value 0.
@@ -385,7 +421,8 @@ impl<'a, S: ShotSimulator + ?Sized> Planner<'a, S> {
             let inner = Planner { sim: self.sim, cfg: SearchConfig { parallel: false, ..self.cfg.clone() }, reach: self.reach };
             return Ok(inner.root(game, cue, depth, self.cfg.inner_candidates, reach)?.map_or(0.0, |p| p.value));
         }
-        Ok(leaf(game, self.g(), self.cfg.skill.sigma_theta, self.cfg.w, reach, |c| c.p_pocket * c.reward).map_or(0.0, |c| c.p_pocket * c.reward))
+        Ok(leaf(game, self.g(), self.cfg.skill.sigma_theta, self.cfg.w, reach, |c| c.p_pocket * c.reward)
+            .map_or(0.0, |c| c.p_pocket * c.reward))
     }
 
     /// The opponent's value (from its side: its rewards count positive) of the state `game`
@@ -415,7 +452,9 @@ impl<'a, S: ShotSimulator + ?Sized> Planner<'a, S> {
         let score = move |c: &Candidate| if human { c.kappa } else { c.p_pocket * c.reward };
         let mut state = *game;
         if game.ball_in_hand || !game.table.balls[0].on_table() {
-            let Some(spot) = placement_candidates(game, &g, st.sigma_theta, self.cfg.w, None, score).first().map(|x| x.0) else { return Ok(0.0) };
+            let Some(spot) = placement_candidates(game, &g, st.sigma_theta, self.cfg.w, None, score).first().map(|x| x.0) else {
+                return Ok(0.0);
+            };
             state.ball_in_hand = true; // a dropped cue ball is always ball in hand
             state.place_cue_ball(&g, spot)?;
         }
@@ -435,7 +474,8 @@ impl<'a, S: ShotSimulator + ?Sized> Planner<'a, S> {
             let mus: Vec<f64> = if human {
                 vec![c.shot.theta_m]
             } else {
-                let mut m: Vec<f64> = samples.iter().map(|s| s.theta).filter(|t| *t >= c.shot.theta_l() - 1e-12 && *t <= c.shot.theta_u() + 1e-12).collect();
+                let mut m: Vec<f64> =
+                    samples.iter().map(|s| s.theta).filter(|t| *t >= c.shot.theta_l() - 1e-12 && *t <= c.shot.theta_u() + 1e-12).collect();
                 m.push(c.shot.theta_m);
                 m.dedup();
                 m
@@ -493,7 +533,14 @@ fn best_weighted(samples: &[Sample], qv: &[Option<f64>], levels: usize, mus: &[f
                 if s.level != level {
                     continue;
                 }
-                let w = s.wp * if sigma_theta > 0.0 { density(s.theta, mu_t, sigma_theta) } else if (s.theta - mu_t).abs() < 1e-12 { 1.0 } else { 0.0 };
+                let w = s.wp
+                    * if sigma_theta > 0.0 {
+                        density(s.theta, mu_t, sigma_theta)
+                    } else if (s.theta - mu_t).abs() < 1e-12 {
+                        1.0
+                    } else {
+                        0.0
+                    };
                 num += w * q;
                 den += w;
             }
@@ -507,7 +554,14 @@ fn best_weighted(samples: &[Sample], qv: &[Option<f64>], levels: usize, mus: &[f
 
 /// The best candidate by `score` for the player to move (placing the cue ball on ball in
 /// hand), from the geometric difficulty.
-pub fn leaf(game: &Game, g: &TableGeometry, sigma_theta: f64, w: f64, reach: Option<&ReachMap>, score: impl Fn(&Candidate) -> f64 + Copy) -> Option<Candidate> {
+pub fn leaf(
+    game: &Game,
+    g: &TableGeometry,
+    sigma_theta: f64,
+    w: f64,
+    reach: Option<&ReachMap>,
+    score: impl Fn(&Candidate) -> f64 + Copy,
+) -> Option<Candidate> {
     if game.ball_in_hand || !game.table.balls[0].on_table() {
         return placement_candidates(game, g, sigma_theta, w, reach, score).first().map(|x| x.1);
     }

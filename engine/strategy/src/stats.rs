@@ -54,11 +54,7 @@ pub fn incomplete_beta(a: f64, b: f64, x: f64) -> f64 {
         return 1.0;
     }
     let ln_front = ln_gamma(a + b) - ln_gamma(a) - ln_gamma(b) + a * x.ln() + b * (1.0 - x).ln();
-    if x < (a + 1.0) / (a + b + 2.0) {
-        ln_front.exp() * beta_cf(a, b, x) / a
-    } else {
-        1.0 - ln_front.exp() * beta_cf(b, a, 1.0 - x) / b
-    }
+    if x < (a + 1.0) / (a + b + 2.0) { ln_front.exp() * beta_cf(a, b, x) / a } else { 1.0 - ln_front.exp() * beta_cf(b, a, 1.0 - x) / b }
 }
 
 fn beta_cf(a: f64, b: f64, x: f64) -> f64 {

@@ -102,7 +102,9 @@ impl ShotSimulator for StraightLineTable {
     }
 
     fn simulate(&self, state: &TableState, stroke: &Stroke) -> mimic_pool::Result<ShotOutcome> {
-        for (name, value) in [("impulse", stroke.impulse), ("psi", stroke.psi), ("alpha", stroke.alpha), ("beta", stroke.beta), ("gamma", stroke.gamma)] {
+        for (name, value) in
+            [("impulse", stroke.impulse), ("psi", stroke.psi), ("alpha", stroke.alpha), ("beta", stroke.beta), ("gamma", stroke.gamma)]
+        {
             if !value.is_finite() {
                 return Err(PoolError::NonFiniteStroke { name, value });
             }

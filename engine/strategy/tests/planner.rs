@@ -1,13 +1,16 @@
 //! Planner, difficulty and game tests on the straight-line test double.
 
 use mimic_pool::{Ball, Pocket, ShotSimulator, Stroke, TableState};
-use mimic_strategy::normal::standard_sample;
-use rand::SeedableRng;
 use mimic_strategy::difficulty::{pocket_probability_aad, simulated_aad};
 use mimic_strategy::geometry::direct_shot;
+use mimic_strategy::normal::standard_sample;
 use mimic_strategy::rules::{Game, Group};
 use mimic_strategy::testing::StraightLineTable;
-use mimic_strategy::{ConstraintMode, HumanPlayer, Match, OpponentModel, PlanKind, Planner, PlayerSpec, ReachMap, RobotModel, SearchConfig, Skill, StrategyError};
+use mimic_strategy::{
+    ConstraintMode, HumanPlayer, Match, OpponentModel, PlanKind, Planner, PlayerSpec, ReachMap, RobotModel, SearchConfig, Skill,
+    StrategyError,
+};
+use rand::SeedableRng;
 
 fn sparse(cue: [f64; 2], balls: &[(usize, [f64; 2])]) -> TableState {
     let mut b = [Ball::pocketed([0.0, 0.0], Pocket::BottomLeft); 16];
@@ -24,7 +27,11 @@ fn simulated_aad_finds_the_limits_and_scales_like_the_geometric_reading() {
     // reading says (same object ball and pocket, cue ball twice as far back on the same line).
     let sim = StraightLineTable::default();
     let g = sim.geometry;
-    for (obj, pocket, dir) in [([0.5, 0.35], Pocket::BottomLeft, [0.9f64, 0.3f64]), ([1.2, 0.25], Pocket::BottomSide, [-0.6, 0.5]), ([2.2, 1.1], Pocket::TopRight, [-0.5, -0.6])] {
+    for (obj, pocket, dir) in [
+        ([0.5, 0.35], Pocket::BottomLeft, [0.9f64, 0.3f64]),
+        ([1.2, 0.25], Pocket::BottomSide, [-0.6, 0.5]),
+        ([2.2, 1.1], Pocket::TopRight, [-0.5, -0.6]),
+    ] {
         let n = dir[0].hypot(dir[1]);
         let at = |s: f64| [obj[0] + s * dir[0] / n, obj[1] + s * dir[1] / n];
         let mut aads = Vec::new();
@@ -83,7 +90,11 @@ fn depth_one_prefers_position_for_the_next_ball() {
     game.group0 = Some(Group::Solids);
     let d0 = Planner::new(&sim, SearchConfig::robot(0, OpponentModel::Human, ConstraintMode::None), None).unwrap().plan(&game).unwrap();
     let d1 = Planner::new(&sim, SearchConfig::robot(1, OpponentModel::Human, ConstraintMode::None), None).unwrap().plan(&game).unwrap();
-    let d2 = Planner::new(&sim, SearchConfig { theta_samples: 5, ..SearchConfig::robot(2, OpponentModel::Human, ConstraintMode::None) }, None).unwrap().plan(&game).unwrap();
+    let d2 =
+        Planner::new(&sim, SearchConfig { theta_samples: 5, ..SearchConfig::robot(2, OpponentModel::Human, ConstraintMode::None) }, None)
+            .unwrap()
+            .plan(&game)
+            .unwrap();
     assert!(matches!(d1.kind, PlanKind::Pot { .. }));
     assert!(d1.value > d0.value - 1.0, "d0 {} d1 {}", d0.value, d1.value);
     assert!(d2.shots > 0 && d2.value.is_finite());
@@ -92,7 +103,10 @@ fn depth_one_prefers_position_for_the_next_ball() {
 #[test]
 fn bad_input_gives_named_errors() {
     let sim = StraightLineTable::default();
-    let bad = SearchConfig { skill: Skill { sigma_theta: f64::NAN, ..Skill::ROBOT }, ..SearchConfig::robot(0, OpponentModel::Rational, ConstraintMode::None) };
+    let bad = SearchConfig {
+        skill: Skill { sigma_theta: f64::NAN, ..Skill::ROBOT },
+        ..SearchConfig::robot(0, OpponentModel::Rational, ConstraintMode::None)
+    };
     assert!(matches!(Planner::new(&sim, bad, None), Err(StrategyError::InvalidParameter { name: "sigma_theta", .. })));
     let no_map = SearchConfig::robot(0, OpponentModel::Rational, ConstraintMode::WithoutRepositioning);
     assert!(matches!(Planner::new(&sim, no_map, None), Err(StrategyError::InvalidParameter { name: "reach", .. })));
@@ -208,7 +222,10 @@ fn depth_two_searches_the_opponents_reply_and_values_its_follow_up() {
     let mut sum = 0.0;
     let mut pots = 0;
     for _ in 0..n {
-        let s = Stroke::centre((p + Skill::HUMAN.sigma_p * standard_sample(&mut rng)).max(0.02), c.shot.theta_m + Skill::HUMAN.sigma_theta * standard_sample(&mut rng));
+        let s = Stroke::centre(
+            (p + Skill::HUMAN.sigma_p * standard_sample(&mut rng)).max(0.02),
+            c.shot.theta_m + Skill::HUMAN.sigma_theta * standard_sample(&mut rng),
+        );
         let out = sim.simulate(&game.table, &s).unwrap();
         let mut next = game;
         let v = next.apply(&g, &out).unwrap();
@@ -218,7 +235,8 @@ fn depth_two_searches_the_opponents_reply_and_values_its_follow_up() {
                 pots += 1;
                 q += planner.opponent_node_value(&next, 0).unwrap();
             } else {
-                let robot_leaf = mimic_strategy::search::leaf(&next, &g, Skill::ROBOT.sigma_theta, cfg.w, None, |c| c.p_pocket * c.reward).map_or(0.0, |c| c.p_pocket * c.reward);
+                let robot_leaf = mimic_strategy::search::leaf(&next, &g, Skill::ROBOT.sigma_theta, cfg.w, None, |c| c.p_pocket * c.reward)
+                    .map_or(0.0, |c| c.p_pocket * c.reward);
                 q -= robot_leaf;
             }
         }
@@ -240,13 +258,20 @@ fn depth_two_differs_from_depth_one_when_the_opponent_is_on_the_hill() {
     // (sigma_theta 0.012, rational). Depth 1 sees only the opponent's first pot (a leaf worth
     // at most 1); depth 2 searches its reply and sees the 8 (w = 8) behind it: the robot's
     // value drops by more than a unit, and depth 2 spends simulations at the opponent's nodes.
-    let t = sparse([0.95, 0.52], &[(3, [0.40, 0.95]), (4, [1.75, 0.64]), (5, [2.0, 0.70]), (6, [1.9, 0.45]), (9, [0.11, 0.11]), (8, [1.27, 0.10])]);
+    let t = sparse(
+        [0.95, 0.52],
+        &[(3, [0.40, 0.95]), (4, [1.75, 0.64]), (5, [2.0, 0.70]), (6, [1.9, 0.45]), (9, [0.11, 0.11]), (8, [1.27, 0.10])],
+    );
     let mut game = Game::in_progress(t, 0);
     game.group0 = Some(Group::Solids);
     let mut values = Vec::new();
     for depth in [1u8, 2] {
         let sim = Counting { sim: StraightLineTable::default(), calls: 0.into() };
-        let cfg = SearchConfig { parallel: false, opponent: Skill::ROBOT, ..SearchConfig::robot(depth, OpponentModel::Rational, ConstraintMode::None) };
+        let cfg = SearchConfig {
+            parallel: false,
+            opponent: Skill::ROBOT,
+            ..SearchConfig::robot(depth, OpponentModel::Rational, ConstraintMode::None)
+        };
         let planner = Planner::new(&sim, cfg, None).unwrap();
         let plan = planner.plan(&game).unwrap();
         let calls = sim.calls.load(std::sync::atomic::Ordering::Relaxed);

@@ -58,7 +58,10 @@ fn large_arrays() {
         u.terminate().unwrap();
         let _ = c.wait();
         let (m, p) = stats(per);
-        println!("remote step with 1 MiB in + 1 MiB out, shared memory {}: median {m:.0} us, p99 {p:.0} us", if shm { "on " } else { "off" });
+        println!(
+            "remote step with 1 MiB in + 1 MiB out, shared memory {}: median {m:.0} us, p99 {p:.0} us",
+            if shm { "on " } else { "off" }
+        );
     }
 }
 

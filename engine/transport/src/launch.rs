@@ -6,7 +6,9 @@
 
 use crate::LazySession;
 use crate::remote::{RemoteOptions, RemoteUnit};
-use mimic_cosim::{Duration, FactoryError, InitConfig, ModelDescription, ParamError, Registry, StepOutcome, Time, Unit, UnitResult, ValueRef};
+use mimic_cosim::{
+    Duration, FactoryError, InitConfig, ModelDescription, ParamError, Registry, StepOutcome, Time, Unit, UnitResult, ValueRef,
+};
 use mimic_wire::keys::UnitKeys;
 use std::os::unix::process::CommandExt;
 use std::path::{Path, PathBuf};
@@ -60,36 +62,45 @@ fn spawn(python: &Path, system_file: &Path, unit: &str) -> std::io::Result<Child
 /// Registers `kind = "python"` (parameters: `module`, the unit's own; `timeout_ms`,
 /// `wait_ms` for the proxy) as a child process per unit.
 pub fn register_python_launcher(registry: &mut Registry, session: LazySession) {
-    registry.register_with_setup("python", "a Python object following mimic.Unit (module = \"pkg.mod:Class\"), in a child process", move |ctx, p| {
-        let _ = p.all(); // the unit's parameters are read by the child from the same file
-        let timeout = p.usize_or("timeout_ms", 5000)?;
-        let wait = p.usize_or("wait_ms", 30000)?;
-        let file = ctx.system_file.clone().ok_or_else(|| ParamError::Other("a python unit needs a system file".into()))?;
-        let python = python_for(&file);
-        let mut child = spawn(&python, &file, &ctx.name)
-            .map_err(|e| FactoryError::setup(format!("cannot start {} -m mimic_adapters", python.display()), e))?;
-        let keys = UnitKeys::new(&ctx.system, &ctx.name).map_err(|e| FactoryError::setup(format!("the key of Python unit '{}'", ctx.name), e))?;
-        let s = session.get().map_err(|e| FactoryError::setup("zenoh", e))?;
-        let started = Instant::now();
-        let opts = RemoteOptions { timeout: std::time::Duration::from_millis(timeout as u64), wait: std::time::Duration::from_millis(200) };
-        loop {
-            if let Ok(Some(status)) = child.try_wait() {
-                return Err(FactoryError::setup(
-                    format!("Python unit '{}'", ctx.name),
-                    format!("its process ({} -m mimic_adapters serve) exited with {status} before serving; its error is above", python.display()),
-                ));
-            }
-            match RemoteUnit::connect(&s, keys.clone(), opts) {
-                Ok(remote) => return Ok(Box::new(LaunchedUnit { remote, child })),
-                Err(crate::TransportError::NoUnit { .. }) if started.elapsed().as_millis() < wait as u128 => continue,
-                Err(e) => {
-                    let _ = child.kill();
-                    let _ = child.wait();
-                    return Err(FactoryError::setup(format!("Python unit '{}'", ctx.name), e));
+    registry.register_with_setup(
+        "python",
+        "a Python object following mimic.Unit (module = \"pkg.mod:Class\"), in a child process",
+        move |ctx, p| {
+            let _ = p.all(); // the unit's parameters are read by the child from the same file
+            let timeout = p.usize_or("timeout_ms", 5000)?;
+            let wait = p.usize_or("wait_ms", 30000)?;
+            let file = ctx.system_file.clone().ok_or_else(|| ParamError::Other("a python unit needs a system file".into()))?;
+            let python = python_for(&file);
+            let mut child = spawn(&python, &file, &ctx.name)
+                .map_err(|e| FactoryError::setup(format!("cannot start {} -m mimic_adapters", python.display()), e))?;
+            let keys = UnitKeys::new(&ctx.system, &ctx.name)
+                .map_err(|e| FactoryError::setup(format!("the key of Python unit '{}'", ctx.name), e))?;
+            let s = session.get().map_err(|e| FactoryError::setup("zenoh", e))?;
+            let started = Instant::now();
+            let opts =
+                RemoteOptions { timeout: std::time::Duration::from_millis(timeout as u64), wait: std::time::Duration::from_millis(200) };
+            loop {
+                if let Ok(Some(status)) = child.try_wait() {
+                    return Err(FactoryError::setup(
+                        format!("Python unit '{}'", ctx.name),
+                        format!(
+                            "its process ({} -m mimic_adapters serve) exited with {status} before serving; its error is above",
+                            python.display()
+                        ),
+                    ));
+                }
+                match RemoteUnit::connect(&s, keys.clone(), opts) {
+                    Ok(remote) => return Ok(Box::new(LaunchedUnit { remote, child })),
+                    Err(crate::TransportError::NoUnit { .. }) if started.elapsed().as_millis() < wait as u128 => continue,
+                    Err(e) => {
+                        let _ = child.kill();
+                        let _ = child.wait();
+                        return Err(FactoryError::setup(format!("Python unit '{}'", ctx.name), e));
+                    }
                 }
             }
-        }
-    });
+        },
+    );
 }
 
 impl Unit for LaunchedUnit {

@@ -108,7 +108,10 @@ impl RemoteUnit {
         match unit.call(hello) {
             Ok(Reply::Hello { description, .. }) => unit.desc = description,
             Ok(other) => {
-                return Err(TransportError::Handshake { key: unit.keys.rpc.clone(), message: format!("answered Hello with {}", other.name()) });
+                return Err(TransportError::Handshake {
+                    key: unit.keys.rpc.clone(),
+                    message: format!("answered Hello with {}", other.name()),
+                });
             }
             Err(e) => return Err(TransportError::Handshake { key: unit.keys.rpc.clone(), message: e.to_string() }),
         }
@@ -285,7 +288,11 @@ macro_rules! remote_get_set {
             match self.call(Request::Get(refs))? {
                 Reply::Values(v) if v.$field.len() == values.len() => values.clone_from_slice(&v.$field),
                 Reply::Values(v) => {
-                    return Err(UnitError::WrongLength { what: concat!(stringify!($get), " values"), expected: values.len(), got: v.$field.len() });
+                    return Err(UnitError::WrongLength {
+                        what: concat!(stringify!($get), " values"),
+                        expected: values.len(),
+                        got: v.$field.len(),
+                    });
                 }
                 other => return Err(UnitError::Communication(format!("get answered with {}", other.name()))),
             }

@@ -39,7 +39,14 @@ pub struct ZenohSettings {
 
 impl Default for ZenohSettings {
     fn default() -> Self {
-        ZenohSettings { mode: "peer".into(), endpoint: DEFAULT_ENDPOINT.into(), connect: vec![], listen: vec![], config_file: None, shared_memory: true }
+        ZenohSettings {
+            mode: "peer".into(),
+            endpoint: DEFAULT_ENDPOINT.into(),
+            connect: vec![],
+            listen: vec![],
+            config_file: None,
+            shared_memory: true,
+        }
     }
 }
 
@@ -77,7 +84,8 @@ impl ZenohSettings {
             s.endpoint = e.as_str().ok_or_else(|| TransportError::Settings("[zenoh] endpoint: expected a string".into()))?.into();
         }
         if let Some(v) = t.get("shared_memory") {
-            s.shared_memory = v.as_bool().ok_or_else(|| TransportError::Settings("[zenoh] shared_memory: expected true or false".into()))?;
+            s.shared_memory =
+                v.as_bool().ok_or_else(|| TransportError::Settings("[zenoh] shared_memory: expected true or false".into()))?;
         }
         s.connect = strings(t, "connect")?;
         s.listen = strings(t, "listen")?;
@@ -102,8 +110,7 @@ impl ZenohSettings {
     /// The Zenoh configuration for a session in `role`.
     pub fn config(&self, role: Role) -> Result<zenoh::Config, TransportError> {
         if let Some(path) = &self.config_file {
-            return zenoh::Config::from_file(path)
-                .map_err(|e| TransportError::Settings(format!("zenoh config {}: {e}", path.display())));
+            return zenoh::Config::from_file(path).map_err(|e| TransportError::Settings(format!("zenoh config {}: {e}", path.display())));
         }
         let mut c = zenoh::Config::default();
         let set = |c: &mut zenoh::Config, key: &str, json: String| {

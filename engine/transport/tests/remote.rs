@@ -147,9 +147,7 @@ variables = ["sleepy.y"]
 fn rollback_over_the_wire_matches_local_variable_step() {
     let port = 17465;
     let text = |remote| {
-        msd(port, remote, "variable")
-            .replace("stop = 1.0", "stop = 0.1")
-            .replace("[zenoh]", "[system.variable]\nrtol = 1e-2\n[zenoh]")
+        msd(port, remote, "variable").replace("stop = 1.0", "stop = 0.1").replace("[zenoh]", "[system.variable]\nrtol = 1e-2\n[zenoh]")
     };
     let local = run(&text(false), &temp_dir("var-local"), port).unwrap();
     let dir = temp_dir("var-remote");
@@ -168,7 +166,9 @@ fn a_standard_zenoh_config_file_is_honoured() {
     let dir = temp_dir("config-file");
     std::fs::write(
         dir.join("zenoh.json5"),
-        format!(r#"{{ mode: "peer", listen: {{ endpoints: ["tcp/127.0.0.1:{port}"] }}, scouting: {{ multicast: {{ enabled: false }} }} }}"#),
+        format!(
+            r#"{{ mode: "peer", listen: {{ endpoints: ["tcp/127.0.0.1:{port}"] }}, scouting: {{ multicast: {{ enabled: false }} }} }}"#
+        ),
     )
     .unwrap();
     let text = msd(port, true, "jacobi").replace(&format!("endpoint = \"tcp/127.0.0.1:{port}\""), "config = \"zenoh.json5\"");

@@ -47,7 +47,10 @@ fn garbled_and_newer_version_requests_are_refused_with_their_reason() {
     match ask(&master, &keys.rpc, newer) {
         Reply::Error { message, .. } => assert_eq!(
             message,
-            format!("protocol version mismatch: this unit speaks version {PROTOCOL_VERSION}, the master sent version {}", PROTOCOL_VERSION + 1)
+            format!(
+                "protocol version mismatch: this unit speaks version {PROTOCOL_VERSION}, the master sent version {}",
+                PROTOCOL_VERSION + 1
+            )
         ),
         other => panic!("expected an error reply, got {other:?}"),
     }
@@ -79,7 +82,10 @@ fn a_server_speaking_a_newer_protocol_is_refused_by_the_proxy() {
         Err(e) => e.to_string(),
     };
     assert!(
-        err.contains(&format!("protocol version mismatch: we speak version {PROTOCOL_VERSION}, the peer sent version {}", PROTOCOL_VERSION + 1)),
+        err.contains(&format!(
+            "protocol version mismatch: we speak version {PROTOCOL_VERSION}, the peer sent version {}",
+            PROTOCOL_VERSION + 1
+        )),
         "{err}"
     );
 }

@@ -31,13 +31,9 @@ pub mod strategist;
 
 /// Registers every unit kind of this crate.
 pub fn register(r: &mut mimic_cosim::Registry) {
-    r.register("lte_planner", lte_planner::SUMMARY, |_ctx, p| {
-        lte_planner::build(p)
-    });
+    r.register("lte_planner", lte_planner::SUMMARY, |_ctx, p| lte_planner::build(p));
     r.document::<lte_planner::LteParams>("lte_planner");
-    r.register("ik_controller", ik_controller::SUMMARY, |_ctx, p| {
-        ik_controller::build(p)
-    });
+    r.register("ik_controller", ik_controller::SUMMARY, |_ctx, p| ik_controller::build(p));
     r.document::<ik_controller::IkControllerParams>("ik_controller");
     strategist::register(r);
     r.register("pool_table", pool_table::SUMMARY, |_ctx, p| pool_table::build(p));

@@ -2,9 +2,7 @@
 //! unit (feet untouched by unreachable hand targets), an arm converges to a reachable target,
 //! bad input gives typed errors, and a step allocates nothing.
 
-use mimic_cosim::{
-    Duration, InitConfig, ParamValue, Params, Time, Unit, UnitContext, UnitError,
-};
+use mimic_cosim::{Duration, InitConfig, ParamValue, Params, Time, Unit, UnitContext, UnitError};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
@@ -20,11 +18,7 @@ fn models() -> PathBuf {
 fn build(text: &str) -> Result<Box<dyn Unit>, mimic_cosim::FactoryError> {
     let map: BTreeMap<String, ParamValue> = toml::from_str(text).expect("parameters");
     let params = Params::new(map, models());
-    let ctx = UnitContext {
-        system: "t".into(),
-        name: "ik".into(),
-        system_file: None,
-    };
+    let ctx = UnitContext { system: "t".into(), name: "ik".into(), system_file: None };
     let mut r = mimic_cosim::Registry::with_reference_units();
     mimic_units::register(&mut r);
     (r.get("ik_controller").unwrap().factory)(&ctx, &params)
@@ -32,17 +26,12 @@ fn build(text: &str) -> Result<Box<dyn Unit>, mimic_cosim::FactoryError> {
 
 /// The unit refuses `text`, and its error names `culprit`.
 fn assert_build_error(text: &str, culprit: &str) {
-    let e = build(text)
-        .err()
-        .expect("the unit must refuse these parameters");
+    let e = build(text).err().expect("the unit must refuse these parameters");
     assert!(e.to_string().contains(culprit), "{e}");
 }
 
 fn vr(u: &dyn Unit, name: &str) -> mimic_cosim::ValueRef {
-    u.description()
-        .by_name(name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .vr
+    u.description().by_name(name).unwrap_or_else(|| panic!("no variable {name}")).vr
 }
 
 fn get(u: &mut dyn Unit, name: &str, n: usize) -> Vec<f64> {
@@ -58,9 +47,8 @@ fn init(u: &mut dyn Unit) {
 
 /// The HRP-4 "stand" keyframe: pelvis pose and the 34 joints.
 const STAND: [f64; 41] = [
-    0.0, 0.0, 0.7708, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, -0.25, 0.5, -0.25, 0.0, 0.0, 0.0, -0.25, 0.5,
-    -0.25, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.1, 0.0, -0.3, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -0.1, 0.0,
-    -0.3, 0.0, 0.0, 0.0, 0.0, 0.0,
+    0.0, 0.0, 0.7708, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, -0.25, 0.5, -0.25, 0.0, 0.0, 0.0, -0.25, 0.5, -0.25, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.1,
+    0.0, -0.3, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -0.1, 0.0, -0.3, 0.0, 0.0, 0.0, 0.0, 0.0,
 ];
 
 const HUMANOID: &str = "model = \"hrp4.xml\"\ntasks = \"hold_pose:l_sole hold_pose:r_sole | com_xy | position:l_hand position:r_hand\"\ngain = 0.5\nmax_step = 0.05\n";
@@ -95,10 +83,7 @@ fn humanoid(hands: Option<([f64; 3], [f64; 3])>) -> (Box<dyn Unit>, Vec<f64>) {
 fn humanoid_priorities_hold_through_the_unit() {
     // reachable hand targets: every level converges
     let (_, e) = humanoid(Some(([0.30, 0.25, 0.85], [0.30, -0.25, 0.85])));
-    println!(
-        "reachable: feet {:.1e}, com {:.1e}, hands {:.1e}",
-        e[0], e[1], e[2]
-    );
+    println!("reachable: feet {:.1e}, com {:.1e}, hands {:.1e}", e[0], e[1], e[2]);
     assert!(e[0] < 1e-9 && e[1] < 1e-6 && e[2] < 1e-4, "{e:?}");
     // unreachable hands (2 m away): the hands saturate, feet and COM stay at their targets
     // (velocity residuals of feet and COM stay at round-off; their position errors stay at the
@@ -107,14 +92,8 @@ fn humanoid_priorities_hold_through_the_unit() {
     // (max_step scales the whole step, so the residuals of every level scale with it: the
     // direction keeps the priorities, the speed of the higher levels is reduced)
     let res = get(u.as_mut(), "level_residual", 3);
-    println!(
-        "unreachable: feet {:.1e}, com {:.1e}, hands {:.2}; residuals {res:?}",
-        e[0], e[1], e[2]
-    );
-    assert!(
-        res[0] < 2e-2 * res[2] && res[1] < 2e-2 * res[2],
-        "higher levels disturbed: {res:?}"
-    );
+    println!("unreachable: feet {:.1e}, com {:.1e}, hands {:.2}; residuals {res:?}", e[0], e[1], e[2]);
+    assert!(res[0] < 2e-2 * res[2] && res[1] < 2e-2 * res[2], "higher levels disturbed: {res:?}");
     assert!(e[0] < 5e-3 && e[1] < 1e-2, "feet / COM drift: {e:?}");
     assert!(e[2] > 1.0, "the unreachable hands saturate: {e:?}");
     let q = get(u.as_mut(), "q_cmd", 34);
@@ -124,8 +103,7 @@ fn humanoid_priorities_hold_through_the_unit() {
 /// The arm (a position level and the COM level) steps without allocating.
 #[test]
 fn arm_step_allocates_nothing() {
-    let mut u =
-        build("model = \"iiwa7.xml\"\ntasks = \"position:iiwa_tcp | com_xy\"\n").expect("builds");
+    let mut u = build("model = \"iiwa7.xml\"\ntasks = \"position:iiwa_tcp | com_xy\"\n").expect("builds");
     let uu = u.as_mut();
     init(uu);
     uu.exit_initialization().unwrap();
@@ -135,8 +113,7 @@ fn arm_step_allocates_nothing() {
     let (mut in_set, mut in_step) = (0, 0);
     for k in 1..50 {
         let b = allocations();
-        uu.set_f64(&[p], &[0.5, 0.1, 0.6 + 0.002 * k as f64])
-            .unwrap();
+        uu.set_f64(&[p], &[0.5, 0.1, 0.6 + 0.002 * k as f64]).unwrap();
         in_set += allocations() - b;
         let b = allocations();
         uu.do_step(Time(k * dt.0), dt).unwrap();
@@ -156,8 +133,7 @@ fn humanoid_step_allocates_nothing() {
     let dt = Duration(10_000_000);
     let mut in_step = 0;
     for k in 200..260 {
-        uu.set_f64(&[l], &[0.3, 0.25, 0.95 + 0.001 * (k - 200) as f64])
-            .unwrap();
+        uu.set_f64(&[l], &[0.3, 0.25, 0.95 + 0.001 * (k - 200) as f64]).unwrap();
         uu.set_f64(&[r], &[0.3, -0.25, 0.95]).unwrap();
         let b = allocations();
         uu.do_step(Time(k * dt.0), dt).unwrap();
@@ -168,17 +144,11 @@ fn humanoid_step_allocates_nothing() {
 
 #[test]
 fn fixed_base_arm_reaches_position_and_orientation() {
-    let mut u = build(
-        "model = \"iiwa7.xml\"\ntasks = \"position:iiwa_tcp orientation:iiwa_tcp\"\ngain = 0.5\n",
-    )
-    .expect("builds");
+    let mut u = build("model = \"iiwa7.xml\"\ntasks = \"position:iiwa_tcp orientation:iiwa_tcp\"\ngain = 0.5\n").expect("builds");
     let uu = u.as_mut();
     init(uu);
     uu.exit_initialization().unwrap();
-    assert!(
-        uu.description().by_name("base_pos").is_none(),
-        "a fixed-base model has no base input"
-    );
+    assert!(uu.description().by_name("base_pos").is_none(), "a fixed-base model has no base input");
     let (p, r) = (vr(uu, "iiwa_tcp.target_pos"), vr(uu, "iiwa_tcp.target_rot"));
     // a tool pointing down, 0.5 m in front of the base at 0.6 m height
     let down = [1.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, -1.0];
@@ -196,8 +166,7 @@ fn fixed_base_arm_reaches_position_and_orientation() {
 #[test]
 fn planar_arm_reaches_in_its_plane() {
     // planar3 moves in the x-y plane (hinges about z): control x and y only
-    let mut u = build("model = \"planar3.xml\"\ntasks = \"position:p3_ee@xy\"\ngain = 0.5\n")
-        .expect("builds");
+    let mut u = build("model = \"planar3.xml\"\ntasks = \"position:p3_ee@xy\"\ngain = 0.5\n").expect("builds");
     let uu = u.as_mut();
     init(uu);
     uu.exit_initialization().unwrap();
@@ -210,10 +179,7 @@ fn planar_arm_reaches_in_its_plane() {
     let e = get(uu, "level_error", 1);
     println!("planar3 x-y error {:.1e}", e[0]);
     assert!(e[0] < 1e-6, "{e:?}");
-    let err = build("model = \"planar3.xml\"\ntasks = \"position:p3_ee@xw\"\n")
-        .err()
-        .unwrap()
-        .to_string();
+    let err = build("model = \"planar3.xml\"\ntasks = \"position:p3_ee@xw\"\n").err().unwrap().to_string();
     assert!(err.contains("axes 'xw'"), "{err}");
 }
 
@@ -229,18 +195,11 @@ fn bad_input_is_a_typed_error() {
         other => panic!("NaN joints: {other:?}"),
     }
     match uu.set_f64(&[q], &STAND[7..20]) {
-        Err(UnitError::WrongLength {
-            expected: 34,
-            got: 13,
-            ..
-        }) => {}
+        Err(UnitError::WrongLength { expected: 34, got: 13, .. }) => {}
         other => panic!("wrong size: {other:?}"),
     }
     let l = vr(uu, "l_hand.target_pos");
-    assert!(matches!(
-        uu.set_f64(&[l], &[0.0, f64::INFINITY, 0.0]),
-        Err(UnitError::NotFinite { .. })
-    ));
+    assert!(matches!(uu.set_f64(&[l], &[0.0, f64::INFINITY, 0.0]), Err(UnitError::NotFinite { .. })));
     // parameters
     let err = |text: &str| build(text).err().expect("must fail").to_string();
     let e = err("model = \"hrp4.xml\"\ntasks = \"position:no_such_site\"\n");
@@ -264,11 +223,7 @@ fn collision_pairs_keep_the_forearms_apart_through_the_unit() {
     use mimic_control::collision::CollisionAvoidance;
     let pairs = "l_forearm_geom:r_forearm_geom l_upper_arm_geom:r_forearm_geom r_upper_arm_geom:l_forearm_geom";
     let run = |collision: bool| -> (f64, usize) {
-        let text = if collision {
-            format!("{HUMANOID}collision = \"{pairs}\"\n")
-        } else {
-            HUMANOID.to_string()
-        };
+        let text = if collision { format!("{HUMANOID}collision = \"{pairs}\"\n") } else { HUMANOID.to_string() };
         let mut u = build(&text).expect("builds");
         let uu = u.as_mut();
         init(uu);
@@ -292,40 +247,25 @@ fn collision_pairs_keep_the_forearms_apart_through_the_unit() {
         let mut ws = model.workspace();
         let dt = Duration(10_000_000);
         let mut min_gap = f64::INFINITY;
-        let levels = uu
-            .description()
-            .by_name("level_error")
-            .unwrap()
-            .dims
-            .iter()
-            .product::<usize>();
+        let levels = uu.description().by_name("level_error").unwrap().dims.iter().product::<usize>();
         for k in 0..150 {
             uu.set_f64(&[l], &[0.30, -0.12, 1.0]).unwrap();
             uu.set_f64(&[r], &[0.30, 0.12, 1.0]).unwrap();
             uu.do_step(Time(k * dt.0), dt).unwrap();
             let q_ref = get(uu, "q_ref", model.nq);
             model.forward(&q_ref, &mut ws).unwrap();
-            let gap = (0..3)
-                .map(|i| ca.distance(&model, &ws, i).unwrap())
-                .fold(f64::INFINITY, f64::min);
+            let gap = (0..3).map(|i| ca.distance(&model, &ws, i).unwrap()).fold(f64::INFINITY, f64::min);
             min_gap = min_gap.min(gap);
         }
         (min_gap, levels)
     };
     let (gap0, levels0) = run(false);
     let (gap1, levels1) = run(true);
-    println!(
-        "ik_controller, hands crossing: min arm gap {gap0:.4} m without, {gap1:.4} m with the collision level"
-    );
-    assert!(
-        gap0 < 0.0,
-        "without the level the arms interpenetrate: {gap0}"
-    );
+    println!("ik_controller, hands crossing: min arm gap {gap0:.4} m without, {gap1:.4} m with the collision level");
+    assert!(gap0 < 0.0, "without the level the arms interpenetrate: {gap0}");
     assert!(gap1 > 0.0, "with the level they stay apart: {gap1}");
     assert_eq!((levels0, levels1), (3, 4));
-    let e = build(&format!("{HUMANOID}collision = \"l_forearm_geom:nope\"\n"))
-        .err()
-        .expect("unknown geom");
+    let e = build(&format!("{HUMANOID}collision = \"l_forearm_geom:nope\"\n")).err().expect("unknown geom");
     assert!(e.to_string().contains("nope"), "{e}");
 }
 
@@ -351,27 +291,17 @@ fn support_polygon_and_imitation_through_the_unit() {
         let (mut order, mut hull) = (Vec::new(), Vec::new());
         let nh = convex_hull_ccw(&pts, &mut order, &mut hull);
         let c = ws.subtree_com(mimic_kin::BodyId(0));
-        (0..nh)
-            .map(|e| {
-                edge_distance(pts[hull[e]], pts[hull[(e + 1) % nh]], [c.x, c.y])
-                    .unwrap()
-                    .0
-            })
-            .fold(f64::INFINITY, f64::min)
+        (0..nh).map(|e| edge_distance(pts[hull[e]], pts[hull[(e + 1) % nh]], [c.x, c.y]).unwrap().0).fold(f64::INFINITY, f64::min)
     };
-    let neck: Vec<usize> = ["neck_yaw", "neck_pitch"]
-        .iter()
-        .map(|n| model.joints[model.joint_id(n).unwrap().0].qpos_adr)
-        .collect();
+    let neck: Vec<usize> = ["neck_yaw", "neck_pitch"].iter().map(|n| model.joints[model.joint_id(n).unwrap().0].qpos_adr).collect();
     let run = |balance: bool, hand_x: f64| -> (f64, f64, f64) {
         let tasks = if balance {
             "hold_pose:l_sole hold_pose:r_sole | com_support | position:l_hand position:r_hand | imitation:neck_yaw,neck_pitch"
         } else {
             "hold_pose:l_sole hold_pose:r_sole | position:l_hand position:r_hand | imitation:neck_yaw,neck_pitch"
         };
-        let text = format!(
-            "model = \"hrp4.xml\"\ntasks = \"{tasks}\"\ngain = 0.5\nmax_step = 0.02\nsupport_margin = 0.03\nsupport_band = 0.02\n"
-        );
+        let text =
+            format!("model = \"hrp4.xml\"\ntasks = \"{tasks}\"\ngain = 0.5\nmax_step = 0.02\nsupport_margin = 0.03\nsupport_band = 0.02\n");
         let mut u = build(&text).expect("builds");
         let uu = u.as_mut();
         init(uu);
@@ -380,11 +310,7 @@ fn support_polygon_and_imitation_through_the_unit() {
         uu.set_f64(&[bp], &STAND[0..3]).unwrap();
         uu.set_f64(&[bq], &STAND[3..7]).unwrap();
         uu.exit_initialization().unwrap();
-        let (l, r, im) = (
-            vr(uu, "l_hand.target_pos"),
-            vr(uu, "r_hand.target_pos"),
-            vr(uu, "imitation.reference"),
-        );
+        let (l, r, im) = (vr(uu, "l_hand.target_pos"), vr(uu, "r_hand.target_pos"), vr(uu, "imitation.reference"));
         let dt = Duration(10_000_000);
         let (mut worst, mut head) = (f64::INFINITY, 0.0f64);
         for k in 0..300 {
@@ -396,11 +322,7 @@ fn support_polygon_and_imitation_through_the_unit() {
             let q_ref = get(uu, "q_ref", model.nq);
             worst = worst.min(margin_of(&q_ref));
             if k >= 100 {
-                head = head.max(
-                    (q_ref[neck[0]] - demo[0])
-                        .abs()
-                        .max((q_ref[neck[1]] - demo[1]).abs()),
-                );
+                head = head.max((q_ref[neck[0]] - demo[0]).abs().max((q_ref[neck[1]] - demo[1]).abs()));
             }
         }
         let q_ref = get(uu, "q_ref", model.nq);
@@ -414,20 +336,11 @@ fn support_polygon_and_imitation_through_the_unit() {
     println!(
         "ik_controller, hands pulling forward: COM margin min {w0:.4} m without com_support, min {w1:.4} / final {last:.4} m with it (margin 0.03); head off the demonstration {head:.1e} rad"
     );
-    assert!(
-        w0 < 0.0,
-        "without the inequality the COM leaves the polygon: {w0}"
-    );
+    assert!(w0 < 0.0, "without the inequality the COM leaves the polygon: {w0}");
     assert!(last >= 0.03 - 1e-4 && w1 >= 0.03 - 3e-3, "{w1} {last}");
     assert!(head < 0.02, "the head follows the demonstration: {head}");
-    assert_build_error(
-        "model = \"hrp4.xml\"\ntasks = \"position:l_hand | com_support\"\n",
-        "support polygon",
-    );
-    assert_build_error(
-        "model = \"hrp4.xml\"\ntasks = \"position:l_hand | imitation:root\"\n",
-        "root",
-    );
+    assert_build_error("model = \"hrp4.xml\"\ntasks = \"position:l_hand | com_support\"\n", "support polygon");
+    assert_build_error("model = \"hrp4.xml\"\ntasks = \"position:l_hand | imitation:root\"\n", "root");
 }
 
 /// The balance inequality and the imitation task step without allocating.
@@ -441,11 +354,7 @@ fn support_and_imitation_step_allocates_nothing() {
     uu.set_f64(&[bp], &STAND[0..3]).unwrap();
     uu.set_f64(&[bq], &STAND[3..7]).unwrap();
     uu.exit_initialization().unwrap();
-    let (l, r, im) = (
-        vr(uu, "l_hand.target_pos"),
-        vr(uu, "r_hand.target_pos"),
-        vr(uu, "imitation.reference"),
-    );
+    let (l, r, im) = (vr(uu, "l_hand.target_pos"), vr(uu, "r_hand.target_pos"), vr(uu, "imitation.reference"));
     let dt = Duration(10_000_000);
     uu.do_step(Time(0), dt).unwrap();
     let mut in_step = 0;
@@ -464,7 +373,8 @@ fn support_and_imitation_step_allocates_nothing() {
 /// points (task space) under the held feet; the step allocates nothing; a bad site is named.
 #[test]
 fn imitation_points_through_the_unit() {
-    let text = "model = \"hrp4.xml\"\ntasks = \"hold_pose:l_sole hold_pose:r_sole | imitation_points:head,r_hand\"\ngain = 0.5\nmax_step = 0.05\n";
+    let text =
+        "model = \"hrp4.xml\"\ntasks = \"hold_pose:l_sole hold_pose:r_sole | imitation_points:head,r_hand\"\ngain = 0.5\nmax_step = 0.05\n";
     let mut u = build(text).expect("builds");
     let uu = u.as_mut();
     init(uu);
@@ -487,11 +397,7 @@ fn imitation_points_through_the_unit() {
         // the hand moves 12 cm forward and up over the first second, the head stays
         let s = (k as f64 / 100.0).min(1.0);
         let hand = hand0 + nalgebra::Vector3::new(0.08, 0.0, 0.09) * s;
-        uu.set_f64(
-            &[reference],
-            &[head0.x, head0.y, head0.z, hand.x, hand.y, hand.z],
-        )
-        .unwrap();
+        uu.set_f64(&[reference], &[head0.x, head0.y, head0.z, hand.x, hand.y, hand.z]).unwrap();
         let b = allocations();
         uu.do_step(Time(k * dt.0), dt).unwrap();
         if k > 0 {
@@ -501,25 +407,14 @@ fn imitation_points_through_the_unit() {
     let qv = get(uu, "q_ref", 41);
     model.forward(&qv, &mut ws).unwrap();
     let target = hand0 + nalgebra::Vector3::new(0.08, 0.0, 0.09);
-    let (hand_err, head_err) = (
-        (at(&ws, "r_hand") - target).norm(),
-        (at(&ws, "head") - head0).norm(),
-    );
-    let feet = (at(&ws, "l_sole") - lsole0)
-        .norm()
-        .max((at(&ws, "r_sole") - rsole0).norm());
+    let (hand_err, head_err) = ((at(&ws, "r_hand") - target).norm(), (at(&ws, "head") - head0).norm());
+    let feet = (at(&ws, "l_sole") - lsole0).norm().max((at(&ws, "r_sole") - rsole0).norm());
     println!(
         "imitation_points unit: right hand {hand_err:.2e} m from the demonstrated point (moved 0.12 m), head {head_err:.2e} m, feet {feet:.1e} m, {in_step} allocations in 299 steps"
     );
     assert!(hand_err < 0.01 && head_err < 0.01, "{hand_err} {head_err}");
     assert!(feet < 1e-4, "{feet}");
     assert_eq!(in_step, 0);
-    assert_build_error(
-        "model = \"hrp4.xml\"\ntasks = \"imitation_points:head,nosuch\"\n",
-        "nosuch",
-    );
-    assert_build_error(
-        "model = \"hrp4.xml\"\ntasks = \"imitation_points:\"\n",
-        "imitation_points",
-    );
+    assert_build_error("model = \"hrp4.xml\"\ntasks = \"imitation_points:head,nosuch\"\n", "nosuch");
+    assert_build_error("model = \"hrp4.xml\"\ntasks = \"imitation_points:\"\n", "imitation_points");
 }

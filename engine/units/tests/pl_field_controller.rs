@@ -45,24 +45,10 @@ fn start(u: &mut dyn Unit) {
 
 /// Distance from a 2 cm sphere at `x` to the tunnel's boxes (walls and roof) at `tunnel`.
 fn tunnel_clearance(x: &[f64; 3], tunnel: &[f64; 3]) -> f64 {
-    let boxes = [
-        ([0.0, 0.10, 0.08], [0.08, 0.04, 0.08]),
-        ([0.0, -0.10, 0.08], [0.08, 0.04, 0.08]),
-        ([0.0, 0.0, 0.18], [0.08, 0.14, 0.02]),
-    ];
+    let boxes = [([0.0, 0.10, 0.08], [0.08, 0.04, 0.08]), ([0.0, -0.10, 0.08], [0.08, 0.04, 0.08]), ([0.0, 0.0, 0.18], [0.08, 0.14, 0.02])];
     boxes
         .iter()
-        .map(|(off, half)| {
-            (0..3)
-                .map(|d| {
-                    ((x[d] - tunnel[d] - off[d]).abs() - half[d])
-                        .max(0.0)
-                        .powi(2)
-                })
-                .sum::<f64>()
-                .sqrt()
-                - 0.02
-        })
+        .map(|(off, half)| (0..3).map(|d| ((x[d] - tunnel[d] - off[d]).abs() - half[d]).max(0.0).powi(2)).sum::<f64>().sqrt() - 0.02)
         .fold(f64::INFINITY, f64::min)
 }
 
@@ -73,14 +59,8 @@ fn kinematic_hand_reaches_the_moved_button_through_the_moved_tunnel() {
     for x0 in [[0.17, 0.0, 0.97], [0.23, 0.33, 0.88]] {
         let mut u = build(SCENARIO).expect("builds");
         let u = u.as_mut();
-        let (x, obstacle, goal, v, path, replans) = (
-            vr(u, "x"),
-            vr(u, "obstacle"),
-            vr(u, "goal"),
-            vr(u, "v"),
-            vr(u, "path"),
-            vr(u, "replans"),
-        );
+        let (x, obstacle, goal, v, path, replans) =
+            (vr(u, "x"), vr(u, "obstacle"), vr(u, "goal"), vr(u, "v"), vr(u, "path"), vr(u, "replans"));
         start(u);
         u.set_f64(&[obstacle], &tunnel).unwrap();
         u.set_f64(&[goal], &button).unwrap();
@@ -108,9 +88,7 @@ fn kinematic_hand_reaches_the_moved_button_through_the_moved_tunnel() {
         u.get_f64(&[path], &mut pts).unwrap();
         let end = &pts[177..180];
         let miss = (0..3).map(|d| (p[d] - end[d]).powi(2)).sum::<f64>().sqrt();
-        println!(
-            "start {x0:?}: min clearance {min_clear:.4} m, end {miss:.4} m from the adapted goal, {n:?} replans"
-        );
+        println!("start {x0:?}: min clearance {min_clear:.4} m, end {miss:.4} m from the adapted goal, {n:?} replans");
         assert_eq!(allocated, 0, "do_step allocated");
         assert_eq!(n[0], 1);
         assert!(min_clear > 0.005, "clearance {min_clear}");
@@ -129,8 +107,7 @@ fn readaptation_inside_do_step_does_not_allocate() {
     u.set_f64(&[x], &[0.3, 0.2, 0.85]).unwrap();
     u.do_step(Time(0), Duration(2_000_000)).unwrap();
     for k in 1..20u64 {
-        u.set_f64(&[obstacle], &[0.47, 0.20 - 0.005 * k as f64, 0.72])
-            .unwrap();
+        u.set_f64(&[obstacle], &[0.47, 0.20 - 0.005 * k as f64, 0.72]).unwrap();
         let before = allocations();
         u.do_step(Time(k * 2_000_000), Duration(2_000_000)).unwrap();
         assert_eq!(allocations() - before, 0, "re-adaptation {k} allocated");
@@ -139,40 +116,22 @@ fn readaptation_inside_do_step_does_not_allocate() {
 
 #[test]
 fn bad_parameters_and_inputs_are_typed_errors() {
-    let without = |key: &str| {
-        SCENARIO
-            .lines()
-            .filter(|l| !l.starts_with(key))
-            .collect::<Vec<_>>()
-            .join("\n")
-    };
-    assert!(
-        matches!(build(&without("demonstrations")), Err(ParamError::Missing { key, .. }) if key == "demonstrations")
-    );
-    assert!(
-        matches!(build(&without("goal_demo")), Err(ParamError::Missing { key, .. }) if key == "goal_demo")
-    );
-    let short = SCENARIO.replace(
-        "obstacle_demo = [0.47, 0.20, 0.72]",
-        "obstacle_demo = [0.47, 0.20]",
-    );
-    assert!(
-        matches!(build(&short), Err(ParamError::Invalid { key, .. }) if key == "obstacle_demo")
-    );
+    let without = |key: &str| SCENARIO.lines().filter(|l| !l.starts_with(key)).collect::<Vec<_>>().join("\n");
+    assert!(matches!(build(&without("demonstrations")), Err(ParamError::Missing { key, .. }) if key == "demonstrations"));
+    assert!(matches!(build(&without("goal_demo")), Err(ParamError::Missing { key, .. }) if key == "goal_demo"));
+    let short = SCENARIO.replace("obstacle_demo = [0.47, 0.20, 0.72]", "obstacle_demo = [0.47, 0.20]");
+    assert!(matches!(build(&short), Err(ParamError::Invalid { key, .. }) if key == "obstacle_demo"));
     let missing = SCENARIO.replace("tunnel_demos.csv", "no_such_file.csv");
     assert!(
         matches!(build(&missing), Err(ParamError::Invalid { key, reason, .. }) if key == "demonstrations" && reason.contains("cannot read"))
     );
     let bad_kappa = SCENARIO.replace("kappa_min = 2.5", "kappa_min = 20.0");
-    assert!(
-        matches!(build(&bad_kappa), Err(ParamError::Invalid { key, .. }) if key == "kappa_max")
-    );
+    assert!(matches!(build(&bad_kappa), Err(ParamError::Invalid { key, .. }) if key == "kappa_max"));
     let mut u = build(SCENARIO).unwrap();
     let u = u.as_mut();
     start(u);
     let x = vr(u, "x");
     // a NaN position is refused (by the store or by the unit), never a panic
-    let refused = u.set_f64(&[x], &[f64::NAN, 0.0, 0.0]).is_err()
-        || u.do_step(Time(0), Duration(2_000_000)).is_err();
+    let refused = u.set_f64(&[x], &[f64::NAN, 0.0, 0.0]).is_err() || u.do_step(Time(0), Duration(2_000_000)).is_err();
     assert!(refused);
 }

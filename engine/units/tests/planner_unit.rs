@@ -20,11 +20,7 @@ fn planner(tag: &str, method: &str) -> (Box<dyn Unit>, common::Rows) {
     let text = format!("reference = \"ref.csv\"\n{method}\nwindow = 4\n");
     let map: BTreeMap<String, ParamValue> = toml::from_str(&text).expect("parameters");
     let params = Params::new(map, dir);
-    let ctx = UnitContext {
-        system: "t".into(),
-        name: "planner".into(),
-        system_file: None,
-    };
+    let ctx = UnitContext { system: "t".into(), name: "planner".into(), system_file: None };
     let kind = common::registry();
     let unit = (kind.get("lte_planner").unwrap().factory)(&ctx, &params).expect("builds");
     (unit, rows)
@@ -35,25 +31,18 @@ fn vr(u: &dyn Unit, name: &str) -> mimic_cosim::ValueRef {
 }
 
 fn start(u: &mut dyn Unit) {
-    let cfg = InitConfig {
-        stop: Some(Time(2_000_000_000)),
-        ..InitConfig::at(Time(0))
-    };
+    let cfg = InitConfig { stop: Some(Time(2_000_000_000)), ..InitConfig::at(Time(0)) };
     u.enter_initialization(&cfg).unwrap();
     u.exit_initialization().unwrap();
 }
 
 #[test]
 fn replans_only_on_change_and_without_allocation() {
-    for method in [
-        "omega = 1e6\ncontinuity = false",
-        "method = \"eliminated\"\ncontinuity = false",
-    ] {
+    for method in ["omega = 1e6\ncontinuity = false", "method = \"eliminated\"\ncontinuity = false"] {
         let (mut u, rows) = planner("noalloc", method);
         let u = u.as_mut();
         start(u);
-        let (goal, q, window, replans) =
-            (vr(u, "goal"), vr(u, "q"), vr(u, "window"), vr(u, "replans"));
+        let (goal, q, window, replans) = (vr(u, "goal"), vr(u, "q"), vr(u, "window"), vr(u, "replans"));
         let dt = Duration(10_000_000);
         let mut t = Time(0);
         let mut qv = [0.0; 2];
@@ -68,10 +57,7 @@ fn replans_only_on_change_and_without_allocation() {
                     u.do_step(t, dt).unwrap();
                     allocations() - before
                 };
-                assert_eq!(
-                    n, 0,
-                    "{method}: do_step allocated {n} times while replanning"
-                );
+                assert_eq!(n, 0, "{method}: do_step allocated {n} times while replanning");
             } else {
                 u.do_step(t, dt).unwrap();
             }
@@ -84,10 +70,7 @@ fn replans_only_on_change_and_without_allocation() {
         assert!(qv[0].is_finite() && (qv[0] - rows[100].1).abs() > 1e-3);
         u.get_f64(&[window], &mut w).unwrap();
         assert_eq!(w.len(), 4 * 2);
-        assert!(
-            w[0] > qv[0] && w[6] > w[0],
-            "window looks ahead: {w:?} after {qv:?}"
-        );
+        assert!(w[0] > qv[0] && w[6] > w[0], "window looks ahead: {w:?} after {qv:?}");
     }
 }
 
@@ -124,16 +107,10 @@ fn continuity_replans_allocate_only_while_the_storage_grows() {
         }
         let mut count = [0i64];
         u.get_i64(&[replans], &mut count).unwrap();
-        eprintln!(
-            "continuity, {method}: allocations at the {} changes {at_changes:?}, {quiet} in the other steps",
-            count[0]
-        );
+        eprintln!("continuity, {method}: allocations at the {} changes {at_changes:?}, {quiet} in the other steps", count[0]);
         assert_eq!(count[0], at_changes.len() as i64);
         assert_eq!(quiet, 0, "steps without an input change must not allocate");
-        assert!(
-            at_changes[1..].iter().all(|&n| n == 0),
-            "{method}: holds after the first: {at_changes:?}"
-        );
+        assert!(at_changes[1..].iter().all(|&n| n == 0), "{method}: holds after the first: {at_changes:?}");
     }
 }
 
@@ -162,10 +139,7 @@ fn state_restore_replays_the_same_plan() {
     let mut b = [0.0; 8];
     u.do_step(Time(0) + dt, dt).unwrap(); // goal restored to the reference end: plan back on it
     u.get_f64(&[window], &mut b).unwrap();
-    assert!(
-        (a[6] - b[6]).abs() > 1e-6,
-        "the restored goal must give the reference plan"
-    );
+    assert!((a[6] - b[6]).abs() > 1e-6, "the restored goal must give the reference plan");
     u.set_f64(&[goal], &[3.0, 1.0]).unwrap();
     u.restore_state(0).unwrap();
     u.set_f64(&[goal], &[3.0, 1.0]).unwrap();

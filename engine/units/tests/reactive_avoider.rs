@@ -23,9 +23,7 @@ fn step_allocates_nothing_with_every_obstacle_kind() {
         s.push_str(&format!("{},{},0,0\n", 2.0 * t, -1.0 + 2.0 * t));
     }
     std::fs::write(&path, s).unwrap();
-    let octahedron = [
-        0.1, 0.0, 0.0, -0.1, 0.0, 0.0, 0.0, 0.1, 0.0, 0.0, -0.1, 0.0, 0.0, 0.0, 0.1, 0.0, 0.0, -0.1,
-    ];
+    let octahedron = [0.1, 0.0, 0.0, -0.1, 0.0, 0.0, 0.0, 0.1, 0.0, 0.0, -0.1, 0.0, 0.0, 0.0, 0.1, 0.0, 0.0, -0.1];
     let p = Params::from_pairs(&[
         ("reference", ParamValue::Str(path.display().to_string())),
         ("spheres", floats(&[-0.6, 0.0, 0.5, 0.1])),
@@ -40,13 +38,7 @@ fn step_allocates_nothing_with_every_obstacle_kind() {
     unit.exit_initialization().unwrap();
     let desc = unit.description().clone();
     let vr = |name: &str| desc.by_name(name).unwrap().vr;
-    let (sph, bx, cap, mesh, clearance) = (
-        vr("spheres"),
-        vr("boxes"),
-        vr("capsules"),
-        vr("mesh_offsets"),
-        vr("clearance"),
-    );
+    let (sph, bx, cap, mesh, clearance) = (vr("spheres"), vr("boxes"), vr("capsules"), vr("mesh_offsets"), vr("clearance"));
     let step = Duration(1_000_000);
     let mut t = Time(0);
     let mut rec = [0.0; 7];
@@ -68,10 +60,7 @@ fn step_allocates_nothing_with_every_obstacle_kind() {
     }
     let allocated = allocations() - before;
     unit.get_f64(&[clearance], &mut c).unwrap();
-    println!(
-        "reactive_avoider: 1000 steps, 4 obstacle kinds, {allocated} allocations, clearance {:.4}",
-        c[0]
-    );
+    println!("reactive_avoider: 1000 steps, 4 obstacle kinds, {allocated} allocations, clearance {:.4}", c[0]);
     assert_eq!(allocated, 0, "the step allocated");
     assert!(c[0] > 0.0, "clearance {}", c[0]);
 }

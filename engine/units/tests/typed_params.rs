@@ -17,7 +17,11 @@ fn registry() -> Registry {
 }
 
 fn docs(kind: &str) -> Vec<ParamDoc> {
-    (registry().get(kind).unwrap_or_else(|| panic!("{kind} registered")).params.unwrap_or_else(|| panic!("{kind} documents its parameters")))()
+    (registry()
+        .get(kind)
+        .unwrap_or_else(|| panic!("{kind} registered"))
+        .params
+        .unwrap_or_else(|| panic!("{kind} documents its parameters")))()
 }
 
 /// The load error of a system with one unit of `kind` (its `name` on line 6) given `params`.
@@ -87,7 +91,10 @@ fn rrt_planner_unknown_key_and_wrong_type() {
 #[test]
 fn lte_planner_unknown_key_and_wrong_type() {
     let e = load_error("lte_planner", "reference = \"r.csv\", omeg = 1.0");
-    assert_has(&e, &["bad.toml:6: unit 'u': unknown parameter 'omeg'; this kind accepts: continuity, method, omega, operator, reference, window"]);
+    assert_has(
+        &e,
+        &["bad.toml:6: unit 'u': unknown parameter 'omeg'; this kind accepts: continuity, method, omega, operator, reference, window"],
+    );
     let e = load_error("lte_planner", "reference = \"r.csv\", continuity = \"yes\"");
     assert_has(&e, &["bad.toml:6: unit 'u': parameter 'continuity' must be a boolean, got a string"]);
     let e = load_error("lte_planner", "reference = \"r.csv\", omega = -1.0");
@@ -109,7 +116,8 @@ fn placeholder(d: &ParamDoc) -> ParamValue {
 fn every_documented_default_is_a_value_of_its_key() {
     for kind in KINDS {
         let docs = docs(kind);
-        let required: Vec<(String, ParamValue)> = docs.iter().filter(|d| d.default == ParamDefault::Required).map(|d| (d.key.to_string(), placeholder(d))).collect();
+        let required: Vec<(String, ParamValue)> =
+            docs.iter().filter(|d| d.default == ParamDefault::Required).map(|d| (d.key.to_string(), placeholder(d))).collect();
         let p = Params::new(required.into_iter().collect(), PathBuf::from("."));
         let keys: Vec<&str> = docs.iter().map(|d| d.key).collect();
         // the defaults deserialize (a bad one would fail every build that leaves its key out)
@@ -136,8 +144,14 @@ fn docs_table(page: &str, kind: &str) -> String {
 
 #[test]
 fn docs_parameter_tables_are_the_structs() {
-    for (page, kind) in [("control.md", "ik_controller"), ("control.md", "pl_field_controller"), ("planning.md", "rrt_planner"), ("lte.md", "lte_planner")] {
+    for (page, kind) in
+        [("control.md", "ik_controller"), ("control.md", "pl_field_controller"), ("planning.md", "rrt_planner"), ("lte.md", "lte_planner")]
+    {
         let want = table(&docs(kind));
-        assert_eq!(docs_table(page, kind), want, "docs/{page}: the parameter table of {kind} differs from its parameter struct; it should read\n{want}");
+        assert_eq!(
+            docs_table(page, kind),
+            want,
+            "docs/{page}: the parameter table of {kind} differs from its parameter struct; it should read\n{want}"
+        );
     }
 }

@@ -32,23 +32,15 @@ fn verdict<B: Serialize + DeserializeOwned + BodyKind>(bytes: &[u8]) -> Value {
         Err(e) => json!({ "class": class(&e) }),
         Ok(msg) => {
             let value = serde_json::to_value(&msg).expect("messages have a JSON form");
-            let exact = serde_json::from_value::<Envelope<B>>(value.clone())
-                .ok()
-                .and_then(|m| encode(&m).ok())
-                .is_some_and(|again| again == bytes);
-            if exact {
-                json!({ "class": "ok", "value": value })
-            } else {
-                json!({ "class": "ok" })
-            }
+            let exact =
+                serde_json::from_value::<Envelope<B>>(value.clone()).ok().and_then(|m| encode(&m).ok()).is_some_and(|again| again == bytes);
+            if exact { json!({ "class": "ok", "value": value }) } else { json!({ "class": "ok" }) }
         }
     }
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let dir = std::env::args()
-        .nth(1)
-        .ok_or("usage: classify_corpus CORPUS_DIR")?;
+    let dir = std::env::args().nth(1).ok_or("usage: classify_corpus CORPUS_DIR")?;
     let mut inputs = BTreeSet::new();
     for entry in std::fs::read_dir(dir)? {
         let data = std::fs::read(entry?.path())?;
@@ -65,8 +57,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut lines = Vec::with_capacity(inputs.len());
     for b in &inputs {
         let hex: String = b.iter().map(|x| format!("{x:02x}")).collect();
-        let entry =
-            json!({ "hex": hex, "request": verdict::<Request>(b), "reply": verdict::<Reply>(b) });
+        let entry = json!({ "hex": hex, "request": verdict::<Request>(b), "reply": verdict::<Reply>(b) });
         lines.push(serde_json::to_string(&entry)?);
     }
     println!("[\n{}\n]", lines.join(",\n"));

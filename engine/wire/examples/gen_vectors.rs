@@ -26,9 +26,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             Sample::Request(m) => (mimic_wire::encode(m)?, serde_json::to_value(m)?),
             Sample::Reply(m) => (mimic_wire::encode(m)?, serde_json::to_value(m)?),
         };
-        valid.push(
-            json!({ "name": name, "kind": sample.kind(), "hex": hex(&bytes), "value": value }),
-        );
+        valid.push(json!({ "name": name, "kind": sample.kind(), "hex": hex(&bytes), "value": value }));
     }
     let invalid: Vec<Value> = samples::garbled()
         .into_iter()

@@ -20,10 +20,6 @@ pub struct Envelope<B> {
 impl<B> Envelope<B> {
     /// Wraps `body` with this crate's [`PROTOCOL_VERSION`].
     pub fn new(request_id: u64, body: B) -> Self {
-        Envelope {
-            protocol_version: PROTOCOL_VERSION,
-            request_id,
-            body,
-        }
+        Envelope { protocol_version: PROTOCOL_VERSION, request_id, body }
     }
 }

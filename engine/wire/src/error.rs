@@ -16,11 +16,7 @@ pub enum WireError {
     TooLarge { size: usize, limit: usize },
     /// A complete message was decoded but bytes were left over.
     #[error("{kind} message ends after {consumed} of {len} bytes: {} trailing bytes", len - consumed)]
-    Trailing {
-        kind: &'static str,
-        consumed: usize,
-        len: usize,
-    },
+    Trailing { kind: &'static str, consumed: usize, len: usize },
     /// The encoder refused the value (only possible for types outside this crate's messages).
     #[error("cannot encode message: {0}")]
     Encode(String),

@@ -8,14 +8,8 @@
 pub enum KeyError {
     #[error("{what} name is empty")]
     Empty { what: &'static str },
-    #[error(
-        "{what} name '{name}' contains '{ch}', which a key-expression chunk cannot hold (forbidden: / * $ ? # and whitespace)"
-    )]
-    Forbidden {
-        what: &'static str,
-        name: String,
-        ch: char,
-    },
+    #[error("{what} name '{name}' contains '{ch}', which a key-expression chunk cannot hold (forbidden: / * $ ? # and whitespace)")]
+    Forbidden { what: &'static str, name: String, ch: char },
 }
 
 /// The key expressions of one unit.
@@ -32,10 +26,7 @@ impl UnitKeys {
     pub fn new(system: &str, unit: &str) -> Result<Self, KeyError> {
         check("system", system)?;
         check("unit", unit)?;
-        Ok(UnitKeys {
-            rpc: format!("mimic/{system}/{unit}/rpc"),
-            alive: format!("mimic/{system}/{unit}/alive"),
-        })
+        Ok(UnitKeys { rpc: format!("mimic/{system}/{unit}/rpc"), alive: format!("mimic/{system}/{unit}/alive") })
     }
 }
 
@@ -43,15 +34,8 @@ fn check(what: &'static str, name: &str) -> Result<(), KeyError> {
     if name.is_empty() {
         return Err(KeyError::Empty { what });
     }
-    match name
-        .chars()
-        .find(|&c| matches!(c, '/' | '*' | '$' | '?' | '#') || c.is_whitespace())
-    {
-        Some(ch) => Err(KeyError::Forbidden {
-            what,
-            name: name.to_string(),
-            ch,
-        }),
+    match name.chars().find(|&c| matches!(c, '/' | '*' | '$' | '?' | '#') || c.is_whitespace()) {
+        Some(ch) => Err(KeyError::Forbidden { what, name: name.to_string(), ch }),
         None => Ok(()),
     }
 }
@@ -65,18 +49,8 @@ mod tests {
         let k = UnitKeys::new("arm-demo", "plant_1").unwrap();
         assert_eq!(k.rpc, "mimic/arm-demo/plant_1/rpc");
         assert_eq!(k.alive, "mimic/arm-demo/plant_1/alive");
-        assert_eq!(
-            UnitKeys::new("", "u"),
-            Err(KeyError::Empty { what: "system" })
-        );
-        assert_eq!(
-            UnitKeys::new("s", "a/b"),
-            Err(KeyError::Forbidden {
-                what: "unit",
-                name: "a/b".into(),
-                ch: '/'
-            })
-        );
+        assert_eq!(UnitKeys::new("", "u"), Err(KeyError::Empty { what: "system" }));
+        assert_eq!(UnitKeys::new("s", "a/b"), Err(KeyError::Forbidden { what: "unit", name: "a/b".into(), ch: '/' }));
         assert!(UnitKeys::new("s", "x*").is_err());
         assert!(UnitKeys::new("s", "x y").is_err());
     }

@@ -29,16 +29,8 @@ impl From<StepOutcome> for Outcome {
     fn from(o: StepOutcome) -> Self {
         match o {
             StepOutcome::Complete => Outcome::Complete,
-            StepOutcome::EarlyReturn {
-                last_successful_time,
-            } => Outcome::EarlyReturn {
-                t_ns: last_successful_time,
-            },
-            StepOutcome::Discard {
-                last_successful_time,
-            } => Outcome::Discard {
-                t_ns: last_successful_time,
-            },
+            StepOutcome::EarlyReturn { last_successful_time } => Outcome::EarlyReturn { t_ns: last_successful_time },
+            StepOutcome::Discard { last_successful_time } => Outcome::Discard { t_ns: last_successful_time },
             StepOutcome::Terminate { at } => Outcome::Terminate { t_ns: at },
         }
     }
@@ -48,12 +40,8 @@ impl From<Outcome> for StepOutcome {
     fn from(o: Outcome) -> Self {
         match o {
             Outcome::Complete => StepOutcome::Complete,
-            Outcome::EarlyReturn { t_ns } => StepOutcome::EarlyReturn {
-                last_successful_time: t_ns,
-            },
-            Outcome::Discard { t_ns } => StepOutcome::Discard {
-                last_successful_time: t_ns,
-            },
+            Outcome::EarlyReturn { t_ns } => StepOutcome::EarlyReturn { last_successful_time: t_ns },
+            Outcome::Discard { t_ns } => StepOutcome::Discard { last_successful_time: t_ns },
             Outcome::Terminate { t_ns } => StepOutcome::Terminate { at: t_ns },
         }
     }
@@ -64,10 +52,7 @@ impl From<Outcome> for StepOutcome {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub enum Reply {
     /// Tag 0. Answers `Hello`: the unit's version and its description.
-    Hello {
-        protocol_version: u32,
-        description: ModelDescription,
-    },
+    Hello { protocol_version: u32, description: ModelDescription },
     /// Tag 1. Answers `Describe`.
     Description(ModelDescription),
     /// Tag 2. The call succeeded and returns nothing.
@@ -75,10 +60,7 @@ pub enum Reply {
     /// Tag 3. Answers `Get`: the values of the requested variables.
     Values(TypedValues),
     /// Tag 4. Answers `Step`: how the step ended and the requested outputs after it.
-    StepDone {
-        outcome: Outcome,
-        outputs: TypedValues,
-    },
+    StepDone { outcome: Outcome, outputs: TypedValues },
     /// Tag 5. Answers `SerializeState`.
     State(#[serde(with = "crate::bytes::one")] Vec<u8>),
     /// Tag 6. The call failed.
@@ -87,15 +69,7 @@ pub enum Reply {
 
 impl Reply {
     /// Every variant's name, in tag order.
-    pub const NAMES: [&'static str; 7] = [
-        "Hello",
-        "Description",
-        "Ok",
-        "Values",
-        "StepDone",
-        "State",
-        "Error",
-    ];
+    pub const NAMES: [&'static str; 7] = ["Hello", "Description", "Ok", "Values", "StepDone", "State", "Error"];
 
     /// This variant's wire tag.
     pub fn tag(&self) -> u32 {
@@ -117,25 +91,16 @@ impl Reply {
 
     /// The error reply for a failed unit call: its FMI status and its message.
     pub fn from_unit_error(e: &UnitError) -> Self {
-        Reply::Error {
-            status: e.status(),
-            message: e.to_string(),
-        }
+        Reply::Error { status: e.status(), message: e.to_string() }
     }
 
     /// The unit error an `Error` reply stands for on the master side: `Fatal` keeps its
     /// status (the `fatal:` prefix is not repeated); every other status is a failed call.
     pub fn unit_error(&self) -> Option<UnitError> {
         match self {
-            Reply::Error {
-                status: Status::Fatal,
-                message,
-            } => Some(UnitError::Fatal(
-                message
-                    .strip_prefix("fatal: ")
-                    .unwrap_or(message)
-                    .to_string(),
-            )),
+            Reply::Error { status: Status::Fatal, message } => {
+                Some(UnitError::Fatal(message.strip_prefix("fatal: ").unwrap_or(message).to_string()))
+            }
             Reply::Error { message, .. } => Some(UnitError::Failed(message.clone())),
             _ => None,
         }
@@ -150,12 +115,8 @@ mod tests {
     fn outcome_mirrors_step_outcome() {
         for o in [
             StepOutcome::Complete,
-            StepOutcome::EarlyReturn {
-                last_successful_time: Time(3),
-            },
-            StepOutcome::Discard {
-                last_successful_time: Time(4),
-            },
+            StepOutcome::EarlyReturn { last_successful_time: Time(3) },
+            StepOutcome::Discard { last_successful_time: Time(4) },
         ] {
             assert_eq!(StepOutcome::from(Outcome::from(o)), o);
         }
@@ -165,27 +126,13 @@ mod tests {
     fn unit_errors_survive_the_error_reply() {
         let fatal = UnitError::Fatal("solver diverged".into());
         let r = Reply::from_unit_error(&fatal);
-        assert_eq!(
-            r,
-            Reply::Error {
-                status: Status::Fatal,
-                message: "fatal: solver diverged".into()
-            }
-        );
+        assert_eq!(r, Reply::Error { status: Status::Fatal, message: "fatal: solver diverged".into() });
         assert_eq!(r.unit_error(), Some(fatal));
-        assert_eq!(
-            r.unit_error().unwrap().to_string(),
-            "fatal: solver diverged"
-        );
+        assert_eq!(r.unit_error().unwrap().to_string(), "fatal: solver diverged");
 
         let e = UnitError::Unsupported("get/set state");
         let r = Reply::from_unit_error(&e);
-        assert_eq!(
-            r.unit_error(),
-            Some(UnitError::Failed(
-                "this unit does not support get/set state".into()
-            ))
-        );
+        assert_eq!(r.unit_error(), Some(UnitError::Failed("this unit does not support get/set state".into())));
         assert_eq!(Reply::Ok.unit_error(), None);
     }
 }

@@ -11,20 +11,11 @@ use crate::typed::{Assign, TypedRefs};
 pub enum Request {
     /// Tag 0. Opens a session with the unit `unit` of system `system`; answered by
     /// [`crate::Reply::Hello`].
-    Hello {
-        protocol_version: u32,
-        system: String,
-        unit: String,
-    },
+    Hello { protocol_version: u32, system: String, unit: String },
     /// Tag 1. Asks for the model description again; answered by [`crate::Reply::Description`].
     Describe,
     /// Tag 2. `enter_initialization`.
-    EnterInitialization {
-        start_ns: Time,
-        stop_ns: Option<Time>,
-        tolerance: Option<f64>,
-        early_return_allowed: bool,
-    },
+    EnterInitialization { start_ns: Time, stop_ns: Option<Time>, tolerance: Option<f64>, early_return_allowed: bool },
     /// Tag 3. `exit_initialization`.
     ExitInitialization,
     /// Tag 4. `get_*` of every listed variable; answered by [`crate::Reply::Values`].
@@ -33,12 +24,7 @@ pub enum Request {
     Set(Assign),
     /// Tag 6. Sets `inputs`, calls `do_step(t_ns, dt_ns)`, then reads `outputs`: one round
     /// trip per communication step; answered by [`crate::Reply::StepDone`].
-    Step {
-        inputs: Assign,
-        t_ns: Time,
-        dt_ns: Duration,
-        outputs: TypedRefs,
-    },
+    Step { inputs: Assign, t_ns: Time, dt_ns: Duration, outputs: TypedRefs },
     /// Tag 7. `save_state(slot)`.
     SaveState { slot: u32 },
     /// Tag 8. `restore_state(slot)`.
@@ -127,17 +113,9 @@ impl Request {
     /// The init configuration carried by an `EnterInitialization` request.
     pub fn init_config(&self) -> Option<InitConfig> {
         match *self {
-            Request::EnterInitialization {
-                start_ns,
-                stop_ns,
-                tolerance,
-                early_return_allowed,
-            } => Some(InitConfig {
-                start: start_ns,
-                stop: stop_ns,
-                tolerance,
-                early_return_allowed,
-            }),
+            Request::EnterInitialization { start_ns, stop_ns, tolerance, early_return_allowed } => {
+                Some(InitConfig { start: start_ns, stop: stop_ns, tolerance, early_return_allowed })
+            }
             _ => None,
         }
     }
@@ -149,12 +127,7 @@ mod tests {
 
     #[test]
     fn init_config_round_trips_through_the_request() {
-        let c = InitConfig {
-            start: Time(5),
-            stop: Some(Time(9)),
-            tolerance: None,
-            early_return_allowed: true,
-        };
+        let c = InitConfig { start: Time(5), stop: Some(Time(9)), tolerance: None, early_return_allowed: true };
         let r = Request::enter_initialization(&c);
         assert_eq!(r.init_config(), Some(c));
         assert_eq!(r.call(), "enter_initialization");

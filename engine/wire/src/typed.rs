@@ -91,11 +91,7 @@ mod tests {
 
     #[test]
     fn per_type_access_and_clear_keep_capacity() {
-        let mut r = TypedRefs {
-            f64: vec![ValueRef(1), ValueRef(2)],
-            str: vec![ValueRef(9)],
-            ..Default::default()
-        };
+        let mut r = TypedRefs { f64: vec![ValueRef(1), ValueRef(2)], str: vec![ValueRef(9)], ..Default::default() };
         assert_eq!(r.len(), 3);
         assert_eq!(r.of(VarType::Str), &[ValueRef(9)]);
         assert!(r.of(VarType::Bytes).is_empty());
@@ -104,10 +100,7 @@ mod tests {
         assert!(r.is_empty());
         assert_eq!(r.f64.capacity(), cap);
 
-        let mut v = TypedValues {
-            bool: vec![true, false],
-            ..Default::default()
-        };
+        let mut v = TypedValues { bool: vec![true, false], ..Default::default() };
         assert_eq!(v.count(VarType::Bool), 2);
         assert_eq!(v.count(VarType::F64), 0);
         v.clear();

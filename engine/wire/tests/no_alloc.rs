@@ -18,43 +18,25 @@ fn step_request_and_reply_encode_without_allocating_after_warm_up() {
         1,
         Request::Step {
             inputs: Assign {
-                refs: TypedRefs {
-                    f64: (0..8).map(ValueRef).collect(),
-                    str: vec![ValueRef(9)],
-                    ..Default::default()
-                },
-                values: TypedValues {
-                    f64: vec![1.5; 8],
-                    str: vec!["mode".into()],
-                    ..Default::default()
-                },
+                refs: TypedRefs { f64: (0..8).map(ValueRef).collect(), str: vec![ValueRef(9)], ..Default::default() },
+                values: TypedValues { f64: vec![1.5; 8], str: vec!["mode".into()], ..Default::default() },
             },
             t_ns: Time(0),
             dt_ns: Duration(1_000_000),
-            outputs: TypedRefs {
-                f64: (10..20).map(ValueRef).collect(),
-                ..Default::default()
-            },
+            outputs: TypedRefs { f64: (10..20).map(ValueRef).collect(), ..Default::default() },
         },
     );
     let reply = Envelope::new(
         1,
         Reply::StepDone {
             outcome: Outcome::Complete,
-            outputs: TypedValues {
-                f64: vec![0.5; 10],
-                bytes: vec![vec![1, 2, 3]],
-                ..Default::default()
-            },
+            outputs: TypedValues { f64: vec![0.5; 10], bytes: vec![vec![1, 2, 3]], ..Default::default() },
         },
     );
     let mut buf = Vec::new();
     encode_into(&request, &mut buf).unwrap();
     encode_into(&reply, &mut buf).unwrap();
-    assert!(
-        allocations(|| drop(std::hint::black_box(Vec::<u8>::with_capacity(8)))) == 1,
-        "the counter counts"
-    );
+    assert!(allocations(|| drop(std::hint::black_box(Vec::<u8>::with_capacity(8)))) == 1, "the counter counts");
     let n = allocations(|| {
         for _ in 0..1000 {
             encode_into(&request, &mut buf).unwrap();

@@ -1,12 +1,9 @@
 //! Property tests: decoding never panics, and every message round-trips exactly.
 
 use mimic_cosim::{
-    Capabilities, Causality, Duration, Initial, ModelDescription, Status, Time, Value, ValueRef,
-    VarType, Variability, Variable,
+    Capabilities, Causality, Duration, Initial, ModelDescription, Status, Time, Value, ValueRef, VarType, Variability, Variable,
 };
-use mimic_wire::{
-    Assign, Envelope, Outcome, Reply, Request, TypedRefs, TypedValues, decode, encode,
-};
+use mimic_wire::{Assign, Envelope, Outcome, Reply, Request, TypedRefs, TypedValues, decode, encode};
 use proptest::collection::vec;
 use proptest::prelude::*;
 
@@ -15,13 +12,7 @@ fn vrs() -> impl Strategy<Value = Vec<ValueRef>> {
 }
 
 fn refs() -> impl Strategy<Value = TypedRefs> {
-    (vrs(), vrs(), vrs(), vrs(), vrs()).prop_map(|(f64, i64, bool, str, bytes)| TypedRefs {
-        f64,
-        i64,
-        bool,
-        str,
-        bytes,
-    })
+    (vrs(), vrs(), vrs(), vrs(), vrs()).prop_map(|(f64, i64, bool, str, bytes)| TypedRefs { f64, i64, bool, str, bytes })
 }
 
 /// Any f64 bit pattern, NaNs with payloads included: the codec must carry the bits.
@@ -30,20 +21,8 @@ fn f64_bits() -> impl Strategy<Value = f64> {
 }
 
 fn values() -> impl Strategy<Value = TypedValues> {
-    (
-        vec(f64_bits(), 0..4),
-        vec(any::<i64>(), 0..4),
-        vec(any::<bool>(), 0..4),
-        vec(".{0,6}", 0..3),
-        vec(vec(any::<u8>(), 0..6), 0..3),
-    )
-        .prop_map(|(f64, i64, bool, str, bytes)| TypedValues {
-            f64,
-            i64,
-            bool,
-            str,
-            bytes,
-        })
+    (vec(f64_bits(), 0..4), vec(any::<i64>(), 0..4), vec(any::<bool>(), 0..4), vec(".{0,6}", 0..3), vec(vec(any::<u8>(), 0..6), 0..3))
+        .prop_map(|(f64, i64, bool, str, bytes)| TypedValues { f64, i64, bool, str, bytes })
 }
 
 fn assign() -> impl Strategy<Value = Assign> {
@@ -81,21 +60,9 @@ fn variable() -> impl Strategy<Value = Variable> {
         Variability::Discrete,
         Variability::Continuous,
     ]);
-    let initial = prop::option::of(prop::sample::select(vec![
-        Initial::Exact,
-        Initial::Approx,
-        Initial::Calculated,
-    ]));
+    let initial = prop::option::of(prop::sample::select(vec![Initial::Exact, Initial::Approx, Initial::Calculated]));
     (
-        (
-            ".{0,8}",
-            any::<u32>(),
-            ty,
-            vec(any::<usize>(), 0..3),
-            causality,
-            variability,
-            initial,
-        ),
+        (".{0,8}", any::<u32>(), ty, vec(any::<usize>(), 0..3), causality, variability, initial),
         (
             prop::option::of(value()),
             prop::option::of(".{0,3}"),
@@ -105,110 +72,54 @@ fn variable() -> impl Strategy<Value = Variable> {
             vrs(),
         ),
     )
-        .prop_map(
-            |(
-                (name, vr, ty, dims, causality, variability, initial),
-                (start, unit, min, max, description, depends_on),
-            )| {
-                Variable {
-                    name,
-                    vr: ValueRef(vr),
-                    ty,
-                    dims,
-                    causality,
-                    variability,
-                    initial,
-                    start,
-                    unit,
-                    min,
-                    max,
-                    description,
-                    depends_on,
-                }
-            },
-        )
+        .prop_map(|((name, vr, ty, dims, causality, variability, initial), (start, unit, min, max, description, depends_on))| {
+            Variable { name, vr: ValueRef(vr), ty, dims, causality, variability, initial, start, unit, min, max, description, depends_on }
+        })
 }
 
 fn description() -> impl Strategy<Value = ModelDescription> {
-    (
-        ".{0,8}",
-        ".{0,8}",
-        ".{0,8}",
-        any::<[bool; 4]>(),
-        vec(variable(), 0..3),
-        prop::option::of(any::<u64>()),
-    )
-        .prop_map(
-            |(model_name, description, instantiation_token, c, variables, default_step_ns)| {
-                ModelDescription {
-                    model_name,
-                    description,
-                    instantiation_token,
-                    capabilities: Capabilities {
-                        can_get_and_set_state: c[0],
-                        can_serialize_state: c[1],
-                        can_handle_variable_step_size: c[2],
-                        can_return_early: c[3],
-                    },
-                    variables,
-                    default_step_ns,
-                }
+    (".{0,8}", ".{0,8}", ".{0,8}", any::<[bool; 4]>(), vec(variable(), 0..3), prop::option::of(any::<u64>())).prop_map(
+        |(model_name, description, instantiation_token, c, variables, default_step_ns)| ModelDescription {
+            model_name,
+            description,
+            instantiation_token,
+            capabilities: Capabilities {
+                can_get_and_set_state: c[0],
+                can_serialize_state: c[1],
+                can_handle_variable_step_size: c[2],
+                can_return_early: c[3],
             },
-        )
+            variables,
+            default_step_ns,
+        },
+    )
 }
 
 fn request() -> impl Strategy<Value = Request> {
     prop_oneof![
-        (any::<u32>(), ".{0,8}", ".{0,8}").prop_map(|(protocol_version, system, unit)| {
-            Request::Hello {
-                protocol_version,
-                system,
-                unit,
-            }
-        }),
+        (any::<u32>(), ".{0,8}", ".{0,8}")
+            .prop_map(|(protocol_version, system, unit)| { Request::Hello { protocol_version, system, unit } }),
         Just(Request::Describe),
-        (
-            time(),
-            prop::option::of(time()),
-            prop::option::of(f64_bits()),
-            any::<bool>()
-        )
-            .prop_map(|(start_ns, stop_ns, tolerance, early_return_allowed)| {
-                Request::EnterInitialization {
-                    start_ns,
-                    stop_ns,
-                    tolerance,
-                    early_return_allowed,
-                }
-            }),
+        (time(), prop::option::of(time()), prop::option::of(f64_bits()), any::<bool>()).prop_map(
+            |(start_ns, stop_ns, tolerance, early_return_allowed)| {
+                Request::EnterInitialization { start_ns, stop_ns, tolerance, early_return_allowed }
+            }
+        ),
         Just(Request::ExitInitialization),
         refs().prop_map(Request::Get),
         assign().prop_map(Request::Set),
-        (assign(), time(), any::<u64>(), refs()).prop_map(|(inputs, t_ns, dt, outputs)| {
-            Request::Step {
-                inputs,
-                t_ns,
-                dt_ns: Duration(dt),
-                outputs,
-            }
-        }),
+        (assign(), time(), any::<u64>(), refs())
+            .prop_map(|(inputs, t_ns, dt, outputs)| { Request::Step { inputs, t_ns, dt_ns: Duration(dt), outputs } }),
         any::<u32>().prop_map(|slot| Request::SaveState { slot }),
         any::<u32>().prop_map(|slot| Request::RestoreState { slot }),
         any::<u32>().prop_map(|slot| Request::SerializeState { slot }),
-        (any::<u32>(), vec(any::<u8>(), 0..16))
-            .prop_map(|(slot, bytes)| Request::DeserializeState { slot, bytes }),
+        (any::<u32>(), vec(any::<u8>(), 0..16)).prop_map(|(slot, bytes)| Request::DeserializeState { slot, bytes }),
         Just(Request::Terminate),
     ]
 }
 
 fn status() -> impl Strategy<Value = Status> {
-    prop::sample::select(vec![
-        Status::Ok,
-        Status::Warning,
-        Status::Discard,
-        Status::Error,
-        Status::Fatal,
-    ])
+    prop::sample::select(vec![Status::Ok, Status::Warning, Status::Discard, Status::Error, Status::Fatal])
 }
 
 fn outcome() -> impl Strategy<Value = Outcome> {
@@ -221,10 +132,7 @@ fn outcome() -> impl Strategy<Value = Outcome> {
 
 fn reply() -> impl Strategy<Value = Reply> {
     prop_oneof![
-        (any::<u32>(), description()).prop_map(|(protocol_version, description)| Reply::Hello {
-            protocol_version,
-            description
-        }),
+        (any::<u32>(), description()).prop_map(|(protocol_version, description)| Reply::Hello { protocol_version, description }),
         description().prop_map(Reply::Description),
         Just(Reply::Ok),
         values().prop_map(Reply::Values),

@@ -7,49 +7,30 @@ use mimic_wire::{Envelope, Reply, Request, decode, encode};
 use serde_json::Value;
 
 fn spec_file(name: &str) -> Vec<Value> {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../fmu-spec/wire")
-        .join(name);
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fmu-spec/wire").join(name);
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     serde_json::from_str(&text).unwrap()
 }
 
 fn unhex(s: &str) -> Vec<u8> {
     assert_eq!(s.len() % 2, 0, "odd hex length");
-    (0..s.len())
-        .step_by(2)
-        .map(|i| u8::from_str_radix(&s[i..i + 2], 16).unwrap())
-        .collect()
+    (0..s.len()).step_by(2).map(|i| u8::from_str_radix(&s[i..i + 2], 16).unwrap()).collect()
 }
 
 fn field<'a>(v: &'a Value, key: &str) -> &'a str {
-    v[key]
-        .as_str()
-        .unwrap_or_else(|| panic!("vector without '{key}': {v}"))
+    v[key].as_str().unwrap_or_else(|| panic!("vector without '{key}': {v}"))
 }
 
 /// Decodes `bytes`, checks the JSON of the result, and re-encodes the JSON value.
 fn check_one<B>(name: &str, bytes: &[u8], value: &Value)
 where
-    B: serde::Serialize
-        + serde::de::DeserializeOwned
-        + mimic_wire::codec::BodyKind
-        + PartialEq
-        + std::fmt::Debug,
+    B: serde::Serialize + serde::de::DeserializeOwned + mimic_wire::codec::BodyKind + PartialEq + std::fmt::Debug,
 {
     let decoded: Envelope<B> = decode(bytes).unwrap_or_else(|e| panic!("{name}: {e}"));
-    assert_eq!(
-        &serde_json::to_value(&decoded).unwrap(),
-        value,
-        "{name}: decoded value differs"
-    );
+    assert_eq!(&serde_json::to_value(&decoded).unwrap(), value, "{name}: decoded value differs");
     let from_json: Envelope<B> = serde_json::from_value(value.clone()).unwrap();
     assert_eq!(from_json, decoded, "{name}: JSON value and bytes disagree");
-    assert_eq!(
-        encode(&from_json).unwrap(),
-        bytes,
-        "{name}: re-encoding differs"
-    );
+    assert_eq!(encode(&from_json).unwrap(), bytes, "{name}: re-encoding differs");
 }
 
 #[test]
@@ -70,10 +51,7 @@ fn every_vector_decodes_to_its_value_and_encodes_byte_for_byte() {
 fn vectors_file_is_what_the_samples_encode_to() {
     let vectors = spec_file("vectors.json");
     let samples = samples::all();
-    let file: Vec<(&str, &str)> = vectors
-        .iter()
-        .map(|v| (field(v, "name"), field(v, "hex")))
-        .collect();
+    let file: Vec<(&str, &str)> = vectors.iter().map(|v| (field(v, "name"), field(v, "hex"))).collect();
     let ours: Vec<(&str, String)> = samples
         .iter()
         .map(|(n, s)| {
@@ -85,39 +63,24 @@ fn vectors_file_is_what_the_samples_encode_to() {
         })
         .collect();
     let ours: Vec<(&str, &str)> = ours.iter().map(|(n, h)| (*n, h.as_str())).collect();
-    assert_eq!(
-        file, ours,
-        "fmu-spec/wire/vectors.json is stale: cargo run -p mimic-wire --example gen_vectors"
-    );
+    assert_eq!(file, ours, "fmu-spec/wire/vectors.json is stale: cargo run -p mimic-wire --example gen_vectors");
 }
 
 #[test]
 fn every_invalid_vector_is_rejected_with_its_class() {
     let invalid = spec_file("invalid.json");
     let garbled = samples::garbled();
-    assert_eq!(
-        invalid.len(),
-        garbled.len(),
-        "fmu-spec/wire/invalid.json is stale"
-    );
+    assert_eq!(invalid.len(), garbled.len(), "fmu-spec/wire/invalid.json is stale");
     for (v, g) in invalid.iter().zip(&garbled) {
         let (name, bytes) = (field(v, "name"), unhex(field(v, "hex")));
-        assert_eq!(
-            (name, &bytes),
-            (g.name, &g.bytes),
-            "invalid.json is stale at {name}"
-        );
+        assert_eq!((name, &bytes), (g.name, &g.bytes), "invalid.json is stale at {name}");
         assert_eq!(field(v, "error"), g.rejection.name());
         let err = match field(v, "kind") {
             "request" => decode::<Request>(&bytes).map(|_| ()).unwrap_err(),
             "reply" => decode::<Reply>(&bytes).map(|_| ()).unwrap_err(),
             other => panic!("{name}: unknown kind {other}"),
         };
-        assert!(
-            g.rejection.matches(&err),
-            "{name}: expected {:?}, got {err:?}",
-            g.rejection
-        );
+        assert!(g.rejection.matches(&err), "{name}: expected {:?}, got {err:?}", g.rejection);
     }
 }
 
@@ -144,11 +107,7 @@ where
             if let Some(value) = expected.get("value") {
                 assert_eq!(&serde_json::to_value(&msg).unwrap(), value, "{what}");
             }
-            assert_eq!(
-                encode(&msg).unwrap(),
-                bytes,
-                "{what}: not re-encoded exactly"
-            );
+            assert_eq!(encode(&msg).unwrap(), bytes, "{what}: not re-encoded exactly");
         }
     }
 }
@@ -156,15 +115,8 @@ where
 #[test]
 fn fuzz_corpus_is_classified_as_recorded() {
     let corpus = spec_file("corpus.json");
-    assert!(
-        corpus.len() > 100,
-        "corpus.json holds {} inputs",
-        corpus.len()
-    );
-    let accepted = corpus
-        .iter()
-        .filter(|e| e["request"]["class"] == "ok" || e["reply"]["class"] == "ok")
-        .count();
+    assert!(corpus.len() > 100, "corpus.json holds {} inputs", corpus.len());
+    let accepted = corpus.iter().filter(|e| e["request"]["class"] == "ok" || e["reply"]["class"] == "ok").count();
     assert!(accepted > 20, "only {accepted} accepted inputs");
     for e in &corpus {
         let hex = field(e, "hex");

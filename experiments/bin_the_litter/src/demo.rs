@@ -26,10 +26,7 @@ pub struct Keys {
 }
 
 fn format(path: &str, reason: impl Into<String>) -> BinLitterError {
-    BinLitterError::Demo {
-        path: path.into(),
-        reason: reason.into(),
-    }
+    BinLitterError::Demo { path: path.into(), reason: reason.into() }
 }
 
 /// Reads and checks the demonstration file.
@@ -41,24 +38,16 @@ pub fn read(path: &Path) -> Result<Demo, BinLitterError> {
 
 /// Parses the text of a demonstration file.
 pub fn parse(text: &str) -> Result<Demo, String> {
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
+    let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
     let (_, header) = lines.next().ok_or("empty file")?;
     let cols: Vec<&str> = header.split(',').map(str::trim).collect();
     if cols != ["t", "lx", "ly", "lz", "rx", "ry", "rz", "phase"] {
-        return Err(format!(
-            "header '{header}' should be 't,lx,ly,lz,rx,ry,rz,phase'"
-        ));
+        return Err(format!("header '{header}' should be 't,lx,ly,lz,rx,ry,rz,phase'"));
     }
     let (mut times, mut l, mut r, mut phase) = (vec![], vec![], vec![], vec![]);
     for (no, line) in lines {
-        let v: Vec<f64> = line
-            .split(',')
-            .map(|x| x.trim().parse::<f64>())
-            .collect::<Result<_, _>>()
-            .map_err(|e| format!("line {}: {e}", no + 1))?;
+        let v: Vec<f64> =
+            line.split(',').map(|x| x.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|e| format!("line {}: {e}", no + 1))?;
         if v.len() != 8 {
             return Err(format!("line {}: {} columns, expected 8", no + 1, v.len()));
         }
@@ -78,31 +67,16 @@ pub fn parse(text: &str) -> Result<Demo, String> {
         return Err(format!("{n} samples; expected at least 10"));
     }
     let dt = times[1] - times[0];
-    if times[0] != 0.0 || !(dt > 0.0) || times.windows(2).any(|w| ((w[1] - w[0]) - dt).abs() > 1e-6)
-    {
+    if times[0] != 0.0 || !(dt > 0.0) || times.windows(2).any(|w| ((w[1] - w[0]) - dt).abs() > 1e-6) {
         return Err("times must start at 0 and be equally spaced".into());
     }
     let first = |ph: i64, from: usize| (from..n).find(|&i| phase[i] == ph);
     let grasp_bin = first(1, 0).ok_or("no phase 1 (bin carried)")?;
-    let release_bin = (grasp_bin..n)
-        .find(|&i| phase[i] != 1)
-        .ok_or("phase 1 never ends")?;
+    let release_bin = (grasp_bin..n).find(|&i| phase[i] != 1).ok_or("phase 1 never ends")?;
     let grasp_bag = first(2, release_bin).ok_or("no phase 2 (bag held) after the bin phase")?;
-    let release_bag = (grasp_bag..n)
-        .find(|&i| phase[i] != 2)
-        .ok_or("phase 2 never ends")?;
+    let release_bag = (grasp_bag..n).find(|&i| phase[i] != 2).ok_or("phase 2 never ends")?;
     if release_bag + 1 >= n {
         return Err("the bag must be released before the last sample".into());
     }
-    Ok(Demo {
-        times,
-        hands: [l, r],
-        phase,
-        keys: Keys {
-            grasp_bin,
-            release_bin,
-            grasp_bag,
-            release_bag,
-        },
-    })
+    Ok(Demo { times, hands: [l, r], phase, keys: Keys { grasp_bin, release_bin, grasp_bag, release_bag } })
 }

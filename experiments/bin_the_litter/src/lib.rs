@@ -45,8 +45,7 @@ pub mod plan;
 use mimic_cosim::description::{Capabilities, DescriptionBuilder, ModelDescription, VarSpec};
 use mimic_cosim::store::VarStore;
 use mimic_cosim::{
-    InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitResult, Value, ValueRef, VarType,
-    forward_to_store, store_lifecycle,
+    InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitResult, Value, ValueRef, VarType, forward_to_store, store_lifecycle,
 };
 use mimic_lte::multires::{Reconstruction, RotationInterp};
 use mimic_plan::field::FieldParams;
@@ -94,18 +93,12 @@ pub struct BinLitterPlanner {
 }
 
 fn invalid(key: &str, value: impl ToString, reason: impl ToString) -> ParamError {
-    ParamError::Invalid {
-        key: key.into(),
-        value: value.to_string(),
-        reason: reason.to_string(),
-    }
+    ParamError::Invalid { key: key.into(), value: value.to_string(), reason: reason.to_string() }
 }
 
 fn vec3(p: &Params, key: &str, default: [f64; 3]) -> Result<[f64; 3], ParamError> {
     let v = p.f64_vec_or(key, &default)?;
-    v.as_slice()
-        .try_into()
-        .map_err(|_| invalid(key, format!("{v:?}"), "expected 3 numbers"))
+    v.as_slice().try_into().map_err(|_| invalid(key, format!("{v:?}"), "expected 3 numbers"))
 }
 
 fn scene(p: &Params) -> Result<Scene, ParamError> {
@@ -127,10 +120,7 @@ fn scene(p: &Params) -> Result<Scene, ParamError> {
 
 /// Builds the unit: reads the demonstration and plans both runs.
 pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
-    let path = p.path("demo")?.ok_or(ParamError::Missing {
-        key: "demo".into(),
-        what: "CSV file t,lx,ly,lz,rx,ry,rz,phase",
-    })?;
+    let path = p.path("demo")?.ok_or(ParamError::Missing { key: "demo".into(), what: "CSV file t,lx,ly,lz,rx,ry,rz,phase" })?;
     let shown = format!("\"{}\"", path.display());
     let demo = demo::read(&path).map_err(|e| invalid("demo", &shown, e))?;
     let adapted = p.choice_or("mode", "adaptation", &["adaptation", "imitation"])? == "adaptation";
@@ -141,10 +131,7 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     }
     let s = scene(p)?;
     let table_z = p.f64_or("table_z", 0.72)?;
-    let ad = Adaptation {
-        bag_raise: p.f64_or("bag_raise", 0.40)?,
-        book: true,
-    };
+    let ad = Adaptation { bag_raise: p.f64_or("bag_raise", 0.40)?, book: true };
     let field = FieldParams {
         alpha: p.f64_or("alpha", 0.001)?,
         beta: p.f64_or("beta", 0.001)?,
@@ -162,10 +149,7 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     };
     let lte = LteSettings {
         support_points: p.usize_or("support_points", 50)?,
-        reconstruction: match p
-            .choice_or("reconstruction", "laplacian", &["laplacian", "affine"])?
-            .as_str()
-        {
+        reconstruction: match p.choice_or("reconstruction", "laplacian", &["laplacian", "affine"])?.as_str() {
             "affine" => Reconstruction::Affine,
             _ => Reconstruction::Laplacian(RotationInterp::Slerp),
         },
@@ -181,56 +165,19 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
         can_handle_variable_step_size: true,
         can_return_early: false,
     });
-    let run = if adapted {
-        &plans.adapted
-    } else {
-        &plans.imitation
-    };
+    let run = if adapted { &plans.adapted } else { &plans.imitation };
     let out3 = |b: &mut DescriptionBuilder, name: &str, start: &[f64], what: &str| {
-        b.var(
-            VarSpec::output(name, VarType::F64)
-                .dims(&[3])
-                .unit("m")
-                .start(Value::F64(start.to_vec()))
-                .describe(what),
-        )
+        b.var(VarSpec::output(name, VarType::F64).dims(&[3]).unit("m").start(Value::F64(start.to_vec())).describe(what))
     };
-    let l_target = out3(
-        &mut b,
-        "l_target",
-        &run[0][0..3],
-        "left hand target (executed run)",
-    );
-    let r_target = out3(
-        &mut b,
-        "r_target",
-        &run[1][0..3],
-        "right hand target (executed run)",
-    );
-    let l_imitation = out3(
-        &mut b,
-        "l_imitation",
-        &plans.imitation[0][0..3],
-        "left hand, imitation run",
-    );
-    let r_imitation = out3(
-        &mut b,
-        "r_imitation",
-        &plans.imitation[1][0..3],
-        "right hand, imitation run",
-    );
-    let phase = b.var(
-        VarSpec::output("phase", VarType::I64)
-            .start(Value::I64(vec![0]))
-            .describe("0 free, 1 bin carried, 2 bag held"),
-    );
+    let l_target = out3(&mut b, "l_target", &run[0][0..3], "left hand target (executed run)");
+    let r_target = out3(&mut b, "r_target", &run[1][0..3], "right hand target (executed run)");
+    let l_imitation = out3(&mut b, "l_imitation", &plans.imitation[0][0..3], "left hand, imitation run");
+    let r_imitation = out3(&mut b, "r_imitation", &plans.imitation[1][0..3], "right hand, imitation run");
+    let phase = b.var(VarSpec::output("phase", VarType::I64).start(Value::I64(vec![0])).describe("0 free, 1 bin carried, 2 bag held"));
     b.var(
         VarSpec::parameter("planned_clearance", VarType::F64)
             .dims(&[2])
-            .start(Value::F64(vec![
-                plans.planned_clearance.0,
-                plans.planned_clearance.1,
-            ]))
+            .start(Value::F64(vec![plans.planned_clearance.0, plans.planned_clearance.1]))
             .describe("planned bin-to-book clearance: imitation, adapted (m)"),
     );
     b.var(
@@ -245,14 +192,7 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     Ok(Box::new(BinLitterPlanner {
         desc,
         store,
-        vars: Vars {
-            l_target,
-            r_target,
-            l_imitation,
-            r_imitation,
-            phase,
-            objects: object_vars,
-        },
+        vars: Vars { l_target, r_target, l_imitation, r_imitation, phase, objects: object_vars },
         phase: demo.phase.clone(),
         dt: demo.times[1] - demo.times[0],
         plans,
@@ -277,23 +217,11 @@ impl BinLitterPlanner {
     fn publish(&mut self, t: f64) {
         let n = self.phase.len();
         let s = ((t - self.delay) / self.time_scale / self.dt).clamp(0.0, (n - 1) as f64);
-        let run = if self.adapted {
-            &self.plans.adapted
-        } else {
-            &self.plans.imitation
-        };
+        let run = if self.adapted { &self.plans.adapted } else { &self.plans.imitation };
         sample(&run[0], s, self.store.f64s_mut(self.vars.l_target));
         sample(&run[1], s, self.store.f64s_mut(self.vars.r_target));
-        sample(
-            &self.plans.imitation[0],
-            s,
-            self.store.f64s_mut(self.vars.l_imitation),
-        );
-        sample(
-            &self.plans.imitation[1],
-            s,
-            self.store.f64s_mut(self.vars.r_imitation),
-        );
+        sample(&self.plans.imitation[0], s, self.store.f64s_mut(self.vars.l_imitation));
+        sample(&self.plans.imitation[1], s, self.store.f64s_mut(self.vars.r_imitation));
         let ph = self.phase[(s.round() as usize).min(n - 1)];
         self.store.put_i64(self.vars.phase, ph);
         self.objects.update(&mut self.store, &self.vars.objects, ph);

@@ -37,25 +37,11 @@ pub struct Objects {
 
 impl Objects {
     pub fn new(s: &Scene, table_z: f64, adapted: bool, raise: f64) -> Objects {
-        let bottom = |grip: [f64; 3]| {
-            [
-                grip[0] + s.bin_offset[0],
-                grip[1] + s.bin_offset[1],
-                grip[2] + s.bin_offset[2] - s.bin_half[2],
-            ]
-        };
+        let bottom = |grip: [f64; 3]| [grip[0] + s.bin_offset[0], grip[1] + s.bin_offset[1], grip[2] + s.bin_offset[2] - s.bin_half[2]];
         let lift = if adapted { raise } else { 0.0 };
-        let bag0 = [
-            0.5 * (s.bag_l[0] + s.bag_r[0]),
-            0.5 * (s.bag_l[1] + s.bag_r[1]),
-            0.5 * (s.bag_l[2] + s.bag_r[2]) + lift,
-        ];
+        let bag0 = [0.5 * (s.bag_l[0] + s.bag_r[0]), 0.5 * (s.bag_l[1] + s.bag_r[1]), 0.5 * (s.bag_l[2] + s.bag_r[2]) + lift];
         // the bag's stand: a box from the table top to under the raised bag
-        let stand = if adapted && raise > 0.0 {
-            [bag0[0], bag0[1], table_z + 0.5 * (bag0[2] - 0.08 - table_z)]
-        } else {
-            HIDDEN
-        };
+        let stand = if adapted && raise > 0.0 { [bag0[0], bag0[1], table_z + 0.5 * (bag0[2] - 0.08 - table_z)] } else { HIDDEN };
         Objects {
             bin0: bottom(s.handle_stand),
             bag0,
@@ -69,47 +55,19 @@ impl Objects {
     /// Declares inputs (measured hands) and outputs (mocap positions).
     pub fn declare(&self, b: &mut DescriptionBuilder) -> ObjectVars {
         let input = |b: &mut DescriptionBuilder, n: &str| {
-            b.var(
-                VarSpec::input(n, VarType::F64)
-                    .dims(&[3])
-                    .unit("m")
-                    .start(Value::F64(vec![0.0; 3]))
-                    .describe("measured hand position"),
-            )
+            b.var(VarSpec::input(n, VarType::F64).dims(&[3]).unit("m").start(Value::F64(vec![0.0; 3])).describe("measured hand position"))
         };
         let out = |b: &mut DescriptionBuilder, n: &str, p: [f64; 3], d: &str| {
-            b.var(
-                VarSpec::output(n, VarType::F64)
-                    .dims(&[3])
-                    .unit("m")
-                    .start(Value::F64(p.to_vec()))
-                    .describe(d),
-            )
+            b.var(VarSpec::output(n, VarType::F64).dims(&[3]).unit("m").start(Value::F64(p.to_vec())).describe(d))
         };
-        let local = |b: &mut DescriptionBuilder, n: &str| {
-            b.var(
-                VarSpec::local(n, VarType::F64)
-                    .dims(&[3])
-                    .start(Value::F64(vec![0.0; 3])),
-            )
-        };
+        let local = |b: &mut DescriptionBuilder, n: &str| b.var(VarSpec::local(n, VarType::F64).dims(&[3]).start(Value::F64(vec![0.0; 3])));
         ObjectVars {
             l_hand: input(b, "l_hand"),
             r_hand: input(b, "r_hand"),
             bin_pos: out(b, "bin_pos", self.bin0, "bin (bottom centre)"),
             bag_pos: out(b, "bag_pos", self.bag0, "bag centre"),
-            book_pos: out(
-                b,
-                "book_pos",
-                self.book,
-                "book centre (hidden in the imitation run)",
-            ),
-            stand_pos: out(
-                b,
-                "stand_pos",
-                self.stand,
-                "the raised bag's stand (hidden in the imitation run)",
-            ),
+            book_pos: out(b, "book_pos", self.book, "book centre (hidden in the imitation run)"),
+            stand_pos: out(b, "stand_pos", self.stand, "the raised bag's stand (hidden in the imitation run)"),
             bin_offset: local(b, "bin_grasp_offset"),
             bag_offset: local(b, "bag_grasp_offset"),
             held: b.var(VarSpec::local("held", VarType::I64).start(Value::I64(vec![0]))),
@@ -131,11 +89,7 @@ impl Objects {
         let mut r = [0.0; 3];
         l.copy_from_slice(st.f64s(v.l_hand));
         r.copy_from_slice(st.f64s(v.r_hand));
-        let mid = [
-            0.5 * (l[0] + r[0]),
-            0.5 * (l[1] + r[1]),
-            0.5 * (l[2] + r[2]),
-        ];
+        let mid = [0.5 * (l[0] + r[0]), 0.5 * (l[1] + r[1]), 0.5 * (l[2] + r[2])];
         if ph == 1 && held != 1 {
             let mut off = [0.0; 3];
             for k in 0..3 {

@@ -89,10 +89,7 @@ pub fn hand_obstacle(s: &Scene) -> Result<Obstacle, BinLitterError> {
 
 /// Distance between two axis-aligned boxes (0 when they overlap).
 pub fn box_distance(c1: &[f64], h1: &[f64], c2: &[f64], h2: &[f64]) -> f64 {
-    (0..3)
-        .map(|k| ((c1[k] - c2[k]).abs() - h1[k] - h2[k]).max(0.0).powi(2))
-        .sum::<f64>()
-        .sqrt()
+    (0..3).map(|k| ((c1[k] - c2[k]).abs() - h1[k] - h2[k]).max(0.0).powi(2)).sum::<f64>().sqrt()
 }
 
 /// Smallest distance of the carried bin to the book along the left hand's path `[a, b]`.
@@ -106,20 +103,11 @@ pub fn bin_clearance(s: &Scene, left: &[f64], a: usize, b: usize) -> f64 {
 }
 
 fn segment(points: &[f64], a: usize, b: usize, dt: f64) -> Result<Trajectory, BinLitterError> {
-    Ok(Trajectory::equitemporal(
-        points[3 * a..3 * (b + 1)].to_vec(),
-        3,
-        dt,
-    )?)
+    Ok(Trajectory::equitemporal(points[3 * a..3 * (b + 1)].to_vec(), 3, dt)?)
 }
 
 /// Plans the imitation and the adaptation (see the module documentation).
-pub fn plan(
-    demo: &Demo,
-    s: &Scene,
-    ad: &Adaptation,
-    lte: &LteSettings,
-) -> Result<Plans, BinLitterError> {
+pub fn plan(demo: &Demo, s: &Scene, ad: &Adaptation, lte: &LteSettings) -> Result<Plans, BinLitterError> {
     let n = demo.times.len();
     let dt = demo.times[1] - demo.times[0];
     let k = demo.keys;
@@ -143,19 +131,12 @@ pub fn plan(
         ]
     };
     // 1. imitation: multiresolution fit
-    let options = MultiresOptions {
-        support_points: lte.support_points,
-        reconstruction: lte.reconstruction,
-        ..MultiresOptions::default()
-    };
+    let options = MultiresOptions { support_points: lte.support_points, reconstruction: lte.reconstruction, ..MultiresOptions::default() };
     let base = pins(0.0);
     let mut imitation: [Vec<f64>; 2] = [Vec::new(), Vec::new()];
     for h in 0..2 {
         let reference = Trajectory::equitemporal(demo.hands[h].clone(), 3, dt)?;
-        imitation[h] = multires(&reference, &base[h], &options)?
-            .trajectory
-            .points()
-            .to_vec();
+        imitation[h] = multires(&reference, &base[h], &options)?.trajectory.points().to_vec();
     }
     // 2a. the raised grips, by LTE on the imitation
     let raised = pins(ad.bag_raise);
@@ -170,10 +151,7 @@ pub fn plan(
     }
     // 2b. cooperative deformation while the bag is held
     let (a, b) = (k.grasp_bag, k.release_bag);
-    let agents = vec![
-        segment(&imitation[0], a, b, dt)?,
-        segment(&imitation[1], a, b, dt)?,
-    ];
+    let agents = vec![segment(&imitation[0], a, b, dt)?, segment(&imitation[1], a, b, dt)?];
     let mut coop = CoopProblem::new(agents, OperatorSpec::laplacian())?;
     coop.couple(0, 1, lte.omega_c)?;
     for h in 0..2 {
@@ -196,10 +174,5 @@ pub fn plan(
         adapted[0][3 * a..3 * (b + 1)].copy_from_slice(r.trajectory.points());
     }
     let adapted_clearance = bin_clearance(s, &adapted[0], a, b);
-    Ok(Plans {
-        imitation,
-        adapted,
-        field_iterations,
-        planned_clearance: (imitation_clearance, adapted_clearance),
-    })
+    Ok(Plans { imitation, adapted, field_iterations, planned_clearance: (imitation_clearance, adapted_clearance) })
 }

@@ -2,10 +2,10 @@
 //! scene's grips, the force field clears the book, the cooperative scheme keeps the hands'
 //! offset while the bag is held, and the adapted plan stays smooth.
 
-use mimic_lte::multires::{Reconstruction, RotationInterp};
-use mimic_plan::field::FieldParams;
 use mimic_bin_the_litter::demo;
 use mimic_bin_the_litter::plan::{Adaptation, LteSettings, Scene, bin_clearance, plan};
+use mimic_lte::multires::{Reconstruction, RotationInterp};
+use mimic_plan::field::FieldParams;
 use std::path::PathBuf;
 
 fn scene() -> Scene {
@@ -59,14 +59,10 @@ fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
 
 #[test]
 fn plans_meet_the_scene_clear_the_book_and_keep_the_hand_offset() {
-    let path =
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/data/bin_litter_demo.csv");
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/data/bin_litter_demo.csv");
     let d = demo::read(&path).expect("demonstration");
     let s = scene();
-    let ad = Adaptation {
-        bag_raise: 0.40,
-        book: true,
-    };
+    let ad = Adaptation { bag_raise: 0.40, book: true };
     let p = plan(&d, &s, &ad, &settings()).expect("plans");
     let k = d.keys;
     // the demonstration is in the demonstrator's frame: the fit moves the grasps by cm
@@ -78,15 +74,9 @@ fn plans_meet_the_scene_clear_the_book_and_keep_the_hand_offset() {
     assert!(dist(at(&p.adapted[0], k.grasp_bag), raised) < 1e-4);
     // force field: the imitation's bin would touch the book, the adapted one clears it
     let (ci, ca) = p.planned_clearance;
-    println!(
-        "bin-book clearance: imitation {ci:.3} m, adapted {ca:.3} m, {} field iterations",
-        p.field_iterations
-    );
+    println!("bin-book clearance: imitation {ci:.3} m, adapted {ca:.3} m, {} field iterations", p.field_iterations);
     assert!(ci < 0.01 && ca > 0.02, "{ci} {ca}");
-    assert_eq!(
-        ca,
-        bin_clearance(&s, &p.adapted[0], k.grasp_bin, k.release_bin)
-    );
+    assert_eq!(ca, bin_clearance(&s, &p.adapted[0], k.grasp_bin, k.release_bin));
     // cooperative scheme: the offset between the hands while the bag is held
     let mut dev: f64 = 0.0;
     for i in k.grasp_bag..=k.release_bag {
@@ -102,9 +92,7 @@ fn plans_meet_the_scene_clear_the_book_and_keep_the_hand_offset() {
     let dt = d.times[1] - d.times[0];
     for h in 0..2 {
         let n = d.times.len();
-        let vmax = (1..n)
-            .map(|i| dist(at(&p.adapted[h], i), at(&p.adapted[h], i - 1)) / dt)
-            .fold(0.0, f64::max);
+        let vmax = (1..n).map(|i| dist(at(&p.adapted[h], i), at(&p.adapted[h], i - 1)) / dt).fold(0.0, f64::max);
         println!("hand {h}: peak planned speed {vmax:.2} m/s");
         assert!(vmax < 2.0);
     }

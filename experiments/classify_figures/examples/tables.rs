@@ -8,10 +8,7 @@
 
 use mimic_classify::dataset::{Dataset, DatasetConfig};
 use mimic_classify::eval::{DistanceMatrix, dendrogram_accuracy, one_nn_accuracy};
-use mimic_classify::{
-    BasisMethod, CurvatureTreeMeasure, DtwMeasure, FrechetMeasure, LcssMeasure, Measure, Result,
-    TreeConfig,
-};
+use mimic_classify::{BasisMethod, CurvatureTreeMeasure, DtwMeasure, FrechetMeasure, LcssMeasure, Measure, Result, TreeConfig};
 use std::time::Duration;
 
 const DEPTHS: [usize; 5] = [5, 4, 3, 2, 1];
@@ -66,16 +63,7 @@ fn table(title: &str, set: &Dataset) -> Result<()> {
     for depth in DEPTHS {
         let rows: Vec<Row> = BasisMethod::ALL
             .iter()
-            .map(|&method| {
-                evaluate(
-                    &CurvatureTreeMeasure {
-                        config: TreeConfig::new(depth, method),
-                        depth,
-                    },
-                    set,
-                    9,
-                )
-            })
+            .map(|&method| evaluate(&CurvatureTreeMeasure { config: TreeConfig::new(depth, method), depth }, set, 9))
             .collect::<Result<_>>()?;
         if depth == 5 {
             build = rows.iter().map(|r| r.prepare).collect();
@@ -102,25 +90,11 @@ fn table(title: &str, set: &Dataset) -> Result<()> {
     let baselines = [
         evaluate(&DtwMeasure { window: 0.1 }, set, 1)?,
         evaluate(&DtwMeasure { window: 1.0 }, set, 1)?,
-        evaluate(
-            &LcssMeasure {
-                epsilon: 0.25,
-                time_window: 0.1,
-            },
-            set,
-            1,
-        )?,
+        evaluate(&LcssMeasure { epsilon: 0.25, time_window: 0.1 }, set, 1)?,
         evaluate(&FrechetMeasure, set, 1)?,
     ];
     for r in baselines {
-        println!(
-            "| {} | {} | {:.3} | {} | {} |",
-            r.label,
-            pct(r.nn),
-            r.total.as_secs_f64(),
-            us(r.per_pair),
-            pct(r.dendro)
-        );
+        println!("| {} | {} | {:.3} | {} | {} |", r.label, pct(r.nn), r.total.as_secs_f64(), us(r.per_pair), pct(r.dendro));
     }
     println!();
     Ok(())
@@ -128,34 +102,13 @@ fn table(title: &str, set: &Dataset) -> Result<()> {
 
 fn main() -> Result<()> {
     let cfg = DatasetConfig::default();
-    println!(
-        "Data sets: `DatasetConfig::default()` (seed {}).\n",
-        cfg.seed
-    );
-    table(
-        "Table 3.6: 3D, 32 classes, no noise",
-        &Dataset::base_3d(cfg)?,
-    )?;
-    table(
-        "Table 3.7: 3D, 40 classes (8 paused), no noise",
-        &Dataset::with_pauses(cfg)?,
-    )?;
+    println!("Data sets: `DatasetConfig::default()` (seed {}).\n", cfg.seed);
+    table("Table 3.6: 3D, 32 classes, no noise", &Dataset::base_3d(cfg)?)?;
+    table("Table 3.7: 3D, 40 classes (8 paused), no noise", &Dataset::with_pauses(cfg)?)?;
     table("Table 3.8: 6D, 32 classes, no noise", &Dataset::six_d(cfg)?)?;
-    table(
-        "Table 3.9a: 3D, 32 classes, noise sigma = 0.002 m",
-        &Dataset::noisy(cfg, 0.002)?,
-    )?;
-    table(
-        "Table 3.9b: 3D, 32 classes, noise variance 0.002 m^2 (sigma = 0.0447 m)",
-        &Dataset::noisy(cfg, 0.002f64.sqrt())?,
-    )?;
-    let any_pose = DatasetConfig {
-        max_rotation_deg: 180.0,
-        ..cfg
-    };
-    table(
-        "Extra: Table 3.6 set with arbitrary orientation (rotations up to 180 deg)",
-        &Dataset::base_3d(any_pose)?,
-    )?;
+    table("Table 3.9a: 3D, 32 classes, noise sigma = 0.002 m", &Dataset::noisy(cfg, 0.002)?)?;
+    table("Table 3.9b: 3D, 32 classes, noise variance 0.002 m^2 (sigma = 0.0447 m)", &Dataset::noisy(cfg, 0.002f64.sqrt())?)?;
+    let any_pose = DatasetConfig { max_rotation_deg: 180.0, ..cfg };
+    table("Extra: Table 3.6 set with arbitrary orientation (rotations up to 180 deg)", &Dataset::base_3d(any_pose)?)?;
     Ok(())
 }

@@ -22,47 +22,22 @@ fn write(dir: &Path, name: &str, text: String) {
 }
 
 fn main() {
-    let dir = PathBuf::from(
-        std::env::args()
-            .nth(1)
-            .unwrap_or_else(|| "target/control_figures".into()),
-    );
+    let dir = PathBuf::from(std::env::args().nth(1).unwrap_or_else(|| "target/control_figures".into()));
     std::fs::create_dir_all(&dir).expect("output directory");
 
     // Fig. 3.1
     for (name, cfg) in [
-        (
-            "fig3_1_free.csv",
-            replanning::Config {
-                obstacle: None,
-                ..Default::default()
-            },
-        ),
+        ("fig3_1_free.csv", replanning::Config { obstacle: None, ..Default::default() }),
         ("fig3_1_obstacle.csv", replanning::Config::default()),
     ] {
         let tr = replanning::run(&cfg, model(), 20).expect("Fig. 3.1 run");
-        let mut s = String::from(
-            "step,ee_x,ee_y,ee_phi,plan_x,plan_y,line_x,line_y,wrist_x,wrist_y,clearance,avoiding,q1,q2,q3\n",
-        );
+        let mut s = String::from("step,ee_x,ee_y,ee_phi,plan_x,plan_y,line_x,line_y,wrist_x,wrist_y,clearance,avoiding,q1,q2,q3\n");
         for k in 0..tr.ee.len() {
             let (e, p, l, w, q) = (tr.ee[k], tr.plan[k], tr.line[k], tr.wrist[k], tr.q[k]);
             writeln!(
                 s,
                 "{k},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
-                e[0],
-                e[1],
-                e[2],
-                p[0],
-                p[1],
-                l[0],
-                l[1],
-                w[0],
-                w[1],
-                tr.clearance[k],
-                tr.avoiding[k] as u8,
-                q[0],
-                q[1],
-                q[2]
+                e[0], e[1], e[2], p[0], p[1], l[0], l[1], w[0], w[1], tr.clearance[k], tr.avoiding[k] as u8, q[0], q[1], q[2]
             )
             .unwrap();
         }
@@ -75,23 +50,14 @@ fn main() {
         }
         write(&dir, &name.replace(".csv", "_plans.csv"), s);
         if let Some((c, r)) = cfg.obstacle {
-            write(
-                &dir,
-                "fig3_1_obstacle_disc.csv",
-                format!("cx,cy,r\n{},{},{}\n", c[0], c[1], r),
-            );
+            write(&dir, "fig3_1_obstacle_disc.csv", format!("cx,cy,r\n{},{},{}\n", c[0], c[1], r));
         }
     }
 
     // Fig. 3.2
     let cfg = singularity::Config::default();
-    let mut s =
-        String::from("method,step,x,y,phi,ref_x,ref_y,offset,joint_speed,ee_speed,w,compute_ns\n");
-    for m in [
-        singularity::Method::Wdls,
-        singularity::Method::Lqr,
-        singularity::Method::Ilqr,
-    ] {
+    let mut s = String::from("method,step,x,y,phi,ref_x,ref_y,offset,joint_speed,ee_speed,w,compute_ns\n");
+    for m in [singularity::Method::Wdls, singularity::Method::Lqr, singularity::Method::Ilqr] {
         let tr = singularity::run(m, &cfg, model()).expect("Fig. 3.2 run");
         for k in 0..tr.w.len() {
             let (p, r) = (tr.p[k + 1], tr.p_ref[k + 1]);
@@ -119,21 +85,11 @@ fn main() {
     let base = particle::Config::default();
     let mut s = String::from("variant,step,x,v,u,x_ref,x_plan\n");
     let mut plans = String::from("variant,step,sample,x\n");
-    for (name, aug, obs) in [
-        ("lqr", false, false),
-        ("aug", true, false),
-        ("lqr_obstacle", false, true),
-        ("aug_obstacle", true, true),
-    ] {
+    for (name, aug, obs) in [("lqr", false, false), ("aug", true, false), ("lqr_obstacle", false, true), ("aug_obstacle", true, true)] {
         let cfg = particle::variant(&base, aug, obs, Replanning::Batch);
         let tr = particle::run(&cfg, 50).expect("Fig. 3.5 run");
         for k in 0..tr.x.len() {
-            writeln!(
-                s,
-                "{name},{k},{},{},{},{},{}",
-                tr.x[k], tr.v[k], tr.u[k], tr.x_ref[k], tr.plan_next[k]
-            )
-            .unwrap();
+            writeln!(s, "{name},{k},{},{},{},{},{}", tr.x[k], tr.v[k], tr.u[k], tr.x_ref[k], tr.plan_next[k]).unwrap();
         }
         for (k, plan) in &tr.plans {
             for (i, x) in plan.iter().enumerate() {

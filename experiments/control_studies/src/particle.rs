@@ -36,25 +36,13 @@ pub struct Obstacle {
 
 impl Default for Obstacle {
     fn default() -> Self {
-        Obstacle {
-            appear_step: 150,
-            window: (200, 400),
-            surface: 0.8,
-            margin: 0.02,
-        }
+        Obstacle { appear_step: 150, window: (200, 400), surface: 0.8, margin: 0.02 }
     }
 }
 
 impl Default for Config {
     fn default() -> Self {
-        Config {
-            duration: 6.0,
-            tail: 150,
-            push_step: 100,
-            push: 0.5,
-            obstacle: None,
-            tracker: TrackerParams::default(),
-        }
+        Config { duration: 6.0, tail: 150, push_step: 100, push: 0.5, obstacle: None, tracker: TrackerParams::default() }
     }
 }
 
@@ -62,9 +50,7 @@ impl Default for Config {
 pub fn reference(cfg: &Config) -> Vec<f64> {
     let dt = cfg.tracker.particle.dt;
     let n = (cfg.duration / dt).round() as usize + 1;
-    (0..n)
-        .map(|i| 0.5 * (1.0 - (std::f64::consts::TAU * i as f64 * dt / cfg.duration).cos()))
-        .collect()
+    (0..n).map(|i| 0.5 * (1.0 - (std::f64::consts::TAU * i as f64 * dt / cfg.duration).cos())).collect()
 }
 
 /// Per-step record.
@@ -139,15 +125,11 @@ impl Trace {
         let last = self.x.len() - 1;
         Summary {
             error_before_push: err(cfg.push_step.saturating_sub(2)),
-            push_peak: (cfg.push_step - 1..cfg.push_step + 99)
-                .map(err)
-                .fold(0.0, f64::max),
+            push_peak: (cfg.push_step - 1..cfg.push_step + 99).map(err).fold(0.0, f64::max),
             late_peak: (n - 101..n - 1).map(err).fold(0.0, f64::max),
             final_error: err(last),
             peak_in_window: self.x[w0..w1].iter().cloned().fold(f64::MIN, f64::max),
-            mean_compute_us: self.compute_ns.iter().sum::<u64>() as f64
-                / 1e3
-                / self.compute_ns.len().max(1) as f64,
+            mean_compute_us: self.compute_ns.iter().sum::<u64>() as f64 / 1e3 / self.compute_ns.len().max(1) as f64,
         }
     }
 }

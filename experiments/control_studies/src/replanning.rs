@@ -12,10 +12,10 @@
 //! the line elsewhere, i.e. a minimum-acceleration path), and once the wrist is clear the plan
 //! is tracked exactly.
 
-use mimic_control::{ControlError, Result};
 use mimic_control::linalg::{Projector, Wdls};
 use mimic_control::lqr_lte::LteReplanner;
 use mimic_control::task_map::{PlanarPose, TaskMap};
+use mimic_control::{ControlError, Result};
 use mimic_kin::{BodyId, Model};
 use nalgebra::{DMatrix, Matrix3xX, Vector3};
 
@@ -107,18 +107,14 @@ pub fn solve_pose(task: &mut PlanarPose, q: &mut [f64; 3], target: &[f64; 3]) ->
             q[i] += dq[i];
         }
     }
-    Err(ControlError::NoConvergence {
-        what: "start pose IK",
-        iterations: 100,
-    })
+    Err(ControlError::NoConvergence { what: "start pose IK", iterations: 100 })
 }
 
 /// Runs the study on the planar3 model.
 pub fn run(cfg: &Config, model: Model, snapshot_every: usize) -> Result<Trace> {
     let wrist_body: BodyId = model.body_id("p3_link3")?;
     let mut ws = model.workspace();
-    let (mut jp, mut jr): (Matrix3xX<f64>, Matrix3xX<f64>) =
-        (model.jacobian_buffer(), model.jacobian_buffer());
+    let (mut jp, mut jr): (Matrix3xX<f64>, Matrix3xX<f64>) = (model.jacobian_buffer(), model.jacobian_buffer());
     let mut task = PlanarPose::new(model.clone(), "p3_ee")?;
     let reference = line(cfg);
     let n = reference.len() / 3;
@@ -128,11 +124,7 @@ pub fn run(cfg: &Config, model: Model, snapshot_every: usize) -> Result<Trace> {
     let mut plan = reference.clone();
 
     let mut q = [0.3, 1.2, -1.5];
-    solve_pose(
-        &mut task,
-        &mut q,
-        &[reference[0], reference[1], reference[2]],
-    )?;
+    solve_pose(&mut task, &mut q, &[reference[0], reference[1], reference[2]])?;
     let (mut p, mut j2) = ([0.0; 3], DMatrix::zeros(3, 3));
     let mut j1 = DMatrix::zeros(1, 3);
     let mut b2 = DMatrix::zeros(3, 3);
@@ -146,10 +138,7 @@ pub fn run(cfg: &Config, model: Model, snapshot_every: usize) -> Result<Trace> {
         task.eval(&q, &mut p, &mut j2)?;
         let measured = p;
         // replan from the measured pose (pins at k - 1 and k) when it is off the plan
-        let off = (0..3)
-            .map(|i| (p[i] - plan[3 * k.min(n - 1) + i]).powi(2))
-            .sum::<f64>()
-            .sqrt();
+        let off = (0..3).map(|i| (p[i] - plan[3 * k.min(n - 1) + i]).powi(2)).sum::<f64>().sqrt();
         if cfg.replan && k + 2 < n && off > cfg.replan_tol {
             if let Some(pe) = prev_ee
                 && k >= 1
@@ -230,19 +219,14 @@ pub fn run(cfg: &Config, model: Model, snapshot_every: usize) -> Result<Trace> {
             }
         }
         if snapshot_every > 0 && k % snapshot_every == 0 {
-            tr.plans
-                .push((k, plan.chunks(3).map(|s| [s[0], s[1], s[2]]).collect()));
+            tr.plans.push((k, plan.chunks(3).map(|s| [s[0], s[1], s[2]]).collect()));
         }
         q = qi;
         task.eval(&q, &mut p, &mut j2)?;
         tr.q.push(q);
         tr.ee.push(p);
         tr.plan.push(target);
-        tr.line.push([
-            reference[3 * next],
-            reference[3 * next + 1],
-            reference[3 * next + 2],
-        ]);
+        tr.line.push([reference[3 * next], reference[3 * next + 1], reference[3 * next + 2]]);
         tr.wrist.push([wrist.x, wrist.y]);
         tr.clearance.push(clearance);
         tr.avoiding.push(active);

@@ -7,11 +7,11 @@
 //! stretch. WDLS tracks the velocity `xdot = p^_{k+1} - p_k` with `Wx = I` and the damping
 //! (3.6) (`w0 = 0.05`, `w1 = 1`); LQR-IK (3.12)-(3.14) and ILQR use Table 3.2's weights.
 
-use mimic_control::{ControlError, Result};
 use mimic_control::ilqr::{Ilqr, IlqrParams};
 use mimic_control::linalg::{Wdls, adaptive_damping, manipulability};
 use mimic_control::lqr_ik::{LqrIk, LqrIkParams};
 use mimic_control::task_map::{PlanarPose, TaskMap};
+use mimic_control::{ControlError, Result};
 use nalgebra::DMatrix;
 use std::time::Instant;
 
@@ -29,12 +29,7 @@ pub enum Method {
 }
 
 impl Method {
-    pub const ALL: [Method; 4] = [
-        Method::Wdls,
-        Method::Lqr,
-        Method::LqrUnweighted,
-        Method::Ilqr,
-    ];
+    pub const ALL: [Method; 4] = [Method::Wdls, Method::Lqr, Method::LqrUnweighted, Method::Ilqr];
 
     /// A short name (CSV columns, reports).
     pub fn name(self) -> &'static str {
@@ -51,11 +46,7 @@ impl Method {
         Method::ALL
             .into_iter()
             .find(|m| m.name() == s)
-            .ok_or_else(|| {
-                ControlError::Parameter(format!(
-                    "unknown method \"{s}\"; expected one of wdls, lqr, lqr_unweighted, ilqr"
-                ))
-            })
+            .ok_or_else(|| ControlError::Parameter(format!("unknown method \"{s}\"; expected one of wdls, lqr, lqr_unweighted, ilqr")))
     }
 }
 
@@ -74,14 +65,7 @@ pub struct Config {
 
 impl Default for Config {
     fn default() -> Self {
-        Config {
-            dt: 0.01,
-            steps: 200,
-            shift: [0.04, 0.03],
-            horizon: 10,
-            ilqr_iterations: 10,
-            push: None,
-        }
+        Config { dt: 0.01, steps: 200, shift: [0.04, 0.03], horizon: 10, ilqr_iterations: 10, push: None }
     }
 }
 
@@ -173,30 +157,14 @@ impl Controller {
     /// For `method` with horizon `horizon` (LQR, ILQR) and at most `iterations` ILQR passes.
     pub fn new(method: Method, horizon: usize, iterations: usize) -> Result<Controller> {
         let lqr = match method {
-            Method::LqrUnweighted => LqrIkParams {
-                horizon,
-                singularity_weighting: false,
-                w_eps: 1e-8,
-                ..LqrIkParams::default()
-            },
-            _ => LqrIkParams {
-                horizon,
-                ..LqrIkParams::default()
-            },
+            Method::LqrUnweighted => LqrIkParams { horizon, singularity_weighting: false, w_eps: 1e-8, ..LqrIkParams::default() },
+            _ => LqrIkParams { horizon, ..LqrIkParams::default() },
         };
         Ok(Controller {
             method,
             wdls: Wdls::new(3, 3),
             lqr: LqrIk::new(3, 3, lqr)?,
-            ilqr: Ilqr::new(
-                3,
-                3,
-                IlqrParams {
-                    lqr,
-                    max_iter: iterations,
-                    ..IlqrParams::default()
-                },
-            )?,
+            ilqr: Ilqr::new(3, 3, IlqrParams { lqr, max_iter: iterations, ..IlqrParams::default() })?,
             jjt: DMatrix::zeros(3, 3),
             w0: 0.05,
             w1: 1.0,
@@ -300,8 +268,7 @@ pub fn run(method: Method, cfg: &Config, model: mimic_kin::Model) -> Result<Trac
         let prev = p;
         task.eval(&q, &mut p, &mut j)?;
         tr.w.push(w);
-        tr.joint_speed
-            .push(dq.iter().map(|x| x * x).sum::<f64>().sqrt() / cfg.dt);
+        tr.joint_speed.push(dq.iter().map(|x| x * x).sum::<f64>().sqrt() / cfg.dt);
         tr.ee_speed.push(offset(&p, &prev) / cfg.dt);
         tr.q.push(q);
         tr.p.push(p);

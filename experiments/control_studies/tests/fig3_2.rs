@@ -25,24 +25,12 @@ fn lqr_and_ilqr_leave_the_singular_region_faster_than_wdls() {
         s.push(sm);
     }
     let (wdls, lqr, ilqr) = (s[0], s[1], s[2]);
-    assert!(
-        lqr.singular_steps > 0 && ilqr.singular_steps > 0,
-        "the runs pass the singular region"
-    );
+    assert!(lqr.singular_steps > 0 && ilqr.singular_steps > 0, "the runs pass the singular region");
     assert!(lqr.leave_step < wdls.leave_step, "LQR leaves before WDLS");
     assert!(ilqr.leave_step < wdls.leave_step, "ILQR leaves before WDLS");
-    assert!(
-        lqr.final_offset < 1e-3 && ilqr.final_offset < 1e-3,
-        "both track again"
-    );
-    assert!(
-        wdls.final_offset > 10.0 * lqr.final_offset,
-        "WDLS keeps an offset"
-    );
-    assert!(
-        lqr.peak_speed < 5.0 && ilqr.peak_speed < 5.0,
-        "bounded joint speeds"
-    );
+    assert!(lqr.final_offset < 1e-3 && ilqr.final_offset < 1e-3, "both track again");
+    assert!(wdls.final_offset > 10.0 * lqr.final_offset, "WDLS keeps an offset");
+    assert!(lqr.peak_speed < 5.0 && ilqr.peak_speed < 5.0, "bounded joint speeds");
     println!(
         "compute time ILQR / LQR = {:.1} (thesis ~50), LQR / WDLS = {:.1} (thesis ~2)",
         ilqr.mean_compute_us / lqr.mean_compute_us,
@@ -52,17 +40,10 @@ fn lqr_and_ilqr_leave_the_singular_region_faster_than_wdls() {
 
 #[test]
 fn ilqr_without_shift_tracks_exactly() {
-    let cfg = Config {
-        shift: [0.0, 0.0],
-        steps: 60,
-        ..Config::default()
-    };
+    let cfg = Config { shift: [0.0, 0.0], steps: 60, ..Config::default() };
     let tr = run(Method::Ilqr, &cfg, common::model("planar3.xml")).unwrap();
     let sm = tr.summary(0, 0.05);
-    println!(
-        "ILQR, unshifted reference: mean offset {:.2e} m",
-        sm.mean_offset
-    );
+    println!("ILQR, unshifted reference: mean offset {:.2e} m", sm.mean_offset);
     assert!(sm.mean_offset < 1e-9);
 }
 

@@ -6,13 +6,9 @@
 //! `docs/pool.md`, e.g. `with-repositioning/human/d1`; default: all nine).
 use std::sync::Mutex;
 
-use mimic_pool::{
-    PoolError, ShotOutcome, ShotSimulator, Stroke, TableGeometry, TableState, ThesisPhysics,
-};
+use mimic_pool::{PoolError, ShotOutcome, ShotSimulator, Stroke, TableGeometry, TableState, ThesisPhysics};
 use mimic_pool_study::study::{StudyConfig, run_setting, thesis_settings};
-use mimic_strategy::{
-    ConstraintMode, HumanPlayer, OpponentModel, ReachMap, RobotModel, SearchConfig,
-};
+use mimic_strategy::{ConstraintMode, HumanPlayer, OpponentModel, ReachMap, RobotModel, SearchConfig};
 
 struct Recorder {
     sim: ThesisPhysics,
@@ -49,14 +45,8 @@ impl ShotSimulator for Recorder {
 }
 
 fn main() {
-    let games: usize = std::env::args()
-        .nth(1)
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(5);
-    let rec = Recorder {
-        sim: ThesisPhysics::default(),
-        failed: Mutex::new(Vec::new()),
-    };
+    let games: usize = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(5);
+    let rec = Recorder { sim: ThesisPhysics::default(), failed: Mutex::new(Vec::new()) };
     let reach = ReachMap::new(RobotModel::default(), rec.geometry(), 0.02);
     let cfg = StudyConfig {
         games_per_start: games,
@@ -67,9 +57,7 @@ fn main() {
     };
     let settings = thesis_settings();
     // optional second argument: a comma-separated list of setting names to play
-    let only: Option<Vec<String>> = std::env::args()
-        .nth(2)
-        .map(|s| s.split(',').map(str::to_owned).collect());
+    let only: Option<Vec<String>> = std::env::args().nth(2).map(|s| s.split(',').map(str::to_owned).collect());
     for (i, s) in settings.iter().enumerate() {
         if let Some(names) = &only
             && !names.iter().any(|n| *n == s.name())
@@ -77,10 +65,7 @@ fn main() {
             continue;
         }
         let r = run_setting(&rec, &reach, &cfg, *s, i, None).unwrap();
-        eprintln!(
-            "{}: robot {} aborted {} ({:.1}s)",
-            r.name, r.robot_wins, r.aborted, r.wall_s
-        );
+        eprintln!("{}: robot {} aborted {} ({:.1}s)", r.name, r.robot_wins, r.aborted, r.wall_s);
     }
     let f = rec.failed.lock().unwrap();
     eprintln!("{} refused shots", f.len());

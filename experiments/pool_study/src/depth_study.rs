@@ -18,8 +18,8 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 
-use mimic_strategy::constraints::ReachMap;
 use mimic_strategy::Result;
+use mimic_strategy::constraints::ReachMap;
 use mimic_strategy::rules::{Game, Group};
 use mimic_strategy::search::{PlanKind, Planner, SearchConfig};
 
@@ -68,11 +68,7 @@ pub struct DepthScenario {
 }
 
 /// A random mid-game table (see the module doc), seeded; the cue ball where `cue_ok` holds.
-pub fn random_state(
-    g: &TableGeometry,
-    rng: &mut ChaCha8Rng,
-    cue_ok: impl Fn([f64; 2]) -> bool,
-) -> TableState {
+pub fn random_state(g: &TableGeometry, rng: &mut ChaCha8Rng, cue_ok: impl Fn([f64; 2]) -> bool) -> TableState {
     let r = g.ball_radius;
     let mut balls = [Ball::pocketed([0.0, 0.0], Pocket::BottomLeft); N_BALLS];
     let n_solids = rng.random_range(1..=7usize);
@@ -85,26 +81,14 @@ pub fn random_state(
     let clear_of_mouths = |p: [f64; 2]| {
         Pocket::ALL.iter().all(|pk| {
             let c = pk.mouth_centre(g);
-            let half = if matches!(pk, Pocket::BottomSide | Pocket::TopSide) {
-                g.side_mouth
-            } else {
-                g.corner_mouth
-            } / 2.0;
+            let half = if matches!(pk, Pocket::BottomSide | Pocket::TopSide) { g.side_mouth } else { g.corner_mouth } / 2.0;
             (p[0] - c[0]).hypot(p[1] - c[1]) > half + 2.0 * r
         })
     };
     for &i in &ids {
         loop {
-            let p = [
-                rng.random_range(margin..g.length - margin),
-                rng.random_range(margin..g.width - margin),
-            ];
-            if clear_of_mouths(p)
-                && (i != 0 || cue_ok(p))
-                && placed
-                    .iter()
-                    .all(|q| (p[0] - q[0]).hypot(p[1] - q[1]) >= 2.0 * r + 1e-3)
-            {
+            let p = [rng.random_range(margin..g.length - margin), rng.random_range(margin..g.width - margin)];
+            if clear_of_mouths(p) && (i != 0 || cue_ok(p)) && placed.iter().all(|q| (p[0] - q[0]).hypot(p[1] - q[1]) >= 2.0 * r + 1e-3) {
                 placed.push(p);
                 balls[i] = Ball::at_rest(p);
                 break;
@@ -130,18 +114,13 @@ pub fn depth_decisions<S: ShotSimulator + ?Sized>(
     let decisions: Vec<Result<[PlanKind; 3]>> = (0..states)
         .into_par_iter()
         .map(|i| {
-            let mut rng =
-                ChaCha8Rng::seed_from_u64(seed ^ (i as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
+            let mut rng = ChaCha8Rng::seed_from_u64(seed ^ (i as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
             let table = random_state(&g, &mut rng, |p| reach.is_none_or(|m| m.theta_r(p) > 0.0));
             let mut game = Game::in_progress(table, 0);
             game.group0 = Some(Group::Solids);
             let mut out = [PlanKind::NoLegalShot; 3];
             for (d, slot) in out.iter_mut().enumerate() {
-                let c = SearchConfig {
-                    depth: d as u8,
-                    parallel: false,
-                    ..cfg.clone()
-                };
+                let c = SearchConfig { depth: d as u8, parallel: false, ..cfg.clone() };
                 *slot = Planner::new(sim, c, reach)?.plan(&game)?.kind;
             }
             Ok(out)
@@ -172,36 +151,13 @@ mod tests {
 
     #[test]
     fn venn_regions_partition_the_states() {
-        let pot = |t, p| PlanKind::Pot {
-            target: t,
-            pocket: p,
-        };
-        let (a, b, c) = (
-            pot(1, Pocket::TopLeft),
-            pot(2, Pocket::TopLeft),
-            PlanKind::Safety { target: 3 },
-        );
+        let pot = |t, p| PlanKind::Pot { target: t, pocket: p };
+        let (a, b, c) = (pot(1, Pocket::TopLeft), pot(2, Pocket::TopLeft), PlanKind::Safety { target: 3 });
         let mut v = DepthAgreement::default();
-        for d in [
-            [a, a, a],
-            [a, a, b],
-            [a, b, a],
-            [b, a, a],
-            [a, b, c],
-            [c, c, c],
-        ] {
+        for d in [[a, a, a], [a, a, b], [a, b, a], [b, a, a], [a, b, c], [c, c, c]] {
             v.add(d);
         }
-        assert_eq!(
-            v,
-            DepthAgreement {
-                all_same: 2,
-                d01_only: 1,
-                d02_only: 1,
-                d12_only: 1,
-                all_differ: 1
-            }
-        );
+        assert_eq!(v, DepthAgreement { all_same: 2, d01_only: 1, d02_only: 1, d12_only: 1, all_differ: 1 });
         assert_eq!(v.total(), 6);
     }
 

@@ -5,8 +5,8 @@ use indicatif::{ProgressBar, ProgressStyle};
 use mimic_pool::ShotSimulator;
 use rayon::prelude::*;
 
-use mimic_strategy::constraints::{ConstraintMode, ReachMap};
 use mimic_strategy::Result;
+use mimic_strategy::constraints::{ConstraintMode, ReachMap};
 use mimic_strategy::game::{Match, PlayerSpec};
 use mimic_strategy::human::{ChoiceRecord, HumanPlayer};
 use mimic_strategy::search::{OpponentModel, SearchConfig};
@@ -145,7 +145,14 @@ pub struct StudyConfig {
 
 /// Runs one setting: `games_per_start` games with each starting player, in parallel over
 /// games (each seeded by (seed, setting index, game index): reproducible for any thread count).
-pub fn run_setting<S: ShotSimulator + ?Sized>(sim: &S, reach: &ReachMap, cfg: &StudyConfig, setting: Setting, index: usize, bar: Option<&ProgressBar>) -> Result<SettingResult> {
+pub fn run_setting<S: ShotSimulator + ?Sized>(
+    sim: &S,
+    reach: &ReachMap,
+    cfg: &StudyConfig,
+    setting: Setting,
+    index: usize,
+    bar: Option<&ProgressBar>,
+) -> Result<SettingResult> {
     let t0 = std::time::Instant::now();
     let cpu0 = process_cpu_seconds();
     let mut robot = cfg.robot.clone();
@@ -231,11 +238,19 @@ pub fn process_cpu_seconds() -> Option<f64> {
 }
 
 /// Runs `settings` one after the other with one progress bar over all games.
-pub fn run_study<S: ShotSimulator + ?Sized>(sim: &S, reach: &ReachMap, cfg: &StudyConfig, settings: &[Setting], progress: bool) -> Result<Vec<SettingResult>> {
+pub fn run_study<S: ShotSimulator + ?Sized>(
+    sim: &S,
+    reach: &ReachMap,
+    cfg: &StudyConfig,
+    settings: &[Setting],
+    progress: bool,
+) -> Result<Vec<SettingResult>> {
     let total = (settings.len() * 2 * cfg.games_per_start) as u64;
     let bar = progress.then(|| {
         let b = ProgressBar::new(total);
-        b.set_style(ProgressStyle::with_template("{bar:40} {pos}/{len} games  {elapsed_precise} eta {eta}  {msg}").expect("static template"));
+        b.set_style(
+            ProgressStyle::with_template("{bar:40} {pos}/{len} games  {elapsed_precise} eta {eta}  {msg}").expect("static template"),
+        );
         b
     });
     let mut out = Vec::with_capacity(settings.len());
@@ -263,9 +278,16 @@ mod tests {
         let d2 = Setting::parse("without-constraints/human/d2").unwrap();
         assert_eq!((d2.constraints, d2.human_model, d2.depth), (ConstraintMode::None, true, 2));
         assert_eq!(d2.thesis_wins(), None);
-        for bad in ["", "without-constraints/human", "without-constraints/human/d3", "sideways/human/d1", "without-constraints/maybe/d1", "without-constraints/human/d1/x", "without-constraints/human/1"] {
+        for bad in [
+            "",
+            "without-constraints/human",
+            "without-constraints/human/d3",
+            "sideways/human/d1",
+            "without-constraints/maybe/d1",
+            "without-constraints/human/d1/x",
+            "without-constraints/human/1",
+        ] {
             assert_eq!(Setting::parse(bad), None, "{bad}");
         }
     }
 }
-

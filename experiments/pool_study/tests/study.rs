@@ -4,18 +4,33 @@
 //! its gamma_h.
 
 use mimic_pool::{ShotSimulator, ThesisPhysics};
+use mimic_pool_study::study::{Setting, StudyConfig, run_setting};
 use mimic_strategy::human::percent_correct;
 use mimic_strategy::stats::welch_t_bernoulli;
-use mimic_pool_study::study::{Setting, StudyConfig, run_setting};
 use mimic_strategy::{ConstraintMode, HumanPlayer, OpponentModel, ReachMap, RobotModel, SearchConfig};
 
 #[test]
 fn constraints_cost_the_robot_games_on_the_thesis_physics() {
     let sim = ThesisPhysics::default();
     let reach = ReachMap::new(RobotModel::default(), sim.geometry(), 0.02);
-    let cfg = StudyConfig { games_per_start: 15, seed: 7, robot: SearchConfig::robot(1, OpponentModel::Rational, ConstraintMode::None), human: HumanPlayer::default(), max_shots: 150 };
-    let free = run_setting(&sim, &reach, &cfg, Setting { constraints: ConstraintMode::None, human_model: false, depth: 1 }, 0, None).unwrap();
-    let bound = run_setting(&sim, &reach, &cfg, Setting { constraints: ConstraintMode::WithoutRepositioning, human_model: false, depth: 1 }, 1, None).unwrap();
+    let cfg = StudyConfig {
+        games_per_start: 15,
+        seed: 7,
+        robot: SearchConfig::robot(1, OpponentModel::Rational, ConstraintMode::None),
+        human: HumanPlayer::default(),
+        max_shots: 150,
+    };
+    let free =
+        run_setting(&sim, &reach, &cfg, Setting { constraints: ConstraintMode::None, human_model: false, depth: 1 }, 0, None).unwrap();
+    let bound = run_setting(
+        &sim,
+        &reach,
+        &cfg,
+        Setting { constraints: ConstraintMode::WithoutRepositioning, human_model: false, depth: 1 },
+        1,
+        None,
+    )
+    .unwrap();
     for r in [&free, &bound] {
         assert_eq!(r.games, 30);
         // A game is abandoned when the physics refuses an executed stroke (its event budget);
@@ -25,7 +40,13 @@ fn constraints_cost_the_robot_games_on_the_thesis_physics() {
         assert_eq!(r.robot_wins + r.human_wins + r.unfinished, r.games);
     }
     let t = welch_t_bernoulli(free.robot_wins, free.games, bound.robot_wins, bound.games);
-    assert!(free.robot_wins > bound.robot_wins && t.p_value < 0.05, "without constraints {} vs without repositioning {} of 30, p = {:.3}", free.robot_wins, bound.robot_wins, t.p_value);
+    assert!(
+        free.robot_wins > bound.robot_wins && t.p_value < 0.05,
+        "without constraints {} vs without repositioning {} of 30, p = {:.3}",
+        free.robot_wins,
+        bound.robot_wins,
+        t.p_value
+    );
     // The robot pots more per stroke when it can reach everything.
     let rate = |r: &mimic_pool_study::study::SettingResult| r.robot_successful as f64 / r.robot_strokes as f64;
     assert!(rate(&free) > rate(&bound));
@@ -80,13 +101,22 @@ fn a_depth_two_robot_plays_full_games_on_the_thesis_physics() {
     for depth in [1u8, 2] {
         let sim = Counting { sim: ThesisPhysics::default(), calls: 0.into() };
         let reach = ReachMap::new(RobotModel::default(), sim.geometry(), 0.02);
-        let cfg = StudyConfig { games_per_start: 1, seed: 5, robot: SearchConfig::robot(depth, OpponentModel::Human, ConstraintMode::None), human: HumanPlayer::default(), max_shots: 150 };
+        let cfg = StudyConfig {
+            games_per_start: 1,
+            seed: 5,
+            robot: SearchConfig::robot(depth, OpponentModel::Human, ConstraintMode::None),
+            human: HumanPlayer::default(),
+            max_shots: 150,
+        };
         let r = run_setting(&sim, &reach, &cfg, Setting { constraints: ConstraintMode::None, human_model: true, depth }, 0, None).unwrap();
         assert_eq!(r.games, 2);
         assert_eq!(r.aborted, 0, "{:?}", r.abort_reasons);
         assert_eq!(r.unfinished, 0);
         per_stroke.push(sim.calls.load(std::sync::atomic::Ordering::Relaxed) as f64 / r.robot_strokes.max(1) as f64);
     }
-    println!("simulations per robot stroke (all players' simulations included): depth 1 {:.0}, depth 2 {:.0}", per_stroke[0], per_stroke[1]);
+    println!(
+        "simulations per robot stroke (all players' simulations included): depth 1 {:.0}, depth 2 {:.0}",
+        per_stroke[0], per_stroke[1]
+    );
     assert!(per_stroke[1] > 2.0 * per_stroke[0], "{per_stroke:?}");
 }

@@ -4,10 +4,7 @@
 use std::process::Command;
 
 fn run(args: &[&str]) -> (i32, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_pool_study"))
-        .args(args)
-        .output()
-        .expect("pool_study runs");
+    let out = Command::new(env!("CARGO_BIN_EXE_pool_study")).args(args).output().expect("pool_study runs");
     (out.status.code().unwrap_or(-1), String::from_utf8_lossy(&out.stderr).into_owned())
 }
 
@@ -24,8 +21,15 @@ fn malformed_human_skill_is_a_usage_error_naming_the_option() {
 fn invalid_human_skill_values_fail_the_study_naming_them() {
     let dir = std::env::temp_dir().join(format!("mimic-study-cli-{}", std::process::id()));
     let (code, err) = run(&[
-        "--games", "1", "--settings", "without-constraints/human/d0", "--human-skill",
-        "0.01,-1,0.5", "--no-progress", "--out", dir.to_str().unwrap(),
+        "--games",
+        "1",
+        "--settings",
+        "without-constraints/human/d0",
+        "--human-skill",
+        "0.01,-1,0.5",
+        "--no-progress",
+        "--out",
+        dir.to_str().unwrap(),
     ]);
     assert_ne!(code, 0, "{err}");
     assert!(err.contains("sigma_theta"), "{err}");

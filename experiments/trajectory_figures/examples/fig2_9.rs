@@ -28,9 +28,7 @@ fn write(dir: &Path, name: &str, t: &Trajectory) {
 }
 
 fn main() {
-    let dir = std::env::args()
-        .nth(1)
-        .unwrap_or_else(|| "out/fig2_9".into());
+    let dir = std::env::args().nth(1).unwrap_or_else(|| "out/fig2_9".into());
     let dir = Path::new(&dir);
     fs::create_dir_all(dir).unwrap();
     let n = 201;
@@ -46,10 +44,7 @@ fn main() {
             .collect();
         let r = Trajectory::equitemporal(pts, 2, 0.01).unwrap();
         let obs = [Obstacle::sphere(&[22.5, a - 0.3], 1.5).unwrap()];
-        let fp = FieldParams {
-            iterations: 5000,
-            ..FieldParams::default()
-        };
+        let fp = FieldParams { iterations: 5000, ..FieldParams::default() };
         let lte = avoid(&r, &obs, &fp).unwrap();
         // Table 2.3 (bin-the-litter): alpha_w = beta_w = phi_w = 0.001, gamma_w = 3, eps_w = 0
         // read as (2.33) with eps = 0 (the attraction row holds the current point)
@@ -67,41 +62,20 @@ fn main() {
             },
         )
         .unwrap();
-        let es = elastic_strips(
-            &r,
-            &obs,
-            &ElasticParams {
-                iterations: 20_000,
-                ..ElasticParams::default()
-            },
-        )
-        .unwrap();
+        let es = elastic_strips(&r, &obs, &ElasticParams { iterations: 20_000, ..ElasticParams::default() }).unwrap();
         write(dir, &format!("fig2_9_{shape}_reference.csv"), &r);
         write(dir, &format!("fig2_9_{shape}_lte.csv"), &lte.trajectory);
         write(dir, &format!("fig2_9_{shape}_es.csv"), &es);
         write(dir, &format!("fig2_9_{shape}_lte_t23.csv"), &t23.trajectory);
-        for (name, t, it) in [
-            ("LTE", &lte.trajectory, lte.iterations),
-            ("LTE Table 2.3", &t23.trajectory, t23.iterations),
-            ("Elastic Strips", &es, 20_000),
-        ] {
+        for (name, t, it) in
+            [("LTE", &lte.trajectory, lte.iterations), ("LTE Table 2.3", &t23.trajectory, t23.iterations), ("Elastic Strips", &es, 20_000)]
+        {
             let c = polyline_clearance(&obs, t.points(), 2);
             let e1v = e1(&r, t, &OperatorSpec::laplacian()).unwrap();
             let e2v = e2(&r, t, Umbrella::Uniform).unwrap();
-            let far = t
-                .points()
-                .chunks(2)
-                .filter(|p| p[0] < 12.0)
-                .map(|p| p[1].abs())
-                .fold(0.0, f64::max);
-            println!(
-                "{shape:9} {name:15} clearance {c:.3} E1 {e1v:.3e} E2 {e2v:.3e} amplitude (x < 12) {far:.3} iterations {it}"
-            );
-            writeln!(
-                summary,
-                "{shape},{name},{c:.6},{e1v:.6e},{e2v:.6e},{far:.6},{it}"
-            )
-            .unwrap();
+            let far = t.points().chunks(2).filter(|p| p[0] < 12.0).map(|p| p[1].abs()).fold(0.0, f64::max);
+            println!("{shape:9} {name:15} clearance {c:.3} E1 {e1v:.3e} E2 {e2v:.3e} amplitude (x < 12) {far:.3} iterations {it}");
+            writeln!(summary, "{shape},{name},{c:.6},{e1v:.6e},{e2v:.6e},{far:.6},{it}").unwrap();
         }
     }
     fs::write(dir.join("fig2_9_summary.csv"), summary).unwrap();

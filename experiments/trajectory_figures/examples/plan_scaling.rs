@@ -31,11 +31,7 @@ fn buckets(cumulative: impl Iterator<Item = f64>) -> Vec<f64> {
 }
 
 fn main() {
-    let arg = |k: usize, default: usize| {
-        std::env::args()
-            .nth(k)
-            .map_or(default, |s| s.parse().expect("arguments must be integers"))
-    };
+    let arg = |k: usize, default: usize| std::env::args().nth(k).map_or(default, |s| s.parse().expect("arguments must be integers"));
     let iterations = arg(1, 40_000);
     let repeats = arg(2, 3).max(1);
     let (reference, scene) = common::sinusoid_scene();

@@ -20,10 +20,7 @@ use std::path::Path;
 
 use mimic_plan::Obstacle;
 use mimic_plan::potential::{PotentialParams, potential_field};
-use mimic_plan::rrt::{
-    AlwaysValid, LaplacianParams, LteMetric, Rewiring, RrtStarParams, Tree, laplacian_rrt_star,
-    rrt_star,
-};
+use mimic_plan::rrt::{AlwaysValid, LaplacianParams, LteMetric, Rewiring, RrtStarParams, Tree, laplacian_rrt_star, rrt_star};
 
 fn write_points(dir: &Path, name: &str, pts: &[f64], m: usize) {
     let mut s = String::from(if m == 2 { "x,y\n" } else { "x,y,z\n" });
@@ -48,24 +45,11 @@ fn write_obstacles(dir: &Path, name: &str, obstacles: &[Obstacle]) {
     for o in obstacles {
         match o {
             Obstacle::Sphere { c, r } => {
-                writeln!(
-                    s,
-                    "sphere,{},{},{},{r},{r},{r}",
-                    c[0],
-                    c[1],
-                    c.get(2).unwrap_or(&0.0)
-                )
+                writeln!(s, "sphere,{},{},{},{r},{r},{r}", c[0], c[1], c.get(2).unwrap_or(&0.0))
             }
-            Obstacle::Box { c, h } => writeln!(
-                s,
-                "box,{},{},{},{},{},{}",
-                c[0],
-                c[1],
-                c.get(2).unwrap_or(&0.0),
-                h[0],
-                h[1],
-                h.get(2).unwrap_or(&0.0)
-            ),
+            Obstacle::Box { c, h } => {
+                writeln!(s, "box,{},{},{},{},{},{}", c[0], c[1], c.get(2).unwrap_or(&0.0), h[0], h[1], h.get(2).unwrap_or(&0.0))
+            }
             _ => Ok(()),
         }
         .unwrap();
@@ -74,9 +58,7 @@ fn write_obstacles(dir: &Path, name: &str, obstacles: &[Obstacle]) {
 }
 
 fn main() {
-    let out = std::env::args()
-        .nth(1)
-        .unwrap_or_else(|| "docs/img/planning/data".into());
+    let out = std::env::args().nth(1).unwrap_or_else(|| "docs/img/planning/data".into());
     let dir = Path::new(&out);
     fs::create_dir_all(dir).unwrap();
 
@@ -87,13 +69,9 @@ fn main() {
     let mut cost = String::from("version,seed,iteration,d_sum\n");
     let mut summary = String::from("version,seed,d_sum,first_iteration,seconds\n");
     for seed in 0..30u64 {
-        for (name, params) in [
-            ("biased", LaplacianParams::biased(10_000, 0.05, seed)),
-            (
-                "unbiased",
-                LaplacianParams::unbiased(5000, 0.05, 0.08, seed),
-            ),
-        ] {
+        for (name, params) in
+            [("biased", LaplacianParams::biased(10_000, 0.05, seed)), ("unbiased", LaplacianParams::unbiased(5000, 0.05, 0.08, seed))]
+        {
             let r = match laplacian_rrt_star(&reference, &scene, &params, &mut AlwaysValid) {
                 Ok(r) => r,
                 Err(e) => {
@@ -107,14 +85,8 @@ fn main() {
                     writeln!(cost, "{name},{seed},{},{c:.6e}", it + 1).unwrap();
                 }
             }
-            writeln!(
-                summary,
-                "{name},{seed},{:.6e},{},{:.4}",
-                r.d_sum,
-                r.stats.first_solution_iteration.unwrap(),
-                r.stats.seconds
-            )
-            .unwrap();
+            writeln!(summary, "{name},{seed},{:.6e},{},{:.4}", r.d_sum, r.stats.first_solution_iteration.unwrap(), r.stats.seconds)
+                .unwrap();
             if seed == 0 {
                 write_tree(dir, &format!("fig2_14_{name}_tree.csv"), &r.tree);
                 write_points(dir, &format!("fig2_14_{name}_path.csv"), r.path.points(), 2);
@@ -125,57 +97,26 @@ fn main() {
     fs::write(dir.join("fig2_15_summary.csv"), summary).unwrap();
 
     // Fig. 2.18: rewiring share, 10 seeds each.
-    let rrt_params = |seed| RrtStarParams {
-        iterations: 5000,
-        step: 0.05,
-        gamma: 1.0,
-        near_radius: 0.15,
-        goal_bias: 0.05,
-        seed,
-    };
+    let rrt_params = |seed| RrtStarParams { iterations: 5000, step: 0.05, gamma: 1.0, near_radius: 0.15, goal_bias: 0.05, seed };
     let mut rew = String::from("algorithm,seed,parent_share,rewire_share\n");
     for seed in 0..10u64 {
         let stats = [
-            (
-                "RRT*",
-                rrt_star(
-                    reference.point(0),
-                    reference.point(59),
-                    &scene,
-                    &rrt_params(seed),
-                    &mut AlwaysValid,
-                )
-                .map(|r| r.stats),
-            ),
+            ("RRT*", rrt_star(reference.point(0), reference.point(59), &scene, &rrt_params(seed), &mut AlwaysValid).map(|r| r.stats)),
             (
                 "unbiased",
-                laplacian_rrt_star(
-                    &reference,
-                    &scene,
-                    &LaplacianParams::unbiased(5000, 0.05, 0.08, seed),
-                    &mut AlwaysValid,
-                )
-                .map(|r| r.stats),
+                laplacian_rrt_star(&reference, &scene, &LaplacianParams::unbiased(5000, 0.05, 0.08, seed), &mut AlwaysValid)
+                    .map(|r| r.stats),
             ),
             (
                 "biased",
-                laplacian_rrt_star(
-                    &reference,
-                    &scene,
-                    &LaplacianParams::biased(10_000, 0.05, seed),
-                    &mut AlwaysValid,
-                )
-                .map(|r| r.stats),
+                laplacian_rrt_star(&reference, &scene, &LaplacianParams::biased(10_000, 0.05, seed), &mut AlwaysValid).map(|r| r.stats),
             ),
             (
                 "biased Near sets",
                 laplacian_rrt_star(
                     &reference,
                     &scene,
-                    &LaplacianParams {
-                        rewiring: Rewiring::Reduced,
-                        ..LaplacianParams::biased(10_000, 0.05, seed)
-                    },
+                    &LaplacianParams { rewiring: Rewiring::Reduced, ..LaplacianParams::biased(10_000, 0.05, seed) },
                     &mut AlwaysValid,
                 )
                 .map(|r| r.stats),
@@ -184,13 +125,7 @@ fn main() {
         for (name, st) in stats {
             if let Ok(st) = st {
                 let n = st.nodes_added.max(1) as f64;
-                writeln!(
-                    rew,
-                    "{name},{seed},{:.5},{:.5}",
-                    st.parent_rewires as f64 / n,
-                    st.rewires as f64 / n
-                )
-                .unwrap();
+                writeln!(rew, "{name},{seed},{:.5},{:.5}", st.parent_rewires as f64 / n, st.rewires as f64 / n).unwrap();
             }
         }
     }
@@ -200,23 +135,10 @@ fn main() {
     let (straight, sscene) = common::straight_scene();
     write_points(dir, "reference_straight.csv", straight.points(), 2);
     write_obstacles(dir, "obstacles_straight.csv", sscene.obstacles());
-    let lap = laplacian_rrt_star(
-        &straight,
-        &sscene,
-        &LaplacianParams::biased(10_000, 0.05, 3),
-        &mut AlwaysValid,
-    )
-    .unwrap();
+    let lap = laplacian_rrt_star(&straight, &sscene, &LaplacianParams::biased(10_000, 0.05, 3), &mut AlwaysValid).unwrap();
     let mut rp = rrt_params(3);
     rp.iterations = 10_000;
-    let rrt = rrt_star(
-        straight.point(0),
-        straight.point(49),
-        &sscene,
-        &rp,
-        &mut AlwaysValid,
-    )
-    .unwrap();
+    let rrt = rrt_star(straight.point(0), straight.point(49), &sscene, &rp, &mut AlwaysValid).unwrap();
     write_points(dir, "fig2_17_lap_path.csv", lap.path.points(), 2);
     write_points(dir, "fig2_17_rrt_path.csv", &rrt.path, 2);
     write_tree(dir, "fig2_17_lap_tree.csv", &lap.tree);
@@ -231,17 +153,7 @@ fn main() {
     params.kappa_r = 0.6;
     params.sigma_r = 10;
     let lap = laplacian_rrt_star(&cup, &cscene, &params, &mut AlwaysValid).unwrap();
-    let pf = potential_field(
-        &cup,
-        cscene.obstacles(),
-        &PotentialParams {
-            kr: 1.0,
-            d0: 0.05,
-            ka: 0.2,
-            max_step: 0.05,
-        },
-    )
-    .unwrap();
+    let pf = potential_field(&cup, cscene.obstacles(), &PotentialParams { kr: 1.0, d0: 0.05, ka: 0.2, max_step: 0.05 }).unwrap();
     let metric = LteMetric::new(&cup, 0.1, 1.0, 1).unwrap();
     write_points(dir, "fig2_27_reference.csv", cup.points(), 3);
     write_points(dir, "fig2_27_lap.csv", lap.path.points(), 3);

@@ -35,7 +35,9 @@ fn bench(c: &mut Criterion) {
     let mut tight = HitPlanner::new(config(), reference);
     let h = throw(70.0, 0.8);
     let rounds = tight.plan(&h, 0.08, start).unwrap().avoidance.iterations;
-    c.bench_function(&format!("volleyball/plan with hull avoidance ({rounds} rounds)"), |b| b.iter(|| black_box(tight.plan(black_box(&h), 0.08, start).unwrap())));
+    c.bench_function(&format!("volleyball/plan with hull avoidance ({rounds} rounds)"), |b| {
+        b.iter(|| black_box(tight.plan(black_box(&h), 0.08, start).unwrap()))
+    });
 }
 
 criterion_group!(benches, bench);

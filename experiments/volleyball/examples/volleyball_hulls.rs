@@ -6,10 +6,10 @@
 //! `cargo run --release -p mimic-volleyball --example volleyball_hulls > hulls.csv`
 //! (`scripts/plots/volleyball_hulls.py` runs it and draws the figure.)
 
+use mimic_volleyball::HitPlanner;
 use mimic_volleyball::hull::{Workspace, piece_box};
 use mimic_volleyball::impact::ImpactModel;
 use mimic_volleyball::spline::DIM;
-use mimic_volleyball::HitPlanner;
 
 #[path = "../tests/common/volleyball_scene.rs"]
 mod scene;

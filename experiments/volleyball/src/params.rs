@@ -9,7 +9,8 @@ pub(crate) fn invalid(key: &str, value: impl ToString, reason: impl ToString) ->
 /// An `N`-element array of finite numbers, default `default`.
 pub(crate) fn array<const N: usize>(p: &Params, key: &str, default: [f64; N]) -> Result<[f64; N], ParamError> {
     let v = p.f64_vec_or(key, &default)?;
-    let arr: [f64; N] = v.as_slice().try_into().map_err(|_| invalid(key, format!("{v:?}"), format!("needs {N} numbers, got {}", v.len())))?;
+    let arr: [f64; N] =
+        v.as_slice().try_into().map_err(|_| invalid(key, format!("{v:?}"), format!("needs {N} numbers, got {}", v.len())))?;
     if let Some(x) = arr.iter().find(|x| !x.is_finite()) {
         return Err(invalid(key, x, "not finite"));
     }

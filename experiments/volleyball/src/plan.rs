@@ -306,7 +306,15 @@ impl HitPlanner {
 
 /// `ref(tau(t)) + d(t)` and its time derivatives (the reach phase scales the reference
 /// velocity by `tau'` and its acceleration by `tau'^2`).
-fn sample_with(reference: &Reference, def: &Deformation, map: &TimeMap, t: f64, p: &mut [f64; DIM], v: &mut [f64; DIM], a: &mut [f64; DIM]) {
+fn sample_with(
+    reference: &Reference,
+    def: &Deformation,
+    map: &TimeMap,
+    t: f64,
+    p: &mut [f64; DIM],
+    v: &mut [f64; DIM],
+    a: &mut [f64; DIM],
+) {
     let (tau, rate) = map.tau(t);
     let (mut rp, mut rv, mut ra) = ([0.0; DIM], [0.0; DIM], [0.0; DIM]);
     reference.sample(tau, &mut rp, &mut rv, &mut ra);

@@ -39,10 +39,13 @@ use crate::spline::DIM;
 use crate::tracker_unit::G_PLANE;
 use mimic_cosim::description::{Capabilities, DescriptionBuilder, ModelDescription, VarSpec};
 use mimic_cosim::store::VarStore;
-use mimic_cosim::{InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitResult, Value, ValueRef, VarType, forward_to_store, store_lifecycle};
+use mimic_cosim::{
+    InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitResult, Value, ValueRef, VarType, forward_to_store, store_lifecycle,
+};
 use std::time::Instant;
 
-pub const SUMMARY: &str = "volleyball hit planner: impact model (App. A), spline LTE + convex-hull avoidance of the reference hit, IK at 1 kHz";
+pub const SUMMARY: &str =
+    "volleyball hit planner: impact model (App. A), spline LTE + convex-hull avoidance of the reference hit, IK at 1 kHz";
 
 struct Vars {
     estimate: ValueRef,
@@ -123,7 +126,8 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     let path = p.path("reference")?.ok_or(ParamError::Missing { key: "reference".into(), what: "CSV file with columns t, x, y, psi" })?;
     let hit_time = p.positive_or("hit_time", 0.35)?;
     let segment = p.positive_or("segment", 0.05)?;
-    let reference = Reference::read_csv(&path, hit_time, segment).map_err(|e| invalid("reference", format!("\"{}\"", path.display()), e))?;
+    let reference =
+        Reference::read_csv(&path, hit_time, segment).map_err(|e| invalid("reference", format!("\"{}\"", path.display()), e))?;
     let cfg = config(p)?;
     let kp = array::<3>(p, "kp", [400.0, 250.0, 60.0])?;
     let kv = array::<3>(p, "kv", [20.0, 10.0, 2.0])?;
@@ -131,7 +135,10 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
         return Err(invalid("kp", format!("{kp:?}"), "servo gains must be > 0"));
     }
     let lead = in_range(p, "lead", 0.0, 0.0, 0.1)?;
-    let rest = cfg.arm.inverse(&reference.start(), 0.0).map_err(|e| invalid("reference", format!("\"{}\"", path.display()), format!("its rest pose is not reachable: {e:?}")))?;
+    let rest = cfg
+        .arm
+        .inverse(&reference.start(), 0.0)
+        .map_err(|e| invalid("reference", format!("\"{}\"", path.display()), format!("its rest pose is not reachable: {e:?}")))?;
 
     let mut b = DescriptionBuilder::new("hit_planner", SUMMARY).capabilities(Capabilities {
         can_get_and_set_state: false,
@@ -147,7 +154,12 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
         b.var(s)
     };
     let i1 = |b: &mut DescriptionBuilder, name: &str, what: &str| b.var(VarSpec::output(name, VarType::I64).describe(what));
-    let estimate = b.var(VarSpec::input("estimate", VarType::F64).dims(&[7]).start(Value::F64(vec![0.0; 7])).describe("tracker estimate: valid, throw id, t, x, y, vx, vy"));
+    let estimate = b.var(
+        VarSpec::input("estimate", VarType::F64)
+            .dims(&[7])
+            .start(Value::F64(vec![0.0; 7]))
+            .describe("tracker estimate: valid, throw id, t, x, y, vx, vy"),
+    );
     let ctrl = f3(&mut b, "ctrl", Some("rad"), "position-servo targets with velocity feed-forward", rest);
     let q_des = f3(&mut b, "q_des", Some("rad"), "joint positions of the plan", rest);
     let qd_des = f3(&mut b, "qd_des", Some("rad/s"), "joint velocities of the plan", [0.0; 3]);
@@ -160,14 +172,47 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     let no_hit_reason = i1(&mut b, "no_hit_reason", "code of the last no-hit reason (0 none)");
     let replan_us = b.var(VarSpec::output("replan_us", VarType::F64).unit("us").describe("wall time of the last (re)plan"));
     let replan_max_us = b.var(VarSpec::output("replan_max_us", VarType::F64).unit("us").describe("longest (re)plan so far"));
-    let hit = b.var(VarSpec::output("hit", VarType::F64).dims(&[9]).describe("throw id, t_hit, puck x, y, psi, plate vx, vy, angle (deg), max acc"));
+    let hit = b.var(
+        VarSpec::output("hit", VarType::F64).dims(&[9]).describe("throw id, t_hit, puck x, y, psi, plate vx, vy, angle (deg), max acc"),
+    );
     let avoid_iters = i1(&mut b, "avoid_iters", "hull-avoidance rounds of the last (re)plan");
-    let hull_clearance = b.var(VarSpec::output("hull_clearance", VarType::F64).unit("m").describe("least hull distance to the workspace boundary"));
+    let hull_clearance =
+        b.var(VarSpec::output("hull_clearance", VarType::F64).unit("m").describe("least hull distance to the workspace boundary"));
     let ik_failures = i1(&mut b, "ik_failures", "steps whose plan sample had no IK (held)");
     let desc = b.build();
     let store = VarStore::new(&desc);
-    let v = Vars { estimate, ctrl, q_des, qd_des, pose, pose_vel, phase, plans, replans, no_hits, no_hit_reason, replan_us, replan_max_us, hit, avoid_iters, hull_clearance, ik_failures };
-    Ok(Box::new(HitPlannerUnit { desc, store, v, planner: HitPlanner::new(cfg, reference), kp, kv, lead, throw: 0.0, planned: false, last_estimate_t: f64::NEG_INFINITY, q_last: rest }))
+    let v = Vars {
+        estimate,
+        ctrl,
+        q_des,
+        qd_des,
+        pose,
+        pose_vel,
+        phase,
+        plans,
+        replans,
+        no_hits,
+        no_hit_reason,
+        replan_us,
+        replan_max_us,
+        hit,
+        avoid_iters,
+        hull_clearance,
+        ik_failures,
+    };
+    Ok(Box::new(HitPlannerUnit {
+        desc,
+        store,
+        v,
+        planner: HitPlanner::new(cfg, reference),
+        kp,
+        kv,
+        lead,
+        throw: 0.0,
+        planned: false,
+        last_estimate_t: f64::NEG_INFINITY,
+        q_last: rest,
+    }))
 }
 
 impl HitPlannerUnit {
@@ -186,7 +231,17 @@ impl HitPlannerUnit {
         let m = self.store.f64(self.v.replan_max_us).max(elapsed_us);
         self.store.put_f64(self.v.replan_max_us, m);
         let t = &r.target;
-        self.store.f64s_mut(self.v.hit).copy_from_slice(&[id, t.t_hit, t.puck[0], t.puck[1], t.pose[2], t.vel[0], t.vel[1], t.angle_deg, r.max_acc]);
+        self.store.f64s_mut(self.v.hit).copy_from_slice(&[
+            id,
+            t.t_hit,
+            t.puck[0],
+            t.puck[1],
+            t.pose[2],
+            t.vel[0],
+            t.vel[1],
+            t.angle_deg,
+            r.max_acc,
+        ]);
         self.store.put_i64(self.v.avoid_iters, r.avoidance.iterations as i64);
         self.store.put_f64(self.v.hull_clearance, r.avoidance.clearance);
     }

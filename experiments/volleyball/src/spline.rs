@@ -189,7 +189,8 @@ impl Deformation {
         let k = self.piece(t);
         let hk = self.t[k + 1] - self.t[k];
         let s = ((t - self.t[k]) / hk).clamp(0.0, 1.0);
-        let (h00, h10, h01, h11) = (2.0 * s * s * s - 3.0 * s * s + 1.0, s * s * s - 2.0 * s * s + s, -2.0 * s * s * s + 3.0 * s * s, s * s * s - s * s);
+        let (h00, h10, h01, h11) =
+            (2.0 * s * s * s - 3.0 * s * s + 1.0, s * s * s - 2.0 * s * s + s, -2.0 * s * s * s + 3.0 * s * s, s * s * s - s * s);
         let (d00, d10, d01, d11) = (6.0 * s * s - 6.0 * s, 3.0 * s * s - 4.0 * s + 1.0, -6.0 * s * s + 6.0 * s, 3.0 * s * s - 2.0 * s);
         let (e00, e10, e01, e11) = (12.0 * s - 6.0, 6.0 * s - 4.0, -12.0 * s + 6.0, 6.0 * s - 2.0);
         let inside = (self.t[0]..=self.t[self.n - 1]).contains(&t);

@@ -43,10 +43,6 @@ impl TimeMap {
 
     /// Simulation time of reference time `tau` (inverse of [`TimeMap::tau`] on the motion).
     pub fn time_of(&self, tau: f64) -> f64 {
-        if tau <= self.tau_hit {
-            self.t_start + tau / self.reach_rate()
-        } else {
-            self.t_hit + (tau - self.tau_hit)
-        }
+        if tau <= self.tau_hit { self.t_start + tau / self.reach_rate() } else { self.t_hit + (tau - self.tau_hit) }
     }
 }

@@ -17,7 +17,9 @@ use crate::params::{in_range, invalid};
 use crate::tracker::{FlightFit, MAX_WINDOW, Noise};
 use mimic_cosim::description::{Capabilities, DescriptionBuilder, ModelDescription, VarSpec};
 use mimic_cosim::store::VarStore;
-use mimic_cosim::{InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitResult, Value, ValueRef, VarType, forward_to_store, store_lifecycle};
+use mimic_cosim::{
+    InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitResult, Value, ValueRef, VarType, forward_to_store, store_lifecycle,
+};
 
 pub const SUMMARY: &str = "volleyball puck tracker: noisy 250 Hz frames, least-squares flight fit (A.1) over 20 frames";
 
@@ -55,7 +57,13 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     });
     b.var(VarSpec::parameter("window", VarType::I64).start(Value::I64(vec![window as i64])).describe("frames per fit"));
     b.var(VarSpec::parameter("sigma", VarType::F64).start_f64(sigma).unit("m").describe("measurement noise"));
-    let puck = b.var(VarSpec::input("puck", VarType::F64).dims(&[2]).start(Value::F64(vec![0.0; 2])).unit("m").describe("puck position in the table plane"));
+    let puck = b.var(
+        VarSpec::input("puck", VarType::F64)
+            .dims(&[2])
+            .start(Value::F64(vec![0.0; 2]))
+            .unit("m")
+            .describe("puck position in the table plane"),
+    );
     let throw_id = b.var(VarSpec::input("throw_id", VarType::F64).start_f64(0.0).describe("launch counter of the thrower"));
     let estimate = b.var(VarSpec::output("estimate", VarType::F64).dims(&[7]).describe("valid, throw id, t, x, y, vx, vy"));
     let measured = b.var(VarSpec::output("measured", VarType::F64).dims(&[2]).unit("m").describe("last noisy frame"));

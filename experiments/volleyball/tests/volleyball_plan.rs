@@ -15,10 +15,7 @@ use scene::{G, reference, repo, throw};
 
 /// The scene with the impact model these tests were written for.
 fn config() -> PlannerConfig {
-    scene::config(ImpactModel {
-        restitution: 0.1,
-        stick: 0.5,
-    })
+    scene::config(ImpactModel { restitution: 0.1, stick: 0.5 })
 }
 
 fn sample(p: &HitPlanner, t: f64) -> ([f64; DIM], [f64; DIM]) {
@@ -43,10 +40,7 @@ fn plan_meets_the_hit_state_returns_to_rest_and_stays_inside() {
             let h = rep.target;
             let (x, v) = sample(&p, h.t_hit);
             for d in 0..DIM {
-                assert!(
-                    (x[d] - h.pose[d]).abs() < 1e-9 && (v[d] - h.vel[d]).abs() < 1e-7,
-                    "hit state {x:?} {v:?} vs {h:?}"
-                );
+                assert!((x[d] - h.pose[d]).abs() < 1e-9 && (v[d] - h.vel[d]).abs() < 1e-7, "hit state {x:?} {v:?} vs {h:?}");
             }
             // the puck centre is one radius in front of the plate along the normal, on the circle
             assert!((h.puck[0].hypot(h.puck[1]) - 0.5).abs() < 1e-6);
@@ -55,10 +49,7 @@ fn plan_meets_the_hit_state_returns_to_rest_and_stays_inside() {
             let (start, _) = sample(&p, 0.08);
             for d in 0..DIM {
                 // at rest (the reference's end velocity is a one-sided difference of 9-digit samples)
-                assert!(
-                    (end[d] - r.start()[d]).abs() < 1e-9 && vend[d].abs() < 1e-3,
-                    "{end:?} {vend:?}"
-                );
+                assert!((end[d] - r.start()[d]).abs() < 1e-9 && vend[d].abs() < 1e-3, "{end:?} {vend:?}");
                 assert!((start[d] - r.start()[d]).abs() < 1e-9);
             }
             // inside the workspace at every millisecond (the hull test is a certificate)
@@ -82,19 +73,11 @@ fn avoidance_pushes_the_motion_back_inside_the_workspace() {
     let f = throw(-0.85, 0.15, 70.0, 0.8);
     let mut cfg = config();
     cfg.max_iter = 0;
-    let e = HitPlanner::new(cfg, r.clone())
-        .plan(&f, 0.08, r.start())
-        .unwrap_err();
-    assert!(
-        matches!(e, NoHit::Boundary { iterations: 0, .. }),
-        "without shifts: {e}"
-    );
+    let e = HitPlanner::new(cfg, r.clone()).plan(&f, 0.08, r.start()).unwrap_err();
+    assert!(matches!(e, NoHit::Boundary { iterations: 0, .. }), "without shifts: {e}");
     let mut p = HitPlanner::new(config(), r.clone());
     let rep = p.plan(&f, 0.08, r.start()).expect("with shifts");
-    assert!(
-        rep.avoidance.iterations > 0 && rep.avoidance.clearance >= 0.0,
-        "{rep:?}"
-    );
+    assert!(rep.avoidance.iterations > 0 && rep.avoidance.clearance >= 0.0, "{rep:?}");
     let map = *p.time_map().unwrap();
     let ws = config().workspace;
     let mut s = map.t_start;
@@ -103,10 +86,7 @@ fn avoidance_pushes_the_motion_back_inside_the_workspace() {
         assert!(ws.contains([x[0], x[1]]), "outside at {s}: {x:?}");
         s += 0.0005;
     }
-    println!(
-        "hull crossing before: {e}; after {} rounds clearance {:.4} m",
-        rep.avoidance.iterations, rep.avoidance.clearance
-    );
+    println!("hull crossing before: {e}; after {} rounds clearance {:.4} m", rep.avoidance.iterations, rep.avoidance.clearance);
 }
 
 #[test]
@@ -117,26 +97,17 @@ fn refinement_keeps_the_motion_continuous() {
     p.plan(&f, 0.08, r.start()).unwrap();
     let t_hit = p.time_map().unwrap().t_hit;
     // a refined estimate: slightly different velocity
-    let g = Parabola {
-        v0: [f.v0[0] + 0.03, f.v0[1] - 0.02],
-        ..f
-    };
+    let g = Parabola { v0: [f.v0[0] + 0.03, f.v0[1] - 0.02], ..f };
     let now = 0.2;
     let (x0, v0) = sample(&p, now);
     let rep = p.refine(&g, now).expect("refines").expect("not frozen");
     let (x1, v1) = sample(&p, now);
     for d in 0..DIM {
-        assert!(
-            (x0[d] - x1[d]).abs() < 1e-12 && (v0[d] - v1[d]).abs() < 1e-9,
-            "jump at the replan"
-        );
+        assert!((x0[d] - x1[d]).abs() < 1e-12 && (v0[d] - v1[d]).abs() < 1e-9, "jump at the replan");
     }
     assert_eq!(rep.target.t_hit, t_hit, "the hit time is kept");
     let (xh, _) = sample(&p, t_hit);
-    assert!(
-        (xh[0] - rep.target.pose[0]).abs() < 1e-9,
-        "the new hit pose is met"
-    );
+    assert!((xh[0] - rep.target.pose[0]).abs() < 1e-9, "the new hit pose is met");
     // frozen close to the hit
     assert_eq!(p.refine(&g, t_hit - 0.01).unwrap(), None);
 }
@@ -147,58 +118,34 @@ fn unreachable_throws_are_no_hit_answers() {
     let mut p = HitPlanner::new(config(), r.clone());
     // a smash: reaches the circle 0.22 s after launch, seen at 0.08 s
     let smash = throw(-0.85, 0.25, 95.0, 0.22);
-    assert!(matches!(
-        p.plan(&smash, 0.08, r.start()),
-        Err(NoHit::TooLate { .. })
-    ));
+    assert!(matches!(p.plan(&smash, 0.08, r.start()), Err(NoHit::TooLate { .. })));
     // thrown the other way
-    let away = Parabola {
-        t0: 0.0,
-        p0: [-0.8, 0.3],
-        v0: [-1.0, 1.0],
-        g: G,
-    };
-    assert!(matches!(
-        p.plan(&away, 0.08, r.start()),
-        Err(NoHit::NoCrossing { .. })
-    ));
+    let away = Parabola { t0: 0.0, p0: [-0.8, 0.3], v0: [-1.0, 1.0], g: G };
+    assert!(matches!(p.plan(&away, 0.08, r.start()), Err(NoHit::NoCrossing { .. })));
     // the arm on its other elbow branch: the plate angles of the motion need joint 3 beyond
     // its range, which the IK check along the motion refuses
     let mut cfg = config();
     let d = Arm::default();
     cfg.arm = Arm::new([d.a1, d.a2, d.a3], -1.0, d.q_min, d.q_max).unwrap();
     let mut wide = HitPlanner::new(cfg, r.clone());
-    let e = wide
-        .plan(&throw(-0.85, 0.15, 95.0, 0.7), 0.08, r.start())
-        .unwrap_err();
+    let e = wide.plan(&throw(-0.85, 0.15, 95.0, 0.7), 0.08, r.start()).unwrap_err();
     assert!(matches!(e, NoHit::Kinematics { .. }), "{e}");
-    assert!(
-        !p.active(0.1) && !wide.active(0.1),
-        "no plan is left behind"
-    );
+    assert!(!p.active(0.1) && !wide.active(0.1), "no plan is left behind");
 }
 
 #[test]
 fn arm_kinematics_match_the_mjcf_model() {
-    let model = mimic_kin::Model::from_file(repo().join("py-sims/models/planar3.xml"))
-        .expect("planar3.xml");
+    let model = mimic_kin::Model::from_file(repo().join("py-sims/models/planar3.xml")).expect("planar3.xml");
     let mut ws = model.workspace();
     let site = model.site_id("p3_ee").expect("site");
     let arm = Arm::default();
     for k in 0..50 {
-        let q = [
-            -1.0 + 0.04 * k as f64,
-            2.0 - 0.07 * k as f64,
-            0.5 * (k as f64 * 0.3).sin(),
-        ];
+        let q = [-1.0 + 0.04 * k as f64, 2.0 - 0.07 * k as f64, 0.5 * (k as f64 * 0.3).sin()];
         model.forward(&q, &mut ws).unwrap();
         let p = ws.site_position(site);
         let r = ws.site_rotation(site);
         let mine = arm.forward(&q);
-        assert!(
-            (p[0] - mine[0]).abs() < 1e-12 && (p[1] - mine[1]).abs() < 1e-12,
-            "{p:?} vs {mine:?}"
-        );
+        assert!((p[0] - mine[0]).abs() < 1e-12 && (p[1] - mine[1]).abs() < 1e-12, "{p:?} vs {mine:?}");
         assert!((r[(1, 0)].atan2(r[(0, 0)]) - mine[2].sin().atan2(mine[2].cos())).abs() < 1e-12);
         // inverse and Jacobian
         if let Ok(qi) = arm.inverse(&mine, 0.0) {

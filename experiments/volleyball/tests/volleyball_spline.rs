@@ -29,11 +29,7 @@ fn example() -> Deformation {
 #[test]
 fn knots_slopes_and_second_derivative_continuity() {
     let d = example();
-    let slopes = [
-        (0.0, [0.0, 0.5, 0.0]),
-        (0.35, [1.0, -0.5, 0.2]),
-        (0.8, [0.0; 3]),
-    ];
+    let slopes = [(0.0, [0.0, 0.5, 0.0]), (0.35, [1.0, -0.5, 0.2]), (0.8, [0.0; 3])];
     for (t, s) in slopes {
         let (_, v, _) = eval(&d, t);
         for k in 0..DIM {
@@ -51,10 +47,7 @@ fn knots_slopes_and_second_derivative_continuity() {
         let (_, _, al) = eval(&d, t - 1e-9);
         let (_, _, ar) = eval(&d, t + 1e-9);
         for j in 0..DIM {
-            assert!(
-                (al[j] - ar[j]).abs() < 1e-4 * (1.0 + al[j].abs()),
-                "d'' jumps at {t}: {al:?} {ar:?}"
-            );
+            assert!((al[j] - ar[j]).abs() < 1e-4 * (1.0 + al[j].abs()), "d'' jumps at {t}: {al:?} {ar:?}");
         }
     }
 }
@@ -88,11 +81,7 @@ fn bezier_hull_contains_each_piece() {
         for i in 0..=50 {
             let (p, _, _) = eval(&d, t0 + (t1 - t0) * i as f64 / 50.0);
             for j in 0..DIM {
-                let (lo, hi) = b
-                    .iter()
-                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), q| {
-                        (l.min(q[j]), h.max(q[j]))
-                    });
+                let (lo, hi) = b.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), q| (l.min(q[j]), h.max(q[j])));
                 assert!(p[j] >= lo - 1e-12 && p[j] <= hi + 1e-12);
             }
         }
@@ -116,30 +105,14 @@ fn discrete_lte_converges_to_the_spline() {
         let dt = tend / (n - 1) as f64;
         let h = (th / dt).round() as usize;
         let reference = Trajectory::equitemporal(vec![0.0; n * DIM], DIM, dt).unwrap();
-        let mut prob = LteProblem::new(
-            reference,
-            OperatorSpec::single(Operator::FiniteDifference { order: 2 }),
-        )
-        .unwrap();
+        let mut prob = LteProblem::new(reference, OperatorSpec::single(Operator::FiniteDifference { order: 2 })).unwrap();
         prob.pin(0, &d0).unwrap();
-        prob.add(Constraint::Velocity {
-            index: 1,
-            target: vec![0.0; 3],
-        })
-        .unwrap();
+        prob.add(Constraint::Velocity { index: 1, target: vec![0.0; 3] }).unwrap();
         prob.pin(h, &dh).unwrap();
         // central velocity at the hit as the mean of the backward differences at h and h + 1
-        prob.add(Constraint::Linear {
-            entries: vec![(h - 1, -0.5 / dt), (h + 1, 0.5 / dt)],
-            target: vh.to_vec(),
-        })
-        .unwrap();
+        prob.add(Constraint::Linear { entries: vec![(h - 1, -0.5 / dt), (h + 1, 0.5 / dt)], target: vh.to_vec() }).unwrap();
         prob.pin(n - 1, &[0.0; 3]).unwrap();
-        prob.add(Constraint::Velocity {
-            index: n - 1,
-            target: vec![0.0; 3],
-        })
-        .unwrap();
+        prob.add(Constraint::Velocity { index: n - 1, target: vec![0.0; 3] }).unwrap();
         let sol = prob.eliminated().unwrap().solve().unwrap();
         let mut gap = 0.0f64;
         for i in 0..n {
@@ -152,8 +125,5 @@ fn discrete_lte_converges_to_the_spline() {
     }
     println!("discrete LTE vs spline, max gap for n = 161, 641, 2561: {gaps:?}");
     assert!(gaps[2] < 2e-3, "{gaps:?}");
-    assert!(
-        gaps[1] < 0.6 * gaps[0] && gaps[2] < 0.6 * gaps[1],
-        "converges: {gaps:?}"
-    );
+    assert!(gaps[1] < 0.6 * gaps[0] && gaps[2] < 0.6 * gaps[1], "converges: {gaps:?}");
 }

@@ -8,12 +8,7 @@ const G: f64 = 2.539;
 
 #[test]
 fn noise_free_frames_give_the_flight_exactly() {
-    let f = Parabola {
-        t0: 0.0,
-        p0: [-0.9, 0.1],
-        v0: [1.5, 1.2],
-        g: G,
-    };
+    let f = Parabola { t0: 0.0, p0: [-0.9, 0.1], v0: [1.5, 1.2], g: G };
     let mut fit = FlightFit::new(20, G);
     for k in 0..19 {
         let t = 0.004 * k as f64;
@@ -29,10 +24,7 @@ fn noise_free_frames_give_the_flight_exactly() {
         assert_eq!(e.t0, t, "state at the newest frame");
         let (pe, ve) = (f.position(t), f.velocity(t));
         assert!((e.p0[0] - pe[0]).abs() < 1e-12 && (e.p0[1] - pe[1]).abs() < 1e-12);
-        assert!(
-            (e.v0[0] - ve[0]).abs() < 1e-10 && (e.v0[1] - ve[1]).abs() < 1e-10,
-            "{e:?}"
-        );
+        assert!((e.v0[0] - ve[0]).abs() < 1e-10 && (e.v0[1] - ve[1]).abs() < 1e-10, "{e:?}");
     }
     assert_eq!(fit.len(), 20);
     fit.clear();
@@ -42,12 +34,7 @@ fn noise_free_frames_give_the_flight_exactly() {
 #[test]
 fn noisy_fit_is_unbiased_with_the_least_squares_spread() {
     let (sigma, n, dt) = (0.001, 20usize, 0.004);
-    let f = Parabola {
-        t0: 0.0,
-        p0: [-0.9, 0.1],
-        v0: [1.5, 1.2],
-        g: G,
-    };
+    let f = Parabola { t0: 0.0, p0: [-0.9, 0.1], v0: [1.5, 1.2], g: G };
     let mut noise = Noise::new(42);
     let trials = 2000;
     let (mut bias, mut sq) = (0.0, 0.0);
@@ -56,11 +43,7 @@ fn noisy_fit_is_unbiased_with_the_least_squares_spread() {
         for k in 0..n {
             let t = dt * k as f64;
             let p = f.position(t);
-            fit.push(
-                t,
-                p[0] + sigma * noise.normal(),
-                p[1] + sigma * noise.normal(),
-            );
+            fit.push(t, p[0] + sigma * noise.normal(), p[1] + sigma * noise.normal());
         }
         let e = fit.fit().unwrap();
         let err = e.v0[0] - f.velocity(e.t0)[0];
@@ -83,10 +66,7 @@ fn noise_is_standard_normal_and_seeded() {
     let xs: Vec<f64> = (0..20000).map(|_| a.normal()).collect();
     let mean = xs.iter().sum::<f64>() / xs.len() as f64;
     let var = xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / xs.len() as f64;
-    assert!(
-        mean.abs() < 0.03 && (var - 1.0).abs() < 0.04,
-        "mean {mean}, var {var}"
-    );
+    assert!(mean.abs() < 0.03 && (var - 1.0).abs() < 0.04, "mean {mean}, var {var}");
     let mut b = Noise::new(7);
     assert!(xs.iter().take(10).all(|&x| x == b.normal()));
 }

@@ -18,15 +18,8 @@ const G: f64 = 2.539;
 
 fn unit(kind: &str, text: &str) -> Result<Box<dyn Unit>, mimic_cosim::FactoryError> {
     let map: BTreeMap<String, ParamValue> = toml::from_str(text).expect("parameters");
-    let params = Params::new(
-        map,
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../scenarios"),
-    );
-    let ctx = UnitContext {
-        system: "t".into(),
-        name: kind.into(),
-        system_file: None,
-    };
+    let params = Params::new(map, PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../scenarios"));
+    let ctx = UnitContext { system: "t".into(), name: kind.into(), system_file: None };
     let r = common::registry();
     (r.get(kind).expect("registered").factory)(&ctx, &params)
 }
@@ -36,10 +29,7 @@ fn vr(u: &dyn Unit, name: &str) -> mimic_cosim::ValueRef {
 }
 
 fn start(u: &mut dyn Unit) {
-    let cfg = InitConfig {
-        stop: Some(Time(3_000_000_000)),
-        ..InitConfig::at(Time(0))
-    };
+    let cfg = InitConfig { stop: Some(Time(3_000_000_000)), ..InitConfig::at(Time(0)) };
     u.enter_initialization(&cfg).unwrap();
     u.exit_initialization().unwrap();
 }
@@ -55,23 +45,11 @@ fn i64_of(u: &mut dyn Unit, name: &str) -> i64 {
 /// allocation count of one planner step.
 fn run(throws: &[Parabola], period: f64, steps: usize) -> (Box<dyn Unit>, usize, Vec<f64>) {
     let mut tr = unit("puck_tracker", "window = 20\nsigma = 0.0005\nseed = 3\n").unwrap();
-    let mut pl = unit(
-        "hit_planner",
-        "reference = \"data/volleyball_reference.csv\"\n",
-    )
-    .unwrap();
+    let mut pl = unit("hit_planner", "reference = \"data/volleyball_reference.csv\"\n").unwrap();
     start(tr.as_mut());
     start(pl.as_mut());
-    let (puck, tid, est_out) = (
-        vr(tr.as_ref(), "puck"),
-        vr(tr.as_ref(), "throw_id"),
-        vr(tr.as_ref(), "estimate"),
-    );
-    let (est_in, ctrl, replan_us) = (
-        vr(pl.as_ref(), "estimate"),
-        vr(pl.as_ref(), "ctrl"),
-        vr(pl.as_ref(), "replan_us"),
-    );
+    let (puck, tid, est_out) = (vr(tr.as_ref(), "puck"), vr(tr.as_ref(), "throw_id"), vr(tr.as_ref(), "estimate"));
+    let (est_in, ctrl, replan_us) = (vr(pl.as_ref(), "estimate"), vr(pl.as_ref(), "ctrl"), vr(pl.as_ref(), "replan_us"));
     let mut est = [0.0; 7];
     let mut c = [0.0; 3];
     let mut worst = 0;
@@ -82,15 +60,11 @@ fn run(throws: &[Parabola], period: f64, steps: usize) -> (Box<dyn Unit>, usize,
         let t = k as f64 * 1e-3;
         let idx = ((t / period).floor() as usize).min(throws.len() - 1);
         let f = throws[idx];
-        let local = Parabola {
-            t0: f.t0 + idx as f64 * period,
-            ..f
-        };
+        let local = Parabola { t0: f.t0 + idx as f64 * period, ..f };
         if k % 4 == 0 {
             tr.set_f64(&[puck], &local.position(t)).unwrap();
             tr.set_f64(&[tid], &[(idx + 1) as f64]).unwrap();
-            tr.do_step(Time(k as u64 * 1_000_000), Duration(4_000_000))
-                .unwrap();
+            tr.do_step(Time(k as u64 * 1_000_000), Duration(4_000_000)).unwrap();
             tr.get_f64(&[est_out], &mut est).unwrap();
         }
         pl.set_f64(&[est_in], &est).unwrap();
@@ -110,16 +84,8 @@ fn run(throws: &[Parabola], period: f64, steps: usize) -> (Box<dyn Unit>, usize,
 
 fn flight(angle: f64, t: f64) -> Parabola {
     let (x0, y0) = (-0.85, 0.15);
-    let (xt, yt) = (
-        0.5 * angle.to_radians().cos(),
-        0.5 * angle.to_radians().sin(),
-    );
-    Parabola {
-        t0: 0.0,
-        p0: [x0, y0],
-        v0: [(xt - x0) / t, (yt - y0 + 0.5 * G * t * t) / t],
-        g: G,
-    }
+    let (xt, yt) = (0.5 * angle.to_radians().cos(), 0.5 * angle.to_radians().sin());
+    Parabola { t0: 0.0, p0: [x0, y0], v0: [(xt - x0) / t, (yt - y0 + 0.5 * G * t * t) / t], g: G }
 }
 
 #[test]
@@ -133,20 +99,11 @@ fn a_throw_is_planned_refined_and_hit_without_allocation() {
     assert!(replans > 50, "replans {replans}");
     assert_eq!(i64_of(pl, "ik_failures"), 0);
     assert_eq!(worst, 0, "a planner step allocated {worst} times");
-    assert!(
-        times.iter().all(|&u| u > 0.0 && u.is_finite()),
-        "timed inside the unit"
-    );
+    assert!(times.iter().all(|&u| u > 0.0 && u.is_finite()), "timed inside the unit");
     let mut hit = [0.0; 9];
     pl.get_f64(&[vr(pl, "hit")], &mut hit).unwrap();
-    assert!(
-        (hit[1] - 0.7).abs() < 0.02,
-        "hit near the aimed time: {hit:?}"
-    );
-    assert!(
-        (hit[7] - 95.0).abs() < 3.0,
-        "hit near the aimed point: {hit:?}"
-    );
+    assert!((hit[1] - 0.7).abs() < 0.02, "hit near the aimed time: {hit:?}");
+    assert!((hit[7] - 95.0).abs() < 3.0, "hit near the aimed point: {hit:?}");
     assert_eq!(i64_of(pl, "phase"), 0, "back at rest after the motion");
 }
 
@@ -161,11 +118,7 @@ fn a_smash_is_a_counted_no_hit_and_the_next_throw_is_planned() {
 
 #[test]
 fn bad_inputs_and_parameters_are_typed_errors() {
-    let mut pl = unit(
-        "hit_planner",
-        "reference = \"data/volleyball_reference.csv\"\n",
-    )
-    .unwrap();
+    let mut pl = unit("hit_planner", "reference = \"data/volleyball_reference.csv\"\n").unwrap();
     start(pl.as_mut());
     let e = vr(pl.as_ref(), "estimate");
     let r = pl.set_f64(&[e], &[1.0, 1.0, 0.0, f64::NAN, 0.0, 0.0, 0.0]);
@@ -175,40 +128,14 @@ fn bad_inputs_and_parameters_are_typed_errors() {
     for (text, key) in [
         ("", "reference"),
         ("reference = \"data/missing.csv\"\n", "reference"),
-        (
-            "reference = \"data/volleyball_reference.csv\"\nrestitution = 1.5\n",
-            "restitution",
-        ),
-        (
-            "reference = \"data/volleyball_reference.csv\"\nwaypoints = [1.0, 2.0]\n",
-            "waypoints",
-        ),
-        (
-            "reference = \"data/volleyball_reference.csv\"\narc = [150.0, 40.0]\n",
-            "arc",
-        ),
-        (
-            "reference = \"data/volleyball_reference.csv\"\nhit_time = 5.0\n",
-            "reference",
-        ),
+        ("reference = \"data/volleyball_reference.csv\"\nrestitution = 1.5\n", "restitution"),
+        ("reference = \"data/volleyball_reference.csv\"\nwaypoints = [1.0, 2.0]\n", "waypoints"),
+        ("reference = \"data/volleyball_reference.csv\"\narc = [150.0, 40.0]\n", "arc"),
+        ("reference = \"data/volleyball_reference.csv\"\nhit_time = 5.0\n", "reference"),
     ] {
-        let err = unit("hit_planner", text)
-            .err()
-            .unwrap_or_else(|| panic!("accepted: {text}"));
+        let err = unit("hit_planner", text).err().unwrap_or_else(|| panic!("accepted: {text}"));
         assert!(err.to_string().contains(key), "{text}: {err}");
     }
-    assert!(
-        unit("puck_tracker", "window = 2\n")
-            .err()
-            .unwrap()
-            .to_string()
-            .contains("window")
-    );
-    assert!(
-        unit("puck_tracker", "sigma = -1.0\n")
-            .err()
-            .unwrap()
-            .to_string()
-            .contains("sigma")
-    );
+    assert!(unit("puck_tracker", "window = 2\n").err().unwrap().to_string().contains("window"));
+    assert!(unit("puck_tracker", "sigma = -1.0\n").err().unwrap().to_string().contains("sigma"));
 }

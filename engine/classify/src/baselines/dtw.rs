@@ -21,23 +21,11 @@ use crate::path::PathView;
 pub fn dtw(a: PathView<'_>, b: PathView<'_>, window: f64, scratch: &mut Scratch) -> Result<f64> {
     check_pair(a, b)?;
     if !(0.0..=1.0).contains(&window) {
-        return Err(ClassifyError::InvalidParameter {
-            name: "window",
-            value: window,
-            expected: "a fraction in [0, 1]",
-        });
+        return Err(ClassifyError::InvalidParameter { name: "window", value: window, expected: "a fraction in [0, 1]" });
     }
-    let (a, b) = if a.n_points() <= b.n_points() {
-        (a, b)
-    } else {
-        (b, a)
-    };
+    let (a, b) = if a.n_points() <= b.n_points() { (a, b) } else { (b, a) };
     let (n, m) = (a.n_points(), b.n_points());
-    let slope = if n > 1 {
-        (m - 1) as f64 / (n - 1) as f64
-    } else {
-        (m - 1) as f64
-    };
+    let slope = if n > 1 { (m - 1) as f64 / (n - 1) as f64 } else { (m - 1) as f64 };
     let w = (window * m as f64).max(slope).max(1.0);
     scratch.reset(m, f64::INFINITY);
     for i in 0..n {
@@ -58,11 +46,7 @@ pub fn dtw(a: PathView<'_>, b: PathView<'_>, window: f64, scratch: &mut Scratch)
             } else {
                 let up = if i > 0 { prev[j] } else { f64::INFINITY };
                 let left = if j > 0 { curr[j - 1] } else { f64::INFINITY };
-                let diag = if i > 0 && j > 0 {
-                    prev[j - 1]
-                } else {
-                    f64::INFINITY
-                };
+                let diag = if i > 0 && j > 0 { prev[j - 1] } else { f64::INFINITY };
                 up.min(left).min(diag)
             };
             curr[j] = cost + best;

@@ -29,10 +29,7 @@ pub struct Scratch {
 impl Scratch {
     /// Scratch for paths of up to `max_points` points (it grows if a longer one comes).
     pub fn with_capacity(max_points: usize) -> Self {
-        Self {
-            prev: Vec::with_capacity(max_points + 1),
-            curr: Vec::with_capacity(max_points + 1),
-        }
+        Self { prev: Vec::with_capacity(max_points + 1), curr: Vec::with_capacity(max_points + 1) }
     }
 
     /// Resets both rows to `len` copies of `fill`.
@@ -46,17 +43,11 @@ impl Scratch {
 
 pub(crate) fn check_pair(a: PathView<'_>, b: PathView<'_>) -> Result<()> {
     if a.dim() != b.dim() {
-        return Err(ClassifyError::DimensionMismatch {
-            left: a.dim(),
-            right: b.dim(),
-        });
+        return Err(ClassifyError::DimensionMismatch { left: a.dim(), right: b.dim() });
     }
     for p in [a, b] {
         if p.n_points() == 0 {
-            return Err(ClassifyError::TooFewPoints {
-                n_points: 0,
-                needed: 1,
-            });
+            return Err(ClassifyError::TooFewPoints { n_points: 0, needed: 1 });
         }
     }
     Ok(())
@@ -64,11 +55,7 @@ pub(crate) fn check_pair(a: PathView<'_>, b: PathView<'_>) -> Result<()> {
 
 #[inline]
 pub(crate) fn euclidean(a: &[f64], b: &[f64]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y) * (x - y))
-        .sum::<f64>()
-        .sqrt()
+    a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum::<f64>().sqrt()
 }
 
 /// Translates `path` to its centroid and divides by the RMS distance to it:
@@ -78,39 +65,16 @@ pub(crate) fn euclidean(a: &[f64], b: &[f64]) -> f64 {
 pub fn center_and_scale(path: PathView<'_>) -> Result<Path> {
     let (n, d) = (path.n_points(), path.dim());
     if n == 0 {
-        return Err(ClassifyError::TooFewPoints {
-            n_points: 0,
-            needed: 1,
-        });
+        return Err(ClassifyError::TooFewPoints { n_points: 0, needed: 1 });
     }
     if (1..n).all(|k| path.point(k) == path.point(0)) {
         return Err(ClassifyError::ZeroExtent { n_points: n });
     }
     let mut mean = vec![0.0; d];
     for k in 0..n {
-        mean.iter_mut()
-            .zip(path.point(k))
-            .for_each(|(m, x)| *m += x / n as f64);
+        mean.iter_mut().zip(path.point(k)).for_each(|(m, x)| *m += x / n as f64);
     }
-    let rms = ((0..n)
-        .map(|k| {
-            path.point(k)
-                .iter()
-                .zip(&mean)
-                .map(|(x, m)| (x - m).powi(2))
-                .sum::<f64>()
-        })
-        .sum::<f64>()
-        / n as f64)
-        .sqrt();
-    let data = (0..n)
-        .flat_map(|k| {
-            path.point(k)
-                .iter()
-                .zip(&mean)
-                .map(|(x, m)| (x - m) / rms)
-                .collect::<Vec<_>>()
-        })
-        .collect();
+    let rms = ((0..n).map(|k| path.point(k).iter().zip(&mean).map(|(x, m)| (x - m).powi(2)).sum::<f64>()).sum::<f64>() / n as f64).sqrt();
+    let data = (0..n).flat_map(|k| path.point(k).iter().zip(&mean).map(|(x, m)| (x - m) / rms).collect::<Vec<_>>()).collect();
     Path::new(data, d)
 }

@@ -82,22 +82,12 @@ struct Sampler {
 
 impl Sampler {
     fn new(cfg: DatasetConfig, stream: u64) -> Result<Self> {
-        let bad = |name, value, expected| {
-            Err(ClassifyError::InvalidParameter {
-                name,
-                value,
-                expected,
-            })
-        };
+        let bad = |name, value, expected| Err(ClassifyError::InvalidParameter { name, value, expected });
         if cfg.samples_per_class == 0 {
             return bad("samples_per_class", 0.0, "at least 1");
         }
         if cfg.min_points < 3 || cfg.max_points < cfg.min_points {
-            return bad(
-                "min_points",
-                cfg.min_points as f64,
-                "3 <= min_points <= max_points",
-            );
+            return bad("min_points", cfg.min_points as f64, "3 <= min_points <= max_points");
         }
         if !(0.0..1.0).contains(&cfg.speed_warp) {
             return bad("speed_warp", cfg.speed_warp, "a value in [0, 1)");
@@ -129,35 +119,18 @@ impl Sampler {
     /// path parameter `at` for `share` of the samples.
     fn sample(&mut self, class: usize, n_class: f64, pause: Option<(f64, f64)>) -> Vec<f64> {
         let cfg = self.cfg;
-        let n = ((n_class * self.uniform(0.6, 1.6)).round() as usize)
-            .clamp(cfg.min_points, cfg.max_points);
+        let n = ((n_class * self.uniform(0.6, 1.6)).round() as usize).clamp(cfg.min_points, cfg.max_points);
         let warp = self.uniform(-cfg.speed_warp, cfg.speed_warp);
-        let wob: Vec<[f64; 3]> = (0..6)
-            .map(|_| {
-                [
-                    self.uniform(-1.0, 1.0) * cfg.wobble * 2.0,
-                    self.uniform(1.0, 2.5),
-                    self.uniform(0.0, TAU),
-                ]
-            })
-            .collect();
+        let wob: Vec<[f64; 3]> =
+            (0..6).map(|_| [self.uniform(-1.0, 1.0) * cfg.wobble * 2.0, self.uniform(1.0, 2.5), self.uniform(0.0, TAU)]).collect();
         let scale = cfg.size_m * self.uniform(cfg.scale_range.0, cfg.scale_range.1);
         let axis = Vector3::new(self.normal(), self.normal(), self.normal());
         let angle = self.uniform(0.0, cfg.max_rotation_deg.to_radians());
-        let rot = Unit::try_new(axis, 1e-12)
-            .map(|a| Rotation3::from_axis_angle(&a, angle))
-            .unwrap_or_else(Rotation3::identity);
-        let shift = Vector3::new(
-            self.uniform(-0.25, 0.25),
-            self.uniform(-0.25, 0.25),
-            2.0 + self.uniform(-0.25, 0.25),
-        );
+        let rot = Unit::try_new(axis, 1e-12).map(|a| Rotation3::from_axis_angle(&a, angle)).unwrap_or_else(Rotation3::identity);
+        let shift = Vector3::new(self.uniform(-0.25, 0.25), self.uniform(-0.25, 0.25), 2.0 + self.uniform(-0.25, 0.25));
 
         let (n_pause, pause_at) = match pause {
-            Some((at, share)) => (
-                ((n as f64) * share).round() as usize,
-                at + self.uniform(-0.03, 0.03),
-            ),
+            Some((at, share)) => (((n as f64) * share).round() as usize, at + self.uniform(-0.03, 0.03)),
             None => (0, 0.0),
         };
         let n_move = n - n_pause;
@@ -187,22 +160,10 @@ impl Sampler {
     }
 }
 
-fn collect(
-    paths: Vec<Vec<f64>>,
-    dim: usize,
-    per_class: usize,
-    n_classes: usize,
-) -> Result<Dataset> {
+fn collect(paths: Vec<Vec<f64>>, dim: usize, per_class: usize, n_classes: usize) -> Result<Dataset> {
     let labels = (0..paths.len()).map(|i| i / per_class).collect();
-    let paths = paths
-        .into_iter()
-        .map(|p| Path::new(p, dim))
-        .collect::<Result<_>>()?;
-    Ok(Dataset {
-        paths,
-        labels,
-        n_classes,
-    })
+    let paths = paths.into_iter().map(|p| Path::new(p, dim)).collect::<Result<_>>()?;
+    Ok(Dataset { paths, labels, n_classes })
 }
 
 impl Dataset {
@@ -233,12 +194,7 @@ impl Dataset {
                 paths.push(s.sample(class, n_class, Some((at, share))));
             }
         }
-        collect(
-            paths,
-            3,
-            cfg.samples_per_class,
-            N_BASE_SHAPES + PAUSED_BASES.len(),
-        )
+        collect(paths, 3, cfg.samples_per_class, N_BASE_SHAPES + PAUSED_BASES.len())
     }
 
     /// Experiment 3 (Table 3.8): 32 classes of 6D paths; class `c` concatenates a sample
@@ -257,14 +213,9 @@ impl Dataset {
                 let mut data = Vec::with_capacity(6 * n1);
                 for k in 0..n1 {
                     let x = k as f64 * (n2 - 1) as f64 / (n1 - 1) as f64;
-                    let (i, u) = (
-                        (x.floor() as usize).min(n2 - 2),
-                        x - (x.floor() as usize).min(n2 - 2) as f64,
-                    );
+                    let (i, u) = ((x.floor() as usize).min(n2 - 2), x - (x.floor() as usize).min(n2 - 2) as f64);
                     data.extend_from_slice(&first[3 * k..3 * k + 3]);
-                    (0..3).for_each(|c| {
-                        data.push((1.0 - u) * second[3 * i + c] + u * second[3 * (i + 1) + c])
-                    });
+                    (0..3).for_each(|c| data.push((1.0 - u) * second[3 * i + c] + u * second[3 * (i + 1) + c]));
                 }
                 paths.push(data);
             }
@@ -276,20 +227,12 @@ impl Dataset {
     /// standard deviation `sigma_m` (metres) on every coordinate.
     pub fn noisy(cfg: DatasetConfig, sigma_m: f64) -> Result<Self> {
         if !(sigma_m >= 0.0 && sigma_m.is_finite()) {
-            return Err(ClassifyError::InvalidParameter {
-                name: "sigma_m",
-                value: sigma_m,
-                expected: "a finite value >= 0",
-            });
+            return Err(ClassifyError::InvalidParameter { name: "sigma_m", value: sigma_m, expected: "a finite value >= 0" });
         }
         let mut set = Self::base_3d(cfg)?;
         let mut s = Sampler::new(cfg, 4)?;
         for p in &mut set.paths {
-            let data = p
-                .as_slice()
-                .iter()
-                .map(|x| x + sigma_m * s.normal())
-                .collect();
+            let data = p.as_slice().iter().map(|x| x + sigma_m * s.normal()).collect();
             *p = Path::new(data, 3)?;
         }
         Ok(set)

@@ -30,16 +30,9 @@ impl DistanceMatrix {
     /// As [`Self::compute`], but runs the all-pairs loop `repeats` times (at least once)
     /// and keeps the fastest time: on a shared machine a sub-millisecond loop is easily
     /// inflated by one preemption.
-    pub fn compute_best_of<M: Measure>(
-        measure: &M,
-        paths: &[Path],
-        repeats: usize,
-    ) -> Result<Self> {
+    pub fn compute_best_of<M: Measure>(measure: &M, paths: &[Path], repeats: usize) -> Result<Self> {
         let t0 = Instant::now();
-        let prepared = paths
-            .iter()
-            .map(|p| measure.prepare(p.view()))
-            .collect::<Result<Vec<_>>>()?;
+        let prepared = paths.iter().map(|p| measure.prepare(p.view())).collect::<Result<Vec<_>>>()?;
         let prepare_time = t0.elapsed();
         let n = paths.len();
         let max_len = paths.iter().map(Path::n_points).max().unwrap_or(0);
@@ -50,18 +43,12 @@ impl DistanceMatrix {
             let t1 = Instant::now();
             for i in 0..n {
                 for j in 0..n {
-                    values[i * n + j] =
-                        measure.distance(&prepared[i], &prepared[j], &mut scratch)?;
+                    values[i * n + j] = measure.distance(&prepared[i], &prepared[j], &mut scratch)?;
                 }
             }
             compare_time = compare_time.min(t1.elapsed());
         }
-        Ok(Self {
-            n,
-            values,
-            prepare_time,
-            compare_time,
-        })
+        Ok(Self { n, values, prepare_time, compare_time })
     }
 
     /// `distance(i, j)`.
@@ -84,9 +71,7 @@ pub fn one_nn_accuracy(matrix: &DistanceMatrix, labels: &[usize]) -> Result<f64>
     let n = matrix.n;
     let correct = (0..n)
         .filter(|&i| {
-            let nearest = (0..n)
-                .filter(|&j| j != i)
-                .min_by(|&a, &b| matrix.get(i, a).total_cmp(&matrix.get(i, b)));
+            let nearest = (0..n).filter(|&j| j != i).min_by(|&a, &b| matrix.get(i, a).total_cmp(&matrix.get(i, b)));
             nearest.is_some_and(|j| labels[j] == labels[i])
         })
         .count();
@@ -95,18 +80,10 @@ pub fn one_nn_accuracy(matrix: &DistanceMatrix, labels: &[usize]) -> Result<f64>
 
 pub(crate) fn check_labels(matrix: &DistanceMatrix, labels: &[usize]) -> Result<()> {
     if matrix.values.len() != matrix.n * matrix.n {
-        return Err(ClassifyError::LengthMismatch {
-            what: "distance matrix",
-            len: matrix.values.len(),
-            expected: matrix.n * matrix.n,
-        });
+        return Err(ClassifyError::LengthMismatch { what: "distance matrix", len: matrix.values.len(), expected: matrix.n * matrix.n });
     }
     if labels.len() != matrix.n {
-        return Err(ClassifyError::LengthMismatch {
-            what: "labels",
-            len: labels.len(),
-            expected: matrix.n,
-        });
+        return Err(ClassifyError::LengthMismatch { what: "labels", len: labels.len(), expected: matrix.n });
     }
     Ok(())
 }

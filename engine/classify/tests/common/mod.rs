@@ -19,18 +19,8 @@ pub fn rotation_from(raw: &[f64], d: usize) -> DMatrix<f64> {
 }
 
 /// `gamma * R p + t` applied to every row of a row-major `n x d` buffer.
-pub fn transform(
-    data: &[f64],
-    d: usize,
-    rot: &DMatrix<f64>,
-    shift: &[f64],
-    gamma: f64,
-) -> Vec<f64> {
-    data.chunks(d)
-        .flat_map(|p| {
-            (0..d).map(move |r| gamma * (0..d).map(|c| rot[(r, c)] * p[c]).sum::<f64>() + shift[r])
-        })
-        .collect()
+pub fn transform(data: &[f64], d: usize, rot: &DMatrix<f64>, shift: &[f64], gamma: f64) -> Vec<f64> {
+    data.chunks(d).flat_map(|p| (0..d).map(move |r| gamma * (0..d).map(|c| rot[(r, c)] * p[c]).sum::<f64>() + shift[r])).collect()
 }
 
 /// A random walk of `n` points in `d` dimensions from step increments in `[-1, 1]`.

@@ -17,11 +17,7 @@ pub struct Warping {
 }
 
 fn dist(a: &[f64], b: &[f64]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).powi(2))
-        .sum::<f64>()
-        .sqrt()
+    a.iter().zip(b).map(|(x, y)| (x - y).powi(2)).sum::<f64>().sqrt()
 }
 
 /// DTW of `a` `(n, m)` and `b` `(k, m)` (row-major).
@@ -30,18 +26,10 @@ fn dist(a: &[f64], b: &[f64]) -> f64 {
 pub fn dtw(a: &[f64], b: &[f64], m: usize) -> Result<Warping> {
     let (n, k) = (rows("a", a, m)?, rows("b", b, m)?);
     if n == 0 {
-        return Err(DemoError::TooShort {
-            what: "a",
-            got: 0,
-            needed: 1,
-        });
+        return Err(DemoError::TooShort { what: "a", got: 0, needed: 1 });
     }
     if k == 0 {
-        return Err(DemoError::TooShort {
-            what: "b",
-            got: 0,
-            needed: 1,
-        });
+        return Err(DemoError::TooShort { what: "b", got: 0, needed: 1 });
     }
     check_finite("a", a)?;
     check_finite("b", b)?;
@@ -52,21 +40,9 @@ pub fn dtw(a: &[f64], b: &[f64], m: usize) -> Result<Warping> {
             let prev = if i == 0 && j == 0 {
                 0.0
             } else {
-                let up = if i > 0 {
-                    d[(i - 1) * k + j]
-                } else {
-                    f64::INFINITY
-                };
-                let left = if j > 0 {
-                    d[i * k + j - 1]
-                } else {
-                    f64::INFINITY
-                };
-                let diag = if i > 0 && j > 0 {
-                    d[(i - 1) * k + j - 1]
-                } else {
-                    f64::INFINITY
-                };
+                let up = if i > 0 { d[(i - 1) * k + j] } else { f64::INFINITY };
+                let left = if j > 0 { d[i * k + j - 1] } else { f64::INFINITY };
+                let diag = if i > 0 && j > 0 { d[(i - 1) * k + j - 1] } else { f64::INFINITY };
                 up.min(left).min(diag)
             };
             d[i * k + j] = c + prev;
@@ -92,10 +68,7 @@ pub fn dtw(a: &[f64], b: &[f64], m: usize) -> Result<Warping> {
         path.push((i, j));
     }
     path.reverse();
-    Ok(Warping {
-        cost: d[n * k - 1],
-        path,
-    })
+    Ok(Warping { cost: d[n * k - 1], path })
 }
 
 /// Warps `b` onto the time axis of `a`: row `i` of the result `(n, m)` is the mean of the

@@ -11,18 +11,10 @@ pub enum DemoError {
     ZeroDimension,
     /// A sequence without samples (or too few for the operation).
     #[error("{what} has {got} samples, needs at least {needed}")]
-    TooShort {
-        what: &'static str,
-        got: usize,
-        needed: usize,
-    },
+    TooShort { what: &'static str, got: usize, needed: usize },
     /// A buffer is not a whole number of `m`-vectors, or two demos disagree in `m`.
     #[error("{what} has length {got}, expected {expected}")]
-    Length {
-        what: &'static str,
-        expected: usize,
-        got: usize,
-    },
+    Length { what: &'static str, expected: usize, got: usize },
     /// A NaN or infinite value.
     #[error("{what}[{index}] is not finite")]
     NonFinite { what: &'static str, index: usize },
@@ -31,11 +23,7 @@ pub enum DemoError {
     NonIncreasingTime { demo: usize, index: usize },
     /// A parameter outside its domain.
     #[error("{what} = {value}: {reason}")]
-    Parameter {
-        what: &'static str,
-        value: f64,
-        reason: &'static str,
-    },
+    Parameter { what: &'static str, value: f64, reason: &'static str },
     /// EM produced a covariance that is not positive definite (regularize more).
     #[error("GMM component {component} lost positive definiteness (increase the regularization)")]
     Singular { component: usize },
@@ -57,11 +45,7 @@ pub(crate) fn rows(what: &'static str, v: &[f64], m: usize) -> Result<usize> {
         return Err(DemoError::ZeroDimension);
     }
     if !v.len().is_multiple_of(m) {
-        return Err(DemoError::Length {
-            what,
-            expected: (v.len() / m) * m,
-            got: v.len(),
-        });
+        return Err(DemoError::Length { what, expected: (v.len() / m) * m, got: v.len() });
     }
     Ok(v.len() / m)
 }

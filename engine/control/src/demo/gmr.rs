@@ -32,12 +32,7 @@ pub struct EmOptions {
 
 impl Default for EmOptions {
     fn default() -> Self {
-        EmOptions {
-            components: 6,
-            max_iter: 200,
-            tol: 1e-9,
-            reg: 1e-8,
-        }
+        EmOptions { components: 6, max_iter: 200, tol: 1e-9, reg: 1e-8 }
     }
 }
 
@@ -56,44 +51,22 @@ pub struct Gmm {
 const LN_2PI: f64 = 1.837_877_066_409_345_3;
 
 /// `ln N(x | mu, S)` from the Cholesky factor of `S`.
-fn log_pdf(
-    x: &DVector<f64>,
-    mu: &DVector<f64>,
-    chol: &nalgebra::Cholesky<f64, nalgebra::Dyn>,
-) -> f64 {
+fn log_pdf(x: &DVector<f64>, mu: &DVector<f64>, chol: &nalgebra::Cholesky<f64, nalgebra::Dyn>) -> f64 {
     let e = x - mu;
     let maha = e.dot(&chol.solve(&e));
-    let log_det: f64 = 2.0
-        * chol
-            .l_dirty()
-            .diagonal()
-            .iter()
-            .map(|v| v.ln())
-            .sum::<f64>();
+    let log_det: f64 = 2.0 * chol.l_dirty().diagonal().iter().map(|v| v.ln()).sum::<f64>();
     -0.5 * (x.len() as f64 * LN_2PI + log_det + maha)
 }
 
 fn check_options(o: &EmOptions) -> Result<()> {
     if o.components == 0 {
-        return Err(DemoError::Parameter {
-            what: "components",
-            value: 0.0,
-            reason: "must be >= 1",
-        });
+        return Err(DemoError::Parameter { what: "components", value: 0.0, reason: "must be >= 1" });
     }
     if !(o.reg.is_finite() && o.reg >= 0.0) {
-        return Err(DemoError::Parameter {
-            what: "reg",
-            value: o.reg,
-            reason: "must be finite and >= 0",
-        });
+        return Err(DemoError::Parameter { what: "reg", value: o.reg, reason: "must be finite and >= 0" });
     }
     if !(o.tol.is_finite() && o.tol >= 0.0) {
-        return Err(DemoError::Parameter {
-            what: "tol",
-            value: o.tol,
-            reason: "must be finite and >= 0",
-        });
+        return Err(DemoError::Parameter { what: "tol", value: o.tol, reason: "must be finite and >= 0" });
     }
     Ok(())
 }
@@ -107,27 +80,13 @@ pub fn fit(samples: &[f64], dim: usize, o: &EmOptions) -> Result<Gmm> {
     let n = rows("samples", samples, dim)?;
     let k = o.components;
     if n < 2 * k {
-        return Err(DemoError::TooShort {
-            what: "samples",
-            got: n,
-            needed: 2 * k,
-        });
+        return Err(DemoError::TooShort { what: "samples", got: n, needed: 2 * k });
     }
     check_finite("samples", samples)?;
-    let x: Vec<DVector<f64>> = (0..n)
-        .map(|i| DVector::from_column_slice(&samples[i * dim..(i + 1) * dim]))
-        .collect();
-    let (t0, t1) = x
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-            (a.min(v[0]), b.max(v[0]))
-        });
+    let x: Vec<DVector<f64>> = (0..n).map(|i| DVector::from_column_slice(&samples[i * dim..(i + 1) * dim])).collect();
+    let (t0, t1) = x.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v[0]), b.max(v[0])));
     if t1 <= t0 {
-        return Err(DemoError::Parameter {
-            what: "time span",
-            value: t1 - t0,
-            reason: "samples must span time",
-        });
+        return Err(DemoError::Parameter { what: "time span", value: t1 - t0, reason: "samples must span time" });
     }
     // Initialization: equal time bins (components with an empty bin start from all data).
     let mut resp = DMatrix::<f64>::zeros(n, k);
@@ -153,19 +112,11 @@ pub fn fit(samples: &[f64], dim: usize, o: &EmOptions) -> Result<Gmm> {
         for c in 0..k {
             let r = resp.column(c);
             let nk = r.sum().max(1e-300);
-            let mu = x
-                .iter()
-                .zip(r.iter())
-                .fold(DVector::zeros(dim), |acc, (v, w)| acc + v * *w)
-                / nk;
-            let mut s = x
-                .iter()
-                .zip(r.iter())
-                .fold(DMatrix::zeros(dim, dim), |acc, (v, w)| {
-                    let e = v - &mu;
-                    acc + &e * e.transpose() * *w
-                })
-                / nk;
+            let mu = x.iter().zip(r.iter()).fold(DVector::zeros(dim), |acc, (v, w)| acc + v * *w) / nk;
+            let mut s = x.iter().zip(r.iter()).fold(DMatrix::zeros(dim, dim), |acc, (v, w)| {
+                let e = v - &mu;
+                acc + &e * e.transpose() * *w
+            }) / nk;
             for d in 0..dim {
                 s[(d, d)] += o.reg;
             }
@@ -178,11 +129,7 @@ pub fn fit(samples: &[f64], dim: usize, o: &EmOptions) -> Result<Gmm> {
             .covs
             .iter()
             .enumerate()
-            .map(|(c, s)| {
-                s.clone()
-                    .cholesky()
-                    .ok_or(DemoError::Singular { component: c })
-            })
+            .map(|(c, s)| s.clone().cholesky().ok_or(DemoError::Singular { component: c }))
             .collect::<Result<Vec<_>>>()?;
         let mut ll = 0.0;
         let mut row = vec![0.0; k];

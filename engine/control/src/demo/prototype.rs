@@ -24,10 +24,7 @@ pub struct PrototypeOptions {
 
 impl Default for PrototypeOptions {
     fn default() -> Self {
-        PrototypeOptions {
-            samples: 50,
-            em: EmOptions::default(),
-        }
+        PrototypeOptions { samples: 50, em: EmOptions::default() }
     }
 }
 
@@ -55,18 +52,10 @@ fn validate(demos: &[Demonstration], m: usize) -> Result<()> {
     for (k, d) in demos.iter().enumerate() {
         let n = rows("demonstration points", &d.points, m)?;
         if n != d.times.len() {
-            return Err(DemoError::Length {
-                what: "demonstration times",
-                expected: n,
-                got: d.times.len(),
-            });
+            return Err(DemoError::Length { what: "demonstration times", expected: n, got: d.times.len() });
         }
         if n < 2 {
-            return Err(DemoError::TooShort {
-                what: "demonstration",
-                got: n,
-                needed: 2,
-            });
+            return Err(DemoError::TooShort { what: "demonstration", got: n, needed: 2 });
         }
         check_finite("demonstration points", &d.points)?;
         check_finite("demonstration times", &d.times)?;
@@ -84,11 +73,7 @@ fn validate(demos: &[Demonstration], m: usize) -> Result<()> {
 pub fn prototype(demos: &[Demonstration], m: usize, o: &PrototypeOptions) -> Result<Prototype> {
     validate(demos, m)?;
     if o.samples < 2 {
-        return Err(DemoError::Parameter {
-            what: "samples",
-            value: o.samples as f64,
-            reason: "must be >= 2",
-        });
+        return Err(DemoError::Parameter { what: "samples", value: o.samples as f64, reason: "must be >= 2" });
     }
     let count = demos.len();
     let mut cost = vec![0.0; count];
@@ -99,14 +84,9 @@ pub fn prototype(demos: &[Demonstration], m: usize, o: &PrototypeOptions) -> Res
             cost[b] += c;
         }
     }
-    let reference = (0..count)
-        .min_by(|&a, &b| cost[a].total_cmp(&cost[b]))
-        .unwrap_or(0);
+    let reference = (0..count).min_by(|&a, &b| cost[a].total_cmp(&cost[b])).unwrap_or(0);
     let r = &demos[reference];
-    let aligned = demos
-        .iter()
-        .map(|d| warp_onto(&r.points, &d.points, m))
-        .collect::<Result<Vec<_>>>()?;
+    let aligned = demos.iter().map(|d| warp_onto(&r.points, &d.points, m)).collect::<Result<Vec<_>>>()?;
     let dim = 1 + m;
     let mut samples = Vec::with_capacity(count * r.times.len() * dim);
     for a in &aligned {
@@ -117,13 +97,8 @@ pub fn prototype(demos: &[Demonstration], m: usize, o: &PrototypeOptions) -> Res
     }
     let gmm = fit(&samples, dim, &o.em)?;
     let (t0, t1) = (r.times[0], r.times[r.times.len() - 1]);
-    let times: Vec<f64> = (0..o.samples)
-        .map(|i| t0 + (t1 - t0) * i as f64 / (o.samples - 1) as f64)
-        .collect();
-    let (mut points, mut covs) = (
-        Vec::with_capacity(o.samples * m),
-        Vec::with_capacity(o.samples * m * m),
-    );
+    let times: Vec<f64> = (0..o.samples).map(|i| t0 + (t1 - t0) * i as f64 / (o.samples - 1) as f64).collect();
+    let (mut points, mut covs) = (Vec::with_capacity(o.samples * m), Vec::with_capacity(o.samples * m * m));
     for &t in &times {
         let (mean, cov) = gmm.regress(t);
         points.extend(mean.iter());
@@ -133,13 +108,5 @@ pub fn prototype(demos: &[Demonstration], m: usize, o: &PrototypeOptions) -> Res
             }
         }
     }
-    Ok(Prototype {
-        m,
-        times,
-        points,
-        covs,
-        reference,
-        aligned,
-        gmm,
-    })
+    Ok(Prototype { m, times, points, covs, reference, aligned, gmm })
 }

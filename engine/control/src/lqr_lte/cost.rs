@@ -115,14 +115,9 @@ impl CostAugmentedLqr {
         }
         let sq = format!("{nx}x{nx}");
         let su = format!("{nu}x{nu}");
-        for (name, mat, want) in [
-            ("A", &a, (nx, nx)),
-            ("B", &b, (nx, nu)),
-            ("Q", &q, (nx, nx)),
-            ("L", &l, (nx, nx)),
-            ("R", &r, (nu, nu)),
-            ("M", &m, (nu, nu)),
-        ] {
+        for (name, mat, want) in
+            [("A", &a, (nx, nx)), ("B", &b, (nx, nu)), ("Q", &q, (nx, nx)), ("L", &l, (nx, nx)), ("R", &r, (nu, nu)), ("M", &m, (nu, nu))]
+        {
             if mat.shape() != want {
                 let expected = if want.1 == nx && want.0 == nx {
                     sq.clone()
@@ -184,18 +179,10 @@ impl CostAugmentedLqr {
             return Err(dim("input u", nu, u.len()));
         }
         if hz.u_hat.is_empty() || !hz.u_hat.len().is_multiple_of(nu) {
-            return Err(dim(
-                "u_hat (horizon N >= 1)",
-                format!("N * {nu}, N >= 1"),
-                hz.u_hat.len(),
-            ));
+            return Err(dim("u_hat (horizon N >= 1)", format!("N * {nu}, N >= 1"), hz.u_hat.len()));
         }
         let n = hz.u_hat.len() / nu;
-        for (name, s, want) in [
-            ("p_hat", hz.p_hat, (n + 1) * nx),
-            ("p_breve", hz.p_breve, (n + 1) * nx),
-            ("u_breve", hz.u_breve, n * nu),
-        ] {
+        for (name, s, want) in [("p_hat", hz.p_hat, (n + 1) * nx), ("p_breve", hz.p_breve, (n + 1) * nx), ("u_breve", hz.u_breve, n * nu)] {
             if s.len() != want {
                 return Err(dim(name, want, s.len()));
             }
@@ -203,19 +190,12 @@ impl CostAugmentedLqr {
         if !hz.ref_scale.is_empty() && hz.ref_scale.len() != n + 1 {
             return Err(dim("ref_scale", n + 1, hz.ref_scale.len()));
         }
-        let all = p
-            .iter()
-            .chain(hz.p_hat)
-            .chain(hz.u_hat)
-            .chain(hz.p_breve)
-            .chain(hz.u_breve);
+        let all = p.iter().chain(hz.p_hat).chain(hz.u_hat).chain(hz.p_breve).chain(hz.u_breve);
         if all.clone().any(|x| !x.is_finite()) {
             return Err(ControlError::NonFinite("state or reference"));
         }
         if hz.ref_scale.iter().any(|s| !(*s >= 0.0 && s.is_finite())) {
-            return Err(ControlError::Parameter(
-                "ref_scale must be finite and >= 0".into(),
-            ));
+            return Err(ControlError::Parameter("ref_scale must be finite and >= 0".into()));
         }
         Ok(n)
     }
@@ -233,11 +213,7 @@ impl CostAugmentedLqr {
             u[i] = self.kff[(i, 0)];
         }
         let z = |j: usize| {
-            if j < nx {
-                p[j] - hz.p_hat[j]
-            } else {
-                p[j - nx] - hz.p_breve[j - nx]
-            }
+            if j < nx { p[j] - hz.p_hat[j] } else { p[j - nx] - hz.p_breve[j - nx] }
         };
         for j in 0..2 * nx {
             let zj = z(j);
@@ -362,9 +338,7 @@ impl CostAugmentedLqr {
             }
         }
         if !cholesky_in_place(&mut self.quu) {
-            return Err(ControlError::NotPositiveDefinite(
-                "R + M + B^T (X + Y1 + Y2 + Z) B",
-            ));
+            return Err(ControlError::NotPositiveDefinite("R + M + B^T (X + Y1 + Y2 + Z) B"));
         }
         // K = -G^-1 Quz, k = -G^-1 qu
         self.kz.copy_from(&self.quz);
@@ -458,9 +432,7 @@ impl CostAugmentedLqr {
         let (a, b) = (&self.a, &self.b);
         let bt = b.transpose();
         let g = &self.r * s + &self.m + &bt * (&x + &y1 + &y2 + &z) * b;
-        let gi = g.cholesky().ok_or(ControlError::NotPositiveDefinite(
-            "R + M + B^T (X + Y1 + Y2 + Z) B",
-        ))?;
+        let gi = g.cholesky().ok_or(ControlError::NotPositiveDefinite("R + M + B^T (X + Y1 + Y2 + Z) B"))?;
         let c1 = gi.solve(&(&self.r * s + &bt * (&x + &y2) * b));
         let c2 = gi.solve(&(&self.m + &bt * (&y1 + &z) * b));
         let c3 = -gi.solve(&(&bt * (&x + &y2) * a));

@@ -38,11 +38,7 @@ impl LteReplanner {
     /// From the reference (`n x dim`, row-major, n >= 3, finite).
     pub fn new(reference: &[f64], dim_: usize) -> Result<LteReplanner> {
         if dim_ == 0 || !reference.len().is_multiple_of(dim_) || reference.len() / dim_ < 3 {
-            return Err(dim(
-                "reference",
-                format!("n * {dim_} values with n >= 3"),
-                reference.len(),
-            ));
+            return Err(dim("reference", format!("n * {dim_} values with n >= 3"), reference.len()));
         }
         if reference.iter().any(|x| !x.is_finite()) {
             return Err(ControlError::NonFinite("LTE reference"));
@@ -51,8 +47,7 @@ impl LteReplanner {
         let mut delta = vec![0.0; n * dim_];
         for i in 1..n - 1 {
             for d in 0..dim_ {
-                delta[i * dim_ + d] = reference[i * dim_ + d]
-                    - 0.5 * (reference[(i - 1) * dim_ + d] + reference[(i + 1) * dim_ + d]);
+                delta[i * dim_ + d] = reference[i * dim_ + d] - 0.5 * (reference[(i - 1) * dim_ + d] + reference[(i + 1) * dim_ + d]);
             }
         }
         Ok(LteReplanner {
@@ -146,17 +141,10 @@ impl LteReplanner {
     /// at most `n` passes. Returns how many samples ended at a bound.
     pub fn solve_bounded(&mut self, lower: &[f64], upper: &[f64]) -> Result<usize> {
         if self.dim != 1 {
-            return Err(ControlError::Parameter(format!(
-                "bounds are for 1-D trajectories; this one has dim {}",
-                self.dim
-            )));
+            return Err(ControlError::Parameter(format!("bounds are for 1-D trajectories; this one has dim {}", self.dim)));
         }
         if lower.len() != self.n || upper.len() != self.n {
-            return Err(dim(
-                "lower / upper bounds",
-                self.n,
-                format!("{} / {}", lower.len(), upper.len()),
-            ));
+            return Err(dim("lower / upper bounds", self.n, format!("{} / {}", lower.len(), upper.len())));
         }
         if lower.iter().chain(upper).any(|x| x.is_nan()) {
             return Err(ControlError::NonFinite("bounds"));
@@ -194,9 +182,7 @@ impl LteReplanner {
         let (n, m) = (self.n, self.dim);
         let fixed = (0..n).filter(|&i| self.is_fixed(i)).count();
         if fixed < 2 {
-            return Err(ControlError::NotPositiveDefinite(
-                "LTE replanning with fewer than two pinned samples",
-            ));
+            return Err(ControlError::NotPositiveDefinite("LTE replanning with fewer than two pinned samples"));
         }
         // normal matrix L^T L (band) and rhs L^T delta
         self.band.fill(0.0);
@@ -222,11 +208,7 @@ impl LteReplanner {
                 if i == j || self.is_fixed(i) {
                     continue;
                 }
-                let nij = if i > j {
-                    self.band[3 * i + (i - j)]
-                } else {
-                    self.band[3 * j + (j - i)]
-                };
+                let nij = if i > j { self.band[3 * i + (i - j)] } else { self.band[3 * j + (j - i)] };
                 for d in 0..m {
                     self.rhs[i * m + d] -= nij * self.value[j * m + d];
                 }
@@ -265,9 +247,7 @@ impl LteReplanner {
                 }
             }
             if s.is_nan() || s <= 1e-14 {
-                return Err(ControlError::NotPositiveDefinite(
-                    "LTE replanning normal matrix (too few pins around a free stretch)",
-                ));
+                return Err(ControlError::NotPositiveDefinite("LTE replanning normal matrix (too few pins around a free stretch)"));
             }
             self.band[3 * i] = s.sqrt();
         }

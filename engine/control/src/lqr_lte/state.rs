@@ -36,11 +36,7 @@ pub fn augment(
 ) -> Result<AugmentedSystem> {
     let (nx, nu) = (a.nrows(), b.ncols());
     if e.len() < 2 {
-        return Err(dim(
-            "finite-difference coefficients e",
-            "m + 1 >= 2",
-            e.len(),
-        ));
+        return Err(dim("finite-difference coefficients e", "m + 1 >= 2", e.len()));
     }
     if a.shape() != (nx, nx) || b.nrows() != nx || q.shape() != (nx, nx) || f.shape() != (nx, nx) {
         return Err(dim(
@@ -107,11 +103,7 @@ impl StateAugmentedLqr {
     ) -> Result<StateAugmentedLqr> {
         let (aa, bb, qq, rr) = augment(a, b, q, r, f, e)?;
         let lqr = finite_horizon(&aa, &bb, &qq, &rr, &qq, horizon)?;
-        Ok(StateAugmentedLqr {
-            k0: lqr.gains[0].clone(),
-            e: e.to_vec(),
-            nx: a.nrows(),
-        })
+        Ok(StateAugmentedLqr { k0: lqr.gains[0].clone(), e: e.to_vec(), nx: a.nrows() })
     }
 
     /// Augmented state size `(m + 2) nx`.
@@ -129,11 +121,7 @@ impl StateAugmentedLqr {
     pub fn augmented_state(&self, history: &[f64], s: &mut [f64]) -> Result<()> {
         let (nx, h) = (self.nx, self.e.len());
         if history.len() != (h + 1) * nx || s.len() != (h + 1) * nx {
-            return Err(dim(
-                "history / augmented state",
-                (h + 1) * nx,
-                format!("{} / {}", history.len(), s.len()),
-            ));
+            return Err(dim("history / augmented state", (h + 1) * nx, format!("{} / {}", history.len(), s.len())));
         }
         s[..h * nx].copy_from_slice(&history[..h * nx]);
         for i in 0..nx {
@@ -149,23 +137,14 @@ impl StateAugmentedLqr {
             return Err(dim(
                 "s / s_ref / u_ref / u",
                 format!("{ns} / {ns} / {nu} / {nu}"),
-                format!(
-                    "{} / {} / {} / {}",
-                    s.len(),
-                    s_ref.len(),
-                    u_ref.len(),
-                    u.len()
-                ),
+                format!("{} / {} / {} / {}", s.len(), s_ref.len(), u_ref.len(), u.len()),
             ));
         }
         if s.iter().chain(s_ref).chain(u_ref).any(|x| !x.is_finite()) {
             return Err(ControlError::NonFinite("augmented state or reference"));
         }
         for i in 0..nu {
-            u[i] = u_ref[i]
-                + (0..ns)
-                    .map(|c| self.k0[(i, c)] * (s[c] - s_ref[c]))
-                    .sum::<f64>();
+            u[i] = u_ref[i] + (0..ns).map(|c| self.k0[(i, c)] * (s[c] - s_ref[c])).sum::<f64>();
         }
         Ok(())
     }

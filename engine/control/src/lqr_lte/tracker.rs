@@ -95,9 +95,7 @@ impl Tracker {
     /// From the reference positions `x^` (n >= 3 samples at the particle's `dt`).
     pub fn new(reference: &[f64], params: TrackerParams) -> Result<Tracker> {
         if params.horizon == 0 {
-            return Err(ControlError::Parameter(
-                "LQR/LTE horizon must be at least 1 sample".into(),
-            ));
+            return Err(ControlError::Parameter("LQR/LTE horizon must be at least 1 sample".into()));
         }
         let pt = params.particle;
         Particle::new(pt.dt, pt.mass, pt.damping)?;
@@ -106,16 +104,10 @@ impl Tracker {
         let (mut p_hat, mut u_hat) = (vec![0.0; 2 * n], vec![0.0; n]);
         pt.reference_from_positions(reference, &mut p_hat, &mut u_hat)?;
         let diag = |v: &[f64]| DMatrix::from_diagonal(&nalgebra::DVector::from_column_slice(v));
-        let (l, m) = if params.augmented {
-            (diag(&params.l), diag(&[params.m]))
-        } else {
-            (DMatrix::zeros(2, 2), DMatrix::zeros(1, 1))
-        };
+        let (l, m) = if params.augmented { (diag(&params.l), diag(&[params.m])) } else { (DMatrix::zeros(2, 2), DMatrix::zeros(1, 1)) };
         let ctrl = CostAugmentedLqr::new(pt.a(), pt.b(), diag(&params.q), diag(&[params.r]), l, m)?;
         if !(params.obstacle_ref_scale >= 0.0 && params.obstacle_ref_scale.is_finite()) {
-            return Err(ControlError::Parameter(
-                "obstacle_ref_scale must be finite and >= 0".into(),
-            ));
+            return Err(ControlError::Parameter("obstacle_ref_scale must be finite and >= 0".into()));
         }
         // the plan ends at rest at the reference's end
         replanner.pin(n - 2, &reference[n - 2..n - 1])?;
@@ -124,9 +116,7 @@ impl Tracker {
             Replanning::Batch => None,
             Replanning::Rls { omega } => {
                 if !(omega > 0.0 && omega.is_finite()) {
-                    return Err(ControlError::Parameter(format!(
-                        "RLS constraint weight omega must be > 0 (got {omega})"
-                    )));
+                    return Err(ControlError::Parameter(format!("RLS constraint weight omega must be > 0 (got {omega})")));
                 }
                 Some(lte_rls(reference, omega)?)
             }
@@ -212,24 +202,14 @@ impl Tracker {
             let s = at(i);
             self.hp[2 * i..2 * i + 2].copy_from_slice(&self.p_hat[2 * s..2 * s + 2]);
             self.bp[2 * i..2 * i + 2].copy_from_slice(&self.p_breve[2 * s..2 * s + 2]);
-            self.scale[i] = if self.on_bound[s] {
-                self.params.obstacle_ref_scale
-            } else {
-                1.0
-            };
+            self.scale[i] = if self.on_bound[s] { self.params.obstacle_ref_scale } else { 1.0 };
             if i < hz {
                 self.hu[i] = self.u_hat[s];
                 self.bu[i] = self.u_breve[s];
             }
         }
         let mut u = [0.0];
-        let horizon = Horizon {
-            p_hat: &self.hp,
-            u_hat: &self.hu,
-            p_breve: &self.bp,
-            u_breve: &self.bu,
-            ref_scale: &self.scale,
-        };
+        let horizon = Horizon { p_hat: &self.hp, u_hat: &self.hu, p_breve: &self.bp, u_breve: &self.bu, ref_scale: &self.scale };
         self.ctrl.control(&state, &horizon, &mut u)?;
         self.k += 1;
         Ok(u[0])
@@ -247,9 +227,7 @@ impl Tracker {
                 self.replanner.solve_bounded(&self.lower, &self.upper)?;
                 self.plan.copy_from_slice(self.replanner.plan());
                 for i in 0..self.n {
-                    self.on_bound[i] = i > k + 1
-                        && (self.plan[i] >= self.upper[i] - 1e-12
-                            || self.plan[i] <= self.lower[i] + 1e-12);
+                    self.on_bound[i] = i > k + 1 && (self.plan[i] >= self.upper[i] - 1e-12 || self.plan[i] <= self.lower[i] + 1e-12);
                 }
             }
             Some(rls) => {
@@ -262,11 +240,7 @@ impl Tracker {
                 self.plan.copy_from_slice(rls.solution());
             }
         }
-        self.params.particle.reference_from_positions(
-            &self.plan,
-            &mut self.p_breve,
-            &mut self.u_breve,
-        )
+        self.params.particle.reference_from_positions(&self.plan, &mut self.p_breve, &mut self.u_breve)
     }
 }
 

@@ -51,23 +51,14 @@ impl PlField {
     /// `|p_{m,i+1} - p_{m,i}| = |p_{i+2} - p_i| / 2`.
     fn mid_distance(&self, i: usize) -> f64 {
         let (a, c) = (self.point(i), self.point(i + 2));
-        0.5 * a
-            .iter()
-            .zip(c)
-            .map(|(a, c)| (c - a).powi(2))
-            .sum::<f64>()
-            .sqrt()
+        0.5 * a.iter().zip(c).map(|(a, c)| (c - a).powi(2)).sum::<f64>().sqrt()
     }
 
     fn check_offset(d: f64) -> Result<()> {
         if d.is_finite() && d >= 0.0 {
             Ok(())
         } else {
-            Err(PlError::Parameter {
-                what: "offset",
-                value: d,
-                reason: "must be finite and >= 0",
-            })
+            Err(PlError::Parameter { what: "offset", value: d, reason: "must be finite and >= 0" })
         }
     }
 
@@ -90,31 +81,17 @@ impl PlField {
     pub fn transition_time(&self, i: usize, d: f64) -> Result<TransitionTime> {
         Self::check_offset(d)?;
         if i + 1 >= self.segments() {
-            return Err(PlError::Parameter {
-                what: "transition",
-                value: i as f64,
-                reason: "must be below the number of segments - 1",
-            });
+            return Err(PlError::Parameter { what: "transition", value: i as f64, reason: "must be below the number of segments - 1" });
         }
         let g = self.gamma(i);
         let (s, c) = (g.sin(), g.cos());
-        let (l1, l2) = (
-            0.5 * self.segment_length(i),
-            0.5 * self.segment_length(i + 1),
-        );
-        let (v1, v2, k) = (
-            self.parallel_speed(i),
-            self.parallel_speed(i + 1),
-            self.kappa()[i],
-        );
+        let (l1, l2) = (0.5 * self.segment_length(i), 0.5 * self.segment_length(i + 1));
+        let (v1, v2, k) = (self.parallel_speed(i), self.parallel_speed(i + 1), self.kappa()[i]);
         let du = l1 * c + l2 + d * s;
         let dl = l1 * c + l2 - d * s;
         let vu = (v1 * c + d * k * s).max(v2);
         let vl = (v1 * c - d * k * s).min(v2);
-        Ok(TransitionTime {
-            lower: dl.max(0.0) / vu,
-            upper: if vl > 0.0 { du / vl } else { f64::INFINITY },
-        })
+        Ok(TransitionTime { lower: dl.max(0.0) / vu, upper: if vl > 0.0 { du / vl } else { f64::INFINITY } })
     }
 
     /// The tube radius of the spatial-bound approximation (3.36) on every mid plane `h_s`

@@ -11,11 +11,7 @@ pub enum PlError {
     ZeroDimension,
     /// A buffer has the wrong length.
     #[error("{what} has length {got}, expected {expected}")]
-    Length {
-        what: &'static str,
-        expected: usize,
-        got: usize,
-    },
+    Length { what: &'static str, expected: usize, got: usize },
     /// A NaN or infinite value.
     #[error("{what}[{index}] is not finite")]
     NonFinite { what: &'static str, index: usize },
@@ -33,26 +29,14 @@ pub enum PlError {
     SharpTurn { index: usize, degrees: f64 },
     /// A scalar parameter outside its domain.
     #[error("{what} = {value}: {reason}")]
-    Parameter {
-        what: &'static str,
-        value: f64,
-        reason: &'static str,
-    },
+    Parameter { what: &'static str, value: f64, reason: &'static str },
 }
 
 /// `Result` with [`PlError`].
 pub type Result<T> = std::result::Result<T, PlError>;
 
 pub(crate) fn check_len(what: &'static str, got: usize, expected: usize) -> Result<()> {
-    if got == expected {
-        Ok(())
-    } else {
-        Err(PlError::Length {
-            what,
-            expected,
-            got,
-        })
-    }
+    if got == expected { Ok(()) } else { Err(PlError::Length { what, expected, got }) }
 }
 
 pub(crate) fn check_finite(what: &'static str, v: &[f64]) -> Result<()> {

@@ -79,11 +79,7 @@ impl PlField {
             return Err(PlError::ZeroDimension);
         }
         if !points.len().is_multiple_of(m) {
-            return Err(PlError::Length {
-                what: "points",
-                expected: (points.len() / m) * m,
-                got: points.len(),
-            });
+            return Err(PlError::Length { what: "points", expected: (points.len() / m) * m, got: points.len() });
         }
         let n = points.len() / m;
         if n < 2 {
@@ -114,19 +110,10 @@ impl PlField {
         check_finite("times", times)?;
         for i in 1..n {
             if times[i] <= times[i - 1] {
-                return Err(PlError::NonIncreasingTime {
-                    index: i,
-                    t0: times[i - 1],
-                    t1: times[i],
-                });
+                return Err(PlError::NonIncreasingTime { index: i, t0: times[i - 1], t1: times[i] });
             }
         }
-        let seg = |i: usize| -> f64 {
-            (0..m)
-                .map(|d| (points[(i + 1) * m + d] - points[i * m + d]).powi(2))
-                .sum::<f64>()
-                .sqrt()
-        };
+        let seg = |i: usize| -> f64 { (0..m).map(|d| (points[(i + 1) * m + d] - points[i * m + d]).powi(2)).sum::<f64>().sqrt() };
         for i in 0..n - 1 {
             if seg(i) <= 1e-12 {
                 return Err(PlError::DegenerateSegment { index: i });
@@ -134,17 +121,11 @@ impl PlField {
         }
         for i in 0..n.saturating_sub(2) {
             let c: f64 = (0..m)
-                .map(|d| {
-                    (points[(i + 1) * m + d] - points[i * m + d])
-                        * (points[(i + 2) * m + d] - points[(i + 1) * m + d])
-                })
+                .map(|d| (points[(i + 1) * m + d] - points[i * m + d]) * (points[(i + 2) * m + d] - points[(i + 1) * m + d]))
                 .sum::<f64>()
                 / (seg(i) * seg(i + 1));
             if c <= 1e-9 {
-                return Err(PlError::SharpTurn {
-                    index: i,
-                    degrees: c.clamp(-1.0, 1.0).acos().to_degrees(),
-                });
+                return Err(PlError::SharpTurn { index: i, degrees: c.clamp(-1.0, 1.0).acos().to_degrees() });
             }
         }
         self.points.copy_from_slice(points);
@@ -165,10 +146,7 @@ impl PlField {
     pub fn set_kappa(&mut self, kappa: &[f64]) -> Result<()> {
         check_len("kappa", kappa.len(), self.kappa.len())?;
         if let Some(index) = kappa.iter().position(|k| !(k.is_finite() && *k > 0.0)) {
-            return Err(PlError::Strength {
-                index,
-                value: kappa[index],
-            });
+            return Err(PlError::Strength { index, value: kappa[index] });
         }
         self.kappa.copy_from_slice(kappa);
         Ok(())
@@ -228,28 +206,20 @@ impl PlField {
 
     /// Intersection angle `gamma_i` between segments `i` and `i + 1` (3.29), in radians.
     pub fn gamma(&self, i: usize) -> f64 {
-        dot(self.direction(i), self.direction(i + 1))
-            .clamp(-1.0, 1.0)
-            .acos()
+        dot(self.direction(i), self.direction(i + 1)).clamp(-1.0, 1.0).acos()
     }
 
     /// Relative projection length `r_i` of `x` on segment `i`.
     pub fn relative_position(&self, i: usize, x: &[f64]) -> f64 {
         let p = self.point(i);
-        (0..self.m)
-            .map(|d| (x[d] - p[d]) * self.dir[i * self.m + d])
-            .sum::<f64>()
-            / self.len[i]
+        (0..self.m).map(|d| (x[d] - p[d]) * self.dir[i * self.m + d]).sum::<f64>() / self.len[i]
     }
 
     /// `d_{m,i}`: the distance of `x` to the line through `p_i, p_{i+1}`.
     pub fn line_distance(&self, i: usize, x: &[f64]) -> f64 {
         let (m, p) = (self.m, self.point(i));
         let along: f64 = (0..m).map(|d| (x[d] - p[d]) * self.dir[i * m + d]).sum();
-        (0..m)
-            .map(|d| (x[d] - p[d] - along * self.dir[i * m + d]).powi(2))
-            .sum::<f64>()
-            .sqrt()
+        (0..m).map(|d| (x[d] - p[d] - along * self.dir[i * m + d]).powi(2)).sum::<f64>().sqrt()
     }
 
     /// The segment nearest to `x` (distance to the closed segment).
@@ -354,11 +324,7 @@ impl PlField {
     fn blend(&self, x: &[f64], nearest: usize, out: &mut [f64]) -> Eval {
         out.fill(0.0);
         let (i, w, toward_end) = self.pair(x, nearest);
-        let offset = if w > 0.0 {
-            self.add_segment(i, w, x, out)
-        } else {
-            self.line_distance(i, x)
-        };
+        let offset = if w > 0.0 { self.add_segment(i, w, x, out) } else { self.line_distance(i, x) };
         if w < 1.0 {
             if toward_end {
                 let e = self.end();
@@ -369,12 +335,7 @@ impl PlField {
                 self.add_segment(i + 1, 1.0 - w, x, out);
             }
         }
-        Eval {
-            segment: i,
-            weight: w,
-            offset,
-            toward_end,
-        }
+        Eval { segment: i, weight: w, offset, toward_end }
     }
 
     /// Whether `x` lies in the convergence region of Theorem 4 (3.30):
@@ -410,18 +371,13 @@ impl PlField {
         check_len("x0", x0.len(), self.m)?;
         check_finite("x0", x0)?;
         if !(dt.is_finite() && dt > 0.0) {
-            return Err(PlError::Parameter {
-                what: "dt",
-                value: dt,
-                reason: "must be finite and > 0",
-            });
+            return Err(PlError::Parameter { what: "dt", value: dt, reason: "must be finite and > 0" });
         }
         let m = self.m;
         let mut out = Vec::with_capacity((steps + 1) * m);
         out.extend_from_slice(x0);
         let (mut x, mut y) = (x0.to_vec(), vec![0.0; m]);
-        let (mut k1, mut k2, mut k3, mut k4) =
-            (vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m]);
+        let (mut k1, mut k2, mut k3, mut k4) = (vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m]);
         let shifted = |y: &mut [f64], x: &[f64], k: &[f64], h: f64| {
             for d in 0..m {
                 y[d] = x[d] + h * k[d];

@@ -14,22 +14,13 @@ use nalgebra::DMatrix;
 ///
 /// Errors: wrong lengths, non-finite entries, `0 < kappa_min <= kappa_max` violated, and a
 /// covariance that is not positive definite (`det <= 0`).
-pub fn kappa_from_covariances(
-    covs: &[f64],
-    m: usize,
-    kappa_min: f64,
-    kappa_max: f64,
-) -> Result<Vec<f64>> {
+pub fn kappa_from_covariances(covs: &[f64], m: usize, kappa_min: f64, kappa_max: f64) -> Result<Vec<f64>> {
     if m == 0 {
         return Err(PlError::ZeroDimension);
     }
     let block = m * m;
     if !covs.len().is_multiple_of(block) {
-        return Err(PlError::Length {
-            what: "covariances",
-            expected: (covs.len() / block) * block,
-            got: covs.len(),
-        });
+        return Err(PlError::Length { what: "covariances", expected: (covs.len() / block) * block, got: covs.len() });
     }
     let n = covs.len() / block;
     if n < 2 {
@@ -37,36 +28,20 @@ pub fn kappa_from_covariances(
     }
     check_finite("covariances", covs)?;
     if !(kappa_min.is_finite() && kappa_min > 0.0) {
-        return Err(PlError::Parameter {
-            what: "kappa_min",
-            value: kappa_min,
-            reason: "must be finite and > 0",
-        });
+        return Err(PlError::Parameter { what: "kappa_min", value: kappa_min, reason: "must be finite and > 0" });
     }
     if !(kappa_max.is_finite() && kappa_max >= kappa_min) {
-        return Err(PlError::Parameter {
-            what: "kappa_max",
-            value: kappa_max,
-            reason: "must be finite and >= kappa_min",
-        });
+        return Err(PlError::Parameter { what: "kappa_max", value: kappa_max, reason: "must be finite and >= kappa_min" });
     }
     let mut root_det = Vec::with_capacity(n - 1);
     for i in 0..n - 1 {
-        let s = DMatrix::from_fn(m, m, |r, c| {
-            0.5 * (covs[i * block + r * m + c] + covs[(i + 1) * block + r * m + c])
-        });
+        let s = DMatrix::from_fn(m, m, |r, c| 0.5 * (covs[i * block + r * m + c] + covs[(i + 1) * block + r * m + c]));
         let det = s.determinant();
         if det.is_nan() || det <= 0.0 {
-            return Err(PlError::Strength {
-                index: i,
-                value: det,
-            });
+            return Err(PlError::Strength { index: i, value: det });
         }
         root_det.push(det.sqrt());
     }
     let min = root_det.iter().cloned().fold(f64::INFINITY, f64::min);
-    Ok(root_det
-        .iter()
-        .map(|r| (kappa_max * min / r).max(kappa_min))
-        .collect())
+    Ok(root_det.iter().map(|r| (kappa_max * min / r).max(kappa_min)).collect())
 }

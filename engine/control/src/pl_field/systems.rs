@@ -26,10 +26,7 @@ impl PlField {
     pub fn parallel_system(&self, i: usize) -> PlSystem {
         let m = self.dim();
         let a1 = DVector::from_column_slice(self.direction(i));
-        PlSystem {
-            a: DMatrix::zeros(m, m),
-            b: a1 * self.parallel_speed(i),
-        }
+        PlSystem { a: DMatrix::zeros(m, m), b: a1 * self.parallel_speed(i) }
     }
 
     /// The orthogonal system of segment `i` (3.27) in the closed form
@@ -38,9 +35,7 @@ impl PlField {
         let m = self.dim();
         let a1 = DVector::from_column_slice(self.direction(i));
         let a = -(DMatrix::identity(m, m) - &a1 * a1.transpose()) * self.kappa()[i];
-        let pm = (DVector::from_column_slice(self.point(i))
-            + DVector::from_column_slice(self.point(i + 1)))
-            * 0.5;
+        let pm = (DVector::from_column_slice(self.point(i)) + DVector::from_column_slice(self.point(i + 1))) * 0.5;
         let b = -(&a * pm);
         PlSystem { a, b }
     }

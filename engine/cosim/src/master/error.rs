@@ -38,7 +38,9 @@ pub enum RunError {
     },
     /// A unit discarded a step ([`crate::StepOutcome::Discard`]) under a fixed-step
     /// algorithm, which cannot retry.
-    #[error("unit '{unit}' discarded the step from {at}; the {algorithm} algorithm cannot retry a step (use algorithm = \"variable\" with units that can save state)")]
+    #[error(
+        "unit '{unit}' discarded the step from {at}; the {algorithm} algorithm cannot retry a step (use algorithm = \"variable\" with units that can save state)"
+    )]
     Discarded {
         /// The unit's instance name.
         unit: String,
@@ -48,7 +50,9 @@ pub enum RunError {
         algorithm: &'static str,
     },
     /// The variable-step algorithm rejected a step of `min_step` or less.
-    #[error("the variable-step algorithm needed a step below min_step = {min} at t = {at} (coupling error {ratio:.3e} times the tolerance)")]
+    #[error(
+        "the variable-step algorithm needed a step below min_step = {min} at t = {at} (coupling error {ratio:.3e} times the tolerance)"
+    )]
     StepTooSmall {
         /// The start of the rejected step.
         at: Time,

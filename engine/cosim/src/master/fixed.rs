@@ -55,11 +55,7 @@ impl Master {
             if let Err(e) = self.lanes.write(u, unit) {
                 return Err(self.unit_error(u, "set inputs", t, e));
             }
-            let started = if gauss_seidel {
-                self.units[u].unit.do_step(t, dt).map(Some)
-            } else {
-                self.units[u].unit.start_step(t, dt)
-            };
+            let started = if gauss_seidel { self.units[u].unit.do_step(t, dt).map(Some) } else { self.units[u].unit.start_step(t, dt) };
             self.scratch.outcomes[u] = started.map_err(|e| self.unit_error(u, "do_step", t, e))?;
             if gauss_seidel {
                 if let Some(end) = self.take_outcome(u, t, dt)? {
@@ -105,11 +101,7 @@ impl Master {
     }
 
     fn unit_dt(&self, u: usize, t: Time, h: u64, multirate: bool) -> Duration {
-        if multirate && self.units[u].step != self.base_step {
-            Duration(self.units[u].step.0.min(self.stop.0 - t.0))
-        } else {
-            Duration(h)
-        }
+        if multirate && self.units[u].step != self.base_step { Duration(self.units[u].step.0.min(self.stop.0 - t.0)) } else { Duration(h) }
     }
 
     /// Records how unit `u`'s step ended in `reached`; `Some` ends the sweep (discard).

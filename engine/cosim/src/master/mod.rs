@@ -210,12 +210,8 @@ impl Master {
     /// Enters and exits initialization: parameters are already in the units; outputs are
     /// propagated once in sweep order so that initial inputs are consistent.
     pub fn initialize(&mut self) -> Result<(), RunError> {
-        let config = InitConfig {
-            start: self.start,
-            stop: Some(self.stop),
-            tolerance: self.tolerance,
-            early_return_allowed: self.early_return,
-        };
+        let config =
+            InitConfig { start: self.start, stop: Some(self.stop), tolerance: self.tolerance, early_return_allowed: self.early_return };
         self.now = self.start;
         for u in 0..self.units.len() {
             self.units[u].unit.enter_initialization(&config).map_err(|e| self.unit_error(u, "enter_initialization", self.start, e))?;

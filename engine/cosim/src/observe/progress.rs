@@ -37,8 +37,7 @@ impl Progress {
             None if self.started.elapsed().as_secs_f64() >= 1.0 => {
                 let bar = ProgressBar::with_draw_target(Some(1000), ProgressDrawTarget::stderr());
                 bar.set_style(
-                    ProgressStyle::with_template("{bar:40.cyan/blue} {percent:>3}% sim time {msg} eta {eta}")
-                        .expect("static template"),
+                    ProgressStyle::with_template("{bar:40.cyan/blue} {percent:>3}% sim time {msg} eta {eta}").expect("static template"),
                 );
                 bar.set_position(done * 1000 / total);
                 self.bar = Some(bar);

@@ -44,9 +44,7 @@ impl CsvRecorder {
             std::fs::create_dir_all(dir)?;
         }
         let mut out = BufWriter::new(File::create(path)?);
-        let header: Vec<String> = std::iter::once("time [s]".to_string())
-            .chain(columns.iter().map(|c| csv_field(&c.header)))
-            .collect();
+        let header: Vec<String> = std::iter::once("time [s]".to_string()).chain(columns.iter().map(|c| csv_field(&c.header))).collect();
         writeln!(out, "{}", header.join(","))?;
         out.flush()?;
         Ok(CsvRecorder {

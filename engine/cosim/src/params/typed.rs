@@ -297,11 +297,9 @@ impl DeError {
     /// The [`ParamError`], naming `key` (with the value `shown`) where serde did not.
     fn keyed(self, key: &str, shown: &ParamValue) -> DeError {
         match self {
-            DeError::Keyless { value, reason } => DeError::Param(ParamError::Invalid {
-                key: key.into(),
-                value: value.unwrap_or_else(|| show(shown)),
-                reason,
-            }),
+            DeError::Keyless { value, reason } => {
+                DeError::Param(ParamError::Invalid { key: key.into(), value: value.unwrap_or_else(|| show(shown)), reason })
+            }
             e => e,
         }
     }
@@ -445,7 +443,9 @@ impl ValueDe<'_> {
     }
     fn count(&self) -> Result<u64, DeError> {
         let i = self.integer()?;
-        u64::try_from(i).map_err(|_| if self.in_array { self.invalid("must be >= 0") } else { DeError::Param(ParamError::invalid(self.key, i, "must be >= 0")) })
+        u64::try_from(i).map_err(|_| {
+            if self.in_array { self.invalid("must be >= 0") } else { DeError::Param(ParamError::invalid(self.key, i, "must be >= 0")) }
+        })
     }
     fn text(&self) -> Result<&str, DeError> {
         match self.value {
@@ -527,7 +527,11 @@ impl<'de> de::Deserializer<'de> for ValueDe<'_> {
         let path = self.base_dir.join(s);
         match path.to_str() {
             Some(p) => visitor.visit_str(p),
-            None => Err(DeError::Param(ParamError::invalid(self.key, format!("\"{}\"", path.display()), "the resolved path is not valid UTF-8"))),
+            None => Err(DeError::Param(ParamError::invalid(
+                self.key,
+                format!("\"{}\"", path.display()),
+                "the resolved path is not valid UTF-8",
+            ))),
         }
     }
     /// An array; a single value is an array of one (as [`Params::f64_vec_or`]).
@@ -544,13 +548,23 @@ impl<'de> de::Deserializer<'de> for ValueDe<'_> {
     fn deserialize_tuple_struct<V: Visitor<'de>>(self, _name: &'static str, _len: usize, visitor: V) -> Result<V::Value, DeError> {
         self.deserialize_seq(visitor)
     }
-    fn deserialize_enum<V: Visitor<'de>>(self, _name: &'static str, _variants: &'static [&'static str], visitor: V) -> Result<V::Value, DeError> {
+    fn deserialize_enum<V: Visitor<'de>>(
+        self,
+        _name: &'static str,
+        _variants: &'static [&'static str],
+        visitor: V,
+    ) -> Result<V::Value, DeError> {
         visitor.visit_enum(self.text()?.into_deserializer())
     }
     fn deserialize_map<V: Visitor<'de>>(self, _visitor: V) -> Result<V::Value, DeError> {
         Err(self.wrong("a table"))
     }
-    fn deserialize_struct<V: Visitor<'de>>(self, _name: &'static str, _fields: &'static [&'static str], _visitor: V) -> Result<V::Value, DeError> {
+    fn deserialize_struct<V: Visitor<'de>>(
+        self,
+        _name: &'static str,
+        _fields: &'static [&'static str],
+        _visitor: V,
+    ) -> Result<V::Value, DeError> {
         Err(self.wrong("a table"))
     }
     fn deserialize_ignored_any<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, DeError> {
@@ -571,7 +585,9 @@ impl<'de> SeqAccess<'de> for SeqAcc<'_> {
     fn next_element_seed<S: DeserializeSeed<'de>>(&mut self, seed: S) -> Result<Option<S::Value>, DeError> {
         match self.items.next() {
             None => Ok(None),
-            Some(value) => seed.deserialize(ValueDe { key: self.key, value, whole: self.whole, base_dir: self.base_dir, in_array: true }).map(Some),
+            Some(value) => {
+                seed.deserialize(ValueDe { key: self.key, value, whole: self.whole, base_dir: self.base_dir, in_array: true }).map(Some)
+            }
         }
     }
     fn size_hint(&self) -> Option<usize> {
@@ -683,7 +699,12 @@ impl<'de> de::Deserializer<'de> for Probe {
     fn deserialize_tuple<V: Visitor<'de>>(self, _len: usize, visitor: V) -> Result<V::Value, Found> {
         self.deserialize_seq(visitor)
     }
-    fn deserialize_enum<V: Visitor<'de>>(self, _name: &'static str, variants: &'static [&'static str], _visitor: V) -> Result<V::Value, Found> {
+    fn deserialize_enum<V: Visitor<'de>>(
+        self,
+        _name: &'static str,
+        variants: &'static [&'static str],
+        _visitor: V,
+    ) -> Result<V::Value, Found> {
         found(&format!("one of: {}", variants.join(", ")))
     }
     serde::forward_to_deserialize_any! {
@@ -784,7 +805,10 @@ mod tests {
         assert_eq!((row("lengths").ty, row("lengths").default), ("array of numbers".into(), ParamDefault::Value("[0.1, 0.05]")));
         assert_eq!((row("extra").ty, row("extra").default), ("file path".into(), ParamDefault::Optional));
         let t = table(&docs);
-        assert!(t.starts_with("| key | type | default | meaning |\n|---|---|---|---|\n| `file` | file path | required | a file |\n"), "{t}");
+        assert!(
+            t.starts_with("| key | type | default | meaning |\n|---|---|---|---|\n| `file` | file path | required | a file |\n"),
+            "{t}"
+        );
         assert!(t.contains("| `mode` | one of: fast, exact | `\"fast\"` | a mode |"), "{t}");
     }
 }

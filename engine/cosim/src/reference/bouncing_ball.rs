@@ -54,8 +54,7 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     let h = b.var(VarSpec::output("h", VarType::F64).start_f64(h0).unit("m").describe("height"));
     let v = b.var(VarSpec::output("v", VarType::F64).start_f64(v0).unit("m/s").describe("vertical velocity"));
     let impacts = b.var(VarSpec::output("impacts", VarType::I64).describe("number of impacts so far"));
-    let last_impact =
-        b.var(VarSpec::output("last_impact", VarType::F64).start_f64(-1.0).unit("s").describe("time of the latest impact"));
+    let last_impact = b.var(VarSpec::output("last_impact", VarType::F64).start_f64(-1.0).unit("s").describe("time of the latest impact"));
     let desc = b.build();
     let store = VarStore::new(&desc);
     Ok(Box::new(BouncingBall { desc, store, g, e, v_rest, early_return: false, h, v, impacts, last_impact }))

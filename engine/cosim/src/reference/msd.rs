@@ -22,12 +22,8 @@ use crate::{forward_to_store, store_lifecycle};
 pub const SUMMARY_MASS: &str = "mass m1 on spring k1 / damper c1 to the wall, driven by the coupling force F";
 pub const SUMMARY_COUPLED: &str = "mass m2 on spring k2 / damper c2, coupled to mass 1 by kc / cc; outputs the coupling force";
 
-const CAPS: Capabilities = Capabilities {
-    can_get_and_set_state: true,
-    can_serialize_state: true,
-    can_handle_variable_step_size: true,
-    can_return_early: false,
-};
+const CAPS: Capabilities =
+    Capabilities { can_get_and_set_state: true, can_serialize_state: true, can_handle_variable_step_size: true, can_return_early: false };
 
 /// One RK4 step of `x'' = a(x, v)` for the state (x, v).
 fn rk4(x: f64, v: f64, h: f64, a: impl Fn(f64, f64) -> f64) -> (f64, f64) {
@@ -126,12 +122,7 @@ pub fn build_coupled(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     let cc = b.var(VarSpec::parameter("cc", VarType::F64).start_f64(cc).unit("N.s/m").variability(Variability::Tunable));
     let x_in = b.var(VarSpec::input("x_in", VarType::F64).start_f64(0.0).unit("m").describe("position of mass 1"));
     let v_in = b.var(VarSpec::input("v_in", VarType::F64).start_f64(0.0).unit("m/s").describe("velocity of mass 1"));
-    let f_out = b.var(
-        VarSpec::output("F", VarType::F64)
-            .unit("N")
-            .describe("coupling force on mass 1")
-            .depends_on(&[x_in, v_in]),
-    );
+    let f_out = b.var(VarSpec::output("F", VarType::F64).unit("N").describe("coupling force on mass 1").depends_on(&[x_in, v_in]));
     let x = b.var(VarSpec::output("x", VarType::F64).start_f64(x0).unit("m"));
     let v = b.var(VarSpec::output("v", VarType::F64).start_f64(v0).unit("m/s"));
     let desc = b.build();

@@ -180,7 +180,10 @@ impl Builder<'_> {
             let kind_name = if remote { &REMOTE_KIND.to_string() } else { us.kind.get_ref() };
             let Some(kind) = registry.get(kind_name) else {
                 if remote {
-                    self.problem(span.clone(), V::Setup { unit: name.clone(), message: "the unit is remote, but this build has no transport".into() });
+                    self.problem(
+                        span.clone(),
+                        V::Setup { unit: name.clone(), message: "the unit is remote, but this build has no transport".into() },
+                    );
                     out.push(inst);
                     continue;
                 }
@@ -229,18 +232,35 @@ impl Builder<'_> {
             let (fv, tv) = (units.var(from), units.var(to));
             let mut ok = true;
             if fv.causality != Causality::Output {
-                self.problem(span.clone(), V::SourceNotOutput { from: from_text.clone(), to: to_text.clone(), causality: fv.causality.with_article() });
+                self.problem(
+                    span.clone(),
+                    V::SourceNotOutput { from: from_text.clone(), to: to_text.clone(), causality: fv.causality.with_article() },
+                );
                 ok = false;
             }
             if tv.causality != Causality::Input {
-                self.problem(span.clone(), V::TargetNotInput { from: from_text.clone(), to: to_text.clone(), causality: tv.causality.with_article() });
+                self.problem(
+                    span.clone(),
+                    V::TargetNotInput { from: from_text.clone(), to: to_text.clone(), causality: tv.causality.with_article() },
+                );
                 ok = false;
             }
             if fv.ty != tv.ty {
-                self.problem(span.clone(), V::TypeMismatch { from: from_text.clone(), to: to_text.clone(), from_ty: fv.ty.to_string(), to_ty: tv.ty.to_string() });
+                self.problem(
+                    span.clone(),
+                    V::TypeMismatch { from: from_text.clone(), to: to_text.clone(), from_ty: fv.ty.to_string(), to_ty: tv.ty.to_string() },
+                );
                 ok = false;
             } else if units.len(from) != units.len(to) {
-                self.problem(span.clone(), V::DimensionMismatch { from: from_text.clone(), to: to_text.clone(), from_shape: units.shape(from), to_shape: units.shape(to) });
+                self.problem(
+                    span.clone(),
+                    V::DimensionMismatch {
+                        from: from_text.clone(),
+                        to: to_text.clone(),
+                        from_shape: units.shape(from),
+                        to_shape: units.shape(to),
+                    },
+                );
                 ok = false;
             }
             let scale = match (c.gain, c.offset) {
@@ -287,7 +307,11 @@ impl Builder<'_> {
             let bad = |reason: String| V::BadEvent { time: format_secs(time) + " s", target: text.clone(), reason };
             let tunable = v.causality == Causality::Parameter && v.variability == crate::variable::Variability::Tunable;
             if v.causality != Causality::Input && !tunable {
-                let what = if v.causality == Causality::Parameter { "a fixed parameter".to_string() } else { v.causality.with_article().to_string() };
+                let what = if v.causality == Causality::Parameter {
+                    "a fixed parameter".to_string()
+                } else {
+                    v.causality.with_article().to_string()
+                };
                 self.problem(span, bad(format!("it is {what}; events set inputs and tunable parameters")));
                 continue;
             }
@@ -330,12 +354,11 @@ impl Builder<'_> {
                 })
             })
             .collect();
-        let edges: Vec<Edge> = links.iter().map(|l| Edge { src_unit: l.from.unit, src_var: l.from.var, dst_unit: l.to.unit, dst_var: l.to.var }).collect();
+        let edges: Vec<Edge> =
+            links.iter().map(|l| Edge { src_unit: l.from.unit, src_var: l.from.var, dst_unit: l.to.unit, dst_var: l.to.var }).collect();
         if let Some(cycle) = graph::find_algebraic_loop(counts.len(), &counts, &ft, &edges) {
-            let names: Vec<String> = cycle
-                .iter()
-                .map(|&(u, v)| format!("{}.{}", units.names[u], units.descs[u].expect("in graph").variables[v].name))
-                .collect();
+            let names: Vec<String> =
+                cycle.iter().map(|&(u, v)| format!("{}.{}", units.names[u], units.descs[u].expect("in graph").variables[v].name)).collect();
             self.problem(None, V::AlgebraicLoop { cycle: names.join(" -> ") });
         }
     }
@@ -373,7 +396,12 @@ impl Builder<'_> {
             AlgorithmName::Jacobi => Algorithm::Jacobi,
             AlgorithmName::GaussSeidel => Algorithm::GaussSeidel,
             AlgorithmName::Variable => {
-                let vs = file.system.variable.clone().unwrap_or(file::VariableSection { rtol: None, atol: None, min_step: None, max_step: None });
+                let vs = file.system.variable.clone().unwrap_or(file::VariableSection {
+                    rtol: None,
+                    atol: None,
+                    min_step: None,
+                    max_step: None,
+                });
                 let rtol = vs.rtol.unwrap_or(1e-4);
                 let atol = vs.atol.unwrap_or(1e-8);
                 for (field, v) in [("variable.rtol", rtol), ("variable.atol", atol)] {
@@ -387,10 +415,16 @@ impl Builder<'_> {
                 for u in units {
                     let Some(d) = &u.desc else { continue };
                     if !d.capabilities.can_get_and_set_state {
-                        self.problem(None, V::MissingCapability { unit: u.name.clone(), needed: "save and restore its state", algorithm: "variable" });
+                        self.problem(
+                            None,
+                            V::MissingCapability { unit: u.name.clone(), needed: "save and restore its state", algorithm: "variable" },
+                        );
                     }
                     if !d.capabilities.can_handle_variable_step_size {
-                        self.problem(None, V::MissingCapability { unit: u.name.clone(), needed: "take variable step sizes", algorithm: "variable" });
+                        self.problem(
+                            None,
+                            V::MissingCapability { unit: u.name.clone(), needed: "take variable step sizes", algorithm: "variable" },
+                        );
                     }
                     if u.step.is_some() {
                         self.problem(None, V::MultiRateUnsupported { unit: u.name.clone(), algorithm: "variable" });
@@ -408,29 +442,38 @@ impl Builder<'_> {
         let early: Vec<&Instance> = units.iter().filter(|u| u.desc.as_ref().is_some_and(|d| d.capabilities.can_return_early)).collect();
         let Some(first) = early.first() else { return };
         if let Some(multi) = units.iter().find(|u| u.step.is_some_and(|s| Some(s) != base)) {
-            self.problem(None, V::EarlyReturnUnsupported {
-                unit: first.name.clone(),
-                reason: format!("one step for all units, but '{}' has its own step", multi.name),
-                fix: "remove the unit steps",
-            });
+            self.problem(
+                None,
+                V::EarlyReturnUnsupported {
+                    unit: first.name.clone(),
+                    reason: format!("one step for all units, but '{}' has its own step", multi.name),
+                    fix: "remove the unit steps",
+                },
+            );
         }
         // An early return shortens the communication step of every unit (FMI
         // canHandleVariableCommunicationStepSize).
         if let Some(fixed) = units.iter().find(|u| u.desc.as_ref().is_some_and(|d| !d.capabilities.can_handle_variable_step_size)) {
-            self.problem(None, V::EarlyReturnUnsupported {
-                unit: first.name.clone(),
-                reason: format!("every unit to take a shortened step, and '{}' cannot vary its communication step size", fixed.name),
-                fix: "use units that can handle variable communication step sizes",
-            });
+            self.problem(
+                None,
+                V::EarlyReturnUnsupported {
+                    unit: first.name.clone(),
+                    reason: format!("every unit to take a shortened step, and '{}' cannot vary its communication step size", fixed.name),
+                    fix: "use units that can handle variable communication step sizes",
+                },
+            );
         }
         if units.len() > 1
             && let Some(stuck) = units.iter().find(|u| u.desc.as_ref().is_some_and(|d| !d.capabilities.can_get_and_set_state))
         {
-            self.problem(None, V::EarlyReturnUnsupported {
-                unit: first.name.clone(),
-                reason: format!("every unit to roll back, and '{}' cannot save its state", stuck.name),
-                fix: "use units that can get/set state",
-            });
+            self.problem(
+                None,
+                V::EarlyReturnUnsupported {
+                    unit: first.name.clone(),
+                    reason: format!("every unit to roll back, and '{}' cannot save its state", stuck.name),
+                    fix: "use units that can get/set state",
+                },
+            );
         }
     }
 
@@ -442,7 +485,9 @@ impl Builder<'_> {
                 match units.names.iter().position(|u| u == entry) {
                     Some(i) if order.contains(&i) => self.problem(None, V::BadOrder { reason: format!("'{entry}' is listed twice") }),
                     Some(i) => order.push(i),
-                    None => self.problem(None, V::BadOrder { reason: format!("no unit named '{entry}'; units: {}", units.names.join(", ")) }),
+                    None => {
+                        self.problem(None, V::BadOrder { reason: format!("no unit named '{entry}'; units: {}", units.names.join(", ")) })
+                    }
                 }
             }
             if let Some(missing) = (0..n).find(|i| !order.contains(i)) {
@@ -453,7 +498,8 @@ impl Builder<'_> {
         if name == AlgorithmName::Jacobi {
             return (0..n).collect();
         }
-        let edges: Vec<Edge> = links.iter().map(|l| Edge { src_unit: l.from.unit, src_var: l.from.var, dst_unit: l.to.unit, dst_var: l.to.var }).collect();
+        let edges: Vec<Edge> =
+            links.iter().map(|l| Edge { src_unit: l.from.unit, src_var: l.from.var, dst_unit: l.to.unit, dst_var: l.to.var }).collect();
         graph::gauss_seidel_order(n, &edges, |u, input| {
             units.descs[u].is_some_and(|d| d.variables.iter().any(|v| v.depends_on.iter().any(|r| r.0 as usize == input)))
         })
@@ -500,7 +546,6 @@ pub fn instantiate_unit(path: &Path, registry: &Registry, unit: &str) -> Result<
     }
 }
 
-
 /// Converts an event's TOML value to the target's type and length (a scalar fills arrays).
 fn event_value(v: &ParamValue, ty: VarType, len: usize) -> Result<Value, String> {
     let items: Vec<&ParamValue> = match v {
@@ -522,9 +567,15 @@ fn event_value(v: &ParamValue, ty: VarType, len: usize) -> Result<Value, String>
                 })
                 .collect::<Result<_, _>>()?,
         ),
-        VarType::I64 => Value::I64(items.iter().map(|x| if let ParamValue::Int(i) = x { Ok(*i) } else { Err(mismatch()) }).collect::<Result<_, _>>()?),
-        VarType::Bool => Value::Bool(items.iter().map(|x| if let ParamValue::Bool(b) = x { Ok(*b) } else { Err(mismatch()) }).collect::<Result<_, _>>()?),
-        VarType::Str => Value::Str(items.iter().map(|x| if let ParamValue::Str(s) = x { Ok(s.clone()) } else { Err(mismatch()) }).collect::<Result<_, _>>()?),
+        VarType::I64 => {
+            Value::I64(items.iter().map(|x| if let ParamValue::Int(i) = x { Ok(*i) } else { Err(mismatch()) }).collect::<Result<_, _>>()?)
+        }
+        VarType::Bool => {
+            Value::Bool(items.iter().map(|x| if let ParamValue::Bool(b) = x { Ok(*b) } else { Err(mismatch()) }).collect::<Result<_, _>>()?)
+        }
+        VarType::Str => Value::Str(
+            items.iter().map(|x| if let ParamValue::Str(s) = x { Ok(s.clone()) } else { Err(mismatch()) }).collect::<Result<_, _>>()?,
+        ),
         VarType::Bytes => return Err("events cannot set bytes variables".into()),
     })
 }

@@ -92,9 +92,8 @@ pub fn gauss_seidel_order(unit_count: usize, edges: &[Edge], feeds_through: impl
     let mut placed = vec![false; unit_count];
     let mut order = Vec::with_capacity(unit_count);
     while order.len() < unit_count {
-        let pending_hard = |u: usize| {
-            edges.iter().any(|e| e.dst_unit == u && !placed[e.src_unit] && e.src_unit != u && feeds_through(u, e.dst_var))
-        };
+        let pending_hard =
+            |u: usize| edges.iter().any(|e| e.dst_unit == u && !placed[e.src_unit] && e.src_unit != u && feeds_through(u, e.dst_var));
         let pending_soft = |u: usize| edges.iter().filter(|e| e.dst_unit == u && !placed[e.src_unit] && e.src_unit != u).count();
         let candidates: Vec<usize> = (0..unit_count).filter(|&u| !placed[u] && !pending_hard(u)).collect();
         let pool = if candidates.is_empty() { (0..unit_count).filter(|&u| !placed[u]).collect() } else { candidates };

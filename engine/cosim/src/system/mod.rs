@@ -9,9 +9,9 @@
 mod build;
 pub mod error;
 pub mod file;
-pub mod overrides;
 mod graph;
 mod layout;
+pub mod overrides;
 pub mod reference;
 pub(crate) mod resolve;
 

@@ -31,10 +31,9 @@ impl Units<'_> {
     /// `Ok(None)` when the unit exists but could not be instantiated.
     pub fn resolve(&self, text: &str) -> Result<Option<Target>, ValidationError> {
         let r = reference::parse(text).map_err(|reason| ValidationError::BadReference { reference: text.into(), reason })?;
-        let variable = r.variable.ok_or(ValidationError::BadReference {
-            reference: text.into(),
-            reason: "a wildcard 'unit.*' is allowed only in recorders",
-        })?;
+        let variable = r
+            .variable
+            .ok_or(ValidationError::BadReference { reference: text.into(), reason: "a wildcard 'unit.*' is allowed only in recorders" })?;
         self.resolve_parts(text, r.unit, variable, r.index)
     }
 

@@ -67,10 +67,22 @@ impl Msd {
     pub fn matrix(&self) -> nalgebra::Matrix4<f64> {
         let Msd { m1, k1, c1, m2, k2, c2, kc, cc } = *self;
         nalgebra::Matrix4::new(
-            0.0, 1.0, 0.0, 0.0,
-            (-k1 - kc) / m1, (-c1 - cc) / m1, kc / m1, cc / m1,
-            0.0, 0.0, 0.0, 1.0,
-            kc / m2, cc / m2, (-k2 - kc) / m2, (-c2 - cc) / m2,
+            0.0,
+            1.0,
+            0.0,
+            0.0,
+            (-k1 - kc) / m1,
+            (-c1 - cc) / m1,
+            kc / m1,
+            cc / m1,
+            0.0,
+            0.0,
+            0.0,
+            1.0,
+            kc / m2,
+            cc / m2,
+            (-k2 - kc) / m2,
+            (-c2 - cc) / m2,
         )
     }
     /// The exact state at time t from z0.

@@ -38,7 +38,8 @@ type Set<T> = unsafe extern "C" fn(Component, *const u32, usize, *const T) -> St
 pub struct Api {
     pub library: PathBuf,
     pub get_version: unsafe extern "C" fn() -> *const c_char,
-    pub instantiate: unsafe extern "C" fn(*const c_char, c_int, *const c_char, *const c_char, *const CallbackFunctions, c_int, c_int) -> Component,
+    pub instantiate:
+        unsafe extern "C" fn(*const c_char, c_int, *const c_char, *const c_char, *const CallbackFunctions, c_int, c_int) -> Component,
     pub free_instance: unsafe extern "C" fn(Component),
     pub setup_experiment: unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> Status,
     pub enter_initialization_mode: unsafe extern "C" fn(Component) -> Status,

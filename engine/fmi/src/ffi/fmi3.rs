@@ -90,8 +90,6 @@ pub struct Api {
     _lib: libloading::Library,
 }
 
-
-
 /// FMI 3.0's state functions and capability flags.
 pub static STATE_NAMES: StateNames = StateNames {
     get: "fmi3GetFMUState",

@@ -51,7 +51,12 @@ pub(crate) fn state_api(
     // SAFETY: each name is resolved with its standard signature (see StateApi).
     unsafe {
         let state = if with_state {
-            Some(StateApi { get: resolve(lib, path, names.get)?, set: resolve(lib, path, names.set)?, free: resolve(lib, path, names.free)?, names })
+            Some(StateApi {
+                get: resolve(lib, path, names.get)?,
+                set: resolve(lib, path, names.set)?,
+                free: resolve(lib, path, names.free)?,
+                names,
+            })
         } else {
             None
         };
@@ -77,9 +82,11 @@ pub(crate) unsafe fn resolve<T: Copy>(lib: &libloading::Library, path: &Path, na
     symbol.extend_from_slice(name.as_bytes());
     symbol.push(0);
     // SAFETY: the caller guarantees that T is the function's C signature.
-    unsafe { lib.get::<T>(&symbol) }
-        .map(|s| *s)
-        .map_err(|_| FmiError::MissingFunction { archive: None, library: path.to_path_buf(), function: name.to_string() })
+    unsafe { lib.get::<T>(&symbol) }.map(|s| *s).map_err(|_| FmiError::MissingFunction {
+        archive: None,
+        library: path.to_path_buf(),
+        function: name.to_string(),
+    })
 }
 
 /// Loads a shared library. A library that expects a Python host (see [`python_host`]) is
@@ -91,7 +98,11 @@ pub(crate) fn open(path: &Path) -> Result<libloading::Library, FmiError> {
         Err(source) if python_host::needs_python(&source.to_string()) => {
             python_host::ensure().map_err(|reason| FmiError::PythonHost { archive: None, library: path.to_path_buf(), reason })?;
             // SAFETY: as above.
-            unsafe { libloading::Library::new(path) }.map_err(|source| FmiError::Load { archive: None, library: path.to_path_buf(), source })
+            unsafe { libloading::Library::new(path) }.map_err(|source| FmiError::Load {
+                archive: None,
+                library: path.to_path_buf(),
+                source,
+            })
         }
         Err(source) => Err(FmiError::Load { archive: None, library: path.to_path_buf(), source }),
     }

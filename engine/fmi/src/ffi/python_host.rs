@@ -36,13 +36,16 @@ fn load() -> Result<(), String> {
     let mut lines = text.lines();
     let (lib, home, path) = (lines.next().unwrap_or(""), lines.next().unwrap_or(""), lines.next().unwrap_or(""));
     if !lib.ends_with(".so") && !lib.contains(".so.") {
-        return Err(format!("the FMU needs a Python host, and '{python}' has no shared libpython ({lib:?}); use a Python built with --enable-shared (MIMIC_PYTHON)"));
+        return Err(format!(
+            "the FMU needs a Python host, and '{python}' has no shared libpython ({lib:?}); use a Python built with --enable-shared (MIMIC_PYTHON)"
+        ));
     }
     // SAFETY: loading libpython runs no Python code; RTLD_GLOBAL makes its symbols visible
     // to the FMU library loaded next. The handle is leaked on purpose: the interpreter lives
     // as long as the process.
-    let handle = unsafe { libloading::os::unix::Library::open(Some(lib), libloading::os::unix::RTLD_NOW | libloading::os::unix::RTLD_GLOBAL) }
-        .map_err(|e| format!("the FMU needs a Python host, and {lib} cannot be loaded: {e}"))?;
+    let handle =
+        unsafe { libloading::os::unix::Library::open(Some(lib), libloading::os::unix::RTLD_NOW | libloading::os::unix::RTLD_GLOBAL) }
+            .map_err(|e| format!("the FMU needs a Python host, and {lib} cannot be loaded: {e}"))?;
     std::mem::forget(handle);
     for (key, value) in [("PYTHONHOME", home), ("PYTHONPATH", path)] {
         if std::env::var_os(key).is_none() && !value.is_empty() {

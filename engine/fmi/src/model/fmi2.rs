@@ -12,10 +12,7 @@ pub(super) fn parse(ctx: &Ctx, root: Node) -> Result<FmuModel, FmiError> {
         return Err(FmiError::NotCoSimulation { archive: ctx.archive.to_path_buf(), found: found.into() });
     };
     let cosim = CoSimulation {
-        model_identifier: cs
-            .attribute("modelIdentifier")
-            .ok_or_else(|| ctx.err("<CoSimulation> has no modelIdentifier"))?
-            .to_string(),
+        model_identifier: cs.attribute("modelIdentifier").ok_or_else(|| ctx.err("<CoSimulation> has no modelIdentifier"))?.to_string(),
         can_handle_variable_step_size: flag(cs, "canHandleVariableCommunicationStepSize"),
         can_get_and_set_state: flag(cs, "canGetAndSetFMUstate"),
         can_serialize_state: flag(cs, "canSerializeFMUstate"),
@@ -115,8 +112,7 @@ fn scalar_variable(ctx: &Ctx, sv: Node, units: &std::collections::HashMap<String
         Some(s) if ty == FmiType::String => Some(Value::Str(vec![s.clone()])),
         Some(s) => Some(parse_start(ctx, &name, ty, s)?),
     };
-    let unit =
-        tnode.attribute("unit").map(str::to_string).or_else(|| tnode.attribute("declaredType").and_then(|t| units.get(t).cloned()));
+    let unit = tnode.attribute("unit").map(str::to_string).or_else(|| tnode.attribute("declaredType").and_then(|t| units.get(t).cloned()));
     Ok(Some(FmuVariable {
         name,
         vr,

@@ -18,10 +18,7 @@ pub(super) fn parse(ctx: &Ctx, root: Node) -> Result<FmuModel, FmiError> {
         return Err(FmiError::NotCoSimulation { archive: ctx.archive.to_path_buf(), found });
     };
     let cosim = CoSimulation {
-        model_identifier: cs
-            .attribute("modelIdentifier")
-            .ok_or_else(|| ctx.err("<CoSimulation> has no modelIdentifier"))?
-            .to_string(),
+        model_identifier: cs.attribute("modelIdentifier").ok_or_else(|| ctx.err("<CoSimulation> has no modelIdentifier"))?.to_string(),
         can_handle_variable_step_size: flag(cs, "canHandleVariableCommunicationStepSize"),
         can_get_and_set_state: flag(cs, "canGetAndSetFMUState"),
         can_serialize_state: flag(cs, "canSerializeFMUState"),
@@ -55,9 +52,10 @@ pub(super) fn parse(ctx: &Ctx, root: Node) -> Result<FmuModel, FmiError> {
                 Some(list) => Some(
                     list.split_whitespace()
                         .map(|s| {
-                            s.parse::<u32>().ok().and_then(|vr| by_vr.get(&vr).copied()).ok_or_else(|| {
-                                ctx.err(format!("output '{}': dependency \"{s}\" names no variable", variables[i].name))
-                            })
+                            s.parse::<u32>()
+                                .ok()
+                                .and_then(|vr| by_vr.get(&vr).copied())
+                                .ok_or_else(|| ctx.err(format!("output '{}': dependency \"{s}\" names no variable", variables[i].name)))
                         })
                         .collect::<Result<Vec<_>, _>>()?,
                 ),
@@ -70,10 +68,7 @@ pub(super) fn parse(ctx: &Ctx, root: Node) -> Result<FmuModel, FmiError> {
         version: FmiVersion::V3,
         model_name: root.attribute("modelName").unwrap_or_default().to_string(),
         description: root.attribute("description").unwrap_or_default().to_string(),
-        token: root
-            .attribute("instantiationToken")
-            .ok_or_else(|| ctx.err("<fmiModelDescription> has no instantiationToken"))?
-            .to_string(),
+        token: root.attribute("instantiationToken").ok_or_else(|| ctx.err("<fmiModelDescription> has no instantiationToken"))?.to_string(),
         generation_tool: root.attribute("generationTool").map(str::to_string),
         cosim,
         default_experiment: default_experiment(ctx, root)?,
@@ -128,12 +123,8 @@ fn type_of(tag: &str) -> Option<FmiType> {
 }
 
 fn u32_attr(ctx: &Ctx, node: Node, name: &str) -> Result<u32, FmiError> {
-    let text = node
-        .attribute(name)
-        .ok_or_else(|| ctx.err(format!("<{}> has no {name}", node.tag_name().name())))?;
-    text.trim()
-        .parse()
-        .map_err(|_| ctx.err(format!("<{}> {name}=\"{text}\" is not an unsigned integer", node.tag_name().name())))
+    let text = node.attribute(name).ok_or_else(|| ctx.err(format!("<{}> has no {name}", node.tag_name().name())))?;
+    text.trim().parse().map_err(|_| ctx.err(format!("<{}> {name}=\"{text}\" is not an unsigned integer", node.tag_name().name())))
 }
 
 fn variable(ctx: &Ctx, node: Node, units: &HashMap<String, String>) -> Result<Option<FmuVariable>, FmiError> {
@@ -165,10 +156,7 @@ fn variable(ctx: &Ctx, node: Node, units: &HashMap<String, String>) -> Result<Op
         }
         Some(text) => Some(parse_start(ctx, &name, ty, &text.replace('\u{0}', " "))?),
     };
-    let unit = node
-        .attribute("unit")
-        .map(str::to_string)
-        .or_else(|| node.attribute("declaredType").and_then(|t| units.get(t).cloned()));
+    let unit = node.attribute("unit").map(str::to_string).or_else(|| node.attribute("declaredType").and_then(|t| units.get(t).cloned()));
     Ok(Some(FmuVariable {
         name,
         vr,
@@ -199,7 +187,11 @@ fn resolve_dims(ctx: &Ctx, root: Node, variables: &mut [FmuVariable], by_vr: &Ha
         for d in node.children().filter(|c| c.has_tag_name("Dimension")) {
             let name = &variables[i].name;
             if let Some(s) = d.attribute("start") {
-                dims.push(s.trim().parse::<usize>().map_err(|_| ctx.err(format!("variable '{name}': <Dimension start=\"{s}\"> is not a size")))?);
+                dims.push(
+                    s.trim()
+                        .parse::<usize>()
+                        .map_err(|_| ctx.err(format!("variable '{name}': <Dimension start=\"{s}\"> is not a size")))?,
+                );
             } else if let Some(s) = d.attribute("valueReference") {
                 let size = s
                     .trim()
@@ -211,7 +203,9 @@ fn resolve_dims(ctx: &Ctx, root: Node, variables: &mut [FmuVariable], by_vr: &Ha
                         _ => None,
                     })
                     .ok_or_else(|| {
-                        ctx.err(format!("variable '{name}': <Dimension valueReference=\"{s}\"> names no integer structural parameter with a start value"))
+                        ctx.err(format!(
+                            "variable '{name}': <Dimension valueReference=\"{s}\"> names no integer structural parameter with a start value"
+                        ))
                     })?;
                 dims.push(size);
             } else {

@@ -10,7 +10,7 @@ mod tests;
 
 use crate::archive::Extracted;
 use crate::error::FmiError;
-use mimic_cosim::{Causality, Initial, Value, Variability, VarType};
+use mimic_cosim::{Causality, Initial, Value, VarType, Variability};
 
 /// The FMI version of an FMU.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -179,8 +179,11 @@ impl FmuModel {
     pub fn read(fmu: &Extracted) -> Result<FmuModel, FmiError> {
         const FILE: &str = "modelDescription.xml";
         let text = fmu.read_text(FILE)?;
-        let doc = roxmltree::Document::parse(&text)
-            .map_err(|source| FmiError::Xml { archive: fmu.archive.clone(), file: FILE.into(), source })?;
+        let doc = roxmltree::Document::parse(&text).map_err(|source| FmiError::Xml {
+            archive: fmu.archive.clone(),
+            file: FILE.into(),
+            source,
+        })?;
         let root = doc.root_element();
         let ctx = Ctx { archive: &fmu.archive };
         if root.tag_name().name() != "fmiModelDescription" {
@@ -220,11 +223,9 @@ pub(crate) fn flag(node: roxmltree::Node, name: &str) -> bool {
 pub(crate) fn parse_f64_attr(ctx: &Ctx, node: roxmltree::Node, name: &str) -> Result<Option<f64>, FmiError> {
     match node.attribute(name) {
         None => Ok(None),
-        Some(s) => s
-            .trim()
-            .parse::<f64>()
-            .map(Some)
-            .map_err(|_| ctx.err(format!("<{}> {name}=\"{s}\" is not a number", node.tag_name().name()))),
+        Some(s) => {
+            s.trim().parse::<f64>().map(Some).map_err(|_| ctx.err(format!("<{}> {name}=\"{s}\" is not a number", node.tag_name().name())))
+        }
     }
 }
 
@@ -316,8 +317,7 @@ pub fn parse_hex(s: &str) -> Option<Vec<u8>> {
 /// variables in the model (already translated from the FMU's numbering); `None` means the
 /// FMU did not say, and the output depends on every input.
 pub(crate) fn resolve_dependencies(variables: &mut [FmuVariable], deps: Vec<(usize, Option<Vec<usize>>)>) {
-    let inputs: Vec<usize> =
-        variables.iter().enumerate().filter(|(_, v)| v.causality == Causality::Input).map(|(i, _)| i).collect();
+    let inputs: Vec<usize> = variables.iter().enumerate().filter(|(_, v)| v.causality == Causality::Input).map(|(i, _)| i).collect();
     for (out, listed) in deps {
         let on = match listed {
             None => inputs.clone(),

@@ -99,7 +99,9 @@ fn broken_descriptions_name_the_archive_the_file_and_the_variable() {
     let err = |xml: &str| parse(xml).unwrap_err().to_string();
     let e = err("<fmiModelDescription fmiVersion=\"3.0\"");
     assert!(e.contains("test.fmu") && e.contains("modelDescription.xml") && e.contains("not well-formed"), "{e}");
-    let e = err(r#"<fmiModelDescription fmiVersion="3.0" modelName="M" instantiationToken="t"><ModelExchange modelIdentifier="m"/></fmiModelDescription>"#);
+    let e = err(
+        r#"<fmiModelDescription fmiVersion="3.0" modelName="M" instantiationToken="t"><ModelExchange modelIdentifier="m"/></fmiModelDescription>"#,
+    );
     assert!(e.contains("no Co-Simulation interface") && e.contains("ModelExchange"), "{e}");
     let e = err(r#"<fmiModelDescription fmiVersion="1.0"/>"#);
     assert!(e.contains("fmiVersion \"1.0\" is not supported"), "{e}");

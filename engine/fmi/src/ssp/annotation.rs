@@ -17,8 +17,8 @@
 //!
 //! Event values and unit settings are TOML literals (`1.0`, `true`, `"text"`, `[1, 2]`).
 
-use super::xml::{self, MIMIC_NS};
 use super::Report;
+use super::xml::{self, MIMIC_NS};
 use mimic_cosim::ParamValue;
 use mimic_cosim::system::file::TimeSpec;
 use roxmltree::Node;
@@ -87,7 +87,9 @@ pub(crate) fn literal(text: &str) -> Result<ParamValue, String> {
     if text.contains('\n') {
         return Err(format!("\"{text}\" is not a one-line TOML value"));
     }
-    toml::from_str::<One>(&format!("v = {text}")).map(|o| o.v).map_err(|_| format!("\"{text}\" is not a TOML value (1.0, true, \"text\", [1, 2])"))
+    toml::from_str::<One>(&format!("v = {text}"))
+        .map(|o| o.v)
+        .map_err(|_| format!("\"{text}\" is not a TOML value (1.0, true, \"text\", [1, 2])"))
 }
 
 /// The payload element `<mimic:{local}>` of the annotation of type `ty` on `holder`.

@@ -30,7 +30,14 @@ pub(crate) struct ConnOut {
 /// The whole file. `header` and `warnings` become comments at the top; `record_all` (file,
 /// units) adds a recorder of every output of those units when the annotation lists no
 /// recorders of its own.
-pub(crate) fn toml(header: &[String], warnings: &[String], s: &Settings, units: &[UnitOut], conns: &[ConnOut], record_all: Option<(String, Vec<String>)>) -> String {
+pub(crate) fn toml(
+    header: &[String],
+    warnings: &[String],
+    s: &Settings,
+    units: &[UnitOut],
+    conns: &[ConnOut],
+    record_all: Option<(String, Vec<String>)>,
+) -> String {
     let mut t = String::new();
     for h in header {
         let _ = writeln!(t, "# {h}");

@@ -4,13 +4,13 @@
 //! gives one mimic connection, or a system connector that only a parameter drives, which
 //! gives the component a start value.
 
+use super::Report;
 use super::params::{self, Bound};
 use super::resolve::{Child, Tree};
 use super::ssd::{Connection, SSD_FILE};
 use super::ssv::Param;
 use super::validate::{self, End, Role};
 use super::xml::Transform;
-use super::Report;
 use mimic_cosim::VarType;
 use std::collections::BTreeMap;
 
@@ -109,7 +109,15 @@ pub(crate) fn connect(tree: &Tree, bound: &mut Bound, rep: &mut Report) -> Vec<C
                 if let Some(k) = si.kind.as_deref().filter(|k| *k != "output") {
                     rep.err(SSD_FILE, &first.conn.tag, format!("'{}' is {}; mimic connections start at outputs", si.label, article(k)));
                 } else if let Some(k) = di.kind.as_deref().filter(|k| *k != "input") {
-                    rep.err(SSD_FILE, &first.conn.tag, format!("'{}' is {}; mimic connections end at inputs (parameters take values from parameter bindings)", di.label, article(k)));
+                    rep.err(
+                        SSD_FILE,
+                        &first.conn.tag,
+                        format!(
+                            "'{}' is {}; mimic connections end at inputs (parameters take values from parameter bindings)",
+                            di.label,
+                            article(k)
+                        ),
+                    );
                 } else {
                     out.push(Conn { from: (*sl, svar.clone()), to: (*l, var.clone()), gain: f, offset: o });
                 }
@@ -126,7 +134,11 @@ pub(crate) fn connect(tree: &Tree, bound: &mut Bound, rep: &mut Report) -> Vec<C
                         Err(msg) => rep.err(SSD_FILE, &first.conn.tag, format!("the value bound to the system connector: {msg}")),
                     }
                 }
-                None => rep.warn(SSD_FILE, &first.conn.tag, format!("'{dlabel}' is connected only to system connectors that nothing drives; it keeps its start value")),
+                None => rep.warn(
+                    SSD_FILE,
+                    &first.conn.tag,
+                    format!("'{dlabel}' is connected only to system connectors that nothing drives; it keeps its start value"),
+                ),
             },
         }
     }
@@ -143,7 +155,14 @@ fn end(tree: &Tree, s: usize, element: &Option<String>, connector: &str, tag: &s
     let node = &tree.systems[s];
     let Some(name) = element else {
         let Some(c) = node.sys.connectors.iter().find(|c| c.name == connector) else {
-            rep.err(SSD_FILE, tag, format!("{} has no connector '{connector}' (without startElement/endElement the connector is the system's own)", tree.sys_label(s)));
+            rep.err(
+                SSD_FILE,
+                tag,
+                format!(
+                    "{} has no connector '{connector}' (without startElement/endElement the connector is the system's own)",
+                    tree.sys_label(s)
+                ),
+            );
             return None;
         };
         return Some((Ep::Sys(s, connector.to_string()), validate::system_end(format!("{}.{connector}", tree.sys_name(s)), c, true)));
@@ -151,7 +170,11 @@ fn end(tree: &Tree, s: usize, element: &Option<String>, connector: &str, tag: &s
     match tree.element(s, name) {
         None => {
             let names: Vec<&str> = node.sys.elements.iter().map(|e| e.name()).collect();
-            rep.err(SSD_FILE, tag, format!("there is no component or system '{name}' in {} (it has: {})", tree.sys_label(s), names.join(", ")));
+            rep.err(
+                SSD_FILE,
+                tag,
+                format!("there is no component or system '{name}' in {} (it has: {})", tree.sys_label(s), names.join(", ")),
+            );
             None
         }
         Some(Child::Leaf(l)) => match validate::leaf_end(&tree.leaves[l], connector) {
@@ -181,7 +204,13 @@ fn check(c: &Connection, src: &End, dst: &End, rep: &mut Report) -> bool {
         rep.err(
             SSD_FILE,
             &c.tag,
-            format!("type mismatch: '{}' is {} but '{}' is {}", src.label, src.ty.as_deref().unwrap_or("?"), dst.label, dst.ty.as_deref().unwrap_or("?")),
+            format!(
+                "type mismatch: '{}' is {} but '{}' is {}",
+                src.label,
+                src.ty.as_deref().unwrap_or("?"),
+                dst.label,
+                dst.ty.as_deref().unwrap_or("?")
+            ),
         );
         ok = false;
     }

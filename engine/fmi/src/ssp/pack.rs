@@ -61,7 +61,8 @@ pub fn convert_to_ssp(toml: &Path, out: &Path) -> Result<(), FmiError> {
                 continue;
             }
             let var = model.as_ref().and_then(|m: &FmuModel| m.by_name(&key));
-            let p = param(&format!("{name}.{key}"), &value, var.map(|v| (v.ty.lane(), !v.dims.is_empty()))).map_err(|e| fail(format!("unit '{name}': parameter '{key}': {e}")))?;
+            let p = param(&format!("{name}.{key}"), &value, var.map(|v| (v.ty.lane(), !v.dims.is_empty())))
+                .map_err(|e| fail(format!("unit '{name}': parameter '{key}': {e}")))?;
             params.push(p);
         }
         let connectors = match &model {
@@ -80,7 +81,11 @@ pub fn convert_to_ssp(toml: &Path, out: &Path) -> Result<(), FmiError> {
         let split = |s: &str| -> Result<(String, String), FmiError> {
             match s.split_once('.') {
                 Some((u, v)) if !v.contains('[') => Ok((u.to_string(), v.to_string())),
-                _ => Err(fail(format!("connection '{}' -> '{}': element addressing (x[i]) and malformed references have no SSP 1.0 form", c.from.get_ref(), c.to.get_ref()))),
+                _ => Err(fail(format!(
+                    "connection '{}' -> '{}': element addressing (x[i]) and malformed references have no SSP 1.0 form",
+                    c.from.get_ref(),
+                    c.to.get_ref()
+                ))),
             }
         };
         conns.push((split(c.from.get_ref())?, split(c.to.get_ref())?, c.gain, c.offset));

@@ -8,12 +8,12 @@
 //! earlier ones on the same element. Unlike the standard, a name that matches nothing is an
 //! error (it is nearly always a typo), as is a value of the wrong type.
 
+use super::Report;
 use super::resolve::{Child, Impl, Tree};
-use super::ssd::{Binding, MappingRef, Ssd, SSD_FILE};
+use super::ssd::{Binding, MappingRef, SSD_FILE, Ssd};
 use super::ssv::{self, Enums, Param, ParamSet, Vals};
 use super::validate;
 use super::xml::Transform;
-use super::Report;
 use crate::archive::{self, Extracted};
 use mimic_cosim::{ParamValue, VarType};
 use std::collections::BTreeMap;
@@ -148,7 +148,11 @@ fn assign(cx: &Ctx, target: Target, name: &str, p: Param, b: &Binding, out: &mut
         Target::Sys(s) => {
             let found = resolve(cx.tree, s, name);
             if found.is_empty() {
-                rep.err(&p.file, &p.tag, format!("parameter '{name}' names nothing in {}: {} {via}", cx.tree.sys_label(s), why_not(cx.tree, s, name)));
+                rep.err(
+                    &p.file,
+                    &p.tag,
+                    format!("parameter '{name}' names nothing in {}: {} {via}", cx.tree.sys_label(s), why_not(cx.tree, s, name)),
+                );
             }
             for m in found {
                 match m {
@@ -250,7 +254,9 @@ fn elements(p: &Param, lane: Option<VarType>) -> Result<Vec<ParamValue>, String>
         (Vals::Int(v), None | Some(VarType::I64)) => v.iter().map(|x| ParamValue::Int(*x)).collect(),
         (Vals::Bool(v), None | Some(VarType::Bool)) => v.iter().map(|x| ParamValue::Bool(*x)).collect(),
         (Vals::Str(v), None | Some(VarType::Str)) => v.iter().map(|x| ParamValue::Str(x.clone())).collect(),
-        (Vals::Binary(v), None | Some(VarType::Bytes)) => v.iter().map(|b| ParamValue::Str(b.iter().map(|c| format!("{c:02x}")).collect())).collect(),
+        (Vals::Binary(v), None | Some(VarType::Bytes)) => {
+            v.iter().map(|b| ParamValue::Str(b.iter().map(|c| format!("{c:02x}")).collect())).collect()
+        }
         (Vals::Enum(_), _) => return Err("unresolved enumeration".into()),
         _ => return Err(wrong()),
     })
@@ -299,13 +305,23 @@ pub(crate) fn transform(p: &Param, t: &Transform) -> Result<Param, String> {
             q.values = match (element.as_str(), vals) {
                 ("ssc:BooleanMappingTransformation", Vals::Bool(v)) => Vals::Bool(
                     v.iter()
-                        .map(|b| find(&b.to_string()).map_or(Ok(*b), |t| crate::ssp::xml::parse_bool(&t).ok_or(format!("target \"{t}\" is not a boolean"))))
+                        .map(|b| {
+                            find(&b.to_string())
+                                .map_or(Ok(*b), |t| crate::ssp::xml::parse_bool(&t).ok_or(format!("target \"{t}\" is not a boolean")))
+                        })
                         .collect::<Result<_, _>>()?,
                 ),
                 ("ssc:IntegerMappingTransformation", Vals::Int(v)) => Vals::Int(
-                    v.iter().map(|i| find(&i.to_string()).map_or(Ok(*i), |t| t.parse::<i64>().map_err(|_| format!("target \"{t}\" is not an integer")))).collect::<Result<_, _>>()?,
+                    v.iter()
+                        .map(|i| {
+                            find(&i.to_string())
+                                .map_or(Ok(*i), |t| t.parse::<i64>().map_err(|_| format!("target \"{t}\" is not an integer")))
+                        })
+                        .collect::<Result<_, _>>()?,
                 ),
-                ("ssc:EnumerationMappingTransformation", Vals::Enum(v)) => Vals::Enum(v.iter().map(|n| find(n).unwrap_or_else(|| n.clone())).collect()),
+                ("ssc:EnumerationMappingTransformation", Vals::Enum(v)) => {
+                    Vals::Enum(v.iter().map(|n| find(n).unwrap_or_else(|| n.clone())).collect())
+                }
                 (el, _) => return Err(format!("<{el}> does not apply to <ssv:{}> values", p.ty)),
             };
         }

@@ -2,9 +2,9 @@
 //! index; each component's source is found (in the archive, or beside the `.ssp`) and its
 //! FMU's model description read, without loading code.
 
-use super::ssd::{Component, Element, Ssd, System, SSD_FILE};
-use super::xml;
 use super::Report;
+use super::ssd::{Component, Element, SSD_FILE, Ssd, System};
+use super::xml;
 use crate::archive::Extracted;
 use crate::fmu::Fmu;
 use crate::model::FmuModel;
@@ -90,7 +90,11 @@ pub(crate) fn tree<'a>(ssd: &'a Ssd, ssp: &Extracted, rep: &mut Report) -> Tree<
     let mut seen: BTreeMap<String, &str> = BTreeMap::new();
     for l in &t.leaves {
         if let Some(other) = seen.insert(l.name.clone(), &l.comp.name) {
-            rep.err(SSD_FILE, &l.comp.tag, format!("its mimic unit name '{}' is also that of component '{other}'; rename one of them", l.name));
+            rep.err(
+                SSD_FILE,
+                &l.comp.tag,
+                format!("its mimic unit name '{}' is also that of component '{other}'; rename one of them", l.name),
+            );
         }
     }
     t
@@ -181,8 +185,15 @@ fn locate(source: &str, ssp: &Extracted, ssp_dir: &Path, tag: &str, rep: &mut Re
         rep.err(SSD_FILE, tag, format!("the FMU '{}' does not exist", p.display()));
         return None;
     }
-    if source.split_once(':').is_some_and(|(scheme, _)| scheme.len() > 1 && scheme.chars().all(|c| c.is_ascii_alphanumeric() || "+-.".contains(c))) {
-        rep.err(SSD_FILE, tag, format!("the source '{source}' is not a relative path or a file: URI (other URI schemes are not supported)"));
+    if source
+        .split_once(':')
+        .is_some_and(|(scheme, _)| scheme.len() > 1 && scheme.chars().all(|c| c.is_ascii_alphanumeric() || "+-.".contains(c)))
+    {
+        rep.err(
+            SSD_FILE,
+            tag,
+            format!("the source '{source}' is not a relative path or a file: URI (other URI schemes are not supported)"),
+        );
         return None;
     }
     let rel = PathBuf::from(xml::percent_decode(source));

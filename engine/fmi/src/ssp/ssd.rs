@@ -2,10 +2,10 @@
 //! connections, parameter bindings, the default experiment, mimic's annotations). Nothing
 //! here looks at the FMUs; see `resolve` and `validate` for that.
 
+use super::Report;
 use super::annotation::{self, MimicSystem, MimicUnit};
 use super::ssv::{self, Enums, Mapping, ParamSet};
 use super::xml::{self, Ns, Transform};
-use super::Report;
 use crate::archive::Extracted;
 use roxmltree::Node;
 
@@ -14,8 +14,23 @@ pub const SSD_FILE: &str = "SystemStructure.ssd";
 
 /// The connector type elements (`ssc:GTypeChoice`, SSP 1.0 and 2.0).
 pub const TYPES: [&str; 17] = [
-    "Real", "Float64", "Float32", "Integer", "Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64", "UInt64", "Boolean", "String",
-    "Enumeration", "Binary", "Clock",
+    "Real",
+    "Float64",
+    "Float32",
+    "Integer",
+    "Int8",
+    "UInt8",
+    "Int16",
+    "UInt16",
+    "Int32",
+    "UInt32",
+    "Int64",
+    "UInt64",
+    "Boolean",
+    "String",
+    "Enumeration",
+    "Binary",
+    "Clock",
 ];
 
 pub(crate) struct Ssd {
@@ -126,7 +141,11 @@ pub(crate) fn read(ssp: &Extracted, rep: &mut Report) -> Option<Ssd> {
     xml::check_namespaces(root, SSD_FILE, rep);
     let version = root.attribute("version").unwrap_or("").to_string();
     if !matches!(version.as_str(), "1.0" | "2.0") {
-        rep.warn(SSD_FILE, &xml::tag(root, &["name", "version"]), format!("version \"{version}\" is not 1.0 or 2.0; reading it as SSP 1.0"));
+        rep.warn(
+            SSD_FILE,
+            &xml::tag(root, &["name", "version"]),
+            format!("version \"{version}\" is not 1.0 or 2.0; reading it as SSP 1.0"),
+        );
     }
     let Some(sys) = xml::child(root, "System") else {
         rep.err(SSD_FILE, &xml::tag(root, &["name"]), "there is no <ssd:System>");
@@ -170,7 +189,9 @@ fn system(node: Node, rep: &mut Report) -> System {
                 other => rep.err(
                     SSD_FILE,
                     &xml::tag(e, &["name", "dictionary"]),
-                    format!("<ssd:{other}> is not supported (mimic reads components and nested systems; signal dictionaries are not supported)"),
+                    format!(
+                        "<ssd:{other}> is not supported (mimic reads components and nested systems; signal dictionaries are not supported)"
+                    ),
                 ),
             }
         }
@@ -213,7 +234,11 @@ fn connectors(node: Node, rep: &mut Report) -> Vec<Connector> {
             let tag = xml::tag(c, &["name", "kind"]);
             let ty = c.children().find(|t| t.is_element() && xml::ns_of(*t).is_some() && TYPES.contains(&t.tag_name().name()));
             if xml::child(c, "Dimension").is_some() {
-                rep.warn(SSD_FILE, &tag, "array connectors (<ssc:Dimension>) are taken as given by the FMU; the declared dimensions are not checked");
+                rep.warn(
+                    SSD_FILE,
+                    &tag,
+                    "array connectors (<ssc:Dimension>) are taken as given by the FMU; the declared dimensions are not checked",
+                );
             }
             Connector {
                 name: c.attribute("name").unwrap_or("").to_string(),

@@ -1,8 +1,8 @@
 //! Parameter values (`.ssv`, `ssv:ParameterSet`, inline or in a file) and parameter
 //! mappings (`.ssm`, `ssm:ParameterMapping`), and the `Enumerations` both can carry.
 
-use super::xml::{self, Ns, Transform};
 use super::Report;
+use super::xml::{self, Ns, Transform};
 use roxmltree::Node;
 use std::collections::BTreeMap;
 use std::path::{Component, Path};
@@ -85,9 +85,14 @@ pub(crate) fn parse_set(node: Node, file: &str, rep: &mut Report) -> Option<Para
             rep.err(file, &tag, "the parameter has no name");
             continue;
         };
-        let Some(t) = p.children().find(|c| c.is_element() && xml::ns_of(*c).is_some() && c.tag_name().name() != "Dimension" && c.tag_name().name() != "Annotations")
-        else {
-            rep.err(file, &tag, "the parameter has no value element (<ssv:Real value=...>, <ssv:Integer>, <ssv:Boolean>, <ssv:String>, <ssv:Enumeration>)");
+        let Some(t) = p.children().find(|c| {
+            c.is_element() && xml::ns_of(*c).is_some() && c.tag_name().name() != "Dimension" && c.tag_name().name() != "Annotations"
+        }) else {
+            rep.err(
+                file,
+                &tag,
+                "the parameter has no value element (<ssv:Real value=...>, <ssv:Integer>, <ssv:Boolean>, <ssv:String>, <ssv:Enumeration>)",
+            );
             continue;
         };
         let ty = t.tag_name().name().to_string();
@@ -149,7 +154,9 @@ pub(crate) fn parse_set(node: Node, file: &str, rep: &mut Report) -> Option<Para
 /// The values of a type element: its `value` attribute (numbers and booleans
 /// space-separated) or its `Value` children (strings, enumerations, binaries).
 fn items(t: Node) -> Vec<String> {
-    let kids: Vec<String> = xml::children(t, "Value").map(|v| v.attribute("value").map(str::to_string).unwrap_or_else(|| v.text().unwrap_or("").to_string())).collect();
+    let kids: Vec<String> = xml::children(t, "Value")
+        .map(|v| v.attribute("value").map(str::to_string).unwrap_or_else(|| v.text().unwrap_or("").to_string()))
+        .collect();
     if !kids.is_empty() {
         return kids;
     }

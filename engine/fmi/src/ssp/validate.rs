@@ -1,9 +1,9 @@
 //! Checks against the FMUs: declared connectors against the FMU's variables (name,
 //! causality, type), and what one end of a connection is (direction, type, unit).
 
+use super::Report;
 use super::resolve::{Impl, Leaf, Tree};
 use super::ssd::{Connector, SSD_FILE};
-use super::Report;
 use crate::model::FmuVariable;
 use mimic_cosim::{Initial, VarType, Variability};
 use std::collections::BTreeSet;
@@ -75,7 +75,14 @@ pub(crate) fn leaf_end(leaf: &Leaf, connector: &str) -> Result<End, Option<Strin
             })
         }
         Impl::Mimic { .. } => Ok(match declared {
-            Some(d) => End { label, role: role_of_kind(&d.kind), kind: Some(d.kind.clone()), lane: d.ty.as_deref().and_then(lane), ty: d.ty.clone(), unit: d.unit.clone() },
+            Some(d) => End {
+                label,
+                role: role_of_kind(&d.kind),
+                kind: Some(d.kind.clone()),
+                lane: d.ty.as_deref().and_then(lane),
+                ty: d.ty.clone(),
+                unit: d.unit.clone(),
+            },
             None => End { label, role: Role::Unknown, kind: None, lane: None, ty: None, unit: None },
         }),
     }
@@ -104,7 +111,10 @@ pub(crate) fn settable(v: &FmuVariable) -> bool {
     match v.initial {
         Some(Initial::Exact) | Some(Initial::Approx) => true,
         Some(Initial::Calculated) => false,
-        None => matches!(v.causality, mimic_cosim::Causality::Parameter | mimic_cosim::Causality::StructuralParameter | mimic_cosim::Causality::Input),
+        None => matches!(
+            v.causality,
+            mimic_cosim::Causality::Parameter | mimic_cosim::Causality::StructuralParameter | mimic_cosim::Causality::Input
+        ),
     }
 }
 
@@ -124,14 +134,23 @@ pub(crate) fn connectors(tree: &Tree, rep: &mut Report) {
                 continue;
             };
             let causality = v.causality.fmi_name();
-            let kind_ok = c.kind == causality || c.kind == "unspecified" || (c.kind == "constant" && v.variability == Variability::Constant);
+            let kind_ok =
+                c.kind == causality || c.kind == "unspecified" || (c.kind == "constant" && v.variability == Variability::Constant);
             if !kind_ok {
-                rep.err(SSD_FILE, &c.tag, format!("{who}: connector '{}' has kind=\"{}\" but the FMU's variable has causality {causality}", c.name, c.kind));
+                rep.err(
+                    SSD_FILE,
+                    &c.tag,
+                    format!("{who}: connector '{}' has kind=\"{}\" but the FMU's variable has causality {causality}", c.name, c.kind),
+                );
             }
             if let Some(ty) = &c.ty
                 && lane(ty) != Some(v.ty.lane())
             {
-                rep.err(SSD_FILE, &c.tag, format!("{who}: connector '{}' is declared <ssc:{ty}> but the FMU's variable is {}", c.name, v.ty.name()));
+                rep.err(
+                    SSD_FILE,
+                    &c.tag,
+                    format!("{who}: connector '{}' is declared <ssc:{ty}> but the FMU's variable is {}", c.name, v.ty.name()),
+                );
             }
         }
     }

@@ -81,12 +81,23 @@ pub(crate) fn ssd(sys: &SystemFile, comps: &[CompOut], conns: &[ConnOut], has_pa
     if !conns.is_empty() {
         x.push_str("    <ssd:Connections>\n");
         for ((fu, fv), (tu, tv), gain, offset) in conns {
-            let open = format!("startElement=\"{}\" startConnector=\"{}\" endElement=\"{}\" endConnector=\"{}\"", esc(fu), esc(fv), esc(tu), esc(tv));
+            let open = format!(
+                "startElement=\"{}\" startConnector=\"{}\" endElement=\"{}\" endConnector=\"{}\"",
+                esc(fu),
+                esc(fv),
+                esc(tu),
+                esc(tv)
+            );
             if gain.is_none() && offset.is_none() {
                 let _ = writeln!(x, "      <ssd:Connection {open}/>");
             } else {
                 let _ = writeln!(x, "      <ssd:Connection {open}>");
-                let _ = writeln!(x, "        <ssc:LinearTransformation factor=\"{:?}\" offset=\"{:?}\"/>", gain.unwrap_or(1.0), offset.unwrap_or(0.0));
+                let _ = writeln!(
+                    x,
+                    "        <ssc:LinearTransformation factor=\"{:?}\" offset=\"{:?}\"/>",
+                    gain.unwrap_or(1.0),
+                    offset.unwrap_or(0.0)
+                );
                 x.push_str("      </ssd:Connection>\n");
             }
         }
@@ -135,11 +146,14 @@ fn system_annotation(x: &mut String, sys: &SystemFile) {
     let s = &sys.system;
     let mut attrs = Vec::new();
     if let Some(a) = s.algorithm {
-        attrs.push(("algorithm", match a {
-            AlgorithmName::Jacobi => "jacobi".to_string(),
-            AlgorithmName::GaussSeidel => "gauss-seidel".to_string(),
-            AlgorithmName::Variable => "variable".to_string(),
-        }));
+        attrs.push((
+            "algorithm",
+            match a {
+                AlgorithmName::Jacobi => "jacobi".to_string(),
+                AlgorithmName::GaussSeidel => "gauss-seidel".to_string(),
+                AlgorithmName::Variable => "variable".to_string(),
+            },
+        ));
     }
     attrs.push(("step", time(&s.step)));
     attrs.push(("stop", time(&s.stop)));
@@ -183,7 +197,13 @@ fn system_annotation(x: &mut String, sys: &SystemFile) {
         x.push_str("          </mimic:Recorder>\n");
     }
     for e in &sys.events {
-        let _ = writeln!(x, "          <mimic:Event time=\"{}\" set=\"{}\" value=\"{}\"/>", esc(&time(&e.time)), esc(e.set.get_ref()), esc(&emit::value(&e.value)));
+        let _ = writeln!(
+            x,
+            "          <mimic:Event time=\"{}\" set=\"{}\" value=\"{}\"/>",
+            esc(&time(&e.time)),
+            esc(e.set.get_ref()),
+            esc(&emit::value(&e.value))
+        );
     }
     x.push_str("        </mimic:System>\n");
 }

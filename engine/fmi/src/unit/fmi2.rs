@@ -8,8 +8,8 @@
 //! end (mimic's terminate request); otherwise `fmi2GetRealStatus(fmi2LastSuccessfulTime)`
 //! gives the discarded step's end. FMI 2.0 has no early return.
 
-use super::{Phase, VarMap, check_int, for_runs, secs, time_of};
 use super::states::States;
+use super::{Phase, VarMap, check_int, for_runs, secs, time_of};
 use crate::ffi::fmi2::{self as c, Api, CallbackFunctions, Component, STATE_NAMES};
 use crate::log::{LogSink, calloc, free, mimic_fmi2_logger};
 use mimic_cosim::{Duration, InitConfig, ModelDescription, StepOutcome, Time, Unit, UnitError, UnitResult, ValueRef, VarType};
@@ -108,7 +108,15 @@ impl Unit for Fmi2Unit {
         let location = cs(&format!("file://{}", self.setup.resource_path), "resource location")?;
         // SAFETY: arguments as FMI 2.0 specifies; `callbacks` outlives the component.
         let comp = unsafe {
-            (self.api.instantiate)(name.as_ptr(), c::CO_SIMULATION, guid.as_ptr(), location.as_ptr(), &*self.callbacks, 0, self.setup.debug_logging as c_int)
+            (self.api.instantiate)(
+                name.as_ptr(),
+                c::CO_SIMULATION,
+                guid.as_ptr(),
+                location.as_ptr(),
+                &*self.callbacks,
+                0,
+                self.setup.debug_logging as c_int,
+            )
         };
         if comp.is_null() {
             let msg = self.sink.take_last().unwrap_or_else(|| "no message from the FMU".into());
@@ -285,7 +293,9 @@ impl Unit for Fmi2Unit {
         let r = for_runs(&map, VarType::Str, vrs, values.len(), "set_str", &mut sv, |_, fvrs, range| {
             self.scratch.cstrings.clear();
             for s in &values[range] {
-                self.scratch.cstrings.push(CString::new(s.as_str()).map_err(|_| UnitError::Failed(format!("string {s:?} holds a NUL byte")))?);
+                self.scratch
+                    .cstrings
+                    .push(CString::new(s.as_str()).map_err(|_| UnitError::Failed(format!("string {s:?} holds a NUL byte")))?);
             }
             self.scratch.ptrs.clear();
             self.scratch.ptrs.extend(self.scratch.cstrings.iter().map(|c| c.as_ptr()));
@@ -356,7 +366,14 @@ impl Unit for Fmi2Unit {
     fn deserialize_state(&mut self, slot: usize, bytes: &[u8]) -> UnitResult<()> {
         self.live("deserialize_state")?;
         let (api, mut states) = (self.api.clone(), std::mem::take(&mut self.states));
-        let r = states.deserialize(self.component, (api.state.as_ref(), api.serialize.as_ref()), &STATE_NAMES, &mut |n, st| self.check(n, st), slot, bytes);
+        let r = states.deserialize(
+            self.component,
+            (api.state.as_ref(), api.serialize.as_ref()),
+            &STATE_NAMES,
+            &mut |n, st| self.check(n, st),
+            slot,
+            bytes,
+        );
         self.states = states;
         r
     }

@@ -7,8 +7,8 @@
 //! After `fmi3Fatal` no function of the instance is called again, not even
 //! `fmi3FreeInstance`.
 
-use super::{Phase, VarMap, check_int, for_runs, secs, time_of};
 use super::states::States;
+use super::{Phase, VarMap, check_int, for_runs, secs, time_of};
 use crate::ffi::fmi3::{self as c, Api, Instance, STATE_NAMES};
 use crate::log::{LogSink, log3};
 use crate::model::FmiType;
@@ -378,7 +378,9 @@ impl Unit for Fmi3Unit {
             let vals = &values[range];
             self.scratch.cstrings.clear();
             for s in vals {
-                self.scratch.cstrings.push(CString::new(s.as_str()).map_err(|_| UnitError::Failed(format!("string {s:?} holds a NUL byte")))?);
+                self.scratch
+                    .cstrings
+                    .push(CString::new(s.as_str()).map_err(|_| UnitError::Failed(format!("string {s:?} holds a NUL byte")))?);
             }
             self.scratch.ptrs.clear();
             self.scratch.ptrs.extend(self.scratch.cstrings.iter().map(|c| c.as_ptr()));
@@ -403,7 +405,14 @@ impl Unit for Fmi3Unit {
             self.scratch.sizes.resize(out.len(), 0);
             // SAFETY: the FMU fills a pointer and a size per element.
             let st = unsafe {
-                (self.api.get_binary)(self.instance, fvrs.as_ptr(), fvrs.len(), self.scratch.sizes.as_mut_ptr(), self.scratch.bins.as_mut_ptr(), out.len())
+                (self.api.get_binary)(
+                    self.instance,
+                    fvrs.as_ptr(),
+                    fvrs.len(),
+                    self.scratch.sizes.as_mut_ptr(),
+                    self.scratch.bins.as_mut_ptr(),
+                    out.len(),
+                )
             };
             self.check("fmi3GetBinary", st)?;
             for ((o, &p), &n) in out.iter_mut().zip(&self.scratch.bins).zip(&self.scratch.sizes) {
@@ -432,7 +441,14 @@ impl Unit for Fmi3Unit {
             self.scratch.sizes.extend(vals.iter().map(|b| b.len()));
             // SAFETY: pointers and sizes valid for the call.
             let st = unsafe {
-                (self.api.set_binary)(self.instance, fvrs.as_ptr(), fvrs.len(), self.scratch.sizes.as_ptr(), self.scratch.bins.as_ptr(), vals.len())
+                (self.api.set_binary)(
+                    self.instance,
+                    fvrs.as_ptr(),
+                    fvrs.len(),
+                    self.scratch.sizes.as_ptr(),
+                    self.scratch.bins.as_ptr(),
+                    vals.len(),
+                )
             };
             self.check("fmi3SetBinary", st).map(drop)
         });
@@ -528,7 +544,14 @@ impl Unit for Fmi3Unit {
     fn deserialize_state(&mut self, slot: usize, bytes: &[u8]) -> UnitResult<()> {
         self.live("deserialize_state")?;
         let (api, mut states) = (self.api.clone(), std::mem::take(&mut self.states));
-        let r = states.deserialize(self.instance, (api.state.as_ref(), api.serialize.as_ref()), &STATE_NAMES, &mut |n, st| self.check(n, st), slot, bytes);
+        let r = states.deserialize(
+            self.instance,
+            (api.state.as_ref(), api.serialize.as_ref()),
+            &STATE_NAMES,
+            &mut |n, st| self.check(n, st),
+            slot,
+            bytes,
+        );
         self.states = states;
         r
     }

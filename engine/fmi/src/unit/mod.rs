@@ -6,9 +6,7 @@ pub mod fmi3;
 mod states;
 
 use crate::model::{FmiType, FmuModel, FmuVariable};
-use mimic_cosim::{
-    Capabilities, Causality, ModelDescription, Time, UnitError, UnitResult, ValueRef, VarType, Variable,
-};
+use mimic_cosim::{Capabilities, Causality, ModelDescription, Time, UnitError, UnitResult, ValueRef, VarType, Variable};
 use std::ops::Range;
 
 /// Where one mimic variable lives in the FMU.
@@ -54,11 +52,7 @@ fn variable(i: usize, v: &FmuVariable) -> Variable {
         min: v.min,
         max: v.max,
         description: v.description.clone(),
-        depends_on: if v.causality == Causality::Output {
-            v.depends_on.iter().map(|&j| ValueRef(j as u32)).collect()
-        } else {
-            Vec::new()
-        },
+        depends_on: if v.causality == Causality::Output { v.depends_on.iter().map(|&j| ValueRef(j as u32)).collect() } else { Vec::new() },
     }
 }
 

@@ -34,7 +34,14 @@ impl States {
         }
     }
 
-    pub fn save(&mut self, instance: *mut c_void, api: Option<&StateApi>, no_state: &'static str, check: Check, slot: usize) -> UnitResult<()> {
+    pub fn save(
+        &mut self,
+        instance: *mut c_void,
+        api: Option<&StateApi>,
+        no_state: &'static str,
+        check: Check,
+        slot: usize,
+    ) -> UnitResult<()> {
         let api = need(api, no_state)?;
         self.grow(slot);
         // SAFETY: a live instance; a non-null slot holds a state it made, which it reuses.
@@ -42,7 +49,14 @@ impl States {
         check(api.names.get, st).map(drop)
     }
 
-    pub fn restore(&mut self, instance: *mut c_void, api: Option<&StateApi>, no_state: &'static str, check: Check, slot: usize) -> UnitResult<()> {
+    pub fn restore(
+        &mut self,
+        instance: *mut c_void,
+        api: Option<&StateApi>,
+        no_state: &'static str,
+        check: Check,
+        slot: usize,
+    ) -> UnitResult<()> {
         let api = need(api, no_state)?;
         let s = self.saved(slot)?;
         // SAFETY: a state this instance produced.
@@ -50,7 +64,14 @@ impl States {
         check(api.names.set, st).map(drop)
     }
 
-    pub fn serialize(&self, instance: *mut c_void, api: Option<&SerializeApi>, names: &crate::ffi::StateNames, check: Check, slot: usize) -> UnitResult<Vec<u8>> {
+    pub fn serialize(
+        &self,
+        instance: *mut c_void,
+        api: Option<&SerializeApi>,
+        names: &crate::ffi::StateNames,
+        check: Check,
+        slot: usize,
+    ) -> UnitResult<Vec<u8>> {
         let ser = api.ok_or(UnitError::Unsupported(names.no_serialize))?;
         let s = self.saved(slot)?;
         let mut size = 0usize;

@@ -15,9 +15,7 @@ pub(crate) struct Attrs<'a> {
 impl<'a> Attrs<'a> {
     /// The attribute as written on the element, else as set by its class for this tag.
     pub fn get(&self, name: &str) -> Option<&'a str> {
-        self.el
-            .attr(name)
-            .or_else(|| self.class.get(&self.el.tag, name))
+        self.el.attr(name).or_else(|| self.class.get(&self.el.tag, name))
     }
 
     /// True when the element itself (not its class) sets the attribute.
@@ -26,21 +24,11 @@ impl<'a> Attrs<'a> {
     }
 
     fn bad(&self, attribute: &'static str, value: &str, expected: &'static str) -> KinError {
-        KinError::BadAttribute {
-            at: self.el.at(),
-            element: self.el.tag.clone(),
-            attribute,
-            value: value.to_string(),
-            expected,
-        }
+        KinError::BadAttribute { at: self.el.at(), element: self.el.tag.clone(), attribute, value: value.to_string(), expected }
     }
 
     /// Exactly `N` whitespace-separated numbers.
-    pub fn array<const N: usize>(
-        &self,
-        name: &'static str,
-        expected: &'static str,
-    ) -> Result<Option<[f64; N]>> {
+    pub fn array<const N: usize>(&self, name: &'static str, expected: &'static str) -> Result<Option<[f64; N]>> {
         let Some(text) = self.get(name) else {
             return Ok(None);
         };
@@ -60,11 +48,7 @@ impl<'a> Attrs<'a> {
     }
 
     /// Between 1 and `N` numbers (MJCF `size` takes as many as the shape needs); unset = 0.
-    pub fn prefix<const N: usize>(
-        &self,
-        name: &'static str,
-        expected: &'static str,
-    ) -> Result<Option<([f64; N], usize)>> {
+    pub fn prefix<const N: usize>(&self, name: &'static str, expected: &'static str) -> Result<Option<([f64; N], usize)>> {
         let Some(text) = self.get(name) else {
             return Ok(None);
         };
@@ -85,10 +69,7 @@ impl<'a> Attrs<'a> {
 
     /// A 3-vector, or `default` when unset.
     pub fn vec3(&self, name: &'static str, default: Vector3<f64>) -> Result<Vector3<f64>> {
-        Ok(self
-            .array::<3>(name, "expected 3 numbers")?
-            .map(Vector3::from)
-            .unwrap_or(default))
+        Ok(self.array::<3>(name, "expected 3 numbers")?.map(Vector3::from).unwrap_or(default))
     }
 
     /// One number, or `None` when unset.
@@ -110,10 +91,7 @@ impl<'a> Attrs<'a> {
     pub fn uint(&self, name: &'static str, default: u32) -> Result<u32> {
         match self.get(name) {
             None => Ok(default),
-            Some(v) => v
-                .trim()
-                .parse()
-                .map_err(|_| self.bad(name, v, "expected a non-negative integer")),
+            Some(v) => v.trim().parse().map_err(|_| self.bad(name, v, "expected a non-negative integer")),
         }
     }
 }

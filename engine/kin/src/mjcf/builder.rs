@@ -93,33 +93,22 @@ impl Builder<'_> {
         let first_joint = self.model.joints.len();
         for c in &el.children {
             if let Some(hint) = unsupported_hint(&c.tag) {
-                return Err(KinError::UnsupportedElement {
-                    at: c.at(),
-                    element: c.tag.clone(),
-                    hint,
-                });
+                return Err(KinError::UnsupportedElement { at: c.at(), element: c.tag.clone(), hint });
             }
             match c.tag.as_str() {
                 "joint" | "freejoint" if id.0 != 0 => self.joint(c, id, childclass)?,
                 "inertial" if id.0 != 0 => {
                     let class = self.defaults.class_for(c, childclass)?;
                     let a = Attrs { el: c, class };
-                    let mass = a
-                        .scalar("mass")?
-                        .ok_or_else(|| KinError::MissingAttribute {
-                            at: c.at(),
-                            element: "inertial".into(),
-                            attribute: "mass",
-                        })?;
+                    let mass = a.scalar("mass")?.ok_or_else(|| KinError::MissingAttribute {
+                        at: c.at(),
+                        element: "inertial".into(),
+                        attribute: "mass",
+                    })?;
                     inertial = Some((mass, a.vec3("pos", Vector3::zeros())?));
                 }
                 "site" => self.site(c, id, childclass)?,
-                "geom" => geoms.push(parse_geom(
-                    c,
-                    id,
-                    self.defaults.class_for(c, childclass)?,
-                    &self.compiler,
-                )?),
+                "geom" => geoms.push(parse_geom(c, id, self.defaults.class_for(c, childclass)?, &self.compiler)?),
                 "body" | "joint" | "freejoint" | "inertial" => {}
                 t if IGNORED_IN_BODY.contains(&t) => {}
                 _ => {
@@ -131,11 +120,7 @@ impl Builder<'_> {
                 }
             }
             if (c.tag == "joint" || c.tag == "freejoint") && id.0 == 0 {
-                return Err(KinError::UnsupportedElement {
-                    at: c.at(),
-                    element: c.tag.clone(),
-                    hint: "the world body cannot have joints",
-                });
+                return Err(KinError::UnsupportedElement { at: c.at(), element: c.tag.clone(), hint: "the world body cannot have joints" });
             }
         }
         if id.0 != 0 {
@@ -164,11 +149,7 @@ impl Builder<'_> {
             } else {
                 return Ok(());
             };
-            return Err(KinError::UnsupportedElement {
-                at: el.at(),
-                element: "body".into(),
-                hint,
-            });
+            return Err(KinError::UnsupportedElement { at: el.at(), element: "body".into(), hint });
         }
         Ok(())
     }
@@ -198,11 +179,7 @@ impl Builder<'_> {
         let inner = el.attr("childclass").or(childclass);
         if let Some(cc) = el.attr("childclass") {
             // Fail here, at the body, when the class does not exist.
-            let probe = Element {
-                attrs: vec![("class".into(), cc.into())],
-                children: Vec::new(),
-                ..el.clone()
-            };
+            let probe = Element { attrs: vec![("class".into(), cc.into())], children: Vec::new(), ..el.clone() };
             self.defaults.class_for(&probe, None)?;
         }
         self.children(el, id, inner)
@@ -267,25 +244,14 @@ impl Builder<'_> {
             JointKind::Free => {
                 let b = &self.model.bodies[body.0];
                 let q = b.quat.quaternion();
-                self.model
-                    .qpos0
-                    .extend([b.pos.x, b.pos.y, b.pos.z, q.w, q.i, q.j, q.k]);
+                self.model.qpos0.extend([b.pos.x, b.pos.y, b.pos.z, q.w, q.i, q.j, q.k]);
             }
             JointKind::Ball => self.model.qpos0.extend([1.0, 0.0, 0.0, 0.0]),
             _ => self.model.qpos0.push(reference),
         }
         self.model.nq += kind.nq();
         self.model.nv += kind.nv();
-        self.model.joints.push(Joint {
-            name: el.attr("name").map(str::to_string),
-            kind,
-            body,
-            pos,
-            axis,
-            qpos_adr,
-            dof_adr,
-            range,
-        });
+        self.model.joints.push(Joint { name: el.attr("name").map(str::to_string), kind, body, pos, axis, qpos_adr, dof_adr, range });
         Ok(())
     }
 
@@ -312,11 +278,7 @@ impl Builder<'_> {
 
     /// Body mass and centre of mass: the `<inertial>` when given (and geoms are not forced),
     /// else the geoms' masses at their centres, `m = sum m_g`, `c = sum m_g p_g / m`.
-    fn body_mass(
-        &self,
-        inertial: Option<(f64, Vector3<f64>)>,
-        geoms: &[ParsedGeom],
-    ) -> (f64, Vector3<f64>) {
+    fn body_mass(&self, inertial: Option<(f64, Vector3<f64>)>, geoms: &[ParsedGeom]) -> (f64, Vector3<f64>) {
         let from_geoms = match self.compiler.inertia_from_geom {
             InertiaFromGeom::Always => true,
             InertiaFromGeom::Never => false,
@@ -329,11 +291,7 @@ impl Builder<'_> {
         if mass <= 0.0 {
             return (0.0, Vector3::zeros());
         }
-        let com = geoms
-            .iter()
-            .map(|g| g.geom.pos * g.mass)
-            .sum::<Vector3<f64>>()
-            / mass;
+        let com = geoms.iter().map(|g| g.geom.pos * g.mass).sum::<Vector3<f64>>() / mass;
         (mass, com)
     }
 }

@@ -33,12 +33,7 @@ pub(crate) struct Compiler {
 
 impl Default for Compiler {
     fn default() -> Self {
-        Compiler {
-            degree: true,
-            eulerseq: *b"xyz",
-            autolimits: true,
-            inertia_from_geom: InertiaFromGeom::Auto,
-        }
+        Compiler { degree: true, eulerseq: *b"xyz", autolimits: true, inertia_from_geom: InertiaFromGeom::Auto }
     }
 }
 
@@ -52,14 +47,12 @@ impl Compiler {
     pub fn apply(&mut self, el: &Element) -> Result<()> {
         let none = ClassDefaults::default();
         let a = Attrs { el, class: &none };
-        let unsupported = |attribute: &'static str, value: &str, supported: &'static str| {
-            KinError::UnsupportedValue {
-                at: el.at(),
-                element: el.tag.clone(),
-                attribute,
-                value: value.to_string(),
-                supported,
-            }
+        let unsupported = |attribute: &'static str, value: &str, supported: &'static str| KinError::UnsupportedValue {
+            at: el.at(),
+            element: el.tag.clone(),
+            attribute,
+            value: value.to_string(),
+            supported,
         };
         if let Some(v) = a.get("angle") {
             self.degree = match v {

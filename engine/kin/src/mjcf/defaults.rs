@@ -20,11 +20,7 @@ impl ClassDefaults {
     /// The value this class sets for `attr` on elements of kind `tag`.
     pub fn get(&self, tag: &str, attr: &str) -> Option<&str> {
         let tag = if tag == "freejoint" { "joint" } else { tag };
-        self.by_tag
-            .get(tag)?
-            .iter()
-            .find(|(k, _)| k == attr)
-            .map(|(_, v)| v.as_str())
+        self.by_tag.get(tag)?.iter().find(|(k, _)| k == attr).map(|(_, v)| v.as_str())
     }
 
     fn merge(&mut self, el: &Element) {
@@ -50,9 +46,7 @@ pub(crate) struct Defaults {
 impl Defaults {
     /// Collects the classes from the `<default>` children of the `<mujoco>` root.
     pub fn from_root(root: &Element) -> Result<Defaults> {
-        let mut d = Defaults {
-            classes: HashMap::from([("main".to_string(), ClassDefaults::default())]),
-        };
+        let mut d = Defaults { classes: HashMap::from([("main".to_string(), ClassDefaults::default())]) };
         for top in root.children.iter().filter(|c| c.tag == "default") {
             d.add("main", top)?;
         }
@@ -67,11 +61,7 @@ impl Defaults {
         self.classes.insert(name.to_string(), class);
         for sub in el.children.iter().filter(|c| c.tag == "default") {
             let Some(sub_name) = sub.attr("class") else {
-                return Err(KinError::MissingAttribute {
-                    at: sub.at(),
-                    element: "default".into(),
-                    attribute: "class",
-                });
+                return Err(KinError::MissingAttribute { at: sub.at(), element: "default".into(), attribute: "class" });
             };
             let parent = self.classes[name].clone();
             self.classes.entry(sub_name.to_string()).or_insert(parent);
@@ -81,18 +71,8 @@ impl Defaults {
     }
 
     /// The class an element uses, given the innermost enclosing `childclass`.
-    pub fn class_for<'a>(
-        &'a self,
-        el: &Element,
-        childclass: Option<&str>,
-    ) -> Result<&'a ClassDefaults> {
+    pub fn class_for<'a>(&'a self, el: &Element, childclass: Option<&str>) -> Result<&'a ClassDefaults> {
         let name = el.attr("class").or(childclass).unwrap_or("main");
-        self.classes
-            .get(name)
-            .ok_or_else(|| KinError::UnknownClass {
-                at: el.at(),
-                element: el.tag.clone(),
-                class: name.to_string(),
-            })
+        self.classes.get(name).ok_or_else(|| KinError::UnknownClass { at: el.at(), element: el.tag.clone(), class: name.to_string() })
     }
 }

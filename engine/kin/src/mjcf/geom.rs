@@ -24,12 +24,7 @@ pub(crate) struct ParsedGeom {
     pub mass: f64,
 }
 
-pub(crate) fn parse_geom(
-    el: &Element,
-    body: BodyId,
-    class: &ClassDefaults,
-    c: &Compiler,
-) -> Result<ParsedGeom> {
+pub(crate) fn parse_geom(el: &Element, body: BodyId, class: &ClassDefaults, c: &Compiler) -> Result<ParsedGeom> {
     let a = Attrs { el, class };
     let kind = a.get("type").unwrap_or("sphere");
     let size = a.prefix::<3>("size", "expected 1 to 3 numbers")?;
@@ -60,17 +55,7 @@ pub(crate) fn parse_geom(
             quat = z_to_quat(&(to - from));
             let radius = need(1)?[0];
             let half_length = (to - from).norm() / 2.0;
-            if kind == "capsule" {
-                Shape::Capsule {
-                    radius,
-                    half_length,
-                }
-            } else {
-                Shape::Cylinder {
-                    radius,
-                    half_length,
-                }
-            }
+            if kind == "capsule" { Shape::Capsule { radius, half_length } } else { Shape::Cylinder { radius, half_length } }
         }
         (_, Some(_)) => {
             return Err(KinError::UnsupportedValue {
@@ -81,29 +66,17 @@ pub(crate) fn parse_geom(
                 supported: "fromto on capsule and cylinder geoms",
             });
         }
-        ("sphere", None) => Shape::Sphere {
-            radius: need(1)?[0],
-        },
+        ("sphere", None) => Shape::Sphere { radius: need(1)?[0] },
         ("capsule", None) => {
             let s = need(2)?;
-            Shape::Capsule {
-                radius: s[0],
-                half_length: s[1],
-            }
+            Shape::Capsule { radius: s[0], half_length: s[1] }
         }
         ("cylinder", None) => {
             let s = need(2)?;
-            Shape::Cylinder {
-                radius: s[0],
-                half_length: s[1],
-            }
+            Shape::Cylinder { radius: s[0], half_length: s[1] }
         }
-        ("box", None) => Shape::Box {
-            half_extents: Vector3::from(need(3)?),
-        },
-        ("ellipsoid", None) => Shape::Ellipsoid {
-            radii: Vector3::from(need(3)?),
-        },
+        ("box", None) => Shape::Box { half_extents: Vector3::from(need(3)?) },
+        ("ellipsoid", None) => Shape::Ellipsoid { radii: Vector3::from(need(3)?) },
         ("plane", None) => Shape::Plane,
         (v, None) => {
             return Err(KinError::UnsupportedValue {
@@ -141,14 +114,8 @@ fn normalize(q: UnitQuaternion<f64>) -> UnitQuaternion<f64> {
 fn volume(s: &Shape) -> f64 {
     match *s {
         Shape::Sphere { radius } => 4.0 / 3.0 * PI * radius.powi(3),
-        Shape::Capsule {
-            radius,
-            half_length,
-        } => PI * radius * radius * 2.0 * half_length + 4.0 / 3.0 * PI * radius.powi(3),
-        Shape::Cylinder {
-            radius,
-            half_length,
-        } => PI * radius * radius * 2.0 * half_length,
+        Shape::Capsule { radius, half_length } => PI * radius * radius * 2.0 * half_length + 4.0 / 3.0 * PI * radius.powi(3),
+        Shape::Cylinder { radius, half_length } => PI * radius * radius * 2.0 * half_length,
         Shape::Box { half_extents: h } => 8.0 * h.x * h.y * h.z,
         Shape::Ellipsoid { radii: r } => 4.0 / 3.0 * PI * r.x * r.y * r.z,
         Shape::Plane => 0.0,

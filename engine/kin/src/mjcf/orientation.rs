@@ -28,45 +28,30 @@ pub(crate) fn orientation(a: &Attrs, c: &Compiler) -> Result<UnitQuaternion<f64>
             expected: "at most one of quat, axisangle, euler, xyaxes, zaxis",
         });
     }
-    let form = own
-        .first()
-        .copied()
-        .or_else(|| FORMS.iter().copied().find(|f| a.get(f).is_some()));
+    let form = own.first().copied().or_else(|| FORMS.iter().copied().find(|f| a.get(f).is_some()));
     match form {
         None => Ok(UnitQuaternion::identity()),
         Some("quat") => {
-            let q = a
-                .array::<4>("quat", "expected 4 numbers w x y z")?
-                .unwrap_or([1.0, 0.0, 0.0, 0.0]);
-            Ok(UnitQuaternion::from_quaternion(Quaternion::new(
-                q[0], q[1], q[2], q[3],
-            )))
+            let q = a.array::<4>("quat", "expected 4 numbers w x y z")?.unwrap_or([1.0, 0.0, 0.0, 0.0]);
+            Ok(UnitQuaternion::from_quaternion(Quaternion::new(q[0], q[1], q[2], q[3])))
         }
         Some("axisangle") => {
-            let v = a
-                .array::<4>("axisangle", "expected 4 numbers x y z angle")?
-                .unwrap_or_default();
+            let v = a.array::<4>("axisangle", "expected 4 numbers x y z angle")?.unwrap_or_default();
             let axis = Unit::new_normalize(Vector3::new(v[0], v[1], v[2]));
             Ok(UnitQuaternion::from_axis_angle(&axis, c.angle(v[3])))
         }
         Some("euler") => {
-            let e = a
-                .array::<3>("euler", "expected 3 angles")?
-                .unwrap_or_default();
+            let e = a.array::<3>("euler", "expected 3 angles")?.unwrap_or_default();
             Ok(euler_to_quat(e.map(|x| c.angle(x)), c.eulerseq))
         }
         Some("xyaxes") => {
-            let v = a
-                .array::<6>("xyaxes", "expected 6 numbers")?
-                .unwrap_or_default();
+            let v = a.array::<6>("xyaxes", "expected 6 numbers")?.unwrap_or_default();
             let x = Vector3::new(v[0], v[1], v[2]).normalize();
             let y0 = Vector3::new(v[3], v[4], v[5]);
             let y = (y0 - x * x.dot(&y0)).normalize();
             let z = x.cross(&y);
             let m = Matrix3::from_columns(&[x, y, z]);
-            Ok(UnitQuaternion::from_rotation_matrix(
-                &Rotation3::from_matrix_unchecked(m),
-            ))
+            Ok(UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(m)))
         }
         Some("zaxis") => {
             let v = a.vec3("zaxis", Vector3::z())?;
@@ -86,11 +71,7 @@ pub(crate) fn euler_to_quat(angles: [f64; 3], seq: [u8; 3]) -> UnitQuaternion<f6
             _ => Vector3::z_axis(),
         };
         let qi = UnitQuaternion::from_axis_angle(&axis, angle);
-        q = if ch.is_ascii_lowercase() {
-            q * qi
-        } else {
-            qi * q
-        };
+        q = if ch.is_ascii_lowercase() { q * qi } else { qi * q };
     }
     q
 }
@@ -102,11 +83,7 @@ pub(crate) fn z_to_quat(v: &Vector3<f64>) -> UnitQuaternion<f64> {
     let cross = z.cross(&v);
     let s = cross.norm();
     if s < 1e-10 {
-        if v.z >= 0.0 {
-            UnitQuaternion::identity()
-        } else {
-            UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI)
-        }
+        if v.z >= 0.0 { UnitQuaternion::identity() } else { UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI) }
     } else {
         let axis = Unit::new_unchecked(cross / s);
         UnitQuaternion::from_axis_angle(&axis, s.atan2(v.z))

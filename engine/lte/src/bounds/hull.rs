@@ -17,10 +17,7 @@ impl PointHull {
 
     /// Support function `h(d) = max_x d . x` (`-inf` for an empty hull).
     pub fn support(&self, d: &[f64]) -> f64 {
-        self.points
-            .chunks_exact(self.m)
-            .map(|x| x.iter().zip(d).map(|(a, b)| a * b).sum::<f64>())
-            .fold(f64::NEG_INFINITY, f64::max)
+        self.points.chunks_exact(self.m).map(|x| x.iter().zip(d).map(|(a, b)| a * b).sum::<f64>()).fold(f64::NEG_INFINITY, f64::max)
     }
 
     /// Axis-aligned box `(min, max)` per dimension.
@@ -54,10 +51,7 @@ impl MinkowskiBound {
     pub fn bounding_box(&self) -> (Vec<f64>, Vec<f64>) {
         let (la, ha) = self.a.bounding_box();
         let (lb, hb) = self.b.bounding_box();
-        (
-            la.iter().zip(&lb).map(|(x, y)| x + y).collect(),
-            ha.iter().zip(&hb).map(|(x, y)| x + y).collect(),
-        )
+        (la.iter().zip(&lb).map(|(x, y)| x + y).collect(), ha.iter().zip(&hb).map(|(x, y)| x + y).collect())
     }
 
     /// Generating points of the sum (all pairwise sums), row-major.
@@ -80,26 +74,17 @@ pub fn convex_hull_2d(points: &[f64]) -> Vec<[f64; 2]> {
     let mut p: Vec<[f64; 2]> = points.chunks_exact(2).map(|x| [x[0], x[1]]).collect();
     p.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
     // Merge points that coincide up to rounding: a near-zero edge has a meaningless normal.
-    let scale = p
-        .iter()
-        .fold(0.0f64, |s, q| s.max(q[0].abs()).max(q[1].abs()))
-        .max(1.0);
+    let scale = p.iter().fold(0.0f64, |s, q| s.max(q[0].abs()).max(q[1].abs())).max(1.0);
     let tol = 1e-12 * scale;
     p.dedup_by(|b, a| (a[0] - b[0]).abs() <= tol && (a[1] - b[1]).abs() <= tol);
     if p.len() < 3 {
         return p;
     }
-    let cross = |o: [f64; 2], a: [f64; 2], b: [f64; 2]| {
-        (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
-    };
+    let cross = |o: [f64; 2], a: [f64; 2], b: [f64; 2]| (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
     let mut h: Vec<[f64; 2]> = Vec::with_capacity(2 * p.len());
     for pass in 0..2 {
         let start = h.len();
-        let iter: Box<dyn Iterator<Item = &[f64; 2]>> = if pass == 0 {
-            Box::new(p.iter())
-        } else {
-            Box::new(p.iter().rev())
-        };
+        let iter: Box<dyn Iterator<Item = &[f64; 2]>> = if pass == 0 { Box::new(p.iter()) } else { Box::new(p.iter().rev()) };
         for &q in iter {
             while h.len() >= start + 2 && cross(h[h.len() - 2], h[h.len() - 1], q) <= 0.0 {
                 h.pop();

@@ -32,18 +32,11 @@ pub fn leader_follower_bound(problem: &LteProblem) -> Result<LeaderFollowerBound
     let mut nl = 0;
     for (id, c) in problem.constraints().iter().enumerate() {
         let Constraint::Position { index, target } = c else {
-            return Err(LteError::MalformedConstraint {
-                id,
-                reason: "the leader-follower bound needs positional constraints only",
-            });
+            return Err(LteError::MalformedConstraint { id, reason: "the leader-follower bound needs positional constraints only" });
         };
         leader[*index] = nl;
         nl += 1;
-        dc2 += target
-            .iter()
-            .zip(reference.point(*index))
-            .map(|(a, b)| (a - b) * (a - b))
-            .sum::<f64>();
+        dc2 += target.iter().zip(reference.point(*index)).map(|(a, b)| (a - b) * (a - b)).sum::<f64>();
     }
     let mut free = vec![usize::MAX; n];
     let mut nf = 0;
@@ -68,28 +61,18 @@ pub fn leader_follower_bound(problem: &LteProblem) -> Result<LeaderFollowerBound
         for (a, (&pa, &va)) in c.iter().zip(v).enumerate() {
             for (&pb, &vb) in c.iter().zip(v).take(a + 1) {
                 match (free[pa], free[pb], leader[pa], leader[pb]) {
-                    (fa, fb, _, _) if fa != usize::MAX && fb != usize::MAX => {
-                        nmat.add(fa, fb, va * vb)
-                    }
-                    (fa, _, _, lb) if fa != usize::MAX && lb != usize::MAX => {
-                        g[(fa, lb)] += va * vb
-                    }
-                    (_, fb, la, _) if fb != usize::MAX && la != usize::MAX => {
-                        g[(fb, la)] += va * vb
-                    }
+                    (fa, fb, _, _) if fa != usize::MAX && fb != usize::MAX => nmat.add(fa, fb, va * vb),
+                    (fa, _, _, lb) if fa != usize::MAX && lb != usize::MAX => g[(fa, lb)] += va * vb,
+                    (_, fb, la, _) if fb != usize::MAX && la != usize::MAX => g[(fb, la)] += va * vb,
                     _ => {}
                 }
             }
         }
     }
-    let chol = BandCholesky::factor(nmat).map_err(|f| LteError::Underdetermined {
-        column: f,
-        point: (0..n).find(|&i| free[i] == f).unwrap_or(f),
-    })?;
+    let chol = BandCholesky::factor(nmat)
+        .map_err(|f| LteError::Underdetermined { column: f, point: (0..n).find(|&i| free[i] == f).unwrap_or(f) })?;
     // Inverse power iteration for lambda_min(N_F).
-    let mut x: Vec<f64> = (0..nf)
-        .map(|i| 1.0 + ((i * 7919) % 13) as f64 * 0.01)
-        .collect();
+    let mut x: Vec<f64> = (0..nf).map(|i| 1.0 + ((i * 7919) % 13) as f64 * 0.01).collect();
     let mut lam_inv = 0.0;
     for _ in 0..200 {
         let nx = x.iter().map(|v| v * v).sum::<f64>().sqrt();
@@ -104,18 +87,7 @@ pub fn leader_follower_bound(problem: &LteProblem) -> Result<LeaderFollowerBound
         lam_inv = est;
     }
     let gtg = g.transpose() * &g;
-    let coupling_norm = gtg
-        .symmetric_eigenvalues()
-        .iter()
-        .copied()
-        .fold(0.0, f64::max)
-        .max(0.0)
-        .sqrt();
+    let coupling_norm = gtg.symmetric_eigenvalues().iter().copied().fold(0.0, f64::max).max(0.0).sqrt();
     let leader_displacement = dc2.sqrt();
-    Ok(LeaderFollowerBound {
-        inv_norm: lam_inv,
-        coupling_norm,
-        leader_displacement,
-        bound: lam_inv * coupling_norm * leader_displacement,
-    })
+    Ok(LeaderFollowerBound { inv_norm: lam_inv, coupling_norm, leader_displacement, bound: lam_inv * coupling_norm * leader_displacement })
 }

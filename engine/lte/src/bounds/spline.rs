@@ -52,11 +52,7 @@ pub struct SplineSegment {
 
 impl SplineSegment {
     fn eval(&self, t: f64, m: usize, out: &mut [f64]) {
-        let u = if self.t1 > self.t0 {
-            (t - self.t0) / (self.t1 - self.t0)
-        } else {
-            0.0
-        };
+        let u = if self.t1 > self.t0 { (t - self.t0) / (self.t1 - self.t0) } else { 0.0 };
         let deg = self.monomial.len() / m - 1;
         for (d, o) in out.iter_mut().enumerate().take(m) {
             let mut acc = 0.0;
@@ -79,50 +75,28 @@ pub struct SplineLte {
 impl SplineLte {
     /// Builds the spline through the pins `(index, target)` (targets `(m,)`).
     /// Needs at least `k` pins with distinct indices.
-    pub fn new(
-        reference: &Trajectory,
-        kind: SplineKind,
-        pins: &[(usize, Vec<f64>)],
-    ) -> Result<Self> {
+    pub fn new(reference: &Trajectory, kind: SplineKind, pins: &[(usize, Vec<f64>)]) -> Result<Self> {
         let (n, m) = (reference.len(), reference.dim());
         let k = kind.order();
         if n < k + 1 {
-            return Err(LteError::TooFewPoints {
-                what: "spline LTE",
-                needed: k + 1,
-                n,
-            });
+            return Err(LteError::TooFewPoints { what: "spline LTE", needed: k + 1, n });
         }
         let mut pins: Vec<(usize, Vec<f64>)> = pins.to_vec();
         pins.sort_by_key(|p| p.0);
         for (j, (i, c)) in pins.iter().enumerate() {
             if *i >= n {
-                return Err(LteError::IndexOutOfRange {
-                    what: "spline via point",
-                    index: *i,
-                    len: n,
-                });
+                return Err(LteError::IndexOutOfRange { what: "spline via point", index: *i, len: n });
             }
             if c.len() != m {
-                return Err(LteError::ShapeMismatch {
-                    what: "spline via point target",
-                    expected: m,
-                    got: c.len(),
-                });
+                return Err(LteError::ShapeMismatch { what: "spline via point target", expected: m, got: c.len() });
             }
             check_finite("spline via point target", c, m)?;
             if j > 0 && pins[j - 1].0 == *i {
-                return Err(LteError::DuplicateConstraint {
-                    kind: "spline via point",
-                    index: *i,
-                });
+                return Err(LteError::DuplicateConstraint { kind: "spline via point", index: *i });
             }
         }
         if pins.len() < k {
-            return Err(LteError::Underdetermined {
-                column: 0,
-                point: pins.first().map_or(0, |p| p.0),
-            });
+            return Err(LteError::Underdetermined { column: 0, point: pins.first().map_or(0, |p| p.0) });
         }
         let mut translation = vec![0.0; m];
         for (i, c) in &pins {
@@ -132,33 +106,14 @@ impl SplineLte {
         }
         let times = reference.times();
         let knots: Vec<f64> = pins.iter().map(|p| times[p.0]).collect();
-        let values: Vec<f64> = pins
-            .iter()
-            .flat_map(|(i, c)| {
-                (0..m)
-                    .map(|d| c[d] - reference.point(*i)[d] - translation[d])
-                    .collect::<Vec<_>>()
-            })
-            .collect();
-        let interior = natural_spline(&knots, &values, m, k).ok_or(LteError::Underdetermined {
-            column: 0,
-            point: pins[0].0,
-        })?;
+        let values: Vec<f64> =
+            pins.iter().flat_map(|(i, c)| (0..m).map(|d| c[d] - reference.point(*i)[d] - translation[d]).collect::<Vec<_>>()).collect();
+        let interior = natural_spline(&knots, &values, m, k).ok_or(LteError::Underdetermined { column: 0, point: pins[0].0 })?;
         let deg = 2 * k - 1;
         let mut segments = Vec::new();
         // Left extension: Taylor polynomial of degree k-1 at the first knot.
         if times[0] < knots[0] {
-            segments.push(extension(
-                &interior[0],
-                knots[0],
-                knots[1] - knots[0],
-                0.0,
-                times[0],
-                knots[0],
-                m,
-                k,
-                deg,
-            ));
+            segments.push(extension(&interior[0], knots[0], knots[1] - knots[0], 0.0, times[0], knots[0], m, k, deg));
         }
         for (j, mono) in interior.iter().enumerate() {
             segments.push(segment(knots[j], knots[j + 1], mono.clone(), m));
@@ -166,23 +121,9 @@ impl SplineLte {
         let last = interior.len() - 1;
         if times[n - 1] > knots[last + 1] {
             let h = knots[last + 1] - knots[last];
-            segments.push(extension(
-                &interior[last],
-                knots[last],
-                h,
-                1.0,
-                knots[last + 1],
-                times[n - 1],
-                m,
-                k,
-                deg,
-            ));
+            segments.push(extension(&interior[last], knots[last], h, 1.0, knots[last + 1], times[n - 1], m, k, deg));
         }
-        Ok(Self {
-            reference: reference.clone(),
-            translation,
-            segments,
-        })
+        Ok(Self { reference: reference.clone(), translation, segments })
     }
 
     /// The pieces in time order (extensions included).
@@ -202,9 +143,7 @@ impl SplineLte {
     }
 
     fn segment_index(&self, t: f64) -> usize {
-        self.segments
-            .partition_point(|s| s.t1 < t)
-            .min(self.segments.len() - 1)
+        self.segments.partition_point(|s| s.t1 < t).min(self.segments.len() - 1)
     }
 
     /// The deformed discrete trajectory `P_s,i = p_i + t + x(t_i)`.
@@ -228,22 +167,10 @@ impl SplineLte {
             .reference
             .points()
             .chunks_exact(m)
-            .flat_map(|p| {
-                p.iter()
-                    .zip(&self.translation)
-                    .map(|(a, b)| a + b)
-                    .collect::<Vec<_>>()
-            })
+            .flat_map(|p| p.iter().zip(&self.translation).map(|(a, b)| a + b).collect::<Vec<_>>())
             .collect();
-        let two: Vec<f64> = self
-            .segments
-            .iter()
-            .flat_map(|s| s.control_points.iter().copied())
-            .collect();
-        MinkowskiBound {
-            a: PointHull::new(one, m),
-            b: PointHull::new(two, m),
-        }
+        let two: Vec<f64> = self.segments.iter().flat_map(|s| s.control_points.iter().copied()).collect();
+        MinkowskiBound { a: PointHull::new(one, m), b: PointHull::new(two, m) }
     }
 
     /// Tighter per-segment bounds: for each piece, `conv({1} on the piece's points) (+)
@@ -258,21 +185,9 @@ impl SplineLte {
             if a >= b {
                 continue;
             }
-            let one: Vec<f64> = (a..b)
-                .flat_map(|i| {
-                    (0..m)
-                        .map(|d| self.reference.point(i)[d] + self.translation[d])
-                        .collect::<Vec<_>>()
-                })
-                .collect();
-            out.push((
-                a,
-                b - 1,
-                MinkowskiBound {
-                    a: PointHull::new(one, m),
-                    b: PointHull::new(s.control_points.clone(), m),
-                },
-            ));
+            let one: Vec<f64> =
+                (a..b).flat_map(|i| (0..m).map(|d| self.reference.point(i)[d] + self.translation[d]).collect::<Vec<_>>()).collect();
+            out.push((a, b - 1, MinkowskiBound { a: PointHull::new(one, m), b: PointHull::new(s.control_points.clone(), m) }));
         }
         out
     }
@@ -291,28 +206,13 @@ fn segment(t0: f64, t1: f64, monomial: Vec<f64>, m: usize) -> SplineSegment {
             }
         }
     }
-    SplineSegment {
-        t0,
-        t1,
-        control_points: cp,
-        monomial,
-    }
+    SplineSegment { t0, t1, control_points: cp, monomial }
 }
 
 /// Extension piece on `[a, b]` from the Taylor polynomial (degree `k-1`) of the interior piece
 /// `mono` (knot `tk` at local `u = u_anchor`, piece length `h`), expressed in its own `u`.
 #[allow(clippy::too_many_arguments)]
-fn extension(
-    mono: &[f64],
-    tk0: f64,
-    h: f64,
-    u_anchor: f64,
-    a: f64,
-    b: f64,
-    m: usize,
-    k: usize,
-    deg: usize,
-) -> SplineSegment {
+fn extension(mono: &[f64], tk0: f64, h: f64, u_anchor: f64, a: f64, b: f64, m: usize, k: usize, deg: usize) -> SplineSegment {
     let anchor_t = tk0 + u_anchor * h;
     // Taylor coefficients c_r (in s = t - anchor_t) from derivatives of the interior piece.
     let mut c = vec![0.0; k * m];
@@ -389,13 +289,5 @@ fn natural_spline(knots: &[f64], values: &[f64], m: usize, k: usize) -> Option<V
     }
     debug_assert_eq!(row, size);
     let sol = a.lu().solve(&rhs)?;
-    Some(
-        (0..np)
-            .map(|j| {
-                (0..nc)
-                    .flat_map(|q| (0..m).map(|d| sol[(j * nc + q, d)]).collect::<Vec<_>>())
-                    .collect()
-            })
-            .collect(),
-    )
+    Some((0..np).map(|j| (0..nc).flat_map(|q| (0..m).map(|d| sol[(j * nc + q, d)]).collect::<Vec<_>>()).collect()).collect())
 }

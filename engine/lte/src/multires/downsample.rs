@@ -35,11 +35,7 @@ pub(crate) fn choose_support(
     for k in 1..count.saturating_sub(1) {
         let target = total * k as f64 / (count - 1) as f64;
         let i = arc.partition_point(|&s| s < target).min(n - 1);
-        let i = if i > 0 && (target - arc[i - 1]) < (arc[i] - target) {
-            i - 1
-        } else {
-            i
-        };
+        let i = if i > 0 && (target - arc[i - 1]) < (arc[i] - target) { i - 1 } else { i };
         support.push(i);
     }
     support.sort_unstable();

@@ -22,36 +22,16 @@ pub(crate) fn quat_from_matrix(r: &[f64]) -> [f64; 4] {
     let t = r[0] + r[4] + r[8];
     let q = if t > 0.0 {
         let s = (t + 1.0).sqrt() * 2.0;
-        [
-            0.25 * s,
-            (r[7] - r[5]) / s,
-            (r[2] - r[6]) / s,
-            (r[3] - r[1]) / s,
-        ]
+        [0.25 * s, (r[7] - r[5]) / s, (r[2] - r[6]) / s, (r[3] - r[1]) / s]
     } else if r[0] > r[4] && r[0] > r[8] {
         let s = (1.0 + r[0] - r[4] - r[8]).sqrt() * 2.0;
-        [
-            (r[7] - r[5]) / s,
-            0.25 * s,
-            (r[1] + r[3]) / s,
-            (r[2] + r[6]) / s,
-        ]
+        [(r[7] - r[5]) / s, 0.25 * s, (r[1] + r[3]) / s, (r[2] + r[6]) / s]
     } else if r[4] > r[8] {
         let s = (1.0 + r[4] - r[0] - r[8]).sqrt() * 2.0;
-        [
-            (r[2] - r[6]) / s,
-            (r[1] + r[3]) / s,
-            0.25 * s,
-            (r[5] + r[7]) / s,
-        ]
+        [(r[2] - r[6]) / s, (r[1] + r[3]) / s, 0.25 * s, (r[5] + r[7]) / s]
     } else {
         let s = (1.0 + r[8] - r[0] - r[4]).sqrt() * 2.0;
-        [
-            (r[3] - r[1]) / s,
-            (r[2] + r[6]) / s,
-            (r[5] + r[7]) / s,
-            0.25 * s,
-        ]
+        [(r[3] - r[1]) / s, (r[2] + r[6]) / s, (r[5] + r[7]) / s, 0.25 * s]
     };
     let n = q.iter().map(|v| v * v).sum::<f64>().sqrt();
     [q[0] / n, q[1] / n, q[2] / n, q[3] / n]
@@ -77,38 +57,19 @@ pub(crate) fn matrix_from_quat(q: [f64; 4], out: &mut [f64]) {
 ///
 /// Errors: `InvalidDimension` for `m = 0`, `ShapeMismatch` unless `a`, `b`, `out` have `m * m`
 /// entries, `InvalidParameter` for `s` outside `[0, 1]`, `NonFinite` for NaN/inf in `a`, `b`.
-pub fn interpolate_rotation(
-    a: &[f64],
-    b: &[f64],
-    s: f64,
-    m: usize,
-    how: RotationInterp,
-    out: &mut [f64],
-) -> Result<()> {
+pub fn interpolate_rotation(a: &[f64], b: &[f64], s: f64, m: usize, how: RotationInterp, out: &mut [f64]) -> Result<()> {
     if m == 0 {
         return Err(LteError::InvalidDimension { m });
     }
-    for (what, len) in [
-        ("rotation a (m x m)", a.len()),
-        ("rotation b (m x m)", b.len()),
-        ("rotation output (m x m)", out.len()),
-    ] {
+    for (what, len) in [("rotation a (m x m)", a.len()), ("rotation b (m x m)", b.len()), ("rotation output (m x m)", out.len())] {
         if len != m * m {
-            return Err(LteError::ShapeMismatch {
-                what,
-                expected: m * m,
-                got: len,
-            });
+            return Err(LteError::ShapeMismatch { what, expected: m * m, got: len });
         }
     }
     check_finite("rotation a", a, m)?;
     check_finite("rotation b", b, m)?;
     if !(0.0..=1.0).contains(&s) {
-        return Err(LteError::InvalidParameter {
-            what: "interpolation parameter s",
-            value: s,
-            expected: "0 <= s <= 1",
-        });
+        return Err(LteError::InvalidParameter { what: "interpolation parameter s", value: s, expected: "0 <= s <= 1" });
     }
     RotationPath::new(a, b, m, how).at(s, out);
     Ok(())
@@ -124,21 +85,9 @@ pub(crate) struct RotationPath {
 #[derive(Debug, Clone)]
 enum PathKind {
     Scalar,
-    Angle {
-        ta: f64,
-        tb: f64,
-    },
-    Quat {
-        qa: [f64; 4],
-        qb: [f64; 4],
-        theta: f64,
-        slerp: bool,
-    },
-    Blend {
-        a: Vec<f64>,
-        b: Vec<f64>,
-        m: usize,
-    },
+    Angle { ta: f64, tb: f64 },
+    Quat { qa: [f64; 4], qb: [f64; 4], theta: f64, slerp: bool },
+    Blend { a: Vec<f64>, b: Vec<f64>, m: usize },
 }
 
 impl RotationPath {
@@ -167,18 +116,9 @@ impl RotationPath {
                     dot = -dot;
                 }
                 let slerp = how == RotationInterp::Slerp && dot < 0.9995;
-                PathKind::Quat {
-                    qa,
-                    qb,
-                    theta: dot.min(1.0).acos(),
-                    slerp,
-                }
+                PathKind::Quat { qa, qb, theta: dot.min(1.0).acos(), slerp }
             }
-            _ => PathKind::Blend {
-                a: a.to_vec(),
-                b: b.to_vec(),
-                m,
-            },
+            _ => PathKind::Blend { a: a.to_vec(), b: b.to_vec(), m },
         };
         Self { kind }
     }
@@ -191,20 +131,9 @@ impl RotationPath {
                 let (sn, cs) = ((1.0 - s) * ta + s * tb).sin_cos();
                 out.copy_from_slice(&[cs, -sn, sn, cs]);
             }
-            PathKind::Quat {
-                qa,
-                qb,
-                theta,
-                slerp,
-            } => {
-                let (wa, wb) = if *slerp {
-                    (
-                        ((1.0 - s) * theta).sin() / theta.sin(),
-                        (s * theta).sin() / theta.sin(),
-                    )
-                } else {
-                    (1.0 - s, s)
-                };
+            PathKind::Quat { qa, qb, theta, slerp } => {
+                let (wa, wb) =
+                    if *slerp { (((1.0 - s) * theta).sin() / theta.sin(), (s * theta).sin() / theta.sin()) } else { (1.0 - s, s) };
                 let mut q = [0.0; 4];
                 for k in 0..4 {
                     q[k] = wa * qa[k] + wb * qb[k];
@@ -215,16 +144,13 @@ impl RotationPath {
             }
             PathKind::Blend { a, b, m } => {
                 let m = *m;
-                let blend =
-                    DMatrix::from_fn(m, m, |i, j| (1.0 - s) * a[i * m + j] + s * b[i * m + j]);
+                let blend = DMatrix::from_fn(m, m, |i, j| (1.0 - s) * a[i * m + j] + s * b[i * m + j]);
                 let svd = blend.svd(true, true);
                 let (u, vt) = (svd.u.unwrap(), svd.v_t.unwrap());
                 let d = (u.determinant() * vt.determinant()).signum();
                 for i in 0..m {
                     for j in 0..m {
-                        out[i * m + j] = (0..m)
-                            .map(|k| u[(i, k)] * if k == m - 1 { d } else { 1.0 } * vt[(k, j)])
-                            .sum();
+                        out[i * m + j] = (0..m).map(|k| u[(i, k)] * if k == m - 1 { d } else { 1.0 } * vt[(k, j)]).sum();
                     }
                 }
             }

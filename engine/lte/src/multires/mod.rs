@@ -49,10 +49,7 @@ impl Default for MultiresOptions {
             support_points: 50,
             smoothing: Smoothing::MovingAverage { half_window: 2 },
             reconstruction: Reconstruction::Laplacian(RotationInterp::Slerp),
-            arap: ArapOptions {
-                max_iterations: 200,
-                tolerance: 1e-10,
-            },
+            arap: ArapOptions { max_iterations: 200, tolerance: 1e-10 },
             condition_weights: None,
         }
     }
@@ -70,25 +67,13 @@ pub struct MultiresResult {
 
 /// Deforms `reference` so that `pins` `(index, target)` hold, with nonlinear effects handled on
 /// the support points only.
-pub fn multires(
-    reference: &Trajectory,
-    pins: &[(usize, Vec<f64>)],
-    options: &MultiresOptions,
-) -> Result<MultiresResult> {
+pub fn multires(reference: &Trajectory, pins: &[(usize, Vec<f64>)], options: &MultiresOptions) -> Result<MultiresResult> {
     let (n, m) = (reference.len(), reference.dim());
     if n < 3 {
-        return Err(LteError::TooFewPoints {
-            what: "multiresolution LTE",
-            needed: 3,
-            n,
-        });
+        return Err(LteError::TooFewPoints { what: "multiresolution LTE", needed: 3, n });
     }
     if options.support_points < 3 {
-        return Err(LteError::InvalidParameter {
-            what: "support_points",
-            value: options.support_points as f64,
-            expected: "at least 3",
-        });
+        return Err(LteError::InvalidParameter { what: "support_points", value: options.support_points as f64, expected: "at least 3" });
     }
     if matches!(options.reconstruction, Reconstruction::Affine) && m != 3 {
         return Err(LteError::InvalidParameter {
@@ -100,18 +85,10 @@ pub fn multires(
     let mut forced = Vec::with_capacity(pins.len());
     for (i, c) in pins {
         if *i >= n {
-            return Err(LteError::IndexOutOfRange {
-                what: "multiresolution pin",
-                index: *i,
-                len: n,
-            });
+            return Err(LteError::IndexOutOfRange { what: "multiresolution pin", index: *i, len: n });
         }
         if c.len() != m {
-            return Err(LteError::ShapeMismatch {
-                what: "multiresolution pin target",
-                expected: m,
-                got: c.len(),
-            });
+            return Err(LteError::ShapeMismatch { what: "multiresolution pin target", expected: m, got: c.len() });
         }
         check_finite("multiresolution pin target", c, m)?;
         forced.push(*i);
@@ -124,21 +101,12 @@ pub fn multires(
     };
     let support = choose_support(&smoothed, m, options.support_points, &forced, condition);
     // Adaptation: ARAP on the support path (Sec. 2.7 "Path adaptation").
-    let sp: Vec<f64> = support
-        .iter()
-        .flat_map(|&i| reference.point(i).to_vec())
-        .collect();
+    let sp: Vec<f64> = support.iter().flat_map(|&i| reference.point(i).to_vec()).collect();
     let st: Vec<f64> = support.iter().map(|&i| reference.times()[i]).collect();
     let support_ref = Trajectory::new(sp, st, m)?;
     let mut problem = LteProblem::new(support_ref.clone(), OperatorSpec::laplacian())?;
     for (i, c) in pins {
-        let k = support
-            .binary_search(i)
-            .map_err(|_| LteError::IndexOutOfRange {
-                what: "pin in support",
-                index: *i,
-                len: n,
-            })?;
+        let k = support.binary_search(i).map_err(|_| LteError::IndexOutOfRange { what: "pin in support", index: *i, len: n })?;
         problem.pin(k, c)?;
     }
     let adapted = arap_problem(&problem, options.arap)?;
@@ -163,9 +131,7 @@ pub fn multires(
                 bnd[9..].copy_from_slice(xj);
                 let (mut e1, mut e2) = ([0.0; 3], [0.0; 3]);
                 let d1: Vec<f64> = (0..3).map(|d| p[(i + 1) * 3 + d] - p[i * 3 + d]).collect();
-                let d2: Vec<f64> = (0..3)
-                    .map(|d| p[(j - 1).max(i) * 3 + d] - p[j * 3 + d])
-                    .collect();
+                let d2: Vec<f64> = (0..3).map(|d| p[(j - 1).max(i) * 3 + d] - p[j * 3 + d]).collect();
                 apply(ri, &d1, &mut e1);
                 apply(rj, &d2, &mut e2);
                 for d in 0..3 {
@@ -184,9 +150,5 @@ pub fn multires(
             reconstruct::laplacian_segment(p, m, i, j, xi, xj, ri, rj, how, &mut out, &mut scratch);
         }
     }
-    Ok(MultiresResult {
-        trajectory: reference.with_points(out),
-        support,
-        support_trajectory: adapted.trajectory,
-    })
+    Ok(MultiresResult { trajectory: reference.with_points(out), support, support_trajectory: adapted.trajectory })
 }

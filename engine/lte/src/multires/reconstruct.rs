@@ -39,11 +39,7 @@ pub fn laplacian_segment(
         }
         let s = (o - i) as f64 / (j - i) as f64;
         path.at(s, &mut scratch.rot);
-        apply(
-            &scratch.rot,
-            &scratch.delta,
-            &mut scratch.rhs[idx * m..(idx + 1) * m],
-        );
+        apply(&scratch.rot, &scratch.delta, &mut scratch.rhs[idx * m..(idx + 1) * m]);
     }
     for d in 0..m {
         scratch.rhs[d] += xi[d];
@@ -137,26 +133,14 @@ pub fn affine_segment(p: &[f64], i: usize, j: usize, bnd: &[f64], out: &mut [f64
 /// `i < j < n`.
 pub fn affine_condition(points_nx3: &[f64], i: usize, j: usize) -> crate::Result<f64> {
     if !points_nx3.len().is_multiple_of(3) {
-        return Err(crate::LteError::ShapeMismatch {
-            what: "points (n x 3)",
-            expected: points_nx3.len() / 3 * 3,
-            got: points_nx3.len(),
-        });
+        return Err(crate::LteError::ShapeMismatch { what: "points (n x 3)", expected: points_nx3.len() / 3 * 3, got: points_nx3.len() });
     }
     let n = points_nx3.len() / 3;
     if j >= n {
-        return Err(crate::LteError::IndexOutOfRange {
-            what: "segment end",
-            index: j,
-            len: n,
-        });
+        return Err(crate::LteError::IndexOutOfRange { what: "segment end", index: j, len: n });
     }
     if i >= j {
-        return Err(crate::LteError::IndexOutOfRange {
-            what: "segment start (needs start < end)",
-            index: i,
-            len: j,
-        });
+        return Err(crate::LteError::IndexOutOfRange { what: "segment start (needs start < end)", index: i, len: j });
     }
     Ok(affine_condition_unchecked(points_nx3, i, j))
 }

@@ -27,20 +27,12 @@ pub fn smooth(points: &[f64], m: usize, how: Smoothing) -> Result<Vec<f64>> {
         return Err(LteError::InvalidDimension { m });
     }
     if !points.len().is_multiple_of(m) {
-        return Err(LteError::ShapeMismatch {
-            what: "points (n x m, row-major)",
-            expected: points.len() / m * m,
-            got: points.len(),
-        });
+        return Err(LteError::ShapeMismatch { what: "points (n x m, row-major)", expected: points.len() / m * m, got: points.len() });
     }
     if let Smoothing::Fourier { keep } = how
         && !(keep > 0.0 && keep <= 1.0)
     {
-        return Err(LteError::InvalidParameter {
-            what: "Fourier keep fraction",
-            value: keep,
-            expected: "a fraction in (0, 1]",
-        });
+        return Err(LteError::InvalidParameter { what: "Fourier keep fraction", value: keep, expected: "a fraction in (0, 1]" });
     }
     Ok(smooth_unchecked(points, m, how))
 }
@@ -88,11 +80,7 @@ fn smooth_unchecked(points: &[f64], m: usize, how: Smoothing) -> Vec<f64> {
                     } else {
                         usize::MAX
                     };
-                    re[k] = if i == usize::MAX {
-                        0.0
-                    } else {
-                        points[i * m + d] - chord(i)
-                    };
+                    re[k] = if i == usize::MAX { 0.0 } else { points[i * m + d] - chord(i) };
                     im[k] = 0.0;
                 }
                 fft(&mut re, &mut im, false);

@@ -23,11 +23,7 @@ pub struct SymBand {
 impl SymBand {
     /// Zero `(n, n)` matrix with lower bandwidth `bw`.
     pub fn zeros(n: usize, bw: usize) -> Self {
-        Self {
-            n,
-            bw,
-            a: vec![0.0; n * (bw + 1)],
-        }
+        Self { n, bw, a: vec![0.0; n * (bw + 1)] }
     }
 
     /// Makes `self` the zero `(n, n)` matrix with lower bandwidth `bw`, reusing its storage.
@@ -56,11 +52,7 @@ impl BandCholesky {
 
     /// The factor of the empty matrix, to be filled by [`BandCholesky::refactor`].
     pub fn empty() -> Self {
-        Self {
-            n: 0,
-            bw: 0,
-            l: Vec::new(),
-        }
+        Self { n: 0, bw: 0, l: Vec::new() }
     }
 
     /// Factorizes `a` in place of this factor: the two swap storage, so alternating calls

@@ -112,12 +112,7 @@ impl BandedQr {
 
     /// [`BandedQr::refactor`] with the system's bandwidth already known (must be exact or
     /// larger).
-    pub(crate) fn refactor_with_bandwidth(
-        &mut self,
-        sys: &RowSystem,
-        bw: usize,
-        point_of: &dyn Fn(usize) -> usize,
-    ) -> Result<()> {
+    pub(crate) fn refactor_with_bandwidth(&mut self, sys: &RowSystem, bw: usize, point_of: &dyn Fn(usize) -> usize) -> Result<()> {
         let n = sys.ncols;
         let nrows = sys.nrows();
         let w1 = bw + 1;
@@ -144,10 +139,7 @@ impl BandedQr {
                 self.factor_dyn(sys, w1)
             }
         }
-        let max_d = (0..n)
-            .filter(|&j| self.used[j])
-            .map(|j| self.r[j * w1])
-            .fold(0.0, f64::max);
+        let max_d = (0..n).filter(|&j| self.used[j]).map(|j| self.r[j * w1]).fold(0.0, f64::max);
         for j in 0..n {
             let d = self.r[j * w1];
             if !self.used[j] || d.is_nan() || d <= RANK_TOL * max_d {
@@ -156,10 +148,7 @@ impl BandedQr {
                 self.order.clear();
                 self.op_ptr.truncate(1);
                 self.row_j0.clear();
-                return Err(LteError::Underdetermined {
-                    column: j,
-                    point: point_of(j),
-                });
+                return Err(LteError::Underdetermined { column: j, point: point_of(j) });
             }
         }
         self.n = n;

@@ -182,8 +182,7 @@ impl EliminatedSolver {
             }
         }
         let nf = self.point_of_free.len();
-        let (op, free_of, pin_of, point_of_free) =
-            (&self.op, &self.free_of, &self.pin_of, &self.point_of_free);
+        let (op, free_of, pin_of, point_of_free) = (&self.op, &self.free_of, &self.pin_of, &self.point_of_free);
         match &mut self.factor {
             Factor::Chol(chol) => {
                 let mut bw = 0;
@@ -211,18 +210,9 @@ impl EliminatedSolver {
                         }
                     }
                 }
-                chol.refactor(nmat).map_err(|f| LteError::Underdetermined {
-                    column: f,
-                    point: point_of_free[f],
-                })?;
+                chol.refactor(nmat).map_err(|f| LteError::Underdetermined { column: f, point: point_of_free[f] })?;
             }
-            Factor::Qr {
-                qr,
-                reduced,
-                rows,
-                rhs,
-                pin_rows,
-            } => {
+            Factor::Qr { qr, reduced, rows, rhs, pin_rows } => {
                 reduced.clear(nf, m);
                 reduced.reserve(op.nrows(), op.cols.len());
                 rows.clear();
@@ -242,11 +232,7 @@ impl EliminatedSolver {
                             pin_rows[pin_of[p] as usize].push(rows.len() as u32);
                         }
                     }
-                    let entries = c
-                        .iter()
-                        .zip(v)
-                        .filter(|(p, _)| free_of[**p] != NONE)
-                        .map(|(&p, &val)| (free_of[p] as usize, val));
+                    let entries = c.iter().zip(v).filter(|(p, _)| free_of[**p] != NONE).map(|(&p, &val)| (free_of[p] as usize, val));
                     reduced.push_with_rhs(entries, |_| 0.0);
                     rows.push(r as u32);
                 }
@@ -280,11 +266,7 @@ impl EliminatedSolver {
                     s.add(h1, h2, acc);
                 }
             }
-            self.schur
-                .refactor(s)
-                .map_err(|h| LteError::DependentConstraints {
-                    id: self.hard_ids[h],
-                })?;
+            self.schur.refactor(s).map_err(|h| LteError::DependentConstraints { id: self.hard_ids[h] })?;
         }
         self.delta.clear();
         self.delta.extend_from_slice(&self.op.rhs);
@@ -302,14 +284,7 @@ impl EliminatedSolver {
     }
 
     /// `t = b - sum_{pinned p in row} v_p c_p` for one row of `sys`.
-    fn reduced_rhs(
-        t: &mut [f64],
-        sys: &RowSystem,
-        b: &[f64],
-        r: usize,
-        pin_of: &[u32],
-        pins: &[f64],
-    ) {
+    fn reduced_rhs(t: &mut [f64], sys: &RowSystem, b: &[f64], r: usize, pin_of: &[u32], pins: &[f64]) {
         let m = t.len();
         t.copy_from_slice(&b[r * m..(r + 1) * m]);
         let (c, v) = sys.row(r);
@@ -331,24 +306,12 @@ impl LteSolver for EliminatedSolver {
 
     fn set_target(&mut self, id: ConstraintId, target: &[f64]) -> Result<()> {
         let m = self.reference.dim();
-        let slot = *self.slots.get(id.0).ok_or(LteError::UnknownConstraint {
-            id: id.0,
-            count: self.slots.len(),
-        })?;
+        let slot = *self.slots.get(id.0).ok_or(LteError::UnknownConstraint { id: id.0, count: self.slots.len() })?;
         check_target(target, m)?;
         match slot {
             Slot::Pin(s) => {
                 self.pin_targets[s * m..(s + 1) * m].copy_from_slice(target);
-                if let (
-                    false,
-                    Factor::Qr {
-                        rows,
-                        rhs,
-                        pin_rows,
-                        ..
-                    },
-                ) = (self.dirty, &mut self.factor)
-                {
+                if let (false, Factor::Qr { rows, rhs, pin_rows, .. }) = (self.dirty, &mut self.factor) {
                     for &k in &pin_rows[s] {
                         let k = k as usize;
                         Self::reduced_rhs(
@@ -390,14 +353,7 @@ impl LteSolver for EliminatedSolver {
             Factor::Chol(chol) => {
                 self.g.iter_mut().for_each(|v| *v = 0.0);
                 for r in 0..self.op.nrows() {
-                    Self::reduced_rhs(
-                        &mut self.t,
-                        &self.op,
-                        &self.delta,
-                        r,
-                        &self.pin_of,
-                        &self.pin_targets,
-                    );
+                    Self::reduced_rhs(&mut self.t, &self.op, &self.delta, r, &self.pin_of, &self.pin_targets);
                     let (c, v) = self.op.row(r);
                     for (&p, &val) in c.iter().zip(v) {
                         let f = self.free_of[p];
@@ -413,14 +369,7 @@ impl LteSolver for EliminatedSolver {
             Factor::Qr { qr, rows, rhs, .. } => {
                 if self.dirty {
                     for (k, &r) in rows.iter().enumerate() {
-                        Self::reduced_rhs(
-                            &mut rhs[k * m..(k + 1) * m],
-                            &self.op,
-                            &self.delta,
-                            r as usize,
-                            &self.pin_of,
-                            &self.pin_targets,
-                        );
+                        Self::reduced_rhs(&mut rhs[k * m..(k + 1) * m], &self.op, &self.delta, r as usize, &self.pin_of, &self.pin_targets);
                     }
                     self.dirty = false;
                 }
@@ -433,14 +382,7 @@ impl LteSolver for EliminatedSolver {
         if k > 0 {
             let schur = &self.schur;
             for h in 0..k {
-                Self::reduced_rhs(
-                    &mut self.t,
-                    &self.hard,
-                    &self.hard.rhs,
-                    h,
-                    &self.pin_of,
-                    &self.pin_targets,
-                );
+                Self::reduced_rhs(&mut self.t, &self.hard, &self.hard.rhs, h, &self.pin_of, &self.pin_targets);
                 let (c, v) = self.hard.row(h);
                 for d in 0..m {
                     let mut acc = -self.t[d];

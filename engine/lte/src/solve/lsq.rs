@@ -34,31 +34,18 @@ pub(crate) enum LsqFactor {
 }
 
 impl LsqFactor {
-    pub(crate) fn factor(
-        sys: &RowSystem,
-        backend: QrBackend,
-        point_of: &dyn Fn(usize) -> usize,
-    ) -> Result<Self> {
+    pub(crate) fn factor(sys: &RowSystem, backend: QrBackend, point_of: &dyn Fn(usize) -> usize) -> Result<Self> {
         let banded = match backend {
             QrBackend::Auto => bandwidth(sys) <= BAND_LIMIT,
             QrBackend::Banded => true,
             QrBackend::Sparse => false,
         };
-        Ok(if banded {
-            Self::Banded(BandedQr::factor(sys, point_of)?)
-        } else {
-            Self::Sparse(Box::new(SparseQr::factor(sys, point_of)?))
-        })
+        Ok(if banded { Self::Banded(BandedQr::factor(sys, point_of)?) } else { Self::Sparse(Box::new(SparseQr::factor(sys, point_of)?)) })
     }
 
     /// Refactorizes in place when the kernel stays the banded one (storage reused), otherwise
     /// builds a new factorization.
-    pub(crate) fn refactor(
-        &mut self,
-        sys: &RowSystem,
-        backend: QrBackend,
-        point_of: &dyn Fn(usize) -> usize,
-    ) -> Result<()> {
+    pub(crate) fn refactor(&mut self, sys: &RowSystem, backend: QrBackend, point_of: &dyn Fn(usize) -> usize) -> Result<()> {
         let bw = bandwidth(sys);
         let banded = match backend {
             QrBackend::Auto => bw <= BAND_LIMIT,

@@ -18,8 +18,8 @@ pub(crate) use sparse_qr::SparseQr;
 pub(crate) use streamed::solve_weighted_into;
 pub use weighted::WeightedSolver;
 
-use crate::error::{LteError, Result};
 use crate::constraint::ConstraintId;
+use crate::error::{LteError, Result};
 use crate::trajectory::Trajectory;
 
 /// A factorized LTE problem. Targets and the operator right-hand side `Delta` may change;
@@ -54,11 +54,7 @@ pub trait LteSolver {
 /// Checks a target's length and values.
 pub(crate) fn check_target(target: &[f64], m: usize) -> Result<()> {
     if target.len() != m {
-        return Err(LteError::ShapeMismatch {
-            what: "constraint target",
-            expected: m,
-            got: target.len(),
-        });
+        return Err(LteError::ShapeMismatch { what: "constraint target", expected: m, got: target.len() });
     }
     crate::error::check_finite("constraint target", target, m)
 }
@@ -66,11 +62,7 @@ pub(crate) fn check_target(target: &[f64], m: usize) -> Result<()> {
 /// Checks an output buffer's length.
 pub(crate) fn check_out(out: &[f64], expected: usize) -> Result<()> {
     if out.len() != expected {
-        return Err(LteError::ShapeMismatch {
-            what: "output buffer (n x m, row-major)",
-            expected,
-            got: out.len(),
-        });
+        return Err(LteError::ShapeMismatch { what: "output buffer (n x m, row-major)", expected, got: out.len() });
     }
     Ok(())
 }

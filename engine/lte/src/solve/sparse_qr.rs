@@ -55,40 +55,22 @@ impl SparseQr {
             }
         }
         if let Some(col) = seen.iter().position(|s| !s) {
-            return Err(LteError::Underdetermined {
-                column: col,
-                point: point_of(col),
-            });
+            return Err(LteError::Underdetermined { column: col, point: point_of(col) });
         }
         if nrows < n {
-            return Err(LteError::Underdetermined {
-                column: nrows,
-                point: point_of(nrows),
-            });
+            return Err(LteError::Underdetermined { column: nrows, point: point_of(nrows) });
         }
-        let a = SparseColMat::<usize, f64>::try_new_from_triplets(nrows, n, &triplets).map_err(
-            |_| LteError::MalformedConstraint {
-                id: 0,
-                reason: "the sparse matrix could not be assembled",
-            },
-        )?;
+        let a = SparseColMat::<usize, f64>::try_new_from_triplets(nrows, n, &triplets)
+            .map_err(|_| LteError::MalformedConstraint { id: 0, reason: "the sparse matrix could not be assembled" })?;
         let symbolic = factorize_symbolic_qr(
             a.symbolic(),
-            QrSymbolicParams {
-                supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
-                ..Default::default()
-            },
+            QrSymbolicParams { supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL, ..Default::default() },
         )
-        .map_err(|_| LteError::Underdetermined {
-            column: 0,
-            point: point_of(0),
-        })?;
+        .map_err(|_| LteError::Underdetermined { column: 0, point: point_of(0) })?;
         let mut indices = vec![0usize; symbolic.len_idx()];
         let mut values = vec![0.0; symbolic.len_val()];
         {
-            let mut buf = MemBuffer::new(
-                symbolic.factorize_numeric_qr_scratch::<f64>(Par::Seq, Default::default()),
-            );
+            let mut buf = MemBuffer::new(symbolic.factorize_numeric_qr_scratch::<f64>(Par::Seq, Default::default()));
             symbolic.factorize_numeric_qr::<f64>(
                 &mut indices,
                 &mut values,
@@ -99,16 +81,7 @@ impl SparseQr {
             );
         }
         let stack = MemBuffer::new(symbolic.solve_in_place_scratch::<f64>(m, Par::Seq));
-        Ok(Self {
-            symbolic,
-            indices,
-            values,
-            nrows,
-            n,
-            m,
-            stack,
-            work: Mat::zeros(nrows, m),
-        })
+        Ok(Self { symbolic, indices, values, nrows, n, m, stack, work: Mat::zeros(nrows, m) })
     }
 
     /// Least-squares solution for `rhs` row-major `(rows, m)` into `x` row-major `(n, m)`.
@@ -124,20 +97,12 @@ impl SparseQr {
         // SAFETY: `indices` and `values` were filled by `factorize_numeric_qr` with this
         // `symbolic` and are not modified afterwards.
         let qr = unsafe { QrRef::new_unchecked(&self.symbolic, &self.indices, &self.values) };
-        qr.solve_in_place_with_conj(
-            Conj::No,
-            self.work.as_mut(),
-            Par::Seq,
-            MemStack::new(&mut self.stack),
-        );
+        qr.solve_in_place_with_conj(Conj::No, self.work.as_mut(), Par::Seq, MemStack::new(&mut self.stack));
         for i in 0..self.n {
             for d in 0..m {
                 let v = self.work[(i, d)];
                 if !v.is_finite() {
-                    return Err(LteError::Underdetermined {
-                        column: i,
-                        point: i,
-                    });
+                    return Err(LteError::Underdetermined { column: i, point: i });
                 }
                 x[i * m + d] = v;
             }

@@ -33,17 +33,7 @@ impl WeightedSolver {
         let mut coeffs = Vec::with_capacity(3);
         let n_op_rows = problem.weighted_rows_into(omega, &mut sys, &mut spans, &mut coeffs)?;
         let qr = LsqFactor::factor(&sys, backend, &|c| c)?;
-        Ok(Self {
-            reference: problem.reference().clone(),
-            qr,
-            sys,
-            spans,
-            coeffs,
-            n_op_rows,
-            omega,
-            backend,
-            valid: true,
-        })
+        Ok(Self { reference: problem.reference().clone(), qr, sys, spans, coeffs, n_op_rows, omega, backend, valid: true })
     }
 
     /// Refactorizes for a new problem (other reference, operator or constraint set, same or
@@ -53,8 +43,7 @@ impl WeightedSolver {
     pub fn refactor(&mut self, problem: &LteProblem, omega: f64) -> Result<()> {
         check_weight("omega", omega)?;
         self.valid = false;
-        self.n_op_rows =
-            problem.weighted_rows_into(omega, &mut self.sys, &mut self.spans, &mut self.coeffs)?;
+        self.n_op_rows = problem.weighted_rows_into(omega, &mut self.sys, &mut self.spans, &mut self.coeffs)?;
         self.qr.refactor(&self.sys, self.backend, &|c| c)?;
         self.reference.assign_from(problem.reference());
         self.omega = omega;

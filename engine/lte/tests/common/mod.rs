@@ -12,11 +12,7 @@ pub fn smooth_curve(n: usize, m: usize, seed: u64) -> Trajectory {
     for _ in 0..m {
         let mut c = Vec::new();
         for _ in 0..3 {
-            c.push((
-                rng.random_range(-1.0..1.0),
-                rng.random_range(0.5..3.0),
-                rng.random_range(0.0..std::f64::consts::TAU),
-            ));
+            c.push((rng.random_range(-1.0..1.0), rng.random_range(0.5..3.0), rng.random_range(0.0..std::f64::consts::TAU)));
         }
         coef.push(c);
     }
@@ -24,10 +20,7 @@ pub fn smooth_curve(n: usize, m: usize, seed: u64) -> Trajectory {
     for i in 0..n {
         let s = i as f64 / (n.max(2) - 1) as f64;
         for c in coef.iter() {
-            let v: f64 = c
-                .iter()
-                .map(|(a, f, ph)| a * (f * std::f64::consts::TAU * s + ph).sin())
-                .sum();
+            let v: f64 = c.iter().map(|(a, f, ph)| a * (f * std::f64::consts::TAU * s + ph).sin()).sum();
             pts.push(v + s);
         }
     }
@@ -46,10 +39,7 @@ pub fn helix(n: usize) -> Trajectory {
 
 /// Max abs difference of two buffers.
 pub fn max_diff(a: &[f64], b: &[f64]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f64::max)
+    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
 }
 
 /// Max abs value.

@@ -61,17 +61,10 @@ struct Leaf {
 }
 
 impl Leaf {
-    const EMPTY: Entry = Entry {
-        key: [0.0; K],
-        item: 0,
-        stamp: 0,
-    };
+    const EMPTY: Entry = Entry { key: [0.0; K], item: 0, stamp: 0 };
 
     fn of(e: &[Entry]) -> Self {
-        let mut leaf = Self {
-            len: e.len() as u32,
-            entries: [Self::EMPTY; LEAF_MAX + 1],
-        };
+        let mut leaf = Self { len: e.len() as u32, entries: [Self::EMPTY; LEAF_MAX + 1] };
         leaf.entries[..e.len()].copy_from_slice(e);
         leaf
     }
@@ -211,10 +204,7 @@ impl KdTree {
             let side = usize::from(key[s.axis as usize] >= s.split);
             s.sizes[side] += 1;
             let total = s.sizes[0] + s.sizes[1];
-            if scapegoat.is_none()
-                && total as usize > 2 * LEAF_MAX
-                && f64::from(s.sizes[side]) > ALPHA * f64::from(total)
-            {
+            if scapegoat.is_none() && total as usize > 2 * LEAF_MAX && f64::from(s.sizes[side]) > ALPHA * f64::from(total) {
                 scapegoat = Some(path.len() - 1);
             }
             id = s.children[side];
@@ -278,12 +268,7 @@ impl KdTree {
         let (left, right) = e.split_at_mut(mid);
         let l = self.build(left);
         let r = self.build(right);
-        self.add_split(Split {
-            split,
-            children: [l, r],
-            sizes,
-            axis: axis as u32,
-        })
+        self.add_split(Split { split, children: [l, r], sizes, axis: axis as u32 })
     }
 
     /// Per-axis distance of `q` to the bounding box into `off`; returns its square sum.
@@ -350,14 +335,7 @@ impl KdTree {
 
     /// The at most `k` accepted entries nearest to `q` within `radius`, into `out` as
     /// `(squared distance, entry)` sorted by distance (`out` is cleared first).
-    pub fn k_nearest(
-        &self,
-        q: &[f64; K],
-        k: usize,
-        radius: f64,
-        accept: impl Fn(&Entry) -> bool,
-        out: &mut Vec<(f64, Entry)>,
-    ) {
+    pub fn k_nearest(&self, q: &[f64; K], k: usize, radius: f64, accept: impl Fn(&Entry) -> bool, out: &mut Vec<(f64, Entry)>) {
         out.clear();
         if k == 0 || self.len == 0 {
             return;
@@ -411,32 +389,15 @@ impl KdTree {
     }
 
     /// Appends every accepted entry within `radius` of `q` to `out`.
-    pub fn within(
-        &self,
-        q: &[f64; K],
-        radius: f64,
-        accept: impl Fn(&Entry) -> bool,
-        out: &mut Vec<Entry>,
-    ) {
+    pub fn within(&self, q: &[f64; K], radius: f64, accept: impl Fn(&Entry) -> bool, out: &mut Vec<Entry>) {
         if self.len > 0 {
             self.within_in(self.root, q, radius * radius, &accept, out);
         }
     }
 
-    fn within_in(
-        &self,
-        id: Child,
-        q: &[f64; K],
-        r2: f64,
-        accept: &impl Fn(&Entry) -> bool,
-        out: &mut Vec<Entry>,
-    ) {
+    fn within_in(&self, id: Child, q: &[f64; K], r2: f64, accept: &impl Fn(&Entry) -> bool, out: &mut Vec<Entry>) {
         if id & LEAF_BIT != 0 {
-            out.extend(
-                self.leaf(id)
-                    .iter()
-                    .filter(|e| dist2(&e.key, q) <= r2 && accept(e)),
-            );
+            out.extend(self.leaf(id).iter().filter(|e| dist2(&e.key, q) <= r2 && accept(e)));
             return;
         }
         let s = &self.splits[id as usize];
@@ -458,12 +419,7 @@ impl KdTree {
         while let Some((id, d)) = stack.pop() {
             deepest = deepest.max(d);
             if id & LEAF_BIT == 0 {
-                stack.extend(
-                    self.splits[id as usize]
-                        .children
-                        .iter()
-                        .map(|&c| (c, d + 1)),
-                );
+                stack.extend(self.splits[id as usize].children.iter().map(|&c| (c, d + 1)));
             }
         }
         deepest
@@ -511,9 +467,7 @@ mod tests {
     use super::*;
 
     fn lcg(s: &mut u64) -> f64 {
-        *s = s
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
+        *s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
         (*s >> 11) as f64 / (1u64 << 53) as f64
     }
 
@@ -532,11 +486,7 @@ mod tests {
                     "random" => lcg(&mut s),
                     _ => (i % 7) as f64 * 0.1,
                 };
-                let key = if order == "duplicates" {
-                    [x, (i % 3) as f64 * 0.2, 0.0]
-                } else {
-                    [x, lcg(&mut s), lcg(&mut s) * 0.1]
-                };
+                let key = if order == "duplicates" { [x, (i % 3) as f64 * 0.2, 0.0] } else { [x, lcg(&mut s), lcg(&mut s) * 0.1] };
                 f.insert(key, i, 0);
                 all.push(key);
             }
@@ -547,12 +497,7 @@ mod tests {
                 let q = [lcg(&mut s) * 3.0, lcg(&mut s), 0.0];
                 let odd = |e: &Entry| e.item % 2 == 1;
                 let (e, d) = f.nearest(&q, odd).unwrap();
-                let brute = all
-                    .iter()
-                    .enumerate()
-                    .filter(|(i, _)| i % 2 == 1)
-                    .map(|(_, k)| dist2(k, &q))
-                    .fold(f64::INFINITY, f64::min);
+                let brute = all.iter().enumerate().filter(|(i, _)| i % 2 == 1).map(|(_, k)| dist2(k, &q)).fold(f64::INFINITY, f64::min);
                 assert_eq!(d, brute, "{order}");
                 assert_eq!(e.item % 2, 1);
                 let mut out = Vec::new();
@@ -561,12 +506,8 @@ mod tests {
                 assert_eq!(out.len(), count, "{order}");
                 let mut knn = Vec::new();
                 f.k_nearest(&q, 5, 0.3, odd, &mut knn);
-                let mut brute: Vec<f64> = all
-                    .iter()
-                    .enumerate()
-                    .filter(|(i, k)| i % 2 == 1 && dist2(k, &q) <= 0.09)
-                    .map(|(_, k)| dist2(k, &q))
-                    .collect();
+                let mut brute: Vec<f64> =
+                    all.iter().enumerate().filter(|(i, k)| i % 2 == 1 && dist2(k, &q) <= 0.09).map(|(_, k)| dist2(k, &q)).collect();
                 brute.sort_by(f64::total_cmp);
                 brute.truncate(5);
                 let got: Vec<f64> = knn.iter().map(|(d, _)| *d).collect();
@@ -580,14 +521,7 @@ mod tests {
         let t = KdTree::new();
         assert!(t.is_empty());
         assert!(t.nearest(&[0.0; K], |_| true).is_none());
-        let mut out = vec![(
-            1.0,
-            Entry {
-                key: [0.0; K],
-                item: 0,
-                stamp: 0,
-            },
-        )];
+        let mut out = vec![(1.0, Entry { key: [0.0; K], item: 0, stamp: 0 })];
         t.k_nearest(&[0.0; K], 3, 1.0, |_| true, &mut out);
         assert!(out.is_empty());
         let mut within = Vec::new();

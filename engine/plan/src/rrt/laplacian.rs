@@ -146,25 +146,14 @@ impl LaplacianParams {
     }
 
     fn validate(&self) -> Result<()> {
-        let bad = |name, value, reason| {
-            Err(PlanError::InvalidParameter {
-                name,
-                value,
-                reason,
-            })
-        };
+        let bad = |name, value, reason| Err(PlanError::InvalidParameter { name, value, reason });
         if self.iterations == 0 {
             return bad("iterations", 0.0, "must be >= 1");
         }
         if self.sigma_r == 0 {
             return bad("sigma_r", 0.0, "must be >= 1");
         }
-        for (name, v) in [
-            ("phi_r", self.phi_r),
-            ("kappa_r", self.kappa_r),
-            ("w1", self.w1),
-            ("w2", self.w2),
-        ] {
+        for (name, v) in [("phi_r", self.phi_r), ("kappa_r", self.kappa_r), ("w1", self.w1), ("w2", self.w2)] {
             if !(v.is_finite() && v >= 0.0) {
                 return bad(name, v, "must be finite and >= 0");
             }
@@ -205,10 +194,7 @@ pub fn laplacian_rrt_star(
     params.validate()?;
     let m = reference.dim();
     if m != scene.dim() {
-        return Err(PlanError::DimensionMismatch {
-            expected: scene.dim(),
-            got: m,
-        });
+        return Err(PlanError::DimensionMismatch { expected: scene.dim(), got: m });
     }
     let metric = LteMetric::new(reference, params.w1, params.w2, 1)?;
     let n = metric.len();
@@ -257,13 +243,7 @@ struct Planner<'a> {
 }
 
 impl<'a> Planner<'a> {
-    fn new(
-        metric: &'a LteMetric,
-        scene: &'a Scene,
-        params: &LaplacianParams,
-        validity: &'a mut dyn Validity,
-        start: &[f64],
-    ) -> Self {
+    fn new(metric: &'a LteMetric, scene: &'a Scene, params: &LaplacianParams, validity: &'a mut dyn Validity, start: &[f64]) -> Self {
         let m = start.len();
         let mut p = Self {
             metric,
@@ -302,8 +282,7 @@ impl<'a> Planner<'a> {
     fn continuation(&self, i: u32, out: &mut [f64]) {
         let node = self.tree.node(i);
         let prev = self.tree.parent(i).map(|q| self.tree.pos(q));
-        self.metric
-            .continuation(node.index, 1, self.tree.pos(i), prev, out);
+        self.metric.continuation(node.index, 1, self.tree.pos(i), prev, out);
     }
 
     /// Inserts node `i` into the position tree and (biased) its continuation key.
@@ -349,16 +328,12 @@ impl<'a> Planner<'a> {
             let nearest = if self.biased {
                 let tree = &self.tree;
                 let q = Self::key(&self.p_rand);
-                self.by_hat_any
-                    .nearest(&q, |e| e.stamp == tree.node(e.item).stamp)
-                    .map(|(e, _)| e.item)
+                self.by_hat_any.nearest(&q, |e| e.stamp == tree.node(e.item).stamp).map(|(e, _)| e.item)
             } else {
                 let id_rand = self.rng.random_range(1..n);
                 let q = Self::key(&self.p_rand);
                 // `by_pos[i]` holds only nodes of index `i` (indices never change).
-                self.by_pos[id_rand - 1]
-                    .nearest(&q, |_| true)
-                    .map(|(e, _)| e.item)
+                self.by_pos[id_rand - 1].nearest(&q, |_| true).map(|(e, _)| e.item)
             };
             if let Some(mut from) = nearest {
                 // Approach.
@@ -372,15 +347,8 @@ impl<'a> Planner<'a> {
                     self.hat = hat;
                 } else {
                     let p = self.tree.pos(from);
-                    let d: f64 = (0..m)
-                        .map(|k| (self.p_rand[k] - p[k]).powi(2))
-                        .sum::<f64>()
-                        .sqrt();
-                    let s = if d > params.step {
-                        params.step / d
-                    } else {
-                        1.0
-                    };
+                    let d: f64 = (0..m).map(|k| (self.p_rand[k] - p[k]).powi(2)).sum::<f64>().sqrt();
+                    let s = if d > params.step { params.step / d } else { 1.0 };
                     for k in 0..m {
                         self.p_new[k] = p[k] + s * (self.p_rand[k] - p[k]);
                     }
@@ -408,18 +376,14 @@ impl<'a> Planner<'a> {
                     }
                 }
             }
-            let best = self
-                .goal_node
-                .map_or(f64::INFINITY, |g| self.tree.node(g).cost);
+            let best = self.goal_node.map_or(f64::INFINITY, |g| self.tree.node(g).cost);
             if best.is_finite() && self.stats.first_solution_iteration.is_none() {
                 self.stats.first_solution_iteration = Some(it);
                 self.stats.first_solution_seconds = Some(t0.elapsed().as_secs_f64());
             }
             self.stats.cost_history.push(best);
             if it % 1000 == 0 {
-                self.stats
-                    .time_at_1000
-                    .push((self.tree.len(), t0.elapsed().as_secs_f64()));
+                self.stats.time_at_1000.push((self.tree.len(), t0.elapsed().as_secs_f64()));
                 if let (Some(c0), Some(c)) = (cpu0, thread_cpu_seconds()) {
                     self.stats.cpu_at_1000.push(c - c0);
                 }
@@ -503,11 +467,7 @@ impl<'a> Planner<'a> {
                 (2.0 * std::f64::consts::E * (tree.len() as f64).ln()).ceil() as usize
             };
             let k = k.max(1);
-            let tree_of_index = if by_hat {
-                &self.by_hat[index]
-            } else {
-                &self.by_pos[index]
-            };
+            let tree_of_index = if by_hat { &self.by_hat[index] } else { &self.by_pos[index] };
             let q = Self::key(centre);
             tree_of_index.k_nearest(
                 &q,
@@ -522,12 +482,7 @@ impl<'a> Planner<'a> {
         }
         if by_hat {
             let q = Self::key(centre);
-            self.by_hat[index].within(
-                &q,
-                self.near_radius,
-                |e| e.stamp == tree.node(e.item).stamp,
-                &mut self.near,
-            );
+            self.by_hat[index].within(&q, self.near_radius, |e| e.stamp == tree.node(e.item).stamp, &mut self.near);
         } else {
             let q = Self::key(centre);
             self.by_pos[index].within(&q, self.near_radius, |_| true, &mut self.near);
@@ -551,10 +506,7 @@ impl<'a> Planner<'a> {
         let mut child_costs = Vec::with_capacity(self.tree.children(y).len());
         for &z in self.tree.children(y) {
             let zn = self.tree.node(z);
-            let c = new_cost
-                + self
-                    .metric
-                    .edge_cost(zn.index, self.tree.pos(z), &py, Some(&pp));
+            let c = new_cost + self.metric.edge_cost(zn.index, self.tree.pos(z), &py, Some(&pp));
             if c > zn.cost {
                 return false;
             }
@@ -607,17 +559,11 @@ impl<'a> Planner<'a> {
         self.stats.seconds = t0.elapsed().as_secs_f64();
         self.stats.tree_nodes = self.tree.len();
         let Some(g) = self.goal_node else {
-            return Err(PlanError::NoSolution {
-                iterations: self.stats.cost_history.len(),
-                nodes: self.tree.len(),
-            });
+            return Err(PlanError::NoSolution { iterations: self.stats.cost_history.len(), nodes: self.tree.len() });
         };
         let ids = self.tree.path_to(g);
         debug_assert_eq!(ids.len(), self.metric.len());
-        debug_assert!(
-            ids.iter()
-                .all(|&i| self.tree.node(i).parent != NO_PARENT || i == 0)
-        );
+        debug_assert!(ids.iter().all(|&i| self.tree.node(i).parent != NO_PARENT || i == 0));
         let m = self.metric.dim();
         let mut pts = Vec::with_capacity(ids.len() * m);
         for &i in &ids {
@@ -625,11 +571,6 @@ impl<'a> Planner<'a> {
         }
         let d_sum = self.metric.d_sum(&pts)?;
         let path = Trajectory::new(pts, reference.times().to_vec(), m)?;
-        Ok(LaplacianResult {
-            path,
-            d_sum,
-            stats: self.stats,
-            tree: self.tree,
-        })
+        Ok(LaplacianResult { path, d_sum, stats: self.stats, tree: self.tree })
     }
 }

@@ -49,19 +49,11 @@ impl LteMetric {
         let (n, m) = (reference.len(), reference.dim());
         for (name, v) in [("w1", w1), ("w2", w2)] {
             if !(v.is_finite() && v >= 0.0) {
-                return Err(PlanError::InvalidParameter {
-                    name,
-                    value: v,
-                    reason: "metric weights must be finite and >= 0",
-                });
+                return Err(PlanError::InvalidParameter { name, value: v, reason: "metric weights must be finite and >= 0" });
             }
         }
         if w1 + w2 <= 0.0 {
-            return Err(PlanError::InvalidParameter {
-                name: "w1 + w2",
-                value: w1 + w2,
-                reason: "at least one metric weight must be > 0",
-            });
+            return Err(PlanError::InvalidParameter { name: "w1 + w2", value: w1 + w2, reason: "at least one metric weight must be > 0" });
         }
         if sigma == 0 {
             return Err(PlanError::InvalidParameter {
@@ -124,16 +116,7 @@ impl LteMetric {
                 }
             }
         }
-        Ok(Self {
-            n,
-            m,
-            w1,
-            w2,
-            reference: reference.points().to_vec(),
-            sigma,
-            a,
-            b,
-        })
+        Ok(Self { n, m, w1, w2, reference: reference.points().to_vec(), sigma, a, b })
     }
 
     /// Number of sampling points `n`.
@@ -183,10 +166,7 @@ impl LteMetric {
     /// `d_sum` (2.37) of a whole path `(n, m)` against the reference.
     pub fn d_sum(&self, path: &[f64]) -> Result<f64> {
         if path.len() != self.n * self.m {
-            return Err(PlanError::DimensionMismatch {
-                expected: self.n * self.m,
-                got: path.len(),
-            });
+            return Err(PlanError::DimensionMismatch { expected: self.n * self.m, got: path.len() });
         }
         let m = self.m;
         let pt = |i: usize| &path[i * m..(i + 1) * m];
@@ -201,24 +181,10 @@ impl LteMetric {
     /// Optimal continuation point `p_hat_{l+k}` (`1 <= k <= sigma`) of a branch whose last two
     /// points are `p_l` and `p_{l-1}` (`None` at the root), written to `out (m,)`.
     /// At `l + k = n - 1` this is the goal.
-    pub fn continuation(
-        &self,
-        l: usize,
-        k: usize,
-        p_l: &[f64],
-        p_prev: Option<&[f64]>,
-        out: &mut [f64],
-    ) {
+    pub fn continuation(&self, l: usize, k: usize, p_l: &[f64], p_prev: Option<&[f64]>, out: &mut [f64]) {
         let m = self.m;
         let j = (l + k).min(self.n - 1);
-        let (a, b) = if l + k < self.n - 1 {
-            (
-                self.a[l * self.sigma + k - 1],
-                self.b[l * self.sigma + k - 1],
-            )
-        } else {
-            (0.0, 0.0)
-        };
+        let (a, b) = if l + k < self.n - 1 { (self.a[l * self.sigma + k - 1], self.b[l * self.sigma + k - 1]) } else { (0.0, 0.0) };
         for c in 0..m {
             let mut v = self.reference[j * m + c] + a * (p_l[c] - self.reference[l * m + c]);
             if let Some(q) = p_prev {

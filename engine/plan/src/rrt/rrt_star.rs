@@ -37,21 +37,11 @@ pub struct RrtStarParams {
 
 impl RrtStarParams {
     fn validate(&self) -> Result<()> {
-        let bad = |name, value, reason| {
-            Err(PlanError::InvalidParameter {
-                name,
-                value,
-                reason,
-            })
-        };
+        let bad = |name, value, reason| Err(PlanError::InvalidParameter { name, value, reason });
         if self.iterations == 0 {
             return bad("iterations", 0.0, "must be >= 1");
         }
-        for (name, v) in [
-            ("step", self.step),
-            ("gamma", self.gamma),
-            ("near_radius", self.near_radius),
-        ] {
+        for (name, v) in [("step", self.step), ("gamma", self.gamma), ("near_radius", self.near_radius)] {
             if !(v.is_finite() && v > 0.0) {
                 return bad(name, v, "must be finite and > 0");
             }
@@ -77,11 +67,7 @@ pub struct RrtStarResult {
 }
 
 fn dist(a: &[f64], b: &[f64]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y) * (x - y))
-        .sum::<f64>()
-        .sqrt()
+    a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum::<f64>().sqrt()
 }
 
 fn key(p: &[f64]) -> [f64; K] {
@@ -91,13 +77,7 @@ fn key(p: &[f64]) -> [f64; K] {
 }
 
 /// Plans a shortest path from `start` to `goal`.
-pub fn rrt_star(
-    start: &[f64],
-    goal: &[f64],
-    scene: &Scene,
-    params: &RrtStarParams,
-    validity: &mut dyn Validity,
-) -> Result<RrtStarResult> {
+pub fn rrt_star(start: &[f64], goal: &[f64], scene: &Scene, params: &RrtStarParams, validity: &mut dyn Validity) -> Result<RrtStarResult> {
     params.validate()?;
     scene.check_endpoint("start", start)?;
     scene.check_endpoint("goal", goal)?;
@@ -129,20 +109,14 @@ pub fn rrt_star(
         let nearest = e.item;
         let pn = tree.pos(nearest).to_vec();
         let d = dist(&pn, &p_rand);
-        let s = if d > params.step {
-            params.step / d
-        } else {
-            1.0
-        };
+        let s = if d > params.step { params.step / d } else { 1.0 };
         for k in 0..m {
             p_new[k] = pn[k] + s * (p_rand[k] - pn[k]);
         }
         if check(&pn, &p_new, &mut stats) {
             // Parent (Alg. 2).
             let count = tree.len() as f64 + 1.0;
-            let r = (params.gamma * (count.ln() / count).powf(1.0 / m as f64))
-                .min(params.near_radius)
-                .max(params.step);
+            let r = (params.gamma * (count.ln() / count).powf(1.0 / m as f64)).min(params.near_radius).max(params.step);
             near.clear();
             kd.within(&key(&p_new), r, |_| true, &mut near);
             let mut best = nearest;
@@ -209,33 +183,19 @@ pub fn rrt_star(
         }
         stats.cost_history.push(best);
         if it % 1000 == 0 {
-            stats
-                .time_at_1000
-                .push((tree.len(), t0.elapsed().as_secs_f64()));
+            stats.time_at_1000.push((tree.len(), t0.elapsed().as_secs_f64()));
         }
     }
     stats.seconds = t0.elapsed().as_secs_f64();
     stats.tree_nodes = tree.len();
     let Some(g) = goal_node else {
-        return Err(PlanError::NoSolution {
-            iterations: params.iterations,
-            nodes: tree.len(),
-        });
+        return Err(PlanError::NoSolution { iterations: params.iterations, nodes: tree.len() });
     };
     let ids = tree.path_to(g);
     let mut path = Vec::with_capacity(ids.len() * m);
     for &i in &ids {
         path.extend_from_slice(tree.pos(i));
     }
-    let length = path
-        .chunks_exact(m)
-        .zip(path.chunks_exact(m).skip(1))
-        .map(|(a, b)| dist(a, b))
-        .sum();
-    Ok(RrtStarResult {
-        path,
-        length,
-        stats,
-        tree,
-    })
+    let length = path.chunks_exact(m).zip(path.chunks_exact(m).skip(1)).map(|(a, b)| dist(a, b)).sum();
+    Ok(RrtStarResult { path, length, stats, tree })
 }

@@ -19,16 +19,10 @@ impl Scene {
     pub fn new(obstacles: Vec<Obstacle>, lo: &[f64], hi: &[f64], margin: f64) -> Result<Self> {
         let m = lo.len();
         if m != 2 && m != 3 {
-            return Err(PlanError::DimensionMismatch {
-                expected: 3,
-                got: m,
-            });
+            return Err(PlanError::DimensionMismatch { expected: 3, got: m });
         }
         if hi.len() != m {
-            return Err(PlanError::DimensionMismatch {
-                expected: m,
-                got: hi.len(),
-            });
+            return Err(PlanError::DimensionMismatch { expected: m, got: hi.len() });
         }
         for k in 0..m {
             if !(lo[k].is_finite() && hi[k].is_finite() && lo[k] < hi[k]) {
@@ -40,24 +34,12 @@ impl Scene {
             }
         }
         if !(margin.is_finite() && margin >= 0.0) {
-            return Err(PlanError::InvalidParameter {
-                name: "margin",
-                value: margin,
-                reason: "must be finite and >= 0",
-            });
+            return Err(PlanError::InvalidParameter { name: "margin", value: margin, reason: "must be finite and >= 0" });
         }
         if let Some(o) = obstacles.iter().find(|o| o.dim() != m) {
-            return Err(PlanError::DimensionMismatch {
-                expected: m,
-                got: o.dim(),
-            });
+            return Err(PlanError::DimensionMismatch { expected: m, got: o.dim() });
         }
-        Ok(Self {
-            obstacles,
-            lo: lo.to_vec(),
-            hi: hi.to_vec(),
-            margin,
-        })
+        Ok(Self { obstacles, lo: lo.to_vec(), hi: hi.to_vec(), margin })
     }
 
     /// Dimension `m`.
@@ -97,49 +79,27 @@ impl Scene {
     pub fn segment_free(&self, p: &[f64], q: &[f64]) -> bool {
         let m = p.len();
         for k in 0..m {
-            if !(p[k].is_finite() && q[k].is_finite())
-                || p[k] < self.lo[k]
-                || p[k] > self.hi[k]
-                || q[k] < self.lo[k]
-                || q[k] > self.hi[k]
-            {
+            if !(p[k].is_finite() && q[k].is_finite()) || p[k] < self.lo[k] || p[k] > self.hi[k] || q[k] < self.lo[k] || q[k] > self.hi[k] {
                 return false;
             }
         }
-        self.obstacles
-            .iter()
-            .all(|o| o.segment_distance(p, q).0 >= self.margin)
+        self.obstacles.iter().all(|o| o.segment_distance(p, q).0 >= self.margin)
     }
 
     /// Checks that a fixed point (start or goal) is usable; the error names it.
     pub fn check_endpoint(&self, which: &'static str, p: &[f64]) -> Result<()> {
         if p.len() != self.dim() {
-            return Err(PlanError::DimensionMismatch {
-                expected: self.dim(),
-                got: p.len(),
-            });
+            return Err(PlanError::DimensionMismatch { expected: self.dim(), got: p.len() });
         }
         if p.iter().any(|x| !x.is_finite()) {
-            return Err(PlanError::InvalidParameter {
-                name: which,
-                value: f64::NAN,
-                reason: "the point is not finite",
-            });
+            return Err(PlanError::InvalidParameter { name: which, value: f64::NAN, reason: "the point is not finite" });
         }
-        let d = self
-            .obstacles
-            .iter()
-            .map(|o| o.distance(p))
-            .fold(f64::INFINITY, f64::min);
+        let d = self.obstacles.iter().map(|o| o.distance(p)).fold(f64::INFINITY, f64::min);
         if d < self.margin {
             return Err(PlanError::EndpointInCollision { which, distance: d });
         }
         if !self.point_free(p) {
-            return Err(PlanError::InvalidParameter {
-                name: which,
-                value: p[0],
-                reason: "the point lies outside the sampling box",
-            });
+            return Err(PlanError::InvalidParameter { name: which, value: p[0], reason: "the point lies outside the sampling box" });
         }
         Ok(())
     }

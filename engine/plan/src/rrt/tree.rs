@@ -32,12 +32,7 @@ impl Tree {
         Self {
             m: root.len(),
             pos: root.to_vec(),
-            nodes: vec![Node {
-                index: 0,
-                parent: NO_PARENT,
-                cost: 0.0,
-                stamp: 0,
-            }],
+            nodes: vec![Node { index: 0, parent: NO_PARENT, cost: 0.0, stamp: 0 }],
             children: vec![Vec::new()],
         }
     }
@@ -87,12 +82,7 @@ impl Tree {
     pub fn add(&mut self, p: &[f64], index: usize, parent: u32, cost: f64) -> u32 {
         let id = self.nodes.len() as u32;
         self.pos.extend_from_slice(p);
-        self.nodes.push(Node {
-            index,
-            parent,
-            cost,
-            stamp: 0,
-        });
+        self.nodes.push(Node { index, parent, cost, stamp: 0 });
         self.children.push(Vec::new());
         self.children[parent as usize].push(id);
         id
@@ -145,15 +135,6 @@ impl Tree {
 
     /// Parent id of every node (`-1` at the root), for plotting.
     pub fn parents(&self) -> Vec<i64> {
-        self.nodes
-            .iter()
-            .map(|n| {
-                if n.parent == NO_PARENT {
-                    -1
-                } else {
-                    n.parent as i64
-                }
-            })
-            .collect()
+        self.nodes.iter().map(|n| if n.parent == NO_PARENT { -1 } else { n.parent as i64 }).collect()
     }
 }

@@ -18,10 +18,7 @@ pub fn sinusoid_scene() -> (Trajectory, Scene) {
         })
         .collect();
     let reference = Trajectory::equitemporal(pts, 2, 0.01).unwrap();
-    let obstacles = vec![
-        Obstacle::sphere(&[0.27, 0.13], 0.07).unwrap(),
-        Obstacle::cuboid(&[0.72, -0.15], &[0.05, 0.05]).unwrap(),
-    ];
+    let obstacles = vec![Obstacle::sphere(&[0.27, 0.13], 0.07).unwrap(), Obstacle::cuboid(&[0.72, -0.15], &[0.05, 0.05]).unwrap()];
     let scene = Scene::new(obstacles, &[-0.1, -0.5], &[1.1, 0.5], 0.005).unwrap();
     (reference, scene)
 }
@@ -30,9 +27,7 @@ pub fn sinusoid_scene() -> (Trajectory, Scene) {
 /// below the line (so the shorter way round is above).
 pub fn straight_scene() -> (Trajectory, Scene) {
     let n = 50;
-    let pts: Vec<f64> = (0..n)
-        .flat_map(|i| [i as f64 / (n - 1) as f64, 0.0])
-        .collect();
+    let pts: Vec<f64> = (0..n).flat_map(|i| [i as f64 / (n - 1) as f64, 0.0]).collect();
     let reference = Trajectory::equitemporal(pts, 2, 0.01).unwrap();
     let obstacles = vec![Obstacle::sphere(&[0.5, -0.03], 0.12).unwrap()];
     let scene = Scene::new(obstacles, &[-0.1, -0.5], &[1.1, 0.5], 0.005).unwrap();
@@ -45,21 +40,11 @@ pub fn straight_scene() -> (Trajectory, Scene) {
 /// demonstrated path. `n = 80` samples of a cubic Bezier demonstration.
 pub fn cup_scene() -> (Trajectory, Scene) {
     let n = 80;
-    let c = [
-        [0.50, -0.20, 0.55],
-        [0.22, -0.20, 0.58],
-        [0.26, -0.20, 0.95],
-        [0.58, -0.20, 0.80],
-    ];
+    let c = [[0.50, -0.20, 0.55], [0.22, -0.20, 0.58], [0.26, -0.20, 0.95], [0.58, -0.20, 0.80]];
     let pts: Vec<f64> = (0..n)
         .flat_map(|i| {
             let t = i as f64 / (n - 1) as f64;
-            let w = [
-                (1.0 - t).powi(3),
-                3.0 * t * (1.0 - t).powi(2),
-                3.0 * t * t * (1.0 - t),
-                t.powi(3),
-            ];
+            let w = [(1.0 - t).powi(3), 3.0 * t * (1.0 - t).powi(2), 3.0 * t * t * (1.0 - t), t.powi(3)];
             (0..3).map(move |k| (0..4).map(|j| w[j] * c[j][k]).sum::<f64>())
         })
         .collect();

@@ -49,14 +49,7 @@ fn slide_rhs(b: &RefBall) -> [f64; 6] {
 }
 
 fn add(b: &RefBall, k: &[f64; 6], h: f64) -> RefBall {
-    RefBall {
-        x: b.x + h * k[0],
-        y: b.y + h * k[1],
-        vx: b.vx + h * k[2],
-        vy: b.vy + h * k[3],
-        wx: b.wx + h * k[4],
-        wy: b.wy + h * k[5],
-    }
+    RefBall { x: b.x + h * k[0], y: b.y + h * k[1], vx: b.vx + h * k[2], vy: b.vy + h * k[3], wx: b.wx + h * k[4], wy: b.wy + h * k[5] }
 }
 
 fn rk4_step(b: &RefBall, h: f64) -> RefBall {

@@ -118,4 +118,3 @@ fn ball_in_hand_placement_is_checked() {
     let mut other = midgame();
     assert!(matches!(other.place_cue_ball(&g(), [0.4, 0.6]), Err(StrategyError::NoBallInHand { player: 0 })));
 }
-

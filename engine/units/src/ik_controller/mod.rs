@@ -54,8 +54,7 @@ use mimic_control::ik::{Ik, Task, integrate};
 use mimic_cosim::description::{Capabilities, DescriptionBuilder, ModelDescription, VarSpec};
 use mimic_cosim::store::{Phase, VarStore};
 use mimic_cosim::{
-    InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitError, UnitResult, Value,
-    ValueRef, VarType, forward_to_store,
+    InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitError, UnitResult, Value, ValueRef, VarType, forward_to_store,
 };
 use mimic_kin::{BodyId, JointKind, Model, SiteId};
 use nalgebra::{Matrix3, Vector3};
@@ -121,14 +120,20 @@ impl Robot {
         let mut model = Model::from_file(&cfg.model).map_err(|e| invalid("model", &shown, e))?;
         let text = &cfg.tasks;
         let levels = spec::parse(&mut model, text, cfg.foot_points()).map_err(|e| invalid("tasks", format!("\"{text}\""), e))?;
-        let one_dof: Vec<usize> = (0..model.joints.len()).filter(|&j| matches!(model.joints[j].kind, JointKind::Hinge | JointKind::Slide)).collect();
+        let one_dof: Vec<usize> =
+            (0..model.joints.len()).filter(|&j| matches!(model.joints[j].kind, JointKind::Hinge | JointKind::Slide)).collect();
         let joints: Vec<usize> = if cfg.joints.trim().is_empty() {
             one_dof.clone()
         } else {
             cfg.joints
                 .split_whitespace()
                 .map(|n| {
-                    model.joint_id(n).ok().map(|j| j.0).filter(|j| one_dof.contains(j)).ok_or_else(|| invalid("joints", n, "is not a hinge or slide joint of the model"))
+                    model
+                        .joint_id(n)
+                        .ok()
+                        .map(|j| j.0)
+                        .filter(|j| one_dof.contains(j))
+                        .ok_or_else(|| invalid("joints", n, "is not a hinge or slide joint of the model"))
                 })
                 .collect::<Result<_, _>>()?
         };
@@ -156,12 +161,7 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     });
     let nj = joints.len();
     let q0: Vec<f64> = qadr.iter().map(|&a| model.qpos0[a]).collect();
-    let q = b.var(
-        VarSpec::input("q", VarType::F64)
-            .dims(&[nj])
-            .start(Value::F64(q0.clone()))
-            .describe("measured joint positions"),
-    );
+    let q = b.var(VarSpec::input("q", VarType::F64).dims(&[nj]).start(Value::F64(q0.clone())).describe("measured joint positions"));
     let (base_pos, base_quat) = if floating {
         (
             Some(
@@ -196,39 +196,19 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
         }
     }
     let nl = task_levels.len() + usize::from(collision.is_some());
-    let q_cmd = b.var(
-        VarSpec::output("q_cmd", VarType::F64)
-            .dims(&[nj])
-            .start(Value::F64(q0))
-            .describe("joint position commands"),
-    );
+    let q_cmd = b.var(VarSpec::output("q_cmd", VarType::F64).dims(&[nj]).start(Value::F64(q0)).describe("joint position commands"));
     let q_ref = b.var(
         VarSpec::output("q_ref", VarType::F64)
             .dims(&[model.nq])
             .start(Value::F64(model.qpos0.clone()))
             .describe("the IK's reference configuration"),
     );
-    let com = b.var(
-        VarSpec::output("com", VarType::F64)
-            .dims(&[3])
-            .unit("m")
-            .describe("centre of mass of q_ref"),
-    );
-    let level_error = b.var(
-        VarSpec::output("level_error", VarType::F64)
-            .dims(&[nl])
-            .describe("task error norm per priority level"),
-    );
-    let level_residual = b.var(
-        VarSpec::output("level_residual", VarType::F64)
-            .dims(&[nl])
-            .describe("velocity residual |K e - J dq| per level"),
-    );
-    let started = b.var(
-        VarSpec::local("started", VarType::Bool)
-            .start(Value::Bool(vec![false]))
-            .describe("q_ref initialized from the inputs"),
-    );
+    let com = b.var(VarSpec::output("com", VarType::F64).dims(&[3]).unit("m").describe("centre of mass of q_ref"));
+    let level_error = b.var(VarSpec::output("level_error", VarType::F64).dims(&[nl]).describe("task error norm per priority level"));
+    let level_residual =
+        b.var(VarSpec::output("level_residual", VarType::F64).dims(&[nl]).describe("velocity residual |K e - J dq| per level"));
+    let started =
+        b.var(VarSpec::local("started", VarType::Bool).start(Value::Bool(vec![false])).describe("q_ref initialized from the inputs"));
     let ik = match collision {
         None => Ik::new(&model, task_levels, cfg.ik()),
         Some((at, ca)) => Ik::with_collision(&model, task_levels, cfg.ik(), at, ca),
@@ -240,17 +220,7 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     Ok(Box::new(IkController {
         desc,
         store,
-        vars: Vars {
-            q,
-            base_pos,
-            base_quat,
-            q_cmd,
-            q_ref,
-            com,
-            level_error,
-            level_residual,
-            started,
-        },
+        vars: Vars { q, base_pos, base_quat, q_cmd, q_ref, com, level_error, level_residual, started },
         model,
         ik,
         bindings,
@@ -273,18 +243,14 @@ fn bind_tasks(
 ) -> Result<(Vec<Vec<Task>>, Vec<Binding>), ParamError> {
     let (gain, text) = (cfg.gain, &cfg.tasks);
     let mut ws = model.workspace();
-    model
-        .forward(&model.qpos0, &mut ws)
-        .map_err(|e| invalid("model", shown, e))?;
+    model.forward(&model.qpos0, &mut ws).map_err(|e| invalid("model", shown, e))?;
     let mut task_levels: Vec<Vec<Task>> = Vec::new();
     let mut bindings = Vec::new();
     for (level, tasks) in levels.iter().enumerate() {
         let mut out = Vec::new();
         for (index, (s, site)) in tasks.iter().enumerate() {
             let (task, input) = match *s {
-                TaskSpec::HoldPoint(id, axes) => {
-                    (Task::position(id, *ws.site_position(id)).axes(axes), None)
-                }
+                TaskSpec::HoldPoint(id, axes) => (Task::position(id, *ws.site_position(id)).axes(axes), None),
                 TaskSpec::Position(id, _) | TaskSpec::HoldPosition(id) => {
                     let p0 = *ws.site_position(id);
                     let input = matches!(s, TaskSpec::Position(..)).then(|| {
@@ -315,51 +281,34 @@ fn bind_tasks(
                     });
                     (Task::orientation(id, r0), input)
                 }
-                TaskSpec::ComXy => (
-                    Task::com(*ws.subtree_com(BodyId(0))).axes([true, true, false]),
-                    None,
-                ),
+                TaskSpec::ComXy => (Task::com(*ws.subtree_com(BodyId(0))).axes([true, true, false]), None),
                 TaskSpec::ComSupport => {
                     let points = site
                         .split_whitespace()
                         .map(|n| model.site_id(n).map_err(|e| invalid("tasks", n, e)))
                         .collect::<Result<Vec<_>, _>>()?;
-                    (
-                        Task::com_support(points, cfg.support_margin, cfg.support_band),
-                        None,
-                    )
+                    (Task::com_support(points, cfg.support_margin, cfg.support_band), None)
                 }
                 TaskSpec::Imitation => {
-                    let ids = site
-                        .split(',')
-                        .map(|n| model.joint_id(n).map_err(|e| invalid("tasks", n, e)))
-                        .collect::<Result<Vec<_>, _>>()?;
-                    let r0: Vec<f64> = ids
-                        .iter()
-                        .map(|j| model.qpos0[model.joints[j.0].qpos_adr])
-                        .collect();
+                    let ids =
+                        site.split(',').map(|n| model.joint_id(n).map_err(|e| invalid("tasks", n, e))).collect::<Result<Vec<_>, _>>()?;
+                    let r0: Vec<f64> = ids.iter().map(|j| model.qpos0[model.joints[j.0].qpos_adr]).collect();
                     let input = b.var(
                         VarSpec::input("imitation.reference", VarType::F64)
                             .dims(&[ids.len()])
                             .start(Value::F64(r0.clone()))
                             .describe("demonstrated posture of the imitation task's joints"),
                     );
-                    let t = Task::imitation(model, &ids, r0)
-                        .map_err(|e| invalid("tasks", format!("\"{text}\""), e))?;
+                    let t = Task::imitation(model, &ids, r0).map_err(|e| invalid("tasks", format!("\"{text}\""), e))?;
                     // -2 gain c: unconstrained, `gain` of the error is removed per step
                     (t.gain(2.0 * gain), Some(input))
                 }
                 TaskSpec::ImitationPoints => {
-                    let ids = site
-                        .split(',')
-                        .map(|n| model.site_id(n).map_err(|e| invalid("tasks", n, e)))
-                        .collect::<Result<Vec<_>, _>>()?;
+                    let ids =
+                        site.split(',').map(|n| model.site_id(n).map_err(|e| invalid("tasks", n, e))).collect::<Result<Vec<_>, _>>()?;
                     let mut ws0 = model.workspace();
-                    model
-                        .forward(&model.qpos0, &mut ws0)
-                        .map_err(|e| invalid("model", "qpos0", e))?;
-                    let r0: Vec<Vector3<f64>> =
-                        ids.iter().map(|s| *ws0.site_position(*s)).collect();
+                    model.forward(&model.qpos0, &mut ws0).map_err(|e| invalid("model", "qpos0", e))?;
+                    let r0: Vec<Vector3<f64>> = ids.iter().map(|s| *ws0.site_position(*s)).collect();
                     let input = b.var(
                         VarSpec::input("imitation_points.reference", VarType::F64)
                             .dims(&[3 * ids.len()])
@@ -367,24 +316,14 @@ fn bind_tasks(
                             .unit("m")
                             .describe("demonstrated world points of the imitation_points sites (x y z per site)"),
                     );
-                    let t = Task::imitation_points(ids, r0)
-                        .map_err(|e| invalid("tasks", format!("\"{text}\""), e))?;
+                    let t = Task::imitation_points(ids, r0).map_err(|e| invalid("tasks", format!("\"{text}\""), e))?;
                     // -2 gain c: unconstrained and isotropic, `gain` of the error per step
                     (t.gain(2.0 * gain), Some(input))
                 }
             };
-            let task = if matches!(s, TaskSpec::Imitation | TaskSpec::ImitationPoints) {
-                task
-            } else {
-                task.gain(gain)
-            };
+            let task = if matches!(s, TaskSpec::Imitation | TaskSpec::ImitationPoints) { task } else { task.gain(gain) };
             out.push(task);
-            bindings.push(Binding {
-                level,
-                index,
-                spec: *s,
-                input,
-            });
+            bindings.push(Binding { level, index, spec: *s, input });
         }
         task_levels.push(out);
     }
@@ -407,9 +346,7 @@ impl IkController {
             let quat = self.store.f64s(r);
             let n = quat.iter().map(|x| x * x).sum::<f64>().sqrt();
             if !(n > 1e-9) {
-                return Err(UnitError::Failed(
-                    "ik_controller: base_quat has zero norm".into(),
-                ));
+                return Err(UnitError::Failed("ik_controller: base_quat has zero norm".into()));
             }
             for k in 0..4 {
                 self.q[3 + k] = quat[k] / n;
@@ -423,9 +360,7 @@ impl IkController {
         self.q.copy_from_slice(&self.model.qpos0);
         self.load_measured()?;
         let mut ws = self.model.workspace();
-        self.model
-            .forward(&self.q, &mut ws)
-            .map_err(|e| failed("forward kinematics", e))?;
+        self.model.forward(&self.q, &mut ws).map_err(|e| failed("forward kinematics", e))?;
         let (mut support, mut count) = (Vector3::zeros(), 0.0);
         for b in &self.bindings {
             // the support centre: held sites, and of the three foot points toe and heel
@@ -439,22 +374,13 @@ impl IkController {
                 count += 1.0;
             }
         }
-        let com = if count > 0.0 {
-            support / count
-        } else {
-            *ws.subtree_com(BodyId(0))
-        };
+        let com = if count > 0.0 { support / count } else { *ws.subtree_com(BodyId(0)) };
         for b in self.bindings.clone() {
             let t = &mut self.ik.task_mut(b.level, b.index).kind;
             use mimic_control::ik::TaskKind as K;
             match (b.spec, t) {
-                (
-                    TaskSpec::HoldPosition(id) | TaskSpec::HoldPoint(id, _),
-                    K::Position { target, .. },
-                ) => *target = *ws.site_position(id),
-                (TaskSpec::HoldOrientation(id), K::Orientation { target, .. }) => {
-                    *target = ws.site_rotation(id)
-                }
+                (TaskSpec::HoldPosition(id) | TaskSpec::HoldPoint(id, _), K::Position { target, .. }) => *target = *ws.site_position(id),
+                (TaskSpec::HoldOrientation(id), K::Orientation { target, .. }) => *target = ws.site_rotation(id),
                 (TaskSpec::ComXy, K::Com { target }) => *target = com,
                 _ => {}
             }
@@ -472,9 +398,7 @@ impl IkController {
             let v = self.store.f64s(vr);
             match &mut self.ik.task_mut(b.level, b.index).kind {
                 K::Position { target, .. } => *target = Vector3::new(v[0], v[1], v[2]),
-                K::Orientation { target, .. } => {
-                    *target = Matrix3::new(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8])
-                }
+                K::Orientation { target, .. } => *target = Matrix3::new(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]),
                 K::Imitation { reference, .. } => reference.copy_from_slice(v),
                 K::ImitationPoints { reference, .. } => {
                     for (r, p) in reference.iter_mut().zip(v.chunks_exact(3)) {
@@ -491,13 +415,9 @@ impl IkController {
         for (k, &a) in self.qadr.iter().enumerate() {
             cmd[k] = self.q[a];
         }
-        self.store
-            .f64s_mut(self.vars.q_ref)
-            .copy_from_slice(&self.q);
+        self.store.f64s_mut(self.vars.q_ref).copy_from_slice(&self.q);
         let c = *self.ik.workspace().subtree_com(BodyId(0));
-        self.store
-            .f64s_mut(self.vars.com)
-            .copy_from_slice(c.as_slice());
+        self.store.f64s_mut(self.vars.com).copy_from_slice(c.as_slice());
         for l in 0..self.ik.levels() {
             let r = self.ik.report(l);
             self.store.f64s_mut(self.vars.level_error)[l] = r.error;
@@ -559,11 +479,8 @@ impl Unit for IkController {
         }
         self.read_targets();
         for _ in 0..self.iterations {
-            self.ik
-                .step(&self.model, &self.q, &mut self.dq)
-                .map_err(|e| failed("IK step", e))?;
-            integrate(&self.model, &mut self.q, &self.dq, 1.0)
-                .map_err(|e| failed("integrate", e))?;
+            self.ik.step(&self.model, &self.q, &mut self.dq).map_err(|e| failed("IK step", e))?;
+            integrate(&self.model, &mut self.q, &self.dq, 1.0).map_err(|e| failed("integrate", e))?;
         }
         self.publish()?;
         Ok(StepOutcome::Complete)
@@ -588,14 +505,8 @@ fn collision_level(
     let (text, at, d_act, gain) = (&cfg.collision, cfg.collision_level, cfg.collision_distance, cfg.collision_gain);
     let mut pairs = Vec::new();
     for pair in text.split_whitespace() {
-        let bad = |why: String| ParamError::Invalid {
-            key: "collision".into(),
-            value: format!("\"{pair}\""),
-            reason: why,
-        };
-        let (a, b) = pair
-            .split_once(':')
-            .ok_or_else(|| bad("expected GEOM:GEOM".into()))?;
+        let bad = |why: String| ParamError::Invalid { key: "collision".into(), value: format!("\"{pair}\""), reason: why };
+        let (a, b) = pair.split_once(':').ok_or_else(|| bad("expected GEOM:GEOM".into()))?;
         let ga = model.geom_id(a).map_err(|e| bad(e.to_string()))?;
         let gb = model.geom_id(b).map_err(|e| bad(e.to_string()))?;
         pairs.push((ga, gb));
@@ -610,8 +521,5 @@ fn collision_level(
             reason: format!("there are {n_levels} task levels"),
         });
     }
-    Ok(Some((
-        at,
-        mimic_control::collision::CollisionAvoidance { pairs, d_act, gain },
-    )))
+    Ok(Some((at, mimic_control::collision::CollisionAvoidance { pairs, d_act, gain })))
 }

@@ -70,9 +70,7 @@ pub enum TaskSpec {
 /// Why a task list cannot be used.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SpecError {
-    #[error(
-        "task list is empty; expected levels like \"hold_pose:l_sole | com_xy | position:l_hand\""
-    )]
+    #[error("task list is empty; expected levels like \"hold_pose:l_sole | com_xy | position:l_hand\"")]
     Empty,
     #[error("priority level {level} (counting from 0) has no task")]
     EmptyLevel { level: usize },
@@ -83,35 +81,19 @@ pub enum SpecError {
     #[error("task '{task}' needs a site: '{kind}:SITE'")]
     MissingSite { task: String, kind: String },
     #[error("task '{task}': the model has no site '{site}' (sites: {valid})")]
-    UnknownSite {
-        task: String,
-        site: String,
-        valid: String,
-    },
+    UnknownSite { task: String, site: String, valid: String },
     #[error("task '{task}': axes '{axes}' must be a non-empty subset of x, y, z")]
     BadAxes { task: String, axes: String },
     #[error("task '{task}' appears twice")]
     Duplicate { task: String },
-    #[error(
-        "com_support needs a support polygon: at least one hold_pose foot or three hold_position sites"
-    )]
+    #[error("com_support needs a support polygon: at least one hold_pose foot or three hold_position sites")]
     NoSupport,
-    #[error(
-        "task '{task}': '{joint}' is not a hinge or slide joint of the model (joints: {valid})"
-    )]
-    UnknownJoint {
-        task: String,
-        joint: String,
-        valid: String,
-    },
+    #[error("task '{task}': '{joint}' is not a hinge or slide joint of the model (joints: {valid})")]
+    UnknownJoint { task: String, joint: String, valid: String },
 }
 
 /// Parses `text` into levels of tasks against `model`'s sites.
-pub fn parse(
-    model: &mut Model,
-    text: &str,
-    foot_points: (f64, f64),
-) -> Result<Vec<Vec<(TaskSpec, String)>>, SpecError> {
+pub fn parse(model: &mut Model, text: &str, foot_points: (f64, f64)) -> Result<Vec<Vec<(TaskSpec, String)>>, SpecError> {
     if text.trim().is_empty() {
         return Err(SpecError::Empty);
     }
@@ -126,32 +108,16 @@ pub fn parse(
                 None => (token, None),
             };
             let site_id = |s: Option<&str>| -> Result<(SiteId, String), SpecError> {
-                let s = s
-                    .filter(|s| !s.is_empty())
-                    .ok_or_else(|| SpecError::MissingSite {
-                        task: token.into(),
-                        kind: kind.into(),
-                    })?;
+                let s = s.filter(|s| !s.is_empty()).ok_or_else(|| SpecError::MissingSite { task: token.into(), kind: kind.into() })?;
                 let id = model.site_id(s).map_err(|_| SpecError::UnknownSite {
                     task: token.into(),
                     site: s.into(),
-                    valid: model
-                        .sites
-                        .iter()
-                        .filter_map(|x| x.name.clone())
-                        .collect::<Vec<_>>()
-                        .join(", "),
+                    valid: model.sites.iter().filter_map(|x| x.name.clone()).collect::<Vec<_>>().join(", "),
                 })?;
                 Ok((id, s.to_string()))
             };
             // the comma-separated list of `kind:A,B,...` (imitation tasks)
-            let listed = || {
-                site.filter(|s| !s.is_empty())
-                    .ok_or_else(|| SpecError::MissingSite {
-                        task: token.into(),
-                        kind: kind.into(),
-                    })
-            };
+            let listed = || site.filter(|s| !s.is_empty()).ok_or_else(|| SpecError::MissingSite { task: token.into(), kind: kind.into() });
             let mut push = |spec: TaskSpec, name: String, tasks: &mut Vec<(TaskSpec, String)>| {
                 let key = format!("{spec:?}");
                 if seen.contains(&key) {
@@ -167,10 +133,7 @@ pub fn parse(
                         Some((s, a)) => {
                             let sel = [a.contains('x'), a.contains('y'), a.contains('z')];
                             if a.is_empty() || a.chars().any(|c| !"xyz".contains(c)) {
-                                return Err(SpecError::BadAxes {
-                                    task: token.into(),
-                                    axes: a.into(),
-                                });
+                                return Err(SpecError::BadAxes { task: token.into(), axes: a.into() });
                             }
                             (Some(s), sel)
                         }
@@ -217,8 +180,7 @@ pub fn parse(
                         push(TaskSpec::HoldPoint(point, axes), name, &mut tasks)?;
                     }
                     // the foot's corners: the support polygon of `com_support`
-                    for (k, (x, y)) in [(a, b), (a, -b), (-a, -b), (-a, b)].into_iter().enumerate()
-                    {
+                    for (k, (x, y)) in [(a, b), (a, -b), (-a, -b), (-a, b)].into_iter().enumerate() {
                         let name = format!("{s}#c{k}");
                         if model.site_id(&name).is_err() {
                             model.sites.push(Site {
@@ -237,12 +199,10 @@ pub fn parse(
                 "imitation" => {
                     let list = listed()?;
                     for j in list.split(',') {
-                        let ok = model.joint_id(j).ok().is_some_and(|id| {
-                            matches!(
-                                model.joints[id.0].kind,
-                                mimic_kin::JointKind::Hinge | mimic_kin::JointKind::Slide
-                            )
-                        });
+                        let ok = model
+                            .joint_id(j)
+                            .ok()
+                            .is_some_and(|id| matches!(model.joints[id.0].kind, mimic_kin::JointKind::Hinge | mimic_kin::JointKind::Slide));
                         if !ok {
                             return Err(SpecError::UnknownJoint {
                                 task: token.into(),
@@ -250,13 +210,7 @@ pub fn parse(
                                 valid: model
                                     .joints
                                     .iter()
-                                    .filter(|x| {
-                                        matches!(
-                                            x.kind,
-                                            mimic_kin::JointKind::Hinge
-                                                | mimic_kin::JointKind::Slide
-                                        )
-                                    })
+                                    .filter(|x| matches!(x.kind, mimic_kin::JointKind::Hinge | mimic_kin::JointKind::Slide))
                                     .filter_map(|x| x.name.clone())
                                     .collect::<Vec<_>>()
                                     .join(", "),
@@ -273,10 +227,7 @@ pub fn parse(
                     push(TaskSpec::ImitationPoints, list.to_string(), &mut tasks)?;
                 }
                 other => {
-                    return Err(SpecError::UnknownKind {
-                        task: token.into(),
-                        kind: other.into(),
-                    });
+                    return Err(SpecError::UnknownKind { task: token.into(), kind: other.into() });
                 }
             }
         }

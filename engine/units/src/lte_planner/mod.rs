@@ -43,11 +43,11 @@ pub use reference::{ReferenceError, read_csv};
 use mimic_cosim::description::{Capabilities, DescriptionBuilder, ModelDescription, VarSpec};
 use mimic_cosim::store::VarStore;
 use mimic_cosim::{
-    InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitError, UnitResult, Value,
-    ValueRef, VarType, forward_to_store,
+    InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitError, UnitResult, Value, ValueRef, VarType, forward_to_store,
 };
 
-pub const SUMMARY: &str = "LTE planner: follows a reference CSV trajectory, replans (Laplacian trajectory editing) when goal or via inputs change";
+pub const SUMMARY: &str =
+    "LTE planner: follows a reference CSV trajectory, replans (Laplacian trajectory editing) when goal or via inputs change";
 
 /// Value references of the planner's variables.
 struct Vars {
@@ -98,50 +98,18 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
         can_handle_variable_step_size: true,
         can_return_early: false,
     });
-    b.var(
-        VarSpec::parameter("omega", VarType::F64)
-            .start_f64(omega)
-            .describe("constraint weight of (2.4); 0: eliminated"),
-    );
-    let goal = b.var(
-        VarSpec::input("goal", VarType::F64)
-            .dims(&[m])
-            .start(Value::F64(end.clone()))
-            .describe("end point of the plan"),
-    );
-    let via = b.var(
-        VarSpec::input("via", VarType::F64)
-            .dims(&[m])
-            .start(Value::F64(vec![0.0; m]))
-            .describe("via point target"),
-    );
-    let via_index = b.var(
-        VarSpec::input("via_index", VarType::I64)
-            .start(Value::I64(vec![-1]))
-            .describe("via point sample, -1: none"),
-    );
-    let q = b.var(
-        VarSpec::output("q", VarType::F64)
-            .dims(&[m])
-            .describe("plan at the current time"),
-    );
-    let window_vr = b.var(
-        VarSpec::output("window", VarType::F64)
-            .dims(&[window * m])
-            .describe("next plan samples, row-major"),
-    );
+    b.var(VarSpec::parameter("omega", VarType::F64).start_f64(omega).describe("constraint weight of (2.4); 0: eliminated"));
+    let goal = b.var(VarSpec::input("goal", VarType::F64).dims(&[m]).start(Value::F64(end.clone())).describe("end point of the plan"));
+    let via = b.var(VarSpec::input("via", VarType::F64).dims(&[m]).start(Value::F64(vec![0.0; m])).describe("via point target"));
+    let via_index = b.var(VarSpec::input("via_index", VarType::I64).start(Value::I64(vec![-1])).describe("via point sample, -1: none"));
+    let q = b.var(VarSpec::output("q", VarType::F64).dims(&[m]).describe("plan at the current time"));
+    let window_vr = b.var(VarSpec::output("window", VarType::F64).dims(&[window * m]).describe("next plan samples, row-major"));
     let replans = b.var(VarSpec::output("replans", VarType::I64).describe("replans so far"));
     let plan_vr = b.var(
-        VarSpec::local("plan", VarType::F64)
-            .dims(&[n * m])
-            .start(Value::F64(points.clone()))
-            .describe("current plan, row-major (n, m)"),
+        VarSpec::local("plan", VarType::F64).dims(&[n * m]).start(Value::F64(points.clone())).describe("current plan, row-major (n, m)"),
     );
     let applied_goal = b.var(
-        VarSpec::local("applied_goal", VarType::F64)
-            .dims(&[m])
-            .start(Value::F64(end.clone()))
-            .describe("goal the plan was solved for"),
+        VarSpec::local("applied_goal", VarType::F64).dims(&[m]).start(Value::F64(end.clone())).describe("goal the plan was solved for"),
     );
     let applied_via = b.var(
         VarSpec::local("applied_via", VarType::F64)
@@ -149,25 +117,11 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
             .start(Value::F64(vec![0.0; m]))
             .describe("via target the plan was solved for"),
     );
-    let applied_index = b.var(
-        VarSpec::local("applied_index", VarType::I64)
-            .start(Value::I64(vec![-1]))
-            .describe("via index the plan was solved for"),
-    );
+    let applied_index =
+        b.var(VarSpec::local("applied_index", VarType::I64).start(Value::I64(vec![-1])).describe("via index the plan was solved for"));
     let desc = b.build();
     let store = VarStore::new(&desc);
-    let vars = Vars {
-        goal,
-        via,
-        via_index,
-        q,
-        window: window_vr,
-        replans,
-        plan: plan_vr,
-        applied_goal,
-        applied_via,
-        applied_index,
-    };
+    let vars = Vars { goal, via, via_index, q, window: window_vr, replans, plan: plan_vr, applied_goal, applied_via, applied_index };
     Ok(Box::new(LtePlanner {
         desc,
         store,
@@ -187,11 +141,7 @@ impl LtePlanner {
     /// changes (a hold or a new `via_index`).
     fn refresh(&mut self, t: f64, hold: bool) -> UnitResult<()> {
         let v = &self.vars;
-        let (goal, via, index) = (
-            self.store.f64s(v.goal),
-            self.store.f64s(v.via),
-            self.store.i64(v.via_index),
-        );
+        let (goal, via, index) = (self.store.f64s(v.goal), self.store.f64s(v.via), self.store.i64(v.via_index));
         if goal == self.store.f64s(v.applied_goal)
             && index == self.store.i64(v.applied_index)
             && (index < 0 || via == self.store.f64s(v.applied_via))
@@ -200,17 +150,12 @@ impl LtePlanner {
         }
         let n = self.plan.reference().len() as i64;
         if index == 0 || index >= n - 1 || index < -1 {
-            return Err(UnitError::Failed(format!(
-                "via_index = {index} is invalid; expected -1 (none) or 1..{}",
-                n - 2
-            )));
+            return Err(UnitError::Failed(format!("via_index = {index} is invalid; expected -1 (none) or 1..{}", n - 2)));
         }
         let via_pin = (index > 0).then_some((index as usize, via));
         let hold = (hold && self.continuity).then(|| self.plan.sample_index(t));
         self.points.copy_from_slice(self.store.f64s(v.plan));
-        self.plan
-            .retarget(goal, via_pin, hold, &mut self.points)
-            .map_err(|e| UnitError::computation("replanning failed", e))?;
+        self.plan.retarget(goal, via_pin, hold, &mut self.points).map_err(|e| UnitError::computation("replanning failed", e))?;
         let (goal_vr, via_vr) = (v.goal, v.via);
         let (plan_vr, ag, av, ai) = (v.plan, v.applied_goal, v.applied_via, v.applied_index);
         self.store.f64s_mut(plan_vr).copy_from_slice(&self.points);
@@ -232,9 +177,7 @@ impl LtePlanner {
         self.plan.sample(points, t, &mut self.q);
         self.plan.window(points, t, &mut self.window);
         self.store.f64s_mut(self.vars.q).copy_from_slice(&self.q);
-        self.store
-            .f64s_mut(self.vars.window)
-            .copy_from_slice(&self.window);
+        self.store.f64s_mut(self.vars.window).copy_from_slice(&self.window);
     }
 
     fn init(&mut self, c: &InitConfig) -> UnitResult<()> {

@@ -19,10 +19,7 @@
 //! refactorized in place (weighted or eliminated alike), reusing the factor storage (no
 //! allocation once it has grown).
 
-use mimic_lte::{
-    ConstraintId, EliminatedSolver, LteProblem, LteSolver, OperatorSpec, Result, Trajectory,
-    WeightedSolver,
-};
+use mimic_lte::{ConstraintId, EliminatedSolver, LteProblem, LteSolver, OperatorSpec, Result, Trajectory, WeightedSolver};
 
 /// How the constraints enter (2.4).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -105,23 +102,14 @@ fn pin_set<'a>(
         Some((i, c)) if hold.is_none_or(|(k, _)| i > k + 1) => Some((i, push((i, c)))),
         _ => None,
     };
-    let pins = Pins {
-        goal,
-        via,
-        hold: hold.map(|h| h.0),
-    };
+    let pins = Pins { goal, via, hold: hold.map(|h| h.0) };
     ((set, len), pins)
 }
 
 impl Plan {
     /// Factorizes with the reference's own end as goal and writes the plan (the reference) to
     /// `points` (`(n, m)`).
-    pub fn new(
-        reference: Trajectory,
-        operator: OperatorSpec,
-        method: Method,
-        points: &mut [f64],
-    ) -> Result<Self> {
+    pub fn new(reference: Trajectory, operator: OperatorSpec, method: Method, points: &mut [f64]) -> Result<Self> {
         let end = reference.point(reference.len() - 1).to_vec();
         let mut problem = LteProblem::new(reference.clone(), operator)?;
         let ((set, len), pins) = pin_set(&reference, &end, None, None);
@@ -131,13 +119,7 @@ impl Plan {
             Method::Eliminated => Solver::Eliminated(problem.eliminated()?),
         };
         let scratch = vec![0.0; reference.points().len()];
-        let mut plan = Plan {
-            reference,
-            problem,
-            solver,
-            pins,
-            scratch,
-        };
+        let mut plan = Plan { reference, problem, solver, pins, scratch };
         plan.solver.get().solve_into(points)?;
         Ok(plan)
     }
@@ -148,26 +130,15 @@ impl Plan {
 
     /// The sample `k` with `t_k <= t < t_{k+1}` (0 before the start, `n - 1` at the end).
     pub fn sample_index(&self, t: f64) -> usize {
-        self.reference
-            .times()
-            .partition_point(|&tk| tk <= t)
-            .saturating_sub(1)
+        self.reference.times().partition_point(|&tk| tk <= t).saturating_sub(1)
     }
 
     /// Replans `points` (`(n, m)`, the current plan on entry) for `goal` and
     /// `via = (index, target)`. `hold = Some(k)` keeps samples `k` and `k + 1` and everything
     /// before them (continuity at the current time, see the module doc).
-    pub fn retarget(
-        &mut self,
-        goal: &[f64],
-        via: Option<(usize, &[f64])>,
-        hold: Option<usize>,
-        points: &mut [f64],
-    ) -> Result<()> {
+    pub fn retarget(&mut self, goal: &[f64], via: Option<(usize, &[f64])>, hold: Option<usize>, points: &mut [f64]) -> Result<()> {
         let hold = hold.filter(|&k| k + 2 < self.reference.len());
-        let same_set = hold.is_none()
-            && self.pins.hold.is_none()
-            && via.map(|v| v.0) == self.pins.via.map(|v| v.0);
+        let same_set = hold.is_none() && self.pins.hold.is_none() && via.map(|v| v.0) == self.pins.via.map(|v| v.0);
         if same_set {
             let s = self.solver.get();
             s.set_target(self.pins.goal, goal)?;

@@ -15,19 +15,13 @@ pub enum ReferenceError {
     #[error(transparent)]
     Csv(#[from] CsvError),
     #[error("reference file {path}: {source}")]
-    Trajectory {
-        path: String,
-        source: mimic_lte::LteError,
-    },
+    Trajectory { path: String, source: mimic_lte::LteError },
 }
 
 /// Reads `t, x1..xm` rows (after one header line; blank lines and `#` comments skipped).
 pub fn read_csv(path: &Path) -> Result<Trajectory, ReferenceError> {
     let table = csv::read(path, "reference file", &LAYOUT)?;
-    trajectory(&table).map_err(|source| ReferenceError::Trajectory {
-        path: path.display().to_string(),
-        source,
-    })
+    trajectory(&table).map_err(|source| ReferenceError::Trajectory { path: path.display().to_string(), source })
 }
 
 /// What [`parse_csv`] found wrong (for the tests of the format).
@@ -69,16 +63,9 @@ mod tests {
 
     #[test]
     fn rejects_bad_rows_and_time() {
-        assert!(
-            matches!(parse_csv("t,x\n0,1,2\n"), Err(ParseError::Format(m)) if m.contains("3 columns"))
-        );
+        assert!(matches!(parse_csv("t,x\n0,1,2\n"), Err(ParseError::Format(m)) if m.contains("3 columns")));
         assert!(matches!(parse_csv("t,x\n0,a\n"), Err(ParseError::Format(m)) if m.contains("'a'")));
         assert!(matches!(parse_csv("t\n0\n"), Err(ParseError::Format(_))));
-        assert!(matches!(
-            parse_csv("t,x\n0,1\n0,2\n"),
-            Err(ParseError::Lte(
-                mimic_lte::LteError::NonIncreasingTime { .. }
-            ))
-        ));
+        assert!(matches!(parse_csv("t,x\n0,1\n0,2\n"), Err(ParseError::Lte(mimic_lte::LteError::NonIncreasingTime { .. }))));
     }
 }

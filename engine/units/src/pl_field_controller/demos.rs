@@ -22,10 +22,7 @@ pub enum DemoFileError {
 /// Reads the demonstrations and their dimension `m`.
 pub fn read_demonstrations(path: &Path) -> Result<(Vec<Demonstration>, usize), DemoFileError> {
     let table = csv::read(path, "demonstrations", &LAYOUT)?;
-    demonstrations(&table).map_err(|reason| DemoFileError::Format {
-        path: path.display().to_string(),
-        reason,
-    })
+    demonstrations(&table).map_err(|reason| DemoFileError::Format { path: path.display().to_string(), reason })
 }
 
 /// Parses the text of a demonstration file (for the tests of the format).
@@ -46,10 +43,7 @@ fn demonstrations(table: &csv::Table) -> Result<(Vec<Demonstration>, usize), Str
                 return Err(format!("line {line}: rows of demonstration {id} are not contiguous"));
             }
             ids.push(id);
-            demos.push(Demonstration {
-                times: Vec::new(),
-                points: Vec::new(),
-            });
+            demos.push(Demonstration { times: Vec::new(), points: Vec::new() });
         }
         let d = demos.last_mut().expect("pushed above");
         d.times.push(row[1]);
@@ -79,11 +73,7 @@ mod tests {
         assert!(parse("demo,t\n").unwrap_err().contains("columns"));
         assert!(parse("demo,t,x\n0,0,a\n").unwrap_err().contains("'a'"));
         assert!(parse("demo,t,x\n0,0\n").unwrap_err().contains("columns"));
-        assert!(
-            parse("demo,t,x\n0,0,1\n1,0,1\n0,1,1\n")
-                .unwrap_err()
-                .contains("contiguous")
-        );
+        assert!(parse("demo,t,x\n0,0,1\n1,0,1\n0,1,1\n").unwrap_err().contains("contiguous"));
         assert!(parse("demo,t,x\n").unwrap_err().contains("no rows"));
     }
 }

@@ -35,13 +35,12 @@ pub mod params;
 use adapt::Adaptation;
 use mimic_control::demo::{EmOptions, PrototypeOptions, prototype};
 use mimic_control::pl_field::{PlField, kappa_from_covariances};
-pub use params::PlFieldParams;
 use mimic_cosim::description::{Capabilities, DescriptionBuilder, ModelDescription, VarSpec};
 use mimic_cosim::store::{Phase, VarStore};
 use mimic_cosim::{
-    InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitError, UnitResult, Value,
-    ValueRef, VarType, forward_to_store,
+    InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitError, UnitResult, Value, ValueRef, VarType, forward_to_store,
 };
+pub use params::PlFieldParams;
 
 pub const SUMMARY: &str = "PL vector-field controller (Sec. 3.7): DTW/GMR prototype of demonstrations, kappa from variance, LTE adaptation to a moved obstacle and goal";
 
@@ -91,8 +90,10 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     let (demos, m) = demos::read_demonstrations(cfg.demonstrations.path()).map_err(|e| ParamError::invalid("demonstrations", &shown, e))?;
     cfg.check_dimension(m)?;
     let em = EmOptions { components: cfg.components, reg: cfg.reg, ..EmOptions::default() };
-    let proto = prototype(&demos, m, &PrototypeOptions { samples: cfg.samples, em }).map_err(|e| ParamError::invalid("demonstrations", &shown, e))?;
-    let kappa = kappa_from_covariances(&proto.covs, m, cfg.kappa_min, cfg.kappa_max).map_err(|e| ParamError::invalid("kappa_max", cfg.kappa_max, e))?;
+    let proto = prototype(&demos, m, &PrototypeOptions { samples: cfg.samples, em })
+        .map_err(|e| ParamError::invalid("demonstrations", &shown, e))?;
+    let kappa = kappa_from_covariances(&proto.covs, m, cfg.kappa_min, cfg.kappa_max)
+        .map_err(|e| ParamError::invalid("kappa_max", cfg.kappa_max, e))?;
     let field = PlField::new(&proto.points, &proto.times, &kappa, m)
         .map_err(|e| ParamError::invalid("demonstrations", &shown, format!("the prototype gives no PL field: {e}")))?;
     let adapt = Adaptation::new(&proto.points, &proto.times, m, &cfg.obstacle_demo, &cfg.obstacle_half_extent, cfg.goal_radius)
@@ -103,31 +104,18 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     let sigma: Vec<f64> = (0..n)
         .map(|i| {
             let c = &proto.covs[i * m * m..(i + 1) * m * m];
-            nalgebra::DMatrix::from_row_slice(m, m, c)
-                .determinant()
-                .max(0.0)
-                .powf(0.5 / m as f64)
+            nalgebra::DMatrix::from_row_slice(m, m, c).determinant().max(0.0).powf(0.5 / m as f64)
         })
         .collect();
 
-    let mut b =
-        DescriptionBuilder::new("pl_field_controller", SUMMARY).capabilities(Capabilities {
-            can_get_and_set_state: true,
-            can_serialize_state: true,
-            can_handle_variable_step_size: true,
-            can_return_early: false,
-        });
-    b.var(
-        VarSpec::parameter("kappa_max", VarType::F64)
-            .start_f64(kappa_max)
-            .unit("1/s")
-            .describe("largest strength"),
-    );
-    b.var(
-        VarSpec::parameter("max_speed", VarType::F64)
-            .start_f64(max_speed)
-            .unit("m/s"),
-    );
+    let mut b = DescriptionBuilder::new("pl_field_controller", SUMMARY).capabilities(Capabilities {
+        can_get_and_set_state: true,
+        can_serialize_state: true,
+        can_handle_variable_step_size: true,
+        can_return_early: false,
+    });
+    b.var(VarSpec::parameter("kappa_max", VarType::F64).start_f64(kappa_max).unit("1/s").describe("largest strength"));
+    b.var(VarSpec::parameter("max_speed", VarType::F64).start_f64(max_speed).unit("m/s"));
     let x = b.var(
         VarSpec::input("x", VarType::F64)
             .dims(&[m])
@@ -142,44 +130,20 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
             .unit("m")
             .describe("obstacle position"),
     );
-    let goal = b.var(
-        VarSpec::input("goal", VarType::F64)
-            .dims(&[m])
-            .start(Value::F64(goal_demo.clone()))
-            .unit("m")
-            .describe("goal position"),
-    );
-    let v = b.var(
-        VarSpec::output("v", VarType::F64)
-            .dims(&[m])
-            .unit("m/s")
-            .describe("commanded velocity")
-            .depends_on(&[x, obstacle, goal]),
-    );
-    let segment = b.var(
-        VarSpec::output("segment", VarType::I64)
-            .describe("first segment of the blended pair")
-            .depends_on(&[x, obstacle, goal]),
-    );
-    let offset = b.var(
-        VarSpec::output("offset", VarType::F64)
-            .unit("m")
-            .describe("distance to the segment's line")
-            .depends_on(&[x, obstacle, goal]),
-    );
-    let kappa_vr = b.var(
-        VarSpec::output("kappa", VarType::F64)
-            .unit("1/s")
-            .describe("blended strength at x")
-            .depends_on(&[x, obstacle, goal]),
-    );
+    let goal =
+        b.var(VarSpec::input("goal", VarType::F64).dims(&[m]).start(Value::F64(goal_demo.clone())).unit("m").describe("goal position"));
+    let v =
+        b.var(VarSpec::output("v", VarType::F64).dims(&[m]).unit("m/s").describe("commanded velocity").depends_on(&[x, obstacle, goal]));
+    let segment =
+        b.var(VarSpec::output("segment", VarType::I64).describe("first segment of the blended pair").depends_on(&[x, obstacle, goal]));
+    let offset = b
+        .var(VarSpec::output("offset", VarType::F64).unit("m").describe("distance to the segment's line").depends_on(&[x, obstacle, goal]));
+    let kappa_vr =
+        b.var(VarSpec::output("kappa", VarType::F64).unit("1/s").describe("blended strength at x").depends_on(&[x, obstacle, goal]));
     let in_region = b.var(
-        VarSpec::output("in_region", VarType::I64)
-            .describe("1 inside the convergence region (3.30)")
-            .depends_on(&[x, obstacle, goal]),
+        VarSpec::output("in_region", VarType::I64).describe("1 inside the convergence region (3.30)").depends_on(&[x, obstacle, goal]),
     );
-    let replans =
-        b.var(VarSpec::output("replans", VarType::I64).describe("LTE adaptations so far"));
+    let replans = b.var(VarSpec::output("replans", VarType::I64).describe("LTE adaptations so far"));
     let path_vr = b.var(
         VarSpec::output("path", VarType::F64)
             .dims(&[n * m])
@@ -187,18 +151,9 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
             .unit("m")
             .describe("current prototype, row-major"),
     );
-    b.var(
-        VarSpec::output("path_kappa", VarType::F64)
-            .dims(&[n - 1])
-            .start(Value::F64(kappa.clone()))
-            .unit("1/s"),
-    );
-    let path_tube = b.var(
-        VarSpec::output("path_tube", VarType::F64)
-            .dims(&[n - 1])
-            .unit("m")
-            .describe("(3.36) tube radius on each mid plane"),
-    );
+    b.var(VarSpec::output("path_kappa", VarType::F64).dims(&[n - 1]).start(Value::F64(kappa.clone())).unit("1/s"));
+    let path_tube =
+        b.var(VarSpec::output("path_tube", VarType::F64).dims(&[n - 1]).unit("m").describe("(3.36) tube radius on each mid plane"));
     b.var(
         VarSpec::output("path_sigma", VarType::F64)
             .dims(&[n])
@@ -208,19 +163,7 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     );
     let desc = b.build();
     let store = VarStore::new(&desc);
-    let vars = Vars {
-        x,
-        obstacle,
-        goal,
-        v,
-        segment,
-        offset,
-        kappa: kappa_vr,
-        in_region,
-        replans,
-        path: path_vr,
-        path_tube,
-    };
+    let vars = Vars { x, obstacle, goal, v, segment, offset, kappa: kappa_vr, in_region, replans, path: path_vr, path_tube };
     let mut applied = obstacle_demo.clone();
     applied.extend_from_slice(&goal_demo);
     let mut unit = PlFieldController {
@@ -252,28 +195,16 @@ impl PlFieldController {
         out[0] = self.tube_start;
         for i in 0..n1 - 1 {
             let (a, c) = (self.field.point(i), self.field.point(i + 2));
-            let mid = 0.5
-                * a.iter()
-                    .zip(c)
-                    .map(|(a, c)| (c - a).powi(2))
-                    .sum::<f64>()
-                    .sqrt();
-            out[i + 1] =
-                out[i] * (-self.field.kappa()[i] * mid / self.field.parallel_speed(i)).exp();
+            let mid = 0.5 * a.iter().zip(c).map(|(a, c)| (c - a).powi(2)).sum::<f64>().sqrt();
+            out[i + 1] = out[i] * (-self.field.kappa()[i] * mid / self.field.parallel_speed(i)).exp();
         }
     }
 
     /// Re-adapts the prototype when the obstacle or goal moved by more than 0.1 mm.
     fn refresh(&mut self) -> UnitResult<()> {
         let m = self.m;
-        let (obstacle, goal) = (
-            self.store.f64s(self.vars.obstacle),
-            self.store.f64s(self.vars.goal),
-        );
-        let moved = (0..m).any(|d| {
-            (obstacle[d] - self.applied[d]).abs() > 1e-4
-                || (goal[d] - self.applied[m + d]).abs() > 1e-4
-        });
+        let (obstacle, goal) = (self.store.f64s(self.vars.obstacle), self.store.f64s(self.vars.goal));
+        let moved = (0..m).any(|d| (obstacle[d] - self.applied[d]).abs() > 1e-4 || (goal[d] - self.applied[m + d]).abs() > 1e-4);
         if !moved {
             return Ok(());
         }
@@ -284,14 +215,10 @@ impl PlFieldController {
             self.applied[m + d] = goal[d];
         }
         let (obstacle_shift, goal_shift) = self.shift.split_at(m);
-        self.adapt
-            .solve(obstacle_shift, goal_shift, &mut self.points)
-            .map_err(|e| UnitError::computation("LTE adaptation failed", e))?;
+        self.adapt.solve(obstacle_shift, goal_shift, &mut self.points).map_err(|e| UnitError::computation("LTE adaptation failed", e))?;
         self.field
             .set_trajectory(&self.points, &self.times)
-            .map_err(|e| {
-                UnitError::Failed(format!("the adapted prototype gives no PL field: {e}"))
-            })?;
+            .map_err(|e| UnitError::Failed(format!("the adapted prototype gives no PL field: {e}")))?;
         let count = self.store.i64(self.vars.replans) + 1;
         self.store.put_i64(self.vars.replans, count);
         Ok(())
@@ -331,9 +258,7 @@ impl PlFieldController {
         self.store.put_f64(self.vars.kappa, kappa);
         self.store.put_i64(self.vars.in_region, inside as i64);
         // the field as outputs (also after a state restore, which restores outputs only)
-        self.store
-            .f64s_mut(self.vars.path)
-            .copy_from_slice(self.field.points());
+        self.store.f64s_mut(self.vars.path).copy_from_slice(self.field.points());
         self.publish_tube();
         Ok(())
     }

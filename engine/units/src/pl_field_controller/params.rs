@@ -45,9 +45,15 @@ impl PlFieldParams {
 
     /// The checks that need the demonstrations' dimension `m`.
     pub fn check_dimension(&self, m: usize) -> Result<(), ParamError> {
-        for (key, v) in [("obstacle_demo", &self.obstacle_demo), ("obstacle_half_extent", &self.obstacle_half_extent), ("goal_demo", &self.goal_demo)] {
+        for (key, v) in
+            [("obstacle_demo", &self.obstacle_demo), ("obstacle_half_extent", &self.obstacle_half_extent), ("goal_demo", &self.goal_demo)]
+        {
             if v.len() != m {
-                return Err(ParamError::invalid(key, format!("{v:?}"), format!("expected {m} finite numbers (the demonstrations' dimension)")));
+                return Err(ParamError::invalid(
+                    key,
+                    format!("{v:?}"),
+                    format!("expected {m} finite numbers (the demonstrations' dimension)"),
+                ));
             }
         }
         Ok(())

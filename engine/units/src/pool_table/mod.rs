@@ -19,13 +19,10 @@
 use mimic_cosim::description::{Capabilities, DescriptionBuilder, ModelDescription, VarSpec};
 use mimic_cosim::store::VarStore;
 use mimic_cosim::{
-    InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitError, UnitResult, Value,
-    ValueRef, VarType, forward_to_store, store_lifecycle,
+    InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitError, UnitResult, Value, ValueRef, VarType, forward_to_store,
+    store_lifecycle,
 };
-use mimic_pool::{
-    Ball, BallMotion, N_BALLS, Pocket, ShotEvent, ShotSimulator, Stroke, TableGeometry,
-    TableState, ThesisPhysics,
-};
+use mimic_pool::{Ball, BallMotion, N_BALLS, Pocket, ShotEvent, ShotSimulator, Stroke, TableGeometry, TableState, ThesisPhysics};
 
 pub const SUMMARY: &str = "pool table (thesis App. C physics, event-based): plays a stroke when `shoot` changes, outputs ball positions, pocketed flags and the shot's events";
 
@@ -105,9 +102,8 @@ fn build_table(p: &Params) -> Result<PoolTable, ParamError> {
     let alpha = f(&mut b, "alpha", 0.0, "rad", "contact angle for side spin");
     let beta = f(&mut b, "beta", 0.0, "rad", "contact angle for top (+) / back (-) spin");
     let gamma = f(&mut b, "gamma", std::f64::consts::FRAC_PI_2, "rad", "cue angle from the z axis (pi/2 = level)");
-    let counter = |b: &mut DescriptionBuilder, name: &str, d: &str| {
-        b.var(VarSpec::input(name, VarType::I64).start(Value::I64(vec![0])).describe(d))
-    };
+    let counter =
+        |b: &mut DescriptionBuilder, name: &str, d: &str| b.var(VarSpec::input(name, VarType::I64).start(Value::I64(vec![0])).describe(d));
     let shoot = counter(&mut b, "shoot", "a change plays the stroke");
     let cue_place = b.var(
         VarSpec::input("cue_place", VarType::F64)
@@ -130,10 +126,7 @@ fn build_table(p: &Params) -> Result<PoolTable, ParamError> {
             .describe("ball centres x0, y0, x1, y1, ... (pocketed: where they dropped)"),
     );
     let pocketed = b.var(
-        VarSpec::output("pocketed", VarType::F64)
-            .dims(&[N_BALLS])
-            .start(Value::F64(pocketed0))
-            .describe("1.0 for a ball off the table"),
+        VarSpec::output("pocketed", VarType::F64).dims(&[N_BALLS]).start(Value::F64(pocketed0)).describe("1.0 for a ball off the table"),
     );
     let motion = b.var(
         VarSpec::output("motion", VarType::F64)
@@ -154,9 +147,8 @@ fn build_table(p: &Params) -> Result<PoolTable, ParamError> {
             .start(Value::Bool(vec![false]))
             .describe("a ball touched a cushion after the first ball-ball contact"),
     );
-    let shot_duration = b.var(
-        VarSpec::output("shot_duration", VarType::F64).start_f64(0.0).unit("s").describe("time until the last shot rested"),
-    );
+    let shot_duration =
+        b.var(VarSpec::output("shot_duration", VarType::F64).start_f64(0.0).unit("s").describe("time until the last shot rested"));
     let shot_events = int_out(&mut b, "shot_events", 0, "events (contacts, pockets) of the last shot");
     let local = |b: &mut DescriptionBuilder, name: &str| {
         b.var(VarSpec::local(name, VarType::I64).start(Value::I64(vec![0])).describe("last counter value acted on"))
@@ -251,10 +243,7 @@ impl PoolTable {
             beta: s.f64(self.v.beta),
             gamma: s.f64(self.v.gamma),
         };
-        let out = self
-            .sim
-            .simulate(&table, &stroke)
-            .map_err(|e| UnitError::computation("pool_table: stroke rejected", e))?;
+        let out = self.sim.simulate(&table, &stroke).map_err(|e| UnitError::computation("pool_table: stroke rejected", e))?;
         table = out.final_state;
         // a ball resting in a pocket jaw (beyond the cushion line) is not valid input for the
         // next stroke: it moves to the nearest free point of the playing area

@@ -34,10 +34,7 @@ fn a_ball_resting_in_a_jaw_next_to_another_leaves_a_valid_table() {
         let vr = |n: &str| d.by_name(n).unwrap().vr;
         let s = shot.stroke;
         table
-            .set_f64(
-                &[vr("impulse"), vr("psi"), vr("alpha"), vr("beta"), vr("gamma")],
-                &[s.impulse, s.psi, s.alpha, s.beta, s.gamma],
-            )
+            .set_f64(&[vr("impulse"), vr("psi"), vr("alpha"), vr("beta"), vr("gamma")], &[s.impulse, s.psi, s.alpha, s.beta, s.gamma])
             .unwrap();
         table.set_i64(&[vr("shoot")], &[1]).unwrap();
         table.do_step(Time(0), Duration(100_000_000)).unwrap();

@@ -20,8 +20,7 @@
 use mimic_cosim::description::{Capabilities, DescriptionBuilder, ModelDescription, VarSpec};
 use mimic_cosim::store::VarStore;
 use mimic_cosim::{
-    InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitError, UnitResult, Value,
-    ValueRef, VarType, forward_to_store,
+    InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitError, UnitResult, Value, ValueRef, VarType, forward_to_store,
 };
 use mimic_plan::field::{FieldParams, ForceField};
 use mimic_plan::obstacle::polyline_clearance;
@@ -32,14 +31,11 @@ pub mod obstacles;
 
 use obstacles::ObstacleInputs;
 
-pub const SUMMARY: &str = "Reactive avoider: one force-field LTE iteration (2.32)-(2.34) per step around moving sphere, box, capsule and convex-mesh inputs";
+pub const SUMMARY: &str =
+    "Reactive avoider: one force-field LTE iteration (2.32)-(2.34) per step around moving sphere, box, capsule and convex-mesh inputs";
 
 pub(crate) fn invalid(key: &str, value: impl ToString, reason: impl ToString) -> ParamError {
-    ParamError::Invalid {
-        key: key.into(),
-        value: value.to_string(),
-        reason: reason.to_string(),
-    }
+    ParamError::Invalid { key: key.into(), value: value.to_string(), reason: reason.to_string() }
 }
 
 pub struct ReactiveAvoider {
@@ -64,12 +60,8 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
 
 /// [`build`] without the box (the tests look at the whole deformed path).
 pub(crate) fn build_avoider(p: &Params) -> Result<ReactiveAvoider, ParamError> {
-    let path = p.path("reference")?.ok_or(ParamError::Missing {
-        key: "reference".into(),
-        what: "CSV file with columns t, x1..xm",
-    })?;
-    let reference =
-        read_csv(&path).map_err(|e| invalid("reference", format!("\"{}\"", path.display()), e))?;
+    let path = p.path("reference")?.ok_or(ParamError::Missing { key: "reference".into(), what: "CSV file with columns t, x1..xm" })?;
+    let reference = read_csv(&path).map_err(|e| invalid("reference", format!("\"{}\"", path.display()), e))?;
     let m = reference.dim();
     let inputs = ObstacleInputs::from_params(p, m)?;
     let epsilon = p.f64_or("epsilon", -1.0)?;
@@ -87,9 +79,7 @@ pub(crate) fn build_avoider(p: &Params) -> Result<ReactiveAvoider, ParamError> {
         ..FieldParams::default()
     };
     let field = ForceField::new(&reference, &fp).map_err(|e| invalid("field parameters", "", e))?;
-    field
-        .check_obstacles(&inputs.obstacles)
-        .map_err(|e| invalid("obstacles", "start values", e))?;
+    field.check_obstacles(&inputs.obstacles).map_err(|e| invalid("obstacles", "start values", e))?;
     let iterations = p.usize_or("iterations_per_step", 1)?;
     let mut b = DescriptionBuilder::new("reactive_avoider", SUMMARY).capabilities(Capabilities {
         can_get_and_set_state: false,
@@ -115,14 +105,8 @@ pub(crate) fn build_avoider(p: &Params) -> Result<ReactiveAvoider, ParamError> {
             .start(Value::F64(reference.point(0).to_vec()))
             .describe("deformed path at the current time"),
     );
-    let clearance = b.var(
-        VarSpec::output("clearance", VarType::F64)
-            .describe("distance of the path to the obstacles"),
-    );
-    let motion = b.var(
-        VarSpec::output("motion", VarType::F64)
-            .describe("largest point motion of the last iteration"),
-    );
+    let clearance = b.var(VarSpec::output("clearance", VarType::F64).describe("distance of the path to the obstacles"));
+    let motion = b.var(VarSpec::output("motion", VarType::F64).describe("largest point motion of the last iteration"));
     let desc = b.build();
     let store = VarStore::new(&desc);
     Ok(ReactiveAvoider {
@@ -145,9 +129,7 @@ impl ReactiveAvoider {
     /// Copies the obstacle inputs into the obstacles in place.
     fn read_obstacles(&mut self) -> UnitResult<()> {
         for (g, &vr) in self.obstacle_in.iter().enumerate() {
-            self.inputs
-                .update(g, self.store.f64s(vr))
-                .map_err(UnitError::Failed)?;
+            self.inputs.update(g, self.store.f64s(vr)).map_err(UnitError::Failed)?;
         }
         Ok(())
     }
@@ -173,8 +155,7 @@ impl ReactiveAvoider {
         } else {
             let s = (t - times[k - 1]) / (times[k] - times[k - 1]);
             for d in 0..m {
-                self.scratch[d] =
-                    path[(k - 1) * m + d] + s * (path[k * m + d] - path[(k - 1) * m + d]);
+                self.scratch[d] = path[(k - 1) * m + d] + s * (path[k * m + d] - path[(k - 1) * m + d]);
             }
         }
         self.store.f64s_mut(self.q).copy_from_slice(&self.scratch);
@@ -201,10 +182,7 @@ impl Unit for ReactiveAvoider {
         self.read_obstacles()?;
         let mut motion = 0.0;
         for _ in 0..self.iterations {
-            motion = self
-                .field
-                .iterate(&self.inputs.obstacles)
-                .map_err(|e| UnitError::computation("force-field iteration", e))?;
+            motion = self.field.iterate(&self.inputs.obstacles).map_err(|e| UnitError::computation("force-field iteration", e))?;
         }
         self.store.put_f64(self.motion, motion);
         self.publish((t + step).as_secs_f64());

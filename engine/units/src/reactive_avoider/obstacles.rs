@@ -85,11 +85,7 @@ pub struct ObstacleInputs {
 impl ObstacleInputs {
     /// Reads the obstacle parameters for a reference of dimension `m`.
     pub fn from_params(p: &Params, m: usize) -> Result<Self, ParamError> {
-        let mut me = Self {
-            m,
-            groups: Vec::new(),
-            obstacles: Vec::new(),
-        };
+        let mut me = Self { m, groups: Vec::new(), obstacles: Vec::new() };
         for kind in [Kind::Sphere, Kind::Box, Kind::Capsule] {
             let flat = p.f64_vec_or(kind.input(), &[])?;
             if flat.is_empty() {
@@ -113,22 +109,13 @@ impl ObstacleInputs {
                 .map_err(|e| invalid(kind.input(), format!("{} {k}", kind.noun()), e))?;
                 me.obstacles.push(o);
             }
-            me.groups.push(Group {
-                kind,
-                first,
-                count: flat.len() / rec,
-                start: flat,
-            });
+            me.groups.push(Group { kind, first, count: flat.len() / rec, start: flat });
         }
         let vertices = p.f64_vec_or("mesh_vertices", &[])?;
         let counts = p.f64_vec_or("mesh_counts", &[])?;
         if vertices.is_empty() {
             if !counts.is_empty() {
-                return Err(invalid(
-                    "mesh_counts",
-                    format!("{counts:?}"),
-                    "given without mesh_vertices",
-                ));
+                return Err(invalid("mesh_counts", format!("{counts:?}"), "given without mesh_vertices"));
             }
             return Ok(me);
         }
@@ -140,11 +127,7 @@ impl ObstacleInputs {
             ));
         }
         if vertices.len() % 3 != 0 {
-            return Err(invalid(
-                "mesh_vertices",
-                format!("{} numbers", vertices.len()),
-                "expected [x, y, z] per vertex",
-            ));
+            return Err(invalid("mesh_vertices", format!("{} numbers", vertices.len()), "expected [x, y, z] per vertex"));
         }
         let total = vertices.len() / 3;
         let counts: Vec<usize> = if counts.is_empty() {
@@ -155,33 +138,21 @@ impl ObstacleInputs {
                 .map(|&c| {
                     (c.is_finite() && c >= 4.0 && c.fract() == 0.0)
                         .then_some(c as usize)
-                        .ok_or_else(|| {
-                            invalid("mesh_counts", c, "vertex counts must be integers >= 4")
-                        })
+                        .ok_or_else(|| invalid("mesh_counts", c, "vertex counts must be integers >= 4"))
                 })
                 .collect::<Result<_, _>>()?
         };
         if counts.iter().sum::<usize>() != total {
-            return Err(invalid(
-                "mesh_counts",
-                format!("{counts:?}"),
-                format!("must add up to the {total} vertices of mesh_vertices"),
-            ));
+            return Err(invalid("mesh_counts", format!("{counts:?}"), format!("must add up to the {total} vertices of mesh_vertices")));
         }
         let first = me.obstacles.len();
         let mut at = 0;
         for (k, &c) in counts.iter().enumerate() {
-            let o = Obstacle::convex_mesh(&vertices[3 * at..3 * (at + c)])
-                .map_err(|e| invalid("mesh_vertices", format!("mesh {k}"), e))?;
+            let o = Obstacle::convex_mesh(&vertices[3 * at..3 * (at + c)]).map_err(|e| invalid("mesh_vertices", format!("mesh {k}"), e))?;
             me.obstacles.push(o);
             at += c;
         }
-        me.groups.push(Group {
-            kind: Kind::Mesh,
-            first,
-            count: counts.len(),
-            start: vec![0.0; 3 * counts.len()],
-        });
+        me.groups.push(Group { kind: Kind::Mesh, first, count: counts.len(), start: vec![0.0; 3 * counts.len()] });
         Ok(me)
     }
 
@@ -209,11 +180,7 @@ impl ObstacleInputs {
                     Kind::Capsule => "non-finite end points or a radius <= 0",
                     Kind::Mesh => "a non-finite offset",
                 };
-                return Err(format!(
-                    "{} input: {} {k} has {what} ({r:?})",
-                    kind.input(),
-                    kind.noun()
-                ));
+                return Err(format!("{} input: {} {k} has {what} ({r:?})", kind.input(), kind.noun()));
             }
             match o {
                 Obstacle::Sphere { c, r: radius } => {

@@ -65,9 +65,7 @@ impl IkVeto {
         self.q.copy_from_slice(&self.q0);
         let mut ok = false;
         for _ in 0..self.iterations {
-            if self.ik.step(&self.model, &self.q, &mut self.dq).is_err()
-                || integrate(&self.model, &mut self.q, &self.dq, 1.0).is_err()
-            {
+            if self.ik.step(&self.model, &self.q, &mut self.dq).is_err() || integrate(&self.model, &mut self.q, &self.dq, 1.0).is_err() {
                 break;
             }
             if self.model.forward(&self.q, &mut self.ws).is_err() {

@@ -29,10 +29,7 @@
 
 use mimic_cosim::description::{Capabilities, DescriptionBuilder, ModelDescription, VarSpec};
 use mimic_cosim::store::VarStore;
-use mimic_cosim::{
-    InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitResult, Value, ValueRef, VarType,
-    forward_to_store,
-};
+use mimic_cosim::{InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitResult, Value, ValueRef, VarType, forward_to_store};
 use mimic_lte::Trajectory;
 use mimic_plan::PlanError;
 use mimic_plan::potential::potential_field;
@@ -47,8 +44,7 @@ fn invalid(key: &str, value: impl ToString, reason: impl ToString) -> ParamError
     ParamError::invalid(key, value, reason)
 }
 
-pub const SUMMARY: &str =
-    "Laplacian-RRT* planner: plans around sphere/box obstacles at build time, then plays the path";
+pub const SUMMARY: &str = "Laplacian-RRT* planner: plans around sphere/box obstacles at build time, then plays the path";
 
 pub struct RrtPlanner {
     desc: ModelDescription,
@@ -92,27 +88,12 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
         can_return_early: false,
     });
     let start = plan.points[..m].to_vec();
-    let q = b.var(
-        VarSpec::output("q", VarType::F64)
-            .dims(&[m])
-            .start(Value::F64(start))
-            .describe("planned path at the current time"),
-    );
+    let q = b.var(VarSpec::output("q", VarType::F64).dims(&[m]).start(Value::F64(start)).describe("planned path at the current time"));
+    b.var(VarSpec::output("d_sum", VarType::F64).start_f64(plan.d_sum).describe("d_sum (2.37) of the planned path"));
     b.var(
-        VarSpec::output("d_sum", VarType::F64)
-            .start_f64(plan.d_sum)
-            .describe("d_sum (2.37) of the planned path"),
+        VarSpec::output("end_error", VarType::F64).start_f64(plan.end_error).describe("distance of the path's end from the reference goal"),
     );
-    b.var(
-        VarSpec::output("end_error", VarType::F64)
-            .start_f64(plan.end_error)
-            .describe("distance of the path's end from the reference goal"),
-    );
-    b.var(
-        VarSpec::output("nodes", VarType::I64)
-            .start(Value::I64(vec![plan.nodes as i64]))
-            .describe("Laplacian-RRT* tree size"),
-    );
+    b.var(VarSpec::output("nodes", VarType::I64).start(Value::I64(vec![plan.nodes as i64])).describe("Laplacian-RRT* tree size"));
     b.var(
         VarSpec::output("ik_checks", VarType::I64)
             .start(Value::I64(vec![plan.ik_checks as i64]))
@@ -125,16 +106,7 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     );
     let desc = b.build();
     let store = VarStore::new(&desc);
-    Ok(Box::new(RrtPlanner {
-        desc,
-        store,
-        q,
-        times: plan.times,
-        path: plan.points,
-        m,
-        delay: cfg.delay,
-        scratch: vec![0.0; m],
-    }))
+    Ok(Box::new(RrtPlanner { desc, store, q, times: plan.times, path: plan.points, m, delay: cfg.delay, scratch: vec![0.0; m] }))
 }
 
 impl RrtPlanner {
@@ -198,7 +170,13 @@ fn ik_veto(cfg: &RrtParams, m: usize) -> Result<Option<ik_veto::IkVeto>, ParamEr
 
 /// Plans with `cfg.method` (the potential field ignores the vetoes); a failure names the
 /// parameters, or the reference (`shown`) when the planner found no path.
-fn plan(cfg: &RrtParams, reference: &Trajectory, scene: &Scene, mut ik: Option<&mut ik_veto::IkVeto>, shown: &str) -> Result<Plan, ParamError> {
+fn plan(
+    cfg: &RrtParams,
+    reference: &Trajectory,
+    scene: &Scene,
+    mut ik: Option<&mut ik_veto::IkVeto>,
+    shown: &str,
+) -> Result<Plan, ParamError> {
     let m = reference.dim();
     let err = |e: PlanError| invalid("reference", shown, e);
     if cfg.method == RrtMethod::PotentialField {

@@ -105,11 +105,7 @@ impl RrtParams {
             }
         }
         if !self.reach.is_empty() && (self.reach.len() != m + 1 || self.reach[m] <= 0.0) {
-            return Err(ParamError::invalid(
-                "reach",
-                format!("{:?}", self.reach),
-                format!("expected [c_1..c_{m}, r], finite, r > 0"),
-            ));
+            return Err(ParamError::invalid("reach", format!("{:?}", self.reach), format!("expected [c_1..c_{m}, r], finite, r > 0")));
         }
         Ok(out)
     }

@@ -28,10 +28,7 @@ fn reference_csv() -> std::path::PathBuf {
 
 fn params(extra: &[(&str, ParamValue)]) -> Params {
     let mut pairs = vec![
-        (
-            "reference",
-            ParamValue::Str(reference_csv().display().to_string()),
-        ),
+        ("reference", ParamValue::Str(reference_csv().display().to_string())),
         ("lo", floats(&[-0.1, -0.5])),
         ("hi", floats(&[1.1, 0.5])),
         ("spheres", floats(&[0.5, -0.03, 0.12])),
@@ -67,10 +64,7 @@ fn plans_around_the_sphere_and_plays_to_the_goal() {
         min_clear = min_clear.min(c);
     }
     unit.get_f64(&[d], &mut dsum).unwrap();
-    println!(
-        "rrt_planner unit: min clearance {min_clear:.4}, d_sum {:.3e}, end {out:?}",
-        dsum[0]
-    );
+    println!("rrt_planner unit: min clearance {min_clear:.4}, d_sum {:.3e}, end {out:?}", dsum[0]);
     assert!(min_clear >= 0.01 - 1e-9, "{min_clear}");
     assert_eq!(out, [1.0, 0.0]);
     assert!(dsum[0].is_finite() && dsum[0] > 0.0);
@@ -78,17 +72,11 @@ fn plans_around_the_sphere_and_plays_to_the_goal() {
 
 #[test]
 fn bad_parameters_name_the_culprit() {
-    let e = build(&params(&[("spheres", floats(&[0.5, 0.0]))]))
-        .err()
-        .unwrap();
+    let e = build(&params(&[("spheres", floats(&[0.5, 0.0]))])).err().unwrap();
     assert!(e.to_string().contains("spheres"), "{e}");
-    let e = build(&params(&[("spheres", floats(&[0.0, 0.0, 0.1]))]))
-        .err()
-        .unwrap();
+    let e = build(&params(&[("spheres", floats(&[0.0, 0.0, 0.1]))])).err().unwrap();
     assert!(e.to_string().contains("start"), "{e}");
-    let e = build(&params(&[("boxes", floats(&[0.5, 0.0, 0.02, 1.0]))]))
-        .err()
-        .unwrap();
+    let e = build(&params(&[("boxes", floats(&[0.5, 0.0, 0.02, 1.0]))])).err().unwrap();
     assert!(e.to_string().contains("no solution"), "{e}");
     let e = build(&params(&[("hi", floats(&[1.1]))])).err().unwrap();
     assert!(e.to_string().contains("lo/hi"), "{e}");
@@ -121,10 +109,7 @@ fn play(extra: &[(&str, ParamValue)]) -> ([f64; 2], f64, f64, f64) {
 #[test]
 fn potential_field_baseline_clears_the_sphere_but_costs_more_d_sum() {
     let (_, clear_lap, d_lap, e_lap) = play(&[]);
-    let pf = [
-        ("method", ParamValue::Str("potential_field".into())),
-        ("d0", ParamValue::Float(0.05)),
-    ];
+    let pf = [("method", ParamValue::Str("potential_field".into())), ("d0", ParamValue::Float(0.05))];
     let (end, clear_pf, d_pf, e_pf) = play(&pf);
     println!(
         "rrt_planner unit: d_sum Laplacian {d_lap:.3e} (clear {clear_lap:.4}), potential field {d_pf:.3e} (clear {clear_pf:.4}, end {end:?}, off by {e_pf:.4})"
@@ -132,9 +117,7 @@ fn potential_field_baseline_clears_the_sphere_but_costs_more_d_sum() {
     assert_eq!(e_lap, 0.0);
     assert!(clear_pf > 0.0, "{clear_pf}");
     assert!(d_pf > d_lap, "{d_pf} vs {d_lap}");
-    let e = build(&params(&[("method", ParamValue::Str("magic".into()))]))
-        .err()
-        .unwrap();
+    let e = build(&params(&[("method", ParamValue::Str("magic".into()))])).err().unwrap();
     assert!(e.to_string().contains("method"), "{e}");
 }
 
@@ -145,16 +128,10 @@ fn reach_veto_keeps_the_path_inside_the_sphere_or_names_itself() {
     assert_eq!(end, [1.0, 0.0]);
     assert!(clear >= 0.01 - 1e-9, "{clear}");
     // ... one that leaves the goal out of reach vetoes every segment ending there.
-    let e = build(&params(&[("reach", floats(&[0.0, 0.0, 0.9]))]))
-        .err()
-        .unwrap();
+    let e = build(&params(&[("reach", floats(&[0.0, 0.0, 0.9]))])).err().unwrap();
     assert!(e.to_string().contains("no solution"), "{e}");
-    let e = build(&params(&[("reach", floats(&[0.5, 0.1]))]))
-        .err()
-        .unwrap();
+    let e = build(&params(&[("reach", floats(&[0.5, 0.1]))])).err().unwrap();
     assert!(e.to_string().contains("reach"), "{e}");
-    let e = build(&params(&[("delay", ParamValue::Float(f64::NAN))]))
-        .err()
-        .unwrap();
+    let e = build(&params(&[("delay", ParamValue::Float(f64::NAN))])).err().unwrap();
     assert!(e.to_string().contains("delay"), "{e}");
 }

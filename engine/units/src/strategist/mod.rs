@@ -56,7 +56,11 @@ pub(crate) fn table_from(positions: &[f64], on_table: i64) -> TableState {
     let mut balls = [Ball::at_rest([0.0, 0.0]); 16];
     for (i, b) in balls.iter_mut().enumerate() {
         let p = [positions[2 * i], positions[2 * i + 1]];
-        *b = if on_table >> i & 1 == 1 { Ball::at_rest(p) } else { Ball { motion: BallMotion::Pocketed(Pocket::BottomLeft), ..Ball::at_rest(p) } };
+        *b = if on_table >> i & 1 == 1 {
+            Ball::at_rest(p)
+        } else {
+            Ball { motion: BallMotion::Pocketed(Pocket::BottomLeft), ..Ball::at_rest(p) }
+        };
     }
     TableState { balls }
 }

@@ -18,8 +18,11 @@
 
 use mimic_cosim::description::{Capabilities, DescriptionBuilder, ModelDescription, VarSpec};
 use mimic_cosim::store::VarStore;
-use mimic_cosim::{InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitError, UnitResult, Value, ValueRef, VarType, forward_to_store, store_lifecycle};
-use mimic_pool::{ThesisPhysics, TableGeometry};
+use mimic_cosim::{
+    InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitError, UnitResult, Value, ValueRef, VarType, forward_to_store,
+    store_lifecycle,
+};
+use mimic_pool::{TableGeometry, ThesisPhysics};
 use mimic_strategy::normal::standard_sample;
 use mimic_strategy::{ConstraintMode, Game, HumanPlayer, OpponentModel, PlanKind, Planner, ReachMap, RobotModel, SearchConfig, Skill};
 use rand::SeedableRng;
@@ -27,7 +30,8 @@ use rand_chacha::ChaCha8Rng;
 
 use super::{group_of_code, invalid, table_from};
 
-pub const PLAYER_SUMMARY: &str = "pool player: the robot's MAXPROB expectiminimax strategist (Sec. 4.5) or the modelled human (Sec. 4.6); game state in, stroke out";
+pub const PLAYER_SUMMARY: &str =
+    "pool player: the robot's MAXPROB expectiminimax strategist (Sec. 4.5) or the modelled human (Sec. 4.6); game state in, stroke out";
 
 enum Role {
     Robot(SearchConfig),
@@ -81,16 +85,28 @@ pub fn build_player(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
         return Err(invalid("index", index, "must be 0 or 1"));
     }
     let base = if role_name == "robot" { Skill::ROBOT } else { Skill::HUMAN };
-    let skill = Skill { sigma_p: p.f64_or("sigma_p", base.sigma_p)?, sigma_theta: p.f64_or("sigma_theta", base.sigma_theta)?, gamma: p.f64_or("gamma", base.gamma)? }
-        .validated()
-        .map_err(|e| invalid("sigma_p/sigma_theta/gamma", "", e))?;
+    let skill = Skill {
+        sigma_p: p.f64_or("sigma_p", base.sigma_p)?,
+        sigma_theta: p.f64_or("sigma_theta", base.sigma_theta)?,
+        gamma: p.f64_or("gamma", base.gamma)?,
+    }
+    .validated()
+    .map_err(|e| invalid("sigma_p/sigma_theta/gamma", "", e))?;
     let seed = p.i64_or("seed", 1)?;
     let sim = ThesisPhysics::default();
     let (role, reach) = if role_name == "robot" {
         let depth = p.i64_or("depth", 1)?;
-        let constraints = constraint_mode(&p.choice_or("constraints", "none", &["none", "without_repositioning", "with_repositioning", "fake_repositioning"])?);
+        let constraints = constraint_mode(&p.choice_or(
+            "constraints",
+            "none",
+            &["none", "without_repositioning", "with_repositioning", "fake_repositioning"],
+        )?);
         let human_model = p.bool_or("human_model", true)?;
-        let mut cfg = SearchConfig::robot(depth.clamp(0, 255) as u8, if human_model { OpponentModel::Human } else { OpponentModel::Rational }, constraints);
+        let mut cfg = SearchConfig::robot(
+            depth.clamp(0, 255) as u8,
+            if human_model { OpponentModel::Human } else { OpponentModel::Rational },
+            constraints,
+        );
         cfg.skill = skill;
         cfg.theta_samples = p.usize_or("theta_samples", cfg.theta_samples)?;
         cfg.root_candidates = p.usize_or("root_candidates", cfg.root_candidates)?;
@@ -109,11 +125,21 @@ pub fn build_player(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     });
     b.var(VarSpec::parameter("index", VarType::I64).start(Value::I64(vec![index])).describe("which player (0 or 1)"));
     let v = Vars {
-        table: b.var(VarSpec::input("table", VarType::F64).dims(&[32]).start(Value::F64(vec![0.0; 32])).unit("m").describe("ball centres x0, y0, .. x15, y15")),
+        table: b.var(
+            VarSpec::input("table", VarType::F64)
+                .dims(&[32])
+                .start(Value::F64(vec![0.0; 32]))
+                .unit("m")
+                .describe("ball centres x0, y0, .. x15, y15"),
+        ),
         on_table: b.var(VarSpec::input("on_table", VarType::I64).start(Value::I64(vec![0xffff])).describe("mask of balls on the table")),
-        group0: b.var(VarSpec::input("group0", VarType::I64).start(Value::I64(vec![0])).describe("group of player 0: 0 open, 1 solids, 2 stripes")),
+        group0: b.var(
+            VarSpec::input("group0", VarType::I64).start(Value::I64(vec![0])).describe("group of player 0: 0 open, 1 solids, 2 stripes"),
+        ),
         to_move: b.var(VarSpec::input("to_move", VarType::I64).start(Value::I64(vec![0])).describe("player to shoot")),
-        ball_in_hand: b.var(VarSpec::input("ball_in_hand", VarType::Bool).start(Value::Bool(vec![false])).describe("player to move may place the cue ball")),
+        ball_in_hand: b.var(
+            VarSpec::input("ball_in_hand", VarType::Bool).start(Value::Bool(vec![false])).describe("player to move may place the cue ball"),
+        ),
         request: b.var(VarSpec::input("request", VarType::I64).start(Value::I64(vec![0])).describe("decision counter of the referee")),
         stroke: b.var(VarSpec::output("stroke", VarType::F64).dims(&[5]).describe("executed stroke: impulse, psi, alpha, beta, gamma")),
         planned: b.var(VarSpec::output("planned", VarType::F64).dims(&[5]).describe("planned stroke (mu_p, mu_theta)")),
@@ -127,7 +153,18 @@ pub fn build_player(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     };
     let desc = b.build();
     let store = VarStore::new(&desc);
-    Ok(Box::new(PoolPlayer { desc, store, v, role, index, skill, sim, reach, rng: ChaCha8Rng::seed_from_u64(seed as u64 ^ (index as u64) << 32), answered: 0 }))
+    Ok(Box::new(PoolPlayer {
+        desc,
+        store,
+        v,
+        role,
+        index,
+        skill,
+        sim,
+        reach,
+        rng: ChaCha8Rng::seed_from_u64(seed as u64 ^ (index as u64) << 32),
+        answered: 0,
+    }))
 }
 
 impl PoolPlayer {
@@ -148,7 +185,10 @@ impl PoolPlayer {
             Role::Human(h) => h.decide(&self.sim, &game).map_err(fail)?.0,
         };
         let unreachable = match &self.role {
-            Role::Robot(cfg) => plan.value == f64::NEG_INFINITY || (cfg.constraints.enforced() && self.reach.as_ref().is_some_and(|m| !m.reachable(plan.cue, plan.stroke.psi))),
+            Role::Robot(cfg) => {
+                plan.value == f64::NEG_INFINITY
+                    || (cfg.constraints.enforced() && self.reach.as_ref().is_some_and(|m| !m.reachable(plan.cue, plan.stroke.psi)))
+            }
             Role::Human(_) => false,
         };
         let s = plan.stroke;

@@ -23,7 +23,10 @@
 
 use mimic_cosim::description::{Capabilities, DescriptionBuilder, ModelDescription, VarSpec};
 use mimic_cosim::store::VarStore;
-use mimic_cosim::{InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitError, UnitResult, Value, ValueRef, VarType, forward_to_store, store_lifecycle};
+use mimic_cosim::{
+    InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitError, UnitResult, Value, ValueRef, VarType, forward_to_store,
+    store_lifecycle,
+};
 use mimic_pool::{Ball, Pocket, ShotEvent, ShotOutcome, Stroke, TableGeometry, TableState};
 use mimic_strategy::Game;
 use mimic_strategy::normal::standard_sample;
@@ -32,7 +35,8 @@ use rand_chacha::ChaCha8Rng;
 
 use super::{foul_code, group_code, invalid, on_table_mask};
 
-pub const REFEREE_SUMMARY: &str = "pool referee: 8-ball rules (groups, fouls, ball in hand, the 8), turns between two players and a table unit";
+pub const REFEREE_SUMMARY: &str =
+    "pool referee: 8-ball rules (groups, fouls, ball in hand, the 8), turns between two players and a table unit";
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Phase {
@@ -103,10 +107,22 @@ pub fn build_referee(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
         can_handle_variable_step_size: true,
         can_return_early: false,
     });
-    let i64_in = |b: &mut DescriptionBuilder, name: &str, start: i64, what: &str| b.var(VarSpec::input(name, VarType::I64).start(Value::I64(vec![start])).describe(what));
-    let positions = b.var(VarSpec::input("positions", VarType::F64).dims(&[32]).start(Value::F64(vec![0.0; 32])).unit("m").describe("ball centres from the table"));
+    let i64_in = |b: &mut DescriptionBuilder, name: &str, start: i64, what: &str| {
+        b.var(VarSpec::input(name, VarType::I64).start(Value::I64(vec![start])).describe(what))
+    };
+    let positions = b.var(
+        VarSpec::input("positions", VarType::F64)
+            .dims(&[32])
+            .start(Value::F64(vec![0.0; 32]))
+            .unit("m")
+            .describe("ball centres from the table"),
+    );
     let first_hit = i64_in(&mut b, "first_hit", -1, "first ball the cue ball touched, -1 none");
-    let rail = b.var(VarSpec::input("rail_after_contact", VarType::Bool).start(Value::Bool(vec![false])).describe("a ball touched a cushion after the first contact"));
+    let rail = b.var(
+        VarSpec::input("rail_after_contact", VarType::Bool)
+            .start(Value::Bool(vec![false]))
+            .describe("a ball touched a cushion after the first contact"),
+    );
     let dropped_mask = i64_in(&mut b, "dropped_mask", 0, "balls pocketed by the last shot");
     let shot_count = i64_in(&mut b, "table_shots", 0, "strokes the table played (the table's `shots`)");
     let mut stroke = [positions; 2];
@@ -114,8 +130,18 @@ pub fn build_referee(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     let mut status = [positions; 2];
     let mut decision = [positions; 2];
     for k in 0..2 {
-        stroke[k] = b.var(VarSpec::input(&format!("stroke_{k}"), VarType::F64).dims(&[5]).start(Value::F64(vec![0.1, 0.0, 0.0, 0.0, std::f64::consts::FRAC_PI_2])).describe("player's executed stroke"));
-        place_in[k] = b.var(VarSpec::input(&format!("place_{k}"), VarType::F64).dims(&[3]).start(Value::F64(vec![0.0; 3])).describe("player's placement: flag, x, y"));
+        stroke[k] = b.var(
+            VarSpec::input(&format!("stroke_{k}"), VarType::F64)
+                .dims(&[5])
+                .start(Value::F64(vec![0.1, 0.0, 0.0, 0.0, std::f64::consts::FRAC_PI_2]))
+                .describe("player's executed stroke"),
+        );
+        place_in[k] = b.var(
+            VarSpec::input(&format!("place_{k}"), VarType::F64)
+                .dims(&[3])
+                .start(Value::F64(vec![0.0; 3]))
+                .describe("player's placement: flag, x, y"),
+        );
         status[k] = i64_in(&mut b, &format!("status_{k}"), 0, "0 stroke, 1 unreachable");
         decision[k] = i64_in(&mut b, &format!("decision_{k}"), 0, "request the player answered");
     }
@@ -297,7 +323,10 @@ impl PoolReferee {
         let s = self.store.f64s(self.v.stroke[k]);
         let stroke = Stroke { impulse: s[0], psi: s[1], alpha: s[2], beta: s[3], gamma: s[4] };
         if !stroke.impulse.is_finite() || !stroke.psi.is_finite() || stroke.impulse <= 0.0 {
-            return Err(UnitError::Failed(format!("pool_referee: player {k} sent an invalid stroke (impulse {}, psi {})", stroke.impulse, stroke.psi)));
+            return Err(UnitError::Failed(format!(
+                "pool_referee: player {k} sent an invalid stroke (impulse {}, psi {})",
+                stroke.impulse, stroke.psi
+            )));
         }
         let pl = self.store.f64s(self.v.place_in[k]);
         let place = if pl[0] != 0.0 { Some([pl[1], pl[2]]) } else { None };

@@ -72,7 +72,10 @@ impl HarnessTable {
                 referee.get_f64(&[v], &mut p).unwrap();
                 self.state.balls[0] = mimic_pool::Ball::at_rest(p);
             }
-            let out = self.sim.simulate(&self.state, &Stroke { impulse: s[0], psi: s[1], alpha: s[2], beta: s[3], gamma: s[4] }).expect("table accepts the stroke");
+            let out = self
+                .sim
+                .simulate(&self.state, &Stroke { impulse: s[0], psi: s[1], alpha: s[2], beta: s[3], gamma: s[4] })
+                .expect("table accepts the stroke");
             let first = out.first_hit().map_or(-1, |b| b as i64);
             let rail = out.rail_after_contact();
             let mask = out.pocketed().fold(0i64, |m, (b, _)| m | 1 << b);
@@ -98,7 +101,12 @@ fn put_i(u: &mut dyn Unit, name: &str, x: i64) {
 fn referee_robot_and_human_play_a_full_legal_game() {
     let p = |pairs: &[(&str, ParamValue)]| Params::from_pairs(pairs);
     let mut referee = build_referee(&p(&[("first", ParamValue::Int(0)), ("seed", ParamValue::Int(3))])).unwrap();
-    let mut robot = build_player(&p(&[("player", ParamValue::Str("robot".into())), ("index", ParamValue::Int(0)), ("constraints", ParamValue::Str("with_repositioning".into()))])).unwrap();
+    let mut robot = build_player(&p(&[
+        ("player", ParamValue::Str("robot".into())),
+        ("index", ParamValue::Int(0)),
+        ("constraints", ParamValue::Str("with_repositioning".into())),
+    ]))
+    .unwrap();
     let mut human = build_player(&p(&[("player", ParamValue::Str("human".into())), ("index", ParamValue::Int(1))])).unwrap();
     let cfg = InitConfig::at(Time(0));
     for u in [&mut referee, &mut robot, &mut human] {
@@ -106,18 +114,36 @@ fn referee_robot_and_human_play_a_full_legal_game() {
         u.exit_initialization().unwrap();
     }
     let g = mimic_pool::TableGeometry::default();
-    let mut table = HarnessTable { sim: ThesisPhysics::default(), state: mimic_pool::TableState::rack(&g), handled: 0, report: (-1, false, 0), placed: 0 };
+    let mut table = HarnessTable {
+        sim: ThesisPhysics::default(),
+        state: mimic_pool::TableState::rack(&g),
+        handled: 0,
+        report: (-1, false, 0),
+        placed: 0,
+    };
     let dt = Duration(100_000_000);
     let mut steps = 0;
     while get_i64(referee.as_mut(), "winner") < 0 && steps < 5000 {
         let t = Time(steps * dt.0);
         for pl in [&mut robot, &mut human] {
-            for (from, to) in [("table", "table"), ("on_table", "on_table"), ("group0", "group0"), ("to_move", "to_move"), ("ball_in_hand", "ball_in_hand"), ("request", "request")] {
+            for (from, to) in [
+                ("table", "table"),
+                ("on_table", "on_table"),
+                ("group0", "group0"),
+                ("to_move", "to_move"),
+                ("ball_in_hand", "ball_in_hand"),
+                ("request", "request"),
+            ] {
                 wire(referee.as_mut(), from, pl.as_mut(), to);
             }
         }
         for (k, pl) in [(0, &mut robot), (1, &mut human)] {
-            for (from, to) in [("stroke", format!("stroke_{k}")), ("place", format!("place_{k}")), ("status", format!("status_{k}")), ("decision", format!("decision_{k}"))] {
+            for (from, to) in [
+                ("stroke", format!("stroke_{k}")),
+                ("place", format!("place_{k}")),
+                ("status", format!("status_{k}")),
+                ("decision", format!("decision_{k}")),
+            ] {
                 wire(pl.as_mut(), from, referee.as_mut(), &to);
             }
         }

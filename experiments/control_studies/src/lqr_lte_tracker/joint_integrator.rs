@@ -9,8 +9,7 @@
 use mimic_cosim::description::{Capabilities, DescriptionBuilder, ModelDescription, VarSpec};
 use mimic_cosim::store::VarStore;
 use mimic_cosim::{
-    InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitResult, Value, ValueRef, VarType,
-    forward_to_store, store_lifecycle,
+    InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitResult, Value, ValueRef, VarType, forward_to_store, store_lifecycle,
 };
 
 pub const SUMMARY: &str = "kinematic joints q += qdot dt, with a joint-offset kick input";
@@ -35,37 +34,12 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     };
     let mut b = DescriptionBuilder::new("joint_integrator", SUMMARY).capabilities(caps);
     let zeros = Value::F64(vec![0.0; n]);
-    let qdot = b.var(
-        VarSpec::input("qdot", VarType::F64)
-            .dims(&[n])
-            .start(zeros.clone())
-            .unit("rad/s"),
-    );
-    let kick = b.var(
-        VarSpec::input("kick", VarType::F64)
-            .dims(&[n])
-            .start(zeros.clone())
-            .unit("rad")
-            .describe("cumulative joint offset"),
-    );
-    let q = b.var(
-        VarSpec::output("q", VarType::F64)
-            .dims(&[n])
-            .start(Value::F64(q0))
-            .unit("rad"),
-    );
-    let applied = b.var(
-        VarSpec::local("kick_applied", VarType::F64)
-            .dims(&[n])
-            .start(zeros)
-            .unit("rad"),
-    );
+    let qdot = b.var(VarSpec::input("qdot", VarType::F64).dims(&[n]).start(zeros.clone()).unit("rad/s"));
+    let kick = b.var(VarSpec::input("kick", VarType::F64).dims(&[n]).start(zeros.clone()).unit("rad").describe("cumulative joint offset"));
+    let q = b.var(VarSpec::output("q", VarType::F64).dims(&[n]).start(Value::F64(q0)).unit("rad"));
+    let applied = b.var(VarSpec::local("kick_applied", VarType::F64).dims(&[n]).start(zeros).unit("rad"));
     let desc = b.build();
-    Ok(Box::new(JointIntegrator {
-        store: VarStore::new(&desc),
-        desc,
-        vr: [qdot, kick, q, applied],
-    }))
+    Ok(Box::new(JointIntegrator { store: VarStore::new(&desc), desc, vr: [qdot, kick, q, applied] }))
 }
 
 impl JointIntegrator {

@@ -16,14 +16,13 @@ use mimic_control::task_map::{PlanarPose, TaskMap};
 use mimic_cosim::description::{DescriptionBuilder, ModelDescription, VarSpec};
 use mimic_cosim::store::VarStore;
 use mimic_cosim::{
-    InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitError, UnitResult, Value,
-    ValueRef, VarType, forward_to_store, store_lifecycle,
+    InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitError, UnitResult, Value, ValueRef, VarType, forward_to_store,
+    store_lifecycle,
 };
 use nalgebra::DMatrix;
 use std::time::Instant;
 
-pub const SUMMARY: &str =
-    "WDLS / LQR-IK / ILQR through a singularity (thesis Fig. 3.2, (3.12)-(3.14)) on a planar arm";
+pub const SUMMARY: &str = "WDLS / LQR-IK / ILQR through a singularity (thesis Fig. 3.2, (3.12)-(3.14)) on a planar arm";
 
 pub struct LqrIkController {
     desc: ModelDescription,
@@ -40,10 +39,9 @@ pub struct LqrIkController {
 }
 
 pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
-    let path = p.path("model")?.ok_or(ParamError::Missing {
-        key: "model".into(),
-        what: "MJCF file of the planar arm (py-sims/models/planar3.xml)",
-    })?;
+    let path = p
+        .path("model")?
+        .ok_or(ParamError::Missing { key: "model".into(), what: "MJCF file of the planar arm (py-sims/models/planar3.xml)" })?;
     let site = p.str_or("site", "p3_ee")?;
     let method_name = p.choice_or("method", "lqr", &["wdls", "lqr", "lqr_unweighted", "ilqr"])?;
     let method = Method::parse(&method_name).map_err(|e| invalid("method", &method_name, e))?;
@@ -51,60 +49,22 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     let iterations = p.usize_or("iterations", 10)?;
     let dt = p.positive_or("dt", 0.01)?;
     let shift = [p.f64_or("shift_x", 0.04)?, p.f64_or("shift_y", 0.03)?];
-    let model = mimic_kin::Model::from_file(&path)
-        .map_err(|e| invalid("model", format!("\"{}\"", path.display()), e))?;
+    let model = mimic_kin::Model::from_file(&path).map_err(|e| invalid("model", format!("\"{}\"", path.display()), e))?;
     if model.nv != 3 {
-        return Err(invalid(
-            "model",
-            format!("\"{}\"", path.display()),
-            format!("needs 3 joints, has {}", model.nv),
-        ));
+        return Err(invalid("model", format!("\"{}\"", path.display()), format!("needs 3 joints, has {}", model.nv)));
     }
     let task = PlanarPose::new(model.clone(), &site).map_err(|e| invalid("site", &site, e))?;
     let ref_task = task.clone();
-    let ctrl =
-        Controller::new(method, horizon, iterations).map_err(|e| invalid("horizon", horizon, e))?;
+    let ctrl = Controller::new(method, horizon, iterations).map_err(|e| invalid("horizon", horizon, e))?;
     let mut b = DescriptionBuilder::new("lqr_ik_controller", SUMMARY).capabilities(NO_STATE);
     let v3 = || Value::F64(vec![0.0; 3]);
-    let q = b.var(
-        VarSpec::input("q", VarType::F64)
-            .dims(&[3])
-            .start(Value::F64(q_ref(dt, 0).to_vec()))
-            .unit("rad"),
-    );
-    let qdot = b.var(
-        VarSpec::output("qdot", VarType::F64)
-            .dims(&[3])
-            .start(v3())
-            .unit("rad/s"),
-    );
-    let pv = b.var(
-        VarSpec::output("p", VarType::F64)
-            .dims(&[3])
-            .start(v3())
-            .describe("task (x, y, phi)"),
-    );
-    let pr = b.var(
-        VarSpec::output("p_ref", VarType::F64)
-            .dims(&[3])
-            .start(v3())
-            .describe("shifted reference (x, y, phi)"),
-    );
-    let off = b.var(
-        VarSpec::output("offset", VarType::F64)
-            .start_f64(0.0)
-            .unit("m"),
-    );
-    let w = b.var(
-        VarSpec::output("w", VarType::F64)
-            .start_f64(0.0)
-            .describe("manipulability (3.5)"),
-    );
-    let cu = b.var(
-        VarSpec::output("compute_us", VarType::F64)
-            .start_f64(0.0)
-            .unit("us"),
-    );
+    let q = b.var(VarSpec::input("q", VarType::F64).dims(&[3]).start(Value::F64(q_ref(dt, 0).to_vec())).unit("rad"));
+    let qdot = b.var(VarSpec::output("qdot", VarType::F64).dims(&[3]).start(v3()).unit("rad/s"));
+    let pv = b.var(VarSpec::output("p", VarType::F64).dims(&[3]).start(v3()).describe("task (x, y, phi)"));
+    let pr = b.var(VarSpec::output("p_ref", VarType::F64).dims(&[3]).start(v3()).describe("shifted reference (x, y, phi)"));
+    let off = b.var(VarSpec::output("offset", VarType::F64).start_f64(0.0).unit("m"));
+    let w = b.var(VarSpec::output("w", VarType::F64).start_f64(0.0).describe("manipulability (3.5)"));
+    let cu = b.var(VarSpec::output("compute_us", VarType::F64).start_f64(0.0).unit("us"));
     let desc = b.build();
     Ok(Box::new(LqrIkController {
         store: VarStore::new(&desc),
@@ -155,18 +115,12 @@ impl Unit for LqrIkController {
             if let Err(e) = ref_task.eval(&a, &mut r, jr) {
                 bad = Some(e);
             }
-            (
-                [r[0] + shift[0], r[1] + shift[1], r[2]],
-                [b[0] - a[0], b[1] - a[1], b[2] - a[2]],
-            )
+            ([r[0] + shift[0], r[1] + shift[1], r[2]], [b[0] - a[0], b[1] - a[1], b[2] - a[2]])
         };
         let r0 = refs(0).0;
         let t0 = Instant::now();
         let mut dq = [0.0; 3];
-        let w = self
-            .ctrl
-            .step(&mut self.task, &q, &p, &self.j, &mut refs, &mut dq)
-            .map_err(fail)?;
+        let w = self.ctrl.step(&mut self.task, &q, &p, &self.j, &mut refs, &mut dq).map_err(fail)?;
         let us = t0.elapsed().as_secs_f64() * 1e6;
         if let Some(e) = bad {
             return Err(fail(e));
@@ -176,10 +130,7 @@ impl Unit for LqrIkController {
         }
         self.store.f64s_mut(pv).copy_from_slice(&p);
         self.store.f64s_mut(prv).copy_from_slice(&r0);
-        self.store.put_f64(
-            off,
-            ((p[0] - r0[0]).powi(2) + (p[1] - r0[1]).powi(2)).sqrt(),
-        );
+        self.store.put_f64(off, ((p[0] - r0[0]).powi(2) + (p[1] - r0[1]).powi(2)).sqrt());
         self.store.put_f64(wv, w);
         self.store.put_f64(cu, us);
         self.k += 1;

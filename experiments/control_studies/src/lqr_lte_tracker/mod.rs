@@ -27,25 +27,22 @@ pub mod joint_integrator;
 pub mod lqr_ik_controller;
 pub mod particle_plant;
 
+use crate::particle::{Config, reference};
 use mimic_control::lqr_lte::{Replanning, Tracker, TrackerParams};
 use mimic_control::particle::Particle;
-use crate::particle::{Config, reference};
 use mimic_cosim::description::{Capabilities, DescriptionBuilder, ModelDescription, VarSpec};
 use mimic_cosim::store::VarStore;
 use mimic_cosim::{
-    InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitError, UnitResult, Value,
-    ValueRef, VarType, forward_to_store, store_lifecycle,
+    InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitError, UnitResult, Value, ValueRef, VarType, forward_to_store,
+    store_lifecycle,
 };
 use std::time::Instant;
 
-pub const SUMMARY: &str = "LQR/LTE tracker (thesis Sec. 3.4.3): particle (3.19) tracking with cost augmentation (3.17)-(3.18) and LTE replanning every step";
+pub const SUMMARY: &str =
+    "LQR/LTE tracker (thesis Sec. 3.4.3): particle (3.19) tracking with cost augmentation (3.17)-(3.18) and LTE replanning every step";
 
 pub(crate) fn invalid(key: &str, value: impl ToString, reason: impl ToString) -> ParamError {
-    ParamError::Invalid {
-        key: key.into(),
-        value: value.to_string(),
-        reason: reason.to_string(),
-    }
+    ParamError::Invalid { key: key.into(), value: value.to_string(), reason: reason.to_string() }
 }
 
 pub(crate) const NO_STATE: Capabilities = Capabilities {
@@ -68,15 +65,10 @@ pub struct LqrLteTracker {
 
 pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     let dt = p.positive_or("dt", 0.01)?;
-    let particle = Particle::new(dt, p.positive_or("mass", 20.0)?, p.f64_or("damping", 5.0)?)
-        .map_err(|e| invalid("mass/damping", "", e))?;
-    let replanning = match p
-        .choice_or("replanning", "batch", &["batch", "rls"])?
-        .as_str()
-    {
-        "rls" => Replanning::Rls {
-            omega: p.positive_or("omega", 1e3)?,
-        },
+    let particle =
+        Particle::new(dt, p.positive_or("mass", 20.0)?, p.f64_or("damping", 5.0)?).map_err(|e| invalid("mass/damping", "", e))?;
+    let replanning = match p.choice_or("replanning", "batch", &["batch", "rls"])?.as_str() {
+        "rls" => Replanning::Rls { omega: p.positive_or("omega", 1e3)? },
         _ => Replanning::Batch,
     };
     let tp = TrackerParams {
@@ -90,61 +82,23 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
         replanning,
         obstacle_ref_scale: p.f64_or("obstacle_ref_scale", 0.0)?,
     };
-    let cfg = Config {
-        duration: p.positive_or("duration", 6.0)?,
-        tracker: tp.clone(),
-        ..Config::default()
-    };
+    let cfg = Config { duration: p.positive_or("duration", 6.0)?, tracker: tp.clone(), ..Config::default() };
     let x_ref = reference(&cfg);
     let tracker = Tracker::new(&x_ref, tp).map_err(|e| invalid("tracker", "", e))?;
     let mut b = DescriptionBuilder::new("lqr_lte_tracker", SUMMARY).capabilities(NO_STATE);
-    b.var(
-        VarSpec::parameter("dt", VarType::F64)
-            .start_f64(dt)
-            .unit("s"),
-    );
-    let x = b.var(
-        VarSpec::input("x", VarType::F64)
-            .start_f64(0.0)
-            .unit("m")
-            .describe("particle position"),
-    );
-    let v = b.var(
-        VarSpec::input("v", VarType::F64)
-            .start_f64(0.0)
-            .unit("m/s")
-            .describe("particle velocity"),
-    );
+    b.var(VarSpec::parameter("dt", VarType::F64).start_f64(dt).unit("s"));
+    let x = b.var(VarSpec::input("x", VarType::F64).start_f64(0.0).unit("m").describe("particle position"));
+    let v = b.var(VarSpec::input("v", VarType::F64).start_f64(0.0).unit("m/s").describe("particle velocity"));
     let obstacle = b.var(
         VarSpec::input("obstacle", VarType::F64)
             .dims(&[3])
             .start(Value::F64(vec![0.0; 3]))
             .describe("[t_from, t_to, x_max]: bound added to the LTE replanning"),
     );
-    let u = b.var(
-        VarSpec::output("u", VarType::F64)
-            .start_f64(0.0)
-            .unit("N")
-            .describe("force on the particle"),
-    );
-    let xr = b.var(
-        VarSpec::output("x_ref", VarType::F64)
-            .start_f64(x_ref[0])
-            .unit("m")
-            .describe("fixed reference at the next sample"),
-    );
-    let xp = b.var(
-        VarSpec::output("x_plan", VarType::F64)
-            .start_f64(x_ref[0])
-            .unit("m")
-            .describe("LTE plan at the next sample"),
-    );
-    let cu = b.var(
-        VarSpec::output("compute_us", VarType::F64)
-            .start_f64(0.0)
-            .unit("us")
-            .describe("wall-clock time of the control step"),
-    );
+    let u = b.var(VarSpec::output("u", VarType::F64).start_f64(0.0).unit("N").describe("force on the particle"));
+    let xr = b.var(VarSpec::output("x_ref", VarType::F64).start_f64(x_ref[0]).unit("m").describe("fixed reference at the next sample"));
+    let xp = b.var(VarSpec::output("x_plan", VarType::F64).start_f64(x_ref[0]).unit("m").describe("LTE plan at the next sample"));
+    let cu = b.var(VarSpec::output("compute_us", VarType::F64).start_f64(0.0).unit("us").describe("wall-clock time of the control step"));
     let desc = b.build();
     Ok(Box::new(LqrLteTracker {
         store: VarStore::new(&desc),
@@ -184,19 +138,14 @@ impl Unit for LqrLteTracker {
             if o[1] > o[0] {
                 let from = (o[0] / self.dt).round().max(0.0) as usize;
                 let to = (o[1] / self.dt).round().max(0.0) as usize;
-                self.tracker
-                    .add_upper_bound(from, to, o[2])
-                    .map_err(|e| UnitError::Failed(format!("obstacle: {e}")))?;
+                self.tracker.add_upper_bound(from, to, o[2]).map_err(|e| UnitError::Failed(format!("obstacle: {e}")))?;
             }
             self.applied_obstacle = o;
         }
         let t0 = Instant::now();
         let state = [self.store.f64(x), self.store.f64(v)];
         let k = self.tracker.sample();
-        let force = self
-            .tracker
-            .step(state)
-            .map_err(|e| UnitError::Failed(format!("LQR/LTE step {k}: {e}")))?;
+        let force = self.tracker.step(state).map_err(|e| UnitError::Failed(format!("LQR/LTE step {k}: {e}")))?;
         let us = t0.elapsed().as_secs_f64() * 1e6;
         let next = (k + 1).min(self.n - 1);
         self.store.put_f64(u, force);
@@ -211,16 +160,7 @@ impl Unit for LqrLteTracker {
 pub fn register(r: &mut mimic_cosim::Registry) {
     const E: &str = "control_studies";
     r.register_experiment(E, "lqr_lte_tracker", SUMMARY, |_ctx, p| build(p));
-    r.register_experiment(E, "particle_friction", particle_plant::SUMMARY, |_ctx, p| {
-        particle_plant::build(p)
-    });
-    r.register_experiment(
-        E,
-        "lqr_ik_controller",
-        lqr_ik_controller::SUMMARY,
-        |_ctx, p| lqr_ik_controller::build(p),
-    );
-    r.register_experiment(E, "joint_integrator", joint_integrator::SUMMARY, |_ctx, p| {
-        joint_integrator::build(p)
-    });
+    r.register_experiment(E, "particle_friction", particle_plant::SUMMARY, |_ctx, p| particle_plant::build(p));
+    r.register_experiment(E, "lqr_ik_controller", lqr_ik_controller::SUMMARY, |_ctx, p| lqr_ik_controller::build(p));
+    r.register_experiment(E, "joint_integrator", joint_integrator::SUMMARY, |_ctx, p| joint_integrator::build(p));
 }

@@ -11,12 +11,10 @@ use mimic_control::particle::Particle;
 use mimic_cosim::description::{Capabilities, DescriptionBuilder, ModelDescription, VarSpec};
 use mimic_cosim::store::VarStore;
 use mimic_cosim::{
-    InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitResult, ValueRef, VarType,
-    forward_to_store, store_lifecycle,
+    InitConfig, ParamError, Params, StepOutcome, Time, Unit, UnitResult, ValueRef, VarType, forward_to_store, store_lifecycle,
 };
 
-pub const SUMMARY: &str =
-    "particle with viscous friction (thesis (3.19)): force input u, velocity-kick input push";
+pub const SUMMARY: &str = "particle with viscous friction (thesis (3.19)): force input u, velocity-kick input push";
 
 pub struct ParticlePlant {
     desc: ModelDescription,
@@ -39,46 +37,15 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
         can_return_early: false,
     };
     let mut b = DescriptionBuilder::new("particle_friction", SUMMARY).capabilities(caps);
-    b.var(
-        VarSpec::parameter("mass", VarType::F64)
-            .start_f64(mass)
-            .unit("kg"),
-    );
-    b.var(
-        VarSpec::parameter("damping", VarType::F64)
-            .start_f64(damping)
-            .unit("N.s/m"),
-    );
+    b.var(VarSpec::parameter("mass", VarType::F64).start_f64(mass).unit("kg"));
+    b.var(VarSpec::parameter("damping", VarType::F64).start_f64(damping).unit("N.s/m"));
     let u = b.var(VarSpec::input("u", VarType::F64).start_f64(0.0).unit("N"));
-    let push = b.var(
-        VarSpec::input("push", VarType::F64)
-            .start_f64(0.0)
-            .unit("m/s")
-            .describe("cumulative velocity kick"),
-    );
-    let x = b.var(
-        VarSpec::output("x", VarType::F64)
-            .start_f64(p.f64_or("x0", 0.0)?)
-            .unit("m"),
-    );
-    let v = b.var(
-        VarSpec::output("v", VarType::F64)
-            .start_f64(p.f64_or("v0", 1.0)?)
-            .unit("m/s"),
-    );
-    let applied = b.var(
-        VarSpec::local("push_applied", VarType::F64)
-            .start_f64(0.0)
-            .unit("m/s"),
-    );
+    let push = b.var(VarSpec::input("push", VarType::F64).start_f64(0.0).unit("m/s").describe("cumulative velocity kick"));
+    let x = b.var(VarSpec::output("x", VarType::F64).start_f64(p.f64_or("x0", 0.0)?).unit("m"));
+    let v = b.var(VarSpec::output("v", VarType::F64).start_f64(p.f64_or("v0", 1.0)?).unit("m/s"));
+    let applied = b.var(VarSpec::local("push_applied", VarType::F64).start_f64(0.0).unit("m/s"));
     let desc = b.build();
-    Ok(Box::new(ParticlePlant {
-        store: VarStore::new(&desc),
-        desc,
-        mass,
-        damping,
-        vr: [u, push, x, v, applied],
-    }))
+    Ok(Box::new(ParticlePlant { store: VarStore::new(&desc), desc, mass, damping, vr: [u, push, x, v, applied] }))
 }
 
 impl ParticlePlant {
@@ -93,11 +60,7 @@ impl Unit for ParticlePlant {
 
     fn do_step(&mut self, _t: Time, step: mimic_cosim::Duration) -> UnitResult<StepOutcome> {
         let [u, push, x, v, applied] = self.vr;
-        let pt = Particle {
-            dt: step.as_secs_f64(),
-            mass: self.mass,
-            damping: self.damping,
-        };
+        let pt = Particle { dt: step.as_secs_f64(), mass: self.mass, damping: self.damping };
         let kick = self.store.f64(push) - self.store.f64(applied);
         self.store.put_f64(applied, self.store.f64(push));
         let s = [self.store.f64(x), self.store.f64(v) + kick];

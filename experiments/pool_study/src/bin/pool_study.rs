@@ -8,14 +8,16 @@
 use std::io::Write;
 
 use mimic_pool::{ShotSimulator, ThesisPhysics};
+use mimic_pool_study::study::{Setting, StudyConfig, run_study, thesis_comparisons, thesis_settings};
 use mimic_strategy::human::{fit_gamma, percent_correct};
 use mimic_strategy::stats::welch_t_bernoulli;
-use mimic_pool_study::study::{Setting, StudyConfig, run_study, thesis_comparisons, thesis_settings};
 use mimic_strategy::testing::StraightLineTable;
 use mimic_strategy::{ConstraintMode, HumanPlayer, OpponentModel, ReachMap, RobotModel, SearchConfig};
 
 fn usage(msg: &str) -> ! {
-    eprintln!("pool_study: {msg}\nusage: pool_study [--games N] [--settings fig47|fig48|all|NAME,..] [--sim thesis|double] [--seed S] [--out DIR] [--theta-samples K] [--root-candidates K] [--human-skill SP,ST,G] [--no-progress]");
+    eprintln!(
+        "pool_study: {msg}\nusage: pool_study [--games N] [--settings fig47|fig48|all|NAME,..] [--sim thesis|double] [--seed S] [--out DIR] [--theta-samples K] [--root-candidates K] [--human-skill SP,ST,G] [--no-progress]"
+    );
     std::process::exit(2)
 }
 
@@ -43,7 +45,10 @@ fn main() {
             "--human-skill" => {
                 // Sensitivity runs: the human's (and the robot's model of it) sigma_p,
                 // sigma_theta, gamma instead of Table 4.5's, e.g. 0.01,0.007,0.5.
-                let v: Vec<f64> = val().split(',').map(|x| x.trim().parse().unwrap_or_else(|_| usage("--human-skill: SIGMA_P,SIGMA_THETA,GAMMA"))).collect();
+                let v: Vec<f64> = val()
+                    .split(',')
+                    .map(|x| x.trim().parse().unwrap_or_else(|_| usage("--human-skill: SIGMA_P,SIGMA_THETA,GAMMA")))
+                    .collect();
                 let [sigma_p, sigma_theta, gamma] = v[..] else { usage("--human-skill: SIGMA_P,SIGMA_THETA,GAMMA") };
                 human_skill = Some(mimic_strategy::Skill { sigma_p, sigma_theta, gamma });
             }
@@ -57,8 +62,22 @@ fn main() {
     let settings: Vec<Setting> = match which.as_str() {
         "all" => all.clone(),
         "fig47" => all.iter().copied().filter(|s| s.depth == 1 && s.constraints != ConstraintMode::FakeRepositioning).collect(),
-        "fig48" => all.iter().copied().filter(|s| s.human_model && matches!(s.constraints, ConstraintMode::FakeRepositioning | ConstraintMode::WithoutRepositioning)).collect(),
-        list => list.split(',').map(|n| Setting::parse(n).unwrap_or_else(|| usage(&format!("unknown setting {n}: CONSTRAINTS/human|nohuman/d0|d1|d2, e.g. {}", all.iter().map(|s| s.name()).collect::<Vec<_>>().join(", "))))).collect(),
+        "fig48" => all
+            .iter()
+            .copied()
+            .filter(|s| s.human_model && matches!(s.constraints, ConstraintMode::FakeRepositioning | ConstraintMode::WithoutRepositioning))
+            .collect(),
+        list => list
+            .split(',')
+            .map(|n| {
+                Setting::parse(n).unwrap_or_else(|| {
+                    usage(&format!(
+                        "unknown setting {n}: CONSTRAINTS/human|nohuman/d0|d1|d2, e.g. {}",
+                        all.iter().map(|s| s.name()).collect::<Vec<_>>().join(", ")
+                    ))
+                })
+            })
+            .collect(),
     };
     let sim: Box<dyn ShotSimulator> = match sim_name.as_str() {
         "thesis" => Box::new(ThesisPhysics::default()),
@@ -73,7 +92,13 @@ fn main() {
         robot.opponent = skill;
     }
     let cfg = StudyConfig { games_per_start: games, seed, robot, human, max_shots: 150 };
-    eprintln!("pool_study: {} settings x {} games ({} per starting player) on {sim_name}, {} threads", settings.len(), 2 * games, games, rayon::current_num_threads());
+    eprintln!(
+        "pool_study: {} settings x {} games ({} per starting player) on {sim_name}, {} threads",
+        settings.len(),
+        2 * games,
+        games,
+        rayon::current_num_threads()
+    );
     let t0 = std::time::Instant::now();
     let results = run_study(sim, &reach, &cfg, &settings, progress).unwrap_or_else(|e| {
         eprintln!("pool_study: {e}");
@@ -82,8 +107,13 @@ fn main() {
     let wall = t0.elapsed().as_secs_f64();
 
     std::fs::create_dir_all(&out).unwrap_or_else(|e| usage(&format!("cannot create {}: {e}", out.display())));
-    let mut csv = String::from("setting,constraints,human_model,depth,games,robot_wins,human_wins,unfinished,robot_wins_robot_first,robot_wins_human_first,robot_strokes,robot_successful,robot_fouls,human_strokes,human_successful,thesis_wins,wall_s,cpu_s,cpu_s_per_game\n");
-    println!("{:<40} {:>10} {:>8} {:>12} {:>10} {:>8} {:>12}", "setting", "robot wins", "of", "thesis /2400", "pot rate", "aborted", "CPU s/game");
+    let mut csv = String::from(
+        "setting,constraints,human_model,depth,games,robot_wins,human_wins,unfinished,robot_wins_robot_first,robot_wins_human_first,robot_strokes,robot_successful,robot_fouls,human_strokes,human_successful,thesis_wins,wall_s,cpu_s,cpu_s_per_game\n",
+    );
+    println!(
+        "{:<40} {:>10} {:>8} {:>12} {:>10} {:>8} {:>12}",
+        "setting", "robot wins", "of", "thesis /2400", "pot rate", "aborted", "CPU s/game"
+    );
     for r in &results {
         let scale = r.games as f64 / 2400.0;
         let per_game = r.cpu_s.map(|c| c / r.games as f64);
@@ -99,7 +129,23 @@ fn main() {
         );
         csv.push_str(&format!(
             "{},{:?},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{:.2},{},{}\n",
-            r.name, r.setting.constraints, r.setting.human_model, r.setting.depth, r.games, r.robot_wins, r.human_wins, r.unfinished, r.robot_wins_robot_first, r.robot_wins_human_first, r.robot_strokes, r.robot_successful, r.robot_fouls, r.human_strokes, r.human_successful, r.thesis_wins.map_or(-1, |t| t as i64), r.wall_s,
+            r.name,
+            r.setting.constraints,
+            r.setting.human_model,
+            r.setting.depth,
+            r.games,
+            r.robot_wins,
+            r.human_wins,
+            r.unfinished,
+            r.robot_wins_robot_first,
+            r.robot_wins_human_first,
+            r.robot_strokes,
+            r.robot_successful,
+            r.robot_fouls,
+            r.human_strokes,
+            r.human_successful,
+            r.thesis_wins.map_or(-1, |t| t as i64),
+            r.wall_s,
             r.cpu_s.map_or(String::new(), |c| format!("{c:.2}")),
             per_game.map_or(String::new(), |c| format!("{c:.5}"))
         ));
@@ -109,7 +155,14 @@ fn main() {
     for (a, b, tp) in thesis_comparisons() {
         let (Some(ra), Some(rb)) = (results.iter().find(|r| r.setting == a), results.iter().find(|r| r.setting == b)) else { continue };
         let t = welch_t_bernoulli(rb.robot_wins, rb.games, ra.robot_wins, ra.games);
-        println!("{:<40} {:<40} {:>9} {:>9.3} {:>9}", ra.name, rb.name, format!("{}-{}", ra.robot_wins, rb.robot_wins), t.p_value, tp.map_or("-".into(), |p| format!("{p}")));
+        println!(
+            "{:<40} {:<40} {:>9} {:>9.3} {:>9}",
+            ra.name,
+            rb.name,
+            format!("{}-{}", ra.robot_wins, rb.robot_wins),
+            t.p_value,
+            tp.map_or("-".into(), |p| format!("{p}"))
+        );
         tests.push(serde_json::json!({"a": ra.name, "b": rb.name, "wins_a": ra.robot_wins, "wins_b": rb.robot_wins, "t": t.statistic, "p": t.p_value, "thesis_p": tp}));
     }
     // gamma_h from the human's recorded choices (the model's own, so it must come back ~0.5).
@@ -118,14 +171,23 @@ fn main() {
     if !choices.is_empty() {
         let grid: Vec<(f64, f64)> = (0..=20).map(|i| i as f64 / 20.0).map(|g| (g, percent_correct(&choices, g).unwrap_or(0.0))).collect();
         let mle = fit_gamma(&choices, 50.0).ok();
-        println!("\nhuman choices: {}; Psi(gamma_h) max at {:?}; softmax MLE (beta 50) gamma_h = {:?} (true 0.5)", choices.len(), grid.iter().max_by(|a, b| a.1.total_cmp(&b.1)).map(|x| x.0), mle);
+        println!(
+            "\nhuman choices: {}; Psi(gamma_h) max at {:?}; softmax MLE (beta 50) gamma_h = {:?} (true 0.5)",
+            choices.len(),
+            grid.iter().max_by(|a, b| a.1.total_cmp(&b.1)).map(|x| x.0),
+            mle
+        );
         gamma_fit = serde_json::json!({"records": choices.len(), "psi": grid, "mle_beta50": mle});
     }
     println!("\nwall time {wall:.1} s");
     // Extrapolation to the thesis' size (1200 games per starting player) on an idle machine.
     let cpu_total: Option<f64> = results.iter().map(|r| r.cpu_s.map(|c| c / r.games as f64 * 2400.0)).sum();
     if let Some(c) = cpu_total {
-        println!("CPU {:.1} s in all; at 2 x 1200 games per setting: {c:.0} CPU s, ~{:.1} min on 2 idle cores", results.iter().filter_map(|r| r.cpu_s).sum::<f64>(), c / 2.0 / 60.0);
+        println!(
+            "CPU {:.1} s in all; at 2 x 1200 games per setting: {c:.0} CPU s, ~{:.1} min on 2 idle cores",
+            results.iter().filter_map(|r| r.cpu_s).sum::<f64>(),
+            c / 2.0 / 60.0
+        );
     }
     let json = serde_json::json!({
         "sim": sim_name, "games_per_start": games, "seed": seed, "wall_s": wall,

@@ -22,12 +22,7 @@ pub fn repo() -> PathBuf {
 
 /// The demonstrated hitting motion of the scenario (hit at 0.35 s, 50 ms segments).
 pub fn reference() -> Reference {
-    Reference::read_csv(
-        &repo().join("scenarios/data/volleyball_reference.csv"),
-        0.35,
-        0.05,
-    )
-    .expect("reference")
+    Reference::read_csv(&repo().join("scenarios/data/volleyball_reference.csv"), 0.35, 0.05).expect("reference")
 }
 
 /// The planner configuration of the scene with the given impact model.
@@ -46,10 +41,7 @@ pub fn config(impact: ImpactModel) -> PlannerConfig {
         freeze: 0.04,
         horizon: 1.5,
         max_plate_speed: 3.0,
-        workspace: Workspace {
-            x: [-0.33, 0.33],
-            y: [0.0, 0.68],
-        },
+        workspace: Workspace { x: [-0.33, 0.33], y: [0.0, 0.68] },
         eta: 1.5,
         max_iter: 20,
         joint_margin: 0.02,
@@ -59,14 +51,6 @@ pub fn config(impact: ImpactModel) -> PlannerConfig {
 
 /// A throw from `(x0, y0)` reaching the point at `angle` deg on the 0.5 m circle after `t`.
 pub fn throw(x0: f64, y0: f64, angle: f64, t: f64) -> Parabola {
-    let (xt, yt) = (
-        0.5 * angle.to_radians().cos(),
-        0.5 * angle.to_radians().sin(),
-    );
-    Parabola {
-        t0: 0.0,
-        p0: [x0, y0],
-        v0: [(xt - x0) / t, (yt - y0 + 0.5 * G * t * t) / t],
-        g: G,
-    }
+    let (xt, yt) = (0.5 * angle.to_radians().cos(), 0.5 * angle.to_radians().sin());
+    Parabola { t0: 0.0, p0: [x0, y0], v0: [(xt - x0) / t, (yt - y0 + 0.5 * G * t * t) / t], g: G }
 }

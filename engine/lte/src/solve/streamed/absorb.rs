@@ -53,14 +53,7 @@ pub(super) fn absorb_row<const W: usize, const M: usize>(
 /// Places the row `sqrt(delta) (w, b)` (`w_0 != 0`) on the empty pivot `rj` (right-hand
 /// side `yj`), or drops it when it is rounding noise ([`is_noise`]).
 #[inline(always)]
-fn place<const W: usize, const M: usize>(
-    rj: &mut [f64; W],
-    yj: &mut [f64; M],
-    w: &[f64; W],
-    b: &[f64; M],
-    delta: f64,
-    size2: f64,
-) {
+fn place<const W: usize, const M: usize>(rj: &mut [f64; W], yj: &mut [f64; M], w: &[f64; W], b: &[f64; M], delta: f64, size2: f64) {
     let w0 = w[0];
     let pivot = delta * w0 * w0;
     if is_noise(pivot, w, delta, size2) {
@@ -133,11 +126,7 @@ fn absorb_from<const W: usize, const M: usize>(
 
 /// Back substitution `x_j = ybar_j - sum_k rbar(j, j+k) x_{j+k}` for the rows `0..rows`, from
 /// the last up, in place in `y` (which may extend past `rows`: those entries are known `x`).
-pub(super) fn back_substitute<const W: usize, const M: usize>(
-    r: &[[f64; W]],
-    y: &mut [[f64; M]],
-    rows: usize,
-) {
+pub(super) fn back_substitute<const W: usize, const M: usize>(r: &[[f64; W]], y: &mut [[f64; M]], rows: usize) {
     let len = y.len();
     for j in (0..rows).rev() {
         let mut acc = y[j];

@@ -65,30 +65,15 @@ pub(crate) enum Split {
 /// Solves (2.4) with weight `omega` into `out` (`(n, m)` row-major). Returns `Ok(false)`
 /// without touching `out` when the problem is outside this path's range (bandwidth above 4,
 /// `m` above 3: the 1D/2D/3D fast paths); the caller then uses the factorizing solver.
-pub(crate) fn solve_weighted_into(
-    problem: &LteProblem,
-    omega: f64,
-    out: &mut [f64],
-) -> Result<bool> {
+pub(crate) fn solve_weighted_into(problem: &LteProblem, omega: f64, out: &mut [f64]) -> Result<bool> {
     solve_weighted_split(problem, omega, out, Split::Auto)
 }
 
 /// [`solve_weighted_into`] with a chosen split.
-pub(crate) fn solve_weighted_split(
-    problem: &LteProblem,
-    omega: f64,
-    out: &mut [f64],
-    split: Split,
-) -> Result<bool> {
+pub(crate) fn solve_weighted_split(problem: &LteProblem, omega: f64, out: &mut [f64], split: Split) -> Result<bool> {
     let reference = problem.reference();
     let m = reference.dim();
-    let mut bw = problem
-        .operator()
-        .terms()
-        .iter()
-        .map(|(op, _)| op.span())
-        .max()
-        .unwrap_or(0);
+    let mut bw = problem.operator().terms().iter().map(|(op, _)| op.span()).max().unwrap_or(0);
     let mut rows = Vec::with_capacity(problem.constraints().len());
     for (id, c) in problem.constraints().iter().enumerate() {
         let coeffs = c.coefficients(id, reference)?;
@@ -109,12 +94,7 @@ pub(crate) fn solve_weighted_split(
         Split::At(h) => Some(h),
     }
     .filter(|&h| h >= 1 && h + bw < n);
-    let job = Job {
-        terms: &terms,
-        rows,
-        omega,
-        h,
-    };
+    let job = Job { terms: &terms, rows, omega, h };
     match m {
         1 => job.with_width::<1>(bw, out)?,
         2 => job.with_width::<2>(bw, out)?,
@@ -163,34 +143,20 @@ impl Job<'_, '_> {
     }
 
     /// Top-down over all rows.
-    fn one_stream<const W: usize, const M: usize>(
-        &self,
-        band: &mut Vec<f64>,
-        out: &mut [f64],
-    ) -> Result<()> {
+    fn one_stream<const W: usize, const M: usize>(&self, band: &mut Vec<f64>, out: &mut [f64]) -> Result<()> {
         let (y, _) = out.as_chunks_mut::<M>();
         let n = y.len();
         band.clear();
         band.resize(n * W, 0.0);
         let (r, _) = band.as_chunks_mut::<W>();
-        rotate_all(
-            &mut Forward::new(self.terms, &self.rows, n, self.omega),
-            Stencil::<W>::of(self.terms).as_ref(),
-            r,
-            y,
-        )?;
+        rotate_all(&mut Forward::new(self.terms, &self.rows, n, self.omega), Stencil::<W>::of(self.terms).as_ref(), r, y)?;
         check_rank(&[(&*r, None)])?;
         back_substitute(r, y, n);
         Ok(())
     }
 
     /// Top-down for rows starting before `h`, bottom-up (mirrored) for the rest, interleaved.
-    fn two_ended<const W: usize, const M: usize>(
-        &self,
-        h: usize,
-        band: &mut Vec<f64>,
-        out: &mut [f64],
-    ) -> Result<()> {
+    fn two_ended<const W: usize, const M: usize>(&self, h: usize, band: &mut Vec<f64>, out: &mut [f64]) -> Result<()> {
         let n = out.len() / M;
         let na = h + W - 1; // top columns: 0..h, plus the reach of rows starting before h
         let nb = n - h; // bottom columns h..n, mirrored to 0..nb
@@ -198,13 +164,8 @@ impl Job<'_, '_> {
         band.resize((na + nb) * W + nb * M, 0.0);
         let (ra, rest) = band.split_at_mut(na * W);
         let (rb, yb) = rest.split_at_mut(nb * W);
-        let ((ra, _), (rb, _), (yb, _)) = (
-            ra.as_chunks_mut::<W>(),
-            rb.as_chunks_mut::<W>(),
-            yb.as_chunks_mut::<M>(),
-        );
-        let (mut top_rows, mut bottom_rows): (Vec<_>, Vec<_>) =
-            self.rows.iter().cloned().partition(|(c, _)| c[0].0 < h);
+        let ((ra, _), (rb, _), (yb, _)) = (ra.as_chunks_mut::<W>(), rb.as_chunks_mut::<W>(), yb.as_chunks_mut::<M>());
+        let (mut top_rows, mut bottom_rows): (Vec<_>, Vec<_>) = self.rows.iter().cloned().partition(|(c, _)| c[0].0 < h);
         top_rows.sort_by_key(|(c, _)| c[0].0);
         bottom_rows.sort_by_key(|(c, _)| std::cmp::Reverse(c[c.len() - 1].0));
         {
@@ -293,11 +254,7 @@ fn rotate_all<const W: usize, const M: usize>(
 /// Fails on the first pivot (in point order) that is NaN or below `RANK_TOL` of the largest.
 /// Each band comes with `None` (rows are points) or `Some(n)` (row `k` is point `n - 1 - k`).
 fn check_rank<const W: usize>(bands: &[(&[[f64; W]], Option<usize>)]) -> Result<()> {
-    let max_d = bands
-        .iter()
-        .flat_map(|(r, _)| r.iter())
-        .map(|row| row[0])
-        .fold(0.0, f64::max);
+    let max_d = bands.iter().flat_map(|(r, _)| r.iter()).map(|row| row[0]).fold(0.0, f64::max);
     let bad = bands
         .iter()
         .filter_map(|(r, mirror)| {
@@ -309,10 +266,7 @@ fn check_rank<const W: usize>(bands: &[(&[[f64; W]], Option<usize>)]) -> Result<
         })
         .min();
     match bad {
-        Some(j) => Err(LteError::Underdetermined {
-            column: j,
-            point: j,
-        }),
+        Some(j) => Err(LteError::Underdetermined { column: j, point: j }),
         None => Ok(()),
     }
 }

@@ -38,15 +38,7 @@ impl<'r, const W: usize> Stencil<'r, W> {
             backward[k] = stencil[len - 1 - k];
         }
         let reference = term.reference();
-        Some(Self {
-            rows,
-            offset,
-            len,
-            forward,
-            backward,
-            points: reference.points(),
-            n: reference.len(),
-        })
+        Some(Self { rows, offset, len, forward, backward, points: reference.points(), n: reference.len() })
     }
 
     /// Row right-hand side `sum_k s_k p_{first + k}` over the window `W` (zero-padded, so
@@ -74,19 +66,10 @@ pub(super) trait RowSource {
 
     /// The next row, known to be a stencil row, into `w`, `b`; returns its first column (in
     /// the source's column order).
-    fn stencil_row<const W: usize, const M: usize>(
-        &mut self,
-        st: &Stencil<'_, W>,
-        w: &mut [f64; W],
-        b: &mut [f64; M],
-    ) -> usize;
+    fn stencil_row<const W: usize, const M: usize>(&mut self, st: &Stencil<'_, W>, w: &mut [f64; W], b: &mut [f64; M]) -> usize;
 
     /// The next row into `w`, `b`; returns its first column, `None` when done.
-    fn next<const W: usize, const M: usize>(
-        &mut self,
-        w: &mut [f64; W],
-        b: &mut [f64; M],
-    ) -> Result<Option<usize>>;
+    fn next<const W: usize, const M: usize>(&mut self, w: &mut [f64; W], b: &mut [f64; M]) -> Result<Option<usize>>;
 }
 
 /// A constraint row: coefficients on increasing sampling points, and its target.
@@ -105,20 +88,8 @@ pub(super) struct Forward<'s, 'r> {
 
 impl<'s, 'r> Forward<'s, 'r> {
     /// `rows`: the constraint rows with first point below `limit`, sorted by first point.
-    pub(super) fn new(
-        terms: &'s [TermRows<'r>],
-        rows: &'s [ConstraintRow<'r>],
-        limit: usize,
-        omega: f64,
-    ) -> Self {
-        Self {
-            terms,
-            cursor: vec![0; terms.len()],
-            rows,
-            next_row: 0,
-            limit,
-            omega,
-        }
+    pub(super) fn new(terms: &'s [TermRows<'r>], rows: &'s [ConstraintRow<'r>], limit: usize, omega: f64) -> Self {
+        Self { terms, cursor: vec![0; terms.len()], rows, next_row: 0, limit, omega }
     }
 }
 
@@ -128,31 +99,18 @@ impl RowSource for Forward<'_, '_> {
     #[inline(always)]
     fn stencil_run<const W: usize>(&self, st: &Stencil<'_, W>) -> usize {
         let i = self.cursor[0];
-        let mut end = st
-            .rows
-            .end
-            .min(self.limit + st.offset)
-            .min((st.n + st.offset + 1).saturating_sub(W));
+        let mut end = st.rows.end.min(self.limit + st.offset).min((st.n + st.offset + 1).saturating_sub(W));
         if let Some((c, _)) = self.rows.get(self.next_row) {
             // An operator row comes first on a tie (first point <= the constraint's).
             end = end.min(c[0].0 + st.offset + 1);
         }
-        if i < st.rows.start {
-            0
-        } else {
-            end.saturating_sub(i)
-        }
+        if i < st.rows.start { 0 } else { end.saturating_sub(i) }
     }
 
     /// The next row, known to be a stencil row ([`Forward::stencil_run`] > 0), into `w`, `b`;
     /// returns its first column.
     #[inline(always)]
-    fn stencil_row<const W: usize, const M: usize>(
-        &mut self,
-        st: &Stencil<'_, W>,
-        w: &mut [f64; W],
-        b: &mut [f64; M],
-    ) -> usize {
+    fn stencil_row<const W: usize, const M: usize>(&mut self, st: &Stencil<'_, W>, w: &mut [f64; W], b: &mut [f64; M]) -> usize {
         let first = self.cursor[0] - st.offset;
         self.cursor[0] += 1;
         *w = st.forward;
@@ -162,11 +120,7 @@ impl RowSource for Forward<'_, '_> {
 
     /// The next row into `w`, `b`; returns its first column, `None` when done.
     #[inline(always)]
-    fn next<const W: usize, const M: usize>(
-        &mut self,
-        w: &mut [f64; W],
-        b: &mut [f64; M],
-    ) -> Result<Option<usize>> {
+    fn next<const W: usize, const M: usize>(&mut self, w: &mut [f64; W], b: &mut [f64; M]) -> Result<Option<usize>> {
         let mut best: Option<(usize, usize)> = None;
         for (t, term) in self.terms.iter().enumerate() {
             let i = self.cursor[t];
@@ -225,22 +179,8 @@ pub(super) struct Backward<'s, 'r> {
 impl<'s, 'r> Backward<'s, 'r> {
     /// `rows`: the constraint rows with first point at or above `limit`, sorted by last point,
     /// descending.
-    pub(super) fn new(
-        terms: &'s [TermRows<'r>],
-        rows: &'s [ConstraintRow<'r>],
-        limit: usize,
-        n: usize,
-        omega: f64,
-    ) -> Self {
-        Self {
-            terms,
-            cursor: terms.iter().map(TermRows::len).collect(),
-            rows,
-            next_row: 0,
-            limit,
-            n,
-            omega,
-        }
+    pub(super) fn new(terms: &'s [TermRows<'r>], rows: &'s [ConstraintRow<'r>], limit: usize, n: usize, omega: f64) -> Self {
+        Self { terms, cursor: terms.iter().map(TermRows::len).collect(), rows, next_row: 0, limit, n, omega }
     }
 }
 
@@ -268,12 +208,7 @@ impl RowSource for Backward<'_, '_> {
     /// The next row, known to be a stencil row ([`Backward::stencil_run`] > 0), mirrored into
     /// `w`, `b`; returns its first mirrored column.
     #[inline(always)]
-    fn stencil_row<const W: usize, const M: usize>(
-        &mut self,
-        st: &Stencil<'_, W>,
-        w: &mut [f64; W],
-        b: &mut [f64; M],
-    ) -> usize {
+    fn stencil_row<const W: usize, const M: usize>(&mut self, st: &Stencil<'_, W>, w: &mut [f64; W], b: &mut [f64; M]) -> usize {
         self.cursor[0] -= 1;
         let first = self.cursor[0] - st.offset;
         *w = st.backward;
@@ -283,11 +218,7 @@ impl RowSource for Backward<'_, '_> {
 
     /// The next row into `w`, `b` (mirrored); returns its first mirrored column.
     #[inline(always)]
-    fn next<const W: usize, const M: usize>(
-        &mut self,
-        w: &mut [f64; W],
-        b: &mut [f64; M],
-    ) -> Result<Option<usize>> {
+    fn next<const W: usize, const M: usize>(&mut self, w: &mut [f64; W], b: &mut [f64; M]) -> Result<Option<usize>> {
         let mut best: Option<(usize, usize)> = None;
         for (t, term) in self.terms.iter().enumerate() {
             let c = self.cursor[t];

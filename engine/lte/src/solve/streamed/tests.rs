@@ -25,10 +25,8 @@ fn specs() -> Vec<OperatorSpec> {
         OperatorSpec::single(Operator::FiniteDifference { order: 1 }),
         OperatorSpec::single(Operator::FiniteDifference { order: 2 }),
         OperatorSpec::single(Operator::FiniteDifference { order: 3 }),
-        OperatorSpec::single(Operator::FiniteDifference { order: 0 })
-            .with(Operator::FiniteDifference { order: 2 }, 3.0),
-        OperatorSpec::single(Operator::FiniteDifference { order: 1 })
-            .with(Operator::GraphLaplacian(Umbrella::Uniform), 0.5),
+        OperatorSpec::single(Operator::FiniteDifference { order: 0 }).with(Operator::FiniteDifference { order: 2 }, 3.0),
+        OperatorSpec::single(Operator::FiniteDifference { order: 1 }).with(Operator::GraphLaplacian(Umbrella::Uniform), 0.5),
     ]
 }
 
@@ -37,25 +35,13 @@ fn specs() -> Vec<OperatorSpec> {
 fn problem(n: usize, m: usize, spec: OperatorSpec, near: usize) -> LteProblem {
     let reference = curve(n, m);
     let mut pb = LteProblem::new(reference.clone(), spec).unwrap();
-    let shift = |i: usize, s: f64| -> Vec<f64> {
-        (0..m)
-            .map(|d| reference.point(i)[d] + s * (d as f64 + 1.0))
-            .collect()
-    };
+    let shift = |i: usize, s: f64| -> Vec<f64> { (0..m).map(|d| reference.point(i)[d] + s * (d as f64 + 1.0)).collect() };
     pb.pin(0, &shift(0, 0.0)).unwrap();
     pb.pin(near, &shift(near, 0.4)).unwrap();
     pb.pin(2 * n / 3, &shift(2 * n / 3, -0.3)).unwrap();
     pb.pin(n - 1, &shift(n - 1, 0.2)).unwrap();
-    pb.add(Constraint::Velocity {
-        index: near + 1,
-        target: vec![0.5; m],
-    })
-    .unwrap();
-    pb.add(Constraint::Acceleration {
-        index: n / 4,
-        target: vec![-1.0; m],
-    })
-    .unwrap();
+    pb.add(Constraint::Velocity { index: near + 1, target: vec![0.5; m] }).unwrap();
+    pb.add(Constraint::Acceleration { index: n / 4, target: vec![-1.0; m] }).unwrap();
     pb
 }
 
@@ -80,23 +66,12 @@ fn two_ended_equals_one_stream_for_every_operator_split_and_dimension() {
                         panic!("{spec:?} m={m} omega={omega} h={h}: {e}");
                     }
                     let scale = one.iter().fold(1.0f64, |a, v| a.max(v.abs()));
-                    let gap = one
-                        .iter()
-                        .zip(&two)
-                        .fold(0.0f64, |a, (x, y)| a.max((x - y).abs()))
-                        / scale;
+                    let gap = one.iter().zip(&two).fold(0.0f64, |a, (x, y)| a.max((x - y).abs())) / scale;
                     // L3 at Omega = 1e6 is the worst conditioned case here (2.8e-10).
                     // Measured: <= 1.7e-12 everywhere but L3 at Omega = 1e6 split next to the
                     // pin/velocity pair (1.9e-9; the worst conditioned system here).
-                    let tol = if omega > 1e3 && format!("{spec:?}").contains("order: 3") {
-                        1e-8
-                    } else {
-                        1e-11
-                    };
-                    assert!(
-                        gap < tol,
-                        "{spec:?} m={m} omega={omega} h={h}: gap {gap:.2e}"
-                    );
+                    let tol = if omega > 1e3 && format!("{spec:?}").contains("order: 3") { 1e-8 } else { 1e-11 };
+                    assert!(gap < tol, "{spec:?} m={m} omega={omega} h={h}: gap {gap:.2e}");
                     worst = worst.max(gap);
                 }
             }
@@ -108,24 +83,14 @@ fn two_ended_equals_one_stream_for_every_operator_split_and_dimension() {
 #[test]
 fn auto_split_agrees_with_one_stream() {
     for n in [super::SPLIT_MIN_N + 7, 40_007] {
-        for spec in [
-            OperatorSpec::laplacian(),
-            OperatorSpec::single(Operator::FiniteDifference { order: 2 }),
-        ] {
+        for spec in [OperatorSpec::laplacian(), OperatorSpec::single(Operator::FiniteDifference { order: 2 })] {
             let pb = problem(n, 3, spec, n / 2);
             let one = solve(&pb, 1e6, Split::Never);
             let auto = solve(&pb, 1e6, Split::Auto);
-            let gap = one
-                .iter()
-                .zip(&auto)
-                .fold(0.0f64, |a, (x, y)| a.max((x - y).abs()));
+            let gap = one.iter().zip(&auto).fold(0.0f64, |a, (x, y)| a.max((x - y).abs()));
             let scale = one.iter().fold(1.0f64, |a, v| a.max(v.abs()));
             // L2 at n = 4e4 has cond ~ n^2 = 1.6e9; measured 1.2e-9 relative there.
-            assert!(
-                gap / scale < 1e-8,
-                "n {n}: relative gap {:.2e}",
-                gap / scale
-            );
+            assert!(gap / scale < 1e-8, "n {n}: relative gap {:.2e}", gap / scale);
         }
     }
 }
@@ -133,18 +98,11 @@ fn auto_split_agrees_with_one_stream() {
 #[test]
 fn an_underdetermined_problem_fails_with_either_kernel() {
     // L2 without constraints: constants and lines are free.
-    let pb = LteProblem::new(
-        curve(300, 2),
-        OperatorSpec::single(Operator::FiniteDifference { order: 2 }),
-    )
-    .unwrap();
+    let pb = LteProblem::new(curve(300, 2), OperatorSpec::single(Operator::FiniteDifference { order: 2 })).unwrap();
     for split in [Split::Never, Split::At(150)] {
         let mut out = vec![0.0; 600];
         let e = solve_weighted_split(&pb, 1e6, &mut out, split).unwrap_err();
-        assert!(
-            matches!(e, LteError::Underdetermined { .. }),
-            "{split:?}: {e}"
-        );
+        assert!(matches!(e, LteError::Underdetermined { .. }), "{split:?}: {e}");
     }
 }
 
@@ -159,18 +117,10 @@ fn a_row_parallel_to_an_operator_row_is_dropped_not_placed_as_a_noise_pivot() {
     let reference = curve(n, 1);
     let p = reference.points().to_vec();
     for acc in [3usize, 4, 6] {
-        let mut pb = LteProblem::new(
-            reference.clone(),
-            OperatorSpec::single(Operator::FiniteDifference { order: 2 }),
-        )
-        .unwrap();
+        let mut pb = LteProblem::new(reference.clone(), OperatorSpec::single(Operator::FiniteDifference { order: 2 })).unwrap();
         pb.pin(0, &[0.0]).unwrap();
         pb.pin(n - 1, &[1.0]).unwrap();
-        pb.add(Constraint::Acceleration {
-            index: acc,
-            target: vec![0.5],
-        })
-        .unwrap();
+        pb.add(Constraint::Acceleration { index: acc, target: vec![0.5] }).unwrap();
         let mut rows: Vec<(Vec<f64>, f64)> = Vec::new();
         for i in 0..n - 2 {
             let mut r = vec![0.0; n];
@@ -198,9 +148,7 @@ fn a_row_parallel_to_an_operator_row_is_dropped_not_placed_as_a_noise_pivot() {
             }
         }
         for c in 0..n {
-            let piv = (c..n)
-                .max_by(|&x, &y| a[x][c].abs().total_cmp(&a[y][c].abs()))
-                .unwrap();
+            let piv = (c..n).max_by(|&x, &y| a[x][c].abs().total_cmp(&a[y][c].abs())).unwrap();
             a.swap(c, piv);
             for r2 in 0..n {
                 if r2 != c {
@@ -213,30 +161,18 @@ fn a_row_parallel_to_an_operator_row_is_dropped_not_placed_as_a_noise_pivot() {
             }
         }
         let dense: Vec<f64> = (0..n).map(|i| a[i][n] / a[i][i]).collect();
-        let residual = |v: &[f64]| -> f64 {
-            rows.iter()
-                .map(|(r, b)| (r.iter().zip(v).map(|(a, x)| a * x).sum::<f64>() - b).powi(2))
-                .sum()
-        };
+        let residual =
+            |v: &[f64]| -> f64 { rows.iter().map(|(r, b)| (r.iter().zip(v).map(|(a, x)| a * x).sum::<f64>() - b).powi(2)).sum() };
         let banded = pb.weighted(1.0).unwrap().solve().unwrap();
         for (name, x) in [
             ("one stream", solve(&pb, 1.0, Split::Never)),
             ("two-ended", solve(&pb, 1.0, Split::At(3))),
             ("factorizing", banded.points().to_vec()),
         ] {
-            let gap = x
-                .iter()
-                .zip(&dense)
-                .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+            let gap = x.iter().zip(&dense).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
             let (rd, rx) = (residual(&dense), residual(&x));
-            assert!(
-                gap < 1e-6,
-                "acc {acc} {name}: {gap:.2e} off the dense solution"
-            );
-            assert!(
-                (rx - rd).abs() <= 1e-9 * rd,
-                "acc {acc} {name}: residual {rx:.6e} vs {rd:.6e}"
-            );
+            assert!(gap < 1e-6, "acc {acc} {name}: {gap:.2e} off the dense solution");
+            assert!((rx - rd).abs() <= 1e-9 * rd, "acc {acc} {name}: residual {rx:.6e} vs {rd:.6e}");
         }
     }
 }
@@ -278,19 +214,11 @@ fn stencil_runs_give_the_rows_of_the_general_path_in_its_order() {
             let pb = problem(n, 3, OperatorSpec::single(op), near);
             let reference = pb.reference();
             let terms = TermRows::of(pb.operator(), reference).unwrap();
-            assert!(
-                Stencil::<5>::of(&terms).is_some(),
-                "{op:?} has a constant stencil"
-            );
-            let mut rows: Vec<ConstraintRow<'_>> = pb
-                .constraints()
-                .iter()
-                .enumerate()
-                .map(|(id, c)| (c.coefficients(id, reference).unwrap(), c.target()))
-                .collect();
+            assert!(Stencil::<5>::of(&terms).is_some(), "{op:?} has a constant stencil");
+            let mut rows: Vec<ConstraintRow<'_>> =
+                pb.constraints().iter().enumerate().map(|(id, c)| (c.coefficients(id, reference).unwrap(), c.target())).collect();
             for h in [0, 1, 5, n / 2, n - 6, n] {
-                let (mut top, mut bottom): (Vec<_>, Vec<_>) =
-                    rows.iter().cloned().partition(|(c, _)| c[0].0 < h);
+                let (mut top, mut bottom): (Vec<_>, Vec<_>) = rows.iter().cloned().partition(|(c, _)| c[0].0 < h);
                 top.sort_by_key(|(c, _)| c[0].0);
                 bottom.sort_by_key(|(c, _)| std::cmp::Reverse(c[c.len() - 1].0));
                 let st = Stencil::<5>::of(&terms);
@@ -306,25 +234,16 @@ fn stencil_runs_give_the_rows_of_the_general_path_in_its_order() {
                 // Most operator rows take the fast path (all but the ends and the rows next to
                 // constraint rows).
                 if h == n / 2 {
-                    assert!(
-                        fast_top > 5 && fast_bottom > 5,
-                        "{op:?}: {fast_top} {fast_bottom}"
-                    );
+                    assert!(fast_top > 5 && fast_bottom > 5, "{op:?}: {fast_top} {fast_bottom}");
                 }
             }
             rows.clear();
         }
     }
     // Scale-dependent weights and stacked terms have no constant stencil: general path only.
-    let pb = problem(
-        n,
-        2,
-        OperatorSpec::single(Operator::GraphLaplacian(Umbrella::ScaleDependent)),
-        7,
-    );
+    let pb = problem(n, 2, OperatorSpec::single(Operator::GraphLaplacian(Umbrella::ScaleDependent)), 7);
     assert!(Stencil::<5>::of(&TermRows::of(pb.operator(), pb.reference()).unwrap()).is_none());
-    let stacked = OperatorSpec::single(Operator::FiniteDifference { order: 1 })
-        .with(Operator::FiniteDifference { order: 2 }, 2.0);
+    let stacked = OperatorSpec::single(Operator::FiniteDifference { order: 1 }).with(Operator::FiniteDifference { order: 2 }, 2.0);
     let pb = problem(n, 2, stacked, 7);
     assert!(Stencil::<5>::of(&TermRows::of(pb.operator(), pb.reference()).unwrap()).is_none());
 }
