@@ -4,6 +4,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
+echo "test: cargo fmt --all --check" >&2
+cargo fmt --all --check
+echo "test: cargo clippy --release --workspace --all-targets -- -D warnings" >&2
+cargo clippy --release --workspace --all-targets --quiet -- -D warnings
 echo "test: cargo test --release --workspace" >&2
 # engine/py is an extension module (no libpython to link a test binary against): its
 # behaviour is tested from Python below.
