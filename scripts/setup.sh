@@ -41,8 +41,9 @@ fi
 # The PyO3 module `mimic` (engine/py): cargo rebuilds only what changed; maturin then
 # reinstalls the wheel into .venv.
 stamp=.venv/.mimic-module.stamp
-# Any crate's sources or manifest may feed the module (it links the units and the algorithms).
-if [ ! -f "$stamp" ] || [ -n "$(find engine Cargo.lock -newer "$stamp" -type f \( -path '*/src/*' -o -name Cargo.toml -o -name Cargo.lock -o -path 'engine/py/python/*' \) -print -quit)" ]; then
+# Any crate's sources or manifest may feed the module (it links the units, the algorithms and
+# the experiments).
+if [ ! -f "$stamp" ] || [ -n "$(find engine experiments Cargo.lock -newer "$stamp" -type f \( -path '*/src/*' -o -name Cargo.toml -o -name Cargo.lock -o -path 'engine/py/python/*' \) -print -quit)" ]; then
   echo "setup: building the mimic Python module" >&2
   VIRTUAL_ENV="$PWD/.venv" .venv/bin/maturin develop --release --quiet -m engine/py/Cargo.toml >/dev/null 2>&1 \
     || VIRTUAL_ENV="$PWD/.venv" .venv/bin/maturin develop --release -m engine/py/Cargo.toml

@@ -83,24 +83,21 @@ mod tests {
     use super::*;
 
     fn doc() -> toml::Table {
-        toml::from_str(
-            "[system]\nstop = 1.0\nstep = 0.1\n[[units]]\nname = \"a\"\nkind = \"signal\"\nstep = 0.1\nparameters = { shape = \"sine\" }\n",
-        )
-        .unwrap()
+        toml::from_str("[system]\nstop = 1.0\n[[units]]\nname = \"a\"\nkind = \"signal\"\n").unwrap()
     }
 
+    /// Where the keys land is `mimic_cosim::system::overrides`' job (tested there); here,
+    /// that the text after `=` becomes the TOML value a file would hold.
     #[test]
-    fn sets_system_unit_parameters_and_top_level_keys() {
+    fn values_are_toml_and_anything_else_is_a_string() {
+        assert_eq!(parse_value("3"), toml::Value::Integer(3));
+        assert_eq!(parse_value("2.5"), toml::Value::Float(2.5));
+        assert_eq!(parse_value("true"), toml::Value::Boolean(true));
+        assert_eq!(parse_value("[1, 2]"), toml::Value::Array(vec![toml::Value::Integer(1), toml::Value::Integer(2)]));
+        assert_eq!(parse_value("step"), toml::Value::String("step".into()));
         let mut d = doc();
-        apply_one(&mut d, "system.stop=2.5").unwrap();
-        apply_one(&mut d, "a.amplitude=3").unwrap();
-        apply_one(&mut d, "a.shape=step").unwrap();
-        apply_one(&mut d, "a.step=0.05").unwrap();
-        assert_eq!(d["system"]["stop"].as_float(), Some(2.5));
-        let u = &d["units"].as_array().unwrap()[0];
-        assert_eq!(u["parameters"]["amplitude"].as_integer(), Some(3));
-        assert_eq!(u["parameters"]["shape"].as_str(), Some("step"));
-        assert_eq!(u["step"].as_float(), Some(0.05));
+        apply_one(&mut d, "a.shape = step").unwrap();
+        assert_eq!(d["units"].as_array().unwrap()[0]["parameters"]["shape"].as_str(), Some("step"));
     }
 
     #[test]

@@ -40,6 +40,7 @@
 
 pub mod demo;
 pub mod objects;
+pub mod params;
 pub mod plan;
 
 use mimic_cosim::description::{Capabilities, DescriptionBuilder, ModelDescription, VarSpec};
@@ -50,6 +51,7 @@ use mimic_cosim::{
 use mimic_lte::multires::{Reconstruction, RotationInterp};
 use mimic_plan::field::FieldParams;
 use objects::{ObjectVars, Objects};
+pub use params::{BinLitterParams, Mode};
 use plan::{Adaptation, LteSettings, Plans, Scene};
 
 pub const SUMMARY: &str = "bin-the-litter planner: multiresolution LTE fit of a two-hand demonstration, force-field avoidance, cooperative coupling; plays the hand targets and moves the carried objects";
@@ -57,6 +59,7 @@ pub const SUMMARY: &str = "bin-the-litter planner: multiresolution LTE fit of a 
 /// Registers `bin_litter_planner` (experiment "bin_the_litter").
 pub fn register(r: &mut mimic_cosim::Registry) {
     r.register_experiment("bin_the_litter", "bin_litter_planner", SUMMARY, |_ctx, p| build(p));
+    r.document::<BinLitterParams>("bin_litter_planner");
 }
 
 /// Why the planner cannot be built.
@@ -96,65 +99,59 @@ fn invalid(key: &str, value: impl ToString, reason: impl ToString) -> ParamError
     ParamError::Invalid { key: key.into(), value: value.to_string(), reason: reason.to_string() }
 }
 
-fn vec3(p: &Params, key: &str, default: [f64; 3]) -> Result<[f64; 3], ParamError> {
-    let v = p.f64_vec_or(key, &default)?;
-    v.as_slice().try_into().map_err(|_| invalid(key, format!("{v:?}"), "expected 3 numbers"))
-}
-
-fn scene(p: &Params) -> Result<Scene, ParamError> {
+fn scene(c: &BinLitterParams) -> Result<Scene, ParamError> {
     Ok(Scene {
-        l_start: vec3(p, "l_start", [0.087, 0.226, 0.692])?,
-        r_start: vec3(p, "r_start", [0.087, -0.226, 0.692])?,
-        handle_stand: vec3(p, "handle_stand", [0.24, 0.40, 0.80])?,
-        handle_table: vec3(p, "handle_table", [0.42, 0.0, 1.00])?,
-        bag_l: vec3(p, "bag_l", [0.37, -0.09, 0.80])?,
-        bag_r: vec3(p, "bag_r", [0.37, -0.29, 0.80])?,
-        dump_l: vec3(p, "dump_l", [0.42, 0.10, 1.06])?,
-        dump_r: vec3(p, "dump_r", [0.42, -0.10, 1.06])?,
-        bin_offset: vec3(p, "bin_offset", [0.0, 0.0, -0.20])?,
-        bin_half: vec3(p, "bin_half", [0.09, 0.09, 0.08])?,
-        book_center: vec3(p, "book_center", [0.40, 0.21, 0.735])?,
-        book_half: vec3(p, "book_half", [0.07, 0.07, 0.015])?,
+        l_start: c.at("l_start")?,
+        r_start: c.at("r_start")?,
+        handle_stand: c.at("handle_stand")?,
+        handle_table: c.at("handle_table")?,
+        bag_l: c.at("bag_l")?,
+        bag_r: c.at("bag_r")?,
+        dump_l: c.at("dump_l")?,
+        dump_r: c.at("dump_r")?,
+        bin_offset: c.at("bin_offset")?,
+        bin_half: c.at("bin_half")?,
+        book_center: c.at("book_center")?,
+        book_half: c.at("book_half")?,
     })
 }
 
-/// Builds the unit: reads the demonstration and plans both runs.
+/// Builds the unit: reads and checks its parameters ([`BinLitterParams`]), reads the
+/// demonstration and plans both runs.
 pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
-    let path = p.path("demo")?.ok_or(ParamError::Missing { key: "demo".into(), what: "CSV file t,lx,ly,lz,rx,ry,rz,phase" })?;
-    let shown = format!("\"{}\"", path.display());
-    let demo = demo::read(&path).map_err(|e| invalid("demo", &shown, e))?;
-    let adapted = p.choice_or("mode", "adaptation", &["adaptation", "imitation"])? == "adaptation";
-    let time_scale = p.positive_or("time_scale", 2.0)?;
-    let delay = p.f64_or("delay", 1.0)?;
-    if delay < 0.0 {
-        return Err(invalid("delay", delay, "must be >= 0"));
-    }
-    let s = scene(p)?;
-    let table_z = p.f64_or("table_z", 0.72)?;
-    let ad = Adaptation { bag_raise: p.f64_or("bag_raise", 0.40)?, book: true };
+    let cfg: BinLitterParams = p.typed()?;
+    cfg.validate()?;
+    let path = cfg.demo.path();
+    let shown = cfg.demo.shown();
+    let demo = demo::read(path).map_err(|e| invalid("demo", &shown, e))?;
+    let adapted = cfg.mode == Mode::Adaptation;
+    let (time_scale, delay) = (cfg.time_scale, cfg.delay);
+    let s = scene(&cfg)?;
+    let table_z = cfg.table_z;
+    let ad = Adaptation { bag_raise: cfg.bag_raise, book: true };
     let field = FieldParams {
-        alpha: p.f64_or("alpha", 0.001)?,
-        beta: p.f64_or("beta", 0.001)?,
-        gamma: p.f64_or("gamma", 3.0)?,
-        phi: p.f64_or("phi", 0.001)?,
+        alpha: cfg.alpha,
+        beta: cfg.beta,
+        gamma: cfg.gamma,
+        phi: cfg.phi,
         epsilon: None,
-        zeta: p.f64_or("zeta", 0.0)?,
-        omega: p.f64_or("omega", 1e6)?,
-        margin: p.f64_or("margin", 0.03)?,
-        influence: p.positive_or("influence", 0.10)?,
-        max_step: p.positive_or("field_max_step", 0.15)?,
-        iterations: p.usize_or("field_iterations", 3000)?,
+        zeta: cfg.zeta,
+        omega: cfg.omega,
+        margin: cfg.margin,
+        influence: cfg.influence,
+        max_step: cfg.field_max_step,
+        iterations: cfg.field_iterations,
         tolerance: 1e-7,
         segment_distance: false,
     };
     let lte = LteSettings {
-        support_points: p.usize_or("support_points", 50)?,
-        reconstruction: match p.choice_or("reconstruction", "laplacian", &["laplacian", "affine"])?.as_str() {
-            "affine" => Reconstruction::Affine,
-            _ => Reconstruction::Laplacian(RotationInterp::Slerp),
+        support_points: cfg.support_points,
+        reconstruction: match cfg.reconstruction {
+            params::Reconstruction::Affine => Reconstruction::Affine,
+            params::Reconstruction::Laplacian => Reconstruction::Laplacian(RotationInterp::Slerp),
         },
         omega: field.omega,
-        omega_c: p.positive_or("omega_c", 1e4)?,
+        omega_c: cfg.omega_c,
         field,
     };
     let plans = plan::plan(&demo, &s, &ad, &lte).map_err(|e| invalid("demo", &shown, e))?;
