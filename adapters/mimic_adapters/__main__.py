@@ -11,12 +11,13 @@ def main(argv=None) -> int:
     serve = sub.add_parser("serve", help="serve one unit of a system file over Zenoh")
     serve.add_argument("system", help="the TOML system file")
     serve.add_argument("--unit", required=True, help="the [[units]] name to serve")
+    serve.add_argument("--run", default=None, help="serve this run only (set by the master for its children)")
     args = parser.parse_args(argv)
 
     import mimic
 
     try:
-        mimic._native.serve_system_unit(args.system, args.unit)
+        mimic._native.serve_system_unit(args.system, args.unit, args.run)
     except mimic.MimicError as e:
         print(f"error: {e}", file=sys.stderr)
         return 3

@@ -62,3 +62,32 @@ def test_killing_the_unit_process_mid_run_names_it_and_keeps_rows(mimic_bin, tmp
     times = [float(r[0]) for r in rows[1:]]
     assert len(times) > 20, "rows recorded before the kill are on disk"
     assert all(abs(b - a - 0.01) < 1e-9 for a, b in zip(times, times[1:])), "no row lost or out of order"
+
+
+def test_a_server_whose_master_is_killed_exits_naming_the_lost_master(mimic_bin, tmp_path):
+    path = tmp_path / "remote.toml"
+    path.write_text(system_text(PORT + 2, rtf=1.0, stop=30.0))
+    server = start_server(mimic_bin, path, "mass")
+    master = subprocess.Popen([mimic_bin, "run", path, "--out", tmp_path / "o", "-q"], stderr=subprocess.PIPE, text=True)
+    try:
+        time.sleep(2.5)
+        master.send_signal(signal.SIGKILL)
+        master.wait()
+        start = time.monotonic()
+        _, err = server.communicate(timeout=15)
+        assert server.returncode == 4, err
+        assert "the master of run" in err and "is gone" in err, err
+        assert time.monotonic() - start < 15
+    finally:
+        server.kill()
+        master.kill()
+
+
+def test_a_server_whose_master_never_starts_exits_within_its_connect_timeout(mimic_bin, tmp_path):
+    path = tmp_path / "remote.toml"
+    path.write_text(system_text(PORT + 3).replace("[zenoh]\n", "[zenoh]\nconnect_timeout_ms = 2000\n"))
+    start = time.monotonic()
+    server = subprocess.run([mimic_bin, "serve", path, "--unit", "mass"], capture_output=True, text=True, timeout=30)
+    assert server.returncode == 4, server.stderr
+    assert f"cannot reach the master at tcp/127.0.0.1:{PORT + 3} within 2000 ms" in server.stderr, server.stderr
+    assert time.monotonic() - start < 15

@@ -101,9 +101,9 @@ def test_bad_bool_option_and_utf8_bytes():
 
 def test_version_mismatch_names_both_versions_and_reads_nothing_else():
     data = struct.pack("<I", 3) + b"\xff"  # garbage after the version is never looked at
-    with pytest.raises(wd.VersionMismatch, match="we speak version 1, the peer sent version 3") as e:
+    with pytest.raises(wd.VersionMismatch, match="we speak version 2, the peer sent version 3") as e:
         wd.decode(data, "reply")
-    assert (e.value.ours, e.value.theirs) == (1, 3)
+    assert (e.value.ours, e.value.theirs) == (2, 3)
 
 
 def test_hostile_length_prefix_is_refused_without_allocating():
@@ -120,7 +120,7 @@ def test_over_limit_message_is_too_large():
 
 
 def test_header_sits_at_fixed_offsets():
-    assert wd.peek_header(bytes_of("request_terminate")) == (1, 2**64 - 1)
+    assert wd.peek_header(bytes_of("request_terminate")) == (wd.PROTOCOL_VERSION, 2**64 - 1)
     assert wd.peek_header(b"\x01\x00\x00") is None
 
 

@@ -10,7 +10,7 @@ Every refusal raises a subclass of `WireError` that says what and where.
 
 import struct
 
-PROTOCOL_VERSION = 1
+PROTOCOL_VERSION = 2
 MAX_MESSAGE_LEN = 16 * 1024 * 1024
 
 
@@ -96,7 +96,7 @@ MODEL_DESCRIPTION = struct_(
 
 REQUEST = enum(
     "Request",
-    ("Hello", ("fields", [("protocol_version", U32), ("system", STRING), ("unit", STRING)])),
+    ("Hello", ("fields", [("protocol_version", U32), ("system", STRING), ("unit", STRING), ("run", STRING)])),
     ("Describe", None),
     ("EnterInitialization", ("fields", [("start_ns", U64), ("stop_ns", option(U64)), ("tolerance", option(F64)),
                                         ("early_return_allowed", BOOL)])),

@@ -114,12 +114,17 @@ enum Command {
     /// List the unit kinds this build knows.
     List,
     /// Serve one unit of a system file over Zenoh, for a master that runs the same file
-    /// with `remote = true` on that unit.
+    /// with `remote = true` on that unit. The first master that greets the server claims it
+    /// for its run; the server ends when that master terminates it (exit 0) or is gone
+    /// (exit 4).
     Serve {
         system: PathBuf,
         /// The unit (its [[units]] name) to serve.
         #[arg(long)]
         unit: String,
+        /// Serve this run only (set by a master for the children it starts).
+        #[arg(long)]
+        run: Option<String>,
     },
 }
 
@@ -223,7 +228,7 @@ fn main() -> ExitCode {
                 }
             }
         }
-        Command::Serve { system, unit } => serve::serve(&system, &unit),
+        Command::Serve { system, unit, run } => serve::serve(&system, &unit, run.as_deref()),
         Command::Convert { input, output, master } => match ssp::convert(&input, &output, &master.options()) {
             Ok(()) => {
                 println!("{}: written from {}", output.display(), input.display());

@@ -10,7 +10,9 @@ use std::process::ExitCode;
 const EXIT_INVALID: u8 = 3;
 const EXIT_TRANSPORT: u8 = 4;
 
-pub fn serve(path: &Path, unit: &str) -> ExitCode {
+/// Serves `unit`; with `run` set, for that run only (a child its master started), else
+/// for the first master that claims it.
+pub fn serve(path: &Path, unit: &str, run: Option<&str>) -> ExitCode {
     let settings = match registry::zenoh_settings(path) {
         Ok(s) => s,
         Err(e) => {
@@ -26,7 +28,10 @@ pub fn serve(path: &Path, unit: &str) -> ExitCode {
             return ExitCode::from(EXIT_INVALID);
         }
     };
-    let keys = match UnitKeys::new(&system_name, unit) {
+    let keys = match UnitKeys::new(&system_name, unit).and_then(|k| match run {
+        Some(r) => k.for_run(r),
+        None => Ok(k),
+    }) {
         Ok(k) => k,
         Err(e) => {
             eprintln!("error: {e}");
@@ -40,7 +45,10 @@ pub fn serve(path: &Path, unit: &str) -> ExitCode {
             return ExitCode::from(EXIT_TRANSPORT);
         }
     };
-    eprintln!("serving unit '{unit}' of system '{system_name}' on {}", keys.rpc);
+    match run {
+        Some(r) => eprintln!("serving unit '{unit}' of system '{system_name}' for run {r} on {}", keys.rpc),
+        None => eprintln!("serving unit '{unit}' of system '{system_name}' on {} (for the first master that claims it)", keys.rpc),
+    }
     match mimic_transport::serve(&session, &keys, instance) {
         Ok(_) => ExitCode::SUCCESS,
         Err(e) => {

@@ -79,6 +79,6 @@ pub use params::typed::{FilePath, ParamDefault, ParamDoc, ParamDocs};
 pub use params::{ParamError, ParamValue, Params};
 pub use registry::{FactoryError, Origin, Registry, UnitContext};
 pub use time::{Duration, Time};
-pub use unit::{InitConfig, Status, StepOutcome, Unit, UnitError, UnitResult};
+pub use unit::{InitConfig, MAX_STATE_SLOTS, Status, StepOutcome, Unit, UnitError, UnitResult, check_slot};
 pub use value::{Value, ValueRef, VarType};
 pub use variable::{Causality, Initial, Variability, Variable};

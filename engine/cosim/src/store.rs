@@ -255,9 +255,11 @@ impl VarStore {
         self.now.bools[o] = x;
     }
 
-    /// Copies all values into `slot`, reusing its buffers (`fmi3GetFMUState`; any slot
-    /// number, the slot list grows as needed). Never fails.
-    pub fn save(&mut self, slot: usize) {
+    /// Copies all values into `slot`, reusing its buffers (`fmi3GetFMUState`; the slot list
+    /// grows as needed). [`UnitError::InvalidState`] for a slot past
+    /// [`crate::MAX_STATE_SLOTS`], before anything is allocated.
+    pub fn save(&mut self, slot: usize) -> UnitResult<()> {
+        crate::unit::check_slot(slot)?;
         if self.saved.len() <= slot {
             self.saved.resize(slot + 1, None);
         }
@@ -265,6 +267,7 @@ impl VarStore {
             Some(s) => s.clone_from(&self.now),
             none => *none = Some(self.now.clone()),
         }
+        Ok(())
     }
 
     /// Restores the values saved in `slot` (`fmi3SetFMUState`); the slot keeps them.
@@ -312,6 +315,7 @@ impl VarStore {
     /// unit's variables (counts, lengths, UTF-8, trailing bytes) with [`UnitError::Failed`],
     /// leaving the slot as it was.
     pub fn deserialize(&mut self, slot: usize, bytes: &[u8]) -> UnitResult<()> {
+        crate::unit::check_slot(slot)?;
         let mut r = ByteReader(bytes);
         let mut snap = self.now.clone();
         r.count(snap.f64s.len())?;

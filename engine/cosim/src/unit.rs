@@ -254,6 +254,22 @@ impl UnitError {
 /// The result of every [`Unit`] call.
 pub type UnitResult<T> = Result<T, UnitError>;
 
+/// The most state slots a unit keeps: slots are `0..MAX_STATE_SLOTS`. A slot number is an
+/// index into a table the unit grows on demand, so an unchecked one (a garbled or hostile
+/// request: `SaveState { slot: u32::MAX }`) would make the unit allocate gigabytes and abort;
+/// [`check_slot`] refuses it first.
+pub const MAX_STATE_SLOTS: usize = 65_536;
+
+/// `Ok` when `slot` is below [`MAX_STATE_SLOTS`], else [`UnitError::InvalidState`] naming it.
+/// Every unit that grows a slot table calls it before growing.
+pub fn check_slot(slot: usize) -> UnitResult<()> {
+    if slot < MAX_STATE_SLOTS {
+        Ok(())
+    } else {
+        Err(UnitError::InvalidState(format!("state slot {slot} is out of range: slots are 0..{MAX_STATE_SLOTS}")))
+    }
+}
+
 /// A co-simulation unit. Object-safe; the master holds `Box<dyn Unit>` and may move it to
 /// another thread between calls (`Send`).
 ///

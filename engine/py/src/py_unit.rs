@@ -347,6 +347,7 @@ impl Unit for PyUnit {
         if !self.desc.capabilities.can_get_and_set_state {
             return Err(UnitError::Unsupported("get/set state (set can_get_and_set_state = True)"));
         }
+        mimic_cosim::check_slot(slot)?;
         Python::attach(|py| {
             let s = self.obj.bind(py).call_method0("save_state").map_err(py_err)?;
             if self.states.len() <= slot {

@@ -27,14 +27,22 @@ pub fn serve(py: Python<'_>, unit: Bound<'_, PyAny>, system: &str, name: &str, e
 }
 
 /// Serves unit `unit` of the system file at `path` (its own kind and parameters; Python
-/// units in-process), with the file's Zenoh settings. Used by `python -m mimic_adapters`.
+/// units in-process), with the file's Zenoh settings: for run `run` only when given (a
+/// child its master started), else for the first master that claims it. Used by
+/// `python -m mimic_adapters`.
 #[pyfunction]
-pub fn serve_system_unit(py: Python<'_>, path: PathBuf, unit: &str) -> PyResult<()> {
+#[pyo3(signature = (path, unit, run=None))]
+pub fn serve_system_unit(py: Python<'_>, path: PathBuf, unit: &str, run: Option<String>) -> PyResult<()> {
     let settings = ZenohSettings::from_system_file(&path).map_err(|e| SystemFileError::new_err(e.to_string()))?;
     let registry = registry_with(settings.clone(), Role::Server);
     let (system, instance) =
         mimic_cosim::system::instantiate_unit(&path, &registry, unit).map_err(|e| SystemFileError::new_err(e.to_string()))?;
-    let keys = UnitKeys::new(&system, unit).map_err(transport_err)?;
+    let keys = UnitKeys::new(&system, unit)
+        .and_then(|k| match &run {
+            Some(r) => k.for_run(r),
+            None => Ok(k),
+        })
+        .map_err(transport_err)?;
     let session = mimic_transport::open(&settings, Role::Server).map_err(transport_err)?;
     py.detach(|| mimic_transport::serve(&session, &keys, instance)).map_err(transport_err)?;
     Ok(())

@@ -38,7 +38,7 @@ fn large_arrays() {
         let master = mimic_transport::open(&large_settings(shm), Role::Master).unwrap();
         let name = if shm { "big_shm" } else { "big_tcp" };
         let mut c = child(&["large", name, if shm { "1" } else { "0" }]);
-        let mut u = RemoteUnit::connect(&master, UnitKeys::new("bench", name).unwrap(), RemoteOptions::default()).unwrap();
+        let mut u = RemoteUnit::connect(&master, UnitKeys::new("bench", name).unwrap(), "bench-run", RemoteOptions::default()).unwrap();
         u.enter_initialization(&mimic_cosim::InitConfig::at(mimic_cosim::Time(0))).unwrap();
         u.exit_initialization().unwrap();
         let (uin, yout) = (ValueRef(3), ValueRef(4));
@@ -122,7 +122,7 @@ fn main() {
     }
     // One remote unit: set input, step, get output — the master's pattern.
     children.push(child(&["unit", "u0"]));
-    let mut u = RemoteUnit::connect(&master, UnitKeys::new("bench", "u0").unwrap(), RemoteOptions::default()).unwrap();
+    let mut u = RemoteUnit::connect(&master, UnitKeys::new("bench", "u0").unwrap(), "bench-run", RemoteOptions::default()).unwrap();
     u.enter_initialization(&mimic_cosim::InitConfig::at(mimic_cosim::Time(0))).unwrap();
     u.exit_initialization().unwrap();
     let (uin, yout) = (ValueRef(1), ValueRef(2));
@@ -153,7 +153,7 @@ fn main() {
         }
         let mut units: Vec<RemoteUnit> = names
             .iter()
-            .map(|name| RemoteUnit::connect(&master, UnitKeys::new("bench", name).unwrap(), RemoteOptions::default()).unwrap())
+            .map(|name| RemoteUnit::connect(&master, UnitKeys::new("bench", name).unwrap(), "bench-run", RemoteOptions::default()).unwrap())
             .collect();
         for u in &mut units {
             u.enter_initialization(&mimic_cosim::InitConfig::at(mimic_cosim::Time(0))).unwrap();

@@ -44,9 +44,9 @@ impl Drop for LaunchedUnit {
     }
 }
 
-fn spawn(python: &Path, system_file: &Path, unit: &str) -> std::io::Result<Child> {
+fn spawn(python: &Path, system_file: &Path, unit: &str, run: &str) -> std::io::Result<Child> {
     let mut cmd = Command::new(python);
-    cmd.args(["-m", "mimic_adapters", "serve"]).arg(system_file).args(["--unit", unit]);
+    cmd.args(["-m", "mimic_adapters", "serve"]).arg(system_file).args(["--unit", unit, "--run", run]);
     // SAFETY: prctl is async-signal-safe; the closure allocates nothing.
     unsafe {
         cmd.pre_exec(|| {
@@ -71,11 +71,12 @@ pub fn register_python_launcher(registry: &mut Registry, session: LazySession) {
             let wait = p.usize_or("wait_ms", 30000)?;
             let file = ctx.system_file.clone().ok_or_else(|| ParamError::Other("a python unit needs a system file".into()))?;
             let python = python_for(&file);
-            let mut child = spawn(&python, &file, &ctx.name)
+            let mut child = spawn(&python, &file, &ctx.name, session.run())
                 .map_err(|e| FactoryError::setup(format!("cannot start {} -m mimic_adapters", python.display()), e))?;
             let keys = UnitKeys::new(&ctx.system, &ctx.name)
+                .and_then(|k| k.for_run(session.run()))
                 .map_err(|e| FactoryError::setup(format!("the key of Python unit '{}'", ctx.name), e))?;
-            let s = session.get().map_err(|e| FactoryError::setup("zenoh", e))?;
+            let s = session.for_system(&ctx.system).map_err(|e| FactoryError::setup("zenoh", e))?;
             let started = Instant::now();
             let opts =
                 RemoteOptions { timeout: std::time::Duration::from_millis(timeout as u64), wait: std::time::Duration::from_millis(200) };
@@ -89,7 +90,7 @@ pub fn register_python_launcher(registry: &mut Registry, session: LazySession) {
                         ),
                     ));
                 }
-                match RemoteUnit::connect(&s, keys.clone(), opts) {
+                match RemoteUnit::connect(&s, keys.clone(), session.run(), opts) {
                     Ok(remote) => return Ok(Box::new(LaunchedUnit { remote, child })),
                     Err(crate::TransportError::NoUnit { .. }) if started.elapsed().as_millis() < wait as u128 => continue,
                     Err(e) => {

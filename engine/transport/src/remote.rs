@@ -25,6 +25,11 @@ use zenoh::sample::SampleKind;
 /// deadline must be the one that fires, so that the error names the timeout.
 const ZENOH_DEADLINE_MARGIN: std::time::Duration = std::time::Duration::from_millis(500);
 
+/// How long a proxy waits for a unit whose liveliness token disappeared to come back (a
+/// link that dropped and reconnected, a partition shorter than this) before it reports the
+/// unit gone; never longer than the call's own timeout.
+const RECONNECT_GRACE: std::time::Duration = std::time::Duration::from_secs(3);
+
 /// Whether an error reply is Zenoh ending the query at its deadline (payload "Timeout"),
 /// as opposed to an error sent by the unit's server.
 fn is_zenoh_timeout(e: &zenoh::query::ReplyError) -> bool {
@@ -46,13 +51,14 @@ impl Default for RemoteOptions {
     }
 }
 
+/// A proxy of a unit served elsewhere (see the module documentation).
 pub struct RemoteUnit {
     session: zenoh::Session,
     keys: UnitKeys,
     desc: ModelDescription,
     opts: RemoteOptions,
     alive: Arc<AtomicBool>,
-    _liveliness: zenoh::pubsub::Subscriber<()>,
+    _liveliness: Option<zenoh::pubsub::Subscriber<()>>,
     next_id: u64,
     buf: Vec<u8>,
     pending: Assign,
@@ -63,9 +69,63 @@ pub struct RemoteUnit {
     in_flight: Option<(FifoChannelHandler<ZReply>, u64)>,
 }
 
+/// Whether any liveliness token on `key` is alive now.
+fn any_token(session: &zenoh::Session, key: &str) -> Result<bool, TransportError> {
+    let replies = session.liveliness().get(key).timeout(std::time::Duration::from_millis(500)).wait().map_err(zerr)?;
+    Ok(replies.recv().is_ok_and(|r| r.result().is_ok()))
+}
+
 impl RemoteUnit {
-    /// Waits for the unit to appear, then greets it and fetches its description.
-    pub fn connect(session: &zenoh::Session, keys: UnitKeys, opts: RemoteOptions) -> Result<Self, TransportError> {
+    /// Waits for the unit to appear, greets it for run `run` and fetches its description.
+    ///
+    /// With `keys.run` unset (a server started on its own, `mimic serve`) the `Hello` goes
+    /// to the unit's plain keys and claims the server for `run`; the proxy then talks to it
+    /// on the run's keys only. With `keys.run` set (a child started for this run) it greets
+    /// the run's keys directly.
+    pub fn connect(session: &zenoh::Session, keys: UnitKeys, run: &str, opts: RemoteOptions) -> Result<Self, TransportError> {
+        let started = Instant::now();
+        let no_unit = |keys: &UnitKeys| TransportError::NoUnit { key: keys.rpc.clone(), waited_ms: opts.wait.as_millis() as u64 };
+        if keys.run.is_none() {
+            // Claim an unclaimed server: ask who is there (several servers of one unit may
+            // wait, and a token of one claimed meanwhile disappears), greet it, and retry
+            // while time is left when another master claimed it first.
+            let mut last_refusal = None;
+            loop {
+                if started.elapsed() >= opts.wait {
+                    return Err(match last_refusal {
+                        Some(message) => TransportError::Handshake { key: keys.rpc.clone(), message },
+                        None => no_unit(&keys),
+                    });
+                }
+                if !any_token(session, &keys.alive)? {
+                    std::thread::sleep(std::time::Duration::from_millis(20));
+                    continue;
+                }
+                let mut greeter = Self::proxy(session, keys.clone(), opts, Arc::new(AtomicBool::new(true)), None);
+                match greeter.call(Request::Hello {
+                    protocol_version: PROTOCOL_VERSION,
+                    system: keys.system.clone(),
+                    unit: keys.unit.clone(),
+                    run: run.into(),
+                }) {
+                    Ok(Reply::Hello { .. }) => break,
+                    Ok(other) => {
+                        return Err(TransportError::Handshake {
+                            key: keys.rpc.clone(),
+                            message: format!("answered Hello with {}", other.name()),
+                        });
+                    }
+                    Err(e @ UnitError::Communication(_)) if e.to_string().contains("protocol version") => {
+                        return Err(TransportError::Handshake { key: keys.rpc.clone(), message: e.to_string() });
+                    }
+                    Err(e) => last_refusal = Some(e.to_string()),
+                }
+            }
+        }
+        let keys = match keys.run {
+            Some(_) => keys,
+            None => keys.for_run(run)?,
+        };
         let alive = Arc::new(AtomicBool::new(false));
         let flag = alive.clone();
         let liveliness = session
@@ -75,14 +135,40 @@ impl RemoteUnit {
             .callback(move |s| flag.store(s.kind() == SampleKind::Put, Ordering::SeqCst))
             .wait()
             .map_err(zerr)?;
-        let started = Instant::now();
         while !alive.load(Ordering::SeqCst) {
             if started.elapsed() >= opts.wait {
-                return Err(TransportError::NoUnit { key: keys.rpc.clone(), waited_ms: opts.wait.as_millis() as u64 });
+                return Err(no_unit(&keys));
             }
             std::thread::sleep(std::time::Duration::from_millis(5));
         }
-        let mut unit = RemoteUnit {
+        let mut unit = Self::proxy(session, keys, opts, alive, Some(liveliness));
+        let hello = Request::Hello {
+            protocol_version: PROTOCOL_VERSION,
+            system: unit.keys.system.clone(),
+            unit: unit.keys.unit.clone(),
+            run: run.into(),
+        };
+        match unit.call(hello) {
+            Ok(Reply::Hello { description, .. }) => unit.desc = description,
+            Ok(other) => {
+                return Err(TransportError::Handshake {
+                    key: unit.keys.rpc.clone(),
+                    message: format!("answered Hello with {}", other.name()),
+                });
+            }
+            Err(e) => return Err(TransportError::Handshake { key: unit.keys.rpc.clone(), message: e.to_string() }),
+        }
+        Ok(unit)
+    }
+
+    fn proxy(
+        session: &zenoh::Session,
+        keys: UnitKeys,
+        opts: RemoteOptions,
+        alive: Arc<AtomicBool>,
+        liveliness: Option<zenoh::pubsub::Subscriber<()>>,
+    ) -> Self {
+        RemoteUnit {
             session: session.clone(),
             desc: ModelDescription {
                 model_name: String::new(),
@@ -103,19 +189,7 @@ impl RemoteUnit {
             cache: TypedValues::default(),
             cache_valid: false,
             in_flight: None,
-        };
-        let hello = Request::Hello { protocol_version: PROTOCOL_VERSION, system: String::new(), unit: String::new() };
-        match unit.call(hello) {
-            Ok(Reply::Hello { description, .. }) => unit.desc = description,
-            Ok(other) => {
-                return Err(TransportError::Handshake {
-                    key: unit.keys.rpc.clone(),
-                    message: format!("answered Hello with {}", other.name()),
-                });
-            }
-            Err(e) => return Err(TransportError::Handshake { key: unit.keys.rpc.clone(), message: e.to_string() }),
         }
-        Ok(unit)
     }
 
     fn gone(&self) -> UnitError {
@@ -129,8 +203,13 @@ impl RemoteUnit {
         self.next_id += 1;
         let id = self.next_id;
         encode_into(&Envelope::new(id, req), &mut self.buf).map_err(|e| UnitError::Communication(e.to_string()))?;
-        let rx = self
-            .session
+        self.issue(req.call()).map(|rx| (rx, id))
+    }
+
+    /// Sends the request in `self.buf` (again, after a lost link: same id, and the server
+    /// answers a repeated id from its cache without running the call twice).
+    fn issue(&self, call: &'static str) -> UnitResult<FifoChannelHandler<ZReply>> {
+        self.session
             .get(&self.keys.rpc)
             .payload(self.buf.as_slice())
             .consolidation(ConsolidationMode::None)
@@ -139,11 +218,25 @@ impl RemoteUnit {
             // routing node could send that reply first in a race with our deadline).
             .timeout(self.opts.timeout + ZENOH_DEADLINE_MARGIN)
             .wait()
-            .map_err(|e| UnitError::Communication(format!("cannot send '{}': {e}", req.call())))?;
-        Ok((rx, id))
+            .map_err(|e| UnitError::Communication(format!("cannot send '{call}': {e}")))
     }
 
-    fn wait(&mut self, rx: FifoChannelHandler<ZReply>, id: u64, call: &'static str) -> UnitResult<Reply> {
+    /// After the unit's token disappeared: waits for it to come back (a link that dropped
+    /// and reconnected, a short partition) until `deadline` or [`RECONNECT_GRACE`], then
+    /// sends the request again; `None` when the unit stays gone.
+    fn reconnect(&self, deadline: Instant, call: &'static str) -> Option<UnitResult<FifoChannelHandler<ZReply>>> {
+        let until = deadline.min(Instant::now() + RECONNECT_GRACE);
+        while !self.alive.load(Ordering::SeqCst) {
+            if Instant::now() >= until {
+                return None;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(5));
+        }
+        tracing::warn!(target: "mimic::remote", "link to '{}' was lost and is back: sending '{call}' again", self.keys.rpc);
+        Some(self.issue(call))
+    }
+
+    fn wait(&mut self, mut rx: FifoChannelHandler<ZReply>, id: u64, call: &'static str) -> UnitResult<Reply> {
         let deadline = Instant::now() + self.opts.timeout;
         loop {
             // The reply is read before liveliness is looked at: a unit that answers and then
@@ -175,21 +268,22 @@ impl RemoteUnit {
                     }
                     return Ok(env.body);
                 }
-                Ok(None) => {
-                    if !self.alive.load(Ordering::SeqCst) {
-                        return Err(self.gone());
-                    }
-                    continue;
-                }
+                Ok(None) | Err(_) if !self.alive.load(Ordering::SeqCst) => match self.reconnect(deadline, call) {
+                    Some(again) => rx = again?,
+                    None => return Err(self.gone()),
+                },
+                Ok(None) => continue,
                 Err(_) => {
-                    // The query ended without an answer: the unit vanished or timed out.
-                    if !self.alive.load(Ordering::SeqCst) {
-                        return Err(self.gone());
-                    }
+                    // The query ended without an answer: its route went with a dropped link
+                    // (the token's deletion may still be on its way), or the unit vanished.
                     if Instant::now() >= deadline {
                         return Err(UnitError::Timeout { call, timeout_ms: self.opts.timeout.as_millis() as u64 });
                     }
-                    return Err(UnitError::Communication(format!("no reply to '{call}' from '{}'", self.keys.rpc)));
+                    std::thread::sleep(std::time::Duration::from_millis(20));
+                    match self.reconnect(deadline, call) {
+                        Some(again) => rx = again?,
+                        None => return Err(self.gone()),
+                    }
                 }
             }
         }
@@ -359,12 +453,14 @@ impl Unit for RemoteUnit {
     }
 
     fn save_state(&mut self, slot: usize) -> UnitResult<()> {
+        mimic_cosim::check_slot(slot)?;
         self.flush_sets()?;
         let r = self.call(Request::SaveState { slot: slot as u32 })?;
         Self::expect_ok(r, "save_state")
     }
 
     fn restore_state(&mut self, slot: usize) -> UnitResult<()> {
+        mimic_cosim::check_slot(slot)?;
         self.pending.refs.clear();
         self.pending.values.clear();
         self.cache_valid = false;
@@ -373,6 +469,7 @@ impl Unit for RemoteUnit {
     }
 
     fn serialize_state(&mut self, slot: usize) -> UnitResult<Vec<u8>> {
+        mimic_cosim::check_slot(slot)?;
         match self.call(Request::SerializeState { slot: slot as u32 })? {
             Reply::State(b) => Ok(b),
             other => Err(UnitError::Communication(format!("serialize_state answered with {}", other.name()))),
@@ -380,6 +477,7 @@ impl Unit for RemoteUnit {
     }
 
     fn deserialize_state(&mut self, slot: usize, bytes: &[u8]) -> UnitResult<()> {
+        mimic_cosim::check_slot(slot)?;
         let r = self.call(Request::DeserializeState { slot: slot as u32, bytes: bytes.to_vec() })?;
         Self::expect_ok(r, "deserialize_state")
     }

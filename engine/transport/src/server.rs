@@ -1,12 +1,20 @@
-//! Publishes one unit on Zenoh: a queryable at `mimic/<system>/<unit>/rpc` answering one
-//! request with one reply, and a liveliness token at `mimic/<system>/<unit>/alive` that
-//! lives as long as the server does.
+//! Publishes one unit on Zenoh. Unclaimed, a server answers only `Hello` on
+//! `mimic/<system>/<unit>/rpc` (liveliness token `.../alive`); the first `Hello` claims it
+//! for the master's run, and from then on it serves that run alone on
+//! `mimic/<system>/<unit>/run/<run>/rpc` (token `.../run/<run>/alive`), one reply per
+//! request, and watches the master's token `mimic/<system>/master/<run>`: when the master
+//! is gone (killed, partitioned past the lease) the server ends with
+//! [`TransportError::MasterLost`] instead of waiting for a master that will not come back.
 
 use crate::error::{TransportError, zerr};
 use mimic_cosim::{Unit, UnitError, VarType};
 use mimic_wire::keys::UnitKeys;
 use mimic_wire::{Envelope, PROTOCOL_VERSION, Reply, Request, TypedRefs, TypedValues, WireError, decode, encode_into, peek_header};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU8, Ordering};
+use std::time::{Duration, Instant};
 use zenoh::Wait;
+use zenoh::sample::SampleKind;
 
 /// How a served unit ended.
 #[derive(Debug, PartialEq, Eq)]
@@ -15,20 +23,100 @@ pub enum ServeEnd {
     Terminated,
 }
 
-/// Serves `unit` until the master terminates it.
+/// How long a claimed server waits to see its master's liveliness token at all.
+const MASTER_TOKEN_WAIT: Duration = Duration::from_secs(10);
+
+/// The master's token as the server last saw it.
+const UNSEEN: u8 = 0;
+const PRESENT: u8 = 1;
+const GONE: u8 = 2;
+
+/// Serves `unit` until the master terminates it. With `keys.run` unset the server waits
+/// to be claimed by a `Hello` on the unit's plain keys; with it set (a child the master
+/// started for its run) it serves that run from the start.
 pub fn serve(session: &zenoh::Session, keys: &UnitKeys, unit: Box<dyn Unit>) -> Result<ServeEnd, TransportError> {
-    let queryable = session.declare_queryable(&keys.rpc).complete(true).wait().map_err(zerr)?;
-    let _token = session.liveliness().declare_token(&keys.alive).wait().map_err(zerr)?;
-    tracing::info!(target: "mimic::serve", "serving {} on {}", unit.description().model_name, keys.rpc);
-    let mut handler = Handler { unit, out: Vec::with_capacity(1024), values: TypedValues::default() };
+    let mut handler =
+        Handler { unit, out: Vec::with_capacity(1024), values: TypedValues::default(), run: keys.run.clone(), answered: None };
+    let run_keys = match &keys.run {
+        Some(_) => keys.clone(),
+        None => {
+            let run = wait_for_claim(session, keys, &mut handler)?;
+            handler.answered = None; // the run's proxy counts its ids afresh
+            keys.for_run(&run)?
+        }
+    };
+    let run = run_keys.run.clone().expect("run keys name their run");
+    let queryable = session.declare_queryable(&run_keys.rpc).complete(true).wait().map_err(zerr)?;
+    let _token = session.liveliness().declare_token(&run_keys.alive).wait().map_err(zerr)?;
+    let master = Arc::new(AtomicU8::new(UNSEEN));
+    let flag = master.clone();
+    let _watch = session
+        .liveliness()
+        .declare_subscriber(keys.master(&run))
+        .history(true)
+        .callback(move |s| flag.store(if s.kind() == SampleKind::Put { PRESENT } else { GONE }, Ordering::SeqCst))
+        .wait()
+        .map_err(zerr)?;
+    tracing::info!(target: "mimic::serve", "serving {} for run {run} on {}", handler.unit.description().model_name, run_keys.rpc);
+    let since = Instant::now();
     loop {
-        let query = queryable.recv().map_err(zerr)?;
+        let query = match queryable.recv_timeout(Duration::from_millis(100)).map_err(zerr)? {
+            Some(q) => q,
+            None => {
+                let state = master.load(Ordering::SeqCst);
+                if state == GONE || (state == UNSEEN && since.elapsed() > MASTER_TOKEN_WAIT) {
+                    let token = keys.master(&run);
+                    return Err(TransportError::MasterLost { system: keys.system.clone(), run, token, seen: state == GONE });
+                }
+                continue;
+            }
+        };
         let bytes = query.payload().map(|p| p.to_bytes().into_owned()).unwrap_or_default();
         let done = handler.handle(&bytes);
-        query.reply(&keys.rpc, handler.out.as_slice()).wait().map_err(zerr)?;
+        query.reply(&run_keys.rpc, handler.out.as_slice()).wait().map_err(zerr)?;
         drop(query);
         if done {
             return Ok(ServeEnd::Terminated);
+        }
+    }
+}
+
+/// Answers on the unit's plain keys until a `Hello` claims it; returns the claiming run.
+/// Any other request is refused (the server serves no run yet).
+fn wait_for_claim(session: &zenoh::Session, keys: &UnitKeys, handler: &mut Handler) -> Result<String, TransportError> {
+    let queryable = session.declare_queryable(&keys.rpc).complete(true).wait().map_err(zerr)?;
+    let _token = session.liveliness().declare_token(&keys.alive).wait().map_err(zerr)?;
+    tracing::info!(target: "mimic::serve", "unit {} waiting for its master on {}", keys.unit, keys.rpc);
+    loop {
+        let query = queryable.recv().map_err(zerr)?;
+        let bytes = query.payload().map(|p| p.to_bytes().into_owned()).unwrap_or_default();
+        let claim = match decode::<Request>(&bytes) {
+            Ok(Envelope { body: Request::Hello { run, protocol_version, .. }, .. }) if protocol_version == PROTOCOL_VERSION => {
+                match keys.for_run(&run) {
+                    Ok(_) => {
+                        handler.run = Some(run.clone());
+                        handler.handle(&bytes);
+                        Some(run)
+                    }
+                    Err(e) => {
+                        handler.refuse(&bytes, &format!("Hello names a run that cannot be a key: {e}"));
+                        None
+                    }
+                }
+            }
+            // another version, or garbled: answered as always (naming both versions, or the defect)
+            Ok(Envelope { body: Request::Hello { .. }, .. }) | Err(_) => {
+                handler.handle(&bytes);
+                None
+            }
+            Ok(_) => {
+                handler.refuse(&bytes, "this unit server serves no run yet: a master claims it with Hello first");
+                None
+            }
+        };
+        query.reply(&keys.rpc, handler.out.as_slice()).wait().map_err(zerr)?;
+        if let Some(run) = claim {
+            return Ok(run);
         }
     }
 }
@@ -37,14 +125,33 @@ struct Handler {
     unit: Box<dyn Unit>,
     out: Vec<u8>,
     values: TypedValues,
+    /// The run this server serves, once claimed.
+    run: Option<String>,
+    /// The id of the request `out` answers: a request sent again with the same id (the
+    /// master's link dropped before the reply reached it) gets that reply again, and the
+    /// call does not run twice.
+    answered: Option<u64>,
 }
 
 impl Handler {
-    /// Answers one request into `self.out`; true after `Terminate`.
+    /// Answers `bytes` with an error reply carrying `message`.
+    fn refuse(&mut self, bytes: &[u8], message: &str) {
+        let id = peek_header(bytes).map(|h| h.request_id).unwrap_or(0);
+        let reply = Reply::Error { status: mimic_cosim::Status::Error, message: message.into() };
+        encode_into(&Envelope::new(id, reply), &mut self.out).expect("an error reply always encodes");
+    }
+
+    /// Answers one request into `self.out`; true after `Terminate`. A repeat of the request
+    /// just answered (same id) leaves `self.out` as it is.
     fn handle(&mut self, bytes: &[u8]) -> bool {
         let id = peek_header(bytes).map(|h| h.request_id).unwrap_or(0);
+        if self.answered == Some(id) {
+            return false;
+        }
+        self.answered = None;
         let (reply, done) = match decode::<Request>(bytes) {
             Ok(env) => {
+                self.answered = Some(id);
                 let done = matches!(env.body, Request::Terminate);
                 (self.dispatch(env.body).unwrap_or_else(|e| Reply::from_unit_error(&e)), done)
             }
@@ -65,12 +172,27 @@ impl Handler {
     }
 
     fn dispatch(&mut self, req: Request) -> Result<Reply, UnitError> {
+        // Bounds before the unit sees the request: a served unit may be anyone's, and a
+        // slot number indexes a table it grows (a hostile `slot: u32::MAX` would abort it).
+        if let Request::SaveState { slot }
+        | Request::RestoreState { slot }
+        | Request::SerializeState { slot }
+        | Request::DeserializeState { slot, .. } = &req
+        {
+            mimic_cosim::check_slot(*slot as usize)?;
+        }
         let u = self.unit.as_mut();
         Ok(match req {
-            Request::Hello { protocol_version, .. } => {
+            Request::Hello { protocol_version, run, .. } => {
                 if protocol_version != PROTOCOL_VERSION {
                     return Err(UnitError::Communication(format!(
                         "protocol version mismatch: this unit speaks version {PROTOCOL_VERSION}, the master speaks version {protocol_version}"
+                    )));
+                }
+                if self.run.as_deref() != Some(run.as_str()) {
+                    return Err(UnitError::Communication(format!(
+                        "this unit server serves run {}, not run {run}",
+                        self.run.as_deref().unwrap_or("(none)")
                     )));
                 }
                 Reply::Hello { protocol_version: PROTOCOL_VERSION, description: u.description().clone() }

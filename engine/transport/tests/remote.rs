@@ -227,3 +227,54 @@ fn client_mode_through_a_router() {
     let local = run(&msd(port, false, "jacobi"), &temp_dir("router-local"), port).unwrap();
     assert!(std::fs::read_to_string(dir.join("out/msd.csv")).unwrap() == local, "results through the router differ");
 }
+
+#[test]
+fn two_masters_of_one_file_through_one_router_never_see_each_others_units() {
+    use zenoh::Wait;
+    let port = 17468;
+    let mut cfg = zenoh::Config::default();
+    cfg.insert_json5("mode", "\"router\"").unwrap();
+    cfg.insert_json5("listen/endpoints", &format!("[\"tcp/127.0.0.1:{port}\"]")).unwrap();
+    cfg.insert_json5("scouting/multicast/enabled", "false").unwrap();
+    let _router = zenoh::open(cfg).wait().unwrap();
+    // One file, two runs at once, each with a server of its own: the same keys but for the
+    // run id, and each server serves the first master that claims it, and only that one.
+    let text = msd(port, true, "jacobi")
+        .replace(&format!("endpoint = \"tcp/127.0.0.1:{port}\""), &format!("mode = \"client\"\nconnect = [\"tcp/127.0.0.1:{port}\"]"));
+    let runs: Vec<_> = (0..2)
+        .map(|k| {
+            let dir = temp_dir(&format!("two-masters-{k}"));
+            let path = dir.join("system.toml");
+            std::fs::write(&path, &text).unwrap();
+            let settings = ZenohSettings::from_system_file(&path).unwrap();
+            let server_settings = settings.clone();
+            let server_path = path.clone();
+            let server = std::thread::spawn(move || {
+                let mut reg = Registry::with_reference_units();
+                mimic_transport::register(&mut reg, LazySession::new(server_settings.clone(), Role::Server));
+                let (system, instance) = system::instantiate_unit(&server_path, &reg, "mass").unwrap();
+                let keys = mimic_wire::keys::UnitKeys::new(&system, "mass").unwrap();
+                let session = mimic_transport::open(&server_settings, Role::Server).unwrap();
+                mimic_transport::serve(&session, &keys, instance).unwrap();
+            });
+            let master = std::thread::spawn(move || {
+                let mut reg = Registry::with_reference_units();
+                mimic_transport::register(&mut reg, LazySession::new(settings, Role::Master));
+                let mut m = system::load(&path, &reg).unwrap();
+                m.run(&dir.join("out"), false).unwrap();
+                std::fs::read_to_string(dir.join("out/msd.csv")).unwrap()
+            });
+            (server, master)
+        })
+        .collect();
+    let results: Vec<String> = runs
+        .into_iter()
+        .map(|(server, master)| {
+            let r = master.join().expect("each master finishes its run");
+            server.join().expect("each server ends with its own master's terminate");
+            r
+        })
+        .collect();
+    let local = run(&msd(port, false, "jacobi"), &temp_dir("two-masters-local"), port).unwrap();
+    assert!(results.iter().all(|r| *r == local), "a run beside another differs from a lone run");
+}

@@ -1,5 +1,7 @@
-//! A unit server answers garbled and newer-version requests with clear errors, and the
-//! proxy refuses a server that speaks a newer protocol.
+//! A unit server answers garbled, newer-version and hostile requests (a huge state slot,
+//! millions of variable ids, a payload past the wire limit) with clear errors or drops
+//! them, and keeps serving; an unclaimed server answers nothing but `Hello`; the proxy
+//! refuses a server that speaks a newer protocol.
 
 use mimic_cosim::Registry;
 use mimic_transport::{RemoteOptions, RemoteUnit, Role, ZenohSettings};
@@ -35,9 +37,29 @@ fn garbled_and_newer_version_requests_are_refused_with_their_reason() {
         let _ = mimic_transport::serve(&session, &server_keys, unit);
     });
     // Wait for the server through the proxy, which also checks the handshake.
-    let mut proxy = RemoteUnit::connect(&master, keys.clone(), RemoteOptions::default()).expect("server up");
+    // An unclaimed server refuses everything but Hello.
+    let before_claim = loop {
+        let rx = master
+            .get(&keys.rpc)
+            .payload(encode(&Envelope::new(1, Request::Describe)).unwrap())
+            .timeout(Duration::from_secs(3))
+            .wait()
+            .unwrap();
+        if let Ok(r) = rx.recv() {
+            break decode::<Reply>(&r.into_result().unwrap().payload().to_bytes()).unwrap().body;
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    match before_claim {
+        Reply::Error { message, .. } => assert!(message.contains("serves no run yet"), "{message}"),
+        other => panic!("expected an error reply, got {other:?}"),
+    }
+    let mut proxy = RemoteUnit::connect(&master, keys.clone(), "run-1", RemoteOptions::default()).expect("server up");
+    let keys = keys.for_run("run-1").unwrap();
 
-    let garbled = ask(&master, &keys.rpc, vec![1, 0, 0, 0, 7, 0, 0, 0, 0, 0, 0, 0, 0xff, 0xff, 0xff, 0xff]);
+    let mut bytes = PROTOCOL_VERSION.to_le_bytes().to_vec();
+    bytes.extend([7, 0, 0, 0, 0, 0, 0, 0, 0xff, 0xff, 0xff, 0xff]);
+    let garbled = ask(&master, &keys.rpc, bytes);
     match garbled {
         Reply::Error { message, .. } => assert!(message.starts_with("garbled request refused: malformed"), "{message}"),
         other => panic!("expected an error reply, got {other:?}"),
@@ -54,7 +76,23 @@ fn garbled_and_newer_version_requests_are_refused_with_their_reason() {
         ),
         other => panic!("expected an error reply, got {other:?}"),
     }
-    // The server still works after refusing both.
+    // Hostile requests: bounded before anything is allocated for them.
+    match ask(&master, &keys.rpc, encode(&Envelope::new(10, Request::SaveState { slot: u32::MAX })).unwrap()) {
+        Reply::Error { message, .. } => assert!(message.contains("state slot 4294967295 is out of range"), "{message}"),
+        other => panic!("expected an error reply, got {other:?}"),
+    }
+    let millions = mimic_wire::TypedRefs { f64: (0..4_000_000).map(mimic_cosim::ValueRef).collect(), ..Default::default() };
+    match ask(&master, &keys.rpc, encode(&Envelope::new(11, Request::Get(millions))).unwrap()) {
+        Reply::Error { message, .. } => assert!(message.contains("value reference"), "{message}"),
+        other => panic!("expected an error reply, got {other:?}"),
+    }
+    // 64 MiB: Zenoh's own limit (the wire limit plus framing) drops it before the server.
+    let rx = master.get(&keys.rpc).payload(vec![0u8; 64 << 20]).timeout(Duration::from_secs(3)).wait().unwrap();
+    assert!(rx.recv().map(|r| r.into_result().is_err()).unwrap_or(true), "a 64 MiB request must not be answered as valid");
+    let hwm = std::fs::read_to_string("/proc/self/status").unwrap();
+    let hwm_kb: u64 = hwm.lines().find(|l| l.starts_with("VmHWM")).and_then(|l| l.split_whitespace().nth(1)).unwrap().parse().unwrap();
+    assert!(hwm_kb < 1024 * 1024, "peak memory {hwm_kb} kB: the hostile requests were not bounded");
+    // The server still works after refusing them all.
     use mimic_cosim::Unit;
     assert_eq!(proxy.description().model_name, "delay");
     proxy.terminate().unwrap();
@@ -77,7 +115,7 @@ fn a_server_speaking_a_newer_protocol_is_refused_by_the_proxy() {
             query.reply(&k.rpc, bytes).wait().unwrap();
         }
     });
-    let err = match RemoteUnit::connect(&master, keys, RemoteOptions::default()) {
+    let err = match RemoteUnit::connect(&master, keys, "run-1", RemoteOptions::default()) {
         Ok(_) => panic!("a newer server must be refused"),
         Err(e) => e.to_string(),
     };

@@ -1,7 +1,11 @@
-//! Zenoh key expressions of a remote unit (planned transport; see `fmu-spec/wire.md`).
+//! Zenoh key expressions of a remote unit (see `fmu-spec/wire.md`, "Transport").
 //!
-//! Unit `u` of system `s` answers queries on `mimic/s/u/rpc` and declares a liveliness
-//! token on `mimic/s/u/alive`.
+//! An unclaimed server of unit `u` of system `s` answers only `Hello` on `mimic/s/u/rpc`
+//! (liveliness token `mimic/s/u/alive`). The `Hello` names the master's run `r`; from then
+//! on the server serves that run alone on `mimic/s/u/run/r/rpc` (token
+//! `mimic/s/u/run/r/alive`) and watches the master's token `mimic/s/master/r`: two masters
+//! of one system file never reach each other's units, and a server whose master is gone
+//! exits.
 
 /// Why a system or unit name cannot be a key-expression chunk.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
@@ -19,6 +23,12 @@ pub struct UnitKeys {
     pub rpc: String,
     /// `mimic/<system>/<unit>/alive`: the liveliness token.
     pub alive: String,
+    /// The system name.
+    pub system: String,
+    /// The unit's instance name.
+    pub unit: String,
+    /// The run these keys belong to; `None` for an unclaimed server's keys.
+    pub run: Option<String>,
 }
 
 impl UnitKeys {
@@ -26,7 +36,32 @@ impl UnitKeys {
     pub fn new(system: &str, unit: &str) -> Result<Self, KeyError> {
         check("system", system)?;
         check("unit", unit)?;
-        Ok(UnitKeys { rpc: format!("mimic/{system}/{unit}/rpc"), alive: format!("mimic/{system}/{unit}/alive") })
+        Ok(UnitKeys {
+            rpc: format!("mimic/{system}/{unit}/rpc"),
+            alive: format!("mimic/{system}/{unit}/alive"),
+            system: system.into(),
+            unit: unit.into(),
+            run: None,
+        })
+    }
+
+    /// The keys of the same unit serving run `run` only.
+    pub fn for_run(&self, run: &str) -> Result<Self, KeyError> {
+        check("run", run)?;
+        let (system, unit) = (&self.system, &self.unit);
+        Ok(UnitKeys {
+            rpc: format!("mimic/{system}/{unit}/run/{run}/rpc"),
+            alive: format!("mimic/{system}/{unit}/run/{run}/alive"),
+            system: system.clone(),
+            unit: unit.clone(),
+            run: Some(run.into()),
+        })
+    }
+
+    /// `mimic/<system>/master/<run>`: the liveliness token of run `run`'s master, which a
+    /// claimed server watches.
+    pub fn master(&self, run: &str) -> String {
+        format!("mimic/{}/master/{run}", self.system)
     }
 }
 
@@ -49,6 +84,11 @@ mod tests {
         let k = UnitKeys::new("arm-demo", "plant_1").unwrap();
         assert_eq!(k.rpc, "mimic/arm-demo/plant_1/rpc");
         assert_eq!(k.alive, "mimic/arm-demo/plant_1/alive");
+        let r = k.for_run("00ff").unwrap();
+        assert_eq!(r.rpc, "mimic/arm-demo/plant_1/run/00ff/rpc");
+        assert_eq!(r.alive, "mimic/arm-demo/plant_1/run/00ff/alive");
+        assert_eq!(k.master("00ff"), "mimic/arm-demo/master/00ff");
+        assert!(k.for_run("a/b").is_err());
         assert_eq!(UnitKeys::new("", "u"), Err(KeyError::Empty { what: "system" }));
         assert_eq!(UnitKeys::new("s", "a/b"), Err(KeyError::Forbidden { what: "unit", name: "a/b".into(), ch: '/' }));
         assert!(UnitKeys::new("s", "x*").is_err());

@@ -39,7 +39,7 @@ pub use typed::{Assign, TypedRefs, TypedValues};
 
 /// The protocol version this crate speaks. Peers must match it exactly (see
 /// `fmu-spec/wire.md`, "Versions"); any change to a message's layout increments it.
-pub const PROTOCOL_VERSION: u32 = 1;
+pub const PROTOCOL_VERSION: u32 = 2;
 
 /// The largest encoded message, envelope included, in bytes (16 MiB).
 pub const MAX_MESSAGE_LEN: usize = 16 * 1024 * 1024;

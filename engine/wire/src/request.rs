@@ -9,9 +9,11 @@ use crate::typed::{Assign, TypedRefs};
 /// reorder, only append, and bump [`crate::PROTOCOL_VERSION`] on any change.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub enum Request {
-    /// Tag 0. Opens a session with the unit `unit` of system `system`; answered by
-    /// [`crate::Reply::Hello`].
-    Hello { protocol_version: u32, system: String, unit: String },
+    /// Tag 0. Opens a session with the unit `unit` of system `system` for the master's run
+    /// `run` (a random id the master draws at start); answered by [`crate::Reply::Hello`].
+    /// An unclaimed server that answers it serves that run only, on the run's own keys
+    /// ([`crate::keys::UnitKeys::for_run`]), until the run's master terminates it or is gone.
+    Hello { protocol_version: u32, system: String, unit: String, run: String },
     /// Tag 1. Asks for the model description again; answered by [`crate::Reply::Description`].
     Describe,
     /// Tag 2. `enter_initialization`.

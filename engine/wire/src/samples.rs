@@ -68,7 +68,10 @@ pub fn all() -> Vec<(&'static str, Sample)> {
         bytes: vec![vec![0xde, 0xad]],
     };
     vec![
-        ("request_hello", q(1, Request::Hello { protocol_version: 1, system: "arm".into(), unit: "plant".into() })),
+        (
+            "request_hello",
+            q(1, Request::Hello { protocol_version: 2, system: "arm".into(), unit: "plant".into(), run: "5e1f0c2a9b3d4e67".into() }),
+        ),
         ("request_describe", q(2, Request::Describe)),
         (
             "request_enter_initialization_full",
@@ -113,7 +116,7 @@ pub fn all() -> Vec<(&'static str, Sample)> {
         ("request_serialize_state", q(12, Request::SerializeState { slot: 1 })),
         ("request_deserialize_state", q(13, Request::DeserializeState { slot: 1, bytes: vec![0, 1, 2, 255] })),
         ("request_terminate", q(u64::MAX, Request::Terminate)),
-        ("reply_hello", a(1, Reply::Hello { protocol_version: 1, description: description() })),
+        ("reply_hello", a(1, Reply::Hello { protocol_version: 2, description: description() })),
         ("reply_description", a(2, Reply::Description(description()))),
         ("reply_ok", a(3, Reply::Ok)),
         ("reply_values", a(7, Reply::Values(values.clone()))),
@@ -221,8 +224,8 @@ pub fn garbled() -> Vec<Garbled> {
             b.extend_from_slice(&copy)
         }),
         edit("version_0", "request_describe", VersionMismatch, &|b| b[0..4].copy_from_slice(&0u32.to_le_bytes())),
-        edit("version_2", "reply_ok", VersionMismatch, &|b| b[0..4].copy_from_slice(&2u32.to_le_bytes())),
-        edit("version_big_endian_1", "reply_ok", VersionMismatch, &|b| b[0..4].copy_from_slice(&1u32.to_be_bytes())),
+        edit("version_next", "reply_ok", VersionMismatch, &|b| b[0..4].copy_from_slice(&(crate::PROTOCOL_VERSION + 1).to_le_bytes())),
+        edit("version_big_endian", "reply_ok", VersionMismatch, &|b| b[0..4].copy_from_slice(&crate::PROTOCOL_VERSION.to_be_bytes())),
         edit("unknown_request_tag", "request_describe", Malformed, &|b| b[12..16].copy_from_slice(&12u32.to_le_bytes())),
         edit("unknown_reply_tag", "reply_ok", Malformed, &|b| b[12..16].copy_from_slice(&7u32.to_le_bytes())),
         edit("huge_tag", "reply_ok", Malformed, &|b| b[12..16].copy_from_slice(&u32::MAX.to_le_bytes())),

@@ -16,7 +16,7 @@ fn version_mismatch_names_both_versions_before_reading_the_body() {
     b.truncate(6); // the rest is garbage: the version check comes first
     let e = decode::<Request>(&b).unwrap_err();
     assert_eq!(e, WireError::VersionMismatch { ours: PROTOCOL_VERSION, theirs: 7 });
-    assert_eq!(e.to_string(), "protocol version mismatch: we speak version 1, the peer sent version 7");
+    assert_eq!(e.to_string(), "protocol version mismatch: we speak version 2, the peer sent version 7");
 }
 
 #[test]
@@ -61,7 +61,7 @@ fn bad_tags_and_bytes_say_what_they_are() {
     let e = decode::<Request>(&b).unwrap_err().to_string();
     assert!(e.contains("bool byte 0x09"), "{e}");
 
-    let mut b = bytes_of(Request::Hello { protocol_version: 1, system: "s".into(), unit: "u".into() });
+    let mut b = bytes_of(Request::Hello { protocol_version: 2, system: "s".into(), unit: "u".into(), run: "r".into() });
     b[28] = 0xc3; // a lone UTF-8 lead byte
     let e = decode::<Request>(&b).unwrap_err().to_string();
     assert!(e.contains("not UTF-8"), "{e}");

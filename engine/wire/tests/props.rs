@@ -97,8 +97,12 @@ fn description() -> impl Strategy<Value = ModelDescription> {
 
 fn request() -> impl Strategy<Value = Request> {
     prop_oneof![
-        (any::<u32>(), ".{0,8}", ".{0,8}")
-            .prop_map(|(protocol_version, system, unit)| { Request::Hello { protocol_version, system, unit } }),
+        (any::<u32>(), ".{0,8}", ".{0,8}").prop_map(|(protocol_version, system, unit)| Request::Hello {
+            protocol_version,
+            run: format!("{}-{}", system.len(), unit.len()),
+            system,
+            unit
+        }),
         Just(Request::Describe),
         (time(), prop::option::of(time()), prop::option::of(f64_bits()), any::<bool>()).prop_map(
             |(start_ns, stop_ns, tolerance, early_return_allowed)| {

@@ -46,8 +46,7 @@ macro_rules! forward_to_store {
             self.$store.set_bytes(vrs, v)
         }
         fn save_state(&mut self, slot: usize) -> $crate::UnitResult<()> {
-            self.$store.save(slot);
-            Ok(())
+            self.$store.save(slot)
         }
         fn restore_state(&mut self, slot: usize) -> $crate::UnitResult<()> {
             self.$store.restore(slot)

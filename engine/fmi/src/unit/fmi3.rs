@@ -514,6 +514,7 @@ impl Unit for Fmi3Unit {
 
     fn save_state(&mut self, slot: usize) -> UnitResult<()> {
         self.live("save_state")?;
+        mimic_cosim::check_slot(slot)?;
         if slot >= self.slot_early.len() {
             self.slot_early.resize(slot + 1, None);
         }

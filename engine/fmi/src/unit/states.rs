@@ -21,10 +21,12 @@ fn need<'a>(state: Option<&'a StateApi>, what: &'static str) -> UnitResult<&'a S
 }
 
 impl States {
-    fn grow(&mut self, slot: usize) {
+    fn grow(&mut self, slot: usize) -> UnitResult<()> {
+        mimic_cosim::check_slot(slot)?;
         if slot >= self.slots.len() {
             self.slots.resize(slot + 1, std::ptr::null_mut());
         }
+        Ok(())
     }
 
     fn saved(&self, slot: usize) -> UnitResult<*mut c_void> {
@@ -43,7 +45,7 @@ impl States {
         slot: usize,
     ) -> UnitResult<()> {
         let api = need(api, no_state)?;
-        self.grow(slot);
+        self.grow(slot)?;
         // SAFETY: a live instance; a non-null slot holds a state it made, which it reuses.
         let st = unsafe { (api.get)(instance, &mut self.slots[slot]) };
         check(api.names.get, st).map(drop)
@@ -94,7 +96,7 @@ impl States {
         bytes: &[u8],
     ) -> UnitResult<()> {
         let (Some(state), Some(ser)) = api else { return Err(UnitError::Unsupported(names.no_serialize)) };
-        self.grow(slot);
+        self.grow(slot)?;
         if !self.slots[slot].is_null() {
             // SAFETY: a state of this instance, freed once.
             let st = unsafe { (state.free)(instance, &mut self.slots[slot]) };

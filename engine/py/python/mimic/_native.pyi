@@ -184,7 +184,7 @@ class classify:  # submodule mimic._native.classify
 def serve(unit: Any, system: str, name: str, endpoint: str | None = None) -> None:
     """Serve a mimic.Unit object over Zenoh until the master terminates it."""
 
-def serve_system_unit(path: str, unit: str) -> None:
+def serve_system_unit(path: str, unit: str, run: str | None = None) -> None:
     """Serve unit `unit` of a system file over Zenoh (used by `python -m mimic_adapters`)."""
 
 # --- mimic._native.lte (engine/py/src/lte.rs) -------------------------------------------
