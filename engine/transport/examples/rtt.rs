@@ -36,6 +36,7 @@ fn large_server(name: &str, shm: bool) {
 fn large_arrays() {
     for shm in [false, true] {
         let master = mimic_transport::open(&large_settings(shm), Role::Master).unwrap();
+        let _token = mimic_transport::master_token(&master, "bench", "bench-run").unwrap();
         let name = if shm { "big_shm" } else { "big_tcp" };
         let mut c = child(&["large", name, if shm { "1" } else { "0" }]);
         let mut u = RemoteUnit::connect(&master, UnitKeys::new("bench", name).unwrap(), "bench-run", RemoteOptions::default()).unwrap();
@@ -101,6 +102,7 @@ fn main() {
         _ => {}
     }
     let master = mimic_transport::open(&settings(), Role::Master).unwrap();
+    let _token = mimic_transport::master_token(&master, "bench", "bench-run").unwrap();
     let mut children = vec![child(&["echo"])];
     // Bare ping-pong: 66-byte payload, as in shared/STACK.md.
     let started = Instant::now();

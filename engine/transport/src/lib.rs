@@ -3,7 +3,9 @@
 //! Units in other processes and on other hosts, over Zenoh: [`serve`] publishes any
 //! [`mimic_cosim::Unit`]; [`RemoteUnit`] is the proxy the master uses exactly like a local
 //! unit. Messages are those of `mimic-wire` (`fmu-spec/wire.md`); keys are
-//! `mimic/<system>/<unit>/rpc` (queryable) and `mimic/<system>/<unit>/alive` (liveliness).
+//! those of `mimic_wire::keys` (a free server's own keys until a master claims it, then the
+//! run's keys; the master's liveliness token), and links are secured as
+//! [`security`] describes.
 
 mod error;
 mod launch;
@@ -15,7 +17,7 @@ mod zenoh_file;
 
 pub use error::TransportError;
 pub use launch::{LaunchedUnit, python_for, register_python_launcher};
-pub use remote::{RemoteOptions, RemoteUnit};
+pub use remote::{RemoteOptions, RemoteUnit, free_servers};
 pub use server::{ServeEnd, serve};
 pub use settings::{DEFAULT_CONNECT_TIMEOUT_MS, DEFAULT_ENDPOINT, Role, ZENOH_MAX_MESSAGE_SIZE, ZenohSettings};
 
@@ -94,12 +96,18 @@ impl LazySession {
         let session = self.get()?;
         let mut tokens = self.tokens.lock().expect("not poisoned");
         if !tokens.iter().any(|(s, _)| s == system) {
-            let key = UnitKeys::new(system, "master")?.master(&self.run);
-            let token = session.liveliness().declare_token(&key).wait().map_err(error::zerr)?;
-            tokens.push((system.to_string(), token));
+            tokens.push((system.to_string(), master_token(&session, system, &self.run)?));
         }
         Ok(session)
     }
+}
+
+/// Declares the liveliness token of run `run`'s master for `system`
+/// (`mimic/<system>/master/<run>`): the servers that run claims keep serving while it lives.
+/// A master that drives [`RemoteUnit`]s itself (not through [`register`]) holds one.
+pub fn master_token(session: &zenoh::Session, system: &str, run: &str) -> Result<zenoh::liveliness::LivelinessToken, TransportError> {
+    let key = UnitKeys::new(system, "master")?.master(run);
+    session.liveliness().declare_token(&key).wait().map_err(error::zerr)
 }
 
 /// Registers `kind = "remote"` (parameters: `unit`, `system`, `timeout_ms`, `wait_ms`),

@@ -69,10 +69,18 @@ pub struct RemoteUnit {
     in_flight: Option<(FifoChannelHandler<ZReply>, u64)>,
 }
 
-/// Whether any liveliness token on `key` is alive now.
-fn any_token(session: &zenoh::Session, key: &str) -> Result<bool, TransportError> {
-    let replies = session.liveliness().get(key).timeout(std::time::Duration::from_millis(500)).wait().map_err(zerr)?;
-    Ok(replies.recv().is_ok_and(|r| r.result().is_ok()))
+/// The keys of every unclaimed server of `unit` alive now (their liveliness tokens).
+pub fn free_servers(session: &zenoh::Session, unit: &UnitKeys) -> Result<Vec<UnitKeys>, TransportError> {
+    let replies = session.liveliness().get(unit.free_pattern()).timeout(std::time::Duration::from_millis(500)).wait().map_err(zerr)?;
+    let mut out = Vec::new();
+    while let Ok(reply) = replies.recv() {
+        if let Ok(sample) = reply.result()
+            && let Some(id) = unit.server_of(sample.key_expr().as_str())
+        {
+            out.push(unit.free(&id)?);
+        }
+    }
+    Ok(out)
 }
 
 impl RemoteUnit {
@@ -85,47 +93,49 @@ impl RemoteUnit {
     pub fn connect(session: &zenoh::Session, keys: UnitKeys, run: &str, opts: RemoteOptions) -> Result<Self, TransportError> {
         let started = Instant::now();
         let no_unit = |keys: &UnitKeys| TransportError::NoUnit { key: keys.rpc.clone(), waited_ms: opts.wait.as_millis() as u64 };
+        let mut keys = keys;
         if keys.run.is_none() {
-            // Claim an unclaimed server: ask who is there (several servers of one unit may
-            // wait, and a token of one claimed meanwhile disappears), greet it, and retry
-            // while time is left when another master claimed it first.
+            // Claim an unclaimed server: list the free ones (each has keys of its own), greet
+            // one; when another master claimed it first it says so at once, and the next
+            // one is tried, until one is ours or `wait` is over.
             let mut last_refusal = None;
-            loop {
+            'claim: loop {
                 if started.elapsed() >= opts.wait {
                     return Err(match last_refusal {
-                        Some(message) => TransportError::Handshake { key: keys.rpc.clone(), message },
-                        None => no_unit(&keys),
+                        Some(message) => TransportError::Handshake { key: keys.free_pattern(), message },
+                        None => TransportError::NoUnit { key: keys.free_pattern(), waited_ms: opts.wait.as_millis() as u64 },
                     });
                 }
-                if !any_token(session, &keys.alive)? {
+                let free = free_servers(session, &keys)?;
+                if free.is_empty() {
                     std::thread::sleep(std::time::Duration::from_millis(20));
                     continue;
                 }
-                let mut greeter = Self::proxy(session, keys.clone(), opts, Arc::new(AtomicBool::new(true)), None);
-                match greeter.call(Request::Hello {
-                    protocol_version: PROTOCOL_VERSION,
-                    system: keys.system.clone(),
-                    unit: keys.unit.clone(),
-                    run: run.into(),
-                }) {
-                    Ok(Reply::Hello { .. }) => break,
-                    Ok(other) => {
-                        return Err(TransportError::Handshake {
-                            key: keys.rpc.clone(),
-                            message: format!("answered Hello with {}", other.name()),
-                        });
+                for server in free {
+                    let mut greeter = Self::proxy(session, server.clone(), opts, Arc::new(AtomicBool::new(true)), None);
+                    let hello = Request::Hello {
+                        protocol_version: PROTOCOL_VERSION,
+                        system: keys.system.clone(),
+                        unit: keys.unit.clone(),
+                        run: run.into(),
+                    };
+                    match greeter.call(hello) {
+                        Ok(Reply::Hello { .. }) => break 'claim,
+                        Ok(other) => {
+                            return Err(TransportError::Handshake {
+                                key: server.rpc.clone(),
+                                message: format!("answered Hello with {}", other.name()),
+                            });
+                        }
+                        Err(e @ UnitError::Communication(_)) if e.to_string().contains("protocol version") => {
+                            return Err(TransportError::Handshake { key: server.rpc.clone(), message: e.to_string() });
+                        }
+                        Err(e) => last_refusal = Some(e.to_string()),
                     }
-                    Err(e @ UnitError::Communication(_)) if e.to_string().contains("protocol version") => {
-                        return Err(TransportError::Handshake { key: keys.rpc.clone(), message: e.to_string() });
-                    }
-                    Err(e) => last_refusal = Some(e.to_string()),
                 }
             }
+            keys = keys.for_run(run)?;
         }
-        let keys = match keys.run {
-            Some(_) => keys,
-            None => keys.for_run(run)?,
-        };
         let alive = Arc::new(AtomicBool::new(false));
         let flag = alive.clone();
         let liveliness = session

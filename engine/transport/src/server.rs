@@ -1,6 +1,6 @@
-//! Publishes one unit on Zenoh. Unclaimed, a server answers only `Hello` on
-//! `mimic/<system>/<unit>/rpc` (liveliness token `.../alive`); the first `Hello` claims it
-//! for the master's run, and from then on it serves that run alone on
+//! Publishes one unit on Zenoh. Unclaimed, a server answers only `Hello`, on keys of its
+//! own (`mimic/<system>/<unit>/free/<server>/rpc`, liveliness token `.../alive`); the first
+//! `Hello` claims it for the master's run, and from then on it serves that run alone on
 //! `mimic/<system>/<unit>/run/<run>/rpc` (token `.../run/<run>/alive`), one reply per
 //! request, and watches the master's token `mimic/<system>/master/<run>`: when the master
 //! is gone (killed, partitioned past the lease) the server ends with
@@ -23,6 +23,8 @@ pub enum ServeEnd {
     Terminated,
 }
 
+type Queryable = zenoh::query::Queryable<zenoh::handlers::FifoChannelHandler<zenoh::query::Query>>;
+
 /// How long a claimed server waits to see its master's liveliness token at all.
 const MASTER_TOKEN_WAIT: Duration = Duration::from_secs(10);
 
@@ -37,12 +39,15 @@ const GONE: u8 = 2;
 pub fn serve(session: &zenoh::Session, keys: &UnitKeys, unit: Box<dyn Unit>) -> Result<ServeEnd, TransportError> {
     let mut handler =
         Handler { unit, out: Vec::with_capacity(1024), values: TypedValues::default(), run: keys.run.clone(), answered: None };
-    let run_keys = match &keys.run {
-        Some(_) => keys.clone(),
+    // Unclaimed: wait on keys of this server's own until a Hello claims it; then keep
+    // answering there, with a refusal, so that a master that picked it too late moves on.
+    let (run_keys, free) = match &keys.run {
+        Some(_) => (keys.clone(), None),
         None => {
-            let run = wait_for_claim(session, keys, &mut handler)?;
+            let free = keys.free(&crate::new_run_id())?;
+            let (run, queryable) = wait_for_claim(session, &free, &mut handler)?;
             handler.answered = None; // the run's proxy counts its ids afresh
-            keys.for_run(&run)?
+            (keys.for_run(&run)?, Some((free, queryable)))
         }
     };
     let run = run_keys.run.clone().expect("run keys name their run");
@@ -59,8 +64,18 @@ pub fn serve(session: &zenoh::Session, keys: &UnitKeys, unit: Box<dyn Unit>) -> 
         .map_err(zerr)?;
     tracing::info!(target: "mimic::serve", "serving {} for run {run} on {}", handler.unit.description().model_name, run_keys.rpc);
     let since = Instant::now();
+    let mut refusal = Vec::with_capacity(256);
     loop {
-        let query = match queryable.recv_timeout(Duration::from_millis(100)).map_err(zerr)? {
+        if let Some((free, late)) = &free {
+            while let Ok(Some(q)) = late.try_recv() {
+                let bytes = q.payload().map(|p| p.to_bytes().into_owned()).unwrap_or_default();
+                std::mem::swap(&mut handler.out, &mut refusal);
+                handler.refuse(&bytes, &format!("this unit server already serves run {run}"));
+                std::mem::swap(&mut handler.out, &mut refusal);
+                q.reply(&free.rpc, refusal.as_slice()).wait().map_err(zerr)?;
+            }
+        }
+        let query = match queryable.recv_timeout(Duration::from_millis(50)).map_err(zerr)? {
             Some(q) => q,
             None => {
                 let state = master.load(Ordering::SeqCst);
@@ -81,9 +96,10 @@ pub fn serve(session: &zenoh::Session, keys: &UnitKeys, unit: Box<dyn Unit>) -> 
     }
 }
 
-/// Answers on the unit's plain keys until a `Hello` claims it; returns the claiming run.
+/// Answers on this server's free keys until a `Hello` claims it; returns the claiming run
+/// and the free queryable (its token is dropped: no master picks this server any more).
 /// Any other request is refused (the server serves no run yet).
-fn wait_for_claim(session: &zenoh::Session, keys: &UnitKeys, handler: &mut Handler) -> Result<String, TransportError> {
+fn wait_for_claim(session: &zenoh::Session, keys: &UnitKeys, handler: &mut Handler) -> Result<(String, Queryable), TransportError> {
     let queryable = session.declare_queryable(&keys.rpc).complete(true).wait().map_err(zerr)?;
     let _token = session.liveliness().declare_token(&keys.alive).wait().map_err(zerr)?;
     tracing::info!(target: "mimic::serve", "unit {} waiting for its master on {}", keys.unit, keys.rpc);
@@ -116,7 +132,7 @@ fn wait_for_claim(session: &zenoh::Session, keys: &UnitKeys, handler: &mut Handl
         };
         query.reply(&keys.rpc, handler.out.as_slice()).wait().map_err(zerr)?;
         if let Some(run) = claim {
-            return Ok(run);
+            return Ok((run, queryable));
         }
     }
 }

@@ -105,7 +105,7 @@ fn a_missing_unit_is_reported_after_the_wait() {
     let port = 17463;
     let text = msd(port, true, "jacobi").replace("timeout_ms = 2000", "wait_ms = 300");
     let err = run(&text, &temp_dir("missing"), port).unwrap_err();
-    assert!(err.contains("unit 'mass'") && err.contains("no unit answers on 'mimic/msd/mass/rpc' after 300 ms"), "{err}");
+    assert!(err.contains("unit 'mass'") && err.contains("no unit answers on 'mimic/msd/mass/free/*/alive' after 300 ms"), "{err}");
 }
 
 #[test]

@@ -38,23 +38,24 @@ fn garbled_and_newer_version_requests_are_refused_with_their_reason() {
     });
     // Wait for the server through the proxy, which also checks the handshake.
     // An unclaimed server refuses everything but Hello.
-    let before_claim = loop {
-        let rx = master
-            .get(&keys.rpc)
-            .payload(encode(&Envelope::new(1, Request::Describe)).unwrap())
-            .timeout(Duration::from_secs(3))
-            .wait()
-            .unwrap();
-        if let Ok(r) = rx.recv() {
-            break decode::<Reply>(&r.into_result().unwrap().payload().to_bytes()).unwrap().body;
+    let free = loop {
+        match mimic_transport::free_servers(&master, &keys).unwrap().pop() {
+            Some(k) => break k,
+            None => std::thread::sleep(Duration::from_millis(20)),
         }
-        std::thread::sleep(Duration::from_millis(20));
     };
-    match before_claim {
+    match ask(&master, &free.rpc, encode(&Envelope::new(1, Request::Describe)).unwrap()) {
         Reply::Error { message, .. } => assert!(message.contains("serves no run yet"), "{message}"),
         other => panic!("expected an error reply, got {other:?}"),
     }
+    let _master_token = mimic_transport::master_token(&master, "faults", "run-1").unwrap();
     let mut proxy = RemoteUnit::connect(&master, keys.clone(), "run-1", RemoteOptions::default()).expect("server up");
+    // Claimed, it refuses another master's Hello on its free keys at once.
+    let late = Request::Hello { protocol_version: PROTOCOL_VERSION, system: "faults".into(), unit: "d".into(), run: "run-2".into() };
+    match ask(&master, &free.rpc, encode(&Envelope::new(1, late)).unwrap()) {
+        Reply::Error { message, .. } => assert!(message.contains("already serves run run-1"), "{message}"),
+        other => panic!("expected an error reply, got {other:?}"),
+    }
     let keys = keys.for_run("run-1").unwrap();
 
     let mut bytes = PROTOCOL_VERSION.to_le_bytes().to_vec();
@@ -103,7 +104,7 @@ fn a_server_speaking_a_newer_protocol_is_refused_by_the_proxy() {
     let port = 17472;
     let master = mimic_transport::open(&settings(port), Role::Master).unwrap();
     let keys = UnitKeys::new("faults", "future").unwrap();
-    let k = keys.clone();
+    let k = keys.free("future-server").unwrap();
     std::thread::spawn(move || {
         // A hand-made server from the future: it answers every request with version + 1.
         let session = mimic_transport::open(&settings(port), Role::Server).unwrap();

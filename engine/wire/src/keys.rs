@@ -1,7 +1,7 @@
 //! Zenoh key expressions of a remote unit (see `fmu-spec/wire.md`, "Transport").
 //!
-//! An unclaimed server of unit `u` of system `s` answers only `Hello` on `mimic/s/u/rpc`
-//! (liveliness token `mimic/s/u/alive`). The `Hello` names the master's run `r`; from then
+//! An unclaimed server of unit `u` of system `s` answers only `Hello`, on keys of its own:
+//! `mimic/s/u/free/<server>/rpc` (liveliness token `mimic/s/u/free/<server>/alive`). The `Hello` names the master's run `r`; from then
 //! on the server serves that run alone on `mimic/s/u/run/r/rpc` (token
 //! `mimic/s/u/run/r/alive`) and watches the master's token `mimic/s/master/r`: two masters
 //! of one system file never reach each other's units, and a server whose master is gone
@@ -19,7 +19,8 @@ pub enum KeyError {
 /// The key expressions of one unit.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct UnitKeys {
-    /// `mimic/<system>/<unit>/rpc`: the queryable that takes requests.
+    /// The queryable that takes requests: `mimic/<system>/<unit>/rpc` names the unit (in
+    /// messages); [`UnitKeys::free`] and [`UnitKeys::for_run`] give the keys servers use.
     pub rpc: String,
     /// `mimic/<system>/<unit>/alive`: the liveliness token.
     pub alive: String,
@@ -43,6 +44,33 @@ impl UnitKeys {
             unit: unit.into(),
             run: None,
         })
+    }
+
+    /// The keys of one unclaimed server `server` (a random id it draws) of the same unit:
+    /// `mimic/<system>/<unit>/free/<server>/rpc` and `.../alive`. Each waiting server has
+    /// its own, so a master greets exactly one.
+    pub fn free(&self, server: &str) -> Result<Self, KeyError> {
+        check("server", server)?;
+        let (system, unit) = (&self.system, &self.unit);
+        Ok(UnitKeys {
+            rpc: format!("mimic/{system}/{unit}/free/{server}/rpc"),
+            alive: format!("mimic/{system}/{unit}/free/{server}/alive"),
+            system: system.clone(),
+            unit: unit.clone(),
+            run: None,
+        })
+    }
+
+    /// The key expression matching the liveliness tokens of every unclaimed server of
+    /// this unit: `mimic/<system>/<unit>/free/*/alive`.
+    pub fn free_pattern(&self) -> String {
+        format!("mimic/{}/{}/free/*/alive", self.system, self.unit)
+    }
+
+    /// The server id in a free server's token key (the chunk after `free/`).
+    pub fn server_of(&self, token_key: &str) -> Option<String> {
+        let prefix = format!("mimic/{}/{}/free/", self.system, self.unit);
+        token_key.strip_prefix(&prefix)?.strip_suffix("/alive").filter(|id| !id.contains('/')).map(String::from)
     }
 
     /// The keys of the same unit serving run `run` only.
@@ -89,6 +117,11 @@ mod tests {
         assert_eq!(r.alive, "mimic/arm-demo/plant_1/run/00ff/alive");
         assert_eq!(k.master("00ff"), "mimic/arm-demo/master/00ff");
         assert!(k.for_run("a/b").is_err());
+        let f = k.free("abc").unwrap();
+        assert_eq!(f.rpc, "mimic/arm-demo/plant_1/free/abc/rpc");
+        assert_eq!(k.free_pattern(), "mimic/arm-demo/plant_1/free/*/alive");
+        assert_eq!(k.server_of(&f.alive).as_deref(), Some("abc"));
+        assert_eq!(k.server_of("mimic/arm-demo/plant_1/free/a/b/alive"), None);
         assert_eq!(UnitKeys::new("", "u"), Err(KeyError::Empty { what: "system" }));
         assert_eq!(UnitKeys::new("s", "a/b"), Err(KeyError::Forbidden { what: "unit", name: "a/b".into(), ch: '/' }));
         assert!(UnitKeys::new("s", "x*").is_err());
