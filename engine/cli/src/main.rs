@@ -242,7 +242,11 @@ fn main() -> ExitCode {
         Command::Validate { system, mut set, master } => match source(&system, master, &mut set).and_then(|(source, generated)| {
             overrides::apply(&source, &set)
                 .map_err(|e| e.to_string())
-                .and_then(|f| system::load(f.path(), &registry::registry(Default::default(), Role::Master)).map_err(|e| e.to_string()))
+                // The file's own Zenoh settings: the Python units it starts connect to its endpoint.
+                .and_then(|f| {
+                    let settings = registry::zenoh_settings(f.path())?;
+                    system::load(f.path(), &registry::registry(settings, Role::Master)).map_err(|e| e.to_string())
+                })
                 .map_err(|e| match generated {
                     Some(mut g) => format!("{e}\n{}", g.keep(&system)),
                     None => e,

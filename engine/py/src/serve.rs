@@ -21,8 +21,10 @@ pub fn serve(py: Python<'_>, unit: Bound<'_, PyAny>, system: &str, name: &str, e
     let instance = PyUnit::wrap(unit, &class).map_err(|e| SystemFileError::new_err(format!("{class}.{e}")))?;
     let settings = ZenohSettings { endpoint: endpoint.unwrap_or_else(|| DEFAULT_ENDPOINT.into()), ..Default::default() };
     let keys = UnitKeys::new(system, name).map_err(transport_err)?;
-    let session = mimic_transport::open(&settings, Role::Server).map_err(transport_err)?;
-    py.detach(|| mimic_transport::serve(&session, &keys, Box::new(instance))).map_err(transport_err)?;
+    // The GIL is released while connecting too: the master may be this interpreter.
+    let instance: Box<dyn mimic_cosim::Unit> = Box::new(instance);
+    py.detach(|| mimic_transport::open(&settings, Role::Server).and_then(|session| mimic_transport::serve(&session, &keys, instance)))
+        .map_err(transport_err)?;
     Ok(())
 }
 
@@ -43,7 +45,8 @@ pub fn serve_system_unit(py: Python<'_>, path: PathBuf, unit: &str, run: Option<
             None => Ok(k),
         })
         .map_err(transport_err)?;
-    let session = mimic_transport::open(&settings, Role::Server).map_err(transport_err)?;
-    py.detach(|| mimic_transport::serve(&session, &keys, instance)).map_err(transport_err)?;
+    // The GIL is released while connecting too: the master may be this interpreter.
+    py.detach(|| mimic_transport::open(&settings, Role::Server).and_then(|session| mimic_transport::serve(&session, &keys, instance)))
+        .map_err(transport_err)?;
     Ok(())
 }
