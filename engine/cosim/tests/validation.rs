@@ -253,6 +253,22 @@ fn bad_events() {
 fn bad_recorders() {
     assert_has(&load_error(&with("[[recorders]]\nfile = \"a.csv\"\nvariables = []\n")), &["recorder 'a.csv': no variables"]);
     assert_has(&load_error(&with("[[recorders]]\nfile = \"a.csv\"\nvariables = [\"mass.q\"]\n")), &["unit 'mass' has no variable 'q'"]);
+    // Outputs stay under --out: absolute paths, '..' and two recorders on one file are refused, with the line.
+    let rec = |file: &str| format!("[[recorders]]\nfile = \"{file}\"\nvariables = [\"mass.x\"]\n");
+    assert_has(&load_error(&with(&rec("/etc/passwd"))), &["recorder '/etc/passwd': an absolute path", "--out", "bad.toml:"]);
+    assert_has(&load_error(&with(&rec("../../x.csv"))), &["recorder '../../x.csv': '..' would leave the output directory"]);
+    assert_has(
+        &load_error(&with(&format!("{}{}", rec("a.csv"), rec("./a.csv")))),
+        &["recorder './a.csv': another recorder writes the same file"],
+    );
+    assert!(
+        mimic_cosim::system::load_str(
+            &with(&rec("sub/a.csv")),
+            std::path::Path::new("ok.toml"),
+            &mimic_cosim::Registry::with_reference_units()
+        )
+        .is_ok()
+    );
 }
 
 #[test]

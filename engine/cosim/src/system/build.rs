@@ -365,10 +365,26 @@ impl Builder<'_> {
 
     fn recorders(&mut self, file: &SystemFile, units: &Units) -> Vec<(String, Vec<Target>, u64)> {
         let mut out = Vec::new();
+        let mut seen = std::collections::HashSet::new();
         for r in &file.recorders {
             let name = r.file.get_ref().clone();
             if name.is_empty() {
                 self.problem(Some(r.file.span()), V::BadRecorder { file: name, reason: "the file name is empty".into() });
+                continue;
+            }
+            // Recordings stay under the run's output directory (`--out`): a system file from
+            // elsewhere must not write where it likes.
+            if let Some(reason) = outside_out(&name) {
+                self.problem(Some(r.file.span()), V::BadRecorder { file: name, reason });
+                continue;
+            }
+            let normal: std::path::PathBuf =
+                std::path::Path::new(&name).components().filter(|c| *c != std::path::Component::CurDir).collect();
+            if !seen.insert(normal) {
+                self.problem(
+                    Some(r.file.span()),
+                    V::BadRecorder { file: name, reason: "another recorder writes the same file; give each its own".into() },
+                );
                 continue;
             }
             if r.variables.is_empty() {
@@ -578,4 +594,18 @@ fn event_value(v: &ParamValue, ty: VarType, len: usize) -> Result<Value, String>
         ),
         VarType::Bytes => return Err("events cannot set bytes variables".into()),
     })
+}
+
+/// Why a recorder file name would leave the output directory: an absolute path, or a `..`
+/// component; `None` for a name inside it.
+fn outside_out(name: &str) -> Option<String> {
+    use std::path::Component;
+    let path = std::path::Path::new(name);
+    if path.is_absolute() || path.components().any(|c| matches!(c, Component::Prefix(_) | Component::RootDir)) {
+        return Some("an absolute path; recordings go under --out, so give a path relative to it".into());
+    }
+    if path.components().any(|c| c == Component::ParentDir) {
+        return Some("'..' would leave the output directory (--out); give a path inside it".into());
+    }
+    None
 }
