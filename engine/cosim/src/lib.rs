@@ -56,6 +56,7 @@
 // `typed_params!` names the crate by path (serde's `crate = "..."` wants a literal), also here.
 extern crate self as mimic_cosim;
 
+pub mod checkpoint;
 pub mod csv;
 pub mod description;
 pub mod master;

@@ -155,6 +155,7 @@ pub struct SystemState {
     lanes: LanesSnapshot,
     reached: Vec<Time>,
     variable_step: u64,
+    magnitude: Vec<f64>,
     summary: Summary,
     recorders: Vec<RecorderMark>,
 }
@@ -412,6 +413,7 @@ impl Master {
             lanes,
             reached: self.scratch.reached.clone(),
             variable_step: self.scratch.variable_step,
+            magnitude: self.scratch.magnitude.clone(),
             summary: self.summary.clone(),
             recorders,
         })
@@ -436,6 +438,7 @@ impl Master {
         self.next_event = s.next_event;
         self.scratch.reached.clone_from(&s.reached);
         self.scratch.variable_step = s.variable_step;
+        self.scratch.magnitude.clone_from(&s.magnitude);
         self.scratch.terminate_requested = None;
         let (system, wall) = (self.summary.system.clone(), self.summary.wall_seconds);
         self.summary = s.summary.clone();

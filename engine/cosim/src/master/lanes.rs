@@ -196,8 +196,8 @@ impl Lanes {
     }
 }
 
-/// Saved signal and input buffers of every lane, for rollback.
-#[derive(Clone, Debug, Default)]
+/// Saved signal and input buffers of every lane, for rollback and checkpoints.
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct LanesSnapshot {
     f64: (Vec<f64>, Vec<f64>),
     i64: (Vec<i64>, Vec<i64>),
@@ -232,5 +232,16 @@ impl Lanes {
         restore_lane(&mut self.bool, &s.bool);
         restore_lane(&mut self.str, &s.str);
         restore_lane(&mut self.bytes, &s.bytes);
+    }
+    /// Whether `s` has this lanes' buffer sizes (a snapshot of the same system).
+    pub fn fits(&self, s: &LanesSnapshot) -> bool {
+        fn same<T: Elem>(lane: &Lane<T>, b: &(Vec<T>, Vec<T>)) -> bool {
+            lane.signals.len() == b.0.len() && lane.inputs.len() == b.1.len()
+        }
+        same(&self.f64, &s.f64)
+            && same(&self.i64, &s.i64)
+            && same(&self.bool, &s.bool)
+            && same(&self.str, &s.str)
+            && same(&self.bytes, &s.bytes)
     }
 }

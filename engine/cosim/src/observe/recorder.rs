@@ -129,7 +129,7 @@ impl CsvRecorder {
 }
 
 /// A position in a recorder's file: bytes written, communication points seen, rows.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct RecorderMark {
     bytes: u64,
     seen: u64,
@@ -138,4 +138,41 @@ pub struct RecorderMark {
 
 fn csv_field(s: &str) -> String {
     if s.contains([',', '"', '\n']) { format!("\"{}\"", s.replace('"', "\"\"")) } else { s.to_string() }
+}
+
+impl CsvRecorder {
+    /// Flushes and fsyncs the file, and returns where it stands: after this the rows up to
+    /// the mark survive a crash of the process or the machine (for checkpoints).
+    pub fn sync(&mut self) -> io::Result<RecorderMark> {
+        let mark = self.mark()?;
+        self.out.get_ref().sync_data()?;
+        Ok(mark)
+    }
+
+    /// Reopens a file written by an earlier run at `mark` (a mark of that run's recorder
+    /// with these columns): the file is cut back to the mark and recording goes on from
+    /// there. A file shorter than the mark is refused (`InvalidData`): rows the
+    /// checkpoint counts on are missing.
+    pub fn reopen(path: &Path, columns: Vec<Column>, every: u64, mark: &RecorderMark) -> io::Result<Self> {
+        let mut file = std::fs::OpenOptions::new().read(true).write(true).open(path)?;
+        let len = file.metadata()?.len();
+        if len < mark.bytes {
+            return Err(io::Error::new(
+                io::ErrorKind::InvalidData,
+                format!("the recording has {len} bytes, the checkpoint counts on {}: rows are missing", mark.bytes),
+            ));
+        }
+        file.set_len(mark.bytes)?;
+        file.seek(SeekFrom::Start(mark.bytes))?;
+        Ok(CsvRecorder {
+            path: path.to_path_buf(),
+            out: BufWriter::new(file),
+            columns,
+            every: every.max(1),
+            seen: mark.seen,
+            rows: mark.rows,
+            last_flush: Instant::now(),
+            line: String::with_capacity(256),
+        })
+    }
 }
