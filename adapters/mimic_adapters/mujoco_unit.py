@@ -341,13 +341,16 @@ class MujocoUnit(mimic.Unit):
 
     # ----- state -------------------------------------------------------------------------
     def save_state(self) -> Any:
-        return (self.sim.get_state(), self.substeps, self._steps)
+        # The solver's warm start is not part of mjSTATE_INTEGRATION; without it a restored
+        # run differs from the original in the last bits (checkpoints must be bit-exact).
+        return (self.sim.get_state(), self.d.qacc_warmstart.copy(), self.substeps, self._steps)
 
     def restore_state(self, state: Any) -> None:
-        s, self.substeps, self._steps = state
+        s, warmstart, self.substeps, self._steps = state
         if self.substeps is not None:
             self.sim.substeps = self.substeps
         self.sim.set_state(s)
+        self.d.qacc_warmstart[:] = warmstart
 
     # ----- rendering ---------------------------------------------------------------------
     @staticmethod

@@ -6,12 +6,15 @@
 //! - 2: bad command line (unknown flag, missing argument)
 //! - 3: the system file (or SSP archive) cannot be read, parsed, validated or converted; unknown unit kind
 //! - 4: `mimic serve`: the transport failed (Zenoh session, key expressions)
+//! - 130: `mimic run` ended by SIGINT (Ctrl-C) or SIGTERM: units terminated, recordings
+//!   complete up to the last step
 
 mod describe;
 mod export;
 mod overrides;
 mod registry;
 mod report;
+mod run;
 mod serve;
 mod ssp;
 
@@ -21,14 +24,14 @@ use mimic_transport::Role;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-const EXIT_RUN_FAILED: u8 = 1;
+pub(crate) const EXIT_RUN_FAILED: u8 = 1;
 const EXIT_USAGE: u8 = 2;
-const EXIT_INVALID: u8 = 3;
+pub(crate) const EXIT_INVALID: u8 = 3;
 
 #[derive(Parser)]
 #[command(name = "mimic", version, about = "Co-simulation engine for robot motion imitation, adaptation and reasoning")]
 #[command(
-    after_help = "Exit codes: 0 ok, 1 run failed, 2 bad command line, 3 invalid system file or unit kind, 4 transport failure (`mimic serve`)."
+    after_help = "Exit codes: 0 ok, 1 run failed, 2 bad command line, 3 invalid system file, unit kind or checkpoint, 4 transport failure (`mimic serve`), 130 interrupted (Ctrl-C, SIGTERM)."
 )]
 struct Cli {
     #[command(subcommand)]
@@ -40,7 +43,8 @@ enum Command {
     /// Run a system file to its stop time, writing recorders under --out.
     Run {
         /// The TOML system file, or an SSP archive (.ssp).
-        system: PathBuf,
+        #[arg(required_unless_present = "resume")]
+        system: Option<PathBuf>,
         /// Output directory for recorder files [default: out/<system name>].
         #[arg(long)]
         out: Option<PathBuf>,
@@ -56,6 +60,14 @@ enum Command {
         /// Do not run the system file's [report] script after the run.
         #[arg(long)]
         no_report: bool,
+        /// Write the whole co-simulation's state to OUT/checkpoint.mimic every so much
+        /// simulated time ("10s", "500ms", 2.5); every unit must be able to serialize its state.
+        #[arg(long, value_name = "TIME")]
+        checkpoint_every: Option<String>,
+        /// Continue the run whose output directory is DIR from its last checkpoint (same
+        /// system file, overrides and interval; the recordings go on where it stood).
+        #[arg(long, value_name = "DIR", conflicts_with_all = ["system", "set", "out", "checkpoint_every", "step", "algorithm", "stop"])]
+        resume: Option<PathBuf>,
         #[command(flatten)]
         master: MasterFlags,
     },
@@ -130,7 +142,7 @@ enum Command {
 
 /// The master settings an SSP archive may lack (for a TOML system file they override
 /// `[system]`, like `--set system.step=...`).
-#[derive(clap::Args)]
+#[derive(clap::Args, Default)]
 struct MasterFlags {
     /// Base communication step ("1ms", 0.001); overrides the SSP's org.mimic.system annotation.
     #[arg(long)]
@@ -144,6 +156,18 @@ struct MasterFlags {
 }
 
 impl MasterFlags {
+    /// The flags given, as `(name, value)` pairs (kept in checkpoints).
+    fn pairs(&self) -> Vec<(String, String)> {
+        [("step", &self.step), ("algorithm", &self.algorithm), ("stop", &self.stop)]
+            .into_iter()
+            .filter_map(|(k, v)| v.as_ref().map(|v| (k.to_string(), v.clone())))
+            .collect()
+    }
+    /// The inverse of [`MasterFlags::pairs`].
+    fn from_pairs(pairs: &[(String, String)]) -> Self {
+        let get = |k: &str| pairs.iter().find(|(n, _)| n == k).map(|(_, v)| v.clone());
+        MasterFlags { step: get("step"), algorithm: get("algorithm"), stop: get("stop") }
+    }
     fn options(self) -> mimic_fmi::ssp::SspOptions {
         ssp::options(self.step, self.algorithm, self.stop)
     }
@@ -168,65 +192,8 @@ fn main() -> ExitCode {
         .init();
     let cli = Cli::parse();
     match cli.command {
-        Command::Run { system: original, out, quiet, json, mut set, no_report, master } => {
-            let (source, mut generated) = match source(&original, master, &mut set) {
-                Ok(s) => s,
-                Err(e) => {
-                    eprintln!("error: {e}");
-                    return ExitCode::from(EXIT_INVALID);
-                }
-            };
-            let effective = match overrides::apply(&source, &set) {
-                Ok(f) => f,
-                Err(e) => {
-                    eprintln!("error: {e}");
-                    return ExitCode::from(EXIT_INVALID);
-                }
-            };
-            let system = effective.path().to_path_buf();
-            let registry = match registry::zenoh_settings(&system) {
-                Ok(s) => registry::registry(s, Role::Master),
-                Err(e) => {
-                    eprintln!("error: {e}");
-                    return ExitCode::from(EXIT_INVALID);
-                }
-            };
-            let mut master = match system::load(&system, &registry) {
-                Ok(m) => m,
-                Err(e) => {
-                    eprintln!("error: {e}");
-                    if let Some(g) = generated.as_mut() {
-                        eprintln!("{}", g.keep(&original));
-                    }
-                    return ExitCode::from(EXIT_INVALID);
-                }
-            };
-            let out = out.unwrap_or_else(|| PathBuf::from("out").join(master.name()));
-            match master.run(&out, !quiet) {
-                Ok(summary) => {
-                    if json {
-                        println!("{}", serde_json::to_string_pretty(&summary).expect("summary serializes"));
-                    } else {
-                        eprintln!("{summary}");
-                    }
-                    drop(master);
-                    match report::section(&system) {
-                        Some(section) if !no_report => match report::run(&original, &system, &section, &out, json) {
-                            Ok(()) => ExitCode::SUCCESS,
-                            Err(e) => {
-                                eprintln!("error: {e} (the recordings in {} are complete)", out.display());
-                                ExitCode::from(EXIT_RUN_FAILED)
-                            }
-                        },
-                        _ => ExitCode::SUCCESS,
-                    }
-                }
-                Err(e) => {
-                    eprintln!("error: {e}");
-                    eprintln!("{}", master.summary());
-                    ExitCode::from(EXIT_RUN_FAILED)
-                }
-            }
+        Command::Run { system, out, quiet, json, set, no_report, checkpoint_every, resume, master } => {
+            run::run(run::RunArgs { system, out, quiet, json, set, no_report, master, checkpoint_every, resume })
         }
         Command::Serve { system, unit, run } => serve::serve(&system, &unit, run.as_deref()),
         Command::Convert { input, output, master } => match ssp::convert(&input, &output, &master.options()) {

@@ -48,6 +48,8 @@ pub struct RunOrigin {
     pub system_file: PathBuf,
     /// The command-line overrides (`--set KEY=VALUE`, in order).
     pub overrides: Vec<String>,
+    /// The master's command-line flags (`("step", "1ms")`, ...), as given.
+    pub flags: Vec<(String, String)>,
     /// The checkpoint interval in simulated nanoseconds.
     pub every_ns: u64,
     /// Whether the report script was switched off (`--no-report`).

@@ -5,6 +5,10 @@
 //! bytes, numpy arrays for array variables), `do_step(t, dt)` advances (returning `None`,
 //! an early-return time in seconds, or `"discard"`), and `save_state()` /
 //! `restore_state(state)` support rollback when `can_get_and_set_state` is true.
+//! `serialize_state(state) -> bytes` / `deserialize_state(bytes) -> state` (pickle by
+//! default, `mimic.Unit`) make the states portable for checkpoints (FMI
+//! `canSerializeFMUState`, the `can_serialize_state` attribute, which defaults to
+//! `can_get_and_set_state`).
 
 use crate::convert::params_to_kwargs;
 use mimic_cosim::{
@@ -109,9 +113,11 @@ impl PyUnit {
 
 /// Builds the description from `obj.describe()` (a list of `mimic.Variable`).
 fn describe(obj: &Bound<'_, PyAny>, class: &str) -> PyResult<ModelDescription> {
+    let can_get_and_set_state = obj.getattr("can_get_and_set_state").and_then(|v| v.extract()).unwrap_or(false);
     let caps = Capabilities {
-        can_get_and_set_state: obj.getattr("can_get_and_set_state").and_then(|v| v.extract()).unwrap_or(false),
-        can_serialize_state: false,
+        can_get_and_set_state,
+        can_serialize_state: can_get_and_set_state
+            && obj.getattr("can_serialize_state").and_then(|v| v.extract()).unwrap_or(can_get_and_set_state),
         can_handle_variable_step_size: obj.getattr("can_handle_variable_step_size").and_then(|v| v.extract()).unwrap_or(true),
         can_return_early: obj.getattr("can_return_early").and_then(|v| v.extract()).unwrap_or(false),
     };
@@ -366,6 +372,52 @@ impl Unit for PyUnit {
                 .and_then(|s| s.as_ref())
                 .ok_or_else(|| UnitError::InvalidState(format!("no state saved in slot {slot}")))?;
             self.obj.bind(py).call_method1("restore_state", PyTuple::new(py, [s.bind(py)]).map_err(py_err)?).map_err(py_err)?;
+            Ok(())
+        })
+    }
+
+    /// `obj.serialize_state(state)` if the object has it, else `pickle.dumps(state)`.
+    fn serialize_state(&mut self, slot: usize) -> UnitResult<Vec<u8>> {
+        if !self.desc.capabilities.can_serialize_state {
+            return Err(UnitError::Unsupported("state serialization (set can_serialize_state = True)"));
+        }
+        Python::attach(|py| {
+            let s = self
+                .states
+                .get(slot)
+                .and_then(|s| s.as_ref())
+                .ok_or_else(|| UnitError::InvalidState(format!("no state saved in slot {slot}")))?;
+            let obj = self.obj.bind(py);
+            let bytes = if obj.hasattr("serialize_state").map_err(py_err)? {
+                obj.call_method1("serialize_state", (s.bind(py),))
+            } else {
+                py.import("pickle").and_then(|p| p.call_method1("dumps", (s.bind(py),)))
+            }
+            .map_err(|e| UnitError::Failed(format!("serialize_state: Python raised {e}")))?;
+            bytes.extract::<Vec<u8>>().map_err(|_| UnitError::Failed("serialize_state must return bytes".into()))
+        })
+    }
+
+    /// `obj.deserialize_state(bytes)` if the object has it, else `pickle.loads(bytes)`,
+    /// into `slot`.
+    fn deserialize_state(&mut self, slot: usize, bytes: &[u8]) -> UnitResult<()> {
+        if !self.desc.capabilities.can_serialize_state {
+            return Err(UnitError::Unsupported("state serialization (set can_serialize_state = True)"));
+        }
+        mimic_cosim::check_slot(slot)?;
+        Python::attach(|py| {
+            let obj = self.obj.bind(py);
+            let data = pyo3::types::PyBytes::new(py, bytes);
+            let state = if obj.hasattr("deserialize_state").map_err(py_err)? {
+                obj.call_method1("deserialize_state", (data,))
+            } else {
+                py.import("pickle").and_then(|p| p.call_method1("loads", (data,)))
+            }
+            .map_err(|e| UnitError::Failed(format!("deserialize_state: Python raised {e}")))?;
+            if self.states.len() <= slot {
+                self.states.resize_with(slot + 1, || None);
+            }
+            self.states[slot] = Some(state.unbind());
             Ok(())
         })
     }

@@ -2,7 +2,8 @@
 //! no Python inside) starts `python -m mimic_adapters serve SYSTEM --unit NAME`, waits for
 //! the unit to come up on Zenoh, and talks to it through a [`RemoteUnit`]. The child dies
 //! with the unit (drop, terminate) and, through `PR_SET_PDEATHSIG`, with the master process
-//! even when the master is killed: no orphans.
+//! even when the master is killed: no orphans. Each child has its own process group, so a
+//! Ctrl-C at the terminal interrupts the master, which ends the children in order.
 
 use crate::LazySession;
 use crate::remote::{RemoteOptions, RemoteUnit};
@@ -47,10 +48,15 @@ impl Drop for LaunchedUnit {
 fn spawn(python: &Path, system_file: &Path, unit: &str, run: &str) -> std::io::Result<Child> {
     let mut cmd = Command::new(python);
     cmd.args(["-m", "mimic_adapters", "serve"]).arg(system_file).args(["--unit", unit, "--run", run]);
-    // SAFETY: prctl is async-signal-safe; the closure allocates nothing.
+    // SAFETY: prctl and setpgid are async-signal-safe; the closure allocates nothing.
     unsafe {
         cmd.pre_exec(|| {
             if libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGKILL) != 0 {
+                return Err(std::io::Error::last_os_error());
+            }
+            // A process group of its own: the terminal's Ctrl-C reaches the master only,
+            // which then terminates this unit in order (instead of the child dying first).
+            if libc::setpgid(0, 0) != 0 {
                 return Err(std::io::Error::last_os_error());
             }
             Ok(())

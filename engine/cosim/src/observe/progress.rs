@@ -49,6 +49,14 @@ impl Progress {
         }
     }
 
+    /// Writes a line to stderr above the bar (or plainly, when none is drawn).
+    pub fn println(&self, line: &str) {
+        match &self.bar {
+            Some(bar) => bar.println(line),
+            None => eprintln!("{line}"),
+        }
+    }
+
     /// Removes the bar, if one was drawn.
     pub fn finish(&mut self) {
         if let Some(bar) = self.bar.take() {

@@ -9,12 +9,14 @@ A unit lists its variables in :meth:`Unit.describe`, keeps their values as attri
     set(name, value) / get(name) # inputs before, outputs after every step
     do_step(t, dt)               # seconds; return None, an early-return time, or "discard"
     save_state() / restore_state(state)   # only if can_get_and_set_state
+    serialize_state(state) / deserialize_state(data)   # checkpoints (pickle by default)
     terminate()
 """
 
 from __future__ import annotations
 
 import copy
+import pickle
 from dataclasses import dataclass, field
 from typing import Any, Sequence
 
@@ -72,6 +74,8 @@ class Unit:
 
     #: FMI ``canGetAndSetFMUState``: the default save/restore deep-copies the attributes.
     can_get_and_set_state: bool = False
+    #: FMI ``canSerializeFMUState`` (checkpoints): ``None`` follows ``can_get_and_set_state``.
+    can_serialize_state: bool | None = None
     #: FMI ``canReturnEarlyAfterIntermediateUpdate``.
     can_return_early: bool = False
     #: FMI ``canHandleVariableCommunicationStepSize``.
@@ -101,6 +105,16 @@ class Unit:
     def restore_state(self, state: Any) -> None:
         self.__dict__.clear()
         self.__dict__.update(copy.deepcopy(state))
+
+    def serialize_state(self, state: Any) -> bytes:
+        """A state from :meth:`save_state` as bytes, for checkpoints (pickle by default).
+
+        A checkpoint file is unpickled on resume: treat checkpoints like the system file."""
+        return pickle.dumps(state, protocol=pickle.HIGHEST_PROTOCOL)
+
+    def deserialize_state(self, data: bytes) -> Any:
+        """The inverse of :meth:`serialize_state`."""
+        return pickle.loads(data)  # noqa: S301 - checkpoints are trusted like system files
 
     def terminate(self) -> None:
         pass
