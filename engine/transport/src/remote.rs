@@ -30,6 +30,11 @@ const ZENOH_DEADLINE_MARGIN: std::time::Duration = std::time::Duration::from_mil
 /// unit gone; never longer than the call's own timeout.
 const RECONNECT_GRACE: std::time::Duration = std::time::Duration::from_secs(3);
 
+/// Silence before a lost token that marks a partition rather than a unit that exited
+/// (Zenoh's default lease is 10 s; a process that exits drops its token within
+/// milliseconds).
+const PARTITION_SILENCE: std::time::Duration = std::time::Duration::from_secs(4);
+
 /// Whether an error reply is Zenoh ending the query at its deadline (payload "Timeout"),
 /// as opposed to an error sent by the unit's server.
 fn is_zenoh_timeout(e: &zenoh::query::ReplyError) -> bool {
@@ -206,6 +211,21 @@ impl RemoteUnit {
         UnitError::Communication(format!("the unit process is gone: its liveliness token '{}' disappeared", self.keys.alive))
     }
 
+    /// The unit's token went away while a request had waited `silent` for its reply: a
+    /// process that ends closes its link at once, so a token that expires only after
+    /// [`PARTITION_SILENCE`] or more of silence is a network partition (or a dead host)
+    /// that outlasted the Zenoh lease.
+    fn lost(&self, silent: std::time::Duration) -> UnitError {
+        if silent < PARTITION_SILENCE {
+            return self.gone();
+        }
+        UnitError::Communication(format!(
+            "partitioned: no word from the unit for {:.1} s, and its liveliness token '{}' expired with the Zenoh lease (the network between master and unit is cut, or the unit's host is down)",
+            silent.as_secs_f64(),
+            self.keys.alive
+        ))
+    }
+
     fn send(&mut self, req: &Request) -> UnitResult<(FifoChannelHandler<ZReply>, u64)> {
         if !self.alive.load(Ordering::SeqCst) {
             return Err(self.gone());
@@ -247,7 +267,8 @@ impl RemoteUnit {
     }
 
     fn wait(&mut self, mut rx: FifoChannelHandler<ZReply>, id: u64, call: &'static str) -> UnitResult<Reply> {
-        let deadline = Instant::now() + self.opts.timeout;
+        let sent = Instant::now();
+        let deadline = sent + self.opts.timeout;
         loop {
             // The reply is read before liveliness is looked at: a unit that answers and then
             // exits (the reply to `terminate`) drops its token right after its last reply,
@@ -280,7 +301,7 @@ impl RemoteUnit {
                 }
                 Ok(None) | Err(_) if !self.alive.load(Ordering::SeqCst) => match self.reconnect(deadline, call) {
                     Some(again) => rx = again?,
-                    None => return Err(self.gone()),
+                    None => return Err(self.lost(sent.elapsed())),
                 },
                 Ok(None) => continue,
                 Err(_) => {
@@ -292,7 +313,7 @@ impl RemoteUnit {
                     std::thread::sleep(std::time::Duration::from_millis(20));
                     match self.reconnect(deadline, call) {
                         Some(again) => rx = again?,
-                        None => return Err(self.gone()),
+                        None => return Err(self.lost(sent.elapsed())),
                     }
                 }
             }
