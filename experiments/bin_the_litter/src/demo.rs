@@ -3,6 +3,7 @@
 //! the bin, 2 = both hands hold the bag.
 
 use super::BinLitterError;
+use mimic_cosim::csv::Layout;
 use std::path::Path;
 
 /// The demonstration: both hands' samples and the instants where the phase changes.
@@ -36,26 +37,24 @@ pub fn read(path: &Path) -> Result<Demo, BinLitterError> {
     parse(&text).map_err(|r| format(&shown, r))
 }
 
-/// Parses the text of a demonstration file.
+/// The demonstration's columns, in order.
+const LAYOUT: Layout = Layout { header: "t,lx,ly,lz,rx,ry,rz,phase", leading: "t", min_columns: 8 };
+
+/// Parses the text of a demonstration file (through the engine's data-file reader,
+/// [`mimic_cosim::csv`]), then checks the columns' meaning.
 pub fn parse(text: &str) -> Result<Demo, String> {
-    let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
-    let (_, header) = lines.next().ok_or("empty file")?;
-    let cols: Vec<&str> = header.split(',').map(str::trim).collect();
+    let table = mimic_cosim::csv::parse(text, &LAYOUT)?;
+    let cols: Vec<&str> = table.header().split(',').map(str::trim).collect();
     if cols != ["t", "lx", "ly", "lz", "rx", "ry", "rz", "phase"] {
-        return Err(format!("header '{header}' should be 't,lx,ly,lz,rx,ry,rz,phase'"));
+        return Err(format!("header '{}' should be '{}'", table.header(), LAYOUT.header));
     }
     let (mut times, mut l, mut r, mut phase) = (vec![], vec![], vec![], vec![]);
-    for (no, line) in lines {
-        let v: Vec<f64> =
-            line.split(',').map(|x| x.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|e| format!("line {}: {e}", no + 1))?;
-        if v.len() != 8 {
-            return Err(format!("line {}: {} columns, expected 8", no + 1, v.len()));
-        }
+    for (line, v) in table.rows() {
         if let Some(x) = v.iter().find(|x| !x.is_finite()) {
-            return Err(format!("line {}: value {x} is not finite", no + 1));
+            return Err(format!("line {line}: value {x} is not finite"));
         }
         if !matches!(v[7], 0.0 | 1.0 | 2.0) {
-            return Err(format!("line {}: phase {} is not 0, 1 or 2", no + 1, v[7]));
+            return Err(format!("line {line}: phase {} is not 0, 1 or 2", v[7]));
         }
         times.push(v[0]);
         l.extend_from_slice(&v[1..4]);

@@ -9,6 +9,7 @@
 
 use crate::error::{Result, VolleyError};
 use crate::spline::DIM;
+use mimic_cosim::csv::Layout;
 use std::path::Path;
 
 /// Most segments of the reference.
@@ -33,22 +34,22 @@ pub struct Reference {
 }
 
 impl Reference {
-    /// Reads `t,x,y,psi` rows (header first) from `path`.
+    /// Reads `t,x,y,psi` rows (header first) from `path`, through the engine's data-file
+    /// reader ([`mimic_cosim::csv`]: blank lines and `#` comments skipped, errors with the line).
     pub fn read_csv(path: &Path, hit_time: f64, segment: f64) -> Result<Self> {
-        let text = std::fs::read_to_string(path).map_err(|e| VolleyError::Reference(format!("cannot read {}: {e}", path.display())))?;
-        let mut t = Vec::new();
-        let mut p = Vec::new();
-        for (i, line) in text.lines().enumerate().skip(1) {
-            if line.trim().is_empty() {
-                continue;
+        const LAYOUT: Layout = Layout { header: "t,x,y,psi", leading: "t", min_columns: 1 + DIM };
+        let table = mimic_cosim::csv::read(path, "reference", &LAYOUT).map_err(|e| VolleyError::Reference(e.to_string()))?;
+        if table.columns() != 1 + DIM {
+            return Err(VolleyError::Reference(format!("{}: {} columns; expected 4: t,x,y,psi", path.display(), table.columns())));
+        }
+        let mut t = Vec::with_capacity(table.len());
+        let mut p = Vec::with_capacity(table.len());
+        for (line, v) in table.rows() {
+            if v.iter().any(|x| !x.is_finite()) {
+                return Err(VolleyError::Reference(format!("{} line {line}: expected 4 finite columns t,x,y,psi", path.display())));
             }
-            let vals: std::result::Result<Vec<f64>, _> = line.split(',').map(|s| s.trim().parse::<f64>()).collect();
-            let vals = vals.map_err(|e| VolleyError::Reference(format!("{} line {}: {e}", path.display(), i + 1)))?;
-            if vals.len() != 1 + DIM || vals.iter().any(|x| !x.is_finite()) {
-                return Err(VolleyError::Reference(format!("{} line {}: expected 4 finite columns t,x,y,psi", path.display(), i + 1)));
-            }
-            t.push(vals[0]);
-            p.push([vals[1], vals[2], vals[3]]);
+            t.push(v[0]);
+            p.push([v[1], v[2], v[3]]);
         }
         Self::from_samples(&t, p, hit_time, segment)
     }
