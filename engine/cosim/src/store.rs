@@ -95,8 +95,11 @@ macro_rules! accessors {
         }
         #[doc = concat!("Writes `values` into the listed `", stringify!($t), "` variables, in order (the `", stringify!($set), "` of [`crate::Unit`]).")]
         #[doc = ""]
-        #[doc = "Checks, in this order: the length of `values` against the summed element count of the known vrs ([`UnitError::WrongLength`]); then per variable its value reference ([`UnitError::UnknownValueReference`]), whether its causality may be set in [`VarStore::phase`] ([`UnitError::NotSettable`]: inputs and tunable parameters in every phase but [`Phase::Terminated`], fixed parameters in [`Phase::Instantiated`] and [`Phase::Initialization`] only, no other causality ever) and, for f64, finiteness ([`UnitError::NotFinite`]). Variables before a refused one keep their new values."]
+        #[doc = "Checks, in this order: every value reference ([`UnitError::UnknownValueReference`], before anything is written); the length of `values` against the summed element count of the vrs ([`UnitError::WrongLength`]); then per variable whether its causality may be set in [`VarStore::phase`] ([`UnitError::NotSettable`]: inputs and tunable parameters in every phase but [`Phase::Terminated`], fixed parameters in [`Phase::Instantiated`] and [`Phase::Initialization`] only, no other causality ever) and, for f64, finiteness ([`UnitError::NotFinite`]). Variables before a refused one keep their new values."]
         pub fn $set(&mut self, vrs: &[ValueRef], values: &[$t]) -> UnitResult<()> {
+            for &vr in vrs {
+                self.slot($ty, vr)?;
+            }
             let expected = self.total_len($ty, vrs);
             if expected != values.len() {
                 return Err(UnitError::WrongLength {

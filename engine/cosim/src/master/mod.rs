@@ -283,8 +283,12 @@ impl Master {
         Ok(())
     }
 
-    /// Advances one communication step; returns the new time.
+    /// Advances one communication step; returns the new time. Fails with
+    /// [`RunError::AtStop`] at the stop time (no unit is called), as [`Master::advance`].
     pub fn step(&mut self) -> Result<Time, RunError> {
+        if self.now >= self.stop {
+            return Err(RunError::AtStop { stop: self.stop });
+        }
         match self.algorithm {
             Algorithm::Variable { .. } => self.variable_step(),
             Algorithm::Jacobi | Algorithm::GaussSeidel => self.fixed_step(),
