@@ -75,6 +75,9 @@ impl Builder<'_> {
         if step == Some(0) {
             self.problem(None, V::ZeroTime { field: "[system] step".into() });
         }
+        if let Some(reason) = not_a_file_name(&sys.name) {
+            self.problem(file::system_name_span(self.text), V::BadSystemName { name: sys.name.clone(), reason });
+        }
         let algorithm_name = sys.algorithm.unwrap_or(AlgorithmName::Jacobi);
         if let Some(report) = &file.report
             && !base_dir.join(report.script.get_ref()).is_file()
@@ -123,7 +126,8 @@ impl Builder<'_> {
             .into_iter()
             .map(|i| {
                 let caps = i.desc.as_ref().expect("validated").capabilities;
-                Slot { name: i.name, unit: i.unit.expect("validated"), step: Duration(i.step.unwrap_or(step)), caps }
+                let unit = Box::new(super::fuse::Fused::new(i.unit.expect("validated")));
+                Slot { name: i.name, unit, step: Duration(i.step.unwrap_or(step)), caps }
             })
             .collect();
         let mut events = lay.events;
@@ -598,6 +602,24 @@ fn event_value(v: &ParamValue, ty: VarType, len: usize) -> Result<Value, String>
 
 /// Why a recorder file name would leave the output directory: an absolute path, or a `..`
 /// component; `None` for a name inside it.
+/// Why `name` is not a plain file name (the system's name is the default output directory
+/// `out/<name>`, which must stay a directory of `out`), or `None` when it is one.
+fn not_a_file_name(name: &str) -> Option<&'static str> {
+    if name.is_empty() {
+        Some("the name is empty")
+    } else if name.starts_with(['/', '\\']) {
+        Some("an absolute path")
+    } else if name == "." || name == ".." {
+        Some("'.' and '..' are not names")
+    } else if name.contains(['/', '\\']) {
+        Some("a path, not a plain name (it contains a separator)")
+    } else if name.contains('\0') {
+        Some("a NUL character cannot be in a file name")
+    } else {
+        None
+    }
+}
+
 fn outside_out(name: &str) -> Option<String> {
     use std::path::Component;
     let path = std::path::Path::new(name);

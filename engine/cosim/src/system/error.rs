@@ -36,6 +36,18 @@ pub enum ValidationError {
         /// The name as written.
         unit: String,
     },
+    /// `[system] name` is not a plain file name: it names the run's default output
+    /// directory (`out/<name>`), so it must not be empty, `.` or `..`, nor contain a path
+    /// separator or a NUL (which would also make it absolute).
+    #[error(
+        "[system] name '{name}': {reason}; the name is the default output directory out/<name>, so it must be a plain file name (give --out to write elsewhere)"
+    )]
+    BadSystemName {
+        /// The name as written.
+        name: String,
+        /// What is wrong.
+        reason: &'static str,
+    },
     /// The unit's factory refused its parameters (missing, of the wrong type, out of range,
     /// or unknown to the kind).
     #[error("unit '{unit}': {error}")]

@@ -219,6 +219,21 @@ pub fn parse(text: &str) -> Result<SystemFile, toml::de::Error> {
     toml::from_str(text)
 }
 
+/// Where `[system] name` is written in `text` (`None` when it is not, or the text does not
+/// parse): a second, lenient read of the file for messages about the name, which
+/// [`SystemSection`] keeps as a plain string.
+pub fn system_name_span(text: &str) -> Option<std::ops::Range<usize>> {
+    #[derive(serde::Deserialize)]
+    struct File {
+        system: Section,
+    }
+    #[derive(serde::Deserialize)]
+    struct Section {
+        name: Option<Spanned<String>>,
+    }
+    toml::from_str::<File>(text).ok()?.system.name.map(|n| n.span())
+}
+
 /// 1-based line of a byte offset.
 pub fn line_of(text: &str, offset: usize) -> usize {
     text[..offset.min(text.len())].bytes().filter(|&b| b == b'\n').count() + 1

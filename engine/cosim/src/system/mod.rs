@@ -4,11 +4,13 @@
 //! registry, resolves variable references ([`mod@reference`]), checks connections, events,
 //! recorders, the algorithm and the units' capabilities, reports every problem at once
 //! ([`error`]), and lays out the exchange buffers of a ready master. [`overrides`] edits a
-//! parsed file before that (the command line's `--set`).
+//! parsed file before that (the command line's `--set`). Every unit of the master sits
+//! behind a fuse (`fuse.rs`): after a fatal error no further call reaches it.
 
 mod build;
 pub mod error;
 pub mod file;
+mod fuse;
 mod graph;
 mod layout;
 pub mod overrides;
