@@ -85,7 +85,7 @@ import mimic
 class Hung(mimic.Unit):
     """y = t until `hang_at`, then do_step never returns"""
 
-    def __init__(self, hang_at=0.5, pid_file="", **_):
+    def __init__(self, hang_at=0.5, pid_file=""):
         self.hang_at, self.y = float(hang_at), 0.0
         if pid_file:
             with open(pid_file, "w") as f:
@@ -103,9 +103,6 @@ class Hung(mimic.Unit):
 
 
 def test_a_hung_python_unit_times_out_names_itself_is_killed_and_keeps_the_rows(mimic_bin, tmp_path):
-    # `timeout_ms` sits in `parameters`: a top-level `timeout_ms` of a launched (not remote)
-    # Python unit does not reach the launcher today (the loader keeps the proxy keys from
-    # every unit's own parameters), and the child passes it to the class, hence `**_`.
     # A marker only this test's child has on its command line: the system file's path.
     marker = f"hung_marker_{os.getpid()}_{time.monotonic_ns()}"
     (tmp_path / "hung_units.py").write_text(HUNG_UNIT)
@@ -123,7 +120,8 @@ def test_a_hung_python_unit_times_out_names_itself_is_killed_and_keeps_the_rows(
             name = "stuck"
             kind = "python"
             module = "hung_units:Hung"
-            parameters = {{ hang_at = 0.5, pid_file = "{pid_file}", timeout_ms = 1500 }}
+            timeout_ms = 1500
+            parameters = {{ hang_at = 0.5, pid_file = "{pid_file}" }}
 
             [[recorders]]
             file = "hung.csv"

@@ -66,7 +66,8 @@ impl PyUnit {
         }
         let m = py.import(module).map_err(|e| format!("cannot import '{module}': {e}"))?;
         let cls = m.getattr(class).map_err(|_| format!("module '{module}' has no attribute '{class}'"))?;
-        let kwargs = params_to_kwargs(py, all, &["module"]).map_err(|e| e.to_string())?;
+        // `timeout_ms` / `wait_ms` configure the proxy of a child-process unit, not the class.
+        let kwargs = params_to_kwargs(py, all, &["module", "timeout_ms", "wait_ms"]).map_err(|e| e.to_string())?;
         let obj = cls.call((), Some(&kwargs)).map_err(|e| format!("{target}(**parameters) raised {e}"))?;
         let _ = name;
         Ok(Box::new(Self::wrap(obj, class).map_err(|e| format!("{target}.{e}"))?))

@@ -196,7 +196,13 @@ impl Builder<'_> {
                 out.push(inst);
                 continue;
             };
-            let map = if remote { remote_params(us) } else { unit_params(us) };
+            let map = match (remote, kind_name.as_str()) {
+                (true, _) => remote_params(us),
+                // A Python unit under `mimic run` is a child process behind a proxy: its
+                // launcher reads the proxy's `timeout_ms` / `wait_ms` (in-process, they are ignored).
+                (false, PYTHON_KIND) => python_params(us),
+                (false, _) => unit_params(us),
+            };
             let params = Params::new(map, base_dir.to_path_buf());
             let ctx = UnitContext { system: system.to_string(), name: name.clone(), system_file: Some(self.path.to_path_buf()) };
             match (kind.factory)(&ctx, &params) {
@@ -536,6 +542,16 @@ const REMOTE_KEYS: [&str; 3] = ["remote", "timeout_ms", "wait_ms"];
 fn unit_params(us: &file::UnitSection) -> BTreeMap<String, ParamValue> {
     let mut map = us.parameters.clone();
     map.extend(us.extra.iter().filter(|(k, _)| !REMOTE_KEYS.contains(&k.as_str())).map(|(k, v)| (k.clone(), v.clone())));
+    map
+}
+
+/// The kind of Python units (`module = "pkg.mod:Class"`).
+pub const PYTHON_KIND: &str = "python";
+
+/// The parameters of a Python unit: its own, and the proxy keys its launcher reads.
+fn python_params(us: &file::UnitSection) -> BTreeMap<String, ParamValue> {
+    let mut map = unit_params(us);
+    map.extend(remote_params(us));
     map
 }
 
