@@ -209,17 +209,18 @@ fn main() -> ExitCode {
         Command::Validate { system, mut set, master } => match source(&system, master, &mut set).and_then(|(source, generated)| {
             overrides::apply(&source, &set)
                 .map_err(|e| e.to_string())
-                // The file's own Zenoh settings: the Python units it starts connect to its endpoint.
+                // Nothing is started: Python and remote units are deferred (their variables
+                // are known only once they run), report scripts are not run.
                 .and_then(|f| {
                     let settings = registry::zenoh_settings(f.path())?;
-                    system::load(f.path(), &registry::registry(settings, Role::Master)).map_err(|e| e.to_string())
+                    system::check(f.path(), &registry::validation_registry(settings)).map_err(|e| e.to_string())
                 })
                 .map_err(|e| match generated {
                     Some(mut g) => format!("{e}\n{}", g.keep(&system)),
                     None => e,
                 })
         }) {
-            Ok(m) => {
+            Ok(system::Checked::Complete(m)) => {
                 println!(
                     "{}: ok: system '{}', {} units ({}), algorithm {}, {} to {}",
                     system.display(),
@@ -230,6 +231,14 @@ fn main() -> ExitCode {
                     m.start_time(),
                     m.stop_time()
                 );
+                ExitCode::SUCCESS
+            }
+            Ok(system::Checked::Partial { name, units, deferred }) => {
+                println!("{}: ok: system '{name}', {} units ({})", system.display(), units.len(), units.join(", "));
+                println!("  not started, so their variables are checked when the system runs:");
+                for (unit, what) in deferred {
+                    println!("  - '{unit}': {what}");
+                }
                 ExitCode::SUCCESS
             }
             Err(e) => {

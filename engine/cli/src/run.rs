@@ -62,8 +62,8 @@ fn invalid(message: impl std::fmt::Display) -> ExitCode {
 
 /// The fingerprint of a run's inputs: the system file's bytes, the overrides and the
 /// master flags, so that a resume against an edited file is refused.
-fn fingerprint(system: &Path, overrides: &[String], flags: &[(String, String)]) -> Result<String, String> {
-    let mut bytes = std::fs::read(system).map_err(|e| format!("cannot read '{}': {e}", system.display()))?;
+fn fingerprint(system: &Path, overrides: &[String], flags: &[(String, String)]) -> std::io::Result<String> {
+    let mut bytes = std::fs::read(system)?;
     for o in overrides {
         bytes.extend_from_slice(b"\0set\0");
         bytes.extend_from_slice(o.as_bytes());
@@ -80,7 +80,9 @@ fn plan(args: &mut RunArgs) -> Result<(RunOrigin, Option<Checkpoint>), String> {
     if let Some(dir) = &args.resume {
         let ck = Checkpoint::read(&dir.join(checkpoint::FILE_NAME)).map_err(|e| error_chain(&e))?;
         let o = &ck.origin;
-        let now = fingerprint(&o.system_file, &o.overrides, &o.flags)?;
+        let now = fingerprint(&o.system_file, &o.overrides, &o.flags).map_err(|e| {
+            format!("cannot read '{}', the system file of the checkpoint in {}: {e}", o.system_file.display(), dir.display())
+        })?;
         if now != o.fingerprint {
             return Err(format!(
                 "'{}' (or its overrides) changed since the checkpoint in {} was taken; resume needs the same system file",
@@ -106,7 +108,8 @@ fn plan(args: &mut RunArgs) -> Result<(RunOrigin, Option<Checkpoint>), String> {
         None => 0,
     };
     let flags = args.master.pairs();
-    let fingerprint = fingerprint(&system, &args.set, &flags)?;
+    // An unreadable file is reported by the loader, with its own message.
+    let fingerprint = fingerprint(&system, &args.set, &flags).unwrap_or_default();
     let system_file = std::fs::canonicalize(&system).unwrap_or(system);
     Ok((RunOrigin { system_file, overrides: args.set.clone(), flags, every_ns, no_report: args.no_report, fingerprint }, None))
 }

@@ -43,6 +43,15 @@ pub enum FactoryError {
         #[source]
         source: Box<dyn std::error::Error + Send + Sync>,
     },
+    /// The parameters are fine, and the unit is not built now: its interface is known only
+    /// once it runs (a Python unit, a remote unit), and this registry validates without
+    /// starting anything (`mimic validate`). The loader skips the checks that need the
+    /// unit's variables and reports the unit as not checked.
+    #[error("not started: {reason}")]
+    Deferred {
+        /// What would have been started ("a Python child process", ...).
+        reason: String,
+    },
 }
 
 impl FactoryError {

@@ -352,3 +352,27 @@ fn a_factory_setup_failure_keeps_its_cause() {
     let err = mimic_cosim::system::load_str(&text, std::path::Path::new("bad.toml"), &registry).err().expect("rejected").to_string();
     assert_has(&err, &["bad.toml:5: unit 'p' failed during setup: peer 'plant': connection refused by 10.0.0.7:7447"]);
 }
+
+#[test]
+fn a_deferred_unit_is_listed_and_the_rest_is_still_checked() {
+    let mut registry = mimic_cosim::Registry::with_reference_units();
+    registry.register_with_setup("later", "test double that defers itself", |_, _| {
+        Err(mimic_cosim::FactoryError::Deferred { reason: "a test double, started at run time".into() })
+    });
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("d.toml");
+    let units = "[[units]]\nname = \"l\"\nkind = \"later\"\n[[units]]\nname = \"mass\"\nkind = \"msd_mass\"\n";
+    let ok = format!("{HEAD}{units}[[connections]]\nfrom = \"l.anything\"\nto = \"mass.F\"\n");
+    std::fs::write(&path, &ok).unwrap();
+    match mimic_cosim::system::check(&path, &registry).unwrap() {
+        mimic_cosim::system::Checked::Partial { units, deferred, .. } => {
+            assert_eq!(units, ["l", "mass"]);
+            assert_eq!(deferred, [("l".to_string(), "a test double, started at run time".to_string())]);
+        }
+        mimic_cosim::system::Checked::Complete(_) => panic!("a deferred unit cannot give a complete system"),
+    }
+    let bad = ok.replace("to = \"mass.F\"", "to = \"mass.nope\"");
+    std::fs::write(&path, &bad).unwrap();
+    let e = mimic_cosim::system::check(&path, &registry).err().expect("a wrong reference to a built unit is still an error");
+    assert!(e.to_string().contains("d.toml:") && e.to_string().contains("nope"), "{e}");
+}

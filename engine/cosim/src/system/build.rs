@@ -26,7 +26,7 @@ pub fn load(path: &Path, registry: &Registry) -> Result<Master, LoadError> {
 pub fn load_str(text: &str, path: &Path, registry: &Registry) -> Result<Master, LoadError> {
     let file = file::parse(text).map_err(|e| LoadError::Parse { path: path.to_path_buf(), message: e.to_string() })?;
     let base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
-    let mut b = Builder { text, path, problems: Vec::new() };
+    let mut b = Builder { text, path, problems: Vec::new(), deferred: Vec::new() };
     let master = b.build(&file, registry, &base_dir);
     match master {
         Some(m) if b.problems.is_empty() => Ok(m),
@@ -38,6 +38,45 @@ struct Builder<'t> {
     text: &'t str,
     path: &'t Path,
     problems: Vec<Problem>,
+    /// Units whose factory deferred them ([`crate::FactoryError::Deferred`]), with why.
+    deferred: Vec<(String, String)>,
+}
+
+/// What [`check`] found in a valid system file.
+pub enum Checked {
+    /// Every unit was built and every rule checked: the system as `load` gives it.
+    Complete(Box<Master>),
+    /// Valid as far as it could be checked without starting some units.
+    Partial {
+        /// `[system] name`.
+        name: String,
+        /// Every unit, in declaration order.
+        units: Vec<String>,
+        /// The units not started, with what they are; connections, recorders and events
+        /// that name their variables are not checked.
+        deferred: Vec<(String, String)>,
+    },
+}
+
+/// Validates the system file at `path` like [`load`], with a registry whose factories may
+/// defer units ([`crate::FactoryError::Deferred`]) instead of starting them.
+pub fn check(path: &Path, registry: &Registry) -> Result<Checked, LoadError> {
+    let text = std::fs::read_to_string(path).map_err(|source| LoadError::Io { path: path.to_path_buf(), source })?;
+    let file = file::parse(&text).map_err(|e| LoadError::Parse { path: path.to_path_buf(), message: e.to_string() })?;
+    let base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+    let mut b = Builder { text: &text, path, problems: Vec::new(), deferred: Vec::new() };
+    let master = b.build(&file, registry, &base_dir);
+    if !b.problems.is_empty() {
+        return Err(LoadError::Invalid { path: path.to_path_buf(), problems: b.problems });
+    }
+    Ok(match master {
+        Some(m) => Checked::Complete(Box::new(m)),
+        None => Checked::Partial {
+            name: file.system.name.clone(),
+            units: file.units.iter().map(|u| u.name.get_ref().clone()).collect(),
+            deferred: b.deferred,
+        },
+    })
 }
 
 struct Instance {
@@ -117,7 +156,7 @@ impl Builder<'_> {
         let order = self.order(file, &resolver, &links, algorithm_name);
 
         let (start, stop, step) = (start?, stop?, step?);
-        if !self.problems.is_empty() {
+        if !self.problems.is_empty() || !self.deferred.is_empty() {
             return None;
         }
         let descs: Vec<&ModelDescription> = units.iter().map(|u| u.desc.as_ref().expect("validated")).collect();
@@ -218,6 +257,7 @@ impl Builder<'_> {
                     }
                 }
                 Err(crate::registry::FactoryError::Param(error)) => self.problem(span.clone(), V::Param { unit: name.clone(), error }),
+                Err(crate::registry::FactoryError::Deferred { reason }) => self.deferred.push((name.clone(), reason)),
                 Err(setup) => self.problem(span.clone(), V::Setup { unit: name.clone(), message: setup.chain() }),
             }
             out.push(inst);
@@ -574,7 +614,7 @@ pub fn instantiate_unit(path: &Path, registry: &Registry, unit: &str) -> Result<
     };
     section.extra.remove("remote");
     let base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
-    let mut b = Builder { text: &text, path, problems: Vec::new() };
+    let mut b = Builder { text: &text, path, problems: Vec::new(), deferred: Vec::new() };
     let mut units = b.instantiate(&file, registry, &base_dir, &file.system.name, None);
     match units.pop().and_then(|i| i.unit) {
         Some(u) if b.problems.is_empty() => Ok((file.system.name.clone(), u)),

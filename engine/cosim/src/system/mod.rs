@@ -17,5 +17,5 @@ pub mod overrides;
 pub mod reference;
 pub(crate) mod resolve;
 
-pub use build::{REMOTE_KIND, instantiate_unit, load, load_str};
+pub use build::{Checked, PYTHON_KIND, REMOTE_KIND, check, instantiate_unit, load, load_str};
 pub use error::{LoadError, Problem, ValidationError};
