@@ -18,6 +18,9 @@ pub enum ControlError {
     /// A parameter outside its domain.
     #[error("invalid parameter: {0}")]
     Parameter(String),
+    /// The distance mesh of a distance-mesh task refused its input.
+    #[error("distance-mesh task")]
+    Mesh(#[from] mimic_mesh::MeshError),
     /// An iteration did not converge.
     #[error("{what} did not converge in {iterations} iterations")]
     NoConvergence { what: &'static str, iterations: usize },

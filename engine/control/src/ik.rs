@@ -57,6 +57,26 @@ pub enum TaskKind {
     /// every step to follow a demonstration), row `dc/dq = sum_i (p_i - r_i)^T J_i`, desired
     /// velocity `-gain c`; solved like [`TaskKind::Imitation`].
     ImitationPoints { sites: Vec<SiteId>, reference: Vec<Vector3<f64>> },
+    /// Whole-body imitation through a task-space distance mesh (Sec. 3.6): one row,
+    /// `c_cf = Σ_i W_i d_rel,i²` with `d_rel,i = (d̃_i(q) − d̂_i) / d̂_i` over the mesh's
+    /// elements, row `∂c_cf/∂q` ([`mimic_mesh::mesh::DistanceMesh::cost_gradient`]),
+    /// desired velocity `−gain c_cf`: the thesis optimises `c_cf` "using a gradient descent
+    /// approach as described in Sec. 3.4.1", i.e. as [`TaskKind::Imitation`]. `reference`
+    /// is `d̂_t` and `weights` is `f(Σ̂_s,t⁻¹)` from the GMR (move both every step);
+    /// `objects` are the object points of the mesh (world frame); with `manipulability`,
+    /// each weight is multiplied by `D_man` at the current posture (`W_t = D_man Σ̂⁻¹`).
+    DistanceMesh {
+        /// The mesh (its points and buffers).
+        mesh: Box<mimic_mesh::mesh::DistanceMesh>,
+        /// The reference mesh `d̂_t`.
+        reference: Vec<f64>,
+        /// The importance weights of the elements.
+        weights: Vec<f64>,
+        /// The object points, world frame.
+        objects: Vec<Vector3<f64>>,
+        /// The `D_man` reading, or none.
+        manipulability: Option<mimic_mesh::mesh::Manipulability>,
+    },
 }
 
 /// One task: what, which world axes (rows), gain `K` (`xdot = K e`) and task weight (`Wx`).
@@ -129,10 +149,23 @@ impl Task {
         check_imitation_points(&sites, &reference)?;
         Ok(Task::new(TaskKind::ImitationPoints { sites, reference }))
     }
+    /// Distance-mesh imitation ([`TaskKind::DistanceMesh`]) with the reference `d̂` and
+    /// weights `W` (one per element of `mesh`) and the mesh's object points. Errors on wrong
+    /// lengths.
+    pub fn distance_mesh(
+        mesh: mimic_mesh::mesh::DistanceMesh,
+        reference: Vec<f64>,
+        weights: Vec<f64>,
+        objects: Vec<Vector3<f64>>,
+        manipulability: Option<mimic_mesh::mesh::Manipulability>,
+    ) -> Result<Task> {
+        check_mesh(&mesh, &reference, &weights)?;
+        Ok(Task::new(TaskKind::DistanceMesh { mesh: Box::new(mesh), reference, weights, objects, manipulability }))
+    }
     fn rows(&self) -> usize {
         match &self.kind {
             TaskKind::ComSupport { points, .. } => points.len(),
-            TaskKind::Imitation { .. } | TaskKind::ImitationPoints { .. } => 1,
+            TaskKind::Imitation { .. } | TaskKind::ImitationPoints { .. } | TaskKind::DistanceMesh { .. } => 1,
             _ => self.axes.iter().filter(|a| **a).count(),
         }
     }
@@ -146,6 +179,17 @@ fn check_imitation_points(sites: &[SiteId], reference: &[Vector3<f64>]) -> Resul
     }
     if sites.is_empty() {
         return Err(ControlError::Parameter("imitation points task without sites".into()));
+    }
+    Ok(())
+}
+
+/// One reference element and one weight per mesh element.
+fn check_mesh(mesh: &mimic_mesh::mesh::DistanceMesh, reference: &[f64], weights: &[f64]) -> Result<()> {
+    if reference.len() != mesh.len() {
+        return Err(dim("distance-mesh reference", mesh.len(), reference.len()));
+    }
+    if weights.len() != mesh.len() {
+        return Err(dim("distance-mesh weights", mesh.len(), weights.len()));
     }
     Ok(())
 }
@@ -355,6 +399,7 @@ impl Ik {
                         check_imitation_points(sites, reference)?;
                         sites.iter().try_for_each(site_ok)?;
                     }
+                    TaskKind::DistanceMesh { mesh, reference, weights, .. } => check_mesh(mesh, reference, weights)?,
                     TaskKind::Com { .. } => {}
                 }
             }
@@ -617,13 +662,27 @@ impl Ik {
         let cached = &mut self.cached_site;
         let mut row = 0;
         let mut e2 = 0.0;
-        let tasks = std::mem::take(&mut lv.tasks);
+        let mut tasks = std::mem::take(&mut lv.tasks);
         let ws = &self.ws;
         let (jp, jp2, jp3, jr) = (&mut self.jp, &mut self.jp2, &mut self.jp3, &mut self.jr);
         let (grad, pts, order, hull) = (&mut self.row, &mut self.pts, &mut self.order, &mut self.hull);
         let mut run = || -> Result<()> {
-            for t in &tasks {
+            for t in tasks.iter_mut() {
+                if let TaskKind::DistanceMesh { mesh, reference, weights, objects, manipulability } = &mut t.kind {
+                    // c_cf and its gradient; row dc/dq; xdot = -gain c (as Imitation)
+                    mesh.update(model, ws, objects)?;
+                    let c = mesh.cost_gradient(reference, weights, *manipulability, grad)?;
+                    if !c.is_finite() {
+                        return Err(ControlError::NonFinite("distance-mesh cost"));
+                    }
+                    let g = &*grad;
+                    lv.put(row, true, -t.gain * c, t.weight, |k| g[k]);
+                    e2 += c;
+                    row += 1;
+                    continue;
+                }
                 match &t.kind {
+                    TaskKind::DistanceMesh { .. } => unreachable!("handled above"),
                     TaskKind::ComSupport { points, margin, band } => {
                         *cached = None;
                         support_rows(

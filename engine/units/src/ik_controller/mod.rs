@@ -405,7 +405,8 @@ impl IkController {
                         *r = Vector3::new(p[0], p[1], p[2]);
                     }
                 }
-                K::Com { .. } | K::ComSupport { .. } => {}
+                // a distance-mesh task is not built from a unit spec (yet): nothing to bind
+                K::Com { .. } | K::ComSupport { .. } | K::DistanceMesh { .. } => {}
             }
         }
     }
