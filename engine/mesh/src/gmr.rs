@@ -1,5 +1,5 @@
 //! Gaussian mixture regression over time (thesis Sec. 3.6, after Calinon et al., the
-//! thesis' reference [34]).
+//! thesis' reference \[34\]).
 //!
 //! From a trained [`Chmm`] the reference distance mesh `d̂_t` and its spatial variance
 //! `Σ̂_s,t = diag(Σ̂_s,t,1, …, Σ̂_s,t,m)` are retrieved for a query time `t`:
@@ -12,13 +12,13 @@
 //! ```
 //!
 //! **Responsibilities.** `h_g` uses the state weights `w_g` and the temporal Gaussians only
-//! (time-based GMR, as in [34]), not the HMM's forward variables `α_t(g)`. The forward
+//! (time-based GMR, as in \[34\]), not the HMM's forward variables `α_t(g)`. The forward
 //! variables would need the whole observed prefix of the motion; for reproduction the
 //! reference is a function of time alone, so `d̂_t` can be evaluated at any `t`, in any
 //! order, in `O(K m)` without state. With a left-right model trained on time-indexed data
 //! the two agree closely, since each state owns a time segment.
 //!
-//! **Variance.** [`GmrVariance::Calinon`] (the default) is the form of [34],
+//! **Variance.** [`GmrVariance::Calinon`] (the default) is the form of \[34\],
 //! `Σ̂_s,t,i = Σ_g h_g² σ²_g,i`: the variance of a linear combination of the state estimates
 //! taken as independent. [`GmrVariance::TotalVariance`] is the exact variance of the
 //! conditional mixture, `Σ_g h_g (σ²_g,i + µ̂_g,i²) - d̂_t,i²` (law of total variance); it
@@ -34,7 +34,7 @@ use crate::hmm::Chmm;
 /// How GMR combines the states' conditional variances.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum GmrVariance {
-    /// `Σ̂ = Σ_g h_g² σ²_g` (Calinon et al. [34]).
+    /// `Σ̂ = Σ_g h_g² σ²_g` (Calinon et al. \[34\]).
     #[default]
     Calinon,
     /// `Σ̂ = Σ_g h_g (σ²_g + µ̂_g²) - d̂²`, the variance of the conditional mixture.
