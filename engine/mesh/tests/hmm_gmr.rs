@@ -404,3 +404,34 @@ fn bad_inputs_are_refused() {
     let demo3 = Demonstration::new(&[0.0], &[1.0, 2.0, 3.0], 3).unwrap();
     assert!(model.log_likelihood(&demo3).is_err());
 }
+
+#[test]
+fn consistent_elements_get_the_larger_weights() {
+    // Element 0 is the same in every demonstration (up to 2 mm noise), element 1 varies by
+    // ±5 cm between demonstrations: CHMM → GMR → W_t must rank element 0 first at all times.
+    let mut rng = Rng(99);
+    let data: Vec<(Vec<f64>, Vec<f64>)> = (0..6)
+        .map(|n| {
+            let t_len = 80 + 7 * n;
+            let times: Vec<f64> = (0..t_len).map(|j| j as f64 / (t_len - 1) as f64).collect();
+            let offset = 0.05 * (n as f64 - 2.5) / 2.5;
+            let mut mesh = Vec::new();
+            for &t in &times {
+                mesh.push(0.3 + 0.1 * t + 0.002 * rng.normal());
+                mesh.push(0.8 - 0.2 * t + offset + 0.002 * rng.normal());
+            }
+            (times, mesh)
+        })
+        .collect();
+    let demos: Vec<_> = data.iter().map(|(t, d)| Demonstration::new(t, d, 2).unwrap()).collect();
+    let opts = TrainOptions { states: 4, ..TrainOptions::default() };
+    let (model, _) = train(&demos, &opts).unwrap();
+    let gmr = Gmr::new(&model);
+    let (mut d_hat, mut var, mut w) = ([0.0; 2], [0.0; 2], [0.0; 2]);
+    for q in 0..=10 {
+        gmr.regress(q as f64 / 10.0, &mut d_hat, &mut var).unwrap();
+        mimic_mesh::cost::weights_from_variance(&var, 0.0, &mut w).unwrap();
+        assert_eq!(w[0], 1.0);
+        assert!(w[1] < 0.05, "t = {}: W = {w:?}", q as f64 / 10.0);
+    }
+}
