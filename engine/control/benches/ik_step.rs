@@ -1,12 +1,14 @@
 //! One prioritized IK step on the humanoid (feet pose / COM x-y / both hands; and feet /
 //! collision / COM / hands with the collision rows active) and one LQR-IK control step
-//! (horizon 10, 3 x 3), all allocation free.
+//! (horizon 10, 3 x 3), all allocation free; and the same humanoid step with a 496-element
+//! distance mesh below the hands (Sec. 3.6).
 use criterion::{Criterion, criterion_group, criterion_main};
 use mimic_control::collision::CollisionAvoidance;
 use mimic_control::ik::{Ik, IkParams, Task, integrate};
 use mimic_control::lqr::finite_horizon;
 use mimic_control::lqr_ik::{LqrIk, LqrIkParams};
-use mimic_kin::Model;
+use mimic_kin::{BodyId, Model};
+use mimic_mesh::mesh::{DistanceMesh, Manipulability, MeshPoint};
 use nalgebra::{DMatrix, Vector3};
 use std::hint::black_box;
 
@@ -37,6 +39,37 @@ fn bench(c: &mut Criterion) {
     let mut dq = vec![0.0; m.nv];
     c.bench_function("hrp4 prioritized IK step (feet / COM / hands)", |b| b.iter(|| ik.step(&m, black_box(&q), &mut dq).unwrap()));
     c.bench_function("hrp4 prioritized IK step, no joint limits", |b| b.iter(|| free.step(&m, black_box(&q), &mut dq).unwrap()));
+    // feet / COM / hands / a distance mesh of 32 body origins (496 elements, thesis Sec.
+    // 3.6) as the fourth level, with and without the manipulability weights D_man
+    for (name, reading) in [
+        ("hrp4 IK step with a 496-element distance mesh (level 4)", None),
+        ("hrp4 IK step with a 496-element distance mesh and D_man", Some(Manipulability::Transmission)),
+    ] {
+        let points = (1..m.bodies.len()).take(32).map(|b| MeshPoint::Body(BodyId(b))).collect();
+        let mut mesh = DistanceMesh::new(&m, points).unwrap();
+        mesh.update(&m, &ws, &[]).unwrap();
+        let mut reference = vec![0.0; mesh.len()];
+        mesh.distances(&mut reference).unwrap();
+        let weights: Vec<f64> = reference.iter().map(|d| if *d > 0.05 { 1.0 } else { 0.0 }).collect();
+        let reference: Vec<f64> = reference.iter().map(|d| d * 1.02).collect();
+        if reading.is_none() {
+            let mut grad = vec![0.0; m.nv];
+            let (r2, w2): (Vec<f64>, Vec<f64>) = (reference.clone(), weights.clone());
+            let mut mesh2 = mesh.clone();
+            c.bench_function("hrp4 distance mesh alone: update (32 point Jacobians)", |b| {
+                b.iter(|| mesh2.update(&m, black_box(&ws), &[]).unwrap())
+            });
+            c.bench_function("hrp4 distance mesh alone: c_cf and its gradient", |b| {
+                b.iter(|| mesh2.cost_gradient(black_box(&r2), &w2, None, &mut grad).unwrap())
+            });
+        }
+        let mut with_mesh = levels_clone.clone();
+        with_mesh.push(vec![Task::distance_mesh(mesh, reference, weights, Vec::new(), reading).unwrap()]);
+        let mut ik = Ik::new(&m, with_mesh, IkParams { damping: 1e-4, ..IkParams::default() }).unwrap();
+        ik.step(&m, &q, &mut dq).unwrap();
+        eprintln!("{name}: {} joint-limit passes", ik.passes());
+        c.bench_function(name, |b| b.iter(|| ik.step(&m, black_box(&q), &mut dq).unwrap()));
+    }
     // feet / collision (three arm capsule pairs, 5 cm) / COM / hands crossed over: run the
     // crossing until the forearms are within the activation distance, bench there
     let g = |n: &str| m.geom_id(n).unwrap();

@@ -7,7 +7,6 @@ use common::{jdq, model};
 use mimic_control::ik::{Ik, IkParams, Task, TaskKind, integrate};
 use mimic_kin::{BodyId, Model, Workspace};
 use mimic_mesh::mesh::{DistanceMesh, Manipulability, MeshPoint};
-use nalgebra::Vector3;
 
 const XY: [bool; 3] = [true, true, false];
 const GAIN: f64 = 1.0;

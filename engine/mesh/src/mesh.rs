@@ -35,7 +35,9 @@
 //!
 //! which equals the ellipsoid reading when `r` is a principal axis of the ellipsoid, is
 //! never below it (Cauchy-Schwarz), and is zero exactly when the element's distance cannot
-//! change (a stretched arm along its reach). Both are implemented and tested.
+//! change (a stretched arm along its reach). Since `r` is parallel to `x_G − x_F`, the
+//! rotational term drops out of `rᵀ J_{G/F}`: the transmission is `‖∂d_GF/∂q‖²`, the squared
+//! norm of the element's Jacobian row. Both readings are implemented and tested.
 
 use crate::MeshError;
 use mimic_kin::{BodyId, Model, SiteId, Workspace};
@@ -238,16 +240,24 @@ impl DistanceMesh {
                 continue;
             }
             let r = diff / dist;
-            // J_{G/F} = J_G − J_F + [x_G − x_F]_× J_{F,ω}
-            for c in 0..self.nv {
-                let w = self.jac_rot[f].column(c);
-                let cross = diff.cross(&Vector3::new(w[0], w[1], w[2]));
-                let col = self.jac_pos[g].column(c) - self.jac_pos[f].column(c) + cross;
-                self.rel.set_column(c, &col);
-            }
             dman[k] = match reading {
-                Manipulability::Transmission => (0..self.nv).map(|c| r.dot(&self.rel.column(c)).powi(2)).sum(),
+                // rᵀ [x_G − x_F]_× J_{F,ω} = 0 (r is parallel to x_G − x_F), so the
+                // transmission is the squared norm of the element's Jacobian row.
+                Manipulability::Transmission => {
+                    let (a, b) = (self.jac_pos[g].as_slice(), self.jac_pos[f].as_slice());
+                    a.chunks_exact(3)
+                        .zip(b.chunks_exact(3))
+                        .map(|(a, b)| (r.x * (a[0] - b[0]) + r.y * (a[1] - b[1]) + r.z * (a[2] - b[2])).powi(2))
+                        .sum()
+                }
                 Manipulability::Ellipsoid { lambda } => {
+                    // J_{G/F} = J_G − J_F + [x_G − x_F]_× J_{F,ω}
+                    for c in 0..self.nv {
+                        let w = self.jac_rot[f].column(c);
+                        let cross = diff.cross(&Vector3::new(w[0], w[1], w[2]));
+                        let col = self.jac_pos[g].column(c) - self.jac_pos[f].column(c) + cross;
+                        self.rel.set_column(c, &col);
+                    }
                     let a: Matrix3<f64> = &self.rel * self.rel.transpose() + Matrix3::identity() * (lambda * lambda);
                     let q = a.cholesky().map_or(f64::INFINITY, |ch| r.dot(&ch.solve(&r)));
                     if q.is_finite() && q > 0.0 { 1.0 / q } else { 0.0 }
