@@ -92,6 +92,29 @@ fn bench(c: &mut Criterion) {
             rls.update_unit(black_box(i), 1e3, xr[i] + 0.01).unwrap()
         })
     });
+    // how both scale with the trajectory length (docs/control.md, "RLS"): the RLS update is
+    // O(n^2) (its covariance downdate), the banded batch replan O(n)
+    for n in [301usize, 1201, 2401] {
+        let xs: Vec<f64> = (0..n).map(|i| 0.5 * (1.0 - (std::f64::consts::TAU * i as f64 / (n - 1) as f64).cos())).collect();
+        let mut lte = LteReplanner::new(&xs, 1).unwrap();
+        for (k, v) in [(0, 0.0), (1, 0.01), (n - 2, xs[n - 2]), (n - 1, xs[n - 1])] {
+            lte.pin(k, &[v]).unwrap();
+        }
+        c.bench_function(&format!("scaling: LTE replan, {n} samples, banded"), |b| {
+            b.iter(|| {
+                lte.pin(1, black_box(&[0.01])).unwrap();
+                lte.solve().unwrap()[n / 2]
+            })
+        });
+        let mut rls = lte_rls(&xs, 1e3).unwrap();
+        let mut i = 0usize;
+        c.bench_function(&format!("scaling: RLS update, {n} samples"), |b| {
+            b.iter(|| {
+                i = (i + 1) % (n - 100);
+                rls.update_unit(black_box(i), 1e3, xs[i] + 0.01).unwrap()
+            })
+        });
+    }
     // one full tracker step: replanning + recursion (the tracker advances; restart when done)
     let mk = || Tracker::new(&xr, TrackerParams::default()).unwrap();
     let mut tr = mk();
