@@ -4,6 +4,7 @@ mod classify;
 mod convert;
 mod fmu;
 mod lte;
+mod mesh;
 mod numpy_util;
 mod py_unit;
 mod results;
@@ -95,5 +96,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     classify::register(m)?;
     lte::register(m)?;
+    mesh::register(m)?;
     Ok(())
 }

@@ -36,13 +36,16 @@ from .unit import Unit, Variable, input, local, output, parameter
 from . import classify
 from .classify import ClassifyError
 from . import lte
+from . import mesh
 from . import fmu
 from .fmu import export
 from .lte import LteError
+from .mesh import MeshError
 
 __all__ = [
     "ClassifyError",
     "LteError",
+    "MeshError",
     "MimicError",
     "Result",
     "RunError",
@@ -63,6 +66,7 @@ __all__ = [
     "kinds",
     "local",
     "lte",
+    "mesh",
     "output",
     "parameter",
     "serve",

@@ -272,3 +272,101 @@ class lte:  # submodule mimic._native.lte
     def e3(reference: _npt.NDArray[_np.float64], deformed: _npt.NDArray[_np.float64], *, umbrella: str = "uniform") -> float: ...
     @staticmethod
     def e4(reference: _npt.NDArray[_np.float64], deformed: _npt.NDArray[_np.float64]) -> float: ...
+
+# --- mimic._native.mesh (engine/py/src/mesh.rs) -----------------------------------------
+
+class MeshError(MimicError): ...
+
+class mesh:  # submodule mimic._native.mesh
+    import numpy as _np
+    import numpy.typing as _npt
+
+    MeshError: type[MeshError]
+
+    class Chmm:
+        """A continuous HMM over time and distance mesh (thesis Sec. 3.6)."""
+
+        @staticmethod
+        def train(
+            demos: list[tuple[_npt.NDArray[_np.float64], _npt.NDArray[_np.float64]]],
+            *,
+            states: int = 5,
+            topology: str = "left-right",
+            max_iter: int = 100,
+            tol: float = 1e-6,
+            var_floor_rel: float = 1e-4,
+            var_floor_abs: float = 1e-8,
+        ) -> mesh.Chmm:
+            """Baum-Welch over `(times (T,), meshes (T, m))` pairs; `topology` "left-right" or "ergodic"."""
+        @staticmethod
+        def from_parameters(
+            prior: _npt.NDArray[_np.float64],
+            transition: _npt.NDArray[_np.float64],
+            weight: _npt.NDArray[_np.float64],
+            mu_t: _npt.NDArray[_np.float64],
+            var_t: _npt.NDArray[_np.float64],
+            mu_s: _npt.NDArray[_np.float64],
+            cov_ts: _npt.NDArray[_np.float64],
+            var_s: _npt.NDArray[_np.float64],
+        ) -> mesh.Chmm:
+            """A model from its parameters: (K,), (K, K), (K,), (K,), (K,), (K, m), (K, m), (K, m)."""
+        def log_likelihood(self, times: _npt.NDArray[_np.float64], meshes: _npt.NDArray[_np.float64]) -> float:
+            """Forward-algorithm log-likelihood of one demonstration."""
+        def score(self, demos: list[tuple[_npt.NDArray[_np.float64], _npt.NDArray[_np.float64]]]) -> float:
+            """Sum of `log_likelihood` over the demonstrations."""
+        def log_emission(self, g: int, t: float, d: _npt.NDArray[_np.float64]) -> float: ...
+        def regress(
+            self, t: float | _npt.NDArray[_np.float64], *, variance: str = "calinon"
+        ) -> tuple[_npt.NDArray[_np.float64], _npt.NDArray[_np.float64]]:
+            """GMR: `(d_hat, var)`, (m,) each for a float `t`, (n, m) for an array; `variance` "calinon" or "total"."""
+        def responsibilities(self, t: float | _npt.NDArray[_np.float64]) -> _npt.NDArray[_np.float64]: ...
+        def parameters(self) -> dict[str, _npt.NDArray[_np.float64]]: ...
+        @property
+        def states(self) -> int: ...
+        @property
+        def dim(self) -> int: ...
+        @property
+        def prior(self) -> _npt.NDArray[_np.float64]: ...
+        @property
+        def transition(self) -> _npt.NDArray[_np.float64]: ...
+        @property
+        def weight(self) -> _npt.NDArray[_np.float64]: ...
+        @property
+        def mu_t(self) -> _npt.NDArray[_np.float64]: ...
+        @property
+        def var_t(self) -> _npt.NDArray[_np.float64]: ...
+        @property
+        def mu_s(self) -> _npt.NDArray[_np.float64]: ...
+        @property
+        def cov_ts(self) -> _npt.NDArray[_np.float64]: ...
+        @property
+        def var_s(self) -> _npt.NDArray[_np.float64]: ...
+        @property
+        def history(self) -> _npt.NDArray[_np.float64]: ...
+        @property
+        def iterations(self) -> int: ...
+        @property
+        def converged(self) -> bool: ...
+
+    @staticmethod
+    def weights_from_variance(var: _npt.NDArray[_np.float64], floor: float = 0.0) -> _npt.NDArray[_np.float64]: ...
+    @staticmethod
+    def cost_cf(
+        d_tilde: _npt.NDArray[_np.float64], d_hat: _npt.NDArray[_np.float64], w: _npt.NDArray[_np.float64], *, grad: bool = False
+    ) -> float | tuple[float, _npt.NDArray[_np.float64]]: ...
+    @staticmethod
+    def weighted_residual(
+        d_tilde: _npt.NDArray[_np.float64], d_hat: _npt.NDArray[_np.float64], w: _npt.NDArray[_np.float64]
+    ) -> tuple[_npt.NDArray[_np.float64], _npt.NDArray[_np.float64]]: ...
+    @staticmethod
+    def relative_deviation(d_tilde: _npt.NDArray[_np.float64], d_hat: _npt.NDArray[_np.float64]) -> _npt.NDArray[_np.float64]: ...
+    @staticmethod
+    def select_largest(w: _npt.NDArray[_np.float64], keep: int | float) -> _npt.NDArray[_np.int64]: ...
+    @staticmethod
+    def select_springs(points: _npt.NDArray[_np.float64], w: _npt.NDArray[_np.float64], keep: int | float) -> dict[str, Any]: ...
+    @staticmethod
+    def spring_cost(points: _npt.NDArray[_np.float64], w: _npt.NDArray[_np.float64], kept: list[int]) -> dict[str, Any]: ...
+    @staticmethod
+    def distance_mesh(points: _npt.NDArray[_np.float64]) -> _npt.NDArray[_np.float64]: ...
+    @staticmethod
+    def mesh_pairs(n: int) -> _npt.NDArray[_np.int64]: ...
