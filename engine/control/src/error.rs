@@ -18,12 +18,19 @@ pub enum ControlError {
     /// A parameter outside its domain.
     #[error("invalid parameter: {0}")]
     Parameter(String),
-    /// The distance mesh of a distance-mesh task refused its input.
+    /// The distance mesh of a distance-mesh task refused its input (boxed: the mesh error
+    /// is large, and `ControlError` travels in every `Result` of the crate).
     #[error("distance-mesh task")]
-    Mesh(#[from] mimic_mesh::MeshError),
+    Mesh(#[source] Box<mimic_mesh::MeshError>),
     /// An iteration did not converge.
     #[error("{what} did not converge in {iterations} iterations")]
     NoConvergence { what: &'static str, iterations: usize },
+}
+
+impl From<mimic_mesh::MeshError> for ControlError {
+    fn from(e: mimic_mesh::MeshError) -> Self {
+        ControlError::Mesh(Box::new(e))
+    }
 }
 
 /// `Result` with [`ControlError`].
