@@ -107,7 +107,12 @@ fn state_save_restore_and_serialize_round_trips_are_bit_identical() {
         }
         let e = u.restore_state(9).unwrap_err().to_string();
         assert!(e.contains("no state saved in slot 9"), "{e}");
+        let last = read(&mut u);
         u.terminate().unwrap();
+        // FMI allows the getters after terminate: the final values, unchanged
+        assert_eq!(read(&mut u).map(f64::to_bits), last.map(f64::to_bits), "FMI {version}: get after terminate");
+        let e = u.do_step(Time(0), h).unwrap_err().to_string();
+        assert!(e.contains("terminated"), "FMI {version}: {e}");
     }
 }
 

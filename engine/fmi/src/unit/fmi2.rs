@@ -85,6 +85,10 @@ impl Fmi2Unit {
         super::check_live(self.phase, call)
     }
 
+    fn readable(&self, call: &str) -> UnitResult<()> {
+        super::check_readable(self.phase, call)
+    }
+
     fn apply_starts(&mut self) -> UnitResult<()> {
         let starts = std::mem::take(&mut self.setup.starts);
         let result = starts.iter().try_for_each(|(vr, value)| mimic_cosim::unit::set_value(self, *vr, value));
@@ -157,7 +161,7 @@ impl Unit for Fmi2Unit {
     }
 
     fn get_f64(&mut self, vrs: &[ValueRef], values: &mut [f64]) -> UnitResult<()> {
-        self.live("get_f64")?;
+        self.readable("get_f64")?;
         let map = std::mem::take(&mut self.map);
         let mut sv = std::mem::take(&mut self.scratch.vrs);
         let r = for_runs(&map, VarType::F64, vrs, values.len(), "get_f64", &mut sv, |_, fvrs, range| {
@@ -187,7 +191,7 @@ impl Unit for Fmi2Unit {
     }
 
     fn get_i64(&mut self, vrs: &[ValueRef], values: &mut [i64]) -> UnitResult<()> {
-        self.live("get_i64")?;
+        self.readable("get_i64")?;
         let map = std::mem::take(&mut self.map);
         let mut sv = std::mem::take(&mut self.scratch.vrs);
         let r = for_runs(&map, VarType::I64, vrs, values.len(), "get_i64", &mut sv, |_, fvrs, range| {
@@ -227,7 +231,7 @@ impl Unit for Fmi2Unit {
     }
 
     fn get_bool(&mut self, vrs: &[ValueRef], values: &mut [bool]) -> UnitResult<()> {
-        self.live("get_bool")?;
+        self.readable("get_bool")?;
         let map = std::mem::take(&mut self.map);
         let mut sv = std::mem::take(&mut self.scratch.vrs);
         let r = for_runs(&map, VarType::Bool, vrs, values.len(), "get_bool", &mut sv, |_, fvrs, range| {
@@ -262,7 +266,7 @@ impl Unit for Fmi2Unit {
     }
 
     fn get_str(&mut self, vrs: &[ValueRef], values: &mut [String]) -> UnitResult<()> {
-        self.live("get_str")?;
+        self.readable("get_str")?;
         let map = std::mem::take(&mut self.map);
         let mut sv = std::mem::take(&mut self.scratch.vrs);
         let r = for_runs(&map, VarType::Str, vrs, values.len(), "get_str", &mut sv, |_, fvrs, range| {

@@ -102,6 +102,10 @@ impl Fmi3Unit {
         super::check_live(self.phase, call)
     }
 
+    fn readable(&self, call: &str) -> UnitResult<()> {
+        super::check_readable(self.phase, call)
+    }
+
     fn instantiate(&mut self, early_return: bool) -> UnitResult<()> {
         let name = CString::new(self.setup.instance_name.as_str()).map_err(|_| UnitError::Failed("instance name holds NUL".into()))?;
         let token = CString::new(self.setup.token.as_str()).map_err(|_| UnitError::Failed("instantiation token holds NUL".into()))?;
@@ -207,7 +211,7 @@ impl Unit for Fmi3Unit {
     }
 
     fn get_f64(&mut self, vrs: &[ValueRef], values: &mut [f64]) -> UnitResult<()> {
-        self.live("get_f64")?;
+        self.readable("get_f64")?;
         let map = std::mem::take(&mut self.map);
         let mut sv = std::mem::take(&mut self.scratch.vrs);
         let r = for_runs(&map, VarType::F64, vrs, values.len(), "get_f64", &mut sv, |ty, fvrs, range| {
@@ -251,7 +255,7 @@ impl Unit for Fmi3Unit {
     }
 
     fn get_i64(&mut self, vrs: &[ValueRef], values: &mut [i64]) -> UnitResult<()> {
-        self.live("get_i64")?;
+        self.readable("get_i64")?;
         let map = std::mem::take(&mut self.map);
         let mut sv = std::mem::take(&mut self.scratch.vrs);
         let first = vrs.first().copied();
@@ -316,7 +320,7 @@ impl Unit for Fmi3Unit {
     }
 
     fn get_bool(&mut self, vrs: &[ValueRef], values: &mut [bool]) -> UnitResult<()> {
-        self.live("get_bool")?;
+        self.readable("get_bool")?;
         let map = std::mem::take(&mut self.map);
         let mut sv = std::mem::take(&mut self.scratch.vrs);
         let r = for_runs(&map, VarType::Bool, vrs, values.len(), "get_bool", &mut sv, |_, fvrs, range| {
@@ -346,7 +350,7 @@ impl Unit for Fmi3Unit {
     }
 
     fn get_str(&mut self, vrs: &[ValueRef], values: &mut [String]) -> UnitResult<()> {
-        self.live("get_str")?;
+        self.readable("get_str")?;
         let map = std::mem::take(&mut self.map);
         let mut sv = std::mem::take(&mut self.scratch.vrs);
         let r = for_runs(&map, VarType::Str, vrs, values.len(), "get_str", &mut sv, |_, fvrs, range| {
@@ -394,7 +398,7 @@ impl Unit for Fmi3Unit {
     }
 
     fn get_bytes(&mut self, vrs: &[ValueRef], values: &mut [Vec<u8>]) -> UnitResult<()> {
-        self.live("get_bytes")?;
+        self.readable("get_bytes")?;
         let map = std::mem::take(&mut self.map);
         let mut sv = std::mem::take(&mut self.scratch.vrs);
         let r = for_runs(&map, VarType::Bytes, vrs, values.len(), "get_bytes", &mut sv, |_, fvrs, range| {

@@ -170,6 +170,16 @@ pub(crate) fn check_live(phase: Phase, call: &str) -> UnitResult<()> {
     }
 }
 
+/// Like [`check_live`], and also after `fmi3Terminate` / `fmi2Terminate`: FMI allows the
+/// getters in the Terminated state (FMI 3.0 Sec. 4.2.4, FMI 2.0 Sec. 4.2.4), so a master can
+/// read the final values.
+pub(crate) fn check_readable(phase: Phase, call: &str) -> UnitResult<()> {
+    match phase {
+        Phase::Terminated => Ok(()),
+        p => check_live(p, call),
+    }
+}
+
 /// Checks that an integer from the i64 lane fits the FMU's type.
 #[inline]
 pub fn check_int(name: &str, ty: FmiType, x: i64) -> UnitResult<()> {
