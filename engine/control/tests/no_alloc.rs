@@ -151,3 +151,34 @@ fn humanoid_step_with_collision_support_polygon_and_imitation_does_not_allocate(
     assert!(active > 0, "the collision rows must have been active");
     assert_eq!(n, 0, "{n} allocations in 100 humanoid steps");
 }
+
+#[test]
+fn an_ik_step_with_a_distance_mesh_task_does_not_allocate() {
+    use mimic_kin::BodyId;
+    use mimic_mesh::mesh::{DistanceMesh, Manipulability, MeshPoint};
+    let m = model("hrp4.xml");
+    let mut ws = m.workspace();
+    m.forward(&m.qpos0, &mut ws).unwrap();
+    for reading in [None, Some(Manipulability::Transmission), Some(Manipulability::Ellipsoid { lambda: 1e-3 })] {
+        let points = (1..m.bodies.len()).take(32).map(|b| MeshPoint::Body(BodyId(b))).collect();
+        let mut mesh = DistanceMesh::new(&m, points).unwrap();
+        mesh.update(&m, &ws, &[]).unwrap();
+        let mut reference = vec![0.0; mesh.len()];
+        mesh.distances(&mut reference).unwrap();
+        let weights: Vec<f64> = reference.iter().map(|d| if *d > 0.05 { 1.0 } else { 0.0 }).collect();
+        let reference: Vec<f64> = reference.iter().map(|d| d * 1.01).collect();
+        let task = Task::distance_mesh(mesh, reference, weights, Vec::new(), reading).unwrap();
+        let p = IkParams { joint_limits: false, ..IkParams::default() };
+        let mut ik = Ik::new(&m, vec![vec![task]], p).unwrap();
+        let mut q = m.qpos0.clone();
+        let mut dq = vec![0.0; m.nv];
+        ik.step(&m, &q, &mut dq).unwrap(); // warm-up
+        let before = allocations();
+        for _ in 0..20 {
+            ik.step(&m, &q, &mut dq).unwrap();
+            mimic_control::ik::integrate(&m, &mut q, &dq, 0.1).unwrap();
+        }
+        let n = allocations() - before;
+        assert_eq!(n, 0, "{reading:?}: {n} allocations in 20 steps");
+    }
+}

@@ -82,7 +82,6 @@ pub struct DistanceMesh {
     jac_pos: Vec<Matrix3xX<f64>>,
     jac_rot: Vec<Matrix3xX<f64>>,
     moves: Vec<bool>,
-    rel: Matrix3xX<f64>,
     /// Per-element scratch (distances, manipulability weights) and per-point forces, for
     /// [`DistanceMesh::cost_gradient`].
     scratch_d: Vec<f64>,
@@ -121,7 +120,6 @@ impl DistanceMesh {
             jac_pos: vec![model.jacobian_buffer(); n],
             jac_rot: vec![model.jacobian_buffer(); n],
             moves,
-            rel: model.jacobian_buffer(),
             scratch_d: vec![0.0; n * (n - 1) / 2],
             scratch_w: vec![0.0; n * (n - 1) / 2],
             force: vec![Vector3::zeros(); n],
@@ -251,14 +249,15 @@ impl DistanceMesh {
                         .sum()
                 }
                 Manipulability::Ellipsoid { lambda } => {
-                    // J_{G/F} = J_G − J_F + [x_G − x_F]_× J_{F,ω}
+                    // J_{G/F} = J_G − J_F + [x_G − x_F]_× J_{F,ω}, and A = J Jᵀ + λ² I summed
+                    // column by column (3 x 3, on the stack: no allocation)
+                    let mut a = Matrix3::identity() * (lambda * lambda);
                     for c in 0..self.nv {
                         let w = self.jac_rot[f].column(c);
                         let cross = diff.cross(&Vector3::new(w[0], w[1], w[2]));
-                        let col = self.jac_pos[g].column(c) - self.jac_pos[f].column(c) + cross;
-                        self.rel.set_column(c, &col);
+                        let col: Vector3<f64> = self.jac_pos[g].column(c) - self.jac_pos[f].column(c) + cross;
+                        a += col * col.transpose();
                     }
-                    let a: Matrix3<f64> = &self.rel * self.rel.transpose() + Matrix3::identity() * (lambda * lambda);
                     let q = a.cholesky().map_or(f64::INFINITY, |ch| r.dot(&ch.solve(&r)));
                     if q.is_finite() && q > 0.0 { 1.0 / q } else { 0.0 }
                 }
