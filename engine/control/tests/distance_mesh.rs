@@ -3,26 +3,15 @@
 //! them (strict priority), with and without the manipulability weighting, and refuses bad
 //! input with what is wrong.
 mod common;
-use common::{jdq, model};
+use common::{feet, higher_levels_change, model};
 use mimic_control::ik::{Ik, IkParams, Task, TaskKind, integrate};
-use mimic_kin::{BodyId, Model, Workspace};
+use mimic_kin::{BodyId, Model};
 use mimic_mesh::mesh::{DistanceMesh, Manipulability, MeshPoint};
 
 const XY: [bool; 3] = [true, true, false];
 const GAIN: f64 = 1.0;
 /// Elements shorter than this in the demonstration carry weight 0 (module doc).
 const MIN_D: f64 = 0.05;
-
-/// Both soles held where they are (position and orientation).
-fn feet(m: &Model, ws: &Workspace) -> Vec<Task> {
-    ["l_sole", "r_sole"]
-        .iter()
-        .flat_map(|n| {
-            let s = m.site_id(n).unwrap();
-            [Task::position(s, *ws.site_position(s)), Task::orientation(s, ws.site_rotation(s))]
-        })
-        .collect()
-}
 
 /// The first 32 bodies after the world: n = 32 points, 496 elements, as the thesis' mesh.
 fn mesh_points(m: &Model) -> Vec<MeshPoint> {
@@ -81,11 +70,7 @@ fn follow(manipulability: Option<Manipulability>) -> (f64, f64, f64, f64) {
         reference.copy_from_slice(&r);
         ik.step(&m, &q, &mut dq).unwrap();
         solo.step(&m, &q, &mut dq_solo).unwrap();
-        for l in 0..3 {
-            let j = ik.level_system(l).0;
-            let change = jdq(j, &dq).iter().zip(jdq(j, &dq_solo)).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
-            worst_prio = worst_prio.max(change);
-        }
+        worst_prio = worst_prio.max(higher_levels_change(&ik, 3, &dq, &dq_solo));
         integrate(&m, &mut q, &dq, 1.0).unwrap();
         let mut dqn = vec![0.0; m.nv];
         solo.step(&m, &q_none, &mut dqn).unwrap();

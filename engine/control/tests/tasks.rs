@@ -2,7 +2,7 @@
 //! humanoid: their Jacobians against central differences, the balance result, the imitation
 //! following a demonstration below the other tasks without disturbing them, bad input.
 mod common;
-use common::{jdq, model};
+use common::{feet, higher_levels_change, jdq, model};
 use mimic_control::ControlError;
 use mimic_control::ik::{Ik, IkParams, Task, TaskKind, integrate};
 use mimic_control::support::{convex_hull_ccw, edge_distance};
@@ -58,16 +58,6 @@ fn com_margin(m: &Model, ws: &Workspace, corners: &[SiteId]) -> f64 {
     }
     let _ = m;
     best
-}
-
-fn feet(m: &Model, ws: &Workspace) -> Vec<Task> {
-    let site = |n: &str| m.site_id(n).unwrap();
-    let mut t = Vec::new();
-    for f in ["l_sole", "r_sole"] {
-        t.push(Task::position(site(f), *ws.site_position(site(f))));
-        t.push(Task::orientation(site(f), ws.site_rotation(site(f))));
-    }
-    t
 }
 
 #[test]
@@ -202,17 +192,6 @@ fn com_stays_in_the_support_polygon_while_the_hands_pull_forward() {
     assert!(act > 0 && f1 < 1e-6);
     // the balance costs reach: the hands end farther from the (unreachable) targets
     assert!(h1 > h0);
-}
-
-/// The largest change of any of the first `levels` task velocities `J_l dq` between the
-/// step `dq` (with the lower levels) and `dq_solo` (without them): 0 under strict priority.
-fn higher_levels_change(ik: &Ik, levels: usize, dq: &[f64], dq_solo: &[f64]) -> f64 {
-    (0..levels)
-        .map(|l| {
-            let j = ik.level_system(l).0;
-            jdq(j, dq).iter().zip(jdq(j, dq_solo)).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max)
-        })
-        .fold(0.0, f64::max)
 }
 
 #[test]
