@@ -17,7 +17,7 @@ use crate::{EXIT_INVALID, EXIT_RUN_FAILED, MasterFlags, overrides, registry, rep
 use mimic_cosim::checkpoint::{self, Checkpoint, RunOrigin};
 use mimic_cosim::observe::progress::Progress;
 use mimic_cosim::time::nanos_from_text;
-use mimic_cosim::{Master, Time, system};
+use mimic_cosim::{Master, Time, error_chain, system};
 use mimic_transport::Role;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -112,17 +112,6 @@ fn plan(args: &mut RunArgs) -> Result<(RunOrigin, Option<Checkpoint>), String> {
     let fingerprint = fingerprint(&system, &args.set, &flags).unwrap_or_default();
     let system_file = std::fs::canonicalize(&system).unwrap_or(system);
     Ok((RunOrigin { system_file, overrides: args.set.clone(), flags, every_ns, no_report: args.no_report, fingerprint }, None))
-}
-
-fn error_chain(e: &dyn std::error::Error) -> String {
-    let mut s = e.to_string();
-    let mut src = e.source();
-    while let Some(cause) = src {
-        s.push_str(": ");
-        s.push_str(&cause.to_string());
-        src = cause.source();
-    }
-    s
 }
 
 /// `mimic run` (see the module doc).

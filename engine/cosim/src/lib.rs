@@ -83,3 +83,15 @@ pub use time::{Duration, Time};
 pub use unit::{InitConfig, MAX_STATE_SLOTS, Status, StepOutcome, Unit, UnitError, UnitResult, check_slot};
 pub use value::{Value, ValueRef, VarType};
 pub use variable::{Causality, Initial, Variability, Variable};
+
+/// An error and its causes in one line, `error: cause: cause …`, for messages to users.
+pub fn error_chain(e: &dyn std::error::Error) -> String {
+    let mut text = e.to_string();
+    let mut source = e.source();
+    while let Some(s) = source {
+        text.push_str(": ");
+        text.push_str(&s.to_string());
+        source = s.source();
+    }
+    text
+}

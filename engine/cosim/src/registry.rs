@@ -62,16 +62,11 @@ impl FactoryError {
 
     /// The message with its causes, `context: cause: cause ...`.
     pub fn chain(&self) -> String {
-        let mut text = self.to_string();
-        let mut source = std::error::Error::source(self);
-        if matches!(self, FactoryError::Param(_)) {
-            source = None;
+        match self {
+            // transparent: its message already is the parameter error's
+            FactoryError::Param(_) => self.to_string(),
+            _ => crate::error_chain(self),
         }
-        while let Some(s) = source {
-            text += &format!(": {s}");
-            source = s.source();
-        }
-        text
     }
 }
 

@@ -65,13 +65,7 @@ impl SavedState {
 }
 
 fn steer_err(call: &str, e: SteerError) -> PyErr {
-    let mut text = e.to_string();
-    let mut source = std::error::Error::source(&e);
-    while let Some(s) = source {
-        text += &format!(": {s}");
-        source = s.source();
-    }
-    SimulationError::new_err(format!("{call}: {text}"))
+    SimulationError::new_err(format!("{call}: {}", mimic_cosim::error_chain(&e)))
 }
 
 /// Seconds (or text such as "5s") as integer nanoseconds.
