@@ -15,5 +15,6 @@
 //! registers no unit kinds: the `pool_table`, `pool_referee` and `pool_strategist` kinds of
 //! `scenarios/pool_duel.toml` are generic and stay in `engine/units`.
 
+pub mod decision_change;
 pub mod depth_study;
 pub mod study;
