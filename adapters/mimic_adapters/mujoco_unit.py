@@ -31,6 +31,21 @@ Parameters (all optional except `model`):
   anything) -> output ``contacts`` (k,), 1.0 while in contact, else 0.0.
 * ``mocap``: mocap body names -> inputs ``<body>.mocap_pos`` (3,) and ``<body>.mocap_quat``
   (4,, normalised on set).
+* ``qpos = true``: output ``qpos`` (nq,), the model's whole generalized position (free
+  joints included), and, if the model has mocap bodies, ``mocap_pos`` (nmocap * 3,) and
+  ``mocap_quat`` (nmocap * 4,) of all of them: record these (a coarse ``every`` suffices)
+  and a report re-renders the run from them (`mimic_sims.render`, scenarios/reports/_render.py).
+* ``grasps``: a list of ``[equality, site1, site2, within]``: a weld equality of the model
+  (declared ``active="false"``) that closes only when the two sites are within ``within`` m
+  of each other -> input ``<equality>.request`` (1,: > 0.5 asks to close, <= 0.5 opens),
+  outputs ``<equality>.active`` (1,: 1.0 while welded) and ``<equality>.distance`` (1,, m,
+  |site1 - site2|). Checked before every physics step: a requested weld closes at the first
+  step the sites are within reach, holding the bodies' relative pose of that instant (no
+  jump); an unrequested one opens at once. A weld never closes from farther away.
+* ``distances``: a list of ``[a, b]`` pairs, each a body (all its colliding geoms) or a geom ->
+  outputs ``distances`` (k,, m), the smallest signed distance between a geom of ``a`` and one
+  of ``b`` (``mj_geomDistance``; negative = penetration; capped at ``distance_max``, default
+  0.5 m), and ``distance_contacts`` (k,), the number of active contacts between them.
 * ``render``: ``"frames/"`` (PNG files; a name without a suffix or ending in "/") or
   ``"out.mp4"`` (needs imageio), with ``render_every`` (communication steps, default 1),
   ``render_width`` / ``render_height`` (default 320 x 240) and ``render_camera``. Rendering is
@@ -135,7 +150,10 @@ class MujocoUnit(mimic.Unit):
                  contacts: Sequence[Sequence[str]] = (), mocap: Sequence[str] = (),
                  orientation: str = "quat", render: Any = None, render_every: int = 1,
                  render_width: int = 320, render_height: int = 240,
-                 render_camera: str | int | None = None, base_dir: str | None = None):
+                 render_camera: str | int | None = None, base_dir: str | None = None,
+                 grasps: Sequence[Sequence[Any]] = (),
+                 qpos: bool = False, distances: Sequence[Sequence[str]] = (),
+                 distance_max: float = 0.5):
         if substeps is not None and (isinstance(substeps, bool) or int(substeps) != substeps or substeps < 1):
             raise MujocoUnitError(f"substeps must be a positive integer, got {substeps!r}")
         if orientation not in _ORIENTATIONS:
@@ -194,6 +212,25 @@ class MujocoUnit(mimic.Unit):
                 raise MujocoUnitError(f"body {n!r} is not a mocap body (mocap bodies: {', '.join(valid) or 'none'})")
             self._mocap.append(int(m.body_mocapid[b]))
         self.orientation = orientation
+        self._grasps = []
+        for g in grasps:
+            if isinstance(g, str) or len(g) != 4:
+                raise MujocoUnitError(f"grasps: each entry is [equality, site1, site2, within], got {g!r}")
+            (e,) = ids("equality", J.mjOBJ_EQUALITY, m.neq, [g[0]])
+            if int(m.eq_type[e]) != int(mujoco.mjtEq.mjEQ_WELD) or int(m.eq_objtype[e]) != int(J.mjOBJ_BODY):
+                raise MujocoUnitError(f"grasps: equality {g[0]!r} is not a weld between two bodies")
+            s1, s2 = ids("site", J.mjOBJ_SITE, m.nsite, [g[1], g[2]])
+            within = float(g[3])
+            if not within > 0.0:
+                raise MujocoUnitError(f"grasps: {g[0]!r}: within must be > 0 m, got {g[3]!r}")
+            self._grasps.append({"name": str(g[0]), "eq": e, "sites": (s1, s2), "within": within, "request": 0.0})
+        if not isinstance(qpos, bool):
+            raise MujocoUnitError(f"qpos must be true or false, got {qpos!r}")
+        self.qpos = qpos
+        self._distances = [self._distance_pair(pair) for pair in distances]
+        if not float(distance_max) > 0.0:
+            raise MujocoUnitError(f"distance_max must be > 0 m, got {distance_max!r}")
+        self._distance_max = float(distance_max)
 
         if hold:
             self.sim.hold()
@@ -241,6 +278,24 @@ class MujocoUnit(mimic.Unit):
             add("com", "output", (3,), lambda: d.subtree_com[0], unit="m", desc="centre of mass of the whole model")
         if self._pairs:
             add("contacts", "output", (len(self._pairs),), self._contacts, desc="1.0 per listed geom pair in contact, else 0.0")
+        if self.qpos:
+            add("qpos", "output", (m.nq,), lambda: d.qpos, desc="generalized positions of the whole model (for re-rendering)")
+            if m.nmocap:
+                add("mocap_pos", "output", (3 * m.nmocap,), lambda: d.mocap_pos.reshape(-1), unit="m", desc="positions of all mocap bodies")
+                add("mocap_quat", "output", (4 * m.nmocap,), lambda: d.mocap_quat.reshape(-1), desc="orientations of all mocap bodies (w x y z)")
+        for g in self._grasps:
+            n, e, (s1, s2) = _var(g["name"]), g["eq"], g["sites"]
+            add(f"{n}.request", "input", (1,), lambda g=g: np.array([g["request"]]),
+                lambda v, g=g: g.__setitem__("request", float(self._vector(f"{g['name']}.request", v, 1)[0])),
+                desc=f"> 0.5: close weld {g['name']} once its sites are within {g['within']:g} m; <= 0.5: open it")
+            add(f"{n}.active", "output", (1,), lambda e=e: np.array([float(d.eq_active[e])]), desc=f"1.0 while weld {g['name']} holds")
+            add(f"{n}.distance", "output", (1,), lambda s1=s1, s2=s2: np.array([np.linalg.norm(d.site_xpos[s1] - d.site_xpos[s2])]),
+                unit="m", desc=f"distance between the sites of weld {g['name']}")
+        if self._distances:
+            add("distances", "output", (len(self._distances),), self._pair_distances, unit="m",
+                desc="smallest signed distance per listed pair (" + ", ".join(f"{a}-{b}" for a, b, _, _ in self._distances) + ")")
+            add("distance_contacts", "output", (len(self._distances),), self._pair_contacts,
+                desc="number of active contacts per listed pair")
         for n, i in zip(self.mocap_names, self._mocap):
             add(f"{_var(n)}.mocap_pos", "input", (3,), lambda i=i: d.mocap_pos[i], lambda v, i=i, n=n: self._set_mocap(i, n, v, pos=True), unit="m")
             add(f"{_var(n)}.mocap_quat", "input", (4,), lambda i=i: d.mocap_quat[i], lambda v, i=i, n=n: self._set_mocap(i, n, v, pos=False))
@@ -309,6 +364,40 @@ class MujocoUnit(mimic.Unit):
             out[k] = 1.0 if np.any(hit) else 0.0
         return out
 
+    def _distance_pair(self, pair: Sequence[str]) -> tuple[str, str, np.ndarray, np.ndarray]:
+        """`[a, b]` (body or geom names) -> (a, b, geom ids of a, geom ids of b)."""
+        m, J = self.m, mujoco.mjtObj
+        if isinstance(pair, str) or len(pair) != 2:
+            raise MujocoUnitError(f"distances: each entry is [a, b] (bodies or geoms), got {pair!r}")
+        out = []
+        for n in pair:
+            g = mujoco.mj_name2id(m, J.mjOBJ_GEOM, str(n))
+            if g >= 0:
+                out.append(np.array([g]))
+                continue
+            b = mujoco.mj_name2id(m, J.mjOBJ_BODY, str(n))
+            if b < 0:
+                raise MujocoUnitError(f"{self.path.name}: distances: {n!r} is neither a body nor a geom")
+            geoms = [i for i in range(m.ngeom) if m.geom_bodyid[i] == b and (m.geom_contype[i] or m.geom_conaffinity[i])]
+            if not geoms:
+                raise MujocoUnitError(f"{self.path.name}: distances: body {n!r} has no colliding geom")
+            out.append(np.array(geoms))
+        return str(pair[0]), str(pair[1]), out[0], out[1]
+
+    def _pair_distances(self) -> np.ndarray:
+        out = np.empty(len(self._distances))
+        for k, (_, _, ga, gb) in enumerate(self._distances):
+            out[k] = min(mujoco.mj_geomDistance(self.m, self.d, int(a), int(b), self._distance_max, None) for a in ga for b in gb)
+        return out
+
+    def _pair_contacts(self) -> np.ndarray:
+        n = self.d.ncon
+        g1, g2 = self.d.contact.geom1[:n], self.d.contact.geom2[:n]
+        out = np.zeros(len(self._distances))
+        for k, (_, _, ga, gb) in enumerate(self._distances):
+            out[k] = float(np.sum((np.isin(g1, ga) & np.isin(g2, gb)) | (np.isin(g1, gb) & np.isin(g2, ga))))
+        return out
+
     # ----- stepping ----------------------------------------------------------------------
     def _substeps_for(self, dt: float) -> int:
         ts = self.timestep
@@ -330,9 +419,41 @@ class MujocoUnit(mimic.Unit):
         self.sim.substeps = n
         return n
 
+    def _update_grasps(self) -> None:
+        """Closes each requested weld whose sites are within reach (at the bodies' present
+        relative pose: `eq_data` relpos / relquat = body2 in body1's frame) and opens each
+        unrequested one."""
+        m, d = self.m, self.d
+        for g in self._grasps:
+            e = g["eq"]
+            if g["request"] <= 0.5:
+                d.eq_active[e] = 0
+                continue
+            if d.eq_active[e]:
+                continue
+            s1, s2 = g["sites"]
+            if np.linalg.norm(d.site_xpos[s1] - d.site_xpos[s2]) > g["within"]:
+                continue
+            b1, b2 = int(m.eq_obj1id[e]), int(m.eq_obj2id[e])
+            q1inv = np.empty(4)
+            mujoco.mju_negQuat(q1inv, d.xquat[b1])
+            relpos = np.empty(3)
+            mujoco.mju_rotVecQuat(relpos, d.xpos[b2] - d.xpos[b1], q1inv)
+            relquat = np.empty(4)
+            mujoco.mju_mulQuat(relquat, q1inv, d.xquat[b2])
+            m.eq_data[e, 0:3] = 0.0
+            m.eq_data[e, 3:6] = relpos
+            m.eq_data[e, 6:10] = relquat
+            d.eq_active[e] = 1
+
     def do_step(self, t: float, dt: float) -> None:
         n = self._substeps_for(dt)
-        mujoco.mj_step(self.m, self.d, nstep=n)
+        if self._grasps:
+            for _ in range(n):
+                self._update_grasps()
+                mujoco.mj_step(self.m, self.d)
+        else:
+            mujoco.mj_step(self.m, self.d, nstep=n)
         mujoco.mj_forward(self.m, self.d)
         self._steps += 1
         if self._render_cfg is not None and self.render_skipped is None and self._steps % self._render_cfg["every"] == 0:
@@ -343,10 +464,15 @@ class MujocoUnit(mimic.Unit):
     def save_state(self) -> Any:
         # The solver's warm start is not part of mjSTATE_INTEGRATION; without it a restored
         # run differs from the original in the last bits (checkpoints must be bit-exact).
-        return (self.sim.get_state(), self.d.qacc_warmstart.copy(), self.substeps, self._steps)
+        grasps = ([g["request"] for g in self._grasps], self.m.eq_data.copy()) if self._grasps else None
+        return (self.sim.get_state(), self.d.qacc_warmstart.copy(), self.substeps, self._steps, grasps)
 
     def restore_state(self, state: Any) -> None:
-        s, warmstart, self.substeps, self._steps = state
+        s, warmstart, self.substeps, self._steps, grasps = state
+        if grasps is not None:
+            for g, r in zip(self._grasps, grasps[0]):
+                g["request"] = r
+            self.m.eq_data[:] = grasps[1]
         if self.substeps is not None:
             self.sim.substeps = self.substeps
         self.sim.set_state(s)

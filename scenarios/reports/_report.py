@@ -121,6 +121,10 @@ class Report:
         self._parts.append(f"![{caption}]({name})\n\n*{caption}*\n")
         return path
 
+    def image(self, name: str, caption: str) -> None:
+        """Links an image file already written as `DIR/name` (e.g. a contact sheet)."""
+        self._parts.append(f"![{caption}]({name})\n\n*{caption}*\n")
+
     def _table(self) -> str:
         lines = ["| metric | value | unit | thesis | note |", "|---|---|---|---|---|"]
         for k, m in self.metrics.items():

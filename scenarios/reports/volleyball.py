@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from _render import Strip, qpos_columns, render_sheet
 from _report import Report, load_csv, parse_args, system_toml, unit_parameters
 
 X_NET, NET_TOP, PUCK_R, Y_LAND = -0.4, 0.20, 0.032, 0.0
@@ -118,6 +119,7 @@ def main() -> None:
     ]))
 
     figures(rep, table, plan, rows, us, args)
+    frames(rep, rows, args)
     rep.write(headline=["throws", "return_rate", "return_rate_reachable", "no_hits", "replan_p99_us", "replan_max_us"])
 
 
@@ -225,6 +227,31 @@ def figures(rep: Report, table: dict, plan: dict, rows: list, us: np.ndarray, ar
         ax.set_ylabel("count")
         ax.legend(fontsize=8)
         rep.figure(fig, "replan_times.png", "Distribution of the replanning time per (re)plan")
+
+
+#: top view of the whole table (x to the right, y up the slope)
+TOP_VIEW = {"lookat": [-0.4, 0.35, 0.0], "distance": 1.45, "elevation": -90.0, "azimuth": 90.0}
+
+
+def frames(rep: Report, rows: list, args) -> None:
+    """Fig. 2.20 from the recorded MuJoCo state (`frames.csv`: `table.qpos` every 20 ms): 12
+    frames 0.13 s apart from the launch of the first returned throw, and an MP4 of the first
+    two throws."""
+    try:
+        rec = load_csv(args.out / "frames.csv")
+        qpos = qpos_columns(rec, "table.qpos")
+    except (OSError, ValueError, KeyError) as e:
+        rep.section("Rendered frames", f"Rendering skipped: {e}")
+        return
+    model = unit_parameters(system_toml(args.system), "table").get("model", "airhockey")
+    shown = next((r for r in rows if r["returned"]), rows[0] if rows else None)
+    if shown is None:
+        return
+    t0 = shown["t0"]
+    render_sheet(rep, Strip(model, rec["time"], qpos, label=f"throw {shown['id']}"), name="frames.png",
+                 every=0.13, start=t0, stop=t0 + 11.5 * 0.13, columns=4, width=400, height=240, camera=TOP_VIEW,
+                 caption=f"Throw {shown['id']} in MuJoCo, every 0.13 s from its launch (cf. Fig. 2.20)",
+                 video="volleyball.mp4", video_start=0.0, video_stop=min(float(rec["time"][-1]), 3.4), video_fps=25)
 
 
 if __name__ == "__main__":
