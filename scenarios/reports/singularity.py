@@ -117,6 +117,15 @@ def main() -> None:
         "WDLS has by far the largest end-effector velocity when leaving it; ILQR ~5 s, LQR ~100 ms, WDLS "
         "~50 ms for the scenario. Table 3.2: w0 = 0.05, w1 = 1, wq = 1, wr = 1, w_eps < 1e-307 (we use 1e-12).",
     )
+    # the three kinematic arms re-rendered in MuJoCo at their recorded joint angles (issue 20)
+    from _render import Strip, render_sheet
+
+    top = {"lookat": [0.1, 0.0, 0.0], "distance": 1.9, "elevation": -90.0, "azimuth": 90.0}
+    arms = [Strip("planar3", t, np.column_stack([rec[f"arm_{name}.q[{i}]"] for i in range(3)]), label=label)
+            for name, label in METHODS]
+    render_sheet(rep, arms, name="arms.png", count=7, width=200, height=200, camera=top,
+                 caption="The three arms (rows: WDLS, LQR-IK, ILQR) rendered at their recorded joint angles, top view",
+                 video="arms.mp4", video_fps=20)
     rep.write(headline=["wdls_leave_time", "lqr_leave_time", "ilqr_leave_time", "wdls_leave_ee_speed", "lqr_leave_ee_speed", "ilqr_over_lqr_time"])
 
 
