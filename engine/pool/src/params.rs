@@ -153,6 +153,164 @@ impl ThesisParams {
     }
 }
 
+/// Ball radius of pooltool's default ball (`pooltool.objects.ball.params.BallParams.R`, the
+/// same 57.15 mm ball as [`crate::TableGeometry::default`]), m: the matched spin-decay radius
+/// and cushion height are derived from it.
+const POOLTOOL_R: f64 = 0.028575;
+
+impl ThesisParams {
+    /// The coefficients that make [`crate::ThesisPhysics`] follow pooltool's (pooltool-billiards
+    /// 0.6.0) default ball physics, for validating the event engine against it (the thesis'
+    /// calibrated [`ThesisParams::default`] stays the default everywhere else). Use it with
+    /// [`ContactModels::pooltool`] (or [`crate::ThesisPhysics::pooltool_matched`], which takes
+    /// both). Each value and its pooltool source (`pooltool.objects.ball.params.BallParams`
+    /// defaults; motion laws in `pooltool.physics.evolve`):
+    ///
+    /// * `g` = 9.81 m/s^2 (`BallParams.g`).
+    /// * rolling: a constant `u_r` = 0.01 (`BallParams.u_r`). pooltool's rolling law
+    ///   (`physics.evolve._evolve_roll_state`) decelerates the centre by `u_r g`, the thesis'
+    ///   rolling law with `lambda_ra = u_r`, `lambda_rr = 0`; both branches equal, the branch
+    ///   threshold (1000 m/s) is never reached.
+    /// * sliding: a constant `u_s` = 0.2 (`BallParams.u_s`). pooltool's sliding law
+    ///   (`physics.evolve._evolve_slide_state`, slide time `2 |u| / (7 u_s g)` in
+    ///   `ptmath.get_slide_time`) is the thesis' with `lambda_sa = u_s`, `lambda_sr = 0`: the
+    ///   friction force `u_s m g` against the slip, whose direction is constant.
+    /// * `rho` = 3/2 r_B^2 u_sp' / u_s = 2.7216 mm: pooltool decays omega_z at
+    ///   `5 u_sp g / (2 r_B)` with `u_sp = u_sp' r_B`, `u_sp'` = `BallParams.u_sp_proportionality`
+    ///   = 10 * 2/5 / 9 (`physics.evolve._evolve_perpendicular_spin_component`), 10.9 rad/s^2;
+    ///   (C.1) gives `5 g rho lambda_sa / (3 r_B^2)` with `lambda_sa = u_s`. Equal for this rho.
+    /// * `e_bb` = 0.95 (`BallParams.e_b`). `lambda_bb` = 0.05 (`BallParams.u_b`) is used only by
+    ///   [`BallBallFriction::Thesis`]; pooltool's default friction is
+    ///   [`BallBallFriction::Alciatore`] (in [`ContactModels::pooltool`]).
+    /// * The cushion planes `e_bc`, `delta_v` keep the thesis' values: pooltool's cushion is
+    ///   [`CushionModel::Han2005`] (in [`ContactModels::pooltool`]), they are unused there.
+    /// * `cushion_fit_speed`, `max_cue_speed`: the thesis' guards (pooltool has none).
+    pub fn pooltool_matched() -> Self {
+        let (u_s, u_r, u_sp_prop) = (0.2, 0.01, 10.0 * 2.0 / 5.0 / 9.0);
+        let constant = |mu: f64| PiecewiseFriction { threshold: 1e3, c_low: mu, k_low: 0.0, c_high: mu, k_high: 0.0 };
+        Self {
+            g: 9.81,
+            rolling: constant(u_r),
+            sliding: constant(u_s),
+            rho: 1.5 * POOLTOOL_R * POOLTOOL_R * u_sp_prop / u_s,
+            e_bb: 0.95,
+            lambda_bb: 0.05,
+            ..Self::default()
+        }
+    }
+}
+
+/// The ball-cushion (and ball-jaw) collision law of [`crate::ThesisPhysics`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum CushionModel {
+    /// The thesis' model (App. C "Ball-Cushion Collision"): the regression planes
+    /// [`ThesisParams::e_bc`] and [`ThesisParams::delta_v`], rolling right after the contact.
+    ThesisPlanes,
+    /// Han (2005), "Dynamics in carom and three cushion billiards" (J. Mech. Sci. Technol. 19),
+    /// eqs. 14-23, as pooltool uses it (`pooltool.physics.resolve.ball_cushion.han_2005`, its
+    /// fastest physical cushion model): one impulse at the contact point on the cushion nose,
+    /// which lies `height` above the cloth, at `theta = asin(height / r_B - 1)` above the
+    /// ball's equator; the normal impulse gives the relative normal speed the restitution
+    /// `restitution`, the tangential one is Coulomb friction `friction` against the slip of the
+    /// contact point, capped at the impulse that stops the slip. The ball keeps the spin the
+    /// impulse leaves (usually sliding afterwards); the vertical part of the impulse changes
+    /// only the spin (the cloth holds the ball down).
+    Han2005 {
+        /// Height of the cushion nose above the cloth, m (must lie in (r_B, 2 r_B)).
+        height: f64,
+        /// Coefficient of restitution e_c.
+        restitution: f64,
+        /// Coefficient of friction f_c between ball and cushion.
+        friction: f64,
+    },
+}
+
+/// The tangential (friction) impulse of a ball-ball collision of [`crate::ThesisPhysics`].
+/// Both cap it at `m |v_Dt| / 7`, the impulse that stops the contact points' relative slip.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum BallBallFriction {
+    /// The thesis (App. C "Ball-Ball Collision"): `|p_t| = lambda_bb |p_n|` with the normal
+    /// impulse `|p_n| = (1 + e_bb)/2 m |v_Dn|`.
+    Thesis,
+    /// pooltool's `FrictionalInelastic` ball-ball model with `AlciatoreBallBallFriction`
+    /// (`pooltool.physics.resolve.ball_ball.frictional_inelastic`, `...ball_ball.friction`):
+    /// the tangential velocity change of each ball is `mu e_bb |v_Dn|` (pooltool scales the
+    /// friction with the normal *separation* speed, not with the normal impulse: a factor
+    /// `2 e_bb / (1 + e_bb)` = 0.974 below the thesis' form), with Alciatore's fit (TP A-14)
+    /// `mu = a + b exp(-c |v_Dt|)` of the relative tangential speed of the contact points
+    /// (`b = 0` gives a constant `mu = a`, pooltool's `AverageBallBallFriction`).
+    Alciatore {
+        /// Constant term.
+        a: f64,
+        /// Amplitude of the exponential term.
+        b: f64,
+        /// Decay rate of the exponential term, s/m.
+        c: f64,
+    },
+}
+
+/// The contact laws [`crate::ThesisPhysics`] uses; `Default` is the thesis' (App. C).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactModels {
+    /// Ball-cushion and ball-jaw collisions.
+    pub cushion: CushionModel,
+    /// Friction of ball-ball collisions.
+    pub ball_ball: BallBallFriction,
+}
+
+impl Default for ContactModels {
+    fn default() -> Self {
+        Self { cushion: CushionModel::ThesisPlanes, ball_ball: BallBallFriction::Thesis }
+    }
+}
+
+impl ContactModels {
+    /// pooltool 0.6.0's contact laws, as near as they can be matched (see
+    /// [`ThesisParams::pooltool_matched`] for the rest):
+    ///
+    /// * ball-ball: `FrictionalInelastic` with `AlciatoreBallBallFriction(a = 0.009951,
+    ///   b = 0.108, c = 1.088)`, pooltool's default (`pooltool.physics.resolve.resolver.
+    ///   default_resolver`); restitution `e_b` = 0.95 is [`ThesisParams::e_bb`].
+    /// * cushions and jaws: [`CushionModel::Han2005`] with `e_c` = 0.85 and `f_c` = 0.2
+    ///   (`BallParams.e_c`, `BallParams.f_c`) and the nose at 0.64 ball diameters,
+    ///   36.58 mm (`pooltool.objects.table.specs.PocketTableSpecs.cushion_height`).
+    ///   pooltool's *default* cushion is `StrongeCompliant` (a compliant contact with a
+    ///   stick-slip history through the impact, `omega_ratio` 1.8), which this engine does
+    ///   not implement; Han 2005 is pooltool's fastest physical cushion model
+    ///   (`pooltool.physics.resolve.ball_cushion.han_2005`).
+    pub fn pooltool() -> Self {
+        Self {
+            cushion: CushionModel::Han2005 { height: 0.64 * 2.0 * POOLTOOL_R, restitution: 0.85, friction: 0.2 },
+            ball_ball: BallBallFriction::Alciatore { a: 9.951e-3, b: 0.108, c: 1.088 },
+        }
+    }
+
+    /// Checks that every coefficient is finite and in its physical range for balls of
+    /// radius `r` (m).
+    pub fn validate(&self, r: f64) -> Result<()> {
+        let bad = |name: &'static str, value: f64| Err(PoolError::InvalidParameter { name, value });
+        if let CushionModel::Han2005 { height, restitution, friction } = self.cushion {
+            if !(height.is_finite() && height > r && height < 2.0 * r) {
+                return bad("cushion.height", height);
+            }
+            if !(0.0..=1.0).contains(&restitution) {
+                return bad("cushion.restitution", restitution);
+            }
+            if !(friction.is_finite() && friction >= 0.0) {
+                return bad("cushion.friction", friction);
+            }
+        }
+        if let BallBallFriction::Alciatore { a, b, c } = self.ball_ball {
+            for (name, v) in [("ball_ball.a", a), ("ball_ball.b", b), ("ball_ball.c", c)] {
+                if !(v.is_finite() && v >= 0.0) {
+                    return bad(name, v);
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

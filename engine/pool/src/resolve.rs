@@ -3,7 +3,7 @@
 //!
 //! `Theta = 2/5 m r_B^2` is the ball's moment of inertia about its centre.
 
-use crate::params::ThesisParams;
+use crate::params::{BallBallFriction, CushionModel, ThesisParams};
 use crate::table::{Ball, BallMotion, Stroke};
 
 fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
@@ -83,7 +83,11 @@ pub(crate) enum Contact {
 /// it Coulomb friction would reverse the slip and add energy); the vertical part of `p_t`
 /// changes only the spins (the cloth holds the balls on the table). Below [`RESTING_SPEED`]
 /// the restitution is 0 (see there).
-pub(crate) fn ball_ball(b1: &mut Ball, b2: &mut Ball, p: &ThesisParams, m: f64, r: f64) -> Contact {
+///
+/// With [`BallBallFriction::Alciatore`] (pooltool's law) the friction impulse is instead
+/// `m mu e |v_Dn|` (zero in a resting contact, as its separation speed is), `mu = a + b
+/// exp(-c |v_Dt|)`, with the same cap.
+pub(crate) fn ball_ball(b1: &mut Ball, b2: &mut Ball, p: &ThesisParams, friction: &BallBallFriction, m: f64, r: f64) -> Contact {
     let theta = 0.4 * m * r * r;
     let d = [b2.pos[0] - b1.pos[0], b2.pos[1] - b1.pos[1]];
     let len = d[0].hypot(d[1]);
@@ -102,7 +106,11 @@ pub(crate) fn ball_ball(b1: &mut Ball, b2: &mut Ball, p: &ThesisParams, m: f64, 
     let vt = [vd[0] - vn * n[0], vd[1] - vn * n[1], vd[2]];
     let vt_len = dot3(vt, vt).sqrt();
     let pt = if vt_len > 1e-12 {
-        let mag = (pn_mag.abs() * p.lambda_bb).min(m * vt_len / 7.0);
+        let slide = match *friction {
+            BallBallFriction::Thesis => pn_mag.abs() * p.lambda_bb,
+            BallBallFriction::Alciatore { a, b, c } => m * (a + b * (-c * vt_len).exp()) * e * vn.abs(),
+        };
+        let mag = slide.min(m * vt_len / 7.0);
         [mag * vt[0] / vt_len, mag * vt[1] / vt_len, mag * vt[2] / vt_len]
     } else {
         [0.0; 3]
@@ -175,6 +183,63 @@ pub(crate) fn cushion(b: &mut Ball, n: [f64; 2], p: &ThesisParams, m: f64, r: f6
     b.spin = [-b.vel[1] / r, b.vel[0] / r, b.spin[2]];
     b.motion = BallMotion::Rolling;
     delta
+}
+
+/// A rail contact (cushion nose or jaw point) with the inward unit normal `n`, by the law
+/// `model` (a ball that is not approaching is left as it is).
+pub(crate) fn rail(b: &mut Ball, n: [f64; 2], p: &ThesisParams, model: &CushionModel, m: f64, r: f64) {
+    match *model {
+        CushionModel::ThesisPlanes => {
+            cushion(b, n, p, m, r);
+        }
+        CushionModel::Han2005 { height, restitution, friction } => han2005(b, n, height, restitution, friction, r),
+    }
+}
+
+/// Ball-cushion collision of Han (2005), eqs. 14-23 ([`CushionModel::Han2005`]), `n` the
+/// unit normal from the cushion into the table.
+///
+/// Frame of the contact: `x` = `-n` (into the cushion), `z` up, `y = z x x`. The cushion
+/// nose touches the ball at `theta = asin(h / r_B - 1)` above its equator. With the ball's
+/// velocity `v` (`v_x > 0`: approaching) and spin `w`, the contact point slips at (eq. 14)
+///
+/// `s_x = v_x sin(theta) + r_B w_y`, `s_y = -v_y + r_B (w_x sin(theta) - w_z cos(theta))`
+///
+/// (`v_z = 0` on the cloth) and approaches at `c = v_x cos(theta)`. The normal impulse that
+/// gives the restitution is `P_n = (1 + e) m c` (eqs. 16-17, `1/m` the effective inverse
+/// mass along the normal); the friction impulse is `mu P_n` along the slip or, if
+/// `|s| / (7/(2m)) <= mu P_n`, the one that stops it, `s / (7/(2m))` (eqs. 18-20). Back in the
+/// cushion frame (eqs. 21-22) and applied to the ball (eq. 23: centre in the plane only, the
+/// vertical impulse acting on the spin through the moment arm `r_B`).
+pub(crate) fn han2005(b: &mut Ball, n: [f64; 2], h: f64, e: f64, mu: f64, r: f64) {
+    // x axis into the cushion, y = z cross x.
+    let ex = [-n[0], -n[1]];
+    let ey = [-ex[1], ex[0]];
+    let vx = b.vel[0] * ex[0] + b.vel[1] * ex[1];
+    if vx <= 0.0 {
+        return;
+    }
+    let vy = b.vel[0] * ey[0] + b.vel[1] * ey[1];
+    let wx = b.spin[0] * ex[0] + b.spin[1] * ex[1];
+    let wy = b.spin[0] * ey[0] + b.spin[1] * ey[1];
+    let wz = b.spin[2];
+    let (st, ct) = (h / r - 1.0).asin().sin_cos();
+    let sx = vx * st + r * wy;
+    let sy = -vy - r * wz * ct + r * wx * st;
+    // Impulses per unit mass (m cancels): normal P_n / m, friction (P_x, P_y) / m.
+    let pn = (1.0 + e) * vx * ct;
+    let slip = sx.hypot(sy);
+    let (px, py) = if slip / 3.5 <= mu * pn { (sx / 3.5, sy / 3.5) } else { (mu * pn * sx / slip, mu * pn * sy / slip) };
+    // Into the cushion frame (X into the cushion, Z up).
+    let big_x = -px * st - pn * ct;
+    let big_y = py;
+    let big_z = px * ct - pn * st;
+    let k = 2.5 / r; // r_B / (Theta / m)
+    let (vx, vy) = (vx + big_x, vy + big_y);
+    let (wx, wy, wz) = (wx - k * big_y * st, wy + k * (big_x * st - big_z * ct), wz + k * big_y * ct);
+    b.vel = [vx * ex[0] + vy * ey[0], vx * ex[1] + vy * ey[1]];
+    b.spin = [wx * ex[0] + wy * ey[0], wx * ex[1] + wy * ey[1], wz];
+    b.motion = BallMotion::Sliding;
 }
 
 /// Kinetic energy of a ball (translation + rotation), J.

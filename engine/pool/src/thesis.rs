@@ -10,7 +10,7 @@
 //! onto the outcome's event list.
 
 use crate::motion::Segment;
-use crate::params::ThesisParams;
+use crate::params::{ContactModels, ThesisParams};
 use crate::rails::Rails;
 use crate::resolve::{self, CONTACT_GAP, Contact};
 use crate::search::{Hit, first_contact};
@@ -29,6 +29,7 @@ pub const DEFAULT_MAX_EVENTS: usize = 20_000;
 pub struct ThesisPhysics {
     geometry: TableGeometry,
     params: ThesisParams,
+    models: ContactModels,
     rails: Rails,
     max_events: usize,
 }
@@ -86,7 +87,29 @@ impl ThesisPhysics {
         if geometry.width <= 4.0 * geometry.ball_radius || geometry.length <= geometry.width {
             return Err(PoolError::InvalidParameter { name: "width", value: geometry.width });
         }
-        Ok(Self { rails: Rails::new(&geometry), geometry, params, max_events: DEFAULT_MAX_EVENTS })
+        Ok(Self { rails: Rails::new(&geometry), geometry, params, models: ContactModels::default(), max_events: DEFAULT_MAX_EVENTS })
+    }
+
+    /// The same simulator with other contact laws (checked against the ball radius).
+    pub fn with_contact_models(mut self, models: ContactModels) -> Result<Self> {
+        models.validate(self.geometry.ball_radius)?;
+        self.models = models;
+        Ok(self)
+    }
+
+    /// The event engine with pooltool's ball physics instead of the thesis' calibration, for
+    /// validating it against pooltool (`benches/peers/pool_vs_pooltool.py`,
+    /// docs/pool-physics.md "Validated against pooltool"): a 9-ft table,
+    /// [`ThesisParams::pooltool_matched`] and [`ContactModels::pooltool`].
+    pub fn pooltool_matched() -> Self {
+        Self::new(TableGeometry::default(), ThesisParams::pooltool_matched())
+            .and_then(|s| s.with_contact_models(ContactModels::pooltool()))
+            .expect("the matched parameters are valid")
+    }
+
+    /// The contact laws in use.
+    pub fn contact_models(&self) -> &ContactModels {
+        &self.models
     }
 
     /// The same simulator with another event budget.
@@ -375,7 +398,7 @@ impl<'a> Shot<'a> {
                     match self.rail[k].kind {
                         RailHit::Recheck => {}
                         RailHit::Cushion(ci) => {
-                            resolve::cushion(&mut b, self.sim.rails.cushions[ci].n, &p, m, r);
+                            resolve::rail(&mut b, self.sim.rails.cushions[ci].n, &p, &self.sim.models.cushion, m, r);
                             self.events.push(ShotEvent::Cushion { t, ball: k as u8 });
                             self.restart(k, b);
                         }
@@ -383,7 +406,7 @@ impl<'a> Shot<'a> {
                             let q = self.sim.rails.jaws[ji];
                             let d = [b.pos[0] - q[0], b.pos[1] - q[1]];
                             let len = d[0].hypot(d[1]);
-                            resolve::cushion(&mut b, [d[0] / len, d[1] / len], &p, m, r);
+                            resolve::rail(&mut b, [d[0] / len, d[1] / len], &p, &self.sim.models.cushion, m, r);
                             self.events.push(ShotEvent::Cushion { t, ball: k as u8 });
                             self.restart(k, b);
                         }
@@ -401,7 +424,7 @@ impl<'a> Shot<'a> {
                     if self.pair[i][j].kind {
                         let mut bi = self.segs[i].state(t, r);
                         let mut bj = self.segs[j].state(t, r);
-                        let contact = resolve::ball_ball(&mut bi, &mut bj, &p, m, r);
+                        let contact = resolve::ball_ball(&mut bi, &mut bj, &p, &self.sim.models.ball_ball, m, r);
                         if contact != Contact::Separating {
                             self.events.push(ShotEvent::BallBall { t, a: i as u8, b: j as u8 });
                         }
