@@ -39,6 +39,8 @@ Parameters shared by both:
   "elevation": deg}`` (missing keys keep the default camera's values).
 * ``width``, ``height``: pixels (at most the model's offscreen buffer,
   ``<visual><global offwidth/offheight>``, 640 x 480 by default).
+* ``shadows``: shadows and reflections (off by default: with software GL they cost about
+  4x, 134 against 33 ms for a 200 x 240 HRP-4 frame here).
 
 MP4s are written with imageio + imageio-ffmpeg (pinned in requirements.txt; its wheel ships
 an ffmpeg binary); without them :func:`write_mp4` returns None and :func:`encoder_problem`
@@ -143,10 +145,11 @@ class FrameRenderer:
         camera: None, a camera name or id, or a free-camera dict (module doc).
         qpos_adr: the qpos addresses of the values passed to :meth:`frame` (None: all of qpos).
         keyframe: the ``<key>`` whose qpos fills the addresses not in ``qpos_adr``.
+        shadows: shadows and reflections (module doc).
     """
 
     def __init__(self, model: Any, width: int = 320, height: int = 240, camera: Any = None,
-                 qpos_adr: Sequence[int] | None = None, keyframe: str | None = None):
+                 qpos_adr: Sequence[int] | None = None, keyframe: str | None = None, shadows: bool = False):
         gl = os.environ.get("MUJOCO_GL", "").lower().strip()
         if gl not in HEADLESS:
             raise RenderError(f"no headless GL backend in this process (MUJOCO_GL={gl or 'unset'}; "
@@ -166,6 +169,8 @@ class FrameRenderer:
             self._renderer = mujoco.Renderer(m, int(height), int(width))
         except Exception as e:  # noqa: BLE001 - any GL failure: say which backend and why
             raise RenderError(f"MUJOCO_GL={gl}: cannot create a GL context: {type(e).__name__}: {e}") from e
+        for flag in (mujoco.mjtRndFlag.mjRND_SHADOW, mujoco.mjtRndFlag.mjRND_REFLECTION):
+            self._renderer.scene.flags[flag] = bool(shadows)
 
     def frame(self, qpos: Any = None, mocap_pos: Any = None, mocap_quat: Any = None) -> np.ndarray:
         """The image (height, width, 3) uint8 of the model at this state."""
@@ -214,7 +219,7 @@ def _rows(name: str, a: Any, n: int | None) -> np.ndarray | None:
 def render_states(model: str | os.PathLike, qpos: Any, *, width: int = 320, height: int = 240,
                   camera: Any = None, qpos_adr: Sequence[int] | None = None,
                   keyframe: str | None = None, mocap_pos: Any = None, mocap_quat: Any = None,
-                  backend: str | None = None, timeout: float = 600.0) -> np.ndarray:
+                  backend: str | None = None, timeout: float = 600.0, shadows: bool = False) -> np.ndarray:
     """Renders ``model`` at each row of ``qpos`` in a child process: (n, height, width, 3) uint8.
 
     ``backend``: "egl" or "osmesa"; None uses ``MUJOCO_GL`` if it names one, else tries
@@ -234,7 +239,8 @@ def render_states(model: str | os.PathLike, qpos: Any, *, width: int = 320, heig
     _check(mdl, width, height, qpos_adr, keyframe, q, mp, mq)
     _camera(mdl, camera)
     cfg = {"model": str(model), "width": int(width), "height": int(height), "camera": camera,
-           "qpos_adr": None if qpos_adr is None else [int(i) for i in qpos_adr], "keyframe": keyframe}
+           "qpos_adr": None if qpos_adr is None else [int(i) for i in qpos_adr], "keyframe": keyframe,
+           "shadows": bool(shadows)}
     errors = []
     with tempfile.TemporaryDirectory(prefix="mimic_render_") as tmp:
         job, out = pathlib.Path(tmp) / "job.npz", pathlib.Path(tmp) / "out.npz"
@@ -310,7 +316,8 @@ def _main(argv: list[str]) -> int:
         mp = f["mocap_pos"] if "mocap_pos" in f else None
         mq = f["mocap_quat"] if "mocap_quat" in f else None
     try:
-        with FrameRenderer(cfg["model"], cfg["width"], cfg["height"], cfg["camera"], cfg["qpos_adr"], cfg["keyframe"]) as r:
+        with FrameRenderer(cfg["model"], cfg["width"], cfg["height"], cfg["camera"], cfg["qpos_adr"], cfg["keyframe"],
+                           cfg["shadows"]) as r:
             frames = np.stack([r.frame(q[i], None if mp is None else mp[i], None if mq is None else mq[i])
                                for i in range(q.shape[0])])
     except Exception as e:  # noqa: BLE001 - the parent reports the last line

@@ -32,7 +32,7 @@ each, e.g. three arms side by side) at the recorded samples nearest to them, til
 into one PNG with the time on every tile (``DIR/name``, linked from report.md with its
 caption) and, if ``video`` is given and an encoder is found (imageio-ffmpeg), writes
 ``DIR/video`` at ``video_fps`` in real time (strips side by side, at most
-``max_video_frames`` frames). A kinematic model without a MuJoCo unit works the same way:
+``max_video_frames`` frames; ``shadows`` as in `mimic_sims.render`). A kinematic model without a MuJoCo unit works the same way:
 pass its recorded joint angles with ``qpos_adr`` (the singularity report does).
 
 It never loses the report: when rendering is impossible (no EGL or OSMesa, no GL context, a
@@ -179,7 +179,7 @@ def render_sheet(rep, strips: Strip | Sequence[Strip], *, name: str = "frames.pn
                  stop: float | None = None, columns: int | None = None, width: int = 320, height: int = 240,
                  camera: Any = None, video: str | None = None, video_fps: float = 20.0,
                  video_start: float | None = None, video_stop: float | None = None,
-                 max_video_frames: int = 600) -> Path | None:
+                 max_video_frames: int = 600, shadows: bool = False) -> Path | None:
     """Renders ``strips`` and links the contact sheet ``DIR/name`` from the report (module
     doc); returns its path, or None when rendering was skipped (the report says why)."""
     from mimic_sims.render import RenderError, encoder_problem, render_states, write_mp4
@@ -193,7 +193,7 @@ def render_sheet(rep, strips: Strip | Sequence[Strip], *, name: str = "frames.pn
 
     def render(s: Strip, idx: np.ndarray) -> np.ndarray:
         return render_states(s.model, width=width, height=height, camera=s.camera if s.camera is not None else camera,
-                             qpos_adr=s.qpos_adr, keyframe=s.keyframe, **s.rows(idx))
+                             qpos_adr=s.qpos_adr, keyframe=s.keyframe, shadows=shadows, **s.rows(idx))
 
     try:
         tiles, times = [], []

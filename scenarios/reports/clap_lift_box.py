@@ -59,6 +59,29 @@ def pair_metrics(rec: dict, scene: str, posture: str, method: str) -> dict:
     return out
 
 
+def frames(rep: Report, args) -> None:
+    """The six robots re-rendered from their recorded MuJoCo state (`frames.csv`, issue 20)."""
+    from _render import Strip, qpos_columns, render_sheet
+    from _report import system_toml, unit_parameters
+
+    try:
+        fr = load_csv(args.out / "frames.csv")
+        system = system_toml(args.system)
+        strips = []
+        for scene, posture, method in PAIRS:
+            unit = f"robot_{scene}_{posture}_{method}"
+            model = Path(unit_parameters(system, unit)["model"])
+            model = model if model.is_absolute() else (Path(__file__).resolve().parents[1] / model).resolve()
+            strips.append(Strip(model, fr["time"], qpos_columns(fr, f"{unit}.qpos"), label=f"{scene} {posture} {method}"))
+    except (OSError, ValueError, KeyError) as e:
+        rep.section("Rendered frames", f"Rendering skipped: {e}")
+        return
+    front = {"lookat": [0.1, 0.0, 0.75], "distance": 2.6, "azimuth": 160.0, "elevation": -12.0}
+    render_sheet(rep, strips, name="frames.png", count=6, width=200, height=240, camera=front,
+                 caption="The six robots in MuJoCo (rows) at six times, rendered from the recorded state",
+                 video="clap_lift_box.mp4", video_fps=10)
+
+
 def main() -> None:
     args = parse_args()
     rec = load_csv(args.out / "clap_lift_box.csv")
@@ -108,6 +131,7 @@ def main() -> None:
         extra = (f"{v['hands_to_thighs']:.3f} / {v['clap_gap']:.3f}" if scene == "clap" else f"grip {v['grip_error']:.3f}, box lift {v['box_lift']:.3f}")
         rows.append(f"| {scene} {posture} {method} | {v['c_cf']:.3f} | {v['joint_error']:.2f} | {v['lean']:+.3f} | {extra} |")
     rep.section("Measured in MuJoCo", "\n".join(rows))
+    frames(rep, args)
     rep.write(headline=[f"{k}_c_cf_ratio" for k in ("clap_stand", "clap_sit", "box_stand")])
 
 
