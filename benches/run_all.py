@@ -107,7 +107,7 @@ README_ROWS = [
     "remote_step_vs_tcp", "ik_vs_mink", "ik_vs_mink_collision", "rrt_vs_ompl_10k",
     "lte_exact_vs_solveh_banded_n100000", "lte_exact_vs_splu_augmented_n100000",
     "lte_weighted_vs_solveh_banded_n100000", "lte_weighted_vs_splu_augmented_n100000",
-    "pool_event_fastest", "pool_event_matched",
+    "pool_event_fastest", "pool_event_fastest_pooltool_physics", "pool_event_matched",
 ]
 
 

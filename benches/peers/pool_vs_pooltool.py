@@ -18,7 +18,7 @@ pooltool configurations (issue #21):
             StrongeCompliant / ImpulseFrictionalInelastic / Han 2005 / Unrealistic): Han 2005
             and Unrealistic (perfect reflection, not physical) were fastest, ~30 % under the
             default per event; a ball-ball model other than the default did not help.
-  matched   physics matched to ThesisPhysics where pooltool has the parameter: m = 0.17 kg,
+  matched   pooltool set to the thesis' values where it has the parameter: m = 0.17 kg,
             sliding u_s = 0.25 and rolling u_r = 0.0071 (the thesis' speed-dependent laws at
             1 m/s), ball-ball e_b = 0.95 and a constant u_b = 0.05 (AverageBallBallFriction),
             ImpulseFrictionalInelastic cushions with e_c = 0.9 (the thesis' normal restitution
@@ -29,6 +29,23 @@ pooltool configurations (issue #21):
             after a head-on rebound (final speed (5 e_c - 2)/7 of the incoming one: no e_c <= 1
             gives 0.63); its pockets are mouth lines (pooltool: circles behind jaws); its spin
             decay uses rho = 2.7 mm (chosen to equal pooltool's default).
+
+ThesisPhysics runs twice per shot: with the thesis' calibration (rows pool_shot_<config>,
+pool_event_<config>: different physics, agreement reported only) and with pooltool's physics,
+`ThesisPhysics::pooltool_matched()` (`--params pooltool` of the example; rows
+pool_shot_<config>_pooltool_physics, pool_event_<config>_pooltool_physics for the default and
+fastest configurations): constant u_s = 0.2 and u_r = 0.01, pooltool's spin decay, e_b = 0.95
+with its FrictionalInelastic ball-ball law and Alciatore friction, Han 2005 cushions with
+e_c = 0.85, f_c = 0.2 (engine/pool/src/params.rs cites each source). For these the positions
+are compared along the whole trajectory: every SAMPLE_DT, pooltool's positions evolved from its
+event history by its own motion laws against ThesisPhysics' sampled ones, per phase (sliding
+and rolling before the first ball-ball contact, by pooltool's cue-ball state; ball-ball up to
+the first cushion contact of either; cushion, the CUSHION_WINDOW after it), and checked: the
+largest difference up to the first cushion contact over the single, cut and cushion shots
+<= TOL_POSITION (1 cm) and the same pocketed balls on >= TOL_CUT_POCKETS (95 %) of the cut
+shots, against both configurations (the cushion model matters only after the first cushion:
+Han 2005 is the fastest's, the default's is StrongeCompliant, which ThesisPhysics lacks).
+Breaks and the cushion phase are reported, not checked.
 
 Per event: time per shot / number of collision events (ball-ball, ball-cushion incl. jaws,
 pocket) of that simulator, over the shots with at least one in both; transitions (sliding to
@@ -42,8 +59,9 @@ omega_ours = -(omega_y, omega_x, omega_z)_pooltool.
 Run through `scripts/bench-pool-peers.sh` (sets up .venv-pool-peers and builds the Rust
 example). Writes every number to --out (default configuration in its `summary`/`rows`, as
 scripts/plots/pool_physics_peers.py reads it; all three under `configs`) and the harness rows
-(benches/harness.py) to --json; --quick runs 8 shots once and asserts only that every shot ran
-in both simulators with finite final positions on the table.
+(benches/harness.py) to --json; --quick runs the 50 single, cut and cushion shots and one break
+once each (about 8 s) and asserts the same: every shot ran in both simulators with finite final
+positions on the table, and the matched-physics agreement thresholds (never a time).
 """
 
 from __future__ import annotations
