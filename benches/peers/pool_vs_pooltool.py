@@ -579,9 +579,8 @@ def emit_rows(run, c, suffix, d, shots, version, errors, finite_on_table):
         worst, cut = agreement(summary)
         passed = ran and worst is not None and worst <= TOL_POSITION and cut is not None and cut >= TOL_CUT_POCKETS
         acc = harness.accuracy(
-            f"ThesisPhysics with pooltool's physics: largest position difference up to the first cushion contact "
-            f"(single, cut, cushion shots) [m]; cut shots with the same pocketed balls {cut * 100:.0f} % (>= {TOL_CUT_POCKETS * 100:.0f} %); "
-            f"final positions median {a['diff_median_m']:.3g} m",
+            f"same physics: max |p_pooltool - p_mimic| to the first cushion, single/cut/cushion shots [m]; "
+            f"cut shots pocketing the same balls {cut * 100:.0f} % (>= {TOL_CUT_POCKETS * 100:.0f} %); final positions median {a['diff_median_m']:.3g} m",
             passed=passed, mimic_error=worst, tolerance=TOL_POSITION,
             reference=f"pooltool ({c}), sampled every {SAMPLE_DT} s from its event history with its motion laws",
         )
