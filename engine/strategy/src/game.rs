@@ -147,7 +147,7 @@ impl<'a, S: ShotSimulator + ?Sized> Match<'a, S> {
                 game.table.balls[0] = mimic_pool::Ball::at_rest(plan.cue);
             }
         }
-        let reachable = !mode.enforced() || self.reach.is_some_and(|m| m.reachable(plan.cue, plan.stroke.psi));
+        let reachable = !mode.enforced() || self.reach.is_some_and(|m| m.feasible(plan.cue, plan.stroke.psi, plan.stroke.impulse));
         if !reachable || plan.value == f64::NEG_INFINITY {
             let verdict = game.apply_unreachable()?;
             debug_assert_eq!(verdict.foul, Some(Foul::Unreachable));
@@ -164,7 +164,7 @@ impl<'a, S: ShotSimulator + ?Sized> Match<'a, S> {
         }
         let sk = self.players[player].skill();
         let mut executed = plan.stroke;
-        executed.psi += sk.sigma_theta * standard_sample(rng);
+        executed.psi += plan.sigma_theta.unwrap_or(sk.sigma_theta) * standard_sample(rng);
         executed.impulse = (executed.impulse + sk.sigma_p * standard_sample(rng)).max(0.02);
         let out = self.sim.simulate(&game.table, &executed)?;
         let verdict = game.apply(&g, &out)?;

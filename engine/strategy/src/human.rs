@@ -3,15 +3,17 @@
 //! likelihood estimate of gamma_h from recorded choices.
 //!
 //! Choice rule (our reading of "planning depth 1" with discount gamma_h): among the direct
-//! pots, the human scores each as `P_o(kappa_i) (r_i + gamma_h V_i)`, where `V_i` is the best
+//! pots, the human scores each as `P_o(kappa_i) (1 + gamma_h V_i)`, where `V_i` is the best
 //! P_o the human sees for the next stroke after the pot (found by simulating the nominal
 //! stroke once), and takes the highest score. gamma_h = 0 is the novice "easiest stroke".
+//! Success: the pot is executed with the angular noise that makes it drop with P_o(kappa)
+//! ([`equivalent_sigma_theta`]).
 
 use mimic_pool::{ShotSimulator, Stroke, TableGeometry};
 
-use crate::candidates::direct_candidates;
+use crate::candidates::{Candidate, direct_candidates};
 use crate::error::{Result, StrategyError, check_range};
-use crate::rules::Game;
+use crate::rules::{Game, Verdict};
 use crate::search::{Plan, PlanKind, free_spot, leaf};
 use crate::skill::Skill;
 
@@ -105,9 +107,29 @@ pub fn fit_gamma(records: &[ChoiceRecord], beta: f64) -> Result<f64> {
     Ok(0.5 * (a + b))
 }
 
-/// The modelled human opponent.
+/// The angular noise that makes a stroke with allowed deviation `aad` (4.3) drop with
+/// probability `p`, by the approximation of (4.5): `2 Phi(AAD / sigma) - 1 = p`, i.e.
+/// `sigma = AAD / Phi^{-1}((1 + p) / 2)` (`p` capped to [1e-6, 0.999]).
+///
+/// This is how the human model's objective difficulty P_o(kappa) (Sec. 4.6) becomes a
+/// stroke: the simulated human executes its chosen pot with this sigma_theta, so the pot
+/// drops with probability P_o(kappa) (under the geometric AAD), and the robot's human model
+/// weights the human's stroke outcomes with the same noise.
+pub fn equivalent_sigma_theta(aad: f64, p: f64) -> f64 {
+    let p = p.clamp(1e-6, 0.999);
+    aad / crate::normal::quantile(0.5 * (1.0 + p))
+}
+
+/// The modelled human (Sec. 4.6): subjective difficulty kappa (kappa_5 of Table 4.2) for its
+/// preference, objective difficulty P_o(kappa) for its success, discount gamma_h
+/// (`skill.gamma`) for planning ahead. The study's simulated human *is* this model, and the
+/// robot's human model ([`crate::search::OpponentModel::Human`]) predicts it with the same
+/// code ([`HumanPlayer::choose`]).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct HumanPlayer {
+    /// sigma_p (impulse noise), gamma = gamma_h; sigma_theta is the angular noise of the
+    /// human's safeties only (its pots are executed with [`equivalent_sigma_theta`] of
+    /// P_o(kappa)).
     pub skill: Skill,
     /// Pots whose follow-up the human looks at (by kappa).
     pub lookahead: usize,
@@ -117,33 +139,108 @@ pub struct HumanPlayer {
 
 impl Default for HumanPlayer {
     fn default() -> Self {
-        Self { skill: Skill::HUMAN, lookahead: 4, w: 8.0 }
+        Self { skill: Skill::HUMAN, lookahead: 3, w: 8.0 }
     }
 }
 
+/// The human model's choice of a pot in a state.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HumanChoice {
+    /// The chosen pot.
+    pub candidate: Candidate,
+    /// Its nominal stroke: ghost-ball aim, the human impulse rule.
+    pub stroke: Stroke,
+    /// P_o(kappa) of the chosen pot.
+    pub p_o: f64,
+    /// The angular noise of its execution ([`equivalent_sigma_theta`]).
+    pub sigma_theta: f64,
+    /// The options weighed and the one chosen (for gamma_h fits).
+    pub record: ChoiceRecord,
+    /// The simulated nominal outcome of the chosen stroke (state after, verdict), if the
+    /// simulator took it.
+    pub nominal: Option<(Game, Verdict)>,
+    /// Simulator calls spent.
+    pub shots: usize,
+}
+
 impl HumanPlayer {
+    /// The human's cue-ball placement on ball in hand (where its kappa-best pot is, else a
+    /// free spot); returns the state to shoot from and whether it placed.
+    pub fn place(&self, g: &TableGeometry, game: &Game) -> Result<(Game, bool)> {
+        let mut state = *game;
+        if game.ball_in_hand || !game.table.balls[0].on_table() {
+            let spot = leaf(game, g, self.skill.sigma_theta, self.w, None, |c| c.kappa)
+                .map(|c| c.shot.cue)
+                .unwrap_or_else(|| free_spot(game, g, None));
+            state.ball_in_hand = true;
+            state.place_cue_ball(g, spot)?;
+            return Ok((state, true));
+        }
+        Ok((state, false))
+    }
+
+    /// The human model's choice rule (our reading of "planning depth 1" with discount
+    /// gamma_h): among its `lookahead` direct pots of largest kappa it scores each as
+    /// `P_o(kappa_i) (1 + gamma_h V_i)`, `V_i` the best P_o it sees for the next stroke
+    /// after simulating the nominal stroke once, and takes the highest score. `None` when it
+    /// has no direct pot.
+    pub fn choose<S: ShotSimulator + ?Sized>(&self, sim: &S, state: &Game) -> Result<Option<HumanChoice>> {
+        let g: TableGeometry = *sim.geometry();
+        let cue = state.table.balls[0].pos;
+        let mut cands = Vec::new();
+        direct_candidates(state, &g, cue, self.skill.sigma_theta, self.w, None, &mut cands);
+        if cands.is_empty() {
+            return Ok(None);
+        }
+        cands.sort_by(|a, b| b.kappa.total_cmp(&a.kappa));
+        cands.truncate(self.lookahead.max(1));
+        let mut options = Vec::with_capacity(cands.len());
+        let mut outcomes = Vec::with_capacity(cands.len());
+        for c in &cands {
+            let p = human_impulse(c);
+            // Simulated even for gamma_h = 0: the record then still holds V for a later fit.
+            let mut v_next = 0.0;
+            let mut nominal = None;
+            if let Ok(out) = sim.simulate(&state.table, &Stroke::centre(p, c.shot.theta_m)) {
+                let mut after = *state;
+                let v = after.apply(&g, &out)?;
+                if v.continues && after.winner.is_none() {
+                    v_next = leaf(&after, &g, self.skill.sigma_theta, self.w, None, |c| c.kappa).map_or(0.0, |n| n.p_objective());
+                }
+                nominal = Some((after, v));
+            }
+            options.push(ChoiceOption { p_o: c.p_objective(), v_next });
+            outcomes.push(nominal);
+        }
+        let (k, _) = options
+            .iter()
+            .enumerate()
+            .max_by(|a, b| choice_score(a.1, self.skill.gamma).total_cmp(&choice_score(b.1, self.skill.gamma)))
+            .expect("non-empty");
+        let c = cands[k];
+        let p_o = c.p_objective();
+        Ok(Some(HumanChoice {
+            candidate: c,
+            stroke: Stroke::centre(human_impulse(&c), c.shot.theta_m),
+            p_o,
+            sigma_theta: equivalent_sigma_theta(c.shot.aad, p_o),
+            nominal: outcomes[k],
+            shots: options.len(),
+            record: ChoiceRecord { options, chosen: k },
+        }))
+    }
+
     /// The stroke this human picks in `game`, and the options it weighed (for gamma_h fits).
+    /// The plan carries the execution noise of the pot (`Plan::sigma_theta`).
     pub fn decide<S: ShotSimulator + ?Sized>(&self, sim: &S, game: &Game) -> Result<(Plan, Option<ChoiceRecord>)> {
         if let Some((winner, _)) = game.winner {
             return Err(StrategyError::GameOver { winner });
         }
         let g: TableGeometry = *sim.geometry();
-        let mut state = *game;
-        let mut placed = false;
-        if game.ball_in_hand {
-            let spot = leaf(game, &g, self.skill.sigma_theta, self.w, None, |c| c.kappa)
-                .map(|c| c.shot.cue)
-                .unwrap_or_else(|| free_spot(game, &g, None));
-            state.place_cue_ball(&g, spot)?;
-            placed = true;
-        }
+        let (state, placed) = self.place(&g, game)?;
         state.check_playable()?;
         let cue = state.table.balls[0].pos;
-        let mut cands = Vec::new();
-        direct_candidates(&state, &g, cue, self.skill.sigma_theta, self.w, None, &mut cands);
-        cands.sort_by(|a, b| b.kappa.total_cmp(&a.kappa));
-        cands.truncate(self.lookahead.max(1));
-        if cands.is_empty() {
+        let Some(ch) = self.choose(sim, &state)? else {
             let mut plan = crate::search::Planner::new(
                 sim,
                 crate::search::SearchConfig {
@@ -156,41 +253,22 @@ impl HumanPlayer {
                 },
                 None,
             )?
-            .plan(&state)?;
+            .safety(&state, cue)?;
             plan.placed = placed;
             plan.value = 0.0;
             return Ok((plan, None));
-        }
-        let mut options = Vec::with_capacity(cands.len());
-        for c in &cands {
-            let p = human_impulse(c);
-            // Simulated even for gamma_h = 0: the record then still holds V for a later fit.
-            let mut v_next = 0.0;
-            if let Ok(out) = sim.simulate(&state.table, &Stroke::centre(p, c.shot.theta_m)) {
-                let mut after = state;
-                let v = after.apply(&g, &out)?;
-                if v.continues {
-                    v_next = leaf(&after, &g, self.skill.sigma_theta, self.w, None, |c| c.kappa).map_or(0.0, |n| n.p_objective());
-                }
-            }
-            options.push(ChoiceOption { p_o: c.p_objective(), v_next });
-        }
-        let (k, _) = options
-            .iter()
-            .enumerate()
-            .max_by(|a, b| choice_score(a.1, self.skill.gamma).total_cmp(&choice_score(b.1, self.skill.gamma)))
-            .expect("non-empty");
-        let c = cands[k];
+        };
         let plan = Plan {
-            kind: PlanKind::Pot { target: c.shot.target, pocket: c.shot.pocket },
-            stroke: Stroke::centre(human_impulse(&c), c.shot.theta_m),
+            kind: PlanKind::Pot { target: ch.candidate.shot.target, pocket: ch.candidate.shot.pocket },
+            stroke: ch.stroke,
             cue,
             placed,
             repositioned: false,
-            value: choice_score(&options[k], self.skill.gamma),
-            shots: options.len(),
+            value: choice_score(&ch.record.options[ch.record.chosen], self.skill.gamma),
+            shots: ch.shots,
+            sigma_theta: Some(ch.sigma_theta),
         };
-        Ok((plan, Some(ChoiceRecord { options, chosen: k })))
+        Ok((plan, Some(ch.record)))
     }
 }
 

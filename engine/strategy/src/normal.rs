@@ -35,6 +35,35 @@ pub fn interval_probability(lo: f64, hi: f64, mu: f64, sigma: f64) -> f64 {
     (phi((hi - mu) / sigma) - phi((lo - mu) / sigma)).max(0.0)
 }
 
+/// Standard normal quantile `Phi^{-1}(p)` for `p` in (0, 1) (bisection on [`phi`] to 1e-12;
+/// clamped to +-10 at the ends).
+pub fn quantile(p: f64) -> f64 {
+    if p <= 0.0 {
+        return -10.0;
+    }
+    if p >= 1.0 {
+        return 10.0;
+    }
+    let (mut lo, mut hi) = (-10.0, 10.0);
+    while hi - lo > 1e-12 {
+        let mid = 0.5 * (lo + hi);
+        if phi(mid) < p { lo = mid } else { hi = mid }
+    }
+    0.5 * (lo + hi)
+}
+
+/// Mean of the upper tail of `N(0, sigma^2)` beyond `a`: `E[x | x > a] = sigma phi(a/sigma) /
+/// (1 - Phi(a/sigma))` (the miss nodes of the planner's opponent quadrature).
+pub fn upper_tail_mean(a: f64, sigma: f64) -> f64 {
+    if sigma <= 0.0 {
+        return a;
+    }
+    let z = a / sigma;
+    let tail = (1.0 - phi(z)).max(1e-300);
+    let pdf = (-0.5 * z * z).exp() / (2.0 * std::f64::consts::PI).sqrt();
+    (sigma * pdf / tail).max(a)
+}
+
 /// Normal density `N(x; mu, sigma^2)`.
 pub fn density(x: f64, mu: f64, sigma: f64) -> f64 {
     let z = (x - mu) / sigma;
@@ -58,6 +87,18 @@ mod tests {
         for (x, p) in [(0.0, 0.5), (1.0, 0.841_344_746), (1.96, 0.975_002_105), (-2.5, 0.006_209_665)] {
             assert!((phi(x) - p).abs() < 2e-7, "phi({x}) = {} vs {p}", phi(x));
         }
+    }
+
+    #[test]
+    fn quantile_inverts_phi_and_the_tail_mean_is_the_mills_ratio() {
+        for p in [0.025, 0.5, 0.841_344_746, 0.975] {
+            assert!((phi(quantile(p)) - p).abs() < 1e-9, "{p}");
+        }
+        assert!((quantile(0.975) - 1.959_964).abs() < 1e-5);
+        // E[x | x > 0] = sigma sqrt(2 / pi).
+        assert!((upper_tail_mean(0.0, 2.0) - 2.0 * (2.0 / std::f64::consts::PI).sqrt()).abs() < 1e-6);
+        // Far tail: about a + sigma^2 / a.
+        assert!((upper_tail_mean(5.0, 1.0) - 5.186).abs() < 1e-2);
     }
 
     #[test]

@@ -17,8 +17,20 @@ pub struct Skill {
 impl Skill {
     /// The robot of Table 4.5: sigma_p 0.03 N s, sigma_theta 0.012 rad, gamma 1.
     pub const ROBOT: Skill = Skill { sigma_p: 0.03, sigma_theta: 0.012, gamma: 1.0 };
-    /// The human of Table 4.5: sigma_p 0.01 N s, sigma_theta 0.07 rad, gamma 0.5.
-    pub const HUMAN: Skill = Skill { sigma_p: 0.01, sigma_theta: 0.07, gamma: 0.5 };
+    /// The human of Table 4.5: sigma_p 0.01 N s, sigma_theta **0.007** rad, gamma 0.5.
+    ///
+    /// Table 4.5 prints 0.07 rad; we read it as a typo for 0.007 because the whole text says
+    /// otherwise: (i) the sentence around the table, "the human has got better pocketing
+    /// skill, represented by smaller sigma_p, sigma_theta", needs sigma_theta below the
+    /// robot's 0.012; (ii) the human's measured objective difficulty P_o = 0.36 kappa + 0.27
+    /// (Sec. 4.6) is what 0.007 rad gives on the same shots through (4.5), 0.07 rad would
+    /// pot a tenth of them (measured on random tables: docs/pool.md, test
+    /// `table_4_5_reading_matches_the_objective_difficulty`); (iii) the unconstrained robot
+    /// wins about 30 % in the thesis, 94 % against a 0.07 rad human. [`Skill::HUMAN_AS_PRINTED`]
+    /// keeps the printed value for sensitivity runs.
+    pub const HUMAN: Skill = Skill { sigma_p: 0.01, sigma_theta: 0.007, gamma: 0.5 };
+    /// Table 4.5's human as printed (sigma_theta 0.07 rad).
+    pub const HUMAN_AS_PRINTED: Skill = Skill { sigma_p: 0.01, sigma_theta: 0.07, gamma: 0.5 };
 
     /// Checks that the deviations are finite and non-negative and gamma in [0, 1].
     pub fn validated(self) -> Result<Self> {

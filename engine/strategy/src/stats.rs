@@ -40,6 +40,23 @@ pub fn two_proportion_z(k1: usize, n1: usize, k2: usize, n2: usize) -> TestResul
     TestResult { statistic: z, p_value: 2.0 * (1.0 - phi(z.abs())) }
 }
 
+/// Paired wins of two arms on the same games (McNemar's situation): `b` games won by arm
+/// a only, `c` won by arm b only (the concordant games carry no information on the
+/// difference). The exact two-sided binomial test of `b` against Bin(b + c, 1/2):
+/// `p = min(1, 2 P(X <= min(b, c)))`; the statistic is McNemar's `(b - c)^2 / (b + c)`.
+pub fn mcnemar_exact(b: usize, c: usize) -> TestResult {
+    let n = b + c;
+    if n == 0 {
+        return TestResult { statistic: 0.0, p_value: 1.0 };
+    }
+    let k = b.min(c);
+    let ln_half_n = n as f64 * 0.5f64.ln();
+    let ln_choose = |i: usize| ln_gamma(n as f64 + 1.0) - ln_gamma(i as f64 + 1.0) - ln_gamma((n - i) as f64 + 1.0);
+    let tail: f64 = (0..=k).map(|i| (ln_choose(i) + ln_half_n).exp()).sum();
+    let d = b as f64 - c as f64;
+    TestResult { statistic: d * d / n as f64, p_value: (2.0 * tail).min(1.0) }
+}
+
 /// `P(|T| > |t|)` for Student's t with `df` degrees of freedom: `I_{df/(df+t^2)}(df/2, 1/2)`.
 pub fn student_t_two_sided(t: f64, df: f64) -> f64 {
     incomplete_beta(0.5 * df, 0.5, df / (df + t * t))
@@ -128,6 +145,23 @@ mod tests {
         assert!((student_t_two_sided(2.228, 10.0) - 0.05).abs() < 2e-4);
         assert!((student_t_two_sided(1.959_964, 1e6) - 0.05).abs() < 1e-5);
         assert!((ln_gamma(5.0) - 24f64.ln()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn mcnemar_exact_matches_hand_computed_binomial_tails() {
+        // b = 2, c = 8: 2 * (C(10,0) + C(10,1) + C(10,2)) / 2^10 = 2 * 56 / 1024 = 0.109375.
+        let r = mcnemar_exact(2, 8);
+        assert!((r.p_value - 0.109_375).abs() < 1e-12, "{r:?}");
+        assert!((r.statistic - 3.6).abs() < 1e-12);
+        // b = 0, c = 6: 2 / 64 = 0.03125; symmetric in (b, c); ties give 1.
+        assert!((mcnemar_exact(0, 6).p_value - 0.031_25).abs() < 1e-12);
+        assert_eq!(mcnemar_exact(6, 0).p_value, mcnemar_exact(0, 6).p_value);
+        assert_eq!(mcnemar_exact(5, 5).p_value, 1.0);
+        assert_eq!(mcnemar_exact(0, 0).p_value, 1.0);
+        // Large n: 100 vs 140 discordant (normal approximation z = 40 / sqrt(240) = 2.582,
+        // two-sided 0.0098; the exact tail is a little larger).
+        let big = mcnemar_exact(100, 140).p_value;
+        assert!(big > 0.009 && big < 0.0135, "{big}");
     }
 
     #[test]

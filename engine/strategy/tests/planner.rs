@@ -95,7 +95,9 @@ fn depth_one_prefers_position_for_the_next_ball() {
             .unwrap()
             .plan(&game)
             .unwrap();
-    assert!(matches!(d1.kind, PlanKind::Pot { .. }));
+    // The easy ball 3 at both depths (at depth 1 the full-hit "safety" on it is the same
+    // straight pot, valued alike).
+    assert!(matches!(d1.kind, PlanKind::Pot { target: 3, .. } | PlanKind::Safety { target: 3 }), "{d1:?}");
     assert!(d1.value > d0.value - 1.0, "d0 {} d1 {}", d0.value, d1.value);
     assert!(d2.shots > 0 && d2.value.is_finite());
 }
@@ -167,9 +169,11 @@ fn a_full_game_ends_legally_and_is_reproducible() {
 }
 
 #[test]
-fn pocket_probability_ranks_robot_over_human_on_the_same_shot() {
+fn pocket_probability_ranks_the_human_over_the_robot_on_the_same_shot() {
+    // Table 4.5 read with the text ("the human has got better pocketing skill"): 0.007 rad.
     let aad = 0.015;
-    assert!(pocket_probability_aad(aad, Skill::ROBOT.sigma_theta) > pocket_probability_aad(aad, Skill::HUMAN.sigma_theta));
+    assert!(pocket_probability_aad(aad, Skill::HUMAN.sigma_theta) > pocket_probability_aad(aad, Skill::ROBOT.sigma_theta));
+    assert!(pocket_probability_aad(aad, Skill::HUMAN_AS_PRINTED.sigma_theta) < pocket_probability_aad(aad, Skill::ROBOT.sigma_theta));
 }
 
 /// The test double, counting its simulations.
@@ -198,93 +202,119 @@ fn opponent_on_the_hill() -> Game {
 }
 
 #[test]
-fn depth_two_searches_the_opponents_reply_and_values_its_follow_up() {
-    // The opponent's node searched (depth 1 below it) against the leaf (depth 0): on the hill
-    // the opponent's pot is worth its own reward and its chance to pot the 8 for w = 8 after
-    // it; the leaf sees only the first pot. The searched value must agree with an independent
-    // Monte Carlo of the stroke the human model predicts (ghost-ball aim, the human impulse
-    // rule, Table 4.5's human noise) valued the same way: R + gamma * follow-up leaf.
+fn the_opponents_turn_is_the_quadrature_of_the_predicted_stroke() {
+    // The human model's turn node against an independent Monte Carlo of the stroke the human
+    // model predicts, executed as the simulated human executes it (the human's choice, its
+    // impulse rule, the P_o(kappa)-equivalent angular noise, Table 4.5's sigma_p), valued the
+    // same way: -R_o - gamma_h L_o when it shoots again, -R_o + gamma L_robot when the turn
+    // returns. On the hill the opponent's pot is worth its ball and, behind it, the 8 (w = 8).
     let sim = StraightLineTable::default();
     let g = sim.geometry;
-    let game = opponent_on_the_hill();
-    let cfg = SearchConfig { parallel: false, theta_samples: 21, ..SearchConfig::robot(2, OpponentModel::Human, ConstraintMode::None) };
+    let mut game = opponent_on_the_hill();
+    // The cue ball back and to the side: an uncertain pot (P_o about 0.68).
+    game.table.balls[0] = Ball::at_rest([1.0, 0.3]);
+    let cfg = SearchConfig { parallel: false, ..SearchConfig::robot(1, OpponentModel::Human, ConstraintMode::None) };
     let planner = Planner::new(&sim, cfg.clone(), None).unwrap();
-    let leaf_v = planner.opponent_node_value(&game, 0).unwrap();
-    let searched = planner.opponent_node_value(&game, 1).unwrap();
-    // Independent Monte Carlo (4000 noisy strokes).
-    let mut cands = Vec::new();
-    mimic_strategy::candidates::direct_candidates(&game, &g, game.table.balls[0].pos, Skill::HUMAN.sigma_theta, cfg.w, None, &mut cands);
-    let c = *cands.iter().max_by(|a, b| a.kappa.total_cmp(&b.kappa)).unwrap();
-    assert_eq!((c.shot.target, c.shot.pocket), (9, Pocket::BottomLeft));
-    let p = mimic_strategy::human::human_impulse(&c);
+    let u = planner.opponent_turn_value(&game).unwrap();
+    let ch = cfg.human.choose(&sim, &game).unwrap().expect("a pot");
+    assert_eq!((ch.candidate.shot.target, ch.candidate.shot.pocket), (9, Pocket::BottomLeft));
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
     let n = 4000;
-    let mut sum = 0.0;
-    let mut pots = 0;
+    let (mut sum, mut pots) = (0.0, 0);
     for _ in 0..n {
         let s = Stroke::centre(
-            (p + Skill::HUMAN.sigma_p * standard_sample(&mut rng)).max(0.02),
-            c.shot.theta_m + Skill::HUMAN.sigma_theta * standard_sample(&mut rng),
+            (ch.stroke.impulse + cfg.human.skill.sigma_p * standard_sample(&mut rng)).max(0.02),
+            ch.stroke.psi + ch.sigma_theta * standard_sample(&mut rng),
         );
         let out = sim.simulate(&game.table, &s).unwrap();
         let mut next = game;
         let v = next.apply(&g, &out).unwrap();
-        let mut q = v.reward(cfg.w);
+        let mut q = -v.reward(cfg.w);
         if next.winner.is_none() {
             if next.to_move == 1 {
                 pots += 1;
-                q += planner.opponent_node_value(&next, 0).unwrap();
+                let l = mimic_strategy::search::leaf(&next, &g, cfg.human.skill.sigma_theta, cfg.w, None, |c| c.kappa)
+                    .map_or(0.0, |c| c.p_objective() * c.reward);
+                q -= cfg.human.skill.gamma * l;
             } else {
-                let robot_leaf = mimic_strategy::search::leaf(&next, &g, Skill::ROBOT.sigma_theta, cfg.w, None, |c| c.p_pocket * c.reward)
+                q += mimic_strategy::search::leaf(&next, &g, Skill::ROBOT.sigma_theta, cfg.w, None, |c| c.p_pocket * c.reward)
                     .map_or(0.0, |c| c.p_pocket * c.reward);
-                q -= robot_leaf;
             }
         }
         sum += q;
     }
     let mc = sum / n as f64;
     let pot_rate = pots as f64 / n as f64;
-    println!("leaf {leaf_v:.3}, searched {searched:.3}, Monte Carlo {mc:.3} (pot rate {pot_rate:.3})");
-    assert!(pot_rate > 0.2 && pot_rate < 0.95, "the pot must be uncertain for the test to mean anything: {pot_rate}");
-    assert!(searched > leaf_v + 0.5, "the 8 after the pot is worth w: searched {searched} vs leaf {leaf_v}");
-    assert!((searched - mc).abs() < 0.1 * mc.abs() + 0.1, "searched {searched} vs Monte Carlo {mc}");
+    println!("turn node {u:.3}, Monte Carlo {mc:.3} (pot rate {pot_rate:.3}, P_o {:.3})", ch.p_o);
+    assert!(pot_rate > 0.2 && pot_rate < 0.995, "the pot must be uncertain for the test to mean anything: {pot_rate}");
+    // The executed noise gives the model's success rate P_o(kappa) (to within the test
+    // double's pocketing window against the geometric AAD).
+    assert!((pot_rate - ch.p_o).abs() < 0.15, "pot rate {pot_rate} vs P_o {}", ch.p_o);
+    assert!(u < -1.0, "the 8 behind the pot is worth w: {u}");
+    assert!((u - mc).abs() < 0.15 * mc.abs() + 0.15, "turn node {u} vs Monte Carlo {mc}");
 }
 
 #[test]
-fn depth_two_differs_from_depth_one_when_the_opponent_is_on_the_hill() {
+fn depth_one_sees_the_opponents_eight_through_its_turn_node() {
     // The robot (solids 3, 4, 5, 6, all medium-hard) must play an uncertain pot; whatever it
     // leaves, the opponent is on the hill: its last stripe 9 hangs in the bottom-left jaws,
-    // the 8 in the bottom side pocket's, and the planner believes it as skilled as itself
-    // (sigma_theta 0.012, rational). Depth 1 sees only the opponent's first pot (a leaf worth
-    // at most 1); depth 2 searches its reply and sees the 8 (w = 8) behind it: the robot's
-    // value drops by more than a unit, and depth 2 spends simulations at the opponent's nodes.
+    // the 8 in the bottom side pocket's. Depth 0 sees only the robot's own reward; depth 1's
+    // opponent node simulates the opponent's pot and values the 8 (w = 8) it leaves itself,
+    // in both opponent models, spending simulations at the opponent's turn.
     let t = sparse(
         [0.95, 0.52],
-        &[(3, [0.40, 0.95]), (4, [1.75, 0.64]), (5, [2.0, 0.70]), (6, [1.9, 0.45]), (9, [0.11, 0.11]), (8, [1.27, 0.10])],
+        &[(3, [0.45, 0.80]), (4, [1.75, 0.64]), (5, [2.0, 0.70]), (6, [1.9, 0.45]), (9, [0.11, 0.11]), (8, [1.27, 0.10])],
     );
     let mut game = Game::in_progress(t, 0);
     game.group0 = Some(Group::Solids);
-    let mut values = Vec::new();
-    for depth in [1u8, 2] {
-        let sim = Counting { sim: StraightLineTable::default(), calls: 0.into() };
-        let cfg = SearchConfig {
-            parallel: false,
-            opponent: Skill::ROBOT,
-            ..SearchConfig::robot(depth, OpponentModel::Rational, ConstraintMode::None)
-        };
-        let planner = Planner::new(&sim, cfg, None).unwrap();
-        let plan = planner.plan(&game).unwrap();
-        let calls = sim.calls.load(std::sync::atomic::Ordering::Relaxed);
-        assert!(matches!(plan.kind, PlanKind::Pot { .. }), "{plan:?}");
-        values.push((plan.value, calls, plan.shots));
-        println!("depth {depth}: {:?}, value {:.3}, {calls} simulations", plan.kind, plan.value);
+    let mut plans = Vec::new();
+    for model in [OpponentModel::Rational, OpponentModel::Human] {
+        let mut values = Vec::new();
+        for depth in [0u8, 1] {
+            let sim = Counting { sim: StraightLineTable::default(), calls: 0.into() };
+            let cfg = SearchConfig { parallel: false, ..SearchConfig::robot(depth, model, ConstraintMode::None) };
+            let planner = Planner::new(&sim, cfg, None).unwrap();
+            let plan = planner.plan(&game).unwrap();
+            let calls = sim.calls.load(std::sync::atomic::Ordering::Relaxed);
+            assert_eq!(plan.shots, calls, "the plan counts every simulation");
+            values.push((plan.value, calls));
+            println!("{model:?} depth {depth}: {:?}, value {:.3}, {calls} simulations", plan.kind, plan.value);
+            if depth == 1 {
+                plans.push(plan);
+            }
+        }
+        assert!(values[1].1 > 2 * values[0].1, "{model:?}: {values:?}");
+        assert!((values[1].0 - values[0].0).abs() > 0.05, "{model:?}: depth 1 must value the opponent's turn: {values:?}");
+        if model == OpponentModel::Rational {
+            // The rational opponent (sigma_theta 0.007, the robot's discount 1) pots the 9
+            // from almost anywhere and the 8 after it.
+            assert!(values[1].0 < values[0].0 - 0.5, "depth 1 must see the opponent's 8: {values:?}");
+        }
     }
-    // Depth 1 simulates only the root samples (at most root_candidates x 7 x 2); depth 2
-    // also the opponent's replies.
-    assert!(values[0].1 <= 3 * values[0].2, "{values:?}");
-    assert!(values[1].1 > 3 * values[0].1, "{values:?}");
-    assert!(values[0].0 > -1.0, "depth 1: the opponent's leaf is worth at most 1: {values:?}");
-    // Measured: 0.231 (depth 1) and -1.014 (depth 2): a drop larger than the opponent's whole
-    // leaf value (<= 1), so it comes from the searched reply.
-    assert!(values[1].0 < values[0].0 - 1.0, "depth 2 must see the opponent's 8: {values:?}");
+    // The opponent model changes the decision: the rational model expects the 9 and the 8
+    // from wherever the cue ball stops and takes the surer ball 3 (value -0.30); the human
+    // model (gamma_h 0.5 on its continuation, no pot for it past a cut of 80 deg) plays ball 4,
+    // whose misses leave the cue ball on the bottom cushion where the 9 in the jaws cannot be
+    // cut in (measured: value 0.75). If the opponent model stopped influencing the robot,
+    // both would decide alike.
+    assert_ne!(plans[0].kind, plans[1].kind, "{plans:?}");
+}
+
+#[test]
+fn safeties_are_valued_by_what_they_leave_the_opponent() {
+    // No pot for the robot: its safety's value at depth 1 is the opponent's turn node of the
+    // table it leaves (negative: the opponent has pots), at depth 0 nothing.
+    let sim = StraightLineTable::default();
+    let t = sparse(
+        [1.2, 0.6],
+        &[(3, [0.5, 0.6]), (10, [0.5 - 0.0572, 0.6]), (11, [0.5, 0.6 + 0.0572]), (13, [0.5, 0.6 - 0.0572]), (12, [2.3, 1.1])],
+    );
+    let mut game = Game::in_progress(t, 0);
+    game.group0 = Some(Group::Solids);
+    let d0 = Planner::new(&sim, SearchConfig::robot(0, OpponentModel::Human, ConstraintMode::None), None).unwrap().plan(&game).unwrap();
+    let d1 = Planner::new(&sim, SearchConfig::robot(1, OpponentModel::Human, ConstraintMode::None), None).unwrap().plan(&game).unwrap();
+    assert_eq!(d0.kind, PlanKind::Safety { target: 3 });
+    assert_eq!(d1.kind, PlanKind::Safety { target: 3 });
+    assert_eq!(d0.value, 0.0);
+    assert!(d1.value < -0.1 && d1.shots > 0, "{d1:?}");
 }

@@ -127,8 +127,77 @@ pub struct SettingResult {
     /// reports it (Linux `/proc/self/stat`), else `None`.
     pub cpu_s: Option<f64>,
     pub thesis_wins: Option<u32>,
+    /// Unreachable fouls of the robot.
+    pub robot_unreachable: usize,
+    /// Per game (index i: seed pair i / 2, first player i % 2, the same in every setting):
+    /// 1 robot won, 0 human won, -1 unfinished or aborted. Paired across settings.
+    pub outcomes: Vec<i8>,
+    /// Per game, the robot's decisions in order (kind, planned angle, planned impulse), for
+    /// the paired decision-change count ([`paired_divergence`]).
+    #[serde(skip)]
+    pub robot_decisions: Vec<Vec<(mimic_strategy::PlanKind, f64, f64)>>,
     #[serde(skip)]
     pub choices: Vec<ChoiceRecord>,
+}
+
+/// The paired comparison of two settings played on the same games.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct PairedComparison {
+    /// Games won by the robot in a only / in b only.
+    pub a_only: usize,
+    pub b_only: usize,
+    /// Exact McNemar test on the discordant games.
+    pub p_mcnemar: f64,
+    /// Robot decisions compared along the paired games (up to and including the first one
+    /// that differs: after it the tables differ).
+    pub decisions_compared: usize,
+    /// Games whose robot decisions differ somewhere in kind (ball, pocket, pot/safety).
+    pub kind_diverged: usize,
+    /// Games whose first difference is only the stroke (same ball and pocket).
+    pub stroke_diverged: usize,
+}
+
+impl PairedComparison {
+    /// Share of the compared robot decisions where the two arms choose a different ball,
+    /// pocket or kind of stroke.
+    pub fn decision_change_share(&self) -> f64 {
+        if self.decisions_compared == 0 { 0.0 } else { self.kind_diverged as f64 / self.decisions_compared as f64 }
+    }
+}
+
+/// Pairs the games of `a` and `b` (same seeds): wins in one only, the exact McNemar test,
+/// and where the robot's decisions first differ.
+pub fn paired_divergence(a: &SettingResult, b: &SettingResult) -> PairedComparison {
+    let (mut a_only, mut b_only) = (0, 0);
+    for (x, y) in a.outcomes.iter().zip(&b.outcomes) {
+        match (*x == 1, *y == 1) {
+            (true, false) => a_only += 1,
+            (false, true) => b_only += 1,
+            _ => {}
+        }
+    }
+    let (mut compared, mut kind, mut stroke) = (0, 0, 0);
+    for (da, db) in a.robot_decisions.iter().zip(&b.robot_decisions) {
+        for (x, y) in da.iter().zip(db) {
+            compared += 1;
+            if x.0 != y.0 {
+                kind += 1;
+                break;
+            }
+            if (x.1 - y.1).abs() > 1e-9 || (x.2 - y.2).abs() > 1e-9 {
+                stroke += 1;
+                break;
+            }
+        }
+    }
+    PairedComparison {
+        a_only,
+        b_only,
+        p_mcnemar: mimic_strategy::stats::mcnemar_exact(a_only, b_only).p_value,
+        decisions_compared: compared,
+        kind_diverged: kind,
+        stroke_diverged: stroke,
+    }
 }
 
 /// Study parameters.
@@ -144,7 +213,9 @@ pub struct StudyConfig {
 }
 
 /// Runs one setting: `games_per_start` games with each starting player, in parallel over
-/// games (each seeded by (seed, setting index, game index): reproducible for any thread count).
+/// games. Game i is seeded by (seed, i / 2) and broken by player i % 2 in *every* setting
+/// (`index` is kept for the progress only), so two settings play the same racks and, while
+/// their decisions agree, the same noise: a paired design. Reproducible for any thread count.
 pub fn run_setting<S: ShotSimulator + ?Sized>(
     sim: &S,
     reach: &ReachMap,
@@ -167,7 +238,8 @@ pub fn run_setting<S: ShotSimulator + ?Sized>(
         .into_par_iter()
         .map(|i| {
             let first = i % 2;
-            let seed = cfg.seed ^ ((index as u64) << 40) ^ (i as u64 / 2).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+            let _ = index;
+            let seed = cfg.seed ^ (i as u64 / 2).wrapping_mul(0x9E37_79B9_7F4A_7C15);
             let r = m.play(first, seed);
             if let Some(b) = bar {
                 b.inc(1);
@@ -195,6 +267,9 @@ pub fn run_setting<S: ShotSimulator + ?Sized>(
         wall_s: 0.0,
         cpu_s: None,
         thesis_wins: setting.thesis_wins(),
+        robot_unreachable: 0,
+        outcomes: Vec::with_capacity(2 * n),
+        robot_decisions: Vec::with_capacity(2 * n),
         choices: Vec::new(),
     };
     for r in recs {
@@ -203,6 +278,23 @@ pub fn run_setting<S: ShotSimulator + ?Sized>(
             res.aborted += 1;
             res.abort_reasons.push(e.to_string());
         }
+        res.outcomes.push(match (r.winner, &r.aborted) {
+            (_, Some(_)) | (None, _) => -1,
+            (Some(0), _) => 1,
+            (Some(_), _) => 0,
+        });
+        res.robot_unreachable +=
+            r.shots.iter().filter(|s| s.player == 0 && s.verdict.foul == Some(mimic_strategy::Foul::Unreachable)).count();
+        res.robot_decisions.push(
+            r.shots
+                .iter()
+                .filter(|s| s.player == 0 && s.kind.is_some())
+                .map(|s| {
+                    let p = s.planned.unwrap_or(mimic_pool::Stroke::centre(0.0, 0.0));
+                    (s.kind.expect("filtered"), p.psi, p.impulse)
+                })
+                .collect(),
+        );
         match r.winner {
             Some(0) => {
                 res.robot_wins += 1;

@@ -187,13 +187,14 @@ impl PoolPlayer {
         let unreachable = match &self.role {
             Role::Robot(cfg) => {
                 plan.value == f64::NEG_INFINITY
-                    || (cfg.constraints.enforced() && self.reach.as_ref().is_some_and(|m| !m.reachable(plan.cue, plan.stroke.psi)))
+                    || (cfg.constraints.enforced()
+                        && self.reach.as_ref().is_some_and(|m| !m.feasible(plan.cue, plan.stroke.psi, plan.stroke.impulse)))
             }
             Role::Human(_) => false,
         };
         let s = plan.stroke;
         let mut ex = s;
-        ex.psi += self.skill.sigma_theta * standard_sample(&mut self.rng);
+        ex.psi += plan.sigma_theta.unwrap_or(self.skill.sigma_theta) * standard_sample(&mut self.rng);
         ex.impulse = (ex.impulse + self.skill.sigma_p * standard_sample(&mut self.rng)).max(0.02);
         self.store.f64s_mut(self.v.planned).copy_from_slice(&[s.impulse, s.psi, s.alpha, s.beta, s.gamma]);
         self.store.f64s_mut(self.v.stroke).copy_from_slice(&[ex.impulse, ex.psi, ex.alpha, ex.beta, ex.gamma]);

@@ -1,14 +1,14 @@
 //! The Sec. 4.7 simulation study: `pool_study [--games N] [--settings fig47,fig48|all|NAME..]
 //! (NAME as `without-constraints/human/d2`: any constraint mode, model and depth 0-2)
 //! [--sim thesis|double] [--seed S] [--out DIR] [--theta-samples K] [--root-candidates K]
-//! [--human-skill SIGMA_P,SIGMA_THETA,GAMMA] [--no-progress]`. Prints robot wins per setting beside the thesis' numbers and the
+//! [--human-skill SIGMA_P,SIGMA_THETA,GAMMA] [--rational-sigma-theta S] [--no-progress]`. Prints robot wins per setting beside the thesis' numbers and the
 //! two-sample tests; writes `DIR/study.json`, `DIR/wins.csv`, `DIR/reach_map.csv` and
 //! `DIR/human_choices.json`.
 
 use std::io::Write;
 
 use mimic_pool::{ShotSimulator, ThesisPhysics};
-use mimic_pool_study::study::{Setting, StudyConfig, run_study, thesis_comparisons, thesis_settings};
+use mimic_pool_study::study::{Setting, StudyConfig, paired_divergence, run_study, thesis_comparisons, thesis_settings};
 use mimic_strategy::human::{fit_gamma, percent_correct};
 use mimic_strategy::stats::welch_t_bernoulli;
 use mimic_strategy::testing::StraightLineTable;
@@ -16,7 +16,7 @@ use mimic_strategy::{ConstraintMode, HumanPlayer, OpponentModel, ReachMap, Robot
 
 fn usage(msg: &str) -> ! {
     eprintln!(
-        "pool_study: {msg}\nusage: pool_study [--games N] [--settings fig47|fig48|all|NAME,..] [--sim thesis|double] [--seed S] [--out DIR] [--theta-samples K] [--root-candidates K] [--human-skill SP,ST,G] [--no-progress]"
+        "pool_study: {msg}\nusage: pool_study [--games N] [--settings fig47|fig48|all|NAME,..] [--sim thesis|double] [--seed S] [--out DIR] [--theta-samples K] [--root-candidates K] [--human-skill SP,ST,G] [--rational-sigma-theta S] [--no-progress]"
     );
     std::process::exit(2)
 }
@@ -30,6 +30,7 @@ fn main() {
     let mut robot = SearchConfig::robot(1, OpponentModel::Human, ConstraintMode::None);
     let mut progress = true;
     let mut human_skill = None;
+    let mut rational_sigma = None;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let mut val = || args.next().unwrap_or_else(|| usage(&format!("{a} needs a value")));
@@ -51,6 +52,11 @@ fn main() {
                     .collect();
                 let [sigma_p, sigma_theta, gamma] = v[..] else { usage("--human-skill: SIGMA_P,SIGMA_THETA,GAMMA") };
                 human_skill = Some(mimic_strategy::Skill { sigma_p, sigma_theta, gamma });
+            }
+            "--rational-sigma-theta" => {
+                // The sigma_theta the robot without the human model assumes for the opponent
+                // (default Table 4.5's human read as 0.007; 0.07 = as printed).
+                rational_sigma = Some(val().parse().unwrap_or_else(|_| usage("--rational-sigma-theta: rad")));
             }
             other => usage(&format!("unknown argument {other}")),
         }
@@ -88,9 +94,15 @@ fn main() {
     let reach = ReachMap::new(RobotModel::default(), sim.geometry(), 0.02);
     let mut human = HumanPlayer::default();
     if let Some(skill) = human_skill {
+        // The simulated human and the robot's human model (the same model); the rational
+        // model's assumption keeps its own flag.
         human.skill = skill;
-        robot.opponent = skill;
+        robot.human.skill = skill;
     }
+    if let Some(st) = rational_sigma {
+        robot.opponent.sigma_theta = st;
+    }
+    robot.human.lookahead = human.lookahead;
     let cfg = StudyConfig { games_per_start: games, seed, robot, human, max_shots: 150 };
     eprintln!(
         "pool_study: {} settings x {} games ({} per starting player) on {sim_name}, {} threads",
@@ -108,7 +120,7 @@ fn main() {
 
     std::fs::create_dir_all(&out).unwrap_or_else(|e| usage(&format!("cannot create {}: {e}", out.display())));
     let mut csv = String::from(
-        "setting,constraints,human_model,depth,games,robot_wins,human_wins,unfinished,robot_wins_robot_first,robot_wins_human_first,robot_strokes,robot_successful,robot_fouls,human_strokes,human_successful,thesis_wins,wall_s,cpu_s,cpu_s_per_game\n",
+        "setting,constraints,human_model,depth,games,robot_wins,human_wins,unfinished,robot_wins_robot_first,robot_wins_human_first,robot_strokes,robot_successful,robot_fouls,human_strokes,human_successful,robot_unreachable,thesis_wins,wall_s,cpu_s,cpu_s_per_game\n",
     );
     println!(
         "{:<40} {:>10} {:>8} {:>12} {:>10} {:>8} {:>12}",
@@ -128,7 +140,7 @@ fn main() {
             per_game.map_or("-".into(), |c| format!("{c:.4}"))
         );
         csv.push_str(&format!(
-            "{},{:?},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{:.2},{},{}\n",
+            "{},{:?},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{:.2},{},{}\n",
             r.name,
             r.setting.constraints,
             r.setting.human_model,
@@ -144,6 +156,7 @@ fn main() {
             r.robot_fouls,
             r.human_strokes,
             r.human_successful,
+            r.robot_unreachable,
             r.thesis_wins.map_or(-1, |t| t as i64),
             r.wall_s,
             r.cpu_s.map_or(String::new(), |c| format!("{c:.2}")),
@@ -151,19 +164,26 @@ fn main() {
         ));
     }
     let mut tests = Vec::new();
-    println!("\n{:<40} {:<40} {:>9} {:>9} {:>9}", "a", "b", "wins a-b", "p", "thesis p");
+    println!(
+        "\n{:<36} {:<36} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}",
+        "a", "b", "wins a-b", "a/b only", "p McNemar", "p Welch", "thesis p", "changed"
+    );
     for (a, b, tp) in thesis_comparisons() {
         let (Some(ra), Some(rb)) = (results.iter().find(|r| r.setting == a), results.iter().find(|r| r.setting == b)) else { continue };
         let t = welch_t_bernoulli(rb.robot_wins, rb.games, ra.robot_wins, ra.games);
+        let pc = paired_divergence(ra, rb);
         println!(
-            "{:<40} {:<40} {:>9} {:>9.3} {:>9}",
+            "{:<36} {:<36} {:>9} {:>9} {:>9.3} {:>9.3} {:>9} {:>8.1}%",
             ra.name,
             rb.name,
             format!("{}-{}", ra.robot_wins, rb.robot_wins),
+            format!("{}/{}", pc.a_only, pc.b_only),
+            pc.p_mcnemar,
             t.p_value,
-            tp.map_or("-".into(), |p| format!("{p}"))
+            tp.map_or("-".into(), |p| format!("{p}")),
+            100.0 * pc.decision_change_share()
         );
-        tests.push(serde_json::json!({"a": ra.name, "b": rb.name, "wins_a": ra.robot_wins, "wins_b": rb.robot_wins, "t": t.statistic, "p": t.p_value, "thesis_p": tp}));
+        tests.push(serde_json::json!({"a": ra.name, "b": rb.name, "wins_a": ra.robot_wins, "wins_b": rb.robot_wins, "t": t.statistic, "p": t.p_value, "thesis_p": tp, "paired": pc, "decision_change_share": pc.decision_change_share()}));
     }
     // gamma_h from the human's recorded choices (the model's own, so it must come back ~0.5).
     let choices: Vec<_> = results.iter().flat_map(|r| r.choices.iter().cloned()).collect();
