@@ -12,7 +12,13 @@ Reads `lift_cup.csv` (100 Hz) and the demonstration (`planner.reference`), and c
   (thesis Fig. 2.28);
 - balance from the *simulated* robot (MuJoCo): pelvis height (fell = below 0.55 m), the COM's
   horizontal margin inside the support polygon (both soles' hull), the feet's drift;
-- hand tracking error of the IK + servo loop.
+- hand tracking error of the IK + servo loop;
+- the grasp, all from the MuJoCo recording: when the weld `grasp` closed
+  (`robot.grasp.active`), the measured hand-grip distance at that instant
+  (`robot.grasp.distance`, r_hand site to cup_grasp site), when it opened; the cup's lift and
+  where it ends (`robot.cup_grasp.pos`), its fall under gravity after the release and whether
+  it rests on the table top (`robot.contacts`: cup/table top, cup/shelf), how far the books
+  were pushed (`robot.book1..3.pos`); each beside the planned value and the thesis'.
 
 The comparison of both methods (one run each) is scripts/plots/lift_the_cup_compare.py.
 """
@@ -92,6 +98,50 @@ def main() -> None:
     rep.metric("peak_velocity_hand", float(v_m[moving].max()), "m/s", note="simulated")
     rep.metric("duration", float(t[-1]), "s")
 
+    # ---- the grasp, from the MuJoCo recording ----
+    grasp_rows = []
+    if "robot.grasp.active[0]" in rec:
+        active = rec["robot.grasp.active[0]"] > 0.5
+        dist = rec["robot.grasp.distance[0]"]
+        cup = vec(rec, "robot.cup_grasp.pos")
+        contacts = vec(rec, "robot.contacts", 2)
+        book_pos = [vec(rec, f"robot.book{i}.pos") for i in (1, 2, 3)]
+        grasped = bool(active.any())
+        k_on = int(np.argmax(active)) if grasped else None
+        k_off = (k_on + int(np.argmax(~active[k_on:]))) if grasped and (~active[k_on:]).any() else None
+        end_plan = plan[-1]
+        lift_planned = float(end_plan[2] - plan[0, 2])
+        rest = cup[k_off:] if k_off is not None else cup[-1:]
+        # after the release: the cup falls onto the table top (the plan's end is 1 cm above it)
+        fall = float(cup[k_off - 1, 2] - cup[-1, 2]) if k_off is not None else float("nan")
+        on_table = bool(contacts[-1, 0] > 0.5)
+        rep.metric("grasped", grasped, note="the weld closed (robot.grasp.active)")
+        rep.metric("grasp_time", float(t[k_on]) if grasped else float("nan"), "s", note="first sample with the weld closed")
+        rep.metric("grasp_distance", float(dist[k_on]) if grasped else float("nan"), "m",
+                   note="measured r_hand site to cup_grasp at that sample (the weld closes within 5 mm)")
+        rep.metric("grasp_distance_min_before", float(dist[:k_on].min()) if grasped and k_on > 0 else float(dist.min()), "m",
+                   note="closest approach before the weld closed")
+        rep.metric("cup_still_before_grasp", float(np.linalg.norm(cup[: (k_on or len(t))] - cup[0], axis=1).max()), "m",
+                   note="the cup's largest motion before the weld closed (0: it waited on the shelf)")
+        rep.metric("release_time", float(t[k_off]) if k_off is not None else float("nan"), "s", note="first sample with the weld open again")
+        rep.metric("held_offset_max", float(np.linalg.norm(hand[k_on:k_off] - cup[k_on:k_off], axis=1).max()) if grasped else float("nan"),
+                   "m", note="hand site to grip while welded")
+        rep.metric("cup_lift", float(cup[:, 2].max() - cup[0, 2]), "m", note=f"measured rise of the grip; planned {lift_planned:.3f}")
+        rep.metric("cup_goal_error", float(np.linalg.norm(cup[-1] - goal)), "m", note="measured grip at the end to the demonstrated goal")
+        rep.metric("cup_fall_after_release", fall, "m", note="grip height at release minus at the end (gravity; the plan ends 1 cm above the table)")
+        rep.metric("cup_on_table", on_table, note="cup/table-top contact at the end (robot.contacts)")
+        rep.metric("books_moved_max", float(max(np.linalg.norm(b - b[0], axis=1).max() for b in book_pos)), "m",
+                   note="largest displacement of a book (free bodies)")
+        grasp_rows = [
+            ("grasp closes", f"t = {t[k_on]:.2f} s, hand-grip {dist[k_on] * 1000:.1f} mm" if grasped else "no grasp",
+             f"hand at the grip from t = {delay:g} s", "(grasped; no figure)"),
+            ("release", f"t = {t[k_off]:.2f} s" if k_off is not None else "never", f"t = {delay + float(demo[-1, 0]):g} s (plan end)", "-"),
+            ("cup lift", f"{cup[:, 2].max() - cup[0, 2]:.3f} m", f"{lift_planned:.3f} m", "under the table onto it"),
+            ("cup end to goal", f"{np.linalg.norm(cup[-1] - goal):.3f} m", f"{float(rec['planner.end_error'][-1]):.3f} m", "on the table"),
+            ("fall after release", f"{fall * 1000:.1f} mm, on table: {on_table}", "10 mm (plan end above the top)", "-"),
+            ("books moved", f"{max(np.linalg.norm(b - b[0], axis=1).max() for b in book_pos) * 1000:.1f} mm", "0 (plan clears them)", "no collision"),
+        ]
+
     import matplotlib.pyplot as plt
 
     fig, axs = plt.subplots(2, 1, figsize=(8, 5.5), sharex=True)
@@ -129,11 +179,15 @@ def main() -> None:
         ax.set_xlabel("time [s]")
     rep.figure(fig, "balance.png", "Balance: base height and COM margin inside the support polygon")
 
-    rep.section("Run", f"method = {method}. The cup is a massless mocap body placed at the planned hand point; "
-                f"the measured hand reaches it during the {delay:g} s hold, so it is held from the start. "
-                "The robot's motion, contacts with the table and balance are simulated.")
-    rep.write(headline=["method", "d_sum", "end_error", "book_clearance_planned", "book_clearance_hand",
-                        "fell", "com_margin_min", "tracking_rms"])
+    if grasp_rows:
+        rows = "\n".join(f"| {a} | {b} | {c} | {d} |" for a, b, c, d in grasp_rows)
+        rep.section("Grasp: MuJoCo vs plan vs thesis",
+                    "| | MuJoCo (recorded) | planned | thesis (Sec. 2.10.3) |\n|---|---|---|---|\n" + rows)
+    rep.section("Run", f"method = {method}. The cup (0.15 kg) and the books (0.6 kg each) are free MuJoCo bodies that "
+                "collide with the robot and the table; the weld `grasp` closes only when the measured hand is within 5 mm "
+                "of the cup's grip and opens at the plan's end. The robot's motion, contacts and balance are simulated.")
+    rep.write(headline=["method", "d_sum", "end_error", "grasped", "grasp_distance", "cup_goal_error",
+                        "book_clearance_hand", "books_moved_max", "fell"])
 
 
 if __name__ == "__main__":

@@ -25,6 +25,12 @@
 //! between samples, held at the ends), `d_sum` (f64, (2.37) of the path, `w1`, `w2`, for either
 //! method), `end_error` (f64, distance of the path's end from the reference goal; 0 for the
 //! pinned Laplacian-RRT*) and `nodes` (i64, tree size; 0 for the potential field).
+//! `track_gain` (default 0) adds an integral tracking correction for a position-servoed
+//! robot whose measured end point sags below the commanded one (gravity against finite servo
+//! stiffness): input `measured` (f64\[m\], the measured end point), outputs `target`
+//! (f64\[m\], `q + c`, the point to command) and `correction` (`c`), with
+//! `c <- c + track_gain (q - measured)` once per step (integral action; with 0, `target = q`),
+//! its norm clipped to `track_limit` (0.05 m) so that a blocked robot winds up no correction.
 //! Stepping reads the stored path only: no allocation.
 
 use mimic_cosim::description::{Capabilities, DescriptionBuilder, ModelDescription, VarSpec};
@@ -50,6 +56,11 @@ pub struct RrtPlanner {
     desc: ModelDescription,
     store: VarStore,
     q: ValueRef,
+    measured: ValueRef,
+    target: ValueRef,
+    correction: ValueRef,
+    track_gain: f64,
+    track_limit: f64,
     times: Vec<f64>,
     path: Vec<f64>,
     m: usize,
@@ -104,9 +115,38 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
             .start(Value::I64(vec![plan.ik_refused as i64]))
             .describe("tree segments the IK veto refused"),
     );
+    let measured = b.var(
+        VarSpec::input("measured", VarType::F64)
+            .dims(&[m])
+            .start(Value::F64(plan.points[..m].to_vec()))
+            .describe("measured end point (for the tracking correction of track_gain)"),
+    );
+    let target = b.var(
+        VarSpec::output("target", VarType::F64)
+            .dims(&[m])
+            .start(Value::F64(plan.points[..m].to_vec()))
+            .describe("q + correction: the point to command"),
+    );
+    let correction = b.var(
+        VarSpec::output("correction", VarType::F64).dims(&[m]).start(Value::F64(vec![0.0; m])).describe("integral tracking correction"),
+    );
     let desc = b.build();
     let store = VarStore::new(&desc);
-    Ok(Box::new(RrtPlanner { desc, store, q, times: plan.times, path: plan.points, m, delay: cfg.delay, scratch: vec![0.0; m] }))
+    Ok(Box::new(RrtPlanner {
+        desc,
+        store,
+        q,
+        measured,
+        target,
+        correction,
+        track_gain: cfg.track_gain,
+        track_limit: cfg.track_limit,
+        times: plan.times,
+        path: plan.points,
+        m,
+        delay: cfg.delay,
+        scratch: vec![0.0; m],
+    }))
 }
 
 impl RrtPlanner {
@@ -126,6 +166,26 @@ impl RrtPlanner {
         }
         self.store.f64s_mut(self.q).copy_from_slice(&self.scratch);
     }
+
+    /// `c <- c + track_gain (q_prev - measured)`, clipped to `track_limit` (module doc).
+    fn correct(&mut self) {
+        for d in 0..self.m {
+            let e = self.store.f64s(self.q)[d] - self.store.f64s(self.measured)[d];
+            self.store.f64s_mut(self.correction)[d] += self.track_gain * e;
+        }
+        let c = self.store.f64s_mut(self.correction);
+        let norm = c.iter().map(|x| x * x).sum::<f64>().sqrt();
+        if norm > self.track_limit {
+            c.iter_mut().for_each(|x| *x *= self.track_limit / norm);
+        }
+    }
+
+    fn publish_target(&mut self) {
+        for d in 0..self.m {
+            let v = self.store.f64s(self.q)[d] + self.store.f64s(self.correction)[d];
+            self.store.f64s_mut(self.target)[d] = v;
+        }
+    }
 }
 
 impl Unit for RrtPlanner {
@@ -134,6 +194,7 @@ impl Unit for RrtPlanner {
     fn enter_initialization(&mut self, config: &InitConfig) -> UnitResult<()> {
         self.store.enter_initialization()?;
         self.publish(config.start.as_secs_f64());
+        self.publish_target();
         Ok(())
     }
 
@@ -143,7 +204,11 @@ impl Unit for RrtPlanner {
 
     fn do_step(&mut self, t: Time, step: mimic_cosim::Duration) -> UnitResult<StepOutcome> {
         self.store.check_stepping("do_step")?;
+        if self.track_gain > 0.0 {
+            self.correct();
+        }
         self.publish((t + step).as_secs_f64());
+        self.publish_target();
         Ok(StepOutcome::Complete)
     }
 

@@ -61,6 +61,10 @@ mimic_cosim::typed_params! {
         pub reach: Vec<f64> = [],
         /// time (s, >= 0) the start is held before the path is played
         pub delay: f64 = 0.0,
+        /// integral gain (per step, in [0, 1)) of the tracking correction `target = q + c`, `c += track_gain (q - measured)`; 0: `target = q`
+        pub track_gain: f64 = 0.0,
+        /// largest norm (m, > 0) of the tracking correction c (no wind-up while the robot is blocked)
+        pub track_limit: f64 = 0.05,
         /// MJCF of the robot for the full IK veto (3D paths; relative to the system file)
         pub ik_model: Option<FilePath> = None,
         /// IK veto: the site that must reach a segment's end
@@ -79,6 +83,14 @@ impl RrtParams {
         if self.delay < 0.0 {
             return Err(ParamError::invalid("delay", self.delay, "must be finite and >= 0"));
         }
+        if !(0.0..1.0).contains(&self.track_gain) {
+            return Err(ParamError::invalid(
+                "track_gain",
+                self.track_gain,
+                "is a fraction of the tracking error integrated per step: [0, 1)",
+            ));
+        }
+        mimic_cosim::params::typed::positive("track_limit", self.track_limit)?;
         mimic_cosim::params::typed::positive("ik_tol", self.ik_tol)?;
         if self.ik_model.is_none()
             && let Some(key) = ["ik_site", "ik_tol", "ik_iterations"].into_iter().find(|k| given(k))
