@@ -28,7 +28,7 @@ R0 = (0.087, -0.226, 0.692)
 HANDLE_STAND = (0.24, 0.40, 0.80)
 HANDLE_TABLE = (0.42, 0.00, 1.00)
 BAG_L, BAG_R = (0.37, -0.09, 0.80), (0.37, -0.29, 0.80)
-DUMP_L, DUMP_R = (0.42, 0.10, 1.06), (0.42, -0.10, 1.06)
+DUMP_L, DUMP_R = (0.45, 0.10, 1.06), (0.45, -0.10, 1.06)
 # the demonstrator: 1.15 x the robot's size about the shoulders' midpoint, 4 cm further back
 SCALE, CENTRE, SHIFT = 1.15, np.array([0.0, 0.0, 1.253]), np.array([-0.04, 0.0, 0.0])
 

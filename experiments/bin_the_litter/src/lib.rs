@@ -13,27 +13,28 @@
 //! ([`plan`]): the imitation (multiresolution LTE fit to the robot and scene) and the
 //! adaptation (bag raised, cooperative hand coupling while the bag is held, force field around
 //! the book while the bin is carried). During the run it plays the chosen run back, stretched
-//! by `time_scale` after a `delay`, and moves the objects ([`objects`]).
+//! by `time_scale` after a `delay`, requests the grasps and closes the hand loop ([`objects`]).
 //!
-//! Object physics is simplified (the robot's motion and balance are fully simulated): the bin,
-//! the bag, the book and the bag's stand are mocap bodies of the MuJoCo scene without
-//! collision. While grasped, an object follows the *measured* hand (bin: left hand; bag: the
-//! hands' midpoint) with the offset it had at the grasp; a released bin is set down on the
-//! table top at the release point; a released bag is emptied into the bin (put inside it).
-//! The objects' weight does not load the robot.
+//! The objects are simulated by MuJoCo, not by this unit: the bin (0.40 kg), the bag (0.25 kg)
+//! and the book (0.50 kg) are dynamic bodies with collision; a grasp is a weld that the MuJoCo
+//! unit closes only when the hand site is within a few millimetres of the grip site, so the
+//! robot carries the load and a missed grasp stays missed.
 //!
 //! Parameters: `demo` (CSV, see [`demo`]), `mode` ("adaptation" | "imitation"), `time_scale`
 //! (2.0), `delay` (1.0 s), the scene (arrays of 3: `l_start`, `r_start`, `handle_stand`,
 //! `handle_table`, `bag_l`, `bag_r`, `dump_l`, `dump_r`, `bin_offset`, `bin_half`,
-//! `book_center`, `book_half`; `table_z`), `bag_raise` (0.40), LTE: `support_points` (50), `reconstruction` ("laplacian" | "affine"),
+//! `book_center`, `book_half`), `bag_raise` (0.40), `grasp_lead` (0.2 s), `correction_gain`
+//! (6 1/s), `correction_max` (0.03 m), `smoothing` (0.025 s), LTE: `support_points` (50), `reconstruction` ("laplacian" | "affine"),
 //! `omega` (1e6), `omega_c` (1e4), force field (Table 2.3): `alpha` (0.001), `beta` (0.001),
 //! `gamma` (3), `phi` (0.001), `zeta` (0), plus `margin` (0.03), `influence` (0.10),
 //! `field_max_step` (0.15; with `phi = beta` the equilibrium displacement of a point is at most this), `field_iterations` (3000).
 //!
 //! Inputs: `l_hand`, `r_hand` (measured hand positions, 3). Outputs: `l_target`, `r_target`
-//! (the executed run), `l_imitation`, `r_imitation` (the imitation run, for comparison),
-//! `phase` (0 free, 1 bin carried, 2 bag held), `bin_pos`, `bag_pos`, `book_pos`,
-//! `stand_pos` (mocap positions), `planned_clearance` (2: imitation, adapted; bin to book).
+//! (the executed run, as planned), `l_command`, `r_command` (target + integral correction, to
+//! the IK), `l_imitation`, `r_imitation` (the imitation run, for comparison), `phase` (0 free,
+//! 1 bin carried, 2 bag held), `bin_grasp`, `bag_grasp` (grasp requests, 1 or 0). Parameters
+//! out: `planned_clearance` (2: imitation, adapted; bin to book), `planned_peak_acceleration`
+//! (4: left, right before the smoothing pass, left, right after; executed time, m/s^2).
 
 // NaN-aware checks read `!(x > 0.0)`; kernels index several arrays by one loop variable.
 #![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
@@ -127,7 +128,6 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     let adapted = cfg.mode == Mode::Adaptation;
     let (time_scale, delay) = (cfg.time_scale, cfg.delay);
     let s = scene(&cfg)?;
-    let table_z = cfg.table_z;
     let ad = Adaptation { bag_raise: cfg.bag_raise, book: true };
     let field = FieldParams {
         alpha: cfg.alpha,
@@ -152,6 +152,7 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
         },
         omega: field.omega,
         omega_c: cfg.omega_c,
+        smoothing: cfg.smoothing,
         field,
     };
     let plans = plan::plan(&demo, &s, &ad, &lte).map_err(|e| invalid("demo", &shown, e))?;
@@ -178,11 +179,28 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
             .describe("planned bin-to-book clearance: imitation, adapted (m)"),
     );
     b.var(
+        VarSpec::parameter("planned_peak_acceleration", VarType::F64)
+            .dims(&[4])
+            .unit("m/s2")
+            .start(Value::F64(plans.peak_acceleration.iter().map(|a| a / (time_scale * time_scale)).collect()))
+            .describe("peak planned hand acceleration, executed time: left, right before smoothing; left, right after"),
+    );
+    b.var(
         VarSpec::parameter("field_iterations", VarType::I64)
             .start(Value::I64(vec![plans.field_iterations as i64]))
             .describe("force-field iterations"),
     );
-    let objects = Objects::new(&s, table_z, adapted, ad.bag_raise);
+    let k = demo.keys;
+    let lead = cfg.grasp_lead / time_scale / (demo.times[1] - demo.times[0]);
+    let objects = Objects::new(
+        (k.grasp_bin, k.release_bin),
+        (k.grasp_bag, k.release_bag),
+        lead,
+        cfg.correction_gain,
+        cfg.correction_max,
+        s.l_start,
+        s.r_start,
+    );
     let object_vars = objects.declare(&mut b);
     let desc = b.build();
     let store = VarStore::new(&desc);
@@ -211,7 +229,7 @@ fn sample(points: &[f64], s: f64, out: &mut [f64]) {
 }
 
 impl BinLitterPlanner {
-    fn publish(&mut self, t: f64) {
+    fn publish(&mut self, t: f64, dt: f64) {
         let n = self.phase.len();
         let s = ((t - self.delay) / self.time_scale / self.dt).clamp(0.0, (n - 1) as f64);
         let run = if self.adapted { &self.plans.adapted } else { &self.plans.imitation };
@@ -221,7 +239,11 @@ impl BinLitterPlanner {
         sample(&self.plans.imitation[1], s, self.store.f64s_mut(self.vars.r_imitation));
         let ph = self.phase[(s.round() as usize).min(n - 1)];
         self.store.put_i64(self.vars.phase, ph);
-        self.objects.update(&mut self.store, &self.vars.objects, ph);
+        let mut l = [0.0; 3];
+        let mut r = [0.0; 3];
+        l.copy_from_slice(self.store.f64s(self.vars.l_target));
+        r.copy_from_slice(self.store.f64s(self.vars.r_target));
+        self.objects.update(&mut self.store, &self.vars.objects, s, dt, &l, &r);
     }
 
     fn init(&mut self, c: &InitConfig) -> UnitResult<()> {
@@ -237,7 +259,7 @@ impl Unit for BinLitterPlanner {
 
     fn do_step(&mut self, t: Time, step: mimic_cosim::Duration) -> UnitResult<StepOutcome> {
         self.store.check_stepping("do_step")?;
-        self.publish((t + step).as_secs_f64());
+        self.publish((t + step).as_secs_f64(), step.as_secs_f64());
         Ok(StepOutcome::Complete)
     }
 }

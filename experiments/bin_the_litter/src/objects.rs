@@ -1,128 +1,113 @@
-//! The carried objects of bin-the-litter as mocap positions (see the unit's documentation for
-//! the simplification): grasp captures the object-to-hand offset from the measured hands,
-//! the object follows while held, and is set down / emptied at release.
+//! What the planner tells the physics about the objects, and how it closes the hand loop.
+//!
+//! The bin, the bag and the book are dynamic MuJoCo bodies (`py-sims/models/scene_bin_litter.xml`);
+//! the planner never moves them. It *requests* the grasps: `bin_grasp` (the left hand's weld to
+//! the bin) from `grasp_lead` seconds before the planned grasp instant to the planned release,
+//! `bag_grasp` (both hands' welds to the bag) likewise. The MuJoCo unit closes a requested weld
+//! only once the hand site is within its tolerance of the grip site (measured in MuJoCo) and
+//! opens it when the request ends, so a grasp the hand does not reach is not made.
+//!
+//! Hand commands: `l_command = l_target + c_l` with the integral correction
+//! `c_{k+1} = clip(c_k + k_c dt e_k, c_max)`, `e_k = p_target - p_measured`, integrated only
+//! while `|e_k| < c_max` (anti-windup: a hand blocked by contact, e.g. setting the bin down,
+//! winds nothing up) (per hand): it removes the servos' steady sag under the arm's and the
+//! load's weight, so the hand reaches the handle to millimetres while it dwells there. The
+//! plan itself (`l_target`) is unchanged.
 
-use super::plan::Scene;
 use mimic_cosim::description::{DescriptionBuilder, VarSpec};
 use mimic_cosim::store::VarStore;
 use mimic_cosim::{Value, ValueRef, VarType};
 
-/// Where an object body that is not in this run is parked (below the floor).
-pub const HIDDEN: [f64; 3] = [0.0, 2.0, -1.0];
-
-/// Value references of the objects.
+/// Value references of the grasp requests and the corrected commands.
 pub struct ObjectVars {
     pub l_hand: ValueRef,
     pub r_hand: ValueRef,
-    pub bin_pos: ValueRef,
-    pub bag_pos: ValueRef,
-    pub book_pos: ValueRef,
-    pub stand_pos: ValueRef,
-    bin_offset: ValueRef,
-    bag_offset: ValueRef,
-    held: ValueRef,
+    pub l_command: ValueRef,
+    pub r_command: ValueRef,
+    pub bin_grasp: ValueRef,
+    pub bag_grasp: ValueRef,
+    l_correction: ValueRef,
+    r_correction: ValueRef,
 }
 
-/// Start positions of the bodies (mocap body origins: the bin's at its bottom centre, the
-/// bag's, book's and stand's at their centres).
+/// The grasp windows (in demonstration samples) and the correction's gains.
 pub struct Objects {
-    bin0: [f64; 3],
-    bag0: [f64; 3],
-    book: [f64; 3],
-    stand: [f64; 3],
-    table_z: f64,
-    /// The bag's centre inside the bin, relative to the bin's origin.
-    bag_in_bin: [f64; 3],
+    /// `[from, to)` fractional demonstration samples of the bin / bag request.
+    bin_window: (f64, f64),
+    bag_window: (f64, f64),
+    gain: f64,
+    max: f64,
+    l0: [f64; 3],
+    r0: [f64; 3],
 }
 
 impl Objects {
-    pub fn new(s: &Scene, table_z: f64, adapted: bool, raise: f64) -> Objects {
-        let bottom = |grip: [f64; 3]| [grip[0] + s.bin_offset[0], grip[1] + s.bin_offset[1], grip[2] + s.bin_offset[2] - s.bin_half[2]];
-        let lift = if adapted { raise } else { 0.0 };
-        let bag0 = [0.5 * (s.bag_l[0] + s.bag_r[0]), 0.5 * (s.bag_l[1] + s.bag_r[1]), 0.5 * (s.bag_l[2] + s.bag_r[2]) + lift];
-        // the bag's stand: a box from the table top to under the raised bag
-        let stand = if adapted && raise > 0.0 { [bag0[0], bag0[1], table_z + 0.5 * (bag0[2] - 0.08 - table_z)] } else { HIDDEN };
-        Objects {
-            bin0: bottom(s.handle_stand),
-            bag0,
-            book: if adapted { s.book_center } else { HIDDEN },
-            stand,
-            table_z,
-            bag_in_bin: [0.0, 0.0, 0.09],
-        }
+    /// `bin` / `bag`: (grasp, release) sample indices; `lead`: request lead in samples.
+    pub fn new(bin: (usize, usize), bag: (usize, usize), lead: f64, gain: f64, max: f64, l0: [f64; 3], r0: [f64; 3]) -> Objects {
+        Objects { bin_window: (bin.0 as f64 - lead, bin.1 as f64), bag_window: (bag.0 as f64 - lead, bag.1 as f64), gain, max, l0, r0 }
     }
 
-    /// Declares inputs (measured hands) and outputs (mocap positions).
+    /// Declares the inputs (measured hands), the outputs (commands, requests) and the state.
     pub fn declare(&self, b: &mut DescriptionBuilder) -> ObjectVars {
         let input = |b: &mut DescriptionBuilder, n: &str| {
             b.var(VarSpec::input(n, VarType::F64).dims(&[3]).unit("m").start(Value::F64(vec![0.0; 3])).describe("measured hand position"))
         };
-        let out = |b: &mut DescriptionBuilder, n: &str, p: [f64; 3], d: &str| {
+        let out3 = |b: &mut DescriptionBuilder, n: &str, p: [f64; 3], d: &str| {
             b.var(VarSpec::output(n, VarType::F64).dims(&[3]).unit("m").start(Value::F64(p.to_vec())).describe(d))
+        };
+        let request = |b: &mut DescriptionBuilder, n: &str, d: &str| {
+            b.var(VarSpec::output(n, VarType::F64).dims(&[1]).start(Value::F64(vec![0.0])).describe(d))
         };
         let local = |b: &mut DescriptionBuilder, n: &str| b.var(VarSpec::local(n, VarType::F64).dims(&[3]).start(Value::F64(vec![0.0; 3])));
         ObjectVars {
             l_hand: input(b, "l_hand"),
             r_hand: input(b, "r_hand"),
-            bin_pos: out(b, "bin_pos", self.bin0, "bin (bottom centre)"),
-            bag_pos: out(b, "bag_pos", self.bag0, "bag centre"),
-            book_pos: out(b, "book_pos", self.book, "book centre (hidden in the imitation run)"),
-            stand_pos: out(b, "stand_pos", self.stand, "the raised bag's stand (hidden in the imitation run)"),
-            bin_offset: local(b, "bin_grasp_offset"),
-            bag_offset: local(b, "bag_grasp_offset"),
-            held: b.var(VarSpec::local("held", VarType::I64).start(Value::I64(vec![0]))),
+            l_command: out3(b, "l_command", self.l0, "left hand command: target + integral correction"),
+            r_command: out3(b, "r_command", self.r0, "right hand command: target + integral correction"),
+            bin_grasp: request(b, "bin_grasp", "1: the left hand should hold the bin (request to the physics), else 0"),
+            bag_grasp: request(b, "bag_grasp", "1: both hands should hold the bag (request to the physics), else 0"),
+            l_correction: local(b, "l_correction"),
+            r_correction: local(b, "r_correction"),
         }
     }
 
     pub fn reset(&self, st: &mut VarStore, v: &ObjectVars) {
-        st.f64s_mut(v.bin_pos).copy_from_slice(&self.bin0);
-        st.f64s_mut(v.bag_pos).copy_from_slice(&self.bag0);
-        st.f64s_mut(v.book_pos).copy_from_slice(&self.book);
-        st.f64s_mut(v.stand_pos).copy_from_slice(&self.stand);
-        st.put_i64(v.held, 0);
+        st.f64s_mut(v.l_correction).fill(0.0);
+        st.f64s_mut(v.r_correction).fill(0.0);
+        st.put_f64(v.bin_grasp, 0.0);
+        st.put_f64(v.bag_grasp, 0.0);
     }
 
-    /// Grasp, carry, release for the planned phase `ph`. No allocation.
-    pub fn update(&self, st: &mut VarStore, v: &ObjectVars, ph: i64) {
-        let held = st.i64(v.held);
-        let mut l = [0.0; 3];
-        let mut r = [0.0; 3];
-        l.copy_from_slice(st.f64s(v.l_hand));
-        r.copy_from_slice(st.f64s(v.r_hand));
-        let mid = [0.5 * (l[0] + r[0]), 0.5 * (l[1] + r[1]), 0.5 * (l[2] + r[2])];
-        if ph == 1 && held != 1 {
-            let mut off = [0.0; 3];
-            for k in 0..3 {
-                off[k] = st.f64s(v.bin_pos)[k] - l[k];
+    /// Requests at demonstration sample `s`; integral correction over `dt` seconds towards
+    /// the targets `l`, `r`. No allocation.
+    pub fn update(&self, st: &mut VarStore, v: &ObjectVars, s: f64, dt: f64, l: &[f64; 3], r: &[f64; 3]) {
+        let inside = |w: (f64, f64)| if s >= w.0 && s < w.1 { 1.0 } else { 0.0 };
+        st.put_f64(v.bin_grasp, inside(self.bin_window));
+        st.put_f64(v.bag_grasp, inside(self.bag_window));
+        for (hand, corr, cmd, target) in [(v.l_hand, v.l_correction, v.l_command, l), (v.r_hand, v.r_correction, v.r_command, r)] {
+            let mut c = [0.0; 3];
+            c.copy_from_slice(st.f64s(corr));
+            let measured = st.f64s(hand);
+            // anti-windup: only a small error (steady sag, |e| < c_max) is integrated, not a
+            // blocked hand (pressing the bin on the table) nor the missing first measurement
+            let e = [target[0] - measured[0], target[1] - measured[1], target[2] - measured[2]];
+            let en = (e[0] * e[0] + e[1] * e[1] + e[2] * e[2]).sqrt();
+            if measured.iter().any(|x| *x != 0.0) && en < self.max {
+                for k in 0..3 {
+                    c[k] += self.gain * dt * e[k];
+                }
             }
-            st.f64s_mut(v.bin_offset).copy_from_slice(&off);
-        }
-        if ph == 2 && held != 2 {
-            let mut off = [0.0; 3];
-            for k in 0..3 {
-                off[k] = st.f64s(v.bag_pos)[k] - mid[k];
+            let norm = (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt();
+            if norm > self.max {
+                for x in &mut c {
+                    *x *= self.max / norm;
+                }
             }
-            st.f64s_mut(v.bag_offset).copy_from_slice(&off);
-        }
-        if ph == 1 {
+            st.f64s_mut(corr).copy_from_slice(&c);
+            let out = st.f64s_mut(cmd);
             for k in 0..3 {
-                let o = st.f64s(v.bin_offset)[k];
-                st.f64s_mut(v.bin_pos)[k] = l[k] + o;
-            }
-        } else if held == 1 {
-            st.f64s_mut(v.bin_pos)[2] = self.table_z; // set down on the table
-        }
-        if ph == 2 {
-            for k in 0..3 {
-                let o = st.f64s(v.bag_offset)[k];
-                st.f64s_mut(v.bag_pos)[k] = mid[k] + o;
-            }
-        } else if held == 2 {
-            for k in 0..3 {
-                let b = st.f64s(v.bin_pos)[k];
-                st.f64s_mut(v.bag_pos)[k] = b + self.bag_in_bin[k]; // emptied into the bin
+                out[k] = target[k] + c[k];
             }
         }
-        st.put_i64(v.held, ph);
     }
 }

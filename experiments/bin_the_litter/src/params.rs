@@ -51,19 +51,17 @@ mimic_cosim::typed_params! {
         /// right grip of the bag (3 numbers)
         pub bag_r: Vec<f64> = [0.37, -0.29, 0.80],
         /// left hand when emptying the bag (3 numbers)
-        pub dump_l: Vec<f64> = [0.42, 0.10, 1.06],
+        pub dump_l: Vec<f64> = [0.45, 0.10, 1.06],
         /// right hand when emptying the bag (3 numbers)
-        pub dump_r: Vec<f64> = [0.42, -0.10, 1.06],
-        /// bin centre relative to its handle (3 numbers)
-        pub bin_offset: Vec<f64> = [0.0, 0.0, -0.20],
-        /// bin half extents (3 numbers)
-        pub bin_half: Vec<f64> = [0.09, 0.09, 0.08],
+        pub dump_r: Vec<f64> = [0.45, -0.10, 1.06],
+        /// centre of the carried bin's bounding box relative to the grip (3 numbers; the bin hangs 21 deg front-down from its hook)
+        pub bin_offset: Vec<f64> = [0.0065, 0.0, -0.217],
+        /// half extents of the carried bin's bounding box (3 numbers)
+        pub bin_half: Vec<f64> = [0.113, 0.09, 0.107],
         /// book centre (3 numbers)
-        pub book_center: Vec<f64> = [0.40, 0.21, 0.735],
+        pub book_center: Vec<f64> = [0.38, 0.23, 0.745],
         /// book half extents (3 numbers)
-        pub book_half: Vec<f64> = [0.07, 0.07, 0.015],
-        /// table top height
-        pub table_z: f64 = 0.72,
+        pub book_half: Vec<f64> = [0.07, 0.07, 0.025],
         /// how much higher the adapted run lifts the bag
         pub bag_raise: f64 = 0.40,
         /// force field: alpha of the LTE cost
@@ -92,6 +90,14 @@ mimic_cosim::typed_params! {
         pub reconstruction: Reconstruction = "laplacian",
         /// cooperative coupling weight omega_c between the hands (> 0)
         pub omega_c: f64 = 1e4,
+        /// seconds (executed time) a grasp is requested before the planned grasp instant (>= 0)
+        pub grasp_lead: f64 = 0.2,
+        /// gain of the hands' integral correction, 1/s (>= 0; 0 = off)
+        pub correction_gain: f64 = 6.0,
+        /// largest integral correction of a hand, m (> 0); errors larger than this are not integrated
+        pub correction_max: f64 = 0.03,
+        /// Gaussian smoothing of the final plan, sigma in demonstration seconds (>= 0; 0 = off)
+        pub smoothing: f64 = 0.025,
     }
 }
 
@@ -110,6 +116,12 @@ impl BinLitterParams {
         positive("influence", self.influence)?;
         positive("field_max_step", self.field_max_step)?;
         positive("omega_c", self.omega_c)?;
+        positive("correction_max", self.correction_max)?;
+        for (key, v) in [("grasp_lead", self.grasp_lead), ("correction_gain", self.correction_gain), ("smoothing", self.smoothing)] {
+            if !(v >= 0.0) {
+                return Err(ParamError::invalid(key, v, "must be >= 0"));
+            }
+        }
         for (key, v) in self.positions() {
             vec3(key, v)?;
         }

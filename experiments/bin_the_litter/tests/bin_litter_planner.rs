@@ -16,12 +16,12 @@ fn scene() -> Scene {
         handle_table: [0.42, 0.0, 1.00],
         bag_l: [0.37, -0.09, 0.80],
         bag_r: [0.37, -0.29, 0.80],
-        dump_l: [0.42, 0.10, 1.06],
-        dump_r: [0.42, -0.10, 1.06],
-        bin_offset: [0.0, 0.0, -0.20],
-        bin_half: [0.09, 0.09, 0.08],
-        book_center: [0.40, 0.21, 0.735],
-        book_half: [0.07, 0.07, 0.015],
+        dump_l: [0.45, 0.10, 1.06],
+        dump_r: [0.45, -0.10, 1.06],
+        bin_offset: [0.0065, 0.0, -0.217],
+        bin_half: [0.113, 0.09, 0.107],
+        book_center: [0.38, 0.23, 0.745],
+        book_half: [0.07, 0.07, 0.025],
     }
 }
 
@@ -31,6 +31,7 @@ fn settings() -> LteSettings {
         reconstruction: Reconstruction::Laplacian(RotationInterp::Slerp),
         omega: 1e6,
         omega_c: 1e4,
+        smoothing: 0.025,
         field: FieldParams {
             alpha: 0.001,
             beta: 0.001,
@@ -88,6 +89,10 @@ fn plans_meet_the_scene_clear_the_book_and_keep_the_hand_offset() {
     }
     println!("hand offset deviation while holding the bag: {dev:.1e} m");
     assert!(dev < 1e-3, "{dev}");
+    // continuous acceleration: the smoothing pass removes the spikes at the splices and pins
+    let [l0, r0, l1, r1] = p.peak_acceleration;
+    println!("peak planned acceleration (demonstration time): left {l0:.2} -> {l1:.2}, right {r0:.2} -> {r1:.2} m/s^2");
+    assert!(l1 < 0.5 * l0 && r1 <= r0, "{:?}", p.peak_acceleration);
     // smoothness: the largest change between samples stays small (no jumps at the splices)
     let dt = d.times[1] - d.times[0];
     for h in 0..2 {
