@@ -66,6 +66,178 @@ impl KappaModel {
     }
 }
 
+impl KappaModel {
+    /// The measure with free parameters `q = [a1, a2, a3, c1, c2, c3 constant, c3 slope,
+    /// kappa_p]` (the a's are unused by K5, kappa_p only by K2 and K4). `NaN` where the form is
+    /// undefined (a negative power of 0).
+    pub fn eval_with(self, q: &[f64; 8], cut: f64, d1: f64, d2: f64) -> f64 {
+        let c3 = q[5] + q[6] * cut;
+        match self {
+            KappaModel::K1 | KappaModel::K2 => {
+                let k = q[0] * d1.powf(q[3]) + q[1] * d2.powf(q[4]) + q[2] * cut.max(1e-9).powf(c3);
+                if self == KappaModel::K2 { k + q[7] } else { k }
+            }
+            KappaModel::K3 | KappaModel::K4 => {
+                let k = q[0] * d1.powf(q[3]) + q[1] * d2.powf(q[4]) + q[2] * cut.cos().powf(c3);
+                if self == KappaModel::K4 { k + q[7] } else { k }
+            }
+            KappaModel::K5 => cut.cos().powf(c3) / (d1.powf(q[3]) * d2.powf(q[4])),
+        }
+    }
+
+    /// Table 4.2's row as a parameter vector for [`KappaModel::eval_with`] (kappa_p = 0).
+    pub fn table_parameters(self) -> [f64; 8] {
+        let [a1, a2, a3, c1, c2, c3a, c3b, _] = self.coefficients();
+        let z = |x: f64| if x.is_nan() { 0.0 } else { x };
+        [z(a1), z(a2), z(a3), c1, c2, c3a, c3b, 0.0]
+    }
+}
+
+/// One scenario of the ranking experiment (Sec. 4.6): cut angle, d1, d2 and the observed
+/// subjective difficulty on [0, 1] (the participants' normalised mean ranking).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct RankedScenario {
+    pub cut: f64,
+    pub d1: f64,
+    pub d2: f64,
+    pub observed: f64,
+}
+
+/// Gamma_2 of Sec. 4.6 for `model` with parameters `q`: `sum_n (kappa_hat_n - rho_n)^2`,
+/// `kappa_hat` normalised to [0, 1] over the scenarios (min-max, as the thesis normalises the
+/// measures); infinite when the form is undefined or constant on the data.
+pub fn gamma2(model: KappaModel, q: &[f64; 8], data: &[RankedScenario]) -> f64 {
+    let k: Vec<f64> = data.iter().map(|s| model.eval_with(q, s.cut, s.d1, s.d2)).collect();
+    let (lo, hi) = k.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
+    if !(lo.is_finite() && hi.is_finite()) || hi - lo < 1e-12 {
+        return f64::INFINITY;
+    }
+    k.iter().zip(data).map(|(x, s)| ((x - lo) / (hi - lo) - s.observed).powi(2)).sum()
+}
+
+/// Fits `model`'s free parameters to `data` by minimising [`gamma2`] (Nelder-Mead from Table
+/// 4.2's row and from `restarts` perturbations of it, `iters` iterations each); returns the
+/// parameters and Gamma_2.
+pub fn fit_kappa_model(model: KappaModel, data: &[RankedScenario], restarts: usize, iters: usize) -> ([f64; 8], f64) {
+    // The free coordinates of each form.
+    let free: &[usize] = match model {
+        KappaModel::K1 | KappaModel::K3 => &[0, 1, 2, 3, 4, 5, 6],
+        KappaModel::K2 | KappaModel::K4 => &[0, 1, 2, 3, 4, 5, 6, 7],
+        KappaModel::K5 => &[3, 4, 5, 6],
+    };
+    let base = model.table_parameters();
+    let f = |x: &[f64]| {
+        let mut q = base;
+        for (i, &k) in free.iter().enumerate() {
+            q[k] = x[i];
+        }
+        gamma2(model, &q, data)
+    };
+    let mut best: (Vec<f64>, f64) = (free.iter().map(|&k| base[k]).collect(), f64::INFINITY);
+    best.1 = f(&best.0);
+    let mut seed = 0x2545_F491_4F6C_DD1Du64;
+    for r in 0..=restarts {
+        let mut x0: Vec<f64> = free.iter().map(|&k| base[k]).collect();
+        if r > 0 {
+            for v in x0.iter_mut() {
+                seed ^= seed << 13;
+                seed ^= seed >> 7;
+                seed ^= seed << 17;
+                let u = (seed >> 11) as f64 / (1u64 << 53) as f64;
+                *v += (u - 0.5) * 2.0 * (0.5 + v.abs());
+            }
+        }
+        let (x, fx) = nelder_mead(&f, x0, iters);
+        if fx < best.1 {
+            best = (x, fx);
+        }
+    }
+    let mut q = base;
+    for (i, &k) in free.iter().enumerate() {
+        q[k] = best.0[i];
+    }
+    (q, best.1)
+}
+
+/// Table 4.2's selection: every form fitted to `data`, sorted by Gamma_2 (best first).
+pub fn select_kappa_model(data: &[RankedScenario], restarts: usize, iters: usize) -> Vec<(KappaModel, [f64; 8], f64)> {
+    let mut out: Vec<_> = KappaModel::ALL
+        .iter()
+        .map(|&m| {
+            let (q, g2) = fit_kappa_model(m, data, restarts, iters);
+            (m, q, g2)
+        })
+        .collect();
+    out.sort_by(|a, b| a.2.total_cmp(&b.2));
+    out
+}
+
+/// Minimises `f` from `x0` by the Nelder-Mead simplex (initial steps 10 % + 0.05 of each
+/// coordinate; reflection 1, expansion 2, contraction and shrink 1/2).
+fn nelder_mead(f: &impl Fn(&[f64]) -> f64, x0: Vec<f64>, iters: usize) -> (Vec<f64>, f64) {
+    let n = x0.len();
+    let mut simplex: Vec<(Vec<f64>, f64)> = Vec::with_capacity(n + 1);
+    simplex.push((x0.clone(), f(&x0)));
+    for i in 0..n {
+        let mut x = x0.clone();
+        x[i] += 0.1 * x[i].abs() + 0.05;
+        let fx = f(&x);
+        simplex.push((x, fx));
+    }
+    let nan_big = |v: f64| if v.is_nan() { f64::INFINITY } else { v };
+    for _ in 0..iters {
+        simplex.sort_by(|a, b| nan_big(a.1).total_cmp(&nan_big(b.1)));
+        let centroid: Vec<f64> = (0..n).map(|j| simplex[..n].iter().map(|p| p.0[j]).sum::<f64>() / n as f64).collect();
+        let worst = simplex[n].clone();
+        let at = |t: f64| -> Vec<f64> { (0..n).map(|j| centroid[j] + t * (worst.0[j] - centroid[j])).collect() };
+        let xr = at(-1.0);
+        let fr = nan_big(f(&xr));
+        if fr < nan_big(simplex[0].1) {
+            let xe = at(-2.0);
+            let fe = nan_big(f(&xe));
+            simplex[n] = if fe < fr { (xe, fe) } else { (xr, fr) };
+        } else if fr < nan_big(simplex[n - 1].1) {
+            simplex[n] = (xr, fr);
+        } else {
+            let xc = at(0.5);
+            let fc = nan_big(f(&xc));
+            if fc < nan_big(worst.1) {
+                simplex[n] = (xc, fc);
+            } else {
+                let b = simplex[0].0.clone();
+                for p in simplex.iter_mut().skip(1) {
+                    p.0 = (0..n).map(|j| b[j] + 0.5 * (p.0[j] - b[j])).collect();
+                    p.1 = f(&p.0);
+                }
+            }
+        }
+    }
+    simplex.sort_by(|a, b| nan_big(a.1).total_cmp(&nan_big(b.1)));
+    let (x, fx) = simplex.swap_remove(0);
+    (x, nan_big(fx))
+}
+
+/// Synthetic ranking data generated from `model` with parameters `q`: `n` random scenarios
+/// (cut 0-60 deg, d1 0.15-1.5 m, d2 0.1-1.5 m, seeded), the normalised measure plus normal
+/// noise of `noise` (clamped to [0, 1]).
+pub fn synthetic_ranking(model: KappaModel, q: &[f64; 8], n: usize, noise: f64, seed: u64) -> Vec<RankedScenario> {
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let mut raw: Vec<(f64, f64, f64, f64)> = (0..n)
+        .map(|_| {
+            let cut = rng.random_range(0.0..60f64.to_radians());
+            let d1 = rng.random_range(0.15..1.5);
+            let d2 = rng.random_range(0.1..1.5);
+            (cut, d1, d2, model.eval_with(q, cut, d1, d2))
+        })
+        .collect();
+    let (lo, hi) = raw.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), r| (a.min(r.3), b.max(r.3)));
+    for r in raw.iter_mut() {
+        r.3 = ((r.3 - lo) / (hi - lo) + noise * crate::normal::standard_sample(&mut rng)).clamp(0.0, 1.0);
+    }
+    raw.into_iter().map(|(cut, d1, d2, observed)| RankedScenario { cut, d1, d2, observed }).collect()
+}
+
 /// The subjective difficulty kappa (Sec. 4.6, kappa_5 of Table 4.2):
 /// `kappa = cos(theta_c)^(4.1 - 2.7 theta_c) / (d1^0.33 d2^0.38)`; large = easy.
 /// Valid for `theta_c < 4.1 / 2.7 = 1.52` rad (the exponent turns negative beyond), which
@@ -197,6 +369,21 @@ mod tests {
         assert!((pocket_probability_aad(0.012, 0.012) - 0.682_689_5).abs() < 1e-6);
         let p = pocket_probability((-0.01, 0.01), 0.0, 0.01, (0.1, 0.5), 0.3, 0.03);
         assert!((p - 0.682_689_5).abs() < 1e-6);
+    }
+
+    #[test]
+    fn table_4_2_selection_finds_the_generating_form_and_can_fail() {
+        // Data generated from kappa_5 (Table 4.2's row, 60 scenarios, noise 0.03): the
+        // selection ranks kappa_5 first. Data generated from kappa_1 instead: kappa_5 is
+        // *not* first (the selection is not rigged towards the thesis' answer).
+        let d5 = synthetic_ranking(KappaModel::K5, &KappaModel::K5.table_parameters(), 60, 0.03, 5);
+        let sel = select_kappa_model(&d5, 2, 400);
+        assert_eq!(sel[0].0, KappaModel::K5, "{:?}", sel.iter().map(|s| (s.0, s.2)).collect::<Vec<_>>());
+        // Noise 0.03 on 60 scenarios: Gamma_2 about 60 * 0.03^2 = 0.054.
+        assert!(sel[0].2 < 0.12, "{}", sel[0].2);
+        let d1 = synthetic_ranking(KappaModel::K1, &KappaModel::K1.table_parameters(), 60, 0.03, 6);
+        let sel1 = select_kappa_model(&d1, 2, 400);
+        assert_ne!(sel1[0].0, KappaModel::K5, "{:?}", sel1.iter().map(|s| (s.0, s.2)).collect::<Vec<_>>());
     }
 
     #[test]

@@ -120,3 +120,51 @@ fn a_depth_two_robot_plays_full_games_on_the_thesis_physics() {
     );
     assert!(per_stroke[1] > 2.0 * per_stroke[0], "{per_stroke:?}");
 }
+
+#[test]
+fn table_4_5_reading_matches_the_objective_difficulty() {
+    // Table 4.5 prints the human's sigma_theta as 0.07 rad; the text says the human is the
+    // better potter. The human's measured objective difficulty P_o(kappa) = 0.36 kappa + 0.27
+    // (Sec. 4.6) decides it: over every direct pot of 200 random Fig. 4.6 tables, the pocket
+    // probability (4.5) with 0.007 rad is close to P_o on average, 0.07 rad far below it, and
+    // the per-shot sigma_theta that reproduces P_o has its median near 0.007.
+    let g = mimic_pool::TableGeometry::default();
+    let states = mimic_pool_study::decision_change::fig46_states(&g, None, 200, 46);
+    let (mut po, mut p007, mut p07, mut sig) = (0.0, 0.0, 0.0, Vec::new());
+    let mut cands = Vec::new();
+    for s in &states {
+        mimic_strategy::candidates::direct_candidates(s, &g, s.table.balls[0].pos, 0.007, 8.0, None, &mut cands);
+        for c in &cands {
+            po += c.p_objective();
+            p007 += mimic_strategy::difficulty::pocket_probability_aad(c.shot.aad, 0.007);
+            p07 += mimic_strategy::difficulty::pocket_probability_aad(c.shot.aad, 0.07);
+            sig.push(mimic_strategy::human::equivalent_sigma_theta(c.shot.aad, c.p_objective()));
+        }
+    }
+    let n = sig.len() as f64;
+    sig.sort_by(f64::total_cmp);
+    let median = sig[sig.len() / 2];
+    println!("{n} shots: mean P_o {:.3}, P(0.007) {:.3}, P(0.07) {:.3}, median equivalent sigma {median:.4}", po / n, p007 / n, p07 / n);
+    assert!(n > 500.0);
+    assert!((p007 - po).abs() < 0.5 * (p07 - po).abs(), "P_o {po}, 0.007: {p007}, 0.07: {p07}");
+    assert!(median > 0.002 && median < 0.015, "median equivalent sigma {median}");
+}
+
+#[test]
+fn the_opponent_model_changes_the_robots_decisions_on_fig_4_6_states() {
+    // The two arms of Fig. 4.7 (rational opponent vs human model, everything else equal) on
+    // a few Fig. 4.6 states on the thesis physics: some decisions differ. This fails if the
+    // opponent model stops influencing the robot (before issue 19: 1 of 40 states at depth 1).
+    let sim = ThesisPhysics::default();
+    let states = mimic_pool_study::decision_change::fig46_states(sim.geometry(), None, 16, 46);
+    let a = SearchConfig::robot(1, OpponentModel::Rational, ConstraintMode::None);
+    let b = SearchConfig::robot(1, OpponentModel::Human, ConstraintMode::None);
+    let r = mimic_pool_study::decision_change::compare_arms(&sim, None, &a, &b, &states).unwrap();
+    println!("changed {} of {} (stroke only {}), mean |dV| {:.3}", r.changed, r.states, r.stroke_changed, r.mean_abs_value_diff);
+    assert_eq!(r.states, 16);
+    assert!(r.changed >= 1, "{r:?}");
+    assert!(r.mean_abs_value_diff > 0.02, "{r:?}");
+    // Deterministic for the seed.
+    let again = mimic_pool_study::decision_change::compare_arms(&sim, None, &a, &b, &states).unwrap();
+    assert_eq!(r, again);
+}

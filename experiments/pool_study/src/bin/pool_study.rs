@@ -9,6 +9,7 @@ use std::io::Write;
 
 use mimic_pool::{ShotSimulator, ThesisPhysics};
 use mimic_pool_study::study::{Setting, StudyConfig, paired_divergence, run_study, thesis_comparisons, thesis_settings};
+use mimic_strategy::difficulty::{KappaModel, select_kappa_model, synthetic_ranking};
 use mimic_strategy::human::{fit_gamma, percent_correct};
 use mimic_strategy::stats::welch_t_bernoulli;
 use mimic_strategy::testing::StraightLineTable;
@@ -199,6 +200,22 @@ fn main() {
         );
         gamma_fit = serde_json::json!({"records": choices.len(), "psi": grid, "mle_beta50": mle});
     }
+    // Table 4.2's model selection on ranking data generated from the human model (kappa_5,
+    // 60 scenarios, noise 0.05 on the normalised ranking), and on data from kappa_1 (a
+    // selection that must not answer kappa_5).
+    let mut kappa_selection = Vec::new();
+    for (truth, seed) in [(KappaModel::K5, 42u64), (KappaModel::K1, 43)] {
+        let data = synthetic_ranking(truth, &truth.table_parameters(), 60, 0.05, seed);
+        let sel = select_kappa_model(&data, 3, 600);
+        println!(
+            "Table 4.2 selection on data from {truth:?}: {}",
+            sel.iter().map(|(m, _, g2)| format!("{m:?} {g2:.3}")).collect::<Vec<_>>().join(", ")
+        );
+        kappa_selection.push(serde_json::json!({
+            "truth": format!("{truth:?}"), "scenarios": 60, "noise": 0.05,
+            "ranking": sel.iter().map(|(m, q, g2)| serde_json::json!({"model": format!("{m:?}"), "gamma2": g2, "params": q, "thesis_gamma2": m.coefficients()[7]})).collect::<Vec<_>>(),
+        }));
+    }
     println!("\nwall time {wall:.1} s");
     // Extrapolation to the thesis' size (1200 games per starting player) on an idle machine.
     let cpu_total: Option<f64> = results.iter().map(|r| r.cpu_s.map(|c| c / r.games as f64 * 2400.0)).sum();
@@ -212,7 +229,7 @@ fn main() {
     let json = serde_json::json!({
         "sim": sim_name, "games_per_start": games, "seed": seed, "wall_s": wall,
         "threads": rayon::current_num_threads(), "results": results, "tests": tests, "gamma_h": gamma_fit,
-        "robot": cfg.robot, "human": cfg.human,
+        "robot": cfg.robot, "human": cfg.human, "kappa_selection": kappa_selection,
     });
     std::fs::write(out.join("study.json"), serde_json::to_string_pretty(&json).expect("serialisable")).expect("write study.json");
     std::fs::write(out.join("wins.csv"), csv).expect("write wins.csv");
