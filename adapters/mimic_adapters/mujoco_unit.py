@@ -26,7 +26,9 @@ Parameters (all optional except `model`):
   rotation site-to-world).
 * ``bodies``: -> outputs ``<body>.pos`` (3,) and ``<body>.quat`` (4,).
 * ``sensors``: -> one output per sensor, named as the sensor, shape (sensor_dim,).
-* ``com = true``: output ``com`` (3,), the centre of mass of the whole model.
+* ``com = true``: output ``com`` (3,), the centre of mass of the whole model; ``com = "BODY"``:
+  the centre of mass of that body's subtree (a robot's alone, without the free props of its
+  scene).
 * ``contacts``: a list of ``[geom1, geom2]`` pairs (or ``[geom]``: that geom touches
   anything) -> output ``contacts`` (k,), 1.0 while in contact, else 0.0.
 * ``mocap``: mocap body names -> inputs ``<body>.mocap_pos`` (3,) and ``<body>.mocap_quat``
@@ -146,7 +148,7 @@ class MujocoUnit(mimic.Unit):
     def __init__(self, model: str, substeps: int | None = None, keyframe: str | None = None,
                  hold: bool = False, joints: Sequence[str] | None = None,
                  actuators: Sequence[str] | None = None, sites: Sequence[str] = (),
-                 bodies: Sequence[str] = (), sensors: Sequence[str] = (), com: bool = False,
+                 bodies: Sequence[str] = (), sensors: Sequence[str] = (), com: bool | str = False,
                  contacts: Sequence[Sequence[str]] = (), mocap: Sequence[str] = (),
                  orientation: str = "quat", render: Any = None, render_every: int = 1,
                  render_width: int = 320, render_height: int = 240,
@@ -196,7 +198,12 @@ class MujocoUnit(mimic.Unit):
         self._bid = ids("body", J.mjOBJ_BODY, m.nbody, self.body_names)
         self.sensor_names = list(sensors)
         self._sensor = [(int(m.sensor_adr[s]), int(m.sensor_dim[s])) for s in ids("sensor", J.mjOBJ_SENSOR, m.nsensor, self.sensor_names)]
-        self.com = bool(com)
+        if isinstance(com, str):
+            (self._com_body,) = ids("body", J.mjOBJ_BODY, m.nbody, [com])
+            self.com = True
+        else:
+            self._com_body = 0
+            self.com = bool(com)
         self._pairs = []
         for pair in contacts:
             pair = [pair] if isinstance(pair, str) else list(pair)
@@ -275,7 +282,8 @@ class MujocoUnit(mimic.Unit):
         for n, (a, k) in zip(self.sensor_names, self._sensor):
             add(_var(n), "output", (k,), lambda a=a, k=k: d.sensordata[a:a + k], desc=f"sensor {n}")
         if self.com:
-            add("com", "output", (3,), lambda: d.subtree_com[0], unit="m", desc="centre of mass of the whole model")
+            add("com", "output", (3,), lambda: d.subtree_com[self._com_body], unit="m",
+                desc="centre of mass of the whole model" if self._com_body == 0 else f"centre of mass of the subtree of body {_names(m, mujoco.mjtObj.mjOBJ_BODY, m.nbody)[self._com_body]}")
         if self._pairs:
             add("contacts", "output", (len(self._pairs),), self._contacts, desc="1.0 per listed geom pair in contact, else 0.0")
         if self.qpos:

@@ -110,7 +110,9 @@ def main() -> None:
         k_on = int(np.argmax(active)) if grasped else None
         k_off = (k_on + int(np.argmax(~active[k_on:]))) if grasped and (~active[k_on:]).any() else None
         end_plan = plan[-1]
-        lift_planned = float(end_plan[2] - plan[0, 2])
+        lift_planned = float(plan[:, 2].max() - plan[0, 2])
+        request = rec["robot.grasp.request[0]"] > 0.5
+        k_req_off = int(np.argmax(~request[1:])) + 1 if (~request[1:]).any() else None
         rest = cup[k_off:] if k_off is not None else cup[-1:]
         # after the release: the cup falls onto the table top (the plan's end is 1 cm above it)
         fall = float(cup[k_off - 1, 2] - cup[-1, 2]) if k_off is not None else float("nan")
@@ -119,6 +121,7 @@ def main() -> None:
         rep.metric("grasp_time", float(t[k_on]) if grasped else float("nan"), "s", note="first sample with the weld closed")
         rep.metric("grasp_distance", float(dist[k_on]) if grasped else float("nan"), "m",
                    note="measured r_hand site to cup_grasp at that sample (the weld closes within 5 mm)")
+        rep.metric("grasp_distance_start", float(dist[0]), "m", note="hand site to grip at t = 0 (the pre-grasp posture)")
         rep.metric("grasp_distance_min_before", float(dist[:k_on].min()) if grasped and k_on > 0 else float(dist.min()), "m",
                    note="closest approach before the weld closed")
         rep.metric("cup_still_before_grasp", float(np.linalg.norm(cup[: (k_on or len(t))] - cup[0], axis=1).max()), "m",
@@ -133,10 +136,11 @@ def main() -> None:
         rep.metric("books_moved_max", float(max(np.linalg.norm(b - b[0], axis=1).max() for b in book_pos)), "m",
                    note="largest displacement of a book (free bodies)")
         grasp_rows = [
-            ("grasp closes", f"t = {t[k_on]:.2f} s, hand-grip {dist[k_on] * 1000:.1f} mm" if grasped else "no grasp",
-             f"hand at the grip from t = {delay:g} s", "(grasped; no figure)"),
-            ("release", f"t = {t[k_off]:.2f} s" if k_off is not None else "never", f"t = {delay + float(demo[-1, 0]):g} s (plan end)", "-"),
-            ("cup lift", f"{cup[:, 2].max() - cup[0, 2]:.3f} m", f"{lift_planned:.3f} m", "under the table onto it"),
+            ("grasp closes", f"t = {t[k_on]:.2f} s, hand-grip {dist[k_on] * 1000:.1f} mm" if grasped else
+             f"never (closest {dist.min() * 1000:.1f} mm)", f"requested from t = 0, hand at the grip by t = {delay:g} s", "grasped"),
+            ("release", f"t = {t[k_off]:.2f} s" if k_off is not None else "never",
+             f"t = {t[k_req_off]:.2f} s (request off; plan end {delay + float(demo[-1, 0]):g} s)" if k_req_off else "never", "-"),
+            ("cup rise (highest)", f"{cup[:, 2].max() - cup[0, 2]:.3f} m", f"{lift_planned:.3f} m", "under the table onto it"),
             ("cup end to goal", f"{np.linalg.norm(cup[-1] - goal):.3f} m", f"{float(rec['planner.end_error'][-1]):.3f} m", "on the table"),
             ("fall after release", f"{fall * 1000:.1f} mm, on table: {on_table}", "10 mm (plan end above the top)", "-"),
             ("books moved", f"{max(np.linalg.norm(b - b[0], axis=1).max() for b in book_pos) * 1000:.1f} mm", "0 (plan clears them)", "no collision"),
@@ -183,9 +187,9 @@ def main() -> None:
         rows = "\n".join(f"| {a} | {b} | {c} | {d} |" for a, b, c, d in grasp_rows)
         rep.section("Grasp: MuJoCo vs plan vs thesis",
                     "| | MuJoCo (recorded) | planned | thesis (Sec. 2.10.3) |\n|---|---|---|---|\n" + rows)
-    rep.section("Run", f"method = {method}. The cup (0.15 kg) and the books (0.6 kg each) are free MuJoCo bodies that "
+    rep.section("Run", f"method = {method}. The cup (0.2 kg) and the books (0.6 kg each) are free MuJoCo bodies that "
                 "collide with the robot and the table; the weld `grasp` closes only when the measured hand is within 5 mm "
-                "of the cup's grip and opens at the plan's end. The robot's motion, contacts and balance are simulated.")
+                "of the cup's grip and opens 0.5 s after the plan's end. The robot's motion, contacts and balance are simulated.")
     rep.write(headline=["method", "d_sum", "end_error", "grasped", "grasp_distance", "cup_goal_error",
                         "book_clearance_hand", "books_moved_max", "fell"])
 
