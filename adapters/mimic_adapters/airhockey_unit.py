@@ -9,20 +9,24 @@ seconds it puts the puck at the start of the next seeded throw
     name = "table"
     kind = "python"
     module = "mimic_adapters.airhockey_unit:AirhockeyUnit"
-    parameters = { q_rest = [-0.14, 1.83, 1.45], seed = 7, period = 1.6, first = 0.2 }
+    parameters = { q_rest = [-0.14, 1.83, 1.45], seed = 7, period = 2.4, first = 0.2 }
 
 Parameters, besides those of `MujocoUnit` (``model`` defaults to "airhockey", ``sites`` to
 ["p3_ee", "puck_center"], ``contacts`` to [["puck_geom", "p3_plate"], ["puck_geom", "net"]]):
 
 * ``q_rest`` (3,): the arm's start configuration (also its initial servo targets).
 * ``seed``, ``period``, ``first``: the throw sequence and its timing.
-* ``rc``, ``angles``, ``flight``, ``start_x``, ``start_y``, ``unreachable_every``,
-  ``smash_time``: passed to `ThrowGenerator`.
+* ``flight``, ``start_x``, ``start_y``, ``land_x``, ``net_clearance``: passed to
+  `ThrowGenerator` (legal serves over the whole human half, landing anywhere on the robot's
+  baseline; nothing aims at the robot).
+* ``v_max`` [7 rad/s], ``latency`` [0.08 s]: passed to `ArmReach`, which judges every throw's
+  reachability from the arm's model and timing, independently of any planner.
 
 Extra outputs: ``throw`` (6,) = [id, x0, y0, vx0, vy0, reachable] of the latest launch (id 0:
-none yet), ``puck_xy`` (2,) and ``puck_vxy`` (2,): the puck's centre and velocity in the table
-plane. The throws are drawn at setup (one per period up to the stop time), so save/restore
-only has to keep the index.
+none yet; reachable 1.0 if `ArmReach` finds a point of the flight the plate can meet in
+time), ``puck_xy`` (2,) and ``puck_vxy`` (2,): the puck's centre and velocity in the table
+plane. The throws are drawn and judged at setup (one per period up to the stop time), so
+save/restore only has to keep the index.
 """
 from __future__ import annotations
 
@@ -31,7 +35,7 @@ from typing import Any, Sequence
 
 import mujoco
 import numpy as np
-from mimic_sims.airhockey_throws import ThrowGenerator
+from mimic_sims.airhockey_throws import ArmReach, ThrowError, ThrowGenerator
 
 import mimic
 
@@ -45,19 +49,27 @@ class AirhockeyUnit(MujocoUnit):
     """the volleyball table: MuJoCo arm + puck, with a seeded thrower"""
 
     def __init__(self, model: str = "airhockey", q_rest: Sequence[float] = (-0.1356, 1.828, 1.449),
-                 seed: int = 1, period: float = 1.6, first: float = 0.2, rc: float = 0.5,
-                 angles: Sequence[float] = (70.0, 120.0), flight: Sequence[float] = (0.55, 0.8),
-                 start_x: Sequence[float] = (-1.0, -0.7), start_y: Sequence[float] = (0.0, 0.25),
-                 unreachable_every: int = 10, smash_time: float = 0.22,
+                 seed: int = 1, period: float = 2.4, first: float = 0.2,
+                 flight: Sequence[float] = (0.3, 1.4), start_x: Sequence[float] | None = None,
+                 start_y: Sequence[float] | None = None, land_x: Sequence[float] | None = None,
+                 net_clearance: float = 0.01, v_max: float = 7.0, latency: float = 0.08,
                  sites: Sequence[str] = ("p3_ee", "puck_center"),
                  contacts: Sequence[Sequence[str]] = (("puck_geom", "p3_plate"), ("puck_geom", "net")),
                  **kwargs: Any):
         if not (math.isfinite(period) and period > 0.0 and math.isfinite(first) and first >= 0.0):
             raise MujocoUnitError(f"period must be > 0 and first >= 0 seconds, got period={period!r}, first={first!r}")
         self.period, self.first = float(period), float(first)
-        self._gen_args = dict(seed=seed, rc=rc, angles=tuple(angles), flight=tuple(flight), start_x=tuple(start_x),
-                              start_y=tuple(start_y), unreachable_every=unreachable_every, smash_time=smash_time)
-        ThrowGenerator(**self._gen_args)  # validate now, draw at setup
+        self._gen_args = dict(seed=seed, flight=tuple(flight), net_clearance=net_clearance)
+        for k, v in (("start_x", start_x), ("start_y", start_y), ("land_x", land_x)):
+            if v is not None:
+                self._gen_args[k] = tuple(v)
+        try:
+            ThrowGenerator(**self._gen_args)  # validate now, draw at setup
+        except ThrowError as e:
+            raise MujocoUnitError(str(e)) from None
+        if not (math.isfinite(v_max) and v_max > 0.0 and math.isfinite(latency) and latency >= 0.0):
+            raise MujocoUnitError(f"v_max must be > 0 rad/s and latency >= 0 s, got v_max={v_max!r}, latency={latency!r}")
+        self._reach_args = dict(v_max=float(v_max), latency=float(latency))
         super().__init__(model=model, sites=sites, contacts=contacts, **kwargs)
         m = self.m
         self._puck_q = int(m.jnt_qposadr[m.joint("puck_free").id])
@@ -66,6 +78,7 @@ class AirhockeyUnit(MujocoUnit):
         q_rest = np.asarray(q_rest, dtype=float)
         if q_rest.shape != (3,) or not np.all(np.isfinite(q_rest)):
             raise MujocoUnitError(f"q_rest must be 3 finite joint angles, got {q_rest!r}")
+        self.q_rest = q_rest
         self.d.qpos[self._arm_q] = q_rest
         self.d.ctrl[:3] = q_rest
         self.d.qpos[self._puck_q:self._puck_q + 7] = [-0.8, 0.0, _PUCK_Z, 1, 0, 0, 0]  # parked
@@ -93,6 +106,8 @@ class AirhockeyUnit(MujocoUnit):
         horizon = (stop if stop is not None else start + 100 * self.period) - start
         count = max(0, math.floor((horizon - self.first) / self.period) + 1)
         self.throws = [gen.next() for _ in range(count)]
+        reach = ArmReach(q_rest=self.q_rest, model=self.path, **self._reach_args)
+        self.reachable = [reach.judge(th)[0] for th in self.throws]
         self._start = float(start)
 
     def get(self, name: str) -> Any:
@@ -109,7 +124,7 @@ class AirhockeyUnit(MujocoUnit):
         q, v = self._puck_q, self._puck_v
         self.d.qpos[q:q + 7] = [th.x0, th.y0, _PUCK_Z, 1, 0, 0, 0]
         self.d.qvel[v:v + 6] = [th.vx0, th.vy0, 0, 0, 0, 0]
-        self._throw[:] = [k + 1, th.x0, th.y0, th.vx0, th.vy0, 1.0 if th.reachable else 0.0]
+        self._throw[:] = [k + 1, th.x0, th.y0, th.vx0, th.vy0, 1.0 if self.reachable[k] else 0.0]
 
     def do_step(self, t: float, dt: float) -> None:
         # launch at the first communication point at or after its time (to 1 us)

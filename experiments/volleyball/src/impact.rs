@@ -81,6 +81,29 @@ impl Parabola {
     }
 }
 
+impl Parabola {
+    /// The earliest time in `[from, to]` (scanned every `step`) at which the position lies in
+    /// the annulus `r_lo <= |p - center| <= r_hi` and is accepted by `accept`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn first_inside(
+        &self,
+        center: [f64; 2],
+        r_lo: f64,
+        r_hi: f64,
+        from: f64,
+        to: f64,
+        step: f64,
+        accept: impl Fn([f64; 2]) -> bool,
+    ) -> Option<f64> {
+        let n = ((to - from) / step).ceil().max(0.0) as usize;
+        (0..=n).map(|k| (from + k as f64 * step).min(to)).find(|&t| {
+            let p = self.position(t);
+            let r = (p[0] - center[0]).hypot(p[1] - center[1]);
+            r >= r_lo && r <= r_hi && accept(p)
+        })
+    }
+}
+
 /// The launch velocity from `hit` whose flight passes `w1` and then `w2` (both on the same
 /// side in x), with `t1`, `t2` the passing times: `x_i = xh + v'x t_i`,
 /// `y_i = yh + v'y t_i - g t_i^2 / 2`. With `a_i = x_i - xh`, `b_i = y_i - yh`, `u = 1 / v'x`:

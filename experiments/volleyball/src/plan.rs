@@ -24,6 +24,13 @@ use crate::reference::Reference;
 use crate::spline::{DIM, Deformation};
 use crate::timemap::TimeMap;
 
+/// How far inside the workspace (m) the plate site of an annulus hit must lie
+/// ([`PlannerConfig::inner`]): room for the convex hulls of the pieces next to the hit.
+pub const ANNULUS_MARGIN: f64 = 0.08;
+/// Spacing (s) and number of the annulus hits tried by [`HitPlanner::plan`].
+pub const ANNULUS_RETRY: f64 = 0.02;
+pub const ANNULUS_TRIES: usize = 8;
+
 /// Everything the planner needs besides the reference.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlannerConfig {
@@ -46,6 +53,13 @@ pub struct PlannerConfig {
     pub freeze: f64,
     /// Look-ahead for the circle crossing (s).
     pub horizon: f64,
+    /// Inner radius of the hit annulus (m), our extension for throws not aimed at the circle:
+    /// when the flight meets no acceptable crossing of the circle at least `min_reach` ahead,
+    /// the hit is the earliest point of the flight at least `min_reach` ahead with
+    /// `inner <= |p - base| <= rc` that passes the same arc and workspace test and whose hit
+    /// state is feasible with the plate site [`ANNULUS_MARGIN`] inside the workspace. `None`: the
+    /// thesis' circle only (App. A).
+    pub inner: Option<f64>,
     pub max_plate_speed: f64,
     pub workspace: Workspace,
     /// Shift gain `eta` and rounds of the hull avoidance.
@@ -145,18 +159,62 @@ impl HitPlanner {
     /// Hit time, point and plate state for the flight `flight`, searched from `t_now`, or at
     /// `fixed_t_hit`.
     pub fn target(&self, flight: &Parabola, t_now: f64, fixed_t_hit: Option<f64>) -> Result<HitTarget, NoHit> {
+        self.target_after(flight, t_now, fixed_t_hit, f64::NEG_INFINITY).map(|(t, _)| t)
+    }
+
+    /// [`Self::target`], with annulus hits searched from `not_before` on; the flag says the hit
+    /// is an annulus hit ([`PlannerConfig::inner`]).
+    fn target_after(&self, flight: &Parabola, t_now: f64, fixed_t_hit: Option<f64>, not_before: f64) -> Result<(HitTarget, bool), NoHit> {
         let c = &self.cfg;
         let (lo, hi) = (c.arc_deg[0].to_radians(), c.arc_deg[1].to_radians());
         let ws = c.workspace;
+        let accept = |p: [f64; 2]| {
+            let a = (p[1] - c.base[1]).atan2(p[0] - c.base[0]);
+            a >= lo && a <= hi && ws.contains(p)
+        };
+        let mut annulus = false;
         let t_hit = match fixed_t_hit {
             Some(t) => t,
-            None => flight
-                .circle_crossing(c.base, c.rc, t_now, t_now + c.horizon, 0.002, |p| {
-                    let a = (p[1] - c.base[1]).atan2(p[0] - c.base[0]);
-                    a >= lo && a <= hi && ws.contains(p)
-                })
-                .ok_or(NoHit::NoCrossing { horizon_s: c.horizon })?,
+            None => {
+                let crossing = flight.circle_crossing(c.base, c.rc, t_now, t_now + c.horizon, 0.002, accept);
+                match (crossing, c.inner) {
+                    (Some(t), Some(_)) if t - t_now >= c.min_reach => t,
+                    (_, Some(inner)) => {
+                        // the earliest annulus point whose hit state is feasible, its plate site
+                        // `ANNULUS_MARGIN` inside the workspace (room for the hulls around the hit)
+                        let from = (t_now + c.min_reach).max(not_before);
+                        let mut t = from;
+                        let mut found = None;
+                        while t <= t_now + c.horizon {
+                            match flight.first_inside(c.base, inner, c.rc, t, t_now + c.horizon, 0.002, accept) {
+                                Some(ti) => {
+                                    if let Ok(h) = self.target_at(flight, ti) {
+                                        let m = ANNULUS_MARGIN;
+                                        let (x, y) = (h.pose[0], h.pose[1]);
+                                        if x >= ws.x[0] + m && x <= ws.x[1] - m && y >= ws.y[0] + m && y <= ws.y[1] - m {
+                                            found = Some(ti);
+                                            annulus = true;
+                                            break;
+                                        }
+                                    }
+                                    t = ti + 0.002;
+                                }
+                                None => break,
+                            }
+                        }
+                        found.or(crossing).ok_or(NoHit::NoCrossing { horizon_s: c.horizon })?
+                    }
+                    (crossing, None) => crossing.ok_or(NoHit::NoCrossing { horizon_s: c.horizon })?,
+                }
+            }
         };
+        self.target_at(flight, t_hit).map(|t| (t, annulus))
+    }
+
+    /// The hit state for the flight at `t_hit` (outgoing flight, plate state, workspace test).
+    fn target_at(&self, flight: &Parabola, t_hit: f64) -> Result<HitTarget, NoHit> {
+        let c = &self.cfg;
+        let ws = c.workspace;
         let puck = flight.position(t_hit);
         let v_in = flight.velocity(t_hit);
         let (v_out, _, _) = outgoing_velocity(puck, c.waypoints[0], c.waypoints[1], c.g)?;
@@ -182,8 +240,30 @@ impl HitPlanner {
     }
 
     /// A new motion for the flight `flight` starting at `t_now` from the pose `start` (at rest).
+    /// With [`PlannerConfig::inner`], an annulus hit whose motion fails (hull crossing,
+    /// kinematics) is retried at later annulus points, [`ANNULUS_RETRY`] s apart, at most
+    /// [`ANNULUS_TRIES`] times; the first failure is the answer if none succeeds.
     pub fn plan(&mut self, flight: &Parabola, t_now: f64, start: [f64; DIM]) -> Result<PlanReport, NoHit> {
-        let target = self.target(flight, t_now, None)?;
+        let mut not_before = f64::NEG_INFINITY;
+        let mut first_err = None;
+        for _ in 0..ANNULUS_TRIES {
+            let (target, annulus) = match self.target_after(flight, t_now, None, not_before) {
+                Ok(t) => t,
+                Err(e) => return Err(first_err.unwrap_or(e)),
+            };
+            match self.plan_target(target, t_now, start) {
+                Ok(r) => return Ok(r),
+                Err(e) if annulus => {
+                    first_err.get_or_insert(e);
+                    not_before = target.t_hit + ANNULUS_RETRY;
+                }
+                Err(e) => return Err(first_err.unwrap_or(e)),
+            }
+        }
+        Err(first_err.expect("ANNULUS_TRIES > 0"))
+    }
+
+    fn plan_target(&mut self, target: HitTarget, t_now: f64, start: [f64; DIM]) -> Result<PlanReport, NoHit> {
         let available = target.t_hit - t_now;
         if available < self.cfg.min_reach {
             return Err(NoHit::TooLate { available_s: available, needed_s: self.cfg.min_reach });

@@ -13,7 +13,8 @@
 //! `segment` [0.05], `rc` [0.5], `base` [[0, 0]], `arc` [[40, 150]] deg, `waypoints`
 //! [[-0.40, 0.34, -0.80, 0.0]], `restitution` [0.083], `stick` [0.344] (both measured in MuJoCo by
 //! `scripts/volleyball/calibrate_impact.py`), `puck_radius` [0.032],
-//! `g` [2.539], `min_reach` [0.2], `max_reach` [0.45], `freeze` [0.04], `horizon` [1.5],
+//! `g` [2.539], `min_reach` [0.2], `max_reach` [0.45], `freeze` [0.04], `horizon` [1.5], `inner`
+//! [none: the circle only] (m, the inner radius of the hit annulus, see [`PlannerConfig::inner`]),
 //! `max_plate_speed` [3.0], `workspace` [[-0.33, 0.33, 0.0, 0.68]] (x_lo, x_hi, y_lo, y_hi of
 //! the plate site), `eta` [1.5], `max_iter` [20], `joint_margin` [0.02], `links`
 //! [[0.35, 0.30, 0.11]], `elbow` [1], `q_min`/`q_max` (planar3.xml), `kp` [[400, 250, 60]],
@@ -113,6 +114,7 @@ pub fn config(p: &Params) -> Result<PlannerConfig, ParamError> {
         max_reach,
         freeze: in_range(p, "freeze", 0.04, 0.0, 1.0)?,
         horizon: p.positive_or("horizon", 1.5)?,
+        inner: if p.contains("inner") { Some(in_range(p, "inner", 0.3, 0.0, p.f64_or("rc", 0.5)?)?) } else { None },
         max_plate_speed: p.positive_or("max_plate_speed", 3.0)?,
         workspace: Workspace { x: [ws[0], ws[1]], y: [ws[2], ws[3]] },
         eta: in_range(p, "eta", 1.5, 1.0, 10.0)?,

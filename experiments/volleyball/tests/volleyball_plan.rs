@@ -165,3 +165,33 @@ fn arm_kinematics_match_the_mjcf_model() {
         }
     }
 }
+
+/// A serve that enters the robot's half low, inside the hit circle (it crosses the circle at
+/// x = -0.36, outside the plate's workspace), and lands on the baseline at x = 0.05: the
+/// thesis' circle has no acceptable crossing; the annulus extension (`inner`) hits it at the
+/// earliest point at least `min_reach` ahead with `inner <= r <= rc`, and the plan meets it.
+#[test]
+fn a_throw_inside_the_circle_is_hit_in_the_annulus_and_refused_on_the_circle_alone() {
+    let r = reference();
+    let (x0, y0, x_land, t_land) = (-1.0, 0.3, 0.05, 0.9);
+    let y_land = -0.018;
+    let f = Parabola { t0: 0.0, p0: [x0, y0], v0: [(x_land - x0) / t_land, (y_land - y0 + 0.5 * G * t_land * t_land) / t_land], g: G };
+    let mut circle = HitPlanner::new(config(), r.clone());
+    assert!(matches!(circle.plan(&f, 0.08, r.start()), Err(NoHit::NoCrossing { .. })), "the circle alone refuses it");
+    let mut cfg = config();
+    cfg.inner = Some(0.3);
+    let (min_reach, rc) = (cfg.min_reach, cfg.rc);
+    let mut annulus = HitPlanner::new(cfg, r.clone());
+    let rep = annulus.plan(&f, 0.08, r.start()).expect("the annulus extension plans a hit");
+    let h = rep.target;
+    let dist = h.puck[0].hypot(h.puck[1]);
+    assert!((0.3..=rc).contains(&dist), "hit point at r = {dist}");
+    assert!(h.t_hit - 0.08 >= min_reach - 1e-12 && h.t_hit < t_land, "t_hit {}", h.t_hit);
+    let p = f.position(h.t_hit);
+    assert!((p[0] - h.puck[0]).abs() < 1e-12 && (p[1] - h.puck[1]).abs() < 1e-12);
+    // and the first_inside scan itself: earliest accepted time, None when nothing qualifies
+    let t = f.first_inside([0.0, 0.0], 0.3, 0.5, 0.0, 2.0, 0.002, |_| true).unwrap();
+    let q = f.position(t);
+    assert!(q[0].hypot(q[1]) <= 0.5 && f.position(t - 0.002)[0].hypot(f.position(t - 0.002)[1]) > 0.5);
+    assert!(f.first_inside([0.0, 0.0], 0.3, 0.5, 0.0, 2.0, 0.002, |_| false).is_none());
+}

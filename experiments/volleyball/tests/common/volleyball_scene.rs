@@ -40,6 +40,7 @@ pub fn config(impact: ImpactModel) -> PlannerConfig {
         max_reach: 0.45,
         freeze: 0.04,
         horizon: 1.5,
+        inner: None,
         max_plate_speed: 3.0,
         workspace: Workspace { x: [-0.33, 0.33], y: [0.0, 0.68] },
         eta: 1.5,
