@@ -5,13 +5,17 @@
   for the hand. Dimensions are ours. World frame: the robot's (x forward, y left, z up, floor
   at z = 0).
 
-  For the PL-field scenario (scenarios/tunnel_button.toml) the scene also has a free
-  end-effector, `hand` (a 2 cm sphere on three slide joints with velocity servos, gravity
-  compensated; qpos = its world position), that the field drives; it collides with the
-  tunnel, the table and the button (collision bit 2) but not with the humanoid (bit 1). The
-  tunnel and the button housing are mocap bodies so a system file can move them (events on
-  `<body>.mocap_pos`). Keyframes `start_a`, `start_b`, `start_demo`: the humanoid as in
-  `stand`, the hand at one of the scenario's start positions.
+  For the PL-field scenario (scenarios/tunnel_button.toml) the HRP-4's LEFT hand does the
+  task: the tunnel, the table top and the button collide with the robot's links (collision
+  bits 1 and 2), so an arm that touched a wall would be stopped by it. The button cap is a
+  slide joint (button_press, range 1 cm) on a spring (stiffness 200 N/m, damping 2 N s/m):
+  a press is its travel (sensor button_depth). The tunnel and the button housing are mocap
+  bodies so a system file can move them (events on `<body>.mocap_pos`). Keyframes
+  `start_a`, `start_b`, `start_demo`: the humanoid standing (the "stand" legs) 13 cm to the
+  right of the origin (its left shoulder behind the moved tunnel's axis), its left hand open,
+  placed by the arm and chest joints at
+  one of the scenario's start positions (left-hand site at (0.17, 0.00, 0.97),
+  (0.23, 0.33, 0.88), (0.20, 0.05, 0.95); written by scenarios/data/tunnel_keyframes.py).
 -->
 <mujoco model="scene_button">
   <include file="hrp4.xml"/>
@@ -21,11 +25,13 @@
       <geom name="table_top" type="box" pos="0 0 0.70" size="0.20 0.40 0.02" rgba="0.6 0.6 0.6 1" contype="3" conaffinity="3"/>
       <geom name="table_base" type="box" pos="0 0 0.34" size="0.15 0.30 0.34" rgba="0.4 0.4 0.4 1"/>
     </body>
-    <!-- the tunnel: two grey boxes, inner faces at y = 0.20 +- 0.06, and a roof at z = 0.88 -->
+    <!-- the tunnel: two grey boxes, inner faces at y = 0.20 +- 0.06, 0.24 m tall, and a roof at
+         z = 0.96 (for the HRP-4's forearm, which rises from the hand to the elbow: with the roof
+         at 0.88 it touched it) -->
     <body name="tunnel" pos="0.47 0.20 0.72" mocap="true">
-      <geom name="tunnel_box_l" type="box" pos="0 0.10 0.08" size="0.08 0.04 0.08" rgba="0.5 0.5 0.5 1" contype="3" conaffinity="3"/>
-      <geom name="tunnel_box_r" type="box" pos="0 -0.10 0.08" size="0.08 0.04 0.08" rgba="0.5 0.5 0.5 1" contype="3" conaffinity="3"/>
-      <geom name="tunnel_roof" type="box" pos="0 0 0.18" size="0.08 0.14 0.02" rgba="0.5 0.5 0.5 0.6" contype="3" conaffinity="3"/>
+      <geom name="tunnel_box_l" type="box" pos="0 0.10 0.12" size="0.08 0.04 0.12" rgba="0.5 0.5 0.5 1" contype="3" conaffinity="3"/>
+      <geom name="tunnel_box_r" type="box" pos="0 -0.10 0.12" size="0.08 0.04 0.12" rgba="0.5 0.5 0.5 1" contype="3" conaffinity="3"/>
+      <geom name="tunnel_roof" type="box" pos="0 0 0.26" size="0.08 0.14 0.02" rgba="0.5 0.5 0.5 0.6" contype="3" conaffinity="3"/>
     </body>
     <!-- the button: a housing and a spring-loaded cap with 1 cm travel -->
     <body name="button_housing" pos="0.62 0.20 0.72" mocap="true">
@@ -40,21 +46,7 @@
     <body name="hand_target" mocap="true" pos="0.62 0.20 0.80">
       <geom name="hand_target_geom" type="sphere" size="0.015" contype="0" conaffinity="0" rgba="1 0 0 0.4"/>
     </body>
-    <!-- the free end-effector driven by the PL field -->
-    <body name="hand" pos="0 0 0" gravcomp="1">
-      <joint name="hand_x" type="slide" axis="1 0 0" damping="0.5"/>
-      <joint name="hand_y" type="slide" axis="0 1 0" damping="0.5"/>
-      <joint name="hand_z" type="slide" axis="0 0 1" damping="0.5"/>
-      <geom name="hand_geom" type="sphere" size="0.02" mass="0.5" contype="2" conaffinity="2" rgba="0.9 0.6 0.2 1"/>
-      <site name="hand_center" size="0.005"/>
-    </body>
   </worldbody>
-
-  <actuator>
-    <velocity name="hand_vx" joint="hand_x" kv="50" forcerange="-30 30"/>
-    <velocity name="hand_vy" joint="hand_y" kv="50" forcerange="-30 30"/>
-    <velocity name="hand_vz" joint="hand_z" kv="50" forcerange="-30 30"/>
-  </actuator>
 
   <sensor>
     <touch name="button_touch" site="button_top"/>
@@ -62,8 +54,11 @@
   </sensor>
 
   <keyframe>
-    <key name="start_a" qpos="0 0 0.7708 1 0 0 0 0 0 -0.25 0.5 -0.25 0 0 0 -0.25 0.5 -0.25 0 0 0 0 0 0 0.1 0 -0.3 0 0 0 0 0 0 -0.1 0 -0.3 0 0 0 0 0 0 0.17 0 0.97"/>
-    <key name="start_b" qpos="0 0 0.7708 1 0 0 0 0 0 -0.25 0.5 -0.25 0 0 0 -0.25 0.5 -0.25 0 0 0 0 0 0 0.1 0 -0.3 0 0 0 0 0 0 -0.1 0 -0.3 0 0 0 0 0 0 0.23 0.33 0.88"/>
-    <key name="start_demo" qpos="0 0 0.7708 1 0 0 0 0 0 -0.25 0.5 -0.25 0 0 0 -0.25 0.5 -0.25 0 0 0 0 0 0 0.1 0 -0.3 0 0 0 0 0 0 -0.1 0 -0.3 0 0 0 0 0 0 0.2 0.05 0.95"/>
+    <key name="start_a" qpos="0 -0.13 0.7708 1 0 0 0 0 0 -0.25 0.5 -0.25 0 0 0 -0.25 0.5 -0.25 0 -0.174533 0.61609 0 0 0.169868 -0.104391 -0.431696 -1.57667 -0.197705 0.0665715 -0.184431 0 0 0 -0.1 0 -0.3 0 0 0 0 0 0"
+         ctrl="0 0 -0.25 0.5 -0.25 0 0 0 -0.25 0.5 -0.25 0 -0.174533 0.61609 0 0 0.169868 -0.104391 -0.431696 -1.57667 -0.197705 0.0665715 -0.184431 0 0 0 -0.1 0 -0.3 0 0 0 0 0"/>
+    <key name="start_b" qpos="0 -0.13 0.7708 1 0 0 0 0 0 -0.25 0.5 -0.25 0 0 0 -0.25 0.5 -0.25 0 -0.0503246 0.0236236 0 0 -0.241356 0.546814 0.357668 -0.373399 0.47388 -0.644235 -0.858221 0 0 0 -0.1 0 -0.3 0 0 0 0 0 0"
+         ctrl="0 0 -0.25 0.5 -0.25 0 0 0 -0.25 0.5 -0.25 0 -0.0503246 0.0236236 0 0 -0.241356 0.546814 0.357668 -0.373399 0.47388 -0.644235 -0.858221 0 0 0 -0.1 0 -0.3 0 0 0 0 0"/>
+    <key name="start_demo" qpos="0 -0.13 0.7708 1 0 0 0 0 0 -0.25 0.5 -0.25 0 0 0 -0.25 0.5 -0.25 0 -0.174533 0.539103 0 0 0.0395257 -0.0569118 -0.292407 -1.40046 -0.107669 -0.0216031 -0.231417 0 0 0 -0.1 0 -0.3 0 0 0 0 0 0"
+         ctrl="0 0 -0.25 0.5 -0.25 0 0 0 -0.25 0.5 -0.25 0 -0.174533 0.539103 0 0 0.0395257 -0.0569118 -0.292407 -1.40046 -0.107669 -0.0216031 -0.231417 0 0 0 -0.1 0 -0.3 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -21,7 +21,8 @@
 //!
 //! Parameters: [`IkControllerParams`] (every key with its type, default and doc; `mimic
 //! describe ik_controller --parameters`): `model` (MJCF file, relative to the system file),
-//! `tasks` (see [`spec`]), the solver's `gain`, `iterations`, `damping`, `w0` / `w1`,
+//! `tasks` (see [`spec`]), the solver's `gain` (or `level_gains`, one `K` per priority level,
+//! highest first: the per-task gains `K_f`, `K_com`, `K_im` of Tables 3.4 / 3.5), `iterations`, `damping`, `w0` / `w1`,
 //! `max_step`, `joint_limits`, `prioritization`, `feedback`, the `hold_pose` `foot_points`
 //! (see [`spec`]), the commanded `joints`, `collision` (capsule pairs `GEOM:GEOM ...` kept
 //! apart by their own priority level, see `collision_level`; with it `level_error` /
@@ -241,12 +242,20 @@ fn bind_tasks(
     cfg: &IkControllerParams,
     shown: &str,
 ) -> Result<(Vec<Vec<Task>>, Vec<Binding>), ParamError> {
-    let (gain, text) = (cfg.gain, &cfg.tasks);
+    let text = &cfg.tasks;
+    if !cfg.level_gains.is_empty() && cfg.level_gains.len() != levels.len() {
+        return Err(invalid(
+            "level_gains",
+            format!("{:?}", cfg.level_gains),
+            format!("expected one gain per priority level of tasks \"{text}\" ({} levels), or none", levels.len()),
+        ));
+    }
     let mut ws = model.workspace();
     model.forward(&model.qpos0, &mut ws).map_err(|e| invalid("model", shown, e))?;
     let mut task_levels: Vec<Vec<Task>> = Vec::new();
     let mut bindings = Vec::new();
     for (level, tasks) in levels.iter().enumerate() {
+        let gain = cfg.level_gains.get(level).copied().unwrap_or(cfg.gain);
         let mut out = Vec::new();
         for (index, (s, site)) in tasks.iter().enumerate() {
             let (task, input) = match *s {

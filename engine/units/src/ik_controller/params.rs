@@ -32,6 +32,8 @@ mimic_cosim::typed_params! {
         pub tasks: String,
         /// fraction of the task error removed per control step, in (0, 1]
         pub gain: f64 = 0.5,
+        /// gain per priority level, highest first, each in (0, 1] (empty: `gain` on every level), e.g. Table 3.5's K_f, K_com, K_im
+        pub level_gains: Vec<f64> = [],
         /// IK iterations per step (>= 1)
         pub iterations: usize = 1,
         /// damping pi_d of the weighted damped least squares (3.4)
@@ -80,6 +82,9 @@ impl IkControllerParams {
         }
         if self.support_band < 0.0 {
             return Err(ParamError::invalid("support_band", self.support_band, "support_margin finite, support_band finite and >= 0"));
+        }
+        if let Some(g) = self.level_gains.iter().find(|g| !(**g > 0.0 && **g <= 1.0)) {
+            return Err(ParamError::invalid("level_gains", g, "each level's gain is the fraction of its error removed per step: (0, 1]"));
         }
         if self.iterations == 0 {
             return Err(ParamError::invalid("iterations", 0, "must be >= 1"));

@@ -19,10 +19,15 @@
 //! of prototype points that follow the obstacle; required), `goal_demo` (m, goal position
 //! during the demonstrations; required), `goal_radius` (prototype points this close to the end
 //! follow the goal, 0.03 m), `tube_start` (start offset `d_{m,1}` of the (3.36) tube output,
-//! 0.05 m).
+//! 0.05 m), `max_lead` (m, how far `target` may lead `x`, 0.05 m).
 //!
 //! Inputs: `x` (m, end-effector position), `obstacle` (m), `goal` (m).
-//! Outputs: `v` (m, commanded velocity; depends on `x`), `segment` (i64, blended pair),
+//! Outputs: `v` (m/s, commanded velocity; depends on `x`), `target` (m, the position command
+//! `x_c`: `x` at the start, then `x_c <- x_c + dt v` per step, the velocity of the PL system of
+//! Sec. 3.7 integrated by explicit Euler, kept within `max_lead` of `x`: the end-effector
+//! point for a position task of the prioritized IK, Sec. 3.9.2; a position-servoed arm that
+//! sags below its command is pulled back by the field, so the integration removes the sag),
+//! `segment` (i64, blended pair),
 //! `offset` (m, distance to the segment's line), `kappa` (blended strength), `in_region`
 //! (i64, 1 inside the convergence region (3.30)), `replans` (i64), and for reports the whole
 //! current field: `path` (n*m), `path_kappa` (n-1), `path_tube` (n-1, (3.36) radius on each
@@ -49,6 +54,7 @@ struct Vars {
     obstacle: ValueRef,
     goal: ValueRef,
     v: ValueRef,
+    target: ValueRef,
     segment: ValueRef,
     offset: ValueRef,
     kappa: ValueRef,
@@ -66,6 +72,7 @@ pub struct PlFieldController {
     adapt: Adaptation,
     m: usize,
     max_speed: f64,
+    max_lead: f64,
     tube_start: f64,
     obstacle_demo: Vec<f64>,
     goal_demo: Vec<f64>,
@@ -98,7 +105,7 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
         .map_err(|e| ParamError::invalid("demonstrations", &shown, format!("the prototype gives no PL field: {e}")))?;
     let adapt = Adaptation::new(&proto.points, &proto.times, m, &cfg.obstacle_demo, &cfg.obstacle_half_extent, cfg.goal_radius)
         .map_err(|e| ParamError::invalid("obstacle_half_extent", format!("{:?}", cfg.obstacle_half_extent), e))?;
-    let (kappa_max, max_speed, tube_start) = (cfg.kappa_max, cfg.max_speed, cfg.tube_start);
+    let (kappa_max, max_speed, tube_start, max_lead) = (cfg.kappa_max, cfg.max_speed, cfg.tube_start, cfg.max_lead);
     let (obstacle_demo, goal_demo) = (cfg.obstacle_demo, cfg.goal_demo);
     let n = proto.times.len();
     let sigma: Vec<f64> = (0..n)
@@ -134,6 +141,14 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
         b.var(VarSpec::input("goal", VarType::F64).dims(&[m]).start(Value::F64(goal_demo.clone())).unit("m").describe("goal position"));
     let v =
         b.var(VarSpec::output("v", VarType::F64).dims(&[m]).unit("m/s").describe("commanded velocity").depends_on(&[x, obstacle, goal]));
+    let target = b.var(
+        VarSpec::output("target", VarType::F64)
+            .dims(&[m])
+            .start(Value::F64(proto.points[..m].to_vec()))
+            .unit("m")
+            .describe("integrated position command: x at the start, + dt v per step")
+            .depends_on(&[x, obstacle, goal]),
+    );
     let segment =
         b.var(VarSpec::output("segment", VarType::I64).describe("first segment of the blended pair").depends_on(&[x, obstacle, goal]));
     let offset = b
@@ -163,7 +178,7 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
     );
     let desc = b.build();
     let store = VarStore::new(&desc);
-    let vars = Vars { x, obstacle, goal, v, segment, offset, kappa: kappa_vr, in_region, replans, path: path_vr, path_tube };
+    let vars = Vars { x, obstacle, goal, v, target, segment, offset, kappa: kappa_vr, in_region, replans, path: path_vr, path_tube };
     let mut applied = obstacle_demo.clone();
     applied.extend_from_slice(&goal_demo);
     let mut unit = PlFieldController {
@@ -174,6 +189,7 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
         adapt,
         m,
         max_speed,
+        max_lead,
         tube_start,
         obstacle_demo,
         goal_demo,
@@ -188,6 +204,26 @@ pub fn build(p: &Params) -> Result<Box<dyn Unit>, ParamError> {
 }
 
 impl PlFieldController {
+    /// `x_c <- x_c + dt v`, then `x_c` clipped to the ball of radius `max_lead` around `x`.
+    fn integrate(&mut self, dt: f64) {
+        let m = self.m;
+        let (mut x, mut v) = ([0.0; 8], [0.0; 8]);
+        x[..m].copy_from_slice(self.store.f64s(self.vars.x));
+        v[..m].copy_from_slice(self.store.f64s(self.vars.v));
+        let target = self.store.f64s_mut(self.vars.target);
+        let mut lead = 0.0;
+        for d in 0..m {
+            target[d] += dt * v[d];
+            lead += (target[d] - x[d]).powi(2);
+        }
+        let lead = lead.sqrt();
+        if lead > self.max_lead {
+            for d in 0..m {
+                target[d] = x[d] + (target[d] - x[d]) * self.max_lead / lead;
+            }
+        }
+    }
+
     fn publish_tube(&mut self) {
         let n1 = self.field.segments();
         let out = self.store.f64s_mut(self.vars.path_tube);
@@ -274,14 +310,20 @@ impl Unit for PlFieldController {
 
     fn exit_initialization(&mut self) -> UnitResult<()> {
         self.store.exit_initialization()?;
-        self.control()
+        self.control()?;
+        let m = self.m;
+        let mut x = [0.0; 8];
+        x[..m].copy_from_slice(self.store.f64s(self.vars.x));
+        self.store.f64s_mut(self.vars.target).copy_from_slice(&x[..m]);
+        Ok(())
     }
 
     /// The field is static between adaptations: `v` is evaluated at the input `x` of this
     /// communication point (a velocity command held over the step).
-    fn do_step(&mut self, _t: Time, _step: mimic_cosim::Duration) -> UnitResult<StepOutcome> {
+    fn do_step(&mut self, _t: Time, step: mimic_cosim::Duration) -> UnitResult<StepOutcome> {
         self.store.check_stepping("do_step")?;
         self.control()?;
+        self.integrate(step.as_secs_f64());
         Ok(StepOutcome::Complete)
     }
 

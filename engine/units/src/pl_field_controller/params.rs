@@ -25,6 +25,8 @@ mimic_cosim::typed_params! {
         pub tube_start: f64 = 0.05,
         /// prototype points this close to the end follow the goal (m)
         pub goal_radius: f64 = 0.03,
+        /// largest distance (m, > 0) the integrated position command `target` may lead `x`
+        pub max_lead: f64 = 0.05,
         /// obstacle position during the demonstrations (m, one number per coordinate)
         pub obstacle_demo: Vec<f64>,
         /// half extents of the box around the obstacle whose prototype points follow it (m, one per coordinate)
@@ -40,7 +42,8 @@ impl PlFieldParams {
         positive("kappa_min", self.kappa_min)?;
         positive("kappa_max", self.kappa_max)?;
         positive("max_speed", self.max_speed)?;
-        positive("tube_start", self.tube_start)
+        positive("tube_start", self.tube_start)?;
+        positive("max_lead", self.max_lead)
     }
 
     /// The checks that need the demonstrations' dimension `m`.
