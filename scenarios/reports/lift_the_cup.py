@@ -38,6 +38,24 @@ def point_box_distance(p: np.ndarray, c: np.ndarray, h: np.ndarray) -> np.ndarra
     return np.linalg.norm(np.maximum(np.abs(p - c) - h, 0.0), axis=1)
 
 
+def frames(rep: Report, args, system: dict, method: str) -> None:
+    """A contact sheet of the run re-rendered from its recorded MuJoCo state (`frames.csv`:
+    `robot.qpos`, issue 20; `scenarios/reports/_render.py`), seen from the robot's right."""
+    from _render import Strip, qpos_columns, render_sheet
+
+    try:
+        fr = load_csv(args.out / "frames.csv")
+        model = Path(unit_parameters(system, "robot")["model"])
+        model = model if model.is_absolute() else (Path(args.system).parent / model).resolve()
+        strip = Strip(model, fr["time"], qpos_columns(fr, "robot.qpos"), label=method)
+    except (OSError, ValueError, KeyError) as e:
+        rep.section("Rendered frames", f"Rendering skipped: {e}")
+        return
+    side = {"lookat": [0.25, -0.2, 0.95], "distance": 1.5, "azimuth": 100.0, "elevation": -15.0}
+    render_sheet(rep, strip, name="frames.png", count=8, width=240, height=200, camera=side,
+                 caption=f"{method}: the robot, the cup and the books in MuJoCo at eight times, rendered from the recorded state")
+
+
 def main() -> None:
     args = parse_args()
     system = system_toml(args.system)
@@ -183,6 +201,7 @@ def main() -> None:
         ax.set_xlabel("time [s]")
     rep.figure(fig, "balance.png", "Balance: base height and COM margin inside the support polygon")
 
+    frames(rep, args, system, method)
     if grasp_rows:
         rows = "\n".join(f"| {a} | {b} | {c} | {d} |" for a, b, c, d in grasp_rows)
         rep.section("Grasp: MuJoCo vs plan vs thesis",

@@ -92,6 +92,26 @@ def draw_boxes(ax, tunnel, boxes, axes, style):
         ax.add_patch(plt.Rectangle((c[i] - half[i], c[j] - half[j]), 2 * half[i], 2 * half[j], fill=False, **style))
 
 
+def frames(rep: Report, out: Path) -> None:
+    """A contact sheet of both starts (one row each) re-rendered from their recorded MuJoCo state
+    (`state_*.csv`, issue 20; `scenarios/reports/_render.py`), seen from the robot's right."""
+    from _render import Strip, qpos_columns, render_sheet
+    from mimic_sims import model_path
+
+    try:
+        strips = []
+        for s in ("a", "b"):
+            st = load_csv(out / f"state_{s}.csv")
+            strips.append(Strip(model_path("button"), st["time"], qpos_columns(st, f"sim_{s}.qpos"), label=f"start {s}",
+                                mocap_pos=qpos_columns(st, f"sim_{s}.mocap_pos"), mocap_quat=qpos_columns(st, f"sim_{s}.mocap_quat")))
+    except (OSError, ValueError, KeyError) as e:
+        rep.section("Rendered frames", f"Rendering skipped: {e}")
+        return
+    side = {"lookat": [0.45, 0.0, 0.85], "distance": 1.5, "azimuth": 100.0, "elevation": -20.0}
+    render_sheet(rep, strips, name="frames.png", count=6, width=220, height=180, camera=side,
+                 caption="The HRP-4 from both starts (rows) in MuJoCo at six times, rendered from the recorded state")
+
+
 def main() -> None:
     args = parse_args()
     out = args.out
@@ -217,6 +237,7 @@ def main() -> None:
     fig.tight_layout()
     rep.figure(fig, "kappa_clearance_button.png", "Left: kappa along the prototype and the demonstrations' spread. "
                "Middle: clearance of the hand to the tunnel. Right: button travel.")
+    frames(rep, out)
     rows = []
     for s, r, pressed, k_press, plan_clear in table_rows:
         rows.append(f"| start {s}: clearance arm / tunnel | {r['clear'].min() * 1000:.1f} mm (geom distance) | "
