@@ -12,7 +12,7 @@ import sys
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
-FIGURES = ("ee_paths.png", "ee_speed.png", "acc_torque.png", "replan_times.png")
+FIGURES = ("ee_paths.png", "ee_speed.png", "acc_torque.png", "replan_times.png", "frames.png")
 
 
 def main() -> None:
