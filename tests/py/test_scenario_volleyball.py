@@ -27,7 +27,8 @@ def test_ten_throws_reachability_return_rates_and_mujoco_beside_the_plan(run_mim
     out = run_mimic("run", system_copy(tmp_path), "--out", tmp_path / "o", "-q", "--set", "system.stop=24.0", timeout=600)
     assert out.returncode == 0, out.stderr + out.stdout
     o = tmp_path / "o"
-    m = {k: v["value"] for k, v in json.loads((o / "metrics.json").read_text())["metrics"].items()}
+    full = json.loads((o / "metrics.json").read_text())["metrics"]
+    m = {k: v["value"] for k, v in full.items()}
     print(m)
     assert m["throws"] == 10
 
@@ -57,6 +58,8 @@ def test_ten_throws_reachability_return_rates_and_mujoco_beside_the_plan(run_mim
     # MuJoCo beside the plan (and the thesis where it gives a number)
     for key in ("hit_time", "reach_time", "plate_speed_hit", "net_height", "landing_x", "max_acceleration", "peak_joint_speed"):
         assert m[key] is not None and m[f"{key}_plan"] is not None, key
+    for key in ("return_rate", "reach_time", "reach_time_plan", "peak_joint_speed", "peak_joint_speed_plan", "replan_p99_us"):
+        assert full[key]["thesis"], f"{key}: the thesis' value beside ours"
     assert m["hit_time_error"] < 0.005, "the plate meets the puck within 5 ms of the planned time"
     assert m["hit_point_error"] < 0.01, "and within 1 cm of the planned point"
     assert m["net_height_min"] > 0.232, "over the net top + puck radius"
