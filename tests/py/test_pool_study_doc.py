@@ -20,14 +20,16 @@ def bins():
     """The two study binaries, built in the workspace target (a no-op when up to date)."""
     target = Path(os.environ.get("CARGO_TARGET_DIR", REPO / "target"))
     subprocess.run(
-        ["cargo", "build", "--release", "-q", "-p", "mimic-pool-study", "--bin", "pool_study", "--bin", "pool_depth_decisions"],
+        ["cargo", "build", "--release", "-q", "-p", "mimic-pool-study", "--bin", "pool_study", "--bin", "pool_depth_decisions",
+         "--bin", "pool_decision_change"],
         cwd=REPO, check=True, timeout=900,
     )
-    return target / "release" / "pool_study", target / "release" / "pool_depth_decisions"
+    return (target / "release" / "pool_study", target / "release" / "pool_depth_decisions",
+            target / "release" / "pool_decision_change")
 
 
 def test_study_writes_the_doc_section(bins, tmp_path):
-    study, depth = bins
+    study, depth, change = bins
     out = tmp_path / "study"
     # Fig. 4.8's four settings, 2 games per starting player, on the thesis physics.
     run = subprocess.run([str(study), "--games", "2", "--settings", "fig48", "--out", str(out), "--no-progress"],
@@ -36,6 +38,10 @@ def test_study_writes_the_doc_section(bins, tmp_path):
     assert "CPU" in run.stdout and "2 x 1200 games" in run.stdout, run.stdout
     run = subprocess.run([str(depth), "--states", "3", "--out", str(out)], capture_output=True, text=True, timeout=300)
     assert run.returncode == 0, run.stderr
+    run = subprocess.run([str(change), "--fig46-states", "4", "--study-games", "1", "--out", str(out)], capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, run.stderr
+    dc = json.loads((out / "decision_change.json").read_text())
+    assert {r["states"] for r in dc["rows"]} <= {"fig46", "study"} and dc["rows"]
     data = json.loads((out / "study.json").read_text())
     assert len(data["results"]) == 4
     for r in data["results"]:
@@ -69,5 +75,7 @@ def test_study_writes_the_doc_section(bins, tmp_path):
         assert f"| {name} | " in section
     assert "| fake-repositioning/human/d0 vs fake-repositioning/human/d1 |" in section
     assert "**Fig. 4.6**" in section and "no-constraints/no-human-model" in section
+    assert "**Decision change between the arms**" in section and "exact McNemar" in section
+    assert "**Table 4.2**" in section
     for png in ("study_fig47.png", "study_fig48.png", "reach_map.png", "fig46_depth_decisions.png"):
         assert (img / png).stat().st_size > 10_000, png

@@ -424,6 +424,25 @@ impl<'a, S: ShotSimulator + ?Sized> Planner<'a, S> {
         })
     }
 
+    /// The value of playing `plan` (from [`Planner::plan`], possibly another planner's) in
+    /// `game` under *this* planner's model: the expectation over the robot's angular noise
+    /// (three-point Gauss-Hermite) of `R + gamma V(S')`, V(S') this planner's opponent turn
+    /// node or own leaf (depth-1 semantics at any depth); -inf for a stroke nothing can
+    /// execute. Used to price a decision change between two opponent models.
+    pub fn evaluate(&self, game: &Game, plan: &Plan) -> Result<f64> {
+        if plan.value == f64::NEG_INFINITY {
+            return Ok(f64::NEG_INFINITY);
+        }
+        let mut state = *game;
+        if plan.placed {
+            state.place_cue_ball(self.g(), plan.cue)?;
+        } else if plan.repositioned {
+            state.table.balls[0] = mimic_pool::Ball::at_rest(plan.cue);
+        }
+        state.ball_in_hand = false;
+        self.noisy_stroke_value(&state, &plan.stroke)
+    }
+
     /// The expected `R + gamma V(S')` of a stroke of the robot over its angular noise: the
     /// three-point Gauss-Hermite rule (`mu +- sqrt 3 sigma_theta` with weight 1/6 each, `mu`
     /// with 2/3); -inf when the simulator refuses every node.

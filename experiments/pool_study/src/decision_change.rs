@@ -34,6 +34,11 @@ pub struct DecisionChange {
     pub mean_abs_value_diff: f64,
     /// Largest |V_a(S0) - V_b(S0)|.
     pub max_abs_value_diff: f64,
+    /// Over the changed states, the mean of `E_b[b's choice] - E_b[a's choice]`: both
+    /// decisions priced by arm b's model ([`Planner::evaluate`]), i.e. what arm b's
+    /// opponent model gains over arm a's per changed decision *if b's model is the truth*
+    /// (with b the human model: the study's opponent).
+    pub mean_gain_when_changed: f64,
     /// Decisions per state (arm a, arm b).
     pub decisions: Vec<[PlanKind; 2]>,
 }
@@ -57,14 +62,23 @@ pub fn compare_arms<S: ShotSimulator + ?Sized>(
         .par_iter()
         .map(|game| {
             let pa = Planner::new(sim, SearchConfig { parallel: false, ..a.clone() }, reach)?.plan(game)?;
-            let pb = Planner::new(sim, SearchConfig { parallel: false, ..b.clone() }, reach)?.plan(game)?;
-            Ok((pa, pb))
+            let planner_b = Planner::new(sim, SearchConfig { parallel: false, ..b.clone() }, reach)?;
+            let pb = planner_b.plan(game)?;
+            let gain = if pa.kind != pb.kind { Some(planner_b.evaluate(game, &pb)? - planner_b.evaluate(game, &pa)?) } else { None };
+            Ok((pa, pb, gain))
         })
         .collect();
     let mut out = DecisionChange::default();
     let (mut sum, mut n) = (0.0, 0usize);
+    let (mut gsum, mut gn) = (0.0, 0usize);
     for r in plans {
-        let (pa, pb) = r?;
+        let (pa, pb, gain) = r?;
+        if let Some(x) = gain
+            && x.is_finite()
+        {
+            gsum += x;
+            gn += 1;
+        }
         out.states += 1;
         if pa.kind != pb.kind {
             out.changed += 1;
@@ -83,6 +97,7 @@ pub fn compare_arms<S: ShotSimulator + ?Sized>(
         out.decisions.push([pa.kind, pb.kind]);
     }
     out.mean_abs_value_diff = if n > 0 { sum / n as f64 } else { 0.0 };
+    out.mean_gain_when_changed = if gn > 0 { gsum / gn as f64 } else { 0.0 };
     Ok(out)
 }
 
@@ -124,7 +139,7 @@ pub fn study_states<S: ShotSimulator + ?Sized>(
             let mut k = 0usize;
             while game.winner.is_none() && rec.shots.len() < m.max_shots {
                 if game.to_move == 0 && !game.is_break {
-                    if k % every.max(1) == 0 {
+                    if k.is_multiple_of(every.max(1)) {
                         kept.push(game);
                     }
                     k += 1;

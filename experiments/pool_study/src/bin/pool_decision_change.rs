@@ -69,7 +69,7 @@ fn main() {
                 let b = SearchConfig::robot(d, OpponentModel::Human, mode);
                 let r = compare_arms(&sim, map, &a, &b, states).unwrap_or_else(|e| fail(e));
                 println!(
-                    "{:<28} {:<10} {:>6} {:>7} {:>8} {:>7.1}% {:>12.4} {:>12.4}",
+                    "{:<28} {:<10} {:>6} {:>7} {:>8} {:>7.1}% {:>12.4} {:>12.4} {:>14.4}",
                     cname,
                     sname,
                     d,
@@ -77,7 +77,8 @@ fn main() {
                     r.changed,
                     100.0 * r.share(),
                     r.mean_abs_value_diff,
-                    r.max_abs_value_diff
+                    r.max_abs_value_diff,
+                    r.mean_gain_when_changed
                 );
                 rows.push(serde_json::json!({"constraints": cname, "states": sname, "depth": d, "share": r.share(), "result": r}));
             }

@@ -113,10 +113,27 @@ fn main() {
         rayon::current_num_threads()
     );
     let t0 = std::time::Instant::now();
-    let results = run_study(sim, &reach, &cfg, &settings, progress).unwrap_or_else(|e| {
-        eprintln!("pool_study: {e}");
-        std::process::exit(1)
-    });
+    std::fs::create_dir_all(&out).unwrap_or_else(|e| usage(&format!("cannot create {}: {e}", out.display())));
+    // One setting after the other, each written to DIR/setting_I.json as soon as it is done
+    // (a long run that is cut short keeps its finished settings).
+    let mut results = Vec::with_capacity(settings.len());
+    for (i, s) in settings.iter().enumerate() {
+        let r = run_study(sim, &reach, &cfg, std::slice::from_ref(s), progress).map(|mut v| v.remove(0)).unwrap_or_else(|e| {
+            eprintln!("pool_study: {e}");
+            std::process::exit(1)
+        });
+        std::fs::write(out.join(format!("setting_{i}.json")), serde_json::to_string(&r).expect("serialisable"))
+            .unwrap_or_else(|e| usage(&format!("cannot write to {}: {e}", out.display())));
+        eprintln!(
+            "pool_study: {} done: robot wins {} of {} ({:.0} s wall, {} CPU s)",
+            r.name,
+            r.robot_wins,
+            r.games,
+            r.wall_s,
+            r.cpu_s.map_or("-".into(), |c| format!("{c:.0}"))
+        );
+        results.push(r);
+    }
     let wall = t0.elapsed().as_secs_f64();
 
     std::fs::create_dir_all(&out).unwrap_or_else(|e| usage(&format!("cannot create {}: {e}", out.display())));
