@@ -11,8 +11,8 @@ Sides, interleaved round by round in one run (issue #21):
   scipy splu normal     exact limit, SuperLU of the same normal equations
   scipy splu aug exact  exact limit, SuperLU of the augmented system [[I, Lf], [Lf^T, 0]] (sound)
   scipy splu aug w      weighted, SuperLU of [[I, A], [A^T, 0]], A = [L; Omega P] (sound)
-  mimic weighted        mimic.lte.deform(omega=1e6)   (streamed Givens QR of the weighted rows)
-  mimic exact           mimic.lte.deform(omega=None)  (eliminated, banded QR)
+  mimic weighted        mimic.lte.deform(omega=1e6)   (closed form: the correction is a discrete spline)
+  mimic exact           mimic.lte.deform(omega=None)  (closed form, pins met exactly)
 
 Accuracy: max |x - x_ref| of every side against an independent reference of the same form
 (weighted or exact limit): mixed-precision iterative refinement of the augmented system

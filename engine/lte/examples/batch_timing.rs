@@ -2,6 +2,8 @@
 //! reporting minimum and median wall time over repeats and the mean CPU time of this process
 //! (user + system, from `/proc/self/stat`): a quick check beside the criterion benchmark for a
 //! loaded machine, where the CPU time and the minimum are the least disturbed figures.
+//! The one-shot calls (`solve_weighted`, `solve_exact`) take the closed form for these
+//! operators; "banded QR path" times the streamed QR they fall back to for other operators.
 //! Run: `cargo run --release -p mimic-lte --example batch_timing -- [n] [repeats]`.
 
 use mimic_lte::{FreeFactor, LteProblem, LteSolver, Operator, OperatorSpec, Trajectory};
@@ -65,8 +67,19 @@ fn main() {
         time(&format!("{name}: weighted one-shot solve_weighted"), reps, || {
             black_box(pb.solve_weighted(1e6).unwrap());
         });
-        let mut w = pb.weighted(1e6).unwrap();
         let mut out = vec![0.0; n * 3];
+        time(&format!("{name}: weighted one-shot, banded QR path"), reps, || {
+            pb.solve_weighted_qr_into(1e6, &mut out).unwrap();
+            black_box(out[0]);
+        });
+        time(&format!("{name}: exact one-shot solve_exact"), reps, || {
+            black_box(pb.solve_exact().unwrap());
+        });
+        time(&format!("{name}: exact one-shot into a kept buffer"), reps, || {
+            pb.solve_exact_into(&mut out).unwrap();
+            black_box(out[0]);
+        });
+        let mut w = pb.weighted(1e6).unwrap();
         time(&format!("{name}: weighted refactor + solve_into"), reps, || {
             w.refactor(&pb, 1e6).unwrap();
             w.solve_into(&mut out).unwrap();

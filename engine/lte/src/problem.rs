@@ -127,13 +127,47 @@ impl LteProblem {
         Ok(self.reference.with_points(out))
     }
 
-    /// [`LteProblem::solve_weighted`] into `out` (`(n, m)` row-major). Rows wider than the
-    /// streamed kernel handles (bandwidth above 4, `m > 8`) go through [`LteProblem::weighted`].
+    /// [`LteProblem::solve_weighted`] into `out` (`(n, m)` row-major). For the uniform graph
+    /// Laplacian or a finite difference with positional constraints the answer is computed in
+    /// closed form (the correction is a discrete spline in the index, `solve/closed_form.rs`:
+    /// one pass over the output, no factorization); otherwise by the streamed banded QR
+    /// ([`LteProblem::solve_weighted_qr_into`]).
     pub fn solve_weighted_into(&self, omega: f64, out: &mut [f64]) -> Result<()> {
+        check_weight("omega", omega)?;
+        crate::solve::check_out(out, self.reference.points().len())?;
+        if !crate::solve::solve_closed_form_into(self, crate::solve::Limit::Weighted(omega), out)? {
+            self.solve_weighted_qr_into(omega, out)?;
+        }
+        Ok(())
+    }
+
+    /// The one-shot weighted solve by the streamed banded Givens QR for every operator (what
+    /// [`LteProblem::solve_weighted_into`] falls back to; the benchmarks compare both). Rows
+    /// wider than the streamed kernel handles (bandwidth above 4, `m > 3`) go through
+    /// [`LteProblem::weighted`].
+    pub fn solve_weighted_qr_into(&self, omega: f64, out: &mut [f64]) -> Result<()> {
         check_weight("omega", omega)?;
         crate::solve::check_out(out, self.reference.points().len())?;
         if !crate::solve::solve_weighted_into(self, omega, out)? {
             self.weighted(omega)?.solve_into(out)?;
+        }
+        Ok(())
+    }
+
+    /// One-shot solve of the exact limit `Omega -> infinity` (positional constraints met
+    /// exactly): the same answer as `self.eliminated()?.solve()`, in closed form where
+    /// [`LteProblem::solve_weighted_into`] has one, else through [`LteProblem::eliminated`].
+    pub fn solve_exact(&self) -> Result<Trajectory> {
+        let mut out = vec![0.0; self.reference.points().len()];
+        self.solve_exact_into(&mut out)?;
+        Ok(self.reference.with_points(out))
+    }
+
+    /// [`LteProblem::solve_exact`] into `out` (`(n, m)` row-major).
+    pub fn solve_exact_into(&self, out: &mut [f64]) -> Result<()> {
+        crate::solve::check_out(out, self.reference.points().len())?;
+        if !crate::solve::solve_closed_form_into(self, crate::solve::Limit::Exact, out)? {
+            self.eliminated()?.solve_into(out)?;
         }
         Ok(())
     }

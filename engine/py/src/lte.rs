@@ -266,8 +266,9 @@ impl PySolver {
 
 /// Deforms `points` `(n, m)` so that `constraints` `{index: target}` hold while the local path
 /// properties are kept: `P_s = [L; Omega P_bar]^+ [Delta; Omega C_bar]` (2.4). A one-shot batch
-/// solve (`LteProblem::solve_weighted`: nothing is factorized for later); use `Solver` to
-/// replan.
+/// solve (`LteProblem::solve_weighted` / `solve_exact`: in closed form for the uniform
+/// Laplacian and finite differences with pins, nothing is factorized for later); use `Solver`
+/// to replan.
 #[pyfunction]
 #[pyo3(signature = (points, constraints = None, *, omega = Some(1e6), operator = None, umbrella = "uniform", times = None, dt = 1.0))]
 #[allow(clippy::too_many_arguments)]
@@ -289,7 +290,7 @@ fn deform<'py>(
             let (problem, _) = problem_of(reference, spec, &pins)?;
             match omega {
                 Some(w) if w != 0.0 => problem.solve_weighted(w),
-                _ => problem.eliminated()?.solve(),
+                _ => problem.solve_exact(),
             }
         })
         .map_err(to_py)?;

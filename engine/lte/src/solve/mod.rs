@@ -2,6 +2,7 @@
 
 mod band_cholesky;
 mod banded_qr;
+mod closed_form;
 mod eliminated;
 mod givens;
 mod lsq;
@@ -11,6 +12,7 @@ mod weighted;
 
 pub(crate) use band_cholesky::{BandCholesky, SymBand};
 pub(crate) use banded_qr::BandedQr;
+pub(crate) use closed_form::{Limit, solve_into as solve_closed_form_into};
 pub use eliminated::{EliminatedSolver, FreeFactor};
 pub(crate) use lsq::LsqFactor;
 pub use lsq::{BAND_LIMIT, QrBackend};
