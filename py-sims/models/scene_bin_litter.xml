@@ -18,7 +18,7 @@
     mass under the grip) whatever the hand's orientation, which the IK does not control.
   - garbage_bag: 0.25 kg, 0.10 x 0.12 x 0.10 m, with two grips (sites bag_grip_l/_r) 0.20 m
     apart, 0.03 m above its centre, beside its sides; origin at its centre.
-  - book: 0.80 kg, 0.14 x 0.14 x 0.05 m (a thick one), lying on the table in both runs.
+  - book: 0.50 kg, 0.14 x 0.14 x 0.03 m, lying on the table in both runs.
 
   Grasps are equality constraints, inactive at the start, that the MuJoCo unit (parameter
   `grasps` of mimic_adapters.mujoco_unit) activates only when the hand site is within a few
@@ -28,9 +28,12 @@
     like a bag held by its handles). Each weld's relpose is set from the bodies' actual poses
     at activation (so closing it does not move anything), i.e. within the grasp tolerance of the
     hand site on the grip site.
-  The hands' own geoms do not collide with the object they grasp (fingers are not modelled),
-  nor do the forearms with the bag (a soft bag gives way where a rigid box would be shoved
-  off its stand by the approaching arms).
+  Simplifications: the hands' own geoms do not collide with the object they grasp (fingers
+  are not modelled), the forearms not with the bag (a soft bag gives way where a rigid box
+  would be shoved off its stand by the approaching arms), and the hands and forearms not with
+  the bin (a coarse capsule arm retreating over the set-down bin otherwise hooks its handle
+  loop and drags it off the table). The bin collides with everything else (table, stand,
+  book, bag, the robot's body, legs and upper arms).
 
   Keyframes: "adaptation" (bag on bag_stand, raised by 0.40 m) and "imitation" (bag on the
   table, no stand); both: robot in hrp4.xml's "stand" posture, bin on its stand, book on the
@@ -96,9 +99,9 @@
       <site name="bag_grip_r" pos="0 -0.10 0.03" size="0.01"/>
     </body>
 
-    <body name="book" pos="0.38 0.23 0.745" childclass="dyn">
+    <body name="book" pos="0.40 0.22 0.735" childclass="dyn">
       <freejoint name="book_free"/>
-      <geom name="book_geom" type="box" size="0.07 0.07 0.025" mass="0.8" rgba="0.95 0.85 0.1 1"/>
+      <geom name="book_geom" type="box" size="0.07 0.07 0.015" mass="0.5" rgba="0.95 0.85 0.1 1"/>
     </body>
   </worldbody>
 
@@ -107,6 +110,11 @@
     <exclude body1="l_fingers" body2="bin"/>
     <exclude body1="l_thumb" body2="bin"/>
     <exclude body1="l_hand" body2="bin_hook"/>
+    <exclude body1="l_forearm" body2="bin"/>
+    <exclude body1="r_forearm" body2="bin"/>
+    <exclude body1="r_hand" body2="bin"/>
+    <exclude body1="r_fingers" body2="bin"/>
+    <exclude body1="r_thumb" body2="bin"/>
     <exclude body1="l_hand" body2="garbage_bag"/>
     <exclude body1="l_fingers" body2="garbage_bag"/>
     <exclude body1="l_thumb" body2="garbage_bag"/>
@@ -119,8 +127,8 @@
 
   <equality>
     <weld name="bin_grasp" body1="l_hand" body2="bin_hook" active="false" solref="0.01 1"/>
-    <weld name="bag_grasp_l" body1="l_hand" body2="garbage_bag" active="false" solref="0.01 1" torquescale="0.1"/>
-    <weld name="bag_grasp_r" body1="r_hand" body2="garbage_bag" active="false" solref="0.01 1" torquescale="0.1"/>
+    <weld name="bag_grasp_l" body1="l_hand" body2="garbage_bag" active="false" solref="0.05 1" torquescale="0.1"/>
+    <weld name="bag_grasp_r" body1="r_hand" body2="garbage_bag" active="false" solref="0.05 1" torquescale="0.1"/>
   </equality>
 
   <sensor>
@@ -130,9 +138,9 @@
 
   <!-- robot: hrp4.xml's "stand" posture; then bin, garbage_bag, book (pos, quat); mpos: bag_stand -->
   <keyframe>
-    <key name="adaptation" qpos="0 0 0.7708 1 0 0 0 0 0 -0.25 0.5 -0.25 0 0 0 -0.25 0.5 -0.25 0 0 0 0 0 0 0.1 0 -0.3 0 0 0 0 0 0 -0.1 0 -0.3 0 0 0 0 0  0.325 0.40 0.52 1 0 0 0 1 0 0 0  0.37 -0.19 1.17 1 0 0 0  0.38 0.23 0.745 1 0 0 0"
+    <key name="adaptation" qpos="0 0 0.7708 1 0 0 0 0 0 -0.25 0.5 -0.25 0 0 0 -0.25 0.5 -0.25 0 0 0 0 0 0 0.1 0 -0.3 0 0 0 0 0 0 -0.1 0 -0.3 0 0 0 0 0  0.325 0.40 0.52 1 0 0 0 1 0 0 0  0.37 -0.19 1.17 1 0 0 0  0.40 0.22 0.735 1 0 0 0"
          mpos="0.37 -0.19 0.92" ctrl="0 0 -0.25 0.5 -0.25 0 0 0 -0.25 0.5 -0.25 0 0 0 0 0 0 0.1 0 -0.3 0 0 0 0 0 0 -0.1 0 -0.3 0 0 0 0 0"/>
-    <key name="imitation" qpos="0 0 0.7708 1 0 0 0 0 0 -0.25 0.5 -0.25 0 0 0 -0.25 0.5 -0.25 0 0 0 0 0 0 0.1 0 -0.3 0 0 0 0 0 0 -0.1 0 -0.3 0 0 0 0 0  0.325 0.40 0.52 1 0 0 0 1 0 0 0  0.37 -0.19 0.77 1 0 0 0  0.38 0.23 0.745 1 0 0 0"
+    <key name="imitation" qpos="0 0 0.7708 1 0 0 0 0 0 -0.25 0.5 -0.25 0 0 0 -0.25 0.5 -0.25 0 0 0 0 0 0 0.1 0 -0.3 0 0 0 0 0 0 -0.1 0 -0.3 0 0 0 0 0  0.325 0.40 0.52 1 0 0 0 1 0 0 0  0.37 -0.19 0.77 1 0 0 0  0.40 0.22 0.735 1 0 0 0"
          mpos="0 2 -1" ctrl="0 0 -0.25 0.5 -0.25 0 0 0 -0.25 0.5 -0.25 0 0 0 0 0 0 0.1 0 -0.3 0 0 0 0 0 0 -0.1 0 -0.3 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

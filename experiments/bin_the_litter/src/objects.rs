@@ -11,8 +11,10 @@
 //! `c_{k+1} = clip(c_k + k_c dt e_k, c_max)`, `e_k = p_target - p_measured`, integrated only
 //! while `|e_k| < c_max` (anti-windup: a hand blocked by contact, e.g. setting the bin down,
 //! winds nothing up) (per hand): it removes the servos' steady sag under the arm's and the
-//! load's weight, so the hand reaches the handle to millimetres while it dwells there. The
-//! plan itself (`l_target`) is unchanged.
+//! load's weight, so the hand reaches the handle to millimetres while it dwells there. While
+//! both hands hold the bag only their common error is integrated (both hands get the mean),
+//! so the correction does not fight the two welds over the hands' offset. The plan itself
+//! (`l_target`) is unchanged.
 
 use mimic_cosim::description::{DescriptionBuilder, VarSpec};
 use mimic_cosim::store::VarStore;
@@ -83,16 +85,32 @@ impl Objects {
     pub fn update(&self, st: &mut VarStore, v: &ObjectVars, s: f64, dt: f64, l: &[f64; 3], r: &[f64; 3]) {
         let inside = |w: (f64, f64)| if s >= w.0 && s < w.1 { 1.0 } else { 0.0 };
         st.put_f64(v.bin_grasp, inside(self.bin_window));
-        st.put_f64(v.bag_grasp, inside(self.bag_window));
-        for (hand, corr, cmd, target) in [(v.l_hand, v.l_correction, v.l_command, l), (v.r_hand, v.r_correction, v.r_command, r)] {
+        let both = inside(self.bag_window);
+        st.put_f64(v.bag_grasp, both);
+        let error = |hand: ValueRef, target: &[f64; 3], st: &VarStore| {
+            let m = st.f64s(hand);
+            // before the first measurement arrives (all zeros) there is no error to integrate
+            let known = m.iter().any(|x| *x != 0.0);
+            ([target[0] - m[0], target[1] - m[1], target[2] - m[2]], known)
+        };
+        let (mut el, kl) = error(v.l_hand, l, st);
+        let (mut er, kr) = error(v.r_hand, r, st);
+        if both > 0.5 {
+            // both hands hold the bag: only the common error is corrected; the hands' offset is
+            // the bag's (a differential correction would wind up against the two welds)
+            for k in 0..3 {
+                let c = 0.5 * (el[k] + er[k]);
+                el[k] = c;
+                er[k] = c;
+            }
+        }
+        for (corr, cmd, target, e, known) in [(v.l_correction, v.l_command, l, el, kl), (v.r_correction, v.r_command, r, er, kr)] {
             let mut c = [0.0; 3];
             c.copy_from_slice(st.f64s(corr));
-            let measured = st.f64s(hand);
             // anti-windup: only a small error (steady sag, |e| < c_max) is integrated, not a
-            // blocked hand (pressing the bin on the table) nor the missing first measurement
-            let e = [target[0] - measured[0], target[1] - measured[1], target[2] - measured[2]];
+            // blocked hand (pressing the bin on the table)
             let en = (e[0] * e[0] + e[1] * e[1] + e[2] * e[2]).sqrt();
-            if measured.iter().any(|x| *x != 0.0) && en < self.max {
+            if known && en < self.max {
                 for k in 0..3 {
                     c[k] += self.gain * dt * e[k];
                 }
