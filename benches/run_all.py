@@ -103,7 +103,7 @@ def acc_cell(a: dict | None) -> str:
 # The README's short table: one headline row per comparison (the full table, every row, is in
 # docs/benchmarks.md); a row missing from a run is skipped.
 README_ROWS = [
-    "master_overhead_jacobi_8", "python_unit_pyo3", "mosaik_python_units", "remote_step_vs_zenoh",
+    "master_overhead_jacobi_8", "python_unit_pyo3", "python_unit_child_vs_rust_child", "mosaik_python_units", "remote_step_vs_zenoh",
     "remote_step_vs_tcp", "ik_vs_mink", "ik_vs_mink_collision", "rrt_vs_ompl_10k",
     "lte_exact_vs_solveh_banded_n100000", "lte_exact_vs_splu_augmented_n100000",
     "lte_weighted_vs_solveh_banded_n100000", "lte_weighted_vs_splu_augmented_n100000",

@@ -71,18 +71,49 @@ def harness_main():
 
         return f
 
-    child = tmp / "child.toml"
-    child.write_text(system("python"))
     binary = str(harness.REPO / "target/release/mimic")
 
-    def f_child():
-        out = subprocess.run([binary, "run", str(child), "--json", "-q", "--out", str(tmp / "child")], capture_output=True, text=True, check=True)
+    def child_run(path, remote_rust):
+        """One `mimic run` of `path`; for the Rust child, a `mimic serve` of unit a beside it."""
+        server = None
+        if remote_rust:
+            server = subprocess.Popen([binary, "serve", str(path), "--unit", "a"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        try:
+            out = subprocess.run([binary, "run", str(path), "--json", "-q", "--out", str(tmp / "child")],
+                                 capture_output=True, text=True, check=True, timeout=120)
+        finally:
+            if server is not None:
+                try:
+                    server.wait(timeout=10)
+                except subprocess.TimeoutExpired:
+                    server.kill()
         s = json.loads(out.stdout)
-        final["child_steps"] = s["steps"]
-        return s["wall_seconds"] / s["steps"]
+        return s["steps"], s["wall_seconds"]
+
+    def f_child(remote_rust):
+        """Per-step cost of the ring with unit a in a child process: the wall time of a long
+        run minus a short one over the step difference, so the child's start (Python's
+        imports, the Zenoh session) is not counted as stepping."""
+        short, long = STEPS // 2, STEPS * 3 // 2
+        paths = []
+        for steps in (short, long):
+            path = tmp / f"child_{'rust' if remote_rust else 'python'}_{steps}.toml"
+            text = system("rust" if remote_rust else "python").replace("stop = ", f"stop = {steps / 1000} #", 1)
+            if remote_rust:
+                text = text.replace('kind = "delay"\nparameters', 'kind = "delay"\nremote = true\nparameters', 1)
+            path.write_text(text)
+            paths.append(path)
+
+        def f():
+            (s0, w0), (s1, w1) = child_run(paths[0], remote_rust), child_run(paths[1], remote_rust)
+            final["rust_child_steps" if remote_rust else "child_steps"] = (s0, s1) == (short, long)
+            return (w1 - w0) / (s1 - s0)
+
+        return f
 
     with harness.Run(args) as run:
-        t = harness.interleave({"rust": inproc("rust"), "python": inproc("python"), "child": f_child}, reps=reps)
+        t = harness.interleave({"rust": inproc("rust"), "python": inproc("python"), "child": f_child(False),
+                                "rust_child": f_child(True)}, reps=reps)
         err = max(abs(x - y) for x, y in zip(final["python"], final["rust"]))
         base = harness.peer("mimic, Rust delay unit in-process (same run)", harness.commit(), t["rust"], scale=1e6)
         run.add(harness.row("python_unit_pyo3", "two-unit ring, one trivial Python mimic.Unit in-process (PyO3) vs the Rust delay unit, per step",
@@ -91,9 +122,13 @@ def harness_main():
                             notes=f"{STEPS} steps per run, {reps} interleaved runs; ratio < 1: the Python unit is slower"))
         run.add(harness.row("python_unit_child", "the same ring with the Python unit in a child process over Zenoh (`mimic run`, kind python) vs the Rust delay unit in-process, per step",
                             unit="us", mimic=t["child"], mimic_scale=1e6, peer=base,
-                            accuracy=harness.accuracy("steps run == steps asked", passed=final["child_steps"] == STEPS, reference="the system file"),
-                            notes=f"{STEPS} steps per run (whole run incl. the child's start), {reps} interleaved runs"))
-
+                            accuracy=harness.accuracy("steps run == steps asked", passed=final["child_steps"], reference="the system file"),
+                            notes=f"per step = (wall of {STEPS * 3 // 2} steps - wall of {STEPS // 2}) / {STEPS} (the child's start not counted), {reps} interleaved runs"))
+        rust_child = harness.peer("mimic, Rust delay unit in a child process (`mimic serve`, remote = true; same run)", harness.commit(), t["rust_child"], scale=1e6)
+        run.add(harness.row("python_unit_child_vs_rust_child", "the ring with unit a in a child process over Zenoh: the Python unit (kind python) vs the Rust delay unit served by `mimic serve`, per step",
+                            unit="us", mimic=t["child"], mimic_scale=1e6, peer=rust_child,
+                            accuracy=harness.accuracy("steps run == steps asked (both)", passed=final["child_steps"] and final["rust_child_steps"], reference="the system file"),
+                            notes=f"issue 21's target: within 1.2x (ratio >= 0.83); per step by the difference of a {STEPS * 3 // 2}- and a {STEPS // 2}-step run, {reps} interleaved runs"))
 
 def main():
     import sys
