@@ -214,6 +214,12 @@ fn bad_input_is_a_typed_error() {
     assert!(e.contains("missing.xml"), "{e}");
     let e = err("model = \"hrp4.xml\"\ntasks = \"position:l_hand position:l_hand\"\n");
     assert!(e.contains("twice"), "{e}");
+    // level_gains: one per level, each in (0, 1]
+    let e = err("model = \"hrp4.xml\"\ntasks = \"hold_pose:l_sole | position:l_hand\"\nlevel_gains = [0.05, 0.3, 1.0]\n");
+    assert!(e.contains("level_gains") && e.contains("2 levels"), "{e}");
+    let e = err("model = \"hrp4.xml\"\ntasks = \"hold_pose:l_sole | position:l_hand\"\nlevel_gains = [0.05, 1.5]\n");
+    assert!(e.contains("level_gains") && e.contains("1.5"), "{e}");
+    assert!(build("model = \"hrp4.xml\"\ntasks = \"hold_pose:l_sole | position:l_hand\"\nlevel_gains = [0.05, 1.0]\n").is_ok());
 }
 
 /// The collision level through the unit: hands sent across each other (the forearms would

@@ -135,3 +135,36 @@ fn bad_parameters_and_inputs_are_typed_errors() {
     let refused = u.set_f64(&[x], &[f64::NAN, 0.0, 0.0]).is_err() || u.do_step(Time(0), Duration(2_000_000)).is_err();
     assert!(refused);
 }
+
+/// `target` starts at `x` and integrates `dt v` per step; a blocked hand (x held) lets it lead
+/// by at most `max_lead`; a non-positive `max_lead` names the key.
+#[test]
+fn target_integrates_the_field_velocity_within_max_lead() {
+    let text = format!("{SCENARIO}max_lead = 0.03\n");
+    let mut u = build(&text).unwrap();
+    let u = u.as_mut();
+    let (x, v, target) = (vr(u, "x"), vr(u, "v"), vr(u, "target"));
+    let x0 = [0.3, 0.2, 0.85];
+    u.set_f64(&[x], &x0).unwrap();
+    start(u);
+    let mut t = [0.0; 3];
+    u.get_f64(&[target], &mut t).unwrap();
+    assert_eq!(t, x0, "the command starts at the hand");
+    let dt = 0.01;
+    u.do_step(Time(0), Duration(10_000_000)).unwrap();
+    let (mut vel, mut t1) = ([0.0; 3], [0.0; 3]);
+    u.get_f64(&[v], &mut vel).unwrap();
+    u.get_f64(&[target], &mut t1).unwrap();
+    for d in 0..3 {
+        assert!((t1[d] - (x0[d] + dt * vel[d])).abs() < 1e-12, "one Euler step of v");
+    }
+    // the hand does not move: the command leads it by at most max_lead
+    for k in 1..200u64 {
+        u.do_step(Time(k * 10_000_000), Duration(10_000_000)).unwrap();
+    }
+    u.get_f64(&[target], &mut t1).unwrap();
+    let lead = (0..3).map(|d| (t1[d] - x0[d]).powi(2)).sum::<f64>().sqrt();
+    assert!(lead <= 0.03 + 1e-12 && lead > 0.029, "lead {lead}");
+    let bad = format!("{SCENARIO}max_lead = 0.0\n");
+    assert!(matches!(build(&bad), Err(ParamError::Invalid { key, .. }) if key == "max_lead"));
+}

@@ -135,3 +135,45 @@ fn reach_veto_keeps_the_path_inside_the_sphere_or_names_itself() {
     let e = build(&params(&[("delay", ParamValue::Float(f64::NAN))])).err().unwrap();
     assert!(e.to_string().contains("delay"), "{e}");
 }
+
+/// `track_gain`: with the measured end point held 1 cm below the plan's start (a sagging
+/// servo), the correction integrates `track_gain` of the error per step, `target = q + c`, and
+/// stops at `track_limit`; out-of-range values name their key.
+#[test]
+fn tracking_correction_integrates_the_sag_up_to_its_limit() {
+    let mut unit = build(&params(&[
+        ("track_gain", ParamValue::Float(0.1)),
+        ("track_limit", ParamValue::Float(0.05)),
+        ("delay", ParamValue::Float(10.0)),
+    ]))
+    .unwrap();
+    unit.enter_initialization(&InitConfig::at(Time(0))).unwrap();
+    unit.exit_initialization().unwrap();
+    let desc = unit.description().clone();
+    let vr = |name: &str| desc.by_name(name).unwrap().vr;
+    let (q, measured, target, correction) = (vr("q"), vr("measured"), vr("target"), vr("correction"));
+    let mut start = [0.0; 2];
+    unit.get_f64(&[q], &mut start).unwrap();
+    let (mut t, mut c) = ([0.0; 2], [0.0; 2]);
+    unit.get_f64(&[target], &mut t).unwrap();
+    assert_eq!(t, start, "no correction before the first step");
+    let step = Duration(10_000_000);
+    for k in 0..3u64 {
+        unit.set_f64(&[measured], &[start[0], start[1] - 0.01]).unwrap();
+        unit.do_step(Time(k * step.0), step).unwrap();
+    }
+    unit.get_f64(&[correction], &mut c).unwrap();
+    unit.get_f64(&[target], &mut t).unwrap();
+    assert!((c[1] - 3.0 * 0.1 * 0.01).abs() < 1e-12 && c[0].abs() < 1e-12, "{c:?}");
+    assert!((t[1] - (start[1] + c[1])).abs() < 1e-12, "{t:?}");
+    for k in 3..200u64 {
+        unit.set_f64(&[measured], &[start[0], start[1] - 0.1]).unwrap();
+        unit.do_step(Time(k * step.0), step).unwrap();
+    }
+    unit.get_f64(&[correction], &mut c).unwrap();
+    assert!((c[1] - 0.05).abs() < 1e-12, "clipped to track_limit: {c:?}");
+    for (key, v) in [("track_gain", 1.5), ("track_gain", -0.1), ("track_limit", 0.0)] {
+        let e = build(&params(&[(key, ParamValue::Float(v))])).err().unwrap();
+        assert!(e.to_string().contains(key), "{e}");
+    }
+}
