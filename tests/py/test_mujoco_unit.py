@@ -235,3 +235,53 @@ def test_render_frames_with_egl(tmp_path):
         pytest.skip(f"no EGL here: {run.stdout}")
     frames = sorted(p.name for p in (tmp_path / "frames").iterdir())
     assert frames == ["frame_000000.png", "frame_000001.png"]
+
+
+LIFT_CUP = str(REPO / "py-sims" / "models" / "scene_lift_cup.xml")
+
+
+def test_grasp_weld_closes_only_within_reach_holds_the_pose_and_opens_on_release():
+    """`grasps`: the weld closes only when the sites are within `within` and it is requested,
+    keeps the relative pose of its closing, survives a save/restore, and opens on release (the
+    cup then falls); `com = "pelvis"` is the robot's COM without the props."""
+    u = MujocoUnit(model=LIFT_CUP, keyframe="start", hold=True, substeps=5, sites=["r_hand", "cup_grasp"],
+                   bodies=["cup"], grasps=[["grasp", "r_hand", "cup_grasp", 0.005]], com="pelvis")
+    u.setup(0.0, None)
+    whole = u.d.subtree_com[0].copy()
+    assert np.linalg.norm(u.get("com") - whole) > 1e-3, "the props move the whole model's COM"
+    u.set("grasp.request", [1.0])
+    u.do_step(0.0, 0.01)
+    assert u.get("grasp.distance")[0] > 0.05 and u.get("grasp.active")[0] == 0.0, "6 cm away: never closes"
+    # bring the cup's grip 2 mm off the hand site (a test move, not a scenario's)
+    m, d = u.m, u.d
+    adr = m.jnt_qposadr[m.joint("cup_free").id]
+    grip = d.site_xpos[m.site("cup_grasp").id] - d.xpos[m.body("cup").id]
+    d.qpos[adr:adr + 3] = d.site_xpos[m.site("r_hand").id] - grip + [0.002, 0.0, 0.0]
+    d.qvel[:] = 0.0
+    import mujoco
+    mujoco.mj_forward(m, d)
+    u.do_step(0.01, 0.01)
+    assert u.get("grasp.active")[0] == 1.0
+    rel = lambda: u.get("grasp.distance")[0]  # noqa: E731
+    rel0 = rel()
+    assert rel0 <= 0.005
+    state = u.save_state()
+    for k in range(20):
+        u.do_step(0.02 + 0.01 * k, 0.01)
+    assert abs(rel() - rel0) < 5e-4, "the weld holds the relative pose of its closing"
+    after = u.get("cup.pos")
+    u.restore_state(state)
+    for k in range(20):
+        u.do_step(0.02 + 0.01 * k, 0.01)
+    np.testing.assert_array_equal(u.get("cup.pos"), after)
+    u.set("grasp.request", [0.0])
+    z = u.get("cup.pos")[2]
+    for k in range(20):
+        u.do_step(0.3 + 0.01 * k, 0.01)
+    assert u.get("grasp.active")[0] == 0.0 and u.get("cup.pos")[2] < z - 0.05, "released, the cup falls"
+    with pytest.raises(MujocoUnitError, match="each entry is"):
+        MujocoUnit(model=LIFT_CUP, grasps=[["grasp", "r_hand"]])
+    with pytest.raises(MujocoUnitError, match="no equality named 'grip'"):
+        MujocoUnit(model=LIFT_CUP, grasps=[["grip", "r_hand", "cup_grasp", 0.005]])
+    with pytest.raises(MujocoUnitError, match="within must be > 0"):
+        MujocoUnit(model=LIFT_CUP, grasps=[["grasp", "r_hand", "cup_grasp", 0.0]])
