@@ -43,7 +43,7 @@ LEFT = [
     (4.6, BAG_L), (4.9, BAG_L),            # grasp at 4.75
     (5.45, (0.40, 0.0, 1.02)),             # via: lift the bag
     (6.0, DUMP_L), (6.8, DUMP_L),          # shake 6.0-6.7, release at 6.8
-    (7.15, (0.22, 0.22, 0.92)),            # via: back off above the table edge
+    (7.15, (0.22, 0.22, 1.00)),            # via: back off well above the table edge
     (7.5, L0),
 ]
 RIGHT = [
@@ -52,7 +52,7 @@ RIGHT = [
     (4.6, BAG_R), (4.9, BAG_R),
     (5.45, (0.40, -0.20, 1.02)),
     (6.0, DUMP_R), (6.8, DUMP_R),
-    (7.15, (0.22, -0.22, 0.92)),
+    (7.15, (0.22, -0.22, 1.00)),
     (7.5, R0),
 ]
 PHASES = [(0.0, 0), (1.6, 1), (3.3, 0), (4.75, 2), (6.8, 0)]

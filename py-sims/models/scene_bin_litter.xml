@@ -5,16 +5,17 @@
 
   Static: the table (top 0.34 x 0.60 m at z = 0.72, front edge 0.33 m in front of the pelvis)
   and the low stand the bin starts on (top at z = 0.52, left of the table). Mocap (static, with
-  collision): bag_stand, the 0.40 m block that lifts the bag in the adaptation run (parked
-  below the floor in the imitation run).
+  collision): bag_stand, the 0.40 m pedestal (a 3 cm post with a 9 x 9 cm top) that lifts the
+  bag in the adaptation run (parked below the floor in the imitation run); a post, not a
+  block, so the right forearm reaching past it to the bin does not rest on it.
 
   Dynamic (free joints, mass, collision):
   - bin: a light plastic bin, 0.41 kg, open box 0.18 x 0.18 x 0.16 m (5 mm walls), with a
     loop handle on its back (robot-side) rim whose bar is 0.28 m above the bin's bottom and
     0.085 m behind its centre (site bin_grip: the left hand's grip); origin at the bottom
     centre. A handle on the rim, not an arch over the opening, so the bag can drop in. The
-    hand holds the hook (body bin_hook, 0.01 kg), joined to the bin by a damped ball joint at
-    the grip: carried, the bin hangs below the grip (about 21 deg front-down, its centre of
+    hand holds the hook (body bin_hook, 0.01 kg), joined to the bin by a damped universal
+    joint (pitch, roll) at the grip: carried, the bin hangs below the grip (about 21 deg front-down, its centre of
     mass under the grip) whatever the hand's orientation, which the IK does not control.
   - garbage_bag: 0.25 kg, 0.10 x 0.12 x 0.10 m, with two grips (sites bag_grip_l/_r) 0.20 m
     apart, 0.03 m above its centre, beside its sides; origin at its centre.
@@ -65,7 +66,9 @@
       <geom name="stand_geom" type="box" pos="0 0 0.26" size="0.10 0.10 0.26" rgba="0.5 0.4 0.3 1"/>
     </body>
     <body name="bag_stand" mocap="true" pos="0.37 -0.19 0.92" childclass="prop">
-      <geom name="bag_stand_geom" type="box" size="0.05 0.06 0.20" rgba="0.55 0.45 0.35 1"/>
+      <geom name="bag_stand_geom" type="box" size="0.015 0.015 0.195" pos="0 0 -0.005" rgba="0.55 0.45 0.35 1"/>
+      <geom name="bag_stand_top" type="box" size="0.045 0.045 0.005" pos="0 0 0.195" rgba="0.55 0.45 0.35 1"/>
+      <geom name="bag_stand_foot" type="box" size="0.06 0.06 0.005" pos="0 0 -0.195" rgba="0.55 0.45 0.35 1"/>
     </body>
 
     <!-- bin: 0.08 + 4 x 0.07 + 0.04 + the hook 0.01 = 0.41 kg -->
@@ -80,10 +83,12 @@
       <geom name="bin_handle_r" type="capsule" fromto="-0.085 -0.03 0.16 -0.085 -0.03 0.28" size="0.006" mass="0.015" rgba="0.1 0.2 0.5 1"/>
       <geom name="bin_handle_bar" type="capsule" fromto="-0.085 0.03 0.28 -0.085 -0.03 0.28" size="0.006" mass="0.01" rgba="0.1 0.2 0.5 1"/>
       <site name="bin_grip" pos="-0.085 0 0.28" size="0.01"/>
-      <!-- the hook: what the hand holds; a damped ball joint at the grip, so the bin hangs
-           from the hand whatever the hand's orientation (like a bin hooked by its handle) -->
+      <!-- the hook: what the hand holds; a damped universal joint (pitch, roll) at the grip, so
+           the bin hangs from the hand whatever the hand's pitch and roll (like a bin hooked by
+           its handle); the yaw follows the hand (a free yaw let the bin spin round) -->
       <body name="bin_hook" pos="-0.085 0 0.28">
-        <joint name="bin_hook" type="ball" damping="0.1"/>
+        <joint name="bin_hook_pitch" type="hinge" axis="0 1 0" damping="0.1"/>
+        <joint name="bin_hook_roll" type="hinge" axis="1 0 0" damping="0.1"/>
         <geom name="bin_hook_geom" type="capsule" fromto="0 0.025 0 0 -0.025 0" size="0.008" contype="0" conaffinity="0" mass="0.01" rgba="0.9 0.3 0.1 1"/>
       </body>
       <site name="bin_center" pos="0 0 0.08" size="0.005"/>
@@ -138,9 +143,9 @@
 
   <!-- robot: hrp4.xml's "stand" posture; then bin, garbage_bag, book (pos, quat); mpos: bag_stand -->
   <keyframe>
-    <key name="adaptation" qpos="0 0 0.7708 1 0 0 0 0 0 -0.25 0.5 -0.25 0 0 0 -0.25 0.5 -0.25 0 0 0 0 0 0 0.1 0 -0.3 0 0 0 0 0 0 -0.1 0 -0.3 0 0 0 0 0  0.325 0.40 0.52 1 0 0 0 1 0 0 0  0.37 -0.19 1.17 1 0 0 0  0.40 0.22 0.735 1 0 0 0"
+    <key name="adaptation" qpos="0 0 0.7708 1 0 0 0 0 0 -0.25 0.5 -0.25 0 0 0 -0.25 0.5 -0.25 0 0 0 0 0 0 0.1 0 -0.3 0 0 0 0 0 0 -0.1 0 -0.3 0 0 0 0 0  0.325 0.40 0.52 1 0 0 0 0 0  0.37 -0.19 1.17 1 0 0 0  0.40 0.22 0.735 1 0 0 0"
          mpos="0.37 -0.19 0.92" ctrl="0 0 -0.25 0.5 -0.25 0 0 0 -0.25 0.5 -0.25 0 0 0 0 0 0 0.1 0 -0.3 0 0 0 0 0 0 -0.1 0 -0.3 0 0 0 0 0"/>
-    <key name="imitation" qpos="0 0 0.7708 1 0 0 0 0 0 -0.25 0.5 -0.25 0 0 0 -0.25 0.5 -0.25 0 0 0 0 0 0 0.1 0 -0.3 0 0 0 0 0 0 -0.1 0 -0.3 0 0 0 0 0  0.325 0.40 0.52 1 0 0 0 1 0 0 0  0.37 -0.19 0.77 1 0 0 0  0.40 0.22 0.735 1 0 0 0"
+    <key name="imitation" qpos="0 0 0.7708 1 0 0 0 0 0 -0.25 0.5 -0.25 0 0 0 -0.25 0.5 -0.25 0 0 0 0 0 0 0.1 0 -0.3 0 0 0 0 0 0 -0.1 0 -0.3 0 0 0 0 0  0.325 0.40 0.52 1 0 0 0 0 0  0.37 -0.19 0.77 1 0 0 0  0.40 0.22 0.735 1 0 0 0"
          mpos="0 2 -1" ctrl="0 0 -0.25 0.5 -0.25 0 0 0 -0.25 0.5 -0.25 0 0 0 0 0 0 0.1 0 -0.3 0 0 0 0 0 0 -0.1 0 -0.3 0 0 0 0 0"/>
   </keyframe>
 </mujoco>
