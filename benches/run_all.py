@@ -104,7 +104,7 @@ def acc_cell(a: dict | None) -> str:
 # docs/benchmarks.md); a row missing from a run is skipped.
 README_ROWS = [
     "master_overhead_jacobi_8", "python_unit_pyo3", "python_unit_child_vs_rust_child", "mosaik_python_units", "remote_step_vs_zenoh",
-    "remote_step_vs_tcp", "ik_vs_mink", "ik_vs_mink_collision", "rrt_vs_ompl_10k",
+    "remote_step_vs_tcp", "remote_step_vs_tcp_lowlatency", "zenoh_floor_vs_tcp_lowlatency", "jacobi_4_remote_vs_1", "ik_vs_mink", "ik_vs_mink_collision", "rrt_vs_ompl_10k",
     "lte_exact_vs_solveh_banded_n100000", "lte_exact_vs_splu_augmented_n100000",
     "lte_weighted_vs_solveh_banded_n100000", "lte_weighted_vs_splu_augmented_n100000",
     "pool_event_fastest", "pool_event_fastest_pooltool_physics", "pool_event_matched",
