@@ -17,8 +17,8 @@
     hand holds the hook (body bin_hook, 0.01 kg), joined to the bin by a damped universal
     joint (pitch, roll) at the grip: carried, the bin hangs below the grip (about 21 deg front-down, its centre of
     mass under the grip) whatever the hand's orientation, which the IK does not control.
-  - garbage_bag: 0.25 kg, 0.10 x 0.12 x 0.10 m, with two grips (sites bag_grip_l/_r) 0.20 m
-    apart, 0.03 m above its centre, beside its sides; origin at its centre.
+  - garbage_bag: 0.25 kg, 0.08 x 0.10 x 0.08 m, with two grips (sites bag_grip_l/_r) 0.20 m
+    apart, 0.04 m above its centre, at the ends of its handles; origin at its centre.
   - book: 0.50 kg, 0.14 x 0.14 x 0.03 m, lying on the table in both runs.
 
   Grasps are equality constraints, inactive at the start, that the MuJoCo unit (parameter
@@ -95,13 +95,13 @@
     </body>
 
     <!-- garbage bag: 0.25 kg; its handles are visual (no collision, no mass) -->
-    <body name="garbage_bag" pos="0.37 -0.19 1.17" childclass="dyn">
+    <body name="garbage_bag" pos="0.37 -0.19 1.16" childclass="dyn">
       <freejoint name="garbage_bag_free"/>
-      <geom name="garbage_bag_geom" type="box" size="0.05 0.06 0.05" mass="0.25" friction="1.0 0.01 0.001" rgba="0.1 0.1 0.1 1"/>
-      <geom name="garbage_bag_handle_l" type="capsule" fromto="0 0.06 0.03 0 0.10 0.03" size="0.004" contype="0" conaffinity="0" mass="0" rgba="0.2 0.2 0.2 1"/>
-      <geom name="garbage_bag_handle_r" type="capsule" fromto="0 -0.06 0.03 0 -0.10 0.03" size="0.004" contype="0" conaffinity="0" mass="0" rgba="0.2 0.2 0.2 1"/>
-      <site name="bag_grip_l" pos="0 0.10 0.03" size="0.01"/>
-      <site name="bag_grip_r" pos="0 -0.10 0.03" size="0.01"/>
+      <geom name="garbage_bag_geom" type="box" size="0.04 0.05 0.04" mass="0.25" friction="1.0 0.01 0.001" rgba="0.1 0.1 0.1 1"/>
+      <geom name="garbage_bag_handle_l" type="capsule" fromto="0 0.05 0.04 0 0.10 0.04" size="0.004" contype="0" conaffinity="0" mass="0" rgba="0.2 0.2 0.2 1"/>
+      <geom name="garbage_bag_handle_r" type="capsule" fromto="0 -0.05 0.04 0 -0.10 0.04" size="0.004" contype="0" conaffinity="0" mass="0" rgba="0.2 0.2 0.2 1"/>
+      <site name="bag_grip_l" pos="0 0.10 0.04" size="0.01"/>
+      <site name="bag_grip_r" pos="0 -0.10 0.04" size="0.01"/>
     </body>
 
     <body name="book" pos="0.40 0.22 0.735" childclass="dyn">
@@ -143,9 +143,9 @@
 
   <!-- robot: hrp4.xml's "stand" posture; then bin, garbage_bag, book (pos, quat); mpos: bag_stand -->
   <keyframe>
-    <key name="adaptation" qpos="0 0 0.7708 1 0 0 0 0 0 -0.25 0.5 -0.25 0 0 0 -0.25 0.5 -0.25 0 0 0 0 0 0 0.1 0 -0.3 0 0 0 0 0 0 -0.1 0 -0.3 0 0 0 0 0  0.325 0.40 0.52 1 0 0 0 0 0  0.37 -0.19 1.17 1 0 0 0  0.40 0.22 0.735 1 0 0 0"
+    <key name="adaptation" qpos="0 0 0.7708 1 0 0 0 0 0 -0.25 0.5 -0.25 0 0 0 -0.25 0.5 -0.25 0 0 0 0 0 0 0.1 0 -0.3 0 0 0 0 0 0 -0.1 0 -0.3 0 0 0 0 0  0.325 0.40 0.52 1 0 0 0 0 0  0.37 -0.19 1.16 1 0 0 0  0.40 0.22 0.735 1 0 0 0"
          mpos="0.37 -0.19 0.92" ctrl="0 0 -0.25 0.5 -0.25 0 0 0 -0.25 0.5 -0.25 0 0 0 0 0 0 0.1 0 -0.3 0 0 0 0 0 0 -0.1 0 -0.3 0 0 0 0 0"/>
-    <key name="imitation" qpos="0 0 0.7708 1 0 0 0 0 0 -0.25 0.5 -0.25 0 0 0 -0.25 0.5 -0.25 0 0 0 0 0 0 0.1 0 -0.3 0 0 0 0 0 0 -0.1 0 -0.3 0 0 0 0 0  0.325 0.40 0.52 1 0 0 0 0 0  0.37 -0.19 0.77 1 0 0 0  0.40 0.22 0.735 1 0 0 0"
+    <key name="imitation" qpos="0 0 0.7708 1 0 0 0 0 0 -0.25 0.5 -0.25 0 0 0 -0.25 0.5 -0.25 0 0 0 0 0 0 0.1 0 -0.3 0 0 0 0 0 0 -0.1 0 -0.3 0 0 0 0 0  0.325 0.40 0.52 1 0 0 0 0 0  0.37 -0.19 0.76 1 0 0 0  0.40 0.22 0.735 1 0 0 0"
          mpos="0 2 -1" ctrl="0 0 -0.25 0.5 -0.25 0 0 0 -0.25 0.5 -0.25 0 0 0 0 0 0 0.1 0 -0.3 0 0 0 0 0 0 -0.1 0 -0.3 0 0 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -174,7 +174,8 @@ def main() -> None:
     contacts = vec(rec, "robot.distance_contacts")
     planned_clearance = (float(rec["planner.planned_clearance[0]"][0]), float(rec["planner.planned_clearance[1]"][0]))
     peak_acc = [float(rec[f"planner.planned_peak_acceleration[{k}]"][0]) for k in range(4)]
-    adapted = par.get("mode", "adaptation") == "adaptation"
+    # the run's mode from the data (--set planner.mode does not change the system file)
+    adapted = not np.allclose(lt, li)
     run = "adaptation" if adapted else "imitation"
     model = args.system.parent / robot_par["model"] if not str(robot_par["model"]).startswith("/") else robot_par["model"]
     inert = inertials(model)
