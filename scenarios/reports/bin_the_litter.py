@@ -383,7 +383,7 @@ def main() -> None:
 
     fig, axs = plt.subplots(1, 2, figsize=(10, 3.6))
     book_half = np.array(par.get("book_half", [0.07, 0.07, 0.015]))
-    bc = np.array(par.get("book_center", [0.40, 0.22, 0.735]))
+    bc = np.array(par.get("book_center", [0.40, 0.23, 0.735]))
     for ax, (i, j, lab) in zip(axs, ((1, 2, "y"), (0, 2, "x"))):
         ax.plot(li[:, i], li[:, j], "--", color="gray", label="left, imitation")
         ax.plot(lt[:, i], lt[:, j], label=f"left, {run}")

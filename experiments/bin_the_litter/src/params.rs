@@ -59,7 +59,7 @@ mimic_cosim::typed_params! {
         /// half extents of the carried bin's bounding box (3 numbers)
         pub bin_half: Vec<f64> = [0.113, 0.09, 0.107],
         /// book centre (3 numbers)
-        pub book_center: Vec<f64> = [0.40, 0.22, 0.735],
+        pub book_center: Vec<f64> = [0.40, 0.23, 0.735],
         /// book half extents (3 numbers)
         pub book_half: Vec<f64> = [0.07, 0.07, 0.015],
         /// how much higher the adapted run lifts the bag

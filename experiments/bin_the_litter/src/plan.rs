@@ -125,15 +125,29 @@ pub fn gaussian(points: &[f64], sigma: f64) -> Vec<f64> {
 }
 
 /// The smoothing pass (module doc, step 3): Gaussian, then LTE with the third-order
-/// finite-difference operator re-pinning `pins` (weight `omega`).
+/// finite-difference operator re-pinning `pins` (weight `omega`) as held pins (three samples
+/// each); at the start and the end the three samples sit on the pin, so the path starts and
+/// ends at rest (no acceleration spike where the playback holds the last sample).
 fn smooth(points: &[f64], sigma: f64, pins: &[(usize, Vec<f64>)], omega: f64, dt: f64) -> Result<Vec<f64>, BinLitterError> {
     if !(sigma > 0.0) {
         return Ok(points.to_vec());
     }
-    let reference = Trajectory::equitemporal(gaussian(points, sigma), 3, dt)?;
-    let mut problem = LteProblem::new(reference, smooth_operator())?;
-    for (i, p) in pins {
-        problem.pin(*i, p)?;
+    let smoothed = gaussian(points, sigma);
+    let n = points.len() / 3;
+    let mut problem = LteProblem::new(Trajectory::equitemporal(smoothed.clone(), 3, dt)?, smooth_operator())?;
+    for (i, p) in held_pins(&smoothed, pins) {
+        // the path starts and ends at rest: its first and last three samples at the pin
+        let at_end = if pins.iter().any(|(k, _)| *k == 0) && i < 3 {
+            Some(0)
+        } else if pins.iter().any(|(k, _)| *k == n - 1) && i + 3 >= n {
+            Some(n - 1)
+        } else {
+            None
+        };
+        match at_end {
+            Some(e) => problem.pin(i, &pins.iter().find(|(k, _)| *k == e).expect("end pin").1)?,
+            None => problem.pin(i, &p)?,
+        };
     }
     Ok(problem.weighted(omega)?.solve()?.points().to_vec())
 }
