@@ -135,7 +135,8 @@ def doc_section(data, dd, study_dir, change=None, change_before=None, sens=None)
     L.append("")
     if sens:
         L.append(f"**Sensitivity: the rational arm assumes Table 4.5's sigma_theta as printed (0.07 rad)** "
-                 f"(`{sens['cmd']}`, the same games; the human-model arms are those above, which do not use it):")
+                 f"(`{sens['cmd']}`: the first {2 * sens['data']['games_per_start']} games of the run above, paired with its human-model "
+                 "arms, which do not use the assumption):")
         L.append("")
         L.append("| comparison | wins without model (0.07) | wins with model | gain | a only / b only | p (exact McNemar) | thesis gain |")
         L.append("|---|---:|---:|---:|---:|---:|---:|")
@@ -144,7 +145,9 @@ def doc_section(data, dd, study_dir, change=None, change_before=None, sens=None)
             if not hb or "/nohuman/" not in r["name"]:
                 continue
             a_only, b_only, p = paired(r, hb)
-            L.append(f"| {r['name']} vs {hb['name']} | {r['robot_wins']} | {hb['robot_wins']} | {hb['robot_wins'] - r['robot_wins']:+d} | "
+            m = len(r["outcomes"])
+            wb = sum(1 for x in hb["outcomes"][:m] if x == 1)
+            L.append(f"| {r['name']} vs {hb['name']} (first {m} games) | {r['robot_wins']} | {wb} | {wb - r['robot_wins']:+d} | "
                      f"{a_only} / {b_only} | {p:.3g} | {hb['thesis_wins'] - (r['thesis_wins'] or 0):+d} |")
         L.append("")
     if cpu_total > 0:
@@ -284,7 +287,8 @@ def main():
     sens = None
     if a.sensitivity and (Path(a.sensitivity) / "study.json").exists():
         sd = json.loads((Path(a.sensitivity) / "study.json").read_text())
-        sens = {"data": sd, "cmd": f"pool_study --games {sd['games_per_start']} --settings <nohuman> --rational-sigma-theta 0.07"}
+        names = ",".join(r["name"] for r in sd["results"])
+        sens = {"data": sd, "cmd": f"pool_study --games {sd['games_per_start']} --settings {names} --rational-sigma-theta 0.07"}
     text = doc_section(data, dd, study, change, before, sens)
     print(text)
     if a.doc:

@@ -362,6 +362,67 @@ pub fn run_study<S: ShotSimulator + ?Sized>(
 mod tests {
     use super::*;
 
+    fn result(outcomes: Vec<i8>, decisions: Vec<Vec<(mimic_strategy::PlanKind, f64, f64)>>) -> SettingResult {
+        let setting = Setting { constraints: ConstraintMode::None, human_model: false, depth: 1 };
+        SettingResult {
+            setting,
+            name: setting.name(),
+            games: outcomes.len(),
+            robot_wins: outcomes.iter().filter(|&&o| o == 1).count(),
+            human_wins: 0,
+            unfinished: 0,
+            aborted: 0,
+            abort_reasons: Vec::new(),
+            robot_wins_robot_first: 0,
+            robot_wins_human_first: 0,
+            robot_strokes: 0,
+            robot_successful: 0,
+            robot_fouls: 0,
+            human_strokes: 0,
+            human_successful: 0,
+            planning_shots: 0,
+            wall_s: 0.0,
+            cpu_s: None,
+            thesis_wins: None,
+            robot_unreachable: 0,
+            outcomes,
+            robot_decisions: decisions,
+            choices: Vec::new(),
+        }
+    }
+
+    #[test]
+    fn paired_comparison_counts_discordant_games_and_the_first_divergence() {
+        use mimic_strategy::PlanKind::{Pot, Safety};
+        let pot = |t| Pot { target: t, pocket: mimic_pool::Pocket::TopLeft };
+        // 10 games: a wins 0, 1, 5; b wins 1, 2, 3, 4, 6, 7, 8, 9 -> a only 2 (0, 5),
+        // b only 7 (2, 3, 4, 6, 7, 8, 9); exact McNemar 2 * (1 + 9 + 36) / 512 = 0.1797.
+        let a = result(
+            vec![1, 1, 0, 0, 0, 1, 0, 0, 0, 0],
+            vec![
+                vec![(pot(1), 0.1, 0.17), (pot(2), 0.2, 0.17), (pot(3), 0.3, 0.3)],
+                vec![(pot(1), 0.1, 0.17), (Safety { target: 4 }, 0.5, 0.3)],
+                vec![(pot(5), 0.1, 0.17)],
+            ],
+        );
+        let b = result(
+            vec![0, 1, 1, 1, 1, 0, 1, 1, 1, 1],
+            vec![
+                // Differs in kind at the third decision.
+                vec![(pot(1), 0.1, 0.17), (pot(2), 0.2, 0.17), (pot(6), 0.3, 0.3)],
+                // Same kind, another angle at the second.
+                vec![(pot(1), 0.1, 0.17), (Safety { target: 4 }, 0.6, 0.3)],
+                // Agrees everywhere.
+                vec![(pot(5), 0.1, 0.17)],
+            ],
+        );
+        let pc = paired_divergence(&a, &b);
+        assert_eq!((pc.a_only, pc.b_only), (2, 7));
+        assert!((pc.p_mcnemar - 2.0 * 46.0 / 512.0).abs() < 1e-12, "{pc:?}");
+        assert_eq!((pc.decisions_compared, pc.kind_diverged, pc.stroke_diverged), (3 + 2 + 1, 1, 1));
+        assert!((pc.decision_change_share() - 1.0 / 6.0).abs() < 1e-12);
+    }
+
     #[test]
     fn setting_names_round_trip_and_bad_names_are_refused() {
         for s in thesis_settings() {
