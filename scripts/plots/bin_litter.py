@@ -29,7 +29,7 @@ def main() -> None:
         out = REPO / "out" / f"bin_the_litter_{mode}"
         system = REPO / "out" / f"bin_the_litter_{mode}.toml"
         system.parent.mkdir(exist_ok=True)
-        system.write_text(text.replace('mode = "adaptation"', f'mode = "{mode}"'))
+        system.write_text(text.replace('mode = "adaptation"', f'mode = "{mode}"').replace('keyframe = "adaptation"', f'keyframe = "{mode}"'))
         subprocess.run([args.mimic, "run", str(system), "--out", str(out), "-q"], check=True)
         subprocess.run([sys.executable, str(REPO / "scenarios" / "reports" / "bin_the_litter.py"),
                         "--out", str(out), "--system", str(system)], check=True)
