@@ -9,8 +9,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 PY311=${PY311:-$(command -v python3.11)}
 [ -x .venv-peers/bin/python ] || "$PY311" -m venv .venv-peers
-.venv-peers/bin/pip install --quiet -r benches/peers/requirements-peers.txt
-VIRTUAL_ENV=$PWD/.venv-peers .venv-peers/bin/maturin develop --release --quiet -m engine/py/Cargo.toml
+.venv-peers/bin/pip install --quiet --no-compile -r benches/peers/requirements-peers.txt
+# mimic's module as scripts/setup.sh builds it (engine/py/python, abi3): a path file, no rebuild.
+scripts/setup.sh
+site=$(.venv-peers/bin/python -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')
+echo "$PWD/engine/py/python" > "$site/mimic.pth"
 .venv-peers/bin/python benches/peers/lte_vs_scipy.py "$@"
 case " $* " in
   *" --quick "*) ;;
