@@ -285,3 +285,21 @@ def test_grasp_weld_closes_only_within_reach_holds_the_pose_and_opens_on_release
         MujocoUnit(model=LIFT_CUP, grasps=[["grip", "r_hand", "cup_grasp", 0.005]])
     with pytest.raises(MujocoUnitError, match="within must be > 0"):
         MujocoUnit(model=LIFT_CUP, grasps=[["grasp", "r_hand", "cup_grasp", 0.0]])
+
+
+def test_distances_between_bodies_and_their_contacts():
+    """`distances`: MuJoCo's signed distance (mj_geomDistance) and the contact count between two
+    bodies' colliding geoms; a book lying on the table touches it, the bin on its stand does
+    not touch the book; a name that is neither a body nor a geom is refused."""
+    model = str(REPO / "py-sims" / "models" / "scene_bin_litter.xml")
+    u = MujocoUnit(model, substeps=5, keyframe="adaptation", hold=True,
+                   distances=[["bin", "book"], ["book", "table_top"]])
+    u.setup(0.0, None)
+    u.do_step(0.0, 0.01)
+    d, c = u.get("distances"), u.get("distance_contacts")
+    assert d[0] > 0.02 and c[0] == 0, (d, c)
+    assert abs(d[1]) < 1e-3 and c[1] >= 1, (d, c)
+    with pytest.raises(MujocoUnitError, match="'nothing' is neither a body nor a geom"):
+        MujocoUnit(model, distances=[["bin", "nothing"]])
+    with pytest.raises(MujocoUnitError, match="each entry is"):
+        MujocoUnit(model, distances=[["bin"]])
