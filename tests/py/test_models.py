@@ -242,14 +242,21 @@ def test_bin_litter_scene():
     m = load("bin_litter")
     for body in ("table", "bin", "garbage_bag", "book"):
         assert m.body(body).id > 0
-    # the props are mocap bodies the scenario moves with the hands (massless, no collision)
-    for body in ("bin", "garbage_bag", "book"):
-        assert m.body(body).mocapid[0] >= 0
-    sim = MujocoSim.from_name("bin_litter", keyframe="stand", substeps=5)
-    grips = sim.site_positions(["bag_grip_l", "bag_grip_r"])
-    assert np.linalg.norm(grips[0] - grips[1]) == pytest.approx(0.20)  # the grips 0.20 m apart
-    hold_and_run(sim, 1.0)
-    assert sim.body_pose("pelvis")[0][2] > 0.74  # the humanoid stands beside the table
+    # the props are dynamic bodies with mass (free joints), grasped by inactive welds
+    for body, mass in (("bin", 0.41), ("garbage_bag", 0.25), ("book", 0.5)):
+        assert m.body(body).mocapid[0] < 0
+        assert m.body(body).subtreemass[0] == pytest.approx(mass)
+    for eq in ("bin_grasp", "bag_grasp_l", "bag_grasp_r"):
+        assert m.equality(eq).active0[0] == 0
+    for key in ("adaptation", "imitation"):
+        sim = MujocoSim.from_name("bin_litter", keyframe=key, substeps=5)
+        grips = sim.site_positions(["bag_grip_l", "bag_grip_r"])
+        assert np.linalg.norm(grips[0] - grips[1]) == pytest.approx(0.20)  # the grips 0.20 m apart
+        start = {b: sim.body_pose(b)[0] for b in ("bin", "garbage_bag", "book")}
+        hold_and_run(sim, 1.0)
+        assert sim.body_pose("pelvis")[0][2] > 0.74  # the humanoid stands beside the table
+        for b, p0 in start.items():  # the props rest on their supports
+            assert np.linalg.norm(sim.body_pose(b)[0] - p0) < 1e-3, b
 
 
 def test_button_scene_and_mocap():
