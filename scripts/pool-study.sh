@@ -5,7 +5,9 @@
 # (pool_decision_change); then the plots and the generated result section of docs/pool.md.
 # Usage: scripts/pool-study.sh [GAMES_PER_START (default 1200)] [extra pool_study args]
 # Environment: POOL_STUDY_OUT (default out/pool_study), POOL_DEPTH_STATES (default 200),
-# POOL_STUDY_DOC (default docs/pool.md; empty: leave the doc alone), CARGO_TARGET_DIR.
+# POOL_STUDY_DOC (default docs/pool.md; empty: leave the doc alone), POOL_STUDY_SENSITIVITY (a
+# pool_study output of nohuman settings run with --rational-sigma-theta 0.07, tabled beside),
+# POOL_CHANGE_STATES, POOL_CHANGE_GAMES (pool_decision_change sizes), CARGO_TARGET_DIR.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 GAMES="${1:-1200}"
@@ -20,5 +22,6 @@ CARGO_TARGET_DIR="$TARGET" cargo build --release -q -p mimic-pool-study --bin po
 # The decision-change share between the two arms on Fig. 4.6 states and study states.
 "$TARGET/release/pool_decision_change" --fig46-states "${POOL_CHANGE_STATES:-100}" --study-games "${POOL_CHANGE_GAMES:-16}" --every 3 --depths 1 --out "$OUT"
 if [ -x .venv/bin/python ]; then
-  .venv/bin/python scripts/plots/pool_study.py --study "$OUT" --out docs/img/pool ${DOC:+--doc "$DOC"}
+  .venv/bin/python scripts/plots/pool_study.py --study "$OUT" --out docs/img/pool ${DOC:+--doc "$DOC"} \
+    ${POOL_STUDY_SENSITIVITY:+--sensitivity "$POOL_STUDY_SENSITIVITY"}
 fi
