@@ -2,14 +2,17 @@
 //!
 //! * [`rules`]: 8-ball (open table, groups, fouls, ball in hand, the 8) as a state machine.
 //! * [`geometry`], [`candidates`]: direct shots (ghost ball, cut angle, d1, d2, blocked paths).
-//! * [`difficulty`]: AAD (4.3) with the simulator, expert measure (4.4), kappa (Table 4.2),
-//!   objective difficulty P_o, pocket probability (4.5).
+//! * [`difficulty`]: AAD (4.3) with the simulator, expert measure (4.4), kappa (Table 4.2)
+//!   and its model selection, objective difficulty P_o, pocket probability (4.5).
 //! * [`search`]: the MAXPROB MDP strategist, rewards (4.6)-(4.7), value (4.8), expectiminimax
-//!   with per-node optimisation of (mu_p, mu_theta), depth 0-2, parallel with rayon.
-//! * [`human`]: the human model of Sec. 4.6 and the MLE of gamma_h.
-//! * [`constraints`]: the robot's bounding-box reach model (Fig. 4.3) and its three variants.
-//! * [`game`], [`stats`]: full games with execution noise and the two-sample tests of the
-//!   Sec. 4.7 study (the study itself, `pool_study`, is the experiment crate
+//!   with per-node optimisation of (mu_p, mu_theta) and the opponent's turn as a node under a
+//!   rational or the human opponent model (Sec. 4.6), depth 0-2, parallel with rayon.
+//! * [`human`]: the human model of Sec. 4.6 (kappa choice, P_o success, gamma_h), the MLE of
+//!   gamma_h.
+//! * [`constraints`]: the robot's reach (Fig. 4.3: the hand on the cushion, the fifth-order
+//!   cue motion, the largest executable impulse) and its three variants.
+//! * [`game`], [`stats`]: full games with execution noise, Welch's t and the exact McNemar
+//!   test of the Sec. 4.7 study (the study itself, `pool_study`, is the experiment crate
 //!   `experiments/pool_study`, `mimic-pool-study`).
 //! * [`testing`]: a straight-line test double of a table simulator (not the thesis physics).
 //!

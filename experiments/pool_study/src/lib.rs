@@ -4,11 +4,14 @@
 //! the strategist of `mimic-strategy` and the table physics of `mimic-pool`:
 //!
 //! * [`study`]: the robot (Table 4.5) against the modelled human, many games per setting, both
-//!   starting players, wins with two-sample tests (Figs. 4.7, 4.8); the binary `pool_study`.
+//!   starting players, paired over settings, wins with the exact McNemar and Welch tests
+//!   (Figs. 4.7, 4.8); the binary `pool_study`.
+//! * [`decision_change`]: how often the opponent model (rational vs human, issue 19) changes
+//!   the robot's decision, and what the change is worth; the binary `pool_decision_change`.
 //! * [`depth_study`]: how often the planning depth (0, 1, 2) changes the decision on random
 //!   table states (Fig. 4.6); the binary `pool_depth_decisions`.
 //!
-//! Both binaries are run by `scripts/pool-study.sh` (the full study, then
+//! The three binaries are run by `scripts/pool-study.sh` (the full study, then
 //! `scripts/plots/pool_study.py` writes the figures and the generated section of
 //! `docs/pool.md`) and, at toy size, by `tests/py/test_pool_study_doc.py`. The example
 //! `pool_abort_dump` replays study games and dumps the strokes the physics refuses. This crate
