@@ -5,8 +5,8 @@
 # (pool_decision_change); then the plots and the generated result section of docs/pool.md.
 # Usage: scripts/pool-study.sh [GAMES_PER_START (default 1200)] [extra pool_study args]
 # Environment: POOL_STUDY_OUT (default out/pool_study), POOL_DEPTH_STATES (default 200),
-# POOL_STUDY_DOC (default docs/pool.md; empty: leave the doc alone), POOL_STUDY_SENSITIVITY (a
-# pool_study output of nohuman settings run with --rational-sigma-theta 0.07, tabled beside),
+# POOL_STUDY_DOC (default docs/pool.md; empty: leave the doc alone), POOL_STUDY_SENSITIVITY (pool_study
+# output dirs, comma-separated, of nohuman settings run with --rational-sigma-theta 0.07, tabled beside),
 # POOL_CHANGE_STATES, POOL_CHANGE_GAMES (pool_decision_change sizes), CARGO_TARGET_DIR.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -135,7 +135,7 @@ def doc_section(data, dd, study_dir, change=None, change_before=None, sens=None)
     L.append("")
     if sens:
         L.append(f"**Sensitivity: the rational arm assumes Table 4.5's sigma_theta as printed (0.07 rad)** "
-                 f"(`{sens['cmd']}`: the first {2 * sens['data']['games_per_start']} games of the run above, paired with its human-model "
+                 f"(`{sens['cmd']}`: the same games as the run above, paired with its human-model "
                  "arms, which do not use the assumption):")
         L.append("")
         L.append("| comparison | wins without model (0.07) | wins with model | gain | a only / b only | p (exact McNemar) | thesis gain |")
@@ -147,7 +147,8 @@ def doc_section(data, dd, study_dir, change=None, change_before=None, sens=None)
             a_only, b_only, p = paired(r, hb)
             m = len(r["outcomes"])
             wb = sum(1 for x in hb["outcomes"][:m] if x == 1)
-            L.append(f"| {r['name']} vs {hb['name']} (first {m} games) | {r['robot_wins']} | {wb} | {wb - r['robot_wins']:+d} | "
+            first = f" (first {m} games)" if m < len(hb["outcomes"]) else ""
+            L.append(f"| {r['name']} vs {hb['name']}{first} | {r['robot_wins']} | {wb} | {wb - r['robot_wins']:+d} | "
                      f"{a_only} / {b_only} | {p:.3g} | {hb['thesis_wins'] - (r['thesis_wins'] or 0):+d} |")
         L.append("")
     if cpu_total > 0:
@@ -227,7 +228,7 @@ def main():
     ap.add_argument("--out", default="docs/img/pool")
     ap.add_argument("--doc", default=None, help="markdown file whose pool-study markers get the generated tables")
     ap.add_argument("--before", default="docs/img/pool/decision_change_before.json", help="decision_change.json measured before issue 19")
-    ap.add_argument("--sensitivity", default=None, help="a pool_study output dir of the nohuman settings with --rational-sigma-theta 0.07")
+    ap.add_argument("--sensitivity", default=None, help="pool_study output dirs (comma-separated) of nohuman settings run with --rational-sigma-theta 0.07")
     a = ap.parse_args()
     study = Path(a.study)
     out = Path(a.out)
@@ -285,10 +286,13 @@ def main():
     change = json.loads((study / "decision_change.json").read_text()) if (study / "decision_change.json").exists() else None
     before = json.loads(Path(a.before).read_text()) if a.before and Path(a.before).exists() else None
     sens = None
-    if a.sensitivity and (Path(a.sensitivity) / "study.json").exists():
-        sd = json.loads((Path(a.sensitivity) / "study.json").read_text())
-        names = ",".join(r["name"] for r in sd["results"])
-        sens = {"data": sd, "cmd": f"pool_study --games {sd['games_per_start']} --settings {names} --rational-sigma-theta 0.07"}
+    dirs = [Path(d) for d in (a.sensitivity or "").split(",") if d and (Path(d) / "study.json").exists()]
+    if dirs:
+        parts = [json.loads((d / "study.json").read_text()) for d in dirs]
+        sd = {"results": [r for p in parts for r in p["results"]], "games_per_start": parts[0]["games_per_start"]}
+        cmds = "; ".join(f"pool_study --games {p['games_per_start']} --settings {','.join(r['name'] for r in p['results'])} "
+                         "--rational-sigma-theta 0.07" for p in parts)
+        sens = {"data": sd, "cmd": cmds}
     text = doc_section(data, dd, study, change, before, sens)
     print(text)
     if a.doc:
