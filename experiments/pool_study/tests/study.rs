@@ -61,8 +61,8 @@ fn planning_depth_rarely_changes_the_decision_fig_4_6() {
     // Fig. 4.6, CI size (16 random states, no constraints, rational opponent model): as in
     // the thesis ("most of the planned strokes ... are similar regardless of the search
     // depth"), the states where depths 0, 1 and 2 all pick the same ball and pocket are the
-    // largest region, and the regions partition the states. (200 states: 156 all same, 44
-    // changed = 22 %, thesis "about 20 %"; docs/pool.md.)
+    // largest region, and the regions partition the states. (200 states: 126 all same, 74
+    // changed = 37 %, thesis "about 20 %"; docs/pool.md.)
     let sim = ThesisPhysics::default();
     let cfg = SearchConfig::robot(0, OpponentModel::Rational, ConstraintMode::None);
     let r = mimic_pool_study::depth_study::depth_decisions(&sim, None, &cfg, "no-constraints", 16, 46).unwrap();
