@@ -75,7 +75,7 @@ def main() -> None:
             run.add(harness.row(f"remote_step_vs_tcp{tag}", f"remote unit step over Zenoh vs a raw TCP ping-pong of 66 B between two Rust processes (TCP_NODELAY), loopback, Zenoh {what}",
                                 unit="us", mimic=med(low, "step"), peer=harness.peer("raw TCP ping-pong (Rust std::net, TCP_NODELAY)", "Linux loopback", med(low, "tcp")),
                                 accuracy=acc_tcp, notes=note + "; issue 21's moonshot: step within 2x of this and under 50 us"))
-            run.add(harness.row(f"zenoh_floor_vs_tcp{tag}", f"Zenoh's fastest request/response primitive here (pub/sub ping-pong, express publishers; querier {med(low, 'querier')} us) vs the raw TCP ping-pong: what any Zenoh transport costs on this machine, Zenoh {what}",
+            run.add(harness.row(f"zenoh_floor_vs_tcp{tag}", f"Zenoh's fastest request/response primitive here (pub/sub ping-pong, express publishers; querier {sorted(med(low, 'querier'))[len(med(low, 'querier')) // 2]:.0f} us) vs the raw TCP ping-pong: what any Zenoh transport costs on this machine, Zenoh {what}",
                                 unit="us", mimic=med(low, "pubsub"), peer=harness.peer("raw TCP ping-pong (Rust std::net, TCP_NODELAY)", "Linux loopback", med(low, "tcp")),
                                 accuracy=acc_tcp, notes=note + "; the 'mimic' column is bare Zenoh, no mimic code: the floor for a remote step"))
         if not args.quick:
