@@ -243,3 +243,40 @@ def test_lte_planner_scenario_through_the_python_registry():
     np.testing.assert_allclose(q[np.argmin(np.abs(t - 1.2))], [0.45, 0.45], atol=1e-5)  # via point
     np.testing.assert_allclose(q[-1], [0.8, -0.2], atol=1e-5)  # moved goal
     assert rec["planner.replans"][-1] == 2
+
+
+# --- deform(out=...) and the closed form --------------------------------------------------
+
+
+def _helix(n=400):
+    s = np.linspace(0.0, 4.0 * np.pi, n)
+    return np.ascontiguousarray(np.stack([np.cos(s), np.sin(s), 0.2 * s], axis=1))
+
+
+@pytest.mark.parametrize("omega", [1e6, None])
+def test_deform_writes_into_out_and_returns_it(omega):
+    p = _helix()
+    out = np.full_like(p, np.nan)
+    got = lte.deform(p, PINS, omega=omega, out=out)
+    assert got is out
+    np.testing.assert_array_equal(out, lte.deform(p, PINS, omega=omega))
+    # the same answer as the factorizing solvers (closed form vs banded QR)
+    ref = lte.Solver(p, PINS, omega=omega).solve()
+    assert np.abs(out - ref).max() < 1e-9
+
+
+def test_deform_out_of_the_wrong_shape_dtype_or_layout_is_refused_by_name():
+    p = _helix()
+    for bad in (np.zeros((399, 3)), np.zeros((400, 3), dtype=np.float32), np.zeros((3, 400)).T, [[0.0] * 3] * 400):
+        with pytest.raises(ValueError, match="out"):
+            lte.deform(p, PINS, out=bad)
+
+
+def test_repeated_deform_calls_of_changing_sizes_stay_correct():
+    # The input buffers are reused between calls: sizes shrink and grow, answers stay right.
+    for n in (400, 50, 400, 1000):
+        p = _helix(n)
+        pins = {0: [1.0, 0.0, 0.0], n // 2: [0.0, 1.0, 1.0], n - 1: [1.0, -1.0, 3.0]}
+        a = lte.deform(p, pins, omega=None)
+        b = lte.Solver(p, pins, omega=None).solve()
+        assert np.abs(a - b).max() < 1e-9, n

@@ -16,7 +16,7 @@ use mimic_lte::{
     ArapOptions, ConstraintId, EliminatedSolver, LteError as Error, LteProblem, LteSolver, Operator, OperatorSpec, Trajectory, Umbrella,
     WeightedSolver, similarity,
 };
-use numpy::PyArray2;
+use numpy::{PyArray2, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -268,9 +268,10 @@ impl PySolver {
 /// properties are kept: `P_s = [L; Omega P_bar]^+ [Delta; Omega C_bar]` (2.4). A one-shot batch
 /// solve (`LteProblem::solve_weighted` / `solve_exact`: in closed form for the uniform
 /// Laplacian and finite differences with pins, nothing is factorized for later); use `Solver`
-/// to replan.
+/// to replan. `out`: a float64 C-contiguous `(n, m)` array to write the result into (and
+/// return), as numpy's `out=`: a caller that repeats the batch allocates nothing per call.
 #[pyfunction]
-#[pyo3(signature = (points, constraints = None, *, omega = Some(1e6), operator = None, umbrella = "uniform", times = None, dt = 1.0))]
+#[pyo3(signature = (points, constraints = None, *, omega = Some(1e6), operator = None, umbrella = "uniform", times = None, dt = 1.0, out = None))]
 #[allow(clippy::too_many_arguments)]
 fn deform<'py>(
     py: Python<'py>,
@@ -281,20 +282,84 @@ fn deform<'py>(
     umbrella: &str,
     times: Option<&Bound<'py, PyAny>>,
     dt: f64,
+    out: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let reference = trajectory_arg(points, "points", times, dt)?;
+    let reference = reused_trajectory_arg(points, times, dt)?;
+    let (n, m) = (reference.len(), reference.dim());
     let spec = spec_or_laplacian(operator, umbrella)?;
     let pins = pins_arg(constraints)?;
-    let out = py
-        .detach(|| {
-            let (problem, _) = problem_of(reference, spec, &pins)?;
-            match omega {
-                Some(w) if w != 0.0 => problem.solve_weighted(w),
-                _ => problem.solve_exact(),
+    // A second handle on the reference's buffers (shared, not copied): once the problem is
+    // dropped it is their only owner and hands them back for the next call.
+    let keep = reference.clone();
+    let solve = |problem: &LteProblem, buf: &mut [f64]| match omega {
+        Some(w) if w != 0.0 => problem.solve_weighted_into(w, buf),
+        _ => problem.solve_exact_into(buf),
+    };
+    let result = match out {
+        Some(out) => {
+            let arr = out_array(out, n, m)?;
+            {
+                let mut rw = arr.try_readwrite().map_err(|e| PyValueError::new_err(format!("out: {e}")))?;
+                let buf = rw.as_slice_mut().map_err(|e| PyValueError::new_err(format!("out: {e}")))?;
+                py.detach(|| problem_of(reference, spec, &pins).and_then(|(problem, _)| solve(&problem, buf))).map_err(to_py)?;
             }
-        })
-        .map_err(to_py)?;
-    to_numpy(py, out)
+            Ok(arr)
+        }
+        None => py
+            .detach(|| {
+                let (problem, _) = problem_of(reference, spec, &pins)?;
+                let mut buf = vec![0.0; n * m];
+                solve(&problem, &mut buf)?;
+                Ok::<_, Error>(buf)
+            })
+            .map_err(to_py)
+            .and_then(|buf| vec_to_2d(py, buf, m)),
+    };
+    let (p, t) = keep.into_parts();
+    DEFORM_INPUT.with_borrow_mut(|(bp, bt)| (*bp, *bt) = (p, t));
+    result
+}
+
+/// `out=` of [`deform`]: a float64, C-contiguous, writeable `(n, m)` array.
+fn out_array<'py>(out: &Bound<'py, PyAny>, n: usize, m: usize) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let Ok(arr) = out.cast::<PyArray2<f64>>() else {
+        return Err(PyValueError::new_err(format!("out: expected a float64 numpy array of shape ({n}, {m})")));
+    };
+    if arr.shape() != [n, m] || !arr.is_c_contiguous() {
+        return Err(PyValueError::new_err(format!(
+            "out: expected a C-contiguous array of shape ({n}, {m}), got shape {:?}{}",
+            arr.shape(),
+            if arr.is_c_contiguous() { "" } else { " (not C-contiguous)" }
+        )));
+    }
+    Ok(arr.clone())
+}
+
+thread_local! {
+    /// The input buffers of the last `deform` call on this thread (points, times), reused by
+    /// the next, so a repeated batch does not fault fresh pages in for its input copy.
+    static DEFORM_INPUT: std::cell::RefCell<(Vec<f64>, Vec<f64>)> = const { std::cell::RefCell::new((Vec::new(), Vec::new())) };
+}
+
+/// [`trajectory_arg`] into the thread's reused buffers (same checks, same trajectory).
+fn reused_trajectory_arg(points: &Bound<'_, PyAny>, times: Option<&Bound<'_, PyAny>>, dt: f64) -> PyResult<Trajectory> {
+    let points = f64_array(points, "points", 2, "(n, m)")?;
+    let (n, m) = (points.shape()[0], points.shape()[1]);
+    let (mut p, mut t) = DEFORM_INPUT.with_borrow_mut(std::mem::take);
+    p.clear();
+    p.extend_from_slice(points.as_slice());
+    t.clear();
+    match times {
+        Some(times) => t.extend_from_slice(f64_array(times, "times", 1, "(n,)")?.as_slice()),
+        None => {
+            if !(dt.is_finite() && dt > 0.0 && (n.saturating_sub(1) as f64 * dt).is_finite()) {
+                // equitemporal's own error for the step
+                return Trajectory::equitemporal(p, m, dt).map_err(to_py);
+            }
+            t.extend((0..n).map(|i| i as f64 * dt));
+        }
+    }
+    Trajectory::new(p, t, m).map_err(to_py)
 }
 
 /// The full ARAP optimisation (Sec. 2.5, minimises E2): operator L1, constraints exact.

@@ -223,6 +223,7 @@ class lte:  # submodule mimic._native.lte
         umbrella: str = "uniform",
         times: _npt.NDArray[_np.float64] | None = None,
         dt: float = 1.0,
+        out: _npt.NDArray[_np.float64] | None = None,
     ) -> _npt.NDArray[_np.float64]: ...
     @staticmethod
     def arap(
