@@ -116,5 +116,10 @@ def test_a_partition_past_the_lease_ends_the_run_naming_it(pair, mimic_bin, tmp_
         master.kill()
         server.kill()
     rows = (tmp_path / "r" / "msd.csv").read_text().splitlines()
-    assert len(rows) > 100, "rows before the partition are kept"
+    # Paced at real time, the run has recorded (2 s - its start-up) x 100 rows when the link
+    # goes down: 100-150 on this machine, fewer under load (exactly 100 once, 2026-12-22); more
+    # than 50 rows, in order and intact, show that what was produced before the partition is kept.
+    assert len(rows) > 50, f"rows before the partition are kept ({len(rows)})"
+    times = [float(r.split(",")[0]) for r in rows[1:]]
+    assert times == sorted(times) and all(len(r.split(",")) == 5 for r in rows[1:]), "rows intact"
     assert all(len(r.split(",")) == len(rows[0].split(",")) for r in rows), "no half row"
