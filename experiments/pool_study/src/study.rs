@@ -140,6 +140,37 @@ pub struct SettingResult {
     pub choices: Vec<ChoiceRecord>,
 }
 
+impl SettingResult {
+    /// A result of `games` games with every count zero and nothing recorded yet.
+    pub fn empty(setting: Setting, games: usize) -> Self {
+        SettingResult {
+            setting,
+            name: setting.name(),
+            games,
+            robot_wins: 0,
+            human_wins: 0,
+            unfinished: 0,
+            aborted: 0,
+            abort_reasons: Vec::new(),
+            robot_wins_robot_first: 0,
+            robot_wins_human_first: 0,
+            robot_strokes: 0,
+            robot_successful: 0,
+            robot_fouls: 0,
+            human_strokes: 0,
+            human_successful: 0,
+            planning_shots: 0,
+            wall_s: 0.0,
+            cpu_s: None,
+            thesis_wins: setting.thesis_wins(),
+            robot_unreachable: 0,
+            outcomes: Vec::new(),
+            robot_decisions: Vec::new(),
+            choices: Vec::new(),
+        }
+    }
+}
+
 /// The paired comparison of two settings played on the same games.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct PairedComparison {
@@ -248,29 +279,9 @@ pub fn run_setting<S: ShotSimulator + ?Sized>(
         })
         .collect();
     let mut res = SettingResult {
-        setting,
-        name: setting.name(),
-        games: 2 * n,
-        robot_wins: 0,
-        human_wins: 0,
-        unfinished: 0,
-        aborted: 0,
-        abort_reasons: Vec::new(),
-        robot_wins_robot_first: 0,
-        robot_wins_human_first: 0,
-        robot_strokes: 0,
-        robot_successful: 0,
-        robot_fouls: 0,
-        human_strokes: 0,
-        human_successful: 0,
-        planning_shots: 0,
-        wall_s: 0.0,
-        cpu_s: None,
-        thesis_wins: setting.thesis_wins(),
-        robot_unreachable: 0,
         outcomes: Vec::with_capacity(2 * n),
         robot_decisions: Vec::with_capacity(2 * n),
-        choices: Vec::new(),
+        ..SettingResult::empty(setting, 2 * n)
     };
     for r in recs {
         let r = r?;
@@ -364,31 +375,8 @@ mod tests {
 
     fn result(outcomes: Vec<i8>, decisions: Vec<Vec<(mimic_strategy::PlanKind, f64, f64)>>) -> SettingResult {
         let setting = Setting { constraints: ConstraintMode::None, human_model: false, depth: 1 };
-        SettingResult {
-            setting,
-            name: setting.name(),
-            games: outcomes.len(),
-            robot_wins: outcomes.iter().filter(|&&o| o == 1).count(),
-            human_wins: 0,
-            unfinished: 0,
-            aborted: 0,
-            abort_reasons: Vec::new(),
-            robot_wins_robot_first: 0,
-            robot_wins_human_first: 0,
-            robot_strokes: 0,
-            robot_successful: 0,
-            robot_fouls: 0,
-            human_strokes: 0,
-            human_successful: 0,
-            planning_shots: 0,
-            wall_s: 0.0,
-            cpu_s: None,
-            thesis_wins: None,
-            robot_unreachable: 0,
-            outcomes,
-            robot_decisions: decisions,
-            choices: Vec::new(),
-        }
+        let (robot_wins, games) = (outcomes.iter().filter(|&&o| o == 1).count(), outcomes.len());
+        SettingResult { robot_wins, thesis_wins: None, outcomes, robot_decisions: decisions, ..SettingResult::empty(setting, games) }
     }
 
     #[test]
