@@ -15,10 +15,10 @@ are at rest where the scene puts them. The controls are the joint positions.
 from __future__ import annotations
 
 import pathlib
-import re
 
 import mujoco
 import numpy as np
+from scene_keys import model_without_keyframes, write_keyframes
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 SCENE = ROOT / "py-sims" / "models" / "scene_lift_cup.xml"
@@ -28,17 +28,10 @@ R_GRIP = np.array([[0.0, 0.0, -1.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
 FIST = {"r_fingers": -1.3}
 ARM = ["chest_pitch", "chest_yaw", "r_shoulder_pitch", "r_shoulder_roll", "r_shoulder_yaw", "r_elbow",
        "r_wrist_yaw", "r_wrist_pitch", "r_wrist_roll"]
-BLOCK = re.compile(r"  <keyframe>.*?</keyframe>\n|KEYFRAMES\n", re.S)
 
 
 def main() -> None:
-    text = SCENE.read_text()
-    bare = SCENE.with_name("_scene_lift_cup_nokeys.xml")
-    bare.write_text(BLOCK.sub("", text))
-    try:
-        m = mujoco.MjModel.from_xml_path(str(bare))
-    finally:
-        bare.unlink()
+    m = model_without_keyframes(SCENE)
     stand = mujoco.MjModel.from_xml_path(str(SCENE.with_name("hrp4.xml"))).key("stand")
     d = mujoco.MjData(m)
     d.qpos[:] = m.qpos0
@@ -71,7 +64,7 @@ def main() -> None:
     ctrl = [d.qpos[m.jnt_qposadr[m.actuator_trnid[a, 0]]] for a in range(m.nu)]
     fmt = lambda v: " ".join(f"{x:.6g}" for x in v)  # noqa: E731
     block = f'  <keyframe>\n    <key name="start" qpos="{fmt(d.qpos)}"\n         ctrl="{fmt(ctrl)}"/>\n  </keyframe>\n'
-    SCENE.write_text(BLOCK.sub(lambda _: block, text, count=1))
+    write_keyframes(SCENE, block)
     print(f"wrote {SCENE}")
 
 

@@ -11,10 +11,10 @@ and legs as in "stand", joint limits clamped; the residual is printed and must b
 from __future__ import annotations
 
 import pathlib
-import re
 
 import mujoco
 import numpy as np
+from scene_keys import model_without_keyframes, write_keyframes
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 SCENE = ROOT / "py-sims" / "models" / "scene_button.xml"
@@ -31,17 +31,10 @@ ARM = ["chest_pitch", "chest_yaw", "l_shoulder_pitch", "l_shoulder_roll", "l_sho
 # caught the table and the walls; flat, palm down, the 7 cm wide hand caught the walls)
 R_HAND = np.array([[0.0, 0.0, -1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]])
 FIST: dict[str, float] = {}  # the hand open: a fist (fingers bent sideways) wedged in the 12 cm tunnel
-BLOCK = re.compile(r"  <keyframe>.*?</keyframe>\n|KEYFRAMES\n", re.S)
 
 
 def main() -> None:
-    text = SCENE.read_text()
-    bare = SCENE.with_name("_scene_button_nokeys.xml")
-    bare.write_text(BLOCK.sub("", text))
-    try:
-        m = mujoco.MjModel.from_xml_path(str(bare))
-    finally:
-        bare.unlink()
+    m = model_without_keyframes(SCENE)
     stand = mujoco.MjModel.from_xml_path(str(SCENE.with_name("hrp4.xml"))).key("stand")
     d = mujoco.MjData(m)
     jid = [m.joint(n).id for n in ARM]
@@ -76,7 +69,7 @@ def main() -> None:
         fmt = lambda v: " ".join(f"{x:.6g}" for x in v)  # noqa: E731
         keys.append(f'    <key name="{name}" qpos="{fmt(d.qpos)}"\n         ctrl="{fmt(ctrl)}"/>')
     block = "  <keyframe>\n" + "\n".join(keys) + "\n  </keyframe>\n"
-    SCENE.write_text(BLOCK.sub(lambda _: block, text, count=1))
+    write_keyframes(SCENE, block)
     print(f"wrote {SCENE}")
 
 
